@@ -1,0 +1,59 @@
+//! The `babble` command line. Each subcommand lives in its own file.
+
+pub mod bench;
+pub mod presets;
+pub mod run;
+
+use std::path::PathBuf;
+
+use clap::{Args, Parser, Subcommand};
+
+use babble::experiment::ConfigSource;
+
+#[derive(Parser)]
+#[command(
+    name = "babble",
+    version,
+    about = "Goal babbling: learn inverse kinematics by trying to reach"
+)]
+pub struct Cli {
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+#[derive(Subcommand)]
+pub enum Command {
+    /// List the built-in presets.
+    Presets,
+    /// Run trials of a config in parallel and write config.toml, curves.csv, summary.json.
+    Run(run::RunArgs),
+    /// Measure single-threaded epochs/s and samples/s on standard setups.
+    Bench(bench::BenchArgs),
+}
+
+/// Where the config comes from: exactly one of a preset or a file, then `--set`s.
+#[derive(Args, Clone, Debug)]
+#[group(required = true, multiple = false, id = "source")]
+pub struct SourceArgs {
+    /// A built-in preset (see `babble presets`).
+    #[arg(long, value_name = "NAME", group = "source")]
+    pub preset: Option<String>,
+    /// A TOML config file.
+    #[arg(long, value_name = "FILE", group = "source")]
+    pub config: Option<PathBuf>,
+}
+
+impl SourceArgs {
+    pub fn with_overrides(&self, overrides: &[String]) -> ConfigSource {
+        ConfigSource {
+            preset: self.preset.clone(),
+            file: self.config.clone(),
+            overrides: overrides.to_vec(),
+        }
+    }
+}
+
+/// A user error: printed as one line, exit status 2.
+#[derive(Debug, thiserror::Error)]
+#[error("{0}")]
+pub struct UsageError(pub String);

@@ -1,0 +1,68 @@
+//! `babble run`
+
+use std::path::PathBuf;
+
+use anyhow::Context;
+use clap::Args;
+use indicatif::{ProgressBar, ProgressStyle};
+
+use babble::experiment::{run_trials, write_run};
+
+use super::SourceArgs;
+
+#[derive(Args)]
+pub struct RunArgs {
+    #[command(flatten)]
+    pub source: SourceArgs,
+    /// Override a config key, e.g. `--set range_rad=0.5` (repeatable, applied in order).
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    pub set: Vec<String>,
+    /// Number of trials (same as `--set trials=N`).
+    #[arg(long)]
+    pub trials: Option<String>,
+    /// Epochs per trial (same as `--set epochs=N`).
+    #[arg(long)]
+    pub epochs: Option<String>,
+    /// Base seed (same as `--set seed=S`); trial k uses stream k of it.
+    #[arg(long)]
+    pub seed: Option<String>,
+    /// Output directory (created if needed).
+    #[arg(long, value_name = "DIR")]
+    pub out: PathBuf,
+}
+
+/// `--trials 4` is `--set trials=4` applied last, so both get the same checks and messages.
+pub fn overrides(set: &[String], named: &[(&str, &Option<String>)]) -> Vec<String> {
+    let mut all = set.to_vec();
+    for (key, value) in named {
+        if let Some(v) = value {
+            all.push(format!("{key}={v}"));
+        }
+    }
+    all
+}
+
+pub fn main(args: RunArgs) -> anyhow::Result<()> {
+    let overrides = overrides(
+        &args.set,
+        &[
+            ("trials", &args.trials),
+            ("epochs", &args.epochs),
+            ("seed", &args.seed),
+        ],
+    );
+    let config = args.source.with_overrides(&overrides).load()?;
+    let total = config.trials as u64 * config.epochs;
+    let bar = ProgressBar::new(total).with_style(
+        ProgressStyle::with_template(
+            "{bar:40} {percent:>3}% {human_pos}/{human_len} epochs, {eta} left",
+        )
+        .unwrap_or_else(|_| ProgressStyle::default_bar()),
+    );
+    let result = run_trials(&config, &|epochs| bar.inc(epochs));
+    bar.finish_and_clear();
+    write_run(&args.out, &config, &result)
+        .with_context(|| format!("writing results to {}", args.out.display()))?;
+    println!("{}", result.summary.line());
+    Ok(())
+}

@@ -1,0 +1,146 @@
+//! The inverse estimate g(x) = M·Φ(x) (eq. 15) and its initialisation (III-A).
+
+use rand::{Rng, RngExt};
+
+use super::features::PolynomialFeatures;
+
+/// Polynomial inverse model. `weights` is M, row-major m × p: row i maps Φ(x) to q_i.
+#[derive(Clone, Debug, PartialEq)]
+pub struct InverseModel {
+    features: PolynomialFeatures,
+    joints: usize,
+    weights: Vec<f64>,
+}
+
+/// Largest initial deviation from the home posture on the target set (III-A).
+pub const INITIAL_SPREAD_RAD: f64 = 0.1;
+
+impl InverseModel {
+    /// M = 0 except for the constant term, which is the home posture: g(x) = q_home.
+    pub fn at_home(features: PolynomialFeatures, home_rad: &[f64]) -> Self {
+        let p = features.len();
+        let joints = home_rad.len();
+        let mut weights = vec![0.0; joints * p];
+        for (i, h) in home_rad.iter().enumerate() {
+            weights[i * p] = *h;
+        }
+        Self {
+            features,
+            joints,
+            weights,
+        }
+    }
+
+    /// III-A: start at the home posture, then add random terms of every non-constant feature,
+    /// scaled per joint so that g stays within `INITIAL_SPREAD_RAD` of the home posture on
+    /// `points` (the target set, flattened).
+    pub fn initialise(
+        features: PolynomialFeatures,
+        home_rad: &[f64],
+        points: &[f64],
+        rng: &mut impl Rng,
+    ) -> Self {
+        let mut model = Self::at_home(features, home_rad);
+        let (p, n) = (model.features.len(), model.features.inputs());
+        let mut phi = vec![0.0; p];
+        for i in 0..model.joints {
+            let row = &mut model.weights[i * p..(i + 1) * p];
+            for w in row.iter_mut().skip(1) {
+                *w = rng.random_range(-1.0..=1.0);
+            }
+            let mut peak: f64 = 0.0;
+            for x in points.chunks_exact(n) {
+                model.features.eval(x, &mut phi);
+                let deviation: f64 = row.iter().zip(&phi).skip(1).map(|(w, f)| w * f).sum();
+                peak = peak.max(deviation.abs());
+            }
+            let scale = if peak > 0.0 {
+                INITIAL_SPREAD_RAD / peak
+            } else {
+                0.0
+            };
+            for w in row.iter_mut().skip(1) {
+                *w *= scale;
+            }
+        }
+        model
+    }
+
+    pub fn features(&self) -> &PolynomialFeatures {
+        &self.features
+    }
+
+    pub fn joints(&self) -> usize {
+        self.joints
+    }
+
+    /// M, row-major m × p.
+    pub fn weights(&self) -> &[f64] {
+        &self.weights
+    }
+
+    pub fn weights_mut(&mut self) -> &mut [f64] {
+        &mut self.weights
+    }
+
+    /// q = M·phi for precomputed features.
+    #[inline]
+    pub fn eval_features(&self, phi: &[f64], q: &mut [f64]) {
+        let p = phi.len();
+        for (qi, row) in q.iter_mut().zip(self.weights.chunks_exact(p)) {
+            *qi = row.iter().zip(phi).map(|(w, f)| w * f).sum();
+        }
+    }
+
+    /// q = g(x); `phi` is scratch space of length p.
+    pub fn eval(&self, x: &[f64], phi: &mut [f64], q: &mut [f64]) {
+        self.features.eval(x, phi);
+        self.eval_features(phi, q);
+    }
+
+    pub fn is_finite(&self) -> bool {
+        self.weights.iter().all(|w| w.is_finite())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::SeedableRng;
+    use rand_chacha::ChaCha8Rng;
+
+    #[test]
+    fn initial_estimate_stays_near_home() {
+        let home = [0.4, -0.2, 0.9];
+        let points: Vec<f64> = (0..9).flat_map(|i| [-0.4 + 0.1 * i as f64, 0.5]).collect();
+        let model = InverseModel::initialise(
+            PolynomialFeatures::new(2, 3),
+            &home,
+            &points,
+            &mut ChaCha8Rng::seed_from_u64(1),
+        );
+        let mut phi = vec![0.0; 10];
+        let mut q = [0.0; 3];
+        let mut largest: f64 = 0.0;
+        for x in points.chunks(2) {
+            model.eval(x, &mut phi, &mut q);
+            for (qi, hi) in q.iter().zip(&home) {
+                largest = largest.max((qi - hi).abs());
+            }
+        }
+        assert!(largest <= INITIAL_SPREAD_RAD + 1e-12);
+        assert!(
+            largest > 0.5 * INITIAL_SPREAD_RAD,
+            "the initial terms are random, not zero"
+        );
+    }
+
+    #[test]
+    fn at_home_is_constant() {
+        let model = InverseModel::at_home(PolynomialFeatures::new(1, 3), &[0.3, -0.1]);
+        let mut phi = vec![0.0; 4];
+        let mut q = [0.0; 2];
+        model.eval(&[0.8], &mut phi, &mut q);
+        assert_eq!(q, [0.3, -0.1]);
+    }
+}

@@ -1,0 +1,242 @@
+//! A goal-babbling learner: the model, its random stream and the epoch loop of Algorithm 1.
+
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+
+use super::arm::{Arm, Task};
+use super::epoch::{EpochSamples, EpochSetup, EpochWorkspace};
+use super::features::PolynomialFeatures;
+use super::inverse::InverseModel;
+use super::metrics::{PerformanceError, performance_error};
+use super::noise::SensoryNoise;
+use super::solver::{SolverKind, WeightedStats};
+use super::strategy::Strategy;
+use super::targets::TargetSet;
+
+/// Everything that defines a run. Validated by the experiment layer before it gets here.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LearnerParams {
+    pub task: Task,
+    pub strategy: Strategy,
+    pub solver: SolverKind,
+    pub arm: Arm,
+    /// P, the polynomial degree.
+    pub degree: usize,
+    pub targets: TargetSet,
+    pub home_rad: Vec<f64>,
+    /// R, the largest perturbation of any joint on X*.
+    pub range_rad: f64,
+    /// V, the number of variations per epoch.
+    pub variations: usize,
+    pub learning_rate: f64,
+    pub noise: SensoryNoise,
+}
+
+/// Result of one call to `Learner::step`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum StepOutcome {
+    Learned,
+    /// The model became non-finite; the learner stops here and keeps reporting this.
+    Diverged,
+}
+
+pub struct Learner {
+    params: LearnerParams,
+    bounds: Vec<(f64, f64)>,
+    evaluation_points: Vec<f64>,
+    model: InverseModel,
+    rng: ChaCha8Rng,
+    epoch: u64,
+    workspace: EpochWorkspace,
+    stats: WeightedStats,
+    diverged_at: Option<u64>,
+}
+
+impl Learner {
+    /// A fresh learner for trial `trial` of a run seeded with `seed`. Each trial draws from its
+    /// own ChaCha stream, so results do not depend on which thread runs which trial.
+    pub fn new(params: LearnerParams, seed: u64, trial: u64) -> Self {
+        let mut rng = ChaCha8Rng::seed_from_u64(seed);
+        rng.set_stream(trial);
+        let n = params.task.dims();
+        let m = params.arm.joints();
+        let features = PolynomialFeatures::new(n, params.degree);
+        let p = features.len();
+        let evaluation_points = params.targets.evaluation_points();
+        let model =
+            InverseModel::initialise(features, &params.home_rad, &evaluation_points, &mut rng);
+        let stats = WeightedStats::new(model.features(), m);
+        Self {
+            bounds: params.targets.bounds(),
+            evaluation_points,
+            model,
+            rng,
+            epoch: 0,
+            workspace: EpochWorkspace::new(n, m, p),
+            stats,
+            diverged_at: None,
+            params,
+        }
+    }
+
+    /// One epoch of Algorithm 1 (or of the chosen baseline).
+    pub fn step(&mut self) -> StepOutcome {
+        if self.diverged_at.is_some() {
+            return StepOutcome::Diverged;
+        }
+        let p = &self.params;
+        let setup = EpochSetup {
+            task: p.task,
+            strategy: p.strategy,
+            arm: &p.arm,
+            targets: &p.targets,
+            bounds: &self.bounds,
+            home_rad: &p.home_rad,
+            range_rad: p.range_rad,
+            variations: p.variations,
+            noise: p.noise,
+        };
+        self.workspace
+            .explore(&setup, &self.model, &mut self.rng, &mut self.stats);
+        self.stats
+            .update(&mut self.model, p.solver, p.learning_rate);
+        self.epoch += 1;
+        if self.model.is_finite() {
+            StepOutcome::Learned
+        } else {
+            self.diverged_at = Some(self.epoch);
+            StepOutcome::Diverged
+        }
+    }
+
+    /// Steps up to `epochs` epochs; stops early on divergence.
+    pub fn run(&mut self, epochs: u64) -> StepOutcome {
+        for _ in 0..epochs {
+            if self.step() == StepOutcome::Diverged {
+                return StepOutcome::Diverged;
+            }
+        }
+        StepOutcome::Learned
+    }
+
+    /// Performance error of the current estimate on the evaluation set.
+    pub fn error(&self) -> PerformanceError {
+        performance_error(
+            &self.params.arm,
+            self.params.task,
+            &self.model,
+            &self.evaluation_points,
+        )
+    }
+
+    pub fn epoch(&self) -> u64 {
+        self.epoch
+    }
+
+    pub fn diverged_at(&self) -> Option<u64> {
+        self.diverged_at
+    }
+
+    pub fn model(&self) -> &InverseModel {
+        &self.model
+    }
+
+    pub fn params(&self) -> &LearnerParams {
+        &self.params
+    }
+
+    pub fn evaluation_points(&self) -> &[f64] {
+        &self.evaluation_points
+    }
+
+    /// The latest epoch's samples (empty before the first epoch).
+    pub fn samples(&self) -> &EpochSamples {
+        self.workspace.samples()
+    }
+
+    /// Samples the latest epoch generated (zero-weight ones included).
+    pub fn samples_per_epoch(&self) -> usize {
+        self.stats.samples()
+    }
+
+    /// Changes parameters that do not alter the model's shape (R, V, η, noise, strategy,
+    /// solver, home posture, targets of the same task); they apply from the next epoch.
+    /// Returns false, changing nothing, if `params` would need a new model.
+    pub fn retune(&mut self, params: LearnerParams) -> bool {
+        let same_shape = params.task == self.params.task
+            && params.degree == self.params.degree
+            && params.arm.joints() == self.params.arm.joints()
+            && params.home_rad.len() == self.params.arm.joints();
+        if same_shape {
+            self.bounds = params.targets.bounds();
+            self.evaluation_points = params.targets.evaluation_points();
+            self.params = params;
+        }
+        same_shape
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::engine::targets::GridAxis;
+
+    fn height_params() -> LearnerParams {
+        LearnerParams {
+            task: Task::Height,
+            strategy: Strategy::Goal,
+            solver: SolverKind::Gradient,
+            arm: Arm::uniform(2, 1.0),
+            degree: 3,
+            targets: TargetSet::Height {
+                range: GridAxis {
+                    min: -1.0,
+                    max: 1.0,
+                    count: 101,
+                },
+                path_steps: 25,
+            },
+            home_rad: vec![0.0, 0.0],
+            range_rad: 0.2,
+            variations: 20,
+            learning_rate: 0.2,
+            noise: SensoryNoise::default(),
+        }
+    }
+
+    #[test]
+    fn same_seed_same_model_bit_for_bit() {
+        let mut a = Learner::new(height_params(), 7, 3);
+        let mut b = Learner::new(height_params(), 7, 3);
+        a.run(200);
+        b.run(200);
+        assert_eq!(a.model().weights(), b.model().weights());
+        let mut c = Learner::new(height_params(), 7, 4);
+        c.run(200);
+        assert_ne!(
+            a.model().weights(),
+            c.model().weights(),
+            "another trial is another stream"
+        );
+    }
+
+    #[test]
+    fn goal_babbling_learns_height() {
+        let mut learner = Learner::new(height_params(), 1, 0);
+        let start = learner.error().mean_m;
+        learner.run(2000);
+        let end = learner.error().mean_m;
+        assert!(start > 0.3, "starts near the home posture: {start}");
+        assert!(end < 0.05, "after 2000 epochs: {end}");
+    }
+
+    #[test]
+    fn samples_per_epoch_counts_home() {
+        let mut learner = Learner::new(height_params(), 1, 0);
+        learner.step();
+        assert_eq!(learner.samples_per_epoch(), 20 * 26);
+        let s = learner.samples();
+        assert_eq!(s.len(), 20 * 26);
+        assert_eq!(s.targets.len(), 25);
+    }
+}

@@ -1,0 +1,79 @@
+//! Performance error (eq. 3): how far f(g(x*)) lands from x*, over the evaluation set.
+
+use super::arm::{Arm, Task};
+use super::inverse::InverseModel;
+
+/// Distances ‖f(g(x*)) − x*‖ over the evaluation set, in metres.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PerformanceError {
+    pub mean_m: f64,
+    pub rms_m: f64,
+}
+
+impl PerformanceError {
+    pub fn is_finite(&self) -> bool {
+        self.mean_m.is_finite() && self.rms_m.is_finite()
+    }
+}
+
+/// Evaluates the estimate without noise or perturbation at every point of `points`
+/// (flattened, n per point). Joint limits apply, as they would on the arm.
+pub fn performance_error(
+    arm: &Arm,
+    task: Task,
+    model: &InverseModel,
+    points: &[f64],
+) -> PerformanceError {
+    let n = task.dims();
+    let mut phi = vec![0.0; model.features().len()];
+    let mut q = vec![0.0; model.joints()];
+    let mut x = [0.0; 2];
+    let (mut sum, mut sum_sq) = (0.0, 0.0);
+    let count = points.len() / n;
+    for target in points.chunks_exact(n) {
+        model.eval(target, &mut phi, &mut q);
+        arm.clamp(&mut q);
+        arm.observe(task, &q, &mut x[..n]);
+        let d2: f64 = x[..n]
+            .iter()
+            .zip(target)
+            .map(|(a, b)| (a - b) * (a - b))
+            .sum();
+        sum += d2.sqrt();
+        sum_sq += d2;
+    }
+    PerformanceError {
+        mean_m: sum / count as f64,
+        rms_m: (sum_sq / count as f64).sqrt(),
+    }
+}
+
+/// What f(g(x*)) reaches at each point: for drawing the reached grid and for coverage checks.
+pub fn reached(arm: &Arm, task: Task, model: &InverseModel, points: &[f64]) -> Vec<f64> {
+    let n = task.dims();
+    let mut phi = vec![0.0; model.features().len()];
+    let mut q = vec![0.0; model.joints()];
+    let mut out = vec![0.0; points.len()];
+    for (target, x) in points.chunks_exact(n).zip(out.chunks_exact_mut(n)) {
+        model.eval(target, &mut phi, &mut q);
+        arm.clamp(&mut q);
+        arm.observe(task, &q, x);
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::engine::features::PolynomialFeatures;
+
+    #[test]
+    fn constant_estimate_error_is_mean_distance() {
+        // g(x) = 0 stretches the arm: height 0 for every target.
+        let arm = Arm::uniform(2, 1.0);
+        let model = InverseModel::at_home(PolynomialFeatures::new(1, 3), &[0.0, 0.0]);
+        let e = performance_error(&arm, Task::Height, &model, &[-1.0, 0.0, 0.5]);
+        assert!((e.mean_m - 0.5).abs() < 1e-12);
+        assert!((e.rms_m - (1.25f64 / 3.0).sqrt()).abs() < 1e-12);
+    }
+}

@@ -1,0 +1,27 @@
+//! The goal-babbling engine: pure Rust, no GPU, no UI. Equation numbers refer to Rolf, Steil,
+//! Gienger, "Goal Babbling Permits Direct Learning of Inverse Kinematics", IEEE TAMD 2010.
+
+pub mod arm;
+pub mod epoch;
+pub mod features;
+pub mod home;
+pub mod inverse;
+pub mod learner;
+pub mod metrics;
+pub mod noise;
+pub mod solver;
+pub mod strategy;
+pub mod targets;
+pub mod variation;
+pub mod weights;
+
+pub use arm::{Arm, JointLimits, Task};
+pub use epoch::{EpochSamples, SampleKind};
+pub use features::PolynomialFeatures;
+pub use inverse::InverseModel;
+pub use learner::{Learner, LearnerParams, StepOutcome};
+pub use metrics::PerformanceError;
+pub use noise::SensoryNoise;
+pub use solver::SolverKind;
+pub use strategy::Strategy;
+pub use targets::{GridAxis, TargetSet};

@@ -1,0 +1,66 @@
+//! Sensory noise (III-E): Gaussian white noise on what the learner observes, the effector
+//! position x_t^v and the joint angles q_t^v. The arm itself moves exactly as commanded; the
+//! noisy observations feed both the weights (eqs. 9–10) and the learning (eq. 14).
+
+use rand::{Rng, RngExt};
+use rand_distr::StandardNormal;
+
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct SensoryNoise {
+    /// σ of the noise on each effector coordinate, in metres.
+    pub effector_m: f64,
+    /// σ of the noise on each joint angle, in radians.
+    pub joint_rad: f64,
+}
+
+impl SensoryNoise {
+    pub fn is_zero(&self) -> bool {
+        self.effector_m == 0.0 && self.joint_rad == 0.0
+    }
+
+    /// Adds noise to an observation in place. Draws nothing when both σ are zero, so a
+    /// noise-free run consumes exactly the same random numbers as if this did not exist.
+    #[inline]
+    pub fn corrupt(&self, rng: &mut impl Rng, effector: &mut [f64], joints: &mut [f64]) {
+        if self.effector_m > 0.0 {
+            for x in effector {
+                *x += self.effector_m * rng.sample::<f64, _>(StandardNormal);
+            }
+        }
+        if self.joint_rad > 0.0 {
+            for q in joints {
+                *q += self.joint_rad * rng.sample::<f64, _>(StandardNormal);
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::SeedableRng;
+    use rand_chacha::ChaCha8Rng;
+
+    #[test]
+    fn noise_has_the_requested_spread() {
+        let noise = SensoryNoise {
+            effector_m: 0.05,
+            joint_rad: 0.0,
+        };
+        let mut rng = ChaCha8Rng::seed_from_u64(9);
+        let (mut sum, mut sum_sq) = (0.0, 0.0);
+        let count = 20_000;
+        for _ in 0..count {
+            let mut x = [1.0];
+            let mut q = [0.5, 0.5];
+            noise.corrupt(&mut rng, &mut x, &mut q);
+            assert_eq!(q, [0.5, 0.5], "joint noise is off");
+            sum += x[0] - 1.0;
+            sum_sq += (x[0] - 1.0).powi(2);
+        }
+        let mean = sum / count as f64;
+        let sd = (sum_sq / count as f64 - mean * mean).sqrt();
+        assert!(mean.abs() < 0.002);
+        assert!((sd - 0.05).abs() < 0.002);
+    }
+}

@@ -1,0 +1,331 @@
+//! Learning from one epoch's weighted samples: reduce the weighted command error (eq. 14)
+//!   E_w^Q(M) = Σ_v Σ_t w_t^v · ‖M·Φ(x_t^v) − q_t^v‖².
+//!
+//! Both solvers work from the same sufficient statistics, accumulated sample by sample:
+//!   G = Σ w·Φ·Φᵀ (p × p), C = Σ w·Φ·qᵀ (p × m), W = Σ w,
+//! so that ∇E_w^Q = 2·(M·G − Cᵀ).
+
+use std::collections::HashMap;
+
+use nalgebra::{DMatrix, DVector};
+use serde::{Deserialize, Serialize};
+use wide::f64x4;
+
+use super::features::PolynomialFeatures;
+use super::inverse::InverseModel;
+
+/// How M is updated once per epoch.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum SolverKind {
+    /// One step of gradient descent (the paper's III-A): M ← M − η·(M·G − Cᵀ)/W.
+    /// Dividing by the sum of weights W makes the step independent of how many samples an epoch
+    /// has and of the weights' overall scale (the efficiency weights are not normalised), so the
+    /// paper's learning rate η = 0.2 means the same thing for every V, T, m and noise level.
+    Gradient,
+    /// The exact minimiser of the epoch's weighted error, with a small ridge term that pulls
+    /// towards the current M: (M·G − Cᵀ) + λ·(M − M_old) = 0, solved by Cholesky. The ridge
+    /// keeps directions the epoch's samples do not constrain (early on, the higher-order terms)
+    /// where they were instead of letting them jump.
+    LeastSquares,
+}
+
+impl SolverKind {
+    pub fn name(self) -> &'static str {
+        match self {
+            SolverKind::Gradient => "gradient",
+            SolverKind::LeastSquares => "least-squares",
+        }
+    }
+}
+
+/// Ridge λ of the least-squares solver, relative to the mean diagonal of G.
+pub const RIDGE_RELATIVE: f64 = 1e-3;
+
+/// Weighted sufficient statistics of one epoch.
+///
+/// G is not accumulated entry by entry: G_ij = Σ w·Φ_i·Φ_j is the weighted moment Σ w·x^(e_i + e_j)
+/// of the monomial whose exponents are the sum of terms i and j, so accumulating the C(n + 2P, 2P)
+/// moments of degree ≤ 2P (28 for n = 2, P = 3, instead of 55 distinct entries) gives all of G.
+/// Φ(x) itself is the first p of those monomials, because both are in graded order.
+#[derive(Clone, Debug)]
+pub struct WeightedStats {
+    features: usize,
+    joints: usize,
+    moment_features: PolynomialFeatures,
+    /// For G_ij (row-major p × p), the index of its moment.
+    gram_index: Vec<usize>,
+    moments: Vec<f64>,
+    /// Cᵀ, row-major m × p: Σ w·q_j·Φ_k.
+    cross_t: Vec<f64>,
+    weight_sum: f64,
+    samples: usize,
+    /// Per-lane scratch of `accumulate`.
+    lane_x: Vec<f64x4>,
+    lane_monomials: Vec<f64x4>,
+    lane_moments: Vec<f64x4>,
+    lane_cross: Vec<f64x4>,
+}
+
+impl WeightedStats {
+    pub fn new(features: &PolynomialFeatures, joints: usize) -> Self {
+        let (n, p) = (features.inputs(), features.len());
+        let moment_features = PolynomialFeatures::new(n, 2 * features.degree());
+        let index: HashMap<Vec<u32>, usize> = (0..moment_features.len())
+            .map(|k| (moment_features.exponents(k).to_vec(), k))
+            .collect();
+        let mut gram_index = Vec::with_capacity(p * p);
+        for i in 0..p {
+            for j in 0..p {
+                let sum: Vec<u32> = features
+                    .exponents(i)
+                    .iter()
+                    .zip(features.exponents(j))
+                    .map(|(a, b)| a + b)
+                    .collect();
+                gram_index.push(index[&sum]);
+            }
+        }
+        let moments = vec![0.0; moment_features.len()];
+        Self {
+            lane_x: vec![f64x4::ZERO; n],
+            lane_monomials: vec![f64x4::ZERO; moments.len()],
+            lane_moments: vec![f64x4::ZERO; moments.len()],
+            lane_cross: vec![f64x4::ZERO; p * joints],
+            features: p,
+            joints,
+            moment_features,
+            gram_index,
+            moments,
+            cross_t: vec![0.0; p * joints],
+            weight_sum: 0.0,
+            samples: 0,
+        }
+    }
+
+    pub fn clear(&mut self) {
+        self.moments.fill(0.0);
+        self.cross_t.fill(0.0);
+        self.weight_sum = 0.0;
+        self.samples = 0;
+    }
+
+    pub fn weight_sum(&self) -> f64 {
+        self.weight_sum
+    }
+
+    /// Samples added, zero-weight ones included.
+    pub fn samples(&self) -> usize {
+        self.samples
+    }
+
+    /// Adds a batch of samples: rows of observed x (n each), rows of observed q (m each), and
+    /// one weight per row. Four rows are processed at once, one per SIMD lane; the monomials are
+    /// evaluated already multiplied by the weight, so a zero-weight row adds exactly nothing.
+    pub fn accumulate(&mut self, observed: &[f64], commands: &[f64], weights: &[f64]) {
+        let (p, m, n) = (self.features, self.joints, self.moment_features.inputs());
+        let rows = weights.len();
+        self.samples += rows;
+        self.lane_moments.fill(f64x4::ZERO);
+        self.lane_cross.fill(f64x4::ZERO);
+        for r in (0..rows).step_by(4) {
+            // Lanes past the last row get weight 0 and contribute nothing.
+            let lane =
+                |k: usize, f: &dyn Fn(usize) -> f64| if r + k < rows { f(r + k) } else { 0.0 };
+            let w = f64x4::new([0, 1, 2, 3].map(|k| lane(k, &|s| weights[s])));
+            for v in 0..n {
+                self.lane_x[v] =
+                    f64x4::new([0, 1, 2, 3].map(|k| lane(k, &|s| observed[s * n + v])));
+            }
+            self.moment_features
+                .eval_lanes(&self.lane_x, w, &mut self.lane_monomials);
+            for (acc, mono) in self.lane_moments.iter_mut().zip(&self.lane_monomials) {
+                *acc += *mono;
+            }
+            let weighted_phi = &self.lane_monomials[..p];
+            for (j, row) in self.lane_cross.chunks_exact_mut(p).enumerate() {
+                let qj = f64x4::new([0, 1, 2, 3].map(|k| lane(k, &|s| commands[s * m + j])));
+                for (acc, f) in row.iter_mut().zip(weighted_phi) {
+                    *acc += qj * *f;
+                }
+            }
+        }
+        for (total, lanes) in self.moments.iter_mut().zip(&self.lane_moments) {
+            *total += lanes.reduce_add();
+        }
+        for (total, lanes) in self.cross_t.iter_mut().zip(&self.lane_cross) {
+            *total += lanes.reduce_add();
+        }
+        self.weight_sum = self.moments[0];
+    }
+
+    /// G[i][j].
+    #[inline]
+    fn g(&self, i: usize, j: usize) -> f64 {
+        self.moments[self.gram_index[i * self.features + j]]
+    }
+
+    /// C[k][j] = Σ w·Φ_k·q_j.
+    #[inline]
+    fn c(&self, k: usize, j: usize) -> f64 {
+        self.cross_t[j * self.features + k]
+    }
+
+    /// Applies the chosen update to `model`. Does nothing when every weight was zero.
+    pub fn update(&self, model: &mut InverseModel, solver: SolverKind, learning_rate: f64) {
+        if self.weight_sum <= 0.0 {
+            return;
+        }
+        match solver {
+            SolverKind::Gradient => self.gradient_step(model, learning_rate),
+            SolverKind::LeastSquares => self.least_squares(model),
+        }
+    }
+
+    fn gradient_step(&self, model: &mut InverseModel, learning_rate: f64) {
+        let (p, m) = (self.features, self.joints);
+        let step = learning_rate / self.weight_sum;
+        let weights = model.weights_mut();
+        let mut row_grad = vec![0.0; p];
+        for i in 0..m {
+            let row = &weights[i * p..(i + 1) * p];
+            for (j, grad) in row_grad.iter_mut().enumerate() {
+                let mg: f64 = row.iter().enumerate().map(|(k, w)| w * self.g(k, j)).sum();
+                *grad = mg - self.c(j, i);
+            }
+            for (w, grad) in weights[i * p..(i + 1) * p].iter_mut().zip(&row_grad) {
+                *w -= step * grad;
+            }
+        }
+    }
+
+    fn least_squares(&self, model: &mut InverseModel) {
+        let (p, m) = (self.features, self.joints);
+        let mut g = DMatrix::from_fn(p, p, |i, j| self.g(i, j));
+        let lambda = RIDGE_RELATIVE * g.trace() / p as f64;
+        for i in 0..p {
+            g[(i, i)] += lambda;
+        }
+        let Some(cholesky) = g.cholesky() else {
+            // Only possible with non-finite statistics; the caller's divergence check sees them.
+            model.weights_mut().fill(f64::NAN);
+            return;
+        };
+        let weights = model.weights_mut();
+        for i in 0..m {
+            let rhs = DVector::from_fn(p, |j, _| self.c(j, i) + lambda * weights[i * p + j]);
+            let solution = cholesky.solve(&rhs);
+            weights[i * p..(i + 1) * p].copy_from_slice(solution.as_slice());
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::engine::features::PolynomialFeatures;
+
+    /// Samples of an exactly linear map q = (1 + 2x, −x): least squares recovers it.
+    fn linear_samples(stats: &mut WeightedStats) {
+        let (mut x, mut q, mut w) = (vec![], vec![], vec![]);
+        for k in 0..21 {
+            let xk = -1.0 + 0.1 * k as f64;
+            x.push(xk);
+            q.extend([1.0 + 2.0 * xk, -xk]);
+            w.push(0.5 + 0.02 * k as f64);
+        }
+        // Two batches add up like one.
+        stats.accumulate(&x[..10], &q[..20], &w[..10]);
+        stats.accumulate(&x[10..], &q[20..], &w[10..]);
+    }
+
+    #[test]
+    fn least_squares_recovers_an_exact_map() {
+        let mut stats = WeightedStats::new(&PolynomialFeatures::new(1, 1), 2);
+        linear_samples(&mut stats);
+        let mut model = InverseModel::at_home(PolynomialFeatures::new(1, 1), &[1.0, 0.0]);
+        stats.update(&mut model, SolverKind::LeastSquares, 0.0);
+        let w = model.weights();
+        for (got, want) in w.iter().zip([1.0, 2.0, 0.0, -1.0]) {
+            assert!((got - want).abs() < 1e-2, "{w:?}");
+        }
+    }
+
+    #[test]
+    fn gradient_steps_descend_to_the_same_map() {
+        let mut stats = WeightedStats::new(&PolynomialFeatures::new(1, 1), 2);
+        linear_samples(&mut stats);
+        let mut model = InverseModel::at_home(PolynomialFeatures::new(1, 1), &[0.0, 0.0]);
+        for _ in 0..500 {
+            stats.update(&mut model, SolverKind::Gradient, 0.2);
+        }
+        for (got, want) in model.weights().iter().zip([1.0, 2.0, 0.0, -1.0]) {
+            assert!((got - want).abs() < 1e-6);
+        }
+    }
+
+    #[test]
+    fn moments_give_the_gram_matrix() {
+        let f = PolynomialFeatures::new(2, 3);
+        let mut stats = WeightedStats::new(&f, 2);
+        let x = [0.3, -0.5, 0.9, 0.2, -0.1, 0.7];
+        let q = [1.0, 2.0, 3.0, 4.0, 5.0, 6.0];
+        let w = [0.5, 1.5, 0.25];
+        stats.accumulate(&x, &q, &w);
+        let mut phi = vec![0.0; f.len()];
+        let mut gram = vec![0.0; f.len() * f.len()];
+        let mut cross = vec![0.0; f.len() * 2];
+        for s in 0..3 {
+            f.eval(&x[2 * s..2 * s + 2], &mut phi);
+            for i in 0..f.len() {
+                for j in 0..f.len() {
+                    gram[i * f.len() + j] += w[s] * phi[i] * phi[j];
+                }
+                for j in 0..2 {
+                    cross[i * 2 + j] += w[s] * phi[i] * q[2 * s + j];
+                }
+            }
+        }
+        for i in 0..f.len() {
+            for j in 0..f.len() {
+                assert!((stats.g(i, j) - gram[i * f.len() + j]).abs() < 1e-12);
+            }
+            for j in 0..2 {
+                assert!((stats.c(i, j) - cross[i * 2 + j]).abs() < 1e-12);
+            }
+        }
+        assert!((stats.weight_sum() - 2.25).abs() < 1e-12);
+    }
+
+    #[test]
+    fn zero_weights_change_nothing() {
+        let f = PolynomialFeatures::new(1, 2);
+        let mut stats = WeightedStats::new(&f, 1);
+        stats.accumulate(&[0.5], &[3.0], &[0.0]);
+        let mut model = InverseModel::at_home(f, &[0.2]);
+        let before = model.clone();
+        stats.update(&mut model, SolverKind::Gradient, 0.2);
+        stats.update(&mut model, SolverKind::LeastSquares, 0.2);
+        assert_eq!(model, before);
+        assert_eq!(stats.samples(), 1);
+    }
+
+    #[test]
+    fn gradient_is_normalised_by_weight_sum() {
+        // Scaling every weight by 10 must not change the step.
+        let f = PolynomialFeatures::new(1, 1);
+        let mut a = WeightedStats::new(&f, 1);
+        let mut b = WeightedStats::new(&f, 1);
+        let x: Vec<f64> = (0..5).map(|k| k as f64 * 0.2).collect();
+        let q: Vec<f64> = (0..5).map(|k| k as f64).collect();
+        a.accumulate(&x, &q, &[0.3; 5]);
+        b.accumulate(&x, &q, &[3.0; 5]);
+        let mut ma = InverseModel::at_home(f.clone(), &[0.0]);
+        let mut mb = InverseModel::at_home(f, &[0.0]);
+        a.update(&mut ma, SolverKind::Gradient, 0.2);
+        b.update(&mut mb, SolverKind::Gradient, 0.2);
+        for (x, y) in ma.weights().iter().zip(mb.weights()) {
+            assert!((x - y).abs() < 1e-12);
+        }
+    }
+}

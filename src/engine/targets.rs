@@ -1,0 +1,202 @@
+//! The target set X*: where the learner tries to reach, how each epoch's target sequence x*_t
+//! is chosen (III-B and eq. 17), and the evaluation set of the performance error.
+
+use rand::{Rng, RngExt};
+
+/// One axis of a rectangular grid: `count` evenly spaced values from `min` to `max`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct GridAxis {
+    pub min: f64,
+    pub max: f64,
+    pub count: usize,
+}
+
+impl GridAxis {
+    pub fn value(&self, i: usize) -> f64 {
+        if self.count <= 1 {
+            0.5 * (self.min + self.max)
+        } else {
+            self.min + (self.max - self.min) * i as f64 / (self.count - 1) as f64
+        }
+    }
+}
+
+/// Where the learner is asked to reach.
+#[derive(Clone, Debug, PartialEq)]
+pub enum TargetSet {
+    /// Height task: one linear target motion from `range.min` to `range.max` in `path_steps`
+    /// steps every epoch; the error is evaluated on `range.count` evenly spaced heights.
+    Height { range: GridAxis, path_steps: usize },
+    /// Position task: a rectangular grid X*. Every epoch, `waypoints` grid points are drawn at
+    /// random (no two consecutive ones equal) and joined by straight target motions of `steps`
+    /// intermediate targets each (eq. 17), so one epoch's path has (K − 1)·L + 1 targets.
+    Grid {
+        x: GridAxis,
+        y: GridAxis,
+        waypoints: usize,
+        steps: usize,
+    },
+}
+
+impl TargetSet {
+    /// n, the dimension of a target.
+    pub fn dims(&self) -> usize {
+        match self {
+            TargetSet::Height { .. } => 1,
+            TargetSet::Grid { .. } => 2,
+        }
+    }
+
+    /// The bounding box of X*: per dimension (min, max). Perturbations are bounded on it.
+    pub fn bounds(&self) -> Vec<(f64, f64)> {
+        match self {
+            TargetSet::Height { range, .. } => vec![(range.min, range.max)],
+            TargetSet::Grid { x, y, .. } => vec![(x.min, x.max), (y.min, y.max)],
+        }
+    }
+
+    /// Targets of the performance error, flattened (count × n).
+    pub fn evaluation_points(&self) -> Vec<f64> {
+        match self {
+            TargetSet::Height { range, .. } => (0..range.count).map(|i| range.value(i)).collect(),
+            TargetSet::Grid { .. } => self.grid_points(),
+        }
+    }
+
+    /// The grid X* row by row (y outer, x inner), flattened; for height, the evaluation heights.
+    pub fn grid_points(&self) -> Vec<f64> {
+        match self {
+            TargetSet::Height { .. } => self.evaluation_points(),
+            TargetSet::Grid { x, y, .. } => {
+                let mut points = Vec::with_capacity(2 * x.count * y.count);
+                for j in 0..y.count {
+                    for i in 0..x.count {
+                        points.push(x.value(i));
+                        points.push(y.value(j));
+                    }
+                }
+                points
+            }
+        }
+    }
+
+    /// Number of targets in one epoch's path.
+    pub fn path_len(&self) -> usize {
+        match self {
+            TargetSet::Height { path_steps, .. } => *path_steps,
+            TargetSet::Grid {
+                waypoints, steps, ..
+            } => (waypoints - 1) * steps + 1,
+        }
+    }
+
+    /// Writes this epoch's target sequence into `out` (path_len × n). The height path is the
+    /// same every epoch and draws nothing from `rng`.
+    pub fn fill_path(&self, rng: &mut impl Rng, out: &mut Vec<f64>) {
+        out.clear();
+        match self {
+            TargetSet::Height { range, path_steps } => {
+                let axis = GridAxis {
+                    count: *path_steps,
+                    ..*range
+                };
+                out.extend((0..*path_steps).map(|t| axis.value(t)));
+            }
+            TargetSet::Grid {
+                x,
+                y,
+                waypoints,
+                steps,
+            } => {
+                let cells = x.count * y.count;
+                let point = |c: usize| [x.value(c % x.count), y.value(c / x.count)];
+                let mut from = rng.random_range(0..cells);
+                for _ in 1..*waypoints {
+                    let mut to = rng.random_range(0..cells);
+                    while to == from && cells > 1 {
+                        to = rng.random_range(0..cells);
+                    }
+                    let (a, b) = (point(from), point(to));
+                    // eq. (17): x*_{kL+l} = (L−l)/L · x*_{kL} + l/L · x*_{(k+1)L}
+                    for l in 0..*steps {
+                        let s = l as f64 / *steps as f64;
+                        out.push((1.0 - s) * a[0] + s * b[0]);
+                        out.push((1.0 - s) * a[1] + s * b[1]);
+                    }
+                    from = to;
+                }
+                let last = point(from);
+                out.extend_from_slice(&last);
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::SeedableRng;
+    use rand_chacha::ChaCha8Rng;
+
+    #[test]
+    fn height_path_is_linear_from_min_to_max() {
+        let set = TargetSet::Height {
+            range: GridAxis {
+                min: -1.0,
+                max: 1.0,
+                count: 101,
+            },
+            path_steps: 25,
+        };
+        let mut path = Vec::new();
+        set.fill_path(&mut ChaCha8Rng::seed_from_u64(0), &mut path);
+        assert_eq!(path.len(), 25);
+        assert_eq!(path[0], -1.0);
+        assert_eq!(path[24], 1.0);
+        assert!((path[12]).abs() < 1e-12);
+        assert_eq!(set.evaluation_points().len(), 101);
+    }
+
+    #[test]
+    fn grid_path_joins_grid_points_with_eq17() {
+        let x = GridAxis {
+            min: -0.4,
+            max: 0.4,
+            count: 5,
+        };
+        let y = GridAxis {
+            min: 0.3,
+            max: 0.7,
+            count: 3,
+        };
+        let set = TargetSet::Grid {
+            x,
+            y,
+            waypoints: 15,
+            steps: 7,
+        };
+        let mut path = Vec::new();
+        set.fill_path(&mut ChaCha8Rng::seed_from_u64(3), &mut path);
+        assert_eq!(path.len(), 2 * set.path_len());
+        assert_eq!(set.path_len(), 14 * 7 + 1);
+        let grid = set.grid_points();
+        let on_grid = |p: &[f64]| {
+            grid.chunks(2)
+                .any(|g| (g[0] - p[0]).abs() < 1e-12 && (g[1] - p[1]).abs() < 1e-12)
+        };
+        for k in 0..15 {
+            let t = k * 7;
+            assert!(on_grid(&path[2 * t..2 * t + 2]), "waypoint {k} lies on X*");
+        }
+        for k in 0..14 {
+            let (a, b) = (&path[2 * k * 7..], &path[2 * (k + 1) * 7..]);
+            assert!(a[0] != b[0] || a[1] != b[1], "consecutive waypoints differ");
+            for l in 0..7 {
+                let s = l as f64 / 7.0;
+                let p = &path[2 * (k * 7 + l)..];
+                assert!((p[0] - ((1.0 - s) * a[0] + s * b[0])).abs() < 1e-12);
+                assert!((p[1] - ((1.0 - s) * a[1] + s * b[1])).abs() < 1e-12);
+            }
+        }
+    }
+}

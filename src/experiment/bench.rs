@@ -1,0 +1,81 @@
+//! `babble bench`: single-threaded learner throughput on the paper's standard setups.
+
+use std::time::{Duration, Instant};
+
+use serde::Serialize;
+
+use super::config::ConfigSource;
+use super::error::ConfigError;
+use crate::engine::Learner;
+
+/// A setup to measure: a name and the `--set`s that make it from the defaults.
+pub struct BenchCase {
+    pub name: &'static str,
+    pub overrides: &'static [&'static str],
+}
+
+/// height m = 2, position m = 3 and position m = 50, all P = 3, V = 20, with both solvers.
+pub const CASES: &[BenchCase] = &[
+    BenchCase {
+        name: "height m=2 gradient",
+        overrides: &["task=height", "joints=2", "solver=gradient"],
+    },
+    BenchCase {
+        name: "height m=2 least-squares",
+        overrides: &["task=height", "joints=2", "solver=least-squares"],
+    },
+    BenchCase {
+        name: "position m=3 gradient",
+        overrides: &["task=position", "joints=3", "solver=gradient"],
+    },
+    BenchCase {
+        name: "position m=3 least-squares",
+        overrides: &["task=position", "joints=3", "solver=least-squares"],
+    },
+    BenchCase {
+        name: "position m=50 gradient",
+        overrides: &["task=position", "joints=50", "solver=gradient"],
+    },
+    BenchCase {
+        name: "position m=50 least-squares",
+        overrides: &["task=position", "joints=50", "solver=least-squares"],
+    },
+];
+
+#[derive(Clone, Debug, Serialize)]
+pub struct BenchResult {
+    pub case: String,
+    pub epochs: u64,
+    pub samples_per_epoch: usize,
+    pub wall_secs: f64,
+    pub epochs_per_sec: f64,
+    pub samples_per_sec: f64,
+}
+
+/// Runs one case on this thread for about `budget`, after a short warm-up.
+pub fn measure(case: &BenchCase, budget: Duration) -> Result<BenchResult, ConfigError> {
+    let source = ConfigSource {
+        overrides: case.overrides.iter().map(|s| s.to_string()).collect(),
+        ..Default::default()
+    };
+    let config = source.load()?;
+    let mut learner = Learner::new(config.learner_params(), config.seed, 0);
+    learner.run(20);
+    let start = Instant::now();
+    let mut epochs = 0;
+    // Batches of epochs between clock reads keep the timer out of the measurement.
+    while start.elapsed() < budget {
+        learner.run(50);
+        epochs += 50;
+    }
+    let wall_secs = start.elapsed().as_secs_f64();
+    let samples_per_epoch = learner.samples_per_epoch();
+    Ok(BenchResult {
+        case: case.name.to_string(),
+        epochs,
+        samples_per_epoch,
+        wall_secs,
+        epochs_per_sec: epochs as f64 / wall_secs,
+        samples_per_sec: (epochs as f64 * samples_per_epoch as f64) / wall_secs,
+    })
+}

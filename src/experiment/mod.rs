@@ -1,0 +1,14 @@
+//! Experiments on top of the engine: configs and presets, trials run in parallel, their output.
+
+pub mod bench;
+pub mod config;
+pub mod error;
+pub mod output;
+pub mod preset;
+pub mod runner;
+pub mod trial;
+
+pub use config::{Config, ConfigSource};
+pub use error::ConfigError;
+pub use runner::{RunResult, run_trials, write_run};
+pub use trial::{CurvePoint, TrialResult, run_trial};

@@ -1,0 +1,146 @@
+//! Writing results: every file goes to a temporary name in its directory first and is renamed
+//! into place once complete, so a reader never sees half a file.
+
+use std::io::Write;
+use std::path::Path;
+
+use serde::Serialize;
+
+use super::trial::TrialResult;
+
+/// Writes `contents` to `path` atomically (temp file in the same directory + rename).
+pub fn write_atomic(path: &Path, contents: &[u8]) -> std::io::Result<()> {
+    let dir = path
+        .parent()
+        .filter(|p| !p.as_os_str().is_empty())
+        .unwrap_or(Path::new("."));
+    let mut tmp = tempfile::Builder::new()
+        .prefix(".babble-")
+        .suffix(".tmp")
+        .tempfile_in(dir)?;
+    tmp.write_all(contents)?;
+    tmp.as_file().sync_all()?;
+    tmp.persist(path).map_err(|e| e.error)?;
+    Ok(())
+}
+
+/// `trial,epoch,error_mean_m,error_rms_m`, one row per evaluation.
+pub fn curves_csv(trials: &[TrialResult]) -> String {
+    let mut csv = String::from("trial,epoch,error_mean_m,error_rms_m\n");
+    for t in trials {
+        for p in &t.curve {
+            csv.push_str(&format!(
+                "{},{},{},{}\n",
+                t.trial, p.epoch, p.error.mean_m, p.error.rms_m
+            ));
+        }
+    }
+    csv
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Spread {
+    pub min: f64,
+    pub mean: f64,
+    pub max: f64,
+}
+
+impl Spread {
+    /// None for an empty list.
+    pub fn of(values: &[f64]) -> Option<Self> {
+        if values.is_empty() {
+            return None;
+        }
+        let min = values.iter().copied().fold(f64::INFINITY, f64::min);
+        let max = values.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        let mean = values.iter().sum::<f64>() / values.len() as f64;
+        Some(Self { min, mean, max })
+    }
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Summary {
+    pub trials: usize,
+    pub epochs: u64,
+    pub diverged: usize,
+    /// Over the trials that did not diverge; null when all did.
+    pub final_error_m: Option<Spread>,
+    pub wall_secs: f64,
+    /// Epochs of all trials together per second of wall time.
+    pub epochs_per_sec: f64,
+}
+
+impl Summary {
+    pub fn new(trials: &[TrialResult], epochs: u64, wall_secs: f64) -> Self {
+        let finals: Vec<f64> = trials
+            .iter()
+            .filter_map(|t| t.final_error())
+            .map(|e| e.mean_m)
+            .collect();
+        let epochs_run: u64 = trials
+            .iter()
+            .map(|t| t.curve.last().map_or(0, |p| p.epoch))
+            .sum();
+        Self {
+            trials: trials.len(),
+            epochs,
+            diverged: trials.iter().filter(|t| t.diverged_at.is_some()).count(),
+            final_error_m: Spread::of(&finals),
+            wall_secs,
+            epochs_per_sec: if wall_secs > 0.0 {
+                epochs_run as f64 / wall_secs
+            } else {
+                0.0
+            },
+        }
+    }
+
+    /// One line for the terminal.
+    pub fn line(&self) -> String {
+        let errors = match self.final_error_m {
+            Some(s) => format!(
+                "final error min {:.2} / mean {:.2} / max {:.2} cm",
+                100.0 * s.min,
+                100.0 * s.mean,
+                100.0 * s.max
+            ),
+            None => "no trial finished".to_string(),
+        };
+        format!(
+            "{} trials × {} epochs: {errors}; {} diverged; {:.1} s ({:.0} epochs/s)",
+            self.trials, self.epochs, self.diverged, self.wall_secs, self.epochs_per_sec
+        )
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn atomic_write_leaves_only_the_file() {
+        let dir = tempfile::tempdir().expect("tempdir");
+        let path = dir.path().join("out.txt");
+        write_atomic(&path, b"hello").expect("write");
+        write_atomic(&path, b"again").expect("overwrite");
+        assert_eq!(std::fs::read_to_string(&path).expect("read"), "again");
+        let names: Vec<_> = std::fs::read_dir(dir.path())
+            .expect("ls")
+            .map(|e| e.expect("entry").file_name())
+            .collect();
+        assert_eq!(names, vec![std::ffi::OsString::from("out.txt")]);
+    }
+
+    #[test]
+    fn spread_of_values() {
+        assert_eq!(Spread::of(&[]), None);
+        assert_eq!(
+            Spread::of(&[1.0, 3.0, 2.0]),
+            Some(Spread {
+                min: 1.0,
+                mean: 2.0,
+                max: 3.0
+            })
+        );
+    }
+}

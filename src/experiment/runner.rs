@@ -1,0 +1,40 @@
+//! Runs a config's trials in parallel and writes `config.toml`, `curves.csv`, `summary.json`.
+
+use std::path::Path;
+use std::time::Instant;
+
+use rayon::prelude::*;
+
+use super::config::Config;
+use super::output::{Summary, curves_csv, write_atomic};
+use super::trial::{TrialResult, run_trial};
+
+pub struct RunResult {
+    pub trials: Vec<TrialResult>,
+    pub summary: Summary,
+}
+
+/// Every trial of `config`, in trial order whatever the thread count (each trial has its own
+/// random stream). `progress` receives epochs completed, from any thread.
+pub fn run_trials(config: &Config, progress: &(dyn Fn(u64) + Sync)) -> RunResult {
+    let start = Instant::now();
+    let trials: Vec<TrialResult> = (0..config.trials)
+        .into_par_iter()
+        .map(|trial| run_trial(config, trial, progress))
+        .collect();
+    let summary = Summary::new(&trials, config.epochs, start.elapsed().as_secs_f64());
+    RunResult { trials, summary }
+}
+
+/// Writes the run's three files into `dir` (created if needed), each atomically.
+pub fn write_run(dir: &Path, config: &Config, result: &RunResult) -> std::io::Result<()> {
+    std::fs::create_dir_all(dir)?;
+    write_atomic(&dir.join("config.toml"), config.to_toml().as_bytes())?;
+    write_atomic(
+        &dir.join("curves.csv"),
+        curves_csv(&result.trials).as_bytes(),
+    )?;
+    let json = serde_json::to_string_pretty(&result.summary).map_err(std::io::Error::other)?;
+    write_atomic(&dir.join("summary.json"), json.as_bytes())?;
+    Ok(())
+}

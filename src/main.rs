@@ -1,0 +1,49 @@
+//! The `babble` binary: parses the command line and maps errors to exit statuses
+//! (2: bad input, 1: anything else).
+
+mod cli;
+
+use std::process::ExitCode;
+
+use clap::Parser;
+
+use babble::experiment::ConfigError;
+use cli::{Cli, Command, UsageError};
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Presets => {
+            cli::presets::main();
+            Ok(())
+        }
+        Command::Run(args) => cli::run::main(args),
+        Command::Bench(args) => cli::bench::main(args),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {}", one_line(&e));
+            if e.is::<ConfigError>() || e.is::<UsageError>() {
+                ExitCode::from(2)
+            } else {
+                ExitCode::FAILURE
+            }
+        }
+    }
+}
+
+/// The error and its causes on one line, skipping causes the message already quotes.
+fn one_line(e: &anyhow::Error) -> String {
+    let mut line = String::new();
+    for cause in e.chain() {
+        let text = cause.to_string();
+        if !line.contains(&text) {
+            if !line.is_empty() {
+                line.push_str(": ");
+            }
+            line.push_str(&text);
+        }
+    }
+    line.replace('\n', " ")
+}

@@ -1,0 +1,185 @@
+//! The `babble` binary as a user runs it: outputs, exit statuses, messages.
+
+use std::path::Path;
+use std::process::{Command, Output};
+
+fn babble(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_babble"))
+        .args(args)
+        .output()
+        .expect("babble runs")
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+#[test]
+fn presets_lists_the_built_in_presets() {
+    let o = babble(&["presets"]);
+    assert!(o.status.success());
+    let text = String::from_utf8_lossy(&o.stdout);
+    for name in ["fig7-height", "fig8-position", "fig12-noise"] {
+        assert!(text.contains(name), "{text}");
+    }
+}
+
+#[test]
+fn run_writes_config_curves_and_summary() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let out = dir.path().join("run");
+    let o = babble(&[
+        "run",
+        "--preset",
+        "fig7-height",
+        "--trials",
+        "3",
+        "--epochs",
+        "400",
+        "--set",
+        "eval_every=100",
+        "--out",
+        out.to_str().expect("utf-8 path"),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let line = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        line.contains("3 trials") && line.contains("final error"),
+        "{line}"
+    );
+
+    let config: toml::Table = std::fs::read_to_string(out.join("config.toml"))
+        .expect("config")
+        .parse()
+        .expect("toml");
+    assert_eq!(config["trials"].as_integer(), Some(3));
+    assert_eq!(config["epochs"].as_integer(), Some(400));
+    assert!(
+        config["home_rad"].as_array().is_some(),
+        "resolved defaults are written out"
+    );
+
+    let csv = std::fs::read_to_string(out.join("curves.csv")).expect("curves");
+    let mut lines = csv.lines();
+    assert_eq!(lines.next(), Some("trial,epoch,error_mean_m,error_rms_m"));
+    let rows: Vec<Vec<f64>> = lines
+        .map(|l| l.split(',').map(|v| v.parse().expect("number")).collect())
+        .collect();
+    assert_eq!(
+        rows.len(),
+        3 * 5,
+        "epochs 0, 100, 200, 300, 400 for each trial"
+    );
+    for r in &rows {
+        assert!(r[3] >= r[2] && r[2] >= 0.0, "RMS ≥ mean ≥ 0");
+    }
+    assert!(rows[4][2] < rows[0][2], "the error falls");
+
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).expect("summary"))
+            .expect("json");
+    for key in [
+        "trials",
+        "epochs",
+        "diverged",
+        "final_error_m",
+        "wall_secs",
+        "epochs_per_sec",
+    ] {
+        assert!(summary.get(key).is_some(), "summary has `{key}`");
+    }
+    assert_eq!(summary["trials"], 3);
+    let e = &summary["final_error_m"];
+    assert!(e["min"].as_f64() <= e["mean"].as_f64() && e["mean"].as_f64() <= e["max"].as_f64());
+    let leftovers = std::fs::read_dir(&out).expect("ls").count();
+    assert_eq!(leftovers, 3, "no temporary files remain");
+}
+
+fn assert_rejected(args: &[&str], out: &Path, expect: &[&str]) {
+    let mut all: Vec<&str> = args.to_vec();
+    let out_str = out.to_str().expect("utf-8 path");
+    all.extend(["--out", out_str]);
+    let o = babble(&all);
+    assert_eq!(o.status.code(), Some(2), "{args:?}: {}", stderr(&o));
+    let message = stderr(&o);
+    assert_eq!(message.trim_end().lines().count(), 1, "one line: {message}");
+    for e in expect {
+        assert!(
+            message.contains(e),
+            "{args:?}: `{message}` should mention `{e}`"
+        );
+    }
+    assert!(!out.exists(), "{args:?} left {} behind", out.display());
+}
+
+#[test]
+fn bad_input_is_one_line_status_2_and_no_output() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let out = dir.path().join("never");
+    let p = ["run", "--preset", "fig7-height"];
+    let with = |extra: &[&'static str]| [&p[..], extra].concat();
+    assert_rejected(
+        &with(&["--set", "ragne_rad=0.2"]),
+        &out,
+        &["ragne_rad", "range_rad"],
+    );
+    assert_rejected(
+        &with(&["--set", "range_rad=-1"]),
+        &out,
+        &["range_rad", "≥ 0"],
+    );
+    assert_rejected(
+        &with(&["--set", "range_rad=nan"]),
+        &out,
+        &["range_rad", "NaN"],
+    );
+    assert_rejected(&with(&["--set", "variations=0"]), &out, &["variations"]);
+    assert_rejected(&with(&["--set", "degree=0"]), &out, &["degree"]);
+    assert_rejected(&with(&["--set", "joints=0"]), &out, &["joints"]);
+    assert_rejected(
+        &with(&["--set", "home_rad=[1, 2, 3]"]),
+        &out,
+        &["home_rad", "one value per joint (2)"],
+    );
+    assert_rejected(
+        &with(&["--set", "task=walking"]),
+        &out,
+        &["task", "height, position"],
+    );
+    assert_rejected(
+        &with(&["--trials", "many"]),
+        &out,
+        &["trials", "whole number"],
+    );
+    assert_rejected(
+        &["run", "--preset", "fig99"],
+        &out,
+        &["fig99", "fig7-height"],
+    );
+    assert_rejected(
+        &["run", "--config", "/nonexistent/x.toml"],
+        &out,
+        &["cannot read", "/nonexistent/x.toml"],
+    );
+    let bad = dir.path().join("bad.toml");
+    std::fs::write(&bad, "joints = \"two\"\n").expect("write");
+    assert_rejected(
+        &["run", "--config", bad.to_str().expect("utf-8")],
+        &out,
+        &["joints", "whole number"],
+    );
+}
+
+#[test]
+fn bench_reports_every_case_as_json() {
+    let o = babble(&["bench", "--json", "--seconds", "0.05"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let results: Vec<serde_json::Value> = serde_json::from_slice(&o.stdout).expect("json");
+    assert_eq!(results.len(), 6);
+    for r in &results {
+        assert!(r["epochs_per_sec"].as_f64().is_some_and(|v| v > 0.0));
+        assert!(r["samples_per_sec"].as_f64() > r["epochs_per_sec"].as_f64());
+    }
+    let names: Vec<&str> = results.iter().filter_map(|r| r["case"].as_str()).collect();
+    assert!(names.contains(&"position m=50 least-squares"), "{names:?}");
+}
