@@ -1,0 +1,134 @@
+//! The joint-space field of the 2-DOF height task, drawn per pixel by `shaders/field.wgsl`.
+
+use bytemuck::{Pod, Zeroable};
+
+use super::target::TARGET_FORMAT;
+
+/// What the field shows: the arm's two segment lengths, the contour spacing and the joint
+/// range of the view (both axes).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FieldView {
+    pub segments_m: [f64; 2],
+    pub contour_spacing_m: f64,
+    /// 0 draws no contours.
+    pub contour_width_px: f64,
+    pub q_min_rad: [f64; 2],
+    pub q_max_rad: [f64; 2],
+}
+
+impl FieldView {
+    /// The paper's view: [-π, π]² with contours every 10 cm.
+    pub fn paper(segments_m: [f64; 2]) -> Self {
+        let pi = std::f64::consts::PI;
+        Self {
+            segments_m,
+            contour_spacing_m: 0.1,
+            contour_width_px: 1.5,
+            q_min_rad: [-pi, -pi],
+            q_max_rad: [pi, pi],
+        }
+    }
+}
+
+#[repr(C)]
+#[derive(Clone, Copy, Pod, Zeroable)]
+struct FieldUniform {
+    arm: [f32; 4],
+    q_min: [f32; 2],
+    q_max: [f32; 2],
+}
+
+pub struct FieldPipeline {
+    pipeline: wgpu::RenderPipeline,
+    uniform: wgpu::Buffer,
+    bind_group: wgpu::BindGroup,
+}
+
+impl FieldPipeline {
+    pub fn new(device: &wgpu::Device) -> Self {
+        let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some("field.wgsl"),
+            source: wgpu::ShaderSource::Wgsl(include_str!("../../shaders/field.wgsl").into()),
+        });
+        let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("field"),
+            entries: &[wgpu::BindGroupLayoutEntry {
+                binding: 0,
+                visibility: wgpu::ShaderStages::FRAGMENT,
+                ty: wgpu::BindingType::Buffer {
+                    ty: wgpu::BufferBindingType::Uniform,
+                    has_dynamic_offset: false,
+                    min_binding_size: None,
+                },
+                count: None,
+            }],
+        });
+        let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("field"),
+            bind_group_layouts: &[Some(&layout)],
+            immediate_size: 0,
+        });
+        let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+            label: Some("field"),
+            layout: Some(&pipeline_layout),
+            vertex: wgpu::VertexState {
+                module: &module,
+                entry_point: Some("vs_main"),
+                compilation_options: Default::default(),
+                buffers: &[],
+            },
+            primitive: wgpu::PrimitiveState::default(),
+            depth_stencil: None,
+            multisample: wgpu::MultisampleState::default(),
+            fragment: Some(wgpu::FragmentState {
+                module: &module,
+                entry_point: Some("fs_main"),
+                compilation_options: Default::default(),
+                targets: &[Some(TARGET_FORMAT.into())],
+            }),
+            multiview_mask: None,
+            cache: None,
+        });
+        let uniform = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("field"),
+            size: std::mem::size_of::<FieldUniform>() as u64,
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("field"),
+            layout: &layout,
+            entries: &[wgpu::BindGroupEntry {
+                binding: 0,
+                resource: uniform.as_entire_binding(),
+            }],
+        });
+        Self {
+            pipeline,
+            uniform,
+            bind_group,
+        }
+    }
+
+    /// Uploads the view's parameters; call before the pass that draws.
+    pub fn prepare(&self, queue: &wgpu::Queue, view: &FieldView) {
+        let data = FieldUniform {
+            arm: [
+                view.segments_m[0] as f32,
+                view.segments_m[1] as f32,
+                view.contour_spacing_m as f32,
+                view.contour_width_px as f32,
+            ],
+            q_min: view.q_min_rad.map(|q| q as f32),
+            q_max: view.q_max_rad.map(|q| q as f32),
+        };
+        queue.write_buffer(&self.uniform, 0, bytemuck::bytes_of(&data));
+    }
+
+    /// Fills the pass's viewport with the field.
+    pub fn paint(&self, pass: &mut wgpu::RenderPass<'_>) {
+        pass.set_pipeline(&self.pipeline);
+        pass.set_bind_group(0, &self.bind_group, &[]);
+        pass.draw(0..3, 0..1);
+    }
+}
