@@ -1,0 +1,92 @@
+//! A snapshot of a learner: plain data, `Clone + Send`, everything a view needs to draw one
+//! frame (the model, the latest epoch's samples and weights, the error history) and nothing
+//! tied to the learner's thread.
+
+use super::epoch::EpochSamples;
+use super::inverse::InverseModel;
+use super::learner::{Learner, LearnerParams};
+use super::metrics::PerformanceError;
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct Snapshot {
+    pub params: LearnerParams,
+    pub model: InverseModel,
+    pub epoch: u64,
+    pub diverged_at: Option<u64>,
+    /// The samples of epoch `epoch` (empty at epoch 0).
+    pub samples: EpochSamples,
+    /// The performance error now.
+    pub error: PerformanceError,
+    /// (epoch, error) at every evaluation so far, oldest first.
+    pub history: Vec<(u64, PerformanceError)>,
+}
+
+impl Snapshot {
+    /// Copies what `learner` shows now; `history` is the owner's record of past evaluations.
+    pub fn capture(learner: &Learner, history: &[(u64, PerformanceError)]) -> Self {
+        Self {
+            params: learner.params().clone(),
+            model: learner.model().clone(),
+            epoch: learner.epoch(),
+            diverged_at: learner.diverged_at(),
+            samples: learner.samples().clone(),
+            error: learner.error(),
+            history: history.to_vec(),
+        }
+    }
+
+    /// g(x*) for one target: the posture the estimate commands, joint limits applied.
+    pub fn posture(&self, target: &[f64]) -> Vec<f64> {
+        let mut phi = vec![0.0; self.model.features().len()];
+        let mut q = vec![0.0; self.model.joints()];
+        self.model.eval(target, &mut phi, &mut q);
+        self.params.arm.clamp(&mut q);
+        q
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::engine::{Arm, GridAxis, SensoryNoise, SolverKind, Strategy, TargetSet, Task};
+
+    fn assert_send<T: Send + Clone + 'static>() {}
+
+    #[test]
+    fn snapshot_is_plain_data_of_the_latest_epoch() {
+        assert_send::<Snapshot>();
+        let params = LearnerParams {
+            task: Task::Height,
+            strategy: Strategy::Goal,
+            solver: SolverKind::Gradient,
+            arm: Arm::uniform(2, 1.0),
+            degree: 3,
+            targets: TargetSet::Height {
+                range: GridAxis {
+                    min: -1.0,
+                    max: 1.0,
+                    count: 101,
+                },
+                path_steps: 25,
+            },
+            home_rad: vec![0.0, 0.0],
+            range_rad: 0.2,
+            variations: 20,
+            learning_rate: 0.2,
+            noise: SensoryNoise::default(),
+        };
+        let mut learner = Learner::new(params, 1, 0);
+        let before = Snapshot::capture(&learner, &[]);
+        assert!(before.samples.is_empty() && before.epoch == 0);
+        learner.run(5);
+        let history = [(0, before.error), (5, learner.error())];
+        let after = Snapshot::capture(&learner, &history);
+        assert_eq!(after.epoch, 5);
+        assert_eq!(after.samples.len(), 20 * 26);
+        assert_eq!(after.history.len(), 2);
+        assert_ne!(after.model, before.model);
+        // The posture at the home height is close to the home posture early on.
+        let q = after.posture(&[0.0]);
+        assert!(q.iter().all(|qi| qi.abs() < 0.3), "{q:?}");
+    }
+}
