@@ -176,33 +176,36 @@ impl Learner {
     }
 }
 
+/// The 2-DOF height task of Fig. 5 with the paper's parameters, for tests.
+#[cfg(test)]
+pub(crate) fn height_params() -> LearnerParams {
+    use crate::engine::targets::GridAxis;
+
+    LearnerParams {
+        task: Task::Height,
+        strategy: Strategy::Goal,
+        solver: SolverKind::Gradient,
+        arm: Arm::uniform(2, 1.0),
+        degree: 3,
+        targets: TargetSet::Height {
+            range: GridAxis {
+                min: -1.0,
+                max: 1.0,
+                count: 101,
+            },
+            path_steps: 25,
+        },
+        home_rad: vec![0.0, 0.0],
+        range_rad: 0.2,
+        variations: 20,
+        learning_rate: 0.2,
+        noise: SensoryNoise::default(),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::engine::targets::GridAxis;
-
-    fn height_params() -> LearnerParams {
-        LearnerParams {
-            task: Task::Height,
-            strategy: Strategy::Goal,
-            solver: SolverKind::Gradient,
-            arm: Arm::uniform(2, 1.0),
-            degree: 3,
-            targets: TargetSet::Height {
-                range: GridAxis {
-                    min: -1.0,
-                    max: 1.0,
-                    count: 101,
-                },
-                path_steps: 25,
-            },
-            home_rad: vec![0.0, 0.0],
-            range_rad: 0.2,
-            variations: 20,
-            learning_rate: 0.2,
-            noise: SensoryNoise::default(),
-        }
-    }
 
     #[test]
     fn same_seed_same_model_bit_for_bit() {

@@ -48,34 +48,13 @@ impl Snapshot {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::engine::{Arm, GridAxis, SensoryNoise, SolverKind, Strategy, TargetSet, Task};
 
     fn assert_send<T: Send + Clone + 'static>() {}
 
     #[test]
     fn snapshot_is_plain_data_of_the_latest_epoch() {
         assert_send::<Snapshot>();
-        let params = LearnerParams {
-            task: Task::Height,
-            strategy: Strategy::Goal,
-            solver: SolverKind::Gradient,
-            arm: Arm::uniform(2, 1.0),
-            degree: 3,
-            targets: TargetSet::Height {
-                range: GridAxis {
-                    min: -1.0,
-                    max: 1.0,
-                    count: 101,
-                },
-                path_steps: 25,
-            },
-            home_rad: vec![0.0, 0.0],
-            range_rad: 0.2,
-            variations: 20,
-            learning_rate: 0.2,
-            noise: SensoryNoise::default(),
-        };
-        let mut learner = Learner::new(params, 1, 0);
+        let mut learner = Learner::new(crate::engine::learner::height_params(), 1, 0);
         let before = Snapshot::capture(&learner, &[]);
         assert!(before.samples.is_empty() && before.epoch == 0);
         learner.run(5);

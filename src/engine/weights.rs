@@ -38,60 +38,9 @@ pub fn efficiency_weight(observed: &[f64], commanded: &[f64]) -> f64 {
     if dq > 0.0 { dx / dq } else { 0.0 }
 }
 
-/// Tracks the previous sample of one path and weights each new one (eq. 11).
-#[derive(Clone, Debug, Default)]
-pub struct PathWeigher {
-    previous_target: Vec<f64>,
-    previous_observed: Vec<f64>,
-    previous_command: Vec<f64>,
-    has_previous: bool,
-    d_target: Vec<f64>,
-    d_observed: Vec<f64>,
-    d_command: Vec<f64>,
-}
-
-impl PathWeigher {
-    pub fn new(inputs: usize, joints: usize) -> Self {
-        Self {
-            previous_target: vec![0.0; inputs],
-            previous_observed: vec![0.0; inputs],
-            previous_command: vec![0.0; joints],
-            has_previous: false,
-            d_target: vec![0.0; inputs],
-            d_observed: vec![0.0; inputs],
-            d_command: vec![0.0; joints],
-        }
-    }
-
-    /// Starts a new path: the next sample is a first sample.
-    pub fn restart(&mut self) {
-        self.has_previous = false;
-    }
-
-    /// Weight of the sample (target, observed effector, observed command) following the
-    /// previous one; remembers it for the next call.
-    #[inline]
-    pub fn weigh(&mut self, target: &[f64], observed: &[f64], command: &[f64]) -> f64 {
-        let weight = if self.has_previous {
-            diff(target, &self.previous_target, &mut self.d_target);
-            diff(observed, &self.previous_observed, &mut self.d_observed);
-            diff(command, &self.previous_command, &mut self.d_command);
-            direction_weight(&self.d_target, &self.d_observed)
-                * efficiency_weight(&self.d_observed, &self.d_command)
-        } else {
-            0.0
-        };
-        self.previous_target.copy_from_slice(target);
-        self.previous_observed.copy_from_slice(observed);
-        self.previous_command.copy_from_slice(command);
-        self.has_previous = true;
-        weight
-    }
-}
-
-/// Weights of every sample on a path, in one pass; the same numbers as `PathWeigher`, but with
-/// eqs. (9)–(11) folded into w = ½ (‖Δx‖ + Δx·Δx*/‖Δx*‖) / ‖Δq‖, which needs no angle and no
-/// division by ‖Δx‖. `inv_target_steps[t]` is 1/‖x*_t − x*_{t−1}‖ (0 where the targets repeat),
+/// Weights of every sample on a path, in one pass: eqs. (9)–(11) with the edge cases above,
+/// folded into w = ½ (‖Δx‖ + Δx·Δx*/‖Δx*‖) / ‖Δq‖, which needs no angle and no division by
+/// ‖Δx‖ (tested against the step-by-step definition). `inv_target_steps[t]` is 1/‖x*_t − x*_{t−1}‖ (0 where the targets repeat),
 /// shared by every variation of an epoch; rows are observed x (n each) and q (m each).
 pub fn weigh_path(
     targets: &[f64],
@@ -133,16 +82,68 @@ pub fn inverse_target_steps(targets: &[f64], n: usize, out: &mut Vec<f64>) {
     }
 }
 
-#[inline]
-fn diff(a: &[f64], b: &[f64], out: &mut [f64]) {
-    for ((o, x), y) in out.iter_mut().zip(a).zip(b) {
-        *o = x - y;
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The weights straight from eqs. (9)–(11), one sample at a time: the reference that
+    /// `weigh_path` is checked against.
+    #[derive(Clone, Debug, Default)]
+    pub struct PathWeigher {
+        previous_target: Vec<f64>,
+        previous_observed: Vec<f64>,
+        previous_command: Vec<f64>,
+        has_previous: bool,
+        d_target: Vec<f64>,
+        d_observed: Vec<f64>,
+        d_command: Vec<f64>,
+    }
+
+    impl PathWeigher {
+        pub fn new(inputs: usize, joints: usize) -> Self {
+            Self {
+                previous_target: vec![0.0; inputs],
+                previous_observed: vec![0.0; inputs],
+                previous_command: vec![0.0; joints],
+                has_previous: false,
+                d_target: vec![0.0; inputs],
+                d_observed: vec![0.0; inputs],
+                d_command: vec![0.0; joints],
+            }
+        }
+
+        /// Starts a new path: the next sample is a first sample.
+        pub fn restart(&mut self) {
+            self.has_previous = false;
+        }
+
+        /// Weight of the sample (target, observed effector, observed command) following the
+        /// previous one; remembers it for the next call.
+        #[inline]
+        pub fn weigh(&mut self, target: &[f64], observed: &[f64], command: &[f64]) -> f64 {
+            let weight = if self.has_previous {
+                diff(target, &self.previous_target, &mut self.d_target);
+                diff(observed, &self.previous_observed, &mut self.d_observed);
+                diff(command, &self.previous_command, &mut self.d_command);
+                direction_weight(&self.d_target, &self.d_observed)
+                    * efficiency_weight(&self.d_observed, &self.d_command)
+            } else {
+                0.0
+            };
+            self.previous_target.copy_from_slice(target);
+            self.previous_observed.copy_from_slice(observed);
+            self.previous_command.copy_from_slice(command);
+            self.has_previous = true;
+            weight
+        }
+    }
+
+    #[inline]
+    fn diff(a: &[f64], b: &[f64], out: &mut [f64]) {
+        for ((o, x), y) in out.iter_mut().zip(a).zip(b) {
+            *o = x - y;
+        }
+    }
 
     fn close(a: f64, b: f64) -> bool {
         (a - b).abs() < 1e-12
