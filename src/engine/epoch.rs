@@ -9,6 +9,7 @@ use rand::{Rng, RngExt};
 
 use super::arm::{Arm, Task};
 use super::inverse::InverseModel;
+use super::metrics::commanded;
 use super::noise::SensoryNoise;
 use super::solver::WeightedStats;
 use super::strategy::Strategy;
@@ -222,8 +223,7 @@ impl EpochWorkspace {
             .chunks_exact(n)
             .zip(self.rows.commands.chunks_exact_mut(m))
         {
-            model.eval(target, &mut self.phi, q);
-            setup.arm.clamp(q);
+            commanded(setup.arm, model, target, &mut self.phi, q);
         }
     }
 }

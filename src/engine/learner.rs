@@ -158,22 +158,6 @@ impl Learner {
     pub fn samples_per_epoch(&self) -> usize {
         self.stats.samples()
     }
-
-    /// Changes parameters that do not alter the model's shape (R, V, η, noise, strategy,
-    /// solver, home posture, targets of the same task); they apply from the next epoch.
-    /// Returns false, changing nothing, if `params` would need a new model.
-    pub fn retune(&mut self, params: LearnerParams) -> bool {
-        let same_shape = params.task == self.params.task
-            && params.degree == self.params.degree
-            && params.arm.joints() == self.params.arm.joints()
-            && params.home_rad.len() == self.params.arm.joints();
-        if same_shape {
-            self.bounds = params.targets.bounds();
-            self.evaluation_points = params.targets.evaluation_points();
-            self.params = params;
-        }
-        same_shape
-    }
 }
 
 /// The 2-DOF height task of Fig. 5 with the paper's parameters, for tests.

@@ -16,6 +16,13 @@ impl PerformanceError {
     }
 }
 
+/// The posture the estimate commands for `target`, as the arm executes it (joint limits
+/// applied); `phi` is scratch space of length p, `q` receives m angles.
+pub fn commanded(arm: &Arm, model: &InverseModel, target: &[f64], phi: &mut [f64], q: &mut [f64]) {
+    model.eval(target, phi, q);
+    arm.clamp(q);
+}
+
 /// Evaluates the estimate without noise or perturbation at every point of `points`
 /// (flattened, n per point). Joint limits apply, as they would on the arm.
 pub fn performance_error(
@@ -31,8 +38,7 @@ pub fn performance_error(
     let (mut sum, mut sum_sq) = (0.0, 0.0);
     let count = points.len() / n;
     for target in points.chunks_exact(n) {
-        model.eval(target, &mut phi, &mut q);
-        arm.clamp(&mut q);
+        commanded(arm, model, target, &mut phi, &mut q);
         arm.observe(task, &q, &mut x[..n]);
         let d2: f64 = x[..n]
             .iter()
@@ -55,8 +61,7 @@ pub fn reached(arm: &Arm, task: Task, model: &InverseModel, points: &[f64]) -> V
     let mut q = vec![0.0; model.joints()];
     let mut out = vec![0.0; points.len()];
     for (target, x) in points.chunks_exact(n).zip(out.chunks_exact_mut(n)) {
-        model.eval(target, &mut phi, &mut q);
-        arm.clamp(&mut q);
+        commanded(arm, model, target, &mut phi, &mut q);
         arm.observe(task, &q, x);
     }
     out

@@ -5,7 +5,7 @@
 use super::epoch::EpochSamples;
 use super::inverse::InverseModel;
 use super::learner::{Learner, LearnerParams};
-use super::metrics::PerformanceError;
+use super::metrics::{PerformanceError, commanded};
 
 #[derive(Clone, Debug, PartialEq)]
 pub struct Snapshot {
@@ -39,8 +39,7 @@ impl Snapshot {
     pub fn posture(&self, target: &[f64]) -> Vec<f64> {
         let mut phi = vec![0.0; self.model.features().len()];
         let mut q = vec![0.0; self.model.joints()];
-        self.model.eval(target, &mut phi, &mut q);
-        self.params.arm.clamp(&mut q);
+        commanded(&self.params.arm, &self.model, target, &mut phi, &mut q);
         q
     }
 }
