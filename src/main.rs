@@ -1,5 +1,5 @@
 //! The `babble` binary: parses the command line and maps errors to exit statuses
-//! (2: bad input, 1: anything else).
+//! (2: bad input, 3: no GPU or software adapter, 1: anything else).
 
 mod cli;
 
@@ -8,6 +8,7 @@ use std::process::ExitCode;
 use clap::Parser;
 
 use babble::experiment::ConfigError;
+use babble::render::GpuError;
 use cli::{Cli, Command, UsageError};
 
 fn main() -> ExitCode {
@@ -19,6 +20,7 @@ fn main() -> ExitCode {
         }
         Command::Run(args) => cli::run::main(args),
         Command::Bench(args) => cli::bench::main(args),
+        Command::Render(args) => cli::render::main(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -26,6 +28,8 @@ fn main() -> ExitCode {
             eprintln!("error: {}", one_line(&e));
             if e.is::<ConfigError>() || e.is::<UsageError>() {
                 ExitCode::from(2)
+            } else if e.is::<GpuError>() {
+                ExitCode::from(3)
             } else {
                 ExitCode::FAILURE
             }

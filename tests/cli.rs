@@ -174,12 +174,108 @@ fn bad_input_is_one_line_status_2_and_no_output() {
 fn bench_reports_every_case_as_json() {
     let o = babble(&["bench", "--json", "--seconds", "0.05"]);
     assert!(o.status.success(), "{}", stderr(&o));
-    let results: Vec<serde_json::Value> = serde_json::from_slice(&o.stdout).expect("json");
+    let json: serde_json::Value = serde_json::from_slice(&o.stdout).expect("json");
+    let results = json["learner"].as_array().expect("learner results");
     assert_eq!(results.len(), 6);
-    for r in &results {
+    for r in results {
         assert!(r["epochs_per_sec"].as_f64().is_some_and(|v| v > 0.0));
         assert!(r["samples_per_sec"].as_f64() > r["epochs_per_sec"].as_f64());
     }
     let names: Vec<&str> = results.iter().filter_map(|r| r["case"].as_str()).collect();
     assert!(names.contains(&"position m=50 least-squares"), "{names:?}");
+}
+
+#[test]
+fn render_writes_numbered_frames_and_final() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let out = dir.path().join("frames");
+    let o = babble(&[
+        "render",
+        "--preset",
+        "fig7-height",
+        "--epochs",
+        "20",
+        "--every",
+        "10",
+        "--size",
+        "320x200",
+        "--out",
+        out.to_str().expect("utf-8"),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let mut names: Vec<String> = std::fs::read_dir(&out)
+        .expect("ls")
+        .map(|e| e.expect("entry").file_name().to_string_lossy().into_owned())
+        .collect();
+    names.sort();
+    assert_eq!(
+        names,
+        [
+            "final.png",
+            "frame_000000.png",
+            "frame_000010.png",
+            "frame_000020.png"
+        ]
+    );
+    let last = image::open(out.join("frame_000020.png"))
+        .expect("png")
+        .to_rgba8();
+    let fin = image::open(out.join("final.png")).expect("png").to_rgba8();
+    assert_eq!(last.dimensions(), (320, 200));
+    assert_eq!(last, fin, "final.png is the last frame");
+    let first = image::open(out.join("frame_000000.png"))
+        .expect("png")
+        .to_rgba8();
+    assert_ne!(first, last, "the frames change as the learner learns");
+}
+
+#[test]
+fn render_rejects_bad_sizes_with_status_2() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let out = dir.path().join("never");
+    for size in ["0x720", "100000x100", "wide", "1280x"] {
+        assert_rejected(
+            &[
+                "render",
+                "--preset",
+                "fig7-height",
+                "--epochs",
+                "5",
+                "--size",
+                size,
+            ],
+            &out,
+            &["--size"],
+        );
+    }
+}
+
+#[test]
+fn render_without_any_adapter_says_what_to_install_and_exits_3() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let out = dir.path().join("never");
+    let o = Command::new(env!("CARGO_BIN_EXE_babble"))
+        .args([
+            "render",
+            "--preset",
+            "fig7-height",
+            "--epochs",
+            "5",
+            "--adapter",
+            "vulkan",
+            "--out",
+        ])
+        .arg(&out)
+        .env("VK_ICD_FILENAMES", "/nonexistent/icd.json")
+        .env("VK_DRIVER_FILES", "/nonexistent/icd.json")
+        .output()
+        .expect("babble runs");
+    assert_eq!(o.status.code(), Some(3), "{}", stderr(&o));
+    let message = stderr(&o);
+    let line = message
+        .lines()
+        .find(|l| l.starts_with("error:"))
+        .expect("an error line");
+    assert!(line.contains("mesa-vulkan-drivers"), "{line}");
+    assert!(!out.exists());
 }

@@ -9,7 +9,7 @@ use babble::render::{AdapterChoice, Gpu};
 fn render_field(size: u32, view: &FieldView) -> image::RgbaImage {
     let gpu = Gpu::headless(AdapterChoice::Auto).unwrap_or_else(|e| panic!("{e}"));
     let target = Offscreen::new(&gpu.device, size, size);
-    let field = FieldPipeline::new(&gpu.device);
+    let field = FieldPipeline::new(&gpu.device, babble::render::target::TARGET_FORMAT);
     field.prepare(&gpu.queue, view);
     let mut encoder = gpu.device.create_command_encoder(&Default::default());
     {

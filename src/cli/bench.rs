@@ -11,6 +11,10 @@ pub struct BenchArgs {
     /// Print the results as JSON instead of a table.
     #[arg(long)]
     pub json: bool,
+    /// Also time drawing and reading back full frames (1280x720) on the GPU or software
+    /// adapter.
+    #[arg(long)]
+    pub render: bool,
     /// Seconds to measure each case for.
     #[arg(long, default_value_t = 2.0, value_parser = parse_seconds)]
     pub seconds: f64,
@@ -45,8 +49,68 @@ pub fn main(args: BenchArgs) -> anyhow::Result<()> {
         }
         results.push(r);
     }
+    let frames = if args.render {
+        Some(measure_frames(budget)?)
+    } else {
+        None
+    };
     if args.json {
-        println!("{}", serde_json::to_string_pretty(&results)?);
+        let json = serde_json::json!({ "learner": results, "frames": frames });
+        println!("{}", serde_json::to_string_pretty(&json)?);
+    } else if let Some(f) = &frames {
+        println!(
+            "frame {}x{} on {}: render + readback mean {:.1} ms, p95 {:.1} ms over {} frames",
+            f.width, f.height, f.adapter, f.mean_ms, f.p95_ms, f.frames
+        );
     }
     Ok(())
+}
+
+#[derive(serde::Serialize)]
+pub struct FrameBench {
+    pub adapter: String,
+    pub width: u32,
+    pub height: u32,
+    pub frames: usize,
+    pub mean_ms: f64,
+    pub p95_ms: f64,
+}
+
+/// Full frames of the 2-DOF height task after 150 epochs (all views, 500+ samples drawn).
+fn measure_frames(budget: Duration) -> anyhow::Result<FrameBench> {
+    use babble::experiment::ConfigSource;
+    use babble::experiment::record::RecordedTrial;
+    use babble::render::{AdapterChoice, FrameOptions, FrameRenderer, Gpu, View};
+    let config = ConfigSource {
+        preset: Some("fig7-height".into()),
+        ..Default::default()
+    }
+    .load()?;
+    let mut trial = RecordedTrial::new(&config, 0);
+    trial.advance_to(150);
+    let snap = trial.snapshot();
+    let (width, height) = (1280, 720);
+    let mut renderer = FrameRenderer::new(Gpu::headless(AdapterChoice::Auto)?, width, height);
+    let options = FrameOptions::default();
+    for _ in 0..3 {
+        renderer.render(&snap, &options, View::Frame)?;
+    }
+    let mut times_ms = Vec::new();
+    let start = std::time::Instant::now();
+    while start.elapsed() < budget || times_ms.len() < 10 {
+        let t = std::time::Instant::now();
+        renderer.render(&snap, &options, View::Frame)?;
+        times_ms.push(t.elapsed().as_secs_f64() * 1e3);
+    }
+    let mean_ms = times_ms.iter().sum::<f64>() / times_ms.len() as f64;
+    times_ms.sort_by(f64::total_cmp);
+    let p95_ms = times_ms[(times_ms.len() * 95 / 100).min(times_ms.len() - 1)];
+    Ok(FrameBench {
+        adapter: renderer.gpu().describe(),
+        width,
+        height,
+        frames: times_ms.len(),
+        mean_ms,
+        p95_ms,
+    })
 }

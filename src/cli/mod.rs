@@ -2,6 +2,7 @@
 
 pub mod bench;
 pub mod presets;
+pub mod render;
 pub mod run;
 
 use std::path::PathBuf;
@@ -29,6 +30,8 @@ pub enum Command {
     Run(run::RunArgs),
     /// Measure single-threaded epochs/s and samples/s on standard setups.
     Bench(bench::BenchArgs),
+    /// Run one trial and write its frames as PNG, with no display (software rendering if need be).
+    Render(render::RenderArgs),
 }
 
 /// Where the config comes from: exactly one of a preset or a file, then `--set`s.

@@ -11,6 +11,7 @@ pub mod metrics;
 pub mod noise;
 pub mod snapshot;
 pub mod solver;
+pub mod stages;
 pub mod strategy;
 pub mod targets;
 pub mod variation;

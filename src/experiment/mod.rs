@@ -5,6 +5,7 @@ pub mod config;
 pub mod error;
 pub mod output;
 pub mod preset;
+pub mod record;
 pub mod runner;
 pub mod trial;
 

@@ -2,8 +2,6 @@
 
 use bytemuck::{Pod, Zeroable};
 
-use super::target::TARGET_FORMAT;
-
 /// What the field shows: the arm's two segment lengths, the contour spacing and the joint
 /// range of the view (both axes).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -45,7 +43,7 @@ pub struct FieldPipeline {
 }
 
 impl FieldPipeline {
-    pub fn new(device: &wgpu::Device) -> Self {
+    pub fn new(device: &wgpu::Device, format: wgpu::TextureFormat) -> Self {
         let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
             label: Some("field.wgsl"),
             source: wgpu::ShaderSource::Wgsl(include_str!("../../shaders/field.wgsl").into()),
@@ -84,7 +82,7 @@ impl FieldPipeline {
                 module: &module,
                 entry_point: Some("fs_main"),
                 compilation_options: Default::default(),
-                targets: &[Some(TARGET_FORMAT.into())],
+                targets: &[Some(format.into())],
             }),
             multiview_mask: None,
             cache: None,
@@ -130,5 +128,37 @@ impl FieldPipeline {
         pass.set_pipeline(&self.pipeline);
         pass.set_bind_group(0, &self.bind_group, &[]);
         pass.draw(0..3, 0..1);
+    }
+}
+
+/// The field as an egui paint callback: fills the callback's rectangle.
+pub struct FieldCallback {
+    pub view: FieldView,
+}
+
+impl egui_wgpu::CallbackTrait for FieldCallback {
+    fn prepare(
+        &self,
+        _device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        _screen: &egui_wgpu::ScreenDescriptor,
+        _encoder: &mut wgpu::CommandEncoder,
+        resources: &mut egui_wgpu::CallbackResources,
+    ) -> Vec<wgpu::CommandBuffer> {
+        if let Some(field) = resources.get::<FieldPipeline>() {
+            field.prepare(queue, &self.view);
+        }
+        Vec::new()
+    }
+
+    fn paint(
+        &self,
+        _info: egui::PaintCallbackInfo,
+        pass: &mut wgpu::RenderPass<'static>,
+        resources: &egui_wgpu::CallbackResources,
+    ) {
+        if let Some(field) = resources.get::<FieldPipeline>() {
+            field.paint(pass);
+        }
     }
 }

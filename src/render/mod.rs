@@ -1,8 +1,22 @@
 //! Drawing with wgpu. Knows nothing about threads or the learner: it draws what it is given.
+//!
+//! Every view is laid out with egui (panels, axes, text) and its lines, markers and field are
+//! drawn by our own pipelines through egui-wgpu paint callbacks, so one code path serves the
+//! window and headless PNG frames.
 
 pub mod colormap;
+pub mod compare;
+pub mod encoder;
 pub mod field;
+pub mod frame;
 pub mod gpu;
+pub mod headless;
+pub mod plot;
+pub mod primitives;
+pub mod style;
 pub mod target;
+pub mod views;
 
+pub use frame::{FrameOptions, View};
 pub use gpu::{AdapterChoice, Gpu, GpuError};
+pub use headless::FrameRenderer;

@@ -1,0 +1,133 @@
+//! `babble render`: one trial drawn to PNG frames with no display.
+
+use std::path::PathBuf;
+
+use anyhow::Context;
+use clap::Args;
+
+use babble::experiment::record::RecordedTrial;
+use babble::render::encoder::PngWriter;
+use babble::render::{AdapterChoice, FrameOptions, FrameRenderer, Gpu, View};
+
+use super::{SourceArgs, UsageError};
+
+#[derive(Args)]
+pub struct RenderArgs {
+    #[command(flatten)]
+    pub source: SourceArgs,
+    /// Override a config key (repeatable), as for `babble run`.
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    pub set: Vec<String>,
+    /// Epochs to run.
+    #[arg(long)]
+    pub epochs: String,
+    /// Write a frame every K epochs (default: only epoch 0 and the last).
+    #[arg(long, value_name = "K")]
+    pub every: Option<u64>,
+    /// Frame size in pixels.
+    #[arg(long, default_value = "1280x720", value_name = "WxH")]
+    pub size: String,
+    /// Seed (same as `--set seed=S`).
+    #[arg(long)]
+    pub seed: Option<String>,
+    /// auto (a GPU, else Vulkan lavapipe, else GL llvmpipe), vulkan or gl.
+    #[arg(long, default_value = "auto")]
+    pub adapter: String,
+    /// Output directory (created if needed).
+    #[arg(long, value_name = "DIR")]
+    pub out: PathBuf,
+}
+
+/// "WxH" with both sides in 16..=8192.
+pub fn parse_size(text: &str) -> Result<(u32, u32), UsageError> {
+    let bad = || {
+        UsageError(format!(
+            "--size `{text}`: expected WxH with each side from 16 to 8192, e.g. 1280x720"
+        ))
+    };
+    let (w, h) = text.split_once(['x', 'X']).ok_or_else(bad)?;
+    let (w, h): (u32, u32) = (
+        w.trim().parse().map_err(|_| bad())?,
+        h.trim().parse().map_err(|_| bad())?,
+    );
+    if !(16..=8192).contains(&w) || !(16..=8192).contains(&h) {
+        return Err(bad());
+    }
+    Ok((w, h))
+}
+
+pub fn main(args: RenderArgs) -> anyhow::Result<()> {
+    let overrides = super::run::overrides(
+        &args.set,
+        &[("epochs", &Some(args.epochs.clone())), ("seed", &args.seed)],
+    );
+    let config = args.source.with_overrides(&overrides).load()?;
+    let (width, height) = parse_size(&args.size)?;
+    let every = match args.every {
+        Some(0) => return Err(UsageError("--every must be at least 1".into()).into()),
+        Some(k) => k,
+        None => config.epochs,
+    };
+    let adapter: AdapterChoice = args
+        .adapter
+        .parse()
+        .map_err(|e| UsageError(format!("--adapter: {e}")))?;
+    let gpu = Gpu::headless(adapter)?;
+    let max_side = gpu.device.limits().max_texture_dimension_2d;
+    if width > max_side || height > max_side {
+        return Err(UsageError(format!(
+            "--size {width}x{height}: this adapter draws at most {max_side} pixels a side"
+        ))
+        .into());
+    }
+    std::fs::create_dir_all(&args.out)
+        .with_context(|| format!("creating {}", args.out.display()))?;
+    let mut renderer = FrameRenderer::new(gpu, width, height);
+    let writer = PngWriter::new(2, 4);
+    let options = FrameOptions::default();
+    let mut trial = RecordedTrial::new(&config, 0);
+    let mut frames = 0;
+    let mut epoch = 0;
+    loop {
+        trial.advance_to(epoch);
+        let image = renderer.render(&trial.snapshot(), &options, View::Frame)?;
+        let last = epoch >= config.epochs;
+        if last {
+            writer
+                .write(args.out.join("final.png"), image.clone())
+                .map_err(anyhow::Error::msg)?;
+        }
+        writer
+            .write(args.out.join(format!("frame_{epoch:06}.png")), image)
+            .map_err(anyhow::Error::msg)?;
+        frames += 1;
+        if last {
+            break;
+        }
+        epoch = (epoch + every).min(config.epochs);
+    }
+    writer.finish().map_err(anyhow::Error::msg)?;
+    let snap = trial.snapshot();
+    println!(
+        "{frames} frames of {width}x{height} on {} in {}; epoch {}, error {:.2} cm",
+        renderer.gpu().describe(),
+        args.out.display(),
+        snap.epoch,
+        100.0 * snap.error.mean_m
+    );
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn sizes() {
+        assert_eq!(parse_size("1280x720").ok().map(|_| ()), Some(()));
+        assert!(parse_size("0x720").is_err());
+        assert!(parse_size("100000x720").is_err());
+        assert!(parse_size("wide").is_err());
+        assert!(parse_size("12x").is_err());
+    }
+}

@@ -1,0 +1,140 @@
+//! The three learning stages of II-E, read off a performance-error curve.
+//!
+//! Rule, with e₀ the first error:
+//! - **orientation** lasts while the error is above 90% of e₀ (the estimate stays near the
+//!   home posture and the error barely moves);
+//! - **expansion** lasts from there while the error still halves, or faster, every time the
+//!   epoch count doubles (the rapid decrease on a log-epoch axis);
+//! - **tuning** starts at the first epoch t of expansion whose error e(t) is at most ½·e₀ and
+//!   from which, one doubling later (the first evaluation at or after 2t), the error is still
+//!   above ½·e(t).
+//!
+//! Tuning needs a doubling of epochs after its start to be seen, so a live view shows it one
+//! doubling late rather than guessing.
+
+use super::metrics::PerformanceError;
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Stage {
+    Orientation,
+    Expansion,
+    Tuning,
+}
+
+impl Stage {
+    pub fn name(self) -> &'static str {
+        match self {
+            Stage::Orientation => "orientation",
+            Stage::Expansion => "expansion",
+            Stage::Tuning => "tuning",
+        }
+    }
+}
+
+/// Where the stages begin: the epoch at which expansion starts and the one at which tuning
+/// starts, each None if not reached yet.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub struct StageBounds {
+    pub expansion_from: Option<u64>,
+    pub tuning_from: Option<u64>,
+}
+
+impl StageBounds {
+    pub fn detect(history: &[(u64, PerformanceError)]) -> Self {
+        let Some(&(_, first)) = history.first() else {
+            return Self::default();
+        };
+        let e0 = first.mean_m;
+        let expansion_from = history
+            .iter()
+            .find(|(_, e)| e.mean_m <= 0.9 * e0)
+            .map(|(t, _)| *t);
+        let tuning_from = expansion_from.and_then(|start| {
+            history
+                .iter()
+                .filter(|(t, e)| *t >= start && e.mean_m <= 0.5 * e0)
+                .find_map(|&(t, e)| {
+                    let later = history.iter().find(|(u, _)| *u >= 2 * t.max(1))?;
+                    (later.1.mean_m > 0.5 * e.mean_m).then_some(t)
+                })
+        });
+        Self {
+            expansion_from,
+            tuning_from,
+        }
+    }
+
+    pub fn stage_at(&self, epoch: u64) -> Stage {
+        match (self.expansion_from, self.tuning_from) {
+            (_, Some(t)) if epoch >= t => Stage::Tuning,
+            (Some(e), _) if epoch >= e => Stage::Expansion,
+            _ => Stage::Orientation,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn curve(errors: &[(u64, f64)]) -> Vec<(u64, PerformanceError)> {
+        errors
+            .iter()
+            .map(|&(t, e)| {
+                (
+                    t,
+                    PerformanceError {
+                        mean_m: e,
+                        rms_m: e,
+                    },
+                )
+            })
+            .collect()
+    }
+
+    #[test]
+    fn a_sigmoid_drop_has_three_stages() {
+        let c = curve(&[
+            (0, 0.5),
+            (10, 0.49),
+            (50, 0.47),
+            (100, 0.3),
+            (200, 0.1),
+            (500, 0.06),
+            (2000, 0.04),
+        ]);
+        let s = StageBounds::detect(&c);
+        // Expansion from the first error ≤ 0.45; at 100 the error still falls to 0.1 by 200,
+        // at 200 (0.1) it is 0.05 by 500, no longer halving: tuning.
+        assert_eq!(
+            s,
+            StageBounds {
+                expansion_from: Some(100),
+                tuning_from: Some(200)
+            }
+        );
+        assert_eq!(s.stage_at(50), Stage::Orientation);
+        assert_eq!(s.stage_at(150), Stage::Expansion);
+        assert_eq!(s.stage_at(600), Stage::Tuning);
+    }
+
+    #[test]
+    fn a_flat_curve_is_still_orienting() {
+        let s = StageBounds::detect(&curve(&[(0, 0.5), (100, 0.48), (200, 0.46)]));
+        assert_eq!(s, StageBounds::default());
+        assert_eq!(s.stage_at(200), Stage::Orientation);
+        assert_eq!(StageBounds::detect(&[]), StageBounds::default());
+    }
+
+    #[test]
+    fn no_tuning_before_the_error_has_halved() {
+        let s = StageBounds::detect(&curve(&[(0, 0.5), (30, 0.44), (50, 0.41)]));
+        assert_eq!(
+            s,
+            StageBounds {
+                expansion_from: Some(30),
+                tuning_from: None
+            }
+        );
+    }
+}

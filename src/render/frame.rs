@@ -1,0 +1,113 @@
+//! A whole frame: the header over the workspace view (left) and the joint-space view and
+//! learning curve (right), or any one view alone. Painted through an egui context, so the
+//! window and headless rendering share it.
+
+use egui::{Id, LayerId, Order, Rect};
+
+use super::primitives::{Primitives, PrimitivesCallback};
+use super::style;
+use super::views::{header, joint_space, learning_curve, workspace};
+use crate::engine::Snapshot;
+
+/// What to draw; the `show_*` switches exist so tests can prove a comparison notices them.
+#[derive(Clone, Debug, PartialEq)]
+pub struct FrameOptions {
+    /// The target the arm reaches for in the workspace view; None: a default one.
+    pub target: Option<Vec<f64>>,
+    /// The joints plotted in the joint-space view when m > 2.
+    pub joint_pair: [usize; 2],
+    pub show_arm: bool,
+    pub show_reached: bool,
+    pub show_field: bool,
+    /// Samples fade with lower weight.
+    pub shade_weights: bool,
+}
+
+impl Default for FrameOptions {
+    fn default() -> Self {
+        Self {
+            target: None,
+            joint_pair: [0, 1],
+            show_arm: true,
+            show_reached: true,
+            show_field: true,
+            shade_weights: true,
+        }
+    }
+}
+
+/// Which part to draw.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum View {
+    Frame,
+    Workspace,
+    JointSpace,
+    LearningCurve,
+}
+
+pub const HEADER_HEIGHT: f32 = 32.0;
+
+/// Paints `view` of `snap` filling `screen`. `frame` must differ between frames.
+pub fn paint(
+    ctx: &egui::Context,
+    screen: Rect,
+    snap: &Snapshot,
+    opts: &FrameOptions,
+    view: View,
+    frame: u64,
+) {
+    let bg = ctx
+        .layer_painter(LayerId::new(Order::Background, Id::unique("babble-bg")))
+        .with_clip_rect(screen);
+    let mid = ctx
+        .layer_painter(LayerId::new(Order::Middle, Id::unique("babble-mid")))
+        .with_clip_rect(screen);
+    let fg = ctx
+        .layer_painter(LayerId::new(Order::Foreground, Id::unique("babble-fg")))
+        .with_clip_rect(screen);
+    let mut screen_fill = Primitives::default();
+    screen_fill.rect(screen, style::BACKGROUND);
+    bg.add(egui_wgpu::Callback::new_paint_callback(
+        screen,
+        PrimitivesCallback::new(screen_fill, frame),
+    ));
+    // Fills go on the background layer, the field and the data between, text and axes on top.
+    let draw = |rect: Rect, which: View| {
+        let (mut back, mut prims) = (Primitives::default(), Primitives::default());
+        let mid = mid.with_clip_rect(rect);
+        match which {
+            View::Workspace => workspace::paint(&mut back, &fg, rect, snap, opts, &mut prims),
+            View::JointSpace => {
+                joint_space::paint(&mut back, &mid, &fg, rect, snap, opts, &mut prims)
+            }
+            View::LearningCurve => learning_curve::paint(&mut back, &fg, rect, snap, &mut prims),
+            View::Frame => {}
+        }
+        bg.add(egui_wgpu::Callback::new_paint_callback(
+            rect,
+            PrimitivesCallback::new(back, frame),
+        ));
+        mid.add(egui_wgpu::Callback::new_paint_callback(
+            rect,
+            PrimitivesCallback::new(prims, frame),
+        ));
+    };
+    match view {
+        View::Frame => {
+            let (top, body) = screen.split_top_bottom_at_y(screen.top() + HEADER_HEIGHT);
+            header::paint(&fg, top, snap);
+            let gap = 6.0;
+            let (left, right) = body.split_left_right_at_x(body.center().x);
+            let left = left.shrink(gap * 0.5);
+            let right = right.shrink(gap * 0.5);
+            let (upper, lower) = right.split_top_bottom_at_fraction(0.6);
+            draw(left, View::Workspace);
+            draw(upper.shrink2(egui::vec2(0.0, gap * 0.5)), View::JointSpace);
+            draw(
+                lower.shrink2(egui::vec2(0.0, gap * 0.5)),
+                View::LearningCurve,
+            );
+        }
+        single => draw(screen, single),
+    }
+}

@@ -1,0 +1,128 @@
+//! Frames without a window: egui lays the frame out, egui-wgpu draws it (our pipelines through
+//! their callbacks) into an offscreen texture, and the pixels come back as an image.
+
+use egui_wgpu::{Renderer, RendererOptions, ScreenDescriptor};
+use image::RgbaImage;
+
+use super::field::FieldPipeline;
+use super::frame::{self, FrameOptions, View};
+use super::gpu::Gpu;
+use super::primitives::PrimitiveResources;
+use super::target::{Offscreen, ReadbackError, TARGET_FORMAT};
+use crate::engine::Snapshot;
+
+pub struct FrameRenderer {
+    gpu: Gpu,
+    renderer: Renderer,
+    ctx: egui::Context,
+    target: Offscreen,
+    frame: u64,
+}
+
+impl FrameRenderer {
+    pub fn new(gpu: Gpu, width: u32, height: u32) -> Self {
+        let mut renderer = Renderer::new(&gpu.device, TARGET_FORMAT, RendererOptions::default());
+        install_resources(&mut renderer, &gpu.device, TARGET_FORMAT);
+        let target = Offscreen::new(&gpu.device, width, height);
+        let ctx = egui::Context::default();
+        ctx.set_visuals(egui::Visuals::light());
+        Self {
+            gpu,
+            renderer,
+            ctx,
+            target,
+            frame: 0,
+        }
+    }
+
+    pub fn gpu(&self) -> &Gpu {
+        &self.gpu
+    }
+
+    pub fn size(&self) -> (u32, u32) {
+        self.target.size()
+    }
+
+    /// Draws `view` of `snap` and reads it back.
+    pub fn render(
+        &mut self,
+        snap: &Snapshot,
+        opts: &FrameOptions,
+        view: View,
+    ) -> Result<RgbaImage, ReadbackError> {
+        self.submit(snap, opts, view);
+        self.target.read(&self.gpu.device)
+    }
+
+    /// Draws and queues the copy to the readback buffer, without waiting for it.
+    fn submit(&mut self, snap: &Snapshot, opts: &FrameOptions, view: View) {
+        self.frame += 1;
+        let (width, height) = self.target.size();
+        let screen =
+            egui::Rect::from_min_size(egui::Pos2::ZERO, egui::vec2(width as f32, height as f32));
+        let input = egui::RawInput {
+            screen_rect: Some(screen),
+            ..Default::default()
+        };
+        let frame_id = self.frame;
+        let mut output = self.ctx.run_pass(input, |ctx| {
+            frame::paint(ctx, screen, snap, opts, view, frame_id)
+        });
+        let jobs = self.ctx.tessellate(output.shapes, output.pixels_per_point);
+        let descriptor = ScreenDescriptor {
+            size_in_pixels: [width, height],
+            pixels_per_point: output.pixels_per_point,
+        };
+        let (device, queue) = (&self.gpu.device, &self.gpu.queue);
+        for (id, deltas) in &output.textures_delta.set {
+            for delta in deltas {
+                self.renderer.update_texture(device, queue, *id, delta);
+            }
+        }
+        let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
+            label: Some("babble frame"),
+        });
+        let mut commands =
+            self.renderer
+                .update_buffers(device, queue, &mut encoder, &jobs, &descriptor);
+        {
+            let pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+                label: Some("babble frame"),
+                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                    view: &self.target.view,
+                    depth_slice: None,
+                    resolve_target: None,
+                    ops: wgpu::Operations {
+                        load: wgpu::LoadOp::Clear(wgpu::Color::WHITE),
+                        store: wgpu::StoreOp::Store,
+                    },
+                })],
+                ..Default::default()
+            });
+            self.renderer
+                .render(&mut pass.forget_lifetime(), &jobs, &descriptor);
+        }
+        self.target.copy_out(&mut encoder);
+        commands.push(encoder.finish());
+        queue.submit(commands);
+        for id in &output.textures_delta.free {
+            self.renderer.free_texture(id);
+        }
+        // Every delta is applied above; egui checks that none is dropped unapplied.
+        output.textures_delta.clear();
+    }
+}
+
+/// Puts our pipelines where their paint callbacks find them.
+pub fn install_resources(
+    renderer: &mut Renderer,
+    device: &wgpu::Device,
+    format: wgpu::TextureFormat,
+) {
+    renderer
+        .callback_resources
+        .insert(FieldPipeline::new(device, format));
+    renderer
+        .callback_resources
+        .insert(PrimitiveResources::new(device, format));
+}

@@ -1,0 +1,170 @@
+//! A plot area: the map from data coordinates to screen points, and its axes (drawn by egui).
+
+use egui::{Align2, Painter, Pos2, Rect, Stroke, pos2};
+
+use super::style;
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Plot {
+    /// The data area on screen, in points.
+    pub rect: Rect,
+    pub x: (f64, f64),
+    pub y: (f64, f64),
+    /// x is drawn on a log10 scale (x must then be > 0).
+    pub log_x: bool,
+}
+
+impl Plot {
+    /// The largest area inside `outer` where one unit of x is as long as one unit of y.
+    pub fn equal_aspect(outer: Rect, x: (f64, f64), y: (f64, f64)) -> Self {
+        let (dx, dy) = (x.1 - x.0, y.1 - y.0);
+        let scale = (outer.width() as f64 / dx).min(outer.height() as f64 / dy);
+        let size = egui::vec2((dx * scale) as f32, (dy * scale) as f32);
+        Self {
+            rect: Rect::from_center_size(outer.center(), size),
+            x,
+            y,
+            log_x: false,
+        }
+    }
+
+    fn fx(&self, x: f64) -> f64 {
+        if self.log_x {
+            let (a, b) = (self.x.0.log10(), self.x.1.log10());
+            (x.max(self.x.0).log10() - a) / (b - a)
+        } else {
+            (x - self.x.0) / (self.x.1 - self.x.0)
+        }
+    }
+
+    pub fn to_screen(&self, x: f64, y: f64) -> Pos2 {
+        let fx = self.fx(x);
+        let fy = (y - self.y.0) / (self.y.1 - self.y.0);
+        pos2(
+            self.rect.left() + (fx as f32) * self.rect.width(),
+            self.rect.bottom() - (fy as f32) * self.rect.height(),
+        )
+    }
+
+    /// Frame, ticks with labels, and axis titles.
+    pub fn axes(&self, painter: &Painter, x_title: &str, y_title: &str) {
+        let stroke = Stroke::new(1.0, style::AXIS);
+        painter.rect_stroke(self.rect, 0.0, stroke, egui::StrokeKind::Outside);
+        let font = style::font(11.0);
+        let x_ticks = if self.log_x {
+            log_ticks(self.x)
+        } else {
+            nice_ticks(self.x, 6)
+        };
+        for t in x_ticks {
+            let p = self.to_screen(t, self.y.0);
+            painter.line_segment([p, p + egui::vec2(0.0, 4.0)], stroke);
+            painter.text(
+                p + egui::vec2(0.0, 5.0),
+                Align2::CENTER_TOP,
+                format_tick(t, self.log_x),
+                font.clone(),
+                style::TEXT,
+            );
+        }
+        for t in nice_ticks(self.y, 6) {
+            let p = self.to_screen(self.x.0, t);
+            painter.line_segment([p, p - egui::vec2(4.0, 0.0)], stroke);
+            painter.text(
+                p - egui::vec2(6.0, 0.0),
+                Align2::RIGHT_CENTER,
+                format_tick(t, false),
+                font.clone(),
+                style::TEXT,
+            );
+        }
+        painter.text(
+            pos2(self.rect.center().x, self.rect.bottom() + 20.0),
+            Align2::CENTER_TOP,
+            x_title,
+            style::font(12.0),
+            style::TEXT,
+        );
+        painter.text(
+            pos2(self.rect.left() - 42.0, self.rect.top() - 6.0),
+            Align2::LEFT_BOTTOM,
+            y_title,
+            style::font(12.0),
+            style::TEXT,
+        );
+    }
+}
+
+/// Ticks at 1, 2 or 5 × 10^k, about `count` of them.
+pub fn nice_ticks(range: (f64, f64), count: usize) -> Vec<f64> {
+    let span = range.1 - range.0;
+    if span.is_nan() || span <= 0.0 || !span.is_finite() {
+        return Vec::new();
+    }
+    let raw = span / count as f64;
+    let magnitude = 10f64.powf(raw.log10().floor());
+    let step = [1.0, 2.0, 5.0, 10.0]
+        .iter()
+        .map(|m| m * magnitude)
+        .find(|s| *s >= raw)
+        .unwrap_or(10.0 * magnitude);
+    let first = (range.0 / step).ceil() as i64;
+    let last = (range.1 / step).floor() as i64;
+    (first..=last).map(|k| k as f64 * step).collect()
+}
+
+/// Decades inside the range.
+fn log_ticks(range: (f64, f64)) -> Vec<f64> {
+    let first = range.0.log10().ceil() as i32;
+    let last = range.1.log10().floor() as i32;
+    (first..=last).map(|k| 10f64.powi(k)).collect()
+}
+
+fn format_tick(t: f64, log: bool) -> String {
+    if log {
+        let k = t.log10().round() as i32;
+        return if (0..=5).contains(&k) {
+            format!("{}", 10u64.pow(k as u32))
+        } else {
+            format!("1e{k}")
+        };
+    }
+    let s = format!("{t:.2}");
+    let s = s.trim_end_matches('0').trim_end_matches('.');
+    if s == "-0" { "0".into() } else { s.to_string() }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ticks_are_round_numbers() {
+        assert_eq!(nice_ticks((-1.0, 1.0), 4), vec![-1.0, -0.5, 0.0, 0.5, 1.0]);
+        assert_eq!(
+            nice_ticks((0.0, 10.0), 5),
+            vec![0.0, 2.0, 4.0, 6.0, 8.0, 10.0]
+        );
+        assert!(nice_ticks((1.0, 1.0), 5).is_empty());
+        assert_eq!(
+            log_ticks((1.0, 10_000.0)),
+            vec![1.0, 10.0, 100.0, 1000.0, 10_000.0]
+        );
+        assert_eq!(format_tick(0.5, false), "0.5");
+        assert_eq!(format_tick(-0.0, false), "0");
+        assert_eq!(format_tick(1000.0, true), "1000");
+        assert_eq!(format_tick(1e7, true), "1e7");
+    }
+
+    #[test]
+    fn equal_aspect_keeps_a_metre_a_metre() {
+        let p = Plot::equal_aspect(
+            Rect::from_min_size(pos2(0.0, 0.0), egui::vec2(400.0, 200.0)),
+            (-1.0, 1.0),
+            (0.0, 1.0),
+        );
+        let a = p.to_screen(0.0, 0.0);
+        let b = p.to_screen(1.0, 1.0);
+        assert!(((b.x - a.x) - (a.y - b.y)).abs() < 1e-3);
+    }
+}

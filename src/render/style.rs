@@ -1,0 +1,48 @@
+//! Colours and sizes shared by the views. The palette is Okabe–Ito (distinguishable with every
+//! common colour-vision deficiency) on white, with viridis for the field, so frames read on a
+//! projector and for colour-blind viewers.
+
+use egui::Color32;
+
+pub const BACKGROUND: Rgba = rgb(255, 255, 255);
+pub const PANEL: Rgba = rgb(248, 248, 248);
+pub const PLOT: Rgba = rgb(255, 255, 255);
+pub const TEXT: Color32 = Color32::from_rgb(30, 30, 30);
+pub const AXIS: Color32 = Color32::from_rgb(90, 90, 90);
+
+/// sRGB with alpha, as the primitives pipeline takes it.
+pub type Rgba = [f32; 4];
+
+pub const fn rgb(r: u8, g: u8, b: u8) -> Rgba {
+    [r as f32 / 255.0, g as f32 / 255.0, b as f32 / 255.0, 1.0]
+}
+
+pub const fn with_alpha(c: Rgba, a: f32) -> Rgba {
+    [c[0], c[1], c[2], a]
+}
+
+/// The arm: Okabe–Ito blue.
+pub const ARM: Rgba = rgb(0, 114, 178);
+pub const JOINT: Rgba = rgb(30, 30, 30);
+pub const HOME: Rgba = with_alpha(rgb(120, 120, 120), 0.35);
+/// Samples: Okabe–Ito bluish green, the paper's green crosses.
+pub const SAMPLE: Rgba = rgb(0, 158, 115);
+pub const TARGET_GRID: Rgba = rgb(170, 170, 170);
+pub const REACHED_GRID: Rgba = rgb(0, 0, 0);
+pub const ESTIMATE: Rgba = rgb(0, 0, 0);
+pub const CURVE: Rgba = rgb(213, 94, 0);
+pub const CURRENT_EPOCH: Rgba = with_alpha(rgb(0, 0, 0), 0.6);
+
+/// Stage shading: orientation, expansion, tuning (Okabe–Ito yellow, sky blue, bluish green, faint).
+pub const STAGES: [Rgba; 3] = [
+    with_alpha(rgb(240, 228, 66), 0.25),
+    with_alpha(rgb(86, 180, 233), 0.2),
+    with_alpha(rgb(0, 158, 115), 0.2),
+];
+
+pub fn font(size: f32) -> egui::FontId {
+    egui::FontId::proportional(size)
+}
+
+/// Drawn under dark lines on the field so they stay visible on every colour.
+pub const WHITE_HALO: Rgba = with_alpha(rgb(255, 255, 255), 0.8);

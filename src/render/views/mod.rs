@@ -1,0 +1,61 @@
+//! The views of a frame. Each paints into a rectangle: its fills into `back` (drawn first), its
+//! lines and markers into `prims` (drawn over the field), and text and axes on `fg` (on top).
+
+pub mod header;
+pub mod joint_space;
+pub mod learning_curve;
+pub mod workspace;
+
+use crate::engine::Snapshot;
+use crate::engine::TargetSet;
+
+/// sRGB of the colour map at a target height, so markers match the field's contours.
+pub fn height_colour(snap: &Snapshot, height_m: f64) -> [f32; 4] {
+    let reach = snap.params.arm.length_m();
+    let [r, g, b] = super::colormap::viridis(0.5 + 0.5 * height_m / reach);
+    [r as f32, g as f32, b as f32, 1.0]
+}
+
+/// A few targets to show postures and markers for: five heights across the range, or the
+/// grid's four corners and its centre.
+pub fn marker_targets(targets: &TargetSet) -> Vec<Vec<f64>> {
+    match targets {
+        TargetSet::Height { range, .. } => (0..5)
+            .map(|k| vec![range.min + (range.max - range.min) * (0.1 + 0.2 * k as f64)])
+            .collect(),
+        TargetSet::Grid { x, y, .. } => vec![
+            vec![x.min, y.min],
+            vec![x.max, y.min],
+            vec![0.5 * (x.min + x.max), 0.5 * (y.min + y.max)],
+            vec![x.min, y.max],
+            vec![x.max, y.max],
+        ],
+    }
+}
+
+/// The target the arm is drawn reaching for when none is chosen.
+pub fn default_target(targets: &TargetSet) -> Vec<f64> {
+    match targets {
+        TargetSet::Height { range, .. } => vec![range.min + 0.8 * (range.max - range.min)],
+        TargetSet::Grid { x, y, .. } => vec![
+            x.min + 0.75 * (x.max - x.min),
+            y.min + 0.75 * (y.max - y.min),
+        ],
+    }
+}
+
+/// Sample weights scaled to [0, 1] by the epoch's largest explored weight.
+pub fn weight_shades(snap: &Snapshot) -> Vec<f32> {
+    let top = snap.samples.weights.iter().copied().fold(0.0f64, f64::max);
+    snap.samples
+        .weights
+        .iter()
+        .map(|w| {
+            if top > 0.0 {
+                (w / top).clamp(0.0, 1.0) as f32
+            } else {
+                1.0
+            }
+        })
+        .collect()
+}

@@ -1,0 +1,227 @@
+//! Golden images of every view and the full frame at fixed seeds and epochs, drawn on this
+//! machine's adapter (CI: Vulkan lavapipe) and compared with `tests/snapshots/*.png`.
+//!
+//! `BABBLE_UPDATE_SNAPSHOTS=1 cargo test --test golden` rewrites the references; look at them
+//! before committing. A failing comparison leaves `NAME-actual.png` and `NAME-difference.png`
+//! beside the reference.
+
+use std::path::PathBuf;
+use std::sync::Mutex;
+
+use babble::engine::Snapshot;
+use babble::experiment::ConfigSource;
+use babble::experiment::record::RecordedTrial;
+use babble::render::compare::{compare, difference_image, failure_paths};
+use babble::render::{AdapterChoice, FrameOptions, FrameRenderer, Gpu, View};
+use image::RgbaImage;
+
+/// Adapter creation is slow on software rasterizers: one renderer per size for the whole file.
+static RENDERERS: Mutex<Vec<FrameRenderer>> = Mutex::new(Vec::new());
+
+fn render(snap: &Snapshot, opts: &FrameOptions, view: View, size: (u32, u32)) -> RgbaImage {
+    let mut renderers = RENDERERS.lock().unwrap_or_else(|e| e.into_inner());
+    let index = match renderers.iter().position(|r| r.size() == size) {
+        Some(i) => i,
+        None => {
+            let gpu = Gpu::headless(AdapterChoice::Auto).unwrap_or_else(|e| panic!("{e}"));
+            renderers.push(FrameRenderer::new(gpu, size.0, size.1));
+            renderers.len() - 1
+        }
+    };
+    renderers[index].render(snap, opts, view).expect("render")
+}
+
+fn snapshot(preset: &str, sets: &[&str], epochs: u64) -> Snapshot {
+    let config = ConfigSource {
+        preset: Some(preset.into()),
+        file: None,
+        overrides: sets.iter().map(|s| s.to_string()).collect(),
+    }
+    .load()
+    .expect("config");
+    let mut trial = RecordedTrial::new(&config, 0);
+    trial.advance_to(epochs);
+    trial.snapshot()
+}
+
+fn height_150() -> Snapshot {
+    snapshot("fig7-height", &[], 150)
+}
+
+/// Fig. 9's setting, learned quickly with the exact solver so the test stays fast.
+fn position_m10() -> Snapshot {
+    snapshot("fig8-position", &["joints=10", "solver=least-squares"], 300)
+}
+
+fn reference_path(name: &str) -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/snapshots")
+        .join(format!("{name}.png"))
+}
+
+/// Compares with the reference; Err with a description when they differ.
+fn check(name: &str, actual: &RgbaImage) -> Result<(), String> {
+    let path = reference_path(name);
+    if std::env::var_os("BABBLE_UPDATE_SNAPSHOTS").is_some() {
+        actual.save(&path).map_err(|e| e.to_string())?;
+        return Ok(());
+    }
+    let expected = image::open(&path)
+        .map_err(|e| format!("{}: {e}", path.display()))?
+        .to_rgba8();
+    let result = compare(&expected, actual)?;
+    if result.matches() {
+        return Ok(());
+    }
+    let (actual_path, diff_path) = failure_paths(&path);
+    actual.save(&actual_path).map_err(|e| e.to_string())?;
+    difference_image(&expected, actual)
+        .save(&diff_path)
+        .map_err(|e| e.to_string())?;
+    Err(format!(
+        "{name}: {} pixels ({:.4}%) differ, largest channel difference {}; see {}",
+        result.differing_pixels,
+        100.0 * result.differing_share,
+        result.largest_channel_difference,
+        diff_path.display()
+    ))
+}
+
+fn assert_matches(name: &str, actual: &RgbaImage) {
+    if let Err(e) = check(name, actual) {
+        panic!("{e}");
+    }
+}
+
+/// The comparison must notice what `without` leaves out.
+fn assert_caught(name: &str, actual: &RgbaImage) {
+    if std::env::var_os("BABBLE_UPDATE_SNAPSHOTS").is_some() {
+        return;
+    }
+    let expected = image::open(reference_path(name))
+        .expect("reference")
+        .to_rgba8();
+    let result = compare(&expected, actual).expect("same size");
+    assert!(
+        !result.matches(),
+        "{name}: a frame with something missing passed ({result:?})"
+    );
+}
+
+const VIEW: (u32, u32) = (640, 480);
+const FRAME: (u32, u32) = (1280, 720);
+
+#[test]
+fn height_workspace() {
+    let snap = height_150();
+    assert_matches(
+        "height-workspace",
+        &render(&snap, &FrameOptions::default(), View::Workspace, VIEW),
+    );
+    let no_arm = FrameOptions {
+        show_arm: false,
+        ..Default::default()
+    };
+    assert_caught(
+        "height-workspace",
+        &render(&snap, &no_arm, View::Workspace, VIEW),
+    );
+}
+
+#[test]
+fn height_joint_space() {
+    let snap = height_150();
+    assert_matches(
+        "height-joint-space",
+        &render(&snap, &FrameOptions::default(), View::JointSpace, VIEW),
+    );
+    let no_field = FrameOptions {
+        show_field: false,
+        ..Default::default()
+    };
+    assert_caught(
+        "height-joint-space",
+        &render(&snap, &no_field, View::JointSpace, VIEW),
+    );
+}
+
+#[test]
+fn height_learning_curve() {
+    let snap = height_150();
+    assert_matches(
+        "height-learning-curve",
+        &render(&snap, &FrameOptions::default(), View::LearningCurve, VIEW),
+    );
+    let later = snapshot("fig7-height", &[], 400);
+    assert_caught(
+        "height-learning-curve",
+        &render(&later, &FrameOptions::default(), View::LearningCurve, VIEW),
+    );
+}
+
+#[test]
+fn height_frame() {
+    let snap = height_150();
+    assert_matches(
+        "height-frame",
+        &render(&snap, &FrameOptions::default(), View::Frame, FRAME),
+    );
+    for missing in [
+        FrameOptions {
+            show_arm: false,
+            ..Default::default()
+        },
+        FrameOptions {
+            show_field: false,
+            ..Default::default()
+        },
+        FrameOptions {
+            show_reached: false,
+            ..Default::default()
+        },
+    ] {
+        assert_caught("height-frame", &render(&snap, &missing, View::Frame, FRAME));
+    }
+}
+
+#[test]
+fn position_workspace_m10() {
+    let snap = position_m10();
+    assert_matches(
+        "position-m10-workspace",
+        &render(&snap, &FrameOptions::default(), View::Workspace, VIEW),
+    );
+    let no_reached = FrameOptions {
+        show_reached: false,
+        ..Default::default()
+    };
+    assert_caught(
+        "position-m10-workspace",
+        &render(&snap, &no_reached, View::Workspace, VIEW),
+    );
+    let no_arm = FrameOptions {
+        show_arm: false,
+        ..Default::default()
+    };
+    assert_caught(
+        "position-m10-workspace",
+        &render(&snap, &no_arm, View::Workspace, VIEW),
+    );
+}
+
+#[test]
+fn position_frame_m10() {
+    let snap = position_m10();
+    assert_matches(
+        "position-m10-frame",
+        &render(&snap, &FrameOptions::default(), View::Frame, FRAME),
+    );
+    let no_reached = FrameOptions {
+        show_reached: false,
+        ..Default::default()
+    };
+    assert_caught(
+        "position-m10-frame",
+        &render(&snap, &no_reached, View::Frame, FRAME),
+    );
+}
