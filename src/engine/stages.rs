@@ -5,7 +5,7 @@
 //!   home posture and the error barely moves);
 //! - **expansion** lasts from there while the error still halves, or faster, every time the
 //!   epoch count doubles (the rapid decrease on a log-epoch axis);
-//! - **tuning** starts at the first epoch t of expansion whose error e(t) is at most ½·e₀ and
+//! - **tuning** starts at the first epoch t of expansion whose error e(t) is at most ¼·e₀ and
 //!   from which, one doubling later (the first evaluation at or after 2t), the error is still
 //!   above ½·e(t).
 //!
