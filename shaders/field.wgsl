@@ -13,6 +13,19 @@ struct Field {
 
 @group(0) @binding(0) var<uniform> field: Field;
 
+// 1 when the target stores linear values that the hardware encodes to sRGB (an *Srgb
+// surface); our colours are sRGB, so they are decoded first. 0 for a plain Unorm target.
+override SRGB_TARGET: f32 = 0.0;
+
+fn to_target(c: vec3<f32>) -> vec3<f32> {
+    if SRGB_TARGET == 0.0 {
+        return c;
+    }
+    let low = c / 12.92;
+    let high = pow((c + 0.055) / 1.055, vec3<f32>(2.4));
+    return select(high, low, c <= vec3<f32>(0.04045));
+}
+
 struct VertexOut {
     @builtin(position) position: vec4<f32>,
     @location(0) uv: vec2<f32>,
@@ -53,5 +66,5 @@ fn fs_main(in: VertexOut) -> @location(0) vec4<f32> {
     // A width of zero turns the contours off.
     let line = select(0.0, 1.0 - smoothstep(0.5 * field.arm.w - 0.5, 0.5 * field.arm.w + 0.5, to_line), field.arm.w > 0.0);
     colour = mix(colour, vec3<f32>(1.0, 1.0, 1.0), 0.65 * line);
-    return vec4<f32>(clamp(colour, vec3<f32>(0.0), vec3<f32>(1.0)), 1.0);
+    return vec4<f32>(to_target(clamp(colour, vec3<f32>(0.0), vec3<f32>(1.0))), 1.0);
 }

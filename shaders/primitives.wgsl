@@ -12,6 +12,19 @@ struct Screen {
 
 @group(0) @binding(0) var<uniform> screen: Screen;
 
+// 1 when the target stores linear values that the hardware encodes to sRGB (an *Srgb
+// surface); our colours are sRGB, so they are decoded first. 0 for a plain Unorm target.
+override SRGB_TARGET: f32 = 0.0;
+
+fn to_target(c: vec3<f32>) -> vec3<f32> {
+    if SRGB_TARGET == 0.0 {
+        return c;
+    }
+    let low = c / 12.92;
+    let high = pow((c + 0.055) / 1.055, vec3<f32>(2.4));
+    return select(high, low, c <= vec3<f32>(0.04045));
+}
+
 struct Instance {
     @location(0) a: vec2<f32>,
     @location(1) b: vec2<f32>,
@@ -48,7 +61,8 @@ fn vs_main(@builtin(vertex_index) index: u32, inst: Instance) -> VertexOut {
     out.a = inst.a;
     out.b = inst.b;
     out.size = inst.size;
-    out.colour = inst.colour;
+    // Colour is constant per instance: convert it here, once per vertex, not per pixel.
+    out.colour = vec4<f32>(to_target(inst.colour.rgb), inst.colour.a);
     return out;
 }
 

@@ -1,5 +1,5 @@
 //! The `babble` binary: parses the command line and maps errors to exit statuses
-//! (2: bad input, 3: no GPU or software adapter, 1: anything else).
+//! (2: bad input, 3: no GPU or software adapter, or no display, 1: anything else).
 
 mod cli;
 
@@ -7,13 +7,18 @@ use std::process::ExitCode;
 
 use clap::Parser;
 
+use babble::app::AppError;
 use babble::experiment::ConfigError;
 use babble::render::GpuError;
 use cli::{Cli, Command, UsageError};
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
-    let result = match cli.command {
+    let result = match cli
+        .command
+        .unwrap_or_else(|| Command::Gui(Default::default()))
+    {
+        Command::Gui(args) => cli::gui::main(args),
         Command::Presets => {
             cli::presets::main();
             Ok(())
@@ -28,7 +33,9 @@ fn main() -> ExitCode {
             eprintln!("error: {}", one_line(&e));
             if e.is::<ConfigError>() || e.is::<UsageError>() {
                 ExitCode::from(2)
-            } else if e.is::<GpuError>() {
+            } else if e.is::<GpuError>()
+                || matches!(e.downcast_ref::<AppError>(), Some(AppError::NoDisplay(_)))
+            {
                 ExitCode::from(3)
             } else {
                 ExitCode::FAILURE

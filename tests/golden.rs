@@ -41,6 +41,7 @@ fn snapshot(preset: &str, sets: &[&str], epochs: u64) -> Snapshot {
     .expect("config");
     let mut trial = RecordedTrial::new(&config, 0);
     trial.advance_to(epochs);
+    trial.record_now();
     trial.snapshot()
 }
 

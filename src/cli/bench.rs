@@ -88,6 +88,7 @@ fn measure_frames(budget: Duration) -> anyhow::Result<FrameBench> {
     .load()?;
     let mut trial = RecordedTrial::new(&config, 0);
     trial.advance_to(150);
+    trial.record_now();
     let snap = trial.snapshot();
     let (width, height) = (1280, 720);
     let mut renderer = FrameRenderer::new(Gpu::headless(AdapterChoice::Auto)?, width, height);

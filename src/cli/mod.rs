@@ -1,6 +1,7 @@
 //! The `babble` command line. Each subcommand lives in its own file.
 
 pub mod bench;
+pub mod gui;
 pub mod presets;
 pub mod render;
 pub mod run;
@@ -18,12 +19,15 @@ use babble::experiment::ConfigSource;
     about = "Goal babbling: learn inverse kinematics by trying to reach"
 )]
 pub struct Cli {
+    /// Without a subcommand, babble opens the visualizer on its default demo.
     #[command(subcommand)]
-    pub command: Command,
+    pub command: Option<Command>,
 }
 
 #[derive(Subcommand)]
 pub enum Command {
+    /// Open the interactive visualizer (the default).
+    Gui(gui::GuiArgs),
     /// List the built-in presets.
     Presets,
     /// Run trials of a config in parallel and write config.toml, curves.csv, summary.json.

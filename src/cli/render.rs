@@ -90,6 +90,7 @@ pub fn main(args: RenderArgs) -> anyhow::Result<()> {
     let mut epoch = 0;
     loop {
         trial.advance_to(epoch);
+        trial.record_now();
         let image = renderer.render(&trial.snapshot(), &options, View::Frame)?;
         let last = epoch >= config.epochs;
         if last {

@@ -158,6 +158,22 @@ impl Learner {
     pub fn samples_per_epoch(&self) -> usize {
         self.stats.samples()
     }
+
+    /// Changes parameters that leave the model's shape alone (R, V, η, noise, strategy, solver,
+    /// home posture, targets of the same task) from the next epoch on. Returns false, changing
+    /// nothing, when `params` needs a new model (another task, degree or number of joints).
+    pub fn retune(&mut self, params: LearnerParams) -> bool {
+        let same_shape = params.task == self.params.task
+            && params.degree == self.params.degree
+            && params.arm.joints() == self.params.arm.joints()
+            && params.home_rad.len() == self.params.arm.joints();
+        if same_shape {
+            self.bounds = params.targets.bounds();
+            self.evaluation_points = params.targets.evaluation_points();
+            self.params = params;
+        }
+        same_shape
+    }
 }
 
 /// The 2-DOF height task of Fig. 5 with the paper's parameters, for tests.
@@ -215,6 +231,32 @@ mod tests {
         let end = learner.error().mean_m;
         assert!(start > 0.3, "starts near the home posture: {start}");
         assert!(end < 0.05, "after 2000 epochs: {end}");
+    }
+
+    #[test]
+    fn retune_applies_live_values_and_refuses_new_shapes() {
+        let mut learner = Learner::new(height_params(), 1, 0);
+        learner.run(3);
+        let model = learner.model().clone();
+        let wider = LearnerParams {
+            range_rad: 0.5,
+            variations: 7,
+            ..height_params()
+        };
+        assert!(learner.retune(wider));
+        assert_eq!(learner.model(), &model, "the model is kept");
+        learner.step();
+        assert_eq!(
+            learner.samples_per_epoch(),
+            7 * 26,
+            "V applies at the next epoch"
+        );
+        let deeper = LearnerParams {
+            degree: 4,
+            ..height_params()
+        };
+        assert!(!learner.retune(deeper));
+        assert_eq!(learner.params().degree, 3);
     }
 
     #[test]

@@ -251,8 +251,8 @@ impl Config {
         Ok(())
     }
 
-    /// Fills in the defaults that depend on other keys (the home posture).
-    fn resolve(&mut self) {
+    /// Fills in the defaults that depend on other keys (the home posture, when unset).
+    pub fn resolve(&mut self) {
         if self.home_rad.is_none() {
             let centre = [
                 0.5 * (self.targets_x.0 + self.targets_x.1),

@@ -25,15 +25,33 @@ impl RecordedTrial {
         &self.learner
     }
 
+    /// Applies live parameters (see `Learner::retune`); false if they need a restart.
+    pub fn retune(&mut self, config: &Config) -> bool {
+        self.learner.retune(config.learner_params())
+    }
+
+    /// The error history so far, (epoch, error), oldest first.
+    pub fn history(&self) -> &[(u64, PerformanceError)] {
+        &self.history
+    }
+
     /// Steps to `epoch` (no further if it diverges), recording the error on the way.
     pub fn advance_to(&mut self, epoch: u64) {
         while self.learner.epoch() < epoch && self.learner.diverged_at().is_none() {
             let now = self.learner.epoch();
-            let spacing = 10u64.pow(now.max(1).ilog10().saturating_sub(1));
+            let spacing = spacing_after(now);
             let next = ((now / spacing + 1) * spacing).min(epoch);
             self.learner.run(next - now);
-            self.record();
+            // Only on the schedule, so stepping one epoch at a time costs no extra evaluations.
+            if self.learner.epoch().is_multiple_of(spacing) {
+                self.record();
+            }
         }
+    }
+
+    /// Records the error now, on the schedule or not (e.g. at a frame's epoch).
+    pub fn record_now(&mut self) {
+        self.record();
     }
 
     fn record(&mut self) {
@@ -46,6 +64,11 @@ impl RecordedTrial {
     pub fn snapshot(&self) -> Snapshot {
         Snapshot::capture(&self.learner, &self.history)
     }
+}
+
+/// Evaluation spacing after epoch `now`: 1 below 100, 10 below 1000, and so on.
+fn spacing_after(now: u64) -> u64 {
+    10u64.pow(now.max(1).ilog10().saturating_sub(1))
 }
 
 #[cfg(test)]

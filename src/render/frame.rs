@@ -94,20 +94,36 @@ pub fn paint(
     };
     match view {
         View::Frame => {
-            let (top, body) = screen.split_top_bottom_at_y(screen.top() + HEADER_HEIGHT);
-            header::paint(&fg, top, snap);
-            let gap = 6.0;
-            let (left, right) = body.split_left_right_at_x(body.center().x);
-            let left = left.shrink(gap * 0.5);
-            let right = right.shrink(gap * 0.5);
-            let (upper, lower) = right.split_top_bottom_at_fraction(0.6);
-            draw(left, View::Workspace);
-            draw(upper.shrink2(egui::vec2(0.0, gap * 0.5)), View::JointSpace);
-            draw(
-                lower.shrink2(egui::vec2(0.0, gap * 0.5)),
-                View::LearningCurve,
-            );
+            let l = layout(screen);
+            header::paint(&fg, l.header, snap);
+            draw(l.workspace, View::Workspace);
+            draw(l.joint_space, View::JointSpace);
+            draw(l.learning_curve, View::LearningCurve);
         }
         single => draw(screen, single),
+    }
+}
+
+/// Where each view of a full frame goes.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Layout {
+    pub header: Rect,
+    pub workspace: Rect,
+    pub joint_space: Rect,
+    pub learning_curve: Rect,
+}
+
+/// The header over the workspace (left half) and the joint space (60%) above the learning
+/// curve (right half).
+pub fn layout(screen: Rect) -> Layout {
+    let (header, body) = screen.split_top_bottom_at_y(screen.top() + HEADER_HEIGHT);
+    let gap = 6.0;
+    let (left, right) = body.split_left_right_at_x(body.center().x);
+    let (upper, lower) = right.shrink(gap * 0.5).split_top_bottom_at_fraction(0.6);
+    Layout {
+        header,
+        workspace: left.shrink(gap * 0.5),
+        joint_space: upper.shrink2(egui::vec2(0.0, gap * 0.5)),
+        learning_curve: lower.shrink2(egui::vec2(0.0, gap * 0.5)),
     }
 }

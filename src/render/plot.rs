@@ -46,6 +46,16 @@ impl Plot {
         )
     }
 
+    /// The data coordinates under a screen point (linear axes).
+    pub fn from_screen(&self, p: Pos2) -> [f64; 2] {
+        let fx = ((p.x - self.rect.left()) / self.rect.width()) as f64;
+        let fy = ((self.rect.bottom() - p.y) / self.rect.height()) as f64;
+        [
+            self.x.0 + fx * (self.x.1 - self.x.0),
+            self.y.0 + fy * (self.y.1 - self.y.0),
+        ]
+    }
+
     /// Frame, ticks with labels, and axis titles.
     pub fn axes(&self, painter: &Painter, x_title: &str, y_title: &str) {
         let stroke = Stroke::new(1.0, style::AXIS);
@@ -166,5 +176,7 @@ mod tests {
         let a = p.to_screen(0.0, 0.0);
         let b = p.to_screen(1.0, 1.0);
         assert!(((b.x - a.x) - (a.y - b.y)).abs() < 1e-3);
+        let back = p.from_screen(p.to_screen(0.25, 0.75));
+        assert!((back[0] - 0.25).abs() < 1e-4 && (back[1] - 0.75).abs() < 1e-4);
     }
 }

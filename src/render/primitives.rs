@@ -11,6 +11,8 @@ use std::sync::Mutex;
 
 use bytemuck::{Pod, Zeroable};
 
+use super::target::srgb_constant;
+
 /// One primitive, in egui points. Colours are sRGB with straight alpha, 0..1.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq, Pod, Zeroable)]
@@ -131,7 +133,7 @@ impl PrimitiveResources {
             vertex: wgpu::VertexState {
                 module: &module,
                 entry_point: Some("vs_main"),
-                compilation_options: Default::default(),
+                compilation_options: wgpu::PipelineCompilationOptions { constants: &srgb_constant(format), ..Default::default() },
                 buffers: &[Some(wgpu::VertexBufferLayout {
                     array_stride: std::mem::size_of::<Primitive>() as u64,
                     step_mode: wgpu::VertexStepMode::Instance,
@@ -147,7 +149,7 @@ impl PrimitiveResources {
             fragment: Some(wgpu::FragmentState {
                 module: &module,
                 entry_point: Some("fs_main"),
-                compilation_options: Default::default(),
+                compilation_options: wgpu::PipelineCompilationOptions { constants: &srgb_constant(format), ..Default::default() },
                 targets: &[Some(wgpu::ColorTargetState {
                     format,
                     blend: Some(wgpu::BlendState::ALPHA_BLENDING),

@@ -6,6 +6,11 @@ use image::RgbaImage;
 /// back is what a PNG stores.
 pub const TARGET_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
 
+/// The `SRGB_TARGET` pipeline constant of our shaders for a target `format`.
+pub fn srgb_constant(format: wgpu::TextureFormat) -> [(&'static str, f64); 1] {
+    [("SRGB_TARGET", if format.is_srgb() { 1.0 } else { 0.0 })]
+}
+
 #[derive(Debug, thiserror::Error)]
 pub enum ReadbackError {
     #[error("the GPU did not finish the frame: {0}")]

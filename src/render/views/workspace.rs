@@ -30,18 +30,7 @@ pub fn paint(
     let arm = &snap.params.arm;
     let reach = 1.1 * arm.length_m();
     let is_height = matches!(snap.params.targets, TargetSet::Height { .. });
-    // The height task keeps a strip on the right for the target range and reached heights.
-    let x_max = if is_height {
-        reach + 0.35 * arm.length_m()
-    } else {
-        reach
-    };
-    let plot = Plot::equal_aspect(
-        rect.shrink2(egui::vec2(34.0, 40.0))
-            .translate(egui::vec2(8.0, 6.0)),
-        (-reach, x_max),
-        (-reach, reach),
-    );
+    let plot = plot_for(rect, snap);
     back.rect(plot.rect, style::PLOT);
     plot.axes(fg, "x (m)", "y (m)");
     let to = |p: [f64; 2]| plot.to_screen(p[0], p[1]);
@@ -149,6 +138,24 @@ pub fn paint(
         };
         prims.ring(to(goal), 7.0, 2.0, style::CURVE);
     }
+}
+
+/// The workspace's data area inside `rect`: the arm's reach, one metre as long in x as in y;
+/// the height task keeps a strip on the right for the target range and reached heights.
+pub fn plot_for(rect: Rect, snap: &Snapshot) -> Plot {
+    let length = snap.params.arm.length_m();
+    let reach = 1.1 * length;
+    let x_max = if matches!(snap.params.targets, TargetSet::Height { .. }) {
+        reach + 0.35 * length
+    } else {
+        reach
+    };
+    Plot::equal_aspect(
+        rect.shrink2(egui::vec2(34.0, 40.0))
+            .translate(egui::vec2(8.0, 6.0)),
+        (-reach, x_max),
+        (-reach, reach),
+    )
 }
 
 fn arm_links(

@@ -1,0 +1,435 @@
+//! The window: controls on the left, the frame (the same views as headless frames) in the
+//! middle, drawn from the newest snapshot every frame without waiting for the learner.
+
+use std::path::PathBuf;
+use std::sync::{Arc, Mutex};
+
+use crate::engine::{Snapshot, Task};
+use crate::experiment::output::write_atomic;
+use crate::experiment::{Config, preset};
+use crate::render::encoder::encode_png;
+use crate::render::views::workspace;
+use crate::render::{FrameOptions, View, frame};
+
+use super::controls;
+use super::learner_thread::{Command, LearnerThread, Published, Speed};
+
+/// What `--screenshot` / `--exit-after-epochs` ask for.
+#[derive(Clone, Debug, Default)]
+pub struct AutoExit {
+    pub screenshot: Option<PathBuf>,
+    pub after_epochs: Option<u64>,
+}
+
+pub struct BabbleApp {
+    learner: LearnerThread,
+    draft: Config,
+    applied: Config,
+    speed_log10: f64,
+    flat_out: bool,
+    options: FrameOptions,
+    probe: Option<[f64; 2]>,
+    frame: u64,
+    auto: AutoExit,
+    /// Frames presented since the learner reached `auto.after_epochs`.
+    frames_at_goal: u32,
+    screenshot_requested: bool,
+    /// Where the next screenshot goes, and whether to quit after saving it.
+    pending_screenshot: Option<(PathBuf, bool)>,
+    /// Filled by egui's screenshot callback after the frame is presented.
+    screenshot_slot: Arc<Mutex<Option<Arc<egui::ColorImage>>>>,
+    message: Option<String>,
+    /// Start and frame count of the current `BABBLE_STATS` window.
+    rate_window: (std::time::Instant, u64),
+}
+
+impl BabbleApp {
+    pub fn new(config: Config, auto: AutoExit, repaint: impl Fn() + Send + 'static) -> Self {
+        let learner = LearnerThread::spawn(config.clone(), true, Speed::Max, repaint);
+        if let Some(n) = auto.after_epochs {
+            learner.send(Command::PauseAt(n));
+        }
+        Self {
+            learner,
+            draft: config.clone(),
+            applied: config,
+            speed_log10: 6.0,
+            flat_out: true,
+            options: FrameOptions::default(),
+            probe: None,
+            frame: 0,
+            auto,
+            frames_at_goal: 0,
+            screenshot_requested: false,
+            pending_screenshot: None,
+            screenshot_slot: Arc::new(Mutex::new(None)),
+            message: None,
+            rate_window: (std::time::Instant::now(), 0),
+        }
+    }
+
+    /// The learner, for tests that check what it received.
+    pub fn latest(&self) -> Published {
+        self.learner.latest()
+    }
+
+    pub fn send(&self, command: Command) {
+        self.learner.send(command);
+    }
+
+    /// The whole window's contents.
+    pub fn ui(&mut self, ui: &mut egui::Ui) {
+        let published = self.learner.latest();
+        self.report_rates(&published);
+        self.handle_screenshots(ui.ctx());
+        egui::Panel::left("controls")
+            .resizable(true)
+            .default_size(300.0)
+            .show(ui, |ui| {
+                egui::ScrollArea::vertical().show(ui, |ui| self.controls(ui, &published));
+            });
+        // No panel fills: large areas drawn by egui's textured shader are what software
+        // rasterizers spend most on. The frame paints its own background; the side panel
+        // shows the window's clear colour (`clear_color`).
+        egui::CentralPanel::default()
+            .frame(egui::Frame::NONE)
+            .show(ui, |ui| self.frame_view(ui, &published.snapshot));
+        self.auto_exit(ui.ctx(), &published.snapshot);
+    }
+
+    /// With `BABBLE_STATS` set, prints frames/s, epochs/s and resident memory to stderr every
+    /// 10 s: how the window's speed is measured.
+    fn report_rates(&mut self, published: &Published) {
+        if std::env::var_os("BABBLE_STATS").is_none() {
+            return;
+        }
+        let (since, frames) = self.rate_window;
+        let elapsed = since.elapsed().as_secs_f64();
+        if elapsed >= 10.0 {
+            let rss_kib = std::fs::read_to_string("/proc/self/status")
+                .ok()
+                .and_then(|s| {
+                    s.lines()
+                        .find_map(|l| l.strip_prefix("VmRSS:").map(|v| v.trim().to_string()))
+                })
+                .unwrap_or_default();
+            eprintln!(
+                "stats: {:.1} frames/s, {:.0} epochs/s, epoch {}, rss {rss_kib}",
+                (self.frame - frames) as f64 / elapsed,
+                published.epochs_per_sec,
+                published.snapshot.epoch
+            );
+            self.rate_window = (std::time::Instant::now(), self.frame);
+        }
+    }
+
+    fn controls(&mut self, ui: &mut egui::Ui, published: &Published) {
+        ui.heading("babble");
+        ui.horizontal(|ui| {
+            if published.running {
+                if ui.button("Pause").clicked() {
+                    self.send(Command::Pause);
+                }
+            } else if ui.button("Run").clicked() {
+                self.send(Command::Run);
+            }
+            if ui.button("Step").clicked() {
+                self.send(Command::Step);
+            }
+            if ui.button("Reset").clicked() {
+                self.send(Command::Reset);
+            }
+        });
+        let snap = &published.snapshot;
+        ui.label(format!(
+            "epoch {} · {:.0} epochs/s",
+            snap.epoch, published.epochs_per_sec
+        ));
+        let stage = crate::engine::stages::StageBounds::detect(&snap.history).stage_at(snap.epoch);
+        ui.label(format!(
+            "error {:.2} cm · stage: {}",
+            100.0 * snap.error.mean_m,
+            stage.name()
+        ));
+        if let Some(epoch) = snap.diverged_at {
+            ui.colored_label(
+                egui::Color32::RED,
+                format!("Diverged at epoch {epoch}: the model is no longer finite."),
+            );
+            if ui.button("Reset the learner").clicked() {
+                self.send(Command::Reset);
+            }
+        }
+        if let Some(panic) = &published.panic {
+            ui.colored_label(egui::Color32::RED, format!("The learner stopped: {panic}"));
+            if ui.button("Reset the learner").clicked() {
+                self.send(Command::Reset);
+            }
+        }
+
+        ui.separator();
+        let before = self.flat_out;
+        ui.checkbox(&mut self.flat_out, "as fast as possible");
+        let speed_changed = ui
+            .add_enabled(
+                !self.flat_out,
+                egui::Slider::new(&mut self.speed_log10, 0.0..=4.0).text("log₁₀ epochs/s"),
+            )
+            .changed();
+        if speed_changed || before != self.flat_out {
+            let speed = if self.flat_out {
+                Speed::Max
+            } else {
+                Speed::EpochsPerSec(10f64.powf(self.speed_log10))
+            };
+            self.send(Command::Speed(speed));
+        }
+        egui::ComboBox::from_label("preset")
+            .selected_text("load…")
+            .show_ui(ui, |ui| {
+                for p in preset::all() {
+                    if ui
+                        .selectable_label(false, p.name)
+                        .on_hover_text(p.description())
+                        .clicked()
+                    {
+                        let source = crate::experiment::ConfigSource {
+                            preset: Some(p.name.into()),
+                            ..Default::default()
+                        };
+                        match source.load() {
+                            Ok(c) => {
+                                self.draft = c.clone();
+                                self.applied = c.clone();
+                                self.send(Command::Apply(Box::new(c)));
+                            }
+                            Err(e) => self.message = Some(e.to_string()),
+                        }
+                    }
+                }
+            });
+
+        ui.separator();
+        controls::show(ui, &mut self.draft);
+        if self.draft != self.applied {
+            if controls::needs_restart(&self.applied, &self.draft) {
+                ui.colored_label(
+                    egui::Color32::from_rgb(180, 90, 0),
+                    "These changes restart the learner.",
+                );
+                ui.horizontal(|ui| {
+                    if ui.button("Restart with them").clicked() {
+                        self.apply_draft();
+                    }
+                    if ui.button("Discard").clicked() {
+                        self.draft = self.applied.clone();
+                    }
+                });
+            } else {
+                self.apply_draft();
+            }
+        }
+
+        ui.separator();
+        ui.heading("Export");
+        ui.horizontal(|ui| {
+            if ui.button("Screenshot (PNG)").clicked() {
+                let path = PathBuf::from(format!("babble-screenshot-{}.png", snap.epoch));
+                self.request_screenshot(ui.ctx(), path, false);
+            }
+            if ui.button("Curve (CSV)").clicked() {
+                self.message = Some(export_curve(snap));
+            }
+        });
+        if let Some(m) = &self.message {
+            ui.label(m);
+        }
+    }
+
+    fn apply_draft(&mut self) {
+        match self.draft.validate() {
+            Ok(()) => {
+                self.applied = self.draft.clone();
+                self.send(Command::Apply(Box::new(self.draft.clone())));
+            }
+            Err(e) => self.message = Some(e.to_string()),
+        }
+    }
+
+    fn frame_view(&mut self, ui: &mut egui::Ui, snap: &Arc<Snapshot>) {
+        let rect = ui.max_rect();
+        if rect.width() < 64.0 || rect.height() < 64.0 {
+            return; // minimised or squeezed: nothing worth drawing
+        }
+        self.frame += 1;
+        let response = ui.allocate_rect(rect, egui::Sense::click_and_drag());
+        frame::paint(ui.ctx(), rect, snap, &self.options, View::Frame, self.frame);
+        let layout = frame::layout(rect);
+        let plot = workspace::plot_for(layout.workspace, snap);
+        if let Some(pointer) = response
+            .interact_pointer_pos()
+            .filter(|p| plot.rect.contains(*p))
+        {
+            let [x, y] = plot.from_screen(pointer);
+            if response.dragged() {
+                self.nudge_home(snap, [x, y]);
+            } else if response.clicked() {
+                self.probe = Some([x, y]);
+            }
+        }
+        if let Some(p) = self.probe {
+            let target: Vec<f64> = if snap.params.task == Task::Height {
+                vec![p[1]]
+            } else {
+                p.to_vec()
+            };
+            let q = snap.posture(&target);
+            let reached = snap.params.arm.effector(&q);
+            let error_m = if target.len() == 1 {
+                (reached[1] - p[1]).abs()
+            } else {
+                (reached[0] - p[0]).hypot(reached[1] - p[1])
+            };
+            let painter = ui.painter_at(plot.rect);
+            let at = plot.to_screen(p[0], p[1]);
+            painter.circle_stroke(
+                at,
+                6.0,
+                egui::Stroke::new(2.0, egui::Color32::from_rgb(204, 121, 167)),
+            );
+            painter.text(
+                at + egui::vec2(10.0, -10.0),
+                egui::Align2::LEFT_BOTTOM,
+                format!(
+                    "x* = {} → error {:.1} cm",
+                    fmt_target(&target),
+                    100.0 * error_m
+                ),
+                egui::FontId::proportional(13.0),
+                egui::Color32::BLACK,
+            );
+            self.options.target = Some(target);
+        }
+    }
+
+    /// Damped least squares on the true kinematics: move the home posture's effector towards
+    /// the pointer. Only a way to pose the arm; the learner never sees f.
+    fn nudge_home(&mut self, snap: &Snapshot, goal: [f64; 2]) {
+        let Some(home) = self.draft.home_rad.clone() else {
+            return;
+        };
+        let arm = self.draft.arm();
+        let mut q = home;
+        for _ in 0..5 {
+            let tip = arm.effector(&q);
+            let (ex, ey) = (goal[0] - tip[0], goal[1] - tip[1]);
+            let m = q.len();
+            let jac = arm.jacobian(&q);
+            let (jx, jy) = (&jac[..m], &jac[m..]);
+            // Δq = Jᵀ (J Jᵀ + λ² I)⁻¹ e, with J 2 × m.
+            let lambda2 = 0.05f64.powi(2);
+            let a = jx.iter().map(|v| v * v).sum::<f64>() + lambda2;
+            let b = jx.iter().zip(jy).map(|(u, v)| u * v).sum::<f64>();
+            let d = jy.iter().map(|v| v * v).sum::<f64>() + lambda2;
+            let det = a * d - b * b;
+            if det.abs() < 1e-12 {
+                break;
+            }
+            let (ux, uy) = ((d * ex - b * ey) / det, (a * ey - b * ex) / det);
+            for i in 0..m {
+                q[i] = (q[i] + 0.5 * (jx[i] * ux + jy[i] * uy))
+                    .clamp(-std::f64::consts::PI, std::f64::consts::PI);
+            }
+        }
+        let _ = snap;
+        self.draft.home_rad = Some(q);
+    }
+
+    fn request_screenshot(&mut self, ctx: &egui::Context, path: PathBuf, quit: bool) {
+        self.pending_screenshot = Some((path, quit));
+        let slot = Arc::clone(&self.screenshot_slot);
+        let wake = ctx.clone();
+        ctx.request_screenshot(move |image| {
+            if let Ok(mut s) = slot.lock() {
+                *s = Some(image);
+            }
+            wake.request_repaint();
+        });
+    }
+
+    fn handle_screenshots(&mut self, ctx: &egui::Context) {
+        let Some(image) = self.screenshot_slot.lock().ok().and_then(|mut s| s.take()) else {
+            return;
+        };
+        let Some((path, quit)) = self.pending_screenshot.take() else {
+            return;
+        };
+        let [w, h] = image.size;
+        let rgba: Vec<u8> = image.pixels.iter().flat_map(|c| c.to_array()).collect();
+        let saved = image::RgbaImage::from_raw(w as u32, h as u32, rgba)
+            .ok_or_else(|| "bad screenshot size".to_string())
+            .and_then(|img| encode_png(&img).map_err(|e| e.to_string()))
+            .and_then(|bytes| write_atomic(&path, &bytes).map_err(|e| e.to_string()));
+        self.message = Some(match &saved {
+            Ok(()) => format!("saved {}", path.display()),
+            Err(e) => format!("could not save {}: {e}", path.display()),
+        });
+        if quit {
+            if let Err(e) = saved {
+                eprintln!("error: {e}");
+                std::process::exit(1);
+            }
+            ctx.send_viewport_cmd(egui::ViewportCommand::Close);
+        }
+    }
+
+    /// `--screenshot` with `--exit-after-epochs`: once a frame showing epoch ≥ N has been
+    /// presented, take a screenshot of the next one, save it and quit.
+    fn auto_exit(&mut self, ctx: &egui::Context, snap: &Snapshot) {
+        let (Some(path), Some(n)) = (self.auto.screenshot.clone(), self.auto.after_epochs) else {
+            return;
+        };
+        if self.screenshot_requested {
+            ctx.request_repaint();
+            return;
+        }
+        if snap.epoch >= n {
+            self.frames_at_goal += 1;
+            if self.frames_at_goal >= 2 {
+                self.screenshot_requested = true;
+                self.request_screenshot(ctx, path, true);
+            }
+        }
+        ctx.request_repaint();
+    }
+}
+
+fn fmt_target(t: &[f64]) -> String {
+    t.iter()
+        .map(|v| format!("{v:.2}"))
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+/// Writes the current run's curve to `babble-curve-EPOCH.csv`; returns what happened.
+fn export_curve(snap: &Snapshot) -> String {
+    let mut csv = String::from("epoch,error_mean_m,error_rms_m\n");
+    for (epoch, e) in &snap.history {
+        csv.push_str(&format!("{epoch},{},{}\n", e.mean_m, e.rms_m));
+    }
+    let path = PathBuf::from(format!("babble-curve-{}.csv", snap.epoch));
+    match write_atomic(&path, csv.as_bytes()) {
+        Ok(()) => format!("saved {}", path.display()),
+        Err(e) => format!("could not save {}: {e}", path.display()),
+    }
+}
+
+impl eframe::App for BabbleApp {
+    fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
+        BabbleApp::ui(self, ui);
+    }
+
+    fn clear_color(&self, visuals: &egui::Visuals) -> [f32; 4] {
+        visuals.panel_fill.to_normalized_gamma_f32()
+    }
+}

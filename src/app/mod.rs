@@ -1,0 +1,65 @@
+//! The interactive visualizer: eframe drives winit, egui and egui-wgpu on the main (render)
+//! thread; a learner thread steps goal babbling and hands snapshots over (`learner_thread`).
+
+pub mod babble_app;
+pub mod controls;
+pub mod learner_thread;
+
+use crate::experiment::Config;
+use crate::render::headless::install_resources;
+
+pub use babble_app::{AutoExit, BabbleApp};
+
+#[derive(Debug, thiserror::Error)]
+pub enum AppError {
+    #[error(
+        "no display to open a window on ({0}); for frames without a display use `babble render`"
+    )]
+    NoDisplay(String),
+    #[error("the window could not start: {0}")]
+    Window(String),
+}
+
+/// Opens the window and runs until it is closed.
+pub fn run(config: Config, auto: AutoExit) -> Result<(), AppError> {
+    if std::env::var_os("DISPLAY").is_none() && std::env::var_os("WAYLAND_DISPLAY").is_none() {
+        return Err(AppError::NoDisplay(
+            "neither DISPLAY nor WAYLAND_DISPLAY is set".into(),
+        ));
+    }
+    let options = eframe::NativeOptions {
+        viewport: egui::ViewportBuilder::default()
+            .with_inner_size([1280.0, 800.0])
+            .with_title("babble"),
+        renderer: eframe::Renderer::Wgpu,
+        ..Default::default()
+    };
+    eframe::run_native(
+        "babble",
+        options,
+        Box::new(move |cc| {
+            let render_state = cc
+                .wgpu_render_state
+                .as_ref()
+                .ok_or("the wgpu renderer did not start")?;
+            install_resources(
+                &mut render_state.renderer.write(),
+                &render_state.device,
+                render_state.target_format,
+            );
+            cc.egui_ctx.set_visuals(egui::Visuals::light());
+            let ctx = cc.egui_ctx.clone();
+            Ok(Box::new(BabbleApp::new(config, auto, move || {
+                ctx.request_repaint()
+            })))
+        }),
+    )
+    .map_err(|e| {
+        let text = e.to_string();
+        if text.to_lowercase().contains("display") {
+            AppError::NoDisplay(text)
+        } else {
+            AppError::Window(text)
+        }
+    })
+}

@@ -1,0 +1,73 @@
+//! The real binary in a real window under Xvfb: `babble gui --screenshot PATH
+//! --exit-after-epochs N` must exit 0 after saving a screenshot that shows the arm and the
+//! joint-space field. Needs `xvfb-run` (Debian: apt-get install xvfb).
+
+use std::process::{Command, Stdio};
+use std::time::{Duration, Instant};
+
+use image::RgbaImage;
+
+fn count(image: &RgbaImage, region: (u32, u32, u32, u32), rgb: [u8; 3], tolerance: u8) -> usize {
+    let (x0, y0, x1, y1) = region;
+    let mut n = 0;
+    for y in y0..y1.min(image.height()) {
+        for x in x0..x1.min(image.width()) {
+            let p = image.get_pixel(x, y).0;
+            if (0..3).all(|c| p[c].abs_diff(rgb[c]) <= tolerance) {
+                n += 1;
+            }
+        }
+    }
+    n
+}
+
+#[test]
+fn gui_screenshot_under_xvfb_shows_the_arm_and_the_field() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let shot = dir.path().join("window.png");
+    let mut child = Command::new("xvfb-run")
+        .args([
+            "-a",
+            "-s",
+            "-screen 0 1280x800x24",
+            env!("CARGO_BIN_EXE_babble"),
+            "gui",
+            "--screenshot",
+        ])
+        .arg(&shot)
+        .args(["--exit-after-epochs", "300"])
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("xvfb-run is needed for this test: apt-get install xvfb");
+    let start = Instant::now();
+    let status = loop {
+        if let Some(status) = child.try_wait().expect("wait") {
+            break status;
+        }
+        if start.elapsed() > Duration::from_secs(120) {
+            let _ = child.kill();
+            panic!("the window did not exit within 120 s");
+        }
+        std::thread::sleep(Duration::from_millis(100));
+    };
+    assert!(status.success(), "babble gui exited with {status}");
+    let image = image::open(&shot).expect("screenshot").to_rgba8();
+    assert_eq!(image.dimensions(), (1280, 800));
+    let mut colours: Vec<[u8; 4]> = image.pixels().map(|p| p.0).collect();
+    colours.sort_unstable();
+    colours.dedup();
+    assert!(colours.len() > 200, "not blank: {} colours", colours.len());
+    // The frame fills the window right of the 300-pixel control panel: the workspace on the
+    // left half of it, the joint space top right.
+    let workspace = (300, 40, 790, 800);
+    let joint_space = (790, 40, 1280, 490);
+    let arm = count(&image, workspace, [0, 114, 178], 12);
+    assert!(arm > 400, "the arm (Okabe–Ito blue) is drawn: {arm} pixels");
+    let field_low = count(&image, joint_space, [68, 1, 84], 30);
+    let field_high = count(&image, joint_space, [253, 231, 37], 40);
+    assert!(
+        field_low > 500 && field_high > 500,
+        "the field's purple and yellow: {field_low}, {field_high}"
+    );
+}
