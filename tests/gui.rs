@@ -74,3 +74,34 @@ fn pause_then_step_advances_exactly_one_epoch() {
         "exactly one"
     );
 }
+
+#[test]
+fn compare_mode_runs_a_second_learner_with_the_same_seed() {
+    let mut harness = Harness::new_ui_state(|ui, app: &mut BabbleApp| app.ui(ui), app());
+    harness.step();
+    assert!(harness.state().compared().is_none());
+    harness
+        .get_by_label("run a second learner beside this one (same seed)")
+        .click_accesskit();
+    harness.step();
+    let start = Instant::now();
+    let second = loop {
+        harness.step();
+        if let Some(p) = harness.state().compared().filter(|p| p.snapshot.epoch > 50) {
+            break p;
+        }
+        assert!(
+            start.elapsed() < Duration::from_secs(10),
+            "the second learner runs"
+        );
+        std::thread::sleep(Duration::from_millis(10));
+    };
+    let first = harness.state().latest();
+    assert_eq!(second.config.seed, first.config.seed);
+    assert_eq!(
+        second.config.strategy,
+        babble::engine::Strategy::Motor,
+        "default comparison: motor babbling"
+    );
+    assert_eq!(first.config.strategy, babble::engine::Strategy::Goal);
+}

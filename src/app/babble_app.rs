@@ -11,6 +11,7 @@ use crate::render::encoder::encode_png;
 use crate::render::views::workspace;
 use crate::render::{FrameOptions, View, frame};
 
+use super::compare::Variant;
 use super::controls;
 use super::learner_thread::{Command, LearnerThread, Published, Speed};
 
@@ -23,6 +24,10 @@ pub struct AutoExit {
 
 pub struct BabbleApp {
     learner: LearnerThread,
+    /// Compare mode: the second learner and what differs in it.
+    second: Option<(LearnerThread, Variant)>,
+    compare_variant: Variant,
+    repaint: Arc<dyn Fn() + Send + Sync>,
     draft: Config,
     applied: Config,
     speed_log10: f64,
@@ -44,13 +49,18 @@ pub struct BabbleApp {
 }
 
 impl BabbleApp {
-    pub fn new(config: Config, auto: AutoExit, repaint: impl Fn() + Send + 'static) -> Self {
-        let learner = LearnerThread::spawn(config.clone(), true, Speed::Max, repaint);
+    pub fn new(config: Config, auto: AutoExit, repaint: impl Fn() + Send + Sync + 'static) -> Self {
+        let repaint: Arc<dyn Fn() + Send + Sync> = Arc::new(repaint);
+        let first = Arc::clone(&repaint);
+        let learner = LearnerThread::spawn(config.clone(), true, Speed::Max, move || first());
         if let Some(n) = auto.after_epochs {
             learner.send(Command::PauseAt(n));
         }
         Self {
             learner,
+            second: None,
+            compare_variant: Variant::Motor,
+            repaint,
             draft: config.clone(),
             applied: config,
             speed_log10: 6.0,
@@ -73,8 +83,36 @@ impl BabbleApp {
         self.learner.latest()
     }
 
+    /// The compared learner's newest publication, in compare mode.
+    pub fn compared(&self) -> Option<Published> {
+        self.second.as_ref().map(|(s, _)| s.latest())
+    }
+
+    /// Sends `command` to the learner, and to the compared one (settings get its variant).
     pub fn send(&self, command: Command) {
+        if let Some((second, variant)) = &self.second {
+            let theirs = match &command {
+                Command::Apply(c) => Command::Apply(Box::new(variant.apply(c))),
+                other => other.clone(),
+            };
+            second.send(theirs);
+        }
         self.learner.send(command);
+    }
+
+    fn toggle_compare(&mut self, on: bool, running: bool) {
+        self.second = on.then(|| {
+            let repaint = self.repaint.clone();
+            let thread = LearnerThread::spawn(
+                self.compare_variant.apply(&self.applied),
+                running,
+                Speed::Max,
+                move || repaint(),
+            );
+            (thread, self.compare_variant)
+        });
+        // Both restart together so they stay in step.
+        self.send(Command::Reset);
     }
 
     /// The whole window's contents.
@@ -231,6 +269,22 @@ impl BabbleApp {
         }
 
         ui.separator();
+        ui.heading("Compare");
+        let mut on = self.second.is_some();
+        let before = (on, self.compare_variant);
+        ui.checkbox(&mut on, "run a second learner beside this one (same seed)");
+        egui::ComboBox::from_label("differs in")
+            .selected_text(self.compare_variant.label())
+            .show_ui(ui, |ui| {
+                for v in Variant::ALL {
+                    ui.selectable_value(&mut self.compare_variant, v, v.label());
+                }
+            });
+        if (on, self.compare_variant) != before {
+            self.toggle_compare(on, published.running);
+        }
+
+        ui.separator();
         ui.heading("Export");
         ui.horizontal(|ui| {
             if ui.button("Screenshot (PNG)").clicked() {
@@ -262,6 +316,22 @@ impl BabbleApp {
             return; // minimised or squeezed: nothing worth drawing
         }
         self.frame += 1;
+        let rect = match &self.second {
+            Some((second, _)) => {
+                // Two frames stacked: this learner on top, the compared one below.
+                let (top, bottom) = rect.split_top_bottom_at_fraction(0.5);
+                frame::paint(
+                    ui.ctx(),
+                    bottom,
+                    &second.latest().snapshot,
+                    &self.options,
+                    View::Frame,
+                    self.frame,
+                );
+                top
+            }
+            None => rect,
+        };
         let response = ui.allocate_rect(rect, egui::Sense::click_and_drag());
         frame::paint(ui.ctx(), rect, snap, &self.options, View::Frame, self.frame);
         let layout = frame::layout(rect);

@@ -2,6 +2,7 @@
 //! thread; a learner thread steps goal babbling and hands snapshots over (`learner_thread`).
 
 pub mod babble_app;
+pub mod compare;
 pub mod controls;
 pub mod learner_thread;
 

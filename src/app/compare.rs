@@ -1,0 +1,70 @@
+//! Compare mode: a second learner with the same seed and one setting changed, drawn beside the
+//! first so two runs can be watched side by side (for example goal against motor babbling).
+
+use crate::engine::{SolverKind, Strategy};
+use crate::experiment::Config;
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Variant {
+    Motor,
+    Direct,
+    HalfRange,
+    DoubleRange,
+    LeastSquares,
+}
+
+impl Variant {
+    pub const ALL: [Variant; 5] = [
+        Variant::Motor,
+        Variant::Direct,
+        Variant::HalfRange,
+        Variant::DoubleRange,
+        Variant::LeastSquares,
+    ];
+
+    pub fn label(self) -> &'static str {
+        match self {
+            Variant::Motor => "motor babbling",
+            Variant::Direct => "plain goal-directed",
+            Variant::HalfRange => "R ÷ 2",
+            Variant::DoubleRange => "R × 2",
+            Variant::LeastSquares => "least-squares solver",
+        }
+    }
+
+    /// The second learner's config: the first one's with this change, same seed.
+    pub fn apply(self, base: &Config) -> Config {
+        let mut c = base.clone();
+        match self {
+            Variant::Motor => c.strategy = Strategy::Motor,
+            Variant::Direct => c.strategy = Strategy::Direct,
+            Variant::HalfRange => c.range_rad = base.range_rad / 2.0,
+            Variant::DoubleRange => c.range_rad = (base.range_rad * 2.0).min(3.0),
+            Variant::LeastSquares => c.solver = SolverKind::LeastSquares,
+        }
+        c
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::experiment::ConfigSource;
+
+    #[test]
+    fn variants_change_one_thing_and_keep_the_seed() {
+        let base = ConfigSource {
+            preset: Some("fig7-height".into()),
+            ..Default::default()
+        }
+        .load()
+        .expect("preset");
+        for v in Variant::ALL {
+            let c = v.apply(&base);
+            assert_eq!(c.seed, base.seed);
+            assert_ne!(c, base, "{v:?} changes something");
+            assert!(c.validate().is_ok());
+        }
+        assert_eq!(Variant::HalfRange.apply(&base).range_rad, 0.1);
+    }
+}
