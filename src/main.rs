@@ -13,6 +13,7 @@ use babble::render::GpuError;
 use cli::{Cli, Command, UsageError};
 
 fn main() -> ExitCode {
+    restore_sigpipe();
     let cli = Cli::parse();
     let result = match cli
         .command
@@ -41,6 +42,17 @@ fn main() -> ExitCode {
                 ExitCode::FAILURE
             }
         }
+    }
+}
+
+/// `babble bench | head` should end quietly, as other command-line tools do, instead of
+/// panicking on a write to the closed pipe: restore the default SIGPIPE action that the Rust
+/// runtime replaces with "ignore".
+fn restore_sigpipe() {
+    #[cfg(unix)]
+    // SAFETY: called first thing in main, before any thread exists; SIG_DFL is a valid action.
+    unsafe {
+        libc::signal(libc::SIGPIPE, libc::SIG_DFL);
     }
 }
 
