@@ -3,6 +3,7 @@
 use bytemuck::{Pod, Zeroable};
 
 use super::target::srgb_constant;
+use super::uniform::{UniformBinding, shader_source};
 
 /// What the field shows: the arm's two segment lengths, the contour spacing and the joint
 /// range of the view (both axes).
@@ -40,32 +41,26 @@ struct FieldUniform {
 
 pub struct FieldPipeline {
     pipeline: wgpu::RenderPipeline,
-    uniform: wgpu::Buffer,
-    bind_group: wgpu::BindGroup,
+    uniform: UniformBinding,
 }
 
 impl FieldPipeline {
     pub fn new(device: &wgpu::Device, format: wgpu::TextureFormat) -> Self {
         let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
             label: Some("field.wgsl"),
-            source: wgpu::ShaderSource::Wgsl(include_str!("../../shaders/field.wgsl").into()),
+            source: wgpu::ShaderSource::Wgsl(
+                shader_source(include_str!("../../shaders/field.wgsl")).into(),
+            ),
         });
-        let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some("field"),
-            entries: &[wgpu::BindGroupLayoutEntry {
-                binding: 0,
-                visibility: wgpu::ShaderStages::FRAGMENT,
-                ty: wgpu::BindingType::Buffer {
-                    ty: wgpu::BufferBindingType::Uniform,
-                    has_dynamic_offset: false,
-                    min_binding_size: None,
-                },
-                count: None,
-            }],
-        });
+        let uniform = UniformBinding::new(
+            device,
+            "field",
+            std::mem::size_of::<FieldUniform>() as u64,
+            wgpu::ShaderStages::FRAGMENT,
+        );
         let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
             label: Some("field"),
-            bind_group_layouts: &[Some(&layout)],
+            bind_group_layouts: &[Some(&uniform.layout)],
             immediate_size: 0,
         });
         let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
@@ -95,25 +90,7 @@ impl FieldPipeline {
             multiview_mask: None,
             cache: None,
         });
-        let uniform = device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("field"),
-            size: std::mem::size_of::<FieldUniform>() as u64,
-            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
-            mapped_at_creation: false,
-        });
-        let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("field"),
-            layout: &layout,
-            entries: &[wgpu::BindGroupEntry {
-                binding: 0,
-                resource: uniform.as_entire_binding(),
-            }],
-        });
-        Self {
-            pipeline,
-            uniform,
-            bind_group,
-        }
+        Self { pipeline, uniform }
     }
 
     /// Uploads the view's parameters; call before the pass that draws.
@@ -128,13 +105,13 @@ impl FieldPipeline {
             q_min: view.q_min_rad.map(|q| q as f32),
             q_max: view.q_max_rad.map(|q| q as f32),
         };
-        queue.write_buffer(&self.uniform, 0, bytemuck::bytes_of(&data));
+        queue.write_buffer(&self.uniform.buffer, 0, bytemuck::bytes_of(&data));
     }
 
     /// Fills the pass's viewport with the field.
     pub fn paint(&self, pass: &mut wgpu::RenderPass<'_>) {
         pass.set_pipeline(&self.pipeline);
-        pass.set_bind_group(0, &self.bind_group, &[]);
+        pass.set_bind_group(0, &self.uniform.bind_group, &[]);
         pass.draw(0..3, 0..1);
     }
 }

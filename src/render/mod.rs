@@ -15,6 +15,7 @@ pub mod plot;
 pub mod primitives;
 pub mod style;
 pub mod target;
+pub mod uniform;
 pub mod views;
 
 pub use frame::{FrameOptions, View};

@@ -12,6 +12,7 @@ use std::sync::Mutex;
 use bytemuck::{Pod, Zeroable};
 
 use super::target::srgb_constant;
+use super::uniform::{UniformBinding, shader_source};
 
 /// One primitive, in egui points. Colours are sRGB with straight alpha, 0..1.
 #[repr(C)]
@@ -95,8 +96,7 @@ struct ScreenUniform {
 /// GPU state shared by every primitives callback, kept in egui-wgpu's callback resources.
 pub struct PrimitiveResources {
     pipeline: wgpu::RenderPipeline,
-    uniform: wgpu::Buffer,
-    bind_group: wgpu::BindGroup,
+    uniform: UniformBinding,
     instances: wgpu::Buffer,
     staged: Vec<Primitive>,
     frame: u64,
@@ -107,24 +107,19 @@ impl PrimitiveResources {
     pub fn new(device: &wgpu::Device, format: wgpu::TextureFormat) -> Self {
         let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
             label: Some("primitives.wgsl"),
-            source: wgpu::ShaderSource::Wgsl(include_str!("../../shaders/primitives.wgsl").into()),
+            source: wgpu::ShaderSource::Wgsl(
+                shader_source(include_str!("../../shaders/primitives.wgsl")).into(),
+            ),
         });
-        let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some("primitives"),
-            entries: &[wgpu::BindGroupLayoutEntry {
-                binding: 0,
-                visibility: wgpu::ShaderStages::VERTEX | wgpu::ShaderStages::FRAGMENT,
-                ty: wgpu::BindingType::Buffer {
-                    ty: wgpu::BufferBindingType::Uniform,
-                    has_dynamic_offset: false,
-                    min_binding_size: None,
-                },
-                count: None,
-            }],
-        });
+        let uniform = UniformBinding::new(
+            device,
+            "primitives",
+            std::mem::size_of::<ScreenUniform>() as u64,
+            wgpu::ShaderStages::VERTEX | wgpu::ShaderStages::FRAGMENT,
+        );
         let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
             label: Some("primitives"),
-            bind_group_layouts: &[Some(&layout)],
+            bind_group_layouts: &[Some(&uniform.layout)],
             immediate_size: 0,
         });
         let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
@@ -159,24 +154,9 @@ impl PrimitiveResources {
             multiview_mask: None,
             cache: None,
         });
-        let uniform = device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("primitives screen"),
-            size: std::mem::size_of::<ScreenUniform>() as u64,
-            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
-            mapped_at_creation: false,
-        });
-        let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("primitives"),
-            layout: &layout,
-            entries: &[wgpu::BindGroupEntry {
-                binding: 0,
-                resource: uniform.as_entire_binding(),
-            }],
-        });
         Self {
             pipeline,
             uniform,
-            bind_group,
             instances: instance_buffer(device, 4096),
             staged: Vec::new(),
             frame: u64::MAX,
@@ -237,7 +217,7 @@ impl egui_wgpu::CallbackTrait for PrimitivesCallback {
                 pixels_per_point: ppp,
                 _pad: 0.0,
             };
-            queue.write_buffer(&res.uniform, 0, bytemuck::bytes_of(&uniform));
+            queue.write_buffer(&res.uniform.buffer, 0, bytemuck::bytes_of(&uniform));
         }
         let start = res.staged.len() as u32;
         res.staged.extend_from_slice(&self.primitives.items);
@@ -286,7 +266,7 @@ impl egui_wgpu::CallbackTrait for PrimitivesCallback {
         let [w, h] = info.screen_size_px;
         pass.set_viewport(0.0, 0.0, w as f32, h as f32, 0.0, 1.0);
         pass.set_pipeline(&res.pipeline);
-        pass.set_bind_group(0, &res.bind_group, &[]);
+        pass.set_bind_group(0, &res.uniform.bind_group, &[]);
         pass.set_vertex_buffer(0, res.instances.slice(..));
         pass.draw(0..4, range);
     }

@@ -45,7 +45,7 @@ pub fn paint(
     opts: &FrameOptions,
     prims: &mut Primitives,
 ) {
-    back.rect(rect, style::PANEL);
+    back.rect(rect, style::PANEL); // the panel, under everything
     let m = snap.params.arm.joints();
     let [i, j] = opts.joint_pair.map(|k| k.min(m - 1));
     let title = if m == 2 {
@@ -53,13 +53,7 @@ pub fn paint(
     } else {
         format!("Joint space (q{} × q{} of {m})", i + 1, j + 1)
     };
-    fg.text(
-        rect.left_top() + egui::vec2(10.0, 6.0),
-        egui::Align2::LEFT_TOP,
-        title,
-        style::font(14.0),
-        style::TEXT,
-    );
+    super::panel_title(fg, rect, title);
     let plot = plot_for(rect);
     if has_field(snap) && opts.show_field {
         let segments = snap.params.arm.segments_m();

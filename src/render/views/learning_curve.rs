@@ -16,15 +16,13 @@ pub fn paint(
     snap: &Snapshot,
     prims: &mut Primitives,
 ) {
-    back.rect(rect, style::PANEL);
+    back.rect(rect, style::PANEL); // the panel, under everything
     let stages = StageBounds::detect(&snap.history);
     let stage = stages.stage_at(snap.epoch);
-    fg.text(
-        rect.left_top() + egui::vec2(10.0, 6.0),
-        egui::Align2::LEFT_TOP,
+    super::panel_title(
+        fg,
+        rect,
         format!("Learning curve · stage: {}", stage.name()),
-        style::font(14.0),
-        style::TEXT,
     );
     let last_epoch = snap
         .history

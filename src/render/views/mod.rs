@@ -59,3 +59,15 @@ pub fn weight_shades(snap: &Snapshot) -> Vec<f32> {
         })
         .collect()
 }
+
+/// A view's title in its top-left corner.
+pub fn panel_title(fg: &egui::Painter, rect: egui::Rect, title: impl ToString) {
+    use crate::render::style;
+    fg.text(
+        rect.left_top() + egui::vec2(10.0, 6.0),
+        egui::Align2::LEFT_TOP,
+        title,
+        style::font(14.0),
+        style::TEXT,
+    );
+}

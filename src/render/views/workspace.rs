@@ -19,14 +19,8 @@ pub fn paint(
     opts: &FrameOptions,
     prims: &mut Primitives,
 ) {
-    back.rect(rect, style::PANEL);
-    fg.text(
-        rect.left_top() + egui::vec2(10.0, 6.0),
-        egui::Align2::LEFT_TOP,
-        "Workspace",
-        style::font(14.0),
-        style::TEXT,
-    );
+    back.rect(rect, style::PANEL); // the panel, under everything
+    super::panel_title(fg, rect, "Workspace");
     let arm = &snap.params.arm;
     let reach = 1.1 * arm.length_m();
     let is_height = matches!(snap.params.targets, TargetSet::Height { .. });

@@ -1,0 +1,55 @@
+//! A uniform buffer at group 0, binding 0, with its layout and bind group: what each of our
+//! pipelines needs for its parameters.
+
+pub struct UniformBinding {
+    pub layout: wgpu::BindGroupLayout,
+    pub buffer: wgpu::Buffer,
+    pub bind_group: wgpu::BindGroup,
+}
+
+impl UniformBinding {
+    pub fn new(
+        device: &wgpu::Device,
+        label: &str,
+        size_bytes: u64,
+        visibility: wgpu::ShaderStages,
+    ) -> Self {
+        let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some(label),
+            entries: &[wgpu::BindGroupLayoutEntry {
+                binding: 0,
+                visibility,
+                ty: wgpu::BindingType::Buffer {
+                    ty: wgpu::BufferBindingType::Uniform,
+                    has_dynamic_offset: false,
+                    min_binding_size: None,
+                },
+                count: None,
+            }],
+        });
+        let buffer = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some(label),
+            size: size_bytes,
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some(label),
+            layout: &layout,
+            entries: &[wgpu::BindGroupEntry {
+                binding: 0,
+                resource: buffer.as_entire_binding(),
+            }],
+        });
+        Self {
+            layout,
+            buffer,
+            bind_group,
+        }
+    }
+}
+
+/// Our shader `source` with the shared sRGB helpers (`shaders/srgb.wgsl`) in front.
+pub fn shader_source(source: &str) -> String {
+    format!("{}\n{source}", include_str!("../../shaders/srgb.wgsl"))
+}
