@@ -9,6 +9,7 @@ use clap::Parser;
 
 use babble::app::AppError;
 use babble::experiment::ConfigError;
+use babble::figures::FigureError;
 use babble::render::GpuError;
 use cli::{Cli, Command, UsageError};
 
@@ -27,12 +28,20 @@ fn main() -> ExitCode {
         Command::Run(args) => cli::run::main(args),
         Command::Bench(args) => cli::bench::main(args),
         Command::Render(args) => cli::render::main(args),
+        Command::Sweep(args) => cli::sweep::main(args),
+        Command::Figure(args) => cli::figure::main(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
             eprintln!("error: {}", one_line(&e));
-            if e.is::<ConfigError>() || e.is::<UsageError>() {
+            if e.is::<ConfigError>()
+                || e.is::<UsageError>()
+                || matches!(
+                    e.downcast_ref::<FigureError>(),
+                    Some(FigureError::UnknownFigure { .. } | FigureError::Config(_))
+                )
+            {
                 ExitCode::from(2)
             } else if e.is::<GpuError>()
                 || matches!(e.downcast_ref::<AppError>(), Some(AppError::NoDisplay(_)))

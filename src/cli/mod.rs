@@ -1,10 +1,12 @@
 //! The `babble` command line. Each subcommand lives in its own file.
 
 pub mod bench;
+pub mod figure;
 pub mod gui;
 pub mod presets;
 pub mod render;
 pub mod run;
+pub mod sweep;
 
 use std::path::PathBuf;
 
@@ -36,6 +38,10 @@ pub enum Command {
     Bench(bench::BenchArgs),
     /// Run one trial and write its frames as PNG, with no display (software rendering if need be).
     Render(render::RenderArgs),
+    /// Run one value of a config key after another and write sweep.csv and summary.json.
+    Sweep(sweep::SweepArgs),
+    /// Reproduce one of the paper's figures (or `all`) as PNG, SVG, CSV and TOML.
+    Figure(figure::FigureArgs),
 }
 
 /// Where the config comes from: exactly one of a preset or a file, then `--set`s.

@@ -329,12 +329,17 @@ pub struct ConfigSource {
 
 impl ConfigSource {
     pub fn load(&self) -> Result<Config, ConfigError> {
+        Config::from_table(&self.table()?)
+    }
+
+    /// The keys as written: the preset's or file's, with the `--set`s applied, not yet checked.
+    pub fn table(&self) -> Result<toml::Table, ConfigError> {
         let mut table = self.base_table()?;
         for assignment in &self.overrides {
             let (key, value) = parse_override(assignment)?;
             table.insert(key, value);
         }
-        Config::from_table(&table)
+        Ok(table)
     }
 
     fn base_table(&self) -> Result<toml::Table, ConfigError> {

@@ -7,9 +7,11 @@ pub mod output;
 pub mod preset;
 pub mod record;
 pub mod runner;
+pub mod sweep;
 pub mod trial;
 
 pub use config::{Config, ConfigSource};
 pub use error::ConfigError;
 pub use runner::{RunResult, run_trials, write_run};
+pub use sweep::{Sweep, SweepRun, SweepSummary};
 pub use trial::{CurvePoint, TrialResult, run_trial};

@@ -1,14 +1,26 @@
 //! One trial: a learner run for the configured epochs, evaluated along the way.
 
+use std::time::Instant;
+
 use crate::engine::{Learner, PerformanceError, StepOutcome};
 
 use super::config::Config;
 
 /// The performance error at one epoch.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug)]
 pub struct CurvePoint {
     pub epoch: u64,
     pub error: PerformanceError,
+    /// The trial's own time from its start to this evaluation (evaluations included).
+    pub elapsed_secs: f64,
+}
+
+/// Equal results are equal whatever the time they took: the time is a measurement of the
+/// machine, the rest is determined by the config and seed.
+impl PartialEq for CurvePoint {
+    fn eq(&self, other: &Self) -> bool {
+        self.epoch == other.epoch && self.error == other.error
+    }
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -33,10 +45,12 @@ impl TrialResult {
 /// Runs trial `trial` of `config`; `progress` is told how many epochs have passed since it was
 /// last called.
 pub fn run_trial(config: &Config, trial: usize, progress: &(dyn Fn(u64) + Sync)) -> TrialResult {
+    let start = Instant::now();
     let mut learner = Learner::new(config.learner_params(), config.seed, trial as u64);
     let mut curve = vec![CurvePoint {
         epoch: 0,
         error: learner.error(),
+        elapsed_secs: start.elapsed().as_secs_f64(),
     }];
     let mut diverged_at = None;
     while learner.epoch() < config.epochs {
@@ -52,6 +66,7 @@ pub fn run_trial(config: &Config, trial: usize, progress: &(dyn Fn(u64) + Sync))
         curve.push(CurvePoint {
             epoch: learner.epoch(),
             error,
+            elapsed_secs: start.elapsed().as_secs_f64(),
         });
     }
     TrialResult {

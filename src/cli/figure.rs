@@ -1,0 +1,103 @@
+//! `babble figure`
+
+use std::path::PathBuf;
+
+use anyhow::Context;
+use clap::Args;
+use indicatif::{ProgressBar, ProgressStyle};
+
+use babble::figures::{self, FIGURES, Figure, Made, Scale};
+
+use super::UsageError;
+
+#[derive(Args)]
+pub struct FigureArgs {
+    /// A figure ID (see `--list`), or `all`.
+    #[arg(value_name = "ID", required_unless_present = "list")]
+    pub id: Option<String>,
+    /// List the figure IDs and what each shows.
+    #[arg(long)]
+    pub list: bool,
+    /// Few trials and epochs: every figure in a few minutes (for tests and a first look).
+    #[arg(long)]
+    pub quick: bool,
+    /// Trials per value, instead of the paper's (or --quick's) count.
+    #[arg(long, value_name = "N")]
+    pub trials: Option<usize>,
+    /// Base seed; trial k of every run uses stream k of it.
+    #[arg(long, value_name = "S")]
+    pub seed: Option<u64>,
+    /// Run again even if the output directory holds the same experiment's data.
+    #[arg(long)]
+    pub force: bool,
+    /// Also write a Markdown report that sets the paper's results beside ours.
+    #[arg(long, value_name = "FILE")]
+    pub report: Option<PathBuf>,
+    /// Output directory (created if needed).
+    #[arg(long, value_name = "DIR", required_unless_present = "list")]
+    pub out: Option<PathBuf>,
+}
+
+pub fn main(args: FigureArgs) -> anyhow::Result<()> {
+    if args.list {
+        for f in FIGURES {
+            println!("{:<8} {}", f.id, f.title);
+        }
+        return Ok(());
+    }
+    let (Some(id), Some(out)) = (args.id.as_deref(), args.out.as_ref()) else {
+        return Err(UsageError("give a figure ID (or `all`) and --out DIR".into()).into());
+    };
+    let chosen: Vec<&'static Figure> = if id == "all" {
+        FIGURES.iter().collect()
+    } else {
+        vec![figures::find(id)?]
+    };
+    if args.trials == Some(0) {
+        return Err(UsageError("--trials must be at least 1".into()).into());
+    }
+    let scale = Scale {
+        quick: args.quick,
+        trials: args.trials,
+        seed: args.seed,
+    };
+    // Check every figure's configs before running any, so a bad value fails at once.
+    let planned: Vec<u64> = chosen
+        .iter()
+        .map(|f| figures::planned_epochs(f, &scale))
+        .collect::<Result<_, _>>()?;
+    let mut made: Vec<Made> = Vec::new();
+    for (figure, epochs) in chosen.iter().zip(planned) {
+        let bar = ProgressBar::new(epochs).with_style(
+            ProgressStyle::with_template(
+                "{prefix:>8} {bar:40} {percent:>3}% {human_pos}/{human_len} epochs, {eta} left",
+            )
+            .unwrap_or_else(|_| ProgressStyle::default_bar()),
+        );
+        bar.set_prefix(figure.id);
+        let result = figures::make(figure, &scale, out, args.force, &|n| bar.inc(n));
+        bar.finish_and_clear();
+        let m = result.with_context(|| format!("figure {}", figure.id))?;
+        let how = if m.reused {
+            format!(
+                "redrawn from the same experiment's data ({:.1} s when run; --force to rerun)",
+                m.wall_secs
+            )
+        } else {
+            format!("{:.1} s", m.wall_secs)
+        };
+        println!(
+            "{:<8} {} ({how})",
+            figure.id,
+            out.join(format!("{}.png", figure.id)).display()
+        );
+        made.push(m);
+    }
+    if let Some(path) = &args.report {
+        let text = figures::report::markdown(&made, &scale, out, path);
+        babble::experiment::output::write_atomic(path, text.as_bytes())
+            .with_context(|| format!("writing {}", path.display()))?;
+        println!("report   {}", path.display());
+    }
+    Ok(())
+}

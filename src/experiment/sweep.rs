@@ -1,0 +1,332 @@
+//! A sweep: one config run at several values of one key. All trials of all values share one
+//! rayon pool, so a slow value (m = 50) runs beside the fast ones instead of after them; each
+//! trial keeps its own random stream, so the numbers do not depend on the thread count.
+
+use std::time::Instant;
+
+use rayon::prelude::*;
+use serde::Serialize;
+
+use super::config::{Config, KEYS, parse_override};
+use super::error::ConfigError;
+use super::output::Spread;
+use super::trial::{CurvePoint, TrialResult, run_trial};
+use crate::engine::PerformanceError;
+
+/// One value of the swept key and the config it gives.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SweepPoint {
+    /// The value as written (`0.05`, `least-squares`).
+    pub label: String,
+    pub config: Config,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct Sweep {
+    pub key: String,
+    pub points: Vec<SweepPoint>,
+}
+
+/// The trials of one value.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SweepRun {
+    pub label: String,
+    pub trials: Vec<TrialResult>,
+}
+
+impl Sweep {
+    /// `base` with `key` set to each of `values` (written as for `--set`), each checked as a
+    /// whole config.
+    pub fn new(base: &toml::Table, key: &str, values: &[String]) -> Result<Self, ConfigError> {
+        if !KEYS.contains(&key) || key == "task" {
+            return Err(ConfigError::UnknownKey {
+                key: key.to_string(),
+                allowed: KEYS
+                    .iter()
+                    .filter(|k| **k != "task")
+                    .copied()
+                    .collect::<Vec<_>>()
+                    .join(", "),
+            });
+        }
+        if values.is_empty() {
+            return Err(ConfigError::range(key, "a sweep needs at least one value"));
+        }
+        let mut points: Vec<SweepPoint> = Vec::with_capacity(values.len());
+        for raw in values {
+            let label = raw.trim().to_string();
+            if points.iter().any(|p| p.label == label) {
+                return Err(ConfigError::range(
+                    key,
+                    format!("value `{label}` is listed twice"),
+                ));
+            }
+            let (_, value) = parse_override(&format!("{key}={label}"))?;
+            let mut table = base.clone();
+            table.insert(key.to_string(), value);
+            points.push(SweepPoint {
+                label,
+                config: Config::from_table(&table)?,
+            });
+        }
+        Ok(Self {
+            key: key.to_string(),
+            points,
+        })
+    }
+
+    pub fn total_epochs(&self) -> u64 {
+        self.points
+            .iter()
+            .map(|p| p.config.trials as u64 * p.config.epochs)
+            .sum()
+    }
+
+    /// Every trial of every value; `progress` receives epochs completed, from any thread.
+    pub fn run(&self, progress: &(dyn Fn(u64) + Sync)) -> Vec<SweepRun> {
+        let jobs: Vec<(usize, usize)> = self
+            .points
+            .iter()
+            .enumerate()
+            .flat_map(|(i, p)| (0..p.config.trials).map(move |t| (i, t)))
+            .collect();
+        let mut results: Vec<(usize, TrialResult)> = jobs
+            .into_par_iter()
+            .map(|(i, t)| (i, run_trial(&self.points[i].config, t, progress)))
+            .collect();
+        results.sort_by_key(|(i, r)| (*i, r.trial));
+        self.points
+            .iter()
+            .enumerate()
+            .map(|(i, p)| SweepRun {
+                label: p.label.clone(),
+                trials: results
+                    .iter()
+                    .filter(|(j, _)| *j == i)
+                    .map(|(_, r)| r.clone())
+                    .collect(),
+            })
+            .collect()
+    }
+
+    /// `run`, timed.
+    pub fn run_timed(&self, progress: &(dyn Fn(u64) + Sync)) -> (Vec<SweepRun>, f64) {
+        let start = Instant::now();
+        let runs = self.run(progress);
+        (runs, start.elapsed().as_secs_f64())
+    }
+
+    /// The configs run, as one TOML document with a table per value.
+    pub fn to_toml(&self) -> String {
+        let mut text = format!("# sweep over `{}`\n", self.key);
+        for p in &self.points {
+            text.push_str(&format!("\n[[run]]\n# {} = {}\n", self.key, p.label));
+            text.push_str(&p.config.to_toml());
+        }
+        text
+    }
+}
+
+impl SweepRun {
+    /// Final mean errors of the trials that did not diverge.
+    pub fn finals_m(&self) -> Vec<f64> {
+        self.trials
+            .iter()
+            .filter_map(|t| t.final_error())
+            .map(|e| e.mean_m)
+            .collect()
+    }
+
+    pub fn diverged(&self) -> usize {
+        self.trials
+            .iter()
+            .filter(|t| t.diverged_at.is_some())
+            .count()
+    }
+
+    /// (epoch, mean over the trials that did not diverge of their mean error), at every
+    /// evaluation; empty if all diverged.
+    pub fn mean_curve_m(&self) -> Vec<(u64, f64)> {
+        self.mean_over_trials(|p| p.error.mean_m)
+    }
+
+    /// (epoch, mean over the trials that did not diverge of their time to that epoch).
+    pub fn mean_elapsed_secs(&self) -> Vec<(u64, f64)> {
+        self.mean_over_trials(|p| p.elapsed_secs)
+    }
+
+    fn mean_over_trials(&self, value: impl Fn(&CurvePoint) -> f64) -> Vec<(u64, f64)> {
+        let kept: Vec<&TrialResult> = self
+            .trials
+            .iter()
+            .filter(|t| t.diverged_at.is_none())
+            .collect();
+        let Some(shortest) = kept.iter().map(|t| t.curve.len()).min() else {
+            return Vec::new();
+        };
+        (0..shortest)
+            .map(|k| {
+                let sum: f64 = kept.iter().map(|t| value(&t.curve[k])).sum();
+                (kept[0].curve[k].epoch, sum / kept.len() as f64)
+            })
+            .collect()
+    }
+}
+
+/// Per value: the spread of final errors. Written as `summary.json`.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct ValueSummary {
+    pub value: String,
+    pub trials: usize,
+    pub diverged: usize,
+    /// Over the trials that did not diverge; null when all did.
+    pub final_error_m: Option<Spread>,
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct SweepSummary {
+    pub param: String,
+    pub values: Vec<ValueSummary>,
+    pub wall_secs: f64,
+}
+
+impl SweepSummary {
+    pub fn new(key: &str, runs: &[SweepRun], wall_secs: f64) -> Self {
+        Self {
+            param: key.to_string(),
+            values: runs
+                .iter()
+                .map(|r| ValueSummary {
+                    value: r.label.clone(),
+                    trials: r.trials.len(),
+                    diverged: r.diverged(),
+                    final_error_m: Spread::of(&r.finals_m()),
+                })
+                .collect(),
+            wall_secs,
+        }
+    }
+}
+
+/// The columns of `sweep.csv`; figures add `elapsed_secs` (a trial's own time to that epoch).
+const COLUMNS: &str = "value,trial,epoch,error_mean_m,error_rms_m";
+
+/// `value,trial,epoch,error_mean_m,error_rms_m[,elapsed_secs]`, one row per evaluation.
+pub fn sweep_csv(runs: &[SweepRun], with_elapsed: bool) -> String {
+    let mut csv = String::from(COLUMNS);
+    csv.push_str(if with_elapsed {
+        ",elapsed_secs\n"
+    } else {
+        "\n"
+    });
+    for run in runs {
+        for t in &run.trials {
+            for p in &t.curve {
+                csv.push_str(&format!(
+                    "{},{},{},{},{}",
+                    run.label, t.trial, p.epoch, p.error.mean_m, p.error.rms_m
+                ));
+                if with_elapsed {
+                    csv.push_str(&format!(",{:.6}", p.elapsed_secs));
+                }
+                csv.push('\n');
+            }
+        }
+    }
+    csv
+}
+
+/// Reads back what `sweep_csv(…, true)` wrote for `sweep`; None if it does not fit (other
+/// values, trials, or a cut-off file). A trial whose curve stops before the last epoch diverged
+/// after its last row.
+pub fn parse_sweep_csv(text: &str, sweep: &Sweep) -> Option<Vec<SweepRun>> {
+    let mut lines = text.lines();
+    if lines.next()? != format!("{COLUMNS},elapsed_secs") {
+        return None;
+    }
+    let mut runs: Vec<SweepRun> = sweep
+        .points
+        .iter()
+        .map(|p| SweepRun {
+            label: p.label.clone(),
+            trials: (0..p.config.trials)
+                .map(|trial| TrialResult {
+                    trial,
+                    curve: Vec::new(),
+                    diverged_at: None,
+                })
+                .collect(),
+        })
+        .collect();
+    for line in lines {
+        let f: Vec<&str> = line.split(',').collect();
+        let [label, trial, epoch, mean, rms, elapsed] = f[..] else {
+            return None;
+        };
+        let run = runs.iter_mut().find(|r| r.label == label)?;
+        let trial = run.trials.get_mut(trial.parse::<usize>().ok()?)?;
+        trial.curve.push(CurvePoint {
+            epoch: epoch.parse().ok()?,
+            error: PerformanceError {
+                mean_m: mean.parse().ok()?,
+                rms_m: rms.parse().ok()?,
+            },
+            elapsed_secs: elapsed.parse().ok()?,
+        });
+    }
+    for (run, point) in runs.iter_mut().zip(&sweep.points) {
+        for t in &mut run.trials {
+            let last = t.curve.last()?.epoch;
+            if last < point.config.epochs {
+                t.diverged_at = Some(last + 1);
+            }
+        }
+    }
+    Some(runs)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn base() -> toml::Table {
+        "task = \"height\"\nepochs = 200\ntrials = 2\neval_every = 50"
+            .parse()
+            .expect("toml")
+    }
+
+    #[test]
+    fn values_become_checked_configs() {
+        let values = ["0.1".to_string(), "0.5".to_string()];
+        let sweep = Sweep::new(&base(), "range_rad", &values).expect("sweep");
+        assert_eq!(sweep.points.len(), 2);
+        assert_eq!(sweep.points[1].config.range_rad, 0.5);
+        assert_eq!(sweep.total_epochs(), 800);
+        let bad = ["-1".to_string()];
+        assert!(Sweep::new(&base(), "range_rad", &bad).is_err());
+        assert!(Sweep::new(&base(), "no_such_key", &values).is_err());
+        assert!(Sweep::new(&base(), "range_rad", &[]).is_err());
+        let twice = ["0.1".to_string(), "0.1".to_string()];
+        assert!(Sweep::new(&base(), "range_rad", &twice).is_err());
+    }
+
+    #[test]
+    fn csv_round_trips_and_rejects_another_sweep() {
+        let values = ["goal".to_string(), "motor".to_string()];
+        let sweep = Sweep::new(&base(), "strategy", &values).expect("sweep");
+        let runs = sweep.run(&|_| {});
+        assert_eq!(runs[1].trials.len(), 2);
+        assert_eq!(runs[0].mean_curve_m().len(), 5);
+        let csv = sweep_csv(&runs, true);
+        let back = parse_sweep_csv(&csv, &sweep).expect("parses");
+        for (a, b) in runs.iter().zip(&back) {
+            assert_eq!(a.finals_m(), b.finals_m());
+            assert_eq!(a.mean_curve_m(), b.mean_curve_m());
+        }
+        let other = Sweep::new(&base(), "strategy", &["direct".to_string()]).expect("sweep");
+        assert!(parse_sweep_csv(&csv, &other).is_none());
+        let cut = &csv[..csv.len() / 2];
+        let cut = &cut[..cut.rfind('\n').expect("a line")];
+        assert!(parse_sweep_csv(cut, &sweep).is_none_or(|r| r != back));
+    }
+}

@@ -1,0 +1,88 @@
+//! One drawing routine, two outputs: an RGB bitmap saved as PNG and an SVG document. The font
+//! is compiled into the binary (Ubuntu Light, the same bytes egui embeds), so a figure renders
+//! the same on a machine with no fonts installed.
+
+use std::sync::OnceLock;
+
+use plotters::coord::Shift;
+use plotters::prelude::*;
+
+use super::error::FigureError;
+
+/// The family name figures ask for; registered once with the embedded font.
+pub const FONT: &str = "babble-sans";
+
+fn register_font() -> Result<(), FigureError> {
+    static REGISTERED: OnceLock<bool> = OnceLock::new();
+    let ok = *REGISTERED.get_or_init(|| {
+        plotters::style::register_font(FONT, FontStyle::Normal, epaint_default_fonts::UBUNTU_LIGHT)
+            .is_ok()
+    });
+    if ok {
+        Ok(())
+    } else {
+        Err(FigureError::Draw(
+            "the embedded font could not be read".into(),
+        ))
+    }
+}
+
+/// A drawing error of either backend, as text.
+pub fn draw_error<E: std::error::Error + Send + Sync>(e: DrawingAreaErrorKind<E>) -> FigureError {
+    FigureError::Draw(e.to_string())
+}
+
+/// A figure that can draw itself on any plotters backend.
+pub trait Drawing {
+    /// Size in pixels (the SVG uses the same user units).
+    fn size_px(&self) -> (u32, u32);
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<(), FigureError>
+    where
+        DB::ErrorType: 'static;
+}
+
+/// The PNG bytes and the SVG text of `drawing`.
+pub fn render(drawing: &impl Drawing) -> Result<(Vec<u8>, String), FigureError> {
+    register_font()?;
+    let (w, h) = drawing.size_px();
+    let mut rgb = vec![255u8; (w * h * 3) as usize];
+    {
+        let root = BitMapBackend::with_buffer(&mut rgb, (w, h)).into_drawing_area();
+        drawing.draw(&root)?;
+        root.present().map_err(draw_error)?;
+    }
+    let image = image::RgbImage::from_raw(w, h, rgb)
+        .ok_or_else(|| FigureError::Draw("bitmap has the wrong size".into()))?;
+    let mut png = Vec::new();
+    image
+        .write_to(&mut std::io::Cursor::new(&mut png), image::ImageFormat::Png)
+        .map_err(|e| FigureError::Draw(format!("PNG encoding: {e}")))?;
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (w, h)).into_drawing_area();
+        drawing.draw(&root)?;
+        root.present().map_err(draw_error)?;
+    }
+    Ok((png, svg))
+}
+
+/// Text in the embedded font.
+pub fn font(size_px: f64) -> FontDesc<'static> {
+    FontDesc::new(FontFamily::Name(FONT), size_px, FontStyle::Normal)
+}
+
+/// Okabe–Ito, in order, for one series per value (distinguishable with colour-vision
+/// deficiencies and in greyscale print order).
+pub const SERIES: [RGBColor; 7] = [
+    RGBColor(0, 114, 178),
+    RGBColor(213, 94, 0),
+    RGBColor(0, 158, 115),
+    RGBColor(204, 121, 167),
+    RGBColor(230, 159, 0),
+    RGBColor(86, 180, 233),
+    RGBColor(0, 0, 0),
+];
+
+pub fn series_colour(k: usize) -> RGBColor {
+    SERIES[k % SERIES.len()]
+}

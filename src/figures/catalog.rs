@@ -1,0 +1,275 @@
+//! The figures babble reproduces: what each runs, and what the paper says about it.
+
+/// A figure whose data is a parameter sweep: error over epochs per value, final error per value.
+#[derive(Clone, Copy, Debug)]
+pub struct SweepPlan {
+    pub preset: &'static str,
+    /// Keys set for every value (as for `--set`).
+    pub fixed: &'static [&'static str],
+    pub key: &'static str,
+    pub values: &'static [&'static str],
+    /// The swept quantity's symbol and its unit as shown (empty for none).
+    pub symbol: &'static str,
+    pub unit: &'static str,
+    /// Multiplies a value for display (1 m → 100 cm).
+    pub display_scale: f64,
+}
+
+/// A figure of a few learner states drawn in joint space or the workspace.
+impl SweepPlan {
+    /// `R (rad)`, `P`.
+    pub fn axis_label(&self) -> String {
+        if self.unit.is_empty() {
+            self.symbol.to_string()
+        } else {
+            format!("{} ({})", self.symbol, self.unit)
+        }
+    }
+
+    /// A value as shown: scaled to the display unit (`0.02` m → `2` cm).
+    pub fn display_value(&self, label: &str) -> String {
+        match label.parse::<f64>() {
+            Ok(v) if self.display_scale != 1.0 => {
+                format!("{}", (v * self.display_scale * 1e6).round() / 1e6)
+            }
+            _ => label.to_string(),
+        }
+    }
+
+    /// `R = 0.2 rad`, `P = 3`, `least-squares`.
+    pub fn legend(&self, label: &str) -> String {
+        let v = self.display_value(label);
+        match (self.symbol, self.unit) {
+            ("solver", _) => v,
+            (s, "") => format!("{s} = {v}"),
+            (s, u) => format!("{s} = {v} {u}"),
+        }
+    }
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SnapshotPlan {
+    /// Fig. 2: motor babbling (a) against goal babbling (b).
+    MotorVsGoal,
+    /// Fig. 3: plain goal-directed exploration drifting, four moments.
+    DirectDrift,
+    /// Fig. 5: initial, orientation, expansion, tuning.
+    Stages,
+    /// Fig. 6: home postures (0, π/2) and (π/2, 0).
+    HomePostures,
+    /// Fig. 9: 10-DOF position control, target grid, reached grid, postures.
+    Redundant,
+}
+
+#[derive(Clone, Copy, Debug)]
+pub enum Plan {
+    Sweep(SweepPlan),
+    /// The gradient solver against the least-squares solver, over epochs and over time.
+    Solvers(SweepPlan),
+    Snapshots(SnapshotPlan),
+}
+
+#[derive(Clone, Copy, Debug)]
+pub struct Figure {
+    pub id: &'static str,
+    pub title: &'static str,
+    /// The paper's stated result, quoted or closely paraphrased, for the report.
+    pub paper: &'static str,
+    pub plan: Plan,
+}
+
+/// Evaluations every 10 (height) or 100 (position) epochs, so the log-epoch curves show the
+/// early stages; evaluating draws no random numbers, so it does not change the learning.
+const HEIGHT_EVAL: &[&str] = &["eval_every=10"];
+const POSITION_EVAL: &[&str] = &["eval_every=100"];
+
+const R_VALUES: &[&str] = &["0.05", "0.1", "0.15", "0.2", "0.5", "1.0"];
+const P_VALUES: &[&str] = &["1", "2", "3", "5", "10"];
+
+pub const FIGURES: &[Figure] = &[
+    Figure {
+        id: "fig2",
+        title: "Motor babbling (a) against goal babbling (b), 2-DOF height task",
+        paper: "Direct inverse learning from random motor babbling does not yield a correct \
+                inverse estimate because of the nonconvex redundancy manifolds; goal babbling \
+                finds an accurate solution (Fig. 2).",
+        plan: Plan::Snapshots(SnapshotPlan::MotorVsGoal),
+    },
+    Figure {
+        id: "fig3",
+        title: "Plain goal-directed exploration, four moments",
+        paper: "Plain goal-directed exploration does not reliably invert causality: the \
+                estimate drifts in its orthogonal direction, where no training data is \
+                available (Fig. 3).",
+        plan: Plan::Snapshots(SnapshotPlan::DirectDrift),
+    },
+    Figure {
+        id: "fig5",
+        title: "Goal babbling's stages on the 2-DOF height task",
+        paper: "The estimate is initialised around the home posture (a), aligns with the \
+                steepest direction (b, orientation), unfolds while the error falls rapidly \
+                (c, expansion) and finds the nonlinearities needed for the extreme heights \
+                (d, tuning) (Fig. 5).",
+        plan: Plan::Snapshots(SnapshotPlan::Stages),
+    },
+    Figure {
+        id: "fig6",
+        title: "The outcome for two home postures",
+        paper: "The estimate aligns with the most efficient direction from the home posture; \
+                learning also succeeds from the singular posture (π/2, 0), where symmetry is \
+                broken by the random variations, with two possible outcomes (Fig. 6).",
+        plan: Plan::Snapshots(SnapshotPlan::HomePostures),
+    },
+    Figure {
+        id: "fig7a",
+        title: "Height task: exploration range R",
+        paper: "Higher R converges faster but to a higher error; for R = 0.05 not all trials \
+                have converged after 10 000 epochs; for R ≥ 0.15 all trials converge to 1–2 cm.",
+        plan: Plan::Sweep(SweepPlan {
+            preset: "fig7-height",
+            fixed: HEIGHT_EVAL,
+            key: "range_rad",
+            values: R_VALUES,
+            symbol: "R",
+            unit: "rad",
+            display_scale: 1.0,
+        }),
+    },
+    Figure {
+        id: "fig7b",
+        title: "Height task: polynomial degree P",
+        paper: "The speed of convergence does not differ much between degrees; higher degrees \
+                approximate more accurately: first and second order polynomials do not reach \
+                the accuracy of P ≥ 3.",
+        plan: Plan::Sweep(SweepPlan {
+            preset: "fig7-height",
+            fixed: HEIGHT_EVAL,
+            key: "degree",
+            values: P_VALUES,
+            symbol: "P",
+            unit: "",
+            display_scale: 1.0,
+        }),
+    },
+    Figure {
+        id: "fig7c",
+        title: "Height task: number of joints m",
+        paper: "Rapid, reliable decrease of the error for every m in every trial; the 50-DOF \
+                arm is controlled to about 2 cm after 10 000 epochs.",
+        plan: Plan::Sweep(SweepPlan {
+            preset: "fig7-height",
+            fixed: HEIGHT_EVAL,
+            key: "joints",
+            values: &["2", "5", "10", "20", "50"],
+            symbol: "m",
+            unit: "",
+            display_scale: 1.0,
+        }),
+    },
+    Figure {
+        id: "fig8a",
+        title: "Position task: exploration range R",
+        paper: "Higher R converges faster; the converged error differs only marginally across \
+                R and is below 2 cm in all cases; only very small R has not converged after \
+                100 000 epochs.",
+        plan: Plan::Sweep(SweepPlan {
+            preset: "fig8-position",
+            fixed: POSITION_EVAL,
+            key: "range_rad",
+            values: R_VALUES,
+            symbol: "R",
+            unit: "rad",
+            display_scale: 1.0,
+        }),
+    },
+    Figure {
+        id: "fig8b",
+        title: "Position task: polynomial degree P",
+        paper: "As for the height task: similar speed for every degree, more accuracy for \
+                higher degrees.",
+        plan: Plan::Sweep(SweepPlan {
+            preset: "fig8-position",
+            fixed: POSITION_EVAL,
+            key: "degree",
+            values: P_VALUES,
+            symbol: "P",
+            unit: "",
+            display_scale: 1.0,
+        }),
+    },
+    Figure {
+        id: "fig8c",
+        title: "Position task: number of joints m",
+        paper: "Goal babbling succeeds for hyperredundant arms, up to 50 DOF, in 2-D position \
+                control.",
+        plan: Plan::Sweep(SweepPlan {
+            preset: "fig8-position",
+            fixed: POSITION_EVAL,
+            key: "joints",
+            values: &["3", "5", "10", "20", "50"],
+            symbol: "m",
+            unit: "",
+            display_scale: 1.0,
+        }),
+    },
+    Figure {
+        id: "fig9",
+        title: "10-DOF arm, 2-D position: target grid, reached grid, postures",
+        paper: "The reached positions f(g(x*)) lie close to the target grid; the estimate uses \
+                all degrees of freedom (Fig. 9).",
+        plan: Plan::Snapshots(SnapshotPlan::Redundant),
+    },
+    Figure {
+        id: "fig12a",
+        title: "Position task, m = 3: Gaussian noise on the observed effector",
+        paper: "Effector noise speeds up the initial bootstrapping; very high noise degrades \
+                learning: the error rises for σ above 4 cm.",
+        plan: Plan::Sweep(SweepPlan {
+            preset: "fig8-position",
+            fixed: POSITION_EVAL,
+            key: "noise_effector_m",
+            values: &["0.0", "0.01", "0.02", "0.04", "0.06", "0.08", "0.1"],
+            symbol: "σ",
+            unit: "cm",
+            display_scale: 100.0,
+        }),
+    },
+    Figure {
+        id: "fig12b",
+        title: "Position task, m = 3: Gaussian noise on the joint angles",
+        paper: "Joint noise slows down the initial bootstrapping; the final error is very \
+                stable and rises only slowly with the noise.",
+        plan: Plan::Sweep(SweepPlan {
+            preset: "fig8-position",
+            fixed: POSITION_EVAL,
+            key: "noise_joint_rad",
+            values: &["0.0", "0.05", "0.1", "0.15", "0.2", "0.3"],
+            symbol: "σ",
+            unit: "rad",
+            display_scale: 1.0,
+        }),
+    },
+    Figure {
+        id: "solvers",
+        title: "Gradient solver against the exact weighted least-squares solver, position task",
+        paper: "Not in the paper, which uses an online gradient step; the least-squares solver \
+                minimises the same weighted error (eq. 13) exactly each epoch.",
+        plan: Plan::Solvers(SweepPlan {
+            preset: "fig8-position",
+            fixed: POSITION_EVAL,
+            key: "solver",
+            values: &["gradient", "least-squares"],
+            symbol: "solver",
+            unit: "",
+            display_scale: 1.0,
+        }),
+    },
+];
+
+pub fn find(id: &str) -> Option<&'static Figure> {
+    FIGURES.iter().find(|f| f.id == id)
+}
+
+pub fn ids() -> Vec<&'static str> {
+    FIGURES.iter().map(|f| f.id).collect()
+}

@@ -1,0 +1,20 @@
+//! What can go wrong making a figure.
+
+use std::path::PathBuf;
+
+use crate::experiment::ConfigError;
+
+#[derive(Debug, thiserror::Error)]
+pub enum FigureError {
+    #[error("unknown figure `{id}`; available: {available}")]
+    UnknownFigure { id: String, available: String },
+    #[error(transparent)]
+    Config(#[from] ConfigError),
+    #[error("cannot write {}: {source}", path.display())]
+    Write {
+        path: PathBuf,
+        source: std::io::Error,
+    },
+    #[error("drawing the figure: {0}")]
+    Draw(String),
+}

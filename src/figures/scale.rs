@@ -1,0 +1,62 @@
+//! How big a figure's runs are: the paper's trial counts and epochs, or `--quick`, and the
+//! user's `--trials` / `--seed`.
+
+use crate::engine::Task;
+use crate::experiment::Config;
+
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Scale {
+    /// Few trials and epochs, for tests and a first look: the whole set in a few minutes.
+    pub quick: bool,
+    pub trials: Option<usize>,
+    pub seed: Option<u64>,
+}
+
+/// Trials per value under `--quick`.
+const QUICK_TRIALS: usize = 2;
+/// Evaluations per curve under `--quick`, so a short run still draws a curve.
+const QUICK_EVALUATIONS: u64 = 20;
+
+impl Scale {
+    /// Epochs under `--quick` for a task: enough for goal babbling to pass its expansion.
+    pub fn quick_epochs(task: Task) -> u64 {
+        match task {
+            Task::Height => 1000,
+            Task::Position => 3000,
+        }
+    }
+
+    /// Applies the scale to a table of keys (before the swept key is set).
+    pub fn apply(&self, table: &mut toml::Table) {
+        if self.quick {
+            let task = match table.get("task").and_then(|v| v.as_str()) {
+                Some("position") => Task::Position,
+                _ => Task::Height,
+            };
+            let epochs = Self::quick_epochs(task);
+            let every = table
+                .get("eval_every")
+                .and_then(|v| v.as_integer())
+                .map_or(u64::MAX, |e| e.max(1) as u64)
+                .min(epochs / QUICK_EVALUATIONS);
+            table.insert("trials".into(), toml::Value::Integer(QUICK_TRIALS as i64));
+            table.insert("epochs".into(), toml::Value::Integer(epochs as i64));
+            table.insert("eval_every".into(), toml::Value::Integer(every as i64));
+        }
+        if let Some(trials) = self.trials {
+            table.insert("trials".into(), toml::Value::Integer(trials as i64));
+        }
+        if let Some(seed) = self.seed {
+            table.insert("seed".into(), toml::Value::Integer(seed as i64));
+        }
+    }
+
+    /// Epochs for a snapshot figure that the paper runs for `full` epochs.
+    pub fn snapshot_epochs(&self, config: &Config, full: u64) -> u64 {
+        if self.quick {
+            full.min(Self::quick_epochs(config.task))
+        } else {
+            full
+        }
+    }
+}

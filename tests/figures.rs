@@ -1,0 +1,417 @@
+//! `babble figure` and `babble sweep` as a user runs them: every figure with `--quick`, its four
+//! files, their contents, one number per claim we can check cheaply, the report, and bad input.
+
+use std::path::Path;
+use std::process::{Command, Output};
+use std::sync::OnceLock;
+
+fn babble(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_babble"))
+        .args(args)
+        .output()
+        .expect("babble runs")
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+const IDS: [&str; 14] = [
+    "fig2", "fig3", "fig5", "fig6", "fig7a", "fig7b", "fig7c", "fig8a", "fig8b", "fig8c", "fig9",
+    "fig12a", "fig12b", "solvers",
+];
+
+/// One `figure all --quick --report` run shared by the tests that read its output.
+fn all_quick() -> &'static Path {
+    static DIR: OnceLock<tempfile::TempDir> = OnceLock::new();
+    DIR.get_or_init(|| {
+        let dir = tempfile::tempdir().expect("tempdir");
+        let out = dir.path().join("figures");
+        let report = dir.path().join("report.md");
+        let o = babble(&[
+            "figure",
+            "all",
+            "--quick",
+            "--out",
+            out.to_str().expect("utf-8"),
+            "--report",
+            report.to_str().expect("utf-8"),
+        ]);
+        assert!(o.status.success(), "{}", stderr(&o));
+        dir
+    })
+    .path()
+}
+
+fn read(path: &Path) -> String {
+    std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+}
+
+/// Rows of a CSV with a header, as maps from column to text.
+fn csv_rows(text: &str) -> (Vec<String>, Vec<Vec<String>>) {
+    let mut lines = text.lines();
+    let header: Vec<String> = lines
+        .next()
+        .expect("a header")
+        .split(',')
+        .map(str::to_string)
+        .collect();
+    let rows = lines
+        .map(|l| l.split(',').map(str::to_string).collect::<Vec<_>>())
+        .collect::<Vec<_>>();
+    for r in &rows {
+        assert_eq!(r.len(), header.len(), "row {r:?}");
+    }
+    (header, rows)
+}
+
+#[test]
+fn list_names_every_figure() {
+    let o = babble(&["figure", "--list"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = String::from_utf8_lossy(&o.stdout);
+    for id in IDS {
+        assert!(text.lines().any(|l| l.starts_with(id)), "{id} in {text}");
+    }
+}
+
+#[test]
+fn every_figure_writes_png_svg_csv_and_toml_that_parse() {
+    let out = all_quick().join("figures");
+    for id in IDS {
+        let png = image::open(out.join(format!("{id}.png")))
+            .unwrap_or_else(|e| panic!("{id}.png: {e}"))
+            .to_rgb8();
+        assert!(
+            png.width() >= 800 && png.height() >= 400,
+            "{id}: {:?}",
+            png.dimensions()
+        );
+        // Not blank: a good share of the pixels is not white.
+        let inked = png
+            .pixels()
+            .filter(|p| p.0.iter().any(|c| *c < 200))
+            .count();
+        assert!(
+            inked * 50 > (png.width() * png.height()) as usize,
+            "{id} looks blank"
+        );
+        let svg = read(&out.join(format!("{id}.svg")));
+        assert!(
+            svg.starts_with("<svg") && svg.trim_end().ends_with("</svg>"),
+            "{id}.svg"
+        );
+        assert!(svg.contains(id), "{id}.svg carries its title");
+        let toml: toml::Table = read(&out.join(format!("{id}.toml")))
+            .parse()
+            .unwrap_or_else(|e| panic!("{id}.toml: {e}"));
+        let runs = toml["run"].as_array().expect("[[run]] tables");
+        assert!(!runs.is_empty(), "{id}");
+        for run in runs {
+            assert!(
+                run.get("seed").is_some() && run.get("epochs").is_some(),
+                "{id}"
+            );
+        }
+        let (header, rows) = csv_rows(&read(&out.join(format!("{id}.csv"))));
+        assert!(!rows.is_empty(), "{id}.csv has data");
+        assert!(header.len() >= 4, "{id}: {header:?}");
+    }
+}
+
+/// The mean over trials of `error_mean_m` per (value, epoch), in file order.
+fn mean_curves(csv: &str) -> Vec<(String, Vec<(u64, f64)>)> {
+    let (header, rows) = csv_rows(csv);
+    assert_eq!(
+        header,
+        [
+            "value",
+            "trial",
+            "epoch",
+            "error_mean_m",
+            "error_rms_m",
+            "elapsed_secs"
+        ]
+    );
+    // (value, [(epoch, sum of errors, trials)]).
+    type Sums = Vec<(u64, f64, usize)>;
+    let mut curves: Vec<(String, Sums)> = Vec::new();
+    for r in rows {
+        let epoch: u64 = r[2].parse().expect("epoch");
+        let error: f64 = r[3].parse().expect("error");
+        assert!(error.is_finite() && error >= 0.0);
+        if curves.last().is_none_or(|(v, _)| *v != r[0]) {
+            curves.push((r[0].clone(), Vec::new()));
+        }
+        let points = &mut curves.last_mut().expect("a curve").1;
+        match points.iter_mut().find(|(t, _, _)| *t == epoch) {
+            Some(p) => {
+                p.1 += error;
+                p.2 += 1;
+            }
+            None => points.push((epoch, error, 1)),
+        }
+    }
+    curves
+        .into_iter()
+        .map(|(v, ps)| {
+            (
+                v,
+                ps.into_iter().map(|(t, e, n)| (t, e / n as f64)).collect(),
+            )
+        })
+        .collect()
+}
+
+#[test]
+fn sweep_figures_hold_one_curve_per_value() {
+    let out = all_quick().join("figures");
+    let expect: [(&str, &[&str]); 4] = [
+        ("fig7a", &["0.05", "0.1", "0.15", "0.2", "0.5", "1.0"]),
+        ("fig7c", &["2", "5", "10", "20", "50"]),
+        (
+            "fig12a",
+            &["0.0", "0.01", "0.02", "0.04", "0.06", "0.08", "0.1"],
+        ),
+        ("solvers", &["gradient", "least-squares"]),
+    ];
+    for (id, values) in expect {
+        let curves = mean_curves(&read(&out.join(format!("{id}.csv"))));
+        let labels: Vec<&str> = curves.iter().map(|(v, _)| v.as_str()).collect();
+        assert_eq!(labels, values, "{id}");
+        let svg = read(&out.join(format!("{id}.svg")));
+        assert!(svg.contains("performance error (cm)"), "{id}: axis label");
+        let json: serde_json::Value =
+            serde_json::from_str(&read(&out.join(format!("{id}.json")))).expect("json");
+        assert_eq!(json["values"].as_array().map(Vec::len), Some(values.len()));
+    }
+    let svg = read(&out.join("fig7a.svg"));
+    for legend in ["R = 0.05 rad", "R = 1.0 rad"] {
+        assert!(svg.contains(legend), "fig7a legend {legend}");
+    }
+}
+
+#[test]
+fn fig7a_quick_error_falls_and_the_smallest_range_is_slowest() {
+    let curves = mean_curves(&read(&all_quick().join("figures/fig7a.csv")));
+    let first_below = |curve: &[(u64, f64)], threshold: f64| {
+        curve
+            .iter()
+            .find(|(_, e)| *e <= threshold)
+            .map_or(u64::MAX, |(t, _)| *t)
+    };
+    for (value, curve) in &curves {
+        let (start, end) = (curve[0].1, curve[curve.len() - 1].1);
+        assert!(end < start / 10.0, "R = {value}: {start} → {end}");
+    }
+    let times: Vec<u64> = curves.iter().map(|(_, c)| first_below(c, 0.1)).collect();
+    let slowest = times.iter().copied().max().expect("values");
+    assert_eq!(times[0], slowest, "R = 0.05 reaches 10 cm last: {times:?}");
+    assert!(
+        times[0] > times[5],
+        "R = 1.0 is faster than R = 0.05: {times:?}"
+    );
+}
+
+#[test]
+fn snapshot_figures_hold_their_series() {
+    let out = all_quick().join("figures");
+    let expect: [(&str, usize, &[&str]); 4] = [
+        ("fig2", 2, &["sample", "estimate", "home"]),
+        ("fig5", 4, &["sample", "estimate", "home"]),
+        ("fig6", 2, &["estimate", "home"]),
+        (
+            "fig9",
+            2,
+            &["target grid", "reached grid", "posture 0", "home posture"],
+        ),
+    ];
+    for (id, min_panels, series) in expect {
+        let (header, rows) = csv_rows(&read(&out.join(format!("{id}.csv"))));
+        assert_eq!(header, ["panel", "series", "x", "y"]);
+        let panels = rows
+            .iter()
+            .map(|r| r[0].parse::<usize>().expect("panel"))
+            .max()
+            .expect("rows")
+            + 1;
+        assert!(panels >= min_panels, "{id}: {panels} panels");
+        for s in series {
+            assert!(rows.iter().any(|r| r[1] == *s), "{id} has series {s}");
+        }
+    }
+    // The estimate is a curve of postures: in fig5 it spans more of joint space at the end
+    // (tuning) than at the start (initial).
+    let (_, rows) = csv_rows(&read(&out.join("fig5.csv")));
+    let extent = |panel: &str| {
+        let q1: Vec<f64> = rows
+            .iter()
+            .filter(|r| r[0] == panel && r[1] == "estimate")
+            .map(|r| r[2].parse().expect("q1"))
+            .collect();
+        q1.iter().copied().fold(f64::MIN, f64::max) - q1.iter().copied().fold(f64::MAX, f64::min)
+    };
+    assert!(
+        extent("3") > 5.0 * extent("0").max(1e-3),
+        "{} vs {}",
+        extent("3"),
+        extent("0")
+    );
+}
+
+#[test]
+fn report_covers_every_figure_and_links_existing_images() {
+    let text = read(&all_quick().join("report.md"));
+    assert!(
+        text.contains("--quick"),
+        "the report says it is not the paper's scale"
+    );
+    for id in IDS {
+        assert!(text.contains(&format!("\n## {id}\n")), "section {id}");
+        let link = format!("({}.png)", Path::new("figures").join(id).display());
+        assert!(text.contains(&link), "{id} image link {link}");
+    }
+    assert!(text.contains("✓"), "some claim holds");
+}
+
+#[test]
+fn a_second_run_reuses_the_data_and_force_reruns() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let out = dir.path().to_str().expect("utf-8");
+    let args = ["figure", "fig7b", "--quick", "--trials", "1", "--out", out];
+    let first = babble(&args);
+    assert!(first.status.success(), "{}", stderr(&first));
+    let csv = read(&dir.path().join("fig7b.csv"));
+    let again = babble(&args);
+    assert!(String::from_utf8_lossy(&again.stdout).contains("redrawn"));
+    assert_eq!(read(&dir.path().join("fig7b.csv")), csv);
+    let mut forced = args.to_vec();
+    forced.push("--force");
+    let rerun = babble(&forced);
+    assert!(!String::from_utf8_lossy(&rerun.stdout).contains("redrawn"));
+    // Another seed is another experiment: run, not reused.
+    let mut seeded = args.to_vec();
+    seeded.extend(["--seed", "7"]);
+    let other = babble(&seeded);
+    assert!(!String::from_utf8_lossy(&other.stdout).contains("redrawn"));
+    assert_ne!(read(&dir.path().join("fig7b.csv")), csv);
+}
+
+#[test]
+fn sweep_writes_csv_and_summary_per_value() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let out = dir.path().join("sweep");
+    let o = babble(&[
+        "sweep",
+        "--preset",
+        "fig7-height",
+        "--set",
+        "epochs=300",
+        "--set",
+        "trials=2",
+        "--param",
+        "range_rad",
+        "--values",
+        "0.1,0.5",
+        "--out",
+        out.to_str().expect("utf-8"),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let (header, rows) = csv_rows(&read(&out.join("sweep.csv")));
+    assert_eq!(
+        header,
+        ["value", "trial", "epoch", "error_mean_m", "error_rms_m"]
+    );
+    assert!(
+        rows.iter()
+            .any(|r| r[0] == "0.1" && r[1] == "1" && r[2] == "300")
+    );
+    assert!(
+        rows.iter()
+            .any(|r| r[0] == "0.5" && r[1] == "0" && r[2] == "0")
+    );
+    let summary: serde_json::Value =
+        serde_json::from_str(&read(&out.join("summary.json"))).expect("json");
+    assert_eq!(summary["param"], "range_rad");
+    let values = summary["values"].as_array().expect("values");
+    assert_eq!(values.len(), 2);
+    for v in values {
+        let s = &v["final_error_m"];
+        let (min, mean, max) = (
+            s["min"].as_f64().expect("min"),
+            s["mean"].as_f64().expect("mean"),
+            s["max"].as_f64().expect("max"),
+        );
+        assert!(min <= mean && mean <= max && min > 0.0, "{v}");
+    }
+}
+
+#[test]
+fn bad_figure_and_sweep_input_is_one_line_status_2_and_no_output() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let out = dir.path().join("out");
+    let out_s = out.to_str().expect("utf-8");
+    let cases: [(&[&str], &str); 6] = [
+        (
+            &["figure", "fig99", "--out", out_s],
+            "unknown figure `fig99`",
+        ),
+        (
+            &["figure", "fig7a", "--trials", "0", "--out", out_s],
+            "--trials",
+        ),
+        (&["figure", "fig7a"], "--out"),
+        (
+            &[
+                "sweep",
+                "--preset",
+                "fig7-height",
+                "--param",
+                "range",
+                "--values",
+                "1",
+                "--out",
+                out_s,
+            ],
+            "unknown key `range`",
+        ),
+        (
+            &[
+                "sweep",
+                "--preset",
+                "fig7-height",
+                "--param",
+                "range_rad",
+                "--values",
+                "0.1,nan",
+                "--out",
+                out_s,
+            ],
+            "range_rad",
+        ),
+        (
+            &[
+                "sweep",
+                "--preset",
+                "nope",
+                "--param",
+                "range_rad",
+                "--values",
+                "0.1",
+                "--out",
+                out_s,
+            ],
+            "unknown preset",
+        ),
+    ];
+    for (args, expect) in cases {
+        let o = babble(args);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {}", stderr(&o));
+        let message = stderr(&o);
+        assert!(
+            message.contains(expect),
+            "{args:?}: `{message}` should mention `{expect}`"
+        );
+        assert!(!out.exists(), "{args:?} left output behind");
+    }
+}
