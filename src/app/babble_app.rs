@@ -121,14 +121,15 @@ impl BabbleApp {
         self.report_rates(&published);
         self.handle_screenshots(ui.ctx());
         egui::Panel::left("controls")
+            .frame(egui::Frame::NONE.inner_margin(8))
             .resizable(true)
             .default_size(300.0)
             .show(ui, |ui| {
                 egui::ScrollArea::vertical().show(ui, |ui| self.controls(ui, &published));
             });
         // No panel fills: large areas drawn by egui's textured shader are what software
-        // rasterizers spend most on. The frame paints its own background; the side panel
-        // shows the window's clear colour (`clear_color`).
+        // rasterizers spend most on (a filled side panel alone halves the frame rate on
+        // lavapipe). Both panels show the window's clear colour (`clear_color`).
         egui::CentralPanel::default()
             .frame(egui::Frame::NONE)
             .show(ui, |ui| self.frame_view(ui, &published.snapshot));
@@ -499,7 +500,9 @@ impl eframe::App for BabbleApp {
         BabbleApp::ui(self, ui);
     }
 
-    fn clear_color(&self, visuals: &egui::Visuals) -> [f32; 4] {
-        visuals.panel_fill.to_normalized_gamma_f32()
+    /// The frame's background, as headless frames are cleared to it.
+    fn clear_color(&self, _visuals: &egui::Visuals) -> [f32; 4] {
+        let [r, g, b, a] = crate::render::style::BACKGROUND;
+        [r, g, b, a]
     }
 }

@@ -5,7 +5,6 @@
 use egui::{Id, LayerId, Order, Rect};
 
 use super::primitives::{Primitives, PrimitivesCallback};
-use super::style;
 use super::views::{header, joint_space, learning_curve, workspace};
 use crate::engine::Snapshot;
 
@@ -65,12 +64,8 @@ pub fn paint(
     let fg = ctx
         .layer_painter(LayerId::new(Order::Foreground, Id::unique("babble-fg")))
         .with_clip_rect(screen);
-    let mut screen_fill = Primitives::default();
-    screen_fill.rect(screen, style::BACKGROUND);
-    bg.add(egui_wgpu::Callback::new_paint_callback(
-        screen,
-        PrimitivesCallback::new(screen_fill, frame),
-    ));
+    // No fill of the whole screen: the render pass clears to `style::BACKGROUND` (headless and
+    // window alike), and every pixel filled twice costs a software rasterizer real time.
     // Fills go on the background layer, the field and the data between, text and axes on top.
     let draw = |rect: Rect, which: View| {
         let (mut back, mut prims) = (Primitives::default(), Primitives::default());

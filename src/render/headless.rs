@@ -93,7 +93,7 @@ impl FrameRenderer {
                     depth_slice: None,
                     resolve_target: None,
                     ops: wgpu::Operations {
-                        load: wgpu::LoadOp::Clear(wgpu::Color::WHITE),
+                        load: wgpu::LoadOp::Clear(background()),
                         store: wgpu::StoreOp::Store,
                     },
                 })],
@@ -125,4 +125,10 @@ pub fn install_resources(
     renderer
         .callback_resources
         .insert(PrimitiveResources::new(device, format));
+}
+
+/// `style::BACKGROUND` as a clear colour: the window clears to the same (`clear_color`).
+fn background() -> wgpu::Color {
+    let [r, g, b, a] = super::style::BACKGROUND.map(f64::from);
+    wgpu::Color { r, g, b, a }
 }

@@ -76,6 +76,32 @@ impl Primitives {
         });
     }
 
+    /// `outer` minus `inner` as up to four strips: a panel around its plot without filling the
+    /// pixels the plot covers anyway (a software rasterizer pays for every pixel drawn twice).
+    pub fn rect_around(&mut self, outer: egui::Rect, inner: egui::Rect, colour: [f32; 4]) {
+        let inner = inner.intersect(outer);
+        if !inner.is_positive() {
+            self.rect(outer, colour);
+            return;
+        }
+        let pos2 = egui::pos2;
+        let strips = [
+            egui::Rect::from_min_max(outer.min, pos2(outer.max.x, inner.min.y)),
+            egui::Rect::from_min_max(pos2(outer.min.x, inner.max.y), outer.max),
+            egui::Rect::from_min_max(
+                pos2(outer.min.x, inner.min.y),
+                pos2(inner.min.x, inner.max.y),
+            ),
+            egui::Rect::from_min_max(
+                pos2(inner.max.x, inner.min.y),
+                pos2(outer.max.x, inner.max.y),
+            ),
+        ];
+        for strip in strips.into_iter().filter(|r| r.is_positive()) {
+            self.rect(strip, colour);
+        }
+    }
+
     /// An axis-aligned × of half-size `arm`.
     pub fn cross(&mut self, centre: egui::Pos2, arm: f32, width: f32, colour: [f32; 4]) {
         let d = egui::vec2(arm, arm);

@@ -45,7 +45,6 @@ pub fn paint(
     opts: &FrameOptions,
     prims: &mut Primitives,
 ) {
-    back.rect(rect, style::PANEL); // the panel, under everything
     let m = snap.params.arm.joints();
     let [i, j] = opts.joint_pair.map(|k| k.min(m - 1));
     let title = if m == 2 {
@@ -55,6 +54,7 @@ pub fn paint(
     };
     super::panel_title(fg, rect, title);
     let plot = plot_for(rect);
+    back.rect_around(rect, plot.rect, style::PANEL);
     if has_field(snap) && opts.show_field {
         let segments = snap.params.arm.segments_m();
         let view = FieldView::paper([segments[0], segments[1]]);

@@ -16,7 +16,6 @@ pub fn paint(
     snap: &Snapshot,
     prims: &mut Primitives,
 ) {
-    back.rect(rect, style::PANEL); // the panel, under everything
     let stages = StageBounds::detect(&snap.history);
     let stage = stages.stage_at(snap.epoch);
     super::panel_title(
@@ -46,6 +45,7 @@ pub fn paint(
         y: (0.0, 1.08 * top_cm),
         log_x: true,
     };
+    back.rect_around(rect, plot.rect, style::PANEL);
     back.rect(plot.rect, style::PLOT);
 
     // Stage shading.

@@ -19,12 +19,12 @@ pub fn paint(
     opts: &FrameOptions,
     prims: &mut Primitives,
 ) {
-    back.rect(rect, style::PANEL); // the panel, under everything
     super::panel_title(fg, rect, "Workspace");
     let arm = &snap.params.arm;
     let reach = 1.1 * arm.length_m();
     let is_height = matches!(snap.params.targets, TargetSet::Height { .. });
     let plot = plot_for(rect, snap);
+    back.rect_around(rect, plot.rect, style::PANEL);
     back.rect(plot.rect, style::PLOT);
     plot.axes(fg, "x (m)", "y (m)");
     let to = |p: [f64; 2]| plot.to_screen(p[0], p[1]);
