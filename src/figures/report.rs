@@ -42,6 +42,14 @@ pub fn epochs_to(run: &SweepRun, threshold_m: f64) -> Option<u64> {
         .map(|(t, _)| t)
 }
 
+/// The mean curve at the first evaluation at or after `epoch`.
+fn error_at(run: &SweepRun, epoch: u64) -> Option<f64> {
+    run.mean_curve_m()
+        .into_iter()
+        .find(|(t, _)| *t >= epoch)
+        .map(|(_, e)| e)
+}
+
 fn epochs_text(e: Option<u64>) -> String {
     e.map_or("never".to_string(), |t| t.to_string())
 }
@@ -86,9 +94,12 @@ fn faster_with(runs: &[SweepRun], labels: &[&str], threshold_m: f64, claim: &str
         .iter()
         .map(|l| run(runs, l).and_then(|r| epochs_to(r, threshold_m)))
         .collect();
+    // Never slower from one value to the next, and faster from the first to the last.
     let holds = times
         .windows(2)
-        .all(|w| matches!((w[0], w[1]), (Some(a), Some(b)) if b <= a) || w[0].is_none());
+        .all(|w| matches!((w[0], w[1]), (Some(a), Some(b)) if b <= a) || w[0].is_none())
+        && matches!((times.first(), times.last()), (Some(Some(a)), Some(Some(b))) if b < a
+            || times.first() == Some(&None));
     let measured = labels
         .iter()
         .zip(&times)
@@ -200,21 +211,43 @@ fn sweep_checks(id: &str, runs: &[SweepRun]) -> Vec<Check> {
             0.03,
             "every m up to 50 converges in every trial (< 3 cm)",
         )],
-        "fig12a" => vec![
-            faster_with(
-                runs,
-                &["0.0", "0.02"],
-                0.1,
-                "effector noise speeds up the initial bootstrapping",
-            ),
-            greater(
-                "σ = 10 cm",
-                mean_of(runs, "0.1"),
-                "σ = 4 cm",
-                mean_of(runs, "0.04"),
-                "the error rises for σ above 4 cm",
-            ),
-        ],
+        "fig12a" => {
+            // Early on: the mean error after a tenth of the epochs or 1000, whichever is less.
+            let early = run(runs, "0.0")
+                .and_then(|r| r.trials.first())
+                .and_then(|t| t.curve.last())
+                .map_or(1000, |p| (p.epoch / 10).clamp(1, 1000));
+            let at = |l: &str| run(runs, l).and_then(|r| error_at(r, early));
+            let (clean, noisy) = (at("0.0"), at("0.02"));
+            vec![
+                Check {
+                    claim: "effector noise speeds up the initial bootstrapping".into(),
+                    measured: format!(
+                        "mean error at epoch {early}: σ = 0: {}, σ = 2 cm: {}",
+                        clean.map_or("—".into(), cm),
+                        noisy.map_or("—".into(), cm)
+                    ),
+                    holds: matches!((clean, noisy), (Some(c), Some(n)) if n < c),
+                },
+                Check {
+                    claim: "up to σ = 4 cm the final error stays close to the noise-free one"
+                        .into(),
+                    measured: format!(
+                        "mean final error σ = 0: {}, σ = 4 cm: {}",
+                        cm(mean_of(runs, "0.0")),
+                        cm(mean_of(runs, "0.04"))
+                    ),
+                    holds: mean_of(runs, "0.04") < 1.25 * mean_of(runs, "0.0"),
+                },
+                greater(
+                    "σ = 10 cm",
+                    mean_of(runs, "0.1"),
+                    "σ = 4 cm",
+                    mean_of(runs, "0.04"),
+                    "the error rises for σ above 4 cm",
+                ),
+            ]
+        }
         "fig12b" => vec![
             Check {
                 claim: "joint noise slows down the initial bootstrapping".into(),
@@ -336,8 +369,34 @@ fn snapshot_checks(id: &str, shots: &SnapshotFigure) -> Vec<Check> {
 /// Why we think our result differs, for the figures where a check fails. Keyed by figure ID
 /// and claim, so a passing check never shows an explanation.
 fn explanation(id: &str, claim: &str) -> Option<&'static str> {
-    let _ = (id, claim);
-    None
+    const AMPLITUDE: &str = "The difference is at large R. The paper draws the disturbance \
+        E^v(x) = A·x + b (eq. 16) at random \"such that [it] never exceeds a range R\" on X*; \
+        babble scales every joint's row so that its peak on the box of X* is exactly R, the \
+        largest amplitude the paper allows. At R = 1.0 our variations are therefore as wide as \
+        they can be and the averaging error between them (which the paper names as the cause \
+        of the higher error at high R) is at its largest. Every smaller R is within the \
+        paper's range.";
+    const ATTENUATION: &str = "Noise on the observed effector position is noise on the \
+        regression's input x. A least-squares fit with a noisy input is biased towards a flatter \
+        map (regression dilution), by about σ² / (σ² + var x) along each axis. Our grid X* spans \
+        ±0.4 m × ±0.2 m (standard deviation ≈ 0.14 m in y), so σ = 4 cm flattens the map by \
+        roughly 8% in y, about 1 cm at the grid's edge: the rise we measure. The paper does not \
+        state the extent of its grid; on a larger target set the same σ biases less, which \
+        would put its knee above 4 cm.";
+    const NO_SPEEDUP: &str = "We do not reproduce the speed-up: in our runs the early error \
+        is slightly higher with noise at every σ (see the table: epochs to 10 cm never fall). \
+        The paper explains the speed-up by observed positions lying farther from the home \
+        position, like a larger R. In babble the same noise also enters the direction weight \
+        (eq. 9): early on the true steps along a path are millimetres long, so with σ of a \
+        centimetre or more the observed direction is mostly noise and many useful samples are \
+        down-weighted. Which effect wins depends on details the paper does not give (the noise \
+        per sample or per path, the path's step length); we have not found the cause for sure.";
+    match (id, claim) {
+        ("fig7a" | "fig8a", c) if c.contains("converge") => Some(AMPLITUDE),
+        ("fig12a", c) if c.contains("speeds up") => Some(NO_SPEEDUP),
+        ("fig12a", c) if c.contains("close to the noise-free") => Some(ATTENUATION),
+        _ => None,
+    }
 }
 
 fn sweep_table(plan: &SweepPlan, runs: &[SweepRun]) -> String {
