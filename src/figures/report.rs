@@ -391,8 +391,16 @@ fn explanation(id: &str, claim: &str) -> Option<&'static str> {
         centimetre or more the observed direction is mostly noise and many useful samples are \
         down-weighted. Which effect wins depends on details the paper does not give (the noise \
         per sample or per path, the path's step length); we have not found the cause for sure.";
+    const MANY_JOINTS: &str = "Every trial bootstraps (from about 27 cm to below 3.3 cm) and \
+        none diverges; what exceeds our 3 cm bound is the worst of the 20 trials at m = 50. For \
+        m = 50 the mean error stays at about 2.3 cm from epoch 50 000 on, while the worst trial \
+        moves between 2.8 and 3.3 cm: the gradient step keeps a 500-weight estimate fluctuating \
+        rather than converging further. The paper gives no number for Fig. 8c (the 3 cm bound is \
+        ours); for 50 DOF on the height task it reports about 2 cm, where we measure 2.23 cm \
+        (fig7c).";
     match (id, claim) {
         ("fig7a" | "fig8a", c) if c.contains("converge") => Some(AMPLITUDE),
+        ("fig8c", c) if c.contains("converges") => Some(MANY_JOINTS),
         ("fig12a", c) if c.contains("speeds up") => Some(NO_SPEEDUP),
         ("fig12a", c) if c.contains("close to the noise-free") => Some(ATTENUATION),
         _ => None,
@@ -469,7 +477,8 @@ pub fn markdown(made: &[Made], scale: &Scale, out_dir: &Path, report_path: &Path
         machine(),
     ));
     md.push_str(&format!(
-        "Experiment time: {:.0} s in all{}. Each figure's configs are in `ID.toml` beside it, \
+        "Experiment time: {:.0} s in all{} (each figure's wall time when its experiment ran; a \
+         figure redrawn from earlier data keeps that run's time). Each figure's configs are in `ID.toml` beside it, \
          its data in `ID.csv`; every number below is computed from that data.\n\n",
         total_secs,
         slowest.map_or(String::new(), |m| format!(
