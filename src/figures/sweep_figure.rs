@@ -195,7 +195,9 @@ impl SweepFigure<'_> {
                 _ => String::new(),
             })
             .y_label_formatter(&|v| tick_label(*v))
-            .max_light_lines(0)
+            // No light lines: asking a segmented axis for zero of them never ends in plotters
+            // 0.3.7 (its integer tick search overflows), so they are drawn invisibly instead.
+            .light_line_style(TRANSPARENT)
             .bold_line_style(RGBColor(228, 228, 228))
             .disable_x_mesh()
             .draw()
