@@ -1,18 +1,11 @@
 //! The `babble` binary as a user runs it: outputs, exit statuses, messages.
 
+mod common;
+
 use std::path::Path;
-use std::process::{Command, Output};
+use std::process::Command;
 
-fn babble(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_babble"))
-        .args(args)
-        .output()
-        .expect("babble runs")
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
+use common::{babble, stderr};
 
 #[test]
 fn presets_lists_the_built_in_presets() {

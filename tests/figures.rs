@@ -1,20 +1,12 @@
 //! `babble figure` and `babble sweep` as a user runs them: every figure with `--quick`, its four
 //! files, their contents, one number per claim we can check cheaply, the report, and bad input.
 
+mod common;
+
 use std::path::Path;
-use std::process::{Command, Output};
 use std::sync::OnceLock;
 
-fn babble(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_babble"))
-        .args(args)
-        .output()
-        .expect("babble runs")
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
+use common::{babble, stderr};
 
 const IDS: [&str; 14] = [
     "fig2", "fig3", "fig5", "fig6", "fig7a", "fig7b", "fig7c", "fig8a", "fig8b", "fig8c", "fig9",

@@ -232,11 +232,7 @@ impl BabbleApp {
                         .on_hover_text(p.description())
                         .clicked()
                     {
-                        let source = crate::experiment::ConfigSource {
-                            preset: Some(p.name.into()),
-                            ..Default::default()
-                        };
-                        match source.load() {
+                        match crate::experiment::ConfigSource::preset(p.name, &[]).load() {
                             Ok(c) => {
                                 self.draft = c.clone();
                                 self.applied = c.clone();

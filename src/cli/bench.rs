@@ -81,11 +81,7 @@ fn measure_frames(budget: Duration) -> anyhow::Result<FrameBench> {
     use babble::experiment::ConfigSource;
     use babble::experiment::record::RecordedTrial;
     use babble::render::{AdapterChoice, FrameOptions, FrameRenderer, Gpu, View};
-    let config = ConfigSource {
-        preset: Some("fig7-height".into()),
-        ..Default::default()
-    }
-    .load()?;
+    let config = ConfigSource::preset("fig7-height", &[]).load()?;
     let mut trial = RecordedTrial::new(&config, 0);
     trial.advance_to(150);
     trial.record_now();

@@ -6,7 +6,7 @@ use anyhow::Context;
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
 
-use babble::experiment::output::write_atomic;
+use babble::experiment::output::{final_error_line, write_atomic};
 use babble::experiment::sweep::sweep_csv;
 use babble::experiment::{Sweep, SweepSummary};
 
@@ -55,15 +55,7 @@ pub fn main(args: SweepArgs) -> anyhow::Result<()> {
     )?;
     write("config.toml", sweep.to_toml().as_bytes())?;
     for v in &summary.values {
-        let errors = match v.final_error_m {
-            Some(s) => format!(
-                "final error min {:.2} / mean {:.2} / max {:.2} cm",
-                100.0 * s.min,
-                100.0 * s.mean,
-                100.0 * s.max
-            ),
-            None => "no trial finished".into(),
-        };
+        let errors = final_error_line(v.final_error_m);
         println!(
             "{} = {}: {errors}; {} of {} diverged",
             sweep.key, v.value, v.diverged, v.trials

@@ -328,6 +328,15 @@ pub struct ConfigSource {
 }
 
 impl ConfigSource {
+    /// A built-in preset with `--set`-style overrides (`"joints=10"`).
+    pub fn preset(name: &str, overrides: &[&str]) -> Self {
+        Self {
+            preset: Some(name.to_string()),
+            file: None,
+            overrides: overrides.iter().map(|s| s.to_string()).collect(),
+        }
+    }
+
     pub fn load(&self) -> Result<Config, ConfigError> {
         Config::from_table(&self.table()?)
     }

@@ -63,6 +63,20 @@ impl Spread {
     }
 }
 
+/// `final error min 0.84 / mean 0.86 / max 0.87 cm`, or that no trial finished: how final
+/// errors are printed on the terminal.
+pub fn final_error_line(spread_m: Option<Spread>) -> String {
+    match spread_m {
+        Some(s) => format!(
+            "final error min {:.2} / mean {:.2} / max {:.2} cm",
+            100.0 * s.min,
+            100.0 * s.mean,
+            100.0 * s.max
+        ),
+        None => "no trial finished".to_string(),
+    }
+}
+
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Summary {
     pub trials: usize,
@@ -102,15 +116,7 @@ impl Summary {
 
     /// One line for the terminal.
     pub fn line(&self) -> String {
-        let errors = match self.final_error_m {
-            Some(s) => format!(
-                "final error min {:.2} / mean {:.2} / max {:.2} cm",
-                100.0 * s.min,
-                100.0 * s.mean,
-                100.0 * s.max
-            ),
-            None => "no trial finished".to_string(),
-        };
+        let errors = final_error_line(self.final_error_m);
         format!(
             "{} trials × {} epochs: {errors}; {} diverged; {:.1} s ({:.0} epochs/s)",
             self.trials, self.epochs, self.diverged, self.wall_secs, self.epochs_per_sec

@@ -7,6 +7,7 @@ use std::sync::OnceLock;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
+use super::catalog::Figure;
 use super::error::FigureError;
 
 /// The family name figures ask for; registered once with the embedded font.
@@ -64,6 +65,19 @@ pub fn render(drawing: &impl Drawing) -> Result<(Vec<u8>, String), FigureError> 
         root.present().map_err(draw_error)?;
     }
     Ok((png, svg))
+}
+
+/// A white page with the figure's ID and title on top; returns the area below the title.
+pub fn titled<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    figure: &Figure,
+) -> Result<DrawingArea<DB, Shift>, FigureError>
+where
+    DB::ErrorType: 'static,
+{
+    root.fill(&WHITE).map_err(draw_error)?;
+    root.titled(&format!("{}: {}", figure.id, figure.title), font(22.0))
+        .map_err(draw_error)
 }
 
 /// Text in the embedded font.

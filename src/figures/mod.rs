@@ -51,12 +51,7 @@ pub fn find(id: &str) -> Result<&'static Figure, FigureError> {
 
 /// The sweep a sweep figure runs at `scale`.
 pub fn sweep_of(plan: &SweepPlan, scale: &Scale) -> Result<Sweep, FigureError> {
-    let source = ConfigSource {
-        preset: Some(plan.preset.to_string()),
-        file: None,
-        overrides: plan.fixed.iter().map(|s| s.to_string()).collect(),
-    };
-    let mut table = source.table()?;
+    let mut table = ConfigSource::preset(plan.preset, plan.fixed).table()?;
     scale.apply(&mut table);
     let values: Vec<String> = plan.values.iter().map(|s| s.to_string()).collect();
     Ok(Sweep::new(&table, plan.key, &values)?)
@@ -66,7 +61,7 @@ pub fn sweep_of(plan: &SweepPlan, scale: &Scale) -> Result<Sweep, FigureError> {
 pub fn planned_epochs(figure: &Figure, scale: &Scale) -> Result<u64, FigureError> {
     match figure.plan {
         Plan::Sweep(plan) | Plan::Solvers(plan) => Ok(sweep_of(&plan, scale)?.total_epochs()),
-        Plan::Snapshots(plan) => snapshot_figure::planned_epochs(plan, scale),
+        Plan::Snapshots(plan) => Ok(snapshot_figure::planned_epochs(plan, scale)),
     }
 }
 

@@ -95,11 +95,14 @@ fn faster_with(runs: &[SweepRun], labels: &[&str], threshold_m: f64, claim: &str
         .map(|l| run(runs, l).and_then(|r| epochs_to(r, threshold_m)))
         .collect();
     // Never slower from one value to the next, and faster from the first to the last.
-    let holds = times
+    let never_slower = times
         .windows(2)
-        .all(|w| matches!((w[0], w[1]), (Some(a), Some(b)) if b <= a) || w[0].is_none())
-        && matches!((times.first(), times.last()), (Some(Some(a)), Some(Some(b))) if b < a
-            || times.first() == Some(&None));
+        .all(|w| matches!((w[0], w[1]), (Some(a), Some(b)) if b <= a) || w[0].is_none());
+    let faster_overall = matches!(
+        (times.first(), times.last()),
+        (Some(Some(a)), Some(Some(b))) if b < a
+    );
+    let holds = never_slower && faster_overall;
     let measured = labels
         .iter()
         .zip(&times)
@@ -114,6 +117,24 @@ fn faster_with(runs: &[SweepRun], labels: &[&str], threshold_m: f64, claim: &str
         ),
         holds,
     }
+}
+
+/// Epochs until `fast` and `slow` reach `threshold_m`, and whether `fast` gets there first
+/// (also when `slow` never does).
+fn sooner(
+    runs: &[SweepRun],
+    fast: &str,
+    slow: &str,
+    threshold_m: f64,
+) -> (Option<u64>, Option<u64>, bool) {
+    let to = |l: &str| run(runs, l).and_then(|r| epochs_to(r, threshold_m));
+    let (f, s) = (to(fast), to(slow));
+    let holds = match (f, s) {
+        (Some(f), Some(s)) => f < s,
+        (Some(_), None) => true,
+        _ => false,
+    };
+    (f, s, holds)
 }
 
 fn greater(a_label: &str, a: f64, b_label: &str, b: f64, claim: &str) -> Check {
@@ -148,20 +169,8 @@ fn sweep_checks(id: &str, runs: &[SweepRun]) -> Vec<Check> {
             ),
         ],
         "fig7b" => vec![
-            greater(
-                "P = 1",
-                mean_of(runs, "1"),
-                "P = 3",
-                mean_of(runs, "3"),
-                "P = 1 is less accurate than P = 3",
-            ),
-            greater(
-                "P = 2",
-                mean_of(runs, "2"),
-                "P = 3",
-                mean_of(runs, "3"),
-                "P = 2 is less accurate than P = 3",
-            ),
+            less_accurate_than_p3(runs, "1"),
+            less_accurate_than_p3(runs, "2"),
             similar_speed(
                 runs,
                 0.1,
@@ -192,13 +201,7 @@ fn sweep_checks(id: &str, runs: &[SweepRun]) -> Vec<Check> {
             faster_with(runs, &labels, 0.1, "higher R converges faster"),
         ],
         "fig8b" => vec![
-            greater(
-                "P = 1",
-                mean_of(runs, "1"),
-                "P = 3",
-                mean_of(runs, "3"),
-                "P = 1 is less accurate than P = 3",
-            ),
+            less_accurate_than_p3(runs, "1"),
             similar_speed(
                 runs,
                 0.1,
@@ -248,49 +251,51 @@ fn sweep_checks(id: &str, runs: &[SweepRun]) -> Vec<Check> {
                 ),
             ]
         }
-        "fig12b" => vec![
-            Check {
-                claim: "joint noise slows down the initial bootstrapping".into(),
-                measured: format!(
-                    "epochs until the mean error ≤ 10 cm: σ = 0: {}, σ = 0.3 rad: {}",
-                    epochs_text(run(runs, "0.0").and_then(|r| epochs_to(r, 0.1))),
-                    epochs_text(run(runs, "0.3").and_then(|r| epochs_to(r, 0.1)))
-                ),
-                holds: match (
-                    run(runs, "0.0").and_then(|r| epochs_to(r, 0.1)),
-                    run(runs, "0.3").and_then(|r| epochs_to(r, 0.1)),
-                ) {
-                    (Some(a), Some(b)) => b > a,
-                    (Some(_), None) => true,
-                    _ => false,
+        "fig12b" => {
+            let (clean, noisy, holds) = sooner(runs, "0.0", "0.3", 0.1);
+            vec![
+                Check {
+                    claim: "joint noise slows down the initial bootstrapping".into(),
+                    measured: format!(
+                        "epochs until the mean error ≤ 10 cm: σ = 0: {}, σ = 0.3 rad: {}",
+                        epochs_text(clean),
+                        epochs_text(noisy)
+                    ),
+                    holds,
                 },
-            },
-            all_below(
-                runs,
-                &labels,
-                0.04,
-                "the final error stays low, rising only slowly with the noise (< 4 cm)",
-            ),
-        ],
+                all_below(
+                    runs,
+                    &labels,
+                    0.04,
+                    "the final error stays low, rising only slowly with the noise (< 4 cm)",
+                ),
+            ]
+        }
         "solvers" => {
-            let to_2cm = |l: &str| run(runs, l).and_then(|r| epochs_to(r, 0.02));
+            let (exact, gradient, holds) = sooner(runs, "least-squares", "gradient", 0.02);
             vec![Check {
                 claim: "least squares reaches 2 cm in fewer epochs than the gradient step".into(),
                 measured: format!(
                     "epochs until the mean error ≤ 2 cm: gradient {}, least squares {}",
-                    epochs_text(to_2cm("gradient")),
-                    epochs_text(to_2cm("least-squares"))
+                    epochs_text(gradient),
+                    epochs_text(exact)
                 ),
-                holds: matches!((to_2cm("gradient"), to_2cm("least-squares")),
-                    (Some(g), Some(l)) if l < g)
-                    || matches!(
-                        (to_2cm("gradient"), to_2cm("least-squares")),
-                        (None, Some(_))
-                    ),
+                holds,
             }]
         }
         _ => Vec::new(),
     }
+}
+
+/// Degree `p` ends with a higher mean error than the paper's default P = 3.
+fn less_accurate_than_p3(runs: &[SweepRun], p: &str) -> Check {
+    greater(
+        &format!("P = {p}"),
+        mean_of(runs, p),
+        "P = 3",
+        mean_of(runs, "3"),
+        &format!("P = {p} is less accurate than P = 3"),
+    )
 }
 
 /// Epochs to `threshold_m` within a factor of four across values.

@@ -2,7 +2,6 @@
 //! user's `--trials` / `--seed`.
 
 use crate::engine::Task;
-use crate::experiment::Config;
 
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Scale {
@@ -46,17 +45,16 @@ impl Scale {
         if let Some(trials) = self.trials {
             table.insert("trials".into(), toml::Value::Integer(trials as i64));
         }
-        if let Some(seed) = self.seed {
-            table.insert("seed".into(), toml::Value::Integer(seed as i64));
-        }
+        self.apply_seed(table);
     }
 
-    /// Epochs for a snapshot figure that the paper runs for `full` epochs.
-    pub fn snapshot_epochs(&self, config: &Config, full: u64) -> u64 {
-        if self.quick {
-            full.min(Self::quick_epochs(config.task))
-        } else {
-            full
+    /// Only `--seed` (snapshot figures choose their own trials and epochs). A seed beyond
+    /// TOML's integers goes in as a number, so the config check rejects it by name.
+    pub fn apply_seed(&self, table: &mut toml::Table) {
+        if let Some(seed) = self.seed {
+            let value =
+                i64::try_from(seed).map_or(toml::Value::Float(seed as f64), toml::Value::Integer);
+            table.insert("seed".into(), value);
         }
     }
 }

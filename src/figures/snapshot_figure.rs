@@ -8,11 +8,11 @@ use std::f64::consts::{FRAC_PI_2, PI};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use super::canvas::{Drawing, draw_error, font};
+use super::canvas::{Drawing, draw_error, font, titled};
 use super::contours::contour_segments;
 use super::{Figure, FigureError, Scale, SnapshotPlan};
 use crate::engine::stages::StageBounds;
-use crate::engine::{SampleKind, Snapshot, TargetSet};
+use crate::engine::{SampleKind, Snapshot, TargetSet, Task};
 use crate::experiment::record::RecordedTrial;
 use crate::experiment::{Config, ConfigSource};
 use crate::render::colormap::viridis;
@@ -73,18 +73,8 @@ const CONTOUR_STEP_M: f64 = 0.1;
 const CANDIDATE_TRIALS: u64 = 8;
 
 fn config(preset: &str, sets: &[&str], scale: &Scale) -> Result<Config, FigureError> {
-    let source = ConfigSource {
-        preset: Some(preset.to_string()),
-        file: None,
-        overrides: sets.iter().map(|s| s.to_string()).collect(),
-    };
-    let mut table = source.table()?;
-    if let Some(seed) = scale.seed {
-        table.insert(
-            "seed".into(),
-            toml::Value::Integer(i64::try_from(seed).unwrap_or(i64::MAX)),
-        );
-    }
+    let mut table = ConfigSource::preset(preset, sets).table()?;
+    scale.apply_seed(&mut table);
     table.insert("trials".into(), toml::Value::Integer(1));
     Ok(Config::from_table(&table)?)
 }
@@ -115,25 +105,28 @@ fn cm(snap: &Snapshot) -> f64 {
 
 /// Epochs a plan runs in its full form and `--quick`.
 fn epochs_of(plan: SnapshotPlan, quick: bool) -> Vec<u64> {
+    let (height, position) = (
+        Scale::quick_epochs(Task::Height),
+        Scale::quick_epochs(Task::Position),
+    );
     match (plan, quick) {
         (SnapshotPlan::DirectDrift, false) => vec![10, 100, 1000, 10_000],
-        (SnapshotPlan::DirectDrift, true) => vec![10, 50, 200, 1000],
+        (SnapshotPlan::DirectDrift, true) => vec![10, 50, 200, height],
         (SnapshotPlan::Redundant, false) => vec![100_000],
-        (SnapshotPlan::Redundant, true) => vec![3000],
+        (SnapshotPlan::Redundant, true) => vec![position],
         (_, false) => vec![10_000],
-        (_, true) => vec![1000],
+        (_, true) => vec![height],
     }
 }
 
 /// Epochs run, for a progress bar (trials searched for an outcome count as run).
-pub fn planned_epochs(plan: SnapshotPlan, scale: &Scale) -> Result<u64, FigureError> {
+pub fn planned_epochs(plan: SnapshotPlan, scale: &Scale) -> u64 {
     let last = epochs_of(plan, scale.quick).last().copied().unwrap_or(0);
-    Ok(match plan {
+    match plan {
         SnapshotPlan::MotorVsGoal | SnapshotPlan::Stages => 2 * last,
-        SnapshotPlan::DirectDrift => (CANDIDATE_TRIALS + 1) * last,
-        SnapshotPlan::HomePostures => (CANDIDATE_TRIALS + 1) * last,
+        SnapshotPlan::DirectDrift | SnapshotPlan::HomePostures => (CANDIDATE_TRIALS + 1) * last,
         SnapshotPlan::Redundant => last,
-    })
+    }
 }
 
 impl SnapshotFigure {
@@ -202,6 +195,8 @@ impl SnapshotFigure {
             }
             SnapshotPlan::Stages => {
                 let c = config("fig7-height", &[], scale)?;
+                // The stages are known only once the curve is: run the trial once to read them,
+                // then again (same seed, same numbers) to stop at each.
                 let whole = capture(&c, 0, &[last], progress).remove(0);
                 let bounds = StageBounds::detect(&whole.history);
                 let expansion = bounds.expansion_from.unwrap_or((last / 100).max(1));
@@ -604,13 +599,7 @@ impl Drawing for SnapshotFigure {
     where
         DB::ErrorType: 'static,
     {
-        root.fill(&WHITE).map_err(draw_error)?;
-        let body = root
-            .titled(
-                &format!("{}: {}", self.figure.id, self.figure.title),
-                font(22.0),
-            )
-            .map_err(draw_error)?;
+        let body = titled(root, self.figure)?;
         let (note, body) = body.split_vertically(26);
         note.draw_text(
             &self.note,

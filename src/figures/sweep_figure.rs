@@ -6,7 +6,7 @@
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use super::canvas::{Drawing, draw_error, font, series_colour};
+use super::canvas::{Drawing, draw_error, font, series_colour, titled};
 use super::catalog::{Figure, SweepPlan};
 use super::error::FigureError;
 use crate::experiment::SweepRun;
@@ -98,11 +98,17 @@ impl SweepFigure<'_> {
         }
     }
 
-    fn draw_curves<DB: DrawingBackend>(
+    /// One curve per value on log–log axes, with a legend: the shape of both curve panels.
+    #[allow(clippy::too_many_arguments)]
+    fn draw_log_log<DB: DrawingBackend>(
         &self,
         area: &DrawingArea<DB, Shift>,
-        curves: &[Vec<(f64, f64)>],
+        caption: &str,
+        x_desc: &str,
+        x: std::ops::Range<f64>,
         y: std::ops::Range<f64>,
+        curves: &[Vec<(f64, f64)>],
+        legend_at: SeriesLabelPosition,
     ) -> Result<(), FigureError>
     where
         DB::ErrorType: 'static,
@@ -111,15 +117,12 @@ impl SweepFigure<'_> {
             .margin(12)
             .x_label_area_size(44)
             .y_label_area_size(64)
-            .caption("error over time (mean of trials)", font(17.0))
-            .build_cartesian_2d(
-                (self.first_epoch()..self.epochs.max(2) as f64).log_scale(),
-                y.log_scale(),
-            )
+            .caption(caption, font(17.0))
+            .build_cartesian_2d(x.log_scale(), y.log_scale())
             .map_err(draw_error)?;
         chart
             .configure_mesh()
-            .x_desc("epochs")
+            .x_desc(x_desc)
             .y_desc("performance error (cm)")
             .label_style(font(14.0))
             .axis_desc_style(font(16.0))
@@ -133,10 +136,11 @@ impl SweepFigure<'_> {
             .map_err(draw_error)?;
         for (k, (run, curve)) in self.runs.iter().zip(curves).enumerate() {
             let colour = series_colour(k);
-            // Epoch 0 has no place on a log axis.
-            let points = curve.iter().copied().filter(|(t, _)| *t > 0.0);
             chart
-                .draw_series(LineSeries::new(points, colour.stroke_width(2)))
+                .draw_series(LineSeries::new(
+                    curve.iter().copied(),
+                    colour.stroke_width(2),
+                ))
                 .map_err(draw_error)?
                 .label(self.legend(run))
                 .legend(move |(x, y)| {
@@ -145,13 +149,38 @@ impl SweepFigure<'_> {
         }
         chart
             .configure_series_labels()
-            .position(SeriesLabelPosition::LowerLeft)
+            .position(legend_at)
             .label_font(font(14.0))
             .background_style(WHITE.mix(0.85))
             .border_style(RGBColor(180, 180, 180))
             .draw()
             .map_err(draw_error)?;
         Ok(())
+    }
+
+    fn draw_curves<DB: DrawingBackend>(
+        &self,
+        area: &DrawingArea<DB, Shift>,
+        curves: &[Vec<(f64, f64)>],
+        y: std::ops::Range<f64>,
+    ) -> Result<(), FigureError>
+    where
+        DB::ErrorType: 'static,
+    {
+        // Epoch 0 has no place on a log axis.
+        let curves: Vec<Vec<(f64, f64)>> = curves
+            .iter()
+            .map(|c| c.iter().copied().filter(|(t, _)| *t > 0.0).collect())
+            .collect();
+        self.draw_log_log(
+            area,
+            "error over time (mean of trials)",
+            "epochs",
+            self.first_epoch()..self.epochs.max(2) as f64,
+            y,
+            &curves,
+            SeriesLabelPosition::LowerLeft,
+        )
     }
 
     fn draw_spread<DB: DrawingBackend>(
@@ -248,52 +277,15 @@ impl SweepFigure<'_> {
             .flatten()
             .map(|(s, _)| *s)
             .fold(t_max, f64::min);
-        let mut chart = ChartBuilder::on(area)
-            .margin(12)
-            .x_label_area_size(44)
-            .y_label_area_size(64)
-            .caption(
-                "error over one trial's wall time (mean of trials)",
-                font(17.0),
-            )
-            .build_cartesian_2d((t_min..t_max * 1.05).log_scale(), y.log_scale())
-            .map_err(draw_error)?;
-        chart
-            .configure_mesh()
-            .x_desc("wall time per trial (s)")
-            .y_desc("performance error (cm)")
-            .label_style(font(14.0))
-            .axis_desc_style(font(16.0))
-            .x_labels(LOG_TICKS)
-            .y_labels(LOG_TICKS)
-            .x_label_formatter(&|v| tick_label(*v))
-            .y_label_formatter(&|v| tick_label(*v))
-            .max_light_lines(0)
-            .bold_line_style(RGBColor(228, 228, 228))
-            .draw()
-            .map_err(draw_error)?;
-        for (k, (run, points)) in self.runs.iter().zip(&timed).enumerate() {
-            let colour = series_colour(k);
-            chart
-                .draw_series(LineSeries::new(
-                    points.iter().copied(),
-                    colour.stroke_width(2),
-                ))
-                .map_err(draw_error)?
-                .label(self.legend(run))
-                .legend(move |(x, y)| {
-                    PathElement::new([(x, y), (x + 20, y)], colour.stroke_width(2))
-                });
-        }
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::UpperRight)
-            .label_font(font(14.0))
-            .background_style(WHITE.mix(0.85))
-            .border_style(RGBColor(180, 180, 180))
-            .draw()
-            .map_err(draw_error)?;
-        Ok(())
+        self.draw_log_log(
+            area,
+            "error over one trial's wall time (mean of trials)",
+            "wall time per trial (s)",
+            t_min..t_max * 1.05,
+            y,
+            &timed,
+            SeriesLabelPosition::UpperRight,
+        )
     }
 }
 
@@ -306,13 +298,7 @@ impl Drawing for SweepFigure<'_> {
     where
         DB::ErrorType: 'static,
     {
-        root.fill(&WHITE).map_err(draw_error)?;
-        let body = root
-            .titled(
-                &format!("{}: {}", self.figure.id, self.figure.title),
-                font(22.0),
-            )
-            .map_err(draw_error)?;
+        let body = titled(root, self.figure)?;
         let (left, right) = body.split_horizontally(700);
         let curves = self.curves_cm();
         let spreads = self.spreads_cm();
