@@ -17,7 +17,7 @@ fn app() -> BabbleApp {
     }
     .load()
     .expect("preset");
-    BabbleApp::new(config, AutoExit::default(), || {})
+    BabbleApp::new(config, AutoExit::default(), |_| {})
 }
 
 /// Steps the UI until `done` holds for what the learner published, or gives up after 10 s.

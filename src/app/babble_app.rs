@@ -3,6 +3,7 @@
 
 use std::path::PathBuf;
 use std::sync::{Arc, Mutex};
+use std::time::Duration;
 
 use crate::engine::{Snapshot, Task};
 use crate::experiment::output::write_atomic;
@@ -13,6 +14,7 @@ use crate::render::{FrameOptions, View, frame};
 
 use super::compare::Variant;
 use super::controls;
+use super::frame_clock::FrameClock;
 use super::learner_thread::{Command, LearnerThread, Published, Speed};
 
 /// What `--screenshot` / `--exit-after-epochs` ask for.
@@ -27,7 +29,9 @@ pub struct BabbleApp {
     /// Compare mode: the second learner and what differs in it.
     second: Option<(LearnerThread, Variant)>,
     compare_variant: Variant,
-    repaint: Arc<dyn Fn() + Send + Sync>,
+    /// Asks the window for a frame after the given delay.
+    repaint: Arc<dyn Fn(Duration) + Send + Sync>,
+    clock: Arc<FrameClock>,
     draft: Config,
     applied: Config,
     speed_log10: f64,
@@ -44,15 +48,25 @@ pub struct BabbleApp {
     /// Filled by egui's screenshot callback after the frame is presented.
     screenshot_slot: Arc<Mutex<Option<Arc<egui::ColorImage>>>>,
     message: Option<String>,
-    /// Start and frame count of the current `BABBLE_STATS` window.
-    rate_window: (std::time::Instant, u64),
+    /// What the current `BABBLE_STATS` window has counted.
+    rates: RateWindow,
 }
 
 impl BabbleApp {
-    pub fn new(config: Config, auto: AutoExit, repaint: impl Fn() + Send + Sync + 'static) -> Self {
-        let repaint: Arc<dyn Fn() + Send + Sync> = Arc::new(repaint);
-        let first = Arc::clone(&repaint);
-        let learner = LearnerThread::spawn(config.clone(), true, Speed::Max, move || first());
+    /// `repaint(delay)` asks the window for a frame after `delay`.
+    pub fn new(
+        config: Config,
+        auto: AutoExit,
+        repaint: impl Fn(Duration) + Send + Sync + 'static,
+    ) -> Self {
+        let repaint: Arc<dyn Fn(Duration) + Send + Sync> = Arc::new(repaint);
+        let clock = Arc::new(FrameClock::default());
+        let learner = LearnerThread::spawn(
+            config.clone(),
+            true,
+            Speed::Max,
+            at_next_tick(&repaint, &clock),
+        );
         if let Some(n) = auto.after_epochs {
             learner.send(Command::PauseAt(n));
         }
@@ -61,6 +75,7 @@ impl BabbleApp {
             second: None,
             compare_variant: Variant::Motor,
             repaint,
+            clock,
             draft: config.clone(),
             applied: config,
             speed_log10: 6.0,
@@ -74,7 +89,7 @@ impl BabbleApp {
             pending_screenshot: None,
             screenshot_slot: Arc::new(Mutex::new(None)),
             message: None,
-            rate_window: (std::time::Instant::now(), 0),
+            rates: RateWindow::starting_at(0, 0),
         }
     }
 
@@ -102,12 +117,11 @@ impl BabbleApp {
 
     fn toggle_compare(&mut self, on: bool, running: bool) {
         self.second = on.then(|| {
-            let repaint = self.repaint.clone();
             let thread = LearnerThread::spawn(
                 self.compare_variant.apply(&self.applied),
                 running,
                 Speed::Max,
-                move || repaint(),
+                at_next_tick(&self.repaint, &self.clock),
             );
             (thread, self.compare_variant)
         });
@@ -117,7 +131,12 @@ impl BabbleApp {
 
     /// The whole window's contents.
     pub fn ui(&mut self, ui: &mut egui::Ui) {
+        self.clock.tick();
         let published = self.learner.latest();
+        if published.running {
+            // Keep drawing at the clock's rate while learning; new snapshots land in between.
+            (self.repaint)(self.clock.until_next());
+        }
         self.report_rates(&published);
         self.handle_screenshots(ui.ctx());
         egui::Panel::left("controls")
@@ -142,24 +161,25 @@ impl BabbleApp {
         if std::env::var_os("BABBLE_STATS").is_none() {
             return;
         }
-        let (since, frames) = self.rate_window;
-        let elapsed = since.elapsed().as_secs_f64();
-        if elapsed >= 10.0 {
-            let rss_kib = std::fs::read_to_string("/proc/self/status")
-                .ok()
-                .and_then(|s| {
-                    s.lines()
-                        .find_map(|l| l.strip_prefix("VmRSS:").map(|v| v.trim().to_string()))
-                })
-                .unwrap_or_default();
-            eprintln!(
-                "stats: {:.1} frames/s, {:.0} epochs/s, epoch {}, rss {rss_kib}",
-                (self.frame - frames) as f64 / elapsed,
-                published.epochs_per_sec,
-                published.snapshot.epoch
-            );
-            self.rate_window = (std::time::Instant::now(), self.frame);
+        let elapsed = self.rates.since.elapsed().as_secs_f64();
+        if elapsed < 10.0 {
+            return;
         }
+        let rss_kib = std::fs::read_to_string("/proc/self/status")
+            .ok()
+            .and_then(|s| {
+                s.lines()
+                    .find_map(|l| l.strip_prefix("VmRSS:").map(|v| v.trim().to_string()))
+            })
+            .unwrap_or_default();
+        // Both rates over the whole window, not the learner's last half second.
+        eprintln!(
+            "stats: {:.1} frames/s, {:.0} epochs/s, epoch {}, rss {rss_kib}",
+            (self.frame - self.rates.frames) as f64 / elapsed,
+            published.snapshot.epoch.saturating_sub(self.rates.epoch) as f64 / elapsed,
+            published.snapshot.epoch
+        );
+        self.rates = RateWindow::starting_at(self.frame, published.snapshot.epoch);
     }
 
     fn controls(&mut self, ui: &mut egui::Ui, published: &Published) {
@@ -469,6 +489,32 @@ impl BabbleApp {
         }
         ctx.request_repaint();
     }
+}
+
+/// One `BABBLE_STATS` measuring window.
+struct RateWindow {
+    since: std::time::Instant,
+    frames: u64,
+    epoch: u64,
+}
+
+impl RateWindow {
+    fn starting_at(frames: u64, epoch: u64) -> Self {
+        Self {
+            since: std::time::Instant::now(),
+            frames,
+            epoch,
+        }
+    }
+}
+
+/// A learner's repaint request: a frame at the window's next tick, not at once.
+fn at_next_tick(
+    repaint: &Arc<dyn Fn(Duration) + Send + Sync>,
+    clock: &Arc<FrameClock>,
+) -> impl Fn() + Send + 'static {
+    let (repaint, clock) = (Arc::clone(repaint), Arc::clone(clock));
+    move || repaint(clock.until_next())
 }
 
 fn fmt_target(t: &[f64]) -> String {

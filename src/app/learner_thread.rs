@@ -19,7 +19,7 @@ use crate::experiment::record::RecordedTrial;
 pub enum Speed {
     /// A fixed rate, from 1 epoch per second upwards.
     EpochsPerSec(f64),
-    /// As fast as possible, publishing at most at `PUBLISH_HZ`.
+    /// As fast as possible, publishing `PUBLISH_HZ` times a second.
     Max,
 }
 
@@ -81,6 +81,7 @@ impl LearnerThread {
             speed,
             epochs_per_sec: 0.0,
             rate_window: (Instant::now(), 0),
+            next_publish: Instant::now(),
             pause_at: None,
         };
         let thread_shared = Arc::clone(&shared);
@@ -128,6 +129,9 @@ struct State {
     epochs_per_sec: f64,
     rate_window: (Instant, u64),
     pause_at: Option<u64>,
+    /// Flat out: when to publish next, on a fixed `PUBLISH_HZ` schedule, so the window gets
+    /// new frames at an even rate rather than drifting below it by an epoch each time.
+    next_publish: Instant,
 }
 
 fn run(
@@ -250,10 +254,14 @@ fn apply(state: &mut State, command: Command) {
     }
 }
 
-/// One epoch at a fixed rate; flat out, as many as fit in one publishing period.
+/// One epoch at a fixed rate; flat out, epochs until the next publishing time.
 fn learn_a_while(state: &mut State) {
-    let budget = Duration::from_secs_f64(1.0 / PUBLISH_HZ);
-    let start = Instant::now();
+    let period = Duration::from_secs_f64(1.0 / PUBLISH_HZ);
+    let now = Instant::now();
+    if state.next_publish + period < now {
+        // Back from a pause, a command or a stall: start the schedule afresh.
+        state.next_publish = now + period;
+    }
     loop {
         let next = state.trial.epoch() + 1;
         state.trial.advance_to(next);
@@ -263,9 +271,12 @@ fn learn_a_while(state: &mut State) {
             state.running = false;
             break;
         }
-        if matches!(state.speed, Speed::EpochsPerSec(_)) || start.elapsed() >= budget {
+        if matches!(state.speed, Speed::EpochsPerSec(_)) || Instant::now() >= state.next_publish {
             break;
         }
+    }
+    if state.speed == Speed::Max {
+        state.next_publish += period;
     }
     let (since, epochs) = state.rate_window;
     let elapsed = since.elapsed().as_secs_f64();

@@ -4,7 +4,9 @@
 pub mod babble_app;
 pub mod compare;
 pub mod controls;
+pub mod frame_clock;
 pub mod learner_thread;
+pub mod raster_threads;
 
 use crate::experiment::Config;
 use crate::render::headless::install_resources;
@@ -50,8 +52,8 @@ pub fn run(config: Config, auto: AutoExit) -> Result<(), AppError> {
             );
             cc.egui_ctx.set_visuals(egui::Visuals::light());
             let ctx = cc.egui_ctx.clone();
-            Ok(Box::new(BabbleApp::new(config, auto, move || {
-                ctx.request_repaint()
+            Ok(Box::new(BabbleApp::new(config, auto, move |delay| {
+                ctx.request_repaint_after(delay)
             })))
         }),
     )

@@ -4,6 +4,7 @@ use std::path::PathBuf;
 
 use clap::Args;
 
+use babble::app::raster_threads::{MESA_RASTER_THREADS_VAR, raster_threads};
 use babble::app::{self, AutoExit};
 use babble::experiment::ConfigSource;
 
@@ -41,6 +42,24 @@ pub fn main(args: GuiArgs) -> anyhow::Result<()> {
         screenshot: args.screenshot.clone(),
         after_epochs: args.exit_after_epochs,
     };
+    leave_a_core_to_the_learner();
     app::run(config, auto)?;
     Ok(())
+}
+
+/// Limits a software rasterizer's threads so the learner keeps its core (see
+/// `app::raster_threads`), unless the user has chosen a number.
+fn leave_a_core_to_the_learner() {
+    if std::env::var_os(MESA_RASTER_THREADS_VAR).is_some() {
+        return;
+    }
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    // SAFETY: no other thread exists yet (arguments and the config are read on this one; the
+    // window and the learner start after this), so nothing reads the environment meanwhile.
+    unsafe {
+        std::env::set_var(
+            MESA_RASTER_THREADS_VAR,
+            raster_threads(cores, 1).to_string(),
+        );
+    }
 }

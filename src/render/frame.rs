@@ -80,7 +80,7 @@ pub fn paint(
         }
         bg.add(egui_wgpu::Callback::new_paint_callback(
             rect,
-            PrimitivesCallback::new(back, frame),
+            PrimitivesCallback::fills(back, frame),
         ));
         mid.add(egui_wgpu::Callback::new_paint_callback(
             rect,

@@ -1,10 +1,18 @@
-//! Thick lines, discs, rings and crosses, drawn by one instanced pipeline
-//! (`shaders/primitives.wgsl`) as an egui paint callback, so the window and headless frames use
-//! the same code.
+//! Thick lines, discs, rings, crosses and flat boxes, drawn by `shaders/primitives.wgsl` as an
+//! egui paint callback, so the window and headless frames use the same code.
+//!
+//! What a software rasterizer (lavapipe, llvmpipe) pays for decides the shape of this code:
+//! - each primitive becomes a quad of four vertices that all carry it, not one instance each:
+//!   the vertex stage runs per instance there, so thousands of instanced quads cost several
+//!   times more than one indexed list of the same quads;
+//! - a cross is one quad, not two lines, and every pixel a quad covers is shaded, so quads are
+//!   kept tight;
+//! - opaque background boxes go through a second pipeline with no blending
+//!   ([`PrimitivesCallback::fills`]): no read of the target, no anti-aliasing.
 //!
 //! egui-wgpu calls `prepare` for every callback before the pass and `paint` inside it. Each
-//! callback appends its instances to one shared buffer in `prepare` and remembers its range;
-//! the first `finish_prepare` of a frame uploads the whole buffer once.
+//! callback appends its quads to one shared buffer in `prepare` and remembers its range; the
+//! first `finish_prepare` of a frame uploads the whole buffer once.
 
 use std::ops::Range;
 use std::sync::Mutex;
@@ -14,15 +22,31 @@ use bytemuck::{Pod, Zeroable};
 use super::target::srgb_constant;
 use super::uniform::{UniformBinding, shader_source};
 
+/// What a [`Primitive`] is; the numbers are the shader's `SHAPE_*` constants.
+#[repr(u32)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Shape {
+    /// A thick line from `a` to `b` with round caps; a disc when `a == b`.
+    Capsule = 0,
+    /// The outline of the capsule, `size[1]` wide.
+    Ring = 1,
+    /// The axis-aligned box with corners `a` and `b`, not anti-aliased.
+    Box = 2,
+    /// An × centred on `a`, its arms reaching to `a ± (b − a)`.
+    Cross = 3,
+}
+
 /// One primitive, in egui points. Colours are sRGB with straight alpha, 0..1.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq, Pod, Zeroable)]
 pub struct Primitive {
     pub a: [f32; 2],
     pub b: [f32; 2],
-    /// x: radius (half the line width); y: ring width (0 for a filled shape, < 0 for a box).
+    /// x: radius (half the line width); y: ring width (rings only).
     pub size: [f32; 2],
     pub colour: [f32; 4],
+    /// A [`Shape`].
+    pub shape: u32,
 }
 
 /// A list of primitives to draw in one rectangle of the screen.
@@ -38,6 +62,7 @@ impl Primitives {
             b: [b.x, b.y],
             size: [0.5 * width, 0.0],
             colour,
+            shape: Shape::Capsule as u32,
         });
     }
 
@@ -54,6 +79,7 @@ impl Primitives {
             b: [centre.x, centre.y],
             size: [radius, 0.0],
             colour,
+            shape: Shape::Capsule as u32,
         });
     }
 
@@ -63,16 +89,19 @@ impl Primitives {
             b: [centre.x, centre.y],
             size: [radius, width],
             colour,
+            shape: Shape::Ring as u32,
         });
     }
 
-    /// A filled axis-aligned rectangle (no anti-aliasing; meant for backgrounds).
+    /// A filled axis-aligned rectangle (no anti-aliasing; meant for opaque backgrounds drawn
+    /// with [`PrimitivesCallback::fills`]).
     pub fn rect(&mut self, rect: egui::Rect, colour: [f32; 4]) {
         self.items.push(Primitive {
             a: [rect.min.x, rect.min.y],
             b: [rect.max.x, rect.max.y],
-            size: [0.0, -1.0],
+            size: [0.0, 0.0],
             colour,
+            shape: Shape::Box as u32,
         });
     }
 
@@ -104,12 +133,27 @@ impl Primitives {
 
     /// An axis-aligned × of half-size `arm`.
     pub fn cross(&mut self, centre: egui::Pos2, arm: f32, width: f32, colour: [f32; 4]) {
-        let d = egui::vec2(arm, arm);
-        let e = egui::vec2(arm, -arm);
-        self.line(centre - d, centre + d, width, colour);
-        self.line(centre - e, centre + e, width, colour);
+        self.items.push(Primitive {
+            a: [centre.x, centre.y],
+            b: [centre.x + arm, centre.y + arm],
+            size: [0.5 * width, 0.0],
+            colour,
+            shape: Shape::Cross as u32,
+        });
     }
 }
+
+/// One corner of a primitive's quad: which corner (±1, ±1) and the primitive itself.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Pod, Zeroable)]
+struct Corner {
+    corner: [f32; 2],
+    primitive: Primitive,
+}
+
+const CORNERS: [[f32; 2]; 4] = [[-1.0, -1.0], [1.0, -1.0], [-1.0, 1.0], [1.0, 1.0]];
+/// Two triangles per quad, as offsets into its four corners.
+const QUAD_INDICES: [u32; 6] = [0, 1, 2, 2, 1, 3];
 
 #[repr(C)]
 #[derive(Clone, Copy, Pod, Zeroable)]
@@ -121,10 +165,15 @@ struct ScreenUniform {
 
 /// GPU state shared by every primitives callback, kept in egui-wgpu's callback resources.
 pub struct PrimitiveResources {
-    pipeline: wgpu::RenderPipeline,
+    /// Anti-aliased, blended.
+    shapes: wgpu::RenderPipeline,
+    /// Opaque boxes, no blending.
+    fills: wgpu::RenderPipeline,
     uniform: UniformBinding,
-    instances: wgpu::Buffer,
-    staged: Vec<Primitive>,
+    corners: wgpu::Buffer,
+    /// `QUAD_INDICES` repeated for as many quads as `corners` holds.
+    indices: wgpu::Buffer,
+    staged: Vec<Corner>,
     frame: u64,
     uploaded: bool,
 }
@@ -148,42 +197,59 @@ impl PrimitiveResources {
             bind_group_layouts: &[Some(&uniform.layout)],
             immediate_size: 0,
         });
-        let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-            label: Some("primitives"),
-            layout: Some(&pipeline_layout),
-            vertex: wgpu::VertexState {
-                module: &module,
-                entry_point: Some("vs_main"),
-                compilation_options: wgpu::PipelineCompilationOptions { constants: &srgb_constant(format), ..Default::default() },
-                buffers: &[Some(wgpu::VertexBufferLayout {
-                    array_stride: std::mem::size_of::<Primitive>() as u64,
-                    step_mode: wgpu::VertexStepMode::Instance,
-                    attributes: &wgpu::vertex_attr_array![0 => Float32x2, 1 => Float32x2, 2 => Float32x2, 3 => Float32x4],
-                })],
-            },
-            primitive: wgpu::PrimitiveState {
-                topology: wgpu::PrimitiveTopology::TriangleStrip,
-                ..Default::default()
-            },
-            depth_stencil: None,
-            multisample: wgpu::MultisampleState::default(),
-            fragment: Some(wgpu::FragmentState {
-                module: &module,
-                entry_point: Some("fs_main"),
-                compilation_options: wgpu::PipelineCompilationOptions { constants: &srgb_constant(format), ..Default::default() },
-                targets: &[Some(wgpu::ColorTargetState {
-                    format,
-                    blend: Some(wgpu::BlendState::ALPHA_BLENDING),
-                    write_mask: wgpu::ColorWrites::ALL,
-                })],
-            }),
-            multiview_mask: None,
-            cache: None,
-        });
+        let pipeline = |label, fragment_entry, blend| {
+            device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+                label: Some(label),
+                layout: Some(&pipeline_layout),
+                vertex: wgpu::VertexState {
+                    module: &module,
+                    entry_point: Some("vs_main"),
+                    compilation_options: wgpu::PipelineCompilationOptions {
+                        constants: &srgb_constant(format),
+                        ..Default::default()
+                    },
+                    buffers: &[Some(wgpu::VertexBufferLayout {
+                        array_stride: std::mem::size_of::<Corner>() as u64,
+                        step_mode: wgpu::VertexStepMode::Vertex,
+                        attributes: &wgpu::vertex_attr_array![
+                            0 => Float32x2, 1 => Float32x2, 2 => Float32x2,
+                            3 => Float32x2, 4 => Float32x4, 5 => Uint32
+                        ],
+                    })],
+                },
+                primitive: wgpu::PrimitiveState::default(),
+                depth_stencil: None,
+                multisample: wgpu::MultisampleState::default(),
+                fragment: Some(wgpu::FragmentState {
+                    module: &module,
+                    entry_point: Some(fragment_entry),
+                    compilation_options: wgpu::PipelineCompilationOptions {
+                        constants: &srgb_constant(format),
+                        ..Default::default()
+                    },
+                    targets: &[Some(wgpu::ColorTargetState {
+                        format,
+                        blend,
+                        write_mask: wgpu::ColorWrites::ALL,
+                    })],
+                }),
+                multiview_mask: None,
+                cache: None,
+            })
+        };
+        let shapes = pipeline(
+            "primitives",
+            "fs_main",
+            Some(wgpu::BlendState::ALPHA_BLENDING),
+        );
+        let fills = pipeline("primitives fills", "fs_fill", None);
+        let quads = 4096;
         Self {
-            pipeline,
+            shapes,
+            fills,
             uniform,
-            instances: instance_buffer(device, 4096),
+            corners: corner_buffer(device, quads),
+            indices: index_buffer(device, quads),
             staged: Vec::new(),
             frame: u64::MAX,
             uploaded: false,
@@ -191,12 +257,24 @@ impl PrimitiveResources {
     }
 }
 
-fn instance_buffer(device: &wgpu::Device, count: usize) -> wgpu::Buffer {
+fn corner_buffer(device: &wgpu::Device, quads: usize) -> wgpu::Buffer {
     device.create_buffer(&wgpu::BufferDescriptor {
-        label: Some("primitives instances"),
-        size: (count * std::mem::size_of::<Primitive>()) as u64,
+        label: Some("primitives corners"),
+        size: (4 * quads * std::mem::size_of::<Corner>()) as u64,
         usage: wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::COPY_DST,
         mapped_at_creation: false,
+    })
+}
+
+fn index_buffer(device: &wgpu::Device, quads: usize) -> wgpu::Buffer {
+    use wgpu::util::DeviceExt;
+    let indices: Vec<u32> = (0..quads as u32)
+        .flat_map(|q| QUAD_INDICES.map(|i| 4 * q + i))
+        .collect();
+    device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+        label: Some("primitives indices"),
+        contents: bytemuck::cast_slice(&indices),
+        usage: wgpu::BufferUsages::INDEX,
     })
 }
 
@@ -205,15 +283,28 @@ fn instance_buffer(device: &wgpu::Device, count: usize) -> wgpu::Buffer {
 pub struct PrimitivesCallback {
     pub primitives: Primitives,
     pub frame: u64,
+    /// Drawn as opaque boxes (see [`Self::fills`]).
+    opaque: bool,
     range: Mutex<Range<u32>>,
 }
 
 impl PrimitivesCallback {
+    /// Anti-aliased shapes, blended over what is below.
     pub fn new(primitives: Primitives, frame: u64) -> Self {
         Self {
             primitives,
             frame,
+            opaque: false,
             range: Mutex::new(0..0),
+        }
+    }
+
+    /// Background boxes, replacing what is below: every primitive is drawn as the box from `a`
+    /// to `b` in its colour, with alpha ignored.
+    pub fn fills(primitives: Primitives, frame: u64) -> Self {
+        Self {
+            opaque: true,
+            ..Self::new(primitives, frame)
         }
     }
 }
@@ -245,10 +336,16 @@ impl egui_wgpu::CallbackTrait for PrimitivesCallback {
             };
             queue.write_buffer(&res.uniform.buffer, 0, bytemuck::bytes_of(&uniform));
         }
-        let start = res.staged.len() as u32;
-        res.staged.extend_from_slice(&self.primitives.items);
+        // The range is in indices: six per quad, four corners per quad staged.
+        let start = res.staged.len() as u32 / 4 * 6;
+        res.staged.extend(
+            self.primitives
+                .items
+                .iter()
+                .flat_map(|&primitive| CORNERS.map(|corner| Corner { corner, primitive })),
+        );
         if let Ok(mut range) = self.range.lock() {
-            *range = start..res.staged.len() as u32;
+            *range = start..res.staged.len() as u32 / 4 * 6;
         }
         Vec::new()
     }
@@ -265,10 +362,12 @@ impl egui_wgpu::CallbackTrait for PrimitivesCallback {
         };
         if !res.uploaded {
             let bytes: &[u8] = bytemuck::cast_slice(&res.staged);
-            if bytes.len() as u64 > res.instances.size() {
-                res.instances = instance_buffer(device, res.staged.len().next_power_of_two());
+            if bytes.len() as u64 > res.corners.size() {
+                let quads = (res.staged.len() / 4).next_power_of_two();
+                res.corners = corner_buffer(device, quads);
+                res.indices = index_buffer(device, quads);
             }
-            queue.write_buffer(&res.instances, 0, bytes);
+            queue.write_buffer(&res.corners, 0, bytes);
             res.uploaded = true;
         }
         Vec::new()
@@ -291,9 +390,10 @@ impl egui_wgpu::CallbackTrait for PrimitivesCallback {
         // still clips to this callback's rectangle.
         let [w, h] = info.screen_size_px;
         pass.set_viewport(0.0, 0.0, w as f32, h as f32, 0.0, 1.0);
-        pass.set_pipeline(&res.pipeline);
+        pass.set_pipeline(if self.opaque { &res.fills } else { &res.shapes });
         pass.set_bind_group(0, &res.uniform.bind_group, &[]);
-        pass.set_vertex_buffer(0, res.instances.slice(..));
-        pass.draw(0..4, range);
+        pass.set_vertex_buffer(0, res.corners.slice(..));
+        pass.set_index_buffer(res.indices.slice(..), wgpu::IndexFormat::Uint32);
+        pass.draw_indexed(range, 0, 0..1);
     }
 }

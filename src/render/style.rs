@@ -4,9 +4,10 @@
 
 use egui::Color32;
 
+/// The clear colour, which plots show: nothing is filled under them.
 pub const BACKGROUND: Rgba = rgb(255, 255, 255);
+/// Around the plots; drawn as strips that leave the plots' pixels alone.
 pub const PANEL: Rgba = rgb(248, 248, 248);
-pub const PLOT: Rgba = rgb(255, 255, 255);
 pub const TEXT: Color32 = Color32::from_rgb(30, 30, 30);
 pub const AXIS: Color32 = Color32::from_rgb(90, 90, 90);
 
@@ -33,11 +34,23 @@ pub const ESTIMATE: Rgba = rgb(0, 0, 0);
 pub const CURVE: Rgba = rgb(213, 94, 0);
 pub const CURRENT_EPOCH: Rgba = with_alpha(rgb(0, 0, 0), 0.6);
 
+/// `c` at opacity `alpha` over the background, as one opaque colour: background boxes are
+/// drawn without blending.
+pub const fn over_background(c: Rgba, alpha: f32) -> Rgba {
+    let b = BACKGROUND;
+    [
+        alpha * c[0] + (1.0 - alpha) * b[0],
+        alpha * c[1] + (1.0 - alpha) * b[1],
+        alpha * c[2] + (1.0 - alpha) * b[2],
+        1.0,
+    ]
+}
+
 /// Stage shading: orientation, expansion, tuning (Okabe–Ito yellow, sky blue, bluish green, faint).
 pub const STAGES: [Rgba; 3] = [
-    with_alpha(rgb(240, 228, 66), 0.25),
-    with_alpha(rgb(86, 180, 233), 0.2),
-    with_alpha(rgb(0, 158, 115), 0.2),
+    over_background(rgb(240, 228, 66), 0.25),
+    over_background(rgb(86, 180, 233), 0.2),
+    over_background(rgb(0, 158, 115), 0.2),
 ];
 
 pub fn font(size: f32) -> egui::FontId {

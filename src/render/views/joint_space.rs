@@ -62,8 +62,6 @@ pub fn paint(
             plot.rect,
             FieldCallback { view },
         ));
-    } else {
-        back.rect(plot.rect, style::PLOT);
     }
     plot.axes(
         fg,

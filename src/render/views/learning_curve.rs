@@ -46,7 +46,6 @@ pub fn paint(
         log_x: true,
     };
     back.rect_around(rect, plot.rect, style::PANEL);
-    back.rect(plot.rect, style::PLOT);
 
     // Stage shading.
     let bounds = [Some(1), stages.expansion_from, stages.tuning_from, None];

@@ -25,7 +25,6 @@ pub fn paint(
     let is_height = matches!(snap.params.targets, TargetSet::Height { .. });
     let plot = plot_for(rect, snap);
     back.rect_around(rect, plot.rect, style::PANEL);
-    back.rect(plot.rect, style::PLOT);
     plot.axes(fg, "x (m)", "y (m)");
     let to = |p: [f64; 2]| plot.to_screen(p[0], p[1]);
 
