@@ -272,3 +272,21 @@ fn render_without_any_adapter_says_what_to_install_and_exits_3() {
     assert!(line.contains("mesa-vulkan-drivers"), "{line}");
     assert!(!out.exists());
 }
+
+#[test]
+fn gui_without_a_display_points_to_render_and_exits_3() {
+    let o = Command::new(env!("CARGO_BIN_EXE_babble"))
+        .arg("gui")
+        .env_remove("DISPLAY")
+        .env_remove("WAYLAND_DISPLAY")
+        .output()
+        .expect("babble runs");
+    assert_eq!(o.status.code(), Some(3), "{}", stderr(&o));
+    let message = stderr(&o);
+    let errors: Vec<&str> = message
+        .lines()
+        .filter(|l| l.starts_with("error:"))
+        .collect();
+    assert_eq!(errors.len(), 1, "one line: {message}");
+    assert!(errors[0].contains("babble render"), "{}", errors[0]);
+}

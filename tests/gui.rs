@@ -4,7 +4,7 @@
 use std::time::{Duration, Instant};
 
 use babble::app::learner_thread::Published;
-use babble::app::{AutoExit, BabbleApp};
+use babble::app::{BabbleApp, WindowOptions};
 use babble::experiment::ConfigSource;
 use egui::accesskit::Role;
 use egui_kittest::Harness;
@@ -17,7 +17,7 @@ fn app() -> BabbleApp {
     }
     .load()
     .expect("preset");
-    BabbleApp::new(config, AutoExit::default(), |_| {})
+    BabbleApp::new(config, WindowOptions::default(), |_| {})
 }
 
 /// Steps the UI until `done` holds for what the learner published, or gives up after 10 s.

@@ -14,8 +14,25 @@ use crate::render::{FrameOptions, View, frame};
 
 use super::compare::Variant;
 use super::controls;
-use super::frame_clock::FrameClock;
+use super::frame_clock::{DEFAULT_FRAMES_PER_SEC, FrameClock};
 use super::learner_thread::{Command, LearnerThread, Published, Speed};
+
+/// How the window runs.
+#[derive(Clone, Debug)]
+pub struct WindowOptions {
+    pub auto: AutoExit,
+    /// Frames drawn, and snapshots published, per second while the learner runs.
+    pub frames_per_sec: f64,
+}
+
+impl Default for WindowOptions {
+    fn default() -> Self {
+        Self {
+            auto: AutoExit::default(),
+            frames_per_sec: DEFAULT_FRAMES_PER_SEC,
+        }
+    }
+}
 
 /// What `--screenshot` / `--exit-after-epochs` ask for.
 #[derive(Clone, Debug, Default)]
@@ -32,6 +49,7 @@ pub struct BabbleApp {
     /// Asks the window for a frame after the given delay.
     repaint: Arc<dyn Fn(Duration) + Send + Sync>,
     clock: Arc<FrameClock>,
+    frames_per_sec: f64,
     draft: Config,
     applied: Config,
     speed_log10: f64,
@@ -56,15 +74,20 @@ impl BabbleApp {
     /// `repaint(delay)` asks the window for a frame after `delay`.
     pub fn new(
         config: Config,
-        auto: AutoExit,
+        options: WindowOptions,
         repaint: impl Fn(Duration) + Send + Sync + 'static,
     ) -> Self {
+        let WindowOptions {
+            auto,
+            frames_per_sec,
+        } = options;
         let repaint: Arc<dyn Fn(Duration) + Send + Sync> = Arc::new(repaint);
-        let clock = Arc::new(FrameClock::default());
+        let clock = Arc::new(FrameClock::new(frames_per_sec));
         let learner = LearnerThread::spawn(
             config.clone(),
             true,
             Speed::Max,
+            frames_per_sec,
             at_next_tick(&repaint, &clock),
         );
         if let Some(n) = auto.after_epochs {
@@ -76,6 +99,7 @@ impl BabbleApp {
             compare_variant: Variant::Motor,
             repaint,
             clock,
+            frames_per_sec,
             draft: config.clone(),
             applied: config,
             speed_log10: 6.0,
@@ -121,6 +145,7 @@ impl BabbleApp {
                 self.compare_variant.apply(&self.applied),
                 running,
                 Speed::Max,
+                self.frames_per_sec,
                 at_next_tick(&self.repaint, &self.clock),
             );
             (thread, self.compare_variant)

@@ -1,4 +1,5 @@
-//! The window's frame clock: ticks `FRAMES_PER_SEC` times a second on a fixed schedule.
+//! The window's frame clock: ticks a fixed number of times a second (60 unless `babble gui
+//! --fps` says otherwise) on a fixed schedule.
 //!
 //! A display with vertical sync paces frames by itself; a virtual one (Xvfb) or a software
 //! adapter with no vsync does not, and the window would then draw as fast as it can, taking the
@@ -9,7 +10,8 @@
 use std::sync::Mutex;
 use std::time::{Duration, Instant};
 
-pub const FRAMES_PER_SEC: f64 = 60.0;
+/// A common display's refresh rate.
+pub const DEFAULT_FRAMES_PER_SEC: f64 = 60.0;
 
 /// The shortest delay asked of egui: a zero delay makes it paint two frames, not one.
 const AT_ONCE: Duration = Duration::from_micros(1);
@@ -20,16 +22,15 @@ pub struct FrameClock {
     next: Mutex<Instant>,
 }
 
-impl Default for FrameClock {
-    fn default() -> Self {
+impl FrameClock {
+    /// A clock ticking `frames_per_sec` (at least 1) times a second.
+    pub fn new(frames_per_sec: f64) -> Self {
         Self {
-            period: Duration::from_secs_f64(1.0 / FRAMES_PER_SEC),
+            period: Duration::from_secs_f64(1.0 / frames_per_sec.max(1.0)),
             next: Mutex::new(Instant::now()),
         }
     }
-}
 
-impl FrameClock {
     /// How long until the next tick (never zero: see `AT_ONCE`).
     pub fn until_next(&self) -> Duration {
         let next = self
@@ -59,7 +60,7 @@ mod tests {
 
     #[test]
     fn ticks_keep_a_fixed_schedule_and_restart_after_a_stall() {
-        let clock = FrameClock::default();
+        let clock = FrameClock::new(DEFAULT_FRAMES_PER_SEC);
         let start = *clock.next.lock().unwrap();
         clock.tick();
         let first = *clock.next.lock().unwrap();

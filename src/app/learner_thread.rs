@@ -19,11 +19,9 @@ use crate::experiment::record::RecordedTrial;
 pub enum Speed {
     /// A fixed rate, from 1 epoch per second upwards.
     EpochsPerSec(f64),
-    /// As fast as possible, publishing `PUBLISH_HZ` times a second.
+    /// As fast as possible, publishing at the rate given to [`LearnerThread::spawn`].
     Max,
 }
-
-pub const PUBLISH_HZ: f64 = 60.0;
 
 #[derive(Clone, Debug, PartialEq)]
 pub enum Command {
@@ -58,11 +56,13 @@ pub struct LearnerThread {
 }
 
 impl LearnerThread {
-    /// Starts a learner for `config`, running at `speed`; `repaint` is called after each publish.
+    /// Starts a learner for `config`, running at `speed`; flat out it publishes `publish_hz`
+    /// times a second (the window's frame rate). `repaint` is called after each publish.
     pub fn spawn(
         config: Config,
         running: bool,
         speed: Speed,
+        publish_hz: f64,
         repaint: impl Fn() + Send + 'static,
     ) -> Self {
         let trial = RecordedTrial::new(&config, 0);
@@ -82,6 +82,7 @@ impl LearnerThread {
             epochs_per_sec: 0.0,
             rate_window: (Instant::now(), 0),
             next_publish: Instant::now(),
+            publish_period: Duration::from_secs_f64(1.0 / publish_hz.max(1.0)),
             pause_at: None,
         };
         let thread_shared = Arc::clone(&shared);
@@ -129,9 +130,10 @@ struct State {
     epochs_per_sec: f64,
     rate_window: (Instant, u64),
     pause_at: Option<u64>,
-    /// Flat out: when to publish next, on a fixed `PUBLISH_HZ` schedule, so the window gets
-    /// new frames at an even rate rather than drifting below it by an epoch each time.
+    /// Flat out: when to publish next, on a fixed schedule, so the window gets new snapshots
+    /// at an even rate rather than drifting below it by an epoch each time.
     next_publish: Instant,
+    publish_period: Duration,
 }
 
 fn run(
@@ -256,7 +258,7 @@ fn apply(state: &mut State, command: Command) {
 
 /// One epoch at a fixed rate; flat out, epochs until the next publishing time.
 fn learn_a_while(state: &mut State) {
-    let period = Duration::from_secs_f64(1.0 / PUBLISH_HZ);
+    let period = state.publish_period;
     let now = Instant::now();
     if state.next_publish + period < now {
         // Back from a pause, a command or a stall: start the schedule afresh.

@@ -11,7 +11,7 @@ pub mod raster_threads;
 use crate::experiment::Config;
 use crate::render::headless::install_resources;
 
-pub use babble_app::{AutoExit, BabbleApp};
+pub use babble_app::{AutoExit, BabbleApp, WindowOptions};
 
 #[derive(Debug, thiserror::Error)]
 pub enum AppError {
@@ -24,7 +24,7 @@ pub enum AppError {
 }
 
 /// Opens the window and runs until it is closed.
-pub fn run(config: Config, auto: AutoExit) -> Result<(), AppError> {
+pub fn run(config: Config, window: WindowOptions) -> Result<(), AppError> {
     if std::env::var_os("DISPLAY").is_none() && std::env::var_os("WAYLAND_DISPLAY").is_none() {
         return Err(AppError::NoDisplay(
             "neither DISPLAY nor WAYLAND_DISPLAY is set".into(),
@@ -52,7 +52,7 @@ pub fn run(config: Config, auto: AutoExit) -> Result<(), AppError> {
             );
             cc.egui_ctx.set_visuals(egui::Visuals::light());
             let ctx = cc.egui_ctx.clone();
-            Ok(Box::new(BabbleApp::new(config, auto, move |delay| {
+            Ok(Box::new(BabbleApp::new(config, window, move |delay| {
                 ctx.request_repaint_after(delay)
             })))
         }),

@@ -5,10 +5,10 @@ use std::path::PathBuf;
 use clap::Args;
 
 use babble::app::raster_threads::{MESA_RASTER_THREADS_VAR, raster_threads};
-use babble::app::{self, AutoExit};
+use babble::app::{self, AutoExit, WindowOptions};
 use babble::experiment::ConfigSource;
 
-#[derive(Args, Default)]
+#[derive(Args)]
 pub struct GuiArgs {
     /// A built-in preset (default: fig7-height, the 2-DOF height task of Fig. 5).
     #[arg(long, value_name = "NAME", conflicts_with = "config")]
@@ -25,6 +25,26 @@ pub struct GuiArgs {
     /// Stop learning after N epochs; with `--screenshot`, save it and exit with status 0.
     #[arg(long, value_name = "N", requires = "screenshot")]
     pub exit_after_epochs: Option<u64>,
+    /// Frames drawn (and snapshots taken) per second while learning; raise it for a faster
+    /// display, or to see how many frames the window can draw (`BABBLE_STATS=1`).
+    #[arg(long, value_name = "N", default_value_t = DEFAULT_FPS, value_parser = clap::value_parser!(u32).range(1..=1000))]
+    pub fps: u32,
+}
+
+const DEFAULT_FPS: u32 = 60;
+
+/// What `babble` with no subcommand runs: as `babble gui` with no options.
+impl Default for GuiArgs {
+    fn default() -> Self {
+        Self {
+            preset: None,
+            config: None,
+            set: Vec::new(),
+            screenshot: None,
+            exit_after_epochs: None,
+            fps: DEFAULT_FPS,
+        }
+    }
 }
 
 pub fn main(args: GuiArgs) -> anyhow::Result<()> {
@@ -43,7 +63,11 @@ pub fn main(args: GuiArgs) -> anyhow::Result<()> {
         after_epochs: args.exit_after_epochs,
     };
     leave_a_core_to_the_learner();
-    app::run(config, auto)?;
+    let options = WindowOptions {
+        auto,
+        frames_per_sec: f64::from(args.fps),
+    };
+    app::run(config, options)?;
     Ok(())
 }
 
