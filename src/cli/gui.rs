@@ -4,6 +4,7 @@ use std::path::PathBuf;
 
 use clap::Args;
 
+use babble::app::frame_clock::DEFAULT_FRAMES_PER_SEC;
 use babble::app::raster_threads::{MESA_RASTER_THREADS_VAR, raster_threads};
 use babble::app::{self, AutoExit, WindowOptions};
 use babble::experiment::ConfigSource;
@@ -31,7 +32,7 @@ pub struct GuiArgs {
     pub fps: u32,
 }
 
-const DEFAULT_FPS: u32 = 60;
+const DEFAULT_FPS: u32 = DEFAULT_FRAMES_PER_SEC as u32;
 
 /// What `babble` with no subcommand runs: as `babble gui` with no options.
 impl Default for GuiArgs {

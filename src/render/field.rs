@@ -2,7 +2,7 @@
 
 use bytemuck::{Pod, Zeroable};
 
-use super::target::srgb_constant;
+use super::pipeline::{PipelineSpec, create_pipeline};
 use super::uniform::{UniformBinding, shader_source};
 
 /// What the field shows: the arm's two segment lengths, the contour spacing and the joint
@@ -63,33 +63,18 @@ impl FieldPipeline {
             bind_group_layouts: &[Some(&uniform.layout)],
             immediate_size: 0,
         });
-        let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-            label: Some("field"),
-            layout: Some(&pipeline_layout),
-            vertex: wgpu::VertexState {
+        let pipeline = create_pipeline(
+            device,
+            PipelineSpec {
+                label: "field",
+                layout: &pipeline_layout,
                 module: &module,
-                entry_point: Some("vs_main"),
-                compilation_options: wgpu::PipelineCompilationOptions {
-                    constants: &srgb_constant(format),
-                    ..Default::default()
-                },
-                buffers: &[],
+                format,
+                vertex_buffers: &[],
+                fragment_entry: "fs_main",
+                blend: None,
             },
-            primitive: wgpu::PrimitiveState::default(),
-            depth_stencil: None,
-            multisample: wgpu::MultisampleState::default(),
-            fragment: Some(wgpu::FragmentState {
-                module: &module,
-                entry_point: Some("fs_main"),
-                compilation_options: wgpu::PipelineCompilationOptions {
-                    constants: &srgb_constant(format),
-                    ..Default::default()
-                },
-                targets: &[Some(format.into())],
-            }),
-            multiview_mask: None,
-            cache: None,
-        });
+        );
         Self { pipeline, uniform }
     }
 

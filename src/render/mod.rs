@@ -11,6 +11,7 @@ pub mod field;
 pub mod frame;
 pub mod gpu;
 pub mod headless;
+pub mod pipeline;
 pub mod plot;
 pub mod primitives;
 pub mod style;

@@ -19,7 +19,7 @@ use std::sync::Mutex;
 
 use bytemuck::{Pod, Zeroable};
 
-use super::target::srgb_constant;
+use super::pipeline::{PipelineSpec, create_pipeline};
 use super::uniform::{UniformBinding, shader_source};
 
 /// What a [`Primitive`] is; the numbers are the shader's `SHAPE_*` constants.
@@ -197,45 +197,27 @@ impl PrimitiveResources {
             bind_group_layouts: &[Some(&uniform.layout)],
             immediate_size: 0,
         });
+        let vertex_buffers = [Some(wgpu::VertexBufferLayout {
+            array_stride: std::mem::size_of::<Corner>() as u64,
+            step_mode: wgpu::VertexStepMode::Vertex,
+            attributes: &wgpu::vertex_attr_array![
+                0 => Float32x2, 1 => Float32x2, 2 => Float32x2,
+                3 => Float32x2, 4 => Float32x4, 5 => Uint32
+            ],
+        })];
         let pipeline = |label, fragment_entry, blend| {
-            device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-                label: Some(label),
-                layout: Some(&pipeline_layout),
-                vertex: wgpu::VertexState {
+            create_pipeline(
+                device,
+                PipelineSpec {
+                    label,
+                    layout: &pipeline_layout,
                     module: &module,
-                    entry_point: Some("vs_main"),
-                    compilation_options: wgpu::PipelineCompilationOptions {
-                        constants: &srgb_constant(format),
-                        ..Default::default()
-                    },
-                    buffers: &[Some(wgpu::VertexBufferLayout {
-                        array_stride: std::mem::size_of::<Corner>() as u64,
-                        step_mode: wgpu::VertexStepMode::Vertex,
-                        attributes: &wgpu::vertex_attr_array![
-                            0 => Float32x2, 1 => Float32x2, 2 => Float32x2,
-                            3 => Float32x2, 4 => Float32x4, 5 => Uint32
-                        ],
-                    })],
+                    format,
+                    vertex_buffers: &vertex_buffers,
+                    fragment_entry,
+                    blend,
                 },
-                primitive: wgpu::PrimitiveState::default(),
-                depth_stencil: None,
-                multisample: wgpu::MultisampleState::default(),
-                fragment: Some(wgpu::FragmentState {
-                    module: &module,
-                    entry_point: Some(fragment_entry),
-                    compilation_options: wgpu::PipelineCompilationOptions {
-                        constants: &srgb_constant(format),
-                        ..Default::default()
-                    },
-                    targets: &[Some(wgpu::ColorTargetState {
-                        format,
-                        blend,
-                        write_mask: wgpu::ColorWrites::ALL,
-                    })],
-                }),
-                multiview_mask: None,
-                cache: None,
-            })
+            )
         };
         let shapes = pipeline(
             "primitives",
@@ -299,8 +281,8 @@ impl PrimitivesCallback {
         }
     }
 
-    /// Background boxes, replacing what is below: every primitive is drawn as the box from `a`
-    /// to `b` in its colour, with alpha ignored.
+    /// Background boxes ([`Primitives::rect`]), replacing what is below: no blending, no
+    /// anti-aliasing, alpha ignored.
     pub fn fills(primitives: Primitives, frame: u64) -> Self {
         Self {
             opaque: true,
