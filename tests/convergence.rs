@@ -224,3 +224,61 @@ fn joint_limits_hold_in_every_sample() {
         );
     }
 }
+
+/// The default `variation_amplitude = "bounded"` keeps the height task at R = 1.0 within the
+/// paper's 1–2 cm, where every variation at its peak (`peak`) averages to a larger error.
+#[test]
+fn range_one_height_error_depends_on_the_amplitude_convention() {
+    let sets = ["range_rad=1.0", "trials=2", "epochs=1000", "eval_every=500"];
+    let default = run("fig7-height", &sets);
+    assert!(default.iter().all(|&e| e < 0.015), "{default:?}");
+    let peak = run(
+        "fig7-height",
+        &[&sets[..], &["variation_amplitude=peak"]].concat(),
+    );
+    assert!(peak.iter().all(|&e| e > 0.016), "{peak:?}");
+}
+
+/// Epochs until the mean curve of `sets` is at or below 10 cm.
+fn epochs_to_10cm(sets: &[&str]) -> u64 {
+    let result = run_trials(&config("fig8-position", sets), &|_| {});
+    let trials = &result.trials;
+    let points = trials[0].curve.len();
+    (0..points)
+        .find(|&k| {
+            let mean: f64 =
+                trials.iter().map(|t| t.curve[k].error.mean_m).sum::<f64>() / trials.len() as f64;
+            mean <= 0.1
+        })
+        .map_or(u64::MAX, |k| trials[0].curve[k].epoch)
+}
+
+/// Fig. 12a's speed-up under effector noise appears when the gradient step is divided by the
+/// number of samples (the noise inflates the weights, and so the step), not when it is divided
+/// by their sum, which cancels that inflation.
+#[test]
+fn effector_noise_speeds_up_bootstrapping_only_under_the_samples_scale() {
+    let base = [
+        "variation_amplitude=peak",
+        "trials=2",
+        "epochs=2000",
+        "eval_every=50",
+    ];
+    let with = |extra: &[&str]| epochs_to_10cm(&[&base[..], extra].concat());
+    let samples_clean = with(&["gradient_scale=samples", "noise_effector_m=0.0"]);
+    let samples_noisy = with(&["gradient_scale=samples", "noise_effector_m=0.02"]);
+    assert!(
+        samples_noisy < samples_clean,
+        "samples: σ = 2 cm {samples_noisy} vs σ = 0 {samples_clean}"
+    );
+    let sum_clean = with(&["gradient_scale=weight_sum", "noise_effector_m=0.0"]);
+    let sum_noisy = with(&["gradient_scale=weight_sum", "noise_effector_m=0.02"]);
+    assert!(
+        sum_noisy >= sum_clean,
+        "weight_sum: σ = 2 cm {sum_noisy} vs σ = 0 {sum_clean}"
+    );
+    assert!(
+        sum_clean < samples_clean,
+        "weight_sum bootstraps faster without noise"
+    );
+}

@@ -4,7 +4,7 @@ use std::f64::consts::PI;
 
 use egui::Ui;
 
-use crate::engine::{SolverKind, Strategy, Task};
+use crate::engine::{GradientScale, SolverKind, Strategy, Task, VariationAmplitude};
 use crate::experiment::Config;
 
 /// Whether going from `applied` to `draft` needs a new learner (the model's shape or the
@@ -39,6 +39,21 @@ pub fn show(ui: &mut Ui, draft: &mut Config) {
         .show_ui(ui, |ui| {
             for s in [SolverKind::Gradient, SolverKind::LeastSquares] {
                 ui.selectable_value(&mut draft.solver, s, s.name());
+            }
+        });
+    // The paper's two open conventions (see `babble figure conventions`).
+    egui::ComboBox::from_label("variation amplitude")
+        .selected_text(draft.variation_amplitude.name())
+        .show_ui(ui, |ui| {
+            for a in [VariationAmplitude::Peak, VariationAmplitude::Bounded] {
+                ui.selectable_value(&mut draft.variation_amplitude, a, a.name());
+            }
+        });
+    egui::ComboBox::from_label("gradient scale")
+        .selected_text(draft.gradient_scale.name())
+        .show_ui(ui, |ui| {
+            for g in [GradientScale::WeightSum, GradientScale::Samples] {
+                ui.selectable_value(&mut draft.gradient_scale, g, g.name());
             }
         });
     if draft.task == Task::Position {
@@ -84,6 +99,8 @@ pub fn show(ui: &mut Ui, draft: &mut Config) {
         fresh.learning_rate = draft.learning_rate;
         fresh.strategy = draft.strategy;
         fresh.solver = draft.solver;
+        fresh.variation_amplitude = draft.variation_amplitude;
+        fresh.gradient_scale = draft.gradient_scale;
         fresh.noise_effector_m = draft.noise_effector_m;
         fresh.noise_joint_rad = draft.noise_joint_rad;
         fresh.resolve();

@@ -27,6 +27,10 @@ pub struct FigureArgs {
     /// Base seed; trial k of every run uses stream k of it.
     #[arg(long, value_name = "S")]
     pub seed: Option<u64>,
+    /// KEY=VALUE applied to every config the figure runs (as for `babble run`; a sweep figure's
+    /// own key still takes each of its values). Repeatable.
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    pub sets: Vec<String>,
     /// Run again even if the output directory holds the same experiment's data.
     #[arg(long)]
     pub force: bool,
@@ -60,6 +64,7 @@ pub fn main(args: FigureArgs) -> anyhow::Result<()> {
         quick: args.quick,
         trials: args.trials,
         seed: args.seed,
+        sets: args.sets.clone(),
     };
     // Check every figure's configs before running any, so a bad value fails at once.
     let planned: Vec<u64> = chosen

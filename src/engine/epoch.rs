@@ -14,7 +14,7 @@ use super::noise::SensoryNoise;
 use super::solver::WeightedStats;
 use super::strategy::Strategy;
 use super::targets::TargetSet;
-use super::variation::Perturbation;
+use super::variation::{Perturbation, VariationAmplitude};
 use super::weights::{inverse_target_steps, weigh_path};
 
 /// Everything an epoch needs to know about the setup, borrowed from the learner.
@@ -26,6 +26,7 @@ pub struct EpochSetup<'a> {
     pub bounds: &'a [(f64, f64)],
     pub home_rad: &'a [f64],
     pub range_rad: f64,
+    pub amplitude: VariationAmplitude,
     pub variations: usize,
     pub noise: SensoryNoise,
 }
@@ -153,7 +154,8 @@ impl EpochWorkspace {
         let mut commands = self.rows.commands.chunks_exact_mut(m);
         let mut kinds = self.rows.kinds.iter_mut();
         for _ in 0..setup.variations {
-            self.perturbation.draw(rng, setup.range_rad, setup.bounds);
+            self.perturbation
+                .draw(rng, setup.range_rad, setup.bounds, setup.amplitude);
             for (target, base) in self
                 .rows
                 .targets

@@ -9,9 +9,10 @@ use super::features::PolynomialFeatures;
 use super::inverse::InverseModel;
 use super::metrics::{PerformanceError, performance_error};
 use super::noise::SensoryNoise;
-use super::solver::{SolverKind, WeightedStats};
+use super::solver::{GradientScale, GradientStep, SolverKind, WeightedStats};
 use super::strategy::Strategy;
 use super::targets::TargetSet;
+use super::variation::VariationAmplitude;
 
 /// Everything that defines a run. Validated by the experiment layer before it gets here.
 #[derive(Clone, Debug, PartialEq)]
@@ -26,9 +27,13 @@ pub struct LearnerParams {
     pub home_rad: Vec<f64>,
     /// R, the largest perturbation of any joint on X*.
     pub range_rad: f64,
+    /// How the disturbances spread within R.
+    pub variation_amplitude: VariationAmplitude,
     /// V, the number of variations per epoch.
     pub variations: usize,
     pub learning_rate: f64,
+    /// What the gradient step is divided by.
+    pub gradient_scale: GradientScale,
     pub noise: SensoryNoise,
 }
 
@@ -93,13 +98,20 @@ impl Learner {
             bounds: &self.bounds,
             home_rad: &p.home_rad,
             range_rad: p.range_rad,
+            amplitude: p.variation_amplitude,
             variations: p.variations,
             noise: p.noise,
         };
         self.workspace
             .explore(&setup, &self.model, &mut self.rng, &mut self.stats);
-        self.stats
-            .update(&mut self.model, p.solver, p.learning_rate);
+        self.stats.update(
+            &mut self.model,
+            p.solver,
+            GradientStep {
+                learning_rate: p.learning_rate,
+                scale: p.gradient_scale,
+            },
+        );
         self.epoch += 1;
         if self.model.is_finite() {
             StepOutcome::Learned
@@ -197,8 +209,10 @@ pub(crate) fn height_params() -> LearnerParams {
         },
         home_rad: vec![0.0, 0.0],
         range_rad: 0.2,
+        variation_amplitude: VariationAmplitude::default(),
         variations: 20,
         learning_rate: 0.2,
+        gradient_scale: GradientScale::default(),
         noise: SensoryNoise::default(),
     }
 }

@@ -25,6 +25,7 @@ pub use learner::{Learner, LearnerParams, StepOutcome};
 pub use metrics::PerformanceError;
 pub use noise::SensoryNoise;
 pub use snapshot::Snapshot;
-pub use solver::SolverKind;
+pub use solver::{GradientScale, SolverKind};
 pub use strategy::Strategy;
 pub use targets::{GridAxis, TargetSet};
+pub use variation::VariationAmplitude;

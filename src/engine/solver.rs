@@ -18,10 +18,8 @@ use super::inverse::InverseModel;
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum SolverKind {
-    /// One step of gradient descent (the paper's III-A): M ← M − η·(M·G − Cᵀ)/W.
-    /// Dividing by the sum of weights W makes the step independent of how many samples an epoch
-    /// has and of the weights' overall scale (the efficiency weights are not normalised), so the
-    /// paper's learning rate η = 0.2 means the same thing for every V, T, m and noise level.
+    /// One step of gradient descent (the paper's III-A): M ← M − η·(M·G − Cᵀ)/S, with S chosen
+    /// by [`GradientScale`].
     Gradient,
     /// The exact minimiser of the epoch's weighted error, with a small ridge term that pulls
     /// towards the current M: (M·G − Cᵀ) + λ·(M − M_old) = 0, solved by Cholesky. The ridge
@@ -39,8 +37,43 @@ impl SolverKind {
     }
 }
 
+/// What the gradient step is divided by. The paper (III-A): "adapted by gradient descent in the
+/// weighted command error as defined in (14). We use a learning rate of 0.2", with (14) a plain
+/// sum over the epoch's samples; the scale of that sum is left open.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum GradientScale {
+    /// S = Σw, the sum of the epoch's weights: the step is that of the weighted mean error, the
+    /// same for any overall scale of the weights (the efficiency weights are not normalised), so
+    /// noise that inflates every weight leaves the step unchanged. The default: noise-free
+    /// learning bootstraps faster than under `Samples`, whose step shrinks with the small early
+    /// weights (see `babble figure conventions`).
+    #[default]
+    WeightSum,
+    /// S = N, the number of the epoch's samples (home and zero-weight samples included): one
+    /// batch step on the mean of (14) over D. Larger weights make larger steps, so the step
+    /// grows as the weights do (during expansion, and under effector noise).
+    Samples,
+}
+
+impl GradientScale {
+    pub fn name(self) -> &'static str {
+        match self {
+            GradientScale::WeightSum => "weight_sum",
+            GradientScale::Samples => "samples",
+        }
+    }
+}
+
 /// Ridge λ of the least-squares solver, relative to the mean diagonal of G.
 pub const RIDGE_RELATIVE: f64 = 1e-3;
+
+/// The gradient solver's step: η and what the gradient is divided by.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct GradientStep {
+    pub learning_rate: f64,
+    pub scale: GradientScale,
+}
 
 /// Weighted sufficient statistics of one epoch.
 ///
@@ -172,19 +205,28 @@ impl WeightedStats {
     }
 
     /// Applies the chosen update to `model`. Does nothing when every weight was zero.
-    pub fn update(&self, model: &mut InverseModel, solver: SolverKind, learning_rate: f64) {
+    pub fn update(&self, model: &mut InverseModel, solver: SolverKind, gradient: GradientStep) {
         if self.weight_sum <= 0.0 {
             return;
         }
         match solver {
-            SolverKind::Gradient => self.gradient_step(model, learning_rate),
+            SolverKind::Gradient => self.gradient_step(model, gradient),
             SolverKind::LeastSquares => self.least_squares(model),
         }
     }
 
-    fn gradient_step(&self, model: &mut InverseModel, learning_rate: f64) {
+    /// The factor the gradient (M·G − Cᵀ) is multiplied by: η / S.
+    pub fn step_size(&self, gradient: GradientStep) -> f64 {
+        let scale = match gradient.scale {
+            GradientScale::WeightSum => self.weight_sum,
+            GradientScale::Samples => self.samples as f64,
+        };
+        gradient.learning_rate / scale
+    }
+
+    fn gradient_step(&self, model: &mut InverseModel, gradient: GradientStep) {
         let (p, m) = (self.features, self.joints);
-        let step = learning_rate / self.weight_sum;
+        let step = self.step_size(gradient);
         let weights = model.weights_mut();
         let mut row_grad = vec![0.0; p];
         for i in 0..m {
@@ -225,6 +267,11 @@ mod tests {
     use super::*;
     use crate::engine::features::PolynomialFeatures;
 
+    const BY_WEIGHT_SUM: GradientStep = GradientStep {
+        learning_rate: 0.2,
+        scale: GradientScale::WeightSum,
+    };
+
     /// Samples of an exactly linear map q = (1 + 2x, −x): least squares recovers it.
     fn linear_samples(stats: &mut WeightedStats) {
         let (mut x, mut q, mut w) = (vec![], vec![], vec![]);
@@ -244,7 +291,7 @@ mod tests {
         let mut stats = WeightedStats::new(&PolynomialFeatures::new(1, 1), 2);
         linear_samples(&mut stats);
         let mut model = InverseModel::at_home(PolynomialFeatures::new(1, 1), &[1.0, 0.0]);
-        stats.update(&mut model, SolverKind::LeastSquares, 0.0);
+        stats.update(&mut model, SolverKind::LeastSquares, BY_WEIGHT_SUM);
         let w = model.weights();
         for (got, want) in w.iter().zip([1.0, 2.0, 0.0, -1.0]) {
             assert!((got - want).abs() < 1e-2, "{w:?}");
@@ -257,7 +304,7 @@ mod tests {
         linear_samples(&mut stats);
         let mut model = InverseModel::at_home(PolynomialFeatures::new(1, 1), &[0.0, 0.0]);
         for _ in 0..500 {
-            stats.update(&mut model, SolverKind::Gradient, 0.2);
+            stats.update(&mut model, SolverKind::Gradient, BY_WEIGHT_SUM);
         }
         for (got, want) in model.weights().iter().zip([1.0, 2.0, 0.0, -1.0]) {
             assert!((got - want).abs() < 1e-6);
@@ -304,8 +351,8 @@ mod tests {
         stats.accumulate(&[0.5], &[3.0], &[0.0]);
         let mut model = InverseModel::at_home(f, &[0.2]);
         let before = model.clone();
-        stats.update(&mut model, SolverKind::Gradient, 0.2);
-        stats.update(&mut model, SolverKind::LeastSquares, 0.2);
+        stats.update(&mut model, SolverKind::Gradient, BY_WEIGHT_SUM);
+        stats.update(&mut model, SolverKind::LeastSquares, BY_WEIGHT_SUM);
         assert_eq!(model, before);
         assert_eq!(stats.samples(), 1);
     }
@@ -322,10 +369,44 @@ mod tests {
         b.accumulate(&x, &q, &[3.0; 5]);
         let mut ma = InverseModel::at_home(f.clone(), &[0.0]);
         let mut mb = InverseModel::at_home(f, &[0.0]);
-        a.update(&mut ma, SolverKind::Gradient, 0.2);
-        b.update(&mut mb, SolverKind::Gradient, 0.2);
+        a.update(&mut ma, SolverKind::Gradient, BY_WEIGHT_SUM);
+        b.update(&mut mb, SolverKind::Gradient, BY_WEIGHT_SUM);
         for (x, y) in ma.weights().iter().zip(mb.weights()) {
             assert!((x - y).abs() < 1e-12);
         }
+    }
+
+    #[test]
+    fn samples_scale_is_weight_sum_scale_times_mean_weight() {
+        // Hand case: 4 samples with weights 0.5, 1.5, 0 and 2 (W = 4, N = 4), then one more
+        // with weight 0 (W = 4, N = 5): the samples step is the Σw step times W / N.
+        let f = PolynomialFeatures::new(1, 1);
+        let mut stats = WeightedStats::new(&f, 1);
+        stats.accumulate(&[0.1, 0.2, 0.3, 0.4], &[1.0; 4], &[0.5, 1.5, 0.0, 2.0]);
+        let by_samples = GradientStep {
+            learning_rate: 0.2,
+            scale: GradientScale::Samples,
+        };
+        assert!((stats.step_size(BY_WEIGHT_SUM) - 0.2 / 4.0).abs() < 1e-15);
+        assert!((stats.step_size(by_samples) - 0.2 / 4.0).abs() < 1e-15);
+        stats.accumulate(&[0.5], &[1.0], &[0.0]);
+        assert!((stats.step_size(BY_WEIGHT_SUM) - 0.2 / 4.0).abs() < 1e-15);
+        assert!((stats.step_size(by_samples) - 0.2 / 5.0).abs() < 1e-15);
+        // Scaling every weight by 10 leaves the Σw step's update unchanged but makes the
+        // samples step's update 10 times larger (the gradient scales with the weights).
+        let x = [0.0, 0.5, 1.0];
+        let q = [1.0, 2.0, 3.0];
+        let update = |w: f64, gradient: GradientStep| {
+            let mut s = WeightedStats::new(&f, 1);
+            s.accumulate(&x, &q, &[w; 3]);
+            let mut model = InverseModel::at_home(f.clone(), &[0.0]);
+            s.update(&mut model, SolverKind::Gradient, gradient);
+            model.weights()[0]
+        };
+        assert!((update(0.3, BY_WEIGHT_SUM) - update(3.0, BY_WEIGHT_SUM)).abs() < 1e-12);
+        let (small, large) = (update(0.3, by_samples), update(3.0, by_samples));
+        assert!((large - 10.0 * small).abs() < 1e-12, "{small} {large}");
+        // With weights 0.3 the samples step is 0.3 times the Σw step.
+        assert!((small - 0.3 * update(0.3, BY_WEIGHT_SUM)).abs() < 1e-12);
     }
 }

@@ -2,6 +2,34 @@
 //! inverse estimate, drawn anew for every variation v and bounded by the exploration range R.
 
 use rand::{Rng, RngExt};
+use serde::{Deserialize, Serialize};
+
+/// How large a drawn disturbance is within the bound R. The paper (III-A): A and b "are chosen
+/// randomly, such that the disturbance of any joint-angle never exceeds a range R within the
+/// bounded set of target positions X*"; it does not say how the draws are spread below R.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum VariationAmplitude {
+    /// A random direction for each joint's row, scaled so that its peak |e_i| on X* is exactly
+    /// R: every variation explores as far as the paper allows.
+    Peak,
+    /// Each joint's row drawn uniformly from all rows that respect |e_i| ≤ R on X*, the
+    /// distribution of drawing A and b from a box and rejecting those over the bound, sampled
+    /// directly (no loop). The peaks spread below R: their mean is R·d/(d + 1) with d = n + 1
+    /// coefficients a row (2R/3 for n = 1, 3R/4 for n = 2). The default: it keeps the paper's
+    /// accuracy at R = 1.0 (Figs. 7a, 8a; see `babble figure conventions`).
+    #[default]
+    Bounded,
+}
+
+impl VariationAmplitude {
+    pub fn name(self) -> &'static str {
+        match self {
+            VariationAmplitude::Peak => "peak",
+            VariationAmplitude::Bounded => "bounded",
+        }
+    }
+}
 
 /// E(x) = A·x + b with A ∈ R^{m×n} (row-major) and b ∈ R^m.
 #[derive(Clone, Debug, PartialEq)]
@@ -20,10 +48,24 @@ impl Perturbation {
         }
     }
 
-    /// Draws A and b uniformly in [−1, 1] and scales each joint's row so that the largest
-    /// |e_i(x)| over the box `bounds` (which contains X*) equals `range_rad`. A linear function
-    /// takes its extremes at the box's corners, so this bound holds everywhere on X*.
-    pub fn draw(&mut self, rng: &mut impl Rng, range_rad: f64, bounds: &[(f64, f64)]) {
+    /// Draws A and b so that |e_i(x)| ≤ `range_rad` for every joint i over the box `bounds`
+    /// (which contains X*). A linear function takes its extremes at the box's corners, so the
+    /// bound holds everywhere on X*.
+    pub fn draw(
+        &mut self,
+        rng: &mut impl Rng,
+        range_rad: f64,
+        bounds: &[(f64, f64)],
+        amplitude: VariationAmplitude,
+    ) {
+        match amplitude {
+            VariationAmplitude::Peak => self.draw_peak(rng, range_rad, bounds),
+            VariationAmplitude::Bounded => self.draw_bounded(rng, range_rad, bounds),
+        }
+    }
+
+    /// A and b uniform in [−1, 1], each joint's row scaled so its peak on the box is `range_rad`.
+    fn draw_peak(&mut self, rng: &mut impl Rng, range_rad: f64, bounds: &[(f64, f64)]) {
         let n = self.inputs;
         for i in 0..self.b.len() {
             let row = &mut self.a[i * n..(i + 1) * n];
@@ -37,6 +79,41 @@ impl Perturbation {
                 *a *= scale;
             }
             self.b[i] *= scale;
+        }
+    }
+
+    /// Each joint's row uniform in { (a, b) : peak on the box ≤ `range_rad` }. On the box's
+    /// centred, half-width-scaled coordinates u ∈ [−1, 1]ⁿ the row is e = β + Σ α_j·u_j with peak
+    /// |β| + Σ|α_j|, so that set is the cross-polytope (L1 ball) of radius R in the d = n + 1
+    /// coefficients. A uniform point of it: radius R·U^(1/d) (volume grows as r^d), a direction
+    /// uniform on the simplex (normalised exponential draws) with random signs. The map back to
+    /// (a, b) is linear, so uniform stays uniform. An axis of zero width gets a_j = 0.
+    fn draw_bounded(&mut self, rng: &mut impl Rng, range_rad: f64, bounds: &[(f64, f64)]) {
+        let n = self.inputs;
+        let wide: Vec<bool> = bounds.iter().map(|(lo, hi)| hi > lo).collect();
+        let d = 1 + wide.iter().filter(|w| **w).count();
+        for i in 0..self.b.len() {
+            let radius = range_rad * rng.random::<f64>().powf(1.0 / d as f64);
+            // 1 − U lies in (0, 1], so the logarithm is finite.
+            let mut exp = || -(1.0 - rng.random::<f64>()).ln();
+            let beta = exp();
+            let mut total = beta;
+            let row = &mut self.a[i * n..(i + 1) * n];
+            for (a, w) in row.iter_mut().zip(&wide) {
+                *a = if *w { exp() } else { 0.0 };
+                total += *a;
+            }
+            let scale = if total > 0.0 { radius / total } else { 0.0 };
+            let mut sign = || if rng.random::<bool>() { 1.0 } else { -1.0 };
+            let mut b = sign() * beta * scale;
+            for (a, (lo, hi)) in row.iter_mut().zip(bounds) {
+                if hi > lo {
+                    let (centre, half) = (0.5 * (lo + hi), 0.5 * (hi - lo));
+                    *a = sign() * *a * scale / half;
+                    b -= *a * centre;
+                }
+            }
+            self.b[i] = b;
         }
     }
 
@@ -87,7 +164,7 @@ mod tests {
         let mut e = Perturbation::zero(5, 2);
         let mut worst: f64 = 0.0;
         for _ in 0..200 {
-            e.draw(&mut rng, 0.2, &bounds);
+            e.draw(&mut rng, 0.2, &bounds, VariationAmplitude::Peak);
             assert!((e.peak_on(&bounds) - 0.2).abs() < 1e-12);
             // Check densely, corners included.
             for i in 0..=20 {
@@ -110,10 +187,81 @@ mod tests {
     fn height_bound_on_unit_interval() {
         let bounds = [(-1.0, 1.0)];
         let mut e = Perturbation::zero(2, 1);
-        e.draw(&mut ChaCha8Rng::seed_from_u64(5), 0.5, &bounds);
+        e.draw(
+            &mut ChaCha8Rng::seed_from_u64(5),
+            0.5,
+            &bounds,
+            VariationAmplitude::Peak,
+        );
         for i in 0..2 {
             let peak = (e.a[i] + e.b[i]).abs().max((-e.a[i] + e.b[i]).abs());
             assert!((peak - 0.5).abs() < 1e-12);
         }
+    }
+
+    /// The bounded draw never exceeds R on X*, and its peaks spread below R with the mean of a
+    /// uniform point in a d-dimensional cross-polytope: R·d/(d + 1).
+    fn bounded_peaks(bounds: &[(f64, f64)], seed: u64) -> Vec<f64> {
+        let mut rng = ChaCha8Rng::seed_from_u64(seed);
+        let mut e = Perturbation::zero(3, bounds.len());
+        let mut peaks = Vec::new();
+        for _ in 0..4000 {
+            e.draw(&mut rng, 0.2, bounds, VariationAmplitude::Bounded);
+            for i in 0..3 {
+                let n = bounds.len();
+                peaks.push(row_peak(&e.a[i * n..(i + 1) * n], e.b[i], bounds));
+            }
+        }
+        peaks
+    }
+
+    #[test]
+    fn bounded_never_exceeds_range_and_spreads_below_it() {
+        for (bounds, d) in [
+            (vec![(-1.0, 1.0)], 2.0),
+            (vec![(-0.4, 0.4), (0.3, 0.7)], 3.0),
+        ] {
+            let peaks = bounded_peaks(&bounds, 3);
+            let worst = peaks.iter().copied().fold(0.0, f64::max);
+            let mean = peaks.iter().sum::<f64>() / peaks.len() as f64;
+            let below_half = peaks.iter().filter(|p| **p < 0.1).count() as f64;
+            assert!(worst <= 0.2 + 1e-12, "peak {worst} over R");
+            assert!(worst > 0.199, "the bound is approached: {worst}");
+            let want = 0.2 * d / (d + 1.0);
+            assert!((mean - want).abs() < 0.004, "mean peak {mean}, want {want}");
+            // P(peak < R/2) = 2^-d.
+            let share = below_half / peaks.len() as f64;
+            assert!(
+                (share - 0.5f64.powf(d)).abs() < 0.02,
+                "share below R/2: {share}"
+            );
+        }
+    }
+
+    #[test]
+    fn bounded_checked_densely_on_the_grid() {
+        let bounds = [(-0.4, 0.4), (0.3, 0.7)];
+        let mut rng = ChaCha8Rng::seed_from_u64(2);
+        let mut e = Perturbation::zero(4, 2);
+        for _ in 0..200 {
+            e.draw(&mut rng, 0.3, &bounds, VariationAmplitude::Bounded);
+            for i in 0..=8 {
+                for j in 0..=4 {
+                    let x = [-0.4 + 0.1 * i as f64, 0.3 + 0.1 * j as f64];
+                    let mut q = [0.0; 4];
+                    e.apply(&x, &mut q);
+                    assert!(q.iter().all(|qi| qi.abs() <= 0.3 + 1e-12), "{q:?}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn bounded_and_peak_differ() {
+        let bounds = [(-1.0, 1.0)];
+        let peaks = bounded_peaks(&bounds, 9);
+        // Under `peak` every row's peak is R; under `bounded` almost none is.
+        let at_r = peaks.iter().filter(|p| (**p - 0.2).abs() < 1e-9).count();
+        assert!(at_r < peaks.len() / 100);
     }
 }

@@ -15,8 +15,8 @@ use serde::Serialize;
 use super::error::ConfigError;
 use super::preset;
 use crate::engine::{
-    Arm, GridAxis, JointLimits, LearnerParams, SensoryNoise, SolverKind, Strategy, TargetSet, Task,
-    home,
+    Arm, GradientScale, GridAxis, JointLimits, LearnerParams, SensoryNoise, SolverKind, Strategy,
+    TargetSet, Task, VariationAmplitude, home,
 };
 
 /// One axis of the target grid as written in TOML: [min, max, count].
@@ -41,9 +41,11 @@ pub struct Config {
     pub joints: usize,
     pub degree: usize,
     pub range_rad: f64,
+    pub variation_amplitude: VariationAmplitude,
     pub variations: usize,
     pub epochs: u64,
     pub learning_rate: f64,
+    pub gradient_scale: GradientScale,
     pub waypoints: usize,
     pub steps: usize,
     pub path_steps: usize,
@@ -73,9 +75,11 @@ pub const KEYS: &[&str] = &[
     "joints",
     "degree",
     "range_rad",
+    "variation_amplitude",
     "variations",
     "epochs",
     "learning_rate",
+    "gradient_scale",
     "waypoints",
     "steps",
     "path_steps",
@@ -105,9 +109,11 @@ impl Config {
             joints,
             degree: 3,
             range_rad: 0.2,
+            variation_amplitude: VariationAmplitude::default(),
             variations: 20,
             epochs,
             learning_rate: 0.2,
+            gradient_scale: GradientScale::default(),
             waypoints: 15,
             steps: 7,
             path_steps: 25,
@@ -171,6 +177,26 @@ impl Config {
             "joints" => self.joints = parse_count(key, v, 1, 1000)?,
             "degree" => self.degree = parse_count(key, v, 1, 20)?,
             "range_rad" => self.range_rad = parse_number(key, v)?,
+            "variation_amplitude" => {
+                self.variation_amplitude = parse_enum(
+                    key,
+                    v,
+                    &[
+                        ("peak", VariationAmplitude::Peak),
+                        ("bounded", VariationAmplitude::Bounded),
+                    ],
+                )?
+            }
+            "gradient_scale" => {
+                self.gradient_scale = parse_enum(
+                    key,
+                    v,
+                    &[
+                        ("weight_sum", GradientScale::WeightSum),
+                        ("samples", GradientScale::Samples),
+                    ],
+                )?
+            }
             "variations" => self.variations = parse_count(key, v, 1, 10_000)?,
             "epochs" => self.epochs = parse_count(key, v, 1, 1_000_000_000)? as u64,
             "learning_rate" => self.learning_rate = parse_number(key, v)?,
@@ -303,8 +329,10 @@ impl Config {
             targets: self.targets(),
             home_rad,
             range_rad: self.range_rad,
+            variation_amplitude: self.variation_amplitude,
             variations: self.variations,
             learning_rate: self.learning_rate,
+            gradient_scale: self.gradient_scale,
             noise: SensoryNoise {
                 effector_m: self.noise_effector_m,
                 joint_rad: self.noise_joint_rad,
@@ -591,6 +619,29 @@ mod tests {
     }
 
     #[test]
+    fn conventions_are_keys_and_reach_the_engine() {
+        let c = load(
+            Some("fig8-position"),
+            &["variation_amplitude=peak", "gradient_scale=samples"],
+        )
+        .expect("valid");
+        let p = c.learner_params();
+        assert_eq!(p.variation_amplitude, VariationAmplitude::Peak);
+        assert_eq!(p.gradient_scale, GradientScale::Samples);
+        let c = load(
+            Some("fig8-position"),
+            &["variation_amplitude=bounded", "gradient_scale=weight_sum"],
+        )
+        .expect("valid");
+        let p = c.learner_params();
+        assert_eq!(p.variation_amplitude, VariationAmplitude::Bounded);
+        assert_eq!(p.gradient_scale, GradientScale::WeightSum);
+        let toml = c.to_toml();
+        assert!(toml.contains("variation_amplitude = \"bounded\""), "{toml}");
+        assert!(toml.contains("gradient_scale = \"weight_sum\""), "{toml}");
+    }
+
+    #[test]
     fn resolved_toml_round_trips() {
         let c = load(Some("fig8-position"), &["joints=4"]).expect("valid");
         let table: toml::Table = c.to_toml().parse().expect("valid TOML");
@@ -631,6 +682,16 @@ mod tests {
         );
         let m = message(&["solver=newton"]);
         assert!(m.contains("gradient, least-squares"), "{m}");
+        let m = message(&["variation_amplitude=max"]);
+        assert!(
+            m.contains("variation_amplitude") && m.contains("peak, bounded"),
+            "{m}"
+        );
+        let m = message(&["gradient_scale=mean"]);
+        assert!(
+            m.contains("gradient_scale") && m.contains("weight_sum, samples"),
+            "{m}"
+        );
         let m = message(&["targets_x=[0.5, 0.1, 3]"]);
         assert!(m.contains("targets_x"), "{m}");
         let m = message(&["justakey"]);

@@ -75,6 +75,28 @@ impl Sweep {
         })
     }
 
+    /// Runs named by `label`, each a whole table of keys (for sweeps over more than one key at
+    /// once); `key` names what varies in the output.
+    pub fn from_tables(key: &str, tables: Vec<(String, toml::Table)>) -> Result<Self, ConfigError> {
+        let mut points: Vec<SweepPoint> = Vec::with_capacity(tables.len());
+        for (label, table) in tables {
+            if points.iter().any(|p| p.label == label) {
+                return Err(ConfigError::range(
+                    key,
+                    format!("value `{label}` is listed twice"),
+                ));
+            }
+            points.push(SweepPoint {
+                label,
+                config: Config::from_table(&table)?,
+            });
+        }
+        Ok(Self {
+            key: key.to_string(),
+            points,
+        })
+    }
+
     pub fn total_epochs(&self) -> u64 {
         self.points
             .iter()

@@ -67,6 +67,8 @@ pub enum Plan {
     /// The gradient solver against the least-squares solver, over epochs and over time.
     Solvers(SweepPlan),
     Snapshots(SnapshotPlan),
+    /// The paper's open conventions (eqs. 14, 16) under each combination, side by side.
+    Conventions,
 }
 
 #[derive(Clone, Copy, Debug)]
@@ -263,6 +265,16 @@ pub const FIGURES: &[Figure] = &[
             unit: "",
             display_scale: 1.0,
         }),
+    },
+    Figure {
+        id: "conventions",
+        title: "The paper's open conventions: variation amplitude and gradient scale",
+        paper: "\"The values of A and b are chosen randomly, such that the disturbance of any \
+                joint-angle never exceeds a range R within the bounded set of target positions \
+                X*\" (eq. 16); \"adapted by gradient descent in the weighted command error as \
+                defined in (14). We use a learning rate of 0.2.\" Neither says how the \
+                disturbances spread below R or how the gradient is scaled.",
+        plan: Plan::Conventions,
     },
 ];
 

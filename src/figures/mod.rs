@@ -9,6 +9,7 @@
 pub mod canvas;
 pub mod catalog;
 pub mod contours;
+pub mod conventions;
 pub mod error;
 pub mod report;
 pub mod scale;
@@ -19,7 +20,7 @@ use std::path::{Path, PathBuf};
 
 use crate::experiment::output::write_atomic;
 use crate::experiment::sweep::{parse_sweep_csv, sweep_csv};
-use crate::experiment::{ConfigSource, Sweep, SweepRun, SweepSummary};
+use crate::experiment::{Sweep, SweepRun, SweepSummary};
 
 pub use catalog::{FIGURES, Figure, Plan, SnapshotPlan, SweepPlan};
 pub use error::FigureError;
@@ -51,7 +52,7 @@ pub fn find(id: &str) -> Result<&'static Figure, FigureError> {
 
 /// The sweep a sweep figure runs at `scale`.
 pub fn sweep_of(plan: &SweepPlan, scale: &Scale) -> Result<Sweep, FigureError> {
-    let mut table = ConfigSource::preset(plan.preset, plan.fixed).table()?;
+    let mut table = scale.source(plan.preset, plan.fixed).table()?;
     scale.apply(&mut table);
     let values: Vec<String> = plan.values.iter().map(|s| s.to_string()).collect();
     Ok(Sweep::new(&table, plan.key, &values)?)
@@ -61,6 +62,7 @@ pub fn sweep_of(plan: &SweepPlan, scale: &Scale) -> Result<Sweep, FigureError> {
 pub fn planned_epochs(figure: &Figure, scale: &Scale) -> Result<u64, FigureError> {
     match figure.plan {
         Plan::Sweep(plan) | Plan::Solvers(plan) => Ok(sweep_of(&plan, scale)?.total_epochs()),
+        Plan::Conventions => Ok(conventions::sweep(scale)?.total_epochs()),
         Plan::Snapshots(plan) => Ok(snapshot_figure::planned_epochs(plan, scale)),
     }
 }
@@ -87,6 +89,31 @@ fn reuse(dir: &Path, id: &str, toml: &str, sweep: &Sweep) -> Option<(Vec<SweepRu
     Some((runs, summary["wall_secs"].as_f64()?))
 }
 
+/// The runs of `sweep`: an earlier identical run's from `dir` unless `force`, else run now and
+/// written as `ID.csv`, `ID.json` and `ID.toml`. Also returns the time and whether it was reused.
+fn run_or_reuse(
+    sweep: &Sweep,
+    id: &str,
+    dir: &Path,
+    force: bool,
+    progress: &(dyn Fn(u64) + Sync),
+    files: &mut Vec<PathBuf>,
+) -> Result<(Vec<SweepRun>, f64, bool), FigureError> {
+    let toml = sweep.to_toml();
+    if !force && let Some((runs, wall_secs)) = reuse(dir, id, &toml, sweep) {
+        return Ok((runs, wall_secs, true));
+    }
+    let path = |ext: &str| dir.join(format!("{id}.{ext}"));
+    let (runs, wall_secs) = sweep.run_timed(progress);
+    write(path("csv"), sweep_csv(&runs, true).as_bytes(), files)?;
+    let summary = SweepSummary::new(&sweep.key, &runs, wall_secs);
+    let json =
+        serde_json::to_string_pretty(&summary).map_err(|e| FigureError::Draw(e.to_string()))?;
+    write(path("json"), json.as_bytes(), files)?;
+    write(path("toml"), toml.as_bytes(), files)?;
+    Ok((runs, wall_secs, false))
+}
+
 /// Runs (or reuses) `figure` at `scale` and writes its files into `dir`.
 pub fn make(
     figure: &'static Figure,
@@ -105,26 +132,8 @@ pub fn make(
     let (content, wall_secs, reused, (png, svg)) = match figure.plan {
         Plan::Sweep(plan) | Plan::Solvers(plan) => {
             let sweep = sweep_of(&plan, scale)?;
-            let toml = sweep.to_toml();
-            let earlier = if force {
-                None
-            } else {
-                reuse(dir, id, &toml, &sweep)
-            };
-            let reused = earlier.is_some();
-            let (runs, wall_secs) = match earlier {
-                Some(found) => found,
-                None => {
-                    let (runs, wall_secs) = sweep.run_timed(progress);
-                    write(path("csv"), sweep_csv(&runs, true).as_bytes(), &mut files)?;
-                    let summary = SweepSummary::new(plan.key, &runs, wall_secs);
-                    let json = serde_json::to_string_pretty(&summary)
-                        .map_err(|e| FigureError::Draw(e.to_string()))?;
-                    write(path("json"), json.as_bytes(), &mut files)?;
-                    write(path("toml"), toml.as_bytes(), &mut files)?;
-                    (runs, wall_secs)
-                }
-            };
+            let (runs, wall_secs, reused) =
+                run_or_reuse(&sweep, id, dir, force, progress, &mut files)?;
             let epochs = sweep.points.first().map_or(0, |p| p.config.epochs);
             let images = canvas::render(&SweepFigure {
                 figure,
@@ -132,6 +141,16 @@ pub fn make(
                 runs: &runs,
                 epochs,
                 against_time: matches!(figure.plan, Plan::Solvers(_)),
+            })?;
+            (Content::Sweep { sweep, runs }, wall_secs, reused, images)
+        }
+        Plan::Conventions => {
+            let sweep = conventions::sweep(scale)?;
+            let (runs, wall_secs, reused) =
+                run_or_reuse(&sweep, id, dir, force, progress, &mut files)?;
+            let images = canvas::render(&conventions::ConventionsFigure {
+                figure,
+                runs: &runs,
             })?;
             (Content::Sweep { sweep, runs }, wall_secs, reused, images)
         }

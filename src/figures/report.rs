@@ -5,6 +5,7 @@
 use std::path::{Path, PathBuf};
 
 use super::catalog::{Plan, SweepPlan};
+use super::conventions::{self, NOISE_M, Outcome, combination_name};
 use super::snapshot_figure::SnapshotFigure;
 use super::{Content, Made, Scale};
 use crate::experiment::SweepRun;
@@ -224,7 +225,7 @@ fn sweep_checks(id: &str, runs: &[SweepRun]) -> Vec<Check> {
             let (clean, noisy) = (at("0.0"), at("0.02"));
             vec![
                 Check {
-                    claim: "effector noise speeds up the initial bootstrapping".into(),
+                    claim: FIG12A_SPEEDUP.into(),
                     measured: format!(
                         "mean error at epoch {early}: σ = 0: {}, σ = 2 cm: {}",
                         clean.map_or("—".into(), cm),
@@ -233,8 +234,7 @@ fn sweep_checks(id: &str, runs: &[SweepRun]) -> Vec<Check> {
                     holds: matches!((clean, noisy), (Some(c), Some(n)) if n < c),
                 },
                 Check {
-                    claim: "up to σ = 4 cm the final error stays close to the noise-free one"
-                        .into(),
+                    claim: FIG12A_CLOSE.into(),
                     measured: format!(
                         "mean final error σ = 0: {}, σ = 4 cm: {}",
                         cm(mean_of(runs, "0.0")),
@@ -371,45 +371,223 @@ fn snapshot_checks(id: &str, shots: &SnapshotFigure) -> Vec<Check> {
     }
 }
 
-/// Why we think our result differs, for the figures where a check fails. Keyed by figure ID
-/// and claim, so a passing check never shows an explanation.
-fn explanation(id: &str, claim: &str) -> Option<&'static str> {
-    const AMPLITUDE: &str = "The difference is at large R. The paper draws the disturbance \
-        E^v(x) = A·x + b (eq. 16) at random \"such that [it] never exceeds a range R\" on X*; \
-        babble scales every joint's row so that its peak on the box of X* is exactly R, the \
-        largest amplitude the paper allows. At R = 1.0 our variations are therefore as wide as \
-        they can be and the averaging error between them (which the paper names as the cause \
-        of the higher error at high R) is at its largest. Every smaller R is within the \
-        paper's range.";
-    const ATTENUATION: &str = "Noise on the observed effector position is noise on the \
-        regression's input x. A least-squares fit with a noisy input is biased towards a flatter \
-        map (regression dilution), by about σ² / (σ² + var x) along each axis. Our grid X* spans \
-        ±0.4 m × ±0.2 m (standard deviation ≈ 0.14 m in y), so σ = 4 cm flattens the map by \
-        roughly 8% in y, about 1 cm at the grid's edge: the rise we measure. The paper does not \
-        state the extent of its grid; on a larger target set the same σ biases less, which \
-        would put its knee above 4 cm.";
-    const NO_SPEEDUP: &str = "We do not reproduce the speed-up: in our runs the early error \
-        is slightly higher with noise at every σ (see the table: epochs to 10 cm never fall). \
-        The paper explains the speed-up by observed positions lying farther from the home \
-        position, like a larger R. In babble the same noise also enters the direction weight \
-        (eq. 9): early on the true steps along a path are millimetres long, so with σ of a \
-        centimetre or more the observed direction is mostly noise and many useful samples are \
-        down-weighted. Which effect wins depends on details the paper does not give (the noise \
-        per sample or per path, the path's step length); we have not found the cause for sure.";
-    const MANY_JOINTS: &str = "Every trial bootstraps (from about 27 cm to below 3.3 cm) and \
-        none diverges; what exceeds our 3 cm bound is the worst of the 20 trials at m = 50. For \
-        m = 50 the mean error stays at about 2.3 cm from epoch 50 000 on, while the worst trial \
-        moves between 2.8 and 3.3 cm: the gradient step keeps a 500-weight estimate fluctuating \
-        rather than converging further. The paper gives no number for Fig. 8c (the 3 cm bound is \
-        ours); for 50 DOF on the height task it reports about 2 cm, where we measure 2.23 cm \
-        (fig7c).";
+/// Claims whose misses get a measured explanation (matched exactly, not by substring).
+const FIG12A_SPEEDUP: &str = "effector noise speeds up the initial bootstrapping";
+const FIG12A_CLOSE: &str = "up to σ = 4 cm the final error stays close to the noise-free one";
+
+/// What the data say about a missed claim: computed from the figure's own runs and configs,
+/// and from the conventions figure when the same report has it. None where we have nothing
+/// measured to say.
+fn explanation(
+    id: &str,
+    claim: &str,
+    content: &Content,
+    conventions: Option<&[SweepRun]>,
+) -> Option<String> {
+    let Content::Sweep { sweep, runs } = content else {
+        return None;
+    };
     match (id, claim) {
-        ("fig7a" | "fig8a", c) if c.contains("converge") => Some(AMPLITUDE),
-        ("fig8c", c) if c.contains("converges") => Some(MANY_JOINTS),
-        ("fig12a", c) if c.contains("speeds up") => Some(NO_SPEEDUP),
-        ("fig12a", c) if c.contains("close to the noise-free") => Some(ATTENUATION),
-        _ => None,
+        ("fig12a", FIG12A_SPEEDUP) => Some(speedup_explanation(sweep, conventions)),
+        ("fig12a", FIG12A_CLOSE) => attenuation_explanation(sweep),
+        _ => bound_explanation(runs, sweep),
     }
+}
+
+/// For a missed bound: which values and trials exceed it, and whether their error was still
+/// falling over the last half of the run (not converged yet) or had settled (converged above
+/// it), with the worst trial's range over that half.
+fn bound_explanation(runs: &[SweepRun], sweep: &crate::experiment::Sweep) -> Option<String> {
+    let epochs = sweep.points.first()?.config.epochs;
+    let (run, trial) = runs
+        .iter()
+        .flat_map(|r| r.trials.iter().map(move |t| (r, t)))
+        .filter(|(_, t)| t.final_error().is_some())
+        .max_by(|a, b| {
+            let e = |t: &crate::experiment::TrialResult| t.final_error().map_or(0.0, |e| e.mean_m);
+            e(a.1).total_cmp(&e(b.1))
+        })?;
+    let half: Vec<f64> = trial
+        .curve
+        .iter()
+        .filter(|p| p.epoch >= epochs / 2)
+        .map(|p| p.error.mean_m)
+        .collect();
+    let (first, last) = (*half.first()?, *half.last()?);
+    let (lo, hi) = half.iter().fold((f64::INFINITY, 0.0f64), |(lo, hi), e| {
+        (lo.min(*e), hi.max(*e))
+    });
+    let start = trial.curve.first()?.error.mean_m;
+    let trend = if last < 0.9 * first {
+        format!(
+            "still falling over the second half of the run ({} at epoch {} → {} at the end): \
+             it has not converged yet",
+            cm(first),
+            epochs / 2,
+            cm(last)
+        )
+    } else {
+        format!(
+            "settled over the second half of the run, moving between {} and {}: it converged \
+             above the bound",
+            cm(lo),
+            cm(hi)
+        )
+    };
+    Some(format!(
+        "The worst trial is trial {} at {} = {}: from {} at epoch 0 to {} after {epochs} epochs, \
+         {trend}. Mean final error at that value: {}.",
+        trial.trial,
+        sweep.key,
+        run.label,
+        cm(start),
+        cm(last),
+        cm(finals(run).map_or(f64::NAN, |s| s.mean)),
+    ))
+}
+
+/// The speed-up under noise depends on the gradient scale: say which one this run used, and
+/// what the conventions figure measured under each.
+fn speedup_explanation(
+    sweep: &crate::experiment::Sweep,
+    conventions: Option<&[SweepRun]>,
+) -> String {
+    let used = sweep
+        .points
+        .first()
+        .map_or("?", |p| p.config.gradient_scale.name());
+    let mut text = format!(
+        "This run divides the gradient step by `gradient_scale = \"{used}\"`. Effector noise \
+         makes the observed motions longer and the efficiency weights (eq. 11) larger; under \
+         `weight_sum` the step is divided by the sum of those weights, so larger weights cannot \
+         make a larger step, while under `samples` they do."
+    );
+    if let Some(runs) = conventions {
+        let per = Outcome::all(runs)
+            .iter()
+            .map(|o| {
+                let e = o.bootstrap_epochs();
+                format!(
+                    "{}: {}",
+                    combination_name(o.combination),
+                    e.iter()
+                        .map(|t| epochs_text(*t))
+                        .collect::<Vec<_>>()
+                        .join(" → ")
+                )
+            })
+            .collect::<Vec<_>>()
+            .join("; ");
+        text.push_str(&format!(
+            " Measured in [conventions](#conventions), epochs to 10 cm at σ = 0 → 1 → 2 → 4 cm: \
+             {per}."
+        ));
+    } else {
+        text.push_str(" `babble figure conventions` measures it under both scales.");
+    }
+    text
+}
+
+/// Noise on the regression's input flattens the fitted map by about σ² / (σ² + var x) along
+/// each axis (regression dilution); computed for this run's target grid.
+fn attenuation_explanation(sweep: &crate::experiment::Sweep) -> Option<String> {
+    let config = &sweep.points.first()?.config;
+    let points = config.targets().evaluation_points();
+    let n = config.task.dims();
+    let sigma = 0.04;
+    let per_axis: Vec<String> = (0..n)
+        .map(|axis| {
+            let xs: Vec<f64> = points.iter().skip(axis).step_by(n).copied().collect();
+            let mean = xs.iter().sum::<f64>() / xs.len() as f64;
+            let var = xs.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / xs.len() as f64;
+            let half = xs.iter().map(|x| (x - mean).abs()).fold(0.0, f64::max);
+            let shrink = sigma * sigma / (sigma * sigma + var);
+            format!(
+                "axis {} (std {:.2} m): {:.0}%, {} at the grid's edge",
+                ["x", "y", "z"][axis.min(2)],
+                var.sqrt(),
+                100.0 * shrink,
+                cm(shrink * half)
+            )
+        })
+        .collect();
+    Some(format!(
+        "Noise on the observed effector is noise on the regression's input x, which biases a \
+         least-squares fit towards a flatter map by about σ² / (σ² + var x) per axis. For \
+         σ = 4 cm on this run's target grid: {}. The paper does not give its grid's extent; a \
+         wider grid is flattened less by the same σ.",
+        per_axis.join("; ")
+    ))
+}
+
+/// The paper's words for each claim the conventions decide.
+const FIG7A_WORDS: &str = "Fig. 7a: \"For R = 0.15 or higher, all trials have converged and show \
+    a very low performance error [of] 1 to 2 cm\" (R = 1.0 included)";
+const FIG8A_WORDS: &str = "Fig. 8a: \"In all cases, the error converges below 2 cm\"";
+const FIG12A_WORDS: &str = "Fig. 12a: \"The noise speeds up the initial bootstrapping \
+    significantly\"";
+
+/// Per combination: R = 1.0 within 2 cm for both tasks, and noise speeding up bootstrapping.
+fn conventions_checks(runs: &[SweepRun]) -> Vec<Check> {
+    let mut checks = Vec::new();
+    for o in Outcome::all(runs) {
+        let name = combination_name(o.combination);
+        for (words, experiment) in [(FIG7A_WORDS, "height-R1"), (FIG8A_WORDS, "position-R1")] {
+            let run = o.run(experiment);
+            let worst = o.finals(experiment).map_or(f64::INFINITY, |s| s.max);
+            let diverged = run.map_or(0, |r| r.diverged());
+            checks.push(Check {
+                claim: format!("{name}: {words}"),
+                measured: format!("worst trial at R = 1.0 {}, {diverged} diverged", cm(worst)),
+                holds: run.is_some() && worst <= 0.02 && diverged == 0,
+            });
+        }
+        let epochs = o.bootstrap_epochs();
+        checks.push(Check {
+            claim: format!("{name}: {FIG12A_WORDS}"),
+            measured: format!(
+                "epochs to 10 cm at σ = {}",
+                NOISE_M
+                    .iter()
+                    .zip(&epochs)
+                    .map(|(s, e)| format!("{} cm: {}", 100.0 * s, epochs_text(*e)))
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            ),
+            holds: o.noise_speeds_up(),
+        });
+    }
+    checks
+}
+
+fn conventions_table(runs: &[SweepRun]) -> String {
+    let mut t = String::from(
+        "| variation_amplitude + gradient_scale | height R = 1.0: final error min / mean / max | \
+         position R = 1.0: final error | epochs to 10 cm at σ = 0 / 1 / 2 / 4 cm | \
+         noise-free error at the last epoch |\n|---|---|---|---|---|\n",
+    );
+    for o in Outcome::all(runs) {
+        let finals = |e: &str| o.finals(e).map_or("—".to_string(), |s| spread_text(&s));
+        let epochs = o
+            .bootstrap_epochs()
+            .iter()
+            .map(|e| epochs_text(*e))
+            .collect::<Vec<_>>()
+            .join(" / ");
+        let clean = o
+            .run("noise-0")
+            .and_then(|r| r.mean_curve_m().last().copied())
+            .map_or("—".to_string(), |(t, e)| {
+                format!("{} at epoch {t}", cm(e))
+            });
+        t.push_str(&format!(
+            "| {} | {} | {} | {epochs} | {clean} |\n",
+            combination_name(o.combination),
+            finals("height-R1"),
+            finals("position-R1"),
+        ));
+    }
+    t
 }
 
 fn sweep_table(plan: &SweepPlan, runs: &[SweepRun]) -> String {
@@ -466,12 +644,17 @@ pub fn markdown(made: &[Made], scale: &Scale, out_dir: &Path, report_path: &Path
         .max_by(|a, b| a.wall_secs.total_cmp(&b.wall_secs));
     let mut md = String::from("# Reproducing Rolf, Steil & Gienger (2010)\n\n");
     md.push_str(&format!(
-        "Generated by `babble figure all{}{}{} --out {} --report {}`. Scale: {}. Machine: {}.\n\n",
+        "Generated by `babble figure all{}{}{}{} --out {} --report {}`. Scale: {}. Machine: {}.\n\n",
         if scale.quick { " --quick" } else { "" },
         scale
             .trials
             .map_or(String::new(), |t| format!(" --trials {t}")),
         scale.seed.map_or(String::new(), |s| format!(" --seed {s}")),
+        scale
+            .sets
+            .iter()
+            .map(|s| format!(" --set {s}"))
+            .collect::<String>(),
         out_dir.display(),
         report_path.display(),
         if scale.quick {
@@ -492,11 +675,16 @@ pub fn markdown(made: &[Made], scale: &Scale, out_dir: &Path, report_path: &Path
         )),
     ));
     let mut sections = String::new();
+    let conventions_runs = made.iter().find_map(|m| match (&m.content, m.figure.plan) {
+        (Content::Sweep { runs, .. }, Plan::Conventions) => Some(runs.as_slice()),
+        _ => None,
+    });
     md.push_str("| figure | claims that hold | time |\n|---|---|---|\n");
     for m in made {
-        let checks = match &m.content {
-            Content::Sweep { runs, .. } => sweep_checks(m.figure.id, runs),
-            Content::Snapshots(shots) => snapshot_checks(m.figure.id, shots),
+        let checks = match (&m.content, m.figure.plan) {
+            (Content::Sweep { runs, .. }, Plan::Conventions) => conventions_checks(runs),
+            (Content::Sweep { runs, .. }, _) => sweep_checks(m.figure.id, runs),
+            (Content::Snapshots(shots), _) => snapshot_checks(m.figure.id, shots),
         };
         let held = checks.iter().filter(|c| c.holds).count();
         md.push_str(&format!(
@@ -523,6 +711,48 @@ pub fn markdown(made: &[Made], scale: &Scale, out_dir: &Path, report_path: &Path
                 sections.push_str(&sweep_table(&plan, runs));
                 sections.push('\n');
             }
+            (Content::Sweep { runs, sweep }, Plan::Conventions) => {
+                let height = sweep.points.first().map(|p| &p.config);
+                let position = sweep.points.get(1).map(|p| &p.config);
+                let noise = sweep.points.get(2).map(|p| &p.config);
+                if let (Some(h), Some(p), Some(n)) = (height, position, noise) {
+                    sections.push_str(&format!(
+                        "*babble:* every combination runs the height task at R = 1.0 ({} trials × \
+                         {} epochs), the position task at R = 1.0 ({} × {}) and the position task \
+                         under effector noise ({} × {} epochs), seed {}. The defaults, used by \
+                         the presets, the window and every other figure, are the first row: \
+                         `variation_amplitude = \"{}\"`, `gradient_scale = \"{}\"`.\n\n",
+                        h.trials,
+                        h.epochs,
+                        p.trials,
+                        p.epochs,
+                        n.trials,
+                        n.epochs,
+                        h.seed,
+                        conventions::combinations()[0].0.name(),
+                        conventions::combinations()[0].1.name(),
+                    ));
+                }
+                sections.push_str(&conventions_table(runs));
+                let checks = conventions_checks(runs);
+                let per = checks.len() / conventions::combinations().len().max(1);
+                let held: Vec<String> = conventions::combinations()
+                    .into_iter()
+                    .zip(checks.chunks(per.max(1)))
+                    .map(|(c, cs)| {
+                        format!(
+                            "{} {} of {}",
+                            combination_name(c),
+                            cs.iter().filter(|c| c.holds).count(),
+                            cs.len()
+                        )
+                    })
+                    .collect();
+                sections.push_str(&format!(
+                    "\nDeciding claims that hold: {}.\n\n",
+                    held.join("; ")
+                ));
+            }
             (Content::Snapshots(shots), _) => {
                 sections.push_str(&format!("*babble:* {}\n\n", shots.note));
                 for p in &shots.panels {
@@ -539,9 +769,10 @@ pub fn markdown(made: &[Made], scale: &Scale, out_dir: &Path, report_path: &Path
                 c.claim,
                 c.measured
             ));
-            if !c.holds {
-                let why = explanation(m.figure.id, &c.claim)
-                    .unwrap_or("We have no explanation for this difference yet.");
+            // The conventions figure is itself the explanation of its misses.
+            if !c.holds && !matches!(m.figure.plan, Plan::Conventions) {
+                let why = explanation(m.figure.id, &c.claim, &m.content, conventions_runs)
+                    .unwrap_or_else(|| "We have no measured explanation for this yet.".into());
                 sections.push_str(&format!("  *Differs.* {why}\n"));
             }
         }

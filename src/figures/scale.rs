@@ -1,14 +1,18 @@
-//! How big a figure's runs are: the paper's trial counts and epochs, or `--quick`, and the
-//! user's `--trials` / `--seed`.
+//! How a figure's runs differ from the paper's: the paper's trial counts and epochs, or
+//! `--quick`, and the user's `--trials` / `--seed` / `--set`.
 
 use crate::engine::Task;
+use crate::experiment::ConfigSource;
 
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
 pub struct Scale {
     /// Few trials and epochs, for tests and a first look: the whole set in a few minutes.
     pub quick: bool,
     pub trials: Option<usize>,
     pub seed: Option<u64>,
+    /// `KEY=VALUE` applied to every config of the figure after the figure's own keys (the
+    /// swept key of a sweep figure still takes each of its values).
+    pub sets: Vec<String>,
 }
 
 /// Trials per value under `--quick`.
@@ -23,6 +27,13 @@ impl Scale {
             Task::Height => 1000,
             Task::Position => 3000,
         }
+    }
+
+    /// The keys of a figure's config: the preset, the figure's own `fixed` keys, then `--set`s.
+    pub fn source(&self, preset: &str, fixed: &[&str]) -> ConfigSource {
+        let mut source = ConfigSource::preset(preset, fixed);
+        source.overrides.extend(self.sets.iter().cloned());
+        source
     }
 
     /// Applies the scale to a table of keys (before the swept key is set).

@@ -13,8 +13,8 @@ use super::contours::contour_segments;
 use super::{Figure, FigureError, Scale, SnapshotPlan};
 use crate::engine::stages::StageBounds;
 use crate::engine::{SampleKind, Snapshot, TargetSet, Task};
+use crate::experiment::Config;
 use crate::experiment::record::RecordedTrial;
-use crate::experiment::{Config, ConfigSource};
 use crate::render::colormap::viridis;
 use crate::render::views::joint_space::wrap;
 use crate::render::views::marker_targets;
@@ -73,7 +73,7 @@ const CONTOUR_STEP_M: f64 = 0.1;
 const CANDIDATE_TRIALS: u64 = 8;
 
 fn config(preset: &str, sets: &[&str], scale: &Scale) -> Result<Config, FigureError> {
-    let mut table = ConfigSource::preset(preset, sets).table()?;
+    let mut table = scale.source(preset, sets).table()?;
     scale.apply_seed(&mut table);
     table.insert("trials".into(), toml::Value::Integer(1));
     Ok(Config::from_table(&table)?)

@@ -38,9 +38,9 @@ fn log_range_cm(values: impl Iterator<Item = f64>) -> std::ops::Range<f64> {
 
 /// Ticks on a log axis: asked for densely (every 1…9 × 10^k gets a light grid line), labelled
 /// only at 1, 2 and 5 × 10^k so the labels stay readable.
-const LOG_TICKS: usize = 20;
+pub(super) const LOG_TICKS: usize = 20;
 
-fn tick_label(v: f64) -> String {
+pub(super) fn tick_label(v: f64) -> String {
     let mantissa = v / 10f64.powf(v.log10().floor());
     if ![1.0, 2.0, 5.0].iter().any(|m| (mantissa - m).abs() < 1e-6) {
         return String::new();
