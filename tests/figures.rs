@@ -8,9 +8,22 @@ use std::sync::OnceLock;
 
 use common::{babble, stderr};
 
-const IDS: [&str; 14] = [
-    "fig2", "fig3", "fig5", "fig6", "fig7a", "fig7b", "fig7c", "fig8a", "fig8b", "fig8c", "fig9",
-    "fig12a", "fig12b", "solvers",
+const IDS: [&str; 15] = [
+    "fig2",
+    "fig3",
+    "fig5",
+    "fig6",
+    "fig7a",
+    "fig7b",
+    "fig7c",
+    "fig8a",
+    "fig8b",
+    "fig8c",
+    "fig9",
+    "fig12a",
+    "fig12b",
+    "solvers",
+    "conventions",
 ];
 
 /// One `figure all --quick --report` run shared by the tests that read its output.
@@ -264,6 +277,78 @@ fn report_covers_every_figure_and_links_existing_images() {
         assert!(text.contains(&link), "{id} image link {link}");
     }
     assert!(text.contains("✓"), "some claim holds");
+}
+
+#[test]
+fn conventions_figure_runs_every_combination_and_the_report_compares_them() {
+    let out = all_quick().join("figures");
+    let (header, rows) = csv_rows(&read(&out.join("conventions.csv")));
+    assert_eq!(header[0], "value");
+    for combination in [
+        "bounded+weight_sum",
+        "bounded+samples",
+        "peak+weight_sum",
+        "peak+samples",
+    ] {
+        for experiment in ["height-R1", "position-R1", "noise-0", "noise-4"] {
+            let label = format!("{combination}:{experiment}");
+            assert!(
+                rows.iter().any(|r| r[0] == label),
+                "conventions.csv has {label}"
+            );
+        }
+    }
+    let toml = read(&out.join("conventions.toml"));
+    assert!(toml.contains("variation_amplitude = \"peak\""));
+    assert!(toml.contains("gradient_scale = \"samples\""));
+    let text = read(&all_quick().join("report.md"));
+    let section = &text[text.find("\n## conventions\n").expect("section")..];
+    // The defaults lead the table, and every combination is checked against the paper's words.
+    assert!(section.contains("| bounded + weight_sum |"), "{section}");
+    for c in ["peak + samples", "bounded + samples", "peak + weight_sum"] {
+        assert!(section.contains(&format!("**{c}: Fig. 12a:")), "{c}");
+    }
+    assert!(section.contains("Deciding claims that hold: bounded + weight_sum"));
+}
+
+#[test]
+fn figure_set_applies_to_every_config_and_rejects_bad_keys() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let out = dir.path().to_str().expect("utf-8");
+    let o = babble(&[
+        "figure",
+        "fig7b",
+        "--quick",
+        "--trials",
+        "1",
+        "--set",
+        "gradient_scale=samples",
+        "--out",
+        out,
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let toml = read(&dir.path().join("fig7b.toml"));
+    assert_eq!(
+        toml.matches("gradient_scale = \"samples\"").count(),
+        5,
+        "{toml}"
+    );
+    let bad = babble(&[
+        "figure",
+        "fig7b",
+        "--quick",
+        "--set",
+        "gradient_scale=mean",
+        "--out",
+        out,
+    ]);
+    assert_eq!(bad.status.code(), Some(2));
+    let e = stderr(&bad);
+    assert!(
+        e.contains("gradient_scale") && e.contains("weight_sum, samples"),
+        "{e}"
+    );
+    assert_eq!(e.trim().lines().count(), 1, "{e}");
 }
 
 #[test]

@@ -219,6 +219,13 @@ impl ConventionsFigure<'_> {
                 RGBColor(120, 120, 120).stroke_width(1),
             ))
             .map_err(draw_error)?;
+        chart
+            .draw_series(std::iter::once(Text::new(
+                "the paper's bound, 2 cm",
+                (-0.45, 2.0 + 0.03 * top),
+                font(13.0),
+            )))
+            .map_err(draw_error)?;
         let width = 0.8 / outcomes.len() as f64;
         for (k, o) in outcomes.iter().enumerate() {
             let colour = series_colour(k);
@@ -267,6 +274,7 @@ impl ConventionsFigure<'_> {
             .configure_mesh()
             .x_desc("σ (cm), position task, m = 3")
             .y_desc("epochs until mean error ≤ 10 cm")
+            .x_labels(6)
             .x_label_formatter(&|v| format!("{v:.0}"))
             .y_label_formatter(&|v| format!("{v:.0}"))
             .label_style(font(14.0))
@@ -421,5 +429,55 @@ mod tests {
             );
             assert_eq!(combination, want);
         }
+    }
+
+    /// A run whose single trial's error falls linearly from 30 cm to 0 over `to_zero` epochs.
+    fn falling(label: String, to_zero: u64) -> SweepRun {
+        use crate::engine::PerformanceError;
+        use crate::experiment::{CurvePoint, TrialResult};
+        let curve = (0..=20)
+            .map(|k| {
+                let epoch = k * 100;
+                let mean_m = 0.3 * (1.0 - epoch as f64 / to_zero as f64).max(0.0);
+                CurvePoint {
+                    epoch,
+                    error: PerformanceError {
+                        mean_m,
+                        rms_m: mean_m,
+                    },
+                    elapsed_secs: 0.0,
+                }
+            })
+            .collect();
+        SweepRun {
+            label,
+            trials: vec![TrialResult {
+                trial: 0,
+                curve,
+                diverged_at: None,
+            }],
+        }
+    }
+
+    #[test]
+    fn speed_up_needs_every_noise_level_faster_than_none() {
+        let c = combinations()[0];
+        // Epochs to 10 cm = two thirds of `to_zero`.
+        let runs = |to_zero: [u64; 4]| -> Vec<SweepRun> {
+            (0..4)
+                .map(|k| falling(label(c, noise_experiment(k)), to_zero[k]))
+                .collect()
+        };
+        let faster = runs([1500, 1200, 900, 600]);
+        let o = &Outcome::all(&faster)[0];
+        assert_eq!(
+            o.bootstrap_epochs(),
+            vec![Some(1000), Some(800), Some(600), Some(400)]
+        );
+        assert!(o.noise_speeds_up());
+        let one_slower = runs([1500, 1200, 1800, 600]);
+        assert!(!Outcome::all(&one_slower)[0].noise_speeds_up());
+        let equal = runs([1500, 1500, 1500, 1500]);
+        assert!(!Outcome::all(&equal)[0].noise_speeds_up());
     }
 }

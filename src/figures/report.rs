@@ -16,6 +16,23 @@ pub struct Check {
     pub claim: String,
     pub measured: String,
     pub holds: bool,
+    /// What to measure, should the claim not hold.
+    pub explain: Explain,
+}
+
+/// How a missed claim is explained from the data.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Explain {
+    /// Nothing measured to add.
+    Nothing,
+    /// A bound on the final error of these values: the worst trial among them and its trend.
+    Bound(Vec<String>),
+    /// An ordering of speeds over these values: which ones never reach the threshold.
+    Speed(Vec<String>, f64),
+    /// Fig. 12a's speed-up under effector noise: the gradient scale decides it.
+    NoiseSpeedup,
+    /// Fig. 12a's final error under effector noise: regression dilution on this grid.
+    NoiseAttenuation,
 }
 
 fn cm(m: f64) -> String {
@@ -83,6 +100,7 @@ fn all_below(runs: &[SweepRun], labels: &[&str], limit_m: f64, claim: &str) -> C
         .map(|r| r.diverged())
         .sum();
     Check {
+        explain: Explain::Bound(labels.iter().map(|l| l.to_string()).collect()),
         claim: claim.to_string(),
         measured: format!("worst trial {}, {diverged} diverged", cm(worst)),
         holds: worst < limit_m && diverged == 0,
@@ -111,6 +129,7 @@ fn faster_with(runs: &[SweepRun], labels: &[&str], threshold_m: f64, claim: &str
         .collect::<Vec<_>>()
         .join(", ");
     Check {
+        explain: Explain::Speed(labels.iter().map(|l| l.to_string()).collect(), threshold_m),
         claim: claim.to_string(),
         measured: format!(
             "epochs until the mean error ≤ {}: {measured}",
@@ -140,6 +159,7 @@ fn sooner(
 
 fn greater(a_label: &str, a: f64, b_label: &str, b: f64, claim: &str) -> Check {
     Check {
+        explain: Explain::Nothing,
         claim: claim.to_string(),
         measured: format!(
             "mean final error {a_label}: {}, {b_label}: {}",
@@ -225,6 +245,7 @@ fn sweep_checks(id: &str, runs: &[SweepRun]) -> Vec<Check> {
             let (clean, noisy) = (at("0.0"), at("0.02"));
             vec![
                 Check {
+                    explain: Explain::NoiseSpeedup,
                     claim: FIG12A_SPEEDUP.into(),
                     measured: format!(
                         "mean error at epoch {early}: σ = 0: {}, σ = 2 cm: {}",
@@ -234,6 +255,7 @@ fn sweep_checks(id: &str, runs: &[SweepRun]) -> Vec<Check> {
                     holds: matches!((clean, noisy), (Some(c), Some(n)) if n < c),
                 },
                 Check {
+                    explain: Explain::NoiseAttenuation,
                     claim: FIG12A_CLOSE.into(),
                     measured: format!(
                         "mean final error σ = 0: {}, σ = 4 cm: {}",
@@ -255,6 +277,7 @@ fn sweep_checks(id: &str, runs: &[SweepRun]) -> Vec<Check> {
             let (clean, noisy, holds) = sooner(runs, "0.0", "0.3", 0.1);
             vec![
                 Check {
+                    explain: Explain::Nothing,
                     claim: "joint noise slows down the initial bootstrapping".into(),
                     measured: format!(
                         "epochs until the mean error ≤ 10 cm: σ = 0: {}, σ = 0.3 rad: {}",
@@ -274,6 +297,7 @@ fn sweep_checks(id: &str, runs: &[SweepRun]) -> Vec<Check> {
         "solvers" => {
             let (exact, gradient, holds) = sooner(runs, "least-squares", "gradient", 0.02);
             vec![Check {
+                explain: Explain::Nothing,
                 claim: "least squares reaches 2 cm in fewer epochs than the gradient step".into(),
                 measured: format!(
                     "epochs until the mean error ≤ 2 cm: gradient {}, least squares {}",
@@ -310,6 +334,7 @@ fn similar_speed(runs: &[SweepRun], threshold_m: f64, claim: &str) -> Check {
         reached.iter().copied().max().unwrap_or(0),
     );
     Check {
+        explain: Explain::Speed(times.iter().map(|(l, _)| l.clone()).collect(), threshold_m),
         claim: claim.to_string(),
         measured: format!(
             "epochs until the mean error ≤ {}: {}",
@@ -334,16 +359,19 @@ fn snapshot_checks(id: &str, shots: &SnapshotFigure) -> Vec<Check> {
     let last = shots.panels.len().saturating_sub(1);
     match id {
         "fig2" => vec![Check {
+            explain: Explain::Nothing,
             claim: "motor babbling's estimate is far worse than goal babbling's".into(),
             measured: format!("motor {}, goal {}", cm(err(0)), cm(err(1))),
             holds: err(0) > 5.0 * err(1),
         }],
         "fig3" => vec![Check {
+            explain: Explain::Nothing,
             claim: "plain goal-directed exploration does not reach the whole range".into(),
             measured: format!("error after the last snapshot {}", cm(err(last))),
             holds: err(last) > 0.1,
         }],
         "fig5" => vec![Check {
+            explain: Explain::Nothing,
             claim: "the estimate reaches an accurate solution after the stages".into(),
             measured: format!(
                 "error {} → {} → {} → {}",
@@ -355,6 +383,7 @@ fn snapshot_checks(id: &str, shots: &SnapshotFigure) -> Vec<Check> {
             holds: err(3) < 0.02 && err(0) > err(1) && err(1) > err(2) && err(2) > err(3),
         }],
         "fig6" => vec![Check {
+            explain: Explain::Nothing,
             claim: "learning succeeds from both home postures, also the singular one".into(),
             measured: (0..shots.panels.len())
                 .map(|k| format!("{}: {}", (b'a' + k as u8) as char, cm(err(k))))
@@ -363,6 +392,7 @@ fn snapshot_checks(id: &str, shots: &SnapshotFigure) -> Vec<Check> {
             holds: (0..shots.panels.len()).all(|k| err(k) < 0.03),
         }],
         "fig9" => vec![Check {
+            explain: Explain::Nothing,
             claim: "the reached grid lies close to the target grid (m = 10)".into(),
             measured: format!("mean error {}", cm(err(last))),
             holds: err(last) < 0.02,
@@ -371,7 +401,6 @@ fn snapshot_checks(id: &str, shots: &SnapshotFigure) -> Vec<Check> {
     }
 }
 
-/// Claims whose misses get a measured explanation (matched exactly, not by substring).
 const FIG12A_SPEEDUP: &str = "effector noise speeds up the initial bootstrapping";
 const FIG12A_CLOSE: &str = "up to σ = 4 cm the final error stays close to the noise-free one";
 
@@ -379,28 +408,72 @@ const FIG12A_CLOSE: &str = "up to σ = 4 cm the final error stays close to the n
 /// and from the conventions figure when the same report has it. None where we have nothing
 /// measured to say.
 fn explanation(
-    id: &str,
-    claim: &str,
+    check: &Check,
     content: &Content,
     conventions: Option<&[SweepRun]>,
 ) -> Option<String> {
     let Content::Sweep { sweep, runs } = content else {
         return None;
     };
-    match (id, claim) {
-        ("fig12a", FIG12A_SPEEDUP) => Some(speedup_explanation(sweep, conventions)),
-        ("fig12a", FIG12A_CLOSE) => attenuation_explanation(sweep),
-        _ => bound_explanation(runs, sweep),
+    match &check.explain {
+        Explain::Nothing => None,
+        Explain::Bound(labels) => bound_explanation(runs, labels, sweep),
+        Explain::Speed(labels, threshold_m) => speed_explanation(runs, labels, *threshold_m, sweep),
+        Explain::NoiseSpeedup => Some(speedup_explanation(sweep, conventions)),
+        Explain::NoiseAttenuation => attenuation_explanation(sweep),
     }
+}
+
+/// For a missed ordering of speeds: the values that never reach the threshold in the run, and
+/// each value's error at the end.
+fn speed_explanation(
+    runs: &[SweepRun],
+    labels: &[String],
+    threshold_m: f64,
+    sweep: &crate::experiment::Sweep,
+) -> Option<String> {
+    let epochs = sweep.points.first()?.config.epochs;
+    let never: Vec<String> = labels
+        .iter()
+        .filter_map(|l| run(runs, l))
+        .filter(|r| epochs_to(r, threshold_m).is_none())
+        .map(|r| {
+            let last = r.mean_curve_m().last().map_or(f64::NAN, |(_, e)| *e);
+            format!(
+                "{} = {} (mean error {} at the end)",
+                sweep.key,
+                r.label,
+                cm(last)
+            )
+        })
+        .collect();
+    if never.is_empty() {
+        return Some(format!(
+            "Every value reaches {} within {epochs} epochs; the order of their times differs \
+             from the claim's, as listed.",
+            cm(threshold_m)
+        ));
+    }
+    Some(format!(
+        "Within {epochs} epochs the mean error never reaches {} for {}, so their times cannot \
+         be ordered.",
+        cm(threshold_m),
+        never.join(", ")
+    ))
 }
 
 /// For a missed bound: which values and trials exceed it, and whether their error was still
 /// falling over the last half of the run (not converged yet) or had settled (converged above
 /// it), with the worst trial's range over that half.
-fn bound_explanation(runs: &[SweepRun], sweep: &crate::experiment::Sweep) -> Option<String> {
+fn bound_explanation(
+    runs: &[SweepRun],
+    labels: &[String],
+    sweep: &crate::experiment::Sweep,
+) -> Option<String> {
     let epochs = sweep.points.first()?.config.epochs;
     let (run, trial) = runs
         .iter()
+        .filter(|r| labels.contains(&r.label))
         .flat_map(|r| r.trials.iter().map(move |t| (r, t)))
         .filter(|(_, t)| t.final_error().is_some())
         .max_by(|a, b| {
@@ -537,6 +610,7 @@ fn conventions_checks(runs: &[SweepRun]) -> Vec<Check> {
             let worst = o.finals(experiment).map_or(f64::INFINITY, |s| s.max);
             let diverged = run.map_or(0, |r| r.diverged());
             checks.push(Check {
+                explain: Explain::Nothing,
                 claim: format!("{name}: {words}"),
                 measured: format!("worst trial at R = 1.0 {}, {diverged} diverged", cm(worst)),
                 holds: run.is_some() && worst <= 0.02 && diverged == 0,
@@ -544,6 +618,7 @@ fn conventions_checks(runs: &[SweepRun]) -> Vec<Check> {
         }
         let epochs = o.bootstrap_epochs();
         checks.push(Check {
+            explain: Explain::Nothing,
             claim: format!("{name}: {FIG12A_WORDS}"),
             measured: format!(
                 "epochs to 10 cm at σ = {}",
@@ -771,7 +846,7 @@ pub fn markdown(made: &[Made], scale: &Scale, out_dir: &Path, report_path: &Path
             ));
             // The conventions figure is itself the explanation of its misses.
             if !c.holds && !matches!(m.figure.plan, Plan::Conventions) {
-                let why = explanation(m.figure.id, &c.claim, &m.content, conventions_runs)
+                let why = explanation(c, &m.content, conventions_runs)
                     .unwrap_or_else(|| "We have no measured explanation for this yet.".into());
                 sections.push_str(&format!("  *Differs.* {why}\n"));
             }

@@ -1,8 +1,9 @@
-//! The header line: task, strategy, m, P, R, V, epoch and the current error.
+//! The header line: task, strategy, m, P, R, V, a convention that is not the default, epoch and
+//! the current error.
 
 use egui::{Align2, Painter, Rect};
 
-use crate::engine::Snapshot;
+use crate::engine::{GradientScale, Snapshot, VariationAmplitude};
 use crate::render::style;
 
 pub fn text(snap: &Snapshot) -> String {
@@ -11,8 +12,16 @@ pub fn text(snap: &Snapshot) -> String {
         Some(epoch) => format!("diverged at epoch {epoch}"),
         None => format!("error {:.2} cm", 100.0 * snap.error.mean_m),
     };
+    // The paper's open conventions are named only when a run departs from the defaults.
+    let mut conventions = String::new();
+    if p.variation_amplitude != VariationAmplitude::default() {
+        conventions.push_str(&format!(" · {} amplitude", p.variation_amplitude.name()));
+    }
+    if p.gradient_scale != GradientScale::default() {
+        conventions.push_str(&format!(" · {} scale", p.gradient_scale.name()));
+    }
     format!(
-        "{} · {} · {} · m = {} · P = {} · R = {:.2} rad · V = {} · epoch {} · {status}",
+        "{} · {} · {} · m = {} · P = {} · R = {:.2} rad · V = {}{conventions} · epoch {} · {status}",
         p.task.name(),
         p.strategy.name(),
         p.solver.name(),
@@ -32,4 +41,32 @@ pub fn paint(fg: &Painter, rect: Rect, snap: &Snapshot) {
         style::font(16.0),
         style::TEXT,
     );
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::engine::Learner;
+    use crate::engine::learner::height_params;
+
+    fn header(params: crate::engine::LearnerParams) -> String {
+        text(&Snapshot::capture(&Learner::new(params, 1, 0), &[]))
+    }
+
+    #[test]
+    fn names_a_convention_only_when_it_is_not_the_default() {
+        let plain = header(height_params());
+        assert!(
+            !plain.contains("amplitude") && !plain.contains("scale"),
+            "{plain}"
+        );
+        let mut params = height_params();
+        params.variation_amplitude = VariationAmplitude::Peak;
+        params.gradient_scale = GradientScale::Samples;
+        let other = header(params);
+        assert!(
+            other.contains("peak amplitude") && other.contains("samples scale"),
+            "{other}"
+        );
+    }
 }
