@@ -20,15 +20,21 @@ use crate::experiment::{Sweep, SweepRun};
 /// The swept "key" of the conventions figure, as its CSV and JSON name it.
 pub const KEY: &str = "convention";
 
-/// The four combinations, the defaults first.
+/// The four combinations in a fixed order, so the runs (and a cached run's data) do not
+/// depend on which combination is the default.
 pub fn combinations() -> Vec<(VariationAmplitude, GradientScale)> {
     let amplitudes = [VariationAmplitude::Peak, VariationAmplitude::Bounded];
     let scales = [GradientScale::WeightSum, GradientScale::Samples];
-    let default = (VariationAmplitude::default(), GradientScale::default());
-    let mut all: Vec<_> = amplitudes
+    amplitudes
         .iter()
         .flat_map(|a| scales.iter().map(move |s| (*a, *s)))
-        .collect();
+        .collect()
+}
+
+/// The combinations as tables and legends show them: the defaults first.
+pub fn display_order() -> Vec<(VariationAmplitude, GradientScale)> {
+    let default = (VariationAmplitude::default(), GradientScale::default());
+    let mut all = combinations();
     all.sort_by_key(|c| *c != default);
     all
 }
@@ -122,8 +128,9 @@ pub struct Outcome<'a> {
 }
 
 impl<'a> Outcome<'a> {
+    /// One per combination, the defaults first.
     pub fn all(runs: &'a [SweepRun]) -> Vec<Outcome<'a>> {
-        combinations()
+        display_order()
             .into_iter()
             .map(|combination| Outcome { combination, runs })
             .collect()
@@ -401,7 +408,8 @@ mod tests {
 
     #[test]
     fn defaults_come_first_and_every_combination_once() {
-        let all = combinations();
+        let all = display_order();
+        assert_eq!(combinations().len(), 4);
         assert_eq!(all.len(), 4);
         assert_eq!(
             all[0],

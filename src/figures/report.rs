@@ -804,14 +804,14 @@ pub fn markdown(made: &[Made], scale: &Scale, out_dir: &Path, report_path: &Path
                         n.trials,
                         n.epochs,
                         h.seed,
-                        conventions::combinations()[0].0.name(),
-                        conventions::combinations()[0].1.name(),
+                        conventions::display_order()[0].0.name(),
+                        conventions::display_order()[0].1.name(),
                     ));
                 }
                 sections.push_str(&conventions_table(runs));
                 let checks = conventions_checks(runs);
-                let per = checks.len() / conventions::combinations().len().max(1);
-                let held: Vec<String> = conventions::combinations()
+                let per = checks.len() / conventions::display_order().len().max(1);
+                let held: Vec<String> = conventions::display_order()
                     .into_iter()
                     .zip(checks.chunks(per.max(1)))
                     .map(|(c, cs)| {
