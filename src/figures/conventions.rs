@@ -469,7 +469,7 @@ mod tests {
 
     #[test]
     fn speed_up_needs_every_noise_level_faster_than_none() {
-        let c = combinations()[0];
+        let c = display_order()[0];
         // Epochs to 10 cm = two thirds of `to_zero`.
         let runs = |to_zero: [u64; 4]| -> Vec<SweepRun> {
             (0..4)
