@@ -52,27 +52,15 @@ impl Sweep {
         if values.is_empty() {
             return Err(ConfigError::range(key, "a sweep needs at least one value"));
         }
-        let mut points: Vec<SweepPoint> = Vec::with_capacity(values.len());
+        let mut tables = Vec::with_capacity(values.len());
         for raw in values {
             let label = raw.trim().to_string();
-            if points.iter().any(|p| p.label == label) {
-                return Err(ConfigError::range(
-                    key,
-                    format!("value `{label}` is listed twice"),
-                ));
-            }
             let (_, value) = parse_override(&format!("{key}={label}"))?;
             let mut table = base.clone();
             table.insert(key.to_string(), value);
-            points.push(SweepPoint {
-                label,
-                config: Config::from_table(&table)?,
-            });
+            tables.push((label, table));
         }
-        Ok(Self {
-            key: key.to_string(),
-            points,
-        })
+        Self::from_tables(key, tables)
     }
 
     /// Runs named by `label`, each a whole table of keys (for sweeps over more than one key at
