@@ -787,6 +787,7 @@ pub fn markdown(made: &[Made], scale: &Scale, out_dir: &Path, report_path: &Path
                 sections.push('\n');
             }
             (Content::Sweep { runs, sweep }, Plan::Conventions) => {
+                let order = conventions::display_order();
                 let height = sweep.points.first().map(|p| &p.config);
                 let position = sweep.points.get(1).map(|p| &p.config);
                 let noise = sweep.points.get(2).map(|p| &p.config);
@@ -804,20 +805,20 @@ pub fn markdown(made: &[Made], scale: &Scale, out_dir: &Path, report_path: &Path
                         n.trials,
                         n.epochs,
                         h.seed,
-                        conventions::display_order()[0].0.name(),
-                        conventions::display_order()[0].1.name(),
+                        order[0].0.name(),
+                        order[0].1.name(),
                     ));
                 }
                 sections.push_str(&conventions_table(runs));
                 let checks = conventions_checks(runs);
-                let per = checks.len() / conventions::display_order().len().max(1);
-                let held: Vec<String> = conventions::display_order()
-                    .into_iter()
+                let per = checks.len() / order.len().max(1);
+                let held: Vec<String> = order
+                    .iter()
                     .zip(checks.chunks(per.max(1)))
                     .map(|(c, cs)| {
                         format!(
                             "{} {} of {}",
-                            combination_name(c),
+                            combination_name(*c),
                             cs.iter().filter(|c| c.holds).count(),
                             cs.len()
                         )
