@@ -97,8 +97,8 @@ fn direct_exploration_fails_to_cover_the_target_range() {
         let mut learner = Learner::new(c.learner_params(), c.seed, trial as u64);
         assert_eq!(learner.run(c.epochs), StepOutcome::Learned);
         let heights = reached(
-            &c.arm(),
-            c.task,
+            &c.robot(),
+            c.learner_params().observation,
             learner.model(),
             learner.evaluation_points(),
         );
@@ -115,8 +115,8 @@ fn direct_exploration_fails_to_cover_the_target_range() {
     let mut learner = Learner::new(goal.learner_params(), goal.seed, 0);
     learner.run(goal.epochs);
     let heights = reached(
-        &goal.arm(),
-        goal.task,
+        &goal.robot(),
+        goal.learner_params().observation,
         learner.model(),
         learner.evaluation_points(),
     );

@@ -5,6 +5,7 @@ use std::path::PathBuf;
 use std::sync::{Arc, Mutex};
 use std::time::Duration;
 
+use crate::engine::posing::pose_towards;
 use crate::engine::{Snapshot, Task};
 use crate::experiment::output::write_atomic;
 use crate::experiment::{Config, preset};
@@ -390,17 +391,26 @@ impl BabbleApp {
             }
         }
         if let Some(p) = self.probe {
+            let [ha, va] = workspace::view_axes(snap);
+            let mut point = workspace::lift(snap, &[]);
+            point[ha] = p[0];
+            point[va] = p[1];
+            let axes = snap.params.observation.axes();
             let target: Vec<f64> = if snap.params.task == Task::Height {
                 vec![p[1]]
             } else {
-                p.to_vec()
+                axes.iter().map(|&a| point[a]).collect()
             };
             let q = snap.posture(&target);
-            let reached = snap.params.arm.effector(&q);
+            let reached = snap.params.robot.effector(&q);
             let error_m = if target.len() == 1 {
-                (reached[1] - p[1]).abs()
+                (reached[axes[0]] - target[0]).abs()
             } else {
-                (reached[0] - p[0]).hypot(reached[1] - p[1])
+                axes.iter()
+                    .zip(&target)
+                    .map(|(&a, t)| (reached[a] - t).powi(2))
+                    .sum::<f64>()
+                    .sqrt()
             };
             let painter = ui.painter_at(plot.rect);
             let at = plot.to_screen(p[0], p[1]);
@@ -424,37 +434,27 @@ impl BabbleApp {
         }
     }
 
-    /// Damped least squares on the true kinematics: move the home posture's effector towards
-    /// the pointer. Only a way to pose the arm; the learner never sees f.
+    /// Moves the home posture's effector towards the pointer (in the view's plane). Only a way
+    /// to pose the robot; the learner never sees f.
     fn nudge_home(&mut self, snap: &Snapshot, goal: [f64; 2]) {
         let Some(home) = self.draft.home_rad.clone() else {
             return;
         };
-        let arm = self.draft.arm();
-        let mut q = home;
-        for _ in 0..5 {
-            let tip = arm.effector(&q);
-            let (ex, ey) = (goal[0] - tip[0], goal[1] - tip[1]);
-            let m = q.len();
-            let jac = arm.jacobian(&q);
-            let (jx, jy) = (&jac[..m], &jac[m..]);
-            // Δq = Jᵀ (J Jᵀ + λ² I)⁻¹ e, with J 2 × m.
-            let lambda2 = 0.05f64.powi(2);
-            let a = jx.iter().map(|v| v * v).sum::<f64>() + lambda2;
-            let b = jx.iter().zip(jy).map(|(u, v)| u * v).sum::<f64>();
-            let d = jy.iter().map(|v| v * v).sum::<f64>() + lambda2;
-            let det = a * d - b * b;
-            if det.abs() < 1e-12 {
-                break;
-            }
-            let (ux, uy) = ((d * ex - b * ey) / det, (a * ey - b * ex) / det);
-            for i in 0..m {
-                q[i] = (q[i] + 0.5 * (jx[i] * ux + jy[i] * uy))
-                    .clamp(-std::f64::consts::PI, std::f64::consts::PI);
-            }
-        }
-        let _ = snap;
-        self.draft.home_rad = Some(q);
+        let robot = self.draft.robot();
+        let space = robot.as_tree().map(|t| t.space.clone());
+        let mut q = match &space {
+            Some(space) => space.to_learner(&home),
+            None => home,
+        };
+        let [ha, va] = workspace::view_axes(snap);
+        let mut target = [0.0; 3];
+        target[ha] = goal[0];
+        target[va] = goal[1];
+        pose_towards(&robot, &mut q, target, &[ha, va], 5);
+        self.draft.home_rad = Some(match &space {
+            Some(space) => space.to_physical(&q),
+            None => q,
+        });
     }
 
     fn request_screenshot(&mut self, ctx: &egui::Context, path: PathBuf, quit: bool) {

@@ -3,25 +3,20 @@
 use serde::{Deserialize, Serialize};
 use wide::f64x4;
 
-/// What the learner controls: the dimension n of x and how it is read off the arm.
+use super::kinematics::Observation;
+
+/// What the learner is asked to do: reach heights along a line (n = 1) or points of a target
+/// lattice (n = 1 to 3, the coordinates chosen by an `Observation`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum Task {
-    /// n = 1: the effector's height (the paper's Fig. 1 and III-B).
+    /// The effector's height (the paper's Fig. 1 and III-B): y of a planar arm, z in 3-D.
     Height,
-    /// n = 2: the effector's x, y position (III-C).
+    /// The effector's position on the observed coordinates (III-C, IV-D).
     Position,
 }
 
 impl Task {
-    /// Dimension n of the controlled variable x.
-    pub fn dims(self) -> usize {
-        match self {
-            Task::Height => 1,
-            Task::Position => 2,
-        }
-    }
-
     pub fn name(self) -> &'static str {
         match self {
             Task::Height => "height",
@@ -126,23 +121,21 @@ impl Arm {
         y
     }
 
-    /// The task variable x = f(q) written into `out` (length `task.dims()`).
-    pub fn observe(&self, task: Task, q: &[f64], out: &mut [f64]) {
-        match task {
-            Task::Height => out[0] = self.height(q),
-            Task::Position => {
-                let p = self.effector(q);
-                out[0] = p[0];
-                out[1] = p[1];
-            }
+    /// The observed coordinates x = f(q) written into `out` (length `observation.dims()`; z is 0).
+    pub fn observe(&self, observation: Observation, q: &[f64], out: &mut [f64]) {
+        if observation == Observation::PLANAR_HEIGHT {
+            out[0] = self.height(q);
+        } else {
+            let [x, y] = self.effector(q);
+            observation.pick([x, y, 0.0], out);
         }
     }
 
     /// Observes many commands at once: `commands` holds rows of m angles, `out` receives rows
-    /// of n task values. Four rows go through the chain together so that the sines and cosines,
-    /// where a learner would otherwise spend most of its time, run as SIMD lanes.
-    pub fn observe_batch(&self, task: Task, commands: &[f64], out: &mut [f64]) {
-        let (m, n) = (self.joints(), task.dims());
+    /// of n observed values. Four rows go through the chain together so that the sines and
+    /// cosines, where a learner would otherwise spend most of its time, run as SIMD lanes.
+    pub fn observe_batch(&self, observation: Observation, commands: &[f64], out: &mut [f64]) {
+        let (m, n) = (self.joints(), observation.dims());
         let rows = out.len() / n;
         let full = rows / 4 * 4;
         for r in (0..full).step_by(4) {
@@ -156,19 +149,25 @@ impl Arm {
                 y += s * li;
             }
             let (x, y) = (x.to_array(), y.to_array());
-            for k in 0..4 {
-                match task {
-                    Task::Height => out[r + k] = y[k],
-                    Task::Position => {
+            // The two planar tasks are written directly: this loop is the learner's hot path.
+            match observation {
+                Observation::PLANAR_HEIGHT => out[r..r + 4].copy_from_slice(&y),
+                Observation::PLANAR_POSITION => {
+                    for k in 0..4 {
                         out[2 * (r + k)] = x[k];
                         out[2 * (r + k) + 1] = y[k];
+                    }
+                }
+                _ => {
+                    for k in 0..4 {
+                        observation.pick([x[k], y[k], 0.0], &mut out[(r + k) * n..(r + k + 1) * n]);
                     }
                 }
             }
         }
         for r in full..rows {
             self.observe(
-                task,
+                observation,
                 &commands[r * m..(r + 1) * m],
                 &mut out[r * n..(r + 1) * n],
             );
@@ -282,13 +281,17 @@ mod tests {
     fn batch_matches_one_at_a_time() {
         let arm = Arm::uniform(3, 1.0);
         let commands: Vec<f64> = (0..7 * 3).map(|k| (k as f64 * 0.37).sin() * 3.0).collect();
-        for task in [Task::Height, Task::Position] {
-            let n = task.dims();
+        for observation in [
+            Observation::PLANAR_HEIGHT,
+            Observation::PLANAR_POSITION,
+            Observation::SPATIAL,
+        ] {
+            let n = observation.dims();
             let mut out = vec![0.0; 7 * n];
-            arm.observe_batch(task, &commands, &mut out);
+            arm.observe_batch(observation, &commands, &mut out);
             for (q, x) in commands.chunks(3).zip(out.chunks(n)) {
-                let mut expected = [0.0; 2];
-                arm.observe(task, q, &mut expected[..n]);
+                let mut expected = [0.0; 3];
+                arm.observe(observation, q, &mut expected[..n]);
                 for (a, b) in x.iter().zip(&expected) {
                     assert!((a - b).abs() < 1e-14, "{a} vs {b}");
                 }

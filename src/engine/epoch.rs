@@ -7,8 +7,8 @@
 
 use rand::{Rng, RngExt};
 
-use super::arm::{Arm, Task};
 use super::inverse::InverseModel;
+use super::kinematics::{Observation, Robot};
 use super::metrics::commanded;
 use super::noise::SensoryNoise;
 use super::solver::WeightedStats;
@@ -19,12 +19,13 @@ use super::weights::{inverse_target_steps, weigh_path};
 
 /// Everything an epoch needs to know about the setup, borrowed from the learner.
 pub struct EpochSetup<'a> {
-    pub task: Task,
+    pub observation: Observation,
     pub strategy: Strategy,
-    pub arm: &'a Arm,
+    pub robot: &'a Robot,
     pub targets: &'a TargetSet,
     pub bounds: &'a [(f64, f64)],
-    pub home_rad: &'a [f64],
+    /// The home posture in learner units.
+    pub home: &'a [f64],
     pub range_rad: f64,
     pub amplitude: VariationAmplitude,
     pub variations: usize,
@@ -82,6 +83,8 @@ pub struct EpochWorkspace {
     phi: Vec<f64>,
     perturbation: Perturbation,
     inv_target_steps: Vec<f64>,
+    /// Observed x conditioned for the features, when the model conditions its inputs.
+    scaled: Vec<f64>,
 }
 
 impl EpochWorkspace {
@@ -92,6 +95,7 @@ impl EpochWorkspace {
             phi: vec![0.0; features],
             perturbation: Perturbation::zero(joints, inputs),
             inv_target_steps: Vec::new(),
+            scaled: Vec::new(),
         }
     }
 
@@ -115,8 +119,8 @@ impl EpochWorkspace {
         }
         let rows = &mut self.rows;
         setup
-            .arm
-            .observe_batch(setup.task, &rows.commands, &mut rows.observed);
+            .robot
+            .observe_batch(setup.observation, &rows.commands, &mut rows.observed);
         if !setup.noise.is_zero() {
             for (x, q) in rows
                 .observed
@@ -131,13 +135,20 @@ impl EpochWorkspace {
             Strategy::Motor | Strategy::Direct => self.rows.weights.fill(1.0),
         }
         stats.clear();
-        stats.accumulate(&self.rows.observed, &self.rows.commands, &self.rows.weights);
+        let inputs = match model.scaling() {
+            Some(scaling) => {
+                scaling.apply_rows(&self.rows.observed, &mut self.scaled);
+                &self.scaled
+            }
+            None => &self.rows.observed,
+        };
+        stats.accumulate(inputs, &self.rows.commands, &self.rows.weights);
     }
 
     /// Algorithm 1's inner loop: V variations g^v = g + E^v along the path (eqs. 7, 16); each
     /// variation's path of T rows is followed by its home posture row (eq. 12).
     fn goal_commands(&mut self, setup: &EpochSetup, model: &InverseModel, rng: &mut impl Rng) {
-        let (n, m) = (setup.task.dims(), setup.arm.joints());
+        let (n, m) = (setup.observation.dims(), setup.robot.joints());
         let steps = setup.targets.path_len();
         self.rows.reset(n, m, setup.variations * (steps + 1));
         setup.targets.fill_path(rng, &mut self.rows.targets);
@@ -151,6 +162,28 @@ impl EpochWorkspace {
         {
             model.eval(target, &mut self.phi, base);
         }
+        // One monomorphic loop per kind of robot: the clamp is the only thing that differs.
+        match setup.robot {
+            Robot::Planar(arm) => self.perturbed_rows(setup, rng, |q| arm.clamp(q)),
+            Robot::Tree(tree) => {
+                let bounds = tree.space.bounds();
+                self.perturbed_rows(setup, rng, |q| {
+                    for (qi, (lo, hi)) in q.iter_mut().zip(bounds) {
+                        *qi = qi.clamp(*lo, *hi);
+                    }
+                })
+            }
+        }
+    }
+
+    /// The V perturbed paths and their home rows, from g(x*_t) in `base`.
+    fn perturbed_rows(
+        &mut self,
+        setup: &EpochSetup,
+        rng: &mut impl Rng,
+        clamp: impl Fn(&mut [f64]),
+    ) {
+        let (n, m) = (setup.observation.dims(), setup.robot.joints());
         let mut commands = self.rows.commands.chunks_exact_mut(m);
         let mut kinds = self.rows.kinds.iter_mut();
         for _ in 0..setup.variations {
@@ -167,14 +200,14 @@ impl EpochWorkspace {
                 };
                 q.copy_from_slice(base);
                 self.perturbation.apply(target, q);
-                setup.arm.clamp(q);
+                clamp(q);
                 *kind = SampleKind::Explored;
             }
             let (Some(q), Some(kind)) = (commands.next(), kinds.next()) else {
                 break;
             };
-            q.copy_from_slice(setup.home_rad);
-            setup.arm.clamp(q);
+            q.copy_from_slice(setup.home);
+            clamp(q);
             *kind = SampleKind::Home;
         }
     }
@@ -203,19 +236,21 @@ impl EpochWorkspace {
     /// Random joint angles from the joint range: as many samples as goal babbling takes,
     /// V·(T + 1).
     fn motor_commands(&mut self, setup: &EpochSetup, rng: &mut impl Rng) {
-        let (n, m) = (setup.task.dims(), setup.arm.joints());
+        let (n, m) = (setup.observation.dims(), setup.robot.joints());
         self.rows
             .reset(n, m, setup.variations * (setup.targets.path_len() + 1));
         self.rows.kinds.fill(SampleKind::Explored);
-        let (lo, hi) = setup.arm.joint_range_rad();
-        for q in self.rows.commands.iter_mut() {
-            *q = rng.random_range(lo..=hi);
+        for q in self.rows.commands.chunks_exact_mut(m) {
+            for (i, qi) in q.iter_mut().enumerate() {
+                let (lo, hi) = setup.robot.motor_range(i);
+                *qi = rng.random_range(lo..=hi);
+            }
         }
     }
 
     /// The unperturbed estimate along the path: q_t = g(x*_t), no home sample.
     fn direct_commands(&mut self, setup: &EpochSetup, model: &InverseModel, rng: &mut impl Rng) {
-        let (n, m) = (setup.task.dims(), setup.arm.joints());
+        let (n, m) = (setup.observation.dims(), setup.robot.joints());
         self.rows.reset(n, m, setup.targets.path_len());
         self.rows.kinds.fill(SampleKind::Explored);
         setup.targets.fill_path(rng, &mut self.rows.targets);
@@ -225,7 +260,7 @@ impl EpochWorkspace {
             .chunks_exact(n)
             .zip(self.rows.commands.chunks_exact_mut(m))
         {
-            commanded(setup.arm, model, target, &mut self.phi, q);
+            commanded(setup.robot, model, target, &mut self.phi, q);
         }
     }
 }

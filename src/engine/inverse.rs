@@ -2,14 +2,17 @@
 
 use rand::{Rng, RngExt};
 
+use super::conditioning::InputScaling;
 use super::features::PolynomialFeatures;
 
-/// Polynomial inverse model. `weights` is M, row-major m × p: row i maps Φ(x) to q_i.
+/// Polynomial inverse model. `weights` is M, row-major m × p: row i maps Φ(x) to q_i, or
+/// Φ(x̃) when the inputs are conditioned (x̃ = (x − c)/h, see `conditioning`).
 #[derive(Clone, Debug, PartialEq)]
 pub struct InverseModel {
     features: PolynomialFeatures,
     joints: usize,
     weights: Vec<f64>,
+    scaling: Option<InputScaling>,
 }
 
 /// Largest initial deviation from the home posture on the target set (III-A).
@@ -28,7 +31,19 @@ impl InverseModel {
             features,
             joints,
             weights,
+            scaling: None,
         }
+    }
+
+    /// The same model computing its features on conditioned inputs.
+    pub fn with_scaling(mut self, scaling: Option<InputScaling>) -> Self {
+        self.scaling = scaling;
+        self
+    }
+
+    /// The map applied to x before the features, if any.
+    pub fn scaling(&self) -> Option<&InputScaling> {
+        self.scaling.as_ref()
     }
 
     /// III-A: start at the home posture, then add random terms of every non-constant feature,
@@ -36,13 +51,15 @@ impl InverseModel {
     /// `points` (the target set, flattened).
     pub fn initialise(
         features: PolynomialFeatures,
+        scaling: Option<InputScaling>,
         home_rad: &[f64],
         points: &[f64],
         rng: &mut impl Rng,
     ) -> Self {
-        let mut model = Self::at_home(features, home_rad);
+        let mut model = Self::at_home(features, home_rad).with_scaling(scaling);
         let (p, n) = (model.features.len(), model.features.inputs());
         let mut phi = vec![0.0; p];
+        let mut scaled = [0.0; 3];
         for i in 0..model.joints {
             let row = &mut model.weights[i * p..(i + 1) * p];
             for w in row.iter_mut().skip(1) {
@@ -50,7 +67,13 @@ impl InverseModel {
             }
             let mut peak: f64 = 0.0;
             for x in points.chunks_exact(n) {
-                model.features.eval(x, &mut phi);
+                match &model.scaling {
+                    Some(s) => {
+                        s.apply(x, &mut scaled);
+                        model.features.eval(&scaled[..n], &mut phi)
+                    }
+                    None => model.features.eval(x, &mut phi),
+                }
                 let deviation: f64 = row.iter().zip(&phi).skip(1).map(|(w, f)| w * f).sum();
                 peak = peak.max(deviation.abs());
             }
@@ -94,7 +117,15 @@ impl InverseModel {
 
     /// q = g(x); `phi` is scratch space of length p.
     pub fn eval(&self, x: &[f64], phi: &mut [f64], q: &mut [f64]) {
-        self.features.eval(x, phi);
+        match &self.scaling {
+            Some(s) => {
+                let mut scaled = [0.0; 3];
+                let n = s.inputs();
+                s.apply(x, &mut scaled);
+                self.features.eval(&scaled[..n], phi);
+            }
+            None => self.features.eval(x, phi),
+        }
         self.eval_features(phi, q);
     }
 
@@ -115,6 +146,7 @@ mod tests {
         let points: Vec<f64> = (0..9).flat_map(|i| [-0.4 + 0.1 * i as f64, 0.5]).collect();
         let model = InverseModel::initialise(
             PolynomialFeatures::new(2, 3),
+            None,
             &home,
             &points,
             &mut ChaCha8Rng::seed_from_u64(1),

@@ -3,10 +3,12 @@
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 
-use super::arm::{Arm, Task};
+use super::arm::Task;
+use super::conditioning::{InputConditioning, InputScaling};
 use super::epoch::{EpochSamples, EpochSetup, EpochWorkspace};
 use super::features::PolynomialFeatures;
 use super::inverse::InverseModel;
+use super::kinematics::{Observation, Robot};
 use super::metrics::{PerformanceError, performance_error};
 use super::noise::SensoryNoise;
 use super::solver::{GradientScale, GradientStep, SolverKind, WeightedStats};
@@ -18,14 +20,20 @@ use super::variation::VariationAmplitude;
 #[derive(Clone, Debug, PartialEq)]
 pub struct LearnerParams {
     pub task: Task,
+    /// Which effector coordinates x consists of; n = `observation.dims()`.
+    pub observation: Observation,
     pub strategy: Strategy,
     pub solver: SolverKind,
-    pub arm: Arm,
+    pub robot: Robot,
     /// P, the polynomial degree.
     pub degree: usize,
+    /// What the features are computed on.
+    pub conditioning: InputConditioning,
     pub targets: TargetSet,
-    pub home_rad: Vec<f64>,
-    /// R, the largest perturbation of any joint on X*.
+    /// The home posture, in learner units (radians for a planar arm, normalised joints for a
+    /// tree robot).
+    pub home: Vec<f64>,
+    /// R, the largest perturbation of any joint on X*, in learner units.
     pub range_rad: f64,
     /// How the disturbances spread within R.
     pub variation_amplitude: VariationAmplitude,
@@ -63,13 +71,22 @@ impl Learner {
     pub fn new(params: LearnerParams, seed: u64, trial: u64) -> Self {
         let mut rng = ChaCha8Rng::seed_from_u64(seed);
         rng.set_stream(trial);
-        let n = params.task.dims();
-        let m = params.arm.joints();
+        let n = params.observation.dims();
+        let m = params.robot.joints();
         let features = PolynomialFeatures::new(n, params.degree);
         let p = features.len();
         let evaluation_points = params.targets.evaluation_points();
-        let model =
-            InverseModel::initialise(features, &params.home_rad, &evaluation_points, &mut rng);
+        let scaling = match params.conditioning {
+            InputConditioning::Raw => None,
+            InputConditioning::Targets => Some(InputScaling::from_bounds(&params.targets.bounds())),
+        };
+        let model = InverseModel::initialise(
+            features,
+            scaling,
+            &params.home,
+            &evaluation_points,
+            &mut rng,
+        );
         let stats = WeightedStats::new(model.features(), m);
         Self {
             bounds: params.targets.bounds(),
@@ -91,12 +108,12 @@ impl Learner {
         }
         let p = &self.params;
         let setup = EpochSetup {
-            task: p.task,
+            observation: p.observation,
             strategy: p.strategy,
-            arm: &p.arm,
+            robot: &p.robot,
             targets: &p.targets,
             bounds: &self.bounds,
-            home_rad: &p.home_rad,
+            home: &p.home,
             range_rad: p.range_rad,
             amplitude: p.variation_amplitude,
             variations: p.variations,
@@ -134,8 +151,8 @@ impl Learner {
     /// Performance error of the current estimate on the evaluation set.
     pub fn error(&self) -> PerformanceError {
         performance_error(
-            &self.params.arm,
-            self.params.task,
+            &self.params.robot,
+            self.params.observation,
             &self.model,
             &self.evaluation_points,
         )
@@ -173,12 +190,20 @@ impl Learner {
 
     /// Changes parameters that leave the model's shape alone (R, V, η, noise, strategy, solver,
     /// home posture, targets of the same task) from the next epoch on. Returns false, changing
-    /// nothing, when `params` needs a new model (another task, degree or number of joints).
+    /// nothing, when `params` needs a new model (another task, observation, robot, degree or
+    /// conditioning).
     pub fn retune(&mut self, params: LearnerParams) -> bool {
         let same_shape = params.task == self.params.task
+            && params.observation == self.params.observation
             && params.degree == self.params.degree
-            && params.arm.joints() == self.params.arm.joints()
-            && params.home_rad.len() == self.params.arm.joints();
+            && params.conditioning == self.params.conditioning
+            && params.robot.joints() == self.params.robot.joints()
+            && params.robot.name() == self.params.robot.name()
+            && params.home.len() == self.params.robot.joints();
+        // A conditioned model's features are tied to the box of X* it was built on.
+        let same_box = params.conditioning == InputConditioning::Raw
+            || params.targets.bounds() == self.params.targets.bounds();
+        let same_shape = same_shape && same_box;
         if same_shape {
             self.bounds = params.targets.bounds();
             self.evaluation_points = params.targets.evaluation_points();
@@ -195,10 +220,12 @@ pub(crate) fn height_params() -> LearnerParams {
 
     LearnerParams {
         task: Task::Height,
+        observation: Observation::PLANAR_HEIGHT,
         strategy: Strategy::Goal,
         solver: SolverKind::Gradient,
-        arm: Arm::uniform(2, 1.0),
+        robot: Robot::Planar(crate::engine::Arm::uniform(2, 1.0)),
         degree: 3,
+        conditioning: InputConditioning::Raw,
         targets: TargetSet::Height {
             range: GridAxis {
                 min: -1.0,
@@ -207,7 +234,7 @@ pub(crate) fn height_params() -> LearnerParams {
             },
             path_steps: 25,
         },
-        home_rad: vec![0.0, 0.0],
+        home: vec![0.0, 0.0],
         range_rad: 0.2,
         variation_amplitude: VariationAmplitude::default(),
         variations: 20,

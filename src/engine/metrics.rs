@@ -1,7 +1,7 @@
 //! Performance error (eq. 3): how far f(g(x*)) lands from x*, over the evaluation set.
 
-use super::arm::{Arm, Task};
 use super::inverse::InverseModel;
+use super::kinematics::{Observation, Robot};
 
 /// Distances ‖f(g(x*)) − x*‖ over the evaluation set, in metres.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -16,30 +16,36 @@ impl PerformanceError {
     }
 }
 
-/// The posture the estimate commands for `target`, as the arm executes it (joint limits
-/// applied); `phi` is scratch space of length p, `q` receives m angles.
-pub fn commanded(arm: &Arm, model: &InverseModel, target: &[f64], phi: &mut [f64], q: &mut [f64]) {
+/// The posture the estimate commands for `target`, as the robot executes it (joint limits
+/// applied); `phi` is scratch space of length p, `q` receives m joint values.
+pub fn commanded(
+    robot: &Robot,
+    model: &InverseModel,
+    target: &[f64],
+    phi: &mut [f64],
+    q: &mut [f64],
+) {
     model.eval(target, phi, q);
-    arm.clamp(q);
+    robot.clamp(q);
 }
 
 /// Evaluates the estimate without noise or perturbation at every point of `points`
 /// (flattened, n per point). Joint limits apply, as they would on the arm.
 pub fn performance_error(
-    arm: &Arm,
-    task: Task,
+    robot: &Robot,
+    observation: Observation,
     model: &InverseModel,
     points: &[f64],
 ) -> PerformanceError {
-    let n = task.dims();
+    let n = observation.dims();
     let mut phi = vec![0.0; model.features().len()];
     let mut q = vec![0.0; model.joints()];
-    let mut x = [0.0; 2];
+    let mut x = [0.0; 3];
     let (mut sum, mut sum_sq) = (0.0, 0.0);
     let count = points.len() / n;
     for target in points.chunks_exact(n) {
-        commanded(arm, model, target, &mut phi, &mut q);
-        arm.observe(task, &q, &mut x[..n]);
+        commanded(robot, model, target, &mut phi, &mut q);
+        robot.observe(observation, &q, &mut x[..n]);
         let d2: f64 = x[..n]
             .iter()
             .zip(target)
@@ -55,14 +61,19 @@ pub fn performance_error(
 }
 
 /// What f(g(x*)) reaches at each point: for drawing the reached grid and for coverage checks.
-pub fn reached(arm: &Arm, task: Task, model: &InverseModel, points: &[f64]) -> Vec<f64> {
-    let n = task.dims();
+pub fn reached(
+    robot: &Robot,
+    observation: Observation,
+    model: &InverseModel,
+    points: &[f64],
+) -> Vec<f64> {
+    let n = observation.dims();
     let mut phi = vec![0.0; model.features().len()];
     let mut q = vec![0.0; model.joints()];
     let mut out = vec![0.0; points.len()];
     for (target, x) in points.chunks_exact(n).zip(out.chunks_exact_mut(n)) {
-        commanded(arm, model, target, &mut phi, &mut q);
-        arm.observe(task, &q, x);
+        commanded(robot, model, target, &mut phi, &mut q);
+        robot.observe(observation, &q, x);
     }
     out
 }
@@ -75,9 +86,14 @@ mod tests {
     #[test]
     fn constant_estimate_error_is_mean_distance() {
         // g(x) = 0 stretches the arm: height 0 for every target.
-        let arm = Arm::uniform(2, 1.0);
+        let robot = Robot::Planar(crate::engine::Arm::uniform(2, 1.0));
         let model = InverseModel::at_home(PolynomialFeatures::new(1, 3), &[0.0, 0.0]);
-        let e = performance_error(&arm, Task::Height, &model, &[-1.0, 0.0, 0.5]);
+        let e = performance_error(
+            &robot,
+            Observation::PLANAR_HEIGHT,
+            &model,
+            &[-1.0, 0.0, 0.5],
+        );
         assert!((e.mean_m - 0.5).abs() < 1e-12);
         assert!((e.rms_m - (1.25f64 / 3.0).sqrt()).abs() < 1e-12);
     }

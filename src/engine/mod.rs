@@ -2,25 +2,32 @@
 //! Gienger, "Goal Babbling Permits Direct Learning of Inverse Kinematics", IEEE TAMD 2010.
 
 pub mod arm;
+pub mod conditioning;
 pub mod epoch;
 pub mod features;
 pub mod home;
 pub mod inverse;
+pub mod kinematics;
 pub mod learner;
 pub mod metrics;
 pub mod noise;
+pub mod posing;
 pub mod snapshot;
 pub mod solver;
 pub mod stages;
 pub mod strategy;
 pub mod targets;
+pub mod tree;
+pub mod urdf;
 pub mod variation;
 pub mod weights;
 
 pub use arm::{Arm, JointLimits, Task};
+pub use conditioning::InputConditioning;
 pub use epoch::{EpochSamples, SampleKind};
 pub use features::PolynomialFeatures;
 pub use inverse::InverseModel;
+pub use kinematics::{JointSpace, Observation, Robot, TreeRobot};
 pub use learner::{Learner, LearnerParams, StepOutcome};
 pub use metrics::PerformanceError;
 pub use noise::SensoryNoise;
@@ -28,4 +35,6 @@ pub use snapshot::Snapshot;
 pub use solver::{GradientScale, SolverKind};
 pub use strategy::Strategy;
 pub use targets::{GridAxis, TargetSet};
+pub use tree::{ActiveJoint, JointKind, KinematicTree};
+pub use urdf::{RobotSpec, UrdfError};
 pub use variation::VariationAmplitude;

@@ -39,7 +39,7 @@ impl Snapshot {
     pub fn posture(&self, target: &[f64]) -> Vec<f64> {
         let mut phi = vec![0.0; self.model.features().len()];
         let mut q = vec![0.0; self.model.joints()];
-        commanded(&self.params.arm, &self.model, target, &mut phi, &mut q);
+        commanded(&self.params.robot, &self.model, target, &mut phi, &mut q);
         q
     }
 }

@@ -98,6 +98,7 @@ pub struct WeightedStats {
     lane_monomials: Vec<f64x4>,
     lane_moments: Vec<f64x4>,
     lane_cross: Vec<f64x4>,
+    lane_q: Vec<f64x4>,
 }
 
 impl WeightedStats {
@@ -125,6 +126,7 @@ impl WeightedStats {
             lane_monomials: vec![f64x4::ZERO; moments.len()],
             lane_moments: vec![f64x4::ZERO; moments.len()],
             lane_cross: vec![f64x4::ZERO; p * joints],
+            lane_q: vec![f64x4::ZERO; joints],
             features: p,
             joints,
             moment_features,
@@ -170,16 +172,27 @@ impl WeightedStats {
                 self.lane_x[v] =
                     f64x4::new([0, 1, 2, 3].map(|k| lane(k, &|s| observed[s * n + v])));
             }
+            if r + 4 <= rows {
+                // A whole block: each joint's four values straight from the rows.
+                let block = &commands[r * m..(r + 4) * m];
+                for (j, lane_q) in self.lane_q.iter_mut().enumerate() {
+                    *lane_q =
+                        f64x4::new([block[j], block[m + j], block[2 * m + j], block[3 * m + j]]);
+                }
+            } else {
+                for (j, lane_q) in self.lane_q.iter_mut().enumerate() {
+                    *lane_q = f64x4::new([0, 1, 2, 3].map(|k| lane(k, &|s| commands[s * m + j])));
+                }
+            }
             self.moment_features
                 .eval_lanes(&self.lane_x, w, &mut self.lane_monomials);
             for (acc, mono) in self.lane_moments.iter_mut().zip(&self.lane_monomials) {
                 *acc += *mono;
             }
             let weighted_phi = &self.lane_monomials[..p];
-            for (j, row) in self.lane_cross.chunks_exact_mut(p).enumerate() {
-                let qj = f64x4::new([0, 1, 2, 3].map(|k| lane(k, &|s| commands[s * m + j])));
+            for (row, qj) in self.lane_cross.chunks_exact_mut(p).zip(&self.lane_q) {
                 for (acc, f) in row.iter_mut().zip(weighted_phi) {
-                    *acc += qj * *f;
+                    *acc += *qj * *f;
                 }
             }
         }
@@ -224,20 +237,51 @@ impl WeightedStats {
         gradient.learning_rate / scale
     }
 
+    /// One step of gradient descent on eq. (14): M ← M − s·(M·G − Cᵀ), with s = η / S, except
+    /// where that would overshoot: s is at most the exact line-search step along the gradient,
+    /// s* = ‖∇‖² / Σ_i ∇_i·G·∇_iᵀ, the step that minimises this epoch's weighted error in
+    /// that direction. Beyond 2·s* a step increases the error it descends and the model
+    /// diverges, which happens when a few samples far outside X* inflate G (large R, high P).
+    /// Where η / S ≤ s*, as on the planar tasks, the step is the plain one.
     fn gradient_step(&self, model: &mut InverseModel, gradient: GradientStep) {
         let (p, m) = (self.features, self.joints);
-        let step = self.step_size(gradient);
         let weights = model.weights_mut();
-        let mut row_grad = vec![0.0; p];
-        for i in 0..m {
-            let row = &weights[i * p..(i + 1) * p];
-            for (j, grad) in row_grad.iter_mut().enumerate() {
+        let mut grads = vec![0.0; m * p];
+        for (i, (row, grad)) in weights
+            .chunks_exact(p)
+            .zip(grads.chunks_exact_mut(p))
+            .enumerate()
+        {
+            for (j, g) in grad.iter_mut().enumerate() {
                 let mg: f64 = row.iter().enumerate().map(|(k, w)| w * self.g(k, j)).sum();
-                *grad = mg - self.c(j, i);
+                *g = mg - self.c(j, i);
             }
-            for (w, grad) in weights[i * p..(i + 1) * p].iter_mut().zip(&row_grad) {
-                *w -= step * grad;
+        }
+        let step = self.step_size(gradient).min(self.line_search_step(&grads));
+        for (w, g) in weights.iter_mut().zip(&grads) {
+            *w -= step * g;
+        }
+    }
+
+    /// s* along the gradient `grads` (row-major m × p); infinite when the curvature is zero.
+    pub fn line_search_step(&self, grads: &[f64]) -> f64 {
+        let p = self.features;
+        let (mut norm2, mut curvature) = (0.0, 0.0);
+        for grad in grads.chunks_exact(p) {
+            for (i, gi) in grad.iter().enumerate() {
+                norm2 += gi * gi;
+                let gg: f64 = grad
+                    .iter()
+                    .enumerate()
+                    .map(|(j, gj)| self.g(i, j) * gj)
+                    .sum();
+                curvature += gi * gg;
             }
+        }
+        if curvature > 0.0 {
+            norm2 / curvature
+        } else {
+            f64::INFINITY
         }
     }
 

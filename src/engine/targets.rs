@@ -27,12 +27,12 @@ pub enum TargetSet {
     /// Height task: one linear target motion from `range.min` to `range.max` in `path_steps`
     /// steps every epoch; the error is evaluated on `range.count` evenly spaced heights.
     Height { range: GridAxis, path_steps: usize },
-    /// Position task: a rectangular grid X*. Every epoch, `waypoints` grid points are drawn at
-    /// random (no two consecutive ones equal) and joined by straight target motions of `steps`
-    /// intermediate targets each (eq. 17), so one epoch's path has (K − 1)·L + 1 targets.
-    Grid {
-        x: GridAxis,
-        y: GridAxis,
+    /// Position task: a lattice X*, one axis per observed coordinate. Every epoch, `waypoints`
+    /// lattice points are drawn at random (no two consecutive ones equal) and joined by straight
+    /// target motions of `steps` intermediate targets each (eq. 17), so one epoch's path has
+    /// (K − 1)·L + 1 targets.
+    Lattice {
+        axes: Vec<GridAxis>,
         waypoints: usize,
         steps: usize,
     },
@@ -43,7 +43,7 @@ impl TargetSet {
     pub fn dims(&self) -> usize {
         match self {
             TargetSet::Height { .. } => 1,
-            TargetSet::Grid { .. } => 2,
+            TargetSet::Lattice { axes, .. } => axes.len(),
         }
     }
 
@@ -51,7 +51,23 @@ impl TargetSet {
     pub fn bounds(&self) -> Vec<(f64, f64)> {
         match self {
             TargetSet::Height { range, .. } => vec![(range.min, range.max)],
-            TargetSet::Grid { x, y, .. } => vec![(x.min, x.max), (y.min, y.max)],
+            TargetSet::Lattice { axes, .. } => axes.iter().map(|a| (a.min, a.max)).collect(),
+        }
+    }
+
+    /// Points per axis of the lattice (for height, the evaluation heights).
+    pub fn counts(&self) -> Vec<usize> {
+        match self {
+            TargetSet::Height { range, .. } => vec![range.count],
+            TargetSet::Lattice { axes, .. } => axes.iter().map(|a| a.count).collect(),
+        }
+    }
+
+    /// Number of points in X* (for height, the evaluation heights).
+    pub fn point_count(&self) -> usize {
+        match self {
+            TargetSet::Height { range, .. } => range.count,
+            TargetSet::Lattice { axes, .. } => axes.iter().map(|a| a.count).product(),
         }
     }
 
@@ -59,21 +75,20 @@ impl TargetSet {
     pub fn evaluation_points(&self) -> Vec<f64> {
         match self {
             TargetSet::Height { range, .. } => (0..range.count).map(|i| range.value(i)).collect(),
-            TargetSet::Grid { .. } => self.grid_points(),
+            TargetSet::Lattice { .. } => self.grid_points(),
         }
     }
 
-    /// The grid X* row by row (y outer, x inner), flattened; for height, the evaluation heights.
+    /// The lattice X* with the first axis varying fastest (for n = 2: row by row, y outer and
+    /// x inner), flattened; for height, the evaluation heights.
     pub fn grid_points(&self) -> Vec<f64> {
         match self {
             TargetSet::Height { .. } => self.evaluation_points(),
-            TargetSet::Grid { x, y, .. } => {
-                let mut points = Vec::with_capacity(2 * x.count * y.count);
-                for j in 0..y.count {
-                    for i in 0..x.count {
-                        points.push(x.value(i));
-                        points.push(y.value(j));
-                    }
+            TargetSet::Lattice { axes, .. } => {
+                let cells = self.point_count();
+                let mut points = vec![0.0; axes.len() * cells];
+                for (c, point) in points.chunks_exact_mut(axes.len()).enumerate() {
+                    lattice_point(axes, c, point);
                 }
                 points
             }
@@ -84,7 +99,7 @@ impl TargetSet {
     pub fn path_len(&self) -> usize {
         match self {
             TargetSet::Height { path_steps, .. } => *path_steps,
-            TargetSet::Grid {
+            TargetSet::Lattice {
                 waypoints, steps, ..
             } => (waypoints - 1) * steps + 1,
         }
@@ -102,33 +117,61 @@ impl TargetSet {
                 };
                 out.extend((0..*path_steps).map(|t| axis.value(t)));
             }
-            TargetSet::Grid {
-                x,
-                y,
+            TargetSet::Lattice {
+                axes,
                 waypoints,
                 steps,
             } => {
-                let cells = x.count * y.count;
-                let point = |c: usize| [x.value(c % x.count), y.value(c / x.count)];
+                let n = axes.len();
+                let cells = self.point_count();
+                let (mut a, mut b) = ([0.0; 3], [0.0; 3]);
                 let mut from = rng.random_range(0..cells);
                 for _ in 1..*waypoints {
                     let mut to = rng.random_range(0..cells);
                     while to == from && cells > 1 {
                         to = rng.random_range(0..cells);
                     }
-                    let (a, b) = (point(from), point(to));
+                    lattice_point(axes, from, &mut a[..n]);
+                    lattice_point(axes, to, &mut b[..n]);
                     // eq. (17): x*_{kL+l} = (L−l)/L · x*_{kL} + l/L · x*_{(k+1)L}
                     for l in 0..*steps {
                         let s = l as f64 / *steps as f64;
-                        out.push((1.0 - s) * a[0] + s * b[0]);
-                        out.push((1.0 - s) * a[1] + s * b[1]);
+                        for k in 0..n {
+                            out.push((1.0 - s) * a[k] + s * b[k]);
+                        }
                     }
                     from = to;
                 }
-                let last = point(from);
-                out.extend_from_slice(&last);
+                lattice_point(axes, from, &mut a[..n]);
+                out.extend_from_slice(&a[..n]);
             }
         }
+    }
+}
+
+/// Pairs of lattice neighbours (indices into the points, first axis fastest), one pair per
+/// lattice edge: for drawing X* and its image as grids in any dimension.
+pub fn lattice_edges(counts: &[usize]) -> Vec<(usize, usize)> {
+    let cells: usize = counts.iter().product();
+    let mut edges = Vec::new();
+    for c in 0..cells {
+        let (mut rest, mut stride) = (c, 1);
+        for &count in counts {
+            if rest % count + 1 < count {
+                edges.push((c, c + stride));
+            }
+            rest /= count;
+            stride *= count;
+        }
+    }
+    edges
+}
+
+/// Point `cell` of the lattice, the first axis varying fastest.
+fn lattice_point(axes: &[GridAxis], mut cell: usize, out: &mut [f64]) {
+    for (o, axis) in out.iter_mut().zip(axes) {
+        *o = axis.value(cell % axis.count);
+        cell /= axis.count;
     }
 }
 
@@ -169,9 +212,8 @@ mod tests {
             max: 0.7,
             count: 3,
         };
-        let set = TargetSet::Grid {
-            x,
-            y,
+        let set = TargetSet::Lattice {
+            axes: vec![x, y],
             waypoints: 15,
             steps: 7,
         };
@@ -198,5 +240,40 @@ mod tests {
                 assert!((p[1] - ((1.0 - s) * a[1] + s * b[1])).abs() < 1e-12);
             }
         }
+    }
+
+    #[test]
+    fn lattice_in_three_dimensions() {
+        let axis = |min: f64, max: f64, count| GridAxis { min, max, count };
+        let set = TargetSet::Lattice {
+            axes: vec![axis(0.35, 0.55, 5), axis(-0.4, -0.2, 3), axis(0.2, 0.4, 2)],
+            waypoints: 50,
+            steps: 10,
+        };
+        assert_eq!(set.dims(), 3);
+        assert_eq!(set.point_count(), 30);
+        let grid = set.grid_points();
+        assert_eq!(grid.len(), 90);
+        assert_eq!(&grid[..3], &[0.35, -0.4, 0.2]);
+        assert_eq!(&grid[3..6], &[0.4, -0.4, 0.2], "x varies fastest");
+        assert_eq!(&grid[87..], &[0.55, -0.2, 0.4]);
+        let mut path = Vec::new();
+        set.fill_path(&mut ChaCha8Rng::seed_from_u64(5), &mut path);
+        assert_eq!(path.len(), 3 * (49 * 10 + 1));
+        let on_grid = |p: &[f64]| {
+            grid.chunks(3)
+                .any(|g| (0..3).all(|k| (g[k] - p[k]).abs() < 1e-12))
+        };
+        for k in 0..50 {
+            assert!(on_grid(&path[3 * k * 10..3 * k * 10 + 3]), "waypoint {k}");
+        }
+        let visited: std::collections::HashSet<u64> =
+            (0..50).map(|k| path[3 * k * 10 + 2].to_bits()).collect();
+        assert_eq!(visited.len(), 2, "both z layers are drawn");
+        // 5·3·2 points: 4·3·2 x-edges, 5·2·2 y-edges, 5·3·1 z-edges.
+        let edges = lattice_edges(&set.counts());
+        assert_eq!(edges.len(), 24 + 20 + 15);
+        assert!(edges.contains(&(0, 1)) && edges.contains(&(0, 5)) && edges.contains(&(0, 15)));
+        assert!(!edges.contains(&(4, 5)), "no edge wraps around a row");
     }
 }

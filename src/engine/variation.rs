@@ -120,12 +120,30 @@ impl Perturbation {
     /// Adds E(x) to the command q.
     #[inline]
     pub fn apply(&self, x: &[f64], q: &mut [f64]) {
-        let n = self.inputs;
-        for (i, qi) in q.iter_mut().enumerate() {
-            let row = &self.a[i * n..(i + 1) * n];
-            let mut e = self.b[i];
-            for (a, xj) in row.iter().zip(x) {
-                e += a * xj;
+        // A fixed n lets the compiler unroll each row: this runs for every explored sample.
+        match self.inputs {
+            1 => self.apply_fixed::<1>(x, q),
+            2 => self.apply_fixed::<2>(x, q),
+            3 => self.apply_fixed::<3>(x, q),
+            n => {
+                for ((qi, row), b) in q.iter_mut().zip(self.a.chunks_exact(n)).zip(&self.b) {
+                    let mut e = *b;
+                    for (a, xj) in row.iter().zip(x) {
+                        e += a * xj;
+                    }
+                    *qi += e;
+                }
+            }
+        }
+    }
+
+    #[inline]
+    fn apply_fixed<const N: usize>(&self, x: &[f64], q: &mut [f64]) {
+        let x: [f64; N] = std::array::from_fn(|j| x[j]);
+        for ((qi, row), b) in q.iter_mut().zip(self.a.chunks_exact(N)).zip(&self.b) {
+            let mut e = *b;
+            for j in 0..N {
+                e += row[j] * x[j];
             }
             *qi += e;
         }

@@ -60,8 +60,9 @@ pub fn weigh_path(
             dx2 += dx * dx;
         }
         let mut dq2 = 0.0;
-        for k in 0..m {
-            let dq = commands[t * m + k] - commands[(t - 1) * m + k];
+        let (before, now) = (&commands[(t - 1) * m..t * m], &commands[t * m..(t + 1) * m]);
+        for (a, b) in now.iter().zip(before) {
+            let dq = a - b;
             dq2 += dq * dq;
         }
         weights[t] = if dq2 > 0.0 {

@@ -14,7 +14,8 @@ pub struct BenchCase {
     pub overrides: &'static [&'static str],
 }
 
-/// height m = 2, position m = 3 and position m = 50, all P = 3, V = 20, with both solvers.
+/// height m = 2, position m = 3 and position m = 50, all P = 3, V = 20, and the humanoid's 3-D
+/// hand position (m = 15, n = 3, K = 50, L = 10, V = 25), each with both solvers.
 pub const CASES: &[BenchCase] = &[
     BenchCase {
         name: "height m=2 gradient",
@@ -40,6 +41,30 @@ pub const CASES: &[BenchCase] = &[
         name: "position m=50 least-squares",
         overrides: &["task=position", "joints=50", "solver=least-squares"],
     },
+    BenchCase {
+        name: "humanoid15 gradient",
+        overrides: HUMANOID_GRADIENT,
+    },
+    BenchCase {
+        name: "humanoid15 least-squares",
+        overrides: HUMANOID_LEAST_SQUARES,
+    },
+];
+
+/// The fig10-humanoid setup from the defaults.
+const HUMANOID_GRADIENT: &[&str] = &[
+    "robot=humanoid15",
+    "waypoints=50",
+    "steps=10",
+    "variations=25",
+    "solver=gradient",
+];
+const HUMANOID_LEAST_SQUARES: &[&str] = &[
+    "robot=humanoid15",
+    "waypoints=50",
+    "steps=10",
+    "variations=25",
+    "solver=least-squares",
 ];
 
 #[derive(Clone, Debug, Serialize)]

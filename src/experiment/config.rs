@@ -9,14 +9,23 @@
 //!   10 cm apart, in front of the base, at most 0.81 m from it, so every point is reachable
 //!   without stretching the 1 m arm to its singular boundary). home_rad is a uniform arc
 //!   (q_1 = θ0, q_2..m = β) whose effector lies at the grid's centre (0, 0.5).
+//!
+//! Defaults that depend on the robot (`robot` other than `planar`, see `robot_keys`): the task is
+//! `position`, `observe` is x, y, z (z for `height`), joints are normalised, the features are
+//! computed on conditioned inputs, and the home posture and X* come from the robot's defaults.
+
+use std::collections::BTreeMap;
+use std::sync::Arc;
 
 use serde::Serialize;
 
 use super::error::ConfigError;
 use super::preset;
+use super::robot_keys;
 use crate::engine::{
-    Arm, GradientScale, GridAxis, JointLimits, LearnerParams, SensoryNoise, SolverKind, Strategy,
-    TargetSet, Task, VariationAmplitude, home,
+    Arm, GradientScale, GridAxis, InputConditioning, JointLimits, LearnerParams, Observation,
+    Robot, SensoryNoise, SolverKind, Strategy, TargetSet, Task, TreeRobot, VariationAmplitude,
+    home,
 };
 
 /// One axis of the target grid as written in TOML: [min, max, count].
@@ -35,11 +44,28 @@ impl Axis {
 
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Config {
+    /// `planar`, a built-in robot's name, or a path to a URDF file.
+    pub robot: String,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub effector_link: Option<String>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub effector_point: Option<[f64; 3]>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub active_joints: Option<Vec<String>>,
+    #[serde(skip_serializing_if = "BTreeMap::is_empty")]
+    pub frozen_joints: BTreeMap<String, f64>,
+    pub normalise_joints: bool,
     pub task: Task,
+    /// The effector coordinates the task controls; None until resolved.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub observe: Option<Vec<String>>,
     pub strategy: Strategy,
     pub solver: SolverKind,
     pub joints: usize,
     pub degree: usize,
+    /// None until resolved: raw for planar arms, conditioned on X* for tree robots.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub input_conditioning: Option<InputConditioning>,
     pub range_rad: f64,
     pub variation_amplitude: VariationAmplitude,
     pub variations: usize,
@@ -54,6 +80,7 @@ pub struct Config {
     pub home_rad: Option<Vec<f64>>,
     pub targets_x: Axis,
     pub targets_y: Axis,
+    pub targets_z: Axis,
     pub noise_effector_m: f64,
     pub noise_joint_rad: f64,
     pub seed: u64,
@@ -65,15 +92,29 @@ pub struct Config {
     /// [min, max] for every joint; None means no limits.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub joint_limits_rad: Option<[f64; 2]>,
+    /// The tree robot `robot` names, loaded once when the config is read.
+    #[serde(skip)]
+    pub loaded_robot: Option<Arc<TreeRobot>>,
 }
+
+/// The keys of the target lattice's axes, by coordinate.
+const TARGET_KEYS: [&str; 3] = ["targets_x", "targets_y", "targets_z"];
 
 /// Every key a config may contain, in the order they are documented.
 pub const KEYS: &[&str] = &[
+    "robot",
+    "effector_link",
+    "effector_point",
+    "active_joints",
+    "frozen_joints",
+    "normalise_joints",
     "task",
+    "observe",
     "strategy",
     "solver",
     "joints",
     "degree",
+    "input_conditioning",
     "range_rad",
     "variation_amplitude",
     "variations",
@@ -86,6 +127,7 @@ pub const KEYS: &[&str] = &[
     "home_rad",
     "targets_x",
     "targets_y",
+    "targets_z",
     "noise_effector_m",
     "noise_joint_rad",
     "seed",
@@ -103,11 +145,19 @@ impl Config {
             Task::Position => (3, Axis(0.3, 0.7, 5), 100_000, 1000),
         };
         Self {
+            robot: robot_keys::PLANAR.to_string(),
+            effector_link: None,
+            effector_point: None,
+            active_joints: None,
+            frozen_joints: BTreeMap::new(),
+            normalise_joints: true,
             task,
+            observe: None,
             strategy: Strategy::Goal,
             solver: SolverKind::Gradient,
             joints,
             degree: 3,
+            input_conditioning: None,
             range_rad: 0.2,
             variation_amplitude: VariationAmplitude::default(),
             variations: 20,
@@ -120,6 +170,7 @@ impl Config {
             home_rad: None,
             targets_x: Axis(-0.4, 0.4, 9),
             targets_y,
+            targets_z: Axis(-0.1, 0.1, 5),
             noise_effector_m: 0.0,
             noise_joint_rad: 0.0,
             seed: 1,
@@ -127,32 +178,114 @@ impl Config {
             eval_every,
             segments_m: None,
             joint_limits_rad: None,
+            loaded_robot: None,
         }
     }
 
     /// Builds a config from a table of keys: task defaults first (the task key picks them),
-    /// then every key applied and checked, then the whole validated and resolved.
+    /// then the robot's keys and the robot's defaults, then every other key applied and
+    /// checked, then the whole validated and resolved.
     pub fn from_table(table: &toml::Table) -> Result<Self, ConfigError> {
+        let robot = match table.get("robot") {
+            Some(toml::Value::String(name)) => name.clone(),
+            Some(v) => return Err(wrong("robot", "a robot name or a path to a URDF file", v)),
+            None => robot_keys::PLANAR.to_string(),
+        };
+        let planar = robot == robot_keys::PLANAR;
         let task = match table.get("task") {
             Some(v) => parse_enum(
                 "task",
                 v,
                 &[("height", Task::Height), ("position", Task::Position)],
             )?,
-            None => Task::Height,
+            None if planar => Task::Height,
+            None => Task::Position,
         };
         let mut config = Self::defaults(task);
+        config.robot = robot;
+        for key in robot_keys::KEYS {
+            if let Some(value) = table.get(*key) {
+                config.apply(key, value)?;
+            }
+        }
+        if !planar {
+            let loaded = robot_keys::load(&config)?;
+            robot_keys::apply_defaults(&mut config, &loaded)?;
+            if table.contains_key("joints") {
+                return Err(ConfigError::range(
+                    "joints",
+                    format!(
+                        "is set by the robot `{}` ({} active joints); choose them with active_joints",
+                        config.robot,
+                        loaded.tree.joints()
+                    ),
+                ));
+            }
+            if table.contains_key("segments_m") || table.contains_key("joint_limits_rad") {
+                return Err(ConfigError::range(
+                    "robot",
+                    "segments_m and joint_limits_rad describe the planar arm; a tree robot's \
+                     links and limits come from its URDF",
+                ));
+            }
+            config.joints = loaded.tree.joints();
+            config.loaded_robot = Some(Arc::new(loaded));
+        }
         for (key, value) in table {
-            config.apply(key, value)?;
+            if !robot_keys::KEYS.contains(&key.as_str()) {
+                config.apply(key, value)?;
+            }
         }
         config.validate()?;
         config.resolve();
         Ok(config)
     }
 
-    fn apply(&mut self, key: &str, v: &toml::Value) -> Result<(), ConfigError> {
+    /// Applies one key. The robot's keys (`robot_keys::KEYS`) only reach here before the robot
+    /// is loaded.
+    pub(crate) fn apply(&mut self, key: &str, v: &toml::Value) -> Result<(), ConfigError> {
         match key {
-            "task" => {} // chosen first, in from_table
+            "task" => {}  // chosen first, in from_table
+            "robot" => {} // chosen first, in from_table
+            "effector_link" => self.effector_link = Some(parse_string(key, v)?),
+            "effector_point" => {
+                let list = parse_list(key, v)?;
+                let [x, y, z] = list[..] else {
+                    return Err(ConfigError::range(
+                        key,
+                        format!("expected [x, y, z] in metres, got {} numbers", list.len()),
+                    ));
+                };
+                self.effector_point = Some([x, y, z]);
+            }
+            "active_joints" => self.active_joints = Some(parse_strings(key, v)?),
+            "frozen_joints" => {
+                let toml::Value::Table(t) = v else {
+                    return Err(wrong(key, "a table { joint = value }", v));
+                };
+                self.frozen_joints = t
+                    .iter()
+                    .map(|(name, value)| Ok((name.clone(), parse_number(key, value)?)))
+                    .collect::<Result<_, ConfigError>>()?;
+            }
+            "normalise_joints" => {
+                let toml::Value::Boolean(b) = v else {
+                    return Err(wrong(key, "true or false", v));
+                };
+                self.normalise_joints = *b;
+            }
+            "observe" => self.observe = Some(parse_strings(key, v)?),
+            "input_conditioning" => {
+                self.input_conditioning = Some(parse_enum(
+                    key,
+                    v,
+                    &[
+                        ("raw", InputConditioning::Raw),
+                        ("targets", InputConditioning::Targets),
+                    ],
+                )?)
+            }
+            "targets_z" => self.targets_z = parse_axis(key, v)?,
             "strategy" => {
                 self.strategy = parse_enum(
                     key,
@@ -267,18 +400,72 @@ impl Config {
                 format!("needs finite min < max, got [{lo}, {hi}]"),
             ));
         }
-        match self.task {
-            Task::Height => check_axis("targets_y", self.targets_y)?,
-            Task::Position => {
-                check_axis("targets_x", self.targets_x)?;
-                check_axis("targets_y", self.targets_y)?;
-            }
+        let observation = self.observation()?;
+        if self.loaded_robot.is_none() && observation.axes().contains(&2) {
+            return Err(ConfigError::range(
+                "observe",
+                "the planar arm moves in x and y (z is always 0); observe x and/or y",
+            ));
+        }
+        if self.task == Task::Height && observation.dims() != 1 {
+            return Err(ConfigError::range(
+                "observe",
+                format!(
+                    "the height task observes one coordinate, got {}",
+                    observation.dims()
+                ),
+            ));
+        }
+        for &axis in observation.axes() {
+            check_axis(TARGET_KEYS[axis], self.target_axis(axis))?;
         }
         Ok(())
     }
 
-    /// Fills in the defaults that depend on other keys (the home posture, when unset).
+    /// Which effector coordinates the task controls: `observe`, or the default for the task and
+    /// robot (planar: y for height, x and y for position; in 3-D: z for height, x, y, z).
+    pub fn observation(&self) -> Result<Observation, ConfigError> {
+        match &self.observe {
+            Some(names) => Observation::from_names(names).ok_or_else(|| {
+                ConfigError::range(
+                    "observe",
+                    format!(
+                        "expected 1 to 3 distinct names out of \"x\", \"y\", \"z\", got {names:?}"
+                    ),
+                )
+            }),
+            None => Ok(match (self.task, self.loaded_robot.is_some()) {
+                (Task::Height, false) => Observation::PLANAR_HEIGHT,
+                (Task::Position, false) => Observation::PLANAR_POSITION,
+                (Task::Height, true) => Observation::SPATIAL_HEIGHT,
+                (Task::Position, true) => Observation::SPATIAL,
+            }),
+        }
+    }
+
+    /// The `targets_x`, `targets_y` or `targets_z` axis.
+    fn target_axis(&self, axis: usize) -> Axis {
+        match axis {
+            0 => self.targets_x,
+            1 => self.targets_y,
+            _ => self.targets_z,
+        }
+    }
+
+    /// Fills in the defaults that depend on other keys (the home posture, the observed
+    /// coordinates and the conditioning, when unset).
     pub fn resolve(&mut self) {
+        if self.observe.is_none()
+            && let Ok(observation) = self.observation()
+        {
+            self.observe = Some(observation.names().iter().map(|n| n.to_string()).collect());
+        }
+        if self.input_conditioning.is_none() {
+            self.input_conditioning = Some(match self.loaded_robot {
+                Some(_) => InputConditioning::Targets,
+                None => InputConditioning::Raw,
+            });
+        }
         if self.home_rad.is_none() {
             let centre = [
                 0.5 * (self.targets_x.0 + self.targets_x.1),
@@ -288,6 +475,15 @@ impl Config {
         }
     }
 
+    /// The robot the learner drives.
+    pub fn robot(&self) -> Robot {
+        match &self.loaded_robot {
+            Some(tree) => Robot::Tree(tree.clone()),
+            None => Robot::Planar(self.arm()),
+        }
+    }
+
+    /// The planar arm of the keys `joints`, `segments_m` and `joint_limits_rad`.
     pub fn arm(&self) -> Arm {
         let arm = match &self.segments_m {
             Some(segments) => Arm::with_segments(segments.clone()),
@@ -299,15 +495,20 @@ impl Config {
         )
     }
 
+    /// X*: the height range or the lattice on the observed coordinates.
     pub fn targets(&self) -> TargetSet {
+        let observation = self.observation().unwrap_or(Observation::PLANAR_HEIGHT);
         match self.task {
             Task::Height => TargetSet::Height {
-                range: self.targets_y.grid(),
+                range: self.target_axis(observation.axes()[0]).grid(),
                 path_steps: self.path_steps,
             },
-            Task::Position => TargetSet::Grid {
-                x: self.targets_x.grid(),
-                y: self.targets_y.grid(),
+            Task::Position => TargetSet::Lattice {
+                axes: observation
+                    .axes()
+                    .iter()
+                    .map(|&a| self.target_axis(a).grid())
+                    .collect(),
                 waypoints: self.waypoints,
                 steps: self.steps,
             },
@@ -316,18 +517,24 @@ impl Config {
 
     /// The engine's view of this config.
     pub fn learner_params(&self) -> LearnerParams {
-        let arm = self.arm();
+        let robot = self.robot();
         let home_rad = self
             .home_rad
             .clone()
-            .unwrap_or_else(|| vec![0.0; arm.joints()]);
+            .unwrap_or_else(|| vec![0.0; robot.joints()]);
+        let home = match &self.loaded_robot {
+            Some(tree) => tree.space.to_learner(&home_rad),
+            None => home_rad,
+        };
         LearnerParams {
             task: self.task,
+            observation: self.observation().unwrap_or(Observation::PLANAR_HEIGHT),
             strategy: self.strategy,
             solver: self.solver,
             degree: self.degree,
+            conditioning: self.input_conditioning.unwrap_or_default(),
             targets: self.targets(),
-            home_rad,
+            home,
             range_rad: self.range_rad,
             variation_amplitude: self.variation_amplitude,
             variations: self.variations,
@@ -337,13 +544,37 @@ impl Config {
                 effector_m: self.noise_effector_m,
                 joint_rad: self.noise_joint_rad,
             },
-            arm,
+            robot,
         }
     }
 
     /// The fully resolved config as TOML, every key written out.
+    ///
+    /// A planar arm's config leaves out the keys of tree robots (`robot`, `normalise_joints`,
+    /// `targets_z`) and `observe` and `input_conditioning` where they hold the planar task's
+    /// defaults, so it reads as it did before robots were keys and earlier results stay
+    /// comparable by their config.
     pub fn to_toml(&self) -> String {
-        toml::to_string(self).unwrap_or_else(|e| format!("# could not write the config: {e}\n"))
+        let mut table = match toml::Table::try_from(self) {
+            Ok(table) => table,
+            Err(e) => return format!("# could not write the config: {e}\n"),
+        };
+        if self.loaded_robot.is_none() {
+            for key in ["robot", "normalise_joints", "targets_z"] {
+                table.remove(key);
+            }
+            let planar_default = Self {
+                observe: None,
+                ..self.clone()
+            };
+            if self.observation().ok() == planar_default.observation().ok() {
+                table.remove("observe");
+            }
+            if self.input_conditioning.unwrap_or_default() == InputConditioning::Raw {
+                table.remove("input_conditioning");
+            }
+        }
+        toml::to_string(&table).unwrap_or_else(|e| format!("# could not write the config: {e}\n"))
     }
 }
 
@@ -489,7 +720,21 @@ fn parse_number(key: &str, v: &toml::Value) -> Result<f64, ConfigError> {
     }
 }
 
-fn parse_list(key: &str, v: &toml::Value) -> Result<Vec<f64>, ConfigError> {
+fn parse_string(key: &str, v: &toml::Value) -> Result<String, ConfigError> {
+    match v {
+        toml::Value::String(s) => Ok(s.clone()),
+        _ => Err(wrong(key, "a string", v)),
+    }
+}
+
+fn parse_strings(key: &str, v: &toml::Value) -> Result<Vec<String>, ConfigError> {
+    let toml::Value::Array(items) = v else {
+        return Err(wrong(key, "a list of names", v));
+    };
+    items.iter().map(|item| parse_string(key, item)).collect()
+}
+
+pub(crate) fn parse_list(key: &str, v: &toml::Value) -> Result<Vec<f64>, ConfigError> {
     let toml::Value::Array(items) = v else {
         return Err(wrong(key, "a list of numbers", v));
     };
@@ -645,10 +890,22 @@ mod tests {
     fn resolved_toml_round_trips() {
         let c = load(Some("fig8-position"), &["joints=4"]).expect("valid");
         let table: toml::Table = c.to_toml().parse().expect("valid TOML");
-        for key in KEYS
-            .iter()
-            .filter(|k| !matches!(**k, "segments_m" | "joint_limits_rad"))
-        {
+        for key in KEYS.iter().filter(|k| {
+            !matches!(
+                **k,
+                "segments_m"
+                    | "joint_limits_rad"
+                    | "effector_link"
+                    | "effector_point"
+                    | "active_joints"
+                    | "frozen_joints"
+                    | "robot"
+                    | "normalise_joints"
+                    | "targets_z"
+                    | "observe"
+                    | "input_conditioning"
+            )
+        }) {
             assert!(table.contains_key(*key), "resolved config lists `{key}`");
         }
         assert_eq!(Config::from_table(&table).expect("reloads"), c);
@@ -699,6 +956,44 @@ mod tests {
         for m in [message(&["range_rad=nan"]), message(&["ragne_rad=1"])] {
             assert!(!m.contains('\n'), "one line: {m}");
         }
+    }
+
+    #[test]
+    fn observe_picks_the_lattice_axes() {
+        let c = load(Some("fig8-position"), &["observe=[\"x\"]"]).expect("valid");
+        let p = c.learner_params();
+        assert_eq!(p.observation.axes(), &[0]);
+        assert_eq!(p.targets.dims(), 1);
+        assert_eq!(p.targets.point_count(), 9, "targets_x alone");
+        let c = load(Some("fig8-position"), &[]).expect("valid");
+        assert_eq!(c.observe, Some(vec!["x".to_string(), "y".to_string()]));
+        assert_eq!(c.input_conditioning, Some(InputConditioning::Raw));
+        let c = load(Some("fig7-height"), &[]).expect("valid");
+        assert_eq!(c.observe, Some(vec!["y".to_string()]));
+        let m = message(&["observe=[\"x\", \"z\"]"]);
+        assert!(m.contains("observe") && m.contains("z is always 0"), "{m}");
+        let m = message(&["observe=[\"x\", \"x\"]"]);
+        assert!(m.contains("observe") && m.contains("distinct"), "{m}");
+        let m = load(Some("fig7-height"), &["observe=[\"x\", \"y\"]"])
+            .expect_err("height observes one coordinate")
+            .to_string();
+        assert!(m.contains("one coordinate"), "{m}");
+    }
+
+    #[test]
+    fn robot_names_are_checked() {
+        let m = message(&["robot=puma"]);
+        assert!(
+            m.contains("robot") && m.contains("planar, humanoid15") && m.contains(".urdf"),
+            "{m}"
+        );
+        let m = message(&["robot=5"]);
+        assert!(m.contains("robot") && m.contains("URDF"), "{m}");
+        let m = message(&["robot=/nonexistent/arm.urdf"]);
+        assert!(
+            m.contains("/nonexistent/arm.urdf") && !m.contains('\n'),
+            "{m}"
+        );
     }
 
     #[test]

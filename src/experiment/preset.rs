@@ -16,6 +16,10 @@ const PRESETS: &[(&str, &str)] = &[
         "fig12-noise",
         include_str!("../../assets/presets/fig12-noise.toml"),
     ),
+    (
+        "fig10-humanoid",
+        include_str!("../../assets/presets/fig10-humanoid.toml"),
+    ),
 ];
 
 pub struct Preset {

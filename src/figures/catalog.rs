@@ -69,6 +69,8 @@ pub enum Plan {
     Snapshots(SnapshotPlan),
     /// The paper's open conventions (eqs. 14, 16) under each combination, side by side.
     Conventions,
+    /// One 3-D estimate reaching the corners of its target cube, and each joint's use.
+    Reach,
 }
 
 #[derive(Clone, Copy, Debug)]
@@ -84,6 +86,7 @@ pub struct Figure {
 /// early stages; evaluating draws no random numbers, so it does not change the learning.
 const HEIGHT_EVAL: &[&str] = &["eval_every=10"];
 const POSITION_EVAL: &[&str] = &["eval_every=100"];
+const HUMANOID_EVAL: &[&str] = &["eval_every=500"];
 
 const R_VALUES: &[&str] = &["0.05", "0.1", "0.15", "0.2", "0.5", "1.0"];
 const P_VALUES: &[&str] = &["1", "2", "3", "5", "10"];
@@ -220,6 +223,47 @@ pub const FIGURES: &[Figure] = &[
         paper: "The reached positions f(g(x*)) lie close to the target grid; the estimate uses \
                 all degrees of freedom (Fig. 9).",
         plan: Plan::Snapshots(SnapshotPlan::Redundant),
+    },
+    Figure {
+        id: "fig10a",
+        title: "Humanoid, 3-D hand position: exploration range R",
+        paper: "Higher exploration ranges cause a faster convergence, but higher residual \
+                error (Fig. 10a); the curves and the converged errors have the same \
+                characteristics as in the planar arm experiments.",
+        plan: Plan::Sweep(SweepPlan {
+            preset: "fig10-humanoid",
+            fixed: HUMANOID_EVAL,
+            key: "range_rad",
+            values: &["0.05", "0.1", "0.2", "0.5", "1.0"],
+            symbol: "R",
+            unit: "",
+            display_scale: 1.0,
+        }),
+    },
+    Figure {
+        id: "fig10b",
+        title: "Humanoid, 3-D hand position: polynomial degree P",
+        paper: "More expressive regression models (higher order polynomials) reach more \
+                accuracy, while the speed of convergence does not significantly differ; \
+                already linear models (P = 1) yield performance errors around 1.5 cm inside \
+                the cube of targets (Fig. 10b).",
+        plan: Plan::Sweep(SweepPlan {
+            preset: "fig10-humanoid",
+            fixed: HUMANOID_EVAL,
+            key: "degree",
+            values: &["1", "2", "3", "4", "5"],
+            symbol: "P",
+            unit: "",
+            display_scale: 1.0,
+        }),
+    },
+    Figure {
+        id: "fig11",
+        title: "Humanoid: the estimate reaching the target cube's corners, and each joint's use",
+        paper: "Several postures show how the inverse estimate reaches for the corners. All \
+                relevant degrees of freedom are effectively used. Irrelevant degrees of \
+                freedom (e.g., in the left arm) stay approximately fixed (Fig. 11).",
+        plan: Plan::Reach,
     },
     Figure {
         id: "fig12a",

@@ -11,6 +11,7 @@ pub mod catalog;
 pub mod contours;
 pub mod conventions;
 pub mod error;
+pub mod reach_figure;
 pub mod report;
 pub mod scale;
 pub mod snapshot_figure;
@@ -24,6 +25,7 @@ use crate::experiment::{Sweep, SweepRun, SweepSummary};
 
 pub use catalog::{FIGURES, Figure, Plan, SnapshotPlan, SweepPlan};
 pub use error::FigureError;
+use reach_figure::ReachFigure;
 pub use scale::Scale;
 use snapshot_figure::SnapshotFigure;
 use sweep_figure::SweepFigure;
@@ -32,6 +34,7 @@ use sweep_figure::SweepFigure;
 pub enum Content {
     Sweep { sweep: Sweep, runs: Vec<SweepRun> },
     Snapshots(SnapshotFigure),
+    Reach(Box<ReachFigure>),
 }
 
 pub struct Made {
@@ -64,6 +67,7 @@ pub fn planned_epochs(figure: &Figure, scale: &Scale) -> Result<u64, FigureError
         Plan::Sweep(plan) | Plan::Solvers(plan) => Ok(sweep_of(&plan, scale)?.total_epochs()),
         Plan::Conventions => Ok(conventions::sweep(scale)?.total_epochs()),
         Plan::Snapshots(plan) => Ok(snapshot_figure::planned_epochs(plan, scale)),
+        Plan::Reach => reach_figure::planned_epochs(scale),
     }
 }
 
@@ -162,6 +166,15 @@ pub fn make(
             write(path("toml"), shots.configs_toml().as_bytes(), &mut files)?;
             let images = canvas::render(&shots)?;
             (Content::Snapshots(shots), wall_secs, false, images)
+        }
+        Plan::Reach => {
+            let start = std::time::Instant::now();
+            let reach = ReachFigure::run(figure, scale, progress)?;
+            let wall_secs = start.elapsed().as_secs_f64();
+            write(path("csv"), reach.csv().as_bytes(), &mut files)?;
+            write(path("toml"), reach.config_toml().as_bytes(), &mut files)?;
+            let images = canvas::render(&reach)?;
+            (Content::Reach(Box::new(reach)), wall_secs, false, images)
         }
     };
     write(path("png"), &png, &mut files)?;

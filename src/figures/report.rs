@@ -6,6 +6,7 @@ use std::path::{Path, PathBuf};
 
 use super::catalog::{Plan, SweepPlan};
 use super::conventions::{self, NOISE_M, Outcome, combination_name};
+use super::reach_figure::{self, ReachFigure};
 use super::snapshot_figure::SnapshotFigure;
 use super::{Content, Made, Scale};
 use crate::experiment::SweepRun;
@@ -235,6 +236,36 @@ fn sweep_checks(id: &str, runs: &[SweepRun]) -> Vec<Check> {
             0.03,
             "every m up to 50 converges in every trial (< 3 cm)",
         )],
+        "fig10a" => vec![
+            faster_with(runs, &labels, 0.05, "higher R converges faster"),
+            greater(
+                "R = 1.0",
+                mean_of(runs, "1.0"),
+                "R = 0.2",
+                mean_of(runs, "0.2"),
+                "higher R leaves a higher residual error",
+            ),
+        ],
+        "fig10b" => vec![
+            all_below(
+                runs,
+                &["1"],
+                0.02,
+                "P = 1: about 1.5 cm inside the cube (every trial < 2 cm)",
+            ),
+            all_below(
+                runs,
+                &["3"],
+                0.01,
+                "P = 3: every trial < 1 cm after 100 000 epochs",
+            ),
+            less_accurate_than_p3(runs, "1"),
+            similar_speed(
+                runs,
+                0.05,
+                "the speed of convergence does not differ significantly between degrees",
+            ),
+        ],
         "fig12a" => {
             // Early on: the mean error after a tenth of the epochs or 1000, whichever is less.
             let early = run(runs, "0.0")
@@ -347,6 +378,70 @@ fn similar_speed(runs: &[SweepRun], threshold_m: f64, claim: &str) -> Check {
         ),
         holds: reached.len() == times.len() && hi <= 4 * lo.max(1),
     }
+}
+
+/// Largest range of g_i over X* (normalised) for a joint to count as approximately fixed, and
+/// least for a relevant one to count as used; at least this many relevant joints must be used.
+const FIXED_RANGE: f64 = 0.05;
+const USED_RANGE: f64 = 0.1;
+const USED_AT_LEAST: usize = 6;
+
+fn reach_checks(reach: &ReachFigure) -> Vec<Check> {
+    let (used, relevant) = reach.relevant_used(USED_RANGE);
+    let worst_corner = reach.corner_errors_m.iter().copied().fold(0.0, f64::max);
+    let fixed: Vec<String> = reach
+        .joints
+        .iter()
+        .filter(|j| !j.moves_effector)
+        .map(|j| format!("{} {:.3}", j.name, j.range()))
+        .collect();
+    vec![
+        Check {
+            explain: Explain::Nothing,
+            claim: format!(
+                "irrelevant degrees of freedom stay approximately fixed (range of g_i over X* \
+                 < {FIXED_RANGE})"
+            ),
+            measured: format!("ranges: {}", fixed.join(", ")),
+            holds: reach.irrelevant_range() < FIXED_RANGE,
+        },
+        Check {
+            explain: Explain::Nothing,
+            claim: format!(
+                "all relevant degrees of freedom are effectively used (at least \
+                 {USED_AT_LEAST} of the {relevant} range over more than {USED_RANGE})"
+            ),
+            measured: format!(
+                "{used} of {relevant} relevant joints range over more than {USED_RANGE}"
+            ),
+            holds: used >= USED_AT_LEAST,
+        },
+        Check {
+            explain: Explain::Nothing,
+            claim: "the estimate reaches the cube's corners (worst corner < 2 cm)".into(),
+            measured: format!("worst of the corners and centre: {}", cm(worst_corner)),
+            holds: worst_corner < 0.02,
+        },
+    ]
+}
+
+/// Each joint's use, as the figure's lower panel shows it.
+fn reach_table(reach: &ReachFigure) -> String {
+    let mut t = String::from(
+        "| joint | moves the hand | home | min g_i | max g_i | range |\n|---|---|---|---|---|---|\n",
+    );
+    for j in &reach.joints {
+        t.push_str(&format!(
+            "| {} | {} | {:.3} | {:.3} | {:.3} | {:.3} |\n",
+            j.name,
+            if j.moves_effector { "yes" } else { "no" },
+            j.home,
+            j.min,
+            j.max,
+            j.range()
+        ));
+    }
+    t
 }
 
 fn snapshot_checks(id: &str, shots: &SnapshotFigure) -> Vec<Check> {
@@ -566,7 +661,7 @@ fn speedup_explanation(
 fn attenuation_explanation(sweep: &crate::experiment::Sweep) -> Option<String> {
     let config = &sweep.points.first()?.config;
     let points = config.targets().evaluation_points();
-    let n = config.task.dims();
+    let n = config.targets().dims();
     let sigma = 0.04;
     let per_axis: Vec<String> = (0..n)
         .map(|axis| {
@@ -760,6 +855,7 @@ pub fn markdown(made: &[Made], scale: &Scale, out_dir: &Path, report_path: &Path
             (Content::Sweep { runs, .. }, Plan::Conventions) => conventions_checks(runs),
             (Content::Sweep { runs, .. }, _) => sweep_checks(m.figure.id, runs),
             (Content::Snapshots(shots), _) => snapshot_checks(m.figure.id, shots),
+            (Content::Reach(reach), _) => reach_checks(reach),
         };
         let held = checks.iter().filter(|c| c.holds).count();
         md.push_str(&format!(
@@ -828,6 +924,21 @@ pub fn markdown(made: &[Made], scale: &Scale, out_dir: &Path, report_path: &Path
                     "\nDeciding claims that hold: {}.\n\n",
                     held.join("; ")
                 ));
+            }
+            (Content::Reach(reach), _) => {
+                let c = &reach.config;
+                sections.push_str(&format!(
+                    "*babble:* one trial of `{}` ({} epochs, P = {}, R = {}, seed {}), mean \
+                     error {} over X*.\n\n",
+                    reach_figure::PRESET,
+                    c.epochs,
+                    c.degree,
+                    c.range_rad,
+                    c.seed,
+                    cm(reach.snapshot.error.mean_m)
+                ));
+                sections.push_str(&reach_table(reach));
+                sections.push('\n');
             }
             (Content::Snapshots(shots), _) => {
                 sections.push_str(&format!("*babble:* {}\n\n", shots.note));

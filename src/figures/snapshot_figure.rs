@@ -376,7 +376,7 @@ impl Panel {
                 points: estimate_curve(&snapshot),
             },
         ];
-        let reach = snapshot.params.arm.length_m();
+        let reach = snapshot.params.robot.reach_m(&snapshot.params.home);
         for target in marker_targets(&snapshot.params.targets) {
             let q = snapshot.posture(&target);
             series.push(Series {
@@ -385,7 +385,7 @@ impl Panel {
                 points: vec![(wrap(q[0]), wrap(q[1]))],
             });
         }
-        let home = &snapshot.params.home_rad;
+        let home = &snapshot.params.home;
         series.push(Series {
             name: "home".into(),
             mark: Mark::Ring(SAMPLE),
@@ -400,7 +400,17 @@ impl Panel {
     }
 
     fn workspace(caption: String, snapshot: Snapshot, reached: bool) -> Self {
-        let TargetSet::Grid { x, y, .. } = &snapshot.params.targets else {
+        let (TargetSet::Lattice { axes, .. }, Some(arm)) =
+            (&snapshot.params.targets, snapshot.params.robot.as_planar())
+        else {
+            return Self {
+                caption,
+                view: View::Workspace,
+                snapshot,
+                series: Vec::new(),
+            };
+        };
+        let [x, y] = axes[..] else {
             return Self {
                 caption,
                 view: View::Workspace,
@@ -412,7 +422,6 @@ impl Panel {
         let targets: Vec<(f64, f64)> = (0..ny)
             .flat_map(|j| (0..nx).map(move |i| (x.value(i), y.value(j))))
             .collect();
-        let arm = &snapshot.params.arm;
         let lattice = |points: &[(f64, f64)]| {
             // Rows, then columns, each a polyline; NaN between them.
             let mut line = Vec::new();
@@ -478,7 +487,7 @@ impl Panel {
             series.push(Series {
                 name: "home posture".into(),
                 mark: Mark::Line(HOME_POSTURE, 3),
-                points: arm_line(&snapshot.params.home_rad),
+                points: arm_line(&snapshot.params.home),
             });
         }
         Self {
@@ -517,8 +526,9 @@ impl Panel {
             .y_label_formatter(&|v| format!("{v:.1}"))
             .draw()
             .map_err(draw_error)?;
-        if self.view == View::JointSpace {
-            let arm = &self.snapshot.params.arm;
+        if self.view == View::JointSpace
+            && let Some(arm) = self.snapshot.params.robot.as_planar()
+        {
             let reach = arm.length_m();
             let f = |q1: f64, q2: f64| arm.height(&[q1, q2]);
             let levels = (reach / CONTOUR_STEP_M).floor() as i32;

@@ -20,14 +20,25 @@ pub fn text(snap: &Snapshot) -> String {
     if p.gradient_scale != GradientScale::default() {
         conventions.push_str(&format!(" · {} scale", p.gradient_scale.name()));
     }
+    // A planar arm is the default and goes unnamed.
+    let robot = match &p.robot {
+        crate::engine::Robot::Planar(_) => String::new(),
+        other => format!("{} · ", other.name()),
+    };
     format!(
-        "{} · {} · {} · m = {} · P = {} · R = {:.2} rad · V = {}{conventions} · epoch {} · {status}",
+        "{}{} · {} · {} · m = {} · P = {} · R = {:.2} {} · V = {}{conventions} · epoch {} · {status}",
+        robot,
         p.task.name(),
         p.strategy.name(),
         p.solver.name(),
-        p.arm.joints(),
+        p.robot.joints(),
         p.degree,
         p.range_rad,
+        if p.robot.is_planar() {
+            "rad"
+        } else {
+            "(normalised)"
+        },
         p.variations,
         snap.epoch,
     )

@@ -9,6 +9,7 @@ use std::f64::consts::PI;
 use egui::{Painter, Pos2, Rect};
 
 use super::{height_colour, marker_targets, weight_shades};
+use crate::engine::targets::lattice_edges;
 use crate::engine::{SampleKind, Snapshot, TargetSet, Task};
 use crate::render::field::{FieldCallback, FieldView};
 use crate::render::frame::FrameOptions;
@@ -21,19 +22,35 @@ pub fn wrap(q: f64) -> f64 {
     (q + PI).rem_euclid(2.0 * PI) - PI
 }
 
+/// The joint box drawn: [−π, π]² for a planar arm's angles (wrapped, the field is periodic),
+/// the normalised range [−1, 1]² (with a margin) for a tree robot's joints.
+fn joint_box(snap: &Snapshot) -> f64 {
+    if snap.params.robot.is_planar() {
+        PI
+    } else {
+        1.05
+    }
+}
+
 /// The rectangle the field fills, for layouts that need it.
-pub fn plot_for(rect: Rect) -> Plot {
+pub fn plot_for(rect: Rect, snap: &Snapshot) -> Plot {
+    let half = joint_box(snap);
     Plot::equal_aspect(
         rect.shrink2(egui::vec2(34.0, 40.0))
             .translate(egui::vec2(8.0, 6.0)),
-        (-PI, PI),
-        (-PI, PI),
+        (-half, half),
+        (-half, half),
     )
 }
 
-/// Whether the field is shown for this snapshot: the 2-DOF height task.
+/// Whether the field is shown for this snapshot: the 2-DOF planar height task.
 pub fn has_field(snap: &Snapshot) -> bool {
-    snap.params.task == Task::Height && snap.params.arm.joints() == 2
+    snap.params.task == Task::Height
+        && snap
+            .params
+            .robot
+            .as_planar()
+            .is_some_and(|arm| arm.joints() == 2)
 }
 
 pub fn paint(
@@ -45,30 +62,42 @@ pub fn paint(
     opts: &FrameOptions,
     prims: &mut Primitives,
 ) {
-    let m = snap.params.arm.joints();
+    let m = snap.params.robot.joints();
     let [i, j] = opts.joint_pair.map(|k| k.min(m - 1));
-    let title = if m == 2 {
-        "Joint space".to_string()
-    } else {
-        format!("Joint space (q{} × q{} of {m})", i + 1, j + 1)
+    let planar = snap.params.robot.is_planar();
+    let names = snap.params.robot.joint_names();
+    let title = match (m, planar) {
+        (2, true) => "Joint space".to_string(),
+        (_, true) => format!("Joint space (q{} × q{} of {m})", i + 1, j + 1),
+        (_, false) => format!("Joint space ({} × {} of {m})", names[i], names[j]),
     };
     super::panel_title(fg, rect, title);
-    let plot = plot_for(rect);
+    let plot = plot_for(rect, snap);
     back.rect_around(rect, plot.rect, style::PANEL);
-    if has_field(snap) && opts.show_field {
-        let segments = snap.params.arm.segments_m();
+    if let Some(arm) = snap.params.robot.as_planar().filter(|_| has_field(snap))
+        && opts.show_field
+    {
+        let segments = arm.segments_m();
         let view = FieldView::paper([segments[0], segments[1]]);
         mid.add(egui_wgpu::Callback::new_paint_callback(
             plot.rect,
             FieldCallback { view },
         ));
     }
+    let unit = if planar { "rad" } else { "normalised" };
+    let (name_i, name_j) = if planar {
+        (format!("q{}", i + 1), format!("q{}", j + 1))
+    } else {
+        (names[i].clone(), names[j].clone())
+    };
     plot.axes(
         fg,
-        &format!("q{} (rad)", i + 1),
-        &format!("q{} (rad)", j + 1),
+        &format!("{name_i} ({unit})"),
+        &format!("{name_j} ({unit})"),
     );
-    let to = |q: &[f64]| plot.to_screen(wrap(q[i]), wrap(q[j]));
+    // Planar angles wrap; normalised joints stay inside their limits.
+    let fold = |v: f64| if planar { wrap(v) } else { v };
+    let to = |q: &[f64]| plot.to_screen(fold(q[i]), fold(q[j]));
 
     // Samples.
     let shades = weight_shades(snap);
@@ -98,17 +127,12 @@ pub fn paint(
             wrapped_path(prims, &postures, &to, [i, j], 3.0, style::WHITE_HALO);
             wrapped_path(prims, &postures, &to, [i, j], 1.8, style::ESTIMATE);
         }
-        TargetSet::Grid { x, y, .. } => {
+        TargetSet::Lattice { .. } => {
             let grid = snap.params.targets.grid_points();
-            let postures: Vec<Vec<f64>> = grid.chunks_exact(2).map(|t| snap.posture(t)).collect();
-            for row in 0..y.count {
-                let line: Vec<Vec<f64>> = postures[row * x.count..(row + 1) * x.count].to_vec();
-                wrapped_path(prims, &line, &to, [i, j], 1.4, style::ESTIMATE);
-            }
-            for col in 0..x.count {
-                let line: Vec<Vec<f64>> = (0..y.count)
-                    .map(|row| postures[row * x.count + col].clone())
-                    .collect();
+            let n = snap.params.observation.dims();
+            let postures: Vec<Vec<f64>> = grid.chunks_exact(n).map(|t| snap.posture(t)).collect();
+            for (a, b) in lattice_edges(&snap.params.targets.counts()) {
+                let line = [postures[a].clone(), postures[b].clone()];
                 wrapped_path(prims, &line, &to, [i, j], 1.4, style::ESTIMATE);
             }
         }
@@ -123,7 +147,7 @@ pub fn paint(
         prims.disc(centre, 6.5, style::ESTIMATE);
         prims.disc(centre, 5.0, colour);
     }
-    let home = to(&snap.params.home_rad);
+    let home = to(&snap.params.home);
     prims.ring(home, 8.0, 4.0, style::WHITE_HALO);
     prims.ring(home, 8.0, 2.2, style::SAMPLE);
 }

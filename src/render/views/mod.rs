@@ -11,25 +11,31 @@ use crate::engine::TargetSet;
 
 /// sRGB of the colour map at a target height, so markers match the field's contours.
 pub fn height_colour(snap: &Snapshot, height_m: f64) -> [f32; 4] {
-    let reach = snap.params.arm.length_m();
+    let reach = snap.params.robot.reach_m(&snap.params.home);
     let [r, g, b] = super::colormap::viridis(0.5 + 0.5 * height_m / reach);
     [r as f32, g as f32, b as f32, 1.0]
 }
 
 /// A few targets to show postures and markers for: five heights across the range, or the
-/// grid's four corners and its centre.
+/// lattice's corners (first axis fastest) with its centre in the middle of the list.
 pub fn marker_targets(targets: &TargetSet) -> Vec<Vec<f64>> {
     match targets {
         TargetSet::Height { range, .. } => (0..5)
             .map(|k| vec![range.min + (range.max - range.min) * (0.1 + 0.2 * k as f64)])
             .collect(),
-        TargetSet::Grid { x, y, .. } => vec![
-            vec![x.min, y.min],
-            vec![x.max, y.min],
-            vec![0.5 * (x.min + x.max), 0.5 * (y.min + y.max)],
-            vec![x.min, y.max],
-            vec![x.max, y.max],
-        ],
+        TargetSet::Lattice { axes, .. } => {
+            let mut marks: Vec<Vec<f64>> = (0..1usize << axes.len())
+                .map(|corner| {
+                    axes.iter()
+                        .enumerate()
+                        .map(|(k, a)| if corner >> k & 1 == 0 { a.min } else { a.max })
+                        .collect()
+                })
+                .collect();
+            let centre = axes.iter().map(|a| 0.5 * (a.min + a.max)).collect();
+            marks.insert(marks.len() / 2, centre);
+            marks
+        }
     }
 }
 
@@ -37,10 +43,10 @@ pub fn marker_targets(targets: &TargetSet) -> Vec<Vec<f64>> {
 pub fn default_target(targets: &TargetSet) -> Vec<f64> {
     match targets {
         TargetSet::Height { range, .. } => vec![range.min + 0.8 * (range.max - range.min)],
-        TargetSet::Grid { x, y, .. } => vec![
-            x.min + 0.75 * (x.max - x.min),
-            y.min + 0.75 * (y.max - y.min),
-        ],
+        TargetSet::Lattice { axes, .. } => axes
+            .iter()
+            .map(|a| a.min + 0.75 * (a.max - a.min))
+            .collect(),
     }
 }
 

@@ -4,12 +4,39 @@
 use egui::{Painter, Pos2, Rect};
 
 use super::{default_target, height_colour, marker_targets, weight_shades};
+use crate::engine::kinematics::AXIS_NAMES;
 use crate::engine::metrics::reached;
-use crate::engine::{Arm, SampleKind, Snapshot, TargetSet};
+use crate::engine::targets::lattice_edges;
+use crate::engine::{Robot, SampleKind, Snapshot, TargetSet};
 use crate::render::frame::FrameOptions;
 use crate::render::plot::Plot;
 use crate::render::primitives::Primitives;
 use crate::render::style::{self, with_alpha};
+
+/// The plane the workspace is drawn in: x–y for a planar arm; for a 3-D robot the front view
+/// y–z (looking back along x), where the two arms and the target cube don't overlap.
+pub fn view_axes(snap: &Snapshot) -> [usize; 2] {
+    if snap.params.robot.is_planar() {
+        [0, 1]
+    } else {
+        [1, 2]
+    }
+}
+
+/// Axis labels of the view plane.
+fn axis_label(axis: usize) -> String {
+    format!("{} (m)", AXIS_NAMES[axis])
+}
+
+/// A target (n observed coordinates) as a 3-D point: the coordinates not observed are taken
+/// from the home posture's effector.
+pub fn lift(snap: &Snapshot, target: &[f64]) -> [f64; 3] {
+    let mut p = snap.params.robot.effector(&snap.params.home);
+    for (&axis, v) in snap.params.observation.axes().iter().zip(target) {
+        p[axis] = *v;
+    }
+    p
+}
 
 pub fn paint(
     back: &mut Primitives,
@@ -20,25 +47,34 @@ pub fn paint(
     prims: &mut Primitives,
 ) {
     super::panel_title(fg, rect, "Workspace");
-    let arm = &snap.params.arm;
-    let reach = 1.1 * arm.length_m();
+    let robot = &snap.params.robot;
     let is_height = matches!(snap.params.targets, TargetSet::Height { .. });
+    let [ha, va] = view_axes(snap);
     let plot = plot_for(rect, snap);
     back.rect_around(rect, plot.rect, style::PANEL);
-    plot.axes(fg, "x (m)", "y (m)");
-    let to = |p: [f64; 2]| plot.to_screen(p[0], p[1]);
+    plot.axes(fg, &axis_label(ha), &axis_label(va));
+    let to = |p: [f64; 3]| plot.to_screen(p[ha], p[va]);
+    let observation = snap.params.observation;
+    let axes = observation.axes();
+    let seen = [ha, va].map(|a| axes.iter().position(|b| *b == a));
 
-    // Samples of the latest epoch, where the effector went.
+    // Samples of the latest epoch, where the effector went (as observed, when the view's
+    // coordinates are observed).
     let shades = weight_shades(snap);
     let s = &snap.samples;
     for (k, kind) in s.kinds.iter().enumerate() {
         if *kind != SampleKind::Explored {
             continue;
         }
-        let q = &s.commands[k * s.joints..(k + 1) * s.joints];
-        let p = match is_height {
-            true => arm.effector(q),
-            false => [s.observed[2 * k], s.observed[2 * k + 1]],
+        let p = match seen {
+            [Some(i), Some(j)] => {
+                let x = &s.observed[k * s.inputs..(k + 1) * s.inputs];
+                let mut p = [0.0; 3];
+                p[ha] = x[i];
+                p[va] = x[j];
+                p
+            }
+            _ => robot.effector(&s.commands[k * s.joints..(k + 1) * s.joints]),
         };
         let alpha = if opts.shade_weights {
             0.15 + 0.85 * shades[k]
@@ -48,20 +84,40 @@ pub fn paint(
         prims.cross(to(p), 2.5, 1.2, with_alpha(style::SAMPLE, alpha));
     }
 
+    // The height task's target bar in the strip on the right, and how far right of it the
+    // reached heights are marked.
+    let (bar_x, reached_dx) = match robot.as_planar() {
+        Some(arm) => (1.2 * arm.length_m(), 0.12),
+        None => {
+            let strip = (plot.x.1 - plot.x.0) * 0.1;
+            (plot.x.1 - 0.75 * strip, 0.4 * strip)
+        }
+    };
     match &snap.params.targets {
-        TargetSet::Grid { x, y, .. } => {
+        TargetSet::Lattice { .. } => {
             let grid = snap.params.targets.grid_points();
-            lattice(prims, &grid, x.count, y.count, &to, 1.5, style::TARGET_GRID);
+            let edges = lattice_edges(&snap.params.targets.counts());
+            let n = observation.dims();
+            let lifted: Vec<[f64; 3]> = grid.chunks_exact(n).map(|t| lift(snap, t)).collect();
+            lattice(prims, &lifted, &edges, &to, 1.5, style::TARGET_GRID);
             if opts.show_reached {
-                let got = reached(arm, snap.params.task, &snap.model, &grid);
-                lattice(prims, &got, x.count, y.count, &to, 1.5, style::REACHED_GRID);
+                let got: Vec<[f64; 3]> = grid
+                    .chunks_exact(n)
+                    .map(|t| robot.effector(&snap.posture(t)))
+                    .collect();
+                lattice(prims, &got, &edges, &to, 1.5, style::REACHED_GRID);
             }
         }
         TargetSet::Height { range, .. } => {
-            let bar_x = reach + 0.1 * arm.length_m();
+            let at = |h: f64, dx: f64| {
+                let mut p = [0.0; 3];
+                p[ha] = bar_x + dx;
+                p[va] = h;
+                p
+            };
             prims.line(
-                to([bar_x, range.min]),
-                to([bar_x, range.max]),
+                to(at(range.min, 0.0)),
+                to(at(range.max, 0.0)),
                 6.0,
                 style::TARGET_GRID,
             );
@@ -69,15 +125,15 @@ pub fn paint(
                 let targets: Vec<f64> = (0..21)
                     .map(|k| range.min + (range.max - range.min) * k as f64 / 20.0)
                     .collect();
-                let got = reached(arm, snap.params.task, &snap.model, &targets);
+                let got = reached(robot, observation, &snap.model, &targets);
                 for (t, h) in targets.iter().zip(&got) {
                     prims.line(
-                        to([bar_x, *t]),
-                        to([bar_x + 0.12, *h]),
+                        to(at(*t, 0.0)),
+                        to(at(*h, reached_dx)),
                         1.0,
                         with_alpha(style::REACHED_GRID, 0.5),
                     );
-                    prims.disc(to([bar_x + 0.12, *h]), 2.5, style::REACHED_GRID);
+                    prims.disc(to(at(*h, reached_dx)), 2.5, style::REACHED_GRID);
                 }
             }
         }
@@ -90,16 +146,16 @@ pub fn paint(
         } else {
             style::ARM
         };
-        arm_links(
+        robot_links(
             prims,
-            arm,
+            robot,
             &snap.posture(&target),
             &to,
             2.5,
             with_alpha(colour, 0.45),
         );
     }
-    arm_links(prims, arm, &snap.params.home_rad, &to, 5.0, style::HOME);
+    robot_links(prims, robot, &snap.params.home, &to, 5.0, style::HOME);
 
     if opts.show_arm {
         let target = opts
@@ -107,81 +163,142 @@ pub fn paint(
             .clone()
             .unwrap_or_else(|| default_target(&snap.params.targets));
         let q = snap.posture(&target);
-        let points = arm.joint_positions(&q);
-        let screen: Vec<Pos2> = points.iter().map(|p| to(*p)).collect();
-        prims.path(&screen, 6.0, style::ARM);
-        let joint_radius = (36.0 / arm.joints() as f32).clamp(2.0, 5.0);
-        for p in &screen[1..screen.len() - 1] {
-            prims.disc(*p, joint_radius, style::JOINT);
+        let tip = to(robot.effector(&q));
+        match robot.as_planar() {
+            Some(arm) => {
+                let points = arm.joint_positions(&q);
+                let screen: Vec<Pos2> = points.iter().map(|p| to([p[0], p[1], 0.0])).collect();
+                prims.path(&screen, 6.0, style::ARM);
+                let joint_radius = (36.0 / arm.joints() as f32).clamp(2.0, 5.0);
+                for p in &screen[1..screen.len() - 1] {
+                    prims.disc(*p, joint_radius, style::JOINT);
+                }
+            }
+            None => {
+                robot_links(prims, robot, &q, &to, 6.0, style::ARM);
+                for (from, _) in robot.skeleton(&q) {
+                    prims.disc(to(from), 3.0, style::JOINT);
+                }
+            }
         }
-        prims.disc(screen[0], 8.0, style::JOINT);
+        let base = to([0.0; 3]);
+        prims.disc(base, 8.0, style::JOINT);
         prims.line(
-            screen[0] - egui::vec2(14.0, -8.0),
-            screen[0] + egui::vec2(14.0, 8.0),
+            base - egui::vec2(14.0, -8.0),
+            base + egui::vec2(14.0, 8.0),
             3.0,
             style::JOINT,
         );
-        if let Some(tip) = screen.last() {
-            prims.disc(*tip, 4.0, style::ARM);
-        }
+        prims.disc(tip, 4.0, style::ARM);
         let goal = if is_height {
-            [points[points.len() - 1][0], target[0]]
+            let mut p = robot.effector(&q);
+            p[va] = target[0];
+            p
         } else {
-            [target[0], target[1]]
+            lift(snap, &target)
         };
         prims.ring(to(goal), 7.0, 2.0, style::CURVE);
     }
 }
 
-/// The workspace's data area inside `rect`: the arm's reach, one metre as long in x as in y;
-/// the height task keeps a strip on the right for the target range and reached heights.
+/// The workspace's data area inside `rect`, one metre as long across as up. A planar arm gets
+/// its reach around the base; a 3-D robot the box around its home posture and X*. The height
+/// task keeps a strip on the right for the target range and reached heights.
 pub fn plot_for(rect: Rect, snap: &Snapshot) -> Plot {
-    let length = snap.params.arm.length_m();
-    let reach = 1.1 * length;
-    let x_max = if matches!(snap.params.targets, TargetSet::Height { .. }) {
-        reach + 0.35 * length
-    } else {
-        reach
+    let inner = rect
+        .shrink2(egui::vec2(34.0, 40.0))
+        .translate(egui::vec2(8.0, 6.0));
+    let is_height = matches!(snap.params.targets, TargetSet::Height { .. });
+    let robot = &snap.params.robot;
+    if let Some(arm) = robot.as_planar() {
+        let length = arm.length_m();
+        let reach = 1.1 * length;
+        let x_max = if is_height {
+            reach + 0.35 * length
+        } else {
+            reach
+        };
+        return Plot::equal_aspect(inner, (-reach, x_max), (-reach, reach));
+    }
+    let [ha, va] = view_axes(snap);
+    let (mut lo, mut hi) = ([0.0f64; 2], [0.0f64; 2]);
+    let mut include = |p: [f64; 3]| {
+        for (k, a) in [ha, va].into_iter().enumerate() {
+            lo[k] = lo[k].min(p[a]);
+            hi[k] = hi[k].max(p[a]);
+        }
     };
+    for (a, b) in robot.skeleton(&snap.params.home) {
+        include(a);
+        include(b);
+    }
+    let n = snap.params.observation.dims();
+    for t in snap
+        .params
+        .targets
+        .bounds()
+        .iter()
+        .map(|b| b.0)
+        .collect::<Vec<_>>()
+        .chunks(n)
+    {
+        include(lift(snap, t));
+    }
+    for t in snap
+        .params
+        .targets
+        .bounds()
+        .iter()
+        .map(|b| b.1)
+        .collect::<Vec<_>>()
+        .chunks(n)
+    {
+        include(lift(snap, t));
+    }
+    let margin = 0.15 * (hi[0] - lo[0]).max(hi[1] - lo[1]).max(0.1);
+    let strip = if is_height { 2.0 * margin } else { 0.0 };
     Plot::equal_aspect(
-        rect.shrink2(egui::vec2(34.0, 40.0))
-            .translate(egui::vec2(8.0, 6.0)),
-        (-reach, x_max),
-        (-reach, reach),
+        inner,
+        (lo[0] - margin, hi[0] + margin + strip),
+        (lo[1] - margin, hi[1] + margin),
     )
 }
 
-fn arm_links(
+fn robot_links(
     prims: &mut Primitives,
-    arm: &Arm,
+    robot: &Robot,
     q: &[f64],
-    to: &impl Fn([f64; 2]) -> Pos2,
+    to: &impl Fn([f64; 3]) -> Pos2,
     width: f32,
     colour: [f32; 4],
 ) {
-    let screen: Vec<Pos2> = arm.joint_positions(q).iter().map(|p| to(*p)).collect();
-    prims.path(&screen, width, colour);
-}
-
-/// Joins each grid point to its right and upper neighbour; `points` is row by row (y outer).
-pub fn lattice(
-    prims: &mut Primitives,
-    points: &[f64],
-    nx: usize,
-    ny: usize,
-    to: &impl Fn([f64; 2]) -> Pos2,
-    width: f32,
-    colour: [f32; 4],
-) {
-    let at = |i: usize, j: usize| to([points[2 * (j * nx + i)], points[2 * (j * nx + i) + 1]]);
-    for j in 0..ny {
-        for i in 0..nx {
-            if i + 1 < nx {
-                prims.line(at(i, j), at(i + 1, j), width, colour);
-            }
-            if j + 1 < ny {
-                prims.line(at(i, j), at(i, j + 1), width, colour);
+    match robot.as_planar() {
+        Some(arm) => {
+            let screen: Vec<Pos2> = arm
+                .joint_positions(q)
+                .iter()
+                .map(|p| to([p[0], p[1], 0.0]))
+                .collect();
+            prims.path(&screen, width, colour);
+        }
+        None => {
+            for (a, b) in robot.skeleton(q) {
+                prims.line(to(a), to(b), width, colour);
             }
         }
+    }
+}
+
+/// Joins lattice neighbours (`edges`, from `lattice_edges`) with lines.
+pub fn lattice(
+    prims: &mut Primitives,
+    points: &[[f64; 3]],
+    edges: &[(usize, usize)],
+    to: &impl Fn([f64; 3]) -> Pos2,
+    width: f32,
+    colour: [f32; 4],
+) {
+    for &(a, b) in edges {
+        prims.line(to(points[a]), to(points[b]), width, colour);
     }
 }

@@ -1,0 +1,114 @@
+//! Conditioning of the model's inputs: the features Φ are computed on x centred on X* and
+//! scaled by twice its half-widths, x̃ = (x − c)/(2h), instead of on x itself.
+//!
+//! A target set far from the root (the humanoid's cube is 45 cm away and 20 cm wide) makes the
+//! raw monomials nearly collinear: the weighted Gram matrix of eq. (14) then has a condition
+//! number in the millions, and a gradient step that is stable for its largest eigenvalue crawls
+//! along the smallest. On x̃ every monomial ranges over about [−½, ½]^P on X*. The model is the
+//! same family of polynomials either way (an affine change of the input is a linear change of
+//! M), so this changes how fast the solvers get there, not what they can reach.
+
+use serde::Serialize;
+
+/// What the polynomial features are computed on.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum InputConditioning {
+    /// Φ(x): the raw coordinates, as for the planar figures.
+    #[default]
+    Raw,
+    /// Φ((x − c)/(2h)), with c the centre and h the half-widths of X*'s bounding box.
+    Targets,
+}
+
+impl InputConditioning {
+    pub fn name(self) -> &'static str {
+        match self {
+            InputConditioning::Raw => "raw",
+            InputConditioning::Targets => "targets",
+        }
+    }
+}
+
+/// How many of X*'s half-widths x̃ = ±1 lies from the centre. Exploration carries the observed
+/// effector up to about three half-widths out (the humanoid at R = 0.2), and a sample's
+/// monomials grow as |x̃|^P: at a span of 1 those few samples dominate the weighted Gram
+/// matrix, the gradient step has to shrink for them and P = 5 crawls (2.7 cm after 3000
+/// epochs); at 3 the terms of degree P hardly vary on X* itself (0.7 cm); 2 keeps X* at
+/// |x̃| ≤ ½ and nearly every sample at |x̃| ≤ 1.5 (0.4 cm).
+pub const TARGET_SPAN: f64 = 2.0;
+
+/// The affine map x ↦ (x − c)/(TARGET_SPAN·h), up to three inputs.
+#[derive(Clone, Debug, PartialEq)]
+pub struct InputScaling {
+    centre: [f64; 3],
+    inv_half: [f64; 3],
+    inputs: usize,
+}
+
+impl InputScaling {
+    /// Centred on the box `bounds` (min, max per input) and scaled by `TARGET_SPAN` times its
+    /// half-widths; an axis of zero width is only centred.
+    pub fn from_bounds(bounds: &[(f64, f64)]) -> Self {
+        let (mut centre, mut inv_half) = ([0.0; 3], [1.0; 3]);
+        for (k, &(lo, hi)) in bounds.iter().enumerate().take(3) {
+            centre[k] = 0.5 * (lo + hi);
+            let half = 0.5 * (hi - lo) * TARGET_SPAN;
+            inv_half[k] = if half > 0.0 { 1.0 / half } else { 1.0 };
+        }
+        Self {
+            centre,
+            inv_half,
+            inputs: bounds.len().min(3),
+        }
+    }
+
+    pub fn inputs(&self) -> usize {
+        self.inputs
+    }
+
+    /// x̃ for one input row.
+    #[inline]
+    pub fn apply(&self, x: &[f64], out: &mut [f64]) {
+        for k in 0..self.inputs {
+            out[k] = (x[k] - self.centre[k]) * self.inv_half[k];
+        }
+    }
+
+    /// x̃ for rows of `inputs` values, into `out` (resized).
+    pub fn apply_rows(&self, x: &[f64], out: &mut Vec<f64>) {
+        out.resize(x.len(), 0.0);
+        for (row, scaled) in x
+            .chunks_exact(self.inputs)
+            .zip(out.chunks_exact_mut(self.inputs))
+        {
+            self.apply(row, scaled);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn box_maps_onto_the_unit_box() {
+        let s = InputScaling::from_bounds(&[(0.35, 0.55), (-0.4, -0.2), (0.2, 0.4)]);
+        let mut out = [0.0; 3];
+        s.apply(&[0.35, -0.2, 0.3], &mut out);
+        for (a, b) in out.iter().zip([-0.5, 0.5, 0.0]) {
+            assert!((a - b).abs() < 1e-12, "{out:?}");
+        }
+        let mut rows = Vec::new();
+        s.apply_rows(&[0.55, -0.4, 0.4, 0.45, -0.3, 0.2], &mut rows);
+        assert!((rows[0] - 0.5).abs() < 1e-12 && (rows[5] + 0.5).abs() < 1e-12);
+    }
+
+    #[test]
+    fn flat_axis_is_only_centred() {
+        let s = InputScaling::from_bounds(&[(0.5, 0.5)]);
+        let mut out = [0.0];
+        s.apply(&[0.75], &mut out);
+        assert_eq!(out, [0.25]);
+    }
+}

@@ -1,0 +1,143 @@
+//! The config keys that choose a robot, how they load it, and the defaults a robot brings.
+//!
+//! `robot = "planar"` is the planar arm of `joints`, `segments_m` and `joint_limits_rad`.
+//! Any other value is a built-in robot (`humanoid15`) or a path to a URDF file, read with
+//! `effector_link`, `effector_point`, `active_joints` and `frozen_joints`. A built-in robot's
+//! defaults for what a URDF cannot say (home posture, X*) are a TOML fragment of ordinary keys
+//! in `assets/robots/NAME.toml`, applied before the user's keys. A URDF of the user's gets:
+//! the home posture q = 0 clamped into the limits, and X* a 5 × 5 × 5 lattice of half-edge one
+//! tenth of the robot's reach centred on the home posture's effector.
+
+use std::path::Path;
+
+use super::config::{Axis, Config};
+use super::error::ConfigError;
+use crate::engine::urdf::{self, RobotSpec};
+use crate::engine::{JointSpace, Robot, TreeRobot};
+
+/// The value of `robot` that means the planar arm.
+pub const PLANAR: &str = "planar";
+
+/// Keys read before the robot is loaded, because loading it needs them.
+pub const KEYS: &[&str] = &[
+    "robot",
+    "effector_link",
+    "effector_point",
+    "active_joints",
+    "frozen_joints",
+    "normalise_joints",
+];
+
+/// Built-in robots' default keys, by name.
+const DEFAULTS: &[(&str, &str)] = &[(
+    "humanoid15",
+    include_str!("../../assets/robots/humanoid15.toml"),
+)];
+
+/// Every value `robot` can name without a path.
+pub fn built_in_names() -> Vec<&'static str> {
+    std::iter::once(PLANAR)
+        .chain(urdf::BUILT_IN_ROBOTS.iter().copied())
+        .collect()
+}
+
+fn robot_error(config: &Config, message: impl std::fmt::Display) -> ConfigError {
+    ConfigError::range("robot", format!("`{}`: {message}", config.robot))
+}
+
+/// Loads the tree robot `config.robot` names, with the joint units the learner will see.
+pub fn load(config: &Config) -> Result<TreeRobot, ConfigError> {
+    let name = config.robot.as_str();
+    let built_in = urdf::built_in_spec(name);
+    let is_path = name.ends_with(".urdf") || name.contains('/');
+    if built_in.is_none() && !is_path {
+        return Err(ConfigError::range(
+            "robot",
+            format!(
+                "unknown robot `{name}`; expected one of {} or a path to a .urdf file",
+                built_in_names().join(", ")
+            ),
+        ));
+    }
+    let mut spec = built_in.clone().unwrap_or(RobotSpec {
+        effector_link: String::new(),
+        effector_point: [0.0; 3],
+        active_joints: None,
+        frozen_joints: Vec::new(),
+    });
+    if let Some(link) = &config.effector_link {
+        spec.effector_link = link.clone();
+    }
+    if let Some(point) = config.effector_point {
+        spec.effector_point = point;
+    }
+    if let Some(active) = &config.active_joints {
+        spec.active_joints = Some(active.clone());
+    }
+    if !config.frozen_joints.is_empty() {
+        spec.frozen_joints = config
+            .frozen_joints
+            .iter()
+            .map(|(k, v)| (k.clone(), *v))
+            .collect();
+    }
+    let text = match urdf::built_in_urdf(name).filter(|_| built_in.is_some()) {
+        Some(text) => text.to_string(),
+        None => urdf::read_urdf_file(Path::new(name)).map_err(|e| robot_error(config, e))?,
+    };
+    // A file given without an effector link observes its only leaf link.
+    if spec.effector_link.is_empty() {
+        spec.effector_link = urdf::sole_leaf_link(&text).map_err(|e| {
+            ConfigError::range(
+                "effector_link",
+                format!("robot `{name}`: {e}; name the link whose point the task observes"),
+            )
+        })?;
+    }
+    let tree = urdf::load_tree(&text, &spec).map_err(|e| robot_error(config, e))?;
+    let space = if config.normalise_joints {
+        urdf::check_limits_for_normalising(&tree).map_err(|e| robot_error(config, e))?;
+        let limits: Vec<(f64, f64)> = tree
+            .active()
+            .iter()
+            .map(|j| j.limits.unwrap_or((-1.0, 1.0)))
+            .collect();
+        JointSpace::normalised(&limits)
+    } else {
+        let limits: Vec<Option<(f64, f64)>> = tree.active().iter().map(|j| j.limits).collect();
+        JointSpace::physical(&limits)
+    };
+    Ok(TreeRobot {
+        name: name.to_string(),
+        tree,
+        space,
+    })
+}
+
+/// The robot's defaults: a built-in robot's keys, or those derived from the model.
+pub fn apply_defaults(config: &mut Config, robot: &TreeRobot) -> Result<(), ConfigError> {
+    if let Some((_, text)) = DEFAULTS.iter().find(|(n, _)| *n == robot.name) {
+        let table: toml::Table = text.parse().map_err(|e: toml::de::Error| {
+            robot_error(config, format!("built-in defaults: {}", e.message()))
+        })?;
+        for (key, value) in &table {
+            config.apply(key, value)?;
+        }
+        return Ok(());
+    }
+    let home_rad: Vec<f64> = robot
+        .tree
+        .active()
+        .iter()
+        .map(|j| j.limits.map_or(0.0, |(lo, hi)| 0.0f64.clamp(lo, hi)))
+        .collect();
+    let learner_home = robot.space.to_learner(&home_rad);
+    let wrapped = Robot::Tree(std::sync::Arc::new(robot.clone()));
+    let centre = wrapped.effector(&learner_home);
+    let half_m = (0.1 * wrapped.reach_m(&learner_home)).max(1e-3);
+    config.targets_x = Axis(centre[0] - half_m, centre[0] + half_m, 5);
+    config.targets_y = Axis(centre[1] - half_m, centre[1] + half_m, 5);
+    config.targets_z = Axis(centre[2] - half_m, centre[2] + half_m, 5);
+    config.home_rad = Some(home_rad);
+    Ok(())
+}
