@@ -14,6 +14,8 @@ pub mod solver;
 pub mod stages;
 pub mod strategy;
 pub mod targets;
+pub mod tree;
+pub mod urdf;
 pub mod variation;
 pub mod weights;
 
@@ -28,4 +30,6 @@ pub use snapshot::Snapshot;
 pub use solver::{GradientScale, SolverKind};
 pub use strategy::Strategy;
 pub use targets::{GridAxis, TargetSet};
+pub use tree::{ActiveJoint, JointKind, KinematicTree};
+pub use urdf::{RobotSpec, UrdfError};
 pub use variation::VariationAmplitude;

@@ -1,0 +1,4 @@
+<robot name="broken">
+  <link name="a">
+  <joint name="j" type="fixed"><parent link="a"/><child link="b"/>
+</robot>
