@@ -30,6 +30,7 @@ fn main() -> ExitCode {
         Command::Render(args) => cli::render::main(args),
         Command::Sweep(args) => cli::sweep::main(args),
         Command::Figure(args) => cli::figure::main(args),
+        Command::Robot(args) => cli::robot::main(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -5,6 +5,7 @@ pub mod figure;
 pub mod gui;
 pub mod presets;
 pub mod render;
+pub mod robot;
 pub mod run;
 pub mod sweep;
 
@@ -42,6 +43,8 @@ pub enum Command {
     Sweep(sweep::SweepArgs),
     /// Reproduce one of the paper's figures (or `all`) as PNG, SVG, CSV and TOML.
     Figure(figure::FigureArgs),
+    /// Inspect robots: list the built-ins, show a robot's joints, compute its forward kinematics.
+    Robot(robot::RobotArgs),
 }
 
 /// Where the config comes from: exactly one of a preset or a file, then `--set`s.

@@ -1,0 +1,223 @@
+//! `babble robot`: the built-in robots, a robot's joints, its forward kinematics.
+
+use std::path::Path;
+
+use clap::{Args, Subcommand};
+
+use babble::engine::KinematicTree;
+use babble::engine::urdf::{self, RobotSpec};
+
+use super::UsageError;
+
+#[derive(Args)]
+pub struct RobotArgs {
+    #[command(subcommand)]
+    pub command: RobotCommand,
+}
+
+#[derive(Subcommand)]
+pub enum RobotCommand {
+    /// List the built-in robots.
+    List,
+    /// Show a robot's effector and its active joints in the learner's order.
+    Show(RobotSource),
+    /// Print the effector position (x y z, metres) for joint values.
+    Fk(FkArgs),
+}
+
+/// Which robot, and where its effector is.
+#[derive(Args)]
+pub struct RobotSource {
+    /// A built-in robot (see `babble robot list`) or a URDF file.
+    #[arg(value_name = "NAME|PATH")]
+    pub robot: String,
+    /// The link carrying the effector (default: the built-in's, or a file's only leaf link).
+    #[arg(long, value_name = "LINK")]
+    pub effector_link: Option<String>,
+    /// The effector point in that link's frame, metres (default: the built-in's, or 0,0,0).
+    #[arg(long, value_name = "X,Y,Z", allow_hyphen_values = true)]
+    pub effector_point: Option<String>,
+}
+
+#[derive(Args)]
+pub struct FkArgs {
+    #[command(flatten)]
+    pub source: RobotSource,
+    /// One value per active joint, comma-separated: radians, or metres for prismatic joints.
+    #[arg(long, value_name = "V1,V2,...", allow_hyphen_values = true)]
+    pub q: String,
+    /// The values are normalised: q = mid + v · half over each joint's limits.
+    #[arg(long)]
+    pub normalised: bool,
+}
+
+pub fn main(args: RobotArgs) -> anyhow::Result<()> {
+    match args.command {
+        RobotCommand::List => list(),
+        RobotCommand::Show(source) => show(&source),
+        RobotCommand::Fk(args) => fk(&args),
+    }
+}
+
+fn description(name: &str) -> &'static str {
+    match name {
+        "humanoid15" => "the paper's 15-DOF humanoid (JVRC-1 layout), right hand",
+        _ => "",
+    }
+}
+
+fn usage(e: impl std::fmt::Display) -> anyhow::Error {
+    UsageError(e.to_string()).into()
+}
+
+fn list() -> anyhow::Result<()> {
+    for name in urdf::BUILT_IN_ROBOTS {
+        let tree = urdf::built_in_tree(name)
+            .ok_or_else(|| anyhow::anyhow!("built-in robot {name} is missing"))??;
+        println!(
+            "{name:<12} {} joints, effector {}: {}",
+            tree.joints(),
+            tree.effector_link(),
+            description(name)
+        );
+    }
+    Ok(())
+}
+
+/// Comma-separated finite numbers.
+fn numbers(flag: &str, text: &str) -> anyhow::Result<Vec<f64>> {
+    text.split(',')
+        .map(|v| match v.trim().parse::<f64>() {
+            Ok(x) if x.is_finite() => Ok(x),
+            _ => Err(usage(format!(
+                "{flag}: {:?} is not a finite number (expected comma-separated numbers)",
+                v.trim()
+            ))),
+        })
+        .collect()
+}
+
+/// The robot, and whether it is a built-in.
+fn load(source: &RobotSource) -> anyhow::Result<(KinematicTree, bool)> {
+    let point_m = match &source.effector_point {
+        Some(text) => {
+            let v = numbers("--effector-point", text)?;
+            Some(<[f64; 3]>::try_from(v).map_err(|v| {
+                usage(format!(
+                    "--effector-point needs 3 values x,y,z (metres), got {}",
+                    v.len()
+                ))
+            })?)
+        }
+        None => None,
+    };
+    let name = source.robot.as_str();
+    let (text, built_in, mut spec) = match (urdf::built_in_urdf(name), urdf::built_in_spec(name)) {
+        (Some(text), Some(spec)) => (text.to_owned(), true, spec),
+        _ => {
+            let path = Path::new(name);
+            if !path.exists() {
+                return Err(usage(format!(
+                    "no built-in robot or file named {name:?}; the built-ins are {}",
+                    urdf::BUILT_IN_ROBOTS.join(", ")
+                )));
+            }
+            let text = urdf::read_urdf_file(path).map_err(usage)?;
+            let effector_link = match &source.effector_link {
+                Some(link) => link.clone(),
+                None => urdf::sole_leaf_link(&text).map_err(usage)?,
+            };
+            let spec = RobotSpec {
+                effector_link,
+                effector_point: [0.0; 3],
+                active_joints: None,
+                frozen_joints: Vec::new(),
+            };
+            (text, false, spec)
+        }
+    };
+    if let Some(link) = &source.effector_link {
+        spec.effector_link = link.clone();
+    }
+    if let Some(p) = point_m {
+        spec.effector_point = p;
+    }
+    let tree = urdf::load_tree(&text, &spec).map_err(usage)?;
+    Ok((tree, built_in))
+}
+
+fn show(source: &RobotSource) -> anyhow::Result<()> {
+    let (tree, built_in) = load(source)?;
+    let p = tree.effector_point_m();
+    let moving = tree.active().iter().filter(|j| j.moves_effector).count();
+    if built_in {
+        println!("robot     {} (built-in)", tree.name());
+    } else {
+        println!("robot     {} (URDF {})", tree.name(), source.robot);
+    }
+    println!("root      {}", tree.root_link());
+    println!(
+        "effector  link {}, point ({}, {}, {}) m",
+        tree.effector_link(),
+        p[0],
+        p[1],
+        p[2]
+    );
+    println!(
+        "joints    {} active, {moving} move the effector",
+        tree.joints()
+    );
+    println!(
+        "{:>3}  {:<14} {:<10} {:<11} {:<28} moves effector",
+        "#", "name", "type", "axis", "limits"
+    );
+    for (i, joint) in tree.active().iter().enumerate() {
+        let unit = if joint.kind == babble::engine::JointKind::Prismatic {
+            "m"
+        } else {
+            "rad"
+        };
+        let limits = match joint.limits {
+            Some((lower, upper)) => format!("[{lower}, {upper}] {unit}"),
+            None => format!("none ({unit})"),
+        };
+        let [x, y, z] = joint.axis;
+        println!(
+            "{:>3}  {:<14} {:<10} {:<11} {:<28} {}",
+            i + 1,
+            joint.name,
+            joint.kind.name(),
+            format!("({x}, {y}, {z})"),
+            limits,
+            if joint.moves_effector { "yes" } else { "no" }
+        );
+    }
+    Ok(())
+}
+
+fn fk(args: &FkArgs) -> anyhow::Result<()> {
+    let (tree, _) = load(&args.source)?;
+    let values = numbers("--q", &args.q)?;
+    if values.len() != tree.joints() {
+        let names: Vec<&str> = tree.active().iter().map(|j| j.name.as_str()).collect();
+        return Err(usage(format!(
+            "--q needs {} values, one per active joint ({}), got {}",
+            tree.joints(),
+            names.join(", "),
+            values.len()
+        )));
+    }
+    let q: Vec<f64> = if args.normalised {
+        let scales = urdf::normalising_scales(&tree).map_err(usage)?;
+        values
+            .iter()
+            .zip(&scales)
+            .map(|(v, (mid, half))| mid + v * half)
+            .collect()
+    } else {
+        values
+    };
+    let p = tree.effector(&q);
+    println!("{:.6} {:.6} {:.6}", p[0], p[1], p[2]);
+    Ok(())
+}

@@ -1,0 +1,142 @@
+//! `babble robot` as a user runs it: the built-ins, a robot's joints, forward kinematics and
+//! the one-line errors for bad input.
+
+mod common;
+
+use common::{babble, stderr};
+
+fn stdout(o: &std::process::Output) -> String {
+    String::from_utf8_lossy(&o.stdout).into_owned()
+}
+
+/// Bad input: exit status 2 and one line on stderr.
+fn assert_usage_error(args: &[&str], needle: &str) {
+    let o = babble(args);
+    let err = stderr(&o);
+    assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
+    assert_eq!(err.trim_end().lines().count(), 1, "{args:?}: {err}");
+    assert!(err.contains(needle), "{args:?}: {err}");
+}
+
+#[test]
+fn list_names_the_built_ins() {
+    let o = babble(&["robot", "list"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = stdout(&o);
+    assert!(
+        text.contains("humanoid15") && text.contains("15 joints"),
+        "{text}"
+    );
+    assert!(text.contains("r_wrist"), "{text}");
+}
+
+#[test]
+fn show_humanoid15_lists_its_joints() {
+    let o = babble(&["robot", "show", "humanoid15"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = stdout(&o);
+    let names = [
+        "hip_z",
+        "WAIST_Y",
+        "WAIST_P",
+        "WAIST_R",
+        "NECK_Y",
+        "R_SHOULDER_P",
+        "R_SHOULDER_R",
+        "R_SHOULDER_Y",
+        "R_ELBOW_P",
+        "R_ELBOW_Y",
+        "L_SHOULDER_P",
+        "L_SHOULDER_R",
+        "L_SHOULDER_Y",
+        "L_ELBOW_P",
+        "L_ELBOW_Y",
+    ];
+    // The joint rows, in order: index, name, type, axis, limits, moves effector.
+    let rows: Vec<Vec<&str>> = text
+        .lines()
+        .map(|l| l.split_whitespace().collect::<Vec<_>>())
+        .filter(|w| w.first().is_some_and(|i| i.parse::<usize>().is_ok()))
+        .collect();
+    assert_eq!(rows.len(), 15, "{text}");
+    for (i, (row, name)) in rows.iter().zip(names).enumerate() {
+        assert_eq!(row[0], (i + 1).to_string());
+        assert_eq!(row[1], name, "{text}");
+    }
+    let moving = rows.iter().filter(|r| r.last() == Some(&"yes")).count();
+    assert_eq!(moving, 9, "{text}");
+    assert!(
+        text.contains("[-0.1, 0.02] m") && text.contains("prismatic"),
+        "{text}"
+    );
+    assert!(
+        text.contains("r_wrist") && text.contains("(0, 0.033, -0.084)"),
+        "{text}"
+    );
+}
+
+#[test]
+fn fk_meets_the_second_regression_vector() {
+    // WAIST_Y, WAIST_P, WAIST_R, R_SHOULDER_P … R_ELBOW_Y from humanoid15.md; the rest 0.
+    let q = "0,0.3,0.2,-0.1,0,-0.8,-0.4,0.5,-1.0,0.7,0,0,0,0,0";
+    let o = babble(&["robot", "fk", "humanoid15", "--q", q]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let p: Vec<f64> = stdout(&o)
+        .split_whitespace()
+        .filter_map(|v| v.parse().ok())
+        .collect();
+    let rounded: Vec<String> = p.iter().map(|v| format!("{v:.5}")).collect();
+    assert_eq!(rounded, ["0.60408", "-0.11134", "0.23893"]);
+}
+
+#[test]
+fn fk_normalised_and_from_a_file() {
+    let zeros = vec!["0"; 15].join(",");
+    let o = babble(&["robot", "fk", "humanoid15", "--q", &zeros, "--normalised"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stdout(&o).starts_with("0.52468"), "{}", stdout(&o));
+    let planar = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/robots/planar3.urdf");
+    let o = babble(&["robot", "fk", planar, "--q", "1.5707963267948966,0,0"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(stdout(&o).trim(), "0.000000 1.000000 0.000000");
+}
+
+#[test]
+fn bad_input_is_one_line_and_status_2() {
+    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/robots/bad/");
+    let bad = |name: &str| format!("{dir}{name}");
+    assert_usage_error(
+        &["robot", "fk", "humanoid15", "--q", "0.1,0.2"],
+        "needs 15 values",
+    );
+    assert_usage_error(&["robot", "fk", "humanoid15", "--q", "0,x"], "\"x\"");
+    assert_usage_error(
+        &["robot", "show", "no-such-robot"],
+        "no built-in robot or file",
+    );
+    assert_usage_error(&["robot", "show", &bad("not_urdf.urdf")], "not a URDF");
+    assert_usage_error(&["robot", "show", &bad("malformed.urdf")], "malformed XML");
+    assert_usage_error(&["robot", "show", &bad("loop.urdf")], "loop");
+    assert_usage_error(&["robot", "show", &bad("two_leaves.urdf")], "left, right");
+    assert_usage_error(
+        &["robot", "show", "humanoid15", "--effector-link", "hand"],
+        "unknown effector link",
+    );
+    assert_usage_error(
+        &["robot", "show", "humanoid15", "--effector-point", "1,2"],
+        "3 values",
+    );
+    assert_usage_error(
+        &[
+            "robot",
+            "fk",
+            &bad("two_leaves.urdf"),
+            "--effector-link",
+            "right",
+            "--q",
+            "0,0",
+            "--normalised",
+        ],
+        "\"jr\" has no finite limits",
+    );
+}
