@@ -8,7 +8,7 @@ use std::sync::OnceLock;
 
 use common::{babble, stderr};
 
-const IDS: [&str; 15] = [
+const IDS: [&str; 18] = [
     "fig2",
     "fig3",
     "fig5",
@@ -20,6 +20,9 @@ const IDS: [&str; 15] = [
     "fig8b",
     "fig8c",
     "fig9",
+    "fig10a",
+    "fig10b",
+    "fig11",
     "fig12a",
     "fig12b",
     "solvers",
@@ -261,6 +264,42 @@ fn snapshot_figures_hold_their_series() {
         "{} vs {}",
         extent("3"),
         extent("0")
+    );
+}
+
+/// Fig. 11 names every joint of the humanoid, says which move the hand, and its ranges are
+/// the spread of g_i over X*: the hand's joints move, and the report checks the fixed ones.
+#[test]
+fn fig11_lists_each_joints_use_and_the_report_checks_it() {
+    let (header, rows) = csv_rows(&read(&all_quick().join("figures/fig11.csv")));
+    assert_eq!(
+        header,
+        [
+            "joint",
+            "name",
+            "moves_effector",
+            "home",
+            "min",
+            "max",
+            "range"
+        ]
+    );
+    assert_eq!(rows.len(), 15);
+    assert_eq!(rows.iter().filter(|r| r[2] == "true").count(), 9);
+    let range = |r: &Vec<String>| r[6].parse::<f64>().expect("range");
+    let used = rows
+        .iter()
+        .filter(|r| r[2] == "true" && range(r) > 0.1)
+        .count();
+    assert!(
+        used >= 6,
+        "the hip and right arm are used after 3000 epochs: {rows:?}"
+    );
+    let text = read(&all_quick().join("report.md"));
+    assert!(
+        text.contains("irrelevant degrees of freedom stay approximately fixed")
+            && text.contains("| NECK_Y | no |"),
+        "the report has fig11's checks and joint table"
     );
 }
 

@@ -15,12 +15,20 @@ pub fn needs_restart(applied: &Config, draft: &Config) -> bool {
         || applied.joints != draft.joints
         || applied.seed != draft.seed
         || applied.segments_m != draft.segments_m
+        || applied.robot != draft.robot
+        || applied.observe != draft.observe
+        || applied.input_conditioning != draft.input_conditioning
 }
 
 /// Edits `draft` in place.
 pub fn show(ui: &mut Ui, draft: &mut Config) {
+    // A tree robot's joints are learned in normalised units.
+    let unit = match draft.loaded_robot {
+        Some(_) => "normalised",
+        None => "rad",
+    };
     ui.heading("Exploration");
-    ui.add(egui::Slider::new(&mut draft.range_rad, 0.0..=1.0).text("R (rad)"));
+    ui.add(egui::Slider::new(&mut draft.range_rad, 0.0..=1.0).text(format!("R ({unit})")));
     ui.add(egui::Slider::new(&mut draft.variations, 1..=100).text("V"));
     ui.add(
         egui::Slider::new(&mut draft.learning_rate, 0.01..=1.0)
@@ -61,12 +69,26 @@ pub fn show(ui: &mut Ui, draft: &mut Config) {
         ui.add(egui::Slider::new(&mut draft.steps, 1..=30).text("L steps"));
     }
     ui.add(egui::Slider::new(&mut draft.noise_effector_m, 0.0..=0.1).text("effector noise (m)"));
-    ui.add(egui::Slider::new(&mut draft.noise_joint_rad, 0.0..=0.3).text("joint noise (rad)"));
+    ui.add(
+        egui::Slider::new(&mut draft.noise_joint_rad, 0.0..=0.3)
+            .text(format!("joint noise ({unit})")),
+    );
 
     ui.separator();
     ui.heading("Home posture");
     ui.label("Drag the arm's tip in the workspace to pose it (uses the true kinematics; only a way to pose the arm).");
-    if let Some(home) = draft.home_rad.as_mut() {
+    let tree = draft.loaded_robot.clone();
+    if let (Some(home), Some(tree)) = (draft.home_rad.as_mut(), &tree) {
+        // Each joint by name over its own limits (radians, metres for a prismatic one).
+        for (q, joint) in home.iter_mut().zip(tree.tree.active()) {
+            let (lo, hi) = joint.limits.unwrap_or((-PI, PI));
+            let unit = match joint.kind {
+                crate::engine::JointKind::Prismatic => "m",
+                _ => "rad",
+            };
+            ui.add(egui::Slider::new(q, lo..=hi).text(format!("{} ({unit})", joint.name)));
+        }
+    } else if let Some(home) = draft.home_rad.as_mut() {
         for (i, q) in home.iter_mut().enumerate().take(12) {
             ui.add(egui::Slider::new(q, -PI..=PI).text(format!("q{} (rad)", i + 1)));
         }
@@ -77,6 +99,19 @@ pub fn show(ui: &mut Ui, draft: &mut Config) {
 
     ui.separator();
     ui.heading("Model (restarts the learner)");
+    if let Some(tree) = &tree {
+        // Task, joints and targets come from the robot and its preset.
+        ui.label(format!(
+            "robot {} · {} joints · task {} ({})",
+            tree.name,
+            tree.tree.joints(),
+            draft.task.name(),
+            draft.observe.clone().unwrap_or_default().join(", ")
+        ));
+        ui.add(egui::Slider::new(&mut draft.degree, 1..=10).text("P (degree)"));
+        ui.add(egui::DragValue::new(&mut draft.seed).prefix("seed "));
+        return;
+    }
     let before = (draft.task, draft.joints);
     egui::ComboBox::from_label("task")
         .selected_text(draft.task.name())

@@ -168,6 +168,32 @@ mod tests {
     }
 
     #[test]
+    fn conditioned_model_computes_its_features_on_the_scaled_input() {
+        use crate::engine::conditioning::InputScaling;
+        let scaling = InputScaling::from_bounds(&[(0.35, 0.55), (-0.4, -0.2)]);
+        let features = PolynomialFeatures::new(2, 2);
+        let mut model =
+            InverseModel::at_home(features.clone(), &[0.0]).with_scaling(Some(scaling.clone()));
+        model
+            .weights_mut()
+            .copy_from_slice(&[0.5, 1.0, -2.0, 0.25, 3.0, -1.0]);
+        let (x, mut scaled) = ([0.5, -0.25], [0.0; 2]);
+        scaling.apply(&x, &mut scaled);
+        let (mut phi, mut q) = (vec![0.0; 6], [0.0]);
+        model.eval(&x, &mut phi, &mut q);
+        let mut expected_phi = vec![0.0; 6];
+        features.eval(&scaled, &mut expected_phi);
+        assert_eq!(phi, expected_phi);
+        let raw = InverseModel {
+            scaling: None,
+            ..model.clone()
+        };
+        let mut q_raw = [0.0];
+        raw.eval(&x, &mut phi, &mut q_raw);
+        assert_ne!(q, q_raw, "the scaling is applied");
+    }
+
+    #[test]
     fn at_home_is_constant() {
         let model = InverseModel::at_home(PolynomialFeatures::new(1, 3), &[0.3, -0.1]);
         let mut phi = vec![0.0; 4];

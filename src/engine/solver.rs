@@ -342,6 +342,82 @@ mod tests {
         }
     }
 
+    /// The weighted error of eq. (14) of `model` on one batch: Σ w·‖q − M·Φ(x)‖².
+    fn weighted_error(model: &InverseModel, x: &[f64], q: &[f64], w: &[f64]) -> f64 {
+        let m = model.joints();
+        let mut phi = vec![0.0; model.features().len()];
+        let mut g = vec![0.0; m];
+        x.iter()
+            .zip(q.chunks(m))
+            .zip(w)
+            .map(|((xk, qk), wk)| {
+                model.eval(&[*xk], &mut phi, &mut g);
+                wk * qk.iter().zip(&g).map(|(a, b)| (a - b).powi(2)).sum::<f64>()
+            })
+            .sum()
+    }
+
+    #[test]
+    fn step_is_capped_where_the_plain_one_would_overshoot() {
+        // Features up to x⁵ on x ∈ [−3, 3]: G/Σw has an eigenvalue in the thousands, so
+        // η/Σw = 0.2/Σw is far past 2·s*, and the plain step would blow the error up.
+        let (x, q, w): (Vec<f64>, Vec<f64>, Vec<f64>) = (0..31)
+            .map(|k| {
+                let x = -3.0 + 0.2 * k as f64;
+                (x, x.sin(), 1.0)
+            })
+            .fold(
+                (vec![], vec![], vec![]),
+                |(mut a, mut b, mut c), (x, q, w)| {
+                    a.push(x);
+                    b.push(q);
+                    c.push(w);
+                    (a, b, c)
+                },
+            );
+        let features = PolynomialFeatures::new(1, 5);
+        let mut stats = WeightedStats::new(&features, 1);
+        stats.accumulate(&x, &q, &w);
+        let start = InverseModel::at_home(features, &[0.0]);
+        let before = weighted_error(&start, &x, &q, &w);
+        let mut capped = start.clone();
+        stats.update(&mut capped, SolverKind::Gradient, BY_WEIGHT_SUM);
+        assert!(
+            weighted_error(&capped, &x, &q, &w) < before,
+            "the capped step descends"
+        );
+        // The plain step, by hand: M − (η/Σw)·(M·G − Cᵀ), for comparison.
+        let mut plain = start.clone();
+        let step = stats.step_size(BY_WEIGHT_SUM);
+        let p = stats.features;
+        let grads: Vec<f64> = (0..p).map(|j| -stats.c(j, 0)).collect();
+        assert!(
+            step > 2.0 * stats.line_search_step(&grads),
+            "the case needs the cap"
+        );
+        for (wgt, g) in plain.weights_mut().iter_mut().zip(&grads) {
+            *wgt -= step * g;
+        }
+        assert!(
+            weighted_error(&plain, &x, &q, &w) > before,
+            "the plain step overshoots"
+        );
+    }
+
+    #[test]
+    fn step_is_plain_where_it_does_not_overshoot() {
+        let mut stats = WeightedStats::new(&PolynomialFeatures::new(1, 1), 2);
+        linear_samples(&mut stats);
+        let model = InverseModel::at_home(PolynomialFeatures::new(1, 1), &[0.0, 0.0]);
+        let mut stepped = model.clone();
+        stats.update(&mut stepped, SolverKind::Gradient, BY_WEIGHT_SUM);
+        let step = stats.step_size(BY_WEIGHT_SUM);
+        for (i, w) in stepped.weights().iter().enumerate() {
+            let (row, j) = (i / 2, i % 2);
+            assert_eq!(*w, step * stats.c(j, row), "M = 0: M − s·(0·G − Cᵀ) = s·Cᵀ");
+        }
+    }
+
     #[test]
     fn gradient_steps_descend_to_the_same_map() {
         let mut stats = WeightedStats::new(&PolynomialFeatures::new(1, 1), 2);

@@ -4,7 +4,8 @@
 //! Any other value is a built-in robot (`humanoid15`) or a path to a URDF file, read with
 //! `effector_link`, `effector_point`, `active_joints` and `frozen_joints`. A built-in robot's
 //! defaults for what a URDF cannot say (home posture, X*) are a TOML fragment of ordinary keys
-//! in `assets/robots/NAME.toml`, applied before the user's keys. A URDF of the user's gets:
+//! in `assets/robots/NAME.toml`, applied before the user's keys (the home posture only when
+//! the built-in active joints are used). A URDF of the user's gets:
 //! the home posture q = 0 clamped into the limits, and X* a 5 × 5 × 5 lattice of half-edge one
 //! tenth of the robot's reach centred on the home posture's effector.
 
@@ -87,12 +88,19 @@ pub fn load(config: &Config) -> Result<TreeRobot, ConfigError> {
     };
     // A file given without an effector link observes its only leaf link.
     if spec.effector_link.is_empty() {
-        spec.effector_link = urdf::sole_leaf_link(&text).map_err(|e| {
-            ConfigError::range(
+        let leaves = urdf::leaf_links(&text).map_err(|e| robot_error(config, e))?;
+        let [leaf] = &leaves[..] else {
+            return Err(ConfigError::range(
                 "effector_link",
-                format!("robot `{name}`: {e}; name the link whose point the task observes"),
-            )
-        })?;
+                format!(
+                    "robot `{name}` has {} leaf links ({}); name the link whose point the task \
+                     observes",
+                    leaves.len(),
+                    leaves.join(", ")
+                ),
+            ));
+        };
+        spec.effector_link = leaf.clone();
     }
     let tree = urdf::load_tree(&text, &spec).map_err(|e| robot_error(config, e))?;
     let space = if config.normalise_joints {
@@ -121,16 +129,16 @@ pub fn apply_defaults(config: &mut Config, robot: &TreeRobot) -> Result<(), Conf
             robot_error(config, format!("built-in defaults: {}", e.message()))
         })?;
         for (key, value) in &table {
+            // The built-in home posture is one value per built-in active joint.
+            if key == "home_rad" && config.active_joints.is_some() {
+                config.home_rad = Some(zero_home(robot));
+                continue;
+            }
             config.apply(key, value)?;
         }
         return Ok(());
     }
-    let home_rad: Vec<f64> = robot
-        .tree
-        .active()
-        .iter()
-        .map(|j| j.limits.map_or(0.0, |(lo, hi)| 0.0f64.clamp(lo, hi)))
-        .collect();
+    let home_rad = zero_home(robot);
     let learner_home = robot.space.to_learner(&home_rad);
     let wrapped = Robot::Tree(std::sync::Arc::new(robot.clone()));
     let centre = wrapped.effector(&learner_home);
@@ -140,4 +148,14 @@ pub fn apply_defaults(config: &mut Config, robot: &TreeRobot) -> Result<(), Conf
     config.targets_z = Axis(centre[2] - half_m, centre[2] + half_m, 5);
     config.home_rad = Some(home_rad);
     Ok(())
+}
+
+/// q = 0 clamped into each joint's limits, in radians or metres.
+fn zero_home(robot: &TreeRobot) -> Vec<f64> {
+    robot
+        .tree
+        .active()
+        .iter()
+        .map(|j| j.limits.map_or(0.0, |(lo, hi)| 0.0f64.clamp(lo, hi)))
+        .collect()
 }

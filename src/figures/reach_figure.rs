@@ -147,8 +147,13 @@ impl ReachFigure {
         out
     }
 
+    /// `ID.toml`: the config run, as one `[[run]]` table like every figure's.
     pub fn config_toml(&self) -> String {
-        self.config.to_toml()
+        format!(
+            "# {}: one trial of `{PRESET}`\n\n[[run]]\n{}",
+            self.figure.id,
+            self.config.to_toml()
+        )
     }
 
     /// Largest range among the joints that do not move the effector (0 if there are none).

@@ -1,0 +1,221 @@
+//! Tree robots in the learner: the humanoid of Figs. 10–11 and a URDF of the tests' own, with
+//! reduced runs (fixed seeds). Each test states the result it would fail to show.
+
+use babble::engine::weights::{inverse_target_steps, weigh_path};
+use babble::engine::{Learner, Robot, SampleKind, StepOutcome};
+use babble::experiment::{Config, ConfigSource};
+
+fn config(preset: Option<&str>, sets: &[&str]) -> Config {
+    ConfigSource {
+        preset: preset.map(str::to_string),
+        file: None,
+        overrides: sets.iter().map(|s| s.to_string()).collect(),
+    }
+    .load()
+    .unwrap_or_else(|e| panic!("{preset:?} {sets:?}: {e}"))
+}
+
+const ARM4: &[&str] = &[
+    "robot=tests/robots/arm4.urdf",
+    "effector_point=[0.2, 0.0, 0.0]",
+];
+
+#[test]
+fn humanoid_preset_is_the_papers_setup() {
+    let c = config(Some("fig10-humanoid"), &[]);
+    let p = c.learner_params();
+    assert_eq!(p.robot.joints(), 15);
+    assert_eq!(p.observation.dims(), 3);
+    assert_eq!(p.targets.point_count(), 125, "a 5 × 5 × 5 lattice");
+    assert_eq!(
+        p.targets.bounds(),
+        vec![(0.35, 0.55), (-0.4, -0.2), (0.2, 0.4)]
+    );
+    assert_eq!(p.targets.path_len(), 49 * 10 + 1, "K = 50, L = 10");
+    assert_eq!(
+        (c.degree, c.variations, c.trials, c.epochs),
+        (3, 25, 5, 100_000)
+    );
+    // The home posture is given in radians and learned in normalised joints.
+    assert!(
+        p.home.iter().all(|q| (-1.0..=1.0).contains(q)),
+        "{:?}",
+        p.home
+    );
+    let hand = p.robot.effector(&p.home);
+    let expected = [0.466, -0.334, 0.302];
+    for (a, b) in hand.iter().zip(expected) {
+        assert!((a - b).abs() < 1e-3, "home hand {hand:?}");
+    }
+}
+
+#[test]
+fn humanoid_least_squares_reaches_a_centimetre_within_300_epochs() {
+    let c = config(Some("fig10-humanoid"), &["solver=least-squares"]);
+    let mut learner = Learner::new(c.learner_params(), c.seed, 0);
+    let start = learner.error().mean_m;
+    assert_eq!(learner.run(300), StepOutcome::Learned);
+    let end = learner.error().mean_m;
+    assert!(
+        start > 0.1,
+        "starts at the home posture, far from most of the cube: {start}"
+    );
+    assert!(end < 0.01, "after 300 epochs: {end}");
+}
+
+#[test]
+fn humanoid_gradient_bootstraps_and_leaves_irrelevant_joints_alone() {
+    let c = config(Some("fig10-humanoid"), &[]);
+    let mut learner = Learner::new(c.learner_params(), c.seed, 0);
+    let start = learner.error().mean_m;
+    assert_eq!(learner.run(400), StepOutcome::Learned);
+    let end = learner.error().mean_m;
+    assert!(end < 0.25 * start && end < 0.03, "{start} → {end}");
+    // The hip and the right arm move the hand and the estimate uses them; the head and the left
+    // arm do not, and keep the small random spread they started with.
+    let p = learner.params();
+    let tree = p.robot.as_tree().expect("a tree robot");
+    let snapshot = babble::engine::Snapshot::capture(&learner, &[]);
+    let grid = p.targets.grid_points();
+    let postures: Vec<Vec<f64>> = grid.chunks(3).map(|t| snapshot.posture(t)).collect();
+    let ranges: Vec<(bool, f64)> = tree
+        .tree
+        .active()
+        .iter()
+        .enumerate()
+        .map(|(i, joint)| {
+            let (lo, hi) = postures
+                .iter()
+                .map(|q| q[i])
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+                    (a.min(v), b.max(v))
+                });
+            (joint.moves_effector, hi - lo)
+        })
+        .collect();
+    let irrelevant = ranges
+        .iter()
+        .filter(|(moves, _)| !moves)
+        .map(|(_, r)| *r)
+        .fold(0.0, f64::max);
+    let used = ranges
+        .iter()
+        .filter(|(moves, r)| *moves && *r > 2.0 * irrelevant)
+        .count();
+    assert!(used >= 6, "{ranges:?}");
+}
+
+#[test]
+fn own_urdf_loads_and_learns() {
+    let c = config(None, ARM4);
+    let p = c.learner_params();
+    assert_eq!(p.robot.name(), "tests/robots/arm4.urdf");
+    assert_eq!(
+        p.robot.joint_names(),
+        vec!["yaw", "shoulder", "elbow", "wrist"]
+    );
+    assert_eq!(
+        p.observation.dims(),
+        3,
+        "a tree robot's position task is 3-D"
+    );
+    // X* defaults to a cube around the home posture's effector.
+    let hand = p.robot.effector(&p.home);
+    for (axis, (lo, hi)) in p.targets.bounds().iter().enumerate() {
+        assert!((0.5 * (lo + hi) - hand[axis]).abs() < 1e-12);
+    }
+    let mut learner = Learner::new(p, c.seed, 0);
+    let start = learner.error().mean_m;
+    assert_eq!(learner.run(1500), StepOutcome::Learned);
+    let end = learner.error().mean_m;
+    assert!(
+        end < 0.5 * start,
+        "the error falls below half its start: {start} → {end}"
+    );
+}
+
+#[test]
+fn observing_a_subset_of_coordinates() {
+    let c = config(None, &[ARM4[0], ARM4[1], "observe=[\"x\", \"z\"]"]);
+    let p = c.learner_params();
+    assert_eq!(p.observation.axes(), &[0, 2]);
+    assert_eq!(p.targets.dims(), 2);
+    let mut learner = Learner::new(p, c.seed, 0);
+    learner.run(3);
+    let s = learner.samples();
+    assert_eq!(s.inputs, 2);
+    let Robot::Tree(_) = &learner.params().robot else {
+        panic!("a tree robot");
+    };
+    // Observed x is the effector's x and z.
+    for (x, q) in s.observed.chunks(2).zip(s.commands.chunks(4)).take(20) {
+        let p = learner.params().robot.effector(q);
+        assert!((x[0] - p[0]).abs() < 1e-12 && (x[1] - p[2]).abs() < 1e-12);
+    }
+}
+
+/// Commands beyond a joint's limits are clamped before they are executed; the clamped posture is
+/// what is observed, stored and weighted, so eq. (10) rates the motion the joints really made.
+#[test]
+fn clamped_commands_are_what_is_weighted() {
+    // R = 1.0 in normalised units pushes many commands into the limits.
+    let c = config(None, &[ARM4[0], ARM4[1], "range_rad=1.0"]);
+    let mut learner = Learner::new(c.learner_params(), c.seed, 0);
+    learner.run(5);
+    let s = learner.samples();
+    let (n, m) = (s.inputs, s.joints);
+    let at_limit = s.commands.iter().filter(|q| q.abs() == 1.0).count();
+    assert!(
+        at_limit > 100,
+        "the test needs clamped commands: {at_limit}"
+    );
+    assert!(s.commands.iter().all(|q| (-1.0..=1.0).contains(q)));
+    let steps = learner.params().targets.path_len();
+    let mut inv = Vec::new();
+    inverse_target_steps(&s.targets, n, &mut inv);
+    for v in 0..learner.params().variations {
+        let (first, home) = (v * (steps + 1), v * (steps + 1) + steps);
+        assert_eq!(s.kinds[home], SampleKind::Home);
+        let mut expected = vec![0.0; steps];
+        weigh_path(
+            &s.targets,
+            &inv,
+            &s.observed[first * n..home * n],
+            &s.commands[first * m..home * m],
+            n,
+            m,
+            &mut expected,
+        );
+        assert_eq!(&s.weights[first..home], expected.as_slice());
+    }
+    // And the observation is f of the clamped command.
+    for (x, q) in s.observed.chunks(n).zip(s.commands.chunks(m)).take(50) {
+        let p = learner.params().robot.effector(q);
+        assert!((0..3).all(|k| (x[k] - p[k]).abs() < 1e-12));
+    }
+}
+
+#[test]
+fn posing_the_humanoid_by_damped_least_squares() {
+    let c = config(Some("fig10-humanoid"), &[]);
+    let p = c.learner_params();
+    let mut q = p.home.clone();
+    let goal = [0.45, -0.3, 0.3];
+    let distance = |q: &[f64]| {
+        let h = p.robot.effector(q);
+        (0..3).map(|k| (h[k] - goal[k]).powi(2)).sum::<f64>().sqrt()
+    };
+    let before = distance(&q);
+    for _ in 0..10 {
+        babble::engine::posing::pose_towards(&p.robot, &mut q, goal, &[0, 1, 2], 5);
+    }
+    assert!(
+        distance(&q) < 1e-3 && before > 0.03,
+        "{before} → {}",
+        distance(&q)
+    );
+    assert!(
+        q.iter().all(|v| (-1.0..=1.0).contains(v)),
+        "stays within the limits"
+    );
+}
