@@ -169,13 +169,23 @@ fn bench_reports_every_case_as_json() {
     assert!(o.status.success(), "{}", stderr(&o));
     let json: serde_json::Value = serde_json::from_slice(&o.stdout).expect("json");
     let results = json["learner"].as_array().expect("learner results");
-    assert_eq!(results.len(), 6);
+    assert_eq!(results.len(), 8);
     for r in results {
         assert!(r["epochs_per_sec"].as_f64().is_some_and(|v| v > 0.0));
         assert!(r["samples_per_sec"].as_f64() > r["epochs_per_sec"].as_f64());
     }
     let names: Vec<&str> = results.iter().filter_map(|r| r["case"].as_str()).collect();
     assert!(names.contains(&"position m=50 least-squares"), "{names:?}");
+    assert!(names.contains(&"humanoid15 gradient"), "{names:?}");
+    let humanoid = results
+        .iter()
+        .find(|r| r["case"] == "humanoid15 least-squares")
+        .expect("humanoid case");
+    assert_eq!(
+        humanoid["samples_per_epoch"].as_u64(),
+        Some(25 * 492),
+        "V·(T + 1)"
+    );
 }
 
 #[test]

@@ -175,6 +175,25 @@ fn same_seed_same_curves_on_any_thread_count() {
     assert_ne!(one, other.trials, "the seed matters");
 }
 
+/// The step is at most the exact line-search step along the gradient, so even an absurd learning
+/// rate descends instead of diverging (without the cap, η = 10¹² diverges at once).
+#[test]
+fn an_absurd_learning_rate_is_capped_not_divergent() {
+    let c = config(
+        "fig7-height",
+        &[
+            "trials=1",
+            "epochs=300",
+            "learning_rate=1e12",
+            "eval_every=100",
+        ],
+    );
+    let result = run_trials(&c, &|_| {});
+    assert_eq!(result.summary.diverged, 0);
+    let finals = finals_m(&result);
+    assert!(finals[0] < 0.3, "it still learns: {finals:?}");
+}
+
 #[test]
 fn a_diverging_trial_is_reported_not_panicked() {
     let c = config(
@@ -182,7 +201,10 @@ fn a_diverging_trial_is_reported_not_panicked() {
         &[
             "trials=2",
             "epochs=200",
-            "learning_rate=1e12",
+            // Effector noise this large overflows the weighted moments: the model becomes
+            // non-finite. (No learning rate does that any more: the step is capped at the exact
+            // line-search step.)
+            "noise_effector_m=1e300",
             "eval_every=10",
         ],
     );

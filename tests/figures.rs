@@ -304,6 +304,31 @@ fn fig11_lists_each_joints_use_and_the_report_checks_it() {
 }
 
 #[test]
+fn several_ids_make_those_figures_and_a_report_of_them() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let (out, report) = (dir.path().join("f"), dir.path().join("r.md"));
+    let o = babble(&[
+        "figure",
+        "fig3",
+        "fig2",
+        "fig3",
+        "--quick",
+        "--out",
+        out.to_str().expect("utf-8"),
+        "--report",
+        report.to_str().expect("utf-8"),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(out.join("fig2.png").is_file() && out.join("fig3.png").is_file());
+    let text = read(&report);
+    assert!(
+        text.contains("`babble figure fig3 fig2 --quick"),
+        "as asked, each once"
+    );
+    assert!(text.contains("\n## fig2\n") && !text.contains("\n## fig5\n"));
+}
+
+#[test]
 fn report_covers_every_figure_and_links_existing_images() {
     let text = read(&all_quick().join("report.md"));
     assert!(

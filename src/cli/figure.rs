@@ -12,9 +12,9 @@ use super::UsageError;
 
 #[derive(Args)]
 pub struct FigureArgs {
-    /// A figure ID (see `--list`), or `all`.
+    /// One or more figure IDs (see `--list`), or `all`.
     #[arg(value_name = "ID", required_unless_present = "list")]
-    pub id: Option<String>,
+    pub ids: Vec<String>,
     /// List the figure IDs and what each shows.
     #[arg(long)]
     pub list: bool,
@@ -49,13 +49,21 @@ pub fn main(args: FigureArgs) -> anyhow::Result<()> {
         }
         return Ok(());
     }
-    let (Some(id), Some(out)) = (args.id.as_deref(), args.out.as_ref()) else {
-        return Err(UsageError("give a figure ID (or `all`) and --out DIR".into()).into());
+    let (false, Some(out)) = (args.ids.is_empty(), args.out.as_ref()) else {
+        return Err(UsageError("give figure IDs (or `all`) and --out DIR".into()).into());
     };
-    let chosen: Vec<&'static Figure> = if id == "all" {
+    let chosen: Vec<&'static Figure> = if args.ids.iter().any(|id| id == "all") {
         FIGURES.iter().collect()
     } else {
-        vec![figures::find(id)?]
+        let mut chosen = Vec::new();
+        for id in &args.ids {
+            let figure = figures::find(id)?;
+            // Each figure once, in the order given.
+            if !chosen.iter().any(|f: &&Figure| f.id == figure.id) {
+                chosen.push(figure);
+            }
+        }
+        chosen
     };
     if args.trials == Some(0) {
         return Err(UsageError("--trials must be at least 1".into()).into());

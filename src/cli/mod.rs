@@ -41,7 +41,7 @@ pub enum Command {
     Render(render::RenderArgs),
     /// Run one value of a config key after another and write sweep.csv and summary.json.
     Sweep(sweep::SweepArgs),
-    /// Reproduce one of the paper's figures (or `all`) as PNG, SVG, CSV and TOML.
+    /// Reproduce the paper's figures (some, or `all`) as PNG, SVG, CSV and TOML.
     Figure(figure::FigureArgs),
     /// Inspect robots: list the built-ins, show a robot's joints, compute its forward kinematics.
     Robot(robot::RobotArgs),
