@@ -140,3 +140,37 @@ fn bad_input_is_one_line_and_status_2() {
         "\"jr\" has no finite limits",
     );
 }
+
+/// The headless frame of a 3-D robot: its front projection in the workspace. The links are
+/// drawn there (a frame without them has no blue in the workspace).
+#[test]
+fn render_draws_the_humanoid() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let out = dir.path().join("frames");
+    let o = babble(&[
+        "render",
+        "--preset",
+        "fig10-humanoid",
+        "--epochs",
+        "5",
+        "--size",
+        "640x360",
+        "--out",
+        out.to_str().expect("utf-8"),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let frame = image::open(out.join("final.png"))
+        .expect("final.png")
+        .to_rgb8();
+    assert_eq!(frame.dimensions(), (640, 360));
+    // In the workspace (the left half below the header), the links are the only blue: the
+    // reached lattice is black, X* grey, the samples green, the text dark grey.
+    let in_workspace = |f: &dyn Fn([u8; 3]) -> bool| {
+        (0..320)
+            .flat_map(|x| (40..360).map(move |y| (x, y)))
+            .filter(|&(x, y)| f(frame.get_pixel(x, y).0))
+            .count()
+    };
+    let blue = in_workspace(&|[r, g, b]| r < 90 && (80..170).contains(&g) && b > 150);
+    assert!(blue > 300, "the robot's links are drawn: {blue} pixels");
+}
