@@ -8,7 +8,7 @@
 use rand::{Rng, RngExt};
 
 use super::inverse::InverseModel;
-use super::kinematics::{Observation, Robot};
+use super::kinematics::{Observation, Robot, clamp_to};
 use super::metrics::commanded;
 use super::noise::SensoryNoise;
 use super::solver::WeightedStats;
@@ -167,11 +167,7 @@ impl EpochWorkspace {
             Robot::Planar(arm) => self.perturbed_rows(setup, rng, |q| arm.clamp(q)),
             Robot::Tree(tree) => {
                 let bounds = tree.space.bounds();
-                self.perturbed_rows(setup, rng, |q| {
-                    for (qi, (lo, hi)) in q.iter_mut().zip(bounds) {
-                        *qi = qi.clamp(*lo, *hi);
-                    }
-                })
+                self.perturbed_rows(setup, rng, |q| clamp_to(q, bounds))
             }
         }
     }

@@ -156,6 +156,14 @@ impl JointSpace {
     }
 }
 
+/// Clamps each joint value to its (lo, hi).
+#[inline]
+pub fn clamp_to(q: &mut [f64], bounds: &[(f64, f64)]) {
+    for (qi, (lo, hi)) in q.iter_mut().zip(bounds) {
+        *qi = qi.clamp(*lo, *hi);
+    }
+}
+
 /// A robot described by a kinematic tree, with the joint units the learner sees.
 #[derive(Clone, Debug, PartialEq)]
 pub struct TreeRobot {
@@ -223,11 +231,7 @@ impl Robot {
     pub fn clamp(&self, q: &mut [f64]) {
         match self {
             Robot::Planar(arm) => arm.clamp(q),
-            Robot::Tree(t) => {
-                for (qi, (lo, hi)) in q.iter_mut().zip(t.space.bounds()) {
-                    *qi = qi.clamp(*lo, *hi);
-                }
-            }
+            Robot::Tree(t) => clamp_to(q, t.space.bounds()),
         }
     }
 

@@ -12,6 +12,7 @@ use crate::engine::targets::lattice_edges;
 use crate::engine::{Learner, Snapshot, StepOutcome};
 use crate::experiment::Config;
 use crate::render::views::marker_targets;
+use crate::render::views::workspace::lift;
 
 /// The preset Fig. 11 learns on, with the paper's default P = 3 and R = 0.2.
 pub const PRESET: &str = "fig10-humanoid";
@@ -186,15 +187,8 @@ impl ReachFigure {
         let snap = &self.snapshot;
         let p = &snap.params;
         let n = p.observation.dims();
-        let lift = |t: &[f64]| {
-            let mut point = p.robot.effector(&p.home);
-            for (&a, v) in p.observation.axes().iter().zip(t) {
-                point[a] = *v;
-            }
-            point
-        };
         let grid = p.targets.grid_points();
-        let targets: Vec<[f64; 3]> = grid.chunks_exact(n).map(lift).collect();
+        let targets: Vec<[f64; 3]> = grid.chunks_exact(n).map(|t| lift(snap, t)).collect();
         let reached: Vec<[f64; 3]> = grid
             .chunks_exact(n)
             .map(|t| p.robot.effector(&snap.posture(t)))
