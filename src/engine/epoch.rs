@@ -8,7 +8,7 @@
 use rand::{Rng, RngExt};
 
 use super::inverse::InverseModel;
-use super::kinematics::{Observation, Robot, clamp_to};
+use super::kinematics::{ClampLimits, Observation, Robot};
 use super::metrics::commanded;
 use super::noise::SensoryNoise;
 use super::solver::WeightedStats;
@@ -22,6 +22,8 @@ pub struct EpochSetup<'a> {
     pub observation: Observation,
     pub strategy: Strategy,
     pub robot: &'a Robot,
+    /// What commands are clamped to: the robot's limits, if it has any.
+    pub limits: Option<&'a ClampLimits>,
     pub targets: &'a TargetSet,
     pub bounds: &'a [(f64, f64)],
     /// The home posture in learner units.
@@ -162,24 +164,13 @@ impl EpochWorkspace {
         {
             model.eval(target, &mut self.phi, base);
         }
-        // One monomorphic loop per kind of robot: the clamp is the only thing that differs.
-        match setup.robot {
-            Robot::Planar(arm) => self.perturbed_rows(setup, rng, |q| arm.clamp(q)),
-            Robot::Tree(tree) => {
-                let bounds = tree.space.bounds();
-                self.perturbed_rows(setup, rng, |q| clamp_to(q, bounds))
-            }
-        }
+        self.perturbed_rows(setup, rng);
     }
 
     /// The V perturbed paths and their home rows, from g(x*_t) in `base`.
-    fn perturbed_rows(
-        &mut self,
-        setup: &EpochSetup,
-        rng: &mut impl Rng,
-        clamp: impl Fn(&mut [f64]),
-    ) {
+    fn perturbed_rows(&mut self, setup: &EpochSetup, rng: &mut impl Rng) {
         let (n, m) = (setup.observation.dims(), setup.robot.joints());
+        let limits = setup.limits;
         let mut commands = self.rows.commands.chunks_exact_mut(m);
         let mut kinds = self.rows.kinds.iter_mut();
         for _ in 0..setup.variations {
@@ -194,16 +185,19 @@ impl EpochWorkspace {
                 let (Some(q), Some(kind)) = (commands.next(), kinds.next()) else {
                     break;
                 };
-                q.copy_from_slice(base);
-                self.perturbation.apply(target, q);
-                clamp(q);
+                self.perturbation.perturb(base, target, q);
+                if let Some(limits) = limits {
+                    limits.clamp(q);
+                }
                 *kind = SampleKind::Explored;
             }
             let (Some(q), Some(kind)) = (commands.next(), kinds.next()) else {
                 break;
             };
             q.copy_from_slice(setup.home);
-            clamp(q);
+            if let Some(limits) = limits {
+                limits.clamp(q);
+            }
             *kind = SampleKind::Home;
         }
     }

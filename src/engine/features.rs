@@ -2,8 +2,6 @@
 //! degree P, ordered by degree and, within a degree, lexicographically:
 //! (1, x1, x2, x1², x1·x2, x2², x1³, ...). Its length is p = C(n + P, P).
 
-use wide::f64x4;
-
 /// Precomputed monomial structure. Each term of degree d ≥ 1 is a term of degree d − 1 times
 /// one input, so evaluating Φ costs one multiplication per term.
 #[derive(Clone, Debug, PartialEq)]
@@ -77,6 +75,12 @@ impl PolynomialFeatures {
         self.recipe.is_empty()
     }
 
+    /// For each term k ≥ 1 (index 0 is a placeholder): the lower-degree term and the input
+    /// whose product it is. The lower term always comes first.
+    pub fn recipe(&self) -> &[(usize, usize)] {
+        &self.recipe
+    }
+
     /// Exponents of term `k`, one per input.
     pub fn exponents(&self, k: usize) -> &[u32] {
         &self.exponents[k * self.inputs..(k + 1) * self.inputs]
@@ -86,18 +90,6 @@ impl PolynomialFeatures {
     #[inline]
     pub fn eval(&self, x: &[f64], out: &mut [f64]) {
         out[0] = 1.0;
-        for (k, &(parent, var)) in self.recipe.iter().enumerate().skip(1) {
-            out[k] = out[parent] * x[var];
-        }
-    }
-}
-
-impl PolynomialFeatures {
-    /// Four inputs at once, one per SIMD lane, each term scaled by `scale` (which Φ's constant
-    /// term becomes): out_k = scale · x^(e_k).
-    #[inline]
-    pub fn eval_lanes(&self, x: &[f64x4], scale: f64x4, out: &mut [f64x4]) {
-        out[0] = scale;
         for (k, &(parent, var)) in self.recipe.iter().enumerate().skip(1) {
             out[k] = out[parent] * x[var];
         }

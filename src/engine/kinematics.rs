@@ -10,6 +10,8 @@
 
 use std::sync::Arc;
 
+use wide::f64x4;
+
 use super::arm::Arm;
 use super::tree::KinematicTree;
 
@@ -156,11 +158,67 @@ impl JointSpace {
     }
 }
 
-/// Clamps each joint value to its (lo, hi).
+/// Clamps each joint value to its (lo, hi), which must have lo ≤ hi (as [`JointSpace`]'s do).
 #[inline]
 pub fn clamp_to(q: &mut [f64], bounds: &[(f64, f64)]) {
     for (qi, (lo, hi)) in q.iter_mut().zip(bounds) {
-        *qi = qi.clamp(*lo, *hi);
+        *qi = clamp_value(*qi, *lo, *hi);
+    }
+}
+
+/// `f64::clamp` (NaN stays NaN) without its check that lo ≤ hi, which the callers' bounds
+/// satisfy, so that loops of it run as vectors.
+#[inline(always)]
+fn clamp_value(v: f64, lo: f64, hi: f64) -> f64 {
+    let mut v = v;
+    if v < lo {
+        v = lo;
+    }
+    if v > hi {
+        v = hi;
+    }
+    v
+}
+
+/// Per-joint lower and upper limits as two arrays, for clamping every sample's command: the
+/// same result as [`clamp_to`], four joints per vector.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct ClampLimits {
+    lo: Vec<f64>,
+    hi: Vec<f64>,
+}
+
+impl ClampLimits {
+    /// The limits `robot` clamps to, or `None` when it clamps nothing.
+    pub fn of(robot: &Robot) -> Option<ClampLimits> {
+        let bounds: Vec<(f64, f64)> = match robot {
+            Robot::Planar(arm) => {
+                let limits = arm.limits()?;
+                vec![(limits.min_rad, limits.max_rad); arm.joints()]
+            }
+            Robot::Tree(t) => t.space.bounds().to_vec(),
+        };
+        Some(ClampLimits {
+            lo: bounds.iter().map(|b| b.0).collect(),
+            hi: bounds.iter().map(|b| b.1).collect(),
+        })
+    }
+
+    #[inline]
+    pub fn clamp(&self, q: &mut [f64]) {
+        let (q4, rest) = q.as_chunks_mut::<4>();
+        let (lo4, lo_rest) = self.lo.as_chunks::<4>();
+        let (hi4, hi_rest) = self.hi.as_chunks::<4>();
+        for ((q, lo), hi) in q4.iter_mut().zip(lo4).zip(hi4) {
+            let (lo, hi) = (f64x4::new(*lo), f64x4::new(*hi));
+            let mut v = f64x4::new(*q);
+            v = v.simd_lt(lo).select(lo, v);
+            v = v.simd_gt(hi).select(hi, v);
+            *q = v.to_array();
+        }
+        for ((qi, lo), hi) in rest.iter_mut().zip(lo_rest).zip(hi_rest) {
+            *qi = clamp_value(*qi, *lo, *hi);
+        }
     }
 }
 
@@ -333,6 +391,22 @@ impl Robot {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn vector_clamp_is_the_scalar_clamp_nan_included() {
+        let limits = Arm::uniform(7, 0.1).with_limits(Some(crate::engine::arm::JointLimits {
+            min_rad: -0.5,
+            max_rad: 0.25,
+        }));
+        let clamp = ClampLimits::of(&Robot::Planar(limits)).expect("the arm has limits");
+        let q = [-3.0, -0.5, 0.1, f64::NAN, 0.25, 9.0, -0.0];
+        let mut vector = q;
+        clamp.clamp(&mut vector);
+        for (v, qi) in vector.iter().zip(q) {
+            assert_eq!(v.to_bits(), qi.clamp(-0.5, 0.25).to_bits(), "{qi}");
+        }
+        assert_eq!(ClampLimits::of(&Robot::Planar(Arm::uniform(3, 0.1))), None);
+    }
 
     #[test]
     fn observations_are_distinct_axes() {

@@ -8,7 +8,7 @@ use super::conditioning::{InputConditioning, InputScaling};
 use super::epoch::{EpochSamples, EpochSetup, EpochWorkspace};
 use super::features::PolynomialFeatures;
 use super::inverse::InverseModel;
-use super::kinematics::{Observation, Robot};
+use super::kinematics::{ClampLimits, Observation, Robot};
 use super::metrics::{PerformanceError, performance_error};
 use super::noise::SensoryNoise;
 use super::solver::{GradientScale, GradientStep, SolverKind, WeightedStats};
@@ -62,6 +62,8 @@ pub struct Learner {
     epoch: u64,
     workspace: EpochWorkspace,
     stats: WeightedStats,
+    /// The robot's limits as the epoch clamps to them.
+    limits: Option<ClampLimits>,
     diverged_at: Option<u64>,
 }
 
@@ -96,6 +98,7 @@ impl Learner {
             epoch: 0,
             workspace: EpochWorkspace::new(n, m, p),
             stats,
+            limits: ClampLimits::of(&params.robot),
             diverged_at: None,
             params,
         }
@@ -111,6 +114,7 @@ impl Learner {
             observation: p.observation,
             strategy: p.strategy,
             robot: &p.robot,
+            limits: self.limits.as_ref(),
             targets: &p.targets,
             bounds: &self.bounds,
             home: &p.home,

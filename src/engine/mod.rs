@@ -8,6 +8,7 @@ pub mod features;
 pub mod home;
 pub mod inverse;
 pub mod kinematics;
+pub mod lane_sums;
 pub mod learner;
 pub mod metrics;
 pub mod noise;

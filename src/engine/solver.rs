@@ -7,12 +7,11 @@
 
 use std::collections::HashMap;
 
-use nalgebra::{DMatrix, DVector};
-use serde::{Deserialize, Serialize};
-use wide::f64x4;
-
 use super::features::PolynomialFeatures;
 use super::inverse::InverseModel;
+use super::lane_sums::LaneSums;
+use nalgebra::{DMatrix, DVector};
+use serde::{Deserialize, Serialize};
 
 /// How M is updated once per epoch.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -85,7 +84,6 @@ pub struct GradientStep {
 pub struct WeightedStats {
     features: usize,
     joints: usize,
-    moment_features: PolynomialFeatures,
     /// For G_ij (row-major p × p), the index of its moment.
     gram_index: Vec<usize>,
     moments: Vec<f64>,
@@ -93,12 +91,8 @@ pub struct WeightedStats {
     cross_t: Vec<f64>,
     weight_sum: f64,
     samples: usize,
-    /// Per-lane scratch of `accumulate`.
-    lane_x: Vec<f64x4>,
-    lane_monomials: Vec<f64x4>,
-    lane_moments: Vec<f64x4>,
-    lane_cross: Vec<f64x4>,
-    lane_q: Vec<f64x4>,
+    /// Per-lane sums and scratch of `accumulate`.
+    lanes: LaneSums,
 }
 
 impl WeightedStats {
@@ -122,14 +116,9 @@ impl WeightedStats {
         }
         let moments = vec![0.0; moment_features.len()];
         Self {
-            lane_x: vec![f64x4::ZERO; n],
-            lane_monomials: vec![f64x4::ZERO; moments.len()],
-            lane_moments: vec![f64x4::ZERO; moments.len()],
-            lane_cross: vec![f64x4::ZERO; p * joints],
-            lane_q: vec![f64x4::ZERO; joints],
+            lanes: LaneSums::new(&moment_features, p, joints),
             features: p,
             joints,
-            moment_features,
             gram_index,
             moments,
             cross_t: vec![0.0; p * joints],
@@ -155,51 +144,16 @@ impl WeightedStats {
     }
 
     /// Adds a batch of samples: rows of observed x (n each), rows of observed q (m each), and
-    /// one weight per row. Four rows are processed at once, one per SIMD lane; the monomials are
-    /// evaluated already multiplied by the weight, so a zero-weight row adds exactly nothing.
+    /// one weight per row. The monomials are evaluated already multiplied by the weight, so a
+    /// zero-weight row adds exactly nothing.
     pub fn accumulate(&mut self, observed: &[f64], commands: &[f64], weights: &[f64]) {
-        let (p, m, n) = (self.features, self.joints, self.moment_features.inputs());
-        let rows = weights.len();
-        self.samples += rows;
-        self.lane_moments.fill(f64x4::ZERO);
-        self.lane_cross.fill(f64x4::ZERO);
-        for r in (0..rows).step_by(4) {
-            // Lanes past the last row get weight 0 and contribute nothing.
-            let lane =
-                |k: usize, f: &dyn Fn(usize) -> f64| if r + k < rows { f(r + k) } else { 0.0 };
-            let w = f64x4::new([0, 1, 2, 3].map(|k| lane(k, &|s| weights[s])));
-            for v in 0..n {
-                self.lane_x[v] =
-                    f64x4::new([0, 1, 2, 3].map(|k| lane(k, &|s| observed[s * n + v])));
-            }
-            if r + 4 <= rows {
-                // A whole block: each joint's four values straight from the rows.
-                let block = &commands[r * m..(r + 4) * m];
-                for (j, lane_q) in self.lane_q.iter_mut().enumerate() {
-                    *lane_q =
-                        f64x4::new([block[j], block[m + j], block[2 * m + j], block[3 * m + j]]);
-                }
-            } else {
-                for (j, lane_q) in self.lane_q.iter_mut().enumerate() {
-                    *lane_q = f64x4::new([0, 1, 2, 3].map(|k| lane(k, &|s| commands[s * m + j])));
-                }
-            }
-            self.moment_features
-                .eval_lanes(&self.lane_x, w, &mut self.lane_monomials);
-            for (acc, mono) in self.lane_moments.iter_mut().zip(&self.lane_monomials) {
-                *acc += *mono;
-            }
-            let weighted_phi = &self.lane_monomials[..p];
-            for (row, qj) in self.lane_cross.chunks_exact_mut(p).zip(&self.lane_q) {
-                for (acc, f) in row.iter_mut().zip(weighted_phi) {
-                    *acc += *qj * *f;
-                }
-            }
-        }
-        for (total, lanes) in self.moments.iter_mut().zip(&self.lane_moments) {
+        self.samples += weights.len();
+        self.lanes.clear();
+        self.lanes.add_rows(observed, commands, weights);
+        for (total, lanes) in self.moments.iter_mut().zip(&self.lanes.moments) {
             *total += lanes.reduce_add();
         }
-        for (total, lanes) in self.cross_t.iter_mut().zip(&self.lane_cross) {
+        for (total, lanes) in self.cross_t.iter_mut().zip(&self.lanes.cross) {
             *total += lanes.reduce_add();
         }
         self.weight_sum = self.moments[0];

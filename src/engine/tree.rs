@@ -172,12 +172,70 @@ enum Move {
     Slide([f64; 3]),
 }
 
+/// Groups of four rows the batched forward kinematics runs side by side.
+const FK_GROUPS: usize = 2;
+
 /// p ← fixed · Motion(q_active) · p.
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct Step {
     fixed: Affine,
+    /// `fixed` has no rotation (URDF origins mostly have rpy = 0), so applying it is adding t.
+    /// The products with the identity's zeros and ones would change nothing but a zero's sign.
+    translation_only: bool,
     motion: Move,
     active: usize,
+}
+
+impl Step {
+    /// The step on four points, one per lane, at joint value v.
+    #[inline(always)]
+    fn apply4(&self, v: f64x4, p: [f64x4; 3]) -> [f64x4; 3] {
+        let p = match self.motion {
+            Move::RotX => {
+                let (s, c) = v.sin_cos();
+                [p[0], c * p[1] - s * p[2], s * p[1] + c * p[2]]
+            }
+            Move::RotY => {
+                let (s, c) = v.sin_cos();
+                [c * p[0] + s * p[2], p[1], c * p[2] - s * p[0]]
+            }
+            Move::RotZ => {
+                let (s, c) = v.sin_cos();
+                [c * p[0] - s * p[1], s * p[0] + c * p[1], p[2]]
+            }
+            Move::Rot(k) => {
+                // Rodrigues on the point: p c + (k × p) s + k (k·p)(1 − c).
+                let (s, c) = v.sin_cos();
+                let k = k.map(f64x4::splat);
+                let cross = [
+                    k[1] * p[2] - k[2] * p[1],
+                    k[2] * p[0] - k[0] * p[2],
+                    k[0] * p[1] - k[1] * p[0],
+                ];
+                let along = (k[0] * p[0] + k[1] * p[1] + k[2] * p[2]) * (f64x4::ONE - c);
+                [
+                    p[0] * c + cross[0] * s + k[0] * along,
+                    p[1] * c + cross[1] * s + k[1] * along,
+                    p[2] * c + cross[2] * s + k[2] * along,
+                ]
+            }
+            Move::Slide(k) => [
+                p[0] + f64x4::splat(k[0]) * v,
+                p[1] + f64x4::splat(k[1]) * v,
+                p[2] + f64x4::splat(k[2]) * v,
+            ],
+        };
+        if self.translation_only {
+            let t = &self.fixed.t;
+            [
+                p[0] + f64x4::splat(t[0]),
+                p[1] + f64x4::splat(t[1]),
+                p[2] + f64x4::splat(t[2]),
+            ]
+        } else {
+            self.fixed.apply4(p)
+        }
+    }
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -262,6 +320,7 @@ impl KinematicTree {
                     };
                     steps.push(Step {
                         fixed,
+                        translation_only: fixed.r == Affine::IDENTITY.r,
                         motion,
                         active: a,
                     });
@@ -375,61 +434,29 @@ impl KinematicTree {
             return;
         }
         let rows = out.len() / n;
-        for r in (0..rows).step_by(4) {
-            // A last partial group repeats its final row in the spare lanes.
-            let row = |k: usize| (r + k).min(rows - 1);
-            let mut p = self.tail_m.map(f64x4::splat);
+        // FK_GROUPS groups of four lanes per pass: each group's point goes through the steps one
+        // after another, so independent groups keep the core busy while one waits.
+        for r in (0..rows).step_by(4 * FK_GROUPS) {
+            // Past the last row, lanes repeat the final row.
+            let offsets: [usize; 4 * FK_GROUPS] =
+                std::array::from_fn(|k| (r + k).min(rows - 1) * m);
+            let mut p = [self.tail_m.map(f64x4::splat); FK_GROUPS];
             for step in self.steps.iter().rev() {
                 let a = step.active;
-                let (mid, half) = scale[a];
-                let cmd = f64x4::new([
-                    commands[row(0) * m + a],
-                    commands[row(1) * m + a],
-                    commands[row(2) * m + a],
-                    commands[row(3) * m + a],
-                ]);
-                let v = f64x4::splat(mid) + f64x4::splat(half) * cmd;
-                p = match step.motion {
-                    Move::RotX => {
-                        let (s, c) = v.sin_cos();
-                        [p[0], c * p[1] - s * p[2], s * p[1] + c * p[2]]
-                    }
-                    Move::RotY => {
-                        let (s, c) = v.sin_cos();
-                        [c * p[0] + s * p[2], p[1], c * p[2] - s * p[0]]
-                    }
-                    Move::RotZ => {
-                        let (s, c) = v.sin_cos();
-                        [c * p[0] - s * p[1], s * p[0] + c * p[1], p[2]]
-                    }
-                    Move::Rot(k) => {
-                        // Rodrigues on the point: p c + (k × p) s + k (k·p)(1 − c).
-                        let (s, c) = v.sin_cos();
-                        let k = k.map(f64x4::splat);
-                        let cross = [
-                            k[1] * p[2] - k[2] * p[1],
-                            k[2] * p[0] - k[0] * p[2],
-                            k[0] * p[1] - k[1] * p[0],
-                        ];
-                        let along = (k[0] * p[0] + k[1] * p[1] + k[2] * p[2]) * (f64x4::ONE - c);
-                        [
-                            p[0] * c + cross[0] * s + k[0] * along,
-                            p[1] * c + cross[1] * s + k[1] * along,
-                            p[2] * c + cross[2] * s + k[2] * along,
-                        ]
-                    }
-                    Move::Slide(k) => [
-                        p[0] + f64x4::splat(k[0]) * v,
-                        p[1] + f64x4::splat(k[1]) * v,
-                        p[2] + f64x4::splat(k[2]) * v,
-                    ],
-                };
-                p = step.fixed.apply4(p);
+                let (mid, half) = (f64x4::splat(scale[a].0), f64x4::splat(scale[a].1));
+                for (g, p) in p.iter_mut().enumerate() {
+                    let cmd = f64x4::new(std::array::from_fn(|k| commands[offsets[4 * g + k] + a]));
+                    *p = step.apply4(mid + half * cmd, *p);
+                }
             }
-            let p = p.map(|c| c.to_array());
-            for k in 0..(rows - r).min(4) {
-                for (slot, &axis) in out[(r + k) * n..(r + k + 1) * n].iter_mut().zip(axes) {
-                    *slot = p[axis][k];
+            for (g, p) in p.iter().enumerate() {
+                let p = p.map(|c| c.to_array());
+                let first = r + 4 * g;
+                for k in 0..rows.saturating_sub(first).min(4) {
+                    let slots = &mut out[(first + k) * n..(first + k + 1) * n];
+                    for (slot, &axis) in slots.iter_mut().zip(axes) {
+                        *slot = p[axis][k];
+                    }
                 }
             }
         }

@@ -3,6 +3,7 @@
 
 use rand::{Rng, RngExt};
 use serde::{Deserialize, Serialize};
+use wide::f64x4;
 
 /// How large a drawn disturbance is within the bound R. The paper (III-A): A and b "are chosen
 /// randomly, such that the disturbance of any joint-angle never exceeds a range R within the
@@ -34,8 +35,10 @@ impl VariationAmplitude {
 /// E(x) = A·x + b with A ∈ R^{m×n} (row-major) and b ∈ R^m.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Perturbation {
-    pub a: Vec<f64>,
-    pub b: Vec<f64>,
+    a: Vec<f64>,
+    b: Vec<f64>,
+    /// A again, column-major (n × m).
+    columns: Vec<f64>,
     inputs: usize,
 }
 
@@ -43,6 +46,7 @@ impl Perturbation {
     pub fn zero(joints: usize, inputs: usize) -> Self {
         Self {
             a: vec![0.0; joints * inputs],
+            columns: vec![0.0; joints * inputs],
             b: vec![0.0; joints],
             inputs,
         }
@@ -62,6 +66,7 @@ impl Perturbation {
             VariationAmplitude::Peak => self.draw_peak(rng, range_rad, bounds),
             VariationAmplitude::Bounded => self.draw_bounded(rng, range_rad, bounds),
         }
+        self.refresh_columns();
     }
 
     /// A and b uniform in [−1, 1], each joint's row scaled so its peak on the box is `range_rad`.
@@ -117,35 +122,62 @@ impl Perturbation {
         }
     }
 
-    /// Adds E(x) to the command q.
+    /// Writes base + E(x) to q: the command of a perturbed sample, from the estimate's `base`.
     #[inline]
-    pub fn apply(&self, x: &[f64], q: &mut [f64]) {
-        // A fixed n lets the compiler unroll each row: this runs for every explored sample.
+    pub fn perturb(&self, base: &[f64], x: &[f64], q: &mut [f64]) {
+        // A fixed n lets the compiler run the joints as vectors: this runs for every explored
+        // sample. Each joint still adds b + a_1·x_1 + … + a_n·x_n in that order.
         match self.inputs {
-            1 => self.apply_fixed::<1>(x, q),
-            2 => self.apply_fixed::<2>(x, q),
-            3 => self.apply_fixed::<3>(x, q),
+            1 => self.perturb_fixed::<1>(base, x, q),
+            2 => self.perturb_fixed::<2>(base, x, q),
+            3 => self.perturb_fixed::<3>(base, x, q),
             n => {
-                for ((qi, row), b) in q.iter_mut().zip(self.a.chunks_exact(n)).zip(&self.b) {
+                let rows = self.a.chunks_exact(n).zip(&self.b);
+                for ((qi, base), (row, b)) in q.iter_mut().zip(base).zip(rows) {
                     let mut e = *b;
                     for (a, xj) in row.iter().zip(x) {
                         e += a * xj;
                     }
-                    *qi += e;
+                    *qi = base + e;
                 }
             }
         }
     }
 
     #[inline]
-    fn apply_fixed<const N: usize>(&self, x: &[f64], q: &mut [f64]) {
+    fn perturb_fixed<const N: usize>(&self, base: &[f64], x: &[f64], q: &mut [f64]) {
+        let m = self.b.len();
         let x: [f64; N] = std::array::from_fn(|j| x[j]);
-        for ((qi, row), b) in q.iter_mut().zip(self.a.chunks_exact(N)).zip(&self.b) {
-            let mut e = *b;
+        let columns: [&[f64]; N] = std::array::from_fn(|j| &self.columns[j * m..(j + 1) * m]);
+        // Four joints per vector, the rest one by one (m is often below the 16 a compiler's
+        // own vector loop wants).
+        let (q4, _) = q[..m].as_chunks_mut::<4>();
+        let (b4, _) = self.b.as_chunks::<4>();
+        let (base4, _) = base[..m].as_chunks::<4>();
+        let columns4: [&[[f64; 4]]; N] = std::array::from_fn(|j| columns[j].as_chunks::<4>().0);
+        for (c, ((q, b), base)) in q4.iter_mut().zip(b4).zip(base4).enumerate() {
+            let mut e = f64x4::new(*b);
             for j in 0..N {
-                e += row[j] * x[j];
+                e += f64x4::new(columns4[j][c]) * f64x4::splat(x[j]);
             }
-            *qi += e;
+            *q = (f64x4::new(*base) + e).to_array();
+        }
+        for i in m - m % 4..m {
+            let mut e = self.b[i];
+            for j in 0..N {
+                e += columns[j][i] * x[j];
+            }
+            q[i] = base[i] + e;
+        }
+    }
+
+    /// A in column-major order, for `perturb`.
+    fn refresh_columns(&mut self) {
+        let (n, m) = (self.inputs, self.b.len());
+        for i in 0..m {
+            for j in 0..n {
+                self.columns[j * m + i] = self.a[i * n + j];
+            }
         }
     }
 
@@ -176,6 +208,31 @@ mod tests {
     use rand_chacha::ChaCha8Rng;
 
     #[test]
+    fn perturb_adds_each_row_in_order_for_any_size() {
+        let mut rng = ChaCha8Rng::seed_from_u64(3);
+        for (m, n) in [(1, 1), (2, 2), (4, 3), (7, 3), (15, 3), (17, 2), (5, 4)] {
+            let bounds: Vec<(f64, f64)> = (0..n).map(|j| (-0.3 - j as f64, 0.6)).collect();
+            let mut e = Perturbation::zero(m, n);
+            e.draw(&mut rng, 0.4, &bounds, VariationAmplitude::Bounded);
+            let x: Vec<f64> = (0..n).map(|j| 0.1 * j as f64 - 0.05).collect();
+            let base: Vec<f64> = (0..m).map(|i| 0.3 * i as f64 - 1.0).collect();
+            let mut q = vec![0.0; m];
+            e.perturb(&base, &x, &mut q);
+            for i in 0..m {
+                let mut row = e.b[i];
+                for j in 0..n {
+                    row += e.a[i * n + j] * x[j];
+                }
+                assert_eq!(
+                    q[i].to_bits(),
+                    (base[i] + row).to_bits(),
+                    "m={m} n={n} i={i}"
+                );
+            }
+        }
+    }
+
+    #[test]
     fn never_exceeds_range_on_the_target_set() {
         let bounds = [(-0.4, 0.4), (0.3, 0.7)];
         let mut rng = ChaCha8Rng::seed_from_u64(11);
@@ -189,7 +246,7 @@ mod tests {
                 for j in 0..=20 {
                     let x = [-0.4 + 0.04 * i as f64, 0.3 + 0.02 * j as f64];
                     let mut q = [0.0; 5];
-                    e.apply(&x, &mut q);
+                    e.perturb(&[0.0; 5], &x, &mut q);
                     for qi in q {
                         assert!(qi.abs() <= 0.2 + 1e-12);
                         worst = worst.max(qi.abs());
@@ -267,7 +324,7 @@ mod tests {
                 for j in 0..=4 {
                     let x = [-0.4 + 0.1 * i as f64, 0.3 + 0.1 * j as f64];
                     let mut q = [0.0; 4];
-                    e.apply(&x, &mut q);
+                    e.perturb(&[0.0; 4], &x, &mut q);
                     assert!(q.iter().all(|qi| qi.abs() <= 0.3 + 1e-12), "{q:?}");
                 }
             }

@@ -51,25 +51,87 @@ pub fn weigh_path(
     m: usize,
     weights: &mut [f64],
 ) {
-    weights[0] = 0.0;
-    for t in 1..weights.len() {
-        let (mut dot, mut dx2) = (0.0, 0.0);
-        for k in 0..n {
-            let dx = observed[t * n + k] - observed[(t - 1) * n + k];
-            dot += dx * (targets[t * n + k] - targets[(t - 1) * n + k]);
-            dx2 += dx * dx;
+    // A fixed n unrolls the effector's part: this runs for every explored sample.
+    let path = Path {
+        targets,
+        inv_target_steps,
+        observed,
+        commands,
+        m,
+    };
+    match n {
+        1 => path.weigh::<1>(weights),
+        2 => path.weigh::<2>(weights),
+        3 => path.weigh::<3>(weights),
+        _ => path.weigh_any(n, weights),
+    }
+}
+
+/// The rows `weigh_path` reads.
+struct Path<'a> {
+    targets: &'a [f64],
+    inv_target_steps: &'a [f64],
+    observed: &'a [f64],
+    commands: &'a [f64],
+    m: usize,
+}
+
+impl Path<'_> {
+    #[inline]
+    fn weigh<const N: usize>(&self, weights: &mut [f64]) {
+        let m = self.m;
+        let rows = weights.len();
+        let (targets, observed) = (&self.targets[..rows * N], &self.observed[..rows * N]);
+        let (commands, inv) = (&self.commands[..rows * m], &self.inv_target_steps[..rows]);
+        weights[0] = 0.0;
+        for t in 1..rows {
+            let (mut dot, mut dx2) = (0.0, 0.0);
+            for k in 0..N {
+                let dx = observed[t * N + k] - observed[(t - 1) * N + k];
+                dot += dx * (targets[t * N + k] - targets[(t - 1) * N + k]);
+                dx2 += dx * dx;
+            }
+            let dq2 =
+                squared_distance(&commands[(t - 1) * m..t * m], &commands[t * m..(t + 1) * m]);
+            weights[t] = folded_weight(dx2, dot * inv[t], dq2);
         }
-        let mut dq2 = 0.0;
-        let (before, now) = (&commands[(t - 1) * m..t * m], &commands[t * m..(t + 1) * m]);
-        for (a, b) in now.iter().zip(before) {
-            let dq = a - b;
-            dq2 += dq * dq;
+    }
+
+    fn weigh_any(&self, n: usize, weights: &mut [f64]) {
+        let m = self.m;
+        weights[0] = 0.0;
+        for t in 1..weights.len() {
+            let (mut dot, mut dx2) = (0.0, 0.0);
+            for k in 0..n {
+                let dx = self.observed[t * n + k] - self.observed[(t - 1) * n + k];
+                dot += dx * (self.targets[t * n + k] - self.targets[(t - 1) * n + k]);
+                dx2 += dx * dx;
+            }
+            let before = &self.commands[(t - 1) * m..t * m];
+            let dq2 = squared_distance(before, &self.commands[t * m..(t + 1) * m]);
+            weights[t] = folded_weight(dx2, dot * self.inv_target_steps[t], dq2);
         }
-        weights[t] = if dq2 > 0.0 {
-            (0.5 * (dx2.sqrt() + dot * inv_target_steps[t])).max(0.0) / dq2.sqrt()
-        } else {
-            0.0
-        };
+    }
+}
+
+/// ‖now − before‖², summed in joint order.
+#[inline]
+fn squared_distance(before: &[f64], now: &[f64]) -> f64 {
+    let mut sum = 0.0;
+    for (a, b) in now.iter().zip(before) {
+        let d = a - b;
+        sum += d * d;
+    }
+    sum
+}
+
+/// w = ½ (‖Δx‖ + Δx·Δx*/‖Δx*‖)⁺ / ‖Δq‖, or 0 when the joints did not move.
+#[inline]
+fn folded_weight(dx2: f64, projected: f64, dq2: f64) -> f64 {
+    if dq2 > 0.0 {
+        (0.5 * (dx2.sqrt() + projected)).max(0.0) / dq2.sqrt()
+    } else {
+        0.0
     }
 }
 

@@ -1,0 +1,304 @@
+//! The inner sums of the weighted statistics: the moments Σ w·x^e and the cross terms
+//! Σ w·q_j·Φ_k, four rows per SIMD lane.
+//!
+//! Rows are gathered a chunk at a time into structure-of-arrays scratch, so that each sum runs
+//! over the whole chunk with its accumulators held in registers: a tile of cross terms reads
+//! every loaded value several times, where summing one row block at a time loads and stores
+//! each of the p·m accumulators once per block. Every accumulator still adds its row blocks in
+//! order, so the sums are bit for bit those of one block at a time.
+
+use wide::f64x4;
+
+use super::features::PolynomialFeatures;
+
+/// Row blocks (four rows each) gathered per chunk: the humanoid's 84 moments over 32 blocks
+/// take 84 KiB of scratch, which stays in cache while the sums run over it.
+const CHUNK_BLOCKS: usize = 32;
+
+/// One quantity's values over a chunk's row blocks.
+type Chunk = [f64x4; CHUNK_BLOCKS];
+
+/// Joints × features per cross-term tile: 12 accumulators, 3 + 4 operands, within the 16
+/// vector registers of AVX2.
+const TILE_JOINTS: usize = 2;
+const TILE_FEATURES: usize = 4;
+
+/// Moment accumulators per pass over a chunk.
+const TILE_MOMENTS: usize = 8;
+
+/// Per-lane sums of one batch and the scratch they are computed in.
+#[derive(Clone, Debug)]
+pub struct LaneSums {
+    /// The moment monomials: term k = term parent · x_var, as in [`PolynomialFeatures`].
+    recipe: Vec<(usize, usize)>,
+    inputs: usize,
+    features: usize,
+    joints: usize,
+    /// Σ w·x^e per moment, one sum per lane.
+    pub moments: Vec<f64x4>,
+    /// Σ w·q_j·Φ_k, row-major m × p, one sum per lane.
+    pub cross: Vec<f64x4>,
+    /// Chunk scratch, one array of blocks per input, weighted monomial and joint. A chunk is
+    /// always whole: blocks past the rows are zero, which adds exactly nothing (the sums start
+    /// at +0 and so never are −0, the one value that adding +0 would change).
+    x: Vec<Chunk>,
+    monomials: Vec<Chunk>,
+    q: Vec<Chunk>,
+}
+
+impl LaneSums {
+    /// Sums for the moments of `moment_features`, whose first `features` terms are Φ.
+    pub fn new(moment_features: &PolynomialFeatures, features: usize, joints: usize) -> Self {
+        let (n, terms) = (moment_features.inputs(), moment_features.len());
+        Self {
+            recipe: moment_features.recipe().to_vec(),
+            inputs: n,
+            features,
+            joints,
+            moments: vec![f64x4::ZERO; terms],
+            cross: vec![f64x4::ZERO; features * joints],
+            x: vec![[f64x4::ZERO; CHUNK_BLOCKS]; n],
+            monomials: vec![[f64x4::ZERO; CHUNK_BLOCKS]; terms],
+            q: vec![[f64x4::ZERO; CHUNK_BLOCKS]; joints],
+        }
+    }
+
+    pub fn clear(&mut self) {
+        self.moments.fill(f64x4::ZERO);
+        self.cross.fill(f64x4::ZERO);
+    }
+
+    /// Adds rows of observed x (n each), observed q (m each) and one weight per row. Lanes
+    /// past the last row get weight 0, x = 0 and q = 0, and add exactly nothing.
+    pub fn add_rows(&mut self, observed: &[f64], commands: &[f64], weights: &[f64]) {
+        let blocks = weights.len().div_ceil(4);
+        for first in (0..blocks).step_by(CHUNK_BLOCKS) {
+            let count = (blocks - first).min(CHUNK_BLOCKS);
+            self.gather(observed, commands, weights, first, count);
+            self.evaluate_monomials();
+            self.sum_moments();
+            self.sum_cross();
+        }
+    }
+
+    /// Transposes `count` row blocks from `first` into lanes. The monomials' constant term is
+    /// the weight, so every term comes out multiplied by it.
+    fn gather(
+        &mut self,
+        observed: &[f64],
+        commands: &[f64],
+        weights: &[f64],
+        first: usize,
+        count: usize,
+    ) {
+        let (n, m, rows) = (self.inputs, self.joints, weights.len());
+        for b in count..CHUNK_BLOCKS {
+            self.monomials[0][b] = f64x4::ZERO;
+            for chunk in self.x.iter_mut().chain(&mut self.q) {
+                chunk[b] = f64x4::ZERO;
+            }
+        }
+        for b in 0..count {
+            let r = (first + b) * 4;
+            if r + 4 <= rows {
+                // A whole block: each input's and joint's four values straight from the rows.
+                self.monomials[0][b] = f64x4::new(std::array::from_fn(|k| weights[r + k]));
+                transpose_block(&observed[r * n..(r + 4) * n], n, &mut self.x, b);
+                transpose_block(&commands[r * m..(r + 4) * m], m, &mut self.q, b);
+            } else {
+                let lane = |k: usize, f: &dyn Fn(usize) -> f64| {
+                    if r + k < rows { f(r + k) } else { 0.0 }
+                };
+                self.monomials[0][b] = f64x4::new([0, 1, 2, 3].map(|k| lane(k, &|s| weights[s])));
+                for (v, x) in self.x.iter_mut().enumerate() {
+                    x[b] = f64x4::new([0, 1, 2, 3].map(|k| lane(k, &|s| observed[s * n + v])));
+                }
+                for (j, q) in self.q.iter_mut().enumerate() {
+                    q[b] = f64x4::new([0, 1, 2, 3].map(|k| lane(k, &|s| commands[s * m + j])));
+                }
+            }
+        }
+    }
+
+    /// Every moment monomial of the chunk, term by term: one multiplication per term and block.
+    fn evaluate_monomials(&mut self) {
+        for (k, &(parent, var)) in self.recipe.iter().enumerate().skip(1) {
+            // parent < k: the lower-degree term is already done.
+            let (done, rest) = self.monomials.split_at_mut(k);
+            let (lower, x) = (&done[parent], &self.x[var]);
+            for ((term, lower), x) in rest[0].iter_mut().zip(lower).zip(x) {
+                *term = *lower * *x;
+            }
+        }
+    }
+
+    fn sum_moments(&mut self) {
+        let terms = self.moments.len();
+        let whole = terms - terms % TILE_MOMENTS;
+        for k in (0..whole).step_by(TILE_MOMENTS) {
+            self.moment_tile::<TILE_MOMENTS>(k);
+        }
+        for k in whole..terms {
+            self.moment_tile::<1>(k);
+        }
+    }
+
+    /// Moments k0..k0 + T summed over the chunk.
+    #[inline(always)]
+    fn moment_tile<const T: usize>(&mut self, k0: usize) {
+        let terms: [&Chunk; T] = std::array::from_fn(|t| &self.monomials[k0 + t]);
+        let mut acc: [f64x4; T] = std::array::from_fn(|t| self.moments[k0 + t]);
+        for b in 0..CHUNK_BLOCKS {
+            for t in 0..T {
+                acc[t] += terms[t][b];
+            }
+        }
+        self.moments[k0..k0 + T].copy_from_slice(&acc);
+    }
+
+    fn sum_cross(&mut self) {
+        let (m, p) = (self.joints, self.features);
+        let (whole_j, whole_k) = (m - m % TILE_JOINTS, p - p % TILE_FEATURES);
+        for j in (0..whole_j).step_by(TILE_JOINTS) {
+            for k in (0..whole_k).step_by(TILE_FEATURES) {
+                self.cross_tile::<TILE_JOINTS, TILE_FEATURES>(j, k);
+            }
+            for k in whole_k..p {
+                self.cross_tile::<TILE_JOINTS, 1>(j, k);
+            }
+        }
+        for j in whole_j..m {
+            for k in (0..whole_k).step_by(TILE_FEATURES) {
+                self.cross_tile::<1, TILE_FEATURES>(j, k);
+            }
+            for k in whole_k..p {
+                self.cross_tile::<1, 1>(j, k);
+            }
+        }
+    }
+
+    /// Cross terms of joints j0..j0 + TJ and features k0..k0 + TK summed over the chunk.
+    #[inline(always)]
+    fn cross_tile<const TJ: usize, const TK: usize>(&mut self, j0: usize, k0: usize) {
+        let p = self.features;
+        let q: [&Chunk; TJ] = std::array::from_fn(|t| &self.q[j0 + t]);
+        let phi: [&Chunk; TK] = std::array::from_fn(|t| &self.monomials[k0 + t]);
+        let mut acc: [[f64x4; TK]; TJ] =
+            std::array::from_fn(|tj| std::array::from_fn(|tk| self.cross[(j0 + tj) * p + k0 + tk]));
+        for b in 0..CHUNK_BLOCKS {
+            let f: [f64x4; TK] = std::array::from_fn(|tk| phi[tk][b]);
+            for (row, q) in acc.iter_mut().zip(&q) {
+                let qj = q[b];
+                for (sum, f) in row.iter_mut().zip(&f) {
+                    *sum += qj * *f;
+                }
+            }
+        }
+        for (tj, row) in acc.iter().enumerate() {
+            let start = (j0 + tj) * p + k0;
+            self.cross[start..start + TK].copy_from_slice(row);
+        }
+    }
+}
+
+/// Four rows of `width` values into block `b` of one chunk per column.
+#[inline(always)]
+fn transpose_block(rows: &[f64], width: usize, columns: &mut [Chunk], b: usize) {
+    let (r0, rest) = rows.split_at(width);
+    let (r1, rest) = rest.split_at(width);
+    let (r2, r3) = rest.split_at(width);
+    for ((((column, a), b1), c), d) in columns.iter_mut().zip(r0).zip(r1).zip(r2).zip(r3) {
+        column[b] = f64x4::new([*a, *b1, *c, *d]);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::{RngExt, SeedableRng};
+    use rand_chacha::ChaCha8Rng;
+
+    /// The sums one row block at a time, each accumulator loaded and stored per block.
+    fn block_by_block(
+        features: &PolynomialFeatures,
+        p: usize,
+        observed: &[f64],
+        commands: &[f64],
+        weights: &[f64],
+    ) -> (Vec<f64x4>, Vec<f64x4>) {
+        let (n, m, rows) = (
+            features.inputs(),
+            commands.len() / weights.len(),
+            weights.len(),
+        );
+        let mut moments = vec![f64x4::ZERO; features.len()];
+        let mut cross = vec![f64x4::ZERO; p * m];
+        let value = |s: usize, f: &dyn Fn(usize) -> f64| if s < rows { f(s) } else { 0.0 };
+        for r in (0..rows).step_by(4) {
+            let mut terms = vec![f64x4::new(
+                [0, 1, 2, 3].map(|k| value(r + k, &|s| weights[s])),
+            )];
+            let x: Vec<f64x4> = (0..n)
+                .map(|v| f64x4::new([0, 1, 2, 3].map(|k| value(r + k, &|s| observed[s * n + v]))))
+                .collect();
+            for &(parent, var) in &features.recipe()[1..] {
+                let term = terms[parent] * x[var];
+                terms.push(term);
+            }
+            for (sum, term) in moments.iter_mut().zip(&terms) {
+                *sum += *term;
+            }
+            for j in 0..m {
+                let q = f64x4::new([0, 1, 2, 3].map(|k| value(r + k, &|s| commands[s * m + j])));
+                for k in 0..p {
+                    cross[j * p + k] += q * terms[k];
+                }
+            }
+        }
+        (moments, cross)
+    }
+
+    #[test]
+    fn chunked_sums_equal_block_by_block_sums_bit_for_bit() {
+        let mut rng = ChaCha8Rng::seed_from_u64(5);
+        // Row counts below a block, across partial blocks and across several chunks.
+        for (n, degree, m, rows) in [
+            (1, 3, 2, 1),
+            (2, 3, 3, 130),
+            (3, 3, 15, 4 * CHUNK_BLOCKS * 2 + 7),
+            (3, 1, 7, 9),
+            (2, 5, 50, 257),
+        ] {
+            let phi = PolynomialFeatures::new(n, degree);
+            let moment_features = PolynomialFeatures::new(n, 2 * degree);
+            let observed: Vec<f64> = (0..rows * n).map(|_| rng.random_range(-2.0..2.0)).collect();
+            let commands: Vec<f64> = (0..rows * m).map(|_| rng.random_range(-1.0..1.0)).collect();
+            let weights: Vec<f64> = (0..rows).map(|_| rng.random_range(0.0..3.0)).collect();
+            let mut sums = LaneSums::new(&moment_features, phi.len(), m);
+            sums.add_rows(&observed, &commands, &weights);
+            let (moments, cross) =
+                block_by_block(&moment_features, phi.len(), &observed, &commands, &weights);
+            let bits = |v: &[f64x4]| -> Vec<[u64; 4]> {
+                v.iter().map(|x| x.to_array().map(f64::to_bits)).collect()
+            };
+            assert_eq!(
+                bits(&sums.moments),
+                bits(&moments),
+                "moments, n={n} P={degree} m={m}"
+            );
+            assert_eq!(
+                bits(&sums.cross),
+                bits(&cross),
+                "cross, n={n} P={degree} m={m}"
+            );
+            // Clearing starts the next batch from zero.
+            sums.clear();
+            assert!(
+                sums.moments
+                    .iter()
+                    .chain(&sums.cross)
+                    .all(|v| *v == f64x4::ZERO)
+            );
+        }
+    }
+}
