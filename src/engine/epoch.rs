@@ -185,10 +185,7 @@ impl EpochWorkspace {
                 let (Some(q), Some(kind)) = (commands.next(), kinds.next()) else {
                     break;
                 };
-                self.perturbation.perturb(base, target, q);
-                if let Some(limits) = limits {
-                    limits.clamp(q);
-                }
+                self.perturbation.perturb(base, target, limits, q);
                 *kind = SampleKind::Explored;
             }
             let (Some(q), Some(kind)) = (commands.next(), kinds.next()) else {

@@ -186,6 +186,9 @@ fn clamp_value(v: f64, lo: f64, hi: f64) -> f64 {
 pub struct ClampLimits {
     lo: Vec<f64>,
     hi: Vec<f64>,
+    /// The same, four joints per vector (whole groups of four only).
+    lo4: Vec<f64x4>,
+    hi4: Vec<f64x4>,
 }
 
 impl ClampLimits {
@@ -198,27 +201,47 @@ impl ClampLimits {
             }
             Robot::Tree(t) => t.space.bounds().to_vec(),
         };
+        let lo: Vec<f64> = bounds.iter().map(|b| b.0).collect();
+        let hi: Vec<f64> = bounds.iter().map(|b| b.1).collect();
+        let vectors = |v: &[f64]| {
+            v.as_chunks::<4>()
+                .0
+                .iter()
+                .map(|c| f64x4::new(*c))
+                .collect()
+        };
         Some(ClampLimits {
-            lo: bounds.iter().map(|b| b.0).collect(),
-            hi: bounds.iter().map(|b| b.1).collect(),
+            lo4: vectors(&lo),
+            hi4: vectors(&hi),
+            lo,
+            hi,
         })
     }
 
     #[inline]
     pub fn clamp(&self, q: &mut [f64]) {
-        let (q4, rest) = q.as_chunks_mut::<4>();
-        let (lo4, lo_rest) = self.lo.as_chunks::<4>();
-        let (hi4, hi_rest) = self.hi.as_chunks::<4>();
-        for ((q, lo), hi) in q4.iter_mut().zip(lo4).zip(hi4) {
-            let (lo, hi) = (f64x4::new(*lo), f64x4::new(*hi));
-            let mut v = f64x4::new(*q);
-            v = v.simd_lt(lo).select(lo, v);
-            v = v.simd_gt(hi).select(hi, v);
-            *q = v.to_array();
+        let (q4, _) = q.as_chunks_mut::<4>();
+        for (c, q) in q4.iter_mut().enumerate() {
+            *q = self.clamp4(c, f64x4::new(*q)).to_array();
         }
-        for ((qi, lo), hi) in rest.iter_mut().zip(lo_rest).zip(hi_rest) {
-            *qi = clamp_value(*qi, *lo, *hi);
+        let m = q.len();
+        for (i, qi) in q.iter_mut().enumerate().skip(m - m % 4) {
+            *qi = self.clamp_one(i, *qi);
         }
+    }
+
+    /// Joints 4c..4c + 4 clamped.
+    #[inline(always)]
+    pub fn clamp4(&self, c: usize, v: f64x4) -> f64x4 {
+        let (lo, hi) = (self.lo4[c], self.hi4[c]);
+        let v = v.simd_lt(lo).select(lo, v);
+        v.simd_gt(hi).select(hi, v)
+    }
+
+    /// Joint i clamped.
+    #[inline(always)]
+    pub fn clamp_one(&self, i: usize, v: f64) -> f64 {
+        clamp_value(v, self.lo[i], self.hi[i])
     }
 }
 

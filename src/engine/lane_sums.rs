@@ -148,6 +148,8 @@ impl LaneSums {
     fn moment_tile<const T: usize>(&mut self, k0: usize) {
         let terms: [&Chunk; T] = std::array::from_fn(|t| &self.monomials[k0 + t]);
         let mut acc: [f64x4; T] = std::array::from_fn(|t| self.moments[k0 + t]);
+        // Blocks outside, terms inside: T independent additions per block, not one chain.
+        #[allow(clippy::needless_range_loop)]
         for b in 0..CHUNK_BLOCKS {
             for t in 0..T {
                 acc[t] += terms[t][b];

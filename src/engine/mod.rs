@@ -13,6 +13,7 @@ pub mod learner;
 pub mod metrics;
 pub mod noise;
 pub mod posing;
+pub mod sin_cos;
 pub mod snapshot;
 pub mod solver;
 pub mod stages;

@@ -7,6 +7,8 @@
 
 use wide::f64x4;
 
+use super::sin_cos::sin_cos;
+
 /// What a joint does, as URDF names it (floating and planar joints are refused or, off the
 /// effector's path, shown as fixed).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
@@ -192,20 +194,20 @@ impl Step {
     fn apply4(&self, v: f64x4, p: [f64x4; 3]) -> [f64x4; 3] {
         let p = match self.motion {
             Move::RotX => {
-                let (s, c) = v.sin_cos();
+                let (s, c) = sin_cos(v);
                 [p[0], c * p[1] - s * p[2], s * p[1] + c * p[2]]
             }
             Move::RotY => {
-                let (s, c) = v.sin_cos();
+                let (s, c) = sin_cos(v);
                 [c * p[0] + s * p[2], p[1], c * p[2] - s * p[0]]
             }
             Move::RotZ => {
-                let (s, c) = v.sin_cos();
+                let (s, c) = sin_cos(v);
                 [c * p[0] - s * p[1], s * p[0] + c * p[1], p[2]]
             }
             Move::Rot(k) => {
                 // Rodrigues on the point: p c + (k × p) s + k (k·p)(1 − c).
-                let (s, c) = v.sin_cos();
+                let (s, c) = sin_cos(v);
                 let k = k.map(f64x4::splat);
                 let cross = [
                     k[1] * p[2] - k[2] * p[1],

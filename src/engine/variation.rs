@@ -5,6 +5,8 @@ use rand::{Rng, RngExt};
 use serde::{Deserialize, Serialize};
 use wide::f64x4;
 
+use super::kinematics::ClampLimits;
+
 /// How large a drawn disturbance is within the bound R. The paper (III-A): A and b "are chosen
 /// randomly, such that the disturbance of any joint-angle never exceeds a range R within the
 /// bounded set of target positions X*"; it does not say how the draws are spread below R.
@@ -122,15 +124,16 @@ impl Perturbation {
         }
     }
 
-    /// Writes base + E(x) to q: the command of a perturbed sample, from the estimate's `base`.
+    /// Writes base + E(x) to q, clamped to `limits` if given: the command of a perturbed
+    /// sample, from the estimate's `base`.
     #[inline]
-    pub fn perturb(&self, base: &[f64], x: &[f64], q: &mut [f64]) {
+    pub fn perturb(&self, base: &[f64], x: &[f64], limits: Option<&ClampLimits>, q: &mut [f64]) {
         // A fixed n lets the compiler run the joints as vectors: this runs for every explored
         // sample. Each joint still adds b + a_1·x_1 + … + a_n·x_n in that order.
         match self.inputs {
-            1 => self.perturb_fixed::<1>(base, x, q),
-            2 => self.perturb_fixed::<2>(base, x, q),
-            3 => self.perturb_fixed::<3>(base, x, q),
+            1 => self.perturb_fixed::<1>(base, x, limits, q),
+            2 => self.perturb_fixed::<2>(base, x, limits, q),
+            3 => self.perturb_fixed::<3>(base, x, limits, q),
             n => {
                 let rows = self.a.chunks_exact(n).zip(&self.b);
                 for ((qi, base), (row, b)) in q.iter_mut().zip(base).zip(rows) {
@@ -140,17 +143,26 @@ impl Perturbation {
                     }
                     *qi = base + e;
                 }
+                if let Some(limits) = limits {
+                    limits.clamp(q);
+                }
             }
         }
     }
 
     #[inline]
-    fn perturb_fixed<const N: usize>(&self, base: &[f64], x: &[f64], q: &mut [f64]) {
+    fn perturb_fixed<const N: usize>(
+        &self,
+        base: &[f64],
+        x: &[f64],
+        limits: Option<&ClampLimits>,
+        q: &mut [f64],
+    ) {
         let m = self.b.len();
         let x: [f64; N] = std::array::from_fn(|j| x[j]);
         let columns: [&[f64]; N] = std::array::from_fn(|j| &self.columns[j * m..(j + 1) * m]);
         // Four joints per vector, the rest one by one (m is often below the 16 a compiler's
-        // own vector loop wants).
+        // own vector loop wants). Clamping before the store saves reading q back.
         let (q4, _) = q[..m].as_chunks_mut::<4>();
         let (b4, _) = self.b.as_chunks::<4>();
         let (base4, _) = base[..m].as_chunks::<4>();
@@ -160,14 +172,16 @@ impl Perturbation {
             for j in 0..N {
                 e += f64x4::new(columns4[j][c]) * f64x4::splat(x[j]);
             }
-            *q = (f64x4::new(*base) + e).to_array();
+            let v = f64x4::new(*base) + e;
+            *q = limits.map_or(v, |l| l.clamp4(c, v)).to_array();
         }
         for i in m - m % 4..m {
             let mut e = self.b[i];
             for j in 0..N {
                 e += columns[j][i] * x[j];
             }
-            q[i] = base[i] + e;
+            let v = base[i] + e;
+            q[i] = limits.map_or(v, |l| l.clamp_one(i, v));
         }
     }
 
@@ -217,11 +231,11 @@ mod tests {
             let x: Vec<f64> = (0..n).map(|j| 0.1 * j as f64 - 0.05).collect();
             let base: Vec<f64> = (0..m).map(|i| 0.3 * i as f64 - 1.0).collect();
             let mut q = vec![0.0; m];
-            e.perturb(&base, &x, &mut q);
+            e.perturb(&base, &x, None, &mut q);
             for i in 0..m {
                 let mut row = e.b[i];
-                for j in 0..n {
-                    row += e.a[i * n + j] * x[j];
+                for (a, xj) in e.a[i * n..(i + 1) * n].iter().zip(&x) {
+                    row += a * xj;
                 }
                 assert_eq!(
                     q[i].to_bits(),
@@ -246,7 +260,7 @@ mod tests {
                 for j in 0..=20 {
                     let x = [-0.4 + 0.04 * i as f64, 0.3 + 0.02 * j as f64];
                     let mut q = [0.0; 5];
-                    e.perturb(&[0.0; 5], &x, &mut q);
+                    e.perturb(&[0.0; 5], &x, None, &mut q);
                     for qi in q {
                         assert!(qi.abs() <= 0.2 + 1e-12);
                         worst = worst.max(qi.abs());
@@ -324,7 +338,7 @@ mod tests {
                 for j in 0..=4 {
                     let x = [-0.4 + 0.1 * i as f64, 0.3 + 0.1 * j as f64];
                     let mut q = [0.0; 4];
-                    e.perturb(&[0.0; 4], &x, &mut q);
+                    e.perturb(&[0.0; 4], &x, None, &mut q);
                     assert!(q.iter().all(|qi| qi.abs() <= 0.3 + 1e-12), "{q:?}");
                 }
             }

@@ -84,23 +84,38 @@ impl Path<'_> {
         let (targets, observed) = (&self.targets[..rows * N], &self.observed[..rows * N]);
         let (commands, inv) = (&self.commands[..rows * m], &self.inv_target_steps[..rows]);
         weights[0] = 0.0;
-        for t in 1..rows {
+        let effector = |t: usize| {
             let (mut dot, mut dx2) = (0.0, 0.0);
             for k in 0..N {
                 let dx = observed[t * N + k] - observed[(t - 1) * N + k];
                 dot += dx * (targets[t * N + k] - targets[(t - 1) * N + k]);
                 dx2 += dx * dx;
             }
+            (dx2, dot * inv[t])
+        };
+        // ‖Δq‖² of ROWS_TOGETHER rows at once: each is a chain of m dependent additions, and
+        // running several side by side keeps the core busy while they wait on each other.
+        let mut t = 1;
+        while t + ROWS_TOGETHER <= rows {
             let dq2 =
-                squared_distance(&commands[(t - 1) * m..t * m], &commands[t * m..(t + 1) * m]);
-            weights[t] = folded_weight(dx2, dot * inv[t], dq2);
+                squared_steps::<ROWS_TOGETHER>(&commands[(t - 1) * m..(t + ROWS_TOGETHER) * m], m);
+            for (k, dq2) in dq2.into_iter().enumerate() {
+                let (dx2, projected) = effector(t + k);
+                weights[t + k] = folded_weight(dx2, projected, dq2);
+            }
+            t += ROWS_TOGETHER;
+        }
+        for t in t..rows {
+            let [dq2] = squared_steps::<1>(&commands[(t - 1) * m..(t + 1) * m], m);
+            let (dx2, projected) = effector(t);
+            weights[t] = folded_weight(dx2, projected, dq2);
         }
     }
 
     fn weigh_any(&self, n: usize, weights: &mut [f64]) {
         let m = self.m;
         weights[0] = 0.0;
-        for t in 1..weights.len() {
+        for (t, weight) in weights.iter_mut().enumerate().skip(1) {
             let (mut dot, mut dx2) = (0.0, 0.0);
             for k in 0..n {
                 let dx = self.observed[t * n + k] - self.observed[(t - 1) * n + k];
@@ -109,7 +124,7 @@ impl Path<'_> {
             }
             let before = &self.commands[(t - 1) * m..t * m];
             let dq2 = squared_distance(before, &self.commands[t * m..(t + 1) * m]);
-            weights[t] = folded_weight(dx2, dot * self.inv_target_steps[t], dq2);
+            *weight = folded_weight(dx2, dot * self.inv_target_steps[t], dq2);
         }
     }
 }
@@ -123,6 +138,24 @@ fn squared_distance(before: &[f64], now: &[f64]) -> f64 {
         sum += d * d;
     }
     sum
+}
+
+/// Rows weighed side by side.
+const ROWS_TOGETHER: usize = 4;
+
+/// ‖q_k+1 − q_k‖² for the R steps between R + 1 consecutive rows of m values, each summed in
+/// joint order as [`squared_distance`] does.
+#[inline(always)]
+fn squared_steps<const R: usize>(rows: &[f64], m: usize) -> [f64; R] {
+    let rows: [&[f64]; R] = std::array::from_fn(|k| &rows[k * m..(k + 2) * m]);
+    let mut sums = [0.0; R];
+    for j in 0..m {
+        for k in 0..R {
+            let d = rows[k][m + j] - rows[k][j];
+            sums[k] += d * d;
+        }
+    }
+    sums
 }
 
 /// w = ½ (‖Δx‖ + Δx·Δx*/‖Δx*‖)⁺ / ‖Δq‖, or 0 when the joints did not move.
