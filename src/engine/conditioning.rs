@@ -9,6 +9,7 @@
 //! M), so this changes how fast the solvers get there, not what they can reach.
 
 use serde::Serialize;
+use wide::f64x4;
 
 /// What the polynomial features are computed on.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize)]
@@ -73,6 +74,12 @@ impl InputScaling {
         for k in 0..self.inputs {
             out[k] = (x[k] - self.centre[k]) * self.inv_half[k];
         }
+    }
+
+    /// x̃_k for four values of input k, one per lane.
+    #[inline(always)]
+    pub fn apply_lanes(&self, k: usize, x: f64x4) -> f64x4 {
+        (x - f64x4::splat(self.centre[k])) * f64x4::splat(self.inv_half[k])
     }
 
     /// x̃ for rows of `inputs` values, into `out` (resized).

@@ -7,7 +7,7 @@
 
 use rand::{Rng, RngExt};
 
-use super::inverse::InverseModel;
+use super::inverse::{InverseModel, RowScratch};
 use super::kinematics::{ClampLimits, Observation, Robot};
 use super::metrics::commanded;
 use super::noise::SensoryNoise;
@@ -84,9 +84,8 @@ pub struct EpochWorkspace {
     base: Vec<f64>,
     phi: Vec<f64>,
     perturbation: Perturbation,
+    model_scratch: RowScratch,
     inv_target_steps: Vec<f64>,
-    /// Observed x conditioned for the features, when the model conditions its inputs.
-    scaled: Vec<f64>,
 }
 
 impl EpochWorkspace {
@@ -96,8 +95,8 @@ impl EpochWorkspace {
             base: Vec::new(),
             phi: vec![0.0; features],
             perturbation: Perturbation::zero(joints, inputs),
+            model_scratch: RowScratch::default(),
             inv_target_steps: Vec::new(),
-            scaled: Vec::new(),
         }
     }
 
@@ -137,14 +136,12 @@ impl EpochWorkspace {
             Strategy::Motor | Strategy::Direct => self.rows.weights.fill(1.0),
         }
         stats.clear();
-        let inputs = match model.scaling() {
-            Some(scaling) => {
-                scaling.apply_rows(&self.rows.observed, &mut self.scaled);
-                &self.scaled
-            }
-            None => &self.rows.observed,
-        };
-        stats.accumulate(inputs, &self.rows.commands, &self.rows.weights);
+        stats.accumulate_conditioned(
+            &self.rows.observed,
+            &self.rows.commands,
+            &self.rows.weights,
+            model.scaling(),
+        );
     }
 
     /// Algorithm 1's inner loop: V variations g^v = g + E^v along the path (eqs. 7, 16); each
@@ -156,14 +153,7 @@ impl EpochWorkspace {
         setup.targets.fill_path(rng, &mut self.rows.targets);
         // g(x*_t) is the same for every variation: evaluate it once per epoch.
         self.base.resize(steps * m, 0.0);
-        for (target, base) in self
-            .rows
-            .targets
-            .chunks_exact(n)
-            .zip(self.base.chunks_exact_mut(m))
-        {
-            model.eval(target, &mut self.phi, base);
-        }
+        model.eval_rows(&self.rows.targets, &mut self.base, &mut self.model_scratch);
         self.perturbed_rows(setup, rng);
     }
 

@@ -1,6 +1,7 @@
 //! The inverse estimate g(x) = M·Φ(x) (eq. 15) and its initialisation (III-A).
 
 use rand::{Rng, RngExt};
+use wide::f64x4;
 
 use super::conditioning::InputScaling;
 use super::features::PolynomialFeatures;
@@ -13,6 +14,13 @@ pub struct InverseModel {
     joints: usize,
     weights: Vec<f64>,
     scaling: Option<InputScaling>,
+}
+
+/// Scratch of [`InverseModel::eval_rows`].
+#[derive(Clone, Debug, Default)]
+pub struct RowScratch {
+    scaled: Vec<f64>,
+    phi: Vec<f64x4>,
 }
 
 /// Largest initial deviation from the home posture on the target set (III-A).
@@ -129,6 +137,41 @@ impl InverseModel {
         self.eval_features(phi, q);
     }
 
+    /// g at every row of `x` (n values each) into `q` (m each): the same sums as
+    /// [`InverseModel::eval`] in the same order, for four rows at a time as SIMD lanes.
+    pub fn eval_rows(&self, x: &[f64], q: &mut [f64], scratch: &mut RowScratch) {
+        let (n, m, p) = (self.features.inputs(), self.joints, self.features.len());
+        let x = match &self.scaling {
+            Some(s) => {
+                s.apply_rows(x, &mut scratch.scaled);
+                &scratch.scaled[..]
+            }
+            None => x,
+        };
+        let rows = x.len() / n;
+        scratch.phi.resize(p, f64x4::ZERO);
+        let phi = &mut scratch.phi;
+        let recipe = self.features.recipe();
+        for r in (0..rows).step_by(4) {
+            // Past the last row, lanes repeat it.
+            let row = |k: usize| (r + k).min(rows - 1);
+            phi[0] = f64x4::ONE;
+            for (k, &(parent, var)) in recipe.iter().enumerate().skip(1) {
+                phi[k] = phi[parent] * f64x4::new(std::array::from_fn(|l| x[row(l) * n + var]));
+            }
+            for (i, weights) in self.weights.chunks_exact(p).enumerate() {
+                // `Iterator::sum` of f64 starts from −0.0.
+                let mut sum = f64x4::splat(-0.0);
+                for (w, f) in weights.iter().zip(phi.iter()) {
+                    sum += f64x4::splat(*w) * *f;
+                }
+                for (l, value) in sum.to_array().into_iter().enumerate().take(rows - r) {
+                    q[(r + l) * m + i] = value;
+                }
+            }
+        }
+    }
+
     pub fn is_finite(&self) -> bool {
         self.weights.iter().all(|w| w.is_finite())
     }
@@ -139,6 +182,43 @@ mod tests {
     use super::*;
     use rand::SeedableRng;
     use rand_chacha::ChaCha8Rng;
+
+    #[test]
+    fn rows_in_lanes_equal_one_at_a_time_bit_for_bit() {
+        let mut rng = ChaCha8Rng::seed_from_u64(4);
+        let box3 = [(0.2, 0.6), (-0.7, -0.3), (0.1, 0.5)];
+        for (n, degree, scaling) in [
+            (1, 3, None),
+            (2, 3, None),
+            (3, 3, Some(&box3[..])),
+            (3, 1, None),
+        ] {
+            let points: Vec<f64> = (0..5 * n).map(|_| rng.random_range(-1.0..1.0)).collect();
+            let model = InverseModel::initialise(
+                PolynomialFeatures::new(n, degree),
+                scaling.map(|b| InputScaling::from_bounds(&b[..n])),
+                &[0.3, -0.1, 0.8, 0.0],
+                &points,
+                &mut rng,
+            );
+            let mut scratch = RowScratch::default();
+            for rows in [1, 4, 9] {
+                let x: Vec<f64> = (0..rows * n).map(|_| rng.random_range(-1.0..1.0)).collect();
+                let mut q = vec![f64::NAN; rows * 4];
+                model.eval_rows(&x, &mut q, &mut scratch);
+                let mut phi = vec![0.0; model.features().len()];
+                for (row, q) in x.chunks_exact(n).zip(q.chunks_exact(4)) {
+                    let mut one = [0.0; 4];
+                    model.eval(row, &mut phi, &mut one);
+                    assert_eq!(
+                        q.iter().map(|v| v.to_bits()).collect::<Vec<_>>(),
+                        one.map(f64::to_bits).to_vec(),
+                        "n={n} P={degree} rows={rows}"
+                    );
+                }
+            }
+        }
+    }
 
     #[test]
     fn initial_estimate_stays_near_home() {

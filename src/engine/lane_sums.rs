@@ -9,11 +9,12 @@
 
 use wide::f64x4;
 
+use super::conditioning::InputScaling;
 use super::features::PolynomialFeatures;
 
 /// Row blocks (four rows each) gathered per chunk: the humanoid's 84 moments over 32 blocks
 /// take 84 KiB of scratch, which stays in cache while the sums run over it.
-const CHUNK_BLOCKS: usize = 32;
+const CHUNK_BLOCKS: usize = 16;
 
 /// One quantity's values over a chunk's row blocks.
 type Chunk = [f64x4; CHUNK_BLOCKS];
@@ -44,12 +45,21 @@ pub struct LaneSums {
     x: Vec<Chunk>,
     monomials: Vec<Chunk>,
     q: Vec<Chunk>,
+    /// Terms below the top degree, the only ones stored: the top-degree terms are nobody's
+    /// lower term and not in Φ, so each is summed as it is computed. Keeping them out of the
+    /// scratch keeps it in the first-level cache.
+    stored: usize,
 }
 
 impl LaneSums {
     /// Sums for the moments of `moment_features`, whose first `features` terms are Φ.
     pub fn new(moment_features: &PolynomialFeatures, features: usize, joints: usize) -> Self {
         let (n, terms) = (moment_features.inputs(), moment_features.len());
+        let top = moment_features.degree() as u32;
+        let stored = (0..terms)
+            .take_while(|&k| moment_features.exponents(k).iter().sum::<u32>() < top)
+            .count()
+            .max(1);
         Self {
             recipe: moment_features.recipe().to_vec(),
             inputs: n,
@@ -58,8 +68,9 @@ impl LaneSums {
             moments: vec![f64x4::ZERO; terms],
             cross: vec![f64x4::ZERO; features * joints],
             x: vec![[f64x4::ZERO; CHUNK_BLOCKS]; n],
-            monomials: vec![[f64x4::ZERO; CHUNK_BLOCKS]; terms],
+            monomials: vec![[f64x4::ZERO; CHUNK_BLOCKS]; stored],
             q: vec![[f64x4::ZERO; CHUNK_BLOCKS]; joints],
+            stored,
         }
     }
 
@@ -70,13 +81,28 @@ impl LaneSums {
 
     /// Adds rows of observed x (n each), observed q (m each) and one weight per row. Lanes
     /// past the last row get weight 0, x = 0 and q = 0, and add exactly nothing.
-    pub fn add_rows(&mut self, observed: &[f64], commands: &[f64], weights: &[f64]) {
+    /// With `scaling`, x is conditioned as it is gathered.
+    pub fn add_rows(
+        &mut self,
+        observed: &[f64],
+        commands: &[f64],
+        weights: &[f64],
+        scaling: Option<&InputScaling>,
+    ) {
         let blocks = weights.len().div_ceil(4);
         for first in (0..blocks).step_by(CHUNK_BLOCKS) {
             let count = (blocks - first).min(CHUNK_BLOCKS);
             self.gather(observed, commands, weights, first, count);
+            if let Some(scaling) = scaling {
+                for (v, x) in self.x.iter_mut().enumerate() {
+                    for x in &mut x[..count] {
+                        *x = scaling.apply_lanes(v, *x);
+                    }
+                }
+            }
             self.evaluate_monomials();
             self.sum_moments();
+            self.sum_top_moments();
             self.sum_cross();
         }
     }
@@ -120,9 +146,9 @@ impl LaneSums {
         }
     }
 
-    /// Every moment monomial of the chunk, term by term: one multiplication per term and block.
+    /// Every stored monomial of the chunk, term by term: one multiplication per term and block.
     fn evaluate_monomials(&mut self) {
-        for (k, &(parent, var)) in self.recipe.iter().enumerate().skip(1) {
+        for (k, &(parent, var)) in self.recipe[..self.stored].iter().enumerate().skip(1) {
             // parent < k: the lower-degree term is already done.
             let (done, rest) = self.monomials.split_at_mut(k);
             let (lower, x) = (&done[parent], &self.x[var]);
@@ -133,7 +159,7 @@ impl LaneSums {
     }
 
     fn sum_moments(&mut self) {
-        let terms = self.moments.len();
+        let terms = self.stored;
         let whole = terms - terms % TILE_MOMENTS;
         for k in (0..whole).step_by(TILE_MOMENTS) {
             self.moment_tile::<TILE_MOMENTS>(k);
@@ -153,6 +179,33 @@ impl LaneSums {
         for b in 0..CHUNK_BLOCKS {
             for t in 0..T {
                 acc[t] += terms[t][b];
+            }
+        }
+        self.moments[k0..k0 + T].copy_from_slice(&acc);
+    }
+
+    /// The top-degree moments, each term computed from its lower term and summed at once.
+    fn sum_top_moments(&mut self) {
+        let terms = self.moments.len();
+        let whole = terms - (terms - self.stored) % TILE_MOMENTS;
+        for k in (self.stored..whole).step_by(TILE_MOMENTS) {
+            self.top_moment_tile::<TILE_MOMENTS>(k);
+        }
+        for k in whole..terms {
+            self.top_moment_tile::<1>(k);
+        }
+    }
+
+    /// Top-degree moments k0..k0 + T summed over the chunk.
+    #[inline(always)]
+    fn top_moment_tile<const T: usize>(&mut self, k0: usize) {
+        let lower: [&Chunk; T] = std::array::from_fn(|t| &self.monomials[self.recipe[k0 + t].0]);
+        let x: [&Chunk; T] = std::array::from_fn(|t| &self.x[self.recipe[k0 + t].1]);
+        let mut acc: [f64x4; T] = std::array::from_fn(|t| self.moments[k0 + t]);
+        #[allow(clippy::needless_range_loop)]
+        for b in 0..CHUNK_BLOCKS {
+            for t in 0..T {
+                acc[t] += lower[t][b] * x[t][b];
             }
         }
         self.moments[k0..k0 + T].copy_from_slice(&acc);
@@ -277,7 +330,7 @@ mod tests {
             let commands: Vec<f64> = (0..rows * m).map(|_| rng.random_range(-1.0..1.0)).collect();
             let weights: Vec<f64> = (0..rows).map(|_| rng.random_range(0.0..3.0)).collect();
             let mut sums = LaneSums::new(&moment_features, phi.len(), m);
-            sums.add_rows(&observed, &commands, &weights);
+            sums.add_rows(&observed, &commands, &weights, None);
             let (moments, cross) =
                 block_by_block(&moment_features, phi.len(), &observed, &commands, &weights);
             let bits = |v: &[f64x4]| -> Vec<[u64; 4]> {
@@ -293,6 +346,21 @@ mod tests {
                 bits(&cross),
                 "cross, n={n} P={degree} m={m}"
             );
+            // Conditioning while gathering equals conditioning the rows first.
+            let bounds: Vec<(f64, f64)> = (0..n).map(|v| (0.1 * v as f64, 0.7)).collect();
+            let scaling = InputScaling::from_bounds(&bounds);
+            let mut scaled = Vec::new();
+            scaling.apply_rows(&observed, &mut scaled);
+            let mut conditioned = LaneSums::new(&moment_features, phi.len(), m);
+            conditioned.add_rows(&observed, &commands, &weights, Some(&scaling));
+            let (moments, cross) =
+                block_by_block(&moment_features, phi.len(), &scaled, &commands, &weights);
+            assert_eq!(
+                bits(&conditioned.moments),
+                bits(&moments),
+                "conditioned moments"
+            );
+            assert_eq!(bits(&conditioned.cross), bits(&cross), "conditioned cross");
             // Clearing starts the next batch from zero.
             sums.clear();
             assert!(

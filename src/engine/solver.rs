@@ -7,6 +7,7 @@
 
 use std::collections::HashMap;
 
+use super::conditioning::InputScaling;
 use super::features::PolynomialFeatures;
 use super::inverse::InverseModel;
 use super::lane_sums::LaneSums;
@@ -147,9 +148,20 @@ impl WeightedStats {
     /// one weight per row. The monomials are evaluated already multiplied by the weight, so a
     /// zero-weight row adds exactly nothing.
     pub fn accumulate(&mut self, observed: &[f64], commands: &[f64], weights: &[f64]) {
+        self.accumulate_conditioned(observed, commands, weights, None);
+    }
+
+    /// The same, with x conditioned by `scaling` first (as the model's features see it).
+    pub fn accumulate_conditioned(
+        &mut self,
+        observed: &[f64],
+        commands: &[f64],
+        weights: &[f64],
+        scaling: Option<&InputScaling>,
+    ) {
         self.samples += weights.len();
         self.lanes.clear();
-        self.lanes.add_rows(observed, commands, weights);
+        self.lanes.add_rows(observed, commands, weights, scaling);
         for (total, lanes) in self.moments.iter_mut().zip(&self.lanes.moments) {
             *total += lanes.reduce_add();
         }
