@@ -12,8 +12,9 @@ use wide::f64x4;
 use super::conditioning::InputScaling;
 use super::features::PolynomialFeatures;
 
-/// Row blocks (four rows each) gathered per chunk: the humanoid's 84 moments over 32 blocks
-/// take 84 KiB of scratch, which stays in cache while the sums run over it.
+/// Row blocks (four rows each) gathered per chunk. The humanoid's scratch (56 stored
+/// monomials, 15 joints and 3 inputs over 16 blocks) takes 37 KiB and stays in the first-level
+/// cache while the sums run over it; 8 and 32 blocks were measured slower.
 const CHUNK_BLOCKS: usize = 16;
 
 /// One quantity's values over a chunk's row blocks.
