@@ -164,6 +164,52 @@ fn bad_input_is_one_line_status_2_and_no_output() {
 }
 
 #[test]
+fn config_files_must_be_small_regular_files() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let out = dir.path().join("never");
+    let config = |path: &Path| ["run", "--config", path.to_str().expect("utf-8")].map(String::from);
+    let rejected = |path: &Path, expect: &[&str]| {
+        let args = config(path);
+        let args: Vec<&str> = args.iter().map(String::as_str).collect();
+        assert_rejected(&args, &out, expect);
+    };
+    rejected(
+        Path::new("/dev/zero"),
+        &["/dev/zero", "character device", "regular file"],
+    );
+    rejected(dir.path(), &["directory", "regular file"]);
+    let big = dir.path().join("big.toml");
+    std::fs::write(&big, format!("# {}\nepochs = 3\n", "x".repeat(2 << 20))).expect("write");
+    rejected(&big, &["big.toml", "larger than 1048576 bytes"]);
+    // A FIFO nobody writes to: refused at once instead of blocking on the read.
+    let fifo = dir.path().join("fifo.toml");
+    let made = Command::new("mkfifo")
+        .arg(&fifo)
+        .status()
+        .expect("mkfifo runs");
+    assert!(made.success(), "mkfifo");
+    let mut child = Command::new(env!("CARGO_BIN_EXE_babble"))
+        .args(config(&fifo))
+        .args(["--out", out.to_str().expect("utf-8")])
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .expect("babble runs");
+    let started = std::time::Instant::now();
+    let status = loop {
+        if let Some(status) = child.try_wait().expect("wait") {
+            break status;
+        }
+        if started.elapsed() > std::time::Duration::from_secs(30) {
+            child.kill().ok();
+            panic!("babble blocked on a FIFO given as --config");
+        }
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    };
+    assert_eq!(status.code(), Some(2));
+    assert!(!out.exists());
+}
+
+#[test]
 fn bench_reports_every_case_as_json() {
     let o = babble(&["bench", "--json", "--seconds", "0.05"]);
     assert!(o.status.success(), "{}", stderr(&o));

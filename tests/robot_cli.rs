@@ -115,6 +115,7 @@ fn bad_input_is_one_line_and_status_2() {
         "no built-in robot or file",
     );
     assert_usage_error(&["robot", "show", &bad("not_urdf.urdf")], "not a URDF");
+    assert_usage_error(&["robot", "show", "/dev/zero"], "not a regular file");
     assert_usage_error(&["robot", "show", &bad("malformed.urdf")], "malformed XML");
     assert_usage_error(&["robot", "show", &bad("loop.urdf")], "loop");
     assert_usage_error(&["robot", "show", &bad("two_leaves.urdf")], "left, right");

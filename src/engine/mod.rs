@@ -19,6 +19,7 @@ pub mod solver;
 pub mod stages;
 pub mod strategy;
 pub mod targets;
+pub mod text_file;
 pub mod tree;
 pub mod urdf;
 pub mod variation;

@@ -5,6 +5,7 @@
 use std::collections::HashMap;
 use std::path::Path;
 
+use super::text_file::{TextFileError, read_text_file};
 use super::tree::{Affine, JointKind, KinematicTree, TreeJoint};
 
 /// What babble needs beyond the URDF: the effector and the joints it learns.
@@ -23,11 +24,8 @@ pub struct RobotSpec {
 /// Why a URDF can't be used; each message is one line.
 #[derive(Debug, thiserror::Error)]
 pub enum UrdfError {
-    #[error("cannot read {path}: {source}")]
-    Io {
-        path: String,
-        source: std::io::Error,
-    },
+    #[error(transparent)]
+    Io(#[from] TextFileError),
     #[error("malformed XML: {0}")]
     MalformedXml(String),
     #[error("not a URDF file: the root element is <{0}>, a URDF's is <robot>")]
@@ -145,11 +143,12 @@ pub fn built_in_tree(name: &str) -> Option<Result<KinematicTree, UrdfError>> {
     Some(load_tree(built_in_urdf(name)?, &built_in_spec(name)?))
 }
 
+/// The largest URDF file read: meshes live in files of their own, so robot descriptions are
+/// far smaller than this.
+pub const URDF_FILE_LIMIT_BYTES: u64 = 16 << 20;
+
 pub fn read_urdf_file(path: &Path) -> Result<String, UrdfError> {
-    std::fs::read_to_string(path).map_err(|source| UrdfError::Io {
-        path: path.display().to_string(),
-        source,
-    })
+    Ok(read_text_file(path, URDF_FILE_LIMIT_BYTES, "URDF")?)
 }
 
 pub fn load_tree_file(path: &Path, spec: &RobotSpec) -> Result<KinematicTree, UrdfError> {
@@ -612,7 +611,7 @@ mod tests {
     #[test]
     fn missing_file() {
         let e = load_tree_file(Path::new("/no/such/dir/robot.urdf"), &spec("c"));
-        assert!(matches!(e, Err(UrdfError::Io { .. })), "{e:?}");
+        assert!(matches!(e, Err(UrdfError::Io(_))), "{e:?}");
     }
 
     #[test]

@@ -22,6 +22,7 @@ use serde::Serialize;
 use super::error::ConfigError;
 use super::preset;
 use super::robot_keys;
+use crate::engine::text_file::read_text_file;
 use crate::engine::{
     Arm, GradientScale, GridAxis, InputConditioning, JointLimits, LearnerParams, Observation,
     Robot, SensoryNoise, SolverKind, Strategy, TargetSet, Task, TreeRobot, VariationAmplitude,
@@ -616,15 +617,16 @@ impl ConfigSource {
             return parse_toml(preset.toml, &format!("preset `{name}`"));
         }
         if let Some(path) = &self.file {
-            let text = std::fs::read_to_string(path).map_err(|source| ConfigError::Unreadable {
-                path: path.clone(),
-                source,
-            })?;
+            let text = read_text_file(path, CONFIG_FILE_LIMIT_BYTES, "config")?;
             return parse_toml(&text, &path.display().to_string());
         }
         Ok(toml::Table::new())
     }
 }
+
+/// The largest config file read: configs are a few hundred bytes, so this only stops a wrong
+/// path (a log, a device) from being read into memory.
+pub const CONFIG_FILE_LIMIT_BYTES: u64 = 1 << 20;
 
 fn parse_toml(text: &str, origin: &str) -> Result<toml::Table, ConfigError> {
     text.parse::<toml::Table>()

@@ -1,6 +1,6 @@
 //! What can be wrong with a configuration, worded for the person who wrote it.
 
-use std::path::PathBuf;
+use crate::engine::text_file::TextFileError;
 
 #[derive(Debug, thiserror::Error)]
 pub enum ConfigError {
@@ -18,11 +18,8 @@ pub enum ConfigError {
     BadOverride(String),
     #[error("unknown preset `{name}`; available: {available}")]
     UnknownPreset { name: String, available: String },
-    #[error("cannot read {}: {source}", path.display())]
-    Unreadable {
-        path: PathBuf,
-        source: std::io::Error,
-    },
+    #[error(transparent)]
+    Unreadable(#[from] TextFileError),
     #[error("{origin} is not valid TOML: {message}")]
     Syntax { origin: String, message: String },
 }

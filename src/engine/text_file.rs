@@ -1,0 +1,129 @@
+//! Reading the text files a user names (configs, URDF) without trusting them: only regular
+//! files (a FIFO would block forever, `/dev/zero` would never end) and only up to a size limit,
+//! checked before reading and enforced while reading (a file may grow in between).
+
+use std::io::Read;
+use std::path::Path;
+
+use thiserror::Error;
+
+#[derive(Debug, Error)]
+pub enum TextFileError {
+    #[error("cannot read {path}: {source}")]
+    Io {
+        path: String,
+        source: std::io::Error,
+    },
+    #[error("{path} is {kind}, not a regular file; give the path of a {what} file")]
+    NotRegular {
+        path: String,
+        kind: &'static str,
+        what: &'static str,
+    },
+    #[error("{path} is larger than {limit_bytes} bytes, the limit for a {what} file")]
+    TooLarge {
+        path: String,
+        limit_bytes: u64,
+        what: &'static str,
+    },
+}
+
+/// The contents of the regular file at `path` (symlinks followed) as UTF-8 text, if it holds
+/// at most `limit_bytes`. `what` names the kind of file in the messages ("config", "URDF").
+pub fn read_text_file(
+    path: &Path,
+    limit_bytes: u64,
+    what: &'static str,
+) -> Result<String, TextFileError> {
+    let shown = || path.display().to_string();
+    let io = |source| TextFileError::Io {
+        path: shown(),
+        source,
+    };
+    let metadata = std::fs::metadata(path).map_err(io)?;
+    if !metadata.is_file() {
+        return Err(TextFileError::NotRegular {
+            path: shown(),
+            kind: file_kind(&metadata),
+            what,
+        });
+    }
+    let too_large = || TextFileError::TooLarge {
+        path: shown(),
+        limit_bytes,
+        what,
+    };
+    if metadata.len() > limit_bytes {
+        return Err(too_large());
+    }
+    let mut bytes = Vec::new();
+    std::fs::File::open(path)
+        .map_err(io)?
+        .take(limit_bytes + 1)
+        .read_to_end(&mut bytes)
+        .map_err(io)?;
+    if bytes.len() as u64 > limit_bytes {
+        return Err(too_large());
+    }
+    String::from_utf8(bytes).map_err(|e| {
+        io(std::io::Error::new(
+            std::io::ErrorKind::InvalidData,
+            format!("not UTF-8 text ({e})"),
+        ))
+    })
+}
+
+fn file_kind(metadata: &std::fs::Metadata) -> &'static str {
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::FileTypeExt;
+        let kind = metadata.file_type();
+        if kind.is_fifo() {
+            return "a FIFO";
+        }
+        if kind.is_char_device() {
+            return "a character device";
+        }
+        if kind.is_block_device() {
+            return "a block device";
+        }
+        if kind.is_socket() {
+            return "a socket";
+        }
+    }
+    if metadata.is_dir() {
+        "a directory"
+    } else {
+        "not a regular file"
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn reads_a_small_file_and_refuses_large_and_special_ones() {
+        let dir = std::env::temp_dir().join(format!("babble-text-file-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).expect("temp dir");
+        let small = dir.join("small.toml");
+        std::fs::write(&small, "epochs = 3\n").expect("write");
+        assert_eq!(
+            read_text_file(&small, 100, "config").expect("small"),
+            "epochs = 3\n"
+        );
+        let err = read_text_file(&small, 5, "config").expect_err("over the limit");
+        assert!(
+            matches!(err, TextFileError::TooLarge { limit_bytes: 5, .. }),
+            "{err}"
+        );
+        let err = read_text_file(&dir, 100, "config").expect_err("a directory");
+        assert!(err.to_string().contains("a directory"), "{err}");
+        #[cfg(unix)]
+        {
+            let err = read_text_file(Path::new("/dev/zero"), 100, "config").expect_err("device");
+            assert!(err.to_string().contains("a character device"), "{err}");
+        }
+        std::fs::remove_dir_all(&dir).ok();
+    }
+}
