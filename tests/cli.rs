@@ -209,6 +209,64 @@ fn config_files_must_be_small_regular_files() {
     assert!(!out.exists());
 }
 
+#[cfg(unix)]
+#[test]
+fn outputs_never_replace_devices_or_links() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let out = dir.path().join("figures");
+    let out_str = out.to_str().expect("utf-8");
+    // Refused before any work, with status 2: the device stays a device.
+    let o = babble(&[
+        "figure",
+        "fig2",
+        "--quick",
+        "--out",
+        out_str,
+        "--report",
+        "/dev/null",
+    ]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(stderr(&o).contains("/dev/null") && stderr(&o).contains("not a regular file"));
+    assert!(!out.exists(), "nothing was made");
+    {
+        use std::os::unix::fs::FileTypeExt;
+        let kind = std::fs::metadata("/dev/null")
+            .expect("/dev/null")
+            .file_type();
+        assert!(kind.is_char_device());
+    }
+    // A run whose curves.csv is a symbolic link: the link and its target are left alone.
+    let run = dir.path().join("run");
+    std::fs::create_dir(&run).expect("mkdir");
+    let target = dir.path().join("elsewhere.csv");
+    std::fs::write(&target, "theirs").expect("write");
+    std::os::unix::fs::symlink(&target, run.join("curves.csv")).expect("symlink");
+    let o = babble(&[
+        "run",
+        "--preset",
+        "fig7-height",
+        "--set",
+        "epochs=5",
+        "--set",
+        "trials=1",
+        "--out",
+        run.to_str().expect("utf-8"),
+    ]);
+    assert_ne!(o.status.code(), Some(0));
+    assert!(
+        stderr(&o).contains("curves.csv") && stderr(&o).contains("symbolic link"),
+        "{}",
+        stderr(&o)
+    );
+    assert_eq!(std::fs::read_to_string(&target).expect("read"), "theirs");
+    assert!(
+        std::fs::symlink_metadata(run.join("curves.csv"))
+            .expect("link")
+            .file_type()
+            .is_symlink()
+    );
+}
+
 #[test]
 fn bench_reports_every_case_as_json() {
     let o = babble(&["bench", "--json", "--seconds", "0.05"]);

@@ -68,6 +68,10 @@ pub fn main(args: FigureArgs) -> anyhow::Result<()> {
     if args.trials == Some(0) {
         return Err(UsageError("--trials must be at least 1".into()).into());
     }
+    if let Some(report) = &args.report {
+        babble::experiment::output::check_writable_target(report)
+            .map_err(|e| UsageError(e.to_string()))?;
+    }
     let scale = Scale {
         quick: args.quick,
         trials: args.trials,
@@ -108,8 +112,7 @@ pub fn main(args: FigureArgs) -> anyhow::Result<()> {
     }
     if let Some(path) = &args.report {
         let text = figures::report::markdown(&made, &scale, out, path);
-        babble::experiment::output::write_atomic(path, text.as_bytes())
-            .with_context(|| format!("writing {}", path.display()))?;
+        babble::experiment::output::write_atomic(path, text.as_bytes())?;
         println!("report   {}", path.display());
     }
     Ok(())

@@ -43,10 +43,7 @@ pub fn main(args: SweepArgs) -> anyhow::Result<()> {
     bar.finish_and_clear();
     let summary = SweepSummary::new(&sweep.key, &runs, wall_secs);
     let out = &args.out;
-    let write = |name: &str, contents: &[u8]| {
-        write_atomic(&out.join(name), contents)
-            .with_context(|| format!("writing {}", out.join(name).display()))
-    };
+    let write = |name: &str, contents: &[u8]| write_atomic(&out.join(name), contents);
     std::fs::create_dir_all(out).with_context(|| format!("creating {}", out.display()))?;
     write("sweep.csv", sweep_csv(&runs, false).as_bytes())?;
     write(

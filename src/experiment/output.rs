@@ -8,8 +8,18 @@ use serde::Serialize;
 
 use super::trial::TrialResult;
 
-/// Writes `contents` to `path` atomically (temp file in the same directory + rename).
+/// Writes `contents` to `path` atomically (temp file in the same directory + rename). Errors
+/// name `path`, never the temporary file.
+///
+/// Only a regular file or a new path is replaced: renaming over a device, FIFO, socket or
+/// directory would swap it for a regular file, and renaming over a symbolic link replaces the
+/// link rather than writing where it points, so those are refused (name the link's target
+/// instead).
 pub fn write_atomic(path: &Path, contents: &[u8]) -> std::io::Result<()> {
+    check_writable_target(path)?;
+    let named = |e: std::io::Error| {
+        std::io::Error::new(e.kind(), format!("cannot write {}: {e}", path.display()))
+    };
     let dir = path
         .parent()
         .filter(|p| !p.as_os_str().is_empty())
@@ -22,11 +32,40 @@ pub fn write_atomic(path: &Path, contents: &[u8]) -> std::io::Result<()> {
         use std::os::unix::fs::PermissionsExt;
         builder.permissions(std::fs::Permissions::from_mode(0o644));
     }
-    let mut tmp = builder.tempfile_in(dir)?;
-    tmp.write_all(contents)?;
-    tmp.as_file().sync_all()?;
-    tmp.persist(path).map_err(|e| e.error)?;
+    let mut tmp = builder.tempfile_in(dir).map_err(named)?;
+    tmp.write_all(contents).map_err(named)?;
+    tmp.as_file().sync_all().map_err(named)?;
+    tmp.persist(path).map_err(|e| named(e.error))?;
     Ok(())
+}
+
+/// An error naming `path` if `write_atomic` would refuse it: for checking an output path before
+/// the work that fills it.
+pub fn check_writable_target(path: &Path) -> std::io::Result<()> {
+    refuse_special(path)
+        .map_err(|e| std::io::Error::new(e.kind(), format!("cannot write {}: {e}", path.display())))
+}
+
+/// An error if something other than a regular file is at `path`.
+fn refuse_special(path: &Path) -> std::io::Result<()> {
+    let Ok(metadata) = std::fs::symlink_metadata(path) else {
+        return Ok(());
+    };
+    let kind = metadata.file_type();
+    if kind.is_file() {
+        return Ok(());
+    }
+    let what = if kind.is_symlink() {
+        "a symbolic link (babble does not replace links; give the path it points to)"
+    } else if kind.is_dir() {
+        "a directory"
+    } else {
+        "not a regular file (a device, FIFO or socket), which babble does not replace"
+    };
+    Err(std::io::Error::new(
+        std::io::ErrorKind::InvalidInput,
+        format!("it is {what}"),
+    ))
 }
 
 /// `trial,epoch,error_mean_m,error_rms_m`, one row per evaluation.
@@ -127,6 +166,42 @@ impl Summary {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[cfg(unix)]
+    #[test]
+    fn refuses_links_devices_and_directories_and_names_the_target() {
+        let dir = tempfile::tempdir().expect("tempdir");
+        let target = dir.path().join("real.txt");
+        std::fs::write(&target, "kept").expect("write");
+        let link = dir.path().join("link.txt");
+        std::os::unix::fs::symlink(&target, &link).expect("symlink");
+        let e = write_atomic(&link, b"new").expect_err("a link");
+        assert!(
+            e.to_string().contains("link.txt") && e.to_string().contains("symbolic link"),
+            "{e}"
+        );
+        assert!(
+            std::fs::symlink_metadata(&link)
+                .expect("link")
+                .file_type()
+                .is_symlink()
+        );
+        assert_eq!(std::fs::read_to_string(&target).expect("read"), "kept");
+        let e = write_atomic(dir.path(), b"new").expect_err("a directory");
+        assert!(e.to_string().contains("a directory"), "{e}");
+        let e = check_writable_target(Path::new("/dev/null")).expect_err("a device");
+        assert!(
+            e.to_string().contains("/dev/null") && e.to_string().contains("not a regular file"),
+            "{e}"
+        );
+        write_atomic(&target, b"replaced").expect("a regular file is replaced");
+        assert_eq!(std::fs::read_to_string(&target).expect("read"), "replaced");
+        assert_eq!(
+            std::fs::read_dir(dir.path()).expect("ls").count(),
+            2,
+            "no temp file left"
+        );
+    }
 
     #[test]
     fn atomic_write_leaves_only_the_file() {

@@ -15,6 +15,9 @@ pub enum FigureError {
         path: PathBuf,
         source: std::io::Error,
     },
+    /// A file could not be written; the error names it.
+    #[error(transparent)]
+    Output(std::io::Error),
     #[error("drawing the figure: {0}")]
     Draw(String),
 }

@@ -72,10 +72,7 @@ pub fn planned_epochs(figure: &Figure, scale: &Scale) -> Result<u64, FigureError
 }
 
 fn write(path: PathBuf, contents: &[u8], files: &mut Vec<PathBuf>) -> Result<(), FigureError> {
-    write_atomic(&path, contents).map_err(|source| FigureError::Write {
-        path: path.clone(),
-        source,
-    })?;
+    write_atomic(&path, contents).map_err(FigureError::Output)?;
     files.push(path);
     Ok(())
 }

@@ -66,7 +66,7 @@ fn work(receiver: &Mutex<Receiver<(PathBuf, RgbaImage)>>) -> Result<(), String> 
             return Ok(());
         };
         let bytes = encode_png(&image).map_err(|e| format!("encoding {}: {e}", path.display()))?;
-        write_atomic(&path, &bytes).map_err(|e| format!("writing {}: {e}", path.display()))?;
+        write_atomic(&path, &bytes).map_err(|e| e.to_string())?;
     }
 }
 
