@@ -127,6 +127,21 @@ fn bad_input_is_one_line_status_2_and_no_output() {
         &["range_rad", "NaN"],
     );
     assert_rejected(&with(&["--set", "variations=0"]), &out, &["variations"]);
+    assert_rejected(
+        &with(&[
+            "--set",
+            "strategy=motor",
+            "--set",
+            "joint_limits_rad=[-1e308, 1e308]",
+        ]),
+        &out,
+        &["joint_limits_rad", "finite span"],
+    );
+    assert_rejected(
+        &with(&["--set", "targets_x=[-1e308, 1e308, 5]"]),
+        &out,
+        &["targets_x", "finite span"],
+    );
     assert_rejected(&with(&["--set", "degree=0"]), &out, &["degree"]);
     assert_rejected(&with(&["--set", "joints=0"]), &out, &["joints"]);
     assert_rejected(
@@ -163,6 +178,7 @@ fn bad_input_is_one_line_status_2_and_no_output() {
     );
 }
 
+#[cfg(unix)]
 #[test]
 fn config_files_must_be_small_regular_files() {
     let dir = tempfile::tempdir().expect("tempdir");
@@ -290,6 +306,29 @@ fn bench_reports_every_case_as_json() {
         Some(25 * 492),
         "V·(T + 1)"
     );
+}
+
+/// An arm of two subnormal segments: its views' axes span less than f64 can step through, so
+/// they get no ticks instead of a panic.
+#[test]
+fn render_survives_a_degenerate_arm() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let out = dir.path().join("frames");
+    let o = babble(&[
+        "render",
+        "--preset",
+        "fig7-height",
+        "--set",
+        "segments_m=[5e-324, 5e-324]",
+        "--epochs",
+        "2",
+        "--size",
+        "320x200",
+        "--out",
+        out.to_str().expect("utf-8"),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(out.join("final.png").exists());
 }
 
 #[test]

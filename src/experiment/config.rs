@@ -393,12 +393,13 @@ impl Config {
         if let Some(segments) = &self.segments_m {
             check_joint_list("segments_m", segments, self.joints, |s| s > 0.0)?;
         }
+        // The span too must be finite: motor babbling draws from it.
         if let Some([lo, hi]) = self.joint_limits_rad
-            && !(lo.is_finite() && hi.is_finite() && lo < hi)
+            && !(lo.is_finite() && hi.is_finite() && lo < hi && (hi - lo).is_finite())
         {
             return Err(ConfigError::range(
                 "joint_limits_rad",
-                format!("needs finite min < max, got [{lo}, {hi}]"),
+                format!("needs finite min < max with a finite span max − min, got [{lo}, {hi}]"),
             ));
         }
         let observation = self.observation()?;
@@ -417,8 +418,10 @@ impl Config {
                 ),
             ));
         }
-        for &axis in observation.axes() {
-            check_axis(TARGET_KEYS[axis], self.target_axis(axis))?;
+        // Every axis, used or not: a value the task ignores is still checked, so a typo in it
+        // is not silently carried into a config that another task would use.
+        for (axis, key) in TARGET_KEYS.iter().enumerate() {
+            check_axis(key, self.target_axis(axis))?;
         }
         Ok(())
     }
@@ -783,10 +786,10 @@ fn check_joint_list(
 
 fn check_axis(key: &str, axis: Axis) -> Result<(), ConfigError> {
     let Axis(min, max, _) = axis;
-    if !(min.is_finite() && max.is_finite() && min < max) {
+    if !(min.is_finite() && max.is_finite() && min < max && (max - min).is_finite()) {
         return Err(ConfigError::range(
             key,
-            format!("needs finite min < max, got [{min}, {max}]"),
+            format!("needs finite min < max with a finite span max − min, got [{min}, {max}]"),
         ));
     }
     Ok(())

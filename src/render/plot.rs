@@ -118,16 +118,29 @@ pub fn nice_ticks(range: (f64, f64), count: usize) -> Vec<f64> {
         .map(|m| m * magnitude)
         .find(|s| *s >= raw)
         .unwrap_or(10.0 * magnitude);
-    let first = (range.0 / step).ceil() as i64;
-    let last = (range.1 / step).floor() as i64;
-    (first..=last).map(|k| k as f64 * step).collect()
+    // A range too narrow for f64 (a step that underflows) gets no ticks rather than a
+    // step of zero and billions of them.
+    let (first, last) = ((range.0 / step).ceil(), (range.1 / step).floor());
+    if !(step > 0.0 && first.is_finite() && last.is_finite() && last - first <= MAX_TICKS) {
+        return Vec::new();
+    }
+    (first as i64..=last as i64)
+        .map(|k| k as f64 * step)
+        .collect()
 }
+
+/// More ticks than an axis could ever show: the sign of a degenerate range.
+const MAX_TICKS: f64 = 1000.0;
 
 /// Decades inside the range.
 fn log_ticks(range: (f64, f64)) -> Vec<f64> {
-    let first = range.0.log10().ceil() as i32;
-    let last = range.1.log10().floor() as i32;
-    (first..=last).map(|k| 10f64.powi(k)).collect()
+    let (first, last) = (range.0.log10().ceil(), range.1.log10().floor());
+    if !(first.is_finite() && last.is_finite() && last - first <= MAX_TICKS) {
+        return Vec::new();
+    }
+    (first as i32..=last as i32)
+        .map(|k| 10f64.powi(k))
+        .collect()
 }
 
 fn format_tick(t: f64, log: bool) -> String {
@@ -156,6 +169,11 @@ mod tests {
             vec![0.0, 2.0, 4.0, 6.0, 8.0, 10.0]
         );
         assert!(nice_ticks((1.0, 1.0), 5).is_empty());
+        // Ranges f64 cannot divide into steps, and log ranges touching zero: no ticks, no panic.
+        assert!(nice_ticks((0.0, 1e-323), 5).is_empty());
+        assert!(nice_ticks((5e-324, 1e-323), 4).is_empty());
+        assert!(log_ticks((0.0, 10.0)).is_empty());
+        assert!(log_ticks((f64::MIN_POSITIVE, 1e300)).len() > 100);
         assert_eq!(
             log_ticks((1.0, 10_000.0)),
             vec![1.0, 10.0, 100.0, 1000.0, 10_000.0]
