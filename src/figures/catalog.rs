@@ -82,12 +82,11 @@ pub struct Figure {
     pub plan: Plan,
 }
 
-/// Evaluations every 10 (height) or 100 (position, humanoid) epochs, so the log-epoch curves
-/// show the early stages and the reports can tell convergence speeds apart; evaluating draws no
-/// random numbers, so it does not change the learning.
+/// Evaluations every 10 (height) or 100 (position) epochs, so the log-epoch curves show the
+/// early stages; evaluating draws no random numbers, so it does not change the learning.
 const HEIGHT_EVAL: &[&str] = &["eval_every=10"];
 const POSITION_EVAL: &[&str] = &["eval_every=100"];
-const HUMANOID_EVAL: &[&str] = &["eval_every=100"];
+const HUMANOID_EVAL: &[&str] = &["eval_every=500"];
 
 const R_VALUES: &[&str] = &["0.05", "0.1", "0.15", "0.2", "0.5", "1.0"];
 const P_VALUES: &[&str] = &["1", "2", "3", "5", "10"];
