@@ -283,6 +283,55 @@ fn outputs_never_replace_devices_or_links() {
     );
 }
 
+/// A list-valued key swept with TOML arrays as its values.
+#[test]
+fn sweep_takes_arrays_for_list_valued_keys() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let out = dir.path().join("sweep");
+    let o = babble(&[
+        "sweep",
+        "--preset",
+        "fig7-height",
+        "--set",
+        "epochs=3",
+        "--set",
+        "trials=1",
+        "--param",
+        "home_rad",
+        "--values",
+        "[0, 0],[0.5, 0.5]",
+        "--out",
+        out.to_str().expect("utf-8"),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let csv = std::fs::read_to_string(out.join("sweep.csv")).expect("sweep.csv");
+    assert!(
+        csv.contains("[0, 0]") && csv.contains("[0.5, 0.5]"),
+        "{csv}"
+    );
+}
+
+/// Screenshots are PNG: another extension is refused before any window opens.
+#[test]
+fn screenshots_must_be_named_png() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let shot = dir.path().join("shot.jpg");
+    let o = babble(&[
+        "gui",
+        "--exit-after-epochs",
+        "1",
+        "--screenshot",
+        shot.to_str().expect("utf-8"),
+    ]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("shot.jpg") && stderr(&o).contains(".png"),
+        "{}",
+        stderr(&o)
+    );
+    assert!(!shot.exists());
+}
+
 #[test]
 fn bench_reports_every_case_as_json() {
     let o = babble(&["bench", "--json", "--seconds", "0.05"]);

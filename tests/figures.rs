@@ -492,10 +492,36 @@ fn bad_figure_and_sweep_input_is_one_line_status_2_and_no_output() {
     let dir = tempfile::tempdir().expect("tempdir");
     let out = dir.path().join("out");
     let out_s = out.to_str().expect("utf-8");
-    let cases: [(&[&str], &str); 6] = [
+    let cases: [(&[&str], &str); 8] = [
         (
             &["figure", "fig99", "--out", out_s],
             "unknown figure `fig99`",
+        ),
+        (
+            &[
+                "sweep",
+                "--preset",
+                "fig7-height",
+                "--param",
+                "task",
+                "--values",
+                "height",
+                "--out",
+                out_s,
+            ],
+            "one sweep per task",
+        ),
+        (
+            &[
+                "run",
+                "--preset",
+                "fig7-height",
+                "--seed",
+                "18446744073709551615",
+                "--out",
+                out_s,
+            ],
+            "18446744073709551615 is too large; whole numbers go up to 9223372036854775807",
         ),
         (
             &["figure", "fig7a", "--trials", "0", "--out", out_s],

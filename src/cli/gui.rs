@@ -9,6 +9,8 @@ use babble::app::raster_threads::{MESA_RASTER_THREADS_VAR, raster_threads};
 use babble::app::{self, AutoExit, WindowOptions};
 use babble::experiment::ConfigSource;
 
+use super::UsageError;
+
 #[derive(Args)]
 pub struct GuiArgs {
     /// A built-in preset (default: fig7-height, the 2-DOF height task of Fig. 5).
@@ -59,6 +61,21 @@ pub fn main(args: GuiArgs) -> anyhow::Result<()> {
         overrides: args.set.clone(),
     }
     .load()?;
+    if let Some(path) = &args.screenshot {
+        // The screenshot is encoded as PNG, so its name must say so.
+        let png = path
+            .extension()
+            .is_some_and(|e| e.eq_ignore_ascii_case("png"));
+        if !png {
+            return Err(UsageError(format!(
+                "--screenshot {}: screenshots are PNG images; give a path ending in .png",
+                path.display()
+            ))
+            .into());
+        }
+        babble::experiment::output::check_writable_target(path)
+            .map_err(|e| UsageError(e.to_string()))?;
+    }
     let auto = AutoExit {
         screenshot: args.screenshot.clone(),
         after_epochs: args.exit_after_epochs,

@@ -22,8 +22,9 @@ pub struct SweepArgs {
     /// The config key to vary, e.g. `range_rad`.
     #[arg(long, value_name = "KEY")]
     pub param: String,
-    /// Its values, comma-separated, each written as for `--set` (e.g. `0.05,0.1,0.2`).
-    #[arg(long, value_name = "V1,V2,...", value_delimiter = ',', required = true)]
+    /// Its values, comma-separated, each written as for `--set` (e.g. `0.05,0.1,0.2`, or TOML
+    /// arrays for list-valued keys: `[0,0],[0.5,0.5]`).
+    #[arg(long, value_name = "V1,V2,...", required = true)]
     pub values: Vec<String>,
     /// Output directory (created if needed).
     #[arg(long, value_name = "DIR")]
@@ -32,7 +33,8 @@ pub struct SweepArgs {
 
 pub fn main(args: SweepArgs) -> anyhow::Result<()> {
     let table = args.source.with_overrides(&args.set).table()?;
-    let sweep = Sweep::new(&table, &args.param, &args.values)?;
+    let values: Vec<String> = args.values.iter().flat_map(|v| split_values(v)).collect();
+    let sweep = Sweep::new(&table, &args.param, &values)?;
     let bar = ProgressBar::new(sweep.total_epochs()).with_style(
         ProgressStyle::with_template(
             "{bar:40} {percent:>3}% {human_pos}/{human_len} epochs, {eta} left",
@@ -60,4 +62,38 @@ pub fn main(args: SweepArgs) -> anyhow::Result<()> {
     }
     println!("{:.1} s", wall_secs);
     Ok(())
+}
+
+/// `a,b,c` split at the commas outside brackets and quotes, so a value may be a TOML array.
+fn split_values(list: &str) -> Vec<String> {
+    let (mut values, mut current) = (Vec::new(), String::new());
+    let (mut depth, mut quoted) = (0i32, false);
+    for c in list.chars() {
+        match c {
+            '"' => quoted = !quoted,
+            '[' if !quoted => depth += 1,
+            ']' if !quoted => depth -= 1,
+            ',' if !quoted && depth <= 0 => {
+                values.push(std::mem::take(&mut current));
+                continue;
+            }
+            _ => {}
+        }
+        current.push(c);
+    }
+    values.push(current);
+    values
+}
+
+#[cfg(test)]
+mod tests {
+    use super::split_values;
+
+    #[test]
+    fn values_split_outside_arrays_and_strings() {
+        assert_eq!(split_values("0.05,0.1"), ["0.05", "0.1"]);
+        assert_eq!(split_values("[0, 0],[0.5,0.5]"), ["[0, 0]", "[0.5,0.5]"]);
+        assert_eq!(split_values("\"a,b\",c"), ["\"a,b\"", "c"]);
+        assert_eq!(split_values("x"), ["x"]);
+    }
 }

@@ -650,6 +650,17 @@ pub fn parse_override(assignment: &str) -> Result<(String, toml::Value), ConfigE
         return Err(ConfigError::BadOverride(assignment.to_string()));
     }
     let raw = raw.trim();
+    // A whole number TOML cannot hold would otherwise read as a string of digits.
+    let digits = raw.strip_prefix(['-', '+']).unwrap_or(raw);
+    if !digits.is_empty()
+        && digits.bytes().all(|b| b.is_ascii_digit())
+        && raw.parse::<i64>().is_err()
+    {
+        return Err(ConfigError::range(
+            key,
+            format!("{raw} is too large; whole numbers go up to {}", i64::MAX),
+        ));
+    }
     let value = match format!("value = {raw}").parse::<toml::Table>() {
         Ok(mut t) => t
             .remove("value")

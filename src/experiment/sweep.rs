@@ -38,7 +38,14 @@ impl Sweep {
     /// `base` with `key` set to each of `values` (written as for `--set`), each checked as a
     /// whole config.
     pub fn new(base: &toml::Table, key: &str, values: &[String]) -> Result<Self, ConfigError> {
-        if !KEYS.contains(&key) || key == "task" {
+        if key == "task" {
+            return Err(ConfigError::range(
+                key,
+                "cannot be swept: each task has its own targets and defaults, so run one sweep \
+                 per task (--set task=height or --set task=position)",
+            ));
+        }
+        if !KEYS.contains(&key) {
             return Err(ConfigError::UnknownKey {
                 key: key.to_string(),
                 allowed: KEYS
