@@ -16,6 +16,12 @@ use cli::{Cli, Command, UsageError};
 fn main() -> ExitCode {
     restore_sigpipe();
     let cli = Cli::parse();
+    let draws = matches!(
+        cli.command,
+        None | Some(Command::Gui(_) | Command::Render(_) | Command::Bench(_))
+    );
+    // Removed when main returns.
+    let _runtime_dir = draws.then(private_runtime_dir).flatten();
     let result = match cli
         .command
         .unwrap_or_else(|| Command::Gui(Default::default()))
@@ -53,6 +59,28 @@ fn main() -> ExitCode {
             }
         }
     }
+}
+
+/// Mesa's drivers print "error: XDG_RUNTIME_DIR is invalid or not set" on every start when it
+/// is missing, which reads like a failure of babble's. Where it is unset or not a directory,
+/// the process gets a private one (mode 0700, removed at exit), so babble's own `error:` lines
+/// are the only ones a script sees.
+fn private_runtime_dir() -> Option<tempfile::TempDir> {
+    let usable =
+        std::env::var_os("XDG_RUNTIME_DIR").is_some_and(|dir| std::path::Path::new(&dir).is_dir());
+    if usable {
+        return None;
+    }
+    let dir = tempfile::Builder::new()
+        .prefix("babble-runtime-")
+        .tempdir()
+        .ok()?;
+    // SAFETY: called from main before any thread is started, so nothing reads the environment
+    // concurrently.
+    unsafe {
+        std::env::set_var("XDG_RUNTIME_DIR", dir.path());
+    }
+    Some(dir)
 }
 
 /// `babble bench | head` should end quietly, as other command-line tools do, instead of

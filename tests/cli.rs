@@ -380,6 +380,31 @@ fn render_survives_a_degenerate_arm() {
     assert!(out.join("final.png").exists());
 }
 
+/// Without XDG_RUNTIME_DIR the graphics stack would print its own `error:` line on a run that
+/// succeeds; babble gives it a private directory instead.
+#[test]
+fn render_without_a_runtime_dir_prints_no_foreign_error() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let out = dir.path().join("frames");
+    let o = Command::new(env!("CARGO_BIN_EXE_babble"))
+        .args([
+            "render",
+            "--preset",
+            "fig7-height",
+            "--epochs",
+            "1",
+            "--size",
+            "64x64",
+            "--out",
+        ])
+        .arg(&out)
+        .env_remove("XDG_RUNTIME_DIR")
+        .output()
+        .expect("babble runs");
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(!stderr(&o).contains("error"), "stderr: {}", stderr(&o));
+}
+
 #[test]
 fn render_writes_numbered_frames_and_final() {
     let dir = tempfile::tempdir().expect("tempdir");
