@@ -405,6 +405,37 @@ fn render_without_a_runtime_dir_prints_no_foreign_error() {
     assert!(!stderr(&o).contains("error"), "stderr: {}", stderr(&o));
 }
 
+/// A learner that diverges at epoch 1 (effector noise that overflows): the render says so,
+/// stops, names its frames by the epochs they show and exits with status 1.
+#[test]
+fn a_diverged_render_says_so_and_names_frames_by_their_epoch() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let out = dir.path().join("frames");
+    let o = babble(&[
+        "render",
+        "--preset",
+        "fig7-height",
+        "--set",
+        "noise_effector_m=1e300",
+        "--epochs",
+        "50",
+        "--every",
+        "10",
+        "--size",
+        "64x64",
+        "--out",
+        out.to_str().expect("utf-8"),
+    ]);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    assert!(stderr(&o).contains("diverged at epoch 1"), "{}", stderr(&o));
+    let mut names: Vec<String> = std::fs::read_dir(&out)
+        .expect("ls")
+        .map(|e| e.expect("entry").file_name().to_string_lossy().into_owned())
+        .collect();
+    names.sort();
+    assert_eq!(names, ["final.png", "frame_000000.png", "frame_000001.png"]);
+}
+
 #[test]
 fn render_writes_numbered_frames_and_final() {
     let dir = tempfile::tempdir().expect("tempdir");

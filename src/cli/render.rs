@@ -87,12 +87,15 @@ pub fn main(args: RenderArgs) -> anyhow::Result<()> {
     let options = FrameOptions::default();
     let mut trial = RecordedTrial::new(&config, 0);
     let mut frames = 0;
-    let mut epoch = 0;
+    let mut next = 0;
     loop {
-        trial.advance_to(epoch);
+        trial.advance_to(next);
         trial.record_now();
+        // A diverged learner stops early: its last frame is named by the epoch it reached.
+        let diverged = trial.learner().diverged_at().is_some();
+        let epoch = trial.epoch();
         let image = renderer.render(&trial.snapshot(), &options, View::Frame)?;
-        let last = epoch >= config.epochs;
+        let last = epoch >= config.epochs || diverged;
         if last {
             writer
                 .write(args.out.join("final.png"), image.clone())
@@ -105,10 +108,19 @@ pub fn main(args: RenderArgs) -> anyhow::Result<()> {
         if last {
             break;
         }
-        epoch = (epoch + every).min(config.epochs);
+        next = (epoch + every).min(config.epochs);
     }
     writer.finish().map_err(anyhow::Error::msg)?;
     let snap = trial.snapshot();
+    if let Some(at) = trial.learner().diverged_at() {
+        anyhow::bail!(
+            "the learner diverged at epoch {at} (its model became non-finite), before epoch {}; \
+             {frames} frames up to epoch {} are in {}",
+            config.epochs,
+            snap.epoch,
+            args.out.display()
+        );
+    }
     println!(
         "{frames} frames of {width}x{height} on {} in {}; epoch {}, error {:.2} cm",
         renderer.gpu().describe(),
