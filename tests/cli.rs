@@ -268,7 +268,7 @@ fn outputs_never_replace_devices_or_links() {
         "--out",
         run.to_str().expect("utf-8"),
     ]);
-    assert_ne!(o.status.code(), Some(0));
+    assert_eq!(o.status.code(), Some(2), "refused before running");
     assert!(
         stderr(&o).contains("curves.csv") && stderr(&o).contains("symbolic link"),
         "{}",
@@ -330,6 +330,61 @@ fn screenshots_must_be_named_png() {
         stderr(&o)
     );
     assert!(!shot.exists());
+}
+
+/// `--out` is checked before the trials run (with the preset's own 20 trials × 10 000 epochs,
+/// a late check would cost minutes): a file in the way, or a link where a result goes.
+#[cfg(unix)]
+#[test]
+fn out_is_checked_before_any_work() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let file = dir.path().join("a-file");
+    std::fs::write(&file, "x").expect("write");
+    let under_file = file.join("run");
+    for command in [
+        vec!["run", "--preset", "fig7-height"],
+        vec![
+            "sweep",
+            "--preset",
+            "fig7-height",
+            "--param",
+            "range_rad",
+            "--values",
+            "0.1,0.2",
+        ],
+    ] {
+        let mut args = command.clone();
+        args.extend(["--out", under_file.to_str().expect("utf-8")]);
+        let started = std::time::Instant::now();
+        let o = babble(&args);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {}", stderr(&o));
+        assert!(stderr(&o).contains("is not a directory"), "{}", stderr(&o));
+        assert!(
+            started.elapsed() < std::time::Duration::from_secs(20),
+            "checked first"
+        );
+    }
+    let out = dir.path().join("sweep");
+    std::fs::create_dir(&out).expect("mkdir");
+    std::os::unix::fs::symlink(&file, out.join("sweep.csv")).expect("symlink");
+    let o = babble(&[
+        "sweep",
+        "--preset",
+        "fig7-height",
+        "--param",
+        "range_rad",
+        "--values",
+        "0.1",
+        "--out",
+        out.to_str().expect("utf-8"),
+    ]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(stderr(&o).contains("sweep.csv") && stderr(&o).contains("symbolic link"));
+    assert_eq!(
+        std::fs::read_dir(&out).expect("ls").count(),
+        1,
+        "nothing written"
+    );
 }
 
 #[test]

@@ -6,9 +6,11 @@ use anyhow::Context;
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
 
+use babble::experiment::output::check_output_dir;
+use babble::experiment::runner::RUN_FILES;
 use babble::experiment::{run_trials, write_run};
 
-use super::SourceArgs;
+use super::{SourceArgs, UsageError};
 
 #[derive(Args)]
 pub struct RunArgs {
@@ -52,6 +54,7 @@ pub fn main(args: RunArgs) -> anyhow::Result<()> {
         ],
     );
     let config = args.source.with_overrides(&overrides).load()?;
+    check_output_dir(&args.out, &RUN_FILES).map_err(|e| UsageError(e.to_string()))?;
     let total = config.trials as u64 * config.epochs;
     let bar = ProgressBar::new(total).with_style(
         ProgressStyle::with_template(

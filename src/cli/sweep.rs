@@ -10,7 +10,7 @@ use babble::experiment::output::{final_error_line, write_atomic};
 use babble::experiment::sweep::sweep_csv;
 use babble::experiment::{Sweep, SweepSummary};
 
-use super::SourceArgs;
+use super::{SourceArgs, UsageError};
 
 #[derive(Args)]
 pub struct SweepArgs {
@@ -35,6 +35,9 @@ pub fn main(args: SweepArgs) -> anyhow::Result<()> {
     let table = args.source.with_overrides(&args.set).table()?;
     let values: Vec<String> = args.values.iter().flat_map(|v| split_values(v)).collect();
     let sweep = Sweep::new(&table, &args.param, &values)?;
+    let [csv_file, summary_file, config_file] = SWEEP_FILES;
+    babble::experiment::output::check_output_dir(&args.out, &SWEEP_FILES)
+        .map_err(|e| UsageError(e.to_string()))?;
     let bar = ProgressBar::new(sweep.total_epochs()).with_style(
         ProgressStyle::with_template(
             "{bar:40} {percent:>3}% {human_pos}/{human_len} epochs, {eta} left",
@@ -47,12 +50,12 @@ pub fn main(args: SweepArgs) -> anyhow::Result<()> {
     let out = &args.out;
     let write = |name: &str, contents: &[u8]| write_atomic(&out.join(name), contents);
     std::fs::create_dir_all(out).with_context(|| format!("creating {}", out.display()))?;
-    write("sweep.csv", sweep_csv(&runs, false).as_bytes())?;
+    write(csv_file, sweep_csv(&runs, false).as_bytes())?;
     write(
-        "summary.json",
+        summary_file,
         serde_json::to_string_pretty(&summary)?.as_bytes(),
     )?;
-    write("config.toml", sweep.to_toml().as_bytes())?;
+    write(config_file, sweep.to_toml().as_bytes())?;
     for v in &summary.values {
         let errors = final_error_line(v.final_error_m);
         println!(
@@ -63,6 +66,9 @@ pub fn main(args: SweepArgs) -> anyhow::Result<()> {
     println!("{:.1} s", wall_secs);
     Ok(())
 }
+
+/// The files a sweep writes into `--out`.
+const SWEEP_FILES: [&str; 3] = ["sweep.csv", "summary.json", "config.toml"];
 
 /// `a,b,c` split at the commas outside brackets and quotes, so a value may be a TOML array.
 fn split_values(list: &str) -> Vec<String> {

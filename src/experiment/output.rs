@@ -46,6 +46,48 @@ pub fn check_writable_target(path: &Path) -> std::io::Result<()> {
         .map_err(|e| std::io::Error::new(e.kind(), format!("cannot write {}: {e}", path.display())))
 }
 
+/// An error naming what is wrong if `files` could not be written into `dir` (created if
+/// needed): for checking `--out` before hours of work rather than after. `dir` must be a
+/// directory or not exist yet under a directory babble may write in; each file must be new or
+/// a regular file.
+pub fn check_output_dir(dir: &Path, files: &[&str]) -> std::io::Result<()> {
+    let fail = |why: String| std::io::Error::new(std::io::ErrorKind::InvalidInput, why);
+    // The directory itself, or the nearest ancestor that exists.
+    let mut existing = dir;
+    while !existing.exists() {
+        match existing.parent().filter(|p| !p.as_os_str().is_empty()) {
+            Some(parent) => existing = parent,
+            None => {
+                existing = Path::new(".");
+                break;
+            }
+        }
+    }
+    if !existing.is_dir() {
+        return Err(fail(format!(
+            "cannot write into {}: {} is not a directory",
+            dir.display(),
+            existing.display()
+        )));
+    }
+    tempfile::Builder::new()
+        .prefix(".babble-check-")
+        .tempfile_in(existing)
+        .map_err(|e| {
+            fail(format!(
+                "cannot write into {}: {} is not writable ({e})",
+                dir.display(),
+                existing.display()
+            ))
+        })?;
+    if existing == dir {
+        for file in files {
+            check_writable_target(&dir.join(file))?;
+        }
+    }
+    Ok(())
+}
+
 /// An error if something other than a regular file is at `path`.
 fn refuse_special(path: &Path) -> std::io::Result<()> {
     let Ok(metadata) = std::fs::symlink_metadata(path) else {

@@ -26,15 +26,19 @@ pub fn run_trials(config: &Config, progress: &(dyn Fn(u64) + Sync)) -> RunResult
     RunResult { trials, summary }
 }
 
-/// Writes the run's three files into `dir` (created if needed), each atomically.
+/// The files `write_run` writes.
+pub const RUN_FILES: [&str; 3] = ["config.toml", "curves.csv", "summary.json"];
+
+/// Writes the run's three files (`RUN_FILES`) into `dir` (created if needed), each atomically.
 pub fn write_run(dir: &Path, config: &Config, result: &RunResult) -> std::io::Result<()> {
     std::fs::create_dir_all(dir)?;
-    write_atomic(&dir.join("config.toml"), config.to_toml().as_bytes())?;
+    let [config_file, curves_file, summary_file] = RUN_FILES;
+    write_atomic(&dir.join(config_file), config.to_toml().as_bytes())?;
     write_atomic(
-        &dir.join("curves.csv"),
+        &dir.join(curves_file),
         curves_csv(&result.trials).as_bytes(),
     )?;
     let json = serde_json::to_string_pretty(&result.summary).map_err(std::io::Error::other)?;
-    write_atomic(&dir.join("summary.json"), json.as_bytes())?;
+    write_atomic(&dir.join(summary_file), json.as_bytes())?;
     Ok(())
 }
