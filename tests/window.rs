@@ -71,3 +71,42 @@ fn gui_screenshot_under_xvfb_shows_the_arm_and_the_field() {
         "the field's purple and yellow: {field_low}, {field_high}"
     );
 }
+
+/// `--exit-after-epochs` with a learner that diverges at epoch 1 (effector noise that
+/// overflows): the window ends with status 1 and says why instead of waiting forever.
+#[test]
+fn gui_exits_with_a_reason_when_the_learner_cannot_reach_the_epoch() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let shot = dir.path().join("never.png");
+    let mut child = Command::new("xvfb-run")
+        .args([
+            "-a",
+            env!("CARGO_BIN_EXE_babble"),
+            "gui",
+            "--set",
+            "noise_effector_m=1e300",
+        ])
+        .args(["--exit-after-epochs", "100", "--screenshot"])
+        .arg(&shot)
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("xvfb-run is needed for this test: apt-get install xvfb");
+    let start = Instant::now();
+    let status = loop {
+        if let Some(status) = child.try_wait().expect("wait") {
+            break status;
+        }
+        if start.elapsed() > Duration::from_secs(120) {
+            let _ = child.kill();
+            panic!("the window did not exit within 120 s although its learner diverged");
+        }
+        std::thread::sleep(Duration::from_millis(100));
+    };
+    let mut stderr = String::new();
+    std::io::Read::read_to_string(&mut child.stderr.take().expect("stderr"), &mut stderr)
+        .expect("read stderr");
+    assert_eq!(status.code(), Some(1), "{stderr}");
+    assert!(stderr.contains("diverged at epoch 1"), "{stderr}");
+    assert!(!shot.exists());
+}

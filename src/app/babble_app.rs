@@ -178,7 +178,7 @@ impl BabbleApp {
         egui::CentralPanel::default()
             .frame(egui::Frame::NONE)
             .show(ui, |ui| self.frame_view(ui, &published.snapshot));
-        self.auto_exit(ui.ctx(), &published.snapshot);
+        self.auto_exit(ui.ctx(), &published);
     }
 
     /// With `BABBLE_STATS` set, prints frames/s, epochs/s and resident memory to stderr every
@@ -497,10 +497,30 @@ impl BabbleApp {
 
     /// `--screenshot` with `--exit-after-epochs`: once a frame showing epoch ≥ N has been
     /// presented, take a screenshot of the next one, save it and quit.
-    fn auto_exit(&mut self, ctx: &egui::Context, snap: &Snapshot) {
+    /// A learner that can no longer get there (it diverged or failed) ends the window with
+    /// status 1 and a line saying why, rather than waiting forever.
+    fn auto_exit(&mut self, ctx: &egui::Context, published: &Published) {
+        let snap = &published.snapshot;
         let (Some(path), Some(n)) = (self.auto.screenshot.clone(), self.auto.after_epochs) else {
             return;
         };
+        let stuck = match (&published.panic, snap.diverged_at) {
+            (Some(panic), _) => Some(format!(
+                "the learner failed at epoch {}: {panic}",
+                snap.epoch
+            )),
+            (None, Some(at)) if snap.epoch < n => Some(format!(
+                "the learner diverged at epoch {at} (its model became non-finite)"
+            )),
+            _ => None,
+        };
+        if let Some(why) = stuck {
+            eprintln!(
+                "error: {why}, before --exit-after-epochs {n}; no screenshot saved to {}",
+                path.display()
+            );
+            std::process::exit(1);
+        }
         if self.screenshot_requested {
             ctx.request_repaint();
             return;
