@@ -14,6 +14,10 @@
 
 use super::metrics::PerformanceError;
 
+/// Tuning can start only once the error is at most this fraction of e₀: the expansion's rapid
+/// decrease comes first (II-E), and a slowdown above it is a pause within expansion.
+pub const TUNING_BELOW_START: f64 = 0.25;
+
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Stage {
     Orientation,
@@ -52,7 +56,7 @@ impl StageBounds {
         let tuning_from = expansion_from.and_then(|start| {
             history
                 .iter()
-                .filter(|(t, e)| *t >= start && e.mean_m <= 0.5 * e0)
+                .filter(|(t, e)| *t >= start && e.mean_m <= TUNING_BELOW_START * e0)
                 .find_map(|&(t, e)| {
                     let later = history.iter().find(|(u, _)| *u >= 2 * t.max(1))?;
                     (later.1.mean_m > 0.5 * e.mean_m).then_some(t)
@@ -126,8 +130,29 @@ mod tests {
         assert_eq!(StageBounds::detect(&[]), StageBounds::default());
     }
 
+    /// A slowdown at 40% of e₀ is still expansion; the one at 20% starts tuning. (Under a rule
+    /// of half of e₀, tuning would start at epoch 20.)
     #[test]
-    fn no_tuning_before_the_error_has_halved() {
+    fn tuning_waits_for_a_quarter_of_the_starting_error() {
+        let s = StageBounds::detect(&curve(&[
+            (0, 0.5),
+            (10, 0.44),
+            (20, 0.2),
+            (40, 0.15),
+            (80, 0.1),
+            (160, 0.06),
+        ]));
+        assert_eq!(
+            s,
+            StageBounds {
+                expansion_from: Some(10),
+                tuning_from: Some(80)
+            }
+        );
+    }
+
+    #[test]
+    fn no_tuning_before_the_error_is_below_a_quarter() {
         let s = StageBounds::detect(&curve(&[(0, 0.5), (30, 0.44), (50, 0.41)]));
         assert_eq!(
             s,
