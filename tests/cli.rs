@@ -137,6 +137,23 @@ fn bad_input_is_one_line_status_2_and_no_output() {
         &out,
         &["joint_limits_rad", "finite span"],
     );
+    // Products of keys each within range, refused before allocating (this one asks for
+    // 10⁹ samples an epoch, about 33 GB).
+    let started = std::time::Instant::now();
+    assert_rejected(
+        &with(&["--set", "variations=10000", "--set", "path_steps=100000"]),
+        &out,
+        &["samples per epoch", "1000010000", "lower variations"],
+    );
+    assert_rejected(
+        &with(&["--set", "epochs=1000000000", "--set", "eval_every=1"]),
+        &out,
+        &["eval_every", "curve points", "raise eval_every"],
+    );
+    assert!(
+        started.elapsed() < std::time::Duration::from_secs(10),
+        "refused at once"
+    );
     assert_rejected(
         &with(&["--set", "targets_x=[-1e308, 1e308, 5]"]),
         &out,

@@ -19,9 +19,11 @@ use std::sync::Arc;
 
 use serde::Serialize;
 
+use super::budget::Sizes;
 use super::error::ConfigError;
 use super::preset;
 use super::robot_keys;
+use crate::engine::features::term_count;
 use crate::engine::text_file::read_text_file;
 use crate::engine::{
     Arm, GradientScale, GridAxis, InputConditioning, JointLimits, LearnerParams, Observation,
@@ -423,7 +425,38 @@ impl Config {
         for (axis, key) in TARGET_KEYS.iter().enumerate() {
             check_axis(key, self.target_axis(axis))?;
         }
-        Ok(())
+        self.sizes(observation).check()
+    }
+
+    /// What this config asks to allocate, for the budgets (before any of it is).
+    fn sizes(&self, observation: Observation) -> Sizes {
+        let path_len = match self.task {
+            Task::Height => self.path_steps as u128,
+            Task::Position => (self.waypoints as u128 - 1) * self.steps as u128 + 1,
+        };
+        let target_points = match self.task {
+            Task::Height => self.target_axis(observation.axes()[0]).2 as u128,
+            Task::Position => observation
+                .axes()
+                .iter()
+                .map(|&a| self.target_axis(a).2 as u128)
+                .product(),
+        };
+        let joints = match &self.loaded_robot {
+            Some(tree) => tree.tree.joints(),
+            None => self.joints,
+        };
+        Sizes {
+            variations: self.variations as u128,
+            path_len,
+            inputs: observation.dims() as u128,
+            joints: joints as u128,
+            target_points,
+            features: term_count(observation.dims(), self.degree) as u128,
+            epochs: u128::from(self.epochs),
+            eval_every: u128::from(self.eval_every.max(1)),
+            trials: self.trials as u128,
+        }
     }
 
     /// Which effector coordinates the task controls: `observe`, or the default for the task and

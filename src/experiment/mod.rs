@@ -1,6 +1,7 @@
 //! Experiments on top of the engine: configs and presets, trials run in parallel, their output.
 
 pub mod bench;
+pub mod budget;
 pub mod config;
 pub mod error;
 pub mod output;
