@@ -51,7 +51,10 @@ fn main() -> ExitCode {
             {
                 ExitCode::from(2)
             } else if e.is::<GpuError>()
-                || matches!(e.downcast_ref::<AppError>(), Some(AppError::NoDisplay(_)))
+                || matches!(
+                    e.downcast_ref::<AppError>(),
+                    Some(AppError::NoDisplay(_) | AppError::NoAdapter(_))
+                )
             {
                 ExitCode::from(3)
             } else {

@@ -619,4 +619,14 @@ fn gui_without_a_display_points_to_render_and_exits_3() {
         .collect();
     assert_eq!(errors.len(), 1, "one line: {message}");
     assert!(errors[0].contains("babble render"), "{}", errors[0]);
+    // A display that is set but cannot be reached is no display either (:4242, far from the
+    // :99 up that xvfb-run takes first).
+    let o = Command::new(env!("CARGO_BIN_EXE_babble"))
+        .arg("gui")
+        .env("DISPLAY", ":4242")
+        .env_remove("WAYLAND_DISPLAY")
+        .output()
+        .expect("babble runs");
+    assert_eq!(o.status.code(), Some(3), "{}", stderr(&o));
+    assert!(stderr(&o).contains("no display"), "{}", stderr(&o));
 }

@@ -19,6 +19,11 @@ pub enum AppError {
         "no display to open a window on ({0}); for frames without a display use `babble render`"
     )]
     NoDisplay(String),
+    #[error(
+        "the window found no GPU or software adapter ({0}); install Mesa's drivers (Debian: \
+         apt-get install mesa-vulkan-drivers libvulkan1 libegl1 libgl1-mesa-dri)"
+    )]
+    NoAdapter(String),
     #[error("the window could not start: {0}")]
     Window(String),
 }
@@ -59,10 +64,12 @@ pub fn run(config: Config, window: WindowOptions) -> Result<(), AppError> {
     )
     .map_err(|e| {
         let text = e.to_string();
-        if text.to_lowercase().contains("display") {
-            AppError::NoDisplay(text)
-        } else {
-            AppError::Window(text)
+        match e {
+            // The event loop fails to start only when no display server can be reached.
+            eframe::Error::WinitEventLoop(_) => AppError::NoDisplay(text),
+            eframe::Error::Wgpu(_) => AppError::NoAdapter(text),
+            _ if text.to_lowercase().contains("display") => AppError::NoDisplay(text),
+            _ => AppError::Window(text),
         }
     })
 }
