@@ -426,6 +426,45 @@ fn a_second_run_reuses_the_data_and_force_reruns() {
     let again = babble(&args);
     assert!(String::from_utf8_lossy(&again.stdout).contains("redrawn"));
     assert_eq!(read(&dir.path().join("fig7b.csv")), csv);
+    // Cached data cut short, or with one error changed, no longer matches the summary written
+    // with it: the figure is run again rather than redrawn from it. (A rerun repeats the data;
+    // only the last column, the wall time, differs.)
+    let data = |csv: &str| -> Vec<String> {
+        csv.lines()
+            .map(|l| l.rsplit_once(',').map_or(l, |(data, _)| data).to_string())
+            .collect()
+    };
+    let lines: Vec<&str> = csv.lines().collect();
+    let truncated = lines[..lines.len() - 3].join("\n") + "\n";
+    std::fs::write(dir.path().join("fig7b.csv"), truncated).expect("write");
+    let after_truncation = babble(&args);
+    assert!(
+        after_truncation.status.success(),
+        "{}",
+        stderr(&after_truncation)
+    );
+    assert!(!String::from_utf8_lossy(&after_truncation.stdout).contains("redrawn"));
+    assert_eq!(
+        data(&read(&dir.path().join("fig7b.csv"))),
+        data(&csv),
+        "rerun, same data"
+    );
+    let last = lines.last().expect("rows");
+    let mut fields: Vec<String> = last.split(',').map(String::from).collect();
+    let error: f64 = fields[3].parse().expect("error_mean_m");
+    fields[3] = (2.0 * error).to_string();
+    let now = read(&dir.path().join("fig7b.csv"));
+    let now_last = now.lines().last().expect("rows").to_string();
+    let mut now_fields: Vec<String> = now_last.split(',').map(String::from).collect();
+    now_fields[3] = fields[3].clone();
+    std::fs::write(
+        dir.path().join("fig7b.csv"),
+        now.replace(&now_last, &now_fields.join(",")),
+    )
+    .expect("write");
+    let after_edit = babble(&args);
+    assert!(!String::from_utf8_lossy(&after_edit.stdout).contains("redrawn"));
+    assert_eq!(data(&read(&dir.path().join("fig7b.csv"))), data(&csv));
     let mut forced = args.to_vec();
     forced.push("--force");
     let rerun = babble(&forced);

@@ -87,7 +87,11 @@ fn reuse(dir: &Path, id: &str, toml: &str, sweep: &Sweep) -> Option<(Vec<SweepRu
     let runs = parse_sweep_csv(&csv, sweep)?;
     let json = std::fs::read_to_string(dir.join(format!("{id}.json"))).ok()?;
     let summary: serde_json::Value = serde_json::from_str(&json).ok()?;
-    Some((runs, summary["wall_secs"].as_f64()?))
+    let wall_secs = summary["wall_secs"].as_f64()?;
+    // The summary was written from the same runs as the CSV, and both print floats exactly:
+    // a CSV cut short or edited since gives other trials, divergences or final errors.
+    let recomputed = serde_json::to_value(SweepSummary::new(&sweep.key, &runs, wall_secs)).ok()?;
+    (recomputed == summary).then_some((runs, wall_secs))
 }
 
 /// The runs of `sweep`: an earlier identical run's from `dir` unless `force`, else run now and
