@@ -45,6 +45,10 @@ fn main() -> ExitCode {
             if e.is::<ConfigError>()
                 || e.is::<UsageError>()
                 || matches!(
+                    e.downcast_ref::<GpuError>(),
+                    Some(GpuError::UnknownBackend { .. })
+                )
+                || matches!(
                     e.downcast_ref::<FigureError>(),
                     Some(FigureError::UnknownFigure { .. } | FigureError::Config(_))
                 )

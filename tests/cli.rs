@@ -508,6 +508,34 @@ fn a_diverged_render_says_so_and_names_frames_by_their_epoch() {
     assert_eq!(names, ["final.png", "frame_000000.png", "frame_000001.png"]);
 }
 
+/// WGPU_BACKEND naming no backend is a mistake in the environment, not missing drivers.
+#[test]
+fn render_with_an_unknown_wgpu_backend_names_it() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let out = dir.path().join("frames");
+    let o = Command::new(env!("CARGO_BIN_EXE_babble"))
+        .args([
+            "render",
+            "--preset",
+            "fig7-height",
+            "--epochs",
+            "1",
+            "--out",
+        ])
+        .arg(&out)
+        .env("WGPU_BACKEND", "nonsense")
+        .output()
+        .expect("babble runs");
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("WGPU_BACKEND=nonsense"),
+        "{}",
+        stderr(&o)
+    );
+    assert!(!stderr(&o).contains("install"), "{}", stderr(&o));
+    assert!(!out.exists());
+}
+
 #[test]
 fn render_writes_numbered_frames_and_final() {
     let dir = tempfile::tempdir().expect("tempdir");

@@ -34,6 +34,11 @@ pub enum GpuError {
          (Debian/Ubuntu: apt-get install mesa-vulkan-drivers libvulkan1 libegl1 libgl1-mesa-dri)"
     )]
     NoAdapter { searched: String },
+    #[error(
+        "WGPU_BACKEND={value} names no graphics backend; use vulkan or gl (also dx12, metal), \
+         comma-separated, or unset it"
+    )]
+    UnknownBackend { value: String },
     #[error("the adapter {adapter} could not open a device: {source}")]
     Device {
         adapter: String,
@@ -54,6 +59,16 @@ impl Gpu {
     }
 
     async fn headless_async(choice: AdapterChoice) -> Result<Self, GpuError> {
+        // wgpu reads WGPU_BACKEND itself but skips names it does not know, and an empty set
+        // would then look like a machine without drivers.
+        let from_env = std::env::var("WGPU_BACKEND").ok();
+        if let Some(value) = &from_env
+            && wgpu::Backends::from_comma_list(value).is_empty()
+        {
+            return Err(GpuError::UnknownBackend {
+                value: value.clone(),
+            });
+        }
         let mut desc = wgpu::InstanceDescriptor::new_without_display_handle_from_env();
         desc.backends = match choice {
             AdapterChoice::Auto => desc.backends,
@@ -66,7 +81,9 @@ impl Gpu {
         adapters.sort_by_key(|a| preference(&a.get_info()));
         let Some(adapter) = adapters.into_iter().next() else {
             let searched = match choice {
-                AdapterChoice::Auto => String::new(),
+                AdapterChoice::Auto => from_env
+                    .map(|value| format!(" among WGPU_BACKEND={value}"))
+                    .unwrap_or_default(),
                 AdapterChoice::Vulkan => " for Vulkan".to_string(),
                 AdapterChoice::Gl => " for GL".to_string(),
             };
