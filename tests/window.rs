@@ -21,8 +21,12 @@ fn count(image: &RgbaImage, region: (u32, u32, u32, u32), rgb: [u8; 3], toleranc
     n
 }
 
+/// One X server at a time: two `xvfb-run -a` started together can pick the same display.
+static ONE_SERVER: std::sync::Mutex<()> = std::sync::Mutex::new(());
+
 #[test]
 fn gui_screenshot_under_xvfb_shows_the_arm_and_the_field() {
+    let _server = ONE_SERVER.lock().unwrap_or_else(|e| e.into_inner());
     let dir = tempfile::tempdir().expect("tempdir");
     let shot = dir.path().join("window.png");
     let mut child = Command::new("xvfb-run")
@@ -76,6 +80,7 @@ fn gui_screenshot_under_xvfb_shows_the_arm_and_the_field() {
 /// overflows): the window ends with status 1 and says why instead of waiting forever.
 #[test]
 fn gui_exits_with_a_reason_when_the_learner_cannot_reach_the_epoch() {
+    let _server = ONE_SERVER.lock().unwrap_or_else(|e| e.into_inner());
     let dir = tempfile::tempdir().expect("tempdir");
     let shot = dir.path().join("never.png");
     let mut child = Command::new("xvfb-run")
