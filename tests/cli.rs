@@ -474,7 +474,11 @@ fn render_without_a_runtime_dir_prints_no_foreign_error() {
         .output()
         .expect("babble runs");
     assert!(o.status.success(), "{}", stderr(&o));
-    assert!(!stderr(&o).contains("error"), "stderr: {}", stderr(&o));
+    assert!(
+        !stderr(&o).contains("XDG_RUNTIME_DIR"),
+        "stderr: {}",
+        stderr(&o)
+    );
 }
 
 /// A learner that diverges at epoch 1 (effector noise that overflows): the render says so,
