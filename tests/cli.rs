@@ -1,11 +1,13 @@
 //! The `babble` binary as a user runs it: outputs, exit statuses, messages.
 
 mod common;
+mod waiting;
 
 use std::path::Path;
 use std::process::Command;
 
 use common::{babble, stderr};
+use waiting::wait_at_most;
 
 #[test]
 fn presets_lists_the_built_in_presets() {
@@ -227,17 +229,11 @@ fn config_files_must_be_small_regular_files() {
         .stderr(std::process::Stdio::piped())
         .spawn()
         .expect("babble runs");
-    let started = std::time::Instant::now();
-    let status = loop {
-        if let Some(status) = child.try_wait().expect("wait") {
-            break status;
-        }
-        if started.elapsed() > std::time::Duration::from_secs(30) {
-            child.kill().ok();
-            panic!("babble blocked on a FIFO given as --config");
-        }
-        std::thread::sleep(std::time::Duration::from_millis(20));
-    };
+    let status = wait_at_most(
+        &mut child,
+        std::time::Duration::from_secs(30),
+        "babble blocked on a FIFO given as --config",
+    );
     assert_eq!(status.code(), Some(2));
     assert!(!out.exists());
 }

@@ -2,10 +2,13 @@
 //! --exit-after-epochs N` must exit 0 after saving a screenshot that shows the arm and the
 //! joint-space field. Needs `xvfb-run` (Debian: apt-get install xvfb).
 
+mod waiting;
+
 use std::process::{Command, Stdio};
-use std::time::{Duration, Instant};
+use std::time::Duration;
 
 use image::RgbaImage;
+use waiting::wait_at_most;
 
 fn count(image: &RgbaImage, region: (u32, u32, u32, u32), rgb: [u8; 3], tolerance: u8) -> usize {
     let (x0, y0, x1, y1) = region;
@@ -44,17 +47,11 @@ fn gui_screenshot_under_xvfb_shows_the_arm_and_the_field() {
         .stderr(Stdio::piped())
         .spawn()
         .expect("xvfb-run is needed for this test: apt-get install xvfb");
-    let start = Instant::now();
-    let status = loop {
-        if let Some(status) = child.try_wait().expect("wait") {
-            break status;
-        }
-        if start.elapsed() > Duration::from_secs(120) {
-            let _ = child.kill();
-            panic!("the window did not exit within 120 s");
-        }
-        std::thread::sleep(Duration::from_millis(100));
-    };
+    let status = wait_at_most(
+        &mut child,
+        Duration::from_secs(120),
+        "the window did not exit",
+    );
     assert!(status.success(), "babble gui exited with {status}");
     let image = image::open(&shot).expect("screenshot").to_rgba8();
     assert_eq!(image.dimensions(), (1280, 800));
@@ -97,17 +94,11 @@ fn gui_exits_with_a_reason_when_the_learner_cannot_reach_the_epoch() {
         .stderr(Stdio::piped())
         .spawn()
         .expect("xvfb-run is needed for this test: apt-get install xvfb");
-    let start = Instant::now();
-    let status = loop {
-        if let Some(status) = child.try_wait().expect("wait") {
-            break status;
-        }
-        if start.elapsed() > Duration::from_secs(120) {
-            let _ = child.kill();
-            panic!("the window did not exit within 120 s although its learner diverged");
-        }
-        std::thread::sleep(Duration::from_millis(100));
-    };
+    let status = wait_at_most(
+        &mut child,
+        Duration::from_secs(120),
+        "the window did not exit although its learner diverged",
+    );
     let mut stderr = String::new();
     std::io::Read::read_to_string(&mut child.stderr.take().expect("stderr"), &mut stderr)
         .expect("read stderr");
