@@ -478,13 +478,15 @@ impl BabbleApp {
         };
         let [w, h] = image.size;
         let rgba: Vec<u8> = image.pixels.iter().flat_map(|c| c.to_array()).collect();
+        // Write errors name the path themselves; the others get it here.
+        let unsaved = |why: String| format!("could not save {}: {why}", path.display());
         let saved = image::RgbaImage::from_raw(w as u32, h as u32, rgba)
-            .ok_or_else(|| "bad screenshot size".to_string())
-            .and_then(|img| encode_png(&img).map_err(|e| e.to_string()))
+            .ok_or_else(|| unsaved("bad screenshot size".to_string()))
+            .and_then(|img| encode_png(&img).map_err(|e| unsaved(e.to_string())))
             .and_then(|bytes| write_atomic(&path, &bytes).map_err(|e| e.to_string()));
         self.message = Some(match &saved {
             Ok(()) => format!("saved {}", path.display()),
-            Err(e) => format!("could not save {}: {e}", path.display()),
+            Err(e) => e.clone(),
         });
         if quit {
             if let Err(e) = saved {
@@ -578,7 +580,8 @@ fn export_curve(snap: &Snapshot) -> String {
     let path = PathBuf::from(format!("babble-curve-{}.csv", snap.epoch));
     match write_atomic(&path, csv.as_bytes()) {
         Ok(()) => format!("saved {}", path.display()),
-        Err(e) => format!("could not save {}: {e}", path.display()),
+        // The error names the path.
+        Err(e) => e.to_string(),
     }
 }
 

@@ -122,29 +122,17 @@ impl Path<'_> {
                 dot += dx * (self.targets[t * n + k] - self.targets[(t - 1) * n + k]);
                 dx2 += dx * dx;
             }
-            let before = &self.commands[(t - 1) * m..t * m];
-            let dq2 = squared_distance(before, &self.commands[t * m..(t + 1) * m]);
+            let [dq2] = squared_steps::<1>(&self.commands[(t - 1) * m..(t + 1) * m], m);
             *weight = folded_weight(dx2, dot * self.inv_target_steps[t], dq2);
         }
     }
-}
-
-/// ‖now − before‖², summed in joint order.
-#[inline]
-fn squared_distance(before: &[f64], now: &[f64]) -> f64 {
-    let mut sum = 0.0;
-    for (a, b) in now.iter().zip(before) {
-        let d = a - b;
-        sum += d * d;
-    }
-    sum
 }
 
 /// Rows weighed side by side.
 const ROWS_TOGETHER: usize = 4;
 
 /// ‖q_k+1 − q_k‖² for the R steps between R + 1 consecutive rows of m values, each summed in
-/// joint order as [`squared_distance`] does.
+/// joint order.
 #[inline(always)]
 fn squared_steps<const R: usize>(rows: &[f64], m: usize) -> [f64; R] {
     let rows: [&[f64]; R] = std::array::from_fn(|k| &rows[k * m..(k + 2) * m]);

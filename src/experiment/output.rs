@@ -17,9 +17,7 @@ use super::trial::TrialResult;
 /// instead).
 pub fn write_atomic(path: &Path, contents: &[u8]) -> std::io::Result<()> {
     check_writable_target(path)?;
-    let named = |e: std::io::Error| {
-        std::io::Error::new(e.kind(), format!("cannot write {}: {e}", path.display()))
-    };
+    let named = |e| naming(path, e);
     let dir = path
         .parent()
         .filter(|p| !p.as_os_str().is_empty())
@@ -42,8 +40,12 @@ pub fn write_atomic(path: &Path, contents: &[u8]) -> std::io::Result<()> {
 /// An error naming `path` if `write_atomic` would refuse it: for checking an output path before
 /// the work that fills it.
 pub fn check_writable_target(path: &Path) -> std::io::Result<()> {
-    refuse_special(path)
-        .map_err(|e| std::io::Error::new(e.kind(), format!("cannot write {}: {e}", path.display())))
+    refuse_special(path).map_err(|e| naming(path, e))
+}
+
+/// `e` as "cannot write PATH: e", the form every write error takes.
+fn naming(path: &Path, e: std::io::Error) -> std::io::Error {
+    std::io::Error::new(e.kind(), format!("cannot write {}: {e}", path.display()))
 }
 
 /// An error naming what is wrong if `files` could not be written into `dir` (created if
