@@ -9,6 +9,8 @@ use clap::Parser;
 
 use babble::app::AppError;
 use babble::experiment::ConfigError;
+use babble::experiment::cleanup;
+use babble::experiment::output_dir::OutputError;
 use babble::figures::FigureError;
 use babble::render::GpuError;
 use cli::{Cli, Command, UsageError};
@@ -20,8 +22,12 @@ fn main() -> ExitCode {
         cli.command,
         None | Some(Command::Gui(_) | Command::Render(_) | Command::Bench(_))
     );
-    // Removed when main returns.
+    // Removed when main returns (or on an interrupt).
     let _runtime_dir = draws.then(private_runtime_dir).flatten();
+    if let Some(dir) = &_runtime_dir {
+        cleanup::add_private_dir(dir.path());
+    }
+    clean_up_on_signals();
     let result = match cli
         .command
         .unwrap_or_else(|| Command::Gui(Default::default()))
@@ -44,6 +50,7 @@ fn main() -> ExitCode {
             eprintln!("error: {}", one_line(&e));
             if e.is::<ConfigError>()
                 || e.is::<UsageError>()
+                || e.is::<OutputError>()
                 || matches!(
                     e.downcast_ref::<GpuError>(),
                     Some(GpuError::UnknownBackend { .. })
@@ -89,6 +96,32 @@ fn private_runtime_dir() -> Option<tempfile::TempDir> {
     }
     Some(dir)
 }
+
+/// On SIGINT, SIGTERM or SIGHUP: remove the temporary files and unfinished outputs being
+/// written, then end as that signal would have (so a shell sees the interrupt). Started after
+/// `private_runtime_dir`, which must run before any thread exists.
+#[cfg(unix)]
+fn clean_up_on_signals() {
+    use signal_hook::consts::{SIGHUP, SIGINT, SIGTERM};
+    let Ok(mut signals) = signal_hook::iterator::Signals::new([SIGINT, SIGTERM, SIGHUP]) else {
+        return;
+    };
+    let spawned = std::thread::Builder::new()
+        .name("babble-signals".into())
+        .spawn(move || {
+            if let Some(signal) = signals.forever().next() {
+                cleanup::remove_unfinished();
+                let _ = signal_hook::low_level::emulate_default_handler(signal);
+                std::process::exit(128 + signal);
+            }
+        });
+    if spawned.is_err() {
+        eprintln!("warning: interrupts will not clean up unfinished files");
+    }
+}
+
+#[cfg(not(unix))]
+fn clean_up_on_signals() {}
 
 /// `babble bench | head` should end quietly, as other command-line tools do, instead of
 /// panicking on a write to the closed pipe: restore the default SIGPIPE action that the Rust

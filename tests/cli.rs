@@ -1,6 +1,7 @@
 //! The `babble` binary as a user runs it: outputs, exit statuses, messages.
 
 mod common;
+mod drivers;
 mod waiting;
 
 use std::path::Path;
@@ -444,8 +445,43 @@ fn render_survives_a_degenerate_arm() {
         "--out",
         out.to_str().expect("utf-8"),
     ]);
+    if drivers::no_adapter_for(&o) {
+        return;
+    }
     assert!(o.status.success(), "{}", stderr(&o));
     assert!(out.join("final.png").exists());
+}
+
+/// A million samples an epoch and a million targets: more than a frame can show or a GPU buffer
+/// can hold (wgpu panicked past about a million primitives). The views draw every k-th sample
+/// and a sub-lattice of X*, say so on the frame, and the render succeeds.
+#[test]
+fn render_thins_what_no_frame_can_show() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let out = dir.path().join("frames");
+    let o = babble(&[
+        "render",
+        "--preset",
+        "fig8-position",
+        "--set",
+        "variations=10000",
+        "--set",
+        "targets_x=[-0.4, 0.4, 1000]",
+        "--set",
+        "targets_y=[0.3, 0.7, 1000]",
+        "--epochs",
+        "1",
+        "--size",
+        "640x360",
+        "--out",
+        out.to_str().expect("utf-8"),
+    ]);
+    if drivers::no_adapter_for(&o) {
+        return;
+    }
+    assert!(o.status.success(), "{}", stderr(&o));
+    let frame = image::open(out.join("final.png")).expect("png").to_rgba8();
+    assert_eq!(frame.dimensions(), (640, 360));
 }
 
 /// Without XDG_RUNTIME_DIR the graphics stack would print its own `error:` line on a run that
@@ -469,6 +505,9 @@ fn render_without_a_runtime_dir_prints_no_foreign_error() {
         .env_remove("XDG_RUNTIME_DIR")
         .output()
         .expect("babble runs");
+    if drivers::no_adapter_for(&o) {
+        return;
+    }
     assert!(o.status.success(), "{}", stderr(&o));
     assert!(
         !stderr(&o).contains("XDG_RUNTIME_DIR"),
@@ -498,6 +537,9 @@ fn a_diverged_render_says_so_and_names_frames_by_their_epoch() {
         "--out",
         out.to_str().expect("utf-8"),
     ]);
+    if drivers::no_adapter_for(&o) {
+        return;
+    }
     assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
     assert!(stderr(&o).contains("diverged at epoch 1"), "{}", stderr(&o));
     let mut names: Vec<String> = std::fs::read_dir(&out)
@@ -553,6 +595,9 @@ fn render_writes_numbered_frames_and_final() {
         "--out",
         out.to_str().expect("utf-8"),
     ]);
+    if drivers::no_adapter_for(&o) {
+        return;
+    }
     assert!(o.status.success(), "{}", stderr(&o));
     let mut names: Vec<String> = std::fs::read_dir(&out)
         .expect("ls")

@@ -1,6 +1,8 @@
 //! The joint-space field shader, drawn on whatever adapter this machine has (CI: lavapipe), read
 //! back and checked against f(q) computed on the CPU.
 
+mod drivers;
+
 use babble::render::colormap::viridis;
 use babble::render::field::{FieldPipeline, FieldView};
 use babble::render::target::Offscreen;
@@ -40,6 +42,9 @@ fn render_field(size: u32, view: &FieldView) -> image::RgbaImage {
 
 #[test]
 fn field_pixels_are_viridis_of_the_height() {
+    if drivers::no_adapter() {
+        return;
+    }
     let size = 128;
     // No contours, so every pixel is the colour map alone.
     let view = FieldView {
@@ -66,6 +71,9 @@ fn field_pixels_are_viridis_of_the_height() {
 
 #[test]
 fn contours_are_drawn_where_the_height_crosses_a_level() {
+    if drivers::no_adapter() {
+        return;
+    }
     let size = 256;
     let plain = render_field(
         size,

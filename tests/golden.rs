@@ -5,6 +5,8 @@
 //! before committing. A failing comparison leaves `NAME-actual.png` and `NAME-difference.png`
 //! beside the reference.
 
+mod drivers;
+
 use std::path::PathBuf;
 use std::sync::Mutex;
 
@@ -114,6 +116,9 @@ const FRAME: (u32, u32) = (1280, 720);
 
 #[test]
 fn height_workspace() {
+    if drivers::no_adapter() {
+        return;
+    }
     let snap = height_150();
     assert_matches(
         "height-workspace",
@@ -131,6 +136,9 @@ fn height_workspace() {
 
 #[test]
 fn height_joint_space() {
+    if drivers::no_adapter() {
+        return;
+    }
     let snap = height_150();
     assert_matches(
         "height-joint-space",
@@ -148,6 +156,9 @@ fn height_joint_space() {
 
 #[test]
 fn height_learning_curve() {
+    if drivers::no_adapter() {
+        return;
+    }
     let snap = height_150();
     assert_matches(
         "height-learning-curve",
@@ -162,6 +173,9 @@ fn height_learning_curve() {
 
 #[test]
 fn height_frame() {
+    if drivers::no_adapter() {
+        return;
+    }
     let snap = height_150();
     assert_matches(
         "height-frame",
@@ -187,6 +201,9 @@ fn height_frame() {
 
 #[test]
 fn position_workspace_m10() {
+    if drivers::no_adapter() {
+        return;
+    }
     let snap = position_m10();
     assert_matches(
         "position-m10-workspace",
@@ -212,6 +229,9 @@ fn position_workspace_m10() {
 
 #[test]
 fn position_frame_m10() {
+    if drivers::no_adapter() {
+        return;
+    }
     let snap = position_m10();
     assert_matches(
         "position-m10-frame",

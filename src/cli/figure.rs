@@ -6,6 +6,7 @@ use anyhow::Context;
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
 
+use babble::experiment::output_dir::{OutputDir, OutputKind};
 use babble::figures::{self, FIGURES, Figure, Made, Scale};
 
 use super::UsageError;
@@ -31,7 +32,9 @@ pub struct FigureArgs {
     /// own key still takes each of its values). Repeatable.
     #[arg(long = "set", value_name = "KEY=VALUE")]
     pub sets: Vec<String>,
-    /// Run again even if the output directory holds the same experiment's data.
+    /// Run again even if the output directory holds the same experiment's data, and write into
+    /// DIR even if it holds other files (babble's from other commands are removed, files babble
+    /// did not write are left alone).
     #[arg(long)]
     pub force: bool,
     /// Also write a Markdown report that sets the paper's results beside ours.
@@ -83,6 +86,14 @@ pub fn main(args: FigureArgs) -> anyhow::Result<()> {
         .iter()
         .map(|f| figures::planned_epochs(f, &scale))
         .collect::<Result<_, _>>()?;
+    // A report written into the figures' directory is one of this command's files there.
+    let report_here: Vec<String> = args
+        .report
+        .iter()
+        .filter(|r| same_dir(r.parent(), out))
+        .filter_map(|r| r.file_name().map(|n| n.to_string_lossy().into_owned()))
+        .collect();
+    let out_dir = OutputDir::claim(out, OutputKind::Figure, &report_here, args.force)?;
     let mut made: Vec<Made> = Vec::new();
     for (figure, epochs) in chosen.iter().zip(planned) {
         let bar = ProgressBar::new(epochs).with_style(
@@ -92,7 +103,7 @@ pub fn main(args: FigureArgs) -> anyhow::Result<()> {
             .unwrap_or_else(|_| ProgressStyle::default_bar()),
         );
         bar.set_prefix(figure.id);
-        let result = figures::make(figure, &scale, out, args.force, &|n| bar.inc(n));
+        let result = figures::make(figure, &scale, &out_dir, args.force, &|n| bar.inc(n));
         bar.finish_and_clear();
         let m = result.with_context(|| format!("figure {}", figure.id))?;
         let how = if m.reused {
@@ -116,4 +127,15 @@ pub fn main(args: FigureArgs) -> anyhow::Result<()> {
         println!("report   {}", path.display());
     }
     Ok(())
+}
+
+/// Whether `parent` (of a file path) is the directory `dir`.
+fn same_dir(parent: Option<&std::path::Path>, dir: &std::path::Path) -> bool {
+    let parent = parent
+        .filter(|p| !p.as_os_str().is_empty())
+        .unwrap_or(std::path::Path::new("."));
+    match (parent.canonicalize(), dir.canonicalize()) {
+        (Ok(a), Ok(b)) => a == b,
+        _ => parent == dir,
+    }
 }

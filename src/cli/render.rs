@@ -2,11 +2,12 @@
 
 use std::path::PathBuf;
 
-use anyhow::Context;
 use clap::Args;
 
+use babble::experiment::output::write_atomic;
+use babble::experiment::output_dir::{OutputDir, OutputKind};
 use babble::experiment::record::RecordedTrial;
-use babble::render::encoder::PngWriter;
+use babble::render::encoder::{PngWriter, encode_png};
 use babble::render::{AdapterChoice, FrameOptions, FrameRenderer, Gpu, View};
 
 use super::{SourceArgs, UsageError};
@@ -36,6 +37,10 @@ pub struct RenderArgs {
     /// Output directory (created if needed).
     #[arg(long, value_name = "DIR")]
     pub out: PathBuf,
+    /// Write into DIR even if it holds other files: babble's files from other commands are
+    /// removed, files babble did not write are left alone.
+    #[arg(long)]
+    pub force: bool,
 }
 
 /// "WxH" with both sides in 16..=8192.
@@ -72,6 +77,7 @@ pub fn main(args: RenderArgs) -> anyhow::Result<()> {
         .adapter
         .parse()
         .map_err(|e| UsageError(format!("--adapter: {e}")))?;
+    let out = OutputDir::claim(&args.out, OutputKind::Render, &[], args.force)?;
     let gpu = Gpu::headless(adapter)?;
     let max_side = gpu.device.limits().max_texture_dimension_2d;
     if width > max_side || height > max_side {
@@ -80,15 +86,15 @@ pub fn main(args: RenderArgs) -> anyhow::Result<()> {
         ))
         .into());
     }
-    std::fs::create_dir_all(&args.out)
-        .with_context(|| format!("creating {}", args.out.display()))?;
+    // Frames are written as they are drawn: an earlier render's go first, so none survives.
+    out.remove_earlier_output()?;
     let mut renderer = FrameRenderer::new(gpu, width, height);
     let writer = PngWriter::new(2, 4);
     let options = FrameOptions::default();
     let mut trial = RecordedTrial::new(&config, 0);
     let mut frames = 0;
     let mut next = 0;
-    loop {
+    let last_image = loop {
         trial.advance_to(next);
         trial.record_now();
         // A diverged learner stops early: its last frame is named by the epoch it reached.
@@ -96,21 +102,20 @@ pub fn main(args: RenderArgs) -> anyhow::Result<()> {
         let epoch = trial.epoch();
         let image = renderer.render(&trial.snapshot(), &options, View::Frame)?;
         let last = epoch >= config.epochs || diverged;
-        if last {
-            writer
-                .write(args.out.join("final.png"), image.clone())
-                .map_err(anyhow::Error::msg)?;
-        }
+        let kept = last.then(|| image.clone());
         writer
             .write(args.out.join(format!("frame_{epoch:06}.png")), image)
             .map_err(anyhow::Error::msg)?;
         frames += 1;
-        if last {
-            break;
+        if let Some(image) = kept {
+            break image;
         }
         next = (epoch + every).min(config.epochs);
-    }
+    };
     writer.finish().map_err(anyhow::Error::msg)?;
+    // Written once every frame is: a directory holding final.png is a finished render.
+    let final_png = encode_png(&last_image)?;
+    write_atomic(&args.out.join("final.png"), &final_png)?;
     let snap = trial.snapshot();
     if let Some(at) = trial.learner().diverged_at() {
         anyhow::bail!(

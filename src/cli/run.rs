@@ -6,11 +6,10 @@ use anyhow::Context;
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
 
-use babble::experiment::output::check_output_dir;
-use babble::experiment::runner::RUN_FILES;
+use babble::experiment::output_dir::{OutputDir, OutputKind};
 use babble::experiment::{run_trials, write_run};
 
-use super::{SourceArgs, UsageError};
+use super::SourceArgs;
 
 #[derive(Args)]
 pub struct RunArgs {
@@ -31,6 +30,10 @@ pub struct RunArgs {
     /// Output directory (created if needed).
     #[arg(long, value_name = "DIR")]
     pub out: PathBuf,
+    /// Write into DIR even if it holds other files: babble's files from other commands are
+    /// removed, files babble did not write are left alone.
+    #[arg(long)]
+    pub force: bool,
 }
 
 /// `--trials 4` is `--set trials=4` applied last, so both get the same checks and messages.
@@ -54,7 +57,7 @@ pub fn main(args: RunArgs) -> anyhow::Result<()> {
         ],
     );
     let config = args.source.with_overrides(&overrides).load()?;
-    check_output_dir(&args.out, &RUN_FILES).map_err(|e| UsageError(e.to_string()))?;
+    let out = OutputDir::claim(&args.out, OutputKind::Run, &[], args.force)?;
     let total = config.trials as u64 * config.epochs;
     let bar = ProgressBar::new(total).with_style(
         ProgressStyle::with_template(
@@ -64,7 +67,7 @@ pub fn main(args: RunArgs) -> anyhow::Result<()> {
     );
     let result = run_trials(&config, &|epochs| bar.inc(epochs));
     bar.finish_and_clear();
-    write_run(&args.out, &config, &result)
+    write_run(&out, &config, &result)
         .with_context(|| format!("writing results to {}", args.out.display()))?;
     println!("{}", result.summary.line());
     Ok(())

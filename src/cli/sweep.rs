@@ -2,15 +2,15 @@
 
 use std::path::PathBuf;
 
-use anyhow::Context;
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
 
-use babble::experiment::output::{final_error_line, write_atomic};
-use babble::experiment::sweep::sweep_csv;
+use babble::experiment::output::final_error_line;
+use babble::experiment::output_dir::{OutputDir, OutputKind};
+use babble::experiment::sweep::{SWEEP_FILES, sweep_csv};
 use babble::experiment::{Sweep, SweepSummary};
 
-use super::{SourceArgs, UsageError};
+use super::SourceArgs;
 
 #[derive(Args)]
 pub struct SweepArgs {
@@ -29,15 +29,17 @@ pub struct SweepArgs {
     /// Output directory (created if needed).
     #[arg(long, value_name = "DIR")]
     pub out: PathBuf,
+    /// Write into DIR even if it holds other files: babble's files from other commands are
+    /// removed, files babble did not write are left alone.
+    #[arg(long)]
+    pub force: bool,
 }
 
 pub fn main(args: SweepArgs) -> anyhow::Result<()> {
     let table = args.source.with_overrides(&args.set).table()?;
     let values: Vec<String> = args.values.iter().flat_map(|v| split_values(v)).collect();
     let sweep = Sweep::new(&table, &args.param, &values)?;
-    let [csv_file, summary_file, config_file] = SWEEP_FILES;
-    babble::experiment::output::check_output_dir(&args.out, &SWEEP_FILES)
-        .map_err(|e| UsageError(e.to_string()))?;
+    let out = OutputDir::claim(&args.out, OutputKind::Sweep, &[], args.force)?;
     let bar = ProgressBar::new(sweep.total_epochs()).with_style(
         ProgressStyle::with_template(
             "{bar:40} {percent:>3}% {human_pos}/{human_len} epochs, {eta} left",
@@ -47,15 +49,15 @@ pub fn main(args: SweepArgs) -> anyhow::Result<()> {
     let (runs, wall_secs) = sweep.run_timed(&|n| bar.inc(n));
     bar.finish_and_clear();
     let summary = SweepSummary::new(&sweep.key, &runs, wall_secs);
-    let out = &args.out;
-    let write = |name: &str, contents: &[u8]| write_atomic(&out.join(name), contents);
-    std::fs::create_dir_all(out).with_context(|| format!("creating {}", out.display()))?;
-    write(csv_file, sweep_csv(&runs, false).as_bytes())?;
-    write(
+    let [csv_file, config_file, summary_file] = SWEEP_FILES;
+    let mut group = out.begin(&SWEEP_FILES)?;
+    group.write(csv_file, sweep_csv(&runs, false).as_bytes())?;
+    group.write(config_file, sweep.to_toml().as_bytes())?;
+    group.write(
         summary_file,
         serde_json::to_string_pretty(&summary)?.as_bytes(),
     )?;
-    write(config_file, sweep.to_toml().as_bytes())?;
+    group.finish();
     for v in &summary.values {
         let errors = final_error_line(v.final_error_m);
         println!(
@@ -66,9 +68,6 @@ pub fn main(args: SweepArgs) -> anyhow::Result<()> {
     println!("{:.1} s", wall_secs);
     Ok(())
 }
-
-/// The files a sweep writes into `--out`.
-const SWEEP_FILES: [&str; 3] = ["sweep.csv", "summary.json", "config.toml"];
 
 /// `a,b,c` split at the commas outside brackets and quotes, so a value may be a TOML array.
 fn split_values(list: &str) -> Vec<String> {

@@ -2,9 +2,11 @@
 
 pub mod bench;
 pub mod budget;
+pub mod cleanup;
 pub mod config;
 pub mod error;
 pub mod output;
+pub mod output_dir;
 pub mod preset;
 pub mod record;
 pub mod robot_keys;

@@ -2,10 +2,12 @@
 //! into place once complete, so a reader never sees half a file.
 
 use std::io::Write;
-use std::path::Path;
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicU64, Ordering};
 
 use serde::Serialize;
 
+use super::cleanup;
 use super::trial::TrialResult;
 
 /// Writes `contents` to `path` atomically (temp file in the same directory + rename). Errors
@@ -22,19 +24,51 @@ pub fn write_atomic(path: &Path, contents: &[u8]) -> std::io::Result<()> {
         .parent()
         .filter(|p| !p.as_os_str().is_empty())
         .unwrap_or(Path::new("."));
-    let mut builder = tempfile::Builder::new();
-    builder.prefix(".babble-").suffix(".tmp");
-    // Temporary files are private (0600); results are ordinary files others may read.
-    #[cfg(unix)]
-    {
-        use std::os::unix::fs::PermissionsExt;
-        builder.permissions(std::fs::Permissions::from_mode(0o644));
+    let (temp, mut file) = create_temp_in(dir).map_err(named)?;
+    let written = file
+        .write_all(contents)
+        .and_then(|()| file.sync_all())
+        .inspect_err(|_| cleanup::discard_temp(&temp));
+    drop(file);
+    written.map_err(named)?;
+    cleanup::rename_temp(&temp, path).map_err(named)
+}
+
+/// The prefix and suffix of every temporary file babble writes (see `is_temp_file`).
+const TEMP_PREFIX: &str = ".babble-";
+const TEMP_SUFFIX: &str = ".tmp";
+
+/// Whether `name` is one of babble's temporary files, which only a process that was killed
+/// before it could clean up leaves behind.
+pub fn is_temp_file(name: &str) -> bool {
+    name.starts_with(TEMP_PREFIX) && name.ends_with(TEMP_SUFFIX)
+}
+
+/// A new temporary file in `dir`, registered for removal on an interrupt. Named by process and
+/// a counter rather than at random, so it can be registered before it exists.
+pub(crate) fn create_temp_in(dir: &Path) -> std::io::Result<(PathBuf, std::fs::File)> {
+    static NEXT: AtomicU64 = AtomicU64::new(0);
+    loop {
+        let n = NEXT.fetch_add(1, Ordering::Relaxed);
+        let temp = dir.join(format!(
+            "{TEMP_PREFIX}{}-{n}{TEMP_SUFFIX}",
+            std::process::id()
+        ));
+        let mut options = std::fs::OpenOptions::new();
+        options.write(true).create_new(true);
+        // Results are ordinary files others may read.
+        #[cfg(unix)]
+        {
+            use std::os::unix::fs::OpenOptionsExt;
+            options.mode(0o644);
+        }
+        match cleanup::create_temp(&temp, || options.open(&temp)) {
+            Ok(file) => return Ok((temp, file)),
+            // Left by a killed process that had the same id: take the next name.
+            Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => continue,
+            Err(e) => return Err(e),
+        }
     }
-    let mut tmp = builder.tempfile_in(dir).map_err(named)?;
-    tmp.write_all(contents).map_err(named)?;
-    tmp.as_file().sync_all().map_err(named)?;
-    tmp.persist(path).map_err(|e| named(e.error))?;
-    Ok(())
 }
 
 /// An error naming `path` if `write_atomic` would refuse it: for checking an output path before
@@ -46,48 +80,6 @@ pub fn check_writable_target(path: &Path) -> std::io::Result<()> {
 /// `e` as "cannot write PATH: e", the form every write error takes.
 fn naming(path: &Path, e: std::io::Error) -> std::io::Error {
     std::io::Error::new(e.kind(), format!("cannot write {}: {e}", path.display()))
-}
-
-/// An error naming what is wrong if `files` could not be written into `dir` (created if
-/// needed): for checking `--out` before hours of work rather than after. `dir` must be a
-/// directory or not exist yet under a directory babble may write in; each file must be new or
-/// a regular file.
-pub fn check_output_dir(dir: &Path, files: &[&str]) -> std::io::Result<()> {
-    let fail = |why: String| std::io::Error::new(std::io::ErrorKind::InvalidInput, why);
-    // The directory itself, or the nearest ancestor that exists.
-    let mut existing = dir;
-    while !existing.exists() {
-        match existing.parent().filter(|p| !p.as_os_str().is_empty()) {
-            Some(parent) => existing = parent,
-            None => {
-                existing = Path::new(".");
-                break;
-            }
-        }
-    }
-    if !existing.is_dir() {
-        return Err(fail(format!(
-            "cannot write into {}: {} is not a directory",
-            dir.display(),
-            existing.display()
-        )));
-    }
-    tempfile::Builder::new()
-        .prefix(".babble-check-")
-        .tempfile_in(existing)
-        .map_err(|e| {
-            fail(format!(
-                "cannot write into {}: {} is not writable ({e})",
-                dir.display(),
-                existing.display()
-            ))
-        })?;
-    if existing == dir {
-        for file in files {
-            check_writable_target(&dir.join(file))?;
-        }
-    }
-    Ok(())
 }
 
 /// An error if something other than a regular file is at `path`.

@@ -1,12 +1,12 @@
 //! Runs a config's trials in parallel and writes `config.toml`, `curves.csv`, `summary.json`.
 
-use std::path::Path;
 use std::time::Instant;
 
 use rayon::prelude::*;
 
 use super::config::Config;
-use super::output::{Summary, curves_csv, write_atomic};
+use super::output::{Summary, curves_csv};
+use super::output_dir::OutputDir;
 use super::trial::{TrialResult, run_trial};
 
 pub struct RunResult {
@@ -26,19 +26,19 @@ pub fn run_trials(config: &Config, progress: &(dyn Fn(u64) + Sync)) -> RunResult
     RunResult { trials, summary }
 }
 
-/// The files `write_run` writes.
+/// The files `write_run` writes, in the order it writes them: `summary.json` last, so a run
+/// directory holding it is complete.
 pub const RUN_FILES: [&str; 3] = ["config.toml", "curves.csv", "summary.json"];
 
-/// Writes the run's three files (`RUN_FILES`) into `dir` (created if needed), each atomically.
-pub fn write_run(dir: &Path, config: &Config, result: &RunResult) -> std::io::Result<()> {
-    std::fs::create_dir_all(dir)?;
+/// Writes the run's files (`RUN_FILES`) into `out`, each atomically, as one group: if one
+/// cannot be written, those already written are removed again.
+pub fn write_run(out: &OutputDir, config: &Config, result: &RunResult) -> std::io::Result<()> {
+    let mut group = out.begin(&RUN_FILES)?;
     let [config_file, curves_file, summary_file] = RUN_FILES;
-    write_atomic(&dir.join(config_file), config.to_toml().as_bytes())?;
-    write_atomic(
-        &dir.join(curves_file),
-        curves_csv(&result.trials).as_bytes(),
-    )?;
+    group.write(config_file, config.to_toml().as_bytes())?;
+    group.write(curves_file, curves_csv(&result.trials).as_bytes())?;
     let json = serde_json::to_string_pretty(&result.summary).map_err(std::io::Error::other)?;
-    write_atomic(&dir.join(summary_file), json.as_bytes())?;
+    group.write(summary_file, json.as_bytes())?;
+    group.finish();
     Ok(())
 }

@@ -226,6 +226,10 @@ impl SweepSummary {
 }
 
 /// The columns of `sweep.csv`; figures add `elapsed_secs` (a trial's own time to that epoch).
+/// The files `babble sweep` writes into `--out`, in the order it writes them: `summary.json`
+/// last, so a sweep directory holding it is complete.
+pub const SWEEP_FILES: [&str; 3] = ["sweep.csv", "config.toml", "summary.json"];
+
 const COLUMNS: &str = "value,trial,epoch,error_mean_m,error_rms_m";
 
 /// `value,trial,epoch,error_mean_m,error_rms_m[,elapsed_secs]`, one row per evaluation.

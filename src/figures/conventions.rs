@@ -439,41 +439,15 @@ mod tests {
         }
     }
 
-    /// A run whose single trial's error falls linearly from 30 cm to 0 over `to_zero` epochs.
-    fn falling(label: String, to_zero: u64) -> SweepRun {
-        use crate::engine::PerformanceError;
-        use crate::experiment::{CurvePoint, TrialResult};
-        let curve = (0..=20)
-            .map(|k| {
-                let epoch = k * 100;
-                let mean_m = 0.3 * (1.0 - epoch as f64 / to_zero as f64).max(0.0);
-                CurvePoint {
-                    epoch,
-                    error: PerformanceError {
-                        mean_m,
-                        rms_m: mean_m,
-                    },
-                    elapsed_secs: 0.0,
-                }
-            })
-            .collect();
-        SweepRun {
-            label,
-            trials: vec![TrialResult {
-                trial: 0,
-                curve,
-                diverged_at: None,
-            }],
-        }
-    }
-
     #[test]
     fn speed_up_needs_every_noise_level_faster_than_none() {
         let c = display_order()[0];
         // Epochs to 10 cm = two thirds of `to_zero`.
         let runs = |to_zero: [u64; 4]| -> Vec<SweepRun> {
             (0..4)
-                .map(|k| falling(label(c, noise_experiment(k)), to_zero[k]))
+                .map(|k| {
+                    crate::figures::made_up::falling(&label(c, noise_experiment(k)), to_zero[k])
+                })
                 .collect()
         };
         let faster = runs([1500, 1200, 900, 600]);

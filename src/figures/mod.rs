@@ -11,6 +11,8 @@ pub mod catalog;
 pub mod contours;
 pub mod conventions;
 pub mod error;
+#[cfg(test)]
+pub(crate) mod made_up;
 pub mod reach_figure;
 pub mod report;
 pub mod scale;
@@ -19,7 +21,7 @@ pub mod sweep_figure;
 
 use std::path::{Path, PathBuf};
 
-use crate::experiment::output::write_atomic;
+use crate::experiment::output_dir::{FIGURE_EXTENSIONS, OutputDir};
 use crate::experiment::sweep::{parse_sweep_csv, sweep_csv};
 use crate::experiment::{Sweep, SweepRun, SweepSummary};
 
@@ -71,12 +73,6 @@ pub fn planned_epochs(figure: &Figure, scale: &Scale) -> Result<u64, FigureError
     }
 }
 
-fn write(path: PathBuf, contents: &[u8], files: &mut Vec<PathBuf>) -> Result<(), FigureError> {
-    write_atomic(&path, contents).map_err(FigureError::Output)?;
-    files.push(path);
-    Ok(())
-}
-
 /// The runs of an earlier identical sweep in `dir`, and the time it took.
 fn reuse(dir: &Path, id: &str, toml: &str, sweep: &Sweep) -> Option<(Vec<SweepRun>, f64)> {
     let old_toml = std::fs::read_to_string(dir.join(format!("{id}.toml"))).ok()?;
@@ -94,51 +90,58 @@ fn reuse(dir: &Path, id: &str, toml: &str, sweep: &Sweep) -> Option<(Vec<SweepRu
     (recomputed == summary).then_some((runs, wall_secs))
 }
 
-/// The runs of `sweep`: an earlier identical run's from `dir` unless `force`, else run now and
-/// written as `ID.csv`, `ID.json` and `ID.toml`. Also returns the time and whether it was reused.
+/// The runs of `sweep`: an earlier identical run's from `dir` unless `force`, else run now.
+/// Also returns the time and whether they were reused.
 fn run_or_reuse(
     sweep: &Sweep,
     id: &str,
     dir: &Path,
     force: bool,
     progress: &(dyn Fn(u64) + Sync),
-    files: &mut Vec<PathBuf>,
-) -> Result<(Vec<SweepRun>, f64, bool), FigureError> {
-    let toml = sweep.to_toml();
-    if !force && let Some((runs, wall_secs)) = reuse(dir, id, &toml, sweep) {
-        return Ok((runs, wall_secs, true));
+) -> (Vec<SweepRun>, f64, bool) {
+    if !force && let Some((runs, wall_secs)) = reuse(dir, id, &sweep.to_toml(), sweep) {
+        return (runs, wall_secs, true);
     }
-    let path = |ext: &str| dir.join(format!("{id}.{ext}"));
     let (runs, wall_secs) = sweep.run_timed(progress);
-    write(path("csv"), sweep_csv(&runs, true).as_bytes(), files)?;
-    let summary = SweepSummary::new(&sweep.key, &runs, wall_secs);
-    let json =
-        serde_json::to_string_pretty(&summary).map_err(|e| FigureError::Draw(e.to_string()))?;
-    write(path("json"), json.as_bytes(), files)?;
-    write(path("toml"), toml.as_bytes(), files)?;
-    Ok((runs, wall_secs, false))
+    (runs, wall_secs, false)
 }
 
-/// Runs (or reuses) `figure` at `scale` and writes its files into `dir`.
+/// A figure's data files (what `reuse` reads back for a sweep) and how they are written.
+struct DataFiles {
+    csv: String,
+    json: Option<String>,
+    toml: String,
+}
+
+/// Runs (or reuses) `figure` at `scale` and writes its files into `out`: its data first, the
+/// images last, as one group, so an interrupted figure leaves none of its files (a reused
+/// figure's data stay: only its images are rewritten).
 pub fn make(
     figure: &'static Figure,
     scale: &Scale,
-    dir: &Path,
+    out: &OutputDir,
     force: bool,
     progress: &(dyn Fn(u64) + Sync),
 ) -> Result<Made, FigureError> {
-    std::fs::create_dir_all(dir).map_err(|source| FigureError::Write {
-        path: dir.to_path_buf(),
-        source,
-    })?;
+    let dir = out.path();
     let id = figure.id;
-    let mut files = Vec::new();
-    let path = |ext: &str| dir.join(format!("{id}.{ext}"));
-    let (content, wall_secs, reused, (png, svg)) = match figure.plan {
+    let sweep_data = |sweep: &Sweep, runs: &[SweepRun], wall_secs: f64| {
+        let summary = SweepSummary::new(&sweep.key, runs, wall_secs);
+        serde_json::to_string_pretty(&summary)
+            .map(|json| DataFiles {
+                csv: sweep_csv(runs, true),
+                json: Some(json),
+                toml: sweep.to_toml(),
+            })
+            .map_err(|e| FigureError::Draw(e.to_string()))
+    };
+    let (content, wall_secs, reused, data, (png, svg)) = match figure.plan {
         Plan::Sweep(plan) | Plan::Solvers(plan) => {
             let sweep = sweep_of(&plan, scale)?;
-            let (runs, wall_secs, reused) =
-                run_or_reuse(&sweep, id, dir, force, progress, &mut files)?;
+            let (runs, wall_secs, reused) = run_or_reuse(&sweep, id, dir, force, progress);
+            let data = (!reused)
+                .then(|| sweep_data(&sweep, &runs, wall_secs))
+                .transpose()?;
             let epochs = sweep.points.first().map_or(0, |p| p.config.epochs);
             let images = canvas::render(&SweepFigure {
                 figure,
@@ -147,39 +150,93 @@ pub fn make(
                 epochs,
                 against_time: matches!(figure.plan, Plan::Solvers(_)),
             })?;
-            (Content::Sweep { sweep, runs }, wall_secs, reused, images)
+            (
+                Content::Sweep { sweep, runs },
+                wall_secs,
+                reused,
+                data,
+                images,
+            )
         }
         Plan::Conventions => {
             let sweep = conventions::sweep(scale)?;
-            let (runs, wall_secs, reused) =
-                run_or_reuse(&sweep, id, dir, force, progress, &mut files)?;
+            let (runs, wall_secs, reused) = run_or_reuse(&sweep, id, dir, force, progress);
+            let data = (!reused)
+                .then(|| sweep_data(&sweep, &runs, wall_secs))
+                .transpose()?;
             let images = canvas::render(&conventions::ConventionsFigure {
                 figure,
                 runs: &runs,
             })?;
-            (Content::Sweep { sweep, runs }, wall_secs, reused, images)
+            (
+                Content::Sweep { sweep, runs },
+                wall_secs,
+                reused,
+                data,
+                images,
+            )
         }
         Plan::Snapshots(plan) => {
             let start = std::time::Instant::now();
             let shots = SnapshotFigure::run(figure, plan, scale, progress)?;
             let wall_secs = start.elapsed().as_secs_f64();
-            write(path("csv"), shots.csv().as_bytes(), &mut files)?;
-            write(path("toml"), shots.configs_toml().as_bytes(), &mut files)?;
+            let data = DataFiles {
+                csv: shots.csv(),
+                json: None,
+                toml: shots.configs_toml(),
+            };
             let images = canvas::render(&shots)?;
-            (Content::Snapshots(shots), wall_secs, false, images)
+            (
+                Content::Snapshots(shots),
+                wall_secs,
+                false,
+                Some(data),
+                images,
+            )
         }
         Plan::Reach => {
             let start = std::time::Instant::now();
             let reach = ReachFigure::run(figure, scale, progress)?;
             let wall_secs = start.elapsed().as_secs_f64();
-            write(path("csv"), reach.csv().as_bytes(), &mut files)?;
-            write(path("toml"), reach.config_toml().as_bytes(), &mut files)?;
+            let data = DataFiles {
+                csv: reach.csv(),
+                json: None,
+                toml: reach.config_toml(),
+            };
             let images = canvas::render(&reach)?;
-            (Content::Reach(Box::new(reach)), wall_secs, false, images)
+            (
+                Content::Reach(Box::new(reach)),
+                wall_secs,
+                false,
+                Some(data),
+                images,
+            )
         }
     };
-    write(path("png"), &png, &mut files)?;
-    write(path("svg"), svg.as_bytes(), &mut files)?;
+    let name = |ext: &str| format!("{id}.{ext}");
+    // A reused figure keeps its data files; a rerun one replaces all five.
+    let replaced: Vec<String> = match &data {
+        Some(_) => FIGURE_EXTENSIONS.iter().map(|e| name(e)).collect(),
+        None => vec![name("png"), name("svg")],
+    };
+    let replaced: Vec<&str> = replaced.iter().map(String::as_str).collect();
+    let mut group = out.begin(&replaced).map_err(FigureError::Output)?;
+    let mut write = |ext: &str, contents: &[u8]| group.write(&name(ext), contents);
+    if let Some(data) = &data {
+        write("csv", data.csv.as_bytes()).map_err(FigureError::Output)?;
+        if let Some(json) = &data.json {
+            write("json", json.as_bytes()).map_err(FigureError::Output)?;
+        }
+        write("toml", data.toml.as_bytes()).map_err(FigureError::Output)?;
+    }
+    write("png", &png).map_err(FigureError::Output)?;
+    write("svg", svg.as_bytes()).map_err(FigureError::Output)?;
+    group.finish();
+    let files = replaced
+        .iter()
+        .map(|n| dir.join(n))
+        .filter(|p| p.exists())
+        .collect();
     Ok(Made {
         figure,
         content,

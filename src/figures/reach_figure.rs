@@ -34,6 +34,24 @@ impl JointUse {
     }
 }
 
+/// Largest range among the joints that do not move the effector (0 if there are none).
+pub fn irrelevant_range(joints: &[JointUse]) -> f64 {
+    joints
+        .iter()
+        .filter(|j| !j.moves_effector)
+        .map(JointUse::range)
+        .fold(0.0, f64::max)
+}
+
+/// (joints moving the effector that range over more than `threshold`, joints moving it).
+pub fn relevant_used(joints: &[JointUse], threshold: f64) -> (usize, usize) {
+    let relevant: Vec<&JointUse> = joints.iter().filter(|j| j.moves_effector).collect();
+    (
+        relevant.iter().filter(|j| j.range() > threshold).count(),
+        relevant.len(),
+    )
+}
+
 pub struct ReachFigure {
     pub figure: &'static Figure,
     pub config: Config,
@@ -154,24 +172,6 @@ impl ReachFigure {
             "# {}: one trial of `{PRESET}`\n\n[[run]]\n{}",
             self.figure.id,
             self.config.to_toml()
-        )
-    }
-
-    /// Largest range among the joints that do not move the effector (0 if there are none).
-    pub fn irrelevant_range(&self) -> f64 {
-        self.joints
-            .iter()
-            .filter(|j| !j.moves_effector)
-            .map(JointUse::range)
-            .fold(0.0, f64::max)
-    }
-
-    /// (joints moving the effector that range over more than `threshold`, joints moving it).
-    pub fn relevant_used(&self, threshold: f64) -> (usize, usize) {
-        let relevant: Vec<&JointUse> = self.joints.iter().filter(|j| j.moves_effector).collect();
-        (
-            relevant.iter().filter(|j| j.range() > threshold).count(),
-            relevant.len(),
         )
     }
 

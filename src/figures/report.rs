@@ -6,8 +6,7 @@ use std::path::{Path, PathBuf};
 
 use super::catalog::{Plan, SweepPlan};
 use super::conventions::{self, NOISE_M, Outcome, combination_name};
-use super::reach_figure::{self, ReachFigure};
-use super::snapshot_figure::SnapshotFigure;
+use super::reach_figure::{self, JointUse, ReachFigure};
 use super::{Content, Made, Scale};
 use crate::experiment::SweepRun;
 use crate::experiment::output::Spread;
@@ -291,9 +290,9 @@ fn sweep_checks(id: &str, runs: &[SweepRun]) -> Vec<Check> {
                     measured: format!(
                         "mean final error σ = 0: {}, σ = 4 cm: {}",
                         cm(mean_of(runs, "0.0")),
-                        cm(mean_of(runs, "0.04"))
+                        cm(mean_of(runs, FIG12A_CLOSE_UP_TO))
                     ),
-                    holds: mean_of(runs, "0.04") < 1.25 * mean_of(runs, "0.0"),
+                    holds: mean_of(runs, FIG12A_CLOSE_UP_TO) < 1.25 * mean_of(runs, "0.0"),
                 },
                 greater(
                     "σ = 10 cm",
@@ -386,11 +385,14 @@ const FIXED_RANGE: f64 = 0.05;
 const USED_RANGE: f64 = 0.1;
 const USED_AT_LEAST: usize = 6;
 
-fn reach_checks(reach: &ReachFigure) -> Vec<Check> {
-    let (used, relevant) = reach.relevant_used(USED_RANGE);
-    let worst_corner = reach.corner_errors_m.iter().copied().fold(0.0, f64::max);
-    let fixed: Vec<String> = reach
-        .joints
+/// Fig. 11's claims on each joint's use and on the corners' errors.
+fn reach_checks(joints: &[JointUse], corner_errors_m: &[f64]) -> Vec<Check> {
+    let (used, relevant) = reach_figure::relevant_used(joints, USED_RANGE);
+    let worst_corner = corner_errors_m
+        .iter()
+        .copied()
+        .fold(f64::NEG_INFINITY, f64::max);
+    let fixed: Vec<String> = joints
         .iter()
         .filter(|j| !j.moves_effector)
         .map(|j| format!("{} {:.3}", j.name, j.range()))
@@ -403,7 +405,7 @@ fn reach_checks(reach: &ReachFigure) -> Vec<Check> {
                  < {FIXED_RANGE})"
             ),
             measured: format!("ranges: {}", fixed.join(", ")),
-            holds: reach.irrelevant_range() < FIXED_RANGE,
+            holds: reach_figure::irrelevant_range(joints) < FIXED_RANGE,
         },
         Check {
             explain: Explain::Nothing,
@@ -420,7 +422,7 @@ fn reach_checks(reach: &ReachFigure) -> Vec<Check> {
             explain: Explain::Nothing,
             claim: "the estimate reaches the cube's corners (worst corner < 2 cm)".into(),
             measured: format!("worst of the corners and centre: {}", cm(worst_corner)),
-            holds: worst_corner < 0.02,
+            holds: !corner_errors_m.is_empty() && worst_corner < 0.02,
         },
     ]
 }
@@ -444,14 +446,10 @@ fn reach_table(reach: &ReachFigure) -> String {
     t
 }
 
-fn snapshot_checks(id: &str, shots: &SnapshotFigure) -> Vec<Check> {
-    let err = |k: usize| {
-        shots
-            .panels
-            .get(k)
-            .map_or(f64::INFINITY, |p| p.snapshot.error.mean_m)
-    };
-    let last = shots.panels.len().saturating_sub(1);
+/// The snapshot figures' claims, on each panel's mean error (in panel order).
+fn snapshot_checks(id: &str, errors_m: &[f64]) -> Vec<Check> {
+    let err = |k: usize| errors_m.get(k).copied().unwrap_or(f64::INFINITY);
+    let last = errors_m.len().saturating_sub(1);
     match id {
         "fig2" => vec![Check {
             explain: Explain::Nothing,
@@ -480,11 +478,11 @@ fn snapshot_checks(id: &str, shots: &SnapshotFigure) -> Vec<Check> {
         "fig6" => vec![Check {
             explain: Explain::Nothing,
             claim: "learning succeeds from both home postures, also the singular one".into(),
-            measured: (0..shots.panels.len())
+            measured: (0..errors_m.len())
                 .map(|k| format!("{}: {}", (b'a' + k as u8) as char, cm(err(k))))
                 .collect::<Vec<_>>()
                 .join(", "),
-            holds: (0..shots.panels.len()).all(|k| err(k) < 0.03),
+            holds: !errors_m.is_empty() && errors_m.iter().all(|e| *e < 0.03),
         }],
         "fig9" => vec![Check {
             explain: Explain::Nothing,
@@ -498,6 +496,8 @@ fn snapshot_checks(id: &str, shots: &SnapshotFigure) -> Vec<Check> {
 
 const FIG12A_SPEEDUP: &str = "effector noise speeds up the initial bootstrapping";
 const FIG12A_CLOSE: &str = "up to σ = 4 cm the final error stays close to the noise-free one";
+/// The largest σ (m, as the sweep labels it) of that claim.
+const FIG12A_CLOSE_UP_TO: &str = "0.04";
 
 /// What the data say about a missed claim: computed from the figure's own runs and configs,
 /// and from the conventions figure when the same report has it. None where we have nothing
@@ -659,10 +659,15 @@ fn speedup_explanation(
 /// Noise on the regression's input flattens the fitted map by about σ² / (σ² + var x) along
 /// each axis (regression dilution); computed for this run's target grid.
 fn attenuation_explanation(sweep: &crate::experiment::Sweep) -> Option<String> {
-    let config = &sweep.points.first()?.config;
+    // The largest σ the claim covers, as this run set it.
+    let config = &sweep
+        .points
+        .iter()
+        .find(|p| p.label == FIG12A_CLOSE_UP_TO)?
+        .config;
     let points = config.targets().evaluation_points();
     let n = config.targets().dims();
-    let sigma = 0.04;
+    let sigma = config.noise_effector_m;
     let per_axis: Vec<String> = (0..n)
         .map(|axis| {
             let xs: Vec<f64> = points.iter().skip(axis).step_by(n).copied().collect();
@@ -682,8 +687,9 @@ fn attenuation_explanation(sweep: &crate::experiment::Sweep) -> Option<String> {
     Some(format!(
         "Noise on the observed effector is noise on the regression's input x, which biases a \
          least-squares fit towards a flatter map by about σ² / (σ² + var x) per axis. For \
-         σ = 4 cm on this run's target grid: {}. The paper does not give its grid's extent; a \
+         σ = {} on this run's target grid: {}. The paper does not give its grid's extent; a \
          wider grid is flattened less by the same σ.",
+        cm(sigma),
         per_axis.join("; ")
     ))
 }
@@ -863,8 +869,15 @@ pub fn markdown(made: &[Made], scale: &Scale, out_dir: &Path, report_path: &Path
         let checks = match (&m.content, m.figure.plan) {
             (Content::Sweep { runs, .. }, Plan::Conventions) => conventions_checks(runs),
             (Content::Sweep { runs, .. }, _) => sweep_checks(m.figure.id, runs),
-            (Content::Snapshots(shots), _) => snapshot_checks(m.figure.id, shots),
-            (Content::Reach(reach), _) => reach_checks(reach),
+            (Content::Snapshots(shots), _) => {
+                let errors_m: Vec<f64> = shots
+                    .panels
+                    .iter()
+                    .map(|p| p.snapshot.error.mean_m)
+                    .collect();
+                snapshot_checks(m.figure.id, &errors_m)
+            }
+            (Content::Reach(reach), _) => reach_checks(&reach.joints, &reach.corner_errors_m),
         };
         let held = checks.iter().filter(|c| c.holds).count();
         md.push_str(&format!(
@@ -978,3 +991,7 @@ pub fn markdown(made: &[Made], scale: &Scale, out_dir: &Path, report_path: &Path
     md.push_str(&sections);
     md
 }
+
+#[cfg(test)]
+#[path = "report_checks_tests.rs"]
+mod checks_tests;

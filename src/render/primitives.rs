@@ -174,6 +174,8 @@ pub struct PrimitiveResources {
     /// `QUAD_INDICES` repeated for as many quads as `corners` holds.
     indices: wgpu::Buffer,
     staged: Vec<Corner>,
+    /// Indices of `staged` that fit in the buffers.
+    drawable: u32,
     frame: u64,
     uploaded: bool,
 }
@@ -233,6 +235,7 @@ impl PrimitiveResources {
             corners: corner_buffer(device, quads),
             indices: index_buffer(device, quads),
             staged: Vec::new(),
+            drawable: 0,
             frame: u64::MAX,
             uploaded: false,
         }
@@ -343,9 +346,15 @@ impl egui_wgpu::CallbackTrait for PrimitivesCallback {
             return Vec::new();
         };
         if !res.uploaded {
+            // Never more than the device allows in one buffer: the views thin what they draw
+            // (`views::drawn`) far below this, so it only cuts off a frame no view makes.
+            let quad_bytes = 4 * std::mem::size_of::<Corner>() as u64;
+            let max_quads = (device.limits().max_buffer_size / quad_bytes) as usize;
+            res.staged.truncate(4 * max_quads);
+            res.drawable = (res.staged.len() / 4 * 6) as u32;
             let bytes: &[u8] = bytemuck::cast_slice(&res.staged);
             if bytes.len() as u64 > res.corners.size() {
-                let quads = (res.staged.len() / 4).next_power_of_two();
+                let quads = (res.staged.len() / 4).next_power_of_two().min(max_quads);
                 res.corners = corner_buffer(device, quads);
                 res.indices = index_buffer(device, quads);
             }
@@ -365,6 +374,7 @@ impl egui_wgpu::CallbackTrait for PrimitivesCallback {
             return;
         };
         let range = self.range.lock().map(|r| r.clone()).unwrap_or(0..0);
+        let range = range.start.min(res.drawable)..range.end.min(res.drawable);
         if range.is_empty() {
             return;
         }

@@ -8,8 +8,8 @@ use std::f64::consts::PI;
 
 use egui::{Painter, Pos2, Rect};
 
-use super::{height_colour, marker_targets, weight_shades};
-use crate::engine::targets::lattice_edges;
+use super::drawn::{self, DrawnLattice, SampleStride};
+use super::{height_colour, left_out, marker_targets, weight_shades};
 use crate::engine::{SampleKind, Snapshot, TargetSet, Task};
 use crate::render::field::{FieldCallback, FieldView};
 use crate::render::frame::FrameOptions;
@@ -102,8 +102,20 @@ pub fn paint(
     // Samples.
     let shades = weight_shades(snap);
     let s = &snap.samples;
-    for (k, kind) in s.kinds.iter().enumerate() {
-        if *kind == SampleKind::Explored {
+    let stride = SampleStride::of(
+        s.kinds
+            .iter()
+            .filter(|k| **k == SampleKind::Explored)
+            .count(),
+    );
+    let explored = s
+        .kinds
+        .iter()
+        .enumerate()
+        .filter(|(_, kind)| **kind == SampleKind::Explored)
+        .map(|(k, _)| k);
+    for (_, k) in explored.enumerate().filter(|(n, _)| stride.draws(*n)) {
+        {
             let alpha = if opts.shade_weights {
                 0.15 + 0.85 * shades[k]
             } else {
@@ -119,6 +131,7 @@ pub fn paint(
     }
 
     // The estimate.
+    let drawn_lattice = DrawnLattice::of(&snap.params.targets);
     match &snap.params.targets {
         TargetSet::Height { range, .. } => {
             let postures: Vec<Vec<f64>> = (0..=100)
@@ -128,14 +141,22 @@ pub fn paint(
             wrapped_path(prims, &postures, &to, [i, j], 1.8, style::ESTIMATE);
         }
         TargetSet::Lattice { .. } => {
-            let grid = snap.params.targets.grid_points();
-            let n = snap.params.observation.dims();
-            let postures: Vec<Vec<f64>> = grid.chunks_exact(n).map(|t| snap.posture(t)).collect();
-            for (a, b) in lattice_edges(&snap.params.targets.counts()) {
-                let line = [postures[a].clone(), postures[b].clone()];
-                wrapped_path(prims, &line, &to, [i, j], 1.4, style::ESTIMATE);
+            if let Some(drawn) = &drawn_lattice {
+                let n = snap.params.observation.dims();
+                let postures: Vec<Vec<f64>> = drawn
+                    .points
+                    .chunks_exact(n)
+                    .map(|t| snap.posture(t))
+                    .collect();
+                for (a, b) in drawn.edges() {
+                    let line = [postures[a].clone(), postures[b].clone()];
+                    wrapped_path(prims, &line, &to, [i, j], 1.4, style::ESTIMATE);
+                }
             }
         }
+    }
+    if let Some(line) = drawn::note(stride, drawn_lattice.as_ref()) {
+        left_out(fg, plot.rect, line);
     }
     for target in marker_targets(&snap.params.targets) {
         let centre = to(&snap.posture(&target));

@@ -1,6 +1,7 @@
 //! The views of a frame. Each paints into a rectangle: its fills into `back` (drawn first), its
 //! lines and markers into `prims` (drawn over the field), and text and axes on `fg` (on top).
 
+pub mod drawn;
 pub mod header;
 pub mod joint_space;
 pub mod learning_curve;
@@ -74,6 +75,18 @@ pub fn panel_title(fg: &egui::Painter, rect: egui::Rect, title: impl ToString) {
         egui::Align2::LEFT_TOP,
         title,
         style::font(14.0),
+        style::TEXT,
+    );
+}
+
+/// A line at a view's bottom left saying what it did not draw (see `drawn`).
+pub fn left_out(fg: &egui::Painter, plot: egui::Rect, line: String) {
+    use crate::render::style;
+    fg.text(
+        plot.left_bottom() + egui::vec2(6.0, -4.0),
+        egui::Align2::LEFT_BOTTOM,
+        line,
+        style::font(11.0),
         style::TEXT,
     );
 }

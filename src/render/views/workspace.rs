@@ -3,10 +3,10 @@
 
 use egui::{Painter, Pos2, Rect};
 
-use super::{default_target, height_colour, marker_targets, weight_shades};
+use super::drawn::{self, DrawnLattice, SampleStride};
+use super::{default_target, height_colour, left_out, marker_targets, weight_shades};
 use crate::engine::kinematics::AXIS_NAMES;
 use crate::engine::metrics::reached;
-use crate::engine::targets::lattice_edges;
 use crate::engine::{Robot, SampleKind, Snapshot, TargetSet};
 use crate::render::frame::FrameOptions;
 use crate::render::plot::Plot;
@@ -62,10 +62,19 @@ pub fn paint(
     // coordinates are observed).
     let shades = weight_shades(snap);
     let s = &snap.samples;
-    for (k, kind) in s.kinds.iter().enumerate() {
-        if *kind != SampleKind::Explored {
-            continue;
-        }
+    let stride = SampleStride::of(
+        s.kinds
+            .iter()
+            .filter(|k| **k == SampleKind::Explored)
+            .count(),
+    );
+    let explored = s
+        .kinds
+        .iter()
+        .enumerate()
+        .filter(|(_, kind)| **kind == SampleKind::Explored)
+        .map(|(k, _)| k);
+    for (_, k) in explored.enumerate().filter(|(n, _)| stride.draws(*n)) {
         let p = match seen {
             [Some(i), Some(j)] => {
                 let x = &s.observed[k * s.inputs..(k + 1) * s.inputs];
@@ -84,6 +93,11 @@ pub fn paint(
         prims.cross(to(p), 2.5, 1.2, with_alpha(style::SAMPLE, alpha));
     }
 
+    let drawn_lattice = DrawnLattice::of(&snap.params.targets);
+    if let Some(line) = drawn::note(stride, drawn_lattice.as_ref()) {
+        left_out(fg, plot.rect, line);
+    }
+
     // The height task's target bar in the strip on the right, and how far right of it the
     // reached heights are marked.
     let (bar_x, reached_dx) = match robot.as_planar() {
@@ -95,17 +109,17 @@ pub fn paint(
     };
     match &snap.params.targets {
         TargetSet::Lattice { .. } => {
-            let grid = snap.params.targets.grid_points();
-            let edges = lattice_edges(&snap.params.targets.counts());
-            let n = observation.dims();
-            let lifted: Vec<[f64; 3]> = grid.chunks_exact(n).map(|t| lift(snap, t)).collect();
-            lattice(prims, &lifted, &edges, &to, 1.5, style::TARGET_GRID);
-            if opts.show_reached {
-                let got: Vec<[f64; 3]> = grid
-                    .chunks_exact(n)
-                    .map(|t| robot.effector(&snap.posture(t)))
-                    .collect();
-                lattice(prims, &got, &edges, &to, 1.5, style::REACHED_GRID);
+            if let Some(drawn) = &drawn_lattice {
+                let edges = drawn.edges();
+                let n = observation.dims();
+                let grid = drawn.points.chunks_exact(n);
+                let lifted: Vec<[f64; 3]> = grid.clone().map(|t| lift(snap, t)).collect();
+                lattice(prims, &lifted, &edges, &to, 1.5, style::TARGET_GRID);
+                if opts.show_reached {
+                    let got: Vec<[f64; 3]> =
+                        grid.map(|t| robot.effector(&snap.posture(t))).collect();
+                    lattice(prims, &got, &edges, &to, 1.5, style::REACHED_GRID);
+                }
             }
         }
         TargetSet::Height { range, .. } => {

@@ -1,0 +1,460 @@
+//! The one rule for `--out` directories, the same for every command that writes into one:
+//!
+//! - A new or empty directory is used as it is.
+//! - A directory holding an earlier output of the same command is used again: the earlier
+//!   output's files are removed when the new ones are written, so no old file survives beside
+//!   new ones (`babble figure` keeps the other figures: its directory is a collection).
+//! - Anything else (files babble did not write, or another command's output) is refused, unless
+//!   `--force`: then babble's files from other commands are removed as well, and files babble did
+//!   not write are left alone.
+//! - The directory is locked while a command writes into it: a second command is refused.
+//! - Temporary files left by a killed babble process are removed.
+//!
+//! An output's files are written as one group, its completing file last; if the group is not
+//! finished (an error, an interrupt) the files already written are removed again, so a
+//! directory never looks complete when it is not.
+
+use std::fs::File;
+use std::path::{Path, PathBuf};
+use std::sync::Mutex;
+
+use super::cleanup;
+use super::output::{check_writable_target, create_temp_in, is_temp_file, write_atomic};
+
+/// A command that writes into `--out`, and the files it writes there.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum OutputKind {
+    Run,
+    Sweep,
+    Render,
+    Figure,
+}
+
+impl OutputKind {
+    pub const ALL: [OutputKind; 4] = [Self::Run, Self::Sweep, Self::Render, Self::Figure];
+
+    pub fn command(self) -> &'static str {
+        match self {
+            Self::Run => "babble run",
+            Self::Sweep => "babble sweep",
+            Self::Render => "babble render",
+            Self::Figure => "babble figure",
+        }
+    }
+
+    /// Whether this command writes a file called `name` into its output directory.
+    pub fn writes(self, name: &str) -> bool {
+        match self {
+            Self::Run => super::runner::RUN_FILES.contains(&name),
+            Self::Sweep => super::sweep::SWEEP_FILES.contains(&name),
+            Self::Render => is_frame_file(name),
+            Self::Figure => is_figure_file(name),
+        }
+    }
+}
+
+/// `final.png` or `frame_NNNNNN.png` (six digits or more: the epoch).
+fn is_frame_file(name: &str) -> bool {
+    name == "final.png"
+        || name
+            .strip_prefix("frame_")
+            .and_then(|rest| rest.strip_suffix(".png"))
+            .is_some_and(|epoch| epoch.len() >= 6 && epoch.bytes().all(|b| b.is_ascii_digit()))
+}
+
+/// `ID.png`, `ID.svg`, `ID.csv`, `ID.json` or `ID.toml` for a figure ID.
+fn is_figure_file(name: &str) -> bool {
+    name.rsplit_once('.').is_some_and(|(id, ext)| {
+        FIGURE_EXTENSIONS.contains(&ext) && crate::figures::catalog::find(id).is_some()
+    })
+}
+
+/// What `babble figure` writes for each figure.
+pub const FIGURE_EXTENSIONS: [&str; 5] = ["csv", "json", "toml", "png", "svg"];
+
+#[derive(Debug, thiserror::Error)]
+pub enum OutputError {
+    #[error("cannot write into {}: {} is not a directory", dir.display(), blocker.display())]
+    NotADirectory { dir: PathBuf, blocker: PathBuf },
+    #[error("cannot write into {}: {source}", dir.display())]
+    NotWritable {
+        dir: PathBuf,
+        source: std::io::Error,
+    },
+    #[error(
+        "cannot write into {}: another babble command is writing there; wait for it to finish \
+         or choose another --out",
+        dir.display()
+    )]
+    Busy { dir: PathBuf },
+    #[error(
+        "cannot write into {}: it holds {file}, {whose}; choose a new or empty directory, or \
+         --force to {what}",
+        dir.display()
+    )]
+    Occupied {
+        dir: PathBuf,
+        file: String,
+        whose: String,
+        what: &'static str,
+    },
+    /// Something at an output path that babble does not replace; the error names it.
+    #[error(transparent)]
+    Special(std::io::Error),
+}
+
+/// An output directory this process has claimed: checked against the rule, locked, ready.
+pub struct OutputDir {
+    dir: PathBuf,
+    kind: OutputKind,
+    /// Held until the process lets go of the directory (an advisory lock on the directory
+    /// itself, so nothing is left behind; the system drops it when the process ends).
+    _lock: File,
+    /// Files to remove before the first new one is written.
+    stale: Mutex<Vec<PathBuf>>,
+    /// Directories made for this output, outermost first: removed again if left empty.
+    made: Vec<PathBuf>,
+}
+
+impl OutputDir {
+    /// Claims `dir` for `kind` (creating it if needed), following the rule above. `also` names
+    /// other files the command writes there (a report, say), which count as its own.
+    pub fn claim(
+        dir: &Path,
+        kind: OutputKind,
+        also: &[String],
+        force: bool,
+    ) -> Result<Self, OutputError> {
+        let made = make_dirs(dir)?;
+        let lock = File::open(dir).map_err(|source| OutputError::NotWritable {
+            dir: dir.to_path_buf(),
+            source,
+        })?;
+        if let Err(e) = lock.try_lock() {
+            remove_empty(&made);
+            return Err(match e {
+                std::fs::TryLockError::WouldBlock => OutputError::Busy {
+                    dir: dir.to_path_buf(),
+                },
+                std::fs::TryLockError::Error(source) => OutputError::NotWritable {
+                    dir: dir.to_path_buf(),
+                    source,
+                },
+            });
+        }
+        let claimed = Self {
+            dir: dir.to_path_buf(),
+            kind,
+            _lock: lock,
+            stale: Mutex::new(Vec::new()),
+            made,
+        };
+        claimed.probe_writable()?;
+        let stale = claimed.survey(also, force)?;
+        if let Ok(mut s) = claimed.stale.lock() {
+            *s = stale;
+        }
+        Ok(claimed)
+    }
+
+    pub fn path(&self) -> &Path {
+        &self.dir
+    }
+
+    /// Removes the files of this command's earlier output now (a render, whose frames are
+    /// written as it goes), along with the stale files.
+    pub fn remove_earlier_output(&self) -> std::io::Result<()> {
+        let own: Vec<String> = self
+            .entries()?
+            .into_iter()
+            .filter(|name| self.kind.writes(name))
+            .collect();
+        self.begin(&own.iter().map(String::as_str).collect::<Vec<_>>())
+            .map(OutputGroup::finish)
+    }
+
+    /// Starts writing one output: removes the stale files and the files `replaced` (the ones the
+    /// group will write), and returns the group. `replaced` must name every file the group
+    /// writes, so an interrupt never removes an older file of the same name.
+    pub fn begin(&self, replaced: &[&str]) -> std::io::Result<OutputGroup<'_>> {
+        let stale = self
+            .stale
+            .lock()
+            .map(|mut s| std::mem::take(&mut *s))
+            .unwrap_or_default();
+        for path in stale
+            .into_iter()
+            .chain(replaced.iter().map(|n| self.dir.join(n)))
+        {
+            check_writable_target(&path)?;
+            match std::fs::remove_file(&path) {
+                Err(e) if e.kind() != std::io::ErrorKind::NotFound => {
+                    return Err(std::io::Error::new(
+                        e.kind(),
+                        format!("cannot replace {}: {e}", path.display()),
+                    ));
+                }
+                _ => {}
+            }
+        }
+        Ok(OutputGroup {
+            out: self,
+            written: Vec::new(),
+            finished: false,
+        })
+    }
+
+    /// Every entry's name, lossily as UTF-8.
+    fn entries(&self) -> std::io::Result<Vec<String>> {
+        let mut names: Vec<String> = std::fs::read_dir(&self.dir)?
+            .filter_map(|e| e.ok())
+            .map(|e| e.file_name().to_string_lossy().into_owned())
+            .collect();
+        names.sort();
+        Ok(names)
+    }
+
+    /// Whether a file can be made here, before any work is done.
+    fn probe_writable(&self) -> Result<(), OutputError> {
+        let (temp, file) =
+            create_temp_in(&self.dir).map_err(|source| OutputError::NotWritable {
+                dir: self.dir.clone(),
+                source,
+            })?;
+        drop(file);
+        cleanup::discard_temp(&temp);
+        Ok(())
+    }
+
+    /// Checks what is in the directory against the rule; returns the files to remove before
+    /// writing (another command's, with `force`). Removes temporary files of killed processes.
+    fn survey(&self, also: &[String], force: bool) -> Result<Vec<PathBuf>, OutputError> {
+        let names = self.entries().map_err(|source| OutputError::NotWritable {
+            dir: self.dir.clone(),
+            source,
+        })?;
+        let mut stale = Vec::new();
+        for name in names {
+            let path = self.dir.join(&name);
+            if is_temp_file(&name) {
+                // Ours, from a process killed before it could clean up; the lock says no
+                // other babble process is writing here now.
+                let _ = std::fs::remove_file(&path);
+                continue;
+            }
+            let other = OutputKind::ALL
+                .into_iter()
+                .find(|k| *k != self.kind && k.writes(&name));
+            if self.kind.writes(&name) || also.contains(&name) {
+                check_writable_target(&path).map_err(OutputError::Special)?;
+            } else if force {
+                if other.is_some() {
+                    check_writable_target(&path).map_err(OutputError::Special)?;
+                    stale.push(path);
+                }
+            } else {
+                let (whose, what) = match other {
+                    Some(k) => (
+                        format!(
+                            "an output of `{}`, not `{}`",
+                            k.command(),
+                            self.kind.command()
+                        ),
+                        "replace babble's files there",
+                    ),
+                    None => (
+                        "which babble did not write".to_string(),
+                        "write beside it (babble leaves files it did not write alone)",
+                    ),
+                };
+                return Err(OutputError::Occupied {
+                    dir: self.dir.clone(),
+                    file: name,
+                    whose,
+                    what,
+                });
+            }
+        }
+        Ok(stale)
+    }
+}
+
+impl Drop for OutputDir {
+    fn drop(&mut self) {
+        remove_empty(&self.made);
+    }
+}
+
+/// One output's files, written one after the other. Unless [`finish`](Self::finish)ed, the
+/// files written are removed again when the group is dropped, and on an interrupt.
+pub struct OutputGroup<'a> {
+    out: &'a OutputDir,
+    written: Vec<PathBuf>,
+    finished: bool,
+}
+
+impl OutputGroup<'_> {
+    /// Writes `name` atomically into the directory.
+    pub fn write(&mut self, name: &str, contents: &[u8]) -> std::io::Result<()> {
+        let path = self.out.dir.join(name);
+        // Registered first: an interrupt between the rename and a later registration would
+        // otherwise leave this file behind.
+        cleanup::add_partial(&path);
+        self.written.push(path.clone());
+        write_atomic(&path, contents)
+    }
+
+    /// The output is complete: its files stay.
+    pub fn finish(mut self) {
+        self.finished = true;
+        cleanup::forget_partial(&self.written);
+    }
+}
+
+impl Drop for OutputGroup<'_> {
+    fn drop(&mut self) {
+        if !self.finished {
+            for path in &self.written {
+                let _ = std::fs::remove_file(path);
+            }
+            cleanup::forget_partial(&self.written);
+        }
+    }
+}
+
+/// Makes `dir` and any missing ancestors; returns those it made, outermost first.
+fn make_dirs(dir: &Path) -> Result<Vec<PathBuf>, OutputError> {
+    let mut missing = Vec::new();
+    let mut at = dir;
+    loop {
+        match std::fs::metadata(at) {
+            Ok(m) if m.is_dir() => break,
+            Ok(_) => {
+                return Err(OutputError::NotADirectory {
+                    dir: dir.to_path_buf(),
+                    blocker: at.to_path_buf(),
+                });
+            }
+            Err(_) => missing.push(at.to_path_buf()),
+        }
+        match at.parent().filter(|p| !p.as_os_str().is_empty()) {
+            Some(parent) => at = parent,
+            None => break,
+        }
+    }
+    missing.reverse();
+    for d in &missing {
+        if let Err(source) = std::fs::create_dir(d) {
+            remove_empty(&missing);
+            return Err(OutputError::NotWritable {
+                dir: dir.to_path_buf(),
+                source,
+            });
+        }
+        cleanup::add_made_dir(d);
+    }
+    Ok(missing)
+}
+
+/// Removes the directories in `made` (outermost first) that are empty, innermost first.
+fn remove_empty(made: &[PathBuf]) {
+    for d in made.iter().rev() {
+        let _ = std::fs::remove_dir(d);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn names(dir: &Path) -> Vec<String> {
+        let mut n: Vec<String> = std::fs::read_dir(dir)
+            .expect("ls")
+            .map(|e| e.expect("entry").file_name().to_string_lossy().into_owned())
+            .collect();
+        n.sort();
+        n
+    }
+
+    #[test]
+    fn commands_know_their_files() {
+        assert!(OutputKind::Run.writes("curves.csv"));
+        assert!(!OutputKind::Sweep.writes("curves.csv"));
+        assert!(OutputKind::Render.writes("frame_000100.png"));
+        assert!(OutputKind::Render.writes("frame_1000000.png"));
+        assert!(!OutputKind::Render.writes("frame_12.png"));
+        assert!(!OutputKind::Render.writes("frame_00010a.png"));
+        assert!(OutputKind::Figure.writes("fig7a.png"));
+        assert!(!OutputKind::Figure.writes("fig7z.png"));
+        assert!(!OutputKind::Figure.writes("fig7a.md"));
+    }
+
+    #[test]
+    fn an_earlier_output_of_the_same_command_is_replaced_whole() {
+        let root = tempfile::tempdir().expect("tempdir");
+        let dir = root.path().join("a/b");
+        let out = OutputDir::claim(&dir, OutputKind::Render, &[], false).expect("new");
+        for name in ["frame_000000.png", "frame_000100.png", "final.png"] {
+            std::fs::write(dir.join(name), "old").expect("write");
+        }
+        drop(out);
+        std::fs::write(dir.join(".babble-9-9.tmp"), "left by a killed run").expect("write");
+        let out = OutputDir::claim(&dir, OutputKind::Render, &[], false).expect("same command");
+        assert!(!dir.join(".babble-9-9.tmp").exists(), "stale temp removed");
+        out.remove_earlier_output().expect("remove");
+        assert!(names(&dir).is_empty(), "{:?}", names(&dir));
+    }
+
+    #[test]
+    fn other_files_are_refused_unless_forced() {
+        let root = tempfile::tempdir().expect("tempdir");
+        let dir = root.path();
+        std::fs::write(dir.join("curves.csv"), "a run's").expect("write");
+        let e = OutputDir::claim(dir, OutputKind::Sweep, &[], false)
+            .err()
+            .expect("a run's output");
+        assert!(e.to_string().contains("curves.csv") && e.to_string().contains("babble run"));
+        std::fs::write(dir.join("notes.txt"), "mine").expect("write");
+        let out = OutputDir::claim(dir, OutputKind::Sweep, &[], true).expect("forced");
+        let mut group = out.begin(&["sweep.csv"]).expect("begin");
+        group.write("sweep.csv", b"new").expect("write");
+        group.finish();
+        assert_eq!(
+            names(dir),
+            ["notes.txt", "sweep.csv"],
+            "the run's file is gone"
+        );
+        drop(out);
+        let e = OutputDir::claim(dir, OutputKind::Sweep, &[], false)
+            .err()
+            .expect("a foreign file");
+        assert!(e.to_string().contains("notes.txt") && e.to_string().contains("did not write"));
+    }
+
+    #[test]
+    fn a_second_claim_is_refused_while_the_first_holds_the_lock() {
+        let root = tempfile::tempdir().expect("tempdir");
+        let first = OutputDir::claim(root.path(), OutputKind::Run, &[], false).expect("first");
+        let e = OutputDir::claim(root.path(), OutputKind::Run, &[], false)
+            .err()
+            .expect("second");
+        assert!(matches!(e, OutputError::Busy { .. }), "{e}");
+        drop(first);
+        OutputDir::claim(root.path(), OutputKind::Run, &[], false).expect("free again");
+    }
+
+    #[test]
+    fn an_unfinished_group_leaves_no_file_and_no_directory_it_made() {
+        let root = tempfile::tempdir().expect("tempdir");
+        let dir = root.path().join("new");
+        let out = OutputDir::claim(&dir, OutputKind::Run, &[], false).expect("claim");
+        {
+            let mut group = out.begin(&super::super::runner::RUN_FILES).expect("begin");
+            group.write("config.toml", b"x").expect("write");
+            // Dropped before its last file: as when the next write fails.
+        }
+        assert!(names(&dir).is_empty());
+        drop(out);
+        assert!(!dir.exists(), "the directory made for it is gone");
+    }
+}

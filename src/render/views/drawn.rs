@@ -1,0 +1,208 @@
+//! What the views draw of a snapshot that holds more than a frame can show: every k-th of the
+//! epoch's samples, at most `MAX_DRAWN_SAMPLES`, and a sub-lattice of X* with at most
+//! `MAX_DRAWN_LATTICE_POINTS` points (its own points, ends included). Any config within the
+//! budgets then stays far inside the GPU's buffer limits and a frame's time, and the view says
+//! what it left out.
+
+use crate::engine::TargetSet;
+use crate::engine::targets::lattice_edges;
+
+/// Samples drawn per view at most; the paper's largest setup (the humanoid) has 12 300.
+pub const MAX_DRAWN_SAMPLES: usize = 20_000;
+/// Lattice points drawn at most: 4096 on a line, 64 × 64, 16 × 16 × 16.
+pub const MAX_DRAWN_LATTICE_POINTS: usize = 4096;
+
+/// Draw every `stride`-th of `total` samples.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SampleStride {
+    pub stride: usize,
+    pub total: usize,
+}
+
+impl SampleStride {
+    pub fn of(total: usize) -> Self {
+        Self {
+            stride: total.div_ceil(MAX_DRAWN_SAMPLES).max(1),
+            total,
+        }
+    }
+
+    /// Whether the `k`-th sample (counting only those that could be drawn) is drawn.
+    pub fn draws(&self, k: usize) -> bool {
+        k.is_multiple_of(self.stride)
+    }
+
+    fn note(&self) -> Option<String> {
+        (self.stride > 1).then(|| {
+            format!(
+                "every {} of {} samples drawn",
+                ordinal(self.stride),
+                self.total
+            )
+        })
+    }
+}
+
+/// The lattice points a view draws, and how they join.
+pub struct DrawnLattice {
+    /// Each point's n coordinates, first axis fastest.
+    pub points: Vec<f64>,
+    pub counts: Vec<usize>,
+    full_counts: Vec<usize>,
+}
+
+impl DrawnLattice {
+    /// None for the height task, which has no lattice.
+    pub fn of(targets: &TargetSet) -> Option<Self> {
+        let TargetSet::Lattice { axes, .. } = targets else {
+            return None;
+        };
+        let per_axis = per_axis_limit(axes.len());
+        let chosen: Vec<Vec<usize>> = axes.iter().map(|a| spread(a.count, per_axis)).collect();
+        let counts: Vec<usize> = chosen.iter().map(Vec::len).collect();
+        let cells: usize = counts.iter().product();
+        let mut points = Vec::with_capacity(cells * axes.len());
+        for cell in 0..cells {
+            let mut rest = cell;
+            for (axis, picks) in axes.iter().zip(&chosen) {
+                points.push(axis.value(picks[rest % picks.len()]));
+                rest /= picks.len();
+            }
+        }
+        Some(Self {
+            points,
+            counts,
+            full_counts: axes.iter().map(|a| a.count).collect(),
+        })
+    }
+
+    /// Pairs of neighbouring drawn points, as indices into the points.
+    pub fn edges(&self) -> Vec<(usize, usize)> {
+        lattice_edges(&self.counts)
+    }
+
+    fn note(&self) -> Option<String> {
+        let times = |c: &[usize]| {
+            c.iter()
+                .map(usize::to_string)
+                .collect::<Vec<_>>()
+                .join(" × ")
+        };
+        (self.counts != self.full_counts).then(|| {
+            format!(
+                "X* drawn as {} of its {} points",
+                times(&self.counts),
+                times(&self.full_counts)
+            )
+        })
+    }
+}
+
+/// What a view left out, for a line on it; None if it drew everything.
+pub fn note(samples: SampleStride, lattice: Option<&DrawnLattice>) -> Option<String> {
+    let parts: Vec<String> = [samples.note(), lattice.and_then(DrawnLattice::note)]
+        .into_iter()
+        .flatten()
+        .collect();
+    (!parts.is_empty()).then(|| parts.join(" · "))
+}
+
+/// Points per axis so that their product stays within `MAX_DRAWN_LATTICE_POINTS`.
+fn per_axis_limit(dims: usize) -> usize {
+    let mut k = (MAX_DRAWN_LATTICE_POINTS as f64)
+        .powf(1.0 / dims.max(1) as f64)
+        .round() as usize;
+    while k > 2
+        && k.checked_pow(dims as u32)
+            .is_none_or(|p| p > MAX_DRAWN_LATTICE_POINTS)
+    {
+        k -= 1;
+    }
+    k.max(2)
+}
+
+/// `limit` indices spread evenly over 0..count, both ends included (all of them if fewer).
+fn spread(count: usize, limit: usize) -> Vec<usize> {
+    if count <= limit {
+        return (0..count).collect();
+    }
+    let steps = limit - 1;
+    (0..limit)
+        .map(|i| (i * (count - 1) + steps / 2) / steps)
+        .collect()
+}
+
+fn ordinal(n: usize) -> String {
+    let suffix = match (n % 10, n % 100) {
+        (_, 11..=13) => "th",
+        (1, _) => "st",
+        (2, _) => "nd",
+        (3, _) => "rd",
+        _ => "th",
+    };
+    format!("{n}{suffix}")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::engine::GridAxis;
+
+    fn lattice(counts: &[usize]) -> TargetSet {
+        TargetSet::Lattice {
+            axes: counts
+                .iter()
+                .map(|&count| GridAxis {
+                    min: 0.0,
+                    max: 1.0,
+                    count,
+                })
+                .collect(),
+            waypoints: 2,
+            steps: 1,
+        }
+    }
+
+    #[test]
+    fn small_snapshots_are_drawn_whole() {
+        assert_eq!(SampleStride::of(12_300).stride, 1);
+        let drawn = DrawnLattice::of(&lattice(&[9, 5])).expect("lattice");
+        assert_eq!(drawn.counts, [9, 5]);
+        assert_eq!(note(SampleStride::of(990), Some(&drawn)), None);
+    }
+
+    #[test]
+    fn large_ones_are_thinned_to_the_limits_and_say_so() {
+        let samples = SampleStride::of(990_000);
+        assert_eq!(samples.stride, 50);
+        assert!((0..990_000).filter(|k| samples.draws(*k)).count() <= MAX_DRAWN_SAMPLES);
+        let drawn = DrawnLattice::of(&lattice(&[1000, 1000])).expect("lattice");
+        assert_eq!(drawn.counts, [64, 64]);
+        assert_eq!(drawn.points.len(), 2 * 64 * 64);
+        // The ends are X*'s own ends, and every drawn value is one of X*'s.
+        assert_eq!(drawn.points[0], 0.0);
+        assert_eq!(drawn.points[2 * 63], 1.0);
+        assert_eq!(
+            note(samples, Some(&drawn)).as_deref(),
+            Some(
+                "every 50th of 990000 samples drawn · X* drawn as 64 × 64 of its 1000 × 1000 points"
+            )
+        );
+        let cube = DrawnLattice::of(&lattice(&[100, 100, 100])).expect("lattice");
+        assert_eq!(cube.counts, [16, 16, 16]);
+        assert_eq!(
+            DrawnLattice::of(&lattice(&[100_000])).expect("line").counts,
+            [4096]
+        );
+    }
+
+    #[test]
+    fn spread_picks_distinct_indices_with_both_ends() {
+        for (count, limit) in [(10, 3), (1000, 64), (65, 64), (4097, 4096)] {
+            let picks = spread(count, limit);
+            assert_eq!(picks.len(), limit);
+            assert_eq!((picks[0], picks[limit - 1]), (0, count - 1));
+            assert!(picks.windows(2).all(|w| w[0] < w[1]), "{picks:?}");
+        }
+    }
+}
