@@ -37,7 +37,7 @@ impl SampleStride {
             format!(
                 "every {} of {} samples drawn",
                 ordinal(self.stride),
-                self.total
+                grouped(self.total)
             )
         })
     }
@@ -84,7 +84,7 @@ impl DrawnLattice {
     fn note(&self) -> Option<String> {
         let times = |c: &[usize]| {
             c.iter()
-                .map(usize::to_string)
+                .map(|n| grouped(*n))
                 .collect::<Vec<_>>()
                 .join(" × ")
         };
@@ -98,13 +98,25 @@ impl DrawnLattice {
     }
 }
 
-/// What a view left out, for a line on it; None if it drew everything.
-pub fn note(samples: SampleStride, lattice: Option<&DrawnLattice>) -> Option<String> {
-    let parts: Vec<String> = [samples.note(), lattice.and_then(DrawnLattice::note)]
+/// What a view left out, a line each; empty if it drew everything.
+pub fn note(samples: SampleStride, lattice: Option<&DrawnLattice>) -> Vec<String> {
+    [samples.note(), lattice.and_then(DrawnLattice::note)]
         .into_iter()
         .flatten()
-        .collect();
-    (!parts.is_empty()).then(|| parts.join(" · "))
+        .collect()
+}
+
+/// `990000` as `990 000`, for reading at a glance.
+fn grouped(n: usize) -> String {
+    let digits = n.to_string();
+    let mut out = String::new();
+    for (k, c) in digits.chars().enumerate() {
+        if k > 0 && (digits.len() - k).is_multiple_of(3) {
+            out.push(' ');
+        }
+        out.push(c);
+    }
+    out
 }
 
 /// Points per axis so that their product stays within `MAX_DRAWN_LATTICE_POINTS`.
@@ -168,7 +180,7 @@ mod tests {
         assert_eq!(SampleStride::of(12_300).stride, 1);
         let drawn = DrawnLattice::of(&lattice(&[9, 5])).expect("lattice");
         assert_eq!(drawn.counts, [9, 5]);
-        assert_eq!(note(SampleStride::of(990), Some(&drawn)), None);
+        assert!(note(SampleStride::of(990), Some(&drawn)).is_empty());
     }
 
     #[test]
@@ -183,10 +195,11 @@ mod tests {
         assert_eq!(drawn.points[0], 0.0);
         assert_eq!(drawn.points[2 * 63], 1.0);
         assert_eq!(
-            note(samples, Some(&drawn)).as_deref(),
-            Some(
-                "every 50th of 990000 samples drawn · X* drawn as 64 × 64 of its 1000 × 1000 points"
-            )
+            note(samples, Some(&drawn)),
+            [
+                "every 50th of 990 000 samples drawn",
+                "X* drawn as 64 × 64 of its 1 000 × 1 000 points"
+            ]
         );
         let cube = DrawnLattice::of(&lattice(&[100, 100, 100])).expect("lattice");
         assert_eq!(cube.counts, [16, 16, 16]);

@@ -155,9 +155,7 @@ pub fn paint(
             }
         }
     }
-    if let Some(line) = drawn::note(stride, drawn_lattice.as_ref()) {
-        left_out(fg, plot.rect, line);
-    }
+    left_out(fg, plot.rect, &drawn::note(stride, drawn_lattice.as_ref()));
     for target in marker_targets(&snap.params.targets) {
         let centre = to(&snap.posture(&target));
         let colour = if snap.params.task == Task::Height {

@@ -79,14 +79,16 @@ pub fn panel_title(fg: &egui::Painter, rect: egui::Rect, title: impl ToString) {
     );
 }
 
-/// A line at a view's bottom left saying what it did not draw (see `drawn`).
-pub fn left_out(fg: &egui::Painter, plot: egui::Rect, line: String) {
+/// Lines at a view's bottom left saying what it did not draw (see `drawn`), the first on top.
+pub fn left_out(fg: &egui::Painter, plot: egui::Rect, lines: &[String]) {
     use crate::render::style;
-    fg.text(
-        plot.left_bottom() + egui::vec2(6.0, -4.0),
-        egui::Align2::LEFT_BOTTOM,
-        line,
-        style::font(11.0),
-        style::TEXT,
-    );
+    for (k, line) in lines.iter().rev().enumerate() {
+        fg.text(
+            plot.left_bottom() + egui::vec2(6.0, -4.0 - 14.0 * k as f32),
+            egui::Align2::LEFT_BOTTOM,
+            line,
+            style::font(11.0),
+            style::TEXT,
+        );
+    }
 }

@@ -94,9 +94,7 @@ pub fn paint(
     }
 
     let drawn_lattice = DrawnLattice::of(&snap.params.targets);
-    if let Some(line) = drawn::note(stride, drawn_lattice.as_ref()) {
-        left_out(fg, plot.rect, line);
-    }
+    left_out(fg, plot.rect, &drawn::note(stride, drawn_lattice.as_ref()));
 
     // The height task's target bar in the strip on the right, and how far right of it the
     // reached heights are marked.
