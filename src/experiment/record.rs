@@ -1,5 +1,9 @@
 //! One trial stepped epoch by epoch with its error history, for drawing: the history is denser
 //! early on (every epoch up to 100, every 10 up to 1000, ...) so a log-epoch curve is smooth.
+//!
+//! The history is bounded however long the trial runs (a window runs past `epochs`): 100
+//! points below epoch 100, then 90 per decade, so 461 by epoch 10⁶ and fewer than 1640 by any
+//! epoch a u64 holds. `record_now` adds points off the schedule; the window never calls it.
 
 use crate::engine::{Learner, PerformanceError, Snapshot};
 
@@ -39,11 +43,10 @@ impl RecordedTrial {
     pub fn advance_to(&mut self, epoch: u64) {
         while self.learner.epoch() < epoch && self.learner.diverged_at().is_none() {
             let now = self.learner.epoch();
-            let spacing = spacing_after(now);
-            let next = ((now / spacing + 1) * spacing).min(epoch);
-            self.learner.run(next - now);
+            let scheduled = next_on_schedule(now);
+            self.learner.run(scheduled.min(epoch) - now);
             // Only on the schedule, so stepping one epoch at a time costs no extra evaluations.
-            if self.learner.epoch().is_multiple_of(spacing) {
+            if self.learner.epoch() == scheduled {
                 self.record();
             }
         }
@@ -71,6 +74,12 @@ fn spacing_after(now: u64) -> u64 {
     10u64.pow(now.max(1).ilog10().saturating_sub(1))
 }
 
+/// The first epoch after `now` at which the history records the error.
+fn next_on_schedule(now: u64) -> u64 {
+    let spacing = spacing_after(now);
+    (now / spacing + 1).saturating_mul(spacing)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -91,5 +100,33 @@ mod tests {
         assert!(epochs.contains(&99) && epochs.contains(&110) && !epochs.contains(&105));
         assert_eq!(epochs.last(), Some(&250));
         assert_eq!(trial.epoch(), 250);
+    }
+
+    /// Epochs on the schedule from 0 to `last`, as `advance_to` visits them.
+    fn schedule_up_to(last: u64) -> Vec<u64> {
+        std::iter::successors(Some(0), |&now| Some(next_on_schedule(now)))
+            .take_while(|&t| t <= last)
+            .collect()
+    }
+
+    #[test]
+    fn history_follows_the_schedule_and_stays_bounded() {
+        let config = ConfigSource::preset("fig7-height", &[])
+            .load()
+            .expect("preset");
+        let mut trial = RecordedTrial::new(&config, 0);
+        trial.advance_to(1200);
+        let epochs: Vec<u64> = trial.history().iter().map(|(t, _)| *t).collect();
+        assert_eq!(
+            epochs,
+            schedule_up_to(1200),
+            "one point per scheduled epoch"
+        );
+        // So the history's length by epoch E is the schedule's.
+        assert_eq!(schedule_up_to(99).len(), 100);
+        assert_eq!(schedule_up_to(999).len(), 190, "90 in the decade 100..1000");
+        assert_eq!(schedule_up_to(1_000_000).len(), 461);
+        assert_eq!(schedule_up_to(1_000_000_000_000_000_000).len(), 1541);
+        assert!(schedule_up_to(u64::MAX - 1).len() < 1640);
     }
 }
