@@ -39,7 +39,7 @@ impl Variant {
             Variant::Motor => c.strategy = Strategy::Motor,
             Variant::Direct => c.strategy = Strategy::Direct,
             Variant::HalfRange => c.range_rad = base.range_rad / 2.0,
-            Variant::DoubleRange => c.range_rad = (base.range_rad * 2.0).min(3.0),
+            Variant::DoubleRange => c.range_rad = base.range_rad * 2.0,
             Variant::LeastSquares => c.solver = SolverKind::LeastSquares,
         }
         c
