@@ -5,7 +5,8 @@ use std::time::{Duration, Instant};
 
 use babble::app::learner_thread::Published;
 use babble::app::{BabbleApp, WindowOptions};
-use babble::experiment::ConfigSource;
+use babble::engine::Task;
+use babble::experiment::{Config, ConfigSource};
 use egui::accesskit::Role;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
@@ -104,4 +105,197 @@ fn compare_mode_runs_a_second_learner_with_the_same_seed() {
         "default comparison: motor babbling"
     );
     assert_eq!(first.config.strategy, babble::engine::Strategy::Goal);
+}
+
+const RESTART_PROMPT: &str = "These changes restart the learner.";
+
+fn load(sets: &[&str]) -> Config {
+    ConfigSource::preset("fig7-height", sets)
+        .load()
+        .expect("valid")
+}
+
+fn harness_for(config: Config) -> Harness<'static, BabbleApp> {
+    let app = BabbleApp::new(config, WindowOptions::default(), |_| {});
+    // Tall enough that the whole panel is on screen, so the pointer reaches every control.
+    Harness::builder()
+        .with_size([1280.0, 1600.0])
+        .build_ui_state(|ui, app: &mut BabbleApp| app.ui(ui), app)
+}
+
+/// A few frames, with time for the learner to take any settings they sent.
+fn a_few_frames(harness: &mut Harness<'_, BabbleApp>) {
+    for _ in 0..5 {
+        harness.step();
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    harness.step();
+}
+
+#[test]
+fn values_outside_a_sliders_span_are_kept_and_said_to_be() {
+    let cases: &[(&[&str], &[&str])] = &[
+        (
+            &["variations=200", "range_rad=1.5"],
+            &[
+                "V = 200 lies outside the slider (1 to 100); kept as given",
+                "R (rad) = 1.5 lies outside the slider (0 to 1); kept as given",
+            ],
+        ),
+        (&["degree=15"], &[]),
+        (&["joints=1"], &[]),
+        (&["joints=1000"], &["(joints 13–1000 not shown)"]),
+        (
+            &[
+                "learning_rate=3",
+                "noise_joint_rad=0.5",
+                "home_rad=[4.0, -4.0]",
+            ],
+            &[
+                "learning rate = 3 lies outside",
+                "joint noise (rad) = 0.5 lies outside",
+                "q1 (rad) = 4 lies outside",
+                "q2 (rad) = -4 lies outside",
+            ],
+        ),
+        (
+            &[
+                "task=position",
+                "waypoints=80",
+                "steps=40",
+                "noise_effector_m=0.2",
+            ],
+            &[
+                "K waypoints = 80 lies outside",
+                "L steps = 40 lies outside",
+                "effector noise (m) = 0.2 lies outside",
+            ],
+        ),
+    ];
+    for (sets, notes) in cases {
+        let config = load(sets);
+        let mut harness = harness_for(config.clone());
+        a_few_frames(&mut harness);
+        assert_eq!(harness.state().draft(), &config, "the panel keeps {sets:?}");
+        assert_eq!(
+            harness.state().latest().config,
+            config,
+            "the learner runs with {sets:?}"
+        );
+        assert!(
+            harness.query_by_label(RESTART_PROMPT).is_none(),
+            "no restart asked for with {sets:?}"
+        );
+        for note in *notes {
+            assert!(
+                harness.query_by_label_contains(note).is_some(),
+                "the panel says `{note}`"
+            );
+        }
+    }
+}
+
+#[test]
+fn discard_dismisses_a_restart_prompt() {
+    // P and V outside their sliders' spans: nothing may pull them back after Discard.
+    let config = load(&["degree=15", "variations=200"]);
+    let mut harness = harness_for(config.clone());
+    a_few_frames(&mut harness);
+    assert!(
+        harness.query_by_label(RESTART_PROMPT).is_none(),
+        "nothing asked"
+    );
+    harness
+        .get_by_role_and_label(Role::Slider, "P (degree)")
+        .set_value_accesskit(5.0);
+    harness.step();
+    assert_eq!(harness.state().draft().degree, 5);
+    assert!(
+        harness.query_by_label(RESTART_PROMPT).is_some(),
+        "P restarts"
+    );
+    harness.get_by_label("Discard").click();
+    a_few_frames(&mut harness);
+    assert!(
+        harness.query_by_label(RESTART_PROMPT).is_none(),
+        "dismissed"
+    );
+    assert_eq!(harness.state().draft(), &config);
+    assert_eq!(harness.state().latest().config, config);
+}
+
+#[test]
+fn an_edit_the_config_refuses_is_undone_and_said_why() {
+    let config = load(&[]);
+    let mut harness = harness_for(config.clone());
+    harness.step();
+    harness
+        .get_by_role_and_label(Role::Slider, "V")
+        .set_value_accesskit(0.0);
+    a_few_frames(&mut harness);
+    assert_eq!(harness.state().draft(), &config);
+    assert!(
+        harness
+            .query_by_label_contains("Not applied: key `variations`: must be between 1 and")
+            .is_some()
+    );
+    assert_eq!(harness.state().latest().config.variations, 20);
+}
+
+#[test]
+fn a_seed_above_2_to_the_53_is_shown_and_applied_exactly() {
+    let config = load(&["seed=9223372036854775807"]);
+    let mut harness = harness_for(config.clone());
+    a_few_frames(&mut harness);
+    assert_eq!(
+        harness.get_by_label("seed").value().as_deref(),
+        Some("9223372036854775807")
+    );
+    assert!(harness.query_by_label(RESTART_PROMPT).is_none());
+    assert_eq!(harness.state().latest().config.seed, i64::MAX as u64);
+    let seed = (1u64 << 53) + 1;
+    harness
+        .get_by_label("seed")
+        .set_text_value_accesskit(&seed.to_string());
+    harness.step();
+    assert_eq!(harness.state().draft().seed, seed);
+    harness.get_by_label("Restart with them").click_accesskit();
+    let latest = wait_for(&mut harness, |p| p.config.seed == seed);
+    assert_eq!(latest.config.seed, seed);
+    assert_eq!(
+        harness.get_by_label("seed").value().as_deref(),
+        Some(seed.to_string().as_str())
+    );
+}
+
+#[test]
+fn a_new_task_keeps_the_keys_that_were_set() {
+    let config = load(&[
+        "path_steps=40",
+        "eval_every=7",
+        "waypoints=9",
+        "variations=30",
+    ]);
+    let mut harness = harness_for(config);
+    harness.step();
+    harness
+        .get_by_role_and_label(Role::ComboBox, "task")
+        .click();
+    harness.step();
+    harness.step();
+    harness.get_by_label("position").click();
+    // The popup closes over the next frames; until then it takes the next click.
+    for _ in 0..3 {
+        harness.step();
+    }
+    assert!(harness.query_by_label(RESTART_PROMPT).is_some());
+    harness.get_by_label("Restart with them").click();
+    let latest = wait_for(&mut harness, |p| p.config.task == Task::Position);
+    let c = latest.config;
+    assert_eq!(c.task, Task::Position);
+    assert_eq!(
+        (c.path_steps, c.eval_every, c.waypoints, c.variations),
+        (40, 7, 9, 30)
+    );
+    assert_eq!(c.home_rad.as_ref().map(Vec::len), Some(c.joints));
 }

@@ -8,6 +8,7 @@ use std::time::Duration;
 use crate::engine::posing::pose_towards;
 use crate::engine::{Snapshot, Task};
 use crate::experiment::output::write_atomic;
+use crate::experiment::restart::needs_new_learner;
 use crate::experiment::{Config, preset};
 use crate::render::encoder::encode_png;
 use crate::render::views::workspace;
@@ -15,6 +16,7 @@ use crate::render::{FrameOptions, View, frame};
 
 use super::compare::Variant;
 use super::controls;
+use super::draft;
 use super::frame_clock::{DEFAULT_FRAMES_PER_SEC, FrameClock};
 use super::learner_thread::{Command, LearnerThread, Published, Speed};
 
@@ -67,6 +69,8 @@ pub struct BabbleApp {
     /// Filled by egui's screenshot callback after the frame is presented.
     screenshot_slot: Arc<Mutex<Option<Arc<egui::ColorImage>>>>,
     message: Option<String>,
+    /// Why the panel's last edit was undone (it broke a rule of the config).
+    refused: Option<String>,
     /// What the current `BABBLE_STATS` window has counted.
     rates: RateWindow,
 }
@@ -114,6 +118,7 @@ impl BabbleApp {
             pending_screenshot: None,
             screenshot_slot: Arc::new(Mutex::new(None)),
             message: None,
+            refused: None,
             rates: RateWindow::starting_at(0, 0),
         }
     }
@@ -121,6 +126,11 @@ impl BabbleApp {
     /// The learner, for tests that check what it received.
     pub fn latest(&self) -> Published {
         self.learner.latest()
+    }
+
+    /// The settings the panel shows (and will apply), for tests that check what it kept.
+    pub fn draft(&self) -> &Config {
+        &self.draft
     }
 
     /// The compared learner's newest publication, in compare mode.
@@ -280,6 +290,7 @@ impl BabbleApp {
                     {
                         match crate::experiment::ConfigSource::preset(p.name, &[]).load() {
                             Ok(c) => {
+                                self.refused = None;
                                 self.draft = c.clone();
                                 self.applied = c.clone();
                                 self.send(Command::Apply(Box::new(c)));
@@ -291,9 +302,28 @@ impl BabbleApp {
             });
 
         ui.separator();
-        controls::show(ui, &mut self.draft);
+        let before = self.draft.clone();
+        // An edit the config's rules refuse is undone, and the panel says why.
+        let edited = controls::show(ui, &mut self.draft).and_then(|()| {
+            if self.draft == before {
+                Ok(())
+            } else {
+                draft::check(&self.draft)
+            }
+        });
+        match edited {
+            Ok(()) if self.draft != before => self.refused = None,
+            Ok(()) => {}
+            Err(why) => {
+                self.draft = before;
+                self.refused = Some(why.to_string());
+            }
+        }
+        if let Some(why) = &self.refused {
+            ui.colored_label(egui::Color32::RED, format!("Not applied: {why}"));
+        }
         if self.draft != self.applied {
-            if controls::needs_restart(&self.applied, &self.draft) {
+            if needs_new_learner(&self.applied, &self.draft) {
                 ui.colored_label(
                     egui::Color32::from_rgb(180, 90, 0),
                     "These changes restart the learner.",
@@ -304,6 +334,7 @@ impl BabbleApp {
                     }
                     if ui.button("Discard").clicked() {
                         self.draft = self.applied.clone();
+                        self.refused = None;
                     }
                 });
             } else {

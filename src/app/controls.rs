@@ -1,40 +1,37 @@
-//! The control panel: the settings being edited (`draft`) and what they mean for the learner.
+//! The control panel: the settings being edited (`draft`). Every control shows the draft's value
+//! as it is and changes it only when used (`span_slider`, `seed_field`); whether a change
+//! restarts the learner is `restart::needs_new_learner`'s answer.
 
 use std::f64::consts::PI;
 
 use egui::Ui;
 
+use super::draft::{DraftError, reshaped};
+use super::seed_field;
+use super::span_slider::SpanSlider;
 use crate::engine::{GradientScale, SolverKind, Strategy, Task, VariationAmplitude};
 use crate::experiment::Config;
 
-/// Whether going from `applied` to `draft` needs a new learner (the model's shape or the
-/// random stream changes) rather than a live update at the next epoch.
-pub fn needs_restart(applied: &Config, draft: &Config) -> bool {
-    applied.task != draft.task
-        || applied.degree != draft.degree
-        || applied.joints != draft.joints
-        || applied.seed != draft.seed
-        || applied.segments_m != draft.segments_m
-        || applied.robot != draft.robot
-        || applied.observe != draft.observe
-        || applied.input_conditioning != draft.input_conditioning
-}
+/// How many of a planar arm's home joints get a slider; the others are kept as they are.
+const HOME_SLIDERS_SHOWN: usize = 12;
 
-/// Edits `draft` in place.
-pub fn show(ui: &mut Ui, draft: &mut Config) {
+/// Edits `draft` in place. A new task or joint count re-derives what follows from it
+/// (`draft::reshaped`); if the result breaks a rule, that change is undone and the error says
+/// why.
+pub fn show(ui: &mut Ui, draft: &mut Config) -> Result<(), DraftError> {
     // A tree robot's joints are learned in normalised units.
     let unit = match draft.loaded_robot {
         Some(_) => "normalised",
         None => "rad",
     };
     ui.heading("Exploration");
-    ui.add(egui::Slider::new(&mut draft.range_rad, 0.0..=1.0).text(format!("R ({unit})")));
-    ui.add(egui::Slider::new(&mut draft.variations, 1..=100).text("V"));
-    ui.add(
-        egui::Slider::new(&mut draft.learning_rate, 0.01..=1.0)
-            .logarithmic(true)
-            .text("learning rate"),
-    );
+    ui.add(SpanSlider::new(
+        &mut draft.range_rad,
+        0.0..=1.0,
+        format!("R ({unit})"),
+    ));
+    ui.add(SpanSlider::new(&mut draft.variations, 1..=100, "V"));
+    ui.add(SpanSlider::new(&mut draft.learning_rate, 0.01..=1.0, "learning rate").logarithmic());
     egui::ComboBox::from_label("strategy")
         .selected_text(draft.strategy.name())
         .show_ui(ui, |ui| {
@@ -65,14 +62,19 @@ pub fn show(ui: &mut Ui, draft: &mut Config) {
             }
         });
     if draft.task == Task::Position {
-        ui.add(egui::Slider::new(&mut draft.waypoints, 2..=50).text("K waypoints"));
-        ui.add(egui::Slider::new(&mut draft.steps, 1..=30).text("L steps"));
+        ui.add(SpanSlider::new(&mut draft.waypoints, 2..=50, "K waypoints"));
+        ui.add(SpanSlider::new(&mut draft.steps, 1..=30, "L steps"));
     }
-    ui.add(egui::Slider::new(&mut draft.noise_effector_m, 0.0..=0.1).text("effector noise (m)"));
-    ui.add(
-        egui::Slider::new(&mut draft.noise_joint_rad, 0.0..=0.3)
-            .text(format!("joint noise ({unit})")),
-    );
+    ui.add(SpanSlider::new(
+        &mut draft.noise_effector_m,
+        0.0..=0.1,
+        "effector noise (m)",
+    ));
+    ui.add(SpanSlider::new(
+        &mut draft.noise_joint_rad,
+        0.0..=0.3,
+        format!("joint noise ({unit})"),
+    ));
 
     ui.separator();
     ui.heading("Home posture");
@@ -86,14 +88,22 @@ pub fn show(ui: &mut Ui, draft: &mut Config) {
                 crate::engine::JointKind::Prismatic => "m",
                 _ => "rad",
             };
-            ui.add(egui::Slider::new(q, lo..=hi).text(format!("{} ({unit})", joint.name)));
+            ui.add(SpanSlider::new(
+                q,
+                lo..=hi,
+                format!("{} ({unit})", joint.name),
+            ));
         }
     } else if let Some(home) = draft.home_rad.as_mut() {
-        for (i, q) in home.iter_mut().enumerate().take(12) {
-            ui.add(egui::Slider::new(q, -PI..=PI).text(format!("q{} (rad)", i + 1)));
+        for (i, q) in home.iter_mut().enumerate().take(HOME_SLIDERS_SHOWN) {
+            ui.add(SpanSlider::new(q, -PI..=PI, format!("q{} (rad)", i + 1)));
         }
-        if home.len() > 12 {
-            ui.label(format!("(joints 13–{} not shown)", home.len()));
+        if home.len() > HOME_SLIDERS_SHOWN {
+            ui.label(format!(
+                "(joints {}–{} not shown)",
+                HOME_SLIDERS_SHOWN + 1,
+                home.len()
+            ));
         }
     }
 
@@ -108,41 +118,23 @@ pub fn show(ui: &mut Ui, draft: &mut Config) {
             draft.task.name(),
             draft.observe.clone().unwrap_or_default().join(", ")
         ));
-        ui.add(egui::Slider::new(&mut draft.degree, 1..=10).text("P (degree)"));
-        ui.add(egui::DragValue::new(&mut draft.seed).prefix("seed "));
-        return;
+        ui.add(SpanSlider::new(&mut draft.degree, 1..=20, "P (degree)"));
+        seed_field::show(ui, draft);
+        return Ok(());
     }
-    let before = (draft.task, draft.joints);
+    let (mut task, mut joints) = (draft.task, draft.joints);
     egui::ComboBox::from_label("task")
-        .selected_text(draft.task.name())
+        .selected_text(task.name())
         .show_ui(ui, |ui| {
             for t in [Task::Height, Task::Position] {
-                ui.selectable_value(&mut draft.task, t, t.name());
+                ui.selectable_value(&mut task, t, t.name());
             }
         });
-    ui.add(egui::Slider::new(&mut draft.degree, 1..=10).text("P (degree)"));
-    ui.add(egui::Slider::new(&mut draft.joints, 2..=50).text("m (joints)"));
-    ui.add(egui::DragValue::new(&mut draft.seed).prefix("seed "));
-    if (draft.task, draft.joints) != before {
-        // A new task or arm gets its own default home posture and targets.
-        let mut fresh = Config::defaults(draft.task);
-        fresh.joints = draft.joints;
-        fresh.degree = draft.degree;
-        fresh.seed = draft.seed;
-        fresh.range_rad = draft.range_rad;
-        fresh.variations = draft.variations;
-        fresh.learning_rate = draft.learning_rate;
-        fresh.strategy = draft.strategy;
-        fresh.solver = draft.solver;
-        fresh.variation_amplitude = draft.variation_amplitude;
-        fresh.gradient_scale = draft.gradient_scale;
-        fresh.noise_effector_m = draft.noise_effector_m;
-        fresh.noise_joint_rad = draft.noise_joint_rad;
-        fresh.resolve();
-        *draft = Config {
-            epochs: draft.epochs,
-            trials: draft.trials,
-            ..fresh
-        };
+    ui.add(SpanSlider::new(&mut draft.degree, 1..=20, "P (degree)"));
+    ui.add(SpanSlider::new(&mut joints, 1..=1000, "m (joints)").logarithmic());
+    seed_field::show(ui, draft);
+    if (task, joints) != (draft.task, draft.joints) {
+        *draft = reshaped(draft, task, joints)?;
     }
+    Ok(())
 }

@@ -13,6 +13,7 @@ use std::time::{Duration, Instant};
 use crate::engine::Snapshot;
 use crate::experiment::Config;
 use crate::experiment::record::RecordedTrial;
+use crate::experiment::restart::needs_new_learner;
 
 /// How fast to learn.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -25,7 +26,7 @@ pub enum Speed {
 
 #[derive(Clone, Debug, PartialEq)]
 pub enum Command {
-    /// New settings: applied live if the model keeps its shape, else the learner restarts.
+    /// New settings: applied live unless `needs_new_learner` says the learner restarts.
     Apply(Box<Config>),
     Run,
     Pause,
@@ -232,9 +233,10 @@ fn apply(state: &mut State, command: Command) {
     match command {
         Command::Apply(config) => {
             let config = *config;
-            let restart = config.seed != state.config.seed || !state.trial.retune(&config);
+            // `retune` follows the same rule, so it refuses nothing the rule lets through.
+            let kept = !needs_new_learner(&state.config, &config) && state.trial.retune(&config);
             state.config = config;
-            if restart {
+            if !kept {
                 state.trial = RecordedTrial::new(&state.config, 0);
             }
         }
@@ -285,5 +287,108 @@ fn learn_a_while(state: &mut State) {
     if elapsed >= 0.5 {
         state.epochs_per_sec = (state.trial.epoch().saturating_sub(epochs)) as f64 / elapsed;
         state.rate_window = (Instant::now(), state.trial.epoch());
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::experiment::ConfigSource;
+
+    fn load(preset: &str, sets: &[&str]) -> Config {
+        ConfigSource::preset(preset, sets).load().expect("valid")
+    }
+
+    /// Steps a paused learner on `base` to epoch 3, applies `next`, and says whether the
+    /// learner restarted (back at epoch 0) rather than keeping its model.
+    fn thread_restarts(base: &Config, next: &Config) -> bool {
+        let thread = LearnerThread::spawn(base.clone(), false, Speed::Max, 60.0, || {});
+        for _ in 0..3 {
+            thread.send(Command::Step);
+        }
+        thread.send(Command::Apply(Box::new(next.clone())));
+        let start = Instant::now();
+        loop {
+            let published = thread.latest();
+            if published.config == *next {
+                assert!(published.panic.is_none(), "{:?}", published.panic);
+                return match published.snapshot.epoch {
+                    0 => true,
+                    3 => false,
+                    other => panic!("the learner is at epoch {other}"),
+                };
+            }
+            assert!(
+                start.elapsed() < Duration::from_secs(20),
+                "the learner never applied the config"
+            );
+            std::thread::sleep(Duration::from_millis(5));
+        }
+    }
+
+    #[test]
+    fn the_panels_restart_warning_is_what_the_learner_thread_does() {
+        const CONDITIONED: &[&str] = &["input_conditioning=targets"];
+        // (preset, its base keys, the keys changed, whether a new learner is needed)
+        let cases: &[(&str, &[&str], &[&str], bool)] = &[
+            ("fig7-height", &[], &["task=position"], true),
+            ("fig7-height", &[], &["joints=3"], true),
+            ("fig7-height", &[], &["degree=4"], true),
+            ("fig7-height", &[], &["seed=2"], true),
+            ("fig7-height", &[], &["segments_m=[0.6, 0.4]"], true),
+            ("fig7-height", &[], &["joint_limits_rad=[-2.0, 2.0]"], true),
+            ("fig10-humanoid", &[], &["normalise_joints=false"], true),
+            ("fig7-height", &[], &["observe=[\"x\"]"], true),
+            ("fig7-height", &[], CONDITIONED, true),
+            (
+                "fig7-height",
+                CONDITIONED,
+                &["targets_y=[-0.5, 0.5, 11]"],
+                true,
+            ),
+            (
+                "fig8-position",
+                &[],
+                &["joints=4", "home_rad=[0.1, 0.2, 0.3, 0.4]"],
+                true,
+            ),
+            ("fig7-height", &[], &["targets_y=[-0.5, 0.5, 11]"], false),
+            ("fig7-height", &[], &["home_rad=[0.1, 0.2]"], false),
+            ("fig7-height", &[], &["range_rad=0.5"], false),
+            ("fig7-height", &[], &["variations=7"], false),
+            ("fig7-height", &[], &["learning_rate=0.05"], false),
+            ("fig7-height", &[], &["strategy=motor"], false),
+            ("fig7-height", &[], &["solver=least-squares"], false),
+            ("fig7-height", &[], &["noise_effector_m=0.01"], false),
+            ("fig7-height", &[], &["noise_joint_rad=0.01"], false),
+            ("fig7-height", &[], &["variation_amplitude=peak"], false),
+            ("fig7-height", &[], &["gradient_scale=samples"], false),
+            ("fig7-height", &[], &["path_steps=40"], false),
+            (
+                "fig7-height",
+                &[],
+                &["epochs=50", "trials=2", "eval_every=5"],
+                false,
+            ),
+            ("fig8-position", &[], &["waypoints=9", "steps=3"], false),
+        ];
+        for (preset, base_sets, changes, expected) in cases {
+            let base = load(preset, base_sets);
+            let next = load(preset, &[*base_sets, *changes].concat());
+            assert_ne!(base, next, "{changes:?} changes the config");
+            assert_eq!(
+                needs_new_learner(&base, &next),
+                *expected,
+                "the panel's warning for {changes:?}"
+            );
+            assert_eq!(
+                thread_restarts(&base, &next),
+                *expected,
+                "what the learner thread does for {changes:?}"
+            );
+        }
+        let (planar, humanoid) = (load("fig8-position", &[]), load("fig10-humanoid", &[]));
+        assert!(needs_new_learner(&planar, &humanoid));
+        assert!(thread_restarts(&planar, &humanoid), "another robot");
     }
 }

@@ -4,9 +4,12 @@
 pub mod babble_app;
 pub mod compare;
 pub mod controls;
+pub mod draft;
 pub mod frame_clock;
 pub mod learner_thread;
 pub mod raster_threads;
+pub mod seed_field;
+pub mod span_slider;
 
 use crate::experiment::Config;
 use crate::render::headless::install_resources;

@@ -192,28 +192,40 @@ impl Learner {
         self.stats.samples()
     }
 
-    /// Changes parameters that leave the model's shape alone (R, V, η, noise, strategy, solver,
-    /// home posture, targets of the same task) from the next epoch on. Returns false, changing
-    /// nothing, when `params` needs a new model (another task, observation, robot, degree or
-    /// conditioning).
+    /// Changes parameters that a learner carries over (see [`LearnerParams::carries_over_to`])
+    /// from the next epoch on. Returns false, changing nothing, when `params` needs a new
+    /// learner.
     pub fn retune(&mut self, params: LearnerParams) -> bool {
-        let same_shape = params.task == self.params.task
-            && params.observation == self.params.observation
-            && params.degree == self.params.degree
-            && params.conditioning == self.params.conditioning
-            && params.robot.joints() == self.params.robot.joints()
-            && params.robot.name() == self.params.robot.name()
-            && params.home.len() == self.params.robot.joints();
-        // A conditioned model's features are tied to the box of X* it was built on.
-        let same_box = params.conditioning == InputConditioning::Raw
-            || params.targets.bounds() == self.params.targets.bounds();
-        let same_shape = same_shape && same_box;
-        if same_shape {
-            self.bounds = params.targets.bounds();
-            self.evaluation_points = params.targets.evaluation_points();
-            self.params = params;
+        if !self.params.carries_over_to(&params) {
+            return false;
         }
-        same_shape
+        self.bounds = params.targets.bounds();
+        self.evaluation_points = params.targets.evaluation_points();
+        self.params = params;
+        true
+    }
+}
+
+impl LearnerParams {
+    /// Whether a learner built for `self` can go on with `next` from its next epoch, keeping
+    /// its model, rather than needing a new learner. The one rule for what applies live.
+    ///
+    /// It cannot when the model's shape changes (task, observed coordinates, degree,
+    /// conditioning, one output per home joint), when the robot changes in any way (the model
+    /// was learned on its kinematics, and its joint limits are fixed when the learner is
+    /// built), or, for a conditioned model, when the box of X* changes (its features are
+    /// scaled to it). Strategy, solver, R, V, η, the conventions, noise, the home posture and
+    /// the targets of an unconditioned model carry over.
+    pub fn carries_over_to(&self, next: &LearnerParams) -> bool {
+        let same_shape = next.task == self.task
+            && next.observation == self.observation
+            && next.degree == self.degree
+            && next.conditioning == self.conditioning
+            && next.home.len() == self.home.len()
+            && next.home.len() == next.robot.joints();
+        let same_box = next.conditioning == InputConditioning::Raw
+            || next.targets.bounds() == self.targets.bounds();
+        same_shape && next.robot == self.robot && same_box
     }
 }
 
@@ -302,6 +314,31 @@ mod tests {
         };
         assert!(!learner.retune(deeper));
         assert_eq!(learner.params().degree, 3);
+    }
+
+    #[test]
+    fn another_robot_or_home_length_needs_a_new_learner() {
+        let base = height_params();
+        let posed = LearnerParams {
+            home: vec![0.3, -0.1],
+            ..height_params()
+        };
+        assert!(base.carries_over_to(&posed), "a posture of the same arm");
+        let other_arm = LearnerParams {
+            robot: Robot::Planar(crate::engine::Arm::with_segments(vec![0.6, 0.4])),
+            ..height_params()
+        };
+        assert!(
+            !base.carries_over_to(&other_arm),
+            "the model was learned on the old one"
+        );
+        let three = LearnerParams {
+            home: vec![0.0; 3],
+            ..height_params()
+        };
+        assert!(!base.carries_over_to(&three));
+        let mut learner = Learner::new(height_params(), 1, 0);
+        assert!(!learner.retune(other_arm), "retune follows the same rule");
     }
 
     #[test]

@@ -7,6 +7,7 @@ pub mod error;
 pub mod output;
 pub mod preset;
 pub mod record;
+pub mod restart;
 pub mod robot_keys;
 pub mod runner;
 pub mod sweep;
