@@ -9,6 +9,7 @@ pub mod output;
 pub mod output_dir;
 pub mod preset;
 pub mod record;
+pub mod restart;
 pub mod robot_keys;
 pub mod runner;
 pub mod sweep;
