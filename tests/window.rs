@@ -1,10 +1,12 @@
-//! The real binary in a real window under Xvfb: `babble gui --screenshot PATH
-//! --exit-after-epochs N` must exit 0 after saving a screenshot that shows the arm and the
-//! joint-space field. Needs `xvfb-run` (Debian: apt-get install xvfb).
+//! The real binary in a real window: `babble gui --screenshot PATH --exit-after-epochs N` must
+//! exit 0 after saving a screenshot that shows the arm and the joint-space field. Runs on an X
+//! server of its own under `xvfb-run` when that is installed, else on this session's display
+//! (see `drivers`).
 
+mod drivers;
 mod waiting;
 
-use std::process::{Command, Stdio};
+use std::process::Stdio;
 use std::time::Duration;
 
 use image::RgbaImage;
@@ -24,6 +26,20 @@ fn count(image: &RgbaImage, region: (u32, u32, u32, u32), rgb: [u8; 3], toleranc
     n
 }
 
+/// The arm's blue and the field's purple and yellow, somewhere right of the control panel, on
+/// a screenshot of any size.
+fn assert_desktop_screenshot_shows_the_arm_and_the_field(image: &RgbaImage) {
+    let (w, h) = image.dimensions();
+    let frame = (w / 4, 0, w, h);
+    let arm = count(image, frame, [0, 114, 178], 12);
+    let field_low = count(image, frame, [68, 1, 84], 30);
+    let field_high = count(image, frame, [253, 231, 37], 40);
+    assert!(
+        arm > 400 && field_low > 500 && field_high > 500,
+        "the arm and the field are drawn: {arm}, {field_low}, {field_high} pixels"
+    );
+}
+
 /// One X server at a time: two `xvfb-run -a` started together can pick the same display.
 static ONE_SERVER: std::sync::Mutex<()> = std::sync::Mutex::new(());
 
@@ -32,21 +48,17 @@ fn gui_screenshot_under_xvfb_shows_the_arm_and_the_field() {
     let _server = ONE_SERVER.lock().unwrap_or_else(|e| e.into_inner());
     let dir = tempfile::tempdir().expect("tempdir");
     let shot = dir.path().join("window.png");
-    let mut child = Command::new("xvfb-run")
-        .args([
-            "-a",
-            "-s",
-            "-screen 0 1280x800x24",
-            env!("CARGO_BIN_EXE_babble"),
-            "gui",
-            "--screenshot",
-        ])
+    let Some((mut command, screen)) = drivers::windowed(env!("CARGO_BIN_EXE_babble")) else {
+        return;
+    };
+    let mut child = command
+        .args(["gui", "--screenshot"])
         .arg(&shot)
         .args(["--exit-after-epochs", "300"])
         .stdout(Stdio::null())
         .stderr(Stdio::piped())
         .spawn()
-        .expect("xvfb-run is needed for this test: apt-get install xvfb");
+        .expect("the window starts");
     let status = wait_at_most(
         &mut child,
         Duration::from_secs(120),
@@ -54,6 +66,11 @@ fn gui_screenshot_under_xvfb_shows_the_arm_and_the_field() {
     );
     assert!(status.success(), "babble gui exited with {status}");
     let image = image::open(&shot).expect("screenshot").to_rgba8();
+    if let drivers::Screen::Desktop = screen {
+        // A desktop's window manager and scale decide the layout: only what is drawn is checked.
+        assert_desktop_screenshot_shows_the_arm_and_the_field(&image);
+        return;
+    }
     assert_eq!(image.dimensions(), (1280, 800));
     let mut colours: Vec<[u8; 4]> = image.pixels().map(|p| p.0).collect();
     colours.sort_unstable();
@@ -80,20 +97,17 @@ fn gui_exits_with_a_reason_when_the_learner_cannot_reach_the_epoch() {
     let _server = ONE_SERVER.lock().unwrap_or_else(|e| e.into_inner());
     let dir = tempfile::tempdir().expect("tempdir");
     let shot = dir.path().join("never.png");
-    let mut child = Command::new("xvfb-run")
-        .args([
-            "-a",
-            env!("CARGO_BIN_EXE_babble"),
-            "gui",
-            "--set",
-            "noise_effector_m=1e300",
-        ])
+    let Some((mut command, _)) = drivers::windowed(env!("CARGO_BIN_EXE_babble")) else {
+        return;
+    };
+    let mut child = command
+        .args(["gui", "--set", "noise_effector_m=1e300"])
         .args(["--exit-after-epochs", "100", "--screenshot"])
         .arg(&shot)
         .stdout(Stdio::null())
         .stderr(Stdio::piped())
         .spawn()
-        .expect("xvfb-run is needed for this test: apt-get install xvfb");
+        .expect("the window starts");
     let status = wait_at_most(
         &mut child,
         Duration::from_secs(120),

@@ -46,23 +46,28 @@ pub fn no_adapter_for(o: &Output) -> bool {
         ))
 }
 
+/// Where a window test's window opens.
+pub enum Screen {
+    /// An X server of the test's own, 1280×800, started by `xvfb-run`.
+    OwnServer,
+    /// The display this session already has, whatever its size.
+    Desktop,
+}
+
 /// How to run `program` in a window: under `xvfb-run` on a server of its own (1280×800) when it
 /// is installed, else on the display this session has. None (after `skip`) with neither.
-pub fn windowed(program: &str) -> Option<Command> {
-    let has_xvfb = Command::new("xvfb-run")
-        .arg("--help")
-        .output()
-        .is_ok_and(|o| o.status.success() || !o.stdout.is_empty() || !o.stderr.is_empty());
+pub fn windowed(program: &str) -> Option<(Command, Screen)> {
+    let has_xvfb = Command::new("xvfb-run").arg("--help").output().is_ok();
     if has_xvfb {
         let mut command = Command::new("xvfb-run");
         command.args(["-a", "-s", "-screen 0 1280x800x24", program]);
-        return Some(command);
+        return Some((command, Screen::OwnServer));
     }
     let has_display = ["DISPLAY", "WAYLAND_DISPLAY"]
         .iter()
         .any(|v| std::env::var_os(v).is_some_and(|d| !d.is_empty()));
     if has_display {
-        return Some(Command::new(program));
+        return Some((Command::new(program), Screen::Desktop));
     }
     skip(&format!(
         "no display and no xvfb-run to start one ({INSTALL_X_SERVER})"
