@@ -31,6 +31,7 @@ fn main() -> ExitCode {
             cli::presets::main();
             Ok(())
         }
+        Command::Keys(args) => cli::keys::main(args),
         Command::Run(args) => cli::run::main(args),
         Command::Bench(args) => cli::bench::main(args),
         Command::Render(args) => cli::render::main(args),

@@ -658,3 +658,103 @@ fn gui_without_a_display_points_to_render_and_exits_3() {
     assert_eq!(o.status.code(), Some(3), "{}", stderr(&o));
     assert!(stderr(&o).contains("no display"), "{}", stderr(&o));
 }
+
+#[test]
+fn keys_lists_every_key_with_its_type_range_and_default() {
+    let o = babble(&["keys"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = String::from_utf8_lossy(&o.stdout);
+    for stated in [
+        "joints: whole number; 1 to 1000",
+        "degree: whole number; 1 to 20",
+        "variations: whole number; 1 to 10000",
+        "epochs: whole number; 1 to 1000000000",
+        "targets_y: [min, max, count] (m); finite min < max; count 2 to 10000",
+        "solver: choice; gradient, least-squares",
+        "default: 10000 (height), 100000 (position)",
+    ] {
+        assert!(text.contains(stated), "`{stated}` missing:\n{text}");
+    }
+    let o = babble(&["keys", "--markdown"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let table = String::from_utf8_lossy(&o.stdout);
+    assert!(table.lines().count() > 30 && table.lines().all(|l| l.starts_with('|')));
+    let readme = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("README.md"))
+        .expect("README");
+    assert!(
+        readme.contains(table.as_ref()),
+        "README's table is not `babble keys --markdown`"
+    );
+}
+
+#[test]
+fn render_help_states_the_size_limits() {
+    let o = babble(&["render", "--help"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let help = String::from_utf8_lossy(&o.stdout);
+    assert!(help.contains("each side from 16 to 8192"), "{help}");
+}
+
+#[test]
+fn mistyped_names_get_the_closest_valid_ones() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let out = dir.path().join("never");
+    let run = ["run", "--preset", "fig7-height"];
+    assert_rejected(
+        &[&run[..], &["--set", "ragne_rad=0.2"]].concat(),
+        &out,
+        &[
+            "unknown key `ragne_rad`",
+            "allowed keys:",
+            "did you mean `range_rad`?",
+        ],
+    );
+    let file = dir.path().join("typo.toml");
+    std::fs::write(&file, "task = \"height\"\nvariatons = 10\n").expect("write");
+    assert_rejected(
+        &["run", "--config", file.to_str().expect("utf-8")],
+        &out,
+        &["unknown key `variatons`", "did you mean `variations`?"],
+    );
+    assert_rejected(
+        &["run", "--preset", "fig8-positon"],
+        &out,
+        &[
+            "unknown preset `fig8-positon`",
+            "fig7-height",
+            "did you mean `fig8-position`?",
+        ],
+    );
+    assert_rejected(
+        &[
+            "sweep",
+            "--preset",
+            "fig7-height",
+            "--param",
+            "ragne_rad",
+            "--values",
+            "0.1",
+        ],
+        &out,
+        &["unknown key `ragne_rad`", "did you mean `range_rad`?"],
+    );
+    assert_rejected(
+        &["figure", "fig7x"],
+        &out,
+        &[
+            "unknown figure `fig7x`",
+            "conventions",
+            "did you mean `fig7a`, `fig7b` or `fig7c`?",
+        ],
+    );
+    // Nothing is offered when no valid name is close.
+    let o = babble(&[
+        "run",
+        "--preset",
+        "fig99",
+        "--out",
+        out.to_str().expect("utf-8"),
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(!stderr(&o).contains("did you mean"), "{}", stderr(&o));
+}

@@ -3,6 +3,7 @@
 pub mod bench;
 pub mod figure;
 pub mod gui;
+pub mod keys;
 pub mod presets;
 pub mod render;
 pub mod robot;
@@ -33,6 +34,8 @@ pub enum Command {
     Gui(gui::GuiArgs),
     /// List the built-in presets.
     Presets,
+    /// List every config key: its type, allowed values, default and meaning.
+    Keys(keys::KeysArgs),
     /// Run trials of a config in parallel and write config.toml, curves.csv, summary.json.
     Run(run::RunArgs),
     /// Measure single-threaded epochs/s and samples/s on standard setups.

@@ -24,8 +24,7 @@ pub struct RenderArgs {
     /// Write a frame every K epochs (default: only epoch 0 and the last).
     #[arg(long, value_name = "K")]
     pub every: Option<u64>,
-    /// Frame size in pixels.
-    #[arg(long, default_value = "1280x720", value_name = "WxH")]
+    #[arg(long, default_value = "1280x720", value_name = "WxH", help = size_help())]
     pub size: String,
     /// Seed (same as `--set seed=S`).
     #[arg(long)]
@@ -38,11 +37,20 @@ pub struct RenderArgs {
     pub out: PathBuf,
 }
 
-/// "WxH" with both sides in 16..=8192.
+/// The smallest and largest side of a frame, pixels.
+pub const MIN_SIDE_PX: u32 = 16;
+pub const MAX_SIDE_PX: u32 = 8192;
+
+fn size_help() -> String {
+    format!("Frame size in pixels, each side from {MIN_SIDE_PX} to {MAX_SIDE_PX}")
+}
+
+/// "WxH" with both sides from `MIN_SIDE_PX` to `MAX_SIDE_PX`.
 pub fn parse_size(text: &str) -> Result<(u32, u32), UsageError> {
     let bad = || {
         UsageError(format!(
-            "--size `{text}`: expected WxH with each side from 16 to 8192, e.g. 1280x720"
+            "--size `{text}`: expected WxH with each side from {MIN_SIDE_PX} to {MAX_SIDE_PX}, \
+             e.g. 1280x720"
         ))
     };
     let (w, h) = text.split_once(['x', 'X']).ok_or_else(bad)?;
@@ -50,7 +58,8 @@ pub fn parse_size(text: &str) -> Result<(u32, u32), UsageError> {
         w.trim().parse().map_err(|_| bad())?,
         h.trim().parse().map_err(|_| bad())?,
     );
-    if !(16..=8192).contains(&w) || !(16..=8192).contains(&h) {
+    let sides = MIN_SIDE_PX..=MAX_SIDE_PX;
+    if !sides.contains(&w) || !sides.contains(&h) {
         return Err(bad());
     }
     Ok((w, h))
@@ -142,5 +151,18 @@ mod tests {
         assert!(parse_size("100000x720").is_err());
         assert!(parse_size("wide").is_err());
         assert!(parse_size("12x").is_err());
+    }
+
+    #[test]
+    fn size_limits_are_the_ones_help_states() {
+        let (min, max) = (MIN_SIDE_PX, MAX_SIDE_PX);
+        assert_eq!(parse_size(&format!("{min}x{max}")).ok(), Some((min, max)));
+        for bad in [format!("{}x100", min - 1), format!("100x{}", max + 1)] {
+            let e = parse_size(&bad)
+                .expect_err("outside the limits")
+                .to_string();
+            assert!(e.contains(&format!("from {min} to {max}")), "{e}");
+        }
+        assert!(size_help().contains(&format!("from {min} to {max}")));
     }
 }

@@ -228,10 +228,19 @@ fn finite(values: &[f64], what: impl FnOnce() -> String) -> Result<(), UrdfError
     }
 }
 
+/// Names joined by commas, their control characters escaped: a name may hold a newline
+/// (`&#10;`), and each message is one line.
 fn list(names: impl IntoIterator<Item = impl AsRef<str>>) -> String {
+    let printable = |c: char| {
+        if c.is_control() {
+            c.escape_default().to_string()
+        } else {
+            c.to_string()
+        }
+    };
     names
         .into_iter()
-        .map(|n| n.as_ref().to_owned())
+        .map(|n| n.as_ref().chars().map(printable).collect::<String>())
         .collect::<Vec<_>>()
         .join(", ")
 }

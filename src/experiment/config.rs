@@ -20,7 +20,8 @@ use std::sync::Arc;
 use serde::Serialize;
 
 use super::budget::Sizes;
-use super::error::ConfigError;
+use super::error::{ConfigError, one_line};
+use super::keys;
 use super::preset;
 use super::robot_keys;
 use crate::engine::features::term_count;
@@ -103,42 +104,7 @@ pub struct Config {
 /// The keys of the target lattice's axes, by coordinate.
 const TARGET_KEYS: [&str; 3] = ["targets_x", "targets_y", "targets_z"];
 
-/// Every key a config may contain, in the order they are documented.
-pub const KEYS: &[&str] = &[
-    "robot",
-    "effector_link",
-    "effector_point",
-    "active_joints",
-    "frozen_joints",
-    "normalise_joints",
-    "task",
-    "observe",
-    "strategy",
-    "solver",
-    "joints",
-    "degree",
-    "input_conditioning",
-    "range_rad",
-    "variation_amplitude",
-    "variations",
-    "epochs",
-    "learning_rate",
-    "gradient_scale",
-    "waypoints",
-    "steps",
-    "path_steps",
-    "home_rad",
-    "targets_x",
-    "targets_y",
-    "targets_z",
-    "noise_effector_m",
-    "noise_joint_rad",
-    "seed",
-    "trials",
-    "eval_every",
-    "segments_m",
-    "joint_limits_rad",
-];
+pub use super::keys::KEYS;
 
 impl Config {
     /// The defaults of `task`, before any key is applied.
@@ -244,6 +210,11 @@ impl Config {
         Ok(config)
     }
 
+    /// A config from TOML text; `origin` names the text in a syntax error (a path, a preset).
+    pub fn from_toml(text: &str, origin: &str) -> Result<Self, ConfigError> {
+        Self::from_table(&parse_toml(text, origin)?)
+    }
+
     /// Applies one key. The robot's keys (`robot_keys::KEYS`) only reach here before the robot
     /// is loaded.
     pub(crate) fn apply(&mut self, key: &str, v: &toml::Value) -> Result<(), ConfigError> {
@@ -310,8 +281,8 @@ impl Config {
                     ],
                 )?
             }
-            "joints" => self.joints = parse_count(key, v, 1, 1000)?,
-            "degree" => self.degree = parse_count(key, v, 1, 20)?,
+            "joints" => self.joints = parse_count(key, v)? as usize,
+            "degree" => self.degree = parse_count(key, v)? as usize,
             "range_rad" => self.range_rad = parse_number(key, v)?,
             "variation_amplitude" => {
                 self.variation_amplitude = parse_enum(
@@ -333,20 +304,20 @@ impl Config {
                     ],
                 )?
             }
-            "variations" => self.variations = parse_count(key, v, 1, 10_000)?,
-            "epochs" => self.epochs = parse_count(key, v, 1, 1_000_000_000)? as u64,
+            "variations" => self.variations = parse_count(key, v)? as usize,
+            "epochs" => self.epochs = parse_count(key, v)?,
             "learning_rate" => self.learning_rate = parse_number(key, v)?,
-            "waypoints" => self.waypoints = parse_count(key, v, 2, 100_000)?,
-            "steps" => self.steps = parse_count(key, v, 1, 100_000)?,
-            "path_steps" => self.path_steps = parse_count(key, v, 2, 100_000)?,
+            "waypoints" => self.waypoints = parse_count(key, v)? as usize,
+            "steps" => self.steps = parse_count(key, v)? as usize,
+            "path_steps" => self.path_steps = parse_count(key, v)? as usize,
             "home_rad" => self.home_rad = Some(parse_list(key, v)?),
             "targets_x" => self.targets_x = parse_axis(key, v)?,
             "targets_y" => self.targets_y = parse_axis(key, v)?,
             "noise_effector_m" => self.noise_effector_m = parse_number(key, v)?,
             "noise_joint_rad" => self.noise_joint_rad = parse_number(key, v)?,
-            "seed" => self.seed = parse_count(key, v, 0, i64::MAX as usize)? as u64,
-            "trials" => self.trials = parse_count(key, v, 1, 100_000)?,
-            "eval_every" => self.eval_every = parse_count(key, v, 1, 1_000_000_000)? as u64,
+            "seed" => self.seed = parse_count(key, v)?,
+            "trials" => self.trials = parse_count(key, v)? as usize,
+            "eval_every" => self.eval_every = parse_count(key, v)?,
             "segments_m" => self.segments_m = Some(parse_list(key, v)?),
             "joint_limits_rad" => {
                 let list = parse_list(key, v)?;
@@ -358,35 +329,35 @@ impl Config {
                 };
                 self.joint_limits_rad = Some([lo, hi]);
             }
-            _ => {
-                return Err(ConfigError::UnknownKey {
-                    key: key.to_string(),
-                    allowed: KEYS.join(", "),
-                });
-            }
+            _ => return Err(ConfigError::unknown_key(key, KEYS)),
         }
         Ok(())
     }
 
     /// Checks what single keys cannot: finiteness, ranges and lengths that depend on `joints`.
     pub fn validate(&self) -> Result<(), ConfigError> {
-        let non_negative = |key: &str, x: f64| {
-            if x.is_finite() && x >= 0.0 {
-                Ok(())
-            } else {
-                Err(ConfigError::range(
-                    key,
-                    format!("must be a finite number ≥ 0, got {x}"),
-                ))
-            }
-        };
-        non_negative("range_rad", self.range_rad)?;
-        non_negative("noise_effector_m", self.noise_effector_m)?;
-        non_negative("noise_joint_rad", self.noise_joint_rad)?;
-        if !(self.learning_rate.is_finite() && self.learning_rate > 0.0) {
+        for (key, x) in [
+            ("range_rad", self.range_rad),
+            ("learning_rate", self.learning_rate),
+            ("noise_effector_m", self.noise_effector_m),
+            ("noise_joint_rad", self.noise_joint_rad),
+        ] {
+            check_number(key, x)?;
+        }
+        // Checked for the planar arm too, which ignores them: a config holding NaN is not one
+        // that could be written out and read back equal.
+        if let Some((joint, value)) = self.frozen_joints.iter().find(|(_, v)| !v.is_finite()) {
             return Err(ConfigError::range(
-                "learning_rate",
-                format!("must be a finite number > 0, got {}", self.learning_rate),
+                "frozen_joints",
+                format!("joint {joint:?} is frozen at {value}; values must be finite"),
+            ));
+        }
+        if let Some(point) = self.effector_point
+            && point.iter().any(|x| !x.is_finite())
+        {
+            return Err(ConfigError::range(
+                "effector_point",
+                format!("needs finite x, y, z, got {point:?}"),
             ));
         }
         if let Some(home) = &self.home_rad {
@@ -585,20 +556,27 @@ impl Config {
         }
     }
 
-    /// The fully resolved config as TOML, every key written out.
+    /// The fully resolved config as TOML, every key written out, so that it loads back equal.
     ///
     /// A planar arm's config leaves out the keys of tree robots (`robot`, `normalise_joints`,
-    /// `targets_z`) and `observe` and `input_conditioning` where they hold the planar task's
-    /// defaults, so it reads as it did before robots were keys and earlier results stay
-    /// comparable by their config.
+    /// `targets_z`) and `observe` and `input_conditioning` where they hold their defaults, so
+    /// it reads as it did before robots were keys and earlier results stay comparable by their
+    /// config. A tree robot's leaves out `joints`, which its robot sets.
     pub fn to_toml(&self) -> String {
         let mut table = match toml::Table::try_from(self) {
             Ok(table) => table,
             Err(e) => return format!("# could not write the config: {e}\n"),
         };
-        if self.loaded_robot.is_none() {
-            for key in ["robot", "normalise_joints", "targets_z"] {
-                table.remove(key);
+        if self.loaded_robot.is_some() {
+            table.remove("joints");
+        } else {
+            let defaults = Self::defaults(self.task);
+            table.remove("robot");
+            if self.normalise_joints == defaults.normalise_joints {
+                table.remove("normalise_joints");
+            }
+            if self.targets_z == defaults.targets_z {
+                table.remove("targets_z");
             }
             let planar_default = Self {
                 observe: None,
@@ -667,8 +645,8 @@ pub const CONFIG_FILE_LIMIT_BYTES: u64 = 1 << 20;
 fn parse_toml(text: &str, origin: &str) -> Result<toml::Table, ConfigError> {
     text.parse::<toml::Table>()
         .map_err(|e| ConfigError::Syntax {
-            origin: origin.to_string(),
-            message: e.message().replace('\n', " "),
+            origin: one_line(origin),
+            message: one_line(&e.message().replace('\n', " ")),
         })
 }
 
@@ -676,11 +654,11 @@ fn parse_toml(text: &str, origin: &str) -> Result<toml::Table, ConfigError> {
 /// when it is not one (`task=position`).
 pub fn parse_override(assignment: &str) -> Result<(String, toml::Value), ConfigError> {
     let Some((key, raw)) = assignment.split_once('=') else {
-        return Err(ConfigError::BadOverride(assignment.to_string()));
+        return Err(ConfigError::BadOverride(one_line(assignment)));
     };
     let key = key.trim();
     if key.is_empty() {
-        return Err(ConfigError::BadOverride(assignment.to_string()));
+        return Err(ConfigError::BadOverride(one_line(assignment)));
     }
     let raw = raw.trim();
     // A whole number TOML cannot hold would otherwise read as a string of digits.
@@ -719,46 +697,46 @@ fn wrong(key: &str, expected: &'static str, v: &toml::Value) -> ConfigError {
     ConfigError::WrongType {
         key: key.to_string(),
         expected,
-        got: describe(v),
+        got: one_line(&describe(v)),
     }
 }
 
-fn parse_enum<T: Copy>(
-    key: &str,
-    v: &toml::Value,
-    choices: &[(&str, T)],
-) -> Result<T, ConfigError> {
-    let names = || {
-        choices
-            .iter()
-            .map(|(n, _)| *n)
-            .collect::<Vec<_>>()
-            .join(", ")
-    };
+/// One of the key's choices (from its spec) mapped through `values`; a name the spec does not
+/// list is refused even if `values` has it, so the spec is what decides.
+fn parse_enum<T: Copy>(key: &str, v: &toml::Value, values: &[(&str, T)]) -> Result<T, ConfigError> {
+    let choices = keys::find(key)
+        .and_then(|spec| spec.choices())
+        .unwrap_or(&[]);
+    let expected = || format!("expected one of {}", choices.join(", "));
     let toml::Value::String(s) = v else {
         return Err(ConfigError::range(
             key,
-            format!("expected one of {}, got {}", names(), describe(v)),
+            format!("{}, got {}", expected(), describe(v)),
         ));
     };
-    choices
+    let listed = choices.contains(&s.as_str());
+    values
         .iter()
-        .find(|(n, _)| n == s)
+        .find(|(n, _)| listed && n == s)
         .map(|(_, t)| *t)
-        .ok_or_else(|| ConfigError::range(key, format!("expected one of {}, got \"{s}\"", names())))
+        .ok_or_else(|| ConfigError::range(key, format!("{}, got \"{s}\"", expected())))
 }
 
-fn parse_count(key: &str, v: &toml::Value, min: usize, max: usize) -> Result<usize, ConfigError> {
+/// A whole number within the range the key's spec gives (a count's, or an axis's count).
+fn parse_count(key: &str, v: &toml::Value) -> Result<u64, ConfigError> {
     let toml::Value::Integer(i) = v else {
         return Err(wrong(key, "a whole number", v));
     };
-    if *i < min as i64 || *i > max as i64 {
-        return Err(ConfigError::range(
+    let Some((min, max)) = keys::find(key).and_then(|spec| spec.count_range()) else {
+        return Err(ConfigError::range(key, "takes no whole number"));
+    };
+    match u64::try_from(*i) {
+        Ok(n) if (min..=max).contains(&n) => Ok(n),
+        _ => Err(ConfigError::range(
             key,
             format!("must be between {min} and {max}, got {i}"),
-        ));
+        )),
     }
-    Ok(*i as usize)
 }
 
 fn parse_number(key: &str, v: &toml::Value) -> Result<f64, ConfigError> {
@@ -803,8 +781,23 @@ fn parse_axis(key: &str, v: &toml::Value) -> Result<Axis, ConfigError> {
     Ok(Axis(
         parse_number(key, min)?,
         parse_number(key, max)?,
-        parse_count(key, count, 2, 10_000)?,
+        parse_count(key, count)? as usize,
     ))
+}
+
+/// A number within the bound its key's spec gives.
+fn check_number(key: &str, x: f64) -> Result<(), ConfigError> {
+    let Some(lower) = keys::find(key).and_then(|spec| spec.lower()) else {
+        return Err(ConfigError::range(key, "takes no number"));
+    };
+    if lower.admits(x) {
+        Ok(())
+    } else {
+        Err(ConfigError::range(
+            key,
+            format!("must be a finite number {}, got {x}", lower.bound()),
+        ))
+    }
 }
 
 fn check_joint_list(
@@ -958,6 +951,29 @@ mod tests {
             assert!(table.contains_key(*key), "resolved config lists `{key}`");
         }
         assert_eq!(Config::from_table(&table).expect("reloads"), c);
+    }
+
+    /// Found by the fuzz properties: a tree robot's written config named `joints`, which its
+    /// robot sets, so it did not load again; a planar one dropped tree-robot keys it had set.
+    #[test]
+    fn written_configs_load_back_equal_for_every_robot() {
+        for (preset, sets) in [
+            ("fig10-humanoid", &[][..]),
+            (
+                "fig10-humanoid",
+                &["task=height", "normalise_joints=false"][..],
+            ),
+            (
+                "fig7-height",
+                &["normalise_joints=false", "targets_z=[0, 1, 3]"][..],
+            ),
+        ] {
+            let c = load(Some(preset), sets).expect("valid");
+            let written = c.to_toml();
+            let again = Config::from_toml(&written, "config.toml")
+                .unwrap_or_else(|e| panic!("{preset} {sets:?}: {e}\n{written}"));
+            assert_eq!(again, c, "{preset} {sets:?}");
+        }
     }
 
     #[test]

@@ -4,11 +4,13 @@ pub mod bench;
 pub mod budget;
 pub mod config;
 pub mod error;
+pub mod keys;
 pub mod output;
 pub mod preset;
 pub mod record;
 pub mod robot_keys;
 pub mod runner;
+pub mod suggest;
 pub mod sweep;
 pub mod trial;
 

@@ -1,6 +1,7 @@
 //! Built-in presets, shipped as TOML in `assets/presets/` and compiled into the binary.
 
-use super::error::ConfigError;
+use super::error::{ConfigError, one_line};
+use super::suggest::did_you_mean;
 
 /// (name, TOML text). The first comment line of each file is its description.
 const PRESETS: &[(&str, &str)] = &[
@@ -45,7 +46,8 @@ pub fn find(name: &str) -> Result<Preset, ConfigError> {
     all()
         .find(|p| p.name == name)
         .ok_or_else(|| ConfigError::UnknownPreset {
-            name: name.to_string(),
+            name: one_line(name),
             available: all().map(|p| p.name).collect::<Vec<_>>().join(", "),
+            hint: did_you_mean(name, all().map(|p| p.name)),
         })
 }

@@ -46,15 +46,8 @@ impl Sweep {
             ));
         }
         if !KEYS.contains(&key) {
-            return Err(ConfigError::UnknownKey {
-                key: key.to_string(),
-                allowed: KEYS
-                    .iter()
-                    .filter(|k| **k != "task")
-                    .copied()
-                    .collect::<Vec<_>>()
-                    .join(", "),
-            });
+            let sweepable: Vec<&str> = KEYS.iter().filter(|k| **k != "task").copied().collect();
+            return Err(ConfigError::unknown_key(key, &sweepable));
         }
         if values.is_empty() {
             return Err(ConfigError::range(key, "a sweep needs at least one value"));

@@ -49,7 +49,12 @@ pub struct Made {
 pub fn find(id: &str) -> Result<&'static Figure, FigureError> {
     catalog::find(id).ok_or_else(|| FigureError::UnknownFigure {
         id: id.to_string(),
-        available: catalog::ids().join(", "),
+        // The error's text ends with its list, so the suggestion follows it.
+        available: format!(
+            "{}{}",
+            catalog::ids().join(", "),
+            crate::experiment::suggest::did_you_mean(id, catalog::ids())
+        ),
     })
 }
 
