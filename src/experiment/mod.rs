@@ -5,6 +5,7 @@ pub mod budget;
 pub mod cleanup;
 pub mod config;
 pub mod error;
+pub mod keys;
 pub mod output;
 pub mod output_dir;
 pub mod preset;
@@ -12,6 +13,7 @@ pub mod record;
 pub mod restart;
 pub mod robot_keys;
 pub mod runner;
+pub mod suggest;
 pub mod sweep;
 pub mod trial;
 
