@@ -744,32 +744,4 @@ mod tests {
         assert_eq!(tree.root_link(), "base");
         assert_eq!(tree.effector_link(), "r_wrist");
     }
-
-    /// Not a benchmark: run with `cargo test --release --lib fk_throughput -- --ignored
-    /// --nocapture` to print effector evaluations per second.
-    #[test]
-    #[ignore]
-    fn fk_throughput() {
-        let tree = humanoid();
-        let scale = normalising_scales(&tree).unwrap_or_default();
-        let rows = 4096;
-        let commands: Vec<f64> = (0..rows * 15).map(|k| (k as f64 * 0.37).sin()).collect();
-        let mut out = vec![0.0; rows * 3];
-        let start = std::time::Instant::now();
-        let mut evaluations = 0usize;
-        while start.elapsed().as_secs_f64() < 2.0 {
-            tree.observe_batch(
-                &commands,
-                &scale,
-                &[0, 1, 2],
-                std::hint::black_box(&mut out),
-            );
-            evaluations += rows;
-        }
-        let per_s = evaluations as f64 / start.elapsed().as_secs_f64();
-        println!(
-            "humanoid15 observe_batch: {:.1} M effector evaluations/s",
-            per_s / 1e6
-        );
-    }
 }

@@ -5,6 +5,7 @@
 
 #![allow(dead_code)] // each test file uses the part it needs
 
+use std::io::Write;
 use std::process::{Command, Output};
 use std::sync::OnceLock;
 
@@ -18,7 +19,8 @@ pub fn on_ci() -> bool {
 /// Ends a test that cannot run here: panics under CI, else says why and returns true.
 pub fn skip(why: &str) -> bool {
     assert!(!on_ci(), "under CI nothing is skipped: {why}");
-    eprintln!("skipped: {why}");
+    // Past the test harness's capture (which takes `eprintln!`), so it shows on a passing run.
+    let _ = writeln!(std::io::stderr(), "skipped: {why}");
     true
 }
 
