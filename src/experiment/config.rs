@@ -1,18 +1,11 @@
 //! Run configuration: the TOML keys of presets, `--config` files and `--set` overrides, their
 //! defaults, their validation, and the engine parameters they resolve to.
 //!
-//! Defaults that depend on the task:
-//! - `height`: targets_y = [-1.0, 1.0, 101] is the height range (the path goes from min to max
-//!   in `path_steps` steps; the error is evaluated at `count` evenly spaced heights); targets_x is
-//!   unused. home_rad = 0 (the stretched arm, Fig. 5).
-//! - `position`: X* is the grid targets_x × targets_y = [-0.4, 0.4, 9] × [0.3, 0.7, 5] (45 points
-//!   10 cm apart, in front of the base, at most 0.81 m from it, so every point is reachable
-//!   without stretching the 1 m arm to its singular boundary). home_rad is a uniform arc
-//!   (q_1 = θ0, q_2..m = β) whose effector lies at the grid's centre (0, 0.5).
-//!
-//! Defaults that depend on the robot (`robot` other than `planar`, see `robot_keys`): the task is
-//! `position`, `observe` is x, y, z (z for `height`), joints are normalised, the features are
-//! computed on conditioned inputs, and the home posture and X* come from the robot's defaults.
+//! `Config::defaults` holds the defaults; `keys::SPECS` states every key's default, range and
+//! meaning, and its tests hold the two together. Why the position task's X* and home posture
+//! are what they are: 45 targets 10 cm apart, at most 0.81 m from the base, so none needs the
+//! 1 m arm stretched to its singular boundary, and a uniform arc whose effector lies at their
+//! centre.
 
 use std::collections::BTreeMap;
 use std::sync::Arc;
