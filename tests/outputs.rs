@@ -70,6 +70,23 @@ fn run_args<'a>(out: &'a str, extra: &[&'a str]) -> Vec<&'a str> {
     args
 }
 
+/// A short sweep of R into `out`.
+fn sweep_args(out: &str) -> Vec<&str> {
+    vec![
+        "sweep",
+        "--preset",
+        "fig7-height",
+        "--param",
+        "range_rad",
+        "--values",
+        "0.1",
+        "--set",
+        "epochs=10",
+        "--out",
+        out,
+    ]
+}
+
 #[test]
 fn a_second_command_into_the_same_out_is_refused_while_the_first_runs() {
     let dir = tempfile::tempdir().expect("tempdir");
@@ -85,19 +102,7 @@ fn a_second_command_into_the_same_out_is_refused_while_the_first_runs() {
     );
     for second in [
         run_args(out_str, &["--set", "epochs=10"]),
-        vec![
-            "sweep",
-            "--preset",
-            "fig7-height",
-            "--param",
-            "range_rad",
-            "--values",
-            "0.1",
-            "--set",
-            "epochs=10",
-            "--out",
-            out_str,
-        ],
+        sweep_args(out_str),
     ] {
         let o = babble(&second);
         assert_eq!(o.status.code(), Some(2), "{second:?}: {}", stderr(&o));
@@ -245,19 +250,7 @@ fn one_rule_for_what_may_be_in_out() {
     assert!(config.contains("epochs = 20"), "replaced: {config}");
 
     let sweep = |force: bool| {
-        let mut args = vec![
-            "sweep",
-            "--preset",
-            "fig7-height",
-            "--param",
-            "range_rad",
-            "--values",
-            "0.1",
-            "--set",
-            "epochs=10",
-            "--out",
-            out_str,
-        ];
+        let mut args = sweep_args(out_str);
         if force {
             args.push("--force");
         }

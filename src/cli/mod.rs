@@ -15,6 +15,7 @@ use std::path::PathBuf;
 use clap::{Args, Parser, Subcommand};
 
 use babble::experiment::ConfigSource;
+use babble::experiment::output_dir::{OutputDir, OutputError, OutputKind};
 
 #[derive(Parser)]
 #[command(
@@ -69,6 +70,25 @@ impl SourceArgs {
             file: self.config.clone(),
             overrides: overrides.to_vec(),
         }
+    }
+}
+
+/// `--out DIR` and `--force`, as `run`, `sweep` and `render` take them.
+#[derive(Args, Clone, Debug)]
+pub struct OutArgs {
+    /// Output directory (created if needed).
+    #[arg(long, value_name = "DIR")]
+    pub out: PathBuf,
+    /// Write into DIR even if it holds other files: babble's files from other commands are
+    /// removed, files babble did not write are left alone.
+    #[arg(long)]
+    pub force: bool,
+}
+
+impl OutArgs {
+    /// Claims the directory for `kind` (see `output_dir`), before any work.
+    pub fn claim(&self, kind: OutputKind) -> Result<OutputDir, OutputError> {
+        OutputDir::claim(&self.out, kind, &[], self.force)
     }
 }
 

@@ -1,16 +1,14 @@
 //! `babble render`: one trial drawn to PNG frames with no display.
 
-use std::path::PathBuf;
-
 use clap::Args;
 
 use babble::experiment::output::write_atomic;
-use babble::experiment::output_dir::{OutputDir, OutputKind};
+use babble::experiment::output_dir::OutputKind;
 use babble::experiment::record::RecordedTrial;
 use babble::render::encoder::{PngWriter, encode_png};
 use babble::render::{AdapterChoice, FrameOptions, FrameRenderer, Gpu, View};
 
-use super::{SourceArgs, UsageError};
+use super::{OutArgs, SourceArgs, UsageError};
 
 #[derive(Args)]
 pub struct RenderArgs {
@@ -33,13 +31,8 @@ pub struct RenderArgs {
     /// auto (a GPU, else Vulkan lavapipe, else GL llvmpipe), vulkan or gl.
     #[arg(long, default_value = "auto")]
     pub adapter: String,
-    /// Output directory (created if needed).
-    #[arg(long, value_name = "DIR")]
-    pub out: PathBuf,
-    /// Write into DIR even if it holds other files: babble's files from other commands are
-    /// removed, files babble did not write are left alone.
-    #[arg(long)]
-    pub force: bool,
+    #[command(flatten)]
+    pub output: OutArgs,
 }
 
 /// The smallest and largest side of a frame, pixels.
@@ -86,7 +79,7 @@ pub fn main(args: RenderArgs) -> anyhow::Result<()> {
         .adapter
         .parse()
         .map_err(|e| UsageError(format!("--adapter: {e}")))?;
-    let out = OutputDir::claim(&args.out, OutputKind::Render, &[], args.force)?;
+    let out = args.output.claim(OutputKind::Render)?;
     let gpu = Gpu::headless(adapter)?;
     let max_side = gpu.device.limits().max_texture_dimension_2d;
     if width > max_side || height > max_side {
@@ -113,7 +106,7 @@ pub fn main(args: RenderArgs) -> anyhow::Result<()> {
         let last = epoch >= config.epochs || diverged;
         let kept = last.then(|| image.clone());
         writer
-            .write(args.out.join(format!("frame_{epoch:06}.png")), image)
+            .write(out.path().join(format!("frame_{epoch:06}.png")), image)
             .map_err(anyhow::Error::msg)?;
         frames += 1;
         if let Some(image) = kept {
@@ -124,7 +117,7 @@ pub fn main(args: RenderArgs) -> anyhow::Result<()> {
     writer.finish().map_err(anyhow::Error::msg)?;
     // Written once every frame is: a directory holding final.png is a finished render.
     let final_png = encode_png(&last_image)?;
-    write_atomic(&args.out.join("final.png"), &final_png)?;
+    write_atomic(&out.path().join("final.png"), &final_png)?;
     let snap = trial.snapshot();
     if let Some(at) = trial.learner().diverged_at() {
         anyhow::bail!(
@@ -132,13 +125,13 @@ pub fn main(args: RenderArgs) -> anyhow::Result<()> {
              {frames} frames up to epoch {} are in {}",
             config.epochs,
             snap.epoch,
-            args.out.display()
+            out.path().display()
         );
     }
     println!(
         "{frames} frames of {width}x{height} on {} in {}; epoch {}, error {:.2} cm",
         renderer.gpu().describe(),
-        args.out.display(),
+        out.path().display(),
         snap.epoch,
         100.0 * snap.error.mean_m
     );

@@ -1,15 +1,13 @@
 //! `babble run`
 
-use std::path::PathBuf;
-
 use anyhow::Context;
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
 
-use babble::experiment::output_dir::{OutputDir, OutputKind};
+use babble::experiment::output_dir::OutputKind;
 use babble::experiment::{run_trials, write_run};
 
-use super::SourceArgs;
+use super::{OutArgs, SourceArgs};
 
 #[derive(Args)]
 pub struct RunArgs {
@@ -27,13 +25,8 @@ pub struct RunArgs {
     /// Base seed (same as `--set seed=S`); trial k uses stream k of it.
     #[arg(long)]
     pub seed: Option<String>,
-    /// Output directory (created if needed).
-    #[arg(long, value_name = "DIR")]
-    pub out: PathBuf,
-    /// Write into DIR even if it holds other files: babble's files from other commands are
-    /// removed, files babble did not write are left alone.
-    #[arg(long)]
-    pub force: bool,
+    #[command(flatten)]
+    pub output: OutArgs,
 }
 
 /// `--trials 4` is `--set trials=4` applied last, so both get the same checks and messages.
@@ -57,7 +50,7 @@ pub fn main(args: RunArgs) -> anyhow::Result<()> {
         ],
     );
     let config = args.source.with_overrides(&overrides).load()?;
-    let out = OutputDir::claim(&args.out, OutputKind::Run, &[], args.force)?;
+    let out = args.output.claim(OutputKind::Run)?;
     let total = config.trials as u64 * config.epochs;
     let bar = ProgressBar::new(total).with_style(
         ProgressStyle::with_template(
@@ -68,7 +61,7 @@ pub fn main(args: RunArgs) -> anyhow::Result<()> {
     let result = run_trials(&config, &|epochs| bar.inc(epochs));
     bar.finish_and_clear();
     write_run(&out, &config, &result)
-        .with_context(|| format!("writing results to {}", args.out.display()))?;
+        .with_context(|| format!("writing results to {}", out.path().display()))?;
     println!("{}", result.summary.line());
     Ok(())
 }

@@ -1,16 +1,14 @@
 //! `babble sweep`
 
-use std::path::PathBuf;
-
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
 
 use babble::experiment::output::final_error_line;
-use babble::experiment::output_dir::{OutputDir, OutputKind};
+use babble::experiment::output_dir::OutputKind;
 use babble::experiment::sweep::{SWEEP_FILES, sweep_csv};
 use babble::experiment::{Sweep, SweepSummary};
 
-use super::SourceArgs;
+use super::{OutArgs, SourceArgs};
 
 #[derive(Args)]
 pub struct SweepArgs {
@@ -26,20 +24,15 @@ pub struct SweepArgs {
     /// arrays for list-valued keys: `[0,0],[0.5,0.5]`).
     #[arg(long, value_name = "V1,V2,...", required = true)]
     pub values: Vec<String>,
-    /// Output directory (created if needed).
-    #[arg(long, value_name = "DIR")]
-    pub out: PathBuf,
-    /// Write into DIR even if it holds other files: babble's files from other commands are
-    /// removed, files babble did not write are left alone.
-    #[arg(long)]
-    pub force: bool,
+    #[command(flatten)]
+    pub output: OutArgs,
 }
 
 pub fn main(args: SweepArgs) -> anyhow::Result<()> {
     let table = args.source.with_overrides(&args.set).table()?;
     let values: Vec<String> = args.values.iter().flat_map(|v| split_values(v)).collect();
     let sweep = Sweep::new(&table, &args.param, &values)?;
-    let out = OutputDir::claim(&args.out, OutputKind::Sweep, &[], args.force)?;
+    let out = args.output.claim(OutputKind::Sweep)?;
     let bar = ProgressBar::new(sweep.total_epochs()).with_style(
         ProgressStyle::with_template(
             "{bar:40} {percent:>3}% {human_pos}/{human_len} epochs, {eta} left",

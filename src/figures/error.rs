@@ -1,7 +1,5 @@
 //! What can go wrong making a figure.
 
-use std::path::PathBuf;
-
 use crate::experiment::ConfigError;
 
 #[derive(Debug, thiserror::Error)]
@@ -10,11 +8,6 @@ pub enum FigureError {
     UnknownFigure { id: String, available: String },
     #[error(transparent)]
     Config(#[from] ConfigError),
-    #[error("cannot write {}: {source}", path.display())]
-    Write {
-        path: PathBuf,
-        source: std::io::Error,
-    },
     /// A file could not be written; the error names it.
     #[error(transparent)]
     Output(std::io::Error),

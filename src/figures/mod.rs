@@ -19,7 +19,7 @@ pub mod scale;
 pub mod snapshot_figure;
 pub mod sweep_figure;
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 use crate::experiment::output_dir::{FIGURE_EXTENSIONS, OutputDir};
 use crate::experiment::sweep::{parse_sweep_csv, sweep_csv};
@@ -45,7 +45,6 @@ pub struct Made {
     /// Time the experiment took when it was run (also when it was reused from an earlier run).
     pub wall_secs: f64,
     pub reused: bool,
-    pub files: Vec<PathBuf>,
 }
 
 pub fn find(id: &str) -> Result<&'static Figure, FigureError> {
@@ -237,16 +236,10 @@ pub fn make(
     write("png", &png).map_err(FigureError::Output)?;
     write("svg", svg.as_bytes()).map_err(FigureError::Output)?;
     group.finish();
-    let files = replaced
-        .iter()
-        .map(|n| dir.join(n))
-        .filter(|p| p.exists())
-        .collect();
     Ok(Made {
         figure,
         content,
         wall_secs,
         reused,
-        files,
     })
 }

@@ -4,8 +4,8 @@
 //! budgets then stays far inside the GPU's buffer limits and a frame's time, and the view says
 //! what it left out.
 
-use crate::engine::TargetSet;
 use crate::engine::targets::lattice_edges;
+use crate::engine::{EpochSamples, SampleKind, TargetSet};
 
 /// Samples drawn per view at most; the paper's largest setup (the humanoid) has 12 300.
 pub const MAX_DRAWN_SAMPLES: usize = 20_000;
@@ -27,11 +27,6 @@ impl SampleStride {
         }
     }
 
-    /// Whether the `k`-th sample (counting only those that could be drawn) is drawn.
-    pub fn draws(&self, k: usize) -> bool {
-        k.is_multiple_of(self.stride)
-    }
-
     fn note(&self) -> Option<String> {
         (self.stride > 1).then(|| {
             format!(
@@ -41,6 +36,20 @@ impl SampleStride {
             )
         })
     }
+}
+
+/// The explored samples a view draws (their indices, every `stride`-th of them) and the stride.
+pub fn explored_samples(samples: &EpochSamples) -> (SampleStride, Vec<usize>) {
+    let explored: Vec<usize> = samples
+        .kinds
+        .iter()
+        .enumerate()
+        .filter(|(_, kind)| **kind == SampleKind::Explored)
+        .map(|(k, _)| k)
+        .collect();
+    let stride = SampleStride::of(explored.len());
+    let drawn = explored.into_iter().step_by(stride.stride).collect();
+    (stride, drawn)
 }
 
 /// The lattice points a view draws, and how they join.
@@ -187,7 +196,7 @@ mod tests {
     fn large_ones_are_thinned_to_the_limits_and_say_so() {
         let samples = SampleStride::of(990_000);
         assert_eq!(samples.stride, 50);
-        assert!((0..990_000).filter(|k| samples.draws(*k)).count() <= MAX_DRAWN_SAMPLES);
+        assert!((0..990_000).step_by(samples.stride).count() <= MAX_DRAWN_SAMPLES);
         let drawn = DrawnLattice::of(&lattice(&[1000, 1000])).expect("lattice");
         assert_eq!(drawn.counts, [64, 64]);
         assert_eq!(drawn.points.len(), 2 * 64 * 64);

@@ -8,9 +8,9 @@ use std::f64::consts::PI;
 
 use egui::{Painter, Pos2, Rect};
 
-use super::drawn::{self, DrawnLattice, SampleStride};
+use super::drawn::{self, DrawnLattice};
 use super::{height_colour, left_out, marker_targets, weight_shades};
-use crate::engine::{SampleKind, Snapshot, TargetSet, Task};
+use crate::engine::{Snapshot, TargetSet, Task};
 use crate::render::field::{FieldCallback, FieldView};
 use crate::render::frame::FrameOptions;
 use crate::render::plot::Plot;
@@ -102,32 +102,19 @@ pub fn paint(
     // Samples.
     let shades = weight_shades(snap);
     let s = &snap.samples;
-    let stride = SampleStride::of(
-        s.kinds
-            .iter()
-            .filter(|k| **k == SampleKind::Explored)
-            .count(),
-    );
-    let explored = s
-        .kinds
-        .iter()
-        .enumerate()
-        .filter(|(_, kind)| **kind == SampleKind::Explored)
-        .map(|(k, _)| k);
-    for (_, k) in explored.enumerate().filter(|(n, _)| stride.draws(*n)) {
-        {
-            let alpha = if opts.shade_weights {
-                0.15 + 0.85 * shades[k]
-            } else {
-                1.0
-            };
-            prims.cross(
-                to(&s.commands[k * m..(k + 1) * m]),
-                2.5,
-                1.2,
-                with_alpha(style::SAMPLE, alpha),
-            );
-        }
+    let (stride, drawn_samples) = drawn::explored_samples(s);
+    for k in drawn_samples {
+        let alpha = if opts.shade_weights {
+            0.15 + 0.85 * shades[k]
+        } else {
+            1.0
+        };
+        prims.cross(
+            to(&s.commands[k * m..(k + 1) * m]),
+            2.5,
+            1.2,
+            with_alpha(style::SAMPLE, alpha),
+        );
     }
 
     // The estimate.

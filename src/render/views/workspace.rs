@@ -3,11 +3,11 @@
 
 use egui::{Painter, Pos2, Rect};
 
-use super::drawn::{self, DrawnLattice, SampleStride};
+use super::drawn::{self, DrawnLattice};
 use super::{default_target, height_colour, left_out, marker_targets, weight_shades};
 use crate::engine::kinematics::AXIS_NAMES;
 use crate::engine::metrics::reached;
-use crate::engine::{Robot, SampleKind, Snapshot, TargetSet};
+use crate::engine::{Robot, Snapshot, TargetSet};
 use crate::render::frame::FrameOptions;
 use crate::render::plot::Plot;
 use crate::render::primitives::Primitives;
@@ -62,19 +62,8 @@ pub fn paint(
     // coordinates are observed).
     let shades = weight_shades(snap);
     let s = &snap.samples;
-    let stride = SampleStride::of(
-        s.kinds
-            .iter()
-            .filter(|k| **k == SampleKind::Explored)
-            .count(),
-    );
-    let explored = s
-        .kinds
-        .iter()
-        .enumerate()
-        .filter(|(_, kind)| **kind == SampleKind::Explored)
-        .map(|(k, _)| k);
-    for (_, k) in explored.enumerate().filter(|(n, _)| stride.draws(*n)) {
+    let (stride, drawn_samples) = drawn::explored_samples(s);
+    for k in drawn_samples {
         let p = match seen {
             [Some(i), Some(j)] => {
                 let x = &s.observed[k * s.inputs..(k + 1) * s.inputs];
