@@ -9,10 +9,19 @@ use babble::render::target::Offscreen;
 use babble::render::{AdapterChoice, Gpu};
 
 fn render_field(size: u32, view: &FieldView) -> image::RgbaImage {
+    render_first_of(size, view, None)
+}
+
+/// Draws `view`; with `also`, a second field is prepared in the same frame after it, as a
+/// second view on the screen would be.
+fn render_first_of(size: u32, view: &FieldView, also: Option<&FieldView>) -> image::RgbaImage {
     let gpu = Gpu::headless(AdapterChoice::Auto).unwrap_or_else(|e| panic!("{e}"));
     let target = Offscreen::new(&gpu.device, size, size);
-    let field = FieldPipeline::new(&gpu.device, babble::render::target::TARGET_FORMAT);
-    field.prepare(&gpu.queue, view);
+    let mut field = FieldPipeline::new(&gpu.device, babble::render::target::TARGET_FORMAT);
+    let slot = field.prepare(&gpu.device, &gpu.queue, view);
+    if let Some(other) = also {
+        field.prepare(&gpu.device, &gpu.queue, other);
+    }
     let mut encoder = gpu.device.create_command_encoder(&Default::default());
     {
         let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
@@ -28,7 +37,7 @@ fn render_field(size: u32, view: &FieldView) -> image::RgbaImage {
             })],
             ..Default::default()
         });
-        field.paint(&mut pass);
+        field.paint(&mut pass, slot);
     }
     target.copy_out(&mut encoder);
     gpu.queue.submit([encoder.finish()]);
@@ -38,6 +47,18 @@ fn render_field(size: u32, view: &FieldView) -> image::RgbaImage {
         image.save(name).expect("dump");
     }
     image
+}
+
+#[test]
+fn two_fields_in_one_frame_keep_their_own_parameters() {
+    if drivers::no_adapter() {
+        return;
+    }
+    let short = FieldView::paper([0.5, 0.5]);
+    let long = FieldView::paper([0.9, 0.4]);
+    let alone = render_field(64, &short);
+    assert_eq!(render_first_of(64, &short, Some(&long)), alone);
+    assert_ne!(render_field(64, &long), alone, "the two fields differ");
 }
 
 #[test]

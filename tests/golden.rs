@@ -14,6 +14,7 @@ use babble::engine::Snapshot;
 use babble::experiment::ConfigSource;
 use babble::experiment::record::RecordedTrial;
 use babble::render::compare::{compare, difference_image, failure_paths};
+use babble::render::scene3d::{CameraAngle, CameraChoice};
 use babble::render::{AdapterChoice, FrameOptions, FrameRenderer, Gpu, View};
 use image::RgbaImage;
 
@@ -244,5 +245,95 @@ fn position_frame_m10() {
     assert_caught(
         "position-m10-frame",
         &render(&snap, &no_reached, View::Frame, FRAME),
+    );
+}
+
+/// The humanoid of Fig. 10 after 40 epochs, expanding: the reached lattice is smaller
+/// than X* and inside it.
+fn humanoid_40() -> Snapshot {
+    snapshot("fig10-humanoid", &[], 40)
+}
+
+fn with_camera(angle: CameraAngle) -> FrameOptions {
+    FrameOptions {
+        camera: CameraChoice::Framed(angle),
+        ..Default::default()
+    }
+}
+
+#[test]
+fn humanoid_workspace_3d_front_and_oblique() {
+    if drivers::no_adapter() {
+        return;
+    }
+    let snap = humanoid_40();
+    let front = with_camera(CameraAngle::FRONT);
+    assert_matches(
+        "humanoid-workspace-front",
+        &render(&snap, &front, View::Workspace, VIEW),
+    );
+    let oblique = FrameOptions::default();
+    assert_matches(
+        "humanoid-workspace-oblique",
+        &render(&snap, &oblique, View::Workspace, VIEW),
+    );
+    for (name, base) in [
+        ("humanoid-workspace-front", &front),
+        ("humanoid-workspace-oblique", &oblique),
+    ] {
+        let without_robot = FrameOptions {
+            show_arm: false,
+            ..base.clone()
+        };
+        assert_caught(name, &render(&snap, &without_robot, View::Workspace, VIEW));
+        let without_reached = FrameOptions {
+            show_reached: false,
+            ..base.clone()
+        };
+        assert_caught(
+            name,
+            &render(&snap, &without_reached, View::Workspace, VIEW),
+        );
+    }
+    // The camera moved by a few degrees, or closer.
+    let turned = with_camera(CameraAngle {
+        azimuth_deg: CameraAngle::FRONT.azimuth_deg + 8.0,
+        ..CameraAngle::FRONT
+    });
+    assert_caught(
+        "humanoid-workspace-front",
+        &render(&snap, &turned, View::Workspace, VIEW),
+    );
+    let view =
+        egui::Rect::from_min_size(egui::Pos2::ZERO, egui::vec2(VIEW.0 as f32, VIEW.1 as f32));
+    let mut closer = babble::render::views::workspace3d::camera_for(&snap, &oblique, view);
+    closer.zoom(1.15);
+    let closer = FrameOptions {
+        camera: CameraChoice::Fixed(closer),
+        ..Default::default()
+    };
+    assert_caught(
+        "humanoid-workspace-oblique",
+        &render(&snap, &closer, View::Workspace, VIEW),
+    );
+}
+
+#[test]
+fn humanoid_frame_3d() {
+    if drivers::no_adapter() {
+        return;
+    }
+    let snap = humanoid_40();
+    assert_matches(
+        "humanoid-frame",
+        &render(&snap, &FrameOptions::default(), View::Frame, FRAME),
+    );
+    let without_robot = FrameOptions {
+        show_arm: false,
+        ..Default::default()
+    };
+    assert_caught(
+        "humanoid-frame",
+        &render(&snap, &without_robot, View::Frame, FRAME),
     );
 }

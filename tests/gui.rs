@@ -7,6 +7,7 @@ use babble::app::learner_thread::Published;
 use babble::app::{BabbleApp, WindowOptions};
 use babble::engine::Task;
 use babble::experiment::{Config, ConfigSource};
+use babble::render::scene3d::{Camera, CameraAngle, CameraChoice};
 use egui::accesskit::Role;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
@@ -298,4 +299,95 @@ fn a_new_task_keeps_the_keys_that_were_set() {
         (40, 7, 9, 30)
     );
     assert_eq!(c.home_rad.as_ref().map(Vec::len), Some(c.joints));
+}
+
+/// The humanoid's window at its usual size: the workspace is the left half of the frame.
+fn humanoid_window() -> Harness<'static, BabbleApp> {
+    let config = ConfigSource::preset("fig10-humanoid", &[])
+        .load()
+        .expect("preset");
+    let app = BabbleApp::new(config, WindowOptions::default(), |_| {});
+    Harness::builder()
+        .with_size([1280.0, 800.0])
+        .build_ui_state(|ui, app: &mut BabbleApp| app.ui(ui), app)
+}
+
+/// A point inside the 3-D workspace: right of the panel, in the frame's left half.
+const IN_WORKSPACE: egui::Pos2 = egui::pos2(560.0, 420.0);
+
+fn fixed_camera(harness: &Harness<'_, BabbleApp>) -> Camera {
+    match harness.state().camera() {
+        CameraChoice::Fixed(camera) => camera,
+        other => panic!("the camera still follows the framing: {other:?}"),
+    }
+}
+
+#[test]
+fn orbit_and_zoom_move_the_3d_camera_and_keys_pick_named_views() {
+    let mut harness = humanoid_window();
+    a_few_frames(&mut harness);
+    assert_eq!(harness.state().camera(), CameraChoice::default());
+    let framed = match CameraChoice::default() {
+        CameraChoice::Framed(angle) => angle,
+        CameraChoice::Fixed(_) => unreachable!("the default frames the scene"),
+    };
+
+    // Drag: orbit.
+    harness.hover_at(IN_WORKSPACE);
+    harness.drag_at(IN_WORKSPACE);
+    harness.step();
+    for k in 1..=4 {
+        harness.hover_at(IN_WORKSPACE + egui::vec2(20.0 * k as f32, 10.0 * k as f32));
+        harness.step();
+    }
+    harness.drop_at(IN_WORKSPACE + egui::vec2(80.0, 40.0));
+    harness.step();
+    let orbited = fixed_camera(&harness);
+    assert!(
+        orbited.azimuth_deg < framed.azimuth_deg - 10.0,
+        "a drag to the right turns the camera: {orbited:?}"
+    );
+    assert!(
+        orbited.elevation_deg > framed.elevation_deg + 5.0,
+        "{orbited:?}"
+    );
+
+    // Wheel: zoom in, about the same point.
+    harness.hover_at(IN_WORKSPACE);
+    harness.event(egui::Event::MouseWheel {
+        unit: egui::MouseWheelUnit::Point,
+        delta: egui::vec2(0.0, 200.0),
+        phase: egui::TouchPhase::Move,
+        source: egui::MouseWheelSource::Unknown,
+        modifiers: egui::Modifiers::NONE,
+    });
+    for _ in 0..20 {
+        harness.step();
+    }
+    let zoomed = fixed_camera(&harness);
+    assert!(
+        zoomed.distance_m < 0.9 * orbited.distance_m,
+        "the wheel brings the camera closer: {} → {}",
+        orbited.distance_m,
+        zoomed.distance_m
+    );
+    assert_eq!(zoomed.target_m, orbited.target_m);
+    assert_eq!(zoomed.azimuth_deg, orbited.azimuth_deg);
+
+    // The camera belongs to the window: a restart of the learner keeps it.
+    harness.get_by_label("Reset").click();
+    a_few_frames(&mut harness);
+    assert_eq!(fixed_camera(&harness), zoomed);
+
+    // Keys: X looks along x (front), O back to the oblique framing.
+    harness.remove_cursor();
+    harness.key_press(egui::Key::X);
+    harness.step();
+    assert_eq!(
+        harness.state().camera(),
+        CameraChoice::Framed(CameraAngle::FRONT)
+    );
+    harness.key_press(egui::Key::O);
+    harness.step();
+    assert_eq!(harness.state().camera(), CameraChoice::default());
 }

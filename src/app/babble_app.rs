@@ -11,9 +11,11 @@ use crate::experiment::output::write_atomic;
 use crate::experiment::restart::needs_new_learner;
 use crate::experiment::{Config, preset};
 use crate::render::encoder::encode_png;
-use crate::render::views::workspace;
+use crate::render::scene3d::CameraChoice;
+use crate::render::views::{workspace, workspace3d};
 use crate::render::{FrameOptions, View, frame};
 
+use super::camera_control;
 use super::compare::Variant;
 use super::controls;
 use super::draft;
@@ -59,6 +61,8 @@ pub struct BabbleApp {
     flat_out: bool,
     options: FrameOptions,
     probe: Option<[f64; 2]>,
+    /// The target lattice point clicked in the 3-D workspace.
+    probe_3d: Option<Vec<f64>>,
     frame: u64,
     auto: AutoExit,
     /// Frames presented since the learner reached `auto.after_epochs`.
@@ -111,6 +115,7 @@ impl BabbleApp {
             flat_out: true,
             options: FrameOptions::default(),
             probe: None,
+            probe_3d: None,
             frame: 0,
             auto,
             frames_at_goal: 0,
@@ -301,6 +306,10 @@ impl BabbleApp {
                 }
             });
 
+        if workspace3d::is_3d(snap) {
+            camera_control::panel(ui, &mut self.options.camera);
+        }
+
         ui.separator();
         let before = self.draft.clone();
         // An edit the config's rules refuse is undone, and the panel says why.
@@ -407,8 +416,14 @@ impl BabbleApp {
             None => rect,
         };
         let response = ui.allocate_rect(rect, egui::Sense::click_and_drag());
-        frame::paint(ui.ctx(), rect, snap, &self.options, View::Frame, self.frame);
         let layout = frame::layout(rect);
+        if workspace3d::is_3d(snap) {
+            self.workspace_3d(ui, &response, layout.workspace, snap);
+            frame::paint(ui.ctx(), rect, snap, &self.options, View::Frame, self.frame);
+            self.probe_3d(ui, layout.workspace, snap);
+            return;
+        }
+        frame::paint(ui.ctx(), rect, snap, &self.options, View::Frame, self.frame);
         let plot = workspace::plot_for(layout.workspace, snap);
         if let Some(pointer) = response
             .interact_pointer_pos()
@@ -432,37 +447,49 @@ impl BabbleApp {
             } else {
                 axes.iter().map(|&a| point[a]).collect()
             };
-            let q = snap.posture(&target);
-            let reached = snap.params.robot.effector(&q);
-            let error_m = if target.len() == 1 {
-                (reached[axes[0]] - target[0]).abs()
-            } else {
-                axes.iter()
-                    .zip(&target)
-                    .map(|(&a, t)| (reached[a] - t).powi(2))
-                    .sum::<f64>()
-                    .sqrt()
-            };
             let painter = ui.painter_at(plot.rect);
-            let at = plot.to_screen(p[0], p[1]);
-            painter.circle_stroke(
-                at,
-                6.0,
-                egui::Stroke::new(2.0, egui::Color32::from_rgb(204, 121, 167)),
-            );
-            painter.text(
-                at + egui::vec2(10.0, -10.0),
-                egui::Align2::LEFT_BOTTOM,
-                format!(
-                    "x* = {} → error {:.1} cm",
-                    fmt_target(&target),
-                    100.0 * error_m
-                ),
-                egui::FontId::proportional(13.0),
-                egui::Color32::BLACK,
-            );
+            probe_label(&painter, plot.to_screen(p[0], p[1]), snap, &target);
             self.options.target = Some(target);
         }
+    }
+
+    /// The 3-D workspace's input: the camera (`camera_control`), and a click on a target
+    /// lattice point probes it.
+    fn workspace_3d(
+        &mut self,
+        ui: &egui::Ui,
+        response: &egui::Response,
+        view: egui::Rect,
+        snap: &Snapshot,
+    ) {
+        let scene = workspace3d::scene_rect(view);
+        let current = workspace3d::camera_for(snap, &self.options, view);
+        camera_control::handle(ui, response, scene, &mut self.options.camera, current);
+        if response.clicked()
+            && let Some(pointer) = response
+                .interact_pointer_pos()
+                .filter(|p| scene.contains(*p))
+        {
+            self.probe_3d = workspace3d::target_near(snap, &self.options, view, pointer, 12.0);
+            self.options.target = self.probe_3d.clone();
+        }
+    }
+
+    /// The probed target's label: g(x*) is drawn reaching for it, and its error is written.
+    fn probe_3d(&self, ui: &egui::Ui, view: egui::Rect, snap: &Snapshot) {
+        let Some(target) = &self.probe_3d else {
+            return;
+        };
+        let scene = workspace3d::scene_rect(view);
+        let camera = workspace3d::camera_for(snap, &self.options, view);
+        if let Some(at) = camera.project(workspace::lift(snap, target), scene) {
+            probe_label(&ui.painter_at(scene), at, snap, target);
+        }
+    }
+
+    /// The window's 3-D camera, for tests.
+    pub fn camera(&self) -> CameraChoice {
+        self.options.camera
     }
 
     /// Moves the home posture's effector towards the pointer (in the view's plane). Only a way
@@ -593,6 +620,34 @@ fn at_next_tick(
 ) -> impl Fn() + Send + 'static {
     let (repaint, clock) = (Arc::clone(repaint), Arc::clone(clock));
     move || repaint(clock.until_next())
+}
+
+/// A ring at a probed target and a label with its error ‖f(g(x*)) − x*‖.
+fn probe_label(painter: &egui::Painter, at: egui::Pos2, snap: &Snapshot, target: &[f64]) {
+    let axes = snap.params.observation.axes();
+    let reached = snap.params.robot.effector(&snap.posture(target));
+    let error_m = axes
+        .iter()
+        .zip(target)
+        .map(|(&a, t)| (reached[a] - t).powi(2))
+        .sum::<f64>()
+        .sqrt();
+    painter.circle_stroke(
+        at,
+        6.0,
+        egui::Stroke::new(2.0, egui::Color32::from_rgb(204, 121, 167)),
+    );
+    painter.text(
+        at + egui::vec2(10.0, -10.0),
+        egui::Align2::LEFT_BOTTOM,
+        format!(
+            "x* = {} → error {:.1} cm",
+            fmt_target(target),
+            100.0 * error_m
+        ),
+        egui::FontId::proportional(13.0),
+        egui::Color32::BLACK,
+    );
 }
 
 fn fmt_target(t: &[f64]) -> String {

@@ -12,8 +12,8 @@ use super::span_slider::SpanSlider;
 use crate::engine::{GradientScale, SolverKind, Strategy, Task, VariationAmplitude};
 use crate::experiment::Config;
 
-/// How many of a planar arm's home joints get a slider; the others are kept as they are.
-const HOME_SLIDERS_SHOWN: usize = 12;
+/// The home posture's sliders scroll in a list this tall (points).
+const HOME_LIST_HEIGHT: f32 = 240.0;
 
 /// Edits `draft` in place. A new task or joint count re-derives what follows from it
 /// (`draft::reshaped`); if the result breaks a rule, that change is undone and the error says
@@ -78,33 +78,44 @@ pub fn show(ui: &mut Ui, draft: &mut Config) -> Result<(), DraftError> {
 
     ui.separator();
     ui.heading("Home posture");
-    ui.label("Drag the arm's tip in the workspace to pose it (uses the true kinematics; only a way to pose the arm).");
+    if draft.loaded_robot.is_none() {
+        // The 3-D workspace's drag turns the camera instead.
+        ui.label("Drag the arm's tip in the workspace to pose it (uses the true kinematics; only a way to pose the arm).");
+    }
     let tree = draft.loaded_robot.clone();
-    if let (Some(home), Some(tree)) = (draft.home_rad.as_mut(), &tree) {
-        // Each joint by name over its own limits (radians, metres for a prismatic one).
-        for (q, joint) in home.iter_mut().zip(tree.tree.active()) {
-            let (lo, hi) = joint.limits.unwrap_or((-PI, PI));
-            let unit = match joint.kind {
-                crate::engine::JointKind::Prismatic => "m",
-                _ => "rad",
-            };
-            ui.add(SpanSlider::new(
-                q,
-                lo..=hi,
-                format!("{} ({unit})", joint.name),
-            ));
-        }
-    } else if let Some(home) = draft.home_rad.as_mut() {
-        for (i, q) in home.iter_mut().enumerate().take(HOME_SLIDERS_SHOWN) {
-            ui.add(SpanSlider::new(q, -PI..=PI, format!("q{} (rad)", i + 1)));
-        }
-        if home.len() > HOME_SLIDERS_SHOWN {
-            ui.label(format!(
-                "(joints {}–{} not shown)",
-                HOME_SLIDERS_SHOWN + 1,
-                home.len()
-            ));
-        }
+    if let Some(home) = draft.home_rad.as_mut() {
+        // A slider per joint, named, in a list of its own that scrolls once it is long (the
+        // humanoid has 15 joints, a planar arm up to 1000).
+        let rows = home.len();
+        let row_height = ui.spacing().interact_size.y + ui.spacing().item_spacing.y;
+        egui::ScrollArea::vertical()
+            .id_salt("home posture")
+            .max_height(HOME_LIST_HEIGHT)
+            .auto_shrink([false, true])
+            .show_rows(ui, row_height, rows, |ui, shown| {
+                for i in shown {
+                    let q = &mut home[i];
+                    match tree.as_ref().and_then(|t| t.tree.active().get(i)) {
+                        // Each joint by name over its own limits (radians, metres for a
+                        // prismatic one).
+                        Some(joint) => {
+                            let (lo, hi) = joint.limits.unwrap_or((-PI, PI));
+                            let unit = match joint.kind {
+                                crate::engine::JointKind::Prismatic => "m",
+                                _ => "rad",
+                            };
+                            ui.add(SpanSlider::new(
+                                q,
+                                lo..=hi,
+                                format!("{} ({unit})", joint.name),
+                            ));
+                        }
+                        None => {
+                            ui.add(SpanSlider::new(q, -PI..=PI, format!("q{} (rad)", i + 1)));
+                        }
+                    }
+                }
+            });
     }
 
     ui.separator();

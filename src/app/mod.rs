@@ -2,6 +2,7 @@
 //! thread; a learner thread steps goal babbling and hands snapshots over (`learner_thread`).
 
 pub mod babble_app;
+pub mod camera_control;
 pub mod compare;
 pub mod controls;
 pub mod draft;
@@ -57,6 +58,7 @@ pub fn run(config: Config, window: WindowOptions) -> Result<(), AppError> {
                 &mut render_state.renderer.write(),
                 &render_state.device,
                 render_state.target_format,
+                crate::render::scene3d::msaa_samples(&render_state.adapter),
             );
             cc.egui_ctx.set_visuals(egui::Visuals::light());
             let ctx = cc.egui_ctx.clone();

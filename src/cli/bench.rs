@@ -12,7 +12,7 @@ pub struct BenchArgs {
     #[arg(long)]
     pub json: bool,
     /// Also time drawing and reading back full frames (1280x720) on the GPU or software
-    /// adapter.
+    /// adapter: the 2-D height task and the humanoid in 3-D.
     #[arg(long)]
     pub render: bool,
     /// Seconds to measure each case for.
@@ -57,17 +57,22 @@ pub fn main(args: BenchArgs) -> anyhow::Result<()> {
     if args.json {
         let json = serde_json::json!({ "learner": results, "frames": frames });
         println!("{}", serde_json::to_string_pretty(&json)?);
-    } else if let Some(f) = &frames {
-        println!(
-            "frame {}x{} on {}: render + readback mean {:.1} ms, p95 {:.1} ms over {} frames",
-            f.width, f.height, f.adapter, f.mean_ms, f.p95_ms, f.frames
-        );
+    } else {
+        for f in frames.iter().flatten() {
+            println!(
+                "frame {}x{} ({}) on {}: render + readback mean {:.1} ms, p95 {:.1} ms over {} \
+                 frames",
+                f.width, f.height, f.case, f.adapter, f.mean_ms, f.p95_ms, f.frames
+            );
+        }
     }
     Ok(())
 }
 
 #[derive(serde::Serialize)]
 pub struct FrameBench {
+    /// What the frame shows.
+    pub case: &'static str,
     pub adapter: String,
     pub width: u32,
     pub height: u32,
@@ -76,38 +81,50 @@ pub struct FrameBench {
     pub p95_ms: f64,
 }
 
-/// Full frames of the 2-DOF height task after 150 epochs (all views, 500+ samples drawn).
-fn measure_frames(budget: Duration) -> anyhow::Result<FrameBench> {
+/// The frames timed: the 2-DOF height task after 150 epochs (all views, 500+ samples drawn),
+/// and the humanoid in 3-D after 300 epochs (12 300 samples, X* and f(g(X*)), the robot and
+/// its ghosts, multisampled).
+const FRAME_CASES: [(&str, &str, u64); 2] = [
+    ("height m=2, 2-D", "fig7-height", 150),
+    ("humanoid15, 3-D", "fig10-humanoid", 300),
+];
+
+fn measure_frames(budget: Duration) -> anyhow::Result<Vec<FrameBench>> {
     use babble::experiment::ConfigSource;
     use babble::experiment::record::RecordedTrial;
     use babble::render::{AdapterChoice, FrameOptions, FrameRenderer, Gpu, View};
-    let config = ConfigSource::preset("fig7-height", &[]).load()?;
-    let mut trial = RecordedTrial::new(&config, 0);
-    trial.advance_to(150);
-    trial.record_now();
-    let snap = trial.snapshot();
     let (width, height) = (1280, 720);
     let mut renderer = FrameRenderer::new(Gpu::headless(AdapterChoice::Auto)?, width, height);
     let options = FrameOptions::default();
-    for _ in 0..3 {
-        renderer.render(&snap, &options, View::Frame)?;
+    let mut results = Vec::new();
+    for (case, preset, epochs) in FRAME_CASES {
+        let config = ConfigSource::preset(preset, &[]).load()?;
+        let mut trial = RecordedTrial::new(&config, 0);
+        trial.advance_to(epochs);
+        trial.record_now();
+        let snap = trial.snapshot();
+        for _ in 0..3 {
+            renderer.render(&snap, &options, View::Frame)?;
+        }
+        let mut times_ms = Vec::new();
+        let start = std::time::Instant::now();
+        while start.elapsed() < budget || times_ms.len() < 10 {
+            let t = std::time::Instant::now();
+            renderer.render(&snap, &options, View::Frame)?;
+            times_ms.push(t.elapsed().as_secs_f64() * 1e3);
+        }
+        let mean_ms = times_ms.iter().sum::<f64>() / times_ms.len() as f64;
+        times_ms.sort_by(f64::total_cmp);
+        let p95_ms = times_ms[(times_ms.len() * 95 / 100).min(times_ms.len() - 1)];
+        results.push(FrameBench {
+            case,
+            adapter: renderer.gpu().describe(),
+            width,
+            height,
+            frames: times_ms.len(),
+            mean_ms,
+            p95_ms,
+        });
     }
-    let mut times_ms = Vec::new();
-    let start = std::time::Instant::now();
-    while start.elapsed() < budget || times_ms.len() < 10 {
-        let t = std::time::Instant::now();
-        renderer.render(&snap, &options, View::Frame)?;
-        times_ms.push(t.elapsed().as_secs_f64() * 1e3);
-    }
-    let mean_ms = times_ms.iter().sum::<f64>() / times_ms.len() as f64;
-    times_ms.sort_by(f64::total_cmp);
-    let p95_ms = times_ms[(times_ms.len() * 95 / 100).min(times_ms.len() - 1)];
-    Ok(FrameBench {
-        adapter: renderer.gpu().describe(),
-        width,
-        height,
-        frames: times_ms.len(),
-        mean_ms,
-        p95_ms,
-    })
+    Ok(results)
 }

@@ -6,6 +6,8 @@ use babble::experiment::output::write_atomic;
 use babble::experiment::output_dir::OutputKind;
 use babble::experiment::record::RecordedTrial;
 use babble::render::encoder::{PngWriter, encode_png};
+use babble::render::scene3d::camera::CAMERA_HELP;
+use babble::render::scene3d::{CameraAngle, CameraChoice};
 use babble::render::{AdapterChoice, FrameOptions, FrameRenderer, Gpu, View};
 
 use super::{OutArgs, SourceArgs, UsageError};
@@ -28,6 +30,9 @@ pub struct RenderArgs {
     /// Seed (same as `--set seed=S`).
     #[arg(long)]
     pub seed: Option<String>,
+    /// How a 3-D robot's workspace is looked at (default: oblique, framing the robot and X*).
+    #[arg(long, value_name = "AZ,EL,DIST", help = camera_help())]
+    pub camera: Option<String>,
     /// auto (a GPU, else Vulkan lavapipe, else GL llvmpipe), vulkan or gl.
     #[arg(long, default_value = "auto")]
     pub adapter: String,
@@ -38,6 +43,13 @@ pub struct RenderArgs {
 /// The smallest and largest side of a frame, pixels.
 pub const MIN_SIDE_PX: u32 = 16;
 pub const MAX_SIDE_PX: u32 = 8192;
+
+fn camera_help() -> String {
+    format!(
+        "How a 3-D robot's workspace is looked at: {CAMERA_HELP}; azimuth 0 looks back along -x, \
+         -90 along +y (default: oblique, framing the robot and X*)"
+    )
+}
 
 fn size_help() -> String {
     format!("Frame size in pixels, each side from {MIN_SIDE_PX} to {MAX_SIDE_PX}")
@@ -79,6 +91,20 @@ pub fn main(args: RenderArgs) -> anyhow::Result<()> {
         .adapter
         .parse()
         .map_err(|e| UsageError(format!("--adapter: {e}")))?;
+    let mut options = FrameOptions::default();
+    if let Some(text) = &args.camera {
+        let angle: CameraAngle = text
+            .parse()
+            .map_err(|e| UsageError(format!("--camera {e}")))?;
+        if config.robot().is_planar() {
+            return Err(UsageError(
+                "--camera: the planar arm is drawn in 2-D; --camera is for 3-D robots (robot = ...)"
+                    .into(),
+            )
+            .into());
+        }
+        options.camera = CameraChoice::Framed(angle);
+    }
     let out = args.output.claim(OutputKind::Render)?;
     let gpu = Gpu::headless(adapter)?;
     let max_side = gpu.device.limits().max_texture_dimension_2d;
@@ -92,7 +118,6 @@ pub fn main(args: RenderArgs) -> anyhow::Result<()> {
     out.remove_earlier_output()?;
     let mut renderer = FrameRenderer::new(gpu, width, height);
     let writer = PngWriter::new(2, 4);
-    let options = FrameOptions::default();
     let mut trial = RecordedTrial::new(&config, 0);
     let mut frames = 0;
     let mut next = 0;

@@ -5,7 +5,8 @@
 use egui::{Id, LayerId, Order, Rect};
 
 use super::primitives::{Primitives, PrimitivesCallback};
-use super::views::{header, joint_space, learning_curve, workspace};
+use super::scene3d::CameraChoice;
+use super::views::{header, joint_space, learning_curve, workspace, workspace3d};
 use crate::engine::Snapshot;
 
 /// What to draw; the `show_*` switches exist so tests can prove a comparison notices them.
@@ -20,6 +21,8 @@ pub struct FrameOptions {
     pub show_field: bool,
     /// Samples fade with lower weight.
     pub shade_weights: bool,
+    /// How the 3-D workspace is looked at.
+    pub camera: CameraChoice,
 }
 
 impl Default for FrameOptions {
@@ -31,6 +34,7 @@ impl Default for FrameOptions {
             show_reached: true,
             show_field: true,
             shade_weights: true,
+            camera: CameraChoice::default(),
         }
     }
 }
@@ -71,6 +75,9 @@ pub fn paint(
         let (mut back, mut prims) = (Primitives::default(), Primitives::default());
         let mid = mid.with_clip_rect(rect);
         match which {
+            View::Workspace if workspace3d::is_3d(snap) => {
+                workspace3d::paint(&mut back, &mid, &fg, rect, snap, opts, frame)
+            }
             View::Workspace => workspace::paint(&mut back, &fg, rect, snap, opts, &mut prims),
             View::JointSpace => {
                 joint_space::paint(&mut back, &mid, &fg, rect, snap, opts, &mut prims)

@@ -51,6 +51,8 @@ pub struct Gpu {
     pub device: wgpu::Device,
     pub queue: wgpu::Queue,
     pub info: wgpu::AdapterInfo,
+    /// Samples per pixel the 3-D workspace draws with (`scene3d::msaa_samples`).
+    pub msaa_samples: u32,
 }
 
 impl Gpu {
@@ -105,6 +107,7 @@ impl Gpu {
         Ok(Self {
             device,
             queue,
+            msaa_samples: crate::render::scene3d::msaa_samples(&adapter),
             info,
         })
     }

@@ -8,6 +8,7 @@ use super::field::FieldPipeline;
 use super::frame::{self, FrameOptions, View};
 use super::gpu::Gpu;
 use super::primitives::PrimitiveResources;
+use super::scene3d::Scene3dResources;
 use super::target::{Offscreen, ReadbackError, TARGET_FORMAT};
 use crate::engine::Snapshot;
 
@@ -22,7 +23,7 @@ pub struct FrameRenderer {
 impl FrameRenderer {
     pub fn new(gpu: Gpu, width: u32, height: u32) -> Self {
         let mut renderer = Renderer::new(&gpu.device, TARGET_FORMAT, RendererOptions::default());
-        install_resources(&mut renderer, &gpu.device, TARGET_FORMAT);
+        install_resources(&mut renderer, &gpu.device, TARGET_FORMAT, gpu.msaa_samples);
         let target = Offscreen::new(&gpu.device, width, height);
         let ctx = egui::Context::default();
         ctx.set_visuals(egui::Visuals::light());
@@ -113,11 +114,13 @@ impl FrameRenderer {
     }
 }
 
-/// Puts our pipelines where their paint callbacks find them.
+/// Puts our pipelines where their paint callbacks find them; `msaa_samples` for the 3-D
+/// workspace (`scene3d::msaa_samples`).
 pub fn install_resources(
     renderer: &mut Renderer,
     device: &wgpu::Device,
     format: wgpu::TextureFormat,
+    msaa_samples: u32,
 ) {
     renderer
         .callback_resources
@@ -125,6 +128,9 @@ pub fn install_resources(
     renderer
         .callback_resources
         .insert(PrimitiveResources::new(device, format));
+    renderer
+        .callback_resources
+        .insert(Scene3dResources::new(device, format, msaa_samples));
 }
 
 /// `style::BACKGROUND` as a clear colour: the window clears to the same (`clear_color`).

@@ -14,6 +14,7 @@ pub mod headless;
 pub mod pipeline;
 pub mod plot;
 pub mod primitives;
+pub mod scene3d;
 pub mod style;
 pub mod target;
 pub mod uniform;

@@ -218,6 +218,9 @@ impl PrimitiveResources {
                     vertex_buffers: &vertex_buffers,
                     fragment_entry,
                     blend,
+                    vertex_entry: "vs_main",
+                    depth_stencil: None,
+                    sample_count: 1,
                 },
             )
         };

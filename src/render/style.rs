@@ -33,6 +33,11 @@ pub const REACHED_GRID: Rgba = rgb(0, 0, 0);
 pub const ESTIMATE: Rgba = rgb(0, 0, 0);
 pub const CURVE: Rgba = rgb(213, 94, 0);
 pub const CURRENT_EPOCH: Rgba = with_alpha(rgb(0, 0, 0), 0.6);
+/// Joints that do not move the effector (the 3-D workspace, like Fig. 11's bars): vermillion.
+pub const IRRELEVANT_JOINT: Rgba = rgb(213, 94, 0);
+pub const FLOOR_GRID: Rgba = rgb(222, 222, 222);
+/// The x, y and z axes of the 3-D workspace: vermillion, bluish green, blue.
+pub const AXES: [Rgba; 3] = [rgb(213, 94, 0), rgb(0, 158, 115), rgb(0, 114, 178)];
 
 /// `c` at opacity `alpha` over the background, as one opaque colour: background boxes are
 /// drawn without blending.

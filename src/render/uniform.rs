@@ -14,7 +14,17 @@ impl UniformBinding {
         size_bytes: u64,
         visibility: wgpu::ShaderStages,
     ) -> Self {
-        let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+        let layout = Self::layout(device, label, visibility);
+        Self::with_layout(device, label, size_bytes, &layout)
+    }
+
+    /// The layout alone, for pipelines whose views each bring their own buffer.
+    pub fn layout(
+        device: &wgpu::Device,
+        label: &str,
+        visibility: wgpu::ShaderStages,
+    ) -> wgpu::BindGroupLayout {
+        device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some(label),
             entries: &[wgpu::BindGroupLayoutEntry {
                 binding: 0,
@@ -26,7 +36,16 @@ impl UniformBinding {
                 },
                 count: None,
             }],
-        });
+        })
+    }
+
+    /// A buffer of `size_bytes` and its bind group, for `layout` (from [`Self::layout`]).
+    pub fn with_layout(
+        device: &wgpu::Device,
+        label: &str,
+        size_bytes: u64,
+        layout: &wgpu::BindGroupLayout,
+    ) -> Self {
         let buffer = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some(label),
             size: size_bytes,
@@ -35,14 +54,14 @@ impl UniformBinding {
         });
         let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some(label),
-            layout: &layout,
+            layout,
             entries: &[wgpu::BindGroupEntry {
                 binding: 0,
                 resource: buffer.as_entire_binding(),
             }],
         });
         Self {
-            layout,
+            layout: layout.clone(),
             buffer,
             bind_group,
         }

@@ -9,6 +9,9 @@ use crate::engine::{EpochSamples, SampleKind, TargetSet};
 
 /// Samples drawn per view at most; the paper's largest setup (the humanoid) has 12 300.
 pub const MAX_DRAWN_SAMPLES: usize = 20_000;
+/// Samples the 3-D workspace draws at most: in depth they pile up into one cloud, and each
+/// costs a software rasterizer its pixels several times over (multisampling, blending).
+pub const MAX_DRAWN_SAMPLES_3D: usize = 1_500;
 /// Lattice points drawn at most: 4096 on a line, 64 × 64, 16 × 16 × 16.
 pub const MAX_DRAWN_LATTICE_POINTS: usize = 4096;
 
@@ -21,8 +24,13 @@ pub struct SampleStride {
 
 impl SampleStride {
     pub fn of(total: usize) -> Self {
+        Self::at_most(total, MAX_DRAWN_SAMPLES)
+    }
+
+    /// Every k-th of `total`, so that at most `limit` are drawn.
+    pub fn at_most(total: usize, limit: usize) -> Self {
         Self {
-            stride: total.div_ceil(MAX_DRAWN_SAMPLES).max(1),
+            stride: total.div_ceil(limit.max(1)).max(1),
             total,
         }
     }
@@ -40,6 +48,14 @@ impl SampleStride {
 
 /// The explored samples a view draws (their indices, every `stride`-th of them) and the stride.
 pub fn explored_samples(samples: &EpochSamples) -> (SampleStride, Vec<usize>) {
+    explored_samples_at_most(samples, MAX_DRAWN_SAMPLES)
+}
+
+/// The same, at most `limit` of them.
+pub fn explored_samples_at_most(
+    samples: &EpochSamples,
+    limit: usize,
+) -> (SampleStride, Vec<usize>) {
     let explored: Vec<usize> = samples
         .kinds
         .iter()
@@ -47,7 +63,7 @@ pub fn explored_samples(samples: &EpochSamples) -> (SampleStride, Vec<usize>) {
         .filter(|(_, kind)| **kind == SampleKind::Explored)
         .map(|(k, _)| k)
         .collect();
-    let stride = SampleStride::of(explored.len());
+    let stride = SampleStride::at_most(explored.len(), limit);
     let drawn = explored.into_iter().step_by(stride.stride).collect();
     (stride, drawn)
 }

@@ -81,7 +81,7 @@ pub fn paint(
         let view = FieldView::paper([segments[0], segments[1]]);
         mid.add(egui_wgpu::Callback::new_paint_callback(
             plot.rect,
-            FieldCallback { view },
+            FieldCallback::new(view),
         ));
     }
     let unit = if planar { "rad" } else { "normalised" };

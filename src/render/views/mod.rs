@@ -6,6 +6,7 @@ pub mod header;
 pub mod joint_space;
 pub mod learning_curve;
 pub mod workspace;
+pub mod workspace3d;
 
 use crate::engine::Snapshot;
 use crate::engine::TargetSet;

@@ -1,0 +1,358 @@
+//! The workspace of a robot whose effector moves in 3-D (Figs. 10–11): the robot as shaded
+//! tubes with joint spheres (joints that move the effector dark, the others orange), its root,
+//! a floor grid and labelled axes, the home posture as a ghost, postures g(x*) overlaid at X*'s
+//! corners and centre, the target lattice X* in grey and the reached one f(g(X*)) in black, and
+//! the latest samples fading with weight; seen through an orbit camera.
+
+use egui::{Painter, Pos2, Rect};
+
+use super::drawn::{self, DrawnLattice};
+use super::workspace::lift;
+use super::{default_target, left_out, marker_targets, weight_shades};
+use crate::engine::kinematics::AXIS_NAMES;
+use crate::engine::{Robot, Snapshot, TargetSet};
+use crate::render::frame::FrameOptions;
+use crate::render::primitives::Primitives;
+use crate::render::scene3d::{Bounds3, Camera, Scene3d, Scene3dCallback};
+use crate::render::style::{self, with_alpha};
+
+/// Whether the workspace is drawn in 3-D: for every robot but the planar arm.
+pub fn is_3d(snap: &Snapshot) -> bool {
+    !snap.params.robot.is_planar()
+}
+
+/// The part of the view's rectangle the scene fills: below the title, inside a small margin.
+pub fn scene_rect(rect: Rect) -> Rect {
+    Rect::from_min_max(
+        rect.min + egui::vec2(4.0, 26.0),
+        rect.max - egui::vec2(4.0, 4.0),
+    )
+}
+
+/// What the default camera frames: the home posture and X*.
+pub fn scene_bounds(snap: &Snapshot) -> Bounds3 {
+    let robot = &snap.params.robot;
+    let skeleton = robot.skeleton(&snap.params.home);
+    let bounds = snap.params.targets.bounds();
+    let corners = (0..1usize << bounds.len()).map(|c| {
+        let t: Vec<f64> = bounds
+            .iter()
+            .enumerate()
+            .map(|(k, b)| if c >> k & 1 == 0 { b.0 } else { b.1 })
+            .collect();
+        lift(snap, &t)
+    });
+    let points = skeleton
+        .iter()
+        .flat_map(|(a, b)| [*a, *b])
+        .chain(corners)
+        .chain([[0.0; 3]]);
+    Bounds3::around(points).unwrap_or(Bounds3 {
+        min: [-0.5; 3],
+        max: [0.5; 3],
+    })
+}
+
+/// The camera `opts` asks for, for this snapshot in a view filling `rect`.
+pub fn camera_for(snap: &Snapshot, opts: &FrameOptions, rect: Rect) -> Camera {
+    let scene = scene_rect(rect);
+    let aspect = f64::from(scene.width() / scene.height().max(1.0));
+    opts.camera.camera(&scene_bounds(snap), aspect)
+}
+
+/// The target lattice point drawn nearest to `pointer` within `within_pt`, if any.
+pub fn target_near(
+    snap: &Snapshot,
+    opts: &FrameOptions,
+    rect: Rect,
+    pointer: Pos2,
+    within_pt: f32,
+) -> Option<Vec<f64>> {
+    let camera = camera_for(snap, opts, rect);
+    let scene = scene_rect(rect);
+    let n = snap.params.observation.dims();
+    let candidates: Vec<Vec<f64>> = match &snap.params.targets {
+        TargetSet::Lattice { .. } => DrawnLattice::of(&snap.params.targets)?
+            .points
+            .chunks_exact(n)
+            .map(<[f64]>::to_vec)
+            .collect(),
+        TargetSet::Height { range, .. } => (0..=20)
+            .map(|k| vec![range.min + (range.max - range.min) * k as f64 / 20.0])
+            .collect(),
+    };
+    candidates
+        .into_iter()
+        .filter_map(|t| {
+            let at = camera.project(lift(snap, &t), scene)?;
+            Some((at.distance(pointer), t))
+        })
+        .filter(|(d, _)| *d <= within_pt)
+        .min_by(|a, b| a.0.total_cmp(&b.0))
+        .map(|(_, t)| t)
+}
+
+pub fn paint(
+    back: &mut Primitives,
+    mid: &Painter,
+    fg: &Painter,
+    rect: Rect,
+    snap: &Snapshot,
+    opts: &FrameOptions,
+    frame: u64,
+) {
+    super::panel_title(fg, rect, "Workspace (3-D)");
+    let scene_area = scene_rect(rect);
+    back.rect_around(rect, scene_area, style::PANEL);
+    let camera = camera_for(snap, opts, rect);
+    let bounds = scene_bounds(snap);
+    let mut scene = Scene3d::default();
+    // Marks blend in this order: the samples' cloud under the lattices it would hide.
+    let floor = floor_and_axes(&mut scene, &bounds);
+    let stride = samples(&mut scene, snap, opts);
+    targets_and_reached(&mut scene, snap, opts);
+    robots(&mut scene, snap, opts, &bounds);
+
+    mid.add(egui_wgpu::Callback::new_paint_callback(
+        scene_area,
+        Scene3dCallback {
+            scene,
+            camera,
+            rect: scene_area,
+            // Views never share a top-left corner on one screen.
+            view_id: ((scene_area.min.x.to_bits() as u64) << 32)
+                | scene_area.min.y.to_bits() as u64,
+            frame,
+        },
+    ));
+
+    // Axis names at the axes' ends, and what the grid and the view leave out.
+    for (k, name) in AXIS_NAMES.iter().enumerate() {
+        let mut end = [0.0; 3];
+        end[k] = floor.axis_m * 1.18;
+        if let Some(at) = camera.project(end, scene_area) {
+            fg.text(
+                at,
+                egui::Align2::CENTER_CENTER,
+                *name,
+                style::font(14.0),
+                style::TEXT,
+            );
+        }
+    }
+    let mut notes = vec![format!("floor grid {}", length_text(floor.step_m))];
+    notes.extend(drawn::note(
+        stride,
+        DrawnLattice::of(&snap.params.targets).as_ref(),
+    ));
+    left_out(fg, scene_area, &notes);
+}
+
+/// The floor's grid spacing and the axes' length, for the labels.
+struct Floor {
+    step_m: f64,
+    axis_m: f64,
+}
+
+/// A grid on the floor under the scene (the lowest point drawn) and the x / y / z axes at the
+/// root.
+fn floor_and_axes(scene: &mut Scene3d, bounds: &Bounds3) -> Floor {
+    let extent = (bounds.max[0] - bounds.min[0])
+        .max(bounds.max[1] - bounds.min[1])
+        .max(0.1)
+        * 1.3;
+    let step_m = nice_step(extent / 8.0);
+    let centre = bounds.centre();
+    let z = bounds.min[2];
+    let lines = (extent / step_m / 2.0).ceil() as i64;
+    let snap_to = |v: f64| (v / step_m).round() * step_m;
+    let (cx, cy) = (snap_to(centre[0]), snap_to(centre[1]));
+    let half = lines as f64 * step_m;
+    let grid = style::FLOOR_GRID;
+    for k in -lines..=lines {
+        let o = k as f64 * step_m;
+        scene.line([cx + o, cy - half, z], [cx + o, cy + half, z], 1.0, grid);
+        scene.line([cx - half, cy + o, z], [cx + half, cy + o, z], 1.0, grid);
+    }
+    let axis_m = 2.0 * step_m;
+    for (k, colour) in style::AXES.iter().enumerate() {
+        let mut end = [0.0; 3];
+        end[k] = axis_m;
+        scene.line([0.0; 3], end, 2.5, *colour);
+    }
+    Floor { step_m, axis_m }
+}
+
+/// 1, 2 or 5 times a power of ten, the nearest above `raw`.
+fn nice_step(raw: f64) -> f64 {
+    let power = 10f64.powf(raw.log10().floor());
+    [1.0, 2.0, 5.0, 10.0]
+        .into_iter()
+        .map(|k| k * power)
+        .find(|s| *s >= raw * 0.999)
+        .unwrap_or(10.0 * power)
+}
+
+fn length_text(m: f64) -> String {
+    if m >= 1.0 {
+        format!("{m} m")
+    } else {
+        format!("{} cm", (m * 1000.0).round() / 10.0)
+    }
+}
+
+/// X* in grey, and where the estimate reaches for it in black (lines joining neighbours).
+fn targets_and_reached(scene: &mut Scene3d, snap: &Snapshot, opts: &FrameOptions) {
+    let robot = &snap.params.robot;
+    match &snap.params.targets {
+        TargetSet::Lattice { .. } => {
+            let Some(drawn) = DrawnLattice::of(&snap.params.targets) else {
+                return;
+            };
+            let n = snap.params.observation.dims();
+            let edges = drawn.edges();
+            let wanted: Vec<[f64; 3]> = drawn
+                .points
+                .chunks_exact(n)
+                .map(|t| lift(snap, t))
+                .collect();
+            for &(a, b) in &edges {
+                scene.line(wanted[a], wanted[b], 1.4, style::TARGET_GRID);
+            }
+            if opts.show_reached {
+                let got: Vec<[f64; 3]> = drawn
+                    .points
+                    .chunks_exact(n)
+                    .map(|t| robot.effector(&snap.posture(t)))
+                    .collect();
+                for &(a, b) in &edges {
+                    scene.line(got[a], got[b], 1.6, style::REACHED_GRID);
+                }
+            }
+        }
+        TargetSet::Height { range, .. } => {
+            scene.line(
+                lift(snap, &[range.min]),
+                lift(snap, &[range.max]),
+                6.0,
+                style::TARGET_GRID,
+            );
+            if opts.show_reached {
+                for k in 0..=20 {
+                    let t = range.min + (range.max - range.min) * k as f64 / 20.0;
+                    let got = robot.effector(&snap.posture(&[t]));
+                    scene.line(
+                        lift(snap, &[t]),
+                        got,
+                        1.0,
+                        with_alpha(style::REACHED_GRID, 0.5),
+                    );
+                    scene.disc(got, 2.5, style::REACHED_GRID);
+                }
+            }
+        }
+    }
+}
+
+/// The latest epoch's explored samples, where the effector went, fading with weight.
+fn samples(scene: &mut Scene3d, snap: &Snapshot, opts: &FrameOptions) -> drawn::SampleStride {
+    let s = &snap.samples;
+    let axes = snap.params.observation.axes();
+    let shades = weight_shades(snap);
+    let (stride, drawn_samples) = drawn::explored_samples_at_most(s, drawn::MAX_DRAWN_SAMPLES_3D);
+    for k in drawn_samples {
+        // As observed when every coordinate is; else where the executed command put it.
+        let p = if axes.len() == 3 {
+            let x = &s.observed[k * s.inputs..(k + 1) * s.inputs];
+            let mut p = [0.0; 3];
+            for (&a, v) in axes.iter().zip(x) {
+                p[a] = *v;
+            }
+            p
+        } else {
+            snap.params
+                .robot
+                .effector(&s.commands[k * s.joints..(k + 1) * s.joints])
+        };
+        // Fainter than in 2-D: thousands of them overlap in depth.
+        let alpha = if opts.shade_weights {
+            0.1 + 0.6 * shades[k]
+        } else {
+            0.7
+        };
+        scene.disc(p, 1.6, with_alpha(style::SAMPLE, alpha));
+    }
+    stride
+}
+
+/// The overlaid postures, the home ghost and the robot reaching for the chosen target.
+fn robots(scene: &mut Scene3d, snap: &Snapshot, opts: &FrameOptions, bounds: &Bounds3) {
+    let robot = &snap.params.robot;
+    let link_m = 0.03 * bounds.radius().max(0.1);
+    for target in marker_targets(&snap.params.targets) {
+        for (a, b) in robot.skeleton(&snap.posture(&target)) {
+            scene.line(a, b, 2.0, with_alpha(style::ARM, 0.45));
+        }
+    }
+    // The ghost as wide see-through lines: cheaper than tubes, and it is only an outline.
+    for (a, b) in robot.skeleton(&snap.params.home) {
+        scene.line(a, b, 7.0, style::HOME);
+    }
+    scene.sphere([0.0; 3], 2.2 * link_m, style::JOINT);
+    if !opts.show_arm {
+        return;
+    }
+    let target = opts
+        .target
+        .clone()
+        .unwrap_or_else(|| default_target(&snap.params.targets));
+    let q = snap.posture(&target);
+    for (a, b) in robot.skeleton(&q) {
+        scene.tube(a, b, link_m, style::ARM);
+    }
+    for (at, moves) in joints(robot, &q) {
+        let colour = if moves {
+            style::JOINT
+        } else {
+            style::IRRELEVANT_JOINT
+        };
+        scene.sphere(at, 1.7 * link_m, colour);
+    }
+    scene.disc(robot.effector(&q), 4.0, style::ARM);
+    scene.ring(lift(snap, &target), 7.0, 2.0, style::CURVE);
+}
+
+/// Each joint's place at posture `q` and whether it moves the effector.
+fn joints(robot: &Robot, q: &[f64]) -> Vec<([f64; 3], bool)> {
+    match robot {
+        Robot::Planar(arm) => arm
+            .joint_positions(q)
+            .iter()
+            .take(arm.joints())
+            .map(|p| ([p[0], p[1], 0.0], true))
+            .collect(),
+        Robot::Tree(t) => t
+            .tree
+            .joint_origins(&t.space.to_physical(q))
+            .into_iter()
+            .zip(t.tree.active())
+            .map(|(at, joint)| (at, joint.moves_effector))
+            .collect(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn grid_steps_are_round_lengths() {
+        assert_eq!(nice_step(0.07), 0.1);
+        assert_eq!(nice_step(0.1), 0.1);
+        assert_eq!(nice_step(0.13), 0.2);
+        assert_eq!(nice_step(0.3), 0.5);
+        assert_eq!(length_text(0.1), "10 cm");
+        assert_eq!(length_text(0.05), "5 cm");
+        assert_eq!(length_text(2.0), "2 m");
+    }
+}
