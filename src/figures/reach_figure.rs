@@ -9,48 +9,13 @@ use super::canvas::{Drawing, draw_error, font, titled};
 use super::{Figure, FigureError, Scale};
 use crate::engine::kinematics::AXIS_NAMES;
 use crate::engine::targets::lattice_edges;
-use crate::engine::{Learner, Snapshot, StepOutcome};
+use crate::engine::{JointUse, Learner, Snapshot, StepOutcome, joint_uses};
 use crate::experiment::Config;
 use crate::render::views::marker_targets;
 use crate::render::views::workspace::lift;
 
 /// The preset Fig. 11 learns on, with the paper's default P = 3 and R = 0.2.
 pub const PRESET: &str = "fig10-humanoid";
-
-/// How one joint is used by the estimate over X*.
-#[derive(Clone, Debug, PartialEq)]
-pub struct JointUse {
-    pub name: String,
-    pub moves_effector: bool,
-    /// The home posture and the least and greatest g_i(x*) over X*, in learner units.
-    pub home: f64,
-    pub min: f64,
-    pub max: f64,
-}
-
-impl JointUse {
-    pub fn range(&self) -> f64 {
-        self.max - self.min
-    }
-}
-
-/// Largest range among the joints that do not move the effector (0 if there are none).
-pub fn irrelevant_range(joints: &[JointUse]) -> f64 {
-    joints
-        .iter()
-        .filter(|j| !j.moves_effector)
-        .map(JointUse::range)
-        .fold(0.0, f64::max)
-}
-
-/// (joints moving the effector that range over more than `threshold`, joints moving it).
-pub fn relevant_used(joints: &[JointUse], threshold: f64) -> (usize, usize) {
-    let relevant: Vec<&JointUse> = joints.iter().filter(|j| j.moves_effector).collect();
-    (
-        relevant.iter().filter(|j| j.range() > threshold).count(),
-        relevant.len(),
-    )
-}
 
 pub struct ReachFigure {
     pub figure: &'static Figure,
@@ -104,28 +69,7 @@ impl ReachFigure {
     /// What the figure shows of a learned estimate.
     pub fn from_snapshot(figure: &'static Figure, config: Config, snapshot: Snapshot) -> Self {
         let p = &snapshot.params;
-        let n = p.observation.dims();
-        let names = p.robot.joint_names();
-        let moves: Vec<bool> = match p.robot.as_tree() {
-            Some(t) => t.tree.active().iter().map(|j| j.moves_effector).collect(),
-            None => vec![true; names.len()],
-        };
-        let grid = p.targets.grid_points();
-        let postures: Vec<Vec<f64>> = grid.chunks_exact(n).map(|t| snapshot.posture(t)).collect();
-        let joints = names
-            .iter()
-            .enumerate()
-            .map(|(i, name)| {
-                let values = postures.iter().map(|q| q[i]);
-                JointUse {
-                    name: name.clone(),
-                    moves_effector: moves[i],
-                    home: p.home[i],
-                    min: values.clone().fold(f64::INFINITY, f64::min),
-                    max: values.fold(f64::NEG_INFINITY, f64::max),
-                }
-            })
-            .collect();
+        let joints = joint_uses(&snapshot, &p.targets.grid_points());
         let corner_errors_m = corners(&snapshot)
             .iter()
             .map(|t| {

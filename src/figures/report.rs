@@ -6,8 +6,9 @@ use std::path::{Path, PathBuf};
 
 use super::catalog::{Plan, SweepPlan};
 use super::conventions::{self, NOISE_M, Outcome, combination_name};
-use super::reach_figure::{self, JointUse, ReachFigure};
+use super::reach_figure::{self, ReachFigure};
 use super::{Content, Made, Scale};
+use crate::engine::joint_use::{JointUse, irrelevant_range, relevant_used};
 use crate::experiment::SweepRun;
 use crate::experiment::output::Spread;
 
@@ -387,7 +388,7 @@ const USED_AT_LEAST: usize = 6;
 
 /// Fig. 11's claims on each joint's use and on the corners' errors.
 fn reach_checks(joints: &[JointUse], corner_errors_m: &[f64]) -> Vec<Check> {
-    let (used, relevant) = reach_figure::relevant_used(joints, USED_RANGE);
+    let (used, relevant) = relevant_used(joints, USED_RANGE);
     let worst_corner = corner_errors_m
         .iter()
         .copied()
@@ -405,7 +406,7 @@ fn reach_checks(joints: &[JointUse], corner_errors_m: &[f64]) -> Vec<Check> {
                  < {FIXED_RANGE})"
             ),
             measured: format!("ranges: {}", fixed.join(", ")),
-            holds: reach_figure::irrelevant_range(joints) < FIXED_RANGE,
+            holds: irrelevant_range(joints) < FIXED_RANGE,
         },
         Check {
             explain: Explain::Nothing,
