@@ -10,11 +10,11 @@ mod drivers;
 use std::path::PathBuf;
 use std::sync::Mutex;
 
-use babble::engine::Snapshot;
+use babble::engine::{EpochSamples, Snapshot};
 use babble::experiment::ConfigSource;
 use babble::experiment::record::RecordedTrial;
 use babble::render::compare::{compare, difference_image, failure_paths};
-use babble::render::{AdapterChoice, FrameOptions, FrameRenderer, Gpu, View};
+use babble::render::{AdapterChoice, FrameOptions, FrameRenderer, Gpu, JointView, View};
 use image::RgbaImage;
 
 /// Adapter creation is slow on software rasterizers: one renderer per size for the whole file.
@@ -54,6 +54,37 @@ fn height_150() -> Snapshot {
 /// Fig. 9's setting, learned quickly with the exact solver so the test stays fast.
 fn position_m10() -> Snapshot {
     snapshot("fig8-position", &["joints=10", "solver=least-squares"], 300)
+}
+
+/// Fig. 10's humanoid, learned quickly with the exact solver.
+fn humanoid() -> Snapshot {
+    snapshot("fig10-humanoid", &["solver=least-squares"], 200)
+}
+
+/// `snap` with joint `joint`'s home value moved by `by`.
+fn moved_home(snap: &Snapshot, joint: usize, by: f64) -> Snapshot {
+    let mut moved = snap.clone();
+    moved.params.home[joint] += by;
+    moved
+}
+
+/// `snap` with joint `joint`'s estimate g_joint moved by `by` everywhere (its constant term).
+fn moved_estimate(snap: &Snapshot, joint: usize, by: f64) -> Snapshot {
+    let mut moved = snap.clone();
+    let p = moved.model.features().len();
+    moved.model.weights_mut()[joint * p] += by;
+    moved
+}
+
+/// `snap` without the epoch's samples.
+fn without_samples(snap: &Snapshot) -> Snapshot {
+    let mut bare = snap.clone();
+    bare.samples = EpochSamples {
+        inputs: snap.samples.inputs,
+        joints: snap.samples.joints,
+        ..Default::default()
+    };
+    bare
 }
 
 fn reference_path(name: &str) -> PathBuf {
@@ -245,4 +276,82 @@ fn position_frame_m10() {
         "position-m10-frame",
         &render(&snap, &no_reached, View::Frame, FRAME),
     );
+}
+
+#[test]
+fn humanoid_joint_usage() {
+    if drivers::no_adapter() {
+        return;
+    }
+    let snap = humanoid();
+    // The default for 15 joints.
+    let usage = FrameOptions::default();
+    assert_matches(
+        "humanoid-joint-usage",
+        &render(&snap, &usage, View::JointSpace, VIEW),
+    );
+    // R_SHOULDER_P's bar, NECK_Y's home tick, every whisker.
+    for changed in [
+        moved_estimate(&snap, 5, 0.3),
+        moved_home(&snap, 4, 0.3),
+        without_samples(&snap),
+    ] {
+        assert_caught(
+            "humanoid-joint-usage",
+            &render(&changed, &usage, View::JointSpace, VIEW),
+        );
+    }
+}
+
+#[test]
+fn humanoid_joint_pair() {
+    if drivers::no_adapter() {
+        return;
+    }
+    let snap = humanoid();
+    // R_SHOULDER_P against R_ELBOW_P, in a box fitted to them.
+    let pair = FrameOptions {
+        joint_view: JointView::Pair([5, 8]),
+        ..Default::default()
+    };
+    assert_matches(
+        "humanoid-joint-pair",
+        &render(&snap, &pair, View::JointSpace, VIEW),
+    );
+    assert_caught(
+        "humanoid-joint-pair",
+        &render(&without_samples(&snap), &pair, View::JointSpace, VIEW),
+    );
+    let other = FrameOptions {
+        joint_view: JointView::Pair([5, 6]),
+        ..Default::default()
+    };
+    assert_caught(
+        "humanoid-joint-pair",
+        &render(&snap, &other, View::JointSpace, VIEW),
+    );
+}
+
+#[test]
+fn position_joint_usage_m10() {
+    if drivers::no_adapter() {
+        return;
+    }
+    let snap = position_m10();
+    let usage = FrameOptions::default();
+    assert_matches(
+        "position-m10-joint-usage",
+        &render(&snap, &usage, View::JointSpace, VIEW),
+    );
+    // q4's bar, q7's home tick, every whisker.
+    for changed in [
+        moved_estimate(&snap, 3, 0.3),
+        moved_home(&snap, 6, 0.4),
+        without_samples(&snap),
+    ] {
+        assert_caught(
+            "position-m10-joint-usage",
+            &render(&changed, &usage, View::JointSpace, VIEW),
+        );
+    }
 }

@@ -1,11 +1,12 @@
-//! A whole frame: the header over the workspace view (left) and the joint-space view and
-//! learning curve (right), or any one view alone. Painted through an egui context, so the
-//! window and headless rendering share it.
+//! A whole frame: the header over the workspace view (left) and the joint-space slot (a pair of
+//! joints, over the field for the 2-DOF height task, or each joint's usage) and learning curve
+//! (right), or any one view alone. Painted through an egui context, so the window and headless
+//! rendering share it.
 
 use egui::{Id, LayerId, Order, Rect};
 
 use super::primitives::{Primitives, PrimitivesCallback};
-use super::views::{header, joint_space, learning_curve, workspace};
+use super::views::{header, joint_space, joint_usage, learning_curve, workspace};
 use crate::engine::Snapshot;
 
 /// What to draw; the `show_*` switches exist so tests can prove a comparison notices them.
@@ -13,8 +14,8 @@ use crate::engine::Snapshot;
 pub struct FrameOptions {
     /// The target the arm reaches for in the workspace view; None: a default one.
     pub target: Option<Vec<f64>>,
-    /// The joints plotted in the joint-space view when m > 2.
-    pub joint_pair: [usize; 2],
+    /// What the joint-space slot shows.
+    pub joint_view: JointView,
     pub show_arm: bool,
     pub show_reached: bool,
     pub show_field: bool,
@@ -26,11 +27,46 @@ impl Default for FrameOptions {
     fn default() -> Self {
         Self {
             target: None,
-            joint_pair: [0, 1],
+            joint_view: JointView::Auto,
             show_arm: true,
             show_reached: true,
             show_field: true,
             shade_weights: true,
+        }
+    }
+}
+
+/// What the joint-space slot shows: the choice as made (by default, or in the window).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum JointView {
+    /// Decided by the robot: the pair (q1, q2) for m = 2, where it is all of joint space (and
+    /// the height task's field is drawn over it); the joint-usage view for any other m, where
+    /// one pair would hide the other joints (or, for m = 1, there is no pair).
+    #[default]
+    Auto,
+    /// One row per joint: its range over X*, its home value and the epoch's samples.
+    Usage,
+    /// Joints i and j (0-based) projected against each other. A pair that is not two distinct
+    /// joints of the robot shown falls back to `Auto`.
+    Pair([usize; 2]),
+}
+
+/// What the joint-space slot draws for a robot: a [`JointView`] resolved for its m.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum JointPlot {
+    Usage,
+    Pair([usize; 2]),
+}
+
+impl JointView {
+    pub fn resolve(self, joints: usize) -> JointPlot {
+        match self {
+            JointView::Usage => JointPlot::Usage,
+            JointView::Pair([i, j]) if i < joints && j < joints && i != j => {
+                JointPlot::Pair([i, j])
+            }
+            _ if joints == 2 => JointPlot::Pair([0, 1]),
+            _ => JointPlot::Usage,
         }
     }
 }
@@ -40,6 +76,7 @@ impl Default for FrameOptions {
 pub enum View {
     Frame,
     Workspace,
+    /// The joint-space slot, showing what `FrameOptions::joint_view` chooses.
     JointSpace,
     LearningCurve,
 }
@@ -72,9 +109,12 @@ pub fn paint(
         let mid = mid.with_clip_rect(rect);
         match which {
             View::Workspace => workspace::paint(&mut back, &fg, rect, snap, opts, &mut prims),
-            View::JointSpace => {
-                joint_space::paint(&mut back, &mid, &fg, rect, snap, opts, &mut prims)
-            }
+            View::JointSpace => match opts.joint_view.resolve(snap.params.robot.joints()) {
+                JointPlot::Usage => joint_usage::paint(&mut back, &fg, rect, snap, &mut prims),
+                JointPlot::Pair(_) => {
+                    joint_space::paint(&mut back, &mid, &fg, rect, snap, opts, &mut prims)
+                }
+            },
             View::LearningCurve => learning_curve::paint(&mut back, &fg, rect, snap, &mut prims),
             View::Frame => {}
         }
@@ -120,5 +160,23 @@ pub fn layout(screen: Rect) -> Layout {
         workspace: left.shrink(gap * 0.5),
         joint_space: upper.shrink2(egui::vec2(0.0, gap * 0.5)),
         learning_curve: lower.shrink2(egui::vec2(0.0, gap * 0.5)),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn auto_is_the_pair_for_two_joints_and_the_usage_otherwise() {
+        assert_eq!(JointView::Auto.resolve(2), JointPlot::Pair([0, 1]));
+        assert_eq!(JointView::Auto.resolve(1), JointPlot::Usage);
+        assert_eq!(JointView::Auto.resolve(15), JointPlot::Usage);
+        assert_eq!(JointView::Usage.resolve(2), JointPlot::Usage);
+        assert_eq!(JointView::Pair([4, 2]).resolve(15), JointPlot::Pair([4, 2]));
+        // Not a pair of this robot's joints: as Auto.
+        assert_eq!(JointView::Pair([4, 4]).resolve(15), JointPlot::Usage);
+        assert_eq!(JointView::Pair([1, 9]).resolve(2), JointPlot::Pair([0, 1]));
+        assert_eq!(JointView::Pair([1, 0]).resolve(2), JointPlot::Pair([1, 0]));
     }
 }

@@ -19,6 +19,6 @@ pub mod target;
 pub mod uniform;
 pub mod views;
 
-pub use frame::{FrameOptions, View};
+pub use frame::{FrameOptions, JointPlot, JointView, View};
 pub use gpu::{AdapterChoice, Gpu, GpuError};
 pub use headless::FrameRenderer;

@@ -58,51 +58,82 @@ impl Plot {
 
     /// Frame, ticks with labels, and axis titles.
     pub fn axes(&self, painter: &Painter, x_title: &str, y_title: &str) {
-        let stroke = Stroke::new(1.0, style::AXIS);
-        painter.rect_stroke(self.rect, 0.0, stroke, egui::StrokeKind::Outside);
-        let font = style::font(11.0);
+        self.frame(painter);
+        self.x_ticks(painter, 6);
+        self.y_ticks(painter);
+        self.x_title(painter, x_title);
+        self.y_title(painter, y_title);
+    }
+
+    /// Frame, about `ticks` x ticks and the x title: for views that label their rows
+    /// themselves.
+    pub fn x_axis(&self, painter: &Painter, x_title: &str, ticks: usize) {
+        self.frame(painter);
+        self.x_ticks(painter, ticks);
+        self.x_title(painter, x_title);
+    }
+
+    fn frame(&self, painter: &Painter) {
+        painter.rect_stroke(self.rect, 0.0, axis_stroke(), egui::StrokeKind::Outside);
+    }
+
+    fn x_ticks(&self, painter: &Painter, count: usize) {
         let x_ticks = if self.log_x {
             log_ticks(self.x)
         } else {
-            nice_ticks(self.x, 6)
+            nice_ticks(self.x, count)
         };
         for t in x_ticks {
             let p = self.to_screen(t, self.y.0);
-            painter.line_segment([p, p + egui::vec2(0.0, 4.0)], stroke);
+            painter.line_segment([p, p + egui::vec2(0.0, 4.0)], axis_stroke());
             painter.text(
                 p + egui::vec2(0.0, 5.0),
                 Align2::CENTER_TOP,
                 format_tick(t, self.log_x),
-                font.clone(),
+                style::font(11.0),
                 style::TEXT,
             );
         }
+    }
+
+    fn y_ticks(&self, painter: &Painter) {
         for t in nice_ticks(self.y, 6) {
             let p = self.to_screen(self.x.0, t);
-            painter.line_segment([p, p - egui::vec2(4.0, 0.0)], stroke);
+            painter.line_segment([p, p - egui::vec2(4.0, 0.0)], axis_stroke());
             painter.text(
                 p - egui::vec2(6.0, 0.0),
                 Align2::RIGHT_CENTER,
                 format_tick(t, false),
-                font.clone(),
+                style::font(11.0),
                 style::TEXT,
             );
         }
+    }
+
+    fn x_title(&self, painter: &Painter, title: &str) {
         painter.text(
             pos2(self.rect.center().x, self.rect.bottom() + 20.0),
             Align2::CENTER_TOP,
-            x_title,
-            style::font(12.0),
-            style::TEXT,
-        );
-        painter.text(
-            pos2(self.rect.left() - 42.0, self.rect.top() - 6.0),
-            Align2::LEFT_BOTTOM,
-            y_title,
+            title,
             style::font(12.0),
             style::TEXT,
         );
     }
+
+    fn y_title(&self, painter: &Painter, title: &str) {
+        painter.text(
+            pos2(self.rect.left() - 42.0, self.rect.top() - 6.0),
+            Align2::LEFT_BOTTOM,
+            title,
+            style::font(12.0),
+            style::TEXT,
+        );
+    }
+}
+
+/// The axes' lines.
+pub fn axis_stroke() -> Stroke {
+    Stroke::new(1.0, style::AXIS)
 }
 
 /// Ticks at 1, 2 or 5 × 10^k, about `count` of them.

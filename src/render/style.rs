@@ -33,6 +33,12 @@ pub const REACHED_GRID: Rgba = rgb(0, 0, 0);
 pub const ESTIMATE: Rgba = rgb(0, 0, 0);
 pub const CURVE: Rgba = rgb(213, 94, 0);
 pub const CURRENT_EPOCH: Rgba = with_alpha(rgb(0, 0, 0), 0.6);
+/// Joint usage: joints that move the effector in the arm's blue, the others in Okabe–Ito
+/// vermillion, as in Fig. 11's joint panel.
+pub const MOVES_EFFECTOR: Rgba = ARM;
+pub const LEAVES_EFFECTOR: Rgba = rgb(213, 94, 0);
+/// A joint's limits behind its usage bar.
+pub const LIMITS_TRACK: Rgba = rgb(215, 215, 215);
 
 /// `c` at opacity `alpha` over the background, as one opaque colour: background boxes are
 /// drawn without blending.

@@ -5,7 +5,7 @@
 //! what it left out.
 
 use crate::engine::targets::lattice_edges;
-use crate::engine::{EpochSamples, SampleKind, TargetSet};
+use crate::engine::{EpochSamples, GridAxis, SampleKind, TargetSet};
 
 /// Samples drawn per view at most; the paper's largest setup (the humanoid) has 12 300.
 pub const MAX_DRAWN_SAMPLES: usize = 20_000;
@@ -107,6 +107,23 @@ impl DrawnLattice {
     }
 }
 
+/// Heights a view evaluates the estimate at: 101 across the target range, ends included.
+pub fn heights(range: &GridAxis) -> Vec<f64> {
+    (0..=100)
+        .map(|k| range.min + (range.max - range.min) * k as f64 / 100.0)
+        .collect()
+}
+
+/// The targets a view evaluates the estimate at (flattened, n per target): the drawn lattice,
+/// or the heights across the range.
+pub fn targets(targets: &TargetSet, lattice: Option<&DrawnLattice>) -> Vec<f64> {
+    match (targets, lattice) {
+        (TargetSet::Height { range, .. }, _) => heights(range),
+        (TargetSet::Lattice { .. }, Some(drawn)) => drawn.points.clone(),
+        (TargetSet::Lattice { .. }, None) => Vec::new(),
+    }
+}
+
 /// What a view left out, a line each; empty if it drew everything.
 pub fn note(samples: SampleStride, lattice: Option<&DrawnLattice>) -> Vec<String> {
     [samples.note(), lattice.and_then(DrawnLattice::note)]
@@ -167,7 +184,6 @@ fn ordinal(n: usize) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::engine::GridAxis;
 
     fn lattice(counts: &[usize]) -> TargetSet {
         TargetSet::Lattice {

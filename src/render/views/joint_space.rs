@@ -1,8 +1,8 @@
 //! Joint-space view (Fig. 1 left, Figs. 2, 3, 5, 6): for the 2-DOF height task, the field f(q)
-//! with its contours, the estimate {g(x*)} as a curve with markers coloured like their
-//! contours, the samples and the home posture. For more joints the same estimate and samples
-//! are projected onto a chosen pair of joints, without the field; for the position task the
-//! image g(X*) of the target grid is drawn.
+//! over [−π, π]² with its contours, the estimate {g(x*)} as a curve with markers coloured like
+//! their contours, the samples and the home posture. Otherwise the same estimate and samples
+//! are projected onto a chosen pair of joints, without the field, in a box fitted to what is
+//! drawn (`fit_box`); for the position task the image g(X*) of the target grid is drawn.
 
 use std::f64::consts::PI;
 
@@ -12,7 +12,7 @@ use super::drawn::{self, DrawnLattice};
 use super::{height_colour, left_out, marker_targets, weight_shades};
 use crate::engine::{Snapshot, TargetSet, Task};
 use crate::render::field::{FieldCallback, FieldView};
-use crate::render::frame::FrameOptions;
+use crate::render::frame::{FrameOptions, JointPlot};
 use crate::render::plot::Plot;
 use crate::render::primitives::Primitives;
 use crate::render::style::{self, with_alpha};
@@ -22,25 +22,16 @@ pub fn wrap(q: f64) -> f64 {
     (q + PI).rem_euclid(2.0 * PI) - PI
 }
 
-/// The joint box drawn: [−π, π]² for a planar arm's angles (wrapped, the field is periodic),
-/// the normalised range [−1, 1]² (with a margin) for a tree robot's joints.
-fn joint_box(snap: &Snapshot) -> f64 {
-    if snap.params.robot.is_planar() {
-        PI
-    } else {
-        1.05
-    }
+/// The field's box: [−π, π]², one radian as long across as up, angles wrapped (the field is
+/// periodic).
+fn field_plot(rect: Rect) -> Plot {
+    Plot::equal_aspect(data_area(rect), (-PI, PI), (-PI, PI))
 }
 
-/// The rectangle the field fills, for layouts that need it.
-pub fn plot_for(rect: Rect, snap: &Snapshot) -> Plot {
-    let half = joint_box(snap);
-    Plot::equal_aspect(
-        rect.shrink2(egui::vec2(34.0, 40.0))
-            .translate(egui::vec2(8.0, 6.0)),
-        (-half, half),
-        (-half, half),
-    )
+/// Where a view's data goes inside its rectangle: room for the title, ticks and axis titles.
+fn data_area(rect: Rect) -> Rect {
+    rect.shrink2(egui::vec2(34.0, 40.0))
+        .translate(egui::vec2(8.0, 6.0))
 }
 
 /// Whether the field is shown for this snapshot: the 2-DOF planar height task.
@@ -53,6 +44,67 @@ pub fn has_field(snap: &Snapshot) -> bool {
             .is_some_and(|arm| arm.joints() == 2)
 }
 
+/// One axis of the box a pair of joints is drawn in.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FittedAxis {
+    /// The values the axis spans, in learner units.
+    pub range: (f64, f64),
+    /// Values are drawn wrapped into [−π, π) (and `range` is that).
+    pub wrapped: bool,
+}
+
+/// An axis spans at least this share of the other one's span, so that a joint that barely
+/// moves is seen to barely move next to one that moves a lot, rather than blown up to fill
+/// the view.
+const LEAST_SPAN_SHARE: f64 = 0.25;
+/// Least span of an axis, in learner units: a joint that does not move at all.
+const LEAST_SPAN: f64 = 0.02;
+/// Room around the data on each side, as a share of the axis's span.
+const MARGIN_SHARE: f64 = 0.08;
+
+/// The box that fits `points` (joint values i and j of everything drawn: samples, g(X*),
+/// markers and home). A planar arm's angle axis (`periodic`) is wrapped only when its values
+/// span more than a full turn: wrapped, they then fit in [−π, π]; unwrapped, a posture near
+/// ±π stays in one piece instead of being torn across the view. Without finite values an axis
+/// spans the joint's usual range.
+pub fn fit_box(points: &[[f64; 2]], periodic: bool) -> [FittedAxis; 2] {
+    let data: [Option<(f64, f64)>; 2] = std::array::from_fn(|k| {
+        points
+            .iter()
+            .map(|p| p[k])
+            .filter(|v| v.is_finite())
+            .fold(None, |acc, v| match acc {
+                None => Some((v, v)),
+                Some((lo, hi)) => Some((f64::min(lo, v), f64::max(hi, v))),
+            })
+    });
+    let fallback = if periodic { (-PI, PI) } else { (-1.0, 1.0) };
+    let spans = data.map(|d| d.map_or(0.0, |(lo, hi)| hi - lo));
+    std::array::from_fn(|k| {
+        let Some((lo, hi)) = data[k] else {
+            return FittedAxis {
+                range: fallback,
+                wrapped: false,
+            };
+        };
+        if periodic && hi - lo > 2.0 * PI {
+            return FittedAxis {
+                range: (-PI, PI),
+                wrapped: true,
+            };
+        }
+        // The other axis as it is drawn: a wrapped one spans a full turn.
+        let other = spans[1 - k].min(2.0 * PI);
+        let span = (hi - lo).max(LEAST_SPAN_SHARE * other).max(LEAST_SPAN);
+        let centre = 0.5 * (lo + hi);
+        let half = 0.5 * span * (1.0 + 2.0 * MARGIN_SHARE);
+        FittedAxis {
+            range: (centre - half, centre + half),
+            wrapped: false,
+        }
+    })
+}
+
 pub fn paint(
     back: &mut Primitives,
     mid: &Painter,
@@ -63,7 +115,11 @@ pub fn paint(
     prims: &mut Primitives,
 ) {
     let m = snap.params.robot.joints();
-    let [i, j] = opts.joint_pair.map(|k| k.min(m - 1));
+    let [i, j] = match opts.joint_view.resolve(m) {
+        JointPlot::Pair(pair) => pair,
+        // Asked for with no pair to show: the first two joints.
+        JointPlot::Usage => [0, 1.min(m - 1)],
+    };
     let planar = snap.params.robot.is_planar();
     let names = snap.params.robot.joint_names();
     let title = match (m, planar) {
@@ -72,9 +128,72 @@ pub fn paint(
         (_, false) => format!("Joint space ({} × {} of {m})", names[i], names[j]),
     };
     super::panel_title(fg, rect, title);
-    let plot = plot_for(rect, snap);
+
+    // What is drawn, in joint values, so that the box can fit it.
+    let s = &snap.samples;
+    let (stride, drawn_samples) = drawn::explored_samples(s);
+    let drawn_lattice = DrawnLattice::of(&snap.params.targets);
+    let (postures, edges): (Vec<Vec<f64>>, Vec<(usize, usize)>) = match &snap.params.targets {
+        TargetSet::Height { range, .. } => {
+            let postures = drawn::heights(range)
+                .iter()
+                .map(|h| snap.posture(&[*h]))
+                .collect();
+            (postures, Vec::new())
+        }
+        TargetSet::Lattice { .. } => match &drawn_lattice {
+            Some(drawn) => {
+                let n = snap.params.observation.dims();
+                let postures = drawn
+                    .points
+                    .chunks_exact(n)
+                    .map(|t| snap.posture(t))
+                    .collect();
+                (postures, drawn.edges())
+            }
+            None => (Vec::new(), Vec::new()),
+        },
+    };
+    let markers: Vec<(Vec<f64>, [f32; 4])> = marker_targets(&snap.params.targets)
+        .into_iter()
+        .map(|target| {
+            let colour = if snap.params.task == Task::Height {
+                height_colour(snap, target[0])
+            } else {
+                style::ARM
+            };
+            (snap.posture(&target), colour)
+        })
+        .collect();
+
+    // The 2-DOF height task keeps the field's fixed, periodic box; everything else is fitted.
+    let field = has_field(snap) && [i, j] == [0, 1];
+    let (plot, axes) = if field {
+        let whole = FittedAxis {
+            range: (-PI, PI),
+            wrapped: true,
+        };
+        (field_plot(rect), [whole; 2])
+    } else {
+        let pick = |q: &[f64]| [q[i], q[j]];
+        let points: Vec<[f64; 2]> = drawn_samples
+            .iter()
+            .map(|&k| pick(&s.commands[k * m..(k + 1) * m]))
+            .chain(postures.iter().map(|q| pick(q)))
+            .chain(markers.iter().map(|(q, _)| pick(q)))
+            .chain(std::iter::once(pick(&snap.params.home)))
+            .collect();
+        let axes = fit_box(&points, planar);
+        let plot = Plot {
+            rect: data_area(rect),
+            x: axes[0].range,
+            y: axes[1].range,
+            log_x: false,
+        };
+        (plot, axes)
+    };
     back.rect_around(rect, plot.rect, style::PANEL);
-    if let Some(arm) = snap.params.robot.as_planar().filter(|_| has_field(snap))
+    if let Some(arm) = snap.params.robot.as_planar().filter(|_| field)
         && opts.show_field
     {
         let segments = arm.segments_m();
@@ -85,24 +204,27 @@ pub fn paint(
         ));
     }
     let unit = if planar { "rad" } else { "normalised" };
-    let (name_i, name_j) = if planar {
-        (format!("q{}", i + 1), format!("q{}", j + 1))
-    } else {
-        (names[i].clone(), names[j].clone())
+    let label = |k: usize, axis: &FittedAxis| {
+        let name = if planar {
+            format!("q{}", k + 1)
+        } else {
+            names[k].clone()
+        };
+        // The field's angles are always wrapped, as its title says nothing else.
+        let wrapped = if axis.wrapped && !field {
+            ", wrapped"
+        } else {
+            ""
+        };
+        format!("{name} ({unit}{wrapped})")
     };
-    plot.axes(
-        fg,
-        &format!("{name_i} ({unit})"),
-        &format!("{name_j} ({unit})"),
-    );
-    // Planar angles wrap; normalised joints stay inside their limits.
-    let fold = |v: f64| if planar { wrap(v) } else { v };
-    let to = |q: &[f64]| plot.to_screen(fold(q[i]), fold(q[j]));
+    plot.axes(fg, &label(i, &axes[0]), &label(j, &axes[1]));
+    let fold = |v: f64, axis: &FittedAxis| if axis.wrapped { wrap(v) } else { v };
+    let to = |q: &[f64]| plot.to_screen(fold(q[i], &axes[0]), fold(q[j], &axes[1]));
+    let wrapped = [axes[0].wrapped, axes[1].wrapped];
 
     // Samples.
     let shades = weight_shades(snap);
-    let s = &snap.samples;
-    let (stride, drawn_samples) = drawn::explored_samples(s);
     for k in drawn_samples {
         let alpha = if opts.shade_weights {
             0.15 + 0.85 * shades[k]
@@ -118,59 +240,41 @@ pub fn paint(
     }
 
     // The estimate.
-    let drawn_lattice = DrawnLattice::of(&snap.params.targets);
-    match &snap.params.targets {
-        TargetSet::Height { range, .. } => {
-            let postures: Vec<Vec<f64>> = (0..=100)
-                .map(|k| snap.posture(&[range.min + (range.max - range.min) * k as f64 / 100.0]))
-                .collect();
-            wrapped_path(prims, &postures, &to, [i, j], 3.0, style::WHITE_HALO);
-            wrapped_path(prims, &postures, &to, [i, j], 1.8, style::ESTIMATE);
-        }
-        TargetSet::Lattice { .. } => {
-            if let Some(drawn) = &drawn_lattice {
-                let n = snap.params.observation.dims();
-                let postures: Vec<Vec<f64>> = drawn
-                    .points
-                    .chunks_exact(n)
-                    .map(|t| snap.posture(t))
-                    .collect();
-                for (a, b) in drawn.edges() {
-                    let line = [postures[a].clone(), postures[b].clone()];
-                    wrapped_path(prims, &line, &to, [i, j], 1.4, style::ESTIMATE);
-                }
-            }
+    let pair = [i, j];
+    if matches!(snap.params.targets, TargetSet::Height { .. }) {
+        wrapped_path(prims, &postures, &to, pair, wrapped, 3.0, style::WHITE_HALO);
+        wrapped_path(prims, &postures, &to, pair, wrapped, 1.8, style::ESTIMATE);
+    } else {
+        for (a, b) in edges {
+            let line = [postures[a].clone(), postures[b].clone()];
+            wrapped_path(prims, &line, &to, pair, wrapped, 1.4, style::ESTIMATE);
         }
     }
     left_out(fg, plot.rect, &drawn::note(stride, drawn_lattice.as_ref()));
-    for target in marker_targets(&snap.params.targets) {
-        let centre = to(&snap.posture(&target));
-        let colour = if snap.params.task == Task::Height {
-            height_colour(snap, target[0])
-        } else {
-            style::ARM
-        };
+    for (q, colour) in &markers {
+        let centre = to(q);
         prims.disc(centre, 6.5, style::ESTIMATE);
-        prims.disc(centre, 5.0, colour);
+        prims.disc(centre, 5.0, *colour);
     }
     let home = to(&snap.params.home);
     prims.ring(home, 8.0, 4.0, style::WHITE_HALO);
     prims.ring(home, 8.0, 2.2, style::SAMPLE);
 }
 
-/// A polyline through wrapped postures, broken where wrapping jumps across the view.
+/// A polyline through postures, broken where a wrapped axis jumps across the view.
 fn wrapped_path(
     prims: &mut Primitives,
     postures: &[Vec<f64>],
     to: &impl Fn(&[f64]) -> Pos2,
     [i, j]: [usize; 2],
+    wrapped: [bool; 2],
     width: f32,
     colour: [f32; 4],
 ) {
+    let jumps = |a: f64, b: f64, w: bool| w && (wrap(a) - wrap(b)).abs() > PI;
     for pair in postures.windows(2) {
         let (a, b) = (&pair[0], &pair[1]);
-        let jumps = (wrap(a[i]) - wrap(b[i])).abs() > PI || (wrap(a[j]) - wrap(b[j])).abs() > PI;
-        if !jumps {
+        if !(jumps(a[i], b[i], wrapped[0]) || jumps(a[j], b[j], wrapped[1])) {
             prims.line(to(a), to(b), width, colour);
         }
     }
@@ -185,5 +289,61 @@ mod tests {
         assert!((wrap(3.0 * PI / 2.0) + PI / 2.0).abs() < 1e-12);
         assert!((wrap(-PI) + PI).abs() < 1e-12);
         assert!((wrap(0.3) - 0.3).abs() < 1e-12);
+    }
+
+    fn close(a: (f64, f64), b: (f64, f64)) -> bool {
+        (a.0 - b.0).abs() < 1e-12 && (a.1 - b.1).abs() < 1e-12
+    }
+
+    #[test]
+    fn the_box_fits_the_data_with_a_margin() {
+        let [x, y] = fit_box(&[[0.0, 0.4], [1.0, 0.9], [0.5, 0.6]], false);
+        assert!(!x.wrapped && !y.wrapped);
+        assert!(close(x.range, (-0.08, 1.08)), "{x:?}");
+        assert!(close(y.range, (0.36, 0.94)), "{y:?}");
+    }
+
+    #[test]
+    fn a_joint_that_barely_moves_gets_a_quarter_of_the_others_span() {
+        let [x, y] = fit_box(&[[0.0, 0.5], [2.0, 0.52]], false);
+        assert!(close(x.range, (-0.16, 2.16)), "{x:?}");
+        // 0.02 wide, widened to 0.5 around its centre 0.51, plus the margin.
+        assert!(close(y.range, (0.51 - 0.29, 0.51 + 0.29)), "{y:?}");
+        // A joint that does not move at all still gets a box.
+        let [still, _] = fit_box(&[[0.3, 0.0], [0.3, 0.0]], false);
+        assert!(still.range.1 - still.range.0 > 0.0, "{still:?}");
+    }
+
+    #[test]
+    fn planar_angles_wrap_only_beyond_a_full_turn() {
+        // Near ±π but within a turn: drawn as they are, in one piece.
+        let [x, _] = fit_box(&[[3.0, 0.0], [3.4, 1.0]], true);
+        assert!(!x.wrapped);
+        assert!(
+            x.range.0 < 3.0 && x.range.1 > 3.4 && x.range.1 < 3.6,
+            "{x:?}"
+        );
+        // More than a turn: wrapped into [−π, π], and the other axis measured against that.
+        let [x, y] = fit_box(&[[-3.0, 0.0], [3.5, 1.0]], true);
+        assert_eq!(
+            x,
+            FittedAxis {
+                range: (-PI, PI),
+                wrapped: true
+            }
+        );
+        let span = y.range.1 - y.range.0;
+        assert!((span - 0.25 * 2.0 * PI * 1.16).abs() < 1e-12, "{y:?}");
+        // Normalised joints never wrap.
+        let [x, _] = fit_box(&[[-3.0, 0.0], [3.5, 1.0]], false);
+        assert!(!x.wrapped);
+    }
+
+    #[test]
+    fn without_finite_values_an_axis_spans_the_usual_range() {
+        let [x, y] = fit_box(&[[f64::NAN, 0.2], [f64::INFINITY, 0.4]], true);
+        assert_eq!(x.range, (-PI, PI));
+        assert!(y.range.0 < 0.2 && y.range.1 > 0.4);
+        assert_eq!(fit_box(&[], false)[0].range, (-1.0, 1.0));
     }
 }

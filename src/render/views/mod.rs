@@ -4,6 +4,7 @@
 pub mod drawn;
 pub mod header;
 pub mod joint_space;
+pub mod joint_usage;
 pub mod learning_curve;
 pub mod workspace;
 
