@@ -7,6 +7,7 @@ use babble::app::learner_thread::Published;
 use babble::app::{BabbleApp, WindowOptions};
 use babble::engine::Task;
 use babble::experiment::{Config, ConfigSource};
+use babble::render::{JointPlot, JointView};
 use egui::accesskit::Role;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
@@ -298,4 +299,49 @@ fn a_new_task_keeps_the_keys_that_were_set() {
         (40, 7, 9, 30)
     );
     assert_eq!(c.home_rad.as_ref().map(Vec::len), Some(c.joints));
+}
+
+#[test]
+fn the_joint_pair_picker_changes_the_projection() {
+    let config = ConfigSource::preset("fig10-humanoid", &["solver=least-squares"])
+        .load()
+        .expect("valid");
+    let mut harness = harness_for(config);
+    a_few_frames(&mut harness);
+    let view = |h: &Harness<'_, BabbleApp>| h.state().frame_options().joint_view;
+    assert_eq!(view(&harness), JointView::Auto);
+    assert_eq!(view(&harness).resolve(15), JointPlot::Usage, "usage first");
+
+    harness.get_by_label("a pair of joints").click();
+    harness.step();
+    assert_eq!(view(&harness), JointView::Pair([0, 1]));
+    let mut choose = |combo: &str, joint: &str| {
+        harness.get_by_role_and_label(Role::ComboBox, combo).click();
+        harness.step();
+        harness.step();
+        harness.get_by_label(joint).click();
+        // The popup closes over the next frames; until then it takes the next click.
+        for _ in 0..3 {
+            harness.step();
+        }
+        harness.state().frame_options().joint_view
+    };
+    assert_eq!(
+        choose("horizontal joint", "R_SHOULDER_P"),
+        JointView::Pair([5, 1])
+    );
+    assert_eq!(
+        choose("vertical joint", "R_ELBOW_P"),
+        JointView::Pair([5, 8]),
+        "another pair"
+    );
+    assert_eq!(
+        choose("vertical joint", "R_SHOULDER_P"),
+        JointView::Pair([8, 5]),
+        "the horizontal joint picked for the vertical axis swaps them"
+    );
+
+    harness.get_by_label("joint usage").click();
+    harness.step();
+    assert_eq!(view(&harness), JointView::Auto);
 }

@@ -18,6 +18,7 @@ use super::compare::Variant;
 use super::controls;
 use super::draft;
 use super::frame_clock::{DEFAULT_FRAMES_PER_SEC, FrameClock};
+use super::joint_view_picker;
 use super::learner_thread::{Command, LearnerThread, Published, Speed};
 
 /// How the window runs.
@@ -131,6 +132,11 @@ impl BabbleApp {
     /// The settings the panel shows (and will apply), for tests that check what it kept.
     pub fn draft(&self) -> &Config {
         &self.draft
+    }
+
+    /// What the frame is drawn with, for tests that check what a control chose.
+    pub fn frame_options(&self) -> &FrameOptions {
+        &self.options
     }
 
     /// The compared learner's newest publication, in compare mode.
@@ -261,6 +267,11 @@ impl BabbleApp {
                 self.send(Command::Reset);
             }
         }
+        joint_view_picker::show(
+            ui,
+            &mut self.options.joint_view,
+            &snap.params.robot.joint_names(),
+        );
 
         ui.separator();
         let before = self.flat_out;

@@ -6,6 +6,7 @@ pub mod compare;
 pub mod controls;
 pub mod draft;
 pub mod frame_clock;
+pub mod joint_view_picker;
 pub mod learner_thread;
 pub mod raster_threads;
 pub mod seed_field;
