@@ -8,6 +8,7 @@ use babble::app::{BabbleApp, WindowOptions};
 use babble::engine::Task;
 use babble::experiment::{Config, ConfigSource};
 use babble::render::scene3d::{Camera, CameraAngle, CameraChoice};
+use babble::render::{JointPlot, JointView};
 use egui::accesskit::Role;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
@@ -390,4 +391,47 @@ fn orbit_and_zoom_move_the_3d_camera_and_keys_pick_named_views() {
     harness.key_press(egui::Key::O);
     harness.step();
     assert_eq!(harness.state().camera(), CameraChoice::default());
+#[test]
+fn the_joint_pair_picker_changes_the_projection() {
+    let config = ConfigSource::preset("fig10-humanoid", &["solver=least-squares"])
+        .load()
+        .expect("valid");
+    let mut harness = harness_for(config);
+    a_few_frames(&mut harness);
+    let view = |h: &Harness<'_, BabbleApp>| h.state().frame_options().joint_view;
+    assert_eq!(view(&harness), JointView::Auto);
+    assert_eq!(view(&harness).resolve(15), JointPlot::Usage, "usage first");
+
+    harness.get_by_label("a pair of joints").click();
+    harness.step();
+    assert_eq!(view(&harness), JointView::Pair([0, 1]));
+    let mut choose = |combo: &str, joint: &str| {
+        harness.get_by_role_and_label(Role::ComboBox, combo).click();
+        harness.step();
+        harness.step();
+        harness.get_by_label(joint).click();
+        // The popup closes over the next frames; until then it takes the next click.
+        for _ in 0..3 {
+            harness.step();
+        }
+        harness.state().frame_options().joint_view
+    };
+    assert_eq!(
+        choose("horizontal joint", "R_SHOULDER_P"),
+        JointView::Pair([5, 1])
+    );
+    assert_eq!(
+        choose("vertical joint", "R_ELBOW_P"),
+        JointView::Pair([5, 8]),
+        "another pair"
+    );
+    assert_eq!(
+        choose("vertical joint", "R_SHOULDER_P"),
+        JointView::Pair([8, 5]),
+        "the horizontal joint picked for the vertical axis swaps them"
+    );
+
+    harness.get_by_label("joint usage").click();
+    harness.step();
+    assert_eq!(view(&harness), JointView::Auto);
 }

@@ -314,7 +314,7 @@ fn robots(scene: &mut Scene3d, snap: &Snapshot, opts: &FrameOptions, bounds: &Bo
         let colour = if moves {
             style::JOINT
         } else {
-            style::IRRELEVANT_JOINT
+            style::LEAVES_EFFECTOR
         };
         scene.sphere(at, 1.7 * link_m, colour);
     }
