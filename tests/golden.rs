@@ -279,6 +279,84 @@ fn position_frame_m10() {
     );
 }
 
+#[test]
+fn humanoid_joint_usage() {
+    if drivers::no_adapter() {
+        return;
+    }
+    let snap = humanoid();
+    // The default for 15 joints.
+    let usage = FrameOptions::default();
+    assert_matches(
+        "humanoid-joint-usage",
+        &render(&snap, &usage, View::JointSpace, VIEW),
+    );
+    // R_SHOULDER_P's bar, NECK_Y's home tick, every whisker.
+    for changed in [
+        moved_estimate(&snap, 5, 0.3),
+        moved_home(&snap, 4, 0.3),
+        without_samples(&snap),
+    ] {
+        assert_caught(
+            "humanoid-joint-usage",
+            &render(&changed, &usage, View::JointSpace, VIEW),
+        );
+    }
+}
+
+#[test]
+fn humanoid_joint_pair() {
+    if drivers::no_adapter() {
+        return;
+    }
+    let snap = humanoid();
+    // R_SHOULDER_P against R_ELBOW_P, in a box fitted to them.
+    let pair = FrameOptions {
+        joint_view: JointView::Pair([5, 8]),
+        ..Default::default()
+    };
+    assert_matches(
+        "humanoid-joint-pair",
+        &render(&snap, &pair, View::JointSpace, VIEW),
+    );
+    assert_caught(
+        "humanoid-joint-pair",
+        &render(&without_samples(&snap), &pair, View::JointSpace, VIEW),
+    );
+    let other = FrameOptions {
+        joint_view: JointView::Pair([5, 6]),
+        ..Default::default()
+    };
+    assert_caught(
+        "humanoid-joint-pair",
+        &render(&snap, &other, View::JointSpace, VIEW),
+    );
+}
+
+#[test]
+fn position_joint_usage_m10() {
+    if drivers::no_adapter() {
+        return;
+    }
+    let snap = position_m10();
+    let usage = FrameOptions::default();
+    assert_matches(
+        "position-m10-joint-usage",
+        &render(&snap, &usage, View::JointSpace, VIEW),
+    );
+    // q4's bar, q7's home tick, every whisker.
+    for changed in [
+        moved_estimate(&snap, 3, 0.3),
+        moved_home(&snap, 6, 0.4),
+        without_samples(&snap),
+    ] {
+        assert_caught(
+            "position-m10-joint-usage",
+            &render(&changed, &usage, View::JointSpace, VIEW),
+        );
+    }
+}
+
 /// The humanoid of Fig. 10 after 40 epochs, expanding: the reached lattice is smaller
 /// than X* and inside it.
 fn humanoid_40() -> Snapshot {
@@ -346,57 +424,6 @@ fn humanoid_workspace_3d_front_and_oblique() {
     assert_caught(
         "humanoid-workspace-oblique",
         &render(&snap, &closer, View::Workspace, VIEW),
-#[test]
-fn humanoid_joint_usage() {
-    if drivers::no_adapter() {
-        return;
-    }
-    let snap = humanoid();
-    // The default for 15 joints.
-    let usage = FrameOptions::default();
-    assert_matches(
-        "humanoid-joint-usage",
-        &render(&snap, &usage, View::JointSpace, VIEW),
-    );
-    // R_SHOULDER_P's bar, NECK_Y's home tick, every whisker.
-    for changed in [
-        moved_estimate(&snap, 5, 0.3),
-        moved_home(&snap, 4, 0.3),
-        without_samples(&snap),
-    ] {
-        assert_caught(
-            "humanoid-joint-usage",
-            &render(&changed, &usage, View::JointSpace, VIEW),
-        );
-    }
-}
-
-#[test]
-fn humanoid_joint_pair() {
-    if drivers::no_adapter() {
-        return;
-    }
-    let snap = humanoid();
-    // R_SHOULDER_P against R_ELBOW_P, in a box fitted to them.
-    let pair = FrameOptions {
-        joint_view: JointView::Pair([5, 8]),
-        ..Default::default()
-    };
-    assert_matches(
-        "humanoid-joint-pair",
-        &render(&snap, &pair, View::JointSpace, VIEW),
-    );
-    assert_caught(
-        "humanoid-joint-pair",
-        &render(&without_samples(&snap), &pair, View::JointSpace, VIEW),
-    );
-    let other = FrameOptions {
-        joint_view: JointView::Pair([5, 6]),
-        ..Default::default()
-    };
-    assert_caught(
-        "humanoid-joint-pair",
-        &render(&snap, &other, View::JointSpace, VIEW),
     );
 }
 
@@ -418,25 +445,4 @@ fn humanoid_frame_3d() {
         "humanoid-frame",
         &render(&snap, &without_robot, View::Frame, FRAME),
     );
-fn position_joint_usage_m10() {
-    if drivers::no_adapter() {
-        return;
-    }
-    let snap = position_m10();
-    let usage = FrameOptions::default();
-    assert_matches(
-        "position-m10-joint-usage",
-        &render(&snap, &usage, View::JointSpace, VIEW),
-    );
-    // q4's bar, q7's home tick, every whisker.
-    for changed in [
-        moved_estimate(&snap, 3, 0.3),
-        moved_home(&snap, 6, 0.4),
-        without_samples(&snap),
-    ] {
-        assert_caught(
-            "position-m10-joint-usage",
-            &render(&changed, &usage, View::JointSpace, VIEW),
-        );
-    }
 }

@@ -146,7 +146,7 @@ fn values_outside_a_sliders_span_are_kept_and_said_to_be() {
         ),
         (&["degree=15"], &[]),
         (&["joints=1"], &[]),
-        (&["joints=1000"], &["(joints 13–1000 not shown)"]),
+        (&["joints=1000"], &[]),
         (
             &[
                 "learning_rate=3",
@@ -194,7 +194,15 @@ fn values_outside_a_sliders_span_are_kept_and_said_to_be() {
                 "the panel says `{note}`"
             );
         }
+        assert!(
+            harness.query_by_label_contains("not shown").is_none(),
+            "no joint is left without a slider with {sets:?}"
+        );
     }
+    // Every joint has its slider, in a list that scrolls; the first rows are on screen.
+    let mut harness = harness_for(load(&["joints=1000"]));
+    a_few_frames(&mut harness);
+    assert!(harness.query_all_by_label("q1 (rad)").next().is_some());
 }
 
 #[test]
@@ -302,6 +310,51 @@ fn a_new_task_keeps_the_keys_that_were_set() {
     assert_eq!(c.home_rad.as_ref().map(Vec::len), Some(c.joints));
 }
 
+#[test]
+fn the_joint_pair_picker_changes_the_projection() {
+    let config = ConfigSource::preset("fig10-humanoid", &["solver=least-squares"])
+        .load()
+        .expect("valid");
+    let mut harness = harness_for(config);
+    a_few_frames(&mut harness);
+    let view = |h: &Harness<'_, BabbleApp>| h.state().frame_options().joint_view;
+    assert_eq!(view(&harness), JointView::Auto);
+    assert_eq!(view(&harness).resolve(15), JointPlot::Usage, "usage first");
+
+    harness.get_by_label("a pair of joints").click();
+    harness.step();
+    assert_eq!(view(&harness), JointView::Pair([0, 1]));
+    let mut choose = |combo: &str, joint: &str| {
+        harness.get_by_role_and_label(Role::ComboBox, combo).click();
+        harness.step();
+        harness.step();
+        harness.get_by_label(joint).click();
+        // The popup closes over the next frames; until then it takes the next click.
+        for _ in 0..3 {
+            harness.step();
+        }
+        harness.state().frame_options().joint_view
+    };
+    assert_eq!(
+        choose("horizontal joint", "R_SHOULDER_P"),
+        JointView::Pair([5, 1])
+    );
+    assert_eq!(
+        choose("vertical joint", "R_ELBOW_P"),
+        JointView::Pair([5, 8]),
+        "another pair"
+    );
+    assert_eq!(
+        choose("vertical joint", "R_SHOULDER_P"),
+        JointView::Pair([8, 5]),
+        "the horizontal joint picked for the vertical axis swaps them"
+    );
+
+    harness.get_by_label("joint usage").click();
+    harness.step();
+    assert_eq!(view(&harness), JointView::Auto);
+}
+
 /// The humanoid's window at its usual size: the workspace is the left half of the frame.
 fn humanoid_window() -> Harness<'static, BabbleApp> {
     let config = ConfigSource::preset("fig10-humanoid", &[])
@@ -391,47 +444,4 @@ fn orbit_and_zoom_move_the_3d_camera_and_keys_pick_named_views() {
     harness.key_press(egui::Key::O);
     harness.step();
     assert_eq!(harness.state().camera(), CameraChoice::default());
-#[test]
-fn the_joint_pair_picker_changes_the_projection() {
-    let config = ConfigSource::preset("fig10-humanoid", &["solver=least-squares"])
-        .load()
-        .expect("valid");
-    let mut harness = harness_for(config);
-    a_few_frames(&mut harness);
-    let view = |h: &Harness<'_, BabbleApp>| h.state().frame_options().joint_view;
-    assert_eq!(view(&harness), JointView::Auto);
-    assert_eq!(view(&harness).resolve(15), JointPlot::Usage, "usage first");
-
-    harness.get_by_label("a pair of joints").click();
-    harness.step();
-    assert_eq!(view(&harness), JointView::Pair([0, 1]));
-    let mut choose = |combo: &str, joint: &str| {
-        harness.get_by_role_and_label(Role::ComboBox, combo).click();
-        harness.step();
-        harness.step();
-        harness.get_by_label(joint).click();
-        // The popup closes over the next frames; until then it takes the next click.
-        for _ in 0..3 {
-            harness.step();
-        }
-        harness.state().frame_options().joint_view
-    };
-    assert_eq!(
-        choose("horizontal joint", "R_SHOULDER_P"),
-        JointView::Pair([5, 1])
-    );
-    assert_eq!(
-        choose("vertical joint", "R_ELBOW_P"),
-        JointView::Pair([5, 8]),
-        "another pair"
-    );
-    assert_eq!(
-        choose("vertical joint", "R_SHOULDER_P"),
-        JointView::Pair([8, 5]),
-        "the horizontal joint picked for the vertical axis swaps them"
-    );
-
-    harness.get_by_label("joint usage").click();
-    harness.step();
-    assert_eq!(view(&harness), JointView::Auto);
 }
