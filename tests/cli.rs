@@ -803,3 +803,48 @@ fn mistyped_names_get_the_closest_valid_ones() {
     assert_eq!(o.status.code(), Some(2));
     assert!(!stderr(&o).contains("did you mean"), "{}", stderr(&o));
 }
+
+/// `--camera` takes a named view or AZ,EL,DIST for a 3-D robot; anything else, and any camera
+/// for the planar arm (drawn in 2-D), is refused with status 2 and one line saying what it takes.
+#[test]
+fn render_camera_takes_named_views_and_angles_for_3d_robots_only() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let run = |preset: &str, camera: &str, name: &str| {
+        let out = dir.path().join(name);
+        let o = babble(&[
+            "render",
+            "--preset",
+            preset,
+            "--epochs",
+            "1",
+            "--size",
+            "320x200",
+            "--camera",
+            camera,
+            "--out",
+            out.to_str().expect("utf-8"),
+        ]);
+        (o, out)
+    };
+    for bad in ["left", "30,20", "30,95,1", "30,20,-1"] {
+        let (o, out) = run("fig10-humanoid", bad, "bad");
+        assert_eq!(o.status.code(), Some(2), "{bad}: {}", stderr(&o));
+        let err = stderr(&o);
+        assert!(err.contains("--camera") && err.contains("AZIMUTH,ELEVATION,DISTANCE"), "{err}");
+        assert_eq!(err.lines().count(), 1, "{err}");
+        assert!(!out.exists(), "nothing written for {bad}");
+    }
+    let (o, _) = run("fig7-height", "front", "planar");
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(stderr(&o).contains("3-D robots"), "{}", stderr(&o));
+    let (front, front_dir) = run("fig10-humanoid", "front", "front");
+    if drivers::no_adapter_for(&front) {
+        return;
+    }
+    assert!(front.status.success(), "{}", stderr(&front));
+    let (angled, angled_dir) = run("fig10-humanoid", "-60,30,2.5", "angled");
+    assert!(angled.status.success(), "{}", stderr(&angled));
+    let a = image::open(front_dir.join("final.png")).expect("png").to_rgba8();
+    let b = image::open(angled_dir.join("final.png")).expect("png").to_rgba8();
+    assert_ne!(a, b, "another camera draws another frame");
+}

@@ -31,7 +31,7 @@ pub struct RenderArgs {
     #[arg(long)]
     pub seed: Option<String>,
     /// How a 3-D robot's workspace is looked at (default: oblique, framing the robot and X*).
-    #[arg(long, value_name = "AZ,EL,DIST", help = camera_help())]
+    #[arg(long, value_name = "AZ,EL,DIST", help = camera_help(), allow_hyphen_values = true)]
     pub camera: Option<String>,
     /// auto (a GPU, else Vulkan lavapipe, else GL llvmpipe), vulkan or gl.
     #[arg(long, default_value = "auto")]
