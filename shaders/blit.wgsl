@@ -1,6 +1,6 @@
 // The view's finished picture into egui's pass: one triangle over the viewport.
+// The picture is as large as the viewport, so each pixel loads its own texel: no sampling.
 @group(0) @binding(0) var picture: texture_2d<f32>;
-@group(0) @binding(1) var nearest: sampler;
 
 struct BlitOut {
     @builtin(position) position: vec4<f32>,
@@ -18,6 +18,8 @@ fn vs_blit(@builtin(vertex_index) i: u32) -> BlitOut {
 
 @fragment
 fn fs_blit(in: BlitOut) -> @location(0) vec4<f32> {
-    let c = textureSampleLevel(picture, nearest, in.uv, 0.0);
+    let size = vec2<f32>(textureDimensions(picture));
+    let texel = min(vec2<i32>(in.uv * size), vec2<i32>(size) - 1);
+    let c = textureLoad(picture, texel, 0);
     return vec4<f32>(to_target(c.rgb), 1.0);
 }

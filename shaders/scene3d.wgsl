@@ -21,14 +21,15 @@ struct View {
 
 @group(0) @binding(0) var<uniform> view: View;
 
-// Our colours are sRGB; light adds up in linear values.
+// Our colours are sRGB; light adds up in linear values. Gamma 2 stands in for the sRGB curve:
+// a square and a square root per pixel instead of three powers, which a software rasterizer
+// would pay for on every pixel of every solid, and shading looks the same.
 fn to_linear(c: vec3<f32>) -> vec3<f32> {
-    return select(pow((c + 0.055) / 1.055, vec3<f32>(2.4)), c / 12.92, c <= vec3<f32>(0.04045));
+    return c * c;
 }
 
 fn to_srgb(c: vec3<f32>) -> vec3<f32> {
-    let v = clamp(c, vec3<f32>(0.0), vec3<f32>(1.0));
-    return select(1.055 * pow(v, vec3<f32>(1.0 / 2.4)) - 0.055, v * 12.92, v <= vec3<f32>(0.0031308));
+    return sqrt(clamp(c, vec3<f32>(0.0), vec3<f32>(1.0)));
 }
 
 struct SolidIn {

@@ -830,7 +830,10 @@ fn render_camera_takes_named_views_and_angles_for_3d_robots_only() {
         let (o, out) = run("fig10-humanoid", bad, "bad");
         assert_eq!(o.status.code(), Some(2), "{bad}: {}", stderr(&o));
         let err = stderr(&o);
-        assert!(err.contains("--camera") && err.contains("AZIMUTH,ELEVATION,DISTANCE"), "{err}");
+        assert!(
+            err.contains("--camera") && err.contains("AZIMUTH,ELEVATION,DISTANCE"),
+            "{err}"
+        );
         assert_eq!(err.lines().count(), 1, "{err}");
         assert!(!out.exists(), "nothing written for {bad}");
     }
@@ -844,7 +847,11 @@ fn render_camera_takes_named_views_and_angles_for_3d_robots_only() {
     assert!(front.status.success(), "{}", stderr(&front));
     let (angled, angled_dir) = run("fig10-humanoid", "-60,30,2.5", "angled");
     assert!(angled.status.success(), "{}", stderr(&angled));
-    let a = image::open(front_dir.join("final.png")).expect("png").to_rgba8();
-    let b = image::open(angled_dir.join("final.png")).expect("png").to_rgba8();
+    let a = image::open(front_dir.join("final.png"))
+        .expect("png")
+        .to_rgba8();
+    let b = image::open(angled_dir.join("final.png"))
+        .expect("png")
+        .to_rgba8();
     assert_ne!(a, b, "another camera draws another frame");
 }

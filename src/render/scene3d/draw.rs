@@ -75,7 +75,6 @@ pub struct Scene3dResources {
     blit: wgpu::RenderPipeline,
     view_layout: wgpu::BindGroupLayout,
     blit_layout: wgpu::BindGroupLayout,
-    sampler: wgpu::Sampler,
     samples: u32,
     views: HashMap<u64, ViewTargets>,
     frame: u64,
@@ -250,24 +249,16 @@ impl Scene3dResources {
         );
         let blit_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("scene3d blit"),
-            entries: &[
-                wgpu::BindGroupLayoutEntry {
-                    binding: 0,
-                    visibility: wgpu::ShaderStages::FRAGMENT,
-                    ty: wgpu::BindingType::Texture {
-                        sample_type: wgpu::TextureSampleType::Float { filterable: false },
-                        view_dimension: wgpu::TextureViewDimension::D2,
-                        multisampled: false,
-                    },
-                    count: None,
+            entries: &[wgpu::BindGroupLayoutEntry {
+                binding: 0,
+                visibility: wgpu::ShaderStages::FRAGMENT,
+                ty: wgpu::BindingType::Texture {
+                    sample_type: wgpu::TextureSampleType::Float { filterable: false },
+                    view_dimension: wgpu::TextureViewDimension::D2,
+                    multisampled: false,
                 },
-                wgpu::BindGroupLayoutEntry {
-                    binding: 1,
-                    visibility: wgpu::ShaderStages::FRAGMENT,
-                    ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::NonFiltering),
-                    count: None,
-                },
-            ],
+                count: None,
+            }],
         });
         let blit_pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
             label: Some("scene3d blit"),
@@ -289,10 +280,6 @@ impl Scene3dResources {
                 sample_count: 1,
             },
         );
-        let sampler = device.create_sampler(&wgpu::SamplerDescriptor {
-            label: Some("scene3d nearest"),
-            ..Default::default()
-        });
         Self {
             solids,
             ghosts,
@@ -301,7 +288,6 @@ impl Scene3dResources {
             blit,
             view_layout,
             blit_layout,
-            sampler,
             samples,
             views: HashMap::new(),
             frame: u64::MAX,
@@ -345,16 +331,10 @@ impl Scene3dResources {
         let blit_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("scene3d blit"),
             layout: &self.blit_layout,
-            entries: &[
-                wgpu::BindGroupEntry {
-                    binding: 0,
-                    resource: wgpu::BindingResource::TextureView(&picture),
-                },
-                wgpu::BindGroupEntry {
-                    binding: 1,
-                    resource: wgpu::BindingResource::Sampler(&self.sampler),
-                },
-            ],
+            entries: &[wgpu::BindGroupEntry {
+                binding: 0,
+                resource: wgpu::BindingResource::TextureView(&picture),
+            }],
         });
         // Buffers outlive a resize.
         let (uniform, solids, balls, marks, quad_indices) = match reuse {
