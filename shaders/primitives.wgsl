@@ -3,8 +3,8 @@
 // quadrants around `a`), or the axis-aligned box with corners `a` and `b`. Positions and sizes
 // are in egui points; the screen size in points maps them to clip space.
 //
-// Software rasterizers run both sides of a branch for every pixel, so the shapes share one
-// distance computation instead of each having its own.
+// The shapes share one distance computation, `coverage` (shaders/coverage.wgsl), with the 3-D
+// workspace's marks.
 
 const SHAPE_CAPSULE: u32 = 0u;
 const SHAPE_RING: u32 = 1u;
@@ -75,21 +75,12 @@ fn vs_main(inst: Corner) -> VertexOut {
 
 @fragment
 fn fs_main(in: VertexOut) -> @location(0) vec4<f32> {
-    // An × is the capsule from its centre to one arm's end, mirrored into every quadrant.
-    let folded = in.a + abs(in.point - in.a);
-    let point = select(in.point, folded, in.shape == SHAPE_CROSS);
-    let ab = in.b - in.a;
-    let t = clamp(dot(point - in.a, ab) / max(dot(ab, ab), 1e-12), 0.0, 1.0);
-    let d = distance(point, in.a + t * ab);
-    // Distance outside the shape, in pixels.
-    let ring = in.shape == SHAPE_RING;
-    let outside = select(d - in.size.x, abs(d - in.size.x) - 0.5 * in.size.y, ring)
-        * screen.pixels_per_point;
-    let coverage = select(clamp(0.5 - outside, 0.0, 1.0), 1.0, in.shape == SHAPE_BOX);
-    if coverage <= 0.0 {
+    let shape = coverage(in.point, in.a, in.b, in.size, in.shape == SHAPE_RING, in.shape == SHAPE_CROSS, screen.pixels_per_point);
+    let covered = select(shape, 1.0, in.shape == SHAPE_BOX);
+    if covered <= 0.0 {
         discard;
     }
-    return vec4<f32>(in.colour.rgb, in.colour.a * coverage);
+    return vec4<f32>(in.colour.rgb, in.colour.a * covered);
 }
 
 // Opaque boxes (`PrimitivesCallback::fills`): the colour, nothing to blend.

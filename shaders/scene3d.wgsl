@@ -175,17 +175,9 @@ fn vs_mark(m: MarkIn) -> MarkOut {
 
 @fragment
 fn fs_mark(in: MarkOut) -> @location(0) vec4<f32> {
-    // An × is the capsule from its centre to one arm's end, mirrored into every quadrant.
-    let folded = in.a + abs(in.point - in.a);
-    let point = select(in.point, folded, in.shape == MARK_CROSS);
-    let ab = in.b - in.a;
-    let t = clamp(dot(point - in.a, ab) / max(dot(ab, ab), 1e-12), 0.0, 1.0);
-    let d = distance(point, in.a + t * ab);
-    let ring = in.shape == MARK_RING;
-    let outside = select(d - in.size.x, abs(d - in.size.x) - 0.5 * in.size.y, ring) * view.pixels_per_point;
-    let coverage = clamp(0.5 - outside, 0.0, 1.0);
-    if coverage <= 0.0 {
+    let covered = coverage(in.point, in.a, in.b, in.size, in.shape == MARK_RING, in.shape == MARK_CROSS, view.pixels_per_point);
+    if covered <= 0.0 {
         discard;
     }
-    return vec4<f32>(in.colour.rgb, in.colour.a * coverage);
+    return vec4<f32>(in.colour.rgb, in.colour.a * covered);
 }

@@ -68,7 +68,12 @@ impl UniformBinding {
     }
 }
 
-/// Our shader `source` with the shared sRGB helpers (`shaders/srgb.wgsl`) in front.
+/// Our shader `source` with the shared helpers in front: sRGB (`shaders/srgb.wgsl`) and the
+/// marks' coverage (`shaders/coverage.wgsl`).
 pub fn shader_source(source: &str) -> String {
-    format!("{}\n{source}", include_str!("../../shaders/srgb.wgsl"))
+    format!(
+        "{}\n{}\n{source}",
+        include_str!("../../shaders/srgb.wgsl"),
+        include_str!("../../shaders/coverage.wgsl")
+    )
 }
