@@ -15,14 +15,6 @@ pub const VIEW_KEYS: [(egui::Key, CameraAngle); 4] = [
     (egui::Key::O, CameraAngle::OBLIQUE),
 ];
 
-/// What the pointer did to the camera this frame.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum CameraInput {
-    None,
-    /// The camera moved, or was reset.
-    Moved,
-}
-
 /// Applies this frame's input over `scene` (the 3-D view's area) to `choice`; `current` is the
 /// camera the view was drawn with, where a first move starts from.
 pub fn handle(
@@ -31,14 +23,12 @@ pub fn handle(
     scene: Rect,
     choice: &mut CameraChoice,
     current: Camera,
-) -> CameraInput {
-    let mut moved = CameraInput::None;
+) {
     let typing = ui.ctx().egui_wants_keyboard_input();
     if !typing {
         for (key, angle) in VIEW_KEYS {
             if ui.input(|i| i.key_pressed(key)) {
                 *choice = CameraChoice::Framed(angle);
-                moved = CameraInput::Moved;
             }
         }
     }
@@ -46,7 +36,7 @@ pub fn handle(
     let hovering = ui.input(|i| i.pointer.hover_pos().is_some_and(|p| scene.contains(p)));
     if response.double_clicked() && started_inside {
         *choice = CameraChoice::default();
-        return CameraInput::Moved;
+        return;
     }
     let mut camera = match choice {
         CameraChoice::Fixed(c) => *c,
@@ -77,9 +67,7 @@ pub fn handle(
     if by_pointer {
         // From here on the camera is the user's: it no longer follows the framing.
         *choice = CameraChoice::Fixed(camera);
-        moved = CameraInput::Moved;
     }
-    moved
 }
 
 /// The panel's camera row: the named views as buttons, and how to move the camera.

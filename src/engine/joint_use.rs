@@ -118,22 +118,17 @@ mod tests {
 
     #[test]
     fn a_tree_robot_says_which_joints_move_its_effector() {
-        use crate::engine::kinematics::{JointSpace, TreeRobot};
-        let tree = crate::engine::urdf::built_in_tree("humanoid15")
-            .expect("built in")
-            .expect("loads");
-        let limits: Vec<(f64, f64)> = tree
+        let mut params = height_params();
+        params.robot = crate::engine::kinematics::humanoid_normalised();
+        let moves: Vec<bool> = params
+            .robot
+            .as_tree()
+            .expect("a tree")
+            .tree
             .active()
             .iter()
-            .map(|j| j.limits.expect("limited"))
+            .map(|j| j.moves_effector)
             .collect();
-        let moves: Vec<bool> = tree.active().iter().map(|j| j.moves_effector).collect();
-        let mut params = height_params();
-        params.robot = Robot::Tree(std::sync::Arc::new(TreeRobot {
-            name: "humanoid15".into(),
-            space: JointSpace::normalised(&limits),
-            tree,
-        }));
         params.home = vec![0.0; 15];
         let snap = Snapshot::capture(&Learner::new(params, 1, 0), &[]);
         let uses = joint_uses(&snap, &[0.2, 0.3]);

@@ -411,6 +411,24 @@ impl Robot {
     }
 }
 
+/// The built-in humanoid in normalised units, for tests.
+#[cfg(test)]
+pub(crate) fn humanoid_normalised() -> Robot {
+    let tree = crate::engine::urdf::built_in_tree("humanoid15")
+        .expect("built in")
+        .expect("loads");
+    let limits: Vec<(f64, f64)> = tree
+        .active()
+        .iter()
+        .map(|j| j.limits.expect("limited"))
+        .collect();
+    Robot::Tree(Arc::new(TreeRobot {
+        name: "humanoid15".into(),
+        space: JointSpace::normalised(&limits),
+        tree,
+    }))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -75,20 +75,7 @@ mod tests {
 
     #[test]
     fn tree_jacobian_in_normalised_units_matches_finite_differences() {
-        use crate::engine::kinematics::{JointSpace, TreeRobot};
-        let tree = crate::engine::urdf::built_in_tree("humanoid15")
-            .expect("built in")
-            .expect("loads");
-        let limits: Vec<(f64, f64)> = tree
-            .active()
-            .iter()
-            .map(|j| j.limits.expect("limited"))
-            .collect();
-        let robot = Robot::Tree(std::sync::Arc::new(TreeRobot {
-            name: "humanoid15".into(),
-            space: JointSpace::normalised(&limits),
-            tree,
-        }));
+        let robot = crate::engine::kinematics::humanoid_normalised();
         let q: Vec<f64> = (0..15).map(|i| (0.37 * i as f64).sin() * 0.8).collect();
         assert_jacobian_matches(&robot, &q);
     }

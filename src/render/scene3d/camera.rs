@@ -180,7 +180,7 @@ impl Camera {
     }
 
     /// Unit vector from the target to the eye.
-    fn backward(&self) -> Vector3<f64> {
+    pub fn backward(&self) -> Vector3<f64> {
         let (az, el) = (
             self.azimuth_deg.to_radians(),
             self.elevation_deg.to_radians(),

@@ -429,14 +429,9 @@ impl egui_wgpu::CallbackTrait for Scene3dCallback {
         let aspect = f64::from(self.rect.width() / self.rect.height().max(1.0));
         let vp = self.camera.view_projection(aspect);
         let (right, up) = self.camera.right_up();
-        let back = self.camera.eye_m();
-        let to_eye: Vec<f64> = (0..3).map(|k| back[k] - self.camera.target_m[k]).collect();
-        let norm = to_eye.iter().map(|v| v * v).sum::<f64>().sqrt().max(1e-12);
+        let toward_eye = self.camera.backward();
         // A light from above the camera's left shoulder.
-        let light: Vec<f64> = (0..3)
-            .map(|k| -0.35 * right[k] + 0.55 * up[k] + 0.75 * to_eye[k] / norm)
-            .collect();
-        let light_norm = light.iter().map(|v| v * v).sum::<f64>().sqrt();
+        let light = (-0.35 * right + 0.55 * up + 0.75 * toward_eye).normalize();
         let mut view_projection = [[0.0f32; 4]; 4];
         for (c, column) in view_projection.iter_mut().enumerate() {
             for (r, v) in column.iter_mut().enumerate() {
@@ -444,18 +439,12 @@ impl egui_wgpu::CallbackTrait for Scene3dCallback {
             }
         }
         let unit = |v: nalgebra::Vector3<f64>| [v.x as f32, v.y as f32, v.z as f32, 0.0];
-        let toward_eye = nalgebra::Vector3::new(to_eye[0], to_eye[1], to_eye[2]) / norm;
         let uniform = ViewUniform {
             view_projection,
             right: unit(right),
             up: unit(up),
             toward_eye: unit(toward_eye),
-            light: [
-                (light[0] / light_norm) as f32,
-                (light[1] / light_norm) as f32,
-                (light[2] / light_norm) as f32,
-                0.0,
-            ],
+            light: unit(light),
             size_points: [self.rect.width(), self.rect.height()],
             pixels_per_point: ppp,
             _pad: 0.0,

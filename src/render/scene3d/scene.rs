@@ -144,48 +144,39 @@ impl Scene3d {
         }
     }
 
-    pub fn line(&mut self, a: [f64; 3], b: [f64; 3], width_pt: f32, colour: Rgba) {
+    fn mark(
+        &mut self,
+        a: [f64; 3],
+        b: [f64; 3],
+        size_pt: f32,
+        ring_pt: f32,
+        colour: Rgba,
+        shape: MarkShape,
+    ) {
         self.marks.push(Mark {
             a_m: f32s(a),
             b_m: f32s(b),
-            size_pt: 0.5 * width_pt,
-            ring_pt: 0.0,
+            size_pt,
+            ring_pt,
             colour,
-            shape: MarkShape::Line as u32,
+            shape: shape as u32,
         });
+    }
+
+    pub fn line(&mut self, a: [f64; 3], b: [f64; 3], width_pt: f32, colour: Rgba) {
+        self.mark(a, b, 0.5 * width_pt, 0.0, colour, MarkShape::Line);
     }
 
     pub fn disc(&mut self, centre: [f64; 3], radius_pt: f32, colour: Rgba) {
-        self.marks.push(Mark {
-            a_m: f32s(centre),
-            b_m: f32s(centre),
-            size_pt: radius_pt,
-            ring_pt: 0.0,
-            colour,
-            shape: MarkShape::Line as u32,
-        });
+        self.mark(centre, centre, radius_pt, 0.0, colour, MarkShape::Line);
     }
 
     pub fn ring(&mut self, centre: [f64; 3], radius_pt: f32, width_pt: f32, colour: Rgba) {
-        self.marks.push(Mark {
-            a_m: f32s(centre),
-            b_m: f32s(centre),
-            size_pt: radius_pt,
-            ring_pt: width_pt,
-            colour,
-            shape: MarkShape::Ring as u32,
-        });
+        self.mark(centre, centre, radius_pt, width_pt, colour, MarkShape::Ring);
     }
 
     pub fn cross(&mut self, centre: [f64; 3], arm_pt: f32, width_pt: f32, colour: Rgba) {
-        self.marks.push(Mark {
-            a_m: f32s(centre),
-            b_m: f32s(centre),
-            size_pt: arm_pt,
-            ring_pt: width_pt,
-            colour,
-            shape: MarkShape::Cross as u32,
-        });
+        self.mark(centre, centre, arm_pt, width_pt, colour, MarkShape::Cross);
     }
 
     pub fn is_empty(&self) -> bool {

@@ -7,7 +7,7 @@
 use crate::engine::targets::lattice_edges;
 use crate::engine::{EpochSamples, GridAxis, SampleKind, TargetSet};
 
-/// Samples drawn per view at most; the paper's largest setup (the humanoid) has 12 300.
+/// Samples a 2-D view draws at most; the paper's largest setup (the humanoid) has 12 300.
 pub const MAX_DRAWN_SAMPLES: usize = 20_000;
 /// Samples the 3-D workspace draws at most: in depth they pile up into one cloud, and each
 /// costs a software rasterizer its pixels several times over (multisampling, blending).

@@ -55,9 +55,13 @@ pub fn scene_bounds(snap: &Snapshot) -> Bounds3 {
 
 /// The camera `opts` asks for, for this snapshot in a view filling `rect`.
 pub fn camera_for(snap: &Snapshot, opts: &FrameOptions, rect: Rect) -> Camera {
+    camera_framing(&scene_bounds(snap), opts, rect)
+}
+
+fn camera_framing(bounds: &Bounds3, opts: &FrameOptions, rect: Rect) -> Camera {
     let scene = scene_rect(rect);
     let aspect = f64::from(scene.width() / scene.height().max(1.0));
-    opts.camera.camera(&scene_bounds(snap), aspect)
+    opts.camera.camera(bounds, aspect)
 }
 
 /// The target lattice point drawn nearest to `pointer` within `within_pt`, if any.
@@ -104,8 +108,8 @@ pub fn paint(
     super::panel_title(fg, rect, "Workspace (3-D)");
     let scene_area = scene_rect(rect);
     back.rect_around(rect, scene_area, style::PANEL);
-    let camera = camera_for(snap, opts, rect);
     let bounds = scene_bounds(snap);
+    let camera = camera_framing(&bounds, opts, rect);
     let mut scene = Scene3d::default();
     // Marks blend in this order: the samples' cloud under the lattices it would hide.
     let floor = floor_and_axes(&mut scene, &bounds);
