@@ -146,7 +146,7 @@ fn vs_mark(m: MarkIn) -> MarkOut {
     let a = pa.xy;
     let b = pb.xy;
     let corner = m.corner;
-    let pad = m.size.x + 0.5 * m.size.y + 1.0 / view.pixels_per_point;
+    let pad = m.size.x + 0.5 * m.size.y + 0.5 / view.pixels_per_point;
     var point: vec2<f32>;
     var depth: f32;
     if m.shape == MARK_CROSS {

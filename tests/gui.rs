@@ -4,6 +4,7 @@
 use std::time::{Duration, Instant};
 
 use babble::app::learner_thread::Published;
+use babble::app::pace::{self, Speed};
 use babble::app::{BabbleApp, WindowOptions};
 use babble::engine::Task;
 use babble::experiment::{Config, ConfigSource};
@@ -444,4 +445,243 @@ fn orbit_and_zoom_move_the_3d_camera_and_keys_pick_named_views() {
     harness.key_press(egui::Key::O);
     harness.step();
     assert_eq!(harness.state().camera(), CameraChoice::default());
+}
+
+/// The window's learner with `speed`, started at `started` (for the schedule's bound).
+fn app_at(speed: Speed) -> (BabbleApp, Instant) {
+    let config = ConfigSource::preset("fig7-height", &[])
+        .load()
+        .expect("preset");
+    let options = WindowOptions {
+        speed,
+        ..Default::default()
+    };
+    let started = Instant::now();
+    (BabbleApp::new(config, options, |_| {}), started)
+}
+
+/// Steps the UI for `seconds`, then returns the epoch published and the seconds since
+/// `started` measured just before reading it.
+fn epoch_after(harness: &mut Harness<'_, BabbleApp>, started: Instant, seconds: f64) -> (u64, f64) {
+    while started.elapsed().as_secs_f64() < seconds {
+        harness.step();
+        std::thread::sleep(Duration::from_millis(10));
+    }
+    let elapsed = started.elapsed().as_secs_f64();
+    (harness.state().latest().snapshot.epoch, elapsed)
+}
+
+#[test]
+fn the_window_opens_paced_and_epochs_follow_the_schedule() {
+    // By default: normal pace. The learner never gets ahead of its schedule (checked against
+    // the schedule at the time of reading, which is later than the publication).
+    let (app, started) = app_at(WindowOptions::default().speed);
+    assert_eq!(WindowOptions::default().speed, Speed::Paced(pace::NORMAL));
+    let mut harness = Harness::new_ui_state(|ui, app: &mut BabbleApp| app.ui(ui), app);
+    let (epoch, elapsed) = epoch_after(&mut harness, started, 2.0);
+    let due = pace::NORMAL.epochs_after(elapsed);
+    assert!(
+        epoch as f64 <= due,
+        "epoch {epoch} ahead of the {due:.1} due"
+    );
+    assert!(
+        epoch >= 5,
+        "epoch {epoch} after {elapsed:.1} s at normal pace"
+    );
+    assert!(harness.state().latest().speed == Speed::Paced(pace::NORMAL));
+
+    // A steady rate: about that many epochs a second.
+    let (app, started) = app_at(Speed::EpochsPerSec(40.0));
+    let mut harness = Harness::new_ui_state(|ui, app: &mut BabbleApp| app.ui(ui), app);
+    let (epoch, elapsed) = epoch_after(&mut harness, started, 1.5);
+    assert!(epoch as f64 <= 40.0 * elapsed, "{epoch} in {elapsed:.2} s");
+    assert!(epoch as f64 >= 20.0 * elapsed, "{epoch} in {elapsed:.2} s");
+
+    // Choosing "fast" in the panel reaches the learner.
+    harness
+        .get_by_role_and_label(Role::ComboBox, "speed")
+        .click();
+    harness.step();
+    harness.step();
+    harness.get_by_label("fast").click();
+    let latest = wait_for(&mut harness, |p| p.speed == Speed::Paced(pace::FAST));
+    assert_eq!(latest.speed, Speed::Paced(pace::FAST));
+}
+
+#[test]
+fn space_runs_and_pauses_the_right_arrow_steps_and_r_resets() {
+    let (app, _) = app_at(Speed::Max);
+    let mut harness = Harness::new_ui_state(|ui, app: &mut BabbleApp| app.ui(ui), app);
+    wait_for(&mut harness, |p| p.snapshot.epoch > 20);
+    harness.key_press(egui::Key::Space);
+    let paused = wait_for(&mut harness, |p| !p.running);
+    assert!(!paused.running, "Space pauses");
+    harness.step();
+    assert!(
+        harness.query_by_label_contains("paused").is_some(),
+        "the panel says paused rather than an epochs/s"
+    );
+    let at = paused.snapshot.epoch;
+    harness.key_press(egui::Key::ArrowRight);
+    let stepped = wait_for(&mut harness, |p| p.snapshot.epoch > at);
+    assert_eq!(stepped.snapshot.epoch, at + 1, "→ steps one epoch");
+    assert!(!stepped.running);
+    harness.key_press(egui::Key::Space);
+    let running = wait_for(&mut harness, |p| p.running && p.snapshot.epoch > at + 5);
+    assert!(running.running, "Space runs again");
+    harness.key_press(egui::Key::R);
+    let reset = wait_for(&mut harness, |p| p.snapshot.epoch < at);
+    assert!(
+        reset.snapshot.epoch < at,
+        "R resets: epoch {}",
+        reset.snapshot.epoch
+    );
+}
+
+#[test]
+fn a_minimised_window_asks_for_no_frames() {
+    use std::sync::Arc;
+    use std::sync::atomic::{AtomicUsize, Ordering};
+    let config = ConfigSource::preset("fig7-height", &[])
+        .load()
+        .expect("preset");
+    let asked = Arc::new(AtomicUsize::new(0));
+    let counter = Arc::clone(&asked);
+    let options = WindowOptions {
+        speed: Speed::Max,
+        ..Default::default()
+    };
+    let app = BabbleApp::new(config, options, move |_| {
+        counter.fetch_add(1, Ordering::Relaxed);
+    });
+    let mut harness = Harness::new_ui_state(|ui, app: &mut BabbleApp| app.ui(ui), app);
+    let minimised = |harness: &mut Harness<'_, BabbleApp>, on: bool| {
+        let input = harness.input_mut();
+        input
+            .viewports
+            .entry(egui::ViewportId::ROOT)
+            .or_default()
+            .minimized = Some(on);
+    };
+    a_few_frames(&mut harness);
+    assert!(
+        asked.load(Ordering::Relaxed) > 0,
+        "a running learner asks for frames"
+    );
+    minimised(&mut harness, true);
+    harness.step();
+    let before = asked.load(Ordering::Relaxed);
+    std::thread::sleep(Duration::from_millis(500));
+    harness.step();
+    assert_eq!(
+        asked.load(Ordering::Relaxed),
+        before,
+        "frames asked for while minimised"
+    );
+    assert!(harness.state().latest().running, "the learner goes on");
+    minimised(&mut harness, false);
+    a_few_frames(&mut harness);
+    assert!(
+        asked.load(Ordering::Relaxed) > before,
+        "restored, it draws again"
+    );
+}
+
+#[test]
+fn the_timeline_shows_an_earlier_moment_jumps_to_a_stage_and_replays() {
+    let (app, _) = app_at(Speed::Max);
+    let mut harness = Harness::builder()
+        .with_size([1280.0, 800.0])
+        .build_ui_state(|ui, app: &mut BabbleApp| app.ui(ui), app);
+    let latest = wait_for(&mut harness, |p| p.snapshot.epoch > 2000);
+    assert!(latest.snapshot.epoch > 2000, "the learner runs flat out");
+    assert_eq!(harness.state().shown_epoch(), None, "live at first");
+    let kept: Vec<u64> = harness
+        .state()
+        .history()
+        .kept()
+        .iter()
+        .map(|s| s.epoch)
+        .collect();
+    assert_eq!(&kept[..4], &[0, 1, 2, 3]);
+
+    // Drag the timeline back to its sixth kept moment: the frame draws epoch 5.
+    harness
+        .get_by_label_contains("(live)")
+        .set_value_accesskit(5.0);
+    harness.step();
+    harness.step();
+    assert_eq!(harness.state().shown_epoch(), Some(5));
+    assert_eq!(
+        harness.state().drawn_epoch(),
+        5,
+        "the views show that moment"
+    );
+    assert!(
+        harness.state().latest().snapshot.epoch > 2000,
+        "the learner goes on"
+    );
+
+    // Jump to where expansion began: the first kept moment at or after it.
+    let from =
+        babble::engine::stages::StageBounds::detect(&harness.state().latest().snapshot.history)
+            .expansion_from
+            .expect("the height task expands within 2000 epochs");
+    harness.get_by_label("expansion").click();
+    harness.step();
+    harness.step();
+    let shown = harness.state().shown_epoch().expect("a kept moment");
+    let first = *kept.iter().find(|&&e| e >= from).expect("kept");
+    assert_eq!(shown, first, "expansion from epoch {from}");
+    assert_eq!(harness.state().drawn_epoch(), first);
+
+    // Replay from the start: epoch 0, then later moments.
+    harness.get_by_label("replay").click();
+    harness.step();
+    harness.step();
+    assert_eq!(harness.state().drawn_epoch(), 0);
+    std::thread::sleep(babble::app::timeline::REPLAY_STEP * 3);
+    for _ in 0..3 {
+        harness.step();
+    }
+    assert!(harness.state().drawn_epoch() > 0, "the replay moves on");
+
+    // Live again.
+    harness.get_by_label("live").click();
+    harness.step();
+    harness.step();
+    assert_eq!(harness.state().shown_epoch(), None);
+    assert!(harness.state().drawn_epoch() > 2000);
+}
+
+#[test]
+fn a_reset_leaves_the_run_as_a_ghost_curve_and_a_live_change_is_marked() {
+    let (app, _) = app_at(Speed::Max);
+    let mut harness = Harness::builder()
+        .with_size([1280.0, 800.0])
+        .build_ui_state(|ui, app: &mut BabbleApp| app.ui(ui), app);
+    wait_for(&mut harness, |p| p.snapshot.epoch > 200);
+    assert!(harness.state().frame_options().ghost_curve.is_none());
+    harness
+        .get_by_role_and_label(Role::Slider, "R (rad)")
+        .set_value_accesskit(0.55);
+    a_few_frames(&mut harness);
+    let marks = harness.state().frame_options().curve_marks.clone();
+    assert_eq!(marks.len(), 1, "{marks:?}");
+    assert_eq!(marks[0].text, "range_rad = 0.55");
+    assert!(marks[0].epoch > 200);
+
+    harness.get_by_label("Reset").click();
+    a_few_frames(&mut harness);
+    let options = harness.state().frame_options().clone();
+    let ghost = options.ghost_curve.expect("the run before the reset");
+    assert_eq!(ghost.label, "before the reset");
+    assert!(
+        ghost.history.last().is_some_and(|(t, _)| *t > 200),
+        "the whole run"
+    );
+    assert!(
+        options.curve_marks.is_empty(),
+        "a new run has no changes yet"
+    );
 }

@@ -54,7 +54,7 @@ fn gui_screenshot_under_xvfb_shows_the_arm_and_the_field() {
     let mut child = command
         .args(["gui", "--screenshot"])
         .arg(&shot)
-        .args(["--exit-after-epochs", "300"])
+        .args(["--exit-after-epochs", "300", "--speed", "max"])
         .stdout(Stdio::null())
         .stderr(Stdio::piped())
         .spawn()
@@ -65,6 +65,10 @@ fn gui_screenshot_under_xvfb_shows_the_arm_and_the_field() {
         "the window did not exit",
     );
     assert!(status.success(), "babble gui exited with {status}");
+    let facts = facts_beside(&shot);
+    assert_eq!(facts["epoch"], 300, "exactly the epoch asked for: {facts}");
+    assert_eq!(facts["paused"], true, "{facts}");
+    assert_eq!(facts["speed"], "max", "{facts}");
     let image = image::open(&shot).expect("screenshot").to_rgba8();
     if let drivers::Screen::Desktop = screen {
         // A desktop's window manager and scale decide the layout: only what is drawn is checked.
@@ -119,4 +123,56 @@ fn gui_exits_with_a_reason_when_the_learner_cannot_reach_the_epoch() {
     assert_eq!(status.code(), Some(1), "{stderr}");
     assert!(stderr.contains("diverged at epoch 1"), "{stderr}");
     assert!(!shot.exists());
+}
+
+/// The `PATH.json` written beside an automatic screenshot.
+fn facts_beside(shot: &std::path::Path) -> serde_json::Value {
+    let mut name = shot.as_os_str().to_owned();
+    name.push(".json");
+    let text = std::fs::read_to_string(&name).expect("PATH.json beside the screenshot");
+    serde_json::from_str(&text).expect("JSON")
+}
+
+/// `--exit-after-seconds` with no `--speed`: the window learns at its default pace for that
+/// long, saves what it shows and says so in `PATH.json`.
+#[test]
+fn gui_exit_after_seconds_saves_the_paced_window_and_what_it_shows() {
+    let _server = ONE_SERVER.lock().unwrap_or_else(|e| e.into_inner());
+    let dir = tempfile::tempdir().expect("tempdir");
+    let shot = dir.path().join("paced.png");
+    let Some((mut command, _)) = drivers::windowed(env!("CARGO_BIN_EXE_babble")) else {
+        return;
+    };
+    let mut child = command
+        .args(["gui", "--exit-after-seconds", "3", "--screenshot"])
+        .arg(&shot)
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("the window starts");
+    let status = wait_at_most(
+        &mut child,
+        Duration::from_secs(120),
+        "the window did not exit",
+    );
+    assert!(status.success(), "babble gui exited with {status}");
+    assert!(image::open(&shot).is_ok(), "the screenshot is a PNG");
+    let facts = facts_beside(&shot);
+    assert_eq!(facts["speed"], "normal", "the default pace: {facts}");
+    assert_eq!(facts["paused"], false, "{facts}");
+    let epoch = facts["epoch"].as_u64().expect("epoch");
+    // The learner's schedule starts with the window and is never overtaken: about 30 epochs
+    // are due after 3 s (flat out it would be tens of thousands). 10 s of slack for a slow
+    // frame still bounds it at about 200.
+    let due = babble::app::pace::NORMAL.epochs_after(3.0 + 10.0);
+    assert!(epoch > 0 && (epoch as f64) < due, "epoch {epoch}: {facts}");
+    assert!(
+        facts["error_m"].as_f64().is_some_and(|e| e > 0.0),
+        "{facts}"
+    );
+    let stage = facts["stage"].as_str().expect("stage");
+    assert!(
+        ["orientation", "expansion", "tuning"].contains(&stage),
+        "{facts}"
+    );
 }

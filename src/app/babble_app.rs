@@ -2,8 +2,9 @@
 //! middle, drawn from the newest snapshot every frame without waiting for the learner.
 
 use std::path::PathBuf;
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Mutex};
-use std::time::Duration;
+use std::time::{Duration, Instant};
 
 use crate::engine::posing::pose_towards;
 use crate::engine::{Snapshot, Task};
@@ -18,10 +19,14 @@ use crate::render::{FrameOptions, View, frame};
 use super::camera_control;
 use super::compare::Variant;
 use super::controls;
+use super::curve_notes::{self, CurveNotes};
 use super::draft;
 use super::frame_clock::{DEFAULT_FRAMES_PER_SEC, FrameClock};
 use super::joint_view_picker;
-use super::learner_thread::{Command, LearnerThread, Published, Speed};
+use super::keys::{self, KeyAction};
+use super::learner_thread::{Command, LearnerThread, Published, Speed, Start};
+use super::speed_picker;
+use super::timeline::{REPLAY_STEP, Timeline};
 
 /// How the window runs.
 #[derive(Clone, Debug)]
@@ -29,6 +34,8 @@ pub struct WindowOptions {
     pub auto: AutoExit,
     /// Frames drawn, and snapshots published, per second while the learner runs.
     pub frames_per_sec: f64,
+    /// How fast the learner starts.
+    pub speed: Speed,
 }
 
 impl Default for WindowOptions {
@@ -36,15 +43,25 @@ impl Default for WindowOptions {
         Self {
             auto: AutoExit::default(),
             frames_per_sec: DEFAULT_FRAMES_PER_SEC,
+            speed: Speed::default(),
         }
     }
 }
 
-/// What `--screenshot` / `--exit-after-epochs` ask for.
+/// What `--screenshot` with `--exit-after-epochs` or `--exit-after-seconds` asks for.
 #[derive(Clone, Debug, Default)]
 pub struct AutoExit {
     pub screenshot: Option<PathBuf>,
-    pub after_epochs: Option<u64>,
+    pub after: Option<ExitAfter>,
+}
+
+/// When the window saves its screenshot and quits.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum ExitAfter {
+    /// Once the learner is paused at exactly this epoch.
+    Epochs(u64),
+    /// After this many seconds of wall time from the window's start, whatever the epoch.
+    Seconds(f64),
 }
 
 pub struct BabbleApp {
@@ -58,16 +75,28 @@ pub struct BabbleApp {
     frames_per_sec: f64,
     draft: Config,
     applied: Config,
-    speed_log10: f64,
-    flat_out: bool,
+    speed: Speed,
+    /// When the window started: `--exit-after-seconds` counts from here.
+    started: Instant,
+    /// Minimised: the learner's publications ask for no frames, and none are drawn.
+    hidden: Arc<AtomicBool>,
+    /// What the next frame draws instead of the newest publication: the one a requested
+    /// screenshot must show (egui captures the frame after the one that asks).
+    held: Option<Published>,
+    /// Which kept moment the views show (or live).
+    timeline: Timeline,
+    /// The epoch of the snapshot the last frame drew.
+    drawn_epoch: u64,
+    /// The previous run's curve and this run's setting changes, for the learning curve.
+    curve_notes: CurveNotes,
     options: FrameOptions,
     probe: Option<[f64; 2]>,
     /// The target lattice point clicked in the 3-D workspace.
     probe_3d: Option<Vec<f64>>,
     frame: u64,
     auto: AutoExit,
-    /// Frames presented since the learner reached `auto.after_epochs`.
-    frames_at_goal: u32,
+    /// What the automatic screenshot shows, for its `PATH.json`.
+    shot_facts: Option<ShotFacts>,
     screenshot_requested: bool,
     /// Where the next screenshot goes, and whether to quit after saving it.
     pending_screenshot: Option<(PathBuf, bool)>,
@@ -90,19 +119,26 @@ impl BabbleApp {
         let WindowOptions {
             auto,
             frames_per_sec,
+            speed,
         } = options;
         let repaint: Arc<dyn Fn(Duration) + Send + Sync> = Arc::new(repaint);
         let clock = Arc::new(FrameClock::new(frames_per_sec));
+        let hidden = Arc::new(AtomicBool::new(false));
+        let pause_at = match auto.after {
+            Some(ExitAfter::Epochs(n)) => Some(n),
+            _ => None,
+        };
+        let start = Start {
+            running: true,
+            speed,
+            publish_hz: frames_per_sec,
+            pause_at,
+        };
         let learner = LearnerThread::spawn(
             config.clone(),
-            true,
-            Speed::Max,
-            frames_per_sec,
-            at_next_tick(&repaint, &clock),
+            start,
+            at_next_tick(&repaint, &clock, &hidden),
         );
-        if let Some(n) = auto.after_epochs {
-            learner.send(Command::PauseAt(n));
-        }
         Self {
             learner,
             second: None,
@@ -112,14 +148,19 @@ impl BabbleApp {
             frames_per_sec,
             draft: config.clone(),
             applied: config,
-            speed_log10: 6.0,
-            flat_out: true,
+            speed,
+            started: Instant::now(),
+            hidden,
+            held: None,
+            timeline: Timeline::default(),
+            drawn_epoch: 0,
+            curve_notes: CurveNotes::default(),
             options: FrameOptions::default(),
             probe: None,
             probe_3d: None,
             frame: 0,
             auto,
-            frames_at_goal: 0,
+            shot_facts: None,
             screenshot_requested: false,
             pending_screenshot: None,
             screenshot_slot: Arc::new(Mutex::new(None)),
@@ -163,43 +204,93 @@ impl BabbleApp {
 
     fn toggle_compare(&mut self, on: bool, running: bool) {
         self.second = on.then(|| {
+            let start = Start {
+                running,
+                speed: self.speed,
+                publish_hz: self.frames_per_sec,
+                pause_at: None,
+            };
             let thread = LearnerThread::spawn(
                 self.compare_variant.apply(&self.applied),
-                running,
-                Speed::Max,
-                self.frames_per_sec,
-                at_next_tick(&self.repaint, &self.clock),
+                start,
+                at_next_tick(&self.repaint, &self.clock, &self.hidden),
             );
             (thread, self.compare_variant)
         });
         // Both restart together so they stay in step.
-        self.send(Command::Reset);
+        self.reset(if on { "before compare" } else { "with compare" }.into());
     }
 
     /// The whole window's contents.
     pub fn ui(&mut self, ui: &mut egui::Ui) {
+        let minimised = ui.ctx().input(|i| i.viewport().minimized == Some(true));
+        self.hidden.store(minimised, Ordering::Relaxed);
+        if minimised {
+            // Nothing is seen: draw nothing and ask for no frames; the learner goes on, and
+            // the window's restore brings the next frame.
+            return;
+        }
         self.clock.tick();
-        let published = self.learner.latest();
+        let published = self.held.take().unwrap_or_else(|| self.learner.latest());
+        self.keys(ui.ctx(), &published);
         if published.running {
             // Keep drawing at the clock's rate while learning; new snapshots land in between.
             (self.repaint)(self.clock.until_next());
         }
         self.report_rates(&published);
         self.handle_screenshots(ui.ctx());
+        let history = self.learner.history();
+        if self
+            .timeline
+            .shown_epoch()
+            .is_some_and(|e| published.snapshot.epoch < e)
+        {
+            // The learner restarted: the moment shown no longer exists.
+            self.timeline.go_live();
+        }
         egui::Panel::left("controls")
             .frame(egui::Frame::NONE.inner_margin(8))
             .resizable(true)
             .default_size(300.0)
             .show(ui, |ui| {
+                self.status_strip(ui, &published);
+                ui.separator();
                 egui::ScrollArea::vertical().show(ui, |ui| self.controls(ui, &published));
             });
         // No panel fills: large areas drawn by egui's textured shader are what software
         // rasterizers spend most on (a filled side panel alone halves the frame rate on
         // lavapipe). Both panels show the window's clear colour (`clear_color`).
+        egui::Panel::bottom("timeline")
+            .frame(egui::Frame::NONE.inner_margin(4))
+            .show(ui, |ui| {
+                self.timeline.show(ui, &history, &published.snapshot);
+            });
+        let shown = self
+            .timeline
+            .snapshot(&history)
+            .unwrap_or_else(|| Arc::clone(&published.snapshot));
+        if self.timeline.replaying() {
+            (self.repaint)(REPLAY_STEP);
+        }
         egui::CentralPanel::default()
             .frame(egui::Frame::NONE)
-            .show(ui, |ui| self.frame_view(ui, &published.snapshot));
+            .show(ui, |ui| self.frame_view(ui, &shown));
         self.auto_exit(ui.ctx(), &published);
+    }
+
+    fn keys(&mut self, ctx: &egui::Context, published: &Published) {
+        for action in keys::pressed(ctx) {
+            match action {
+                KeyAction::RunOrPause if published.running => self.send(Command::Pause),
+                KeyAction::RunOrPause => self.send(Command::Run),
+                KeyAction::Step => self.send(Command::Step),
+                KeyAction::Reset => self.reset("before the reset".into()),
+                KeyAction::FullScreen => {
+                    let on = ctx.input(|i| i.viewport().fullscreen.unwrap_or(false));
+                    ctx.send_viewport_cmd(egui::ViewportCommand::Fullscreen(!on));
+                }
+            }
+        }
     }
 
     /// With `BABBLE_STATS` set, prints frames/s, epochs/s and resident memory to stderr every
@@ -229,72 +320,76 @@ impl BabbleApp {
         self.rates = RateWindow::starting_at(self.frame, published.snapshot.epoch);
     }
 
-    fn controls(&mut self, ui: &mut egui::Ui, published: &Published) {
+    /// Run / Pause / Step / Reset, the learner's state and its speed: at the panel's top,
+    /// never scrolled away.
+    fn status_strip(&mut self, ui: &mut egui::Ui, published: &Published) {
         ui.heading("babble");
         ui.horizontal(|ui| {
             if published.running {
-                if ui.button("Pause").clicked() {
+                if ui.button("Pause").on_hover_text("Space").clicked() {
                     self.send(Command::Pause);
                 }
-            } else if ui.button("Run").clicked() {
+            } else if ui.button("Run").on_hover_text("Space").clicked() {
                 self.send(Command::Run);
             }
-            if ui.button("Step").clicked() {
+            if ui
+                .button("Step")
+                .on_hover_text("→: one epoch, then pause")
+                .clicked()
+            {
                 self.send(Command::Step);
             }
-            if ui.button("Reset").clicked() {
-                self.send(Command::Reset);
+            if ui
+                .button("Reset")
+                .on_hover_text("R: a fresh learner with these settings")
+                .clicked()
+            {
+                self.reset("before the reset".into());
             }
         });
         let snap = &published.snapshot;
-        ui.label(format!(
-            "epoch {} · {:.0} epochs/s",
-            snap.epoch, published.epochs_per_sec
-        ));
+        ui.label(if published.running {
+            format!(
+                "epoch {} · {:.0} epochs/s",
+                snap.epoch, published.epochs_per_sec
+            )
+        } else {
+            format!("epoch {} · paused", snap.epoch)
+        });
         let stage = crate::engine::stages::StageBounds::detect(&snap.history).stage_at(snap.epoch);
         ui.label(format!(
             "error {:.2} cm · stage: {}",
             100.0 * snap.error.mean_m,
             stage.name()
-        ));
+        ))
+        .on_hover_text(crate::engine::stages::RULE.replace("**", ""));
         if let Some(epoch) = snap.diverged_at {
             ui.colored_label(
                 egui::Color32::RED,
                 format!("Diverged at epoch {epoch}: the model is no longer finite."),
             );
             if ui.button("Reset the learner").clicked() {
-                self.send(Command::Reset);
+                self.reset("before the reset".into());
             }
         }
         if let Some(panic) = &published.panic {
             ui.colored_label(egui::Color32::RED, format!("The learner stopped: {panic}"));
             if ui.button("Reset the learner").clicked() {
-                self.send(Command::Reset);
+                self.reset("before the reset".into());
             }
         }
+        if speed_picker::show(ui, &mut self.speed) {
+            self.send(Command::Speed(self.speed));
+        }
+    }
+
+    fn controls(&mut self, ui: &mut egui::Ui, published: &Published) {
+        let snap = &published.snapshot;
         joint_view_picker::show(
             ui,
             &mut self.options.joint_view,
             &snap.params.robot.joint_names(),
         );
-
-        ui.separator();
-        let before = self.flat_out;
-        ui.checkbox(&mut self.flat_out, "as fast as possible");
-        let speed_changed = ui
-            .add_enabled(
-                !self.flat_out,
-                egui::Slider::new(&mut self.speed_log10, 0.0..=4.0).text("log₁₀ epochs/s"),
-            )
-            .changed();
-        if speed_changed || before != self.flat_out {
-            let speed = if self.flat_out {
-                Speed::Max
-            } else {
-                Speed::EpochsPerSec(10f64.powf(self.speed_log10))
-            };
-            self.send(Command::Speed(speed));
-        }
         egui::ComboBox::from_label("preset")
             .selected_text("load…")
             .show_ui(ui, |ui| {
@@ -308,6 +403,7 @@ impl BabbleApp {
                             Ok(c) => {
                                 self.refused = None;
                                 self.draft = c.clone();
+                                self.note_change(&c);
                                 self.applied = c.clone();
                                 self.send(Command::Apply(Box::new(c)));
                             }
@@ -394,9 +490,31 @@ impl BabbleApp {
         }
     }
 
+    /// A fresh learner with the current settings; the run so far stays as the curve's ghost.
+    fn reset(&mut self, why: String) {
+        self.curve_notes
+            .restarted(&self.learner.latest().snapshot, why);
+        self.send(Command::Reset);
+    }
+
+    /// Notes on the curve what applying `next` does: a restart (the run so far becomes the
+    /// ghost) or a change at this epoch.
+    fn note_change(&mut self, next: &Config) {
+        let latest = self.learner.latest().snapshot;
+        if needs_new_learner(&self.applied, next) {
+            let keys = curve_notes::changed_keys(&self.applied, next);
+            let why = format!("before {}", curve_notes::describe(&keys));
+            self.curve_notes.restarted(&latest, why);
+        } else {
+            self.curve_notes.changed(latest.epoch, &self.applied, next);
+        }
+    }
+
     fn apply_draft(&mut self) {
         match self.draft.validate() {
             Ok(()) => {
+                let next = self.draft.clone();
+                self.note_change(&next);
                 self.applied = self.draft.clone();
                 self.send(Command::Apply(Box::new(self.draft.clone())));
             }
@@ -410,6 +528,8 @@ impl BabbleApp {
             return; // minimised or squeezed: nothing worth drawing
         }
         self.frame += 1;
+        self.drawn_epoch = snap.epoch;
+        self.curve_notes.apply_to(&mut self.options);
         let rect = match &self.second {
             Some((second, _)) => {
                 // Two frames stacked: this learner on top, the compared one below.
@@ -498,6 +618,21 @@ impl BabbleApp {
         }
     }
 
+    /// The epoch of the kept moment the views show, or None when they follow the learner.
+    pub fn shown_epoch(&self) -> Option<u64> {
+        self.timeline.shown_epoch()
+    }
+
+    /// The epoch of the snapshot the last frame drew, for tests.
+    pub fn drawn_epoch(&self) -> u64 {
+        self.drawn_epoch
+    }
+
+    /// The learner's kept moments, for tests.
+    pub fn history(&self) -> super::history::History {
+        self.learner.history()
+    }
+
     /// The window's 3-D camera, for tests.
     pub fn camera(&self) -> CameraChoice {
         self.options.camera
@@ -558,7 +693,12 @@ impl BabbleApp {
             Err(e) => e.clone(),
         });
         if quit {
-            if let Err(e) = saved {
+            let facts = self.shot_facts.take();
+            let with_facts = saved.and_then(|()| match facts {
+                Some(facts) => write_facts(&path, &facts),
+                None => Ok(()),
+            });
+            if let Err(e) = with_facts {
                 eprintln!("error: {e}");
                 std::process::exit(1);
             }
@@ -566,45 +706,85 @@ impl BabbleApp {
         }
     }
 
-    /// `--screenshot` with `--exit-after-epochs`: once a frame showing epoch ≥ N has been
-    /// presented, take a screenshot of the next one, save it and quit.
-    /// A learner that can no longer get there (it diverged or failed) ends the window with
-    /// status 1 and a line saying why, rather than waiting forever.
+    /// `--screenshot` with `--exit-after-epochs N` (the learner pauses at exactly N) or
+    /// `--exit-after-seconds S`: saves the window as it shows that moment, with `PATH.json`
+    /// saying what it shows, and quits. A learner that can no longer reach epoch N (it
+    /// diverged or failed) ends the window with status 1 and a line saying why, rather than
+    /// waiting forever.
     fn auto_exit(&mut self, ctx: &egui::Context, published: &Published) {
         let snap = &published.snapshot;
-        let (Some(path), Some(n)) = (self.auto.screenshot.clone(), self.auto.after_epochs) else {
+        let (Some(path), Some(after)) = (self.auto.screenshot.clone(), self.auto.after) else {
             return;
         };
-        let stuck = match (&published.panic, snap.diverged_at) {
-            (Some(panic), _) => Some(format!(
-                "the learner failed at epoch {}: {panic}",
-                snap.epoch
-            )),
-            (None, Some(at)) if snap.epoch < n => Some(format!(
-                "the learner diverged at epoch {at} (its model became non-finite)"
-            )),
-            _ => None,
-        };
-        if let Some(why) = stuck {
-            eprintln!(
-                "error: {why}, before --exit-after-epochs {n}; no screenshot saved to {}",
-                path.display()
-            );
-            std::process::exit(1);
-        }
         if self.screenshot_requested {
             ctx.request_repaint();
             return;
         }
-        if snap.epoch >= n {
-            self.frames_at_goal += 1;
-            if self.frames_at_goal >= 2 {
-                self.screenshot_requested = true;
-                self.request_screenshot(ctx, path, true);
+        let due = match after {
+            ExitAfter::Epochs(n) => {
+                let stuck = match (&published.panic, snap.diverged_at) {
+                    (Some(panic), _) => Some(format!(
+                        "the learner failed at epoch {}: {panic}",
+                        snap.epoch
+                    )),
+                    (None, Some(at)) if snap.epoch < n => Some(format!(
+                        "the learner diverged at epoch {at} (its model became non-finite)"
+                    )),
+                    _ => None,
+                };
+                if let Some(why) = stuck {
+                    eprintln!(
+                        "error: {why}, before --exit-after-epochs {n}; no screenshot saved to {}",
+                        path.display()
+                    );
+                    std::process::exit(1);
+                }
+                snap.epoch == n && !published.running
             }
+            ExitAfter::Seconds(s) => self.started.elapsed().as_secs_f64() >= s,
+        };
+        if due {
+            self.screenshot_requested = true;
+            // The next frame, the one captured, draws this same moment.
+            self.held = Some(published.clone());
+            self.shot_facts = Some(ShotFacts::of(published, self.speed));
+            self.request_screenshot(ctx, path, true);
         }
         ctx.request_repaint();
     }
+}
+
+/// What `PATH.json` says beside an automatic screenshot.
+#[derive(Clone, Debug, serde::Serialize)]
+struct ShotFacts {
+    epoch: u64,
+    stage: &'static str,
+    speed: String,
+    error_m: f64,
+    paused: bool,
+}
+
+impl ShotFacts {
+    fn of(published: &Published, speed: Speed) -> Self {
+        let snap = &published.snapshot;
+        let stage = crate::engine::stages::StageBounds::detect(&snap.history).stage_at(snap.epoch);
+        Self {
+            epoch: snap.epoch,
+            stage: stage.name(),
+            speed: speed.to_string(),
+            error_m: snap.error.mean_m,
+            paused: !published.running,
+        }
+    }
+}
+
+/// The automatic screenshot's facts, as `PATH.json` beside it.
+fn write_facts(png: &std::path::Path, facts: &ShotFacts) -> Result<(), String> {
+    let mut name = png.as_os_str().to_owned();
+    name.push(".json");
+    let path = PathBuf::from(name);
+    let json = serde_json::to_string_pretty(facts).map_err(|e| e.to_string())?;
+    write_atomic(&path, format!("{json}\n").as_bytes()).map_err(|e| e.to_string())
 }
 
 /// One `BABBLE_STATS` measuring window.
@@ -625,12 +805,18 @@ impl RateWindow {
 }
 
 /// A learner's repaint request: a frame at the window's next tick, not at once.
+/// While the window is minimised it asks for none.
 fn at_next_tick(
     repaint: &Arc<dyn Fn(Duration) + Send + Sync>,
     clock: &Arc<FrameClock>,
+    hidden: &Arc<AtomicBool>,
 ) -> impl Fn() + Send + 'static {
-    let (repaint, clock) = (Arc::clone(repaint), Arc::clone(clock));
-    move || repaint(clock.until_next())
+    let (repaint, clock, hidden) = (Arc::clone(repaint), Arc::clone(clock), Arc::clone(hidden));
+    move || {
+        if !hidden.load(Ordering::Relaxed) {
+            repaint(clock.until_next())
+        }
+    }
 }
 
 /// A ring at a probed target and a label with its error ‖f(g(x*)) − x*‖.

@@ -15,14 +15,9 @@ use crate::experiment::Config;
 use crate::experiment::record::RecordedTrial;
 use crate::experiment::restart::needs_new_learner;
 
-/// How fast to learn.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum Speed {
-    /// A fixed rate, from 1 epoch per second upwards.
-    EpochsPerSec(f64),
-    /// As fast as possible, publishing at the rate given to [`LearnerThread::spawn`].
-    Max,
-}
+use super::history::History;
+
+pub use super::pace::Speed;
 
 #[derive(Clone, Debug, PartialEq)]
 pub enum Command {
@@ -39,12 +34,24 @@ pub enum Command {
     PauseAt(u64),
 }
 
+/// How a learner thread starts.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Start {
+    pub running: bool,
+    pub speed: Speed,
+    /// Snapshots published per second at most (the window's frame rate).
+    pub publish_hz: f64,
+    /// Pause on reaching this epoch; given at the start, so no epoch runs before it is known.
+    pub pause_at: Option<u64>,
+}
+
 /// What the learner last published.
 #[derive(Clone, Debug)]
 pub struct Published {
     pub snapshot: Arc<Snapshot>,
     pub config: Config,
     pub running: bool,
+    pub speed: Speed,
     pub epochs_per_sec: f64,
     /// Set when the learner panicked; it then waits for a reset.
     pub panic: Option<String>,
@@ -53,38 +60,42 @@ pub struct Published {
 pub struct LearnerThread {
     commands: Sender<Command>,
     shared: Arc<Mutex<Published>>,
+    history: Arc<Mutex<History>>,
     handle: Option<JoinHandle<()>>,
 }
 
 impl LearnerThread {
-    /// Starts a learner for `config`, running at `speed`; flat out it publishes `publish_hz`
-    /// times a second (the window's frame rate). `repaint` is called after each publish.
-    pub fn spawn(
-        config: Config,
-        running: bool,
-        speed: Speed,
-        publish_hz: f64,
-        repaint: impl Fn() + Send + 'static,
-    ) -> Self {
+    /// Starts a learner for `config`; `repaint` is called after each publish.
+    pub fn spawn(config: Config, start: Start, repaint: impl Fn() + Send + 'static) -> Self {
         let trial = RecordedTrial::new(&config, 0);
+        let running = start.running && start.pause_at != Some(0);
         let shared = Arc::new(Mutex::new(Published {
             snapshot: Arc::new(trial.snapshot()),
             config: config.clone(),
             running,
+            speed: start.speed,
             epochs_per_sec: 0.0,
             panic: None,
         }));
         let (commands, receiver) = channel();
+        let now = Instant::now();
+        let history = Arc::new(Mutex::new(History::default()));
+        if let Ok(mut h) = history.lock() {
+            h.offer(|| trial.snapshot(), 0);
+        }
         let state = State {
+            history: Arc::clone(&history),
             config,
             trial,
             running,
-            speed,
+            speed: start.speed,
+            schedule_from: now,
             epochs_per_sec: 0.0,
-            rate_window: (Instant::now(), 0),
-            next_publish: Instant::now(),
-            publish_period: Duration::from_secs_f64(1.0 / publish_hz.max(1.0)),
-            pause_at: None,
+            rate_window: (now, 0),
+            next_publish: now,
+            publish_period: Duration::from_secs_f64(1.0 / start.publish_hz.max(1.0)),
+            unpublished: false,
+            pause_at: start.pause_at,
         };
         let thread_shared = Arc::clone(&shared);
         let handle = std::thread::Builder::new()
@@ -94,6 +105,7 @@ impl LearnerThread {
         Self {
             commands,
             shared,
+            history,
             handle,
         }
     }
@@ -101,6 +113,14 @@ impl LearnerThread {
     pub fn send(&self, command: Command) {
         // A send fails only once the thread is gone, which `latest().panic` reports.
         let _ = self.commands.send(command);
+    }
+
+    /// The snapshots kept so far (cheap: they are shared).
+    pub fn history(&self) -> History {
+        match self.history.lock() {
+            Ok(h) => h.clone(),
+            Err(poisoned) => poisoned.into_inner().clone(),
+        }
     }
 
     /// The newest publication (a cheap clone: the snapshot is shared).
@@ -126,15 +146,77 @@ impl Drop for LearnerThread {
 struct State {
     config: Config,
     trial: RecordedTrial,
+    /// Shared with the window's timeline.
+    history: Arc<Mutex<History>>,
     running: bool,
     speed: Speed,
+    /// When the speed's schedule would have been at epoch 0: moved whenever the learner
+    /// resumes, restarts or changes speed, so the schedule goes on from the current epoch.
+    schedule_from: Instant,
     epochs_per_sec: f64,
     rate_window: (Instant, u64),
     pause_at: Option<u64>,
-    /// Flat out: when to publish next, on a fixed schedule, so the window gets new snapshots
-    /// at an even rate rather than drifting below it by an epoch each time.
+    /// When to publish next, on a fixed schedule, so the window gets new snapshots at an even
+    /// rate rather than drifting below it by an epoch each time.
     next_publish: Instant,
     publish_period: Duration,
+    /// Epochs learned since the last publication.
+    unpublished: bool,
+}
+
+impl State {
+    /// A new learner: its history starts again.
+    fn restart(&mut self) {
+        self.trial = RecordedTrial::new(&self.config, 0);
+        if let Ok(mut h) = self.history.lock() {
+            h.clear();
+            h.offer(|| self.trial.snapshot(), 0);
+        }
+        self.rebase_schedule();
+    }
+
+    /// Keeps the current epoch in the history if it is one it keeps.
+    fn remember(&mut self) {
+        let epoch = self.trial.epoch();
+        if History::keeps(epoch)
+            && let Ok(mut h) = self.history.lock()
+        {
+            h.offer(|| self.trial.snapshot(), epoch);
+        }
+    }
+
+    /// Puts the schedule where it is due at the current epoch, from now.
+    fn rebase_schedule(&mut self) {
+        let ahead = self.speed.seconds_to(self.trial.epoch() as f64);
+        let now = Instant::now();
+        self.schedule_from = now
+            .checked_sub(Duration::from_secs_f64(ahead))
+            .unwrap_or(now);
+    }
+
+    /// When `epoch` is due on the schedule.
+    fn due_time(&self, epoch: u64) -> Instant {
+        let after = self.speed.seconds_to(epoch as f64);
+        // Beyond about 30 years: never, in practice.
+        let after = Duration::from_secs_f64(after.clamp(0.0, 1e9));
+        self.schedule_from + after
+    }
+
+    /// Whether the schedule wants another epoch by `now`.
+    fn behind(&self, now: Instant) -> bool {
+        let due = self
+            .speed
+            .epochs_after((now - self.schedule_from).as_secs_f64());
+        (self.trial.epoch() as f64) < due.floor()
+    }
+}
+
+/// What the learner does after a while of learning.
+enum Next {
+    /// Publish what was learned.
+    Publish,
+    /// Nothing is due yet: wait this long (for a command or the schedule).
+    Wait(Duration),
 }
 
 fn run(
@@ -144,9 +226,11 @@ fn run(
     repaint: impl Fn(),
 ) {
     let mut panicked = false;
+    let mut was_running = state.running;
     loop {
         // Paused or broken: wait for a command without spinning.
         if !state.running || panicked {
+            was_running = false;
             match commands.recv_timeout(Duration::from_millis(250)) {
                 Ok(c) => {
                     if matches!(c, Command::Reset) {
@@ -163,6 +247,11 @@ fn run(
             }
             continue;
         }
+        if !was_running {
+            // Resumed: the schedule goes on from here, rather than rushing to catch up.
+            state.rebase_schedule();
+            was_running = true;
+        }
         loop {
             match commands.try_recv() {
                 Ok(c) => {
@@ -178,21 +267,26 @@ fn run(
         if panicked || !state.running {
             continue;
         }
-        let started = Instant::now();
         let outcome = catch_unwind(AssertUnwindSafe(|| learn_a_while(&mut state)));
-        panicked = finish(outcome, &mut state, &shared, &repaint);
-        if let Speed::EpochsPerSec(rate) = state.speed {
-            let period = Duration::from_secs_f64(1.0 / rate.clamp(1.0, 1e6));
-            let wait = period.saturating_sub(started.elapsed());
-            // Sleep in the channel so a command still arrives at once.
-            match commands.recv_timeout(wait) {
-                Ok(c) => {
-                    let outcome = catch_unwind(AssertUnwindSafe(|| apply(&mut state, c)));
-                    panicked |= finish(outcome, &mut state, &shared, &repaint);
-                }
-                Err(RecvTimeoutError::Timeout) => {}
-                Err(RecvTimeoutError::Disconnected) => return,
+        let wait = match outcome {
+            Ok(Next::Wait(wait)) => wait,
+            Ok(Next::Publish) => {
+                panicked = finish(Ok(()), &mut state, &shared, &repaint);
+                continue;
             }
+            Err(e) => {
+                panicked = finish(Err(e), &mut state, &shared, &repaint);
+                continue;
+            }
+        };
+        // Sleep in the channel so a command still arrives at once.
+        match commands.recv_timeout(wait) {
+            Ok(c) => {
+                let outcome = catch_unwind(AssertUnwindSafe(|| apply(&mut state, c)));
+                panicked |= finish(outcome, &mut state, &shared, &repaint);
+            }
+            Err(RecvTimeoutError::Timeout) => {}
+            Err(RecvTimeoutError::Disconnected) => return,
         }
     }
 }
@@ -218,6 +312,7 @@ fn finish(
         snapshot,
         config: state.config.clone(),
         running: state.running,
+        speed: state.speed,
         epochs_per_sec: state.epochs_per_sec,
         panic: panic.clone(),
     };
@@ -225,6 +320,7 @@ fn finish(
     if let Ok(mut p) = shared.lock() {
         *p = published;
     }
+    state.unpublished = false;
     repaint();
     panic.is_some()
 }
@@ -237,7 +333,7 @@ fn apply(state: &mut State, command: Command) {
             let kept = !needs_new_learner(&state.config, &config) && state.trial.retune(&config);
             state.config = config;
             if !kept {
-                state.trial = RecordedTrial::new(&state.config, 0);
+                state.restart();
             }
         }
         Command::Run => state.running = true,
@@ -246,9 +342,13 @@ fn apply(state: &mut State, command: Command) {
             state.running = false;
             let next = state.trial.epoch() + 1;
             state.trial.advance_to(next);
+            state.remember();
         }
-        Command::Reset => state.trial = RecordedTrial::new(&state.config, 0),
-        Command::Speed(speed) => state.speed = speed,
+        Command::Reset => state.restart(),
+        Command::Speed(speed) => {
+            state.speed = speed;
+            state.rebase_schedule();
+        }
         Command::PauseAt(epoch) => {
             state.pause_at = Some(epoch);
             if state.trial.epoch() >= epoch {
@@ -258,30 +358,44 @@ fn apply(state: &mut State, command: Command) {
     }
 }
 
-/// One epoch at a fixed rate; flat out, epochs until the next publishing time.
-fn learn_a_while(state: &mut State) {
+/// Epochs as the schedule has them due, publishing at most once a publishing period.
+fn learn_a_while(state: &mut State) -> Next {
     let period = state.publish_period;
-    let now = Instant::now();
-    if state.next_publish + period < now {
-        // Back from a pause, a command or a stall: start the schedule afresh.
-        state.next_publish = now + period;
+    if state.next_publish + period < Instant::now() {
+        // Back from a pause, a command or a stall: start the publishing schedule afresh.
+        state.next_publish = Instant::now() + period;
     }
     loop {
+        let now = Instant::now();
+        if state.unpublished && now >= state.next_publish {
+            state.next_publish += period;
+            return Next::Publish;
+        }
+        if !state.behind(now) {
+            let due = state.due_time(state.trial.epoch() + 1);
+            let wake = if state.unpublished {
+                due.min(state.next_publish)
+            } else {
+                due
+            };
+            return Next::Wait(wake.saturating_duration_since(now));
+        }
         let next = state.trial.epoch() + 1;
         state.trial.advance_to(next);
+        state.remember();
+        state.unpublished = true;
+        measure_rate(state);
         if state.trial.learner().diverged_at().is_some()
             || state.pause_at == Some(state.trial.epoch())
         {
             state.running = false;
-            break;
-        }
-        if matches!(state.speed, Speed::EpochsPerSec(_)) || Instant::now() >= state.next_publish {
-            break;
+            return Next::Publish;
         }
     }
-    if state.speed == Speed::Max {
-        state.next_publish += period;
-    }
+}
+
+/// Epochs per second over the last half second or more.
+fn measure_rate(state: &mut State) {
     let (since, epochs) = state.rate_window;
     let elapsed = since.elapsed().as_secs_f64();
     if elapsed >= 0.5 {
@@ -302,7 +416,13 @@ mod tests {
     /// Steps a paused learner on `base` to epoch 3, applies `next`, and says whether the
     /// learner restarted (back at epoch 0) rather than keeping its model.
     fn thread_restarts(base: &Config, next: &Config) -> bool {
-        let thread = LearnerThread::spawn(base.clone(), false, Speed::Max, 60.0, || {});
+        let start = Start {
+            running: false,
+            speed: Speed::Max,
+            publish_hz: 60.0,
+            pause_at: None,
+        };
+        let thread = LearnerThread::spawn(base.clone(), start, || {});
         for _ in 0..3 {
             thread.send(Command::Step);
         }
@@ -323,6 +443,32 @@ mod tests {
                 "the learner never applied the config"
             );
             std::thread::sleep(Duration::from_millis(5));
+        }
+    }
+
+    #[test]
+    fn a_learner_started_with_an_epoch_to_pause_at_stops_exactly_there() {
+        let config = load("fig7-height", &[]);
+        for run in 0..5 {
+            let start = Start {
+                running: true,
+                speed: Speed::Max,
+                publish_hz: 60.0,
+                pause_at: Some(40 + run),
+            };
+            let thread = LearnerThread::spawn(config.clone(), start, || {});
+            let begun = Instant::now();
+            let published = loop {
+                let p = thread.latest();
+                if !p.running {
+                    break p;
+                }
+                assert!(begun.elapsed() < Duration::from_secs(20), "never paused");
+                std::thread::sleep(Duration::from_millis(2));
+            };
+            assert_eq!(published.snapshot.epoch, 40 + run);
+            std::thread::sleep(Duration::from_millis(50));
+            assert_eq!(thread.latest().snapshot.epoch, 40 + run, "and stays there");
         }
     }
 

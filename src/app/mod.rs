@@ -5,18 +5,24 @@ pub mod babble_app;
 pub mod camera_control;
 pub mod compare;
 pub mod controls;
+pub mod curve_notes;
 pub mod draft;
 pub mod frame_clock;
+pub mod history;
 pub mod joint_view_picker;
+pub mod keys;
 pub mod learner_thread;
+pub mod pace;
 pub mod raster_threads;
 pub mod seed_field;
 pub mod span_slider;
+pub mod speed_picker;
+pub mod timeline;
 
 use crate::experiment::Config;
 use crate::render::headless::install_resources;
 
-pub use babble_app::{AutoExit, BabbleApp, WindowOptions};
+pub use babble_app::{AutoExit, BabbleApp, ExitAfter, WindowOptions};
 
 #[derive(Debug, thiserror::Error)]
 pub enum AppError {

@@ -5,8 +5,9 @@ use std::path::PathBuf;
 use clap::Args;
 
 use babble::app::frame_clock::DEFAULT_FRAMES_PER_SEC;
+use babble::app::pace::{Speed, speed_help};
 use babble::app::raster_threads::{MESA_RASTER_THREADS_VAR, raster_threads};
-use babble::app::{self, AutoExit, WindowOptions};
+use babble::app::{self, AutoExit, ExitAfter, WindowOptions};
 use babble::experiment::ConfigSource;
 
 use super::UsageError;
@@ -22,12 +23,20 @@ pub struct GuiArgs {
     /// Override a config key (repeatable).
     #[arg(long = "set", value_name = "KEY=VALUE")]
     pub set: Vec<String>,
-    /// Save a screenshot of the window here once `--exit-after-epochs` is reached, then exit.
-    #[arg(long, value_name = "PATH", requires = "exit_after_epochs")]
+    /// Save a screenshot of the window here (PNG), and beside it PATH.json saying what it
+    /// shows (epoch, stage, speed, error_m, paused), once `--exit-after-epochs` or
+    /// `--exit-after-seconds` is reached; then exit with status 0.
+    #[arg(long, value_name = "PATH", requires = "exit_after")]
     pub screenshot: Option<PathBuf>,
-    /// Stop learning after N epochs; with `--screenshot`, save it and exit with status 0.
-    #[arg(long, value_name = "N", requires = "screenshot")]
+    /// Pause the learner at exactly epoch N, then save the screenshot and exit.
+    #[arg(long, value_name = "N", requires = "screenshot", group = "exit_after")]
     pub exit_after_epochs: Option<u64>,
+    /// Save the screenshot after S seconds of wall time from the window's start, whatever the
+    /// epoch, and exit.
+    #[arg(long, value_name = "S", requires = "screenshot", group = "exit_after", value_parser = seconds)]
+    pub exit_after_seconds: Option<f64>,
+    #[arg(long, value_name = "SPEED", help = format!("How fast the learner goes at the start: {} [default: normal]", speed_help()))]
+    pub speed: Option<Speed>,
     /// Frames drawn (and snapshots taken) per second while learning; raise it for a faster
     /// display, or to see how many frames the window can draw (`BABBLE_STATS=1`).
     #[arg(long, value_name = "N", default_value_t = DEFAULT_FPS, value_parser = clap::value_parser!(u32).range(1..=1000))]
@@ -45,6 +54,8 @@ impl Default for GuiArgs {
             set: Vec::new(),
             screenshot: None,
             exit_after_epochs: None,
+            exit_after_seconds: None,
+            speed: None,
             fps: DEFAULT_FPS,
         }
     }
@@ -76,14 +87,20 @@ pub fn main(args: GuiArgs) -> anyhow::Result<()> {
         babble::experiment::output::check_writable_target(path)
             .map_err(|e| UsageError(e.to_string()))?;
     }
+    let after = match (args.exit_after_epochs, args.exit_after_seconds) {
+        (Some(n), _) => Some(ExitAfter::Epochs(n)),
+        (None, Some(s)) => Some(ExitAfter::Seconds(s)),
+        (None, None) => None,
+    };
     let auto = AutoExit {
         screenshot: args.screenshot.clone(),
-        after_epochs: args.exit_after_epochs,
+        after,
     };
     leave_a_core_to_the_learner();
     let options = WindowOptions {
         auto,
         frames_per_sec: f64::from(args.fps),
+        speed: args.speed.unwrap_or_default(),
     };
     app::run(config, options)?;
     Ok(())
@@ -103,5 +120,14 @@ fn leave_a_core_to_the_learner() {
             MESA_RASTER_THREADS_VAR,
             raster_threads(cores, 1).to_string(),
         );
+    }
+}
+
+/// Seconds for `--exit-after-seconds`: finite, from 0 to a day.
+fn seconds(s: &str) -> Result<f64, String> {
+    const DAY_S: f64 = 86_400.0;
+    match s.parse::<f64>() {
+        Ok(v) if (0.0..=DAY_S).contains(&v) => Ok(v),
+        _ => Err(format!("give seconds from 0 to {DAY_S}")),
     }
 }

@@ -1,18 +1,12 @@
 //! The three learning stages of II-E, read off a performance-error curve.
 //!
-//! Rule, with e₀ the first error:
-//! - **orientation** lasts while the error is above 90% of e₀ (the estimate stays near the
-//!   home posture and the error barely moves);
-//! - **expansion** lasts from there while the error still halves, or faster, every time the
-//!   epoch count doubles (the rapid decrease on a log-epoch axis);
-//! - **tuning** starts at the first epoch t of expansion whose error e(t) is at most ¼·e₀ and
-//!   from which, one doubling later (the first evaluation at or after 2t), the error is still
-//!   above ½·e(t).
-//!
-//! Tuning needs a doubling of epochs after its start to be seen, so a live view shows it one
-//! doubling late rather than guessing.
+#![doc = include_str!("stage_rule.md")]
 
 use super::metrics::PerformanceError;
+
+/// The rule in words (Markdown), as this module's documentation states it: the window shows
+/// it beside the stage.
+pub const RULE: &str = include_str!("stage_rule.md");
 
 /// Tuning can start only once the error is at most this fraction of e₀: the expansion's rapid
 /// decrease comes first (II-E), and a slowdown above it is a pause within expansion.

@@ -7,6 +7,7 @@ use egui::{Id, LayerId, Order, Rect};
 
 use super::primitives::{Primitives, PrimitivesCallback};
 use super::scene3d::CameraChoice;
+use super::views::learning_curve::{CurveMark, GhostCurve};
 use super::views::{header, joint_space, joint_usage, learning_curve, workspace, workspace3d};
 use crate::engine::Snapshot;
 
@@ -24,6 +25,10 @@ pub struct FrameOptions {
     pub shade_weights: bool,
     /// How the 3-D workspace is looked at.
     pub camera: CameraChoice,
+    /// The run before the window's last restart, drawn under the learning curve.
+    pub ghost_curve: Option<GhostCurve>,
+    /// Where a setting changed in this run, marked on the learning curve.
+    pub curve_marks: Vec<CurveMark>,
 }
 
 impl Default for FrameOptions {
@@ -36,6 +41,8 @@ impl Default for FrameOptions {
             show_field: true,
             shade_weights: true,
             camera: CameraChoice::default(),
+            ghost_curve: None,
+            curve_marks: Vec::new(),
         }
     }
 }
@@ -122,7 +129,9 @@ pub fn paint(
                     joint_space::paint(&mut back, &mid, &fg, rect, snap, opts, &mut prims)
                 }
             },
-            View::LearningCurve => learning_curve::paint(&mut back, &fg, rect, snap, &mut prims),
+            View::LearningCurve => {
+                learning_curve::paint(&mut back, &fg, rect, snap, opts, &mut prims)
+            }
             View::Frame => {}
         }
         bg.add(egui_wgpu::Callback::new_paint_callback(

@@ -33,6 +33,10 @@ pub const REACHED_GRID: Rgba = rgb(0, 0, 0);
 pub const ESTIMATE: Rgba = rgb(0, 0, 0);
 pub const CURVE: Rgba = rgb(213, 94, 0);
 pub const CURRENT_EPOCH: Rgba = with_alpha(rgb(0, 0, 0), 0.6);
+/// The run before the last restart, under the learning curve.
+pub const GHOST_CURVE: Rgba = with_alpha(rgb(120, 120, 120), 0.7);
+/// Where a setting changed, on the learning curve: fainter than the current epoch's line.
+pub const SETTING_CHANGE: Rgba = with_alpha(rgb(0, 114, 178), 0.5);
 pub const FLOOR_GRID: Rgba = rgb(222, 222, 222);
 /// The x, y and z axes of the 3-D workspace: vermillion, bluish green, blue.
 pub const AXES: [Rgba; 3] = [rgb(213, 94, 0), rgb(0, 158, 115), rgb(0, 114, 178)];

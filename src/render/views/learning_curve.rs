@@ -1,21 +1,46 @@
 //! Learning curve: performance error (cm) against epochs on a log axis, the current epoch
-//! marked, and the stages of II-E shaded (rule in `engine::stages`).
+//! marked, and the stages of II-E shaded (rule in `engine::stages`); in the window, also the
+//! run before the last restart as a grey ghost, and where a setting changed.
+
+use std::sync::Arc;
 
 use egui::{Painter, Rect};
 
-use crate::engine::Snapshot;
 use crate::engine::stages::{Stage, StageBounds};
+use crate::engine::{PerformanceError, Snapshot};
+use crate::render::frame::FrameOptions;
 use crate::render::plot::Plot;
 use crate::render::primitives::Primitives;
 use crate::render::style;
+
+/// An earlier run's curve, drawn under this one.
+#[derive(Clone, Debug, PartialEq)]
+pub struct GhostCurve {
+    /// What it was, for the legend ("before the reset").
+    pub label: String,
+    pub history: Arc<[(u64, PerformanceError)]>,
+}
+
+/// An epoch at which a setting changed, and what changed.
+#[derive(Clone, Debug, PartialEq)]
+pub struct CurveMark {
+    pub epoch: u64,
+    pub text: String,
+}
+
+/// Marks written out at most; older ones keep only their line.
+const MARKS_WRITTEN: usize = 4;
 
 pub fn paint(
     back: &mut Primitives,
     fg: &Painter,
     rect: Rect,
     snap: &Snapshot,
+    opts: &FrameOptions,
     prims: &mut Primitives,
 ) {
+    let ghost = opts.ghost_curve.as_ref();
+    let ghost_points = ghost.map_or(&[][..], |g| &g.history[..]);
     let stages = StageBounds::detect(&snap.history);
     let stage = stages.stage_at(snap.epoch);
     super::panel_title(
@@ -27,11 +52,13 @@ pub fn paint(
         .history
         .last()
         .map_or(snap.epoch, |(t, _)| *t)
-        .max(snap.epoch);
+        .max(snap.epoch)
+        .max(ghost_points.last().map_or(0, |(t, _)| *t));
     let x_max = (last_epoch as f64 * 1.2).max(10.0);
     let top_cm = snap
         .history
         .iter()
+        .chain(ghost_points)
         .map(|(_, e)| 100.0 * e.mean_m)
         .filter(|e| e.is_finite())
         .fold(1.0, f64::max);
@@ -81,14 +108,46 @@ pub fn paint(
         }
     }
 
-    // Epoch 0 has no place on a log axis; the curve starts at epoch 1.
-    let points: Vec<egui::Pos2> = snap
-        .history
-        .iter()
-        .filter(|(t, _)| *t >= 1)
-        .map(|(t, e)| plot.to_screen(*t as f64, 100.0 * e.mean_m))
-        .collect();
-    prims.path(&points, 2.0, style::CURVE);
+    // Epoch 0 has no place on a log axis; a curve starts at epoch 1.
+    let curve = |history: &[(u64, PerformanceError)]| -> Vec<egui::Pos2> {
+        history
+            .iter()
+            .filter(|(t, e)| *t >= 1 && e.mean_m.is_finite())
+            .map(|(t, e)| plot.to_screen(*t as f64, 100.0 * e.mean_m))
+            .collect()
+    };
+    if let Some(g) = ghost {
+        prims.path(&curve(&g.history), 2.0, style::GHOST_CURVE);
+        fg.text(
+            plot.rect.right_top() + egui::vec2(-6.0, 4.0),
+            egui::Align2::RIGHT_TOP,
+            format!("grey: {}", g.label),
+            style::font(11.0),
+            style::AXIS,
+        );
+    }
+    let marks = &opts.curve_marks;
+    for (k, mark) in marks.iter().enumerate() {
+        let at = plot.to_screen((mark.epoch as f64).max(1.0), 0.0);
+        prims.line(
+            egui::pos2(at.x, plot.rect.top()),
+            egui::pos2(at.x, plot.rect.bottom()),
+            1.0,
+            style::SETTING_CHANGE,
+        );
+        if k + MARKS_WRITTEN >= marks.len() {
+            // Newest lowest, so the latest change reads next to the curve's end.
+            let row = (k + MARKS_WRITTEN - marks.len()) as f32;
+            fg.text(
+                egui::pos2(at.x + 3.0, plot.rect.top() + 18.0 + 13.0 * row),
+                egui::Align2::LEFT_TOP,
+                &mark.text,
+                style::font(10.0),
+                style::AXIS,
+            );
+        }
+    }
+    prims.path(&curve(&snap.history), 2.0, style::CURVE);
     let now = plot.to_screen((snap.epoch as f64).max(1.0), 0.0);
     prims.line(
         egui::pos2(now.x, plot.rect.top()),

@@ -1,0 +1,132 @@
+//! What the window's learning curve remembers across changes: the run before the last restart
+//! as a grey ghost, and the epochs at which a setting changed in this run, with what changed.
+
+use std::sync::Arc;
+
+use crate::engine::Snapshot;
+use crate::experiment::Config;
+use crate::render::FrameOptions;
+use crate::render::views::learning_curve::{CurveMark, GhostCurve};
+
+/// Changes remembered in one run at most (the oldest go first).
+pub const MAX_MARKS: usize = 50;
+/// Keys written in one mark at most; more are counted.
+const KEYS_WRITTEN: usize = 2;
+
+#[derive(Clone, Debug, Default)]
+pub struct CurveNotes {
+    ghost: Option<GhostCurve>,
+    marks: Vec<CurveMark>,
+}
+
+impl CurveNotes {
+    /// The learner restarted from `previous` (its last snapshot) because of `why`: that run
+    /// becomes the ghost, and this run has no changes yet.
+    pub fn restarted(&mut self, previous: &Snapshot, why: String) {
+        if previous.history.len() > 1 {
+            self.ghost = Some(GhostCurve {
+                label: why,
+                history: Arc::from(previous.history.as_slice()),
+            });
+        }
+        self.marks.clear();
+    }
+
+    /// Settings went from `before` to `after` at `epoch`, keeping the model.
+    pub fn changed(&mut self, epoch: u64, before: &Config, after: &Config) {
+        let keys = changed_keys(before, after);
+        if keys.is_empty() {
+            return;
+        }
+        if self.marks.len() == MAX_MARKS {
+            self.marks.remove(0);
+        }
+        self.marks.push(CurveMark {
+            epoch,
+            text: describe(&keys),
+        });
+    }
+
+    /// Puts the ghost and the marks into the frame's options.
+    pub fn apply_to(&self, opts: &mut FrameOptions) {
+        opts.ghost_curve.clone_from(&self.ghost);
+        opts.curve_marks.clone_from(&self.marks);
+    }
+}
+
+/// `key = value` for every key whose value differs, in the config's key order.
+pub fn changed_keys(before: &Config, after: &Config) -> Vec<String> {
+    let (Ok(a), Ok(b)) = (toml::Table::try_from(before), toml::Table::try_from(after)) else {
+        return Vec::new();
+    };
+    b.iter()
+        .filter(|(k, v)| a.get(*k) != Some(*v))
+        .map(|(k, v)| format!("{k} = {v}"))
+        .chain(
+            a.keys()
+                .filter(|k| !b.contains_key(*k))
+                .map(|k| format!("{k} unset")),
+        )
+        .collect()
+}
+
+/// The first keys, and how many more.
+pub fn describe(keys: &[String]) -> String {
+    let shown = keys[..keys.len().min(KEYS_WRITTEN)].join(", ");
+    match keys.len().saturating_sub(KEYS_WRITTEN) {
+        0 => shown,
+        more => format!("{shown} and {more} more"),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::experiment::ConfigSource;
+
+    fn load(sets: &[&str]) -> Config {
+        ConfigSource::preset("fig7-height", sets)
+            .load()
+            .expect("valid")
+    }
+
+    #[test]
+    fn a_change_is_named_by_its_keys() {
+        let base = load(&[]);
+        assert!(changed_keys(&base, &base).is_empty());
+        let keys = changed_keys(&base, &load(&["range_rad=0.5"]));
+        assert_eq!(keys, ["range_rad = 0.5"]);
+        let many = changed_keys(
+            &base,
+            &load(&["range_rad=0.5", "variations=7", "learning_rate=0.05"]),
+        );
+        assert_eq!(many.len(), 3);
+        assert!(
+            describe(&many).ends_with("and 1 more"),
+            "{}",
+            describe(&many)
+        );
+    }
+
+    #[test]
+    fn a_restart_keeps_the_run_before_as_a_ghost_and_clears_the_marks() {
+        let config = load(&[]);
+        let mut trial = crate::experiment::record::RecordedTrial::new(&config, 0);
+        trial.advance_to(30);
+        let mut notes = CurveNotes::default();
+        notes.changed(12, &config, &load(&["variations=7"]));
+        let mut opts = FrameOptions::default();
+        notes.apply_to(&mut opts);
+        assert_eq!(opts.curve_marks.len(), 1);
+        assert_eq!(opts.curve_marks[0].epoch, 12);
+        assert_eq!(opts.curve_marks[0].text, "variations = 7");
+        assert!(opts.ghost_curve.is_none());
+
+        notes.restarted(&trial.snapshot(), "before the reset".into());
+        notes.apply_to(&mut opts);
+        assert!(opts.curve_marks.is_empty());
+        let ghost = opts.ghost_curve.expect("a ghost");
+        assert_eq!(ghost.label, "before the reset");
+        assert_eq!(&ghost.history[..], &trial.snapshot().history[..]);
+    }
+}

@@ -1,0 +1,48 @@
+//! The panel's speed control: slow, normal, fast or as fast as possible, or a steady rate.
+
+use super::pace::{MAX_STEADY_PER_SEC, Speed, paces_in_words};
+
+const STEADY: &str = "steady";
+
+/// Shows the picker; true if the user chose another speed.
+pub fn show(ui: &mut egui::Ui, speed: &mut Speed) -> bool {
+    let before = *speed;
+    let current = Speed::NAMED
+        .iter()
+        .find(|(_, s)| s == speed)
+        .map_or(STEADY, |(name, _)| name);
+    egui::ComboBox::from_label("speed")
+        .selected_text(current)
+        .show_ui(ui, |ui| {
+            for (name, choice) in Speed::NAMED {
+                ui.selectable_value(speed, choice, name);
+            }
+            let steady = match *speed {
+                Speed::EpochsPerSec(_) => *speed,
+                _ => Speed::EpochsPerSec(30.0),
+            };
+            ui.selectable_value(speed, steady, STEADY);
+        })
+        .response
+        .on_hover_text(format!(
+            "How fast the learner goes. {}, so each stage of learning takes visible time; \
+             steady keeps one rate.",
+            capitalised(&paces_in_words())
+        ));
+    if let Speed::EpochsPerSec(rate) = speed {
+        ui.add(
+            egui::Slider::new(rate, 1.0..=MAX_STEADY_PER_SEC)
+                .logarithmic(true)
+                .max_decimals(0)
+                .text("epochs/s"),
+        );
+    }
+    *speed != before
+}
+
+fn capitalised(s: &str) -> String {
+    let mut c = s.chars();
+    c.next()
+        .map(|first| first.to_uppercase().chain(c).collect())
+        .unwrap_or_default()
+}

@@ -1,0 +1,141 @@
+//! The timeline under the views: drag back to any moment the history kept and every view shows
+//! it; jump to where orientation, expansion or tuning began; replay the run from its start; or
+//! go back to live.
+
+use std::sync::Arc;
+use std::time::{Duration, Instant};
+
+use super::history::{History, MAX_BYTES, MAX_KEPT};
+use crate::engine::Snapshot;
+use crate::engine::stages::StageBounds;
+
+/// A replay shows each kept moment this long.
+pub const REPLAY_STEP: Duration = Duration::from_millis(100);
+
+#[derive(Clone, Debug, Default)]
+pub struct Timeline {
+    /// The epoch shown, or None for the newest (live).
+    shown_epoch: Option<u64>,
+    /// Replaying: when the moment shown was first shown.
+    replay_since: Option<Instant>,
+}
+
+impl Timeline {
+    /// The epoch shown, or None when the views follow the learner.
+    pub fn shown_epoch(&self) -> Option<u64> {
+        self.shown_epoch
+    }
+
+    /// Back to following the learner (a restart does this).
+    pub fn go_live(&mut self) {
+        self.shown_epoch = None;
+        self.replay_since = None;
+    }
+
+    /// The kept snapshot to draw instead of the newest, if any, after advancing a replay.
+    pub fn snapshot(&mut self, history: &History) -> Option<Arc<Snapshot>> {
+        let kept = history.kept();
+        let epoch = self.shown_epoch?;
+        let mut i = at_or_before(kept, epoch)?;
+        if let Some(since) = self.replay_since
+            && since.elapsed() >= REPLAY_STEP
+        {
+            if i + 1 < kept.len() {
+                i += 1;
+                self.shown_epoch = Some(kept[i].epoch);
+                self.replay_since = Some(Instant::now());
+            } else {
+                // The replay has caught up with the learner.
+                self.go_live();
+                return None;
+            }
+        }
+        Some(Arc::clone(&kept[i]))
+    }
+
+    /// Whether a replay is running (the window keeps drawing for it).
+    pub fn replaying(&self) -> bool {
+        self.replay_since.is_some()
+    }
+
+    /// The strip: a slider over the kept moments, jumps, replay and live.
+    pub fn show(&mut self, ui: &mut egui::Ui, history: &History, latest: &Snapshot) {
+        let kept = history.kept();
+        if kept.is_empty() {
+            return;
+        }
+        let last = kept.len() - 1;
+        let mut index = self
+            .shown_epoch
+            .and_then(|e| at_or_before(kept, e))
+            .unwrap_or(last);
+        ui.horizontal(|ui| {
+            let live = self.shown_epoch.is_none();
+            if ui
+                .selectable_label(live, "live")
+                .on_hover_text("follow the learner")
+                .clicked()
+            {
+                self.go_live();
+            }
+            let label = if live {
+                format!("epoch {} (live)", latest.epoch)
+            } else {
+                format!("epoch {} (kept)", kept[index].epoch)
+            };
+            // Room for the label, the jumps and the memory note after it.
+            ui.spacing_mut().slider_width = (ui.available_width() - 560.0).max(120.0);
+            let slider = ui
+                .add(
+                    egui::Slider::new(&mut index, 0..=last)
+                        .show_value(false)
+                        .text(label),
+                )
+                .on_hover_text("drag back to any kept moment: every view shows it");
+            if slider.changed() {
+                self.shown_epoch = Some(kept[index].epoch);
+                self.replay_since = None;
+            }
+            let bounds = StageBounds::detect(&latest.history);
+            let stages = [
+                ("orientation", Some(0)),
+                ("expansion", bounds.expansion_from),
+                ("tuning", bounds.tuning_from),
+            ];
+            for (name, from) in stages {
+                let target = from.and_then(|e| kept.iter().position(|s| s.epoch >= e));
+                let button = ui.add_enabled(target.is_some(), egui::Button::new(name));
+                if let Some(i) = target
+                    && button
+                        .on_hover_text(format!("show where {name} began"))
+                        .clicked()
+                {
+                    self.shown_epoch = Some(kept[i].epoch);
+                    self.replay_since = None;
+                }
+            }
+            if ui
+                .button("replay")
+                .on_hover_text("every kept moment from the start, ten a second")
+                .clicked()
+            {
+                self.shown_epoch = Some(kept[0].epoch);
+                self.replay_since = Some(Instant::now());
+            }
+            ui.label(format!(
+                "{} kept, {:.1} MiB",
+                kept.len(),
+                history.bytes() as f64 / f64::from(1u32 << 20),
+            ))
+            .on_hover_text(format!(
+                "moments kept at log-spaced epochs: at most {MAX_KEPT}, taking at most {} MiB",
+                MAX_BYTES >> 20
+            ));
+        });
+    }
+}
+
+/// The last kept snapshot at or before `epoch`.
+fn at_or_before(kept: &[Arc<Snapshot>], epoch: u64) -> Option<usize> {
+    kept.iter().rposition(|s| s.epoch <= epoch)
+}
