@@ -9,7 +9,7 @@ use babble::app::{BabbleApp, WindowOptions};
 use babble::engine::Task;
 use babble::experiment::{Config, ConfigSource};
 use babble::render::scene3d::{Camera, CameraAngle, CameraChoice};
-use babble::render::{JointPlot, JointView};
+use babble::render::{JointPlot, JointView, View};
 use egui::accesskit::Role;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
@@ -684,4 +684,82 @@ fn a_reset_leaves_the_run_as_a_ghost_curve_and_a_live_change_is_marked() {
         options.curve_marks.is_empty(),
         "a new run has no changes yet"
     );
+}
+
+#[test]
+fn presentation_keys_hide_the_panel_maximise_a_view_and_list_the_keys() {
+    let (app, _) = app_at(Speed::Max);
+    let mut harness = Harness::builder()
+        .with_size([1280.0, 800.0])
+        .build_ui_state(|ui, app: &mut BabbleApp| app.ui(ui), app);
+    a_few_frames(&mut harness);
+    assert!(
+        harness.query_by_label("Step").is_some(),
+        "the panel is shown"
+    );
+    assert!(
+        harness.query_by_label("replay").is_some(),
+        "and the timeline"
+    );
+
+    harness.key_press(egui::Key::P);
+    harness.step();
+    assert_eq!(harness.state().presentation(), (true, None));
+    assert!(
+        harness.query_by_label("Step").is_none(),
+        "P hides the panel"
+    );
+    assert!(
+        harness.query_by_label("replay").is_none(),
+        "and the timeline"
+    );
+
+    harness.key_press(egui::Key::Num2);
+    harness.step();
+    assert_eq!(
+        harness.state().presentation(),
+        (true, Some(View::JointSpace))
+    );
+    harness.key_press(egui::Key::Num1);
+    harness.step();
+    assert_eq!(
+        harness.state().presentation(),
+        (true, Some(View::Workspace))
+    );
+    harness.key_press(egui::Key::Num1);
+    harness.step();
+    assert_eq!(
+        harness.state().presentation(),
+        (true, None),
+        "1 again: all views"
+    );
+
+    harness.key_press(egui::Key::H);
+    harness.step();
+    harness.step();
+    assert!(harness.state().help_open());
+    assert!(
+        harness.query_by_label("this list of keys").is_some(),
+        "the list shows each key's job"
+    );
+    harness.key_press(egui::Key::Escape);
+    harness.step();
+    harness.step();
+    assert!(!harness.state().help_open(), "Esc closes it");
+
+    harness.key_press(egui::Key::P);
+    harness.step();
+    assert!(
+        harness.query_by_label("Step").is_some(),
+        "P again brings the panel back"
+    );
+
+    // The panel's scale control sets egui's zoom, as Ctrl + / − do.
+    harness
+        .get_by_role_and_label(Role::Slider, "text and line scale")
+        .set_value_accesskit(1.5);
+    harness.step();
+    harness.step();
+    let zoom = harness.ctx.zoom_factor();
+    assert!((zoom - 1.5).abs() < 1e-6, "zoom {zoom}");
 }

@@ -89,6 +89,12 @@ pub struct BabbleApp {
     drawn_epoch: u64,
     /// The previous run's curve and this run's setting changes, for the learning curve.
     curve_notes: CurveNotes,
+    /// Presentation: no panel and no timeline.
+    presenting: bool,
+    /// One view filling the frame (keys 1, 2, 3), or all three.
+    maximised: Option<View>,
+    /// The list of keys (H) is open.
+    help_open: bool,
     options: FrameOptions,
     probe: Option<[f64; 2]>,
     /// The target lattice point clicked in the 3-D workspace.
@@ -155,6 +161,9 @@ impl BabbleApp {
             timeline: Timeline::default(),
             drawn_epoch: 0,
             curve_notes: CurveNotes::default(),
+            presenting: false,
+            maximised: None,
+            help_open: false,
             options: FrameOptions::default(),
             probe: None,
             probe_3d: None,
@@ -248,23 +257,28 @@ impl BabbleApp {
             // The learner restarted: the moment shown no longer exists.
             self.timeline.go_live();
         }
-        egui::Panel::left("controls")
-            .frame(egui::Frame::NONE.inner_margin(8))
-            .resizable(true)
-            .default_size(300.0)
-            .show(ui, |ui| {
-                self.status_strip(ui, &published);
-                ui.separator();
-                egui::ScrollArea::vertical().show(ui, |ui| self.controls(ui, &published));
-            });
+        if !self.presenting {
+            egui::Panel::left("controls")
+                .frame(egui::Frame::NONE.inner_margin(8))
+                .resizable(true)
+                .default_size(300.0)
+                .show(ui, |ui| {
+                    self.status_strip(ui, &published);
+                    ui.separator();
+                    egui::ScrollArea::vertical().show(ui, |ui| self.controls(ui, &published));
+                });
+        }
         // No panel fills: large areas drawn by egui's textured shader are what software
         // rasterizers spend most on (a filled side panel alone halves the frame rate on
         // lavapipe). Both panels show the window's clear colour (`clear_color`).
-        egui::Panel::bottom("timeline")
-            .frame(egui::Frame::NONE.inner_margin(4))
-            .show(ui, |ui| {
-                self.timeline.show(ui, &history, &published.snapshot);
-            });
+        if !self.presenting {
+            egui::Panel::bottom("timeline")
+                .frame(egui::Frame::NONE.inner_margin(4))
+                .show(ui, |ui| {
+                    self.timeline.show(ui, &history, &published.snapshot);
+                });
+        }
+        self.help(ui.ctx());
         let shown = self
             .timeline
             .snapshot(&history)
@@ -289,6 +303,12 @@ impl BabbleApp {
                     let on = ctx.input(|i| i.viewport().fullscreen.unwrap_or(false));
                     ctx.send_viewport_cmd(egui::ViewportCommand::Fullscreen(!on));
                 }
+                KeyAction::Presentation => self.presenting = !self.presenting,
+                KeyAction::Maximise(view) => {
+                    self.maximised = (self.maximised != Some(view)).then_some(view);
+                }
+                KeyAction::Help => self.help_open = !self.help_open,
+                KeyAction::CloseHelp => self.help_open = false,
             }
         }
     }
@@ -334,7 +354,7 @@ impl BabbleApp {
             }
             if ui
                 .button("Step")
-                .on_hover_text("→: one epoch, then pause")
+                .on_hover_text("Right arrow: one epoch, then pause")
                 .clicked()
             {
                 self.send(Command::Step);
@@ -383,8 +403,48 @@ impl BabbleApp {
         }
     }
 
+    /// The list of keys (H), over the frame.
+    fn help(&mut self, ctx: &egui::Context) {
+        egui::Window::new("Keys")
+            // Above the frame's own top layer (its text and axes), so nothing shows through.
+            .order(egui::Order::Tooltip)
+            .open(&mut self.help_open)
+            .collapsible(false)
+            .resizable(false)
+            .anchor(egui::Align2::CENTER_CENTER, [0.0, 0.0])
+            .show(ctx, |ui| {
+                egui::Grid::new("keys").striped(true).show(ui, |ui| {
+                    for (key, _, what) in keys::KEYS {
+                        ui.label(egui::RichText::new(keys::label(key)).strong());
+                        ui.label(what);
+                        ui.end_row();
+                    }
+                    for (key, angle) in camera_control::VIEW_KEYS {
+                        ui.label(egui::RichText::new(key.name()).strong());
+                        ui.label(format!("3-D camera: {}", angle_name(angle)));
+                        ui.end_row();
+                    }
+                    ui.label(egui::RichText::new("Ctrl + / Ctrl −").strong());
+                    ui.label("larger / smaller text and lines (Ctrl 0: as it was)");
+                    ui.end_row();
+                });
+            });
+    }
+
     fn controls(&mut self, ui: &mut egui::Ui, published: &Published) {
         let snap = &published.snapshot;
+        let mut scale = ui.ctx().zoom_factor();
+        let scaled = ui
+            .add(
+                egui::Slider::new(&mut scale, 0.5..=3.0)
+                    .text("text and line scale")
+                    .custom_formatter(|v, _| format!("{:.0}%", 100.0 * v)),
+            )
+            .on_hover_text("Ctrl + and Ctrl − do the same; Ctrl 0 goes back to 100%");
+        if scaled.changed() {
+            ui.ctx().set_zoom_factor(scale);
+        }
+        ui.label("keys: H lists them; P presents; 1 2 3 one view");
         joint_view_picker::show(
             ui,
             &mut self.options.joint_view,
@@ -534,28 +594,33 @@ impl BabbleApp {
             Some((second, _)) => {
                 // Two frames stacked: this learner on top, the compared one below.
                 let (top, bottom) = rect.split_top_bottom_at_fraction(0.5);
-                frame::paint(
-                    ui.ctx(),
-                    bottom,
-                    &second.latest().snapshot,
-                    &self.options,
-                    View::Frame,
-                    self.frame,
-                );
+                self.paint_arranged(ui.ctx(), bottom, &second.latest().snapshot);
                 top
             }
             None => rect,
         };
         let response = ui.allocate_rect(rect, egui::Sense::click_and_drag());
-        let layout = frame::layout(rect);
+        // Where the workspace is, if it is shown.
+        let workspace = match self.maximised {
+            None => Some(frame::layout(rect).workspace),
+            Some(View::Workspace) => Some(frame::maximised_body(rect)),
+            Some(_) => None,
+        };
         if workspace3d::is_3d(snap) {
-            self.workspace_3d(ui, &response, layout.workspace, snap);
-            frame::paint(ui.ctx(), rect, snap, &self.options, View::Frame, self.frame);
-            self.probe_3d(ui, layout.workspace, snap);
+            if let Some(view) = workspace {
+                self.workspace_3d(ui, &response, view, snap);
+            }
+            self.paint_arranged(ui.ctx(), rect, snap);
+            if let Some(view) = workspace {
+                self.probe_3d(ui, view, snap);
+            }
             return;
         }
-        frame::paint(ui.ctx(), rect, snap, &self.options, View::Frame, self.frame);
-        let plot = workspace::plot_for(layout.workspace, snap);
+        self.paint_arranged(ui.ctx(), rect, snap);
+        let Some(workspace) = workspace else {
+            return;
+        };
+        let plot = workspace::plot_for(workspace, snap);
         if let Some(pointer) = response
             .interact_pointer_pos()
             .filter(|p| plot.rect.contains(*p))
@@ -581,6 +646,14 @@ impl BabbleApp {
             let painter = ui.painter_at(plot.rect);
             probe_label(&painter, plot.to_screen(p[0], p[1]), snap, &target);
             self.options.target = Some(target);
+        }
+    }
+
+    /// All three views, or the one maximised under the header.
+    fn paint_arranged(&self, ctx: &egui::Context, rect: egui::Rect, snap: &Snapshot) {
+        match self.maximised {
+            None => frame::paint(ctx, rect, snap, &self.options, View::Frame, self.frame),
+            Some(view) => frame::paint_maximised(ctx, rect, snap, &self.options, view, self.frame),
         }
     }
 
@@ -621,6 +694,16 @@ impl BabbleApp {
     /// The epoch of the kept moment the views show, or None when they follow the learner.
     pub fn shown_epoch(&self) -> Option<u64> {
         self.timeline.shown_epoch()
+    }
+
+    /// Presentation mode and the view maximised, for tests.
+    pub fn presentation(&self) -> (bool, Option<View>) {
+        (self.presenting, self.maximised)
+    }
+
+    /// Whether the list of keys is open, for tests.
+    pub fn help_open(&self) -> bool {
+        self.help_open
     }
 
     /// The epoch of the snapshot the last frame drew, for tests.
@@ -805,6 +888,14 @@ impl RateWindow {
 }
 
 /// A learner's repaint request: a frame at the window's next tick, not at once.
+/// A named camera angle's name.
+fn angle_name(angle: crate::render::scene3d::CameraAngle) -> &'static str {
+    crate::render::scene3d::CameraAngle::NAMES
+        .iter()
+        .find(|(_, a)| *a == angle)
+        .map_or("view", |(n, _)| n)
+}
+
 /// While the window is minimised it asks for none.
 fn at_next_tick(
     repaint: &Arc<dyn Fn(Duration) + Send + Sync>,

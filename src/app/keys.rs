@@ -1,8 +1,11 @@
 //! The window's keyboard: what each key does, read once per frame before any widget sees it
 //! (so Space runs or pauses rather than pressing a focused button). Keys are ignored while
-//! a text field has the keyboard. The 3-D camera's keys are in `camera_control`.
+//! a text field has the keyboard. The 3-D camera's keys are in `camera_control`; Ctrl + and
+//! Ctrl − (egui's own) scale text and lines.
 
 use egui::{Key, Modifiers};
+
+use crate::render::View;
 
 /// What a key asks for.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -11,14 +14,42 @@ pub enum KeyAction {
     Step,
     Reset,
     FullScreen,
+    /// Hide the panel and the timeline, or show them again.
+    Presentation,
+    /// One view fills the frame; the same key again shows all three.
+    Maximise(View),
+    Help,
+    CloseHelp,
 }
 
 /// Every key, its action and what the help says of it.
-pub const KEYS: [(Key, KeyAction, &str); 4] = [
+pub const KEYS: [(Key, KeyAction, &str); 10] = [
     (Key::Space, KeyAction::RunOrPause, "run / pause"),
     (Key::ArrowRight, KeyAction::Step, "one epoch, then pause"),
     (Key::R, KeyAction::Reset, "reset the learner"),
     (Key::F, KeyAction::FullScreen, "full screen on / off"),
+    (
+        Key::P,
+        KeyAction::Presentation,
+        "presentation: hide the panel and the timeline",
+    ),
+    (
+        Key::Num1,
+        KeyAction::Maximise(View::Workspace),
+        "the workspace alone (again: all views)",
+    ),
+    (
+        Key::Num2,
+        KeyAction::Maximise(View::JointSpace),
+        "the joint space alone (again: all views)",
+    ),
+    (
+        Key::Num3,
+        KeyAction::Maximise(View::LearningCurve),
+        "the learning curve alone (again: all views)",
+    ),
+    (Key::H, KeyAction::Help, "this list of keys"),
+    (Key::Escape, KeyAction::CloseHelp, "close this list"),
 ];
 
 /// The actions pressed this frame, taking their keys from the widgets.
@@ -32,4 +63,12 @@ pub fn pressed(ctx: &egui::Context) -> Vec<KeyAction> {
             .map(|(_, action, _)| *action)
             .collect()
     })
+}
+
+/// How the help names a key (in words: the panel's font has no arrow glyphs).
+pub fn label(key: Key) -> &'static str {
+    match key {
+        Key::ArrowRight => "Right arrow",
+        other => other.name(),
+    }
 }

@@ -155,6 +155,28 @@ pub fn paint(
     }
 }
 
+/// The body under the header, where a maximised view goes.
+pub fn maximised_body(screen: Rect) -> Rect {
+    screen.split_top_bottom_at_y(screen.top() + HEADER_HEIGHT).1
+}
+
+/// The header over one view filling the rest (the window's keys 1, 2 and 3).
+pub fn paint_maximised(
+    ctx: &egui::Context,
+    screen: Rect,
+    snap: &Snapshot,
+    opts: &FrameOptions,
+    view: View,
+    frame: u64,
+) {
+    let (header_rect, body) = screen.split_top_bottom_at_y(screen.top() + HEADER_HEIGHT);
+    let fg = ctx
+        .layer_painter(LayerId::new(Order::Foreground, Id::unique("babble-header")))
+        .with_clip_rect(screen);
+    header::paint(&fg, header_rect, snap);
+    paint(ctx, body, snap, opts, view, frame);
+}
+
 /// Where each view of a full frame goes.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Layout {
