@@ -48,21 +48,13 @@ fn gui_screenshot_under_xvfb_shows_the_arm_and_the_field() {
     let _server = ONE_SERVER.lock().unwrap_or_else(|e| e.into_inner());
     let dir = tempfile::tempdir().expect("tempdir");
     let shot = dir.path().join("window.png");
-    let Some((mut command, screen)) = drivers::windowed(env!("CARGO_BIN_EXE_babble")) else {
+    let Some((command, screen)) = drivers::windowed(env!("CARGO_BIN_EXE_babble")) else {
         return;
     };
-    let mut child = command
-        .args(["gui", "--screenshot"])
-        .arg(&shot)
-        .args(["--exit-after-epochs", "300", "--speed", "max"])
-        .stdout(Stdio::null())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("the window starts");
-    let status = wait_at_most(
-        &mut child,
-        Duration::from_secs(120),
-        "the window did not exit",
+    let status = run_gui(
+        command,
+        &["--exit-after-epochs", "300", "--speed", "max"],
+        &shot,
     );
     assert!(status.success(), "babble gui exited with {status}");
     let facts = facts_beside(&shot);
@@ -125,6 +117,29 @@ fn gui_exits_with_a_reason_when_the_learner_cannot_reach_the_epoch() {
     assert!(!shot.exists());
 }
 
+/// Runs `babble gui ARGS --screenshot SHOT` through `command` (a window of its own) and waits
+/// for it to exit.
+fn run_gui(
+    mut command: std::process::Command,
+    args: &[&str],
+    shot: &std::path::Path,
+) -> std::process::ExitStatus {
+    let mut child = command
+        .arg("gui")
+        .args(args)
+        .arg("--screenshot")
+        .arg(shot)
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("the window starts");
+    wait_at_most(
+        &mut child,
+        Duration::from_secs(120),
+        "the window did not exit",
+    )
+}
+
 /// The `PATH.json` written beside an automatic screenshot.
 fn facts_beside(shot: &std::path::Path) -> serde_json::Value {
     let mut name = shot.as_os_str().to_owned();
@@ -140,21 +155,10 @@ fn gui_exit_after_seconds_saves_the_paced_window_and_what_it_shows() {
     let _server = ONE_SERVER.lock().unwrap_or_else(|e| e.into_inner());
     let dir = tempfile::tempdir().expect("tempdir");
     let shot = dir.path().join("paced.png");
-    let Some((mut command, _)) = drivers::windowed(env!("CARGO_BIN_EXE_babble")) else {
+    let Some((command, _)) = drivers::windowed(env!("CARGO_BIN_EXE_babble")) else {
         return;
     };
-    let mut child = command
-        .args(["gui", "--exit-after-seconds", "3", "--screenshot"])
-        .arg(&shot)
-        .stdout(Stdio::null())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("the window starts");
-    let status = wait_at_most(
-        &mut child,
-        Duration::from_secs(120),
-        "the window did not exit",
-    );
+    let status = run_gui(command, &["--exit-after-seconds", "3"], &shot);
     assert!(status.success(), "babble gui exited with {status}");
     assert!(image::open(&shot).is_ok(), "the screenshot is a PNG");
     let facts = facts_beside(&shot);

@@ -128,18 +128,12 @@ pub fn paint(
     }
     let marks = &opts.curve_marks;
     for (k, mark) in marks.iter().enumerate() {
-        let at = plot.to_screen((mark.epoch as f64).max(1.0), 0.0);
-        prims.line(
-            egui::pos2(at.x, plot.rect.top()),
-            egui::pos2(at.x, plot.rect.bottom()),
-            1.0,
-            style::SETTING_CHANGE,
-        );
+        let x = epoch_line(prims, &plot, mark.epoch, 1.0, style::SETTING_CHANGE);
         if k + MARKS_WRITTEN >= marks.len() {
             // Newest lowest, so the latest change reads next to the curve's end.
             let row = (k + MARKS_WRITTEN - marks.len()) as f32;
             fg.text(
-                egui::pos2(at.x + 3.0, plot.rect.top() + 18.0 + 13.0 * row),
+                egui::pos2(x + 3.0, plot.rect.top() + 18.0 + 13.0 * row),
                 egui::Align2::LEFT_TOP,
                 &mark.text,
                 style::font(10.0),
@@ -148,12 +142,25 @@ pub fn paint(
         }
     }
     prims.path(&curve(&snap.history), 2.0, style::CURVE);
-    let now = plot.to_screen((snap.epoch as f64).max(1.0), 0.0);
-    prims.line(
-        egui::pos2(now.x, plot.rect.top()),
-        egui::pos2(now.x, plot.rect.bottom()),
-        1.5,
-        style::CURRENT_EPOCH,
-    );
+    epoch_line(prims, &plot, snap.epoch, 1.5, style::CURRENT_EPOCH);
     plot.axes(fg, "epoch", "error (cm)");
+}
+
+/// A vertical line across the plot at `epoch` (epoch 0 at 1, the log axis's start); returns
+/// its x.
+fn epoch_line(
+    prims: &mut Primitives,
+    plot: &Plot,
+    epoch: u64,
+    width: f32,
+    colour: style::Rgba,
+) -> f32 {
+    let at = plot.to_screen((epoch as f64).max(1.0), 0.0);
+    prims.line(
+        egui::pos2(at.x, plot.rect.top()),
+        egui::pos2(at.x, plot.rect.bottom()),
+        width,
+        colour,
+    );
+    at.x
 }
