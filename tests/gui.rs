@@ -763,3 +763,35 @@ fn presentation_keys_hide_the_panel_maximise_a_view_and_list_the_keys() {
     let zoom = harness.ctx.zoom_factor();
     assert!((zoom - 1.5).abs() < 1e-6, "zoom {zoom}");
 }
+
+#[test]
+fn a_probed_target_is_cleared_by_esc_or_a_second_click() {
+    let (app, _) = app_at(Speed::Max);
+    let mut harness = Harness::builder()
+        .with_size([1280.0, 800.0])
+        .build_ui_state(|ui, app: &mut BabbleApp| app.ui(ui), app);
+    a_few_frames(&mut harness);
+    let target = |h: &Harness<'_, BabbleApp>| h.state().frame_options().target.clone();
+    assert_eq!(target(&harness), None);
+    // Inside the planar workspace's plot: right of the panel, in the frame's left half.
+    let at = egui::pos2(560.0, 300.0);
+    let click = |harness: &mut Harness<'_, BabbleApp>| {
+        harness.hover_at(at);
+        harness.drag_at(at);
+        harness.step();
+        harness.drop_at(at);
+        harness.step();
+        harness.step();
+    };
+    click(&mut harness);
+    assert!(target(&harness).is_some(), "a click probes a target");
+    harness.remove_cursor();
+    harness.key_press(egui::Key::Escape);
+    harness.step();
+    harness.step();
+    assert_eq!(target(&harness), None, "Esc clears it");
+    click(&mut harness);
+    assert!(target(&harness).is_some());
+    click(&mut harness);
+    assert_eq!(target(&harness), None, "a second click on it clears it");
+}

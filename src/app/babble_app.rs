@@ -308,7 +308,10 @@ impl BabbleApp {
                     self.maximised = (self.maximised != Some(view)).then_some(view);
                 }
                 KeyAction::Help => self.help_open = !self.help_open,
-                KeyAction::CloseHelp => self.help_open = false,
+                KeyAction::Dismiss => {
+                    self.help_open = false;
+                    self.clear_probe();
+                }
             }
         }
     }
@@ -629,7 +632,15 @@ impl BabbleApp {
             if response.dragged() {
                 self.nudge_home(snap, [x, y]);
             } else if response.clicked() {
-                self.probe = Some([x, y]);
+                // A second click on the probed point clears it.
+                let again = self.probe.is_some_and(|[px, py]| {
+                    plot.to_screen(px, py).distance(pointer) < PROBE_AGAIN_PT
+                });
+                if again {
+                    self.clear_probe();
+                } else {
+                    self.probe = Some([x, y]);
+                }
             }
         }
         if let Some(p) = self.probe {
@@ -674,8 +685,14 @@ impl BabbleApp {
                 .interact_pointer_pos()
                 .filter(|p| scene.contains(*p))
         {
-            self.probe_3d = workspace3d::target_near(snap, &self.options, view, pointer, 12.0);
-            self.options.target = self.probe_3d.clone();
+            let near = workspace3d::target_near(snap, &self.options, view, pointer, 12.0);
+            if near.is_some() && near == self.probe_3d {
+                // A second click on the probed point clears it.
+                self.clear_probe();
+            } else {
+                self.probe_3d = near;
+                self.options.target = self.probe_3d.clone();
+            }
         }
     }
 
@@ -714,6 +731,13 @@ impl BabbleApp {
     /// The learner's kept moments, for tests.
     pub fn history(&self) -> super::history::History {
         self.learner.history()
+    }
+
+    /// No probed target: the views go back to their default one.
+    fn clear_probe(&mut self) {
+        self.probe = None;
+        self.probe_3d = None;
+        self.options.target = None;
     }
 
     /// The window's 3-D camera, for tests.
@@ -888,6 +912,9 @@ impl RateWindow {
 }
 
 /// A learner's repaint request: a frame at the window's next tick, not at once.
+/// A click this close (in points) to the probed point clears it.
+const PROBE_AGAIN_PT: f32 = 8.0;
+
 /// A named camera angle's name.
 fn angle_name(angle: crate::render::scene3d::CameraAngle) -> &'static str {
     crate::render::scene3d::CameraAngle::NAMES
@@ -929,7 +956,7 @@ fn probe_label(painter: &egui::Painter, at: egui::Pos2, snap: &Snapshot, target:
         at + egui::vec2(10.0, -10.0),
         egui::Align2::LEFT_BOTTOM,
         format!(
-            "x* = {} → error {:.1} cm",
+            "x* = {} · error {:.1} cm",
             fmt_target(target),
             100.0 * error_m
         ),

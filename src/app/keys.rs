@@ -19,7 +19,8 @@ pub enum KeyAction {
     /// One view fills the frame; the same key again shows all three.
     Maximise(View),
     Help,
-    CloseHelp,
+    /// Close the list of keys, and clear a probed target.
+    Dismiss,
 }
 
 /// Every key, its action and what the help says of it.
@@ -49,7 +50,11 @@ pub const KEYS: [(Key, KeyAction, &str); 10] = [
         "the learning curve alone (again: all views)",
     ),
     (Key::H, KeyAction::Help, "this list of keys"),
-    (Key::Escape, KeyAction::CloseHelp, "close this list"),
+    (
+        Key::Escape,
+        KeyAction::Dismiss,
+        "close this list; clear a probed target",
+    ),
 ];
 
 /// The actions pressed this frame, taking their keys from the widgets.
