@@ -705,6 +705,48 @@ fn gui_without_a_display_points_to_render_and_exits_3() {
 }
 
 #[test]
+fn gui_refuses_a_bad_speed_or_exit_with_one_line_and_status_2() {
+    for (args, says) in [
+        (&["--speed", "quick"][..], "give slow, normal, fast, max"),
+        (&["--speed", "0"][..], "from 1 to 1000000"),
+        (&["--speed", "-5"][..], "from 1 to 1000000"),
+        (
+            &["--screenshot", "s.png", "--exit-after-seconds", "-1"][..],
+            "seconds from 0 to",
+        ),
+        (
+            &[
+                "--screenshot",
+                "s.png",
+                "--exit-after-seconds",
+                "1",
+                "--exit-after-epochs",
+                "2",
+            ][..],
+            "cannot be used with",
+        ),
+        (&["--exit-after-seconds", "1"][..], "--screenshot"),
+    ] {
+        let o = Command::new(env!("CARGO_BIN_EXE_babble"))
+            .arg("gui")
+            .args(args)
+            .env_remove("DISPLAY")
+            .env_remove("WAYLAND_DISPLAY")
+            .output()
+            .expect("babble runs");
+        let message = stderr(&o);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {message}");
+        let errors: Vec<&str> = message
+            .lines()
+            .filter(|l| l.starts_with("error:"))
+            .collect();
+        assert_eq!(errors.len(), 1, "{args:?}: {message}");
+        // clap names a missing argument on the line after its error line.
+        assert!(message.contains(says), "{args:?}: {message}");
+    }
+}
+
+#[test]
 fn keys_lists_every_key_with_its_type_range_and_default() {
     let o = babble(&["keys"]);
     assert!(o.status.success(), "{}", stderr(&o));

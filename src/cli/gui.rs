@@ -33,9 +33,9 @@ pub struct GuiArgs {
     pub exit_after_epochs: Option<u64>,
     /// Save the screenshot after S seconds of wall time from the window's start, whatever the
     /// epoch, and exit.
-    #[arg(long, value_name = "S", requires = "screenshot", group = "exit_after", value_parser = seconds)]
+    #[arg(long, value_name = "S", requires = "screenshot", group = "exit_after", value_parser = seconds, allow_hyphen_values = true)]
     pub exit_after_seconds: Option<f64>,
-    #[arg(long, value_name = "SPEED", help = format!("How fast the learner goes at the start: {} [default: normal]", speed_help()))]
+    #[arg(long, value_name = "SPEED", allow_hyphen_values = true, help = format!("How fast the learner goes at the start: {} [default: normal]", speed_help()))]
     pub speed: Option<Speed>,
     /// Frames drawn (and snapshots taken) per second while learning; raise it for a faster
     /// display, or to see how many frames the window can draw (`BABBLE_STATS=1`).
