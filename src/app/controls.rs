@@ -7,10 +7,21 @@ use std::f64::consts::PI;
 use egui::Ui;
 
 use super::draft::{DraftError, reshaped};
+use super::key_help::{self, Effect};
 use super::seed_field;
 use super::span_slider::SpanSlider;
 use crate::engine::{GradientScale, SolverKind, Strategy, Task, VariationAmplitude};
 use crate::experiment::Config;
+
+/// A tooltip for a key that applies at the next epoch.
+fn live(key: &str) -> String {
+    key_help::text(key, Effect::NextEpoch)
+}
+
+/// A tooltip for a key whose change restarts the learner.
+fn restarts(key: &str) -> String {
+    key_help::text(key, Effect::Restarts)
+}
 
 /// The home posture's sliders scroll in a list this tall (points).
 const HOME_LIST_HEIGHT: f32 = 240.0;
@@ -29,23 +40,30 @@ pub fn show(ui: &mut Ui, draft: &mut Config) -> Result<(), DraftError> {
         &mut draft.range_rad,
         0.0..=1.0,
         format!("R ({unit})"),
-    ));
-    ui.add(SpanSlider::new(&mut draft.variations, 1..=100, "V"));
-    ui.add(SpanSlider::new(&mut draft.learning_rate, 0.01..=1.0, "learning rate").logarithmic());
+    ))
+    .on_hover_text(live("range_rad"));
+    ui.add(SpanSlider::new(&mut draft.variations, 1..=100, "V"))
+        .on_hover_text(live("variations"));
+    ui.add(SpanSlider::new(&mut draft.learning_rate, 0.01..=1.0, "learning rate").logarithmic())
+        .on_hover_text(live("learning_rate"));
     egui::ComboBox::from_label("strategy")
         .selected_text(draft.strategy.name())
         .show_ui(ui, |ui| {
             for s in [Strategy::Goal, Strategy::Motor, Strategy::Direct] {
                 ui.selectable_value(&mut draft.strategy, s, s.name());
             }
-        });
+        })
+        .response
+        .on_hover_text(live("strategy"));
     egui::ComboBox::from_label("solver")
         .selected_text(draft.solver.name())
         .show_ui(ui, |ui| {
             for s in [SolverKind::Gradient, SolverKind::LeastSquares] {
                 ui.selectable_value(&mut draft.solver, s, s.name());
             }
-        });
+        })
+        .response
+        .on_hover_text(live("solver"));
     // The paper's two open conventions (see `babble figure conventions`).
     egui::ComboBox::from_label("variation amplitude")
         .selected_text(draft.variation_amplitude.name())
@@ -53,28 +71,36 @@ pub fn show(ui: &mut Ui, draft: &mut Config) -> Result<(), DraftError> {
             for a in [VariationAmplitude::Peak, VariationAmplitude::Bounded] {
                 ui.selectable_value(&mut draft.variation_amplitude, a, a.name());
             }
-        });
+        })
+        .response
+        .on_hover_text(live("variation_amplitude"));
     egui::ComboBox::from_label("gradient scale")
         .selected_text(draft.gradient_scale.name())
         .show_ui(ui, |ui| {
             for g in [GradientScale::WeightSum, GradientScale::Samples] {
                 ui.selectable_value(&mut draft.gradient_scale, g, g.name());
             }
-        });
+        })
+        .response
+        .on_hover_text(live("gradient_scale"));
     if draft.task == Task::Position {
-        ui.add(SpanSlider::new(&mut draft.waypoints, 2..=50, "K waypoints"));
-        ui.add(SpanSlider::new(&mut draft.steps, 1..=30, "L steps"));
+        ui.add(SpanSlider::new(&mut draft.waypoints, 2..=50, "K waypoints"))
+            .on_hover_text(live("waypoints"));
+        ui.add(SpanSlider::new(&mut draft.steps, 1..=30, "L steps"))
+            .on_hover_text(live("steps"));
     }
     ui.add(SpanSlider::new(
         &mut draft.noise_effector_m,
         0.0..=0.1,
         "effector noise (m)",
-    ));
+    ))
+    .on_hover_text(live("noise_effector_m"));
     ui.add(SpanSlider::new(
         &mut draft.noise_joint_rad,
         0.0..=0.3,
         format!("joint noise ({unit})"),
-    ));
+    ))
+    .on_hover_text(live("noise_joint_rad"));
 
     ui.separator();
     ui.heading("Home posture");
@@ -129,7 +155,8 @@ pub fn show(ui: &mut Ui, draft: &mut Config) -> Result<(), DraftError> {
             draft.task.name(),
             draft.observe.clone().unwrap_or_default().join(", ")
         ));
-        ui.add(SpanSlider::new(&mut draft.degree, 1..=20, "P (degree)"));
+        ui.add(SpanSlider::new(&mut draft.degree, 1..=20, "P (degree)"))
+            .on_hover_text(restarts("degree"));
         seed_field::show(ui, draft);
         return Ok(());
     }
@@ -140,9 +167,13 @@ pub fn show(ui: &mut Ui, draft: &mut Config) -> Result<(), DraftError> {
             for t in [Task::Height, Task::Position] {
                 ui.selectable_value(&mut task, t, t.name());
             }
-        });
-    ui.add(SpanSlider::new(&mut draft.degree, 1..=20, "P (degree)"));
-    ui.add(SpanSlider::new(&mut joints, 1..=1000, "m (joints)").logarithmic());
+        })
+        .response
+        .on_hover_text(restarts("task"));
+    ui.add(SpanSlider::new(&mut draft.degree, 1..=20, "P (degree)"))
+        .on_hover_text(restarts("degree"));
+    ui.add(SpanSlider::new(&mut joints, 1..=1000, "m (joints)").logarithmic())
+        .on_hover_text(restarts("joints"));
     seed_field::show(ui, draft);
     if (task, joints) != (draft.task, draft.joints) {
         *draft = reshaped(draft, task, joints)?;

@@ -10,6 +10,7 @@ pub mod draft;
 pub mod frame_clock;
 pub mod history;
 pub mod joint_view_picker;
+pub mod key_help;
 pub mod keys;
 pub mod learner_thread;
 pub mod pace;

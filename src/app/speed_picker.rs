@@ -1,5 +1,6 @@
 //! The panel's speed control: slow, normal, fast or as fast as possible, or a steady rate.
 
+use super::key_help::capitalised;
 use super::pace::{MAX_STEADY_PER_SEC, Speed, paces_in_words};
 
 const STEADY: &str = "steady";
@@ -38,11 +39,4 @@ pub fn show(ui: &mut egui::Ui, speed: &mut Speed) -> bool {
         );
     }
     *speed != before
-}
-
-fn capitalised(s: &str) -> String {
-    let mut c = s.chars();
-    c.next()
-        .map(|first| first.to_uppercase().chain(c).collect())
-        .unwrap_or_default()
 }
