@@ -7,6 +7,7 @@ use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
 use crate::engine::posing::pose_towards;
+use crate::engine::stages::{self, StageBounds};
 use crate::engine::{Snapshot, Task};
 use crate::experiment::output::write_atomic;
 use crate::experiment::restart::needs_new_learner;
@@ -249,6 +250,8 @@ impl BabbleApp {
         self.report_rates(&published);
         self.handle_screenshots(ui.ctx());
         let history = self.learner.history();
+        // Read once a frame for the panel's stage and the timeline's jumps.
+        let stages = StageBounds::detect(&published.snapshot.history);
         if self
             .timeline
             .shown_epoch()
@@ -263,7 +266,7 @@ impl BabbleApp {
                 .resizable(true)
                 .default_size(300.0)
                 .show(ui, |ui| {
-                    self.status_strip(ui, &published);
+                    self.status_strip(ui, &published, &stages);
                     ui.separator();
                     egui::ScrollArea::vertical().show(ui, |ui| self.controls(ui, &published));
                 });
@@ -275,7 +278,8 @@ impl BabbleApp {
             egui::Panel::bottom("timeline")
                 .frame(egui::Frame::NONE.inner_margin(4))
                 .show(ui, |ui| {
-                    self.timeline.show(ui, &history, &published.snapshot);
+                    self.timeline
+                        .show(ui, &history, &published.snapshot, &stages);
                 });
         }
         self.help(ui.ctx());
@@ -345,7 +349,7 @@ impl BabbleApp {
 
     /// Run / Pause / Step / Reset, the learner's state and its speed: at the panel's top,
     /// never scrolled away.
-    fn status_strip(&mut self, ui: &mut egui::Ui, published: &Published) {
+    fn status_strip(&mut self, ui: &mut egui::Ui, published: &Published, stages: &StageBounds) {
         ui.heading("babble");
         ui.horizontal(|ui| {
             if published.running {
@@ -379,13 +383,13 @@ impl BabbleApp {
         } else {
             format!("epoch {} · paused", snap.epoch)
         });
-        let stage = crate::engine::stages::StageBounds::detect(&snap.history).stage_at(snap.epoch);
+        let stage = stages.stage_at(snap.epoch);
         ui.label(format!(
             "error {:.2} cm · stage: {}",
             100.0 * snap.error.mean_m,
             stage.name()
         ))
-        .on_hover_text(crate::engine::stages::RULE.replace("**", ""));
+        .on_hover_text(stages::RULE.replace("**", ""));
         if let Some(epoch) = snap.diverged_at {
             ui.colored_label(
                 egui::Color32::RED,
@@ -424,7 +428,7 @@ impl BabbleApp {
                     }
                     for (key, angle) in camera_control::VIEW_KEYS {
                         ui.label(egui::RichText::new(key.name()).strong());
-                        ui.label(format!("3-D camera: {}", angle_name(angle)));
+                        ui.label(format!("3-D camera: {}", angle.name()));
                         ui.end_row();
                     }
                     ui.label(egui::RichText::new("Ctrl + / Ctrl −").strong());
@@ -578,8 +582,8 @@ impl BabbleApp {
             Ok(()) => {
                 let next = self.draft.clone();
                 self.note_change(&next);
-                self.applied = self.draft.clone();
-                self.send(Command::Apply(Box::new(self.draft.clone())));
+                self.applied = next.clone();
+                self.send(Command::Apply(Box::new(next)));
             }
             Err(e) => self.message = Some(e.to_string()),
         }
@@ -854,7 +858,7 @@ impl BabbleApp {
             self.screenshot_requested = true;
             // The next frame, the one captured, draws this same moment.
             self.held = Some(published.clone());
-            self.shot_facts = Some(ShotFacts::of(published, self.speed));
+            self.shot_facts = Some(ShotFacts::of(published));
             self.request_screenshot(ctx, path, true);
         }
         ctx.request_repaint();
@@ -872,13 +876,13 @@ struct ShotFacts {
 }
 
 impl ShotFacts {
-    fn of(published: &Published, speed: Speed) -> Self {
+    fn of(published: &Published) -> Self {
         let snap = &published.snapshot;
-        let stage = crate::engine::stages::StageBounds::detect(&snap.history).stage_at(snap.epoch);
+        let stage = StageBounds::detect(&snap.history).stage_at(snap.epoch);
         Self {
             epoch: snap.epoch,
             stage: stage.name(),
-            speed: speed.to_string(),
+            speed: published.speed.to_string(),
             error_m: snap.error.mean_m,
             paused: !published.running,
         }
@@ -911,19 +915,11 @@ impl RateWindow {
     }
 }
 
-/// A learner's repaint request: a frame at the window's next tick, not at once.
 /// A click this close (in points) to the probed point clears it.
 const PROBE_AGAIN_PT: f32 = 8.0;
 
-/// A named camera angle's name.
-fn angle_name(angle: crate::render::scene3d::CameraAngle) -> &'static str {
-    crate::render::scene3d::CameraAngle::NAMES
-        .iter()
-        .find(|(_, a)| *a == angle)
-        .map_or("view", |(n, _)| n)
-}
-
-/// While the window is minimised it asks for none.
+/// A learner's repaint request: a frame at the window's next tick, not at once. While the
+/// window is minimised it asks for none.
 fn at_next_tick(
     repaint: &Arc<dyn Fn(Duration) + Send + Sync>,
     clock: &Arc<FrameClock>,

@@ -75,12 +75,8 @@ pub fn panel(ui: &mut Ui, choice: &mut CameraChoice) {
     ui.horizontal_wrapped(|ui| {
         ui.label("camera");
         for (key, angle) in VIEW_KEYS {
-            let name = CameraAngle::NAMES
-                .iter()
-                .find(|(_, a)| *a == angle)
-                .map_or("view", |(n, _)| *n);
             if ui
-                .button(format!("{name} ({})", key.name()))
+                .button(format!("{} ({})", angle.name(), key.name()))
                 .on_hover_text(format!("press {} over the window", key.name()))
                 .clicked()
             {

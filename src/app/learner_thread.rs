@@ -31,8 +31,6 @@ pub enum Command {
     /// A fresh learner with the current settings.
     Reset,
     Speed(Speed),
-    /// Pause once the learner reaches this epoch (exactly, whatever the speed).
-    PauseAt(u64),
 }
 
 /// How a learner thread starts.
@@ -349,12 +347,6 @@ fn apply(state: &mut State, command: Command) {
         Command::Speed(speed) => {
             state.speed = speed;
             state.rebase_schedule();
-        }
-        Command::PauseAt(epoch) => {
-            state.pause_at = Some(epoch);
-            if state.trial.epoch() >= epoch {
-                state.running = false;
-            }
         }
     }
 }

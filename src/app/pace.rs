@@ -94,13 +94,22 @@ pub fn speed_help() -> String {
 }
 
 impl Speed {
-    /// The named choices, in the order the panel lists them.
+    /// The named choices as `--speed` spells them, in the order the panel lists them.
     pub const NAMED: [(&'static str, Speed); 4] = [
         ("slow", Speed::Paced(SLOW)),
         ("normal", Speed::Paced(NORMAL)),
         ("fast", Speed::Paced(FAST)),
-        ("as fast as possible", Speed::Max),
+        ("max", Speed::Max),
     ];
+
+    /// The word the panel shows for a named speed.
+    pub fn label(word: &'static str) -> &'static str {
+        if word == "max" {
+            "as fast as possible"
+        } else {
+            word
+        }
+    }
 
     /// Epochs due `seconds` after the schedule's start (infinite flat out).
     pub fn epochs_after(&self, seconds: f64) -> f64 {
@@ -123,10 +132,10 @@ impl Speed {
     /// How `--speed` spells it (and a screenshot's JSON records it); every speed `--speed`
     /// accepts parses back from it.
     pub fn spelling(&self) -> String {
+        if let Some((word, _)) = Speed::NAMED.iter().find(|(_, s)| s == self) {
+            return (*word).to_string();
+        }
         match *self {
-            Speed::Paced(p) if p == SLOW => "slow".into(),
-            Speed::Paced(p) if p == NORMAL => "normal".into(),
-            Speed::Paced(p) if p == FAST => "fast".into(),
             Speed::Paced(p) => format!(
                 "from {} epochs/s, tenfold every {} s",
                 p.start_per_sec, p.tenfold_every_s
@@ -156,19 +165,15 @@ impl FromStr for Speed {
         let refuse = || SpeedError {
             given: s.to_string(),
         };
-        match s.trim().to_ascii_lowercase().as_str() {
-            "slow" => Ok(Speed::Paced(SLOW)),
-            "normal" => Ok(Speed::Paced(NORMAL)),
-            "fast" => Ok(Speed::Paced(FAST)),
-            "max" => Ok(Speed::Max),
-            other => {
-                let rate: f64 = other.parse().map_err(|_| refuse())?;
-                if (1.0..=MAX_STEADY_PER_SEC).contains(&rate) {
-                    Ok(Speed::EpochsPerSec(rate))
-                } else {
-                    Err(refuse())
-                }
-            }
+        let given = s.trim().to_ascii_lowercase();
+        if let Some((_, speed)) = Speed::NAMED.iter().find(|(word, _)| *word == given) {
+            return Ok(*speed);
+        }
+        let rate: f64 = given.parse().map_err(|_| refuse())?;
+        if (1.0..=MAX_STEADY_PER_SEC).contains(&rate) {
+            Ok(Speed::EpochsPerSec(rate))
+        } else {
+            Err(refuse())
         }
     }
 }

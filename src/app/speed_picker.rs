@@ -11,12 +11,12 @@ pub fn show(ui: &mut egui::Ui, speed: &mut Speed) -> bool {
     let current = Speed::NAMED
         .iter()
         .find(|(_, s)| s == speed)
-        .map_or(STEADY, |(name, _)| name);
+        .map_or(STEADY, |(word, _)| Speed::label(word));
     egui::ComboBox::from_label("speed")
         .selected_text(current)
         .show_ui(ui, |ui| {
-            for (name, choice) in Speed::NAMED {
-                ui.selectable_value(speed, choice, name);
+            for (word, choice) in Speed::NAMED {
+                ui.selectable_value(speed, choice, Speed::label(word));
             }
             let steady = match *speed {
                 Speed::EpochsPerSec(_) => *speed,

@@ -59,7 +59,14 @@ impl Timeline {
     }
 
     /// The strip: a slider over the kept moments, jumps, replay and live.
-    pub fn show(&mut self, ui: &mut egui::Ui, history: &History, latest: &Snapshot) {
+    /// `stages`: where the newest snapshot's stages begin.
+    pub fn show(
+        &mut self,
+        ui: &mut egui::Ui,
+        history: &History,
+        latest: &Snapshot,
+        stages: &StageBounds,
+    ) {
         let kept = history.kept();
         if kept.is_empty() {
             return;
@@ -96,13 +103,12 @@ impl Timeline {
                 self.shown_epoch = Some(kept[index].epoch);
                 self.replay_since = None;
             }
-            let bounds = StageBounds::detect(&latest.history);
-            let stages = [
+            let jumps = [
                 ("orientation", Some(0)),
-                ("expansion", bounds.expansion_from),
-                ("tuning", bounds.tuning_from),
+                ("expansion", stages.expansion_from),
+                ("tuning", stages.tuning_from),
             ];
-            for (name, from) in stages {
+            for (name, from) in jumps {
                 let target = from.and_then(|e| kept.iter().position(|s| s.epoch >= e));
                 let button = ui.add_enabled(target.is_some(), egui::Button::new(name));
                 if let Some(i) = target

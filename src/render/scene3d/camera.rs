@@ -42,6 +42,14 @@ impl CameraAngle {
         ("top", Self::TOP),
         ("oblique", Self::OBLIQUE),
     ];
+
+    /// The name of a named view ("view" for any other angle).
+    pub fn name(self) -> &'static str {
+        Self::NAMES
+            .iter()
+            .find(|(_, a)| *a == self)
+            .map_or("view", |(n, _)| n)
+    }
 }
 
 impl Default for CameraAngle {
