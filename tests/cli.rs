@@ -625,6 +625,92 @@ fn render_writes_numbered_frames_and_final() {
     assert_ne!(first, last, "the frames change as the learner learns");
 }
 
+/// `--gif` writes the frames as one looping animation, by default at the history's
+/// log-spaced epochs; `--view` draws one view under the header.
+#[test]
+fn render_gif_animates_the_frames_at_log_spaced_epochs() {
+    use image::AnimationDecoder;
+    let dir = tempfile::tempdir().expect("tempdir");
+    let (out, gif) = (dir.path().join("frames"), dir.path().join("learning.gif"));
+    let args = |view: &'static str| -> Vec<String> {
+        [
+            "render",
+            "--preset",
+            "fig7-height",
+            "--epochs",
+            "30",
+            "--size",
+            "160x100",
+            "--view",
+            view,
+            "--fps",
+            "20",
+            "--force",
+            "--out",
+            out.to_str().expect("utf-8"),
+            "--gif",
+            gif.to_str().expect("utf-8"),
+        ]
+        .map(String::from)
+        .to_vec()
+    };
+    let run = |view| babble(&args(view).iter().map(String::as_str).collect::<Vec<_>>());
+    let o = run("workspace");
+    if drivers::no_adapter_for(&o) {
+        return;
+    }
+    assert!(o.status.success(), "{}", stderr(&o));
+    // Epochs 0 to 10, the nine of 20 a decade below 30 (12, 13, 15, 16, 18, 20, 23, 26, 29),
+    // and the last, 30.
+    let frames = std::fs::read_dir(&out)
+        .expect("ls")
+        .filter(|e| {
+            let name = e.as_ref().expect("entry").file_name();
+            name.to_string_lossy().starts_with("frame_")
+        })
+        .count();
+    assert_eq!(frames, 21, "{}", String::from_utf8_lossy(&o.stdout));
+    let file = std::io::BufReader::new(std::fs::File::open(&gif).expect("gif"));
+    let decoded = image::codecs::gif::GifDecoder::new(file)
+        .expect("a GIF")
+        .into_frames()
+        .collect_frames()
+        .expect("frames");
+    assert_eq!(decoded.len(), frames, "one GIF frame per PNG frame");
+    assert_eq!(decoded[0].delay().numer_denom_ms(), (50, 1), "20 frames/s");
+    assert_eq!(decoded[0].buffer().dimensions(), (160, 100));
+    assert_ne!(decoded[0].buffer(), decoded[frames - 1].buffer());
+    // Every view under the header is another picture; the whole frame another still.
+    let last = |path: &Path| image::open(path).expect("png").to_rgba8();
+    let workspace = last(&out.join("final.png"));
+    assert!(run("learning-curve").status.success());
+    assert_ne!(last(&out.join("final.png")), workspace);
+}
+
+/// A GIF path babble would not write, or a frame rate a GIF cannot hold, is refused before
+/// any work, and nothing is written.
+#[test]
+fn render_gif_refuses_a_bad_path_or_rate_with_one_line_and_status_2() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let out = dir.path().join("never");
+    let existing = dir.path().join("old.gif");
+    std::fs::write(&existing, "kept").expect("write");
+    let base = ["render", "--preset", "fig7-height", "--epochs", "5"];
+    let with = |extra: &[&'static str]| [&base[..], extra].concat();
+    let existing_arg: &'static str = existing.to_str().expect("utf-8").to_string().leak();
+    for (extra, expect) in [
+        (vec!["--gif", "frames.png"], "must end in .gif"),
+        (vec!["--gif", "/no/such/dir/a.gif"], "does not exist"),
+        (vec!["--gif", existing_arg], "--force replaces it"),
+        (vec!["--gif", "a.gif", "--fps", "0"], "from 1 to 50"),
+        (vec!["--gif", "a.gif", "--fps", "60"], "from 1 to 50"),
+    ] {
+        assert_rejected(&with(&extra), &out, &[expect]);
+    }
+    assert_eq!(std::fs::read_to_string(&existing).expect("read"), "kept");
+    assert!(!Path::new("a.gif").exists());
+}
+
 #[test]
 fn render_rejects_bad_sizes_with_status_2() {
     let dir = tempfile::tempdir().expect("tempdir");

@@ -22,6 +22,18 @@ use image::RgbaImage;
 static RENDERERS: Mutex<Vec<FrameRenderer>> = Mutex::new(Vec::new());
 
 fn render(snap: &Snapshot, opts: &FrameOptions, view: View, size: (u32, u32)) -> RgbaImage {
+    with_renderer(size, |r| r.render(snap, opts, view))
+}
+
+/// What the window's frame area shows: every view, or one `maximised` under the header.
+fn render_arranged(snap: &Snapshot, opts: &FrameOptions, maximised: Option<View>) -> RgbaImage {
+    with_renderer(FRAME, |r| r.render_arranged(snap, opts, maximised))
+}
+
+fn with_renderer<E: std::fmt::Debug>(
+    size: (u32, u32),
+    draw: impl FnOnce(&mut FrameRenderer) -> Result<RgbaImage, E>,
+) -> RgbaImage {
     let mut renderers = RENDERERS.lock().unwrap_or_else(|e| e.into_inner());
     let index = match renderers.iter().position(|r| r.size() == size) {
         Some(i) => i,
@@ -31,7 +43,7 @@ fn render(snap: &Snapshot, opts: &FrameOptions, view: View, size: (u32, u32)) ->
             renderers.len() - 1
         }
     };
-    renderers[index].render(snap, opts, view).expect("render")
+    draw(&mut renderers[index]).expect("render")
 }
 
 fn snapshot(preset: &str, sets: &[&str], epochs: u64) -> Snapshot {
@@ -444,5 +456,48 @@ fn humanoid_frame_3d() {
     assert_caught(
         "humanoid-frame",
         &render(&snap, &without_robot, View::Frame, FRAME),
+    );
+}
+
+fn with_legend() -> FrameOptions {
+    FrameOptions {
+        show_legend: true,
+        ..Default::default()
+    }
+}
+
+/// The window's default: each view's legend and the field's colour bar.
+#[test]
+fn height_frame_with_legends() {
+    if drivers::no_adapter() {
+        return;
+    }
+    let snap = height_150();
+    assert_matches(
+        "height-frame-legend",
+        &render(&snap, &with_legend(), View::Frame, FRAME),
+    );
+    assert_caught(
+        "height-frame-legend",
+        &render(&snap, &FrameOptions::default(), View::Frame, FRAME),
+    );
+}
+
+/// Presentation mode (keys P and 1): the header over the 3-D workspace alone, with its legend.
+#[test]
+fn presentation_of_the_humanoid_workspace() {
+    if drivers::no_adapter() {
+        return;
+    }
+    let snap = humanoid_40();
+    let name = "presentation-humanoid-workspace";
+    assert_matches(
+        name,
+        &render_arranged(&snap, &with_legend(), Some(View::Workspace)),
+    );
+    assert_caught(name, &render_arranged(&snap, &with_legend(), None));
+    assert_caught(
+        name,
+        &render_arranged(&snap, &FrameOptions::default(), Some(View::Workspace)),
     );
 }

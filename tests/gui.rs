@@ -764,6 +764,29 @@ fn presentation_keys_hide_the_panel_maximise_a_view_and_list_the_keys() {
     assert!((zoom - 1.5).abs() < 1e-6, "zoom {zoom}");
 }
 
+/// Legends are on when the window opens; L and the panel's checkbox turn them off and on.
+#[test]
+fn the_legends_are_on_at_first_and_l_or_the_checkbox_toggles_them() {
+    let (app, _) = app_at(Speed::Max);
+    let mut harness = Harness::builder()
+        .with_size([1280.0, 800.0])
+        .build_ui_state(|ui, app: &mut BabbleApp| app.ui(ui), app);
+    a_few_frames(&mut harness);
+    let shown = |h: &Harness<'_, BabbleApp>| h.state().frame_options().show_legend;
+    assert!(shown(&harness), "on by default");
+    harness.key_press(egui::Key::L);
+    harness.step();
+    assert!(!shown(&harness), "L turns them off");
+    harness.key_press(egui::Key::L);
+    harness.step();
+    assert!(shown(&harness), "and on again");
+    harness
+        .get_by_label("legends (L): what each mark means")
+        .click();
+    harness.step();
+    assert!(!shown(&harness), "so does the checkbox");
+}
+
 #[test]
 fn a_probed_target_is_cleared_by_esc_or_a_second_click() {
     let (app, _) = app_at(Speed::Max);

@@ -165,7 +165,11 @@ impl BabbleApp {
             presenting: false,
             maximised: None,
             help_open: false,
-            options: FrameOptions::default(),
+            // The window teaches: it says what its marks mean until asked not to.
+            options: FrameOptions {
+                show_legend: true,
+                ..FrameOptions::default()
+            },
             probe: None,
             probe_3d: None,
             frame: 0,
@@ -311,6 +315,7 @@ impl BabbleApp {
                 KeyAction::Maximise(view) => {
                     self.maximised = (self.maximised != Some(view)).then_some(view);
                 }
+                KeyAction::Legend => self.options.show_legend = !self.options.show_legend,
                 KeyAction::Help => self.help_open = !self.help_open,
                 KeyAction::Dismiss => {
                     self.help_open = false;
@@ -451,6 +456,10 @@ impl BabbleApp {
         if scaled.changed() {
             ui.ctx().set_zoom_factor(scale);
         }
+        ui.checkbox(
+            &mut self.options.show_legend,
+            "legends (L): what each mark means",
+        );
         ui.label("keys: H lists them; P presents; 1 2 3 one view");
         joint_view_picker::show(
             ui,
@@ -666,10 +675,7 @@ impl BabbleApp {
 
     /// All three views, or the one maximised under the header.
     fn paint_arranged(&self, ctx: &egui::Context, rect: egui::Rect, snap: &Snapshot) {
-        match self.maximised {
-            None => frame::paint(ctx, rect, snap, &self.options, View::Frame, self.frame),
-            Some(view) => frame::paint_maximised(ctx, rect, snap, &self.options, view, self.frame),
-        }
+        frame::paint_arranged(ctx, rect, snap, &self.options, self.maximised, self.frame);
     }
 
     /// The 3-D workspace's input: the camera (`camera_control`), and a click on a target

@@ -18,13 +18,15 @@ pub enum KeyAction {
     Presentation,
     /// One view fills the frame; the same key again shows all three.
     Maximise(View),
+    /// Each view's legend, and the field's colour bar, on or off.
+    Legend,
     Help,
     /// Close the list of keys, and clear a probed target.
     Dismiss,
 }
 
 /// Every key, its action and what the help says of it.
-pub const KEYS: [(Key, KeyAction, &str); 10] = [
+pub const KEYS: [(Key, KeyAction, &str); 11] = [
     (Key::Space, KeyAction::RunOrPause, "run / pause"),
     (Key::ArrowRight, KeyAction::Step, "one epoch, then pause"),
     (Key::R, KeyAction::Reset, "reset the learner"),
@@ -48,6 +50,11 @@ pub const KEYS: [(Key, KeyAction, &str); 10] = [
         Key::Num3,
         KeyAction::Maximise(View::LearningCurve),
         "the learning curve alone (again: all views)",
+    ),
+    (
+        Key::L,
+        KeyAction::Legend,
+        "legends on / off: what each mark means",
     ),
     (Key::H, KeyAction::Help, "this list of keys"),
     (

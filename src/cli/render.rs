@@ -1,8 +1,13 @@
 //! `babble render`: one trial drawn to PNG frames with no display.
 
-use clap::Args;
+use std::path::PathBuf;
 
-use babble::experiment::output::write_atomic;
+use clap::{Args, ValueEnum};
+use image::codecs::gif::{GifEncoder, Repeat};
+use image::{Delay, Frame};
+
+use babble::app::history::History;
+use babble::experiment::output::{PendingFile, check_writable_target, write_atomic};
 use babble::experiment::output_dir::OutputKind;
 use babble::experiment::record::RecordedTrial;
 use babble::render::encoder::{PngWriter, encode_png};
@@ -33,11 +38,54 @@ pub struct RenderArgs {
     /// How a 3-D robot's workspace is looked at (default: oblique, framing the robot and X*).
     #[arg(long, value_name = "AZ,EL,DIST", help = camera_help(), allow_hyphen_values = true)]
     pub camera: Option<String>,
+    /// Each view says what its marks mean, and the field gets a colour bar (as in the window).
+    #[arg(long)]
+    pub legend: bool,
+    /// What each frame shows: every view, or one under the header as the window's keys 1, 2
+    /// and 3 show it (for slides).
+    #[arg(long, value_enum, default_value_t = ShownView::Frame)]
+    pub view: ShownView,
+    /// Also write the frames as one looping animated GIF. Without --every its frames are the
+    /// epochs the window's history keeps (each up to 10, then 20 a decade), so every stage
+    /// gets its share. An existing file is replaced only with --force.
+    #[arg(long, value_name = "OUT.gif")]
+    pub gif: Option<PathBuf>,
+    #[arg(long, default_value_t = 10, value_name = "N", help = fps_help())]
+    pub fps: u32,
     /// auto (a GPU, else Vulkan lavapipe, else GL llvmpipe), vulkan or gl.
     #[arg(long, default_value = "auto")]
     pub adapter: String,
     #[command(flatten)]
     pub output: OutArgs,
+}
+
+/// What `--view` names.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum ShownView {
+    Frame,
+    Workspace,
+    JointSpace,
+    LearningCurve,
+}
+
+impl ShownView {
+    /// The view maximised under the header, or None for all of them.
+    fn maximised(self) -> Option<View> {
+        match self {
+            ShownView::Frame => None,
+            ShownView::Workspace => Some(View::Workspace),
+            ShownView::JointSpace => Some(View::JointSpace),
+            ShownView::LearningCurve => Some(View::LearningCurve),
+        }
+    }
+}
+
+/// The GIF's frame rates: a GIF's delays are whole hundredths of a second.
+pub const MIN_FPS: u32 = 1;
+pub const MAX_FPS: u32 = 50;
+
+fn fps_help() -> String {
+    format!("Frames per second of the --gif animation, from {MIN_FPS} to {MAX_FPS}")
 }
 
 /// The smallest and largest side of a frame, pixels.
@@ -84,14 +132,39 @@ pub fn main(args: RenderArgs) -> anyhow::Result<()> {
     let (width, height) = parse_size(&args.size)?;
     let every = match args.every {
         Some(0) => return Err(UsageError("--every must be at least 1".into()).into()),
-        Some(k) => k,
-        None => config.epochs,
+        Some(k) => Some(k),
+        None => None,
     };
+    if !(MIN_FPS..=MAX_FPS).contains(&args.fps) {
+        return Err(UsageError(format!(
+            "--fps {}: a GIF's frame rate is from {MIN_FPS} to {MAX_FPS} frames per second",
+            args.fps
+        ))
+        .into());
+    }
+    if let Some(gif) = &args.gif {
+        check_gif_path(gif, args.output.force)?;
+    }
     let adapter: AdapterChoice = args
         .adapter
         .parse()
         .map_err(|e| UsageError(format!("--adapter: {e}")))?;
-    let mut options = FrameOptions::default();
+    let gif_frames = args.gif.is_some() && every.is_none();
+    // Without --every: epoch 0 and the last, or for a GIF the history's log-spaced epochs.
+    let next_after = |epoch: u64| -> u64 {
+        match every {
+            Some(k) => epoch + k,
+            None if gif_frames => (epoch + 1..config.epochs)
+                .find(|e| History::keeps(*e))
+                .unwrap_or(config.epochs),
+            None => config.epochs,
+        }
+        .min(config.epochs)
+    };
+    let mut options = FrameOptions {
+        show_legend: args.legend,
+        ..FrameOptions::default()
+    };
     if let Some(text) = &args.camera {
         let angle: CameraAngle = text
             .parse()
@@ -118,6 +191,17 @@ pub fn main(args: RenderArgs) -> anyhow::Result<()> {
     out.remove_earlier_output()?;
     let mut renderer = FrameRenderer::new(gpu, width, height);
     let writer = PngWriter::new(2, 4);
+    // Written frame by frame to a temporary file, renamed into place only once complete.
+    let mut gif_file = args.gif.as_deref().map(PendingFile::create).transpose()?;
+    let mut gif = gif_file.as_mut().map(|file| {
+        let mut encoder = GifEncoder::new_with_speed(file.writer(), GIF_QUANTISER_SPEED);
+        encoder.set_repeat(Repeat::Infinite).map(|()| encoder)
+    });
+    if let Some(Err(e)) = &gif {
+        anyhow::bail!("cannot write the GIF: {e}");
+    }
+    let delay = Delay::from_numer_denom_ms(1000, args.fps);
+    let maximised = args.view.maximised();
     let mut trial = RecordedTrial::new(&config, 0);
     let mut frames = 0;
     let mut next = 0;
@@ -127,7 +211,12 @@ pub fn main(args: RenderArgs) -> anyhow::Result<()> {
         // A diverged learner stops early: its last frame is named by the epoch it reached.
         let diverged = trial.learner().diverged_at().is_some();
         let epoch = trial.epoch();
-        let image = renderer.render(&trial.snapshot(), &options, View::Frame)?;
+        let image = renderer.render_arranged(&trial.snapshot(), &options, maximised)?;
+        if let Some(Ok(encoder)) = gif.as_mut() {
+            encoder
+                .encode_frame(Frame::from_parts(image.clone(), 0, 0, delay))
+                .map_err(|e| anyhow::anyhow!("cannot write the GIF: {e}"))?;
+        }
         let last = epoch >= config.epochs || diverged;
         let kept = last.then(|| image.clone());
         writer
@@ -137,9 +226,13 @@ pub fn main(args: RenderArgs) -> anyhow::Result<()> {
         if let Some(image) = kept {
             break image;
         }
-        next = (epoch + every).min(config.epochs);
+        next = next_after(epoch);
     };
     writer.finish().map_err(anyhow::Error::msg)?;
+    drop(gif);
+    if let Some(file) = gif_file {
+        file.commit()?;
+    }
     // Written once every frame is: a directory holding final.png is a finished render.
     let final_png = encode_png(&last_image)?;
     write_atomic(&out.path().join("final.png"), &final_png)?;
@@ -160,6 +253,46 @@ pub fn main(args: RenderArgs) -> anyhow::Result<()> {
         snap.epoch,
         100.0 * snap.error.mean_m
     );
+    if let Some(path) = &args.gif {
+        println!(
+            "the same {frames} frames at {} frames/s in {}",
+            args.fps,
+            path.display()
+        );
+    }
+    Ok(())
+}
+
+/// NeuQuant's speed for each frame's 256 colours: 10 is its fast end, good for plots.
+const GIF_QUANTISER_SPEED: i32 = 10;
+
+/// Refuses, before any work, a GIF path babble would not write: not ending in .gif, in a
+/// directory that does not exist, an existing file without --force, or anything but a file.
+fn check_gif_path(path: &std::path::Path, force: bool) -> Result<(), UsageError> {
+    let shown = path.display();
+    if path.extension().and_then(|e| e.to_str()) != Some("gif") {
+        return Err(UsageError(format!(
+            "--gif {shown}: the file name must end in .gif"
+        )));
+    }
+    let dir = path
+        .parent()
+        .filter(|p| !p.as_os_str().is_empty())
+        .unwrap_or(std::path::Path::new("."));
+    if !dir.is_dir() {
+        return Err(UsageError(format!(
+            "--gif {shown}: its directory {} does not exist",
+            dir.display()
+        )));
+    }
+    if let Err(e) = check_writable_target(path) {
+        return Err(UsageError(format!("--gif: {e}")));
+    }
+    if path.exists() && !force {
+        return Err(UsageError(format!(
+            "--gif {shown}: the file exists; --force replaces it"
+        )));
+    }
     Ok(())
 }
 

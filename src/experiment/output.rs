@@ -34,6 +34,63 @@ pub fn write_atomic(path: &Path, contents: &[u8]) -> std::io::Result<()> {
     cleanup::rename_temp(&temp, path).map_err(named)
 }
 
+/// A file written in pieces (a GIF, frame by frame) under a temporary name in its directory,
+/// and renamed into place by `commit`. Dropped uncommitted (an error, or the work refused
+/// half-way), the temporary file is removed: a reader never sees half a file.
+pub struct PendingFile {
+    path: PathBuf,
+    temp: PathBuf,
+    file: Option<std::io::BufWriter<std::fs::File>>,
+}
+
+impl PendingFile {
+    pub fn create(path: &Path) -> std::io::Result<Self> {
+        check_writable_target(path)?;
+        let dir = path
+            .parent()
+            .filter(|p| !p.as_os_str().is_empty())
+            .unwrap_or(Path::new("."));
+        let (temp, file) = create_temp_in(dir).map_err(|e| naming(path, e))?;
+        Ok(Self {
+            path: path.to_path_buf(),
+            temp,
+            file: Some(std::io::BufWriter::new(file)),
+        })
+    }
+
+    /// Where the pieces go.
+    pub fn writer(&mut self) -> &mut impl Write {
+        self.file
+            .as_mut()
+            .expect("a pending file is writable until committed")
+    }
+
+    /// Flushes the file to disk and renames it into place.
+    pub fn commit(mut self) -> std::io::Result<()> {
+        let Some(writer) = self.file.take() else {
+            return Ok(());
+        };
+        let named = |e| naming(&self.path, e);
+        let written = writer
+            .into_inner()
+            .map_err(std::io::IntoInnerError::into_error)
+            .and_then(|file| file.sync_all());
+        if let Err(e) = written {
+            cleanup::discard_temp(&self.temp);
+            return Err(named(e));
+        }
+        cleanup::rename_temp(&self.temp, &self.path).map_err(named)
+    }
+}
+
+impl Drop for PendingFile {
+    fn drop(&mut self) {
+        if self.file.take().is_some() {
+            cleanup::discard_temp(&self.temp);
+        }
+    }
+}
+
 /// The prefix and suffix of every temporary file babble writes (see `is_temp_file`).
 const TEMP_PREFIX: &str = ".babble-";
 const TEMP_SUFFIX: &str = ".tmp";

@@ -3,6 +3,7 @@
 
 use crate::engine::Task;
 use crate::experiment::ConfigSource;
+use crate::experiment::robot_keys::PLANAR;
 
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
 pub struct Scale {
@@ -21,13 +22,19 @@ const QUICK_TRIALS: usize = 2;
 const QUICK_EVALUATIONS: u64 = 20;
 
 impl Scale {
-    /// Epochs under `--quick` for a task: enough for goal babbling to pass its expansion.
+    /// Epochs under `--quick` for a planar arm's task: enough for goal babbling to pass its
+    /// expansion.
     pub fn quick_epochs(task: Task) -> u64 {
         match task {
             Task::Height => 1000,
             Task::Position => 3000,
         }
     }
+
+    /// Epochs under `--quick` for a 3-D robot. The humanoid is past its expansion by epoch
+    /// 1000 (about 4 mm mean error, against 16 cm at the start) and each of its epochs costs
+    /// twenty of the planar position task's.
+    pub const QUICK_EPOCHS_3D: u64 = 1000;
 
     /// The keys of a figure's config: the preset, the figure's own `fixed` keys, then `--set`s.
     pub fn source(&self, preset: &str, fixed: &[&str]) -> ConfigSource {
@@ -43,7 +50,15 @@ impl Scale {
                 Some("position") => Task::Position,
                 _ => Task::Height,
             };
-            let epochs = Self::quick_epochs(task);
+            let planar = table
+                .get("robot")
+                .and_then(|v| v.as_str())
+                .is_none_or(|r| r == PLANAR);
+            let epochs = if planar {
+                Self::quick_epochs(task)
+            } else {
+                Self::QUICK_EPOCHS_3D
+            };
             let every = table
                 .get("eval_every")
                 .and_then(|v| v.as_integer())
@@ -67,5 +82,41 @@ impl Scale {
                 i64::try_from(seed).map_or(toml::Value::Float(seed as f64), toml::Value::Integer);
             table.insert("seed".into(), value);
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn quick_epochs_of(keys: &str) -> i64 {
+        let mut table: toml::Table = keys.parse().expect("toml");
+        let scale = Scale {
+            quick: true,
+            ..Scale::default()
+        };
+        scale.apply(&mut table);
+        table["epochs"].as_integer().expect("epochs")
+    }
+
+    #[test]
+    fn quick_runs_fewer_epochs_on_a_3d_robot_and_the_readme_says_how_many() {
+        assert_eq!(quick_epochs_of("task = \"height\""), 1000);
+        assert_eq!(quick_epochs_of("task = \"position\""), 3000);
+        assert_eq!(
+            quick_epochs_of("task = \"position\"\nrobot = \"planar\""),
+            3000
+        );
+        let humanoid = "task = \"position\"\nrobot = \"humanoid15\"";
+        assert_eq!(quick_epochs_of(humanoid) as u64, Scale::QUICK_EPOCHS_3D);
+        let readme = include_str!("../../README.md").replace('\n', " ");
+        let stated = format!(
+            "`--quick` runs 2 trials of {} (height) or {} (position) epochs, and {} on a 3-D robot",
+            Scale::quick_epochs(Task::Height),
+            Scale::quick_epochs(Task::Position),
+            Scale::QUICK_EPOCHS_3D
+        );
+        assert!(readme.contains(&stated), "README: {stated}");
+        assert_eq!(QUICK_TRIALS, 2);
     }
 }

@@ -29,6 +29,8 @@ pub struct FrameOptions {
     pub ghost_curve: Option<GhostCurve>,
     /// Where a setting changed in this run, marked on the learning curve.
     pub curve_marks: Vec<CurveMark>,
+    /// Each view says what its marks mean, and the field has its colour bar.
+    pub show_legend: bool,
 }
 
 impl Default for FrameOptions {
@@ -43,6 +45,7 @@ impl Default for FrameOptions {
             camera: CameraChoice::default(),
             ghost_curve: None,
             curve_marks: Vec::new(),
+            show_legend: false,
         }
     }
 }
@@ -175,6 +178,21 @@ pub fn paint_maximised(
         .with_clip_rect(screen);
     header::paint(&fg, header_rect, snap);
     paint(ctx, body, snap, opts, view, frame);
+}
+
+/// What the window's frame area shows: all views, or one `maximised` under the header.
+pub fn paint_arranged(
+    ctx: &egui::Context,
+    screen: Rect,
+    snap: &Snapshot,
+    opts: &FrameOptions,
+    maximised: Option<View>,
+    frame: u64,
+) {
+    match maximised {
+        None | Some(View::Frame) => paint(ctx, screen, snap, opts, View::Frame, frame),
+        Some(view) => paint_maximised(ctx, screen, snap, opts, view, frame),
+    }
 }
 
 /// Where each view of a full frame goes.

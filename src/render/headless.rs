@@ -51,12 +51,27 @@ impl FrameRenderer {
         opts: &FrameOptions,
         view: View,
     ) -> Result<RgbaImage, ReadbackError> {
-        self.submit(snap, opts, view);
+        self.submit(|ctx, screen, frame_id| frame::paint(ctx, screen, snap, opts, view, frame_id));
         self.target.read(&self.gpu.device)
     }
 
-    /// Draws and queues the copy to the readback buffer, without waiting for it.
-    fn submit(&mut self, snap: &Snapshot, opts: &FrameOptions, view: View) {
+    /// Draws what the window's frame area shows, all views or one `maximised` under the
+    /// header (presentation mode), and reads it back.
+    pub fn render_arranged(
+        &mut self,
+        snap: &Snapshot,
+        opts: &FrameOptions,
+        maximised: Option<View>,
+    ) -> Result<RgbaImage, ReadbackError> {
+        self.submit(|ctx, screen, frame_id| {
+            frame::paint_arranged(ctx, screen, snap, opts, maximised, frame_id)
+        });
+        self.target.read(&self.gpu.device)
+    }
+
+    /// Draws what `paint` paints and queues the copy to the readback buffer, without waiting
+    /// for it.
+    fn submit(&mut self, paint: impl Fn(&egui::Context, egui::Rect, u64)) {
         self.frame += 1;
         let (width, height) = self.target.size();
         let screen =
@@ -66,9 +81,7 @@ impl FrameRenderer {
             ..Default::default()
         };
         let frame_id = self.frame;
-        let mut output = self.ctx.run_pass(input, |ctx| {
-            frame::paint(ctx, screen, snap, opts, view, frame_id)
-        });
+        let mut output = self.ctx.run_pass(input, |ctx| paint(ctx, screen, frame_id));
         let jobs = self.ctx.tessellate(output.shapes, output.pixels_per_point);
         let descriptor = ScreenDescriptor {
             size_in_pixels: [width, height],

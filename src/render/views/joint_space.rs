@@ -9,6 +9,7 @@ use std::f64::consts::PI;
 use egui::{Painter, Pos2, Rect};
 
 use super::drawn::{self, DrawnLattice};
+use super::legend::{self, Corner, Entry, Swatch};
 use super::{height_colour, left_out, marker_targets, weight_shades};
 use crate::engine::{Snapshot, TargetSet, Task};
 use crate::render::field::{FieldCallback, FieldView};
@@ -168,12 +169,22 @@ pub fn paint(
 
     // The 2-DOF height task keeps the field's fixed, periodic box; everything else is fitted.
     let field = has_field(snap) && [i, j] == [0, 1];
+    // The field's colour bar goes beside it, with the legend.
+    let colour_bar = field && opts.show_field && opts.show_legend;
     let (plot, axes) = if field {
         let whole = FittedAxis {
             range: (-PI, PI),
             wrapped: true,
         };
-        (field_plot(rect), [whole; 2])
+        let room = if colour_bar {
+            Rect::from_min_max(
+                rect.min,
+                rect.max - egui::vec2(legend::COLOUR_BAR_WIDTH_PT, 0.0),
+            )
+        } else {
+            rect
+        };
+        (field_plot(room), [whole; 2])
     } else {
         let pick = |q: &[f64]| [q[i], q[j]];
         let points: Vec<[f64; 2]> = drawn_samples
@@ -259,6 +270,73 @@ pub fn paint(
     let home = to(&snap.params.home);
     prims.ring(home, 8.0, 4.0, style::WHITE_HALO);
     prims.ring(home, 8.0, 2.2, style::SAMPLE);
+    if opts.show_legend {
+        legend::paint(
+            fg,
+            plot.rect,
+            Corner::TopLeft,
+            &legend_entries(snap, opts, field),
+        );
+    }
+    if colour_bar {
+        let room = Rect::from_min_max(
+            egui::pos2(plot.rect.right(), plot.rect.top()),
+            egui::pos2(
+                plot.rect.right() + legend::COLOUR_BAR_WIDTH_PT + 8.0,
+                plot.rect.bottom(),
+            ),
+        );
+        let reach = snap.params.robot.reach_m(&snap.params.home);
+        legend::colour_bar(fg, room, -reach, reach);
+    }
+}
+
+/// What the marks of the joint-space view mean, as drawn for `snap`.
+fn legend_entries(snap: &Snapshot, opts: &FrameOptions, field: bool) -> Vec<Entry> {
+    let is_height = matches!(snap.params.targets, TargetSet::Height { .. });
+    let mut entries = Vec::new();
+    if let Some(arm) = snap
+        .params
+        .robot
+        .as_planar()
+        .filter(|_| field && opts.show_field)
+    {
+        let segments = arm.segments_m();
+        let spacing_m = FieldView::paper([segments[0], segments[1]]).contour_spacing_m;
+        entries.push(Entry::new(
+            Swatch::Contour,
+            format!(
+                "redundancy manifolds (equal height), {:.0} cm apart",
+                100.0 * spacing_m
+            ),
+        ));
+    }
+    let estimate = if is_height {
+        "g(X*): the estimate"
+    } else {
+        "g(X*): the target grid's image"
+    };
+    entries.push(Entry::new(Swatch::Line(style::ESTIMATE, 1.8), estimate));
+    let marker = if is_height {
+        Entry::new(
+            Swatch::Marker(height_colour(snap, 0.0)),
+            "g(x*) at five heights",
+        )
+    } else {
+        Entry::new(
+            Swatch::Marker(style::ARM),
+            "g(x*) at X*'s corners and centre",
+        )
+    };
+    entries.push(marker);
+    entries.push(Entry::new(Swatch::Ring(style::SAMPLE), "home posture"));
+    let samples = if opts.shade_weights {
+        "commands, faded by weight"
+    } else {
+        "commands"
+    };
+    entries.push(Entry::new(Swatch::Crosses(style::SAMPLE), samples));
+    entries
 }
 
 /// A polyline through postures, broken where a wrapped axis jumps across the view.

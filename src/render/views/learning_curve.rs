@@ -6,6 +6,7 @@ use std::sync::Arc;
 
 use egui::{Painter, Rect};
 
+use super::legend::{self, Corner, Entry, Swatch};
 use crate::engine::stages::{Stage, StageBounds};
 use crate::engine::{PerformanceError, Snapshot};
 use crate::render::frame::FrameOptions;
@@ -96,12 +97,11 @@ pub fn paint(
             egui::pos2(b.x, plot.rect.bottom()),
         );
         back.rect(band, style::STAGES[k]);
-        // Label only bands wide enough to hold the word.
-        if band.width() > 60.0 {
+        if let Some(label) = band_label(stage.name(), band.width()) {
             fg.text(
-                band.left_top() + egui::vec2(4.0, 3.0),
+                band.left_top() + egui::vec2(BAND_LABEL_INSET_PT, 3.0),
                 egui::Align2::LEFT_TOP,
-                stage.name(),
+                label,
                 style::font(10.0),
                 style::AXIS,
             );
@@ -144,6 +144,46 @@ pub fn paint(
     prims.path(&curve(&snap.history), 2.0, style::CURVE);
     epoch_line(prims, &plot, snap.epoch, 1.5, style::CURRENT_EPOCH);
     plot.axes(fg, "epoch", "error (cm)");
+    if opts.show_legend {
+        let mut entries = vec![
+            Entry::new(
+                Swatch::Line(style::CURVE, 2.0),
+                "error: mean |f(g(x*)) − x*| on X* (cf. eq. 3)",
+            ),
+            Entry::new(Swatch::Upright(style::CURRENT_EPOCH, 1.5), "epoch shown"),
+            Entry::new(Swatch::Stages, "stages: orientation · expansion · tuning"),
+        ];
+        if let Some(g) = ghost {
+            entries.push(Entry::new(
+                Swatch::Line(style::GHOST_CURVE, 2.0),
+                format!("the run {}", g.label),
+            ));
+        }
+        if !marks.is_empty() {
+            entries.push(Entry::new(
+                Swatch::Upright(style::SETTING_CHANGE, 1.0),
+                "a setting changed",
+            ));
+        }
+        legend::paint(fg, plot.rect, Corner::BottomLeft, &entries);
+    }
+}
+
+/// Room a band's label leaves at its left edge.
+const BAND_LABEL_INSET_PT: f32 = 4.0;
+/// Width of one character of the band's 10-point labels, generously.
+const BAND_CHAR_PT: f32 = 6.0;
+
+/// A stage band's label for its width: the name where it fits, else its first letter (the
+/// legend and the panel name the stage in full), else nothing.
+fn band_label(name: &str, width_pt: f32) -> Option<String> {
+    let fits = |text: &str| {
+        2.0 * BAND_LABEL_INSET_PT + BAND_CHAR_PT * text.chars().count() as f32 <= width_pt
+    };
+    let initial: String = name.chars().take(1).flat_map(char::to_uppercase).collect();
+    [name.to_string(), initial]
+        .into_iter()
+        .find(|t| !t.is_empty() && fits(t))
 }
 
 /// A vertical line across the plot at `epoch` (epoch 0 at 1, the log axis's start); returns
@@ -163,4 +203,16 @@ fn epoch_line(
         colour,
     );
     at.x
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_band_too_narrow_for_its_name_shows_its_initial_then_nothing() {
+        assert_eq!(band_label("expansion", 200.0).as_deref(), Some("expansion"));
+        assert_eq!(band_label("expansion", 30.0).as_deref(), Some("E"));
+        assert_eq!(band_label("expansion", 8.0), None);
+    }
 }

@@ -6,6 +6,7 @@ pub mod header;
 pub mod joint_space;
 pub mod joint_usage;
 pub mod learning_curve;
+pub mod legend;
 pub mod workspace;
 pub mod workspace3d;
 

@@ -4,6 +4,7 @@
 use egui::{Painter, Pos2, Rect};
 
 use super::drawn::{self, DrawnLattice};
+use super::legend::{self, Corner, Entry, Swatch};
 use super::{default_target, height_colour, left_out, marker_targets, weight_shades};
 use crate::engine::kinematics::AXIS_NAMES;
 use crate::engine::metrics::reached;
@@ -200,6 +201,70 @@ pub fn paint(
         };
         prims.ring(to(goal), 7.0, 2.0, style::CURVE);
     }
+    if opts.show_legend {
+        legend::paint(fg, plot.rect, Corner::TopLeft, &legend_entries(snap, opts));
+    }
+}
+
+/// What the marks of the 2-D workspace mean, as drawn for `snap`.
+fn legend_entries(snap: &Snapshot, opts: &FrameOptions) -> Vec<Entry> {
+    let is_height = matches!(snap.params.targets, TargetSet::Height { .. });
+    let mut entries = Vec::new();
+    if opts.show_arm {
+        entries.push(Entry::new(
+            Swatch::Line(style::ARM, 5.0),
+            "arm at g(x*), reaching for the ring",
+        ));
+        entries.push(Entry::new(Swatch::Ring(style::CURVE), "x*: the target"));
+    }
+    let (posture_colour, postures) = if is_height {
+        (
+            height_colour(snap, 0.0),
+            "g(x*) at five heights (colours as the field)",
+        )
+    } else {
+        (style::ARM, "g(x*) at X*'s corners and centre")
+    };
+    entries.push(Entry::new(
+        Swatch::Line(with_alpha(posture_colour, 0.45), 2.5),
+        postures,
+    ));
+    entries.push(Entry::new(Swatch::Line(style::HOME, 5.0), "home posture"));
+    if is_height {
+        entries.push(Entry::new(
+            Swatch::Line(style::TARGET_GRID, 6.0),
+            "X*: target heights",
+        ));
+        if opts.show_reached {
+            entries.push(Entry::new(
+                Swatch::Fan(style::REACHED_GRID),
+                "height f(g(x*)) reached, per target",
+            ));
+        }
+    } else {
+        entries.push(Entry::new(
+            Swatch::Line(style::TARGET_GRID, 1.5),
+            "X*: target grid",
+        ));
+        if opts.show_reached {
+            entries.push(Entry::new(
+                Swatch::Line(style::REACHED_GRID, 1.5),
+                "f(g(X*)): grid reached",
+            ));
+        }
+    }
+    entries.push(samples_entry(Swatch::Crosses(style::SAMPLE), opts));
+    entries
+}
+
+/// The latest epoch's samples, in either workspace view.
+pub fn samples_entry(swatch: Swatch, opts: &FrameOptions) -> Entry {
+    let text = if opts.shade_weights {
+        "samples, faded by weight (eq. 11)"
+    } else {
+        "samples"
+    };
+    Entry::new(swatch, text)
 }
 
 /// The workspace's data area inside `rect`, one metre as long across as up. A planar arm gets

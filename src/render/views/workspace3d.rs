@@ -7,7 +7,8 @@
 use egui::{Painter, Pos2, Rect};
 
 use super::drawn::{self, DrawnLattice};
-use super::workspace::lift;
+use super::legend::{self, Corner, Entry, Swatch};
+use super::workspace::{lift, samples_entry};
 use super::{default_target, left_out, marker_targets, weight_shades};
 use crate::engine::kinematics::AXIS_NAMES;
 use crate::engine::{Robot, Snapshot, TargetSet};
@@ -150,6 +151,51 @@ pub fn paint(
         DrawnLattice::of(&snap.params.targets).as_ref(),
     ));
     left_out(fg, scene_area, &notes);
+    if opts.show_legend {
+        legend::paint(fg, scene_area, Corner::TopLeft, &legend_entries(snap, opts));
+    }
+}
+
+/// What the marks of the 3-D workspace mean.
+fn legend_entries(snap: &Snapshot, opts: &FrameOptions) -> Vec<Entry> {
+    let mut entries = Vec::new();
+    if opts.show_arm {
+        entries.push(Entry::new(
+            Swatch::Line(style::ARM, 5.0),
+            "robot at g(x*), reaching for the ring",
+        ));
+        entries.push(Entry::new(Swatch::Ring(style::CURVE), "x*: the target"));
+        entries.push(Entry::new(
+            Swatch::Marker(style::JOINT),
+            "joint that moves the effector",
+        ));
+        if joints(&snap.params.robot, &snap.params.home)
+            .iter()
+            .any(|(_, moves)| !moves)
+        {
+            entries.push(Entry::new(
+                Swatch::Marker(style::LEAVES_EFFECTOR),
+                "joint that does not",
+            ));
+        }
+    }
+    entries.push(Entry::new(
+        Swatch::Line(with_alpha(style::ARM, 0.45), 2.0),
+        "g(x*) at X*'s corners and centre",
+    ));
+    entries.push(Entry::new(Swatch::Line(style::HOME, 6.0), "home posture"));
+    entries.push(Entry::new(
+        Swatch::Line(style::TARGET_GRID, 1.5),
+        "X*: target lattice",
+    ));
+    if opts.show_reached {
+        entries.push(Entry::new(
+            Swatch::Line(style::REACHED_GRID, 1.5),
+            "f(g(X*)): lattice reached",
+        ));
+    }
+    entries.push(samples_entry(Swatch::Dots(style::SAMPLE), opts));
+    entries
 }
 
 /// The floor's grid spacing and the axes' length, for the labels.
