@@ -3,7 +3,8 @@
 
 use std::time::{Duration, Instant};
 
-use babble::app::learner_thread::Published;
+use babble::app::compare::Variant;
+use babble::app::learner_thread::{Command, Published};
 use babble::app::pace::{self, Speed};
 use babble::app::{BabbleApp, WindowOptions};
 use babble::engine::Task;
@@ -80,34 +81,72 @@ fn pause_then_step_advances_exactly_one_epoch() {
 }
 
 #[test]
-fn compare_mode_runs_a_second_learner_with_the_same_seed() {
-    let mut harness = Harness::new_ui_state(|ui, app: &mut BabbleApp| app.ui(ui), app());
+fn compare_asks_before_restarting_keeps_both_learners_in_step_and_off_keeps_this_one() {
+    let (app, _) = app_at(Speed::EpochsPerSec(400.0));
+    let mut harness = Harness::new_ui_state(|ui, app: &mut BabbleApp| app.ui(ui), app);
+    let checkbox = "run a second learner beside this one (same seed, in step)";
     harness.step();
     assert!(harness.state().compared().is_none());
-    harness
-        .get_by_label("run a second learner beside this one (same seed)")
-        .click_accesskit();
+    let before = wait_for(&mut harness, |p| p.snapshot.epoch > 100)
+        .snapshot
+        .epoch;
+
+    // Asked, not done: this learner goes on until the user agrees.
+    harness.get_by_label(checkbox).click_accesskit();
     harness.step();
-    let start = Instant::now();
-    let second = loop {
-        harness.step();
-        if let Some(p) = harness.state().compared().filter(|p| p.snapshot.epoch > 50) {
-            break p;
-        }
-        assert!(
-            start.elapsed() < Duration::from_secs(10),
-            "the second learner runs"
-        );
-        std::thread::sleep(Duration::from_millis(10));
-    };
-    let first = harness.state().latest();
-    assert_eq!(second.config.seed, first.config.seed);
+    assert_eq!(harness.state().compare_prompt(), Some(Variant::Motor));
+    harness.get_by_label("Cancel").click_accesskit();
+    harness.step();
+    assert_eq!(harness.state().compare_prompt(), None);
+    let after_cancel = harness.state().latest();
+    assert!(after_cancel.compared.is_none());
+    assert!(
+        after_cancel.snapshot.epoch >= before,
+        "Cancel resets nothing"
+    );
+
+    harness.get_by_label(checkbox).click_accesskit();
+    harness.step();
+    harness.get_by_label("Start both").click_accesskit();
+    harness.step();
+    let both = wait_for(&mut harness, |p| {
+        p.compared.as_ref().is_some_and(|c| c.snapshot.epoch > 50)
+    });
+    let compared = both.compared.as_ref().expect("compared");
     assert_eq!(
-        second.config.strategy,
+        compared.snapshot.epoch, both.snapshot.epoch,
+        "published together, at the same epoch"
+    );
+    assert_eq!(compared.config.seed, both.config.seed);
+    assert_eq!(
+        compared.config.strategy,
         babble::engine::Strategy::Motor,
         "default comparison: motor babbling"
     );
-    assert_eq!(first.config.strategy, babble::engine::Strategy::Goal);
+    assert_eq!(both.config.strategy, babble::engine::Strategy::Goal);
+    for _ in 0..5 {
+        let p = wait_for(&mut harness, |_| true);
+        let c = p.compared.as_ref().expect("still comparing");
+        assert_eq!(c.snapshot.epoch, p.snapshot.epoch, "in step");
+    }
+    // A live change reaches both, each with its own difference.
+    let mut draft = harness.state().draft().clone();
+    draft.range_rad = 0.3;
+    harness.state_mut().send(Command::Apply(Box::new(draft)));
+    let retuned = wait_for(&mut harness, |p| (p.config.range_rad - 0.3).abs() < 1e-12);
+    let c = retuned.compared.as_ref().expect("comparing");
+    assert!((c.config.range_rad - 0.3).abs() < 1e-12);
+    assert_eq!(c.config.strategy, babble::engine::Strategy::Motor);
+
+    // Off: the compared learner goes, this one carries on from where it was.
+    let at = harness.state().latest().snapshot.epoch;
+    harness.get_by_label(checkbox).click_accesskit();
+    harness.step();
+    let alone = wait_for(&mut harness, |p| p.compared.is_none());
+    assert!(
+        alone.snapshot.epoch >= at,
+        "turning compare off resets nothing"
+    );
 }
 
 const RESTART_PROMPT: &str = "These changes restart the learner.";
@@ -817,4 +856,71 @@ fn a_probed_target_is_cleared_by_esc_or_a_second_click() {
     assert!(target(&harness).is_some());
     click(&mut harness);
     assert_eq!(target(&harness), None, "a second click on it clears it");
+}
+
+/// Exports go into the chosen folder, named by the epoch on screen, never over a file; the
+/// config written is one `babble run --config` takes, and Copy config puts it on the clipboard.
+#[test]
+fn exports_go_to_the_chosen_folder_under_names_that_never_overwrite() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let (app, _) = app_at(Speed::EpochsPerSec(400.0));
+    let mut harness = Harness::builder()
+        .with_size([1280.0, 1600.0])
+        .build_ui_state(|ui, app: &mut BabbleApp| app.ui(ui), app);
+    wait_for(&mut harness, |p| p.snapshot.epoch > 20);
+    harness.get_by_label("Pause").click_accesskit();
+    let paused = wait_for(&mut harness, |p| !p.running);
+    harness.step();
+    let epoch = paused.snapshot.epoch;
+
+    let missing = dir.path().join("nowhere");
+    harness
+        .get_by_label("export folder")
+        .set_text_value_accesskit(missing.to_str().expect("utf-8"));
+    harness.step();
+    harness.get_by_label("Curves (CSV)").click_accesskit();
+    harness.step();
+    assert!(
+        harness.query_by_label_contains("does not exist").is_some(),
+        "a missing folder is said to be missing"
+    );
+    assert!(!missing.exists());
+
+    harness
+        .get_by_label("export folder")
+        .set_text_value_accesskit(dir.path().to_str().expect("utf-8"));
+    harness.step();
+    for _ in 0..2 {
+        harness.get_by_label("Curves (CSV)").click_accesskit();
+        harness.step();
+    }
+    let first = dir.path().join(format!("babble-curves-epoch-{epoch}.csv"));
+    let second = dir
+        .path()
+        .join(format!("babble-curves-epoch-{epoch}-2.csv"));
+    let csv = std::fs::read_to_string(&first).expect("the first export");
+    assert!(
+        csv.starts_with("learner,epoch,error_mean_m,error_rms_m\nthis,0,"),
+        "{csv}"
+    );
+    assert_eq!(std::fs::read_to_string(&second).expect("the second"), csv);
+
+    harness.get_by_label("Config (TOML)").click_accesskit();
+    harness.step();
+    let written = dir.path().join(format!("babble-config-epoch-{epoch}.toml"));
+    let config = ConfigSource {
+        file: Some(written.clone()),
+        ..Default::default()
+    }
+    .load()
+    .expect("babble run --config takes it");
+    assert_eq!(config, paused.config);
+
+    harness.get_by_label("Copy config").click_accesskit();
+    harness.step();
+    let copied =
+        harness.output().platform_output.commands.iter().any(
+            |c| matches!(c, egui::OutputCommand::CopyText(t) if *t == paused.config.to_toml()),
+        );
+    assert!(copied, "the config went to the clipboard");
 }

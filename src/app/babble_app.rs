@@ -14,6 +14,7 @@ use crate::experiment::restart::needs_new_learner;
 use crate::experiment::{Config, preset};
 use crate::render::encoder::encode_png;
 use crate::render::scene3d::CameraChoice;
+use crate::render::views::learning_curve::ComparedCurve;
 use crate::render::views::{workspace, workspace3d};
 use crate::render::{FrameOptions, View, frame};
 
@@ -22,10 +23,11 @@ use super::compare::Variant;
 use super::controls;
 use super::curve_notes::{self, CurveNotes};
 use super::draft;
+use super::exports;
 use super::frame_clock::{DEFAULT_FRAMES_PER_SEC, FrameClock};
 use super::joint_view_picker;
 use super::keys::{self, KeyAction};
-use super::learner_thread::{Command, LearnerThread, Published, Speed, Start};
+use super::learner_thread::{Command, ComparedPublished, LearnerThread, Published, Speed, Start};
 use super::speed_picker;
 use super::timeline::{REPLAY_STEP, Timeline};
 
@@ -65,15 +67,18 @@ pub enum ExitAfter {
     Seconds(f64),
 }
 
+/// The moment a frame shows, and the compared learner's at the same epoch.
+type OnScreen = (Arc<Snapshot>, Option<(Variant, Arc<Snapshot>)>);
+
 pub struct BabbleApp {
     learner: LearnerThread,
-    /// Compare mode: the second learner and what differs in it.
-    second: Option<(LearnerThread, Variant)>,
+    /// What the compared learner differs in (the picker's choice).
     compare_variant: Variant,
+    /// Compare mode asked for, waiting for the user to agree that both learners restart.
+    compare_prompt: Option<Variant>,
     /// Asks the window for a frame after the given delay.
     repaint: Arc<dyn Fn(Duration) + Send + Sync>,
     clock: Arc<FrameClock>,
-    frames_per_sec: f64,
     draft: Config,
     applied: Config,
     speed: Speed,
@@ -110,6 +115,10 @@ pub struct BabbleApp {
     /// Filled by egui's screenshot callback after the frame is presented.
     screenshot_slot: Arc<Mutex<Option<Arc<egui::ColorImage>>>>,
     message: Option<String>,
+    /// Where exports go, as typed.
+    export_folder: String,
+    /// What the last frame showed (and the compared learner's moment), for exports.
+    on_screen: Option<OnScreen>,
     /// Why the panel's last edit was undone (it broke a rule of the config).
     refused: Option<String>,
     /// What the current `BABBLE_STATS` window has counted.
@@ -148,11 +157,10 @@ impl BabbleApp {
         );
         Self {
             learner,
-            second: None,
             compare_variant: Variant::Motor,
+            compare_prompt: None,
             repaint,
             clock,
-            frames_per_sec,
             draft: config.clone(),
             applied: config,
             speed,
@@ -179,6 +187,8 @@ impl BabbleApp {
             pending_screenshot: None,
             screenshot_slot: Arc::new(Mutex::new(None)),
             message: None,
+            export_folder: ".".into(),
+            on_screen: None,
             refused: None,
             rates: RateWindow::starting_at(0, 0),
         }
@@ -199,40 +209,71 @@ impl BabbleApp {
         &self.options
     }
 
-    /// The compared learner's newest publication, in compare mode.
-    pub fn compared(&self) -> Option<Published> {
-        self.second.as_ref().map(|(s, _)| s.latest())
+    /// The compared learner's newest publication, in compare mode (published with the main
+    /// learner's, at the same epoch).
+    pub fn compared(&self) -> Option<ComparedPublished> {
+        self.learner.latest().compared
     }
 
-    /// Sends `command` to the learner, and to the compared one (settings get its variant).
+    /// Whether compare mode waits for the user to agree to restart both learners.
+    pub fn compare_prompt(&self) -> Option<Variant> {
+        self.compare_prompt
+    }
+
+    /// Sends `command` to the learner thread, which applies it to both learners in compare
+    /// mode (settings with the compared one's change).
     pub fn send(&self, command: Command) {
-        if let Some((second, variant)) = &self.second {
-            let theirs = match &command {
-                Command::Apply(c) => Command::Apply(Box::new(variant.apply(c))),
-                other => other.clone(),
-            };
-            second.send(theirs);
-        }
         self.learner.send(command);
     }
 
-    fn toggle_compare(&mut self, on: bool, running: bool) {
-        self.second = on.then(|| {
-            let start = Start {
-                running,
-                speed: self.speed,
-                publish_hz: self.frames_per_sec,
-                pause_at: None,
-            };
-            let thread = LearnerThread::spawn(
-                self.compare_variant.apply(&self.applied),
-                start,
-                at_next_tick(&self.repaint, &self.clock, &self.hidden),
-            );
-            (thread, self.compare_variant)
+    /// Compare mode's controls: turning it on, or changing what differs while on, restarts
+    /// both learners, so it asks first; turning it off leaves this learner as it is.
+    fn compare_controls(&mut self, ui: &mut egui::Ui, published: &Published) {
+        let comparing = published.compared.as_ref().map(|c| c.variant);
+        let was_on = comparing.is_some() || self.compare_prompt.is_some();
+        let mut on = was_on;
+        ui.checkbox(
+            &mut on,
+            "run a second learner beside this one (same seed, in step)",
+        );
+        egui::ComboBox::from_label("differs in")
+            .selected_text(self.compare_variant.label())
+            .show_ui(ui, |ui| {
+                for v in Variant::ALL {
+                    ui.selectable_value(&mut self.compare_variant, v, v.label());
+                }
+            });
+        if on != was_on {
+            self.compare_prompt = on.then_some(self.compare_variant);
+            if !on && comparing.is_some() {
+                self.send(Command::Compare(None));
+            }
+        } else if self.compare_prompt.is_some() || (on && comparing != Some(self.compare_variant)) {
+            // The prompt follows the picker; a new difference while comparing asks again.
+            self.compare_prompt = Some(self.compare_variant);
+        }
+        let Some(variant) = self.compare_prompt else {
+            return;
+        };
+        ui.label(format!(
+            "Both learners start again at epoch 0, side by side and in step: this one and one \
+             with {}. The run so far stays as the curve's ghost.",
+            variant.label()
+        ));
+        ui.horizontal(|ui| {
+            if ui.button("Start both").clicked() {
+                self.curve_notes.restarted(
+                    &published.snapshot,
+                    format!("before compare ({})", variant.label()),
+                );
+                self.send(Command::Compare(Some(variant)));
+                self.compare_prompt = None;
+            }
+            if ui.button("Cancel").clicked() {
+                self.compare_prompt = None;
+                self.compare_variant = comparing.unwrap_or(self.compare_variant);
+            }
         });
-        // Both restart together so they stay in step.
-        self.reset(if on { "before compare" } else { "with compare" }.into());
     }
 
     /// The whole window's contents.
@@ -291,12 +332,28 @@ impl BabbleApp {
             .timeline
             .snapshot(&history)
             .unwrap_or_else(|| Arc::clone(&published.snapshot));
+        // The compared learner at the moment shown: the same epoch, from its own history.
+        let compared = published.compared.as_ref().map(|c| {
+            let at = match self.timeline.shown_epoch() {
+                Some(epoch) => self
+                    .learner
+                    .compared_history()
+                    .kept()
+                    .iter()
+                    .rev()
+                    .find(|s| s.epoch <= epoch)
+                    .cloned(),
+                None => None,
+            };
+            (c.variant, at.unwrap_or_else(|| Arc::clone(&c.snapshot)))
+        });
         if self.timeline.replaying() {
             (self.repaint)(REPLAY_STEP);
         }
         egui::CentralPanel::default()
             .frame(egui::Frame::NONE)
-            .show(ui, |ui| self.frame_view(ui, &shown));
+            .show(ui, |ui| self.frame_view(ui, &shown, compared.as_ref()));
+        self.on_screen = Some((shown, compared));
         self.auto_exit(ui.ctx(), &published);
     }
 
@@ -536,31 +593,65 @@ impl BabbleApp {
 
         ui.separator();
         ui.heading("Compare");
-        let mut on = self.second.is_some();
-        let before = (on, self.compare_variant);
-        ui.checkbox(&mut on, "run a second learner beside this one (same seed)");
-        egui::ComboBox::from_label("differs in")
-            .selected_text(self.compare_variant.label())
-            .show_ui(ui, |ui| {
-                for v in Variant::ALL {
-                    ui.selectable_value(&mut self.compare_variant, v, v.label());
-                }
-            });
-        if (on, self.compare_variant) != before {
-            self.toggle_compare(on, published.running);
-        }
+        self.compare_controls(ui, published);
 
         ui.separator();
         ui.heading("Export");
+        self.export_controls(ui, published);
+    }
+
+    /// Screenshot, curves and config into the chosen folder, named by the epoch on screen and
+    /// never over an existing file; the config also to the clipboard.
+    fn export_controls(&mut self, ui: &mut egui::Ui, published: &Published) {
         ui.horizontal(|ui| {
-            if ui.button("Screenshot (PNG)").clicked() {
-                let path = PathBuf::from(format!("babble-screenshot-{}.png", snap.epoch));
+            let label = ui.label("export folder");
+            ui.text_edit_singleline(&mut self.export_folder)
+                .labelled_by(label.id)
+                .on_hover_text(
+                    "Exports go here, named by the epoch on screen; none replaces a file",
+                );
+        });
+        let (shown, compared) = match &self.on_screen {
+            Some((snap, compared)) => (Arc::clone(snap), compared.clone()),
+            None => (Arc::clone(&published.snapshot), None),
+        };
+        let dir = PathBuf::from(&self.export_folder);
+        ui.horizontal(|ui| {
+            let screenshot = ui.button("Screenshot (PNG)").clicked();
+            let curves = ui.button("Curves (CSV)").clicked();
+            let config = ui.button("Config (TOML)").clicked();
+            if (screenshot || curves || config)
+                && let Err(e) = exports::check_folder(&dir)
+            {
+                self.message = Some(e);
+                return;
+            }
+            if screenshot {
+                let path = exports::free_path(&dir, "screenshot", shown.epoch, "png");
                 self.request_screenshot(ui.ctx(), path, false);
             }
-            if ui.button("Curve (CSV)").clicked() {
-                self.message = Some(export_curve(snap));
+            if curves {
+                let mut runs = vec![("this", &*shown)];
+                let label = compared.as_ref().map(|(v, _)| v.label());
+                if let (Some((_, other)), Some(label)) = (&compared, label) {
+                    runs.push((label, &**other));
+                }
+                let path = exports::free_path(&dir, "curves", shown.epoch, "csv");
+                self.message = Some(saved(&path, exports::curves_csv(&runs).as_bytes()));
+            }
+            if config {
+                let path = exports::free_path(&dir, "config", shown.epoch, "toml");
+                self.message = Some(saved(&path, published.config.to_toml().as_bytes()));
             }
         });
+        if ui
+            .button("Copy config")
+            .on_hover_text("The config as TOML, as `babble run --config` takes it")
+            .clicked()
+        {
+            ui.ctx().copy_text(published.config.to_toml());
+            self.message = Some("copied the config (TOML) to the clipboard".into());
+        }
         if let Some(m) = &self.message {
             ui.label(m);
         }
@@ -598,7 +689,12 @@ impl BabbleApp {
         }
     }
 
-    fn frame_view(&mut self, ui: &mut egui::Ui, snap: &Arc<Snapshot>) {
+    fn frame_view(
+        &mut self,
+        ui: &mut egui::Ui,
+        snap: &Arc<Snapshot>,
+        compared: Option<&(Variant, Arc<Snapshot>)>,
+    ) {
         let rect = ui.max_rect();
         if rect.width() < 64.0 || rect.height() < 64.0 {
             return; // minimised or squeezed: nothing worth drawing
@@ -606,11 +702,29 @@ impl BabbleApp {
         self.frame += 1;
         self.drawn_epoch = snap.epoch;
         self.curve_notes.apply_to(&mut self.options);
-        let rect = match &self.second {
-            Some((second, _)) => {
-                // Two frames stacked: this learner on top, the compared one below.
+        self.options.compared_curve = None;
+        let rect = match compared {
+            Some((variant, other)) => {
+                // Two frames stacked: this learner on top, the compared one below, each
+                // learning curve with the other's on the same axes.
                 let (top, bottom) = rect.split_top_bottom_at_fraction(0.5);
-                self.paint_arranged(ui.ctx(), bottom, &second.latest().snapshot);
+                let (this, theirs) = (
+                    "this learner".to_string(),
+                    format!("compared: {}", variant.label()),
+                );
+                let mut below = self.options.clone();
+                below.ghost_curve = None;
+                below.compared_curve = Some(ComparedCurve {
+                    this: theirs.clone(),
+                    other: this.clone(),
+                    history: Arc::from(snap.history.as_slice()),
+                });
+                frame::paint_arranged(ui.ctx(), bottom, other, &below, self.maximised, self.frame);
+                self.options.compared_curve = Some(ComparedCurve {
+                    this,
+                    other: theirs,
+                    history: Arc::from(other.history.as_slice()),
+                });
                 top
             }
             None => rect,
@@ -975,15 +1089,10 @@ fn fmt_target(t: &[f64]) -> String {
 }
 
 /// Writes the current run's curve to `babble-curve-EPOCH.csv`; returns what happened.
-fn export_curve(snap: &Snapshot) -> String {
-    let mut csv = String::from("epoch,error_mean_m,error_rms_m\n");
-    for (epoch, e) in &snap.history {
-        csv.push_str(&format!("{epoch},{},{}\n", e.mean_m, e.rms_m));
-    }
-    let path = PathBuf::from(format!("babble-curve-{}.csv", snap.epoch));
-    match write_atomic(&path, csv.as_bytes()) {
+/// Writes `contents` to `path`, saying where or why not (the error names the path).
+fn saved(path: &std::path::Path, contents: &[u8]) -> String {
+    match write_atomic(path, contents) {
         Ok(()) => format!("saved {}", path.display()),
-        // The error names the path.
         Err(e) => e.to_string(),
     }
 }

@@ -16,6 +16,8 @@ use crate::experiment::Config;
 use crate::experiment::record::RecordedTrial;
 use crate::experiment::restart::needs_new_learner;
 
+use super::compare::Variant;
+use super::compared_learner::ComparedLearner;
 use super::history::History;
 
 pub use super::pace::Speed;
@@ -31,6 +33,9 @@ pub enum Command {
     /// A fresh learner with the current settings.
     Reset,
     Speed(Speed),
+    /// Compare mode on (a learner with this change, and this one, both from epoch 0) or off
+    /// (the compared learner goes; this one carries on).
+    Compare(Option<Variant>),
 }
 
 /// How a learner thread starts.
@@ -54,12 +59,23 @@ pub struct Published {
     pub epochs_per_sec: f64,
     /// Set when the learner panicked; it then waits for a reset.
     pub panic: Option<String>,
+    /// In compare mode, the compared learner at the same epoch.
+    pub compared: Option<ComparedPublished>,
+}
+
+/// What the compared learner last published, with the main learner's publication.
+#[derive(Clone, Debug)]
+pub struct ComparedPublished {
+    pub variant: Variant,
+    pub snapshot: Arc<Snapshot>,
+    pub config: Config,
 }
 
 pub struct LearnerThread {
     commands: Sender<Command>,
     shared: Arc<Mutex<Published>>,
     history: Arc<Mutex<History>>,
+    compared_history: Arc<Mutex<History>>,
     handle: Option<JoinHandle<()>>,
 }
 
@@ -75,6 +91,7 @@ impl LearnerThread {
             speed: start.speed,
             epochs_per_sec: 0.0,
             panic: None,
+            compared: None,
         }));
         let (commands, receiver) = channel();
         let now = Instant::now();
@@ -82,8 +99,11 @@ impl LearnerThread {
         if let Ok(mut h) = history.lock() {
             h.offer(|| trial.snapshot(), 0);
         }
+        let compared_history = Arc::new(Mutex::new(History::default()));
         let state = State {
             history: Arc::clone(&history),
+            compared_history: Arc::clone(&compared_history),
+            compared: None,
             config,
             trial,
             running,
@@ -105,6 +125,7 @@ impl LearnerThread {
             commands,
             shared,
             history,
+            compared_history,
             handle,
         }
     }
@@ -117,6 +138,14 @@ impl LearnerThread {
     /// The snapshots kept so far (cheap: they are shared).
     pub fn history(&self) -> History {
         match self.history.lock() {
+            Ok(h) => h.clone(),
+            Err(poisoned) => poisoned.into_inner().clone(),
+        }
+    }
+
+    /// The compared learner's kept snapshots (empty unless comparing).
+    pub fn compared_history(&self) -> History {
+        match self.compared_history.lock() {
             Ok(h) => h.clone(),
             Err(poisoned) => poisoned.into_inner().clone(),
         }
@@ -147,6 +176,9 @@ struct State {
     trial: RecordedTrial,
     /// Shared with the window's timeline.
     history: Arc<Mutex<History>>,
+    /// Compare mode's learner, stepped epoch for epoch with this one.
+    compared: Option<ComparedLearner>,
+    compared_history: Arc<Mutex<History>>,
     running: bool,
     speed: Speed,
     /// When the speed's schedule would have been at epoch 0: moved whenever the learner
@@ -171,7 +203,20 @@ impl State {
             h.clear();
             h.offer(|| self.trial.snapshot(), 0);
         }
+        if let Some(c) = &mut self.compared {
+            c.restart();
+        }
         self.rebase_schedule();
+    }
+
+    /// One epoch of this learner and of the compared one.
+    fn step(&mut self) {
+        let next = self.trial.epoch() + 1;
+        self.trial.advance_to(next);
+        self.remember();
+        if let Some(c) = &mut self.compared {
+            c.advance_to(next);
+        }
     }
 
     /// Keeps the current epoch in the history if it is one it keeps.
@@ -307,6 +352,11 @@ fn finish(
         state.running = false;
     }
     let snapshot = Arc::new(state.trial.snapshot());
+    let compared = state.compared.as_ref().map(|c| ComparedPublished {
+        variant: c.variant,
+        snapshot: Arc::new(c.snapshot()),
+        config: c.config.clone(),
+    });
     let published = Published {
         snapshot,
         config: state.config.clone(),
@@ -314,6 +364,7 @@ fn finish(
         speed: state.speed,
         epochs_per_sec: state.epochs_per_sec,
         panic: panic.clone(),
+        compared,
     };
     // Held only for the swap.
     if let Ok(mut p) = shared.lock() {
@@ -330,8 +381,10 @@ fn apply(state: &mut State, command: Command) {
             let config = *config;
             // `retune` follows the same rule, so it refuses nothing the rule lets through.
             let kept = !needs_new_learner(&state.config, &config) && state.trial.retune(&config);
+            // Both learners restart if either must, so they stay in step.
+            let compared_kept = state.compared.as_mut().is_none_or(|c| c.retune(&config));
             state.config = config;
-            if !kept {
+            if !(kept && compared_kept) {
                 state.restart();
             }
         }
@@ -339,14 +392,23 @@ fn apply(state: &mut State, command: Command) {
         Command::Pause => state.running = false,
         Command::Step => {
             state.running = false;
-            let next = state.trial.epoch() + 1;
-            state.trial.advance_to(next);
-            state.remember();
+            state.step();
         }
         Command::Reset => state.restart(),
         Command::Speed(speed) => {
             state.speed = speed;
             state.rebase_schedule();
+        }
+        Command::Compare(Some(variant)) => {
+            let history = Arc::clone(&state.compared_history);
+            state.compared = Some(ComparedLearner::new(variant, &state.config, history));
+            state.restart();
+        }
+        Command::Compare(None) => {
+            state.compared = None;
+            if let Ok(mut h) = state.compared_history.lock() {
+                h.clear();
+            }
         }
     }
 }
@@ -373,9 +435,7 @@ fn learn_a_while(state: &mut State) -> Next {
             };
             return Next::Wait(wake.saturating_duration_since(now));
         }
-        let next = state.trial.epoch() + 1;
-        state.trial.advance_to(next);
-        state.remember();
+        state.step();
         state.unpublished = true;
         measure_rate(state);
         if state.trial.learner().diverged_at().is_some()

@@ -4,9 +4,11 @@
 pub mod babble_app;
 pub mod camera_control;
 pub mod compare;
+pub mod compared_learner;
 pub mod controls;
 pub mod curve_notes;
 pub mod draft;
+pub mod exports;
 pub mod frame_clock;
 pub mod history;
 pub mod joint_view_picker;

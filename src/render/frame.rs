@@ -7,7 +7,7 @@ use egui::{Id, LayerId, Order, Rect};
 
 use super::primitives::{Primitives, PrimitivesCallback};
 use super::scene3d::CameraChoice;
-use super::views::learning_curve::{CurveMark, GhostCurve};
+use super::views::learning_curve::{ComparedCurve, CurveMark, GhostCurve};
 use super::views::{header, joint_space, joint_usage, learning_curve, workspace, workspace3d};
 use crate::engine::Snapshot;
 
@@ -31,6 +31,8 @@ pub struct FrameOptions {
     pub curve_marks: Vec<CurveMark>,
     /// Each view says what its marks mean, and the field has its colour bar.
     pub show_legend: bool,
+    /// Compare mode: the other learner's curve, on the same axes.
+    pub compared_curve: Option<ComparedCurve>,
 }
 
 impl Default for FrameOptions {
@@ -46,6 +48,7 @@ impl Default for FrameOptions {
             ghost_curve: None,
             curve_marks: Vec::new(),
             show_legend: false,
+            compared_curve: None,
         }
     }
 }

@@ -35,6 +35,8 @@ pub const CURVE: Rgba = rgb(213, 94, 0);
 pub const CURRENT_EPOCH: Rgba = with_alpha(rgb(0, 0, 0), 0.6);
 /// The run before the last restart, under the learning curve.
 pub const GHOST_CURVE: Rgba = with_alpha(rgb(120, 120, 120), 0.7);
+/// Compare mode: the other learner's curve (Okabe–Ito reddish purple).
+pub const COMPARED_CURVE: Rgba = rgb(204, 121, 167);
 /// Where a setting changed, on the learning curve: fainter than the current epoch's line.
 pub const SETTING_CHANGE: Rgba = with_alpha(rgb(0, 114, 178), 0.5);
 pub const FLOOR_GRID: Rgba = rgb(222, 222, 222);

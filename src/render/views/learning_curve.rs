@@ -22,6 +22,16 @@ pub struct GhostCurve {
     pub history: Arc<[(u64, PerformanceError)]>,
 }
 
+/// Compare mode: the other learner's curve on the same axes, and what each run is.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ComparedCurve {
+    /// This frame's run ("this learner").
+    pub this: String,
+    /// The other run ("compared: motor babbling").
+    pub other: String,
+    pub history: Arc<[(u64, PerformanceError)]>,
+}
+
 /// An epoch at which a setting changed, and what changed.
 #[derive(Clone, Debug, PartialEq)]
 pub struct CurveMark {
@@ -42,6 +52,8 @@ pub fn paint(
 ) {
     let ghost = opts.ghost_curve.as_ref();
     let ghost_points = ghost.map_or(&[][..], |g| &g.history[..]);
+    let compared = opts.compared_curve.as_ref();
+    let compared_points = compared.map_or(&[][..], |c| &c.history[..]);
     let stages = StageBounds::detect(&snap.history);
     let stage = stages.stage_at(snap.epoch);
     super::panel_title(
@@ -54,12 +66,14 @@ pub fn paint(
         .last()
         .map_or(snap.epoch, |(t, _)| *t)
         .max(snap.epoch)
-        .max(ghost_points.last().map_or(0, |(t, _)| *t));
+        .max(ghost_points.last().map_or(0, |(t, _)| *t))
+        .max(compared_points.last().map_or(0, |(t, _)| *t));
     let x_max = (last_epoch as f64 * 1.2).max(10.0);
     let top_cm = snap
         .history
         .iter()
         .chain(ghost_points)
+        .chain(compared_points)
         .map(|(_, e)| 100.0 * e.mean_m)
         .filter(|e| e.is_finite())
         .fold(1.0, f64::max);
@@ -141,18 +155,40 @@ pub fn paint(
             );
         }
     }
+    if let Some(c) = compared {
+        prims.path(&curve(&c.history), 2.0, style::COMPARED_CURVE);
+        if !opts.show_legend {
+            fg.text(
+                plot.rect.right_top() + egui::vec2(-6.0, 18.0),
+                egui::Align2::RIGHT_TOP,
+                format!("purple: {}", c.other),
+                style::font(11.0),
+                style::AXIS,
+            );
+        }
+    }
     prims.path(&curve(&snap.history), 2.0, style::CURVE);
     epoch_line(prims, &plot, snap.epoch, 1.5, style::CURRENT_EPOCH);
     plot.axes(fg, "epoch", "error (cm)");
     if opts.show_legend {
-        let mut entries = vec![
-            Entry::new(
+        let error = "error: mean |f(g(x*)) − x*| on X* (cf. eq. 3)";
+        let mut entries = vec![match compared {
+            Some(c) => Entry::new(
                 Swatch::Line(style::CURVE, 2.0),
-                "error: mean |f(g(x*)) − x*| on X* (cf. eq. 3)",
+                format!("{}: {error}", c.this),
             ),
+            None => Entry::new(Swatch::Line(style::CURVE, 2.0), error),
+        }];
+        if let Some(c) = compared {
+            entries.push(Entry::new(
+                Swatch::Line(style::COMPARED_CURVE, 2.0),
+                c.other.clone(),
+            ));
+        }
+        entries.extend([
             Entry::new(Swatch::Upright(style::CURRENT_EPOCH, 1.5), "epoch shown"),
             Entry::new(Swatch::Stages, "stages: orientation · expansion · tuning"),
-        ];
+        ]);
         if let Some(g) = ghost {
             entries.push(Entry::new(
                 Swatch::Line(style::GHOST_CURVE, 2.0),
