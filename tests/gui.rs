@@ -924,3 +924,101 @@ fn exports_go_to_the_chosen_folder_under_names_that_never_overwrite() {
         );
     assert!(copied, "the config went to the clipboard");
 }
+
+fn press(harness: &Harness<'_, BabbleApp>, at: egui::Pos2, pressed: bool) {
+    harness.event(egui::Event::PointerButton {
+        pos: at,
+        button: egui::PointerButton::Primary,
+        pressed,
+        modifiers: egui::Modifiers::NONE,
+    });
+}
+
+/// The 2-D workspace zooms with the wheel about the pointer, pans with a drag away from the
+/// home posture's tip, fits again on a double-click, and a drag from the tip poses the home.
+#[test]
+fn the_2d_workspace_zooms_pans_fits_and_a_drag_from_the_tip_poses_the_home() {
+    let (app, _) = app_at(Speed::EpochsPerSec(20.0));
+    let mut harness = Harness::builder()
+        .with_size([1280.0, 800.0])
+        // Frames close enough together for two clicks to make a double-click.
+        .with_step_dt(1.0 / 60.0)
+        .build_ui_state(|ui, app: &mut BabbleApp| app.ui(ui), app);
+    a_few_frames(&mut harness);
+    let view = |h: &Harness<'_, BabbleApp>| h.state().frame_options().workspace_view;
+    let fitted = view(&harness);
+    assert_eq!(fitted.zoom, 1.0);
+    let plot = harness
+        .state()
+        .workspace_plot_2d()
+        .expect("a 2-D workspace");
+    let centre = plot.rect.center();
+
+    harness.hover_at(centre);
+    harness.event(egui::Event::MouseWheel {
+        unit: egui::MouseWheelUnit::Point,
+        delta: egui::vec2(0.0, 200.0),
+        phase: egui::TouchPhase::Move,
+        source: egui::MouseWheelSource::Unknown,
+        modifiers: egui::Modifiers::NONE,
+    });
+    for _ in 0..20 {
+        harness.step();
+    }
+    let zoomed = view(&harness);
+    assert!(zoomed.zoom > 1.5, "the wheel zooms in: {zoomed:?}");
+
+    // A drag from an empty corner pans.
+    let corner = plot.rect.left_top() + egui::vec2(30.0, 30.0);
+    harness.hover_at(corner);
+    harness.drag_at(corner);
+    harness.step();
+    for k in 1..=4 {
+        harness.hover_at(corner + egui::vec2(15.0 * k as f32, 0.0));
+        harness.step();
+    }
+    harness.drop_at(corner + egui::vec2(60.0, 0.0));
+    harness.step();
+    let panned = view(&harness);
+    assert!(
+        panned.pan_m[0] < zoomed.pan_m[0] - 0.01,
+        "{zoomed:?} → {panned:?}"
+    );
+    assert_eq!(panned.zoom, zoomed.zoom);
+
+    // A double-click fits the arm and X* again.
+    harness.hover_at(centre);
+    harness.step();
+    for _ in 0..2 {
+        press(&harness, centre, true);
+        harness.step();
+        press(&harness, centre, false);
+        harness.step();
+    }
+    assert_eq!(view(&harness), fitted, "a double-click fits again");
+
+    // A drag from the home posture's tip poses it, and moves nothing else.
+    let home_before = harness.state().draft().home_rad.clone();
+    let plot = harness
+        .state()
+        .workspace_plot_2d()
+        .expect("a 2-D workspace");
+    let snap = harness.state().latest().snapshot;
+    let tip = snap.params.robot.effector(&snap.params.home);
+    let at = plot.to_screen(tip[0], tip[1]);
+    harness.hover_at(at);
+    harness.drag_at(at);
+    harness.step();
+    for k in 1..=4 {
+        harness.hover_at(at + egui::vec2(-10.0 * k as f32, -10.0 * k as f32));
+        harness.step();
+    }
+    harness.drop_at(at + egui::vec2(-40.0, -40.0));
+    harness.step();
+    assert_ne!(
+        harness.state().draft().home_rad,
+        home_before,
+        "the home posture moved"
+    );
+    assert_eq!(view(&harness), fitted, "and the view did not");
+}

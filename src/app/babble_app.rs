@@ -67,6 +67,19 @@ pub enum ExitAfter {
     Seconds(f64),
 }
 
+/// What a drag in the 2-D workspace does, decided where it starts.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Drag2d {
+    /// From the home posture's tip: pose it.
+    Pose,
+    Pan,
+}
+
+/// How near the home posture's tip a drag must start to pose it, in points.
+const TIP_GRAB_PT: f32 = 16.0;
+/// The wheel's zoom: e to the power of this per point scrolled.
+const ZOOM_PER_SCROLL_PT: f32 = 0.004;
+
 /// The moment a frame shows, and the compared learner's at the same epoch.
 type OnScreen = (Arc<Snapshot>, Option<(Variant, Arc<Snapshot>)>);
 
@@ -115,6 +128,10 @@ pub struct BabbleApp {
     /// Filled by egui's screenshot callback after the frame is presented.
     screenshot_slot: Arc<Mutex<Option<Arc<egui::ColorImage>>>>,
     message: Option<String>,
+    /// What the current drag in the 2-D workspace does.
+    drag_2d: Option<Drag2d>,
+    /// Where the last frame drew the 2-D workspace's data.
+    workspace_plot_2d: Option<crate::render::plot::Plot>,
     /// Where exports go, as typed.
     export_folder: String,
     /// What the last frame showed (and the compared learner's moment), for exports.
@@ -187,6 +204,8 @@ impl BabbleApp {
             pending_screenshot: None,
             screenshot_slot: Arc::new(Mutex::new(None)),
             message: None,
+            drag_2d: None,
+            workspace_plot_2d: None,
             export_folder: ".".into(),
             on_screen: None,
             refused: None,
@@ -202,6 +221,11 @@ impl BabbleApp {
     /// The settings the panel shows (and will apply), for tests that check what it kept.
     pub fn draft(&self) -> &Config {
         &self.draft
+    }
+
+    /// Where the last frame drew the 2-D workspace's data, for tests that point into it.
+    pub fn workspace_plot_2d(&self) -> Option<crate::render::plot::Plot> {
+        self.workspace_plot_2d
     }
 
     /// What the frame is drawn with, for tests that check what a control chose.
@@ -255,12 +279,13 @@ impl BabbleApp {
         let Some(variant) = self.compare_prompt else {
             return;
         };
-        ui.label(format!(
+        let asked_now = !was_on;
+        let question = ui.label(format!(
             "Both learners start again at epoch 0, side by side and in step: this one and one \
              with {}. The run so far stays as the curve's ghost.",
             variant.label()
         ));
-        ui.horizontal(|ui| {
+        let answers = ui.horizontal(|ui| {
             if ui.button("Start both").clicked() {
                 self.curve_notes.restarted(
                     &published.snapshot,
@@ -274,6 +299,12 @@ impl BabbleApp {
                 self.compare_variant = comparing.unwrap_or(self.compare_variant);
             }
         });
+        if asked_now {
+            // The question may open below the panel's fold: bring it and its answers into view.
+            question
+                .union(answers.response)
+                .scroll_to_me(Some(egui::Align::BOTTOM));
+        }
     }
 
     /// The whole window's contents.
@@ -718,12 +749,14 @@ impl BabbleApp {
                     this: theirs.clone(),
                     other: this.clone(),
                     history: Arc::from(snap.history.as_slice()),
+                    this_is_compared: true,
                 });
                 frame::paint_arranged(ui.ctx(), bottom, other, &below, self.maximised, self.frame);
                 self.options.compared_curve = Some(ComparedCurve {
                     this,
                     other: theirs,
                     history: Arc::from(other.history.as_slice()),
+                    this_is_compared: false,
                 });
                 top
             }
@@ -750,14 +783,19 @@ impl BabbleApp {
         let Some(workspace) = workspace else {
             return;
         };
-        let plot = workspace::plot_for(workspace, snap);
+        let fitted = workspace::fitted_plot(workspace, snap);
+        self.zoom_and_pan_2d(ui, &response, &fitted, snap);
+        let plot = workspace::plot_for(workspace, snap, &self.options.workspace_view);
+        self.workspace_plot_2d = Some(plot);
         if let Some(pointer) = response
             .interact_pointer_pos()
             .filter(|p| plot.rect.contains(*p))
         {
             let [x, y] = plot.from_screen(pointer);
             if response.dragged() {
-                self.nudge_home(snap, [x, y]);
+                if self.drag_2d == Some(Drag2d::Pose) {
+                    self.nudge_home(snap, [x, y]);
+                }
             } else if response.clicked() {
                 // A second click on the probed point clears it.
                 let again = self.probe.is_some_and(|[px, py]| {
@@ -781,7 +819,14 @@ impl BabbleApp {
             } else {
                 axes.iter().map(|&a| point[a]).collect()
             };
-            let painter = ui.painter_at(plot.rect);
+            // Above every view and legend.
+            let painter = ui
+                .ctx()
+                .layer_painter(egui::LayerId::new(
+                    egui::Order::Tooltip,
+                    egui::Id::unique("babble-probe"),
+                ))
+                .with_clip_rect(plot.rect);
             probe_label(&painter, plot.to_screen(p[0], p[1]), snap, &target);
             self.options.target = Some(target);
         }
@@ -790,6 +835,51 @@ impl BabbleApp {
     /// All three views, or the one maximised under the header.
     fn paint_arranged(&self, ctx: &egui::Context, rect: egui::Rect, snap: &Snapshot) {
         frame::paint_arranged(ctx, rect, snap, &self.options, self.maximised, self.frame);
+    }
+
+    /// The 2-D workspace's zoom (the wheel, about the pointer) and pan (a drag that does not
+    /// start on the home posture's tip, or a right- or shift-drag); a double-click fits the
+    /// arm and X* again. A drag from the tip poses the home posture instead.
+    fn zoom_and_pan_2d(
+        &mut self,
+        ui: &egui::Ui,
+        response: &egui::Response,
+        fitted: &crate::render::plot::Plot,
+        snap: &Snapshot,
+    ) {
+        let view = &mut self.options.workspace_view;
+        let plot = view.apply(fitted);
+        let hovered = response.hover_pos().filter(|p| plot.rect.contains(*p));
+        if let Some(pointer) = hovered {
+            let scroll = ui.input(|i| i.smooth_scroll_delta.y);
+            if scroll != 0.0 {
+                let at = plot.from_screen(pointer);
+                view.zoom_about(fitted, at, f64::from(scroll * ZOOM_PER_SCROLL_PT).exp());
+            }
+        }
+        if response.double_clicked() {
+            *view = Default::default();
+        }
+        if response.drag_started()
+            && let Some(start) = response.interact_pointer_pos()
+        {
+            let [ha, va] = workspace::view_axes(snap);
+            let tip = snap.params.robot.effector(&snap.params.home);
+            let on_tip = plot.to_screen(tip[ha], tip[va]).distance(start) < TIP_GRAB_PT;
+            let panning = response.dragged_by(egui::PointerButton::Secondary)
+                || ui.input(|i| i.modifiers.shift);
+            self.drag_2d = Some(if on_tip && !panning && snap.params.robot.is_planar() {
+                Drag2d::Pose
+            } else {
+                Drag2d::Pan
+            });
+        }
+        if response.dragged() && self.drag_2d == Some(Drag2d::Pan) {
+            view.pan_by(fitted, response.drag_delta());
+        }
+        if response.drag_stopped() {
+            self.drag_2d = None;
+        }
     }
 
     /// The 3-D workspace's input: the camera (`camera_control`), and a click on a target
@@ -1068,17 +1158,37 @@ fn probe_label(painter: &egui::Painter, at: egui::Pos2, snap: &Snapshot, target:
         6.0,
         egui::Stroke::new(2.0, egui::Color32::from_rgb(204, 121, 167)),
     );
-    painter.text(
-        at + egui::vec2(10.0, -10.0),
-        egui::Align2::LEFT_BOTTOM,
-        format!(
-            "x* = {} · error {:.1} cm",
-            fmt_target(target),
-            100.0 * error_m
-        ),
-        egui::FontId::proportional(13.0),
-        egui::Color32::BLACK,
+    let mut text = format!(
+        "x* = {} · error {:.1} cm",
+        fmt_target(target),
+        100.0 * error_m
     );
+    let outside = !snap.params.targets.contains(target);
+    if outside {
+        text.push_str("\noutside X*: the learner never practised reaching here");
+    }
+    let font = egui::FontId::proportional(13.0);
+    let colour = if outside {
+        egui::Color32::from_rgb(170, 60, 0)
+    } else {
+        egui::Color32::BLACK
+    };
+    let galley = painter.layout_no_wrap(text, font, colour);
+    // Kept inside the view, on a pale box so it reads over any mark.
+    let clip = painter.clip_rect();
+    let mut min = at + egui::vec2(10.0, -10.0 - galley.size().y);
+    min.x = min
+        .x
+        .min(clip.right() - galley.size().x - 4.0)
+        .max(clip.left() + 4.0);
+    min.y = min.y.max(clip.top() + 4.0);
+    let frame = egui::Rect::from_min_size(min, galley.size()).expand(3.0);
+    painter.rect_filled(
+        frame,
+        3.0,
+        egui::Color32::from_rgba_unmultiplied(255, 255, 255, 230),
+    );
+    painter.galley(min, galley, colour);
 }
 
 fn fmt_target(t: &[f64]) -> String {
@@ -1088,7 +1198,6 @@ fn fmt_target(t: &[f64]) -> String {
         .join(", ")
 }
 
-/// Writes the current run's curve to `babble-curve-EPOCH.csv`; returns what happened.
 /// Writes `contents` to `path`, saying where or why not (the error names the path).
 fn saved(path: &std::path::Path, contents: &[u8]) -> String {
     match write_atomic(path, contents) {

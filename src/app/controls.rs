@@ -106,7 +106,7 @@ pub fn show(ui: &mut Ui, draft: &mut Config) -> Result<(), DraftError> {
     ui.heading("Home posture");
     if draft.loaded_robot.is_none() {
         // The 3-D workspace's drag turns the camera instead.
-        ui.label("Drag the arm's tip in the workspace to pose it (uses the true kinematics; only a way to pose the arm).");
+        ui.label("Drag the home posture's tip (the grey ghost) in the workspace to pose it (uses the true kinematics; only a way to pose the arm).");
     }
     let tree = draft.loaded_robot.clone();
     if let Some(home) = draft.home_rad.as_mut() {

@@ -55,6 +55,16 @@ impl TargetSet {
         }
     }
 
+    /// Whether `x` lies in the box X* spans (its range, or its lattice's bounds).
+    pub fn contains(&self, x: &[f64]) -> bool {
+        let bounds = self.bounds();
+        bounds.len() == x.len()
+            && bounds
+                .iter()
+                .zip(x)
+                .all(|((lo, hi), v)| (lo - 1e-9..=hi + 1e-9).contains(v))
+    }
+
     /// Points per axis of the lattice (for height, the evaluation heights).
     pub fn counts(&self) -> Vec<usize> {
         match self {
@@ -177,6 +187,21 @@ fn lattice_point(axes: &[GridAxis], mut cell: usize, out: &mut [f64]) {
 
 #[cfg(test)]
 mod tests {
+
+    #[test]
+    fn x_star_contains_its_box_and_nothing_outside_it() {
+        let height = TargetSet::Height {
+            range: GridAxis {
+                min: -0.5,
+                max: 0.5,
+                count: 11,
+            },
+            path_steps: 10,
+        };
+        assert!(height.contains(&[0.5]) && height.contains(&[-0.2]));
+        assert!(!height.contains(&[0.6]) && !height.contains(&[0.1, 0.1]));
+    }
+
     use super::*;
     use rand::SeedableRng;
     use rand_chacha::ChaCha8Rng;

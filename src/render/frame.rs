@@ -8,6 +8,7 @@ use egui::{Id, LayerId, Order, Rect};
 use super::primitives::{Primitives, PrimitivesCallback};
 use super::scene3d::CameraChoice;
 use super::views::learning_curve::{ComparedCurve, CurveMark, GhostCurve};
+use super::views::workspace::ViewBox2d;
 use super::views::{header, joint_space, joint_usage, learning_curve, workspace, workspace3d};
 use crate::engine::Snapshot;
 
@@ -33,6 +34,8 @@ pub struct FrameOptions {
     pub show_legend: bool,
     /// Compare mode: the other learner's curve, on the same axes.
     pub compared_curve: Option<ComparedCurve>,
+    /// How the 2-D workspace is zoomed and panned.
+    pub workspace_view: ViewBox2d,
 }
 
 impl Default for FrameOptions {
@@ -49,6 +52,7 @@ impl Default for FrameOptions {
             curve_marks: Vec::new(),
             show_legend: false,
             compared_curve: None,
+            workspace_view: ViewBox2d::default(),
         }
     }
 }
@@ -144,10 +148,21 @@ pub fn paint(
             rect,
             PrimitivesCallback::fills(back, frame),
         ));
-        mid.add(egui_wgpu::Callback::new_paint_callback(
-            rect,
-            PrimitivesCallback::new(prims, frame),
-        ));
+        // A zoomed 2-D workspace keeps its marks inside its plot.
+        let marks_clip = match which {
+            View::Workspace
+                if !workspace3d::is_3d(snap) && opts.workspace_view != ViewBox2d::default() =>
+            {
+                workspace::plot_for(rect, snap, &opts.workspace_view).rect
+            }
+            _ => rect,
+        };
+        // egui scissors a callback to its painter's clip rectangle.
+        mid.with_clip_rect(marks_clip)
+            .add(egui_wgpu::Callback::new_paint_callback(
+                marks_clip,
+                PrimitivesCallback::new(prims, frame),
+            ));
     };
     match view {
         View::Frame => {

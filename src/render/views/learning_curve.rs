@@ -30,6 +30,20 @@ pub struct ComparedCurve {
     /// The other run ("compared: motor babbling").
     pub other: String,
     pub history: Arc<[(u64, PerformanceError)]>,
+    /// This frame's run is the compared learner: the main learner's curve keeps its colour
+    /// in both frames, and so does the compared one's.
+    pub this_is_compared: bool,
+}
+
+impl ComparedCurve {
+    /// The colours of this frame's curve and of the other one, with their names.
+    fn colours(&self) -> (style::Rgba, style::Rgba, &'static str) {
+        if self.this_is_compared {
+            (style::COMPARED_CURVE, style::CURVE, "orange")
+        } else {
+            (style::CURVE, style::COMPARED_CURVE, "purple")
+        }
+    }
 }
 
 /// An epoch at which a setting changed, and what changed.
@@ -132,13 +146,6 @@ pub fn paint(
     };
     if let Some(g) = ghost {
         prims.path(&curve(&g.history), 2.0, style::GHOST_CURVE);
-        fg.text(
-            plot.rect.right_top() + egui::vec2(-6.0, 4.0),
-            egui::Align2::RIGHT_TOP,
-            format!("grey: {}", g.label),
-            style::font(11.0),
-            style::AXIS,
-        );
     }
     let marks = &opts.curve_marks;
     for (k, mark) in marks.iter().enumerate() {
@@ -155,36 +162,28 @@ pub fn paint(
             );
         }
     }
+    let (own_colour, other_colour, other_name) = compared.map_or(
+        (style::CURVE, style::COMPARED_CURVE, ""),
+        ComparedCurve::colours,
+    );
     if let Some(c) = compared {
-        prims.path(&curve(&c.history), 2.0, style::COMPARED_CURVE);
-        if !opts.show_legend {
-            fg.text(
-                plot.rect.right_top() + egui::vec2(-6.0, 18.0),
-                egui::Align2::RIGHT_TOP,
-                format!("purple: {}", c.other),
-                style::font(11.0),
-                style::AXIS,
-            );
-        }
+        prims.path(&curve(&c.history), 2.0, other_colour);
     }
-    prims.path(&curve(&snap.history), 2.0, style::CURVE);
+    prims.path(&curve(&snap.history), 2.0, own_colour);
     epoch_line(prims, &plot, snap.epoch, 1.5, style::CURRENT_EPOCH);
     plot.axes(fg, "epoch", "error (cm)");
-    if opts.show_legend {
+    let legend_drawn = opts.show_legend && {
         let error = "error: mean |f(g(x*)) − x*| on X* (cf. eq. 3)";
-        let mut entries = vec![match compared {
-            Some(c) => Entry::new(
-                Swatch::Line(style::CURVE, 2.0),
-                format!("{}: {error}", c.this),
-            ),
-            None => Entry::new(Swatch::Line(style::CURVE, 2.0), error),
-        }];
-        if let Some(c) = compared {
-            entries.push(Entry::new(
-                Swatch::Line(style::COMPARED_CURVE, 2.0),
-                c.other.clone(),
-            ));
-        }
+        let mut entries = match compared {
+            Some(c) => vec![
+                Entry::new(
+                    Swatch::Line(own_colour, 2.0),
+                    format!("{}'s {error}", c.this),
+                ),
+                Entry::new(Swatch::Line(other_colour, 2.0), c.other.clone()),
+            ],
+            None => vec![Entry::new(Swatch::Line(own_colour, 2.0), error)],
+        };
         entries.extend([
             Entry::new(Swatch::Upright(style::CURRENT_EPOCH, 1.5), "epoch shown"),
             Entry::new(Swatch::Stages, "stages: orientation · expansion · tuning"),
@@ -201,7 +200,23 @@ pub fn paint(
                 "a setting changed",
             ));
         }
-        legend::paint(fg, plot.rect, Corner::BottomLeft, &entries);
+        legend::paint(fg, plot.rect, Corner::BottomLeft, &entries).is_some()
+    };
+    // Without a legend, the other curves are still named.
+    if !legend_drawn {
+        let names = [
+            ghost.map(|g| format!("grey: {}", g.label)),
+            compared.map(|c| format!("{other_name}: {}", c.other)),
+        ];
+        for (k, name) in names.into_iter().flatten().enumerate() {
+            fg.text(
+                plot.rect.right_top() + egui::vec2(-6.0, 4.0 + 14.0 * k as f32),
+                egui::Align2::RIGHT_TOP,
+                name,
+                style::font(11.0),
+                style::AXIS,
+            );
+        }
     }
 }
 

@@ -66,8 +66,9 @@ pub fn colour(c: Rgba) -> Color32 {
     Color32::from_rgba_unmultiplied(byte(c[0]), byte(c[1]), byte(c[2]), byte(c[3]))
 }
 
-/// Paints `entries` in a box in `corner` of `plot`; returns the box.
-pub fn paint(fg: &Painter, plot: Rect, corner: Corner, entries: &[Entry]) -> Rect {
+/// Paints `entries` in a box in `corner` of `plot`; returns the box, or None when the plot is
+/// too small to hold it.
+pub fn paint(fg: &Painter, plot: Rect, corner: Corner, entries: &[Entry]) -> Option<Rect> {
     // Lines wrap rather than run past the plot in a small view.
     let wrap_pt = (plot.width() - 12.0 - 2.0 * PAD_PT - SWATCH_PT - 6.0).max(MIN_WRAP_PT);
     let galleys: Vec<_> = entries
@@ -83,6 +84,10 @@ pub fn paint(fg: &Painter, plot: Rect, corner: Corner, entries: &[Entry]) -> Rec
         2.0 * PAD_PT + SWATCH_PT + 6.0 + text_width,
         2.0 * PAD_PT + rows.iter().sum::<f32>(),
     );
+    // A view too small for its legend shows none (a view alone, keys 1 2 3, has room).
+    if size.x > plot.width() - 12.0 || size.y > plot.height() - 12.0 {
+        return None;
+    }
     let min = match corner {
         Corner::TopLeft => plot.left_top() + vec2(6.0, 6.0),
         Corner::BottomLeft => plot.left_bottom() + vec2(6.0, -6.0 - size.y),
@@ -107,7 +112,7 @@ pub fn paint(fg: &Painter, plot: Rect, corner: Corner, entries: &[Entry]) -> Rec
         fg.galley(pos2(swatch.right() + 6.0, top + 1.5), galley, style::TEXT);
         top += row;
     }
-    frame
+    Some(frame)
 }
 
 fn paint_swatch(fg: &Painter, r: Rect, swatch: Swatch) {
