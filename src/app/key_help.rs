@@ -55,4 +55,20 @@ mod tests {
         assert!(text.contains("keeps the model"), "{text}");
         assert!(super::text("degree", Effect::Restarts).contains("restarts the learner"));
     }
+
+    /// The sliders' keys name their equations in the paper.
+    #[test]
+    fn the_paper_symbols_come_with_their_equations() {
+        for (key, equation) in [
+            ("range_rad", "eqs. 7, 16"),
+            ("variations", "eq. 7"),
+            ("learning_rate", "eq. 14"),
+            ("degree", "eq. 15"),
+            ("waypoints", "eq. (17)"),
+            ("home_rad", "eq. 12"),
+        ] {
+            let text = text(key, Effect::NextEpoch);
+            assert!(text.contains(equation), "{key}: {text}");
+        }
+    }
 }

@@ -321,7 +321,7 @@ pub const SPECS: &[KeySpec] = &[
         kind: count(1, 20),
         unit: None,
         default: same("3"),
-        meaning: "P, the polynomial degree of g",
+        meaning: "P, the polynomial degree of g(x*) = M·Φ^P(x*) (eq. 15)",
     },
     KeySpec {
         name: "input_conditioning",
@@ -339,8 +339,8 @@ pub const SPECS: &[KeySpec] = &[
         kind: Kind::Number(Lower::NonNegative),
         unit: Some("rad"),
         default: same("0.2"),
-        meaning: "R, the largest perturbation of any joint on X* (normalised units for tree \
-                  robots)",
+        meaning: "R, the largest perturbation E^v(x) = A·x + b (eqs. 7, 16) of any joint on X* \
+                  (normalised units for tree robots)",
     },
     KeySpec {
         name: "variation_amplitude",
@@ -355,7 +355,7 @@ pub const SPECS: &[KeySpec] = &[
         kind: count(1, 10_000),
         unit: None,
         default: same("20"),
-        meaning: "V, perturbed attempts per epoch",
+        meaning: "V, perturbed attempts g^v per epoch (eq. 7)",
     },
     KeySpec {
         name: "epochs",
@@ -372,7 +372,7 @@ pub const SPECS: &[KeySpec] = &[
         kind: Kind::Number(Lower::Positive),
         unit: None,
         default: same("0.2"),
-        meaning: "η of the gradient solver",
+        meaning: "η of the gradient solver: its step on the weighted error (eq. 14)",
     },
     KeySpec {
         name: "gradient_scale",
@@ -411,7 +411,7 @@ pub const SPECS: &[KeySpec] = &[
             "height: q = 0; position: an arc reaching X*'s centre; a built-in robot's own; a \
              URDF's q = 0 within its limits",
         ),
-        meaning: "the home posture",
+        meaning: "the home posture, whose sample (f(q_home), q_home) joins every epoch's (eq. 12)",
     },
     KeySpec {
         name: "targets_x",

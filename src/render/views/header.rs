@@ -44,12 +44,27 @@ pub fn text(snap: &Snapshot) -> String {
     )
 }
 
+/// The header's type size, and the least it shrinks to so the whole line fits a narrow window.
+const FONT_PT: f32 = 16.0;
+const LEAST_FONT_PT: f32 = 10.0;
+
 pub fn paint(fg: &Painter, rect: Rect, snap: &Snapshot) {
+    let line = text(snap);
+    let room = (rect.width() - 24.0).max(1.0);
+    let wide = fg
+        .layout_no_wrap(line.clone(), style::font(FONT_PT), style::TEXT)
+        .size()
+        .x;
+    let size = if wide > room {
+        (FONT_PT * room / wide).max(LEAST_FONT_PT)
+    } else {
+        FONT_PT
+    };
     fg.text(
         rect.left_center() + egui::vec2(12.0, 0.0),
         Align2::LEFT_CENTER,
-        text(snap),
-        style::font(16.0),
+        line,
+        style::font(size),
         style::TEXT,
     );
 }
