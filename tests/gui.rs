@@ -1022,3 +1022,70 @@ fn the_2d_workspace_zooms_pans_fits_and_a_drag_from_the_tip_poses_the_home() {
     );
     assert_eq!(view(&harness), fitted, "and the view did not");
 }
+
+/// S pauses, learns one epoch and shows its paths one at a time, each in its own colour,
+/// then the update with the estimate before it; . and , move through them, Esc leaves.
+#[test]
+fn slow_motion_shows_one_epoch_path_by_path_then_the_update() {
+    use babble::render::style::PATHS;
+    let (app, _) = app_at(Speed::EpochsPerSec(400.0));
+    let mut harness = Harness::builder()
+        .with_size([1280.0, 800.0])
+        .build_ui_state(|ui, app: &mut BabbleApp| app.ui(ui), app);
+    wait_for(&mut harness, |p| p.snapshot.epoch > 30);
+    harness.key_press(egui::Key::S);
+    let start = Instant::now();
+    while harness.state().slow_motion_step().is_none() {
+        assert!(
+            start.elapsed() < Duration::from_secs(10),
+            "slow motion never began"
+        );
+        harness.step();
+        std::thread::sleep(Duration::from_millis(5));
+    }
+    let latest = harness.state().latest();
+    assert!(
+        !latest.running,
+        "the learner waits while the epoch is shown"
+    );
+    let v = latest.config.variations;
+    assert_eq!(harness.state().slow_motion_step(), Some((0, v + 1)));
+    harness.step();
+    let colour = |h: &Harness<'_, BabbleApp>| h.state().frame_options().sample_colour;
+    assert_eq!(
+        colour(&harness),
+        Some(PATHS[0]),
+        "the first path in its colour"
+    );
+    harness.key_press(egui::Key::Period);
+    harness.step();
+    assert_eq!(harness.state().slow_motion_step(), Some((1, v + 1)));
+    assert_eq!(colour(&harness), Some(PATHS[1]));
+    for _ in 0..v {
+        harness.key_press(egui::Key::Period);
+        harness.step();
+    }
+    assert_eq!(
+        harness.state().slow_motion_step(),
+        Some((v, v + 1)),
+        "then the update"
+    );
+    harness.step();
+    assert!(harness.state().frame_options().estimate_before.is_some());
+    assert_eq!(colour(&harness), None);
+    harness.key_press(egui::Key::Comma);
+    harness.step();
+    assert_eq!(harness.state().slow_motion_step(), Some((v - 1, v + 1)));
+    harness.key_press(egui::Key::Escape);
+    harness.step();
+    harness.step();
+    assert_eq!(harness.state().slow_motion_step(), None);
+    assert!(
+        harness.state().frame_options().note.is_none(),
+        "nothing of it stays"
+    );
+    assert_eq!(
+        harness.state().latest().snapshot.epoch,
+        latest.snapshot.epoch
+    );
+}

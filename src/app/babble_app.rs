@@ -28,6 +28,7 @@ use super::frame_clock::{DEFAULT_FRAMES_PER_SEC, FrameClock};
 use super::joint_view_picker;
 use super::keys::{self, KeyAction};
 use super::learner_thread::{Command, ComparedPublished, LearnerThread, Published, Speed, Start};
+use super::slow_motion::SlowMotion;
 use super::speed_picker;
 use super::timeline::{REPLAY_STEP, Timeline};
 
@@ -65,6 +66,15 @@ pub enum ExitAfter {
     Epochs(u64),
     /// After this many seconds of wall time from the window's start, whatever the epoch.
     Seconds(f64),
+}
+
+/// On the way to one epoch in slow motion.
+enum SlowPending {
+    None,
+    /// Waiting for the learner to pause.
+    Pausing,
+    /// Waiting for the epoch after this one.
+    Stepping(Arc<Snapshot>),
 }
 
 /// What a drag in the 2-D workspace does, decided where it starts.
@@ -128,6 +138,10 @@ pub struct BabbleApp {
     /// Filled by egui's screenshot callback after the frame is presented.
     screenshot_slot: Arc<Mutex<Option<Arc<egui::ColorImage>>>>,
     message: Option<String>,
+    /// One epoch in slow motion, when shown.
+    slow_motion: Option<SlowMotion>,
+    /// Slow motion asked for: the learner pausing, or stepping from this snapshot.
+    slow_pending: SlowPending,
     /// What the current drag in the 2-D workspace does.
     drag_2d: Option<Drag2d>,
     /// Where the last frame drew the 2-D workspace's data.
@@ -204,6 +218,8 @@ impl BabbleApp {
             pending_screenshot: None,
             screenshot_slot: Arc::new(Mutex::new(None)),
             message: None,
+            slow_motion: None,
+            slow_pending: SlowPending::None,
             drag_2d: None,
             workspace_plot_2d: None,
             export_folder: ".".into(),
@@ -221,6 +237,11 @@ impl BabbleApp {
     /// The settings the panel shows (and will apply), for tests that check what it kept.
     pub fn draft(&self) -> &Config {
         &self.draft
+    }
+
+    /// Slow motion's step and its number of steps (the paths, then the update), if shown.
+    pub fn slow_motion_step(&self) -> Option<(usize, usize)> {
+        self.slow_motion.as_ref().map(|s| (s.step(), s.steps()))
     }
 
     /// Where the last frame drew the 2-D workspace's data, for tests that point into it.
@@ -248,6 +269,77 @@ impl BabbleApp {
     /// mode (settings with the compared one's change).
     pub fn send(&self, command: Command) {
         self.learner.send(command);
+    }
+
+    /// Pauses, then learns one epoch to show in slow motion.
+    fn start_slow_motion(&mut self) {
+        self.slow_motion = None;
+        self.timeline.go_live();
+        self.send(Command::Pause);
+        self.slow_pending = SlowPending::Pausing;
+    }
+
+    /// Moves a slow-motion request on as the learner answers; leaves slow motion when the
+    /// learner runs again or restarts.
+    fn follow_slow_motion(&mut self, published: &Published) {
+        let snap = &published.snapshot;
+        match std::mem::replace(&mut self.slow_pending, SlowPending::None) {
+            SlowPending::None => {}
+            SlowPending::Pausing if published.running => self.slow_pending = SlowPending::Pausing,
+            SlowPending::Pausing => {
+                self.send(Command::Step);
+                self.slow_pending = SlowPending::Stepping(Arc::clone(snap));
+            }
+            SlowPending::Stepping(before) if snap.epoch == before.epoch => {
+                self.slow_pending = SlowPending::Stepping(before);
+            }
+            SlowPending::Stepping(before) => {
+                self.slow_motion = SlowMotion::new(before, Arc::clone(snap));
+                if self.slow_motion.is_none() {
+                    self.message = Some(
+                        "slow motion shows an epoch's paths; motor babbling draws none".into(),
+                    );
+                }
+            }
+        }
+        let left = self
+            .slow_motion
+            .as_ref()
+            .is_some_and(|s| published.running || snap.epoch != s.epoch());
+        if left {
+            self.slow_motion = None;
+        }
+    }
+
+    /// The status strip's slow-motion row.
+    fn slow_motion_controls(&mut self, ui: &mut egui::Ui) {
+        ui.horizontal(|ui| {
+            let Some(slow) = &mut self.slow_motion else {
+                if ui
+                    .button("Slow motion")
+                    .on_hover_text("S: pause, learn one epoch and show it path by path")
+                    .clicked()
+                {
+                    self.start_slow_motion();
+                }
+                return;
+            };
+            if ui.button("previous").on_hover_text(",").clicked() {
+                slow.previous();
+            }
+            if ui.button("next").on_hover_text(".").clicked() {
+                slow.next();
+            }
+            let at = if slow.step() + 1 == slow.steps() {
+                "the update".to_string()
+            } else {
+                format!("path {} of {}", slow.step() + 1, slow.steps() - 1)
+            };
+            ui.label(at);
+            if ui.button("leave").on_hover_text("Esc").clicked() {
+                self.slow_motion = None;
+            }
+        });
     }
 
     /// Compare mode's controls: turning it on, or changing what differs while on, restarts
@@ -359,10 +451,21 @@ impl BabbleApp {
                 });
         }
         self.help(ui.ctx());
+        self.follow_slow_motion(&published);
         let shown = self
             .timeline
             .snapshot(&history)
             .unwrap_or_else(|| Arc::clone(&published.snapshot));
+        // Slow motion shows its epoch; otherwise nothing of it stays in the frame.
+        let shown = match &self.slow_motion {
+            Some(slow) => slow.shown(&mut self.options),
+            None => {
+                self.options.sample_colour = None;
+                self.options.note = None;
+                self.options.estimate_before = None;
+                shown
+            }
+        };
         // The compared learner at the moment shown: the same epoch, from its own history.
         let compared = published.compared.as_ref().map(|c| {
             let at = match self.timeline.shown_epoch() {
@@ -404,9 +507,21 @@ impl BabbleApp {
                     self.maximised = (self.maximised != Some(view)).then_some(view);
                 }
                 KeyAction::Legend => self.options.show_legend = !self.options.show_legend,
+                KeyAction::SlowMotion => self.start_slow_motion(),
+                KeyAction::SlowNext => {
+                    if let Some(s) = &mut self.slow_motion {
+                        s.next();
+                    }
+                }
+                KeyAction::SlowPrevious => {
+                    if let Some(s) = &mut self.slow_motion {
+                        s.previous();
+                    }
+                }
                 KeyAction::Help => self.help_open = !self.help_open,
                 KeyAction::Dismiss => {
                     self.help_open = false;
+                    self.slow_motion = None;
                     self.clear_probe();
                 }
             }
@@ -467,6 +582,7 @@ impl BabbleApp {
                 self.reset("before the reset".into());
             }
         });
+        self.slow_motion_controls(ui);
         let snap = &published.snapshot;
         ui.label(if published.running {
             format!(

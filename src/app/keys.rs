@@ -20,13 +20,17 @@ pub enum KeyAction {
     Maximise(View),
     /// Each view's legend, and the field's colour bar, on or off.
     Legend,
+    /// Pause, learn one epoch, and show it path by path.
+    SlowMotion,
+    SlowNext,
+    SlowPrevious,
     Help,
     /// Close the list of keys, and clear a probed target.
     Dismiss,
 }
 
 /// Every key, its action and what the help says of it.
-pub const KEYS: [(Key, KeyAction, &str); 11] = [
+pub const KEYS: [(Key, KeyAction, &str); 14] = [
     (Key::Space, KeyAction::RunOrPause, "run / pause"),
     (Key::ArrowRight, KeyAction::Step, "one epoch, then pause"),
     (Key::R, KeyAction::Reset, "reset the learner"),
@@ -56,6 +60,21 @@ pub const KEYS: [(Key, KeyAction, &str); 11] = [
         KeyAction::Legend,
         "legends on / off: what each mark means",
     ),
+    (
+        Key::S,
+        KeyAction::SlowMotion,
+        "one epoch in slow motion: its paths one by one, then the update",
+    ),
+    (
+        Key::Period,
+        KeyAction::SlowNext,
+        "slow motion: the next path",
+    ),
+    (
+        Key::Comma,
+        KeyAction::SlowPrevious,
+        "slow motion: the path before",
+    ),
     (Key::H, KeyAction::Help, "this list of keys"),
     (
         Key::Escape,
@@ -81,6 +100,8 @@ pub fn pressed(ctx: &egui::Context) -> Vec<KeyAction> {
 pub fn label(key: Key) -> &'static str {
     match key {
         Key::ArrowRight => "Right arrow",
+        Key::Period => ".",
+        Key::Comma => ",",
         other => other.name(),
     }
 }

@@ -18,6 +18,7 @@ pub mod learner_thread;
 pub mod pace;
 pub mod raster_threads;
 pub mod seed_field;
+pub mod slow_motion;
 pub mod span_slider;
 pub mod speed_picker;
 pub mod timeline;

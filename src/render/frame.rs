@@ -3,10 +3,13 @@
 //! (right), or any one view alone. Painted through an egui context, so the window and headless
 //! rendering share it.
 
+use std::sync::Arc;
+
 use egui::{Id, LayerId, Order, Rect};
 
 use super::primitives::{Primitives, PrimitivesCallback};
 use super::scene3d::CameraChoice;
+use super::style::Rgba;
 use super::views::learning_curve::{ComparedCurve, CurveMark, GhostCurve};
 use super::views::workspace::ViewBox2d;
 use super::views::{header, joint_space, joint_usage, learning_curve, workspace, workspace3d};
@@ -36,6 +39,13 @@ pub struct FrameOptions {
     pub compared_curve: Option<ComparedCurve>,
     /// How the 2-D workspace is zoomed and panned.
     pub workspace_view: ViewBox2d,
+    /// Samples in this colour instead of the usual green (one epoch in slow motion gives each
+    /// path its own).
+    pub sample_colour: Option<Rgba>,
+    /// A line written at the top of the workspace (what slow motion is showing).
+    pub note: Option<String>,
+    /// The estimate before the epoch's update, drawn in grey beside the one after it.
+    pub estimate_before: Option<Arc<Snapshot>>,
 }
 
 impl Default for FrameOptions {
@@ -53,6 +63,9 @@ impl Default for FrameOptions {
             show_legend: false,
             compared_curve: None,
             workspace_view: ViewBox2d::default(),
+            sample_colour: None,
+            note: None,
+            estimate_before: None,
         }
     }
 }

@@ -35,6 +35,18 @@ pub const CURVE: Rgba = rgb(213, 94, 0);
 pub const CURRENT_EPOCH: Rgba = with_alpha(rgb(0, 0, 0), 0.6);
 /// The run before the last restart, under the learning curve.
 pub const GHOST_CURVE: Rgba = with_alpha(rgb(120, 120, 120), 0.7);
+/// The estimate before an epoch's update, in slow motion: wide and pale under the new one.
+pub const ESTIMATE_BEFORE: Rgba = with_alpha(rgb(120, 120, 120), 0.55);
+/// Slow motion's paths, one colour each in turn (Okabe–Ito, without its yellow, which a white
+/// background swallows).
+pub const PATHS: [Rgba; 6] = [
+    rgb(230, 159, 0),
+    rgb(86, 180, 233),
+    rgb(0, 158, 115),
+    rgb(0, 114, 178),
+    rgb(213, 94, 0),
+    rgb(204, 121, 167),
+];
 /// Compare mode: the other learner's curve (Okabe–Ito reddish purple).
 pub const COMPARED_CURVE: Rgba = rgb(204, 121, 167);
 /// Where a setting changed, on the learning curve: fainter than the current epoch's line.

@@ -246,17 +246,56 @@ pub fn paint(
             to(&s.commands[k * m..(k + 1) * m]),
             2.5,
             1.2,
-            with_alpha(style::SAMPLE, alpha),
+            with_alpha(opts.sample_colour.unwrap_or(style::SAMPLE), alpha),
         );
     }
 
-    // The estimate.
+    // The estimate, and in slow motion the one before this epoch's update under it.
     let pair = [i, j];
+    if let Some(before) = &opts.estimate_before {
+        let earlier = |t: &[f64]| before.posture(t);
+        match &snap.params.targets {
+            TargetSet::Height { range, .. } => {
+                let line: Vec<Vec<f64>> = drawn::heights(range)
+                    .iter()
+                    .map(|h| earlier(&[*h]))
+                    .collect();
+                wrapped_path(
+                    prims,
+                    &line,
+                    &to,
+                    pair,
+                    wrapped,
+                    3.0,
+                    style::ESTIMATE_BEFORE,
+                );
+            }
+            TargetSet::Lattice { .. } => {
+                if let Some(drawn) = &drawn_lattice {
+                    let n = snap.params.observation.dims();
+                    let earlier_postures: Vec<Vec<f64>> =
+                        drawn.points.chunks_exact(n).map(earlier).collect();
+                    for (a, b) in &edges {
+                        let line = [earlier_postures[*a].clone(), earlier_postures[*b].clone()];
+                        wrapped_path(
+                            prims,
+                            &line,
+                            &to,
+                            pair,
+                            wrapped,
+                            2.0,
+                            style::ESTIMATE_BEFORE,
+                        );
+                    }
+                }
+            }
+        }
+    }
     if matches!(snap.params.targets, TargetSet::Height { .. }) {
         wrapped_path(prims, &postures, &to, pair, wrapped, 3.0, style::WHITE_HALO);
         wrapped_path(prims, &postures, &to, pair, wrapped, 1.8, style::ESTIMATE);
     } else {
-        for (a, b) in edges {
+        for &(a, b) in &edges {
             let line = [postures[a].clone(), postures[b].clone()];
             wrapped_path(prims, &line, &to, pair, wrapped, 1.4, style::ESTIMATE);
         }
@@ -335,7 +374,14 @@ fn legend_entries(snap: &Snapshot, opts: &FrameOptions, field: bool) -> Vec<Entr
     } else {
         "commands"
     };
-    entries.push(Entry::new(Swatch::Crosses(style::SAMPLE), samples));
+    let colour = opts.sample_colour.unwrap_or(style::SAMPLE);
+    entries.push(Entry::new(Swatch::Crosses(colour), samples));
+    if opts.estimate_before.is_some() {
+        entries.push(Entry::new(
+            Swatch::Line(style::ESTIMATE_BEFORE, 3.0),
+            "g(X*) before this epoch's update",
+        ));
+    }
     entries
 }
 

@@ -82,6 +82,27 @@ pub fn panel_title(fg: &egui::Painter, rect: egui::Rect, title: impl ToString) {
     );
 }
 
+/// `opts.note` at the bottom right of a view's plot (clear of the legend and of what the view
+/// leaves out), on a pale box so it reads over the data.
+pub fn note(fg: &egui::Painter, plot: egui::Rect, opts: &crate::render::FrameOptions) {
+    use crate::render::style;
+    let Some(text) = &opts.note else { return };
+    let galley = fg.layout(
+        text.clone(),
+        style::font(12.0),
+        style::TEXT,
+        (0.6 * plot.width()).max(120.0),
+    );
+    let at = plot.right_bottom() - egui::vec2(8.0, 8.0) - galley.size();
+    let frame = egui::Rect::from_min_size(at, galley.size()).expand(4.0);
+    fg.rect_filled(
+        frame,
+        3.0,
+        egui::Color32::from_rgba_unmultiplied(255, 255, 255, 235),
+    );
+    fg.galley(at, galley, style::TEXT);
+}
+
 /// Lines at a view's bottom left saying what it did not draw (see `drawn`), the first on top.
 pub fn left_out(fg: &egui::Painter, plot: egui::Rect, lines: &[String]) {
     use crate::render::style;

@@ -80,7 +80,8 @@ pub fn paint(
         } else {
             1.0
         };
-        prims.cross(to(p), 2.5, 1.2, with_alpha(style::SAMPLE, alpha));
+        let colour = opts.sample_colour.unwrap_or(style::SAMPLE);
+        prims.cross(to(p), 2.5, 1.2, with_alpha(colour, alpha));
     }
 
     let drawn_lattice = DrawnLattice::of(&snap.params.targets);
@@ -204,6 +205,7 @@ pub fn paint(
     if opts.show_legend {
         legend::paint(fg, plot.rect, Corner::TopLeft, &legend_entries(snap, opts));
     }
+    super::note(fg, plot.rect, opts);
 }
 
 /// What the marks of the 2-D workspace mean, as drawn for `snap`.
@@ -253,7 +255,8 @@ fn legend_entries(snap: &Snapshot, opts: &FrameOptions) -> Vec<Entry> {
             ));
         }
     }
-    entries.push(samples_entry(Swatch::Crosses(style::SAMPLE), opts));
+    let colour = opts.sample_colour.unwrap_or(style::SAMPLE);
+    entries.push(samples_entry(Swatch::Crosses(colour), opts));
     entries
 }
 

@@ -154,6 +154,7 @@ pub fn paint(
     if opts.show_legend {
         legend::paint(fg, scene_area, Corner::TopLeft, &legend_entries(snap, opts));
     }
+    super::note(fg, scene_area, opts);
 }
 
 /// What the marks of the 3-D workspace mean.
@@ -194,7 +195,8 @@ fn legend_entries(snap: &Snapshot, opts: &FrameOptions) -> Vec<Entry> {
             "f(g(X*)): lattice reached",
         ));
     }
-    entries.push(samples_entry(Swatch::Dots(style::SAMPLE), opts));
+    let colour = opts.sample_colour.unwrap_or(style::SAMPLE);
+    entries.push(samples_entry(Swatch::Dots(colour), opts));
     entries
 }
 
@@ -330,7 +332,8 @@ fn samples(scene: &mut Scene3d, snap: &Snapshot, opts: &FrameOptions) -> drawn::
         } else {
             0.7
         };
-        scene.disc(p, 1.6, with_alpha(style::SAMPLE, alpha));
+        let colour = opts.sample_colour.unwrap_or(style::SAMPLE);
+        scene.disc(p, 1.6, with_alpha(colour, alpha));
     }
     stride
 }
