@@ -812,6 +812,16 @@ fn gui_refuses_a_bad_speed_or_exit_with_one_line_and_status_2() {
             "cannot be used with",
         ),
         (&["--exit-after-seconds", "1"][..], "--screenshot"),
+        // A config file is not a session; a session takes no preset.
+        (
+            &["--session", "assets/presets/fig7-height.toml"][..],
+            "not a babble session",
+        ),
+        (&["--session", "no-such.toml"][..], "no-such.toml"),
+        (
+            &["--session", "s.toml", "--preset", "fig7-height"][..],
+            "cannot be used with",
+        ),
     ] {
         let o = Command::new(env!("CARGO_BIN_EXE_babble"))
             .arg("gui")

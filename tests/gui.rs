@@ -1089,3 +1089,74 @@ fn slow_motion_shows_one_epoch_path_by_path_then_the_update() {
         latest.snapshot.epoch
     );
 }
+
+/// Export: Session writes the learner as it is; Load goes on from it, at its epoch, with its
+/// config, and the run before stays as the ghost.
+#[test]
+fn a_saved_session_loads_back_at_its_epoch_with_its_config() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let (app, _) = app_at(Speed::EpochsPerSec(400.0));
+    let mut harness = Harness::builder()
+        .with_size([1280.0, 1600.0])
+        .build_ui_state(|ui, app: &mut BabbleApp| app.ui(ui), app);
+    wait_for(&mut harness, |p| p.snapshot.epoch > 40);
+    harness.get_by_label("Pause").click_accesskit();
+    let saved = wait_for(&mut harness, |p| !p.running);
+    harness
+        .get_by_label("export folder")
+        .set_text_value_accesskit(dir.path().to_str().expect("utf-8"));
+    harness.step();
+    harness.get_by_label("Session").click_accesskit();
+    harness.step();
+    let file = dir.path().join(format!(
+        "babble-session-epoch-{}.toml",
+        saved.snapshot.epoch
+    ));
+    assert!(file.is_file(), "saved as {}", file.display());
+
+    // Further on, then back.
+    harness.get_by_label("Run").click_accesskit();
+    wait_for(&mut harness, |p| {
+        p.snapshot.epoch > saved.snapshot.epoch + 50
+    });
+    harness
+        .get_by_label("session file")
+        .set_text_value_accesskit(file.to_str().expect("utf-8"));
+    harness.step();
+    harness.get_by_label("Pause").click_accesskit();
+    wait_for(&mut harness, |p| !p.running);
+    harness.get_by_label("Load").click_accesskit();
+    harness.step();
+    let loaded = wait_for(&mut harness, |p| p.snapshot.epoch == saved.snapshot.epoch);
+    assert_eq!(loaded.snapshot.epoch, saved.snapshot.epoch);
+    assert_eq!(loaded.config, saved.config);
+    assert_eq!(
+        loaded.snapshot.model, saved.snapshot.model,
+        "the same model"
+    );
+    assert_eq!(loaded.snapshot.history, saved.snapshot.history, "and curve");
+    harness.step();
+    assert!(
+        harness.state().frame_options().ghost_curve.is_some(),
+        "the run before loading stays as the ghost"
+    );
+
+    // A file that is no session is refused by name, and nothing changes.
+    let plain = dir.path().join("plain.toml");
+    std::fs::write(&plain, saved.config.to_toml()).expect("write");
+    harness
+        .get_by_label("session file")
+        .set_text_value_accesskit(plain.to_str().expect("utf-8"));
+    harness.step();
+    harness.get_by_label("Load").click_accesskit();
+    harness.step();
+    assert!(
+        harness
+            .query_by_label_contains("not a babble session")
+            .is_some()
+    );
+    assert_eq!(
+        harness.state().latest().snapshot.epoch,
+        saved.snapshot.epoch
+    );
+}

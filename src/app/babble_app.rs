@@ -10,7 +10,9 @@ use crate::engine::posing::pose_towards;
 use crate::engine::stages::{self, StageBounds};
 use crate::engine::{Snapshot, Task};
 use crate::experiment::output::write_atomic;
+use crate::experiment::record::RecordedTrial;
 use crate::experiment::restart::needs_new_learner;
+use crate::experiment::session::{self, Session};
 use crate::experiment::{Config, preset};
 use crate::render::encoder::encode_png;
 use crate::render::scene3d::CameraChoice;
@@ -40,6 +42,8 @@ pub struct WindowOptions {
     pub frames_per_sec: f64,
     /// How fast the learner starts.
     pub speed: Speed,
+    /// A saved session to go on from (its config is the one the window gets).
+    pub session: Option<Session>,
 }
 
 impl Default for WindowOptions {
@@ -48,6 +52,7 @@ impl Default for WindowOptions {
             auto: AutoExit::default(),
             frames_per_sec: DEFAULT_FRAMES_PER_SEC,
             speed: Speed::default(),
+            session: None,
         }
     }
 }
@@ -146,6 +151,8 @@ pub struct BabbleApp {
     drag_2d: Option<Drag2d>,
     /// Where the last frame drew the 2-D workspace's data.
     workspace_plot_2d: Option<crate::render::plot::Plot>,
+    /// The session file to load, as typed.
+    session_file: String,
     /// Where exports go, as typed.
     export_folder: String,
     /// What the last frame showed (and the compared learner's moment), for exports.
@@ -167,6 +174,7 @@ impl BabbleApp {
             auto,
             frames_per_sec,
             speed,
+            session,
         } = options;
         let repaint: Arc<dyn Fn(Duration) + Send + Sync> = Arc::new(repaint);
         let clock = Arc::new(FrameClock::new(frames_per_sec));
@@ -181,8 +189,12 @@ impl BabbleApp {
             publish_hz: frames_per_sec,
             pause_at,
         };
-        let learner = LearnerThread::spawn(
+        let trial = session
+            .and_then(|s| s.trial("the session").ok())
+            .unwrap_or_else(|| RecordedTrial::new(&config, 0));
+        let learner = LearnerThread::spawn_from(
             config.clone(),
+            trial,
             start,
             at_next_tick(&repaint, &clock, &hidden),
         );
@@ -222,6 +234,7 @@ impl BabbleApp {
             slow_pending: SlowPending::None,
             drag_2d: None,
             workspace_plot_2d: None,
+            session_file: String::new(),
             export_folder: ".".into(),
             on_screen: None,
             refused: None,
@@ -767,7 +780,14 @@ impl BabbleApp {
             let screenshot = ui.button("Screenshot (PNG)").clicked();
             let curves = ui.button("Curves (CSV)").clicked();
             let config = ui.button("Config (TOML)").clicked();
-            if (screenshot || curves || config)
+            let session = ui
+                .button("Session")
+                .on_hover_text(
+                    "The config, the model, where its random stream is and the learning \
+                     curve, as the learner is now: loaded, it goes on exactly as it would have",
+                )
+                .clicked();
+            if (screenshot || curves || config || session)
                 && let Err(e) = exports::check_folder(&dir)
             {
                 self.message = Some(e);
@@ -790,6 +810,24 @@ impl BabbleApp {
                 let path = exports::free_path(&dir, "config", shown.epoch, "toml");
                 self.message = Some(saved(&path, published.config.to_toml().as_bytes()));
             }
+            if session {
+                let live = &published.snapshot;
+                let session = Session {
+                    config: published.config.clone(),
+                    state: (*published.state).clone(),
+                    curve: live.history.clone(),
+                };
+                let path = exports::free_path(&dir, "session", live.epoch, "toml");
+                self.message = Some(saved(&path, session.to_toml().as_bytes()));
+            }
+        });
+        ui.horizontal(|ui| {
+            let label = ui.label("session file");
+            ui.text_edit_singleline(&mut self.session_file)
+                .labelled_by(label.id);
+            if ui.button("Load").clicked() {
+                self.load_session(published);
+            }
         });
         if ui
             .button("Copy config")
@@ -801,6 +839,29 @@ impl BabbleApp {
         }
         if let Some(m) = &self.message {
             ui.label(m);
+        }
+    }
+
+    /// Goes on from the session file named in the panel; the run so far stays as the ghost.
+    fn load_session(&mut self, published: &Published) {
+        let path = PathBuf::from(&self.session_file);
+        let origin = path.display().to_string();
+        let loaded =
+            crate::engine::text_file::read_text_file(&path, session::FILE_LIMIT_BYTES, "session")
+                .map_err(|e| e.to_string())
+                .and_then(|text| Session::from_toml(&text, &origin).map_err(|e| e.to_string()))
+                .and_then(|s| s.trial(&origin).map(|_| s).map_err(|e| e.to_string()));
+        match loaded {
+            Ok(session) => {
+                self.curve_notes
+                    .restarted(&published.snapshot, "before loading the session".into());
+                self.applied = session.config.clone();
+                self.draft = session.config.clone();
+                self.slow_motion = None;
+                self.send(Command::Resume(Box::new(session)));
+                self.message = Some(format!("loaded {origin}"));
+            }
+            Err(e) => self.message = Some(e),
         }
     }
 

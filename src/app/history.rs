@@ -39,6 +39,13 @@ impl History {
     }
 
     /// Keeps `snapshot` if its epoch is one `keeps` names and comes after the last kept.
+    /// A history that starts at `snapshot`, whatever its epoch (a loaded session's).
+    pub fn start_at(&mut self, snapshot: Snapshot) {
+        self.clear();
+        self.bytes = bytes_of(&snapshot);
+        self.kept.push(Arc::new(snapshot));
+    }
+
     pub fn offer(&mut self, snapshot: impl FnOnce() -> Snapshot, epoch: u64) {
         if !Self::keeps(epoch) || self.kept.last().is_some_and(|s| s.epoch >= epoch) {
             return;

@@ -12,9 +12,11 @@ use std::thread::JoinHandle;
 use std::time::{Duration, Instant};
 
 use crate::engine::Snapshot;
+use crate::engine::learner::LearnerState;
 use crate::experiment::Config;
 use crate::experiment::record::RecordedTrial;
 use crate::experiment::restart::needs_new_learner;
+use crate::experiment::session::Session;
 
 use super::compare::Variant;
 use super::compared_learner::ComparedLearner;
@@ -36,6 +38,8 @@ pub enum Command {
     /// Compare mode on (a learner with this change, and this one, both from epoch 0) or off
     /// (the compared learner goes; this one carries on).
     Compare(Option<Variant>),
+    /// Go on from a saved session (its config and learner), alone: compare mode ends.
+    Resume(Box<Session>),
 }
 
 /// How a learner thread starts.
@@ -61,6 +65,8 @@ pub struct Published {
     pub panic: Option<String>,
     /// In compare mode, the compared learner at the same epoch.
     pub compared: Option<ComparedPublished>,
+    /// The learner's state at `snapshot`, for saving the session.
+    pub state: Arc<LearnerState>,
 }
 
 /// What the compared learner last published, with the main learner's publication.
@@ -83,6 +89,16 @@ impl LearnerThread {
     /// Starts a learner for `config`; `repaint` is called after each publish.
     pub fn spawn(config: Config, start: Start, repaint: impl Fn() + Send + 'static) -> Self {
         let trial = RecordedTrial::new(&config, 0);
+        Self::spawn_from(config, trial, start, repaint)
+    }
+
+    /// Starts a learner thread on `trial` (of `config`), wherever it is.
+    pub fn spawn_from(
+        config: Config,
+        trial: RecordedTrial,
+        start: Start,
+        repaint: impl Fn() + Send + 'static,
+    ) -> Self {
         let running = start.running && start.pause_at != Some(0);
         let shared = Arc::new(Mutex::new(Published {
             snapshot: Arc::new(trial.snapshot()),
@@ -92,12 +108,13 @@ impl LearnerThread {
             epochs_per_sec: 0.0,
             panic: None,
             compared: None,
+            state: Arc::new(trial.learner().state()),
         }));
         let (commands, receiver) = channel();
         let now = Instant::now();
         let history = Arc::new(Mutex::new(History::default()));
         if let Ok(mut h) = history.lock() {
-            h.offer(|| trial.snapshot(), 0);
+            h.start_at(trial.snapshot());
         }
         let compared_history = Arc::new(Mutex::new(History::default()));
         let state = State {
@@ -365,6 +382,7 @@ fn finish(
         epochs_per_sec: state.epochs_per_sec,
         panic: panic.clone(),
         compared,
+        state: Arc::new(state.trial.learner().state()),
     };
     // Held only for the swap.
     if let Ok(mut p) = shared.lock() {
@@ -403,6 +421,22 @@ fn apply(state: &mut State, command: Command) {
             let history = Arc::clone(&state.compared_history);
             state.compared = Some(ComparedLearner::new(variant, &state.config, history));
             state.restart();
+        }
+        Command::Resume(session) => {
+            // Checked by the window before it was sent; a session that fails here changes
+            // nothing.
+            if let Ok(trial) = session.trial("the session") {
+                state.config = session.config;
+                state.trial = trial;
+                state.compared = None;
+                if let Ok(mut h) = state.compared_history.lock() {
+                    h.clear();
+                }
+                if let Ok(mut h) = state.history.lock() {
+                    h.start_at(state.trial.snapshot());
+                }
+                state.rebase_schedule();
+            }
         }
         Command::Compare(None) => {
             state.compared = None;

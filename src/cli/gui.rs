@@ -8,7 +8,9 @@ use babble::app::frame_clock::DEFAULT_FRAMES_PER_SEC;
 use babble::app::pace::{Speed, speed_help};
 use babble::app::raster_threads::{MESA_RASTER_THREADS_VAR, raster_threads};
 use babble::app::{self, AutoExit, ExitAfter, WindowOptions};
+use babble::engine::text_file::read_text_file;
 use babble::experiment::ConfigSource;
+use babble::experiment::session::{FILE_LIMIT_BYTES, Session};
 
 use super::UsageError;
 
@@ -18,8 +20,12 @@ pub struct GuiArgs {
     #[arg(long, value_name = "NAME", conflicts_with = "config")]
     pub preset: Option<String>,
     /// A TOML config file.
-    #[arg(long, value_name = "FILE")]
+    #[arg(long, value_name = "FILE", conflicts_with = "session")]
     pub config: Option<PathBuf>,
+    /// A session saved by the window (Export: Session): its config, and its learner going on
+    /// exactly where it was.
+    #[arg(long, value_name = "FILE", conflicts_with_all = ["preset", "set"])]
+    pub session: Option<PathBuf>,
     /// Override a config key (repeatable).
     #[arg(long = "set", value_name = "KEY=VALUE")]
     pub set: Vec<String>,
@@ -51,6 +57,7 @@ impl Default for GuiArgs {
         Self {
             preset: None,
             config: None,
+            session: None,
             set: Vec::new(),
             screenshot: None,
             exit_after_epochs: None,
@@ -62,16 +69,22 @@ impl Default for GuiArgs {
 }
 
 pub fn main(args: GuiArgs) -> anyhow::Result<()> {
-    let preset = match (&args.preset, &args.config) {
-        (None, None) => Some("fig7-height".to_string()),
-        (p, _) => p.clone(),
+    let session = args.session.as_deref().map(load_session).transpose()?;
+    let config = match &session {
+        Some(s) => s.config.clone(),
+        None => {
+            let preset = match (&args.preset, &args.config) {
+                (None, None) => Some("fig7-height".to_string()),
+                (p, _) => p.clone(),
+            };
+            ConfigSource {
+                preset,
+                file: args.config.clone(),
+                overrides: args.set.clone(),
+            }
+            .load()?
+        }
     };
-    let config = ConfigSource {
-        preset,
-        file: args.config.clone(),
-        overrides: args.set.clone(),
-    }
-    .load()?;
     if let Some(path) = &args.screenshot {
         // The screenshot is encoded as PNG, so its name must say so.
         let png = path
@@ -101,9 +114,23 @@ pub fn main(args: GuiArgs) -> anyhow::Result<()> {
         auto,
         frames_per_sec: f64::from(args.fps),
         speed: args.speed.unwrap_or_default(),
+        session,
     };
     app::run(config, options)?;
     Ok(())
+}
+
+/// A session file, checked through to the learner it restores; a bad one is a usage error.
+fn load_session(path: &std::path::Path) -> Result<Session, UsageError> {
+    let origin = path.display().to_string();
+    let text = read_text_file(path, FILE_LIMIT_BYTES, "session")
+        .map_err(|e| UsageError(format!("--session: {e}")))?;
+    let session =
+        Session::from_toml(&text, &origin).map_err(|e| UsageError(format!("--session: {e}")))?;
+    session
+        .trial(&origin)
+        .map_err(|e| UsageError(format!("--session: {e}")))?;
+    Ok(session)
 }
 
 /// Limits a software rasterizer's threads so the learner keeps its core (see

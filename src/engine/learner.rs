@@ -53,6 +53,18 @@ pub enum StepOutcome {
     Diverged,
 }
 
+/// What a learner needs, beyond its parameters, seed and trial, to go on exactly where it was:
+/// its model, its random stream's position and its epoch.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LearnerState {
+    pub epoch: u64,
+    /// The regression matrix M, as `InverseModel::weights`.
+    pub weights: Vec<f64>,
+    /// Words of the trial's ChaCha stream used so far.
+    pub stream_position: u128,
+    pub diverged_at: Option<u64>,
+}
+
 pub struct Learner {
     params: LearnerParams,
     bounds: Vec<(f64, f64)>,
@@ -140,6 +152,37 @@ impl Learner {
             self.diverged_at = Some(self.epoch);
             StepOutcome::Diverged
         }
+    }
+
+    /// Where this learner is (see [`LearnerState`]).
+    pub fn state(&self) -> LearnerState {
+        LearnerState {
+            epoch: self.epoch,
+            weights: self.model.weights().to_vec(),
+            stream_position: self.rng.get_word_pos(),
+            diverged_at: self.diverged_at,
+        }
+    }
+
+    /// The learner of `params`, `seed` and `trial` as it was in `state`: the epochs after it
+    /// are the ones the uninterrupted learner runs, bit for bit. None when `state`'s model
+    /// does not have this setup's size. The latest epoch's samples are not part of the state:
+    /// they are empty until the next epoch.
+    pub fn resume(
+        params: LearnerParams,
+        seed: u64,
+        trial: u64,
+        state: &LearnerState,
+    ) -> Option<Self> {
+        let mut learner = Self::new(params, seed, trial);
+        if learner.model.weights().len() != state.weights.len() {
+            return None;
+        }
+        learner.model.weights_mut().copy_from_slice(&state.weights);
+        learner.rng.set_word_pos(state.stream_position);
+        learner.epoch = state.epoch;
+        learner.diverged_at = state.diverged_at;
+        Some(learner)
     }
 
     /// Steps up to `epochs` epochs; stops early on divergence.

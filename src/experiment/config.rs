@@ -625,7 +625,11 @@ impl ConfigSource {
         }
         if let Some(path) = &self.file {
             let text = read_text_file(path, CONFIG_FILE_LIMIT_BYTES, "config")?;
-            return parse_toml(&text, &path.display().to_string());
+            let mut table = parse_toml(&text, &path.display().to_string())?;
+            // A session file holds its learner's state beside the config; the config alone
+            // runs from the start.
+            table.remove(super::session::TABLE);
+            return Ok(table);
         }
         Ok(toml::Table::new())
     }

@@ -13,6 +13,7 @@ pub mod record;
 pub mod restart;
 pub mod robot_keys;
 pub mod runner;
+pub mod session;
 pub mod suggest;
 pub mod sweep;
 pub mod trial;

@@ -21,6 +21,11 @@ impl RecordedTrial {
         Self { learner, history }
     }
 
+    /// The trial as it was: `learner` (resumed from its state) and its error history.
+    pub fn resume(learner: Learner, history: Vec<(u64, PerformanceError)>) -> Self {
+        Self { learner, history }
+    }
+
     pub fn epoch(&self) -> u64 {
         self.learner.epoch()
     }

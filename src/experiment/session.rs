@@ -1,0 +1,252 @@
+//! A saved session: one TOML file holding the config (every key, as `babble run --config`
+//! takes it) and, in its `[session]` table, the learner's state (epoch, model, random stream
+//! position) and its learning curve. Loaded, the learner goes on exactly as it would have.
+
+use thiserror::Error;
+
+use super::config::Config;
+use super::error::ConfigError;
+use super::record::RecordedTrial;
+use crate::engine::learner::LearnerState;
+use crate::engine::{Learner, PerformanceError};
+
+/// The table a session adds to its config; a config loader skips it.
+pub const TABLE: &str = "session";
+
+/// The largest session file read: a model and a curve, far below this for every robot.
+pub const FILE_LIMIT_BYTES: u64 = 16 << 20;
+
+/// The trial a window's learner runs, which a session restores.
+const TRIAL: u64 = 0;
+
+#[derive(Debug, Error)]
+pub enum SessionError {
+    #[error(transparent)]
+    Config(#[from] ConfigError),
+    #[error("{origin}: not a babble session: {why}")]
+    Malformed { origin: String, why: String },
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct Session {
+    pub config: Config,
+    pub state: LearnerState,
+    pub curve: Vec<(u64, PerformanceError)>,
+}
+
+impl Session {
+    /// The session of a window's learner: `config` and `trial` as they are now.
+    pub fn of(config: &Config, trial: &RecordedTrial) -> Self {
+        Self {
+            config: config.clone(),
+            state: trial.learner().state(),
+            curve: trial.history().to_vec(),
+        }
+    }
+
+    pub fn to_toml(&self) -> String {
+        let mut table = toml::Table::new();
+        let int = |v: u64| toml::Value::Integer(i64::try_from(v).unwrap_or(i64::MAX));
+        table.insert("epoch".into(), int(self.state.epoch));
+        // 68 bits: more than TOML's integers hold.
+        table.insert(
+            "stream_position".into(),
+            toml::Value::String(self.state.stream_position.to_string()),
+        );
+        if let Some(at) = self.state.diverged_at {
+            table.insert("diverged_at".into(), int(at));
+        }
+        let floats =
+            |v: &[f64]| toml::Value::Array(v.iter().map(|x| toml::Value::Float(*x)).collect());
+        table.insert("weights".into(), floats(&self.state.weights));
+        let curve = self
+            .curve
+            .iter()
+            .map(|(epoch, e)| {
+                toml::Value::Array(vec![
+                    int(*epoch),
+                    toml::Value::Float(e.mean_m),
+                    toml::Value::Float(e.rms_m),
+                ])
+            })
+            .collect();
+        table.insert("curve".into(), toml::Value::Array(curve));
+        let mut outer = toml::Table::new();
+        outer.insert(TABLE.into(), toml::Value::Table(table));
+        let state = toml::to_string(&outer).unwrap_or_default();
+        format!(
+            "# A babble session: `babble gui --session FILE` goes on from it; `babble run --config \
+             FILE` runs its config from the start.\n{}\n{state}",
+            self.config.to_toml()
+        )
+    }
+
+    /// Reads a session; `origin` names the text in errors.
+    pub fn from_toml(text: &str, origin: &str) -> Result<Self, SessionError> {
+        let malformed = |why: &str| SessionError::Malformed {
+            origin: origin.to_string(),
+            why: why.to_string(),
+        };
+        let mut table: toml::Table = text
+            .parse()
+            .map_err(|e: toml::de::Error| malformed(&e.message().replace('\n', " ")))?;
+        let Some(toml::Value::Table(state)) = table.remove(TABLE) else {
+            return Err(malformed(
+                "it has no [session] table (a config file alone?)",
+            ));
+        };
+        let config = Config::from_table(&table)?;
+        let count = |key: &str| -> Result<u64, SessionError> {
+            match state.get(key) {
+                Some(toml::Value::Integer(v)) if *v >= 0 => Ok(*v as u64),
+                _ => Err(malformed(&format!(
+                    "session.{key} must be a whole number ≥ 0"
+                ))),
+            }
+        };
+        let epoch = count("epoch")?;
+        let diverged_at = state
+            .get("diverged_at")
+            .map(|_| count("diverged_at"))
+            .transpose()?;
+        let stream_position = match state.get("stream_position") {
+            Some(toml::Value::String(s)) => s.parse::<u128>().ok(),
+            _ => None,
+        }
+        .ok_or_else(|| malformed("session.stream_position must be a whole number in quotes"))?;
+        let number = |v: &toml::Value| match v {
+            toml::Value::Float(x) => Some(*x),
+            toml::Value::Integer(i) => Some(*i as f64),
+            _ => None,
+        };
+        let weights = match state.get("weights") {
+            Some(toml::Value::Array(a)) => a.iter().map(number).collect::<Option<Vec<f64>>>(),
+            _ => None,
+        }
+        .ok_or_else(|| malformed("session.weights must be a list of numbers"))?;
+        let curve = match state.get("curve") {
+            Some(toml::Value::Array(rows)) => rows
+                .iter()
+                .map(|row| match row.as_array().map(Vec::as_slice) {
+                    Some([toml::Value::Integer(t), mean, rms]) if *t >= 0 => Some((
+                        *t as u64,
+                        PerformanceError {
+                            mean_m: number(mean)?,
+                            rms_m: number(rms)?,
+                        },
+                    )),
+                    _ => None,
+                })
+                .collect::<Option<Vec<_>>>(),
+            _ => None,
+        }
+        .ok_or_else(|| malformed("session.curve must be a list of [epoch, mean_m, rms_m]"))?;
+        Ok(Self {
+            config,
+            state: LearnerState {
+                epoch,
+                weights,
+                stream_position,
+                diverged_at,
+            },
+            curve,
+        })
+    }
+
+    /// The learner as it was saved, with its curve. `origin` names the session in errors.
+    pub fn trial(&self, origin: &str) -> Result<RecordedTrial, SessionError> {
+        let learner = Learner::resume(
+            self.config.learner_params(),
+            self.config.seed,
+            TRIAL,
+            &self.state,
+        )
+        .ok_or_else(|| SessionError::Malformed {
+            origin: origin.to_string(),
+            why: format!(
+                "its model has {} numbers, which its config's model does not",
+                self.state.weights.len()
+            ),
+        })?;
+        Ok(RecordedTrial::resume(learner, self.curve.clone()))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::experiment::ConfigSource;
+
+    /// Saved at epoch 40 and loaded, the learner reaches epoch 90 with the very numbers of the
+    /// learner that never stopped.
+    #[test]
+    fn a_loaded_session_goes_on_bit_for_bit() {
+        for (preset, sets) in [
+            ("fig7-height", &[][..]),
+            ("fig8-position", &["solver=least-squares"][..]),
+        ] {
+            let config = ConfigSource::preset(preset, sets).load().expect("preset");
+            let mut through = RecordedTrial::new(&config, TRIAL);
+            through.advance_to(90);
+            let mut saved = RecordedTrial::new(&config, TRIAL);
+            saved.advance_to(40);
+            let text = Session::of(&config, &saved).to_toml();
+            let session = Session::from_toml(&text, "test").expect("a session");
+            assert_eq!(session.config, config);
+            assert_eq!(session.curve, saved.history());
+            let mut loaded = session.trial("test").expect("resumes");
+            assert_eq!(loaded.epoch(), 40);
+            loaded.advance_to(90);
+            assert_eq!(
+                loaded.learner().model().weights(),
+                through.learner().model().weights(),
+                "{preset}"
+            );
+            assert_eq!(loaded.history(), through.history(), "{preset}");
+        }
+    }
+
+    #[test]
+    fn the_readme_states_the_file_limits() {
+        let readme = include_str!("../../README.md").replace('\n', " ");
+        let stated = format!(
+            "config files are read up to {} MiB, session files up to {} MiB",
+            crate::experiment::config::CONFIG_FILE_LIMIT_BYTES >> 20,
+            FILE_LIMIT_BYTES >> 20
+        );
+        assert!(readme.contains(&stated), "README: {stated}");
+    }
+
+    #[test]
+    fn a_session_is_a_config_babble_run_takes() {
+        let config = ConfigSource::preset("fig7-height", &[])
+            .load()
+            .expect("preset");
+        let mut trial = RecordedTrial::new(&config, TRIAL);
+        trial.advance_to(5);
+        let dir = tempfile::tempdir().expect("tempdir");
+        let path = dir.path().join("s.toml");
+        std::fs::write(&path, Session::of(&config, &trial).to_toml()).expect("write");
+        let loaded = ConfigSource {
+            file: Some(path),
+            ..Default::default()
+        }
+        .load()
+        .expect("a config");
+        assert_eq!(loaded, config);
+    }
+
+    #[test]
+    fn a_config_alone_or_a_model_of_another_size_is_refused_by_name() {
+        let config = ConfigSource::preset("fig7-height", &[])
+            .load()
+            .expect("preset");
+        let e = Session::from_toml(&config.to_toml(), "plain.toml").expect_err("no state");
+        assert!(e.to_string().contains("plain.toml") && e.to_string().contains("[session]"));
+        let trial = RecordedTrial::new(&config, TRIAL);
+        let mut session = Session::of(&config, &trial);
+        session.state.weights.pop();
+        let e = session.trial("short.toml").err().expect("wrong size");
+        assert!(e.to_string().contains("short.toml"), "{e}");
+    }
+}
