@@ -406,6 +406,20 @@ fn humanoid_window() -> Harness<'static, BabbleApp> {
         .build_ui_state(|ui, app: &mut BabbleApp| app.ui(ui), app)
 }
 
+/// Turns the wheel by `points` where the pointer is, and lets the frames that follow take it.
+fn wheel(harness: &mut Harness<'_, BabbleApp>, points: f32) {
+    harness.event(egui::Event::MouseWheel {
+        unit: egui::MouseWheelUnit::Point,
+        delta: egui::vec2(0.0, points),
+        phase: egui::TouchPhase::Move,
+        source: egui::MouseWheelSource::Unknown,
+        modifiers: egui::Modifiers::NONE,
+    });
+    for _ in 0..20 {
+        harness.step();
+    }
+}
+
 /// A point inside the 3-D workspace: right of the panel, in the frame's left half.
 const IN_WORKSPACE: egui::Pos2 = egui::pos2(560.0, 420.0);
 
@@ -448,16 +462,7 @@ fn orbit_and_zoom_move_the_3d_camera_and_keys_pick_named_views() {
 
     // Wheel: zoom in, about the same point.
     harness.hover_at(IN_WORKSPACE);
-    harness.event(egui::Event::MouseWheel {
-        unit: egui::MouseWheelUnit::Point,
-        delta: egui::vec2(0.0, 200.0),
-        phase: egui::TouchPhase::Move,
-        source: egui::MouseWheelSource::Unknown,
-        modifiers: egui::Modifiers::NONE,
-    });
-    for _ in 0..20 {
-        harness.step();
-    }
+    wheel(&mut harness, 200.0);
     let zoomed = fixed_camera(&harness);
     assert!(
         zoomed.distance_m < 0.9 * orbited.distance_m,
@@ -955,16 +960,7 @@ fn the_2d_workspace_zooms_pans_fits_and_a_drag_from_the_tip_poses_the_home() {
     let centre = plot.rect.center();
 
     harness.hover_at(centre);
-    harness.event(egui::Event::MouseWheel {
-        unit: egui::MouseWheelUnit::Point,
-        delta: egui::vec2(0.0, 200.0),
-        phase: egui::TouchPhase::Move,
-        source: egui::MouseWheelSource::Unknown,
-        modifiers: egui::Modifiers::NONE,
-    });
-    for _ in 0..20 {
-        harness.step();
-    }
+    wheel(&mut harness, 200.0);
     let zoomed = view(&harness);
     assert!(zoomed.zoom > 1.5, "the wheel zooms in: {zoomed:?}");
 

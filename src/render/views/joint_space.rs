@@ -134,27 +134,10 @@ pub fn paint(
     let s = &snap.samples;
     let (stride, drawn_samples) = drawn::explored_samples(s);
     let drawn_lattice = DrawnLattice::of(&snap.params.targets);
-    let (postures, edges): (Vec<Vec<f64>>, Vec<(usize, usize)>) = match &snap.params.targets {
-        TargetSet::Height { range, .. } => {
-            let postures = drawn::heights(range)
-                .iter()
-                .map(|h| snap.posture(&[*h]))
-                .collect();
-            (postures, Vec::new())
-        }
-        TargetSet::Lattice { .. } => match &drawn_lattice {
-            Some(drawn) => {
-                let n = snap.params.observation.dims();
-                let postures = drawn
-                    .points
-                    .chunks_exact(n)
-                    .map(|t| snap.posture(t))
-                    .collect();
-                (postures, drawn.edges())
-            }
-            None => (Vec::new(), Vec::new()),
-        },
-    };
+    let postures = estimate_postures(snap, snap, drawn_lattice.as_ref());
+    let edges = drawn_lattice
+        .as_ref()
+        .map_or(Vec::new(), DrawnLattice::edges);
     let markers: Vec<(Vec<f64>, [f32; 4])> = marker_targets(&snap.params.targets)
         .into_iter()
         .map(|target| {
@@ -252,53 +235,24 @@ pub fn paint(
 
     // The estimate, and in slow motion the one before this epoch's update under it.
     let pair = [i, j];
-    if let Some(before) = &opts.estimate_before {
-        let earlier = |t: &[f64]| before.posture(t);
-        match &snap.params.targets {
-            TargetSet::Height { range, .. } => {
-                let line: Vec<Vec<f64>> = drawn::heights(range)
-                    .iter()
-                    .map(|h| earlier(&[*h]))
-                    .collect();
-                wrapped_path(
-                    prims,
-                    &line,
-                    &to,
-                    pair,
-                    wrapped,
-                    3.0,
-                    style::ESTIMATE_BEFORE,
-                );
-            }
-            TargetSet::Lattice { .. } => {
-                if let Some(drawn) = &drawn_lattice {
-                    let n = snap.params.observation.dims();
-                    let earlier_postures: Vec<Vec<f64>> =
-                        drawn.points.chunks_exact(n).map(earlier).collect();
-                    for (a, b) in &edges {
-                        let line = [earlier_postures[*a].clone(), earlier_postures[*b].clone()];
-                        wrapped_path(
-                            prims,
-                            &line,
-                            &to,
-                            pair,
-                            wrapped,
-                            2.0,
-                            style::ESTIMATE_BEFORE,
-                        );
-                    }
-                }
-            }
+    let draw = |prims: &mut Primitives, postures: &[Vec<f64>], width: f32, colour| {
+        if edges.is_empty() {
+            wrapped_path(prims, postures, &to, pair, wrapped, width, colour);
         }
-    }
-    if matches!(snap.params.targets, TargetSet::Height { .. }) {
-        wrapped_path(prims, &postures, &to, pair, wrapped, 3.0, style::WHITE_HALO);
-        wrapped_path(prims, &postures, &to, pair, wrapped, 1.8, style::ESTIMATE);
-    } else {
         for &(a, b) in &edges {
             let line = [postures[a].clone(), postures[b].clone()];
-            wrapped_path(prims, &line, &to, pair, wrapped, 1.4, style::ESTIMATE);
+            wrapped_path(prims, &line, &to, pair, wrapped, width, colour);
         }
+    };
+    if let Some(before) = &opts.estimate_before {
+        let earlier = estimate_postures(snap, before, drawn_lattice.as_ref());
+        draw(prims, &earlier, 3.0, style::ESTIMATE_BEFORE);
+    }
+    if edges.is_empty() {
+        draw(prims, &postures, 3.0, style::WHITE_HALO);
+        draw(prims, &postures, 1.8, style::ESTIMATE);
+    } else {
+        draw(prims, &postures, 1.4, style::ESTIMATE);
     }
     left_out(fg, plot.rect, &drawn::note(stride, drawn_lattice.as_ref()));
     for (q, colour) in &markers {
@@ -383,6 +337,27 @@ fn legend_entries(snap: &Snapshot, opts: &FrameOptions, field: bool) -> Vec<Entr
         ));
     }
     entries
+}
+
+/// g(x*) of `model`'s estimate at the targets `snap`'s view draws: the heights along the
+/// range, or the drawn lattice's points (first axis fastest).
+fn estimate_postures(
+    snap: &Snapshot,
+    model: &Snapshot,
+    drawn_lattice: Option<&DrawnLattice>,
+) -> Vec<Vec<f64>> {
+    match (&snap.params.targets, drawn_lattice) {
+        (TargetSet::Height { range, .. }, _) => drawn::heights(range)
+            .iter()
+            .map(|h| model.posture(&[*h]))
+            .collect(),
+        (TargetSet::Lattice { .. }, Some(drawn)) => drawn
+            .points
+            .chunks_exact(snap.params.observation.dims())
+            .map(|t| model.posture(t))
+            .collect(),
+        (TargetSet::Lattice { .. }, None) => Vec::new(),
+    }
 }
 
 /// A polyline through postures, broken where a wrapped axis jumps across the view.
