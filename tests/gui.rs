@@ -1131,6 +1131,17 @@ fn a_saved_session_loads_back_at_its_epoch_with_its_config() {
         "the same model"
     );
     assert_eq!(loaded.snapshot.history, saved.snapshot.history, "and curve");
+    // The timeline scrubs back through the moments the history had kept.
+    let epochs: Vec<u64> = harness
+        .state()
+        .history()
+        .kept()
+        .iter()
+        .map(|s| s.epoch)
+        .collect();
+    assert_eq!(epochs.first(), Some(&0), "{epochs:?}");
+    assert_eq!(epochs.last(), Some(&saved.snapshot.epoch), "{epochs:?}");
+    assert!(epochs.len() > 10, "{epochs:?}");
     harness.step();
     assert!(
         harness.state().frame_options().ghost_curve.is_some(),

@@ -816,7 +816,9 @@ impl BabbleApp {
                     config: published.config.clone(),
                     state: (*published.state).clone(),
                     curve: live.history.clone(),
-                };
+                    moments: Vec::new(),
+                }
+                .with_moments(self.learner.history().kept());
                 let path = exports::free_path(&dir, "session", live.epoch, "toml");
                 self.message = Some(saved(&path, session.to_toml().as_bytes()));
             }

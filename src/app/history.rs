@@ -39,6 +39,18 @@ impl History {
     }
 
     /// Keeps `snapshot` if its epoch is one `keeps` names and comes after the last kept.
+    /// A history of `moments` (oldest first; a loaded session's), within the bounds.
+    pub fn restore(&mut self, moments: Vec<Snapshot>) {
+        self.clear();
+        for snapshot in moments {
+            self.bytes += bytes_of(&snapshot);
+            self.kept.push(Arc::new(snapshot));
+            while self.kept.len() > MAX_KEPT || (self.bytes > MAX_BYTES && self.kept.len() > 2) {
+                self.thin();
+            }
+        }
+    }
+
     /// A history that starts at `snapshot`, whatever its epoch (a loaded session's).
     pub fn start_at(&mut self, snapshot: Snapshot) {
         self.clear();

@@ -426,14 +426,18 @@ fn apply(state: &mut State, command: Command) {
             // Checked by the window before it was sent; a session that fails here changes
             // nothing.
             if let Ok(trial) = session.trial("the session") {
-                state.config = session.config;
+                state.config = session.config.clone();
                 state.trial = trial;
                 state.compared = None;
                 if let Ok(mut h) = state.compared_history.lock() {
                     h.clear();
                 }
+                // The moments saved before the learner's own, then its own.
+                let mut moments = session.moment_snapshots();
+                moments.retain(|m| m.epoch < state.trial.epoch());
+                moments.push(state.trial.snapshot());
                 if let Ok(mut h) = state.history.lock() {
-                    h.start_at(state.trial.snapshot());
+                    h.restore(moments);
                 }
                 state.rebase_schedule();
             }

@@ -1,6 +1,7 @@
 //! A saved session: one TOML file holding the config (every key, as `babble run --config`
 //! takes it) and, in its `[session]` table, the learner's state (epoch, model, random stream
-//! position) and its learning curve. Loaded, the learner goes on exactly as it would have.
+//! position), its learning curve and the models of the moments its history kept. Loaded, the
+//! learner goes on exactly as it would have.
 
 use thiserror::Error;
 
@@ -8,7 +9,7 @@ use super::config::Config;
 use super::error::ConfigError;
 use super::record::RecordedTrial;
 use crate::engine::learner::LearnerState;
-use crate::engine::{Learner, PerformanceError};
+use crate::engine::{Learner, PerformanceError, Snapshot};
 
 /// The table a session adds to its config; a config loader skips it.
 pub const TABLE: &str = "session";
@@ -32,6 +33,8 @@ pub struct Session {
     pub config: Config,
     pub state: LearnerState,
     pub curve: Vec<(u64, PerformanceError)>,
+    /// Earlier moments to scrub back to: each epoch and its model's weights.
+    pub moments: Vec<(u64, Vec<f64>)>,
 }
 
 impl Session {
@@ -41,7 +44,42 @@ impl Session {
             config: config.clone(),
             state: trial.learner().state(),
             curve: trial.history().to_vec(),
+            moments: Vec::new(),
         }
+    }
+
+    /// With the moments of `kept` (a window's history, oldest first) to scrub back to.
+    pub fn with_moments(mut self, kept: &[impl AsRef<Snapshot>]) -> Self {
+        self.moments = kept
+            .iter()
+            .map(|s| (s.as_ref().epoch, s.as_ref().model.weights().to_vec()))
+            .collect();
+        self
+    }
+
+    /// The moments as snapshots, each drawn with the session's settings (the ones its learner
+    /// had when saved) and without samples, which a session does not hold. A moment whose
+    /// model does not fit is left out.
+    pub fn moment_snapshots(&self) -> Vec<Snapshot> {
+        self.moments
+            .iter()
+            .filter_map(|(epoch, weights)| {
+                let state = LearnerState {
+                    epoch: *epoch,
+                    weights: weights.clone(),
+                    stream_position: 0,
+                    diverged_at: None,
+                };
+                let learner = Learner::resume(
+                    self.config.learner_params(),
+                    self.config.seed,
+                    TRIAL,
+                    &state,
+                )?;
+                let until = self.curve.partition_point(|(t, _)| t <= epoch);
+                Some(Snapshot::capture(&learner, &self.curve[..until]))
+            })
+            .collect()
     }
 
     pub fn to_toml(&self) -> String {
@@ -71,6 +109,17 @@ impl Session {
             })
             .collect();
         table.insert("curve".into(), toml::Value::Array(curve));
+        let moments = self
+            .moments
+            .iter()
+            .map(|(epoch, weights)| {
+                let mut moment = toml::Table::new();
+                moment.insert("epoch".into(), int(*epoch));
+                moment.insert("weights".into(), floats(weights));
+                toml::Value::Table(moment)
+            })
+            .collect();
+        table.insert("moments".into(), toml::Value::Array(moments));
         let mut outer = toml::Table::new();
         outer.insert(TABLE.into(), toml::Value::Table(table));
         let state = toml::to_string(&outer).unwrap_or_default();
@@ -141,6 +190,24 @@ impl Session {
             _ => None,
         }
         .ok_or_else(|| malformed("session.curve must be a list of [epoch, mean_m, rms_m]"))?;
+        let numbers = |v: Option<&toml::Value>| match v {
+            Some(toml::Value::Array(a)) => a.iter().map(number).collect::<Option<Vec<f64>>>(),
+            _ => None,
+        };
+        let moments = match state.get("moments") {
+            None => Some(Vec::new()),
+            Some(toml::Value::Array(list)) => list
+                .iter()
+                .map(|m| match m.get("epoch") {
+                    Some(toml::Value::Integer(t)) if *t >= 0 => {
+                        Some((*t as u64, numbers(m.get("weights"))?))
+                    }
+                    _ => None,
+                })
+                .collect(),
+            Some(_) => None,
+        }
+        .ok_or_else(|| malformed("session.moments must be a list of { epoch, weights }"))?;
         Ok(Self {
             config,
             state: LearnerState {
@@ -150,6 +217,7 @@ impl Session {
                 diverged_at,
             },
             curve,
+            moments,
         })
     }
 
@@ -190,10 +258,24 @@ mod tests {
             through.advance_to(90);
             let mut saved = RecordedTrial::new(&config, TRIAL);
             saved.advance_to(40);
-            let text = Session::of(&config, &saved).to_toml();
+            let mut kept = Vec::new();
+            for epoch in [0, 10, 25] {
+                let mut t = RecordedTrial::new(&config, TRIAL);
+                t.advance_to(epoch);
+                kept.push(std::sync::Arc::new(t.snapshot()));
+            }
+            let text = Session::of(&config, &saved).with_moments(&kept).to_toml();
             let session = Session::from_toml(&text, "test").expect("a session");
             assert_eq!(session.config, config);
             assert_eq!(session.curve, saved.history());
+            let moments = session.moment_snapshots();
+            assert_eq!(moments.len(), kept.len());
+            for (moment, original) in moments.iter().zip(&kept) {
+                assert_eq!(moment.epoch, original.epoch);
+                assert_eq!(moment.model, original.model, "{preset} at {}", moment.epoch);
+                assert_eq!(moment.error, original.error);
+                assert!(moment.samples.is_empty(), "a session holds no samples");
+            }
             let mut loaded = session.trial("test").expect("resumes");
             assert_eq!(loaded.epoch(), 40);
             loaded.advance_to(90);
