@@ -180,3 +180,45 @@ fn gui_exit_after_seconds_saves_the_paced_window_and_what_it_shows() {
         "{facts}"
     );
 }
+
+/// `babble gui --session FILE` goes on from a saved learner: started at its epoch 40 and told
+/// to stop at 60, the window shows epoch 60 of the same learner.
+#[test]
+fn gui_session_goes_on_from_the_saved_epoch() {
+    use babble::experiment::ConfigSource;
+    use babble::experiment::record::RecordedTrial;
+    use babble::experiment::session::Session;
+    let _server = ONE_SERVER.lock().unwrap_or_else(|e| e.into_inner());
+    let dir = tempfile::tempdir().expect("tempdir");
+    let (file, shot) = (dir.path().join("s.toml"), dir.path().join("resumed.png"));
+    let config = ConfigSource::preset("fig7-height", &[])
+        .load()
+        .expect("preset");
+    let mut saved = RecordedTrial::new(&config, 0);
+    saved.advance_to(40);
+    std::fs::write(&file, Session::of(&config, &saved).to_toml()).expect("write");
+    let Some((command, _)) = drivers::windowed(env!("CARGO_BIN_EXE_babble")) else {
+        return;
+    };
+    let session = file.to_str().expect("utf-8");
+    let args = [
+        "--session",
+        session,
+        "--exit-after-epochs",
+        "60",
+        "--speed",
+        "max",
+    ];
+    let status = run_gui(command, &args, &shot);
+    assert!(status.success(), "babble gui exited with {status}");
+    let facts = facts_beside(&shot);
+    assert_eq!(facts["epoch"], 60, "{facts}");
+    let mut through = RecordedTrial::new(&config, 0);
+    through.advance_to(60);
+    let error = facts["error_m"].as_f64().expect("error_m");
+    assert_eq!(
+        error,
+        through.learner().error().mean_m,
+        "the same learner, at epoch 60: {facts}"
+    );
+}
