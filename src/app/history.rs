@@ -39,7 +39,7 @@ impl History {
     }
 
     /// Keeps `snapshot` if its epoch is one `keeps` names and comes after the last kept.
-    /// A history of `moments` (oldest first; a loaded session's), within the bounds.
+    /// A history of `moments` (oldest first), whatever their epochs, within the bounds.
     pub fn restore(&mut self, moments: Vec<Snapshot>) {
         self.clear();
         for snapshot in moments {
@@ -49,13 +49,6 @@ impl History {
                 self.thin();
             }
         }
-    }
-
-    /// A history that starts at `snapshot`, whatever its epoch (a loaded session's).
-    pub fn start_at(&mut self, snapshot: Snapshot) {
-        self.clear();
-        self.bytes = bytes_of(&snapshot);
-        self.kept.push(Arc::new(snapshot));
     }
 
     pub fn offer(&mut self, snapshot: impl FnOnce() -> Snapshot, epoch: u64) {

@@ -114,7 +114,8 @@ impl LearnerThread {
         let now = Instant::now();
         let history = Arc::new(Mutex::new(History::default()));
         if let Ok(mut h) = history.lock() {
-            h.start_at(trial.snapshot());
+            // Whatever the trial's epoch (a loaded session's), the history starts there.
+            h.restore(vec![trial.snapshot()]);
         }
         let compared_history = Arc::new(Mutex::new(History::default()));
         let state = State {

@@ -48,6 +48,13 @@ pub struct FrameOptions {
     pub estimate_before: Option<Arc<Snapshot>>,
 }
 
+impl FrameOptions {
+    /// The colour samples are drawn in.
+    pub fn samples_colour(&self) -> Rgba {
+        self.sample_colour.unwrap_or(super::style::SAMPLE)
+    }
+}
+
 impl Default for FrameOptions {
     fn default() -> Self {
         Self {
@@ -195,7 +202,7 @@ pub fn maximised_body(screen: Rect) -> Rect {
 }
 
 /// The header over one view filling the rest (the window's keys 1, 2 and 3).
-pub fn paint_maximised(
+fn paint_maximised(
     ctx: &egui::Context,
     screen: Rect,
     snap: &Snapshot,

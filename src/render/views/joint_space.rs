@@ -229,7 +229,7 @@ pub fn paint(
             to(&s.commands[k * m..(k + 1) * m]),
             2.5,
             1.2,
-            with_alpha(opts.sample_colour.unwrap_or(style::SAMPLE), alpha),
+            with_alpha(opts.samples_colour(), alpha),
         );
     }
 
@@ -328,8 +328,7 @@ fn legend_entries(snap: &Snapshot, opts: &FrameOptions, field: bool) -> Vec<Entr
     } else {
         "commands"
     };
-    let colour = opts.sample_colour.unwrap_or(style::SAMPLE);
-    entries.push(Entry::new(Swatch::Crosses(colour), samples));
+    entries.push(Entry::new(Swatch::Crosses(opts.samples_colour()), samples));
     if opts.estimate_before.is_some() {
         entries.push(Entry::new(
             Swatch::Line(style::ESTIMATE_BEFORE, 3.0),

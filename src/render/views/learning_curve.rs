@@ -1,6 +1,7 @@
 //! Learning curve: performance error (cm) against epochs on a log axis, the current epoch
 //! marked, and the stages of II-E shaded (rule in `engine::stages`); in the window, also the
-//! run before the last restart as a grey ghost, and where a setting changed.
+//! run before the last restart as a grey ghost, where a setting changed, and in compare mode
+//! the other learner's curve on the same axes.
 
 use std::sync::Arc;
 

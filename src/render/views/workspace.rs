@@ -80,8 +80,7 @@ pub fn paint(
         } else {
             1.0
         };
-        let colour = opts.sample_colour.unwrap_or(style::SAMPLE);
-        prims.cross(to(p), 2.5, 1.2, with_alpha(colour, alpha));
+        prims.cross(to(p), 2.5, 1.2, with_alpha(opts.samples_colour(), alpha));
     }
 
     let drawn_lattice = DrawnLattice::of(&snap.params.targets);
@@ -255,19 +254,18 @@ fn legend_entries(snap: &Snapshot, opts: &FrameOptions) -> Vec<Entry> {
             ));
         }
     }
-    let colour = opts.sample_colour.unwrap_or(style::SAMPLE);
-    entries.push(samples_entry(Swatch::Crosses(colour), opts));
+    entries.push(samples_entry(Swatch::Crosses, opts));
     entries
 }
 
-/// The latest epoch's samples, in either workspace view.
-pub fn samples_entry(swatch: Swatch, opts: &FrameOptions) -> Entry {
+/// The latest epoch's samples, in either workspace view, as `swatch` draws them.
+pub fn samples_entry(swatch: fn(style::Rgba) -> Swatch, opts: &FrameOptions) -> Entry {
     let text = if opts.shade_weights {
         "samples, faded by weight (eq. 11)"
     } else {
         "samples"
     };
-    Entry::new(swatch, text)
+    Entry::new(swatch(opts.samples_colour()), text)
 }
 
 /// How the 2-D workspace is zoomed and panned from the box that fits the arm and X*; the

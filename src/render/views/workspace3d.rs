@@ -195,8 +195,7 @@ fn legend_entries(snap: &Snapshot, opts: &FrameOptions) -> Vec<Entry> {
             "f(g(X*)): lattice reached",
         ));
     }
-    let colour = opts.sample_colour.unwrap_or(style::SAMPLE);
-    entries.push(samples_entry(Swatch::Dots(colour), opts));
+    entries.push(samples_entry(Swatch::Dots, opts));
     entries
 }
 
@@ -332,8 +331,7 @@ fn samples(scene: &mut Scene3d, snap: &Snapshot, opts: &FrameOptions) -> drawn::
         } else {
             0.7
         };
-        let colour = opts.sample_colour.unwrap_or(style::SAMPLE);
-        scene.disc(p, 1.6, with_alpha(colour, alpha));
+        scene.disc(p, 1.6, with_alpha(opts.samples_colour(), alpha));
     }
     stride
 }
