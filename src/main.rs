@@ -11,6 +11,7 @@ use babble::app::AppError;
 use babble::experiment::ConfigError;
 use babble::experiment::cleanup;
 use babble::experiment::output_dir::OutputError;
+use babble::experiment::shard::{MergeError, ShardError};
 use babble::figures::FigureError;
 use babble::render::GpuError;
 use cli::{Cli, Command, UsageError};
@@ -43,6 +44,7 @@ fn main() -> ExitCode {
         Command::Render(args) => cli::render::main(args),
         Command::Sweep(args) => cli::sweep::main(args),
         Command::Figure(args) => cli::figure::main(args),
+        Command::Merge(args) => cli::merge::main(args),
         Command::Robot(args) => cli::robot::main(args),
     };
     match result {
@@ -52,13 +54,19 @@ fn main() -> ExitCode {
             if e.is::<ConfigError>()
                 || e.is::<UsageError>()
                 || e.is::<OutputError>()
+                || e.is::<MergeError>()
+                || e.is::<ShardError>()
                 || matches!(
                     e.downcast_ref::<GpuError>(),
                     Some(GpuError::UnknownBackend { .. })
                 )
                 || matches!(
                     e.downcast_ref::<FigureError>(),
-                    Some(FigureError::UnknownFigure { .. } | FigureError::Config(_))
+                    Some(
+                        FigureError::UnknownFigure { .. }
+                            | FigureError::Config(_)
+                            | FigureError::Merge(_)
+                    )
                 )
             {
                 ExitCode::from(2)

@@ -7,6 +7,7 @@ use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
 
 use babble::experiment::output_dir::{OutputDir, OutputKind};
+use babble::experiment::shard::ShardSpec;
 use babble::figures::{self, FIGURES, Figure, Made, Scale};
 
 use super::UsageError;
@@ -40,6 +41,11 @@ pub struct FigureArgs {
     /// Also write a Markdown report that sets the paper's results beside ours.
     #[arg(long, value_name = "FILE")]
     pub report: Option<PathBuf>,
+    /// Run only the I-th of N balanced slices of the figures' (config, trial) pairs (a figure
+    /// that runs one trial goes whole to one slice) and write them as a shard into --out;
+    /// `babble merge` combines the N shards into the figures' files and the report.
+    #[arg(long, value_name = "I/N")]
+    pub shard: Option<String>,
     /// Output directory (created if needed).
     #[arg(long, value_name = "DIR", required_unless_present = "list")]
     pub out: Option<PathBuf>,
@@ -86,14 +92,35 @@ pub fn main(args: FigureArgs) -> anyhow::Result<()> {
         .iter()
         .map(|f| figures::planned_epochs(f, &scale))
         .collect::<Result<_, _>>()?;
-    // A report written into the figures' directory is one of this command's files there.
-    let report_here: Vec<String> = args
-        .report
-        .iter()
-        .filter(|r| same_dir(r.parent(), out))
-        .filter_map(|r| r.file_name().map(|n| n.to_string_lossy().into_owned()))
-        .collect();
-    let out_dir = OutputDir::claim(out, OutputKind::Figure, &report_here, args.force)?;
+    let shard: Option<ShardSpec> = args.shard.as_deref().map(str::parse).transpose()?;
+    if shard.is_some() && args.report.is_some() {
+        return Err(UsageError(
+            "--shard writes no report: give --report to `babble merge`, which writes it from \
+             every shard"
+                .into(),
+        )
+        .into());
+    }
+    if let Some(spec) = shard {
+        let out_dir = OutputDir::claim(out, OutputKind::Shard, &[], args.force)?;
+        let total: u64 = planned.iter().sum();
+        let bar = ProgressBar::new(total.div_ceil(spec.count as u64)).with_style(
+            ProgressStyle::with_template(
+                "{bar:40} {percent:>3}% {human_pos}/{human_len} epochs, {eta} left",
+            )
+            .unwrap_or_else(|_| ProgressStyle::default_bar()),
+        );
+        let secs = figures::shard::run_shard(&chosen, &scale, spec, &out_dir, &|n| bar.inc(n))?;
+        bar.finish_and_clear();
+        println!(
+            "shard {spec} in {} ({secs:.1} s); merge the {} shards with `babble merge DIR... \
+             --out DIR`",
+            out.display(),
+            spec.count
+        );
+        return Ok(());
+    }
+    let out_dir = claim_figure_dir(out, args.report.as_deref(), args.force)?;
     let mut made: Vec<Made> = Vec::new();
     for (figure, epochs) in chosen.iter().zip(planned) {
         let bar = ProgressBar::new(epochs).with_style(
@@ -127,6 +154,20 @@ pub fn main(args: FigureArgs) -> anyhow::Result<()> {
         println!("report   {}", path.display());
     }
     Ok(())
+}
+
+/// Claims `out` for figures; a report written into it is one of this command's files there.
+pub fn claim_figure_dir(
+    out: &std::path::Path,
+    report: Option<&std::path::Path>,
+    force: bool,
+) -> Result<OutputDir, babble::experiment::output_dir::OutputError> {
+    let report_here: Vec<String> = report
+        .iter()
+        .filter(|r| same_dir(r.parent(), out))
+        .filter_map(|r| r.file_name().map(|n| n.to_string_lossy().into_owned()))
+        .collect();
+    OutputDir::claim(out, OutputKind::Figure, &report_here, force)
 }
 
 /// Whether `parent` (of a file path) is the directory `dir`.

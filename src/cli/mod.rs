@@ -4,6 +4,7 @@ pub mod bench;
 pub mod figure;
 pub mod gui;
 pub mod keys;
+pub mod merge;
 pub mod presets;
 pub mod render;
 pub mod robot;
@@ -47,6 +48,8 @@ pub enum Command {
     Sweep(sweep::SweepArgs),
     /// Reproduce the paper's figures (some, or `all`) as PNG, SVG, CSV and TOML.
     Figure(figure::FigureArgs),
+    /// Combine the shards of a sweep or of figures (`--shard I/N`) into the files one run writes.
+    Merge(merge::MergeArgs),
     /// Inspect robots: list the built-ins, show a robot's joints, compute its forward kinematics.
     Robot(robot::RobotArgs),
 }

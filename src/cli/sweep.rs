@@ -5,7 +5,9 @@ use indicatif::{ProgressBar, ProgressStyle};
 
 use babble::experiment::output::final_error_line;
 use babble::experiment::output_dir::OutputKind;
-use babble::experiment::sweep::{SWEEP_FILES, sweep_csv};
+use babble::experiment::shard::ShardSpec;
+use babble::experiment::sweep::write_sweep;
+use babble::experiment::sweep_shard::{SweepRequest, run_sweep_shard};
 use babble::experiment::{Sweep, SweepSummary};
 
 use super::{OutArgs, SourceArgs};
@@ -24,6 +26,10 @@ pub struct SweepArgs {
     /// arrays for list-valued keys: `[0,0],[0.5,0.5]`).
     #[arg(long, value_name = "V1,V2,...", required = true)]
     pub values: Vec<String>,
+    /// Run only the I-th of N balanced slices of the (value, trial) pairs and write them as a
+    /// shard into --out; `babble merge` combines the N shards into the sweep's files.
+    #[arg(long, value_name = "I/N")]
+    pub shard: Option<String>,
     #[command(flatten)]
     pub output: OutArgs,
 }
@@ -32,34 +38,51 @@ pub fn main(args: SweepArgs) -> anyhow::Result<()> {
     let table = args.source.with_overrides(&args.set).table()?;
     let values: Vec<String> = args.values.iter().flat_map(|v| split_values(v)).collect();
     let sweep = Sweep::new(&table, &args.param, &values)?;
+    let shard: Option<ShardSpec> = args.shard.as_deref().map(str::parse).transpose()?;
+    if let Some(spec) = shard {
+        let out = args.output.claim(OutputKind::Shard)?;
+        let request = SweepRequest::new(&table, &args.param, &values);
+        let bar = epochs_bar(sweep.total_epochs().div_ceil(spec.count as u64));
+        let secs = run_sweep_shard(&sweep, &request, spec, &out, &|n| bar.inc(n))?;
+        bar.finish_and_clear();
+        println!(
+            "shard {spec} of the sweep over {} in {} ({secs:.1} s); merge the {} shards with \
+             `babble merge DIR... --out DIR`",
+            sweep.key,
+            args.output.out.display(),
+            spec.count
+        );
+        return Ok(());
+    }
     let out = args.output.claim(OutputKind::Sweep)?;
-    let bar = ProgressBar::new(sweep.total_epochs()).with_style(
+    let bar = epochs_bar(sweep.total_epochs());
+    let (runs, wall_secs) = sweep.run_timed(&|n| bar.inc(n));
+    bar.finish_and_clear();
+    let summary = write_sweep(&out, &sweep, &runs, wall_secs)?;
+    print_summary(&sweep.key, &summary);
+    Ok(())
+}
+
+/// A progress bar over `epochs`.
+pub fn epochs_bar(epochs: u64) -> ProgressBar {
+    ProgressBar::new(epochs).with_style(
         ProgressStyle::with_template(
             "{bar:40} {percent:>3}% {human_pos}/{human_len} epochs, {eta} left",
         )
         .unwrap_or_else(|_| ProgressStyle::default_bar()),
-    );
-    let (runs, wall_secs) = sweep.run_timed(&|n| bar.inc(n));
-    bar.finish_and_clear();
-    let summary = SweepSummary::new(&sweep.key, &runs, wall_secs);
-    let [csv_file, config_file, summary_file] = SWEEP_FILES;
-    let mut group = out.begin(&SWEEP_FILES)?;
-    group.write(csv_file, sweep_csv(&runs, false).as_bytes())?;
-    group.write(config_file, sweep.to_toml().as_bytes())?;
-    group.write(
-        summary_file,
-        serde_json::to_string_pretty(&summary)?.as_bytes(),
-    )?;
-    group.finish();
+    )
+}
+
+/// What `babble sweep` prints when its files are written: a line per value, then the time.
+pub fn print_summary(key: &str, summary: &SweepSummary) {
     for v in &summary.values {
         let errors = final_error_line(v.final_error_m);
         println!(
-            "{} = {}: {errors}; {} of {} diverged",
-            sweep.key, v.value, v.diverged, v.trials
+            "{key} = {}: {errors}; {} of {} diverged",
+            v.value, v.diverged, v.trials
         );
     }
-    println!("{:.1} s", wall_secs);
-    Ok(())
+    println!("{:.1} s", summary.wall_secs);
 }
 
 /// `a,b,c` split at the commas outside brackets and quotes, so a value may be a TOML array.

@@ -392,6 +392,19 @@ impl Config {
         self.sizes(observation).check()
     }
 
+    /// A rough cost of one trial, for sharing trials out between machines: samples over the
+    /// run times a sample's work, which grows with the joints (forward kinematics, the
+    /// perturbation) and with features × joints (the model). The weights follow `babble
+    /// bench`'s times per sample: a joint's kinematics cost about as much as ten features.
+    pub fn trial_cost(&self) -> f64 {
+        let Ok(observation) = self.observation() else {
+            return 0.0;
+        };
+        let s = self.sizes(observation);
+        let samples = (s.variations * (s.path_len + 1)) as f64 * s.epochs as f64;
+        samples * (s.joints as f64 * (s.features as f64 + 10.0) + 20.0)
+    }
+
     /// What this config asks to allocate, for the budgets (before any of it is).
     fn sizes(&self, observation: Observation) -> Sizes {
         let path_len = match self.task {

@@ -14,8 +14,10 @@ pub mod restart;
 pub mod robot_keys;
 pub mod runner;
 pub mod session;
+pub mod shard;
 pub mod suggest;
 pub mod sweep;
+pub mod sweep_shard;
 pub mod trial;
 
 pub use config::{Config, ConfigSource};

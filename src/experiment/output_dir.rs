@@ -28,10 +28,18 @@ pub enum OutputKind {
     Sweep,
     Render,
     Figure,
+    /// One shard of a sweep or of figures (`--shard I/N`).
+    Shard,
 }
 
 impl OutputKind {
-    pub const ALL: [OutputKind; 4] = [Self::Run, Self::Sweep, Self::Render, Self::Figure];
+    pub const ALL: [OutputKind; 5] = [
+        Self::Run,
+        Self::Sweep,
+        Self::Render,
+        Self::Figure,
+        Self::Shard,
+    ];
 
     pub fn command(self) -> &'static str {
         match self {
@@ -39,6 +47,7 @@ impl OutputKind {
             Self::Sweep => "babble sweep",
             Self::Render => "babble render",
             Self::Figure => "babble figure",
+            Self::Shard => "babble sweep/figure --shard",
         }
     }
 
@@ -49,6 +58,13 @@ impl OutputKind {
             Self::Sweep => super::sweep::SWEEP_FILES.contains(&name),
             Self::Render => is_frame_file(name),
             Self::Figure => is_figure_file(name),
+            Self::Shard => {
+                super::shard::SHARD_FILES.contains(&name)
+                    || is_figure_file(name)
+                    || name
+                        .strip_suffix(super::shard::REPORT_PART_SUFFIX)
+                        .is_some_and(|id| crate::figures::catalog::find(id).is_some())
+            }
         }
     }
 }

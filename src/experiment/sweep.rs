@@ -94,29 +94,66 @@ impl Sweep {
 
     /// Every trial of every value; `progress` receives epochs completed, from any thread.
     pub fn run(&self, progress: &(dyn Fn(u64) + Sync)) -> Vec<SweepRun> {
-        let jobs: Vec<(usize, usize)> = self
-            .points
-            .iter()
-            .enumerate()
-            .flat_map(|(i, p)| (0..p.config.trials).map(move |t| (i, t)))
-            .collect();
-        let mut results: Vec<(usize, TrialResult)> = jobs
-            .into_par_iter()
-            .map(|(i, t)| (i, run_trial(&self.points[i].config, t, progress)))
-            .collect();
-        results.sort_by_key(|(i, r)| (*i, r.trial));
+        let results = self.run_units(&self.units(), progress);
+        self.assemble(results).expect("every unit was run")
+    }
+
+    /// Every (value index, trial) pair, value by value.
+    pub fn units(&self) -> Vec<(usize, usize)> {
         self.points
             .iter()
             .enumerate()
-            .map(|(i, p)| SweepRun {
-                label: p.label.clone(),
-                trials: results
-                    .iter()
-                    .filter(|(j, _)| *j == i)
-                    .map(|(_, r)| r.clone())
-                    .collect(),
-            })
+            .flat_map(|(i, p)| (0..p.config.trials).map(move |t| (i, t)))
             .collect()
+    }
+
+    /// The estimated cost of each of [`units`](Self::units), for sharing them out.
+    pub fn unit_costs(&self) -> Vec<f64> {
+        self.units()
+            .iter()
+            .map(|&(i, _)| self.points[i].config.trial_cost())
+            .collect()
+    }
+
+    /// A name for unit (`point`, `trial`), unique within the sweep.
+    pub fn unit_name(&self, (point, trial): (usize, usize)) -> String {
+        format!("{}={}#{trial}", self.key, self.points[point].label)
+    }
+
+    /// The trials `units` name, in parallel; each with the index of its value.
+    pub fn run_units(
+        &self,
+        units: &[(usize, usize)],
+        progress: &(dyn Fn(u64) + Sync),
+    ) -> Vec<(usize, TrialResult)> {
+        units
+            .par_iter()
+            .map(|&(i, t)| (i, run_trial(&self.points[i].config, t, progress)))
+            .collect()
+    }
+
+    /// The runs of every value from its trials' results, given in any order; None unless each
+    /// of [`units`](Self::units) is there exactly once.
+    pub fn assemble(&self, mut results: Vec<(usize, TrialResult)>) -> Option<Vec<SweepRun>> {
+        results.sort_by_key(|(i, r)| (*i, r.trial));
+        let found: Vec<(usize, usize)> = results.iter().map(|(i, r)| (*i, r.trial)).collect();
+        if found != self.units() {
+            return None;
+        }
+        Some(
+            self.points
+                .iter()
+                .enumerate()
+                .map(|(i, p)| SweepRun {
+                    label: p.label.clone(),
+                    trials: results
+                        .iter()
+                        .filter(|(j, _)| *j == i)
+                        .map(|(_, r)| r.clone())
+                        .collect(),
+                })
+                .collect(),
+        )
     }
 
     /// `run`, timed.
@@ -216,6 +253,29 @@ impl SweepSummary {
             wall_secs,
         }
     }
+}
+
+/// Writes `runs` of `sweep` into `out` as `babble sweep` does: the CSV, the configs and last
+/// the summary, as one group.
+pub fn write_sweep(
+    out: &super::output_dir::OutputDir,
+    sweep: &Sweep,
+    runs: &[SweepRun],
+    wall_secs: f64,
+) -> std::io::Result<SweepSummary> {
+    let summary = SweepSummary::new(&sweep.key, runs, wall_secs);
+    let [csv_file, config_file, summary_file] = SWEEP_FILES;
+    let mut group = out.begin(&SWEEP_FILES)?;
+    group.write(csv_file, sweep_csv(runs, false).as_bytes())?;
+    group.write(config_file, sweep.to_toml().as_bytes())?;
+    group.write(
+        summary_file,
+        serde_json::to_string_pretty(&summary)
+            .map_err(std::io::Error::other)?
+            .as_bytes(),
+    )?;
+    group.finish();
+    Ok(summary)
 }
 
 /// The columns of `sweep.csv`; figures add `elapsed_secs` (a trial's own time to that epoch).

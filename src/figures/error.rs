@@ -11,6 +11,8 @@ pub enum FigureError {
     /// A file could not be written; the error names it.
     #[error(transparent)]
     Output(std::io::Error),
+    #[error(transparent)]
+    Merge(#[from] crate::experiment::shard::MergeError),
     #[error("drawing the figure: {0}")]
     Draw(String),
 }

@@ -16,6 +16,7 @@ pub(crate) mod made_up;
 pub mod reach_figure;
 pub mod report;
 pub mod scale;
+pub mod shard;
 pub mod snapshot_figure;
 pub mod sweep_figure;
 
@@ -110,8 +111,11 @@ fn run_or_reuse(
     (runs, wall_secs, false)
 }
 
+/// A figure drawn: its PNG and its SVG.
+pub type Images = (Vec<u8>, String);
+
 /// A figure's data files (what `reuse` reads back for a sweep) and how they are written.
-struct DataFiles {
+pub struct DataFiles {
     csv: String,
     json: Option<String>,
     toml: String,
@@ -129,56 +133,16 @@ pub fn make(
 ) -> Result<Made, FigureError> {
     let dir = out.path();
     let id = figure.id;
-    let sweep_data = |sweep: &Sweep, runs: &[SweepRun], wall_secs: f64| {
-        let summary = SweepSummary::new(&sweep.key, runs, wall_secs);
-        serde_json::to_string_pretty(&summary)
-            .map(|json| DataFiles {
-                csv: sweep_csv(runs, true),
-                json: Some(json),
-                toml: sweep.to_toml(),
-            })
-            .map_err(|e| FigureError::Draw(e.to_string()))
-    };
-    let (content, wall_secs, reused, data, (png, svg)) = match figure.plan {
+    let (made, data, images) = match figure.plan {
         Plan::Sweep(plan) | Plan::Solvers(plan) => {
             let sweep = sweep_of(&plan, scale)?;
             let (runs, wall_secs, reused) = run_or_reuse(&sweep, id, dir, force, progress);
-            let data = (!reused)
-                .then(|| sweep_data(&sweep, &runs, wall_secs))
-                .transpose()?;
-            let epochs = sweep.points.first().map_or(0, |p| p.config.epochs);
-            let images = canvas::render(&SweepFigure {
-                figure,
-                plan: &plan,
-                runs: &runs,
-                epochs,
-                against_time: matches!(figure.plan, Plan::Solvers(_)),
-            })?;
-            (
-                Content::Sweep { sweep, runs },
-                wall_secs,
-                reused,
-                data,
-                images,
-            )
+            sweep_made(figure, sweep, runs, wall_secs, reused)?
         }
         Plan::Conventions => {
             let sweep = conventions::sweep(scale)?;
             let (runs, wall_secs, reused) = run_or_reuse(&sweep, id, dir, force, progress);
-            let data = (!reused)
-                .then(|| sweep_data(&sweep, &runs, wall_secs))
-                .transpose()?;
-            let images = canvas::render(&conventions::ConventionsFigure {
-                figure,
-                runs: &runs,
-            })?;
-            (
-                Content::Sweep { sweep, runs },
-                wall_secs,
-                reused,
-                data,
-                images,
-            )
+            sweep_made(figure, sweep, runs, wall_secs, reused)?
         }
         Plan::Snapshots(plan) => {
             let start = std::time::Instant::now();
@@ -190,13 +154,13 @@ pub fn make(
                 toml: shots.configs_toml(),
             };
             let images = canvas::render(&shots)?;
-            (
-                Content::Snapshots(shots),
+            let made = Made {
+                figure,
+                content: Content::Snapshots(shots),
                 wall_secs,
-                false,
-                Some(data),
-                images,
-            )
+                reused: false,
+            };
+            (made, Some(data), images)
         }
         Plan::Reach => {
             let start = std::time::Instant::now();
@@ -208,38 +172,98 @@ pub fn make(
                 toml: reach.config_toml(),
             };
             let images = canvas::render(&reach)?;
-            (
-                Content::Reach(Box::new(reach)),
+            let made = Made {
+                figure,
+                content: Content::Reach(Box::new(reach)),
                 wall_secs,
-                false,
-                Some(data),
-                images,
-            )
+                reused: false,
+            };
+            (made, Some(data), images)
         }
     };
+    write_figure(out, id, data.as_ref(), &images)?;
+    Ok(made)
+}
+
+/// The sweep a figure runs at `scale` (a sweep figure, the solvers, the conventions: their
+/// trials can go to different shards); None for the figures that run as a whole.
+pub fn sweep_of_figure(figure: &Figure, scale: &Scale) -> Result<Option<Sweep>, FigureError> {
+    match figure.plan {
+        Plan::Sweep(plan) | Plan::Solvers(plan) => sweep_of(&plan, scale).map(Some),
+        Plan::Conventions => conventions::sweep(scale).map(Some),
+        Plan::Snapshots(_) | Plan::Reach => Ok(None),
+    }
+}
+
+/// A sweep figure drawn from its runs: what it shows, its data files (unless `reused`, whose
+/// data are already in place) and its PNG and SVG.
+pub fn sweep_made(
+    figure: &'static Figure,
+    sweep: Sweep,
+    runs: Vec<SweepRun>,
+    wall_secs: f64,
+    reused: bool,
+) -> Result<(Made, Option<DataFiles>, Images), FigureError> {
+    let data = if reused {
+        None
+    } else {
+        let summary = SweepSummary::new(&sweep.key, &runs, wall_secs);
+        let json =
+            serde_json::to_string_pretty(&summary).map_err(|e| FigureError::Draw(e.to_string()))?;
+        Some(DataFiles {
+            csv: sweep_csv(&runs, true),
+            json: Some(json),
+            toml: sweep.to_toml(),
+        })
+    };
+    let images = match figure.plan {
+        Plan::Sweep(plan) | Plan::Solvers(plan) => canvas::render(&SweepFigure {
+            figure,
+            plan: &plan,
+            runs: &runs,
+            epochs: sweep.points.first().map_or(0, |p| p.config.epochs),
+            against_time: matches!(figure.plan, Plan::Solvers(_)),
+        })?,
+        _ => canvas::render(&conventions::ConventionsFigure {
+            figure,
+            runs: &runs,
+        })?,
+    };
+    let made = Made {
+        figure,
+        content: Content::Sweep { sweep, runs },
+        wall_secs,
+        reused,
+    };
+    Ok((made, data, images))
+}
+
+/// Writes a figure's files into `out` as one group: its data (if given: a reused figure keeps
+/// its own), then the images.
+pub fn write_figure(
+    out: &OutputDir,
+    id: &str,
+    data: Option<&DataFiles>,
+    (png, svg): &Images,
+) -> Result<(), FigureError> {
     let name = |ext: &str| format!("{id}.{ext}");
     // A reused figure keeps its data files; a rerun one replaces all five.
-    let replaced: Vec<String> = match &data {
+    let replaced: Vec<String> = match data {
         Some(_) => FIGURE_EXTENSIONS.iter().map(|e| name(e)).collect(),
         None => vec![name("png"), name("svg")],
     };
     let replaced: Vec<&str> = replaced.iter().map(String::as_str).collect();
     let mut group = out.begin(&replaced).map_err(FigureError::Output)?;
     let mut write = |ext: &str, contents: &[u8]| group.write(&name(ext), contents);
-    if let Some(data) = &data {
+    if let Some(data) = data {
         write("csv", data.csv.as_bytes()).map_err(FigureError::Output)?;
         if let Some(json) = &data.json {
             write("json", json.as_bytes()).map_err(FigureError::Output)?;
         }
         write("toml", data.toml.as_bytes()).map_err(FigureError::Output)?;
     }
-    write("png", &png).map_err(FigureError::Output)?;
+    write("png", png).map_err(FigureError::Output)?;
     write("svg", svg.as_bytes()).map_err(FigureError::Output)?;
     group.finish();
-    Ok(Made {
-        figure,
-        content,
-        wall_secs,
-        reused,
-    })
+    Ok(())
 }

@@ -37,7 +37,8 @@ pub fn planned_epochs(scale: &Scale) -> Result<u64, FigureError> {
     Ok(config(scale)?.epochs)
 }
 
-fn config(scale: &Scale) -> Result<Config, FigureError> {
+/// The one config the figure runs.
+pub fn config(scale: &Scale) -> Result<Config, FigureError> {
     let mut table = scale.source(PRESET, &[]).table()?;
     scale.apply(&mut table);
     table.insert("trials".into(), toml::Value::Integer(1));

@@ -5,7 +5,7 @@ use crate::engine::Task;
 use crate::experiment::ConfigSource;
 use crate::experiment::robot_keys::PLANAR;
 
-#[derive(Clone, Debug, Default, PartialEq, Eq)]
+#[derive(Clone, Debug, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub struct Scale {
     /// Few trials and epochs, for tests and a first look: the whole set in a few minutes.
     pub quick: bool,

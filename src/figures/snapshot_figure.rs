@@ -129,6 +129,14 @@ pub fn planned_epochs(plan: SnapshotPlan, scale: &Scale) -> u64 {
     }
 }
 
+/// The config most of a plan's epochs run, for estimating its cost.
+pub fn main_config(plan: SnapshotPlan, scale: &Scale) -> Result<Config, FigureError> {
+    match plan {
+        SnapshotPlan::Redundant => config("fig8-position", &["joints=10"], scale),
+        _ => config("fig7-height", &[], scale),
+    }
+}
+
 impl SnapshotFigure {
     pub fn run(
         figure: &'static Figure,

@@ -1,0 +1,91 @@
+//! `babble merge`: shards of one sweep or of figures, combined into the files one run writes.
+
+use std::path::PathBuf;
+
+use clap::Args;
+
+use babble::experiment::output::{check_writable_target, write_atomic};
+use babble::experiment::output_dir::OutputKind;
+use babble::experiment::shard::{MergeError, Part, ShardError};
+use babble::experiment::sweep::write_sweep;
+use babble::experiment::sweep_shard::merge_sweep;
+use babble::figures;
+
+use super::UsageError;
+use super::figure::claim_figure_dir;
+use super::sweep::print_summary;
+
+#[derive(Args)]
+pub struct MergeArgs {
+    /// The shards' directories (each `--out` of a `--shard I/N` run), every one of 1..N once.
+    #[arg(value_name = "PART_DIR", required = true)]
+    pub parts: Vec<PathBuf>,
+    /// Also write the figures' Markdown report, as `babble figure --report` does.
+    #[arg(long, value_name = "FILE")]
+    pub report: Option<PathBuf>,
+    #[command(flatten)]
+    pub output: super::OutArgs,
+}
+
+pub fn main(args: MergeArgs) -> anyhow::Result<()> {
+    let first = args
+        .parts
+        .first()
+        .ok_or(MergeError::Shard(ShardError::NoParts))?;
+    let command = Part::read(first)
+        .map_err(MergeError::from)?
+        .manifest
+        .request
+        .get("command")
+        .and_then(|c| c.as_str())
+        .map(str::to_string);
+    match command.as_deref() {
+        Some("sweep") => {
+            if args.report.is_some() {
+                return Err(UsageError(
+                    "--report is for figures' shards; these are a sweep's".into(),
+                )
+                .into());
+            }
+            let (sweep, runs, wall_secs) = merge_sweep(&args.parts)?;
+            let out = args.output.claim(OutputKind::Sweep)?;
+            let summary = write_sweep(&out, &sweep, &runs, wall_secs)?;
+            print_summary(&sweep.key, &summary);
+        }
+        Some("figure") => {
+            if let Some(report) = &args.report {
+                check_writable_target(report).map_err(|e| UsageError(e.to_string()))?;
+            }
+            // Checked before the directory is claimed, so a bad set of shards leaves it alone.
+            figures::shard::check(&args.parts)?;
+            let out_dir =
+                claim_figure_dir(&args.output.out, args.report.as_deref(), args.output.force)?;
+            let merged = figures::shard::merge(&args.parts, &out_dir)?;
+            for (id, secs) in &merged.seconds {
+                println!(
+                    "{:<8} {} ({secs:.1} s in the shards)",
+                    id,
+                    args.output.out.join(format!("{id}.png")).display()
+                );
+            }
+            if let Some(path) = &args.report {
+                let text = figures::report::assemble(
+                    &merged.parts,
+                    &merged.request.scale,
+                    &args.output.out,
+                    path,
+                );
+                write_atomic(path, text.as_bytes())?;
+                println!("report   {}", path.display());
+            }
+        }
+        _ => {
+            return Err(MergeError::Damaged {
+                dir: first.clone(),
+                what: "its shard.json names no command babble merges".into(),
+            }
+            .into());
+        }
+    }
+    Ok(())
+}

@@ -1,0 +1,435 @@
+//! Shards: one of N deterministic slices of an experiment's units of work, run on its own
+//! (another process, another machine) and merged later into exactly what one run writes.
+//!
+//! A unit is a (config, trial) pair of a sweep, or a whole figure that runs as one trial.
+//! Units go to shards by their estimated cost, largest first, each to the shard with the least
+//! cost so far (ties to the lower index): every shard of N gets about 1/N of the work, and the
+//! same plan always slices the same way, so a merge can check each shard against its slice.
+//!
+//! A shard's directory holds its trials (`trials.json`: every curve point, floats written so
+//! they read back bit for bit), any whole figures' files, and last `shard.json`, whose presence
+//! says the shard finished. Merging refuses shards of different plans (configs, seeds, scale),
+//! of another babble version, of different counts, and a missing or duplicated shard.
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+
+use serde::{Deserialize, Serialize};
+
+use super::trial::{CurvePoint, TrialResult};
+use crate::engine::PerformanceError;
+use crate::engine::text_file::read_text_file;
+
+/// The most shards a run may be cut into (a Slurm array of this many tasks is already large).
+pub const MAX_SHARDS: usize = 100_000;
+
+/// The files every shard writes, in order: `shard.json` last, so a directory holding it is a
+/// complete shard.
+pub const SHARD_FILES: [&str; 2] = ["trials.json", "shard.json"];
+/// The name of the file that says a directory holds a finished shard.
+pub const MANIFEST_FILE: &str = "shard.json";
+/// What a whole figure's shard adds beside its files: the figure's part of the report.
+pub const REPORT_PART_SUFFIX: &str = ".report.json";
+
+/// `I/N`: the I-th (1-based) of N slices.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct ShardSpec {
+    pub index: usize,
+    pub count: usize,
+}
+
+#[derive(Debug, thiserror::Error)]
+pub enum ShardError {
+    #[error(
+        "`{0}` is not a shard: expected I/N with 1 ≤ I ≤ N ≤ {MAX_SHARDS}, e.g. 2/8 (the 2nd of 8 slices)"
+    )]
+    BadSpec(String),
+    #[error("{} holds no finished shard (no {MANIFEST_FILE}): run `babble … --shard I/N --out {}` to completion first", .0.display(), .0.display())]
+    NotAShard(PathBuf),
+    #[error("{}: {message}; run that shard again", dir.display())]
+    Unreadable { dir: PathBuf, message: String },
+    #[error("{} was written by babble {found}, this is babble {ours}: run every shard and the merge with one version", dir.display())]
+    Version {
+        dir: PathBuf,
+        found: String,
+        ours: String,
+    },
+    #[error("{} and {} are shards of different experiments ({what} differ): merge only the shards of one command", first.display(), other.display())]
+    Mismatch {
+        first: PathBuf,
+        other: PathBuf,
+        what: &'static str,
+    },
+    #[error("shard {index}/{count} is given twice ({} and {})", first.display(), second.display())]
+    Duplicate {
+        index: usize,
+        count: usize,
+        first: PathBuf,
+        second: PathBuf,
+    },
+    #[error("shard{} {} of {count} missing: give every shard's directory", if missing.len() > 1 { "s" } else { "" }, list(missing))]
+    Missing { missing: Vec<usize>, count: usize },
+    #[error("{}: shard {index}/{count} holds other units than its slice of this plan; run it again", dir.display())]
+    WrongUnits {
+        dir: PathBuf,
+        index: usize,
+        count: usize,
+    },
+    #[error("babble merge needs at least one shard directory")]
+    NoParts,
+}
+
+/// Why shards cannot be merged.
+#[derive(Debug, thiserror::Error)]
+pub enum MergeError {
+    #[error(transparent)]
+    Shard(#[from] ShardError),
+    #[error(transparent)]
+    Config(#[from] super::error::ConfigError),
+    #[error("{}: {what}; run that shard again", dir.display())]
+    Damaged { dir: PathBuf, what: String },
+}
+
+fn list(numbers: &[usize]) -> String {
+    let shown: Vec<String> = numbers.iter().take(10).map(|n| n.to_string()).collect();
+    let more = numbers.len().saturating_sub(shown.len());
+    if more > 0 {
+        format!("{} and {more} more", shown.join(", "))
+    } else {
+        shown.join(", ")
+    }
+}
+
+impl std::str::FromStr for ShardSpec {
+    type Err = ShardError;
+
+    fn from_str(text: &str) -> Result<Self, ShardError> {
+        let bad = || ShardError::BadSpec(super::error::one_line(text));
+        let (i, n) = text.trim().split_once('/').ok_or_else(bad)?;
+        let index: usize = i.trim().parse().map_err(|_| bad())?;
+        let count: usize = n.trim().parse().map_err(|_| bad())?;
+        if index == 0 || index > count || count > MAX_SHARDS {
+            return Err(bad());
+        }
+        Ok(Self { index, count })
+    }
+}
+
+impl std::fmt::Display for ShardSpec {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{}/{}", self.index, self.count)
+    }
+}
+
+/// The shard (1-based) each unit goes to, for units of the given estimated `costs`: largest
+/// first to the least loaded shard, ties to the earlier unit and the lower shard.
+pub fn assign(costs: &[f64], count: usize) -> Vec<usize> {
+    let mut order: Vec<usize> = (0..costs.len()).collect();
+    order.sort_by(|&a, &b| costs[b].total_cmp(&costs[a]).then(a.cmp(&b)));
+    let mut load = vec![0.0f64; count.max(1)];
+    let mut shard_of = vec![0; costs.len()];
+    for unit in order {
+        let (lightest, _) = load
+            .iter()
+            .enumerate()
+            .min_by(|(i, a), (j, b)| a.total_cmp(b).then(i.cmp(j)))
+            .expect("at least one shard");
+        load[lightest] += costs[unit].max(0.0);
+        shard_of[unit] = lightest + 1;
+    }
+    shard_of
+}
+
+/// What a shard says of itself in `shard.json`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Manifest {
+    /// The babble version that ran it.
+    pub babble: String,
+    pub shard: ShardSpec,
+    /// What was asked for (the command, its inputs), for the merge to redo the plan from.
+    pub request: serde_json::Value,
+    /// Every config the whole experiment runs, as text: equal in every shard of one plan.
+    pub plan: String,
+    /// The units this shard ran, by name.
+    pub units: Vec<String>,
+    /// Seconds this shard spent on each of its runs (a figure, or the sweep).
+    pub seconds: BTreeMap<String, f64>,
+}
+
+impl Manifest {
+    pub fn version() -> String {
+        env!("CARGO_PKG_VERSION").to_string()
+    }
+}
+
+/// One trial a shard ran: of run `run` (a figure ID, or `sweep`), value `point`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct TrialRecord {
+    pub run: String,
+    pub point: usize,
+    pub trial: usize,
+    /// (epoch, mean error m, rms error m, elapsed s) at each evaluation.
+    pub curve: Vec<(u64, f64, f64, f64)>,
+    pub diverged_at: Option<u64>,
+}
+
+impl TrialRecord {
+    pub fn new(run: &str, point: usize, result: &TrialResult) -> Self {
+        Self {
+            run: run.to_string(),
+            point,
+            trial: result.trial,
+            curve: result
+                .curve
+                .iter()
+                .map(|p| (p.epoch, p.error.mean_m, p.error.rms_m, p.elapsed_secs))
+                .collect(),
+            diverged_at: result.diverged_at,
+        }
+    }
+
+    pub fn result(&self) -> TrialResult {
+        TrialResult {
+            trial: self.trial,
+            curve: self
+                .curve
+                .iter()
+                .map(|&(epoch, mean_m, rms_m, elapsed_secs)| CurvePoint {
+                    epoch,
+                    error: PerformanceError { mean_m, rms_m },
+                    elapsed_secs,
+                })
+                .collect(),
+            diverged_at: self.diverged_at,
+        }
+    }
+}
+
+/// Writes a shard's trials, then its manifest (which says it is complete), into `out`.
+pub fn write_shard(
+    out: &super::output_dir::OutputDir,
+    trials: &[TrialRecord],
+    manifest: &Manifest,
+) -> std::io::Result<()> {
+    let trials = serde_json::to_vec(trials).map_err(std::io::Error::other)?;
+    let manifest = serde_json::to_vec_pretty(manifest).map_err(std::io::Error::other)?;
+    let [trials_file, manifest_file] = SHARD_FILES;
+    let mut group = out.begin(&SHARD_FILES)?;
+    group.write(trials_file, &trials)?;
+    group.write(manifest_file, &manifest)?;
+    group.finish();
+    Ok(())
+}
+
+/// A finished shard, read back.
+#[derive(Clone, Debug)]
+pub struct Part {
+    pub dir: PathBuf,
+    pub manifest: Manifest,
+    pub trials: Vec<TrialRecord>,
+}
+
+impl Part {
+    pub fn read(dir: &Path) -> Result<Self, ShardError> {
+        let manifest_path = dir.join(MANIFEST_FILE);
+        if !manifest_path.is_file() {
+            return Err(ShardError::NotAShard(dir.to_path_buf()));
+        }
+        let unreadable = |message: String| ShardError::Unreadable {
+            dir: dir.to_path_buf(),
+            message: super::error::one_line(&message),
+        };
+        let read = |name: &str| -> Result<String, ShardError> {
+            let path = dir.join(name);
+            read_text_file(&path, PART_FILE_LIMIT_BYTES, "shard")
+                .map_err(|e| unreadable(e.to_string()))
+        };
+        let manifest: Manifest = serde_json::from_str(&read(MANIFEST_FILE)?)
+            .map_err(|e| unreadable(format!("{MANIFEST_FILE} does not read as a shard's: {e}")))?;
+        let trials: Vec<TrialRecord> =
+            serde_json::from_str(&read(SHARD_FILES[0])?).map_err(|e| {
+                unreadable(format!(
+                    "{} does not read as a shard's: {e}",
+                    SHARD_FILES[0]
+                ))
+            })?;
+        Ok(Self {
+            dir: dir.to_path_buf(),
+            manifest,
+            trials,
+        })
+    }
+
+    /// The trials of run `run`, by (point, trial).
+    pub fn trials_of<'a>(&'a self, run: &'a str) -> impl Iterator<Item = &'a TrialRecord> + 'a {
+        self.trials.iter().filter(move |t| t.run == run)
+    }
+}
+
+/// The largest shard file read back: curves are small, but a file is bounded before it is read.
+pub const PART_FILE_LIMIT_BYTES: u64 = 1 << 30;
+
+/// Reads the shards in `dirs` and checks they are all the shards of one plan by this babble:
+/// returns them in shard order. `expected_units(count)` gives the unit names of each slice.
+pub fn read_parts(
+    dirs: &[PathBuf],
+    expected_units: impl Fn(usize) -> Vec<Vec<String>>,
+) -> Result<Vec<Part>, ShardError> {
+    let mut parts: Vec<Part> = Vec::with_capacity(dirs.len());
+    for dir in dirs {
+        let part = Part::read(dir)?;
+        if part.manifest.babble != Manifest::version() {
+            return Err(ShardError::Version {
+                dir: dir.clone(),
+                found: super::error::one_line(&part.manifest.babble),
+                ours: Manifest::version(),
+            });
+        }
+        if let Some(first) = parts.first() {
+            let (a, b) = (&first.manifest, &part.manifest);
+            let what = if a.request.get("command") != b.request.get("command") {
+                Some("the commands")
+            } else if a.plan != b.plan {
+                Some("their configs, seeds or scale")
+            } else if a.request != b.request {
+                Some("the commands' arguments")
+            } else if a.shard.count != b.shard.count {
+                Some("the shard counts")
+            } else {
+                None
+            };
+            if let Some(what) = what {
+                return Err(ShardError::Mismatch {
+                    first: first.dir.clone(),
+                    other: dir.clone(),
+                    what,
+                });
+            }
+        }
+        if let Some(twin) = parts
+            .iter()
+            .find(|p| p.manifest.shard.index == part.manifest.shard.index)
+        {
+            return Err(ShardError::Duplicate {
+                index: part.manifest.shard.index,
+                count: part.manifest.shard.count,
+                first: twin.dir.clone(),
+                second: dir.clone(),
+            });
+        }
+        parts.push(part);
+    }
+    let Some(first) = parts.first() else {
+        return Err(ShardError::NoParts);
+    };
+    let count = first.manifest.shard.count;
+    let missing: Vec<usize> = (1..=count)
+        .filter(|i| !parts.iter().any(|p| p.manifest.shard.index == *i))
+        .collect();
+    if !missing.is_empty() {
+        return Err(ShardError::Missing { missing, count });
+    }
+    parts.sort_by_key(|p| p.manifest.shard.index);
+    let slices = expected_units(count);
+    for part in &parts {
+        let index = part.manifest.shard.index;
+        if slices.get(index - 1) != Some(&part.manifest.units) {
+            return Err(ShardError::WrongUnits {
+                dir: part.dir.clone(),
+                index,
+                count,
+            });
+        }
+    }
+    Ok(parts)
+}
+
+/// The unit names of each of `count` slices, for units named `names` of estimated `costs`.
+pub fn slices(names: &[String], costs: &[f64], count: usize) -> Vec<Vec<String>> {
+    let shard_of = assign(costs, count);
+    let mut slices = vec![Vec::new(); count];
+    for (name, shard) in names.iter().zip(shard_of) {
+        slices[shard - 1].push(name.clone());
+    }
+    slices
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn specs_parse_within_their_bounds() {
+        let s: ShardSpec = "2/8".parse().expect("parses");
+        assert_eq!((s.index, s.count), (2, 8));
+        assert_eq!(s.to_string(), "2/8");
+        for bad in ["0/4", "5/4", "1/0", "a/2", "2", "1/100001", "-1/3", ""] {
+            assert!(bad.parse::<ShardSpec>().is_err(), "{bad}");
+        }
+    }
+
+    #[test]
+    fn every_unit_goes_to_one_shard_and_the_loads_are_balanced() {
+        let costs: Vec<f64> = (0..40).map(|i| 1.0 + (i % 7) as f64).collect();
+        for count in [1, 2, 3, 7, 40, 50] {
+            let shard_of = assign(&costs, count);
+            assert!(shard_of.iter().all(|&s| (1..=count).contains(&s)));
+            let mut load = vec![0.0; count];
+            for (c, s) in costs.iter().zip(&shard_of) {
+                load[s - 1] += c;
+            }
+            let (lo, hi) = (
+                load.iter().cloned().fold(f64::INFINITY, f64::min),
+                load.iter().cloned().fold(0.0, f64::max),
+            );
+            // Largest-first: no shard exceeds another by more than the largest unit.
+            if count <= costs.len() {
+                assert!(hi - lo <= 7.0, "{count}: {load:?}");
+            }
+            assert_eq!(assign(&costs, count), shard_of, "deterministic");
+        }
+        // One big unit and many small ones: the big one is alone.
+        let mut costs = vec![1.0; 10];
+        costs.push(10.0);
+        let shard_of = assign(&costs, 2);
+        assert!(
+            shard_of[..10].iter().all(|&s| s != shard_of[10]),
+            "{shard_of:?}"
+        );
+    }
+
+    #[test]
+    fn records_read_back_bit_for_bit() {
+        let result = TrialResult {
+            trial: 3,
+            curve: vec![
+                CurvePoint {
+                    epoch: 0,
+                    error: PerformanceError {
+                        mean_m: 0.1 + 0.2,
+                        rms_m: std::f64::consts::PI / 7.0,
+                    },
+                    elapsed_secs: 1e-7,
+                },
+                CurvePoint {
+                    epoch: 50,
+                    error: PerformanceError {
+                        mean_m: 5e-324,
+                        rms_m: 1.0 / 3.0,
+                    },
+                    elapsed_secs: 0.25,
+                },
+            ],
+            diverged_at: Some(51),
+        };
+        let text = serde_json::to_string(&TrialRecord::new("fig7a", 2, &result)).expect("json");
+        let back: TrialRecord = serde_json::from_str(&text).expect("reads");
+        let back = back.result();
+        assert_eq!(back, result);
+        for (a, b) in back.curve.iter().zip(&result.curve) {
+            assert_eq!(a.error.mean_m.to_bits(), b.error.mean_m.to_bits());
+            assert_eq!(a.error.rms_m.to_bits(), b.error.rms_m.to_bits());
+            assert_eq!(a.elapsed_secs.to_bits(), b.elapsed_secs.to_bits());
+        }
+    }
+}

@@ -1,0 +1,385 @@
+//! `babble figure … --shard I/N` and the merge of figures' shards (see `experiment::shard` for
+//! the rules). A sweep figure's (value, trial) pairs are shared out one by one; a figure that
+//! runs one trial as a whole (the snapshots, the humanoid's reach) goes to one shard, which
+//! draws it and writes its part of the report beside it.
+
+use std::collections::BTreeMap;
+use std::path::PathBuf;
+use std::time::Instant;
+
+use serde::{Deserialize, Serialize};
+
+use super::report::FigurePart;
+use super::{
+    Figure, FigureError, Made, Plan, Scale, Sweep, make, reach_figure, snapshot_figure, sweep_made,
+    sweep_of_figure, write_figure,
+};
+use crate::experiment::output_dir::{FIGURE_EXTENSIONS, OutputDir};
+use crate::experiment::shard::{
+    Manifest, MergeError, Part, REPORT_PART_SUFFIX, ShardError, ShardSpec, TrialRecord, read_parts,
+    slices, write_shard,
+};
+
+/// What `babble figure` was asked: enough for the merge to plan it again.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct FigureRequest {
+    pub command: String,
+    pub ids: Vec<String>,
+    pub scale: Scale,
+}
+
+/// The figures asked for, each with its sweep if it runs one, and every unit of work.
+pub struct FigurePlan {
+    pub figures: Vec<(&'static Figure, Option<Sweep>)>,
+    names: Vec<String>,
+    costs: Vec<f64>,
+}
+
+impl FigurePlan {
+    pub fn new(chosen: &[&'static Figure], scale: &Scale) -> Result<Self, FigureError> {
+        let mut figures = Vec::with_capacity(chosen.len());
+        let (mut names, mut costs) = (Vec::new(), Vec::new());
+        for &figure in chosen {
+            let sweep = sweep_of_figure(figure, scale)?;
+            match &sweep {
+                Some(sweep) => {
+                    names.extend(
+                        sweep
+                            .units()
+                            .into_iter()
+                            .map(|u| unit_name(figure, sweep, u)),
+                    );
+                    costs.extend(sweep.unit_costs());
+                }
+                None => {
+                    names.push(figure.id.to_string());
+                    costs.push(whole_cost(figure, scale)?);
+                }
+            }
+            figures.push((figure, sweep));
+        }
+        Ok(Self {
+            figures,
+            names,
+            costs,
+        })
+    }
+
+    /// Every config the figures run, as text: the sweeps' configs, and for the others the
+    /// figure and scale that decide theirs.
+    pub fn text(&self, scale: &Scale) -> String {
+        let mut text = format!("# {scale:?}\n");
+        for (figure, sweep) in &self.figures {
+            text.push_str(&format!("\n# figure {}\n", figure.id));
+            if let Some(sweep) = sweep {
+                text.push_str(&sweep.to_toml());
+            }
+        }
+        text
+    }
+
+    /// Each slice's unit names for `count` shards.
+    pub fn slices(&self, count: usize) -> Vec<Vec<String>> {
+        slices(&self.names, &self.costs, count)
+    }
+
+    pub fn total_epochs(&self, scale: &Scale) -> u64 {
+        self.figures
+            .iter()
+            .map(|(f, _)| super::planned_epochs(f, scale).unwrap_or(0))
+            .sum()
+    }
+}
+
+fn unit_name(figure: &Figure, sweep: &Sweep, unit: (usize, usize)) -> String {
+    format!("{}:{}", figure.id, sweep.unit_name(unit))
+}
+
+/// A whole figure's estimated cost: its epochs at the cost of the config most of them run.
+fn whole_cost(figure: &Figure, scale: &Scale) -> Result<f64, FigureError> {
+    let config = match figure.plan {
+        Plan::Snapshots(plan) => snapshot_figure::main_config(plan, scale)?,
+        _ => reach_figure::config(scale)?,
+    };
+    let per_epoch = config.trial_cost() / config.epochs.max(1) as f64;
+    Ok(per_epoch * super::planned_epochs(figure, scale)? as f64)
+}
+
+/// Runs shard `spec` of `chosen` at `scale` and writes it into `out`; returns the seconds it
+/// spent.
+pub fn run_shard(
+    chosen: &[&'static Figure],
+    scale: &Scale,
+    spec: ShardSpec,
+    out: &OutputDir,
+    progress: &(dyn Fn(u64) + Sync),
+) -> Result<f64, FigureError> {
+    let plan = FigurePlan::new(chosen, scale)?;
+    let names = plan.slices(spec.count)[spec.index - 1].clone();
+    out.remove_earlier_output().map_err(FigureError::Output)?;
+    let mut trials = Vec::new();
+    let mut seconds = BTreeMap::new();
+    for (figure, sweep) in &plan.figures {
+        match sweep {
+            Some(sweep) => {
+                let units: Vec<(usize, usize)> = sweep
+                    .units()
+                    .into_iter()
+                    .filter(|&u| names.contains(&unit_name(figure, sweep, u)))
+                    .collect();
+                if units.is_empty() {
+                    continue;
+                }
+                let start = Instant::now();
+                let results = sweep.run_units(&units, progress);
+                seconds.insert(figure.id.to_string(), start.elapsed().as_secs_f64());
+                trials.extend(
+                    results
+                        .iter()
+                        .map(|(i, r)| TrialRecord::new(figure.id, *i, r)),
+                );
+            }
+            None if names.iter().any(|n| n == figure.id) => {
+                let made = make(figure, scale, out, true, progress)?;
+                let part = FigurePart::of(&made, None);
+                let mut group = out
+                    .begin(&[&report_part_name(figure.id)])
+                    .map_err(FigureError::Output)?;
+                group
+                    .write(&report_part_name(figure.id), &to_json(&part)?)
+                    .map_err(FigureError::Output)?;
+                group.finish();
+                seconds.insert(figure.id.to_string(), made.wall_secs);
+            }
+            None => {}
+        }
+    }
+    let request = FigureRequest {
+        command: "figure".into(),
+        ids: chosen.iter().map(|f| f.id.to_string()).collect(),
+        scale: scale.clone(),
+    };
+    let total = seconds.values().sum();
+    let manifest = Manifest {
+        babble: Manifest::version(),
+        shard: spec,
+        request: serde_json::to_value(&request).map_err(|e| FigureError::Draw(e.to_string()))?,
+        plan: plan.text(scale),
+        units: names,
+        seconds,
+    };
+    write_shard(out, &trials, &manifest).map_err(FigureError::Output)?;
+    Ok(total)
+}
+
+fn to_json(value: &impl Serialize) -> Result<Vec<u8>, FigureError> {
+    serde_json::to_vec_pretty(value).map_err(|e| FigureError::Draw(e.to_string()))
+}
+
+fn report_part_name(id: &str) -> String {
+    format!("{id}{REPORT_PART_SUFFIX}")
+}
+
+/// What a merge of figures' shards gives: the request they ran and each figure's part of the
+/// report, in the order asked for.
+pub struct Merged {
+    pub request: FigureRequest,
+    pub parts: Vec<FigurePart>,
+    /// Each figure's time: the shards' seconds on it added up.
+    pub seconds: Vec<(&'static str, f64)>,
+}
+
+/// The request the shard in `dir` ran and the figures it names.
+pub fn request_of(
+    dir: &std::path::Path,
+) -> Result<(FigureRequest, Vec<&'static Figure>), MergeError> {
+    let part = Part::read(dir)?;
+    let damaged = |what: String| MergeError::Damaged {
+        dir: dir.to_path_buf(),
+        what,
+    };
+    let request: FigureRequest = serde_json::from_value(part.manifest.request.clone())
+        .map_err(|e| damaged(format!("its request is not babble figure's ({e})")))?;
+    let chosen = request
+        .ids
+        .iter()
+        .map(|id| {
+            super::catalog::find(id).ok_or_else(|| damaged(format!("it names no figure `{id}`")))
+        })
+        .collect::<Result<_, _>>()?;
+    Ok((request, chosen))
+}
+
+/// The shards in `dirs`, checked to be every shard of one plan of figures, with the plan.
+fn checked(dirs: &[PathBuf]) -> Result<(FigureRequest, FigurePlan, Vec<Part>), FigureError> {
+    let first = dirs.first().ok_or(MergeError::Shard(ShardError::NoParts))?;
+    let (request, chosen) = request_of(first)?;
+    let plan = FigurePlan::new(&chosen, &request.scale)?;
+    let parts = read_parts(dirs, |count| plan.slices(count)).map_err(MergeError::from)?;
+    if parts[0].manifest.plan != plan.text(&request.scale) {
+        return Err(MergeError::Damaged {
+            dir: parts[0].dir.clone(),
+            what: "its figures give other configs here (a preset or robot changed since?)".into(),
+        }
+        .into());
+    }
+    Ok((request, plan, parts))
+}
+
+/// Checks that `dirs` hold every shard of one plan of figures, without writing anything.
+pub fn check(dirs: &[PathBuf]) -> Result<(), FigureError> {
+    checked(dirs).map(|_| ())
+}
+
+/// Merges the figures' shards in `dirs` into `out`, writing exactly the files one run of the
+/// same command writes there.
+pub fn merge(dirs: &[PathBuf], out: &OutputDir) -> Result<Merged, FigureError> {
+    let (request, plan, parts) = checked(dirs)?;
+    let seconds_of = |id: &str| -> f64 {
+        parts
+            .iter()
+            .filter_map(|p| p.manifest.seconds.get(id))
+            .sum()
+    };
+    // Sweep figures first: the conventions figure's runs explain other figures' misses.
+    let mut made: Vec<Made> = Vec::new();
+    for (figure, sweep) in &plan.figures {
+        let Some(sweep) = sweep else { continue };
+        let results = parts
+            .iter()
+            .flat_map(|p| p.trials_of(figure.id).map(|t| (t.point, t.result())))
+            .collect();
+        let runs = sweep.assemble(results).ok_or_else(|| MergeError::Damaged {
+            dir: parts[0].dir.clone(),
+            what: format!(
+                "the shards' trials of {} are not exactly its sweep's",
+                figure.id
+            ),
+        })?;
+        let (m, data, images) =
+            sweep_made(figure, sweep.clone(), runs, seconds_of(figure.id), false)?;
+        write_figure(out, figure.id, data.as_ref(), &images)?;
+        made.push(m);
+    }
+    let conventions_runs = made.iter().find_map(|m| match (&m.content, m.figure.plan) {
+        (super::Content::Sweep { runs, .. }, Plan::Conventions) => Some(runs.as_slice()),
+        _ => None,
+    });
+    let mut report_parts = Vec::with_capacity(plan.figures.len());
+    let mut seconds = Vec::with_capacity(plan.figures.len());
+    for (figure, sweep) in &plan.figures {
+        let part = match sweep {
+            Some(_) => {
+                let m = made
+                    .iter()
+                    .find(|m| m.figure.id == figure.id)
+                    .ok_or_else(|| FigureError::Draw(format!("{} was not merged", figure.id)))?;
+                FigurePart::of(m, conventions_runs)
+            }
+            None => copy_whole(&parts, figure, out)?,
+        };
+        seconds.push((figure.id, part.wall_secs));
+        report_parts.push(part);
+    }
+    Ok(Merged {
+        request,
+        parts: report_parts,
+        seconds,
+    })
+}
+
+/// Copies a whole figure's files from the shard that ran it into `out`; returns its part of
+/// the report.
+fn copy_whole(parts: &[Part], figure: &Figure, out: &OutputDir) -> Result<FigurePart, FigureError> {
+    let part = parts
+        .iter()
+        .find(|p| p.manifest.units.iter().any(|u| u == figure.id))
+        .ok_or_else(|| FigureError::Draw(format!("no shard ran {}", figure.id)))?;
+    let damaged = |what: String| {
+        FigureError::from(MergeError::Damaged {
+            dir: part.dir.clone(),
+            what,
+        })
+    };
+    let read = |name: &str| {
+        std::fs::read(part.dir.join(name)).map_err(|e| damaged(format!("cannot read {name}: {e}")))
+    };
+    let report: FigurePart =
+        serde_json::from_slice(&read(&report_part_name(figure.id))?).map_err(|e| {
+            damaged(format!(
+                "{} does not read ({e})",
+                report_part_name(figure.id)
+            ))
+        })?;
+    // The files the shard's `make` wrote (a whole figure has no JSON); all five names are
+    // replaced, so none of an earlier run's survives beside them.
+    let names: Vec<String> = FIGURE_EXTENSIONS
+        .iter()
+        .map(|ext| format!("{}.{ext}", figure.id))
+        .collect();
+    let files: Vec<(&String, Vec<u8>)> = names
+        .iter()
+        .filter(|name| part.dir.join(name).is_file())
+        .map(|name| read(name).map(|bytes| (name, bytes)))
+        .collect::<Result<_, _>>()?;
+    if !files.iter().any(|(n, _)| n.ends_with(".png")) {
+        return Err(damaged(format!("{}.png is missing", figure.id)));
+    }
+    let names: Vec<&str> = names.iter().map(String::as_str).collect();
+    let mut group = out.begin(&names).map_err(FigureError::Output)?;
+    for (name, bytes) in &files {
+        group.write(name, bytes).map_err(FigureError::Output)?;
+    }
+    group.finish();
+    Ok(report)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::figures::FIGURES;
+
+    #[test]
+    fn every_unit_of_every_figure_goes_to_exactly_one_shard() {
+        let scale = Scale {
+            quick: true,
+            ..Scale::default()
+        };
+        let chosen: Vec<&'static Figure> = FIGURES.iter().collect();
+        let plan = FigurePlan::new(&chosen, &scale).expect("plan");
+        // Sweep figures share out their trials; the others are one unit each.
+        let whole = chosen
+            .iter()
+            .filter(|f| {
+                !matches!(
+                    f.plan,
+                    Plan::Sweep(_) | Plan::Solvers(_) | Plan::Conventions
+                )
+            })
+            .count();
+        let trials: usize = plan
+            .figures
+            .iter()
+            .filter_map(|(_, s)| s.as_ref())
+            .map(|s| s.units().len())
+            .sum();
+        assert_eq!(plan.names.len(), whole + trials);
+        assert!(plan.costs.iter().all(|c| *c > 0.0), "{:?}", plan.costs);
+        for count in [1, 2, 5, 64, plan.names.len() + 3] {
+            let slices = plan.slices(count);
+            assert_eq!(slices.len(), count);
+            let mut all: Vec<&String> = slices.iter().flatten().collect();
+            all.sort();
+            let mut names: Vec<&String> = plan.names.iter().collect();
+            names.sort();
+            assert_eq!(all, names, "{count} shards");
+        }
+        // The plan's text changes with what decides the configs.
+        let seeded = Scale {
+            seed: Some(7),
+            ..scale.clone()
+        };
+        let other = FigurePlan::new(&chosen, &seeded).expect("plan");
+        assert_ne!(plan.text(&scale), other.text(&seeded));
+    }
+}

@@ -1,0 +1,306 @@
+//! Shards as a cluster runs them: N separate `babble … --shard I/N` processes, then
+//! `babble merge`, give exactly the files one run writes (data byte for byte but for the
+//! measured times, images pixel for pixel); merges of shards that do not belong together are
+//! refused with one line, status 2, and nothing written.
+
+mod common;
+
+use std::path::Path;
+
+use common::{babble, stderr};
+
+const SWEEP: &[&str] = &[
+    "sweep",
+    "--preset",
+    "fig7-height",
+    "--set",
+    "epochs=300",
+    "--set",
+    "trials=3",
+    "--set",
+    "eval_every=50",
+    "--param",
+    "range_rad",
+    "--values",
+    "0.1,0.5",
+];
+
+/// A sweep figure, a figure of snapshots and the humanoid's reach, which runs as one trial.
+const FIGURES: &[&str] = &[
+    "figure", "fig7a", "fig2", "fig11", "--quick", "--trials", "1",
+];
+
+fn run_ok(args: &[&str]) {
+    let out = babble(args);
+    assert!(out.status.success(), "{args:?}: {}", stderr(&out));
+}
+
+fn with(base: &[&str], more: &[&str]) -> Vec<String> {
+    base.iter().chain(more).map(|s| s.to_string()).collect()
+}
+
+fn run_with(base: &[&str], more: &[&str]) {
+    let args = with(base, more);
+    run_ok(&args.iter().map(String::as_str).collect::<Vec<_>>());
+}
+
+fn path(dir: &Path, name: &str) -> String {
+    dir.join(name).display().to_string()
+}
+
+fn read(dir: &Path, name: &str) -> String {
+    std::fs::read_to_string(dir.join(name)).unwrap_or_else(|e| panic!("{name}: {e}"))
+}
+
+/// The text without the lines (JSON) or columns (CSV) that hold measured times.
+fn without_times(name: &str, text: &str) -> String {
+    if name.ends_with(".csv") {
+        let header: Vec<&str> = text.lines().next().unwrap_or("").split(',').collect();
+        let keep: Vec<usize> = (0..header.len())
+            .filter(|&i| header[i] != "elapsed_secs")
+            .collect();
+        text.lines()
+            .map(|l| {
+                let f: Vec<&str> = l.split(',').collect();
+                keep.iter().map(|&i| f[i]).collect::<Vec<_>>().join(",")
+            })
+            .collect::<Vec<_>>()
+            .join("\n")
+    } else {
+        text.lines()
+            .filter(|l| !l.contains("wall_secs"))
+            .collect::<Vec<_>>()
+            .join("\n")
+    }
+}
+
+fn names(dir: &Path) -> Vec<String> {
+    let mut n: Vec<String> = std::fs::read_dir(dir)
+        .expect("dir")
+        .map(|e| e.expect("entry").file_name().to_string_lossy().into_owned())
+        .collect();
+    n.sort();
+    n
+}
+
+/// Every file of `single` is in `merged` and equal: text byte for byte but for measured times,
+/// PNGs pixel for pixel; and `merged` holds nothing else.
+fn assert_same_output(single: &Path, merged: &Path) {
+    assert_eq!(names(single), names(merged));
+    for name in names(single) {
+        if name.ends_with(".png") {
+            let a = image::open(single.join(&name)).expect("png").to_rgba8();
+            let b = image::open(merged.join(&name)).expect("png").to_rgba8();
+            assert_eq!(a.dimensions(), b.dimensions(), "{name}");
+            assert!(a.as_raw() == b.as_raw(), "{name}: pixels differ");
+        } else if name.ends_with(".md") {
+            continue;
+        } else {
+            let (a, b) = (read(single, &name), read(merged, &name));
+            let data = [".csv", ".json"].iter().any(|e| name.ends_with(e));
+            if data {
+                assert_eq!(without_times(&name, &a), without_times(&name, &b), "{name}");
+                // The comparison is not empty: the data are there.
+                assert!(without_times(&name, &a).lines().count() > 1, "{name}");
+            } else {
+                assert_eq!(a, b, "{name}");
+            }
+        }
+    }
+}
+
+#[test]
+fn a_sweep_in_three_processes_merges_into_the_files_one_run_writes() {
+    let tmp = tempfile::tempdir().expect("tmp");
+    let single = tmp.path().join("single");
+    run_with(SWEEP, &["--out", &single.display().to_string()]);
+    let parts: Vec<String> = (1..=3)
+        .map(|i| {
+            let dir = path(tmp.path(), &format!("part{i}"));
+            run_with(SWEEP, &["--shard", &format!("{i}/3"), "--out", &dir]);
+            dir
+        })
+        .collect();
+    // Every trial ran in exactly one shard.
+    let trials: usize = parts
+        .iter()
+        .map(|p| {
+            let text = read(Path::new(p), "trials.json");
+            let v: serde_json::Value = serde_json::from_str(&text).expect("json");
+            v.as_array().expect("array").len()
+        })
+        .sum();
+    assert_eq!(trials, 6);
+    let merged = tmp.path().join("merged");
+    let mut args = vec!["merge"];
+    // Given in any order.
+    args.extend([&parts[2], &parts[0], &parts[1]].map(String::as_str));
+    let out = merged.display().to_string();
+    args.extend(["--out", &out]);
+    run_ok(&args);
+    assert_same_output(&single, &merged);
+    assert_eq!(read(&single, "sweep.csv"), read(&merged, "sweep.csv"));
+}
+
+#[test]
+fn figures_in_three_processes_merge_into_the_files_and_report_one_run_writes() {
+    let tmp = tempfile::tempdir().expect("tmp");
+    let single = tmp.path().join("single");
+    let single_s = single.display().to_string();
+    let report = path(&single, "report.md");
+    run_with(FIGURES, &["--out", &single_s, "--report", &report]);
+    let parts: Vec<String> = (1..=3)
+        .map(|i| {
+            let dir = path(tmp.path(), &format!("part{i}"));
+            run_with(FIGURES, &["--shard", &format!("{i}/3"), "--out", &dir]);
+            dir
+        })
+        .collect();
+    // The humanoid's trial runs whole in one shard, which draws the figure.
+    let holding: Vec<&String> = parts
+        .iter()
+        .filter(|p| Path::new(p).join("fig11.png").is_file())
+        .collect();
+    assert_eq!(holding.len(), 1, "{parts:?}");
+    let merged = tmp.path().join("merged");
+    let merged_s = merged.display().to_string();
+    let merged_report = path(&merged, "report.md");
+    let mut args = vec!["merge"];
+    args.extend(parts.iter().map(String::as_str));
+    args.extend(["--out", &merged_s, "--report", &merged_report]);
+    run_ok(&args);
+    assert_same_output(&single, &merged);
+    // The reports differ only in the paths they name and the measured times.
+    let strip = |text: String, dir: &str| -> Vec<String> {
+        text.replace(dir, "DIR")
+            .lines()
+            .filter(|l| !l.starts_with("Experiment time") && !l.starts_with("| ["))
+            .map(str::to_string)
+            .collect()
+    };
+    let (a, b) = (
+        strip(read(&single, "report.md"), &single_s),
+        strip(read(&merged, "report.md"), &merged_s),
+    );
+    assert_eq!(a, b);
+    assert!(a.iter().any(|l| l.starts_with("## fig11")), "{a:?}");
+    // A figure of the merged directory is redrawn from its data, as from a single run's.
+    let again = babble(&[
+        "figure",
+        "fig7a",
+        "--quick",
+        "--trials",
+        "1",
+        "--out",
+        &merged_s,
+        "--report",
+        &merged_report,
+    ]);
+    assert!(again.status.success(), "{}", stderr(&again));
+    assert!(
+        String::from_utf8_lossy(&again.stdout).contains("redrawn from the same experiment's data"),
+        "{}",
+        String::from_utf8_lossy(&again.stdout)
+    );
+}
+
+fn refused(args: &[&str], names: &str) {
+    let out = babble(args);
+    assert_eq!(out.status.code(), Some(2), "{args:?}: {}", stderr(&out));
+    let err = stderr(&out);
+    assert_eq!(err.trim().lines().count(), 1, "{err}");
+    assert!(err.contains(names), "{err} should name {names}");
+}
+
+#[test]
+fn shards_that_do_not_belong_together_are_refused_and_nothing_is_written() {
+    let tmp = tempfile::tempdir().expect("tmp");
+    let dir = |n: &str| path(tmp.path(), n);
+    for i in 1..=2 {
+        run_with(
+            SWEEP,
+            &[
+                "--shard",
+                &format!("{i}/2"),
+                "--out",
+                &dir(&format!("p{i}")),
+            ],
+        );
+    }
+    run_with(
+        SWEEP,
+        &["--set", "seed=9", "--shard", "2/2", "--out", &dir("seed9")],
+    );
+    run_with(SWEEP, &["--shard", "2/3", "--out", &dir("of3")]);
+    let out = dir("merged");
+    refused(
+        &["merge", &dir("p1"), "--out", &out],
+        "shard 2 of 2 missing",
+    );
+    refused(
+        &["merge", &dir("p1"), &dir("p1"), &dir("p2"), "--out", &out],
+        "given twice",
+    );
+    refused(
+        &["merge", &dir("p1"), &dir("seed9"), "--out", &out],
+        "configs, seeds or scale differ",
+    );
+    refused(
+        &["merge", &dir("p1"), &dir("of3"), "--out", &out],
+        "different experiments",
+    );
+    refused(
+        &["merge", &dir("nothing"), "--out", &out],
+        "no finished shard",
+    );
+    // Another babble version's shard.
+    let manifest = Path::new(&dir("p2")).join("shard.json");
+    let text = std::fs::read_to_string(&manifest).expect("manifest");
+    let older = text.replace(
+        &format!("\"babble\": \"{}\"", env!("CARGO_PKG_VERSION")),
+        "\"babble\": \"0.0.1\"",
+    );
+    assert_ne!(older, text);
+    std::fs::write(&manifest, older).expect("write");
+    refused(
+        &["merge", &dir("p1"), &dir("p2"), "--out", &out],
+        "babble 0.0.1",
+    );
+    // A shard that holds other units than its slice.
+    std::fs::write(&manifest, text.replace("range_rad=0.5#", "range_rad=0.1#")).expect("write");
+    refused(
+        &["merge", &dir("p1"), &dir("p2"), "--out", &out],
+        "other units than its slice",
+    );
+    // A figures' shard beside a sweep's.
+    run_with(
+        &["figure", "fig2", "--quick"],
+        &["--shard", "2/2", "--out", &dir("fig")],
+    );
+    refused(
+        &["merge", &dir("p1"), &dir("fig"), "--out", &out],
+        "different experiments",
+    );
+    assert!(!Path::new(&out).exists(), "a refused merge writes nothing");
+    // The shard itself is checked too.
+    let bad = with(SWEEP, &["--shard", "3/2", "--out", &out]);
+    refused(
+        &bad.iter().map(String::as_str).collect::<Vec<_>>(),
+        "expected I/N",
+    );
+    refused(
+        &[
+            "figure",
+            "fig2",
+            "--quick",
+            "--shard",
+            "1/2",
+            "--report",
+            &dir("r.md"),
+            "--out",
+            &out,
+        ],
+        "--report",
+    );
+    assert!(!Path::new(&out).exists());
+}
