@@ -402,6 +402,28 @@ fn out_is_checked_before_any_work() {
 }
 
 #[test]
+fn bench_runs_exactly_the_epochs_asked_of_the_cases_named() {
+    let o = babble(&["bench", "--json", "--epochs", "7", "--case", "m=50"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let json: serde_json::Value = serde_json::from_slice(&o.stdout).expect("json");
+    let results = json["learner"].as_array().expect("learner results");
+    let names: Vec<&str> = results.iter().filter_map(|r| r["case"].as_str()).collect();
+    assert_eq!(
+        names,
+        ["position m=50 gradient", "position m=50 least-squares"]
+    );
+    assert!(results.iter().all(|r| r["epochs"] == 7), "{results:?}");
+    let o = babble(&["bench", "--case", "m=7"]);
+    assert_eq!(o.status.code(), Some(2));
+    let err = stderr(&o);
+    assert!(
+        err.contains("names no case") && err.contains("humanoid15 gradient"),
+        "{err}"
+    );
+    assert_eq!(err.trim_end().lines().count(), 1, "{err}");
+}
+
+#[test]
 fn bench_reports_every_case_as_json() {
     let o = babble(&["bench", "--json", "--seconds", "0.05"]);
     assert!(o.status.success(), "{}", stderr(&o));

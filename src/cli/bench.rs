@@ -4,7 +4,9 @@ use std::time::Duration;
 
 use clap::Args;
 
-use babble::experiment::bench::{CASES, measure};
+use babble::experiment::bench::{Budget, CASES, cases_matching, measure};
+
+use super::UsageError;
 
 #[derive(Args)]
 pub struct BenchArgs {
@@ -18,6 +20,13 @@ pub struct BenchArgs {
     /// Seconds to measure each case for.
     #[arg(long, default_value_t = 2.0, value_parser = parse_seconds)]
     pub seconds: f64,
+    /// Run each case for exactly N epochs instead (after the same warm-up): the same work every
+    /// time, for counting instructions with `valgrind --tool=callgrind`.
+    #[arg(long, value_name = "N", conflicts_with = "seconds", value_parser = clap::value_parser!(u64).range(1..=10_000_000))]
+    pub epochs: Option<u64>,
+    /// Only the cases whose name contains TEXT (e.g. `m=50`, `humanoid15 gradient`).
+    #[arg(long, value_name = "TEXT")]
+    pub case: Option<String>,
 }
 
 fn parse_seconds(s: &str) -> Result<f64, String> {
@@ -30,16 +39,32 @@ fn parse_seconds(s: &str) -> Result<f64, String> {
 }
 
 pub fn main(args: BenchArgs) -> anyhow::Result<()> {
-    let budget = Duration::from_secs_f64(args.seconds);
+    let cases = cases_matching(args.case.as_deref());
+    if cases.is_empty() {
+        let names: Vec<&str> = CASES.iter().map(|c| c.name).collect();
+        return Err(UsageError(format!(
+            "--case `{}` names no case; the cases are: {}",
+            args.case.as_deref().unwrap_or(""),
+            names.join(", ")
+        ))
+        .into());
+    }
+    let budget = match args.epochs {
+        Some(n) => Budget::Epochs(n),
+        None => Budget::Time(Duration::from_secs_f64(args.seconds)),
+    };
     let mut results = Vec::new();
     if !args.json {
-        println!("single thread, {:.1} s per case", args.seconds);
+        match args.epochs {
+            Some(n) => println!("single thread, {n} epochs per case"),
+            None => println!("single thread, {:.1} s per case", args.seconds),
+        }
         println!(
             "{:<30} {:>12} {:>14} {:>10}",
             "case", "epochs/s", "samples/s", "samples/ep"
         );
     }
-    for case in CASES {
+    for case in cases {
         let r = measure(case, budget)?;
         if !args.json {
             println!(
@@ -50,7 +75,7 @@ pub fn main(args: BenchArgs) -> anyhow::Result<()> {
         results.push(r);
     }
     let frames = if args.render {
-        Some(measure_frames(budget)?)
+        Some(measure_frames(Duration::from_secs_f64(args.seconds))?)
     } else {
         None
     };

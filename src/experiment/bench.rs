@@ -77,21 +77,50 @@ pub struct BenchResult {
     pub samples_per_sec: f64,
 }
 
-/// Runs one case on this thread for about `budget`, after a short warm-up.
-pub fn measure(case: &BenchCase, budget: Duration) -> Result<BenchResult, ConfigError> {
+/// How long a case is measured for.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Budget {
+    /// About this long, in batches of 50 epochs.
+    Time(Duration),
+    /// Exactly this many epochs: the same work on every run, for instruction counts
+    /// (`valgrind --tool=callgrind`).
+    Epochs(u64),
+}
+
+/// Epochs run before the measurement starts.
+pub const WARM_UP_EPOCHS: u64 = 20;
+
+/// The cases whose name contains `filter` (all without one).
+pub fn cases_matching(filter: Option<&str>) -> Vec<&'static BenchCase> {
+    CASES
+        .iter()
+        .filter(|c| filter.is_none_or(|f| c.name.contains(f)))
+        .collect()
+}
+
+/// Runs one case on this thread for `budget`, after a short warm-up.
+pub fn measure(case: &BenchCase, budget: Budget) -> Result<BenchResult, ConfigError> {
     let source = ConfigSource {
         overrides: case.overrides.iter().map(|s| s.to_string()).collect(),
         ..Default::default()
     };
     let config = source.load()?;
     let mut learner = Learner::new(config.learner_params(), config.seed, 0);
-    learner.run(20);
+    learner.run(WARM_UP_EPOCHS);
     let start = Instant::now();
     let mut epochs = 0;
-    // Batches of epochs between clock reads keep the timer out of the measurement.
-    while start.elapsed() < budget {
-        learner.run(50);
-        epochs += 50;
+    match budget {
+        // Batches of epochs between clock reads keep the timer out of the measurement.
+        Budget::Time(budget) => {
+            while start.elapsed() < budget {
+                learner.run(50);
+                epochs += 50;
+            }
+        }
+        Budget::Epochs(n) => {
+            learner.run(n);
+            epochs = n;
+        }
     }
     let wall_secs = start.elapsed().as_secs_f64();
     let samples_per_epoch = learner.samples_per_epoch();
