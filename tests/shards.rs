@@ -282,6 +282,17 @@ fn shards_that_do_not_belong_together_are_refused_and_nothing_is_written() {
         "different experiments",
     );
     assert!(!Path::new(&out).exists(), "a refused merge writes nothing");
+    // A shard does not take a figure directory's files for its own.
+    let figures = dir("figures");
+    run_ok(&["figure", "fig2", "--quick", "--out", &figures]);
+    refused(
+        &[
+            "figure", "fig2", "--quick", "--shard", "1/1", "--out", &figures,
+        ],
+        "an output of `babble figure`",
+    );
+    assert!(Path::new(&figures).join("fig2.png").is_file());
+
     // The shard itself is checked too.
     let bad = with(SWEEP, &["--shard", "3/2", "--out", &out]);
     refused(

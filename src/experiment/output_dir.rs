@@ -250,6 +250,9 @@ impl OutputDir {
             source,
         })?;
         let mut stale = Vec::new();
+        // A shard writes figures' files too; they are a shard's only beside its manifest, else
+        // they are `babble figure`'s, which a shard must not take for its own and remove.
+        let shard_here = names.iter().any(|n| n == super::shard::MANIFEST_FILE);
         for name in names {
             let path = self.dir.join(&name);
             if is_temp_file(&name) {
@@ -261,7 +264,9 @@ impl OutputDir {
             let other = OutputKind::ALL
                 .into_iter()
                 .find(|k| *k != self.kind && k.writes(&name));
-            if self.kind.writes(&name) || also.contains(&name) {
+            let ours = self.kind.writes(&name)
+                && (self.kind != OutputKind::Shard || shard_here || !is_figure_file(&name));
+            if ours || also.contains(&name) {
                 check_writable_target(&path).map_err(OutputError::Special)?;
             } else if force {
                 if other.is_some() {
