@@ -159,7 +159,8 @@ pub fn run_shard(
         ids: chosen.iter().map(|f| f.id.to_string()).collect(),
         scale: scale.clone(),
     };
-    let total = seconds.values().sum();
+    // Folded from +0.0: an empty float sum is −0.0, printed as "-0.0 s".
+    let total = seconds.values().fold(0.0, |a, b| a + b);
     let manifest = Manifest {
         babble: Manifest::version(),
         shard: spec,
@@ -239,7 +240,7 @@ pub fn merge(dirs: &[PathBuf], out: &OutputDir) -> Result<Merged, FigureError> {
         parts
             .iter()
             .filter_map(|p| p.manifest.seconds.get(id))
-            .sum()
+            .fold(0.0, |a, b| a + b)
     };
     // Sweep figures first: the conventions figure's runs explain other figures' misses.
     let mut made: Vec<Made> = Vec::new();
