@@ -863,18 +863,25 @@ fn a_probed_target_is_cleared_by_esc_or_a_second_click() {
     assert_eq!(target(&harness), None, "a second click on it clears it");
 }
 
+/// A window tall enough for the whole panel, paused once past epoch `epochs` at 400 epochs/s,
+/// and what it showed then.
+fn paused_after(epochs: u64) -> (Harness<'static, BabbleApp>, Published) {
+    let (app, _) = app_at(Speed::EpochsPerSec(400.0));
+    let mut harness = Harness::builder()
+        .with_size([1280.0, 1600.0])
+        .build_ui_state(|ui, app: &mut BabbleApp| app.ui(ui), app);
+    wait_for(&mut harness, |p| p.snapshot.epoch > epochs);
+    harness.get_by_label("Pause").click_accesskit();
+    let paused = wait_for(&mut harness, |p| !p.running);
+    (harness, paused)
+}
+
 /// Exports go into the chosen folder, named by the epoch on screen, never over a file; the
 /// config written is one `babble run --config` takes, and Copy config puts it on the clipboard.
 #[test]
 fn exports_go_to_the_chosen_folder_under_names_that_never_overwrite() {
     let dir = tempfile::tempdir().expect("tempdir");
-    let (app, _) = app_at(Speed::EpochsPerSec(400.0));
-    let mut harness = Harness::builder()
-        .with_size([1280.0, 1600.0])
-        .build_ui_state(|ui, app: &mut BabbleApp| app.ui(ui), app);
-    wait_for(&mut harness, |p| p.snapshot.epoch > 20);
-    harness.get_by_label("Pause").click_accesskit();
-    let paused = wait_for(&mut harness, |p| !p.running);
+    let (mut harness, paused) = paused_after(20);
     harness.step();
     let epoch = paused.snapshot.epoch;
 
@@ -1091,13 +1098,7 @@ fn slow_motion_shows_one_epoch_path_by_path_then_the_update() {
 #[test]
 fn a_saved_session_loads_back_at_its_epoch_with_its_config() {
     let dir = tempfile::tempdir().expect("tempdir");
-    let (app, _) = app_at(Speed::EpochsPerSec(400.0));
-    let mut harness = Harness::builder()
-        .with_size([1280.0, 1600.0])
-        .build_ui_state(|ui, app: &mut BabbleApp| app.ui(ui), app);
-    wait_for(&mut harness, |p| p.snapshot.epoch > 40);
-    harness.get_by_label("Pause").click_accesskit();
-    let saved = wait_for(&mut harness, |p| !p.running);
+    let (mut harness, saved) = paused_after(40);
     harness
         .get_by_label("export folder")
         .set_text_value_accesskit(dir.path().to_str().expect("utf-8"));

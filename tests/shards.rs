@@ -44,6 +44,18 @@ fn run_with(base: &[&str], more: &[&str]) {
     run_ok(&args.iter().map(String::as_str).collect::<Vec<_>>());
 }
 
+/// Runs `base` as `count` shards, each its own process, into `dir/partI`; returns their
+/// directories.
+fn run_shards(base: &[&str], dir: &Path, count: usize) -> Vec<String> {
+    (1..=count)
+        .map(|i| {
+            let part = path(dir, &format!("part{i}"));
+            run_with(base, &["--shard", &format!("{i}/{count}"), "--out", &part]);
+            part
+        })
+        .collect()
+}
+
 fn path(dir: &Path, name: &str) -> String {
     dir.join(name).display().to_string()
 }
@@ -114,13 +126,7 @@ fn a_sweep_in_three_processes_merges_into_the_files_one_run_writes() {
     let tmp = tempfile::tempdir().expect("tmp");
     let single = tmp.path().join("single");
     run_with(SWEEP, &["--out", &single.display().to_string()]);
-    let parts: Vec<String> = (1..=3)
-        .map(|i| {
-            let dir = path(tmp.path(), &format!("part{i}"));
-            run_with(SWEEP, &["--shard", &format!("{i}/3"), "--out", &dir]);
-            dir
-        })
-        .collect();
+    let parts = run_shards(SWEEP, tmp.path(), 3);
     // Every trial ran in exactly one shard.
     let trials: usize = parts
         .iter()
@@ -149,13 +155,7 @@ fn figures_in_three_processes_merge_into_the_files_and_report_one_run_writes() {
     let single_s = single.display().to_string();
     let report = path(&single, "report.md");
     run_with(FIGURES, &["--out", &single_s, "--report", &report]);
-    let parts: Vec<String> = (1..=3)
-        .map(|i| {
-            let dir = path(tmp.path(), &format!("part{i}"));
-            run_with(FIGURES, &["--shard", &format!("{i}/3"), "--out", &dir]);
-            dir
-        })
-        .collect();
+    let parts = run_shards(FIGURES, tmp.path(), 3);
     // The humanoid's trial runs whole in one shard, which draws the figure.
     let holding: Vec<&String> = parts
         .iter()

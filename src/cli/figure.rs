@@ -10,7 +10,7 @@ use babble::experiment::output_dir::{OutputDir, OutputKind};
 use babble::experiment::shard::ShardSpec;
 use babble::figures::{self, FIGURES, Figure, Made, Scale};
 
-use super::UsageError;
+use super::{UsageError, epochs_bar, print_shard_written};
 
 #[derive(Args)]
 pub struct FigureArgs {
@@ -104,20 +104,10 @@ pub fn main(args: FigureArgs) -> anyhow::Result<()> {
     if let Some(spec) = shard {
         let out_dir = OutputDir::claim(out, OutputKind::Shard, &[], args.force)?;
         let total: u64 = planned.iter().sum();
-        let bar = ProgressBar::new(total.div_ceil(spec.count as u64)).with_style(
-            ProgressStyle::with_template(
-                "{bar:40} {percent:>3}% {human_pos}/{human_len} epochs, {eta} left",
-            )
-            .unwrap_or_else(|_| ProgressStyle::default_bar()),
-        );
+        let bar = epochs_bar(total.div_ceil(spec.count as u64));
         let secs = figures::shard::run_shard(&chosen, &scale, spec, &out_dir, &|n| bar.inc(n))?;
         bar.finish_and_clear();
-        println!(
-            "shard {spec} in {} ({secs:.1} s); merge the {} shards with `babble merge DIR... \
-             --out DIR`",
-            out.display(),
-            spec.count
-        );
+        print_shard_written(spec, "", out, secs);
         return Ok(());
     }
     let out_dir = claim_figure_dir(out, args.report.as_deref(), args.force)?;

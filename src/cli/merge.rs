@@ -6,7 +6,7 @@ use clap::Args;
 
 use babble::experiment::output::{check_writable_target, write_atomic};
 use babble::experiment::output_dir::OutputKind;
-use babble::experiment::shard::{MergeError, Part, ShardError};
+use babble::experiment::shard::{MergeError, read_parts};
 use babble::experiment::sweep::write_sweep;
 use babble::experiment::sweep_shard::merge_sweep;
 use babble::figures;
@@ -28,12 +28,9 @@ pub struct MergeArgs {
 }
 
 pub fn main(args: MergeArgs) -> anyhow::Result<()> {
-    let first = args
-        .parts
-        .first()
-        .ok_or(MergeError::Shard(ShardError::NoParts))?;
-    let command = Part::read(first)
-        .map_err(MergeError::from)?
+    // Every shard is read and checked to belong with the others before anything is written.
+    let parts = read_parts(&args.parts).map_err(MergeError::from)?;
+    let command = parts[0]
         .manifest
         .request
         .get("command")
@@ -47,7 +44,7 @@ pub fn main(args: MergeArgs) -> anyhow::Result<()> {
                 )
                 .into());
             }
-            let (sweep, runs, wall_secs) = merge_sweep(&args.parts)?;
+            let (sweep, runs, wall_secs) = merge_sweep(&parts)?;
             let out = args.output.claim(OutputKind::Sweep)?;
             let summary = write_sweep(&out, &sweep, &runs, wall_secs)?;
             print_summary(&sweep.key, &summary);
@@ -57,10 +54,10 @@ pub fn main(args: MergeArgs) -> anyhow::Result<()> {
                 check_writable_target(report).map_err(|e| UsageError(e.to_string()))?;
             }
             // Checked before the directory is claimed, so a bad set of shards leaves it alone.
-            figures::shard::check(&args.parts)?;
+            let checked = figures::shard::check(&parts)?;
             let out_dir =
                 claim_figure_dir(&args.output.out, args.report.as_deref(), args.output.force)?;
-            let merged = figures::shard::merge(&args.parts, &out_dir)?;
+            let merged = figures::shard::merge(&parts, checked, &out_dir)?;
             for (id, secs) in &merged.seconds {
                 println!(
                     "{:<8} {} ({secs:.1} s in the shards)",
@@ -81,7 +78,7 @@ pub fn main(args: MergeArgs) -> anyhow::Result<()> {
         }
         _ => {
             return Err(MergeError::Damaged {
-                dir: first.clone(),
+                dir: parts[0].dir.clone(),
                 what: "its shard.json names no command babble merges".into(),
             }
             .into());

@@ -1,7 +1,6 @@
 //! `babble sweep`
 
 use clap::Args;
-use indicatif::{ProgressBar, ProgressStyle};
 
 use babble::experiment::output::final_error_line;
 use babble::experiment::output_dir::OutputKind;
@@ -10,7 +9,7 @@ use babble::experiment::sweep::write_sweep;
 use babble::experiment::sweep_shard::{SweepRequest, run_sweep_shard};
 use babble::experiment::{Sweep, SweepSummary};
 
-use super::{OutArgs, SourceArgs};
+use super::{OutArgs, SourceArgs, epochs_bar, print_shard_written};
 
 #[derive(Args)]
 pub struct SweepArgs {
@@ -45,13 +44,8 @@ pub fn main(args: SweepArgs) -> anyhow::Result<()> {
         let bar = epochs_bar(sweep.total_epochs().div_ceil(spec.count as u64));
         let secs = run_sweep_shard(&sweep, &request, spec, &out, &|n| bar.inc(n))?;
         bar.finish_and_clear();
-        println!(
-            "shard {spec} of the sweep over {} in {} ({secs:.1} s); merge the {} shards with \
-             `babble merge DIR... --out DIR`",
-            sweep.key,
-            args.output.out.display(),
-            spec.count
-        );
+        let what = format!(" of the sweep over {}", sweep.key);
+        print_shard_written(spec, &what, &args.output.out, secs);
         return Ok(());
     }
     let out = args.output.claim(OutputKind::Sweep)?;
@@ -61,16 +55,6 @@ pub fn main(args: SweepArgs) -> anyhow::Result<()> {
     let summary = write_sweep(&out, &sweep, &runs, wall_secs)?;
     print_summary(&sweep.key, &summary);
     Ok(())
-}
-
-/// A progress bar over `epochs`.
-pub fn epochs_bar(epochs: u64) -> ProgressBar {
-    ProgressBar::new(epochs).with_style(
-        ProgressStyle::with_template(
-            "{bar:40} {percent:>3}% {human_pos}/{human_len} epochs, {eta} left",
-        )
-        .unwrap_or_else(|_| ProgressStyle::default_bar()),
-    )
 }
 
 /// What `babble sweep` prints when its files are written: a line per value, then the time.

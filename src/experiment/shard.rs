@@ -23,11 +23,13 @@ use crate::engine::text_file::read_text_file;
 /// The most shards a run may be cut into (a Slurm array of this many tasks is already large).
 pub const MAX_SHARDS: usize = 100_000;
 
-/// The files every shard writes, in order: `shard.json` last, so a directory holding it is a
-/// complete shard.
-pub const SHARD_FILES: [&str; 2] = ["trials.json", "shard.json"];
-/// The name of the file that says a directory holds a finished shard.
+/// A shard's trials.
+pub const TRIALS_FILE: &str = "trials.json";
+/// The file that says a directory holds a finished shard: what it ran.
 pub const MANIFEST_FILE: &str = "shard.json";
+/// The files every shard writes, in order: the manifest last, so a directory holding it is a
+/// complete shard.
+pub const SHARD_FILES: [&str; 2] = [TRIALS_FILE, MANIFEST_FILE];
 /// What a whole figure's shard adds beside its files: the figure's part of the report.
 pub const REPORT_PART_SUFFIX: &str = ".report.json";
 
@@ -270,11 +272,9 @@ impl Part {
 pub const PART_FILE_LIMIT_BYTES: u64 = 1 << 30;
 
 /// Reads the shards in `dirs` and checks they are all the shards of one plan by this babble:
-/// returns them in shard order. `expected_units(count)` gives the unit names of each slice.
-pub fn read_parts(
-    dirs: &[PathBuf],
-    expected_units: impl Fn(usize) -> Vec<Vec<String>>,
-) -> Result<Vec<Part>, ShardError> {
+/// returns them in shard order. Whether each holds its slice is [`check_slices`]'s to say, once
+/// the plan is known.
+pub fn read_parts(dirs: &[PathBuf]) -> Result<Vec<Part>, ShardError> {
     let mut parts: Vec<Part> = Vec::with_capacity(dirs.len());
     for dir in dirs {
         let part = Part::read(dir)?;
@@ -330,10 +330,28 @@ pub fn read_parts(
         return Err(ShardError::Missing { missing, count });
     }
     parts.sort_by_key(|p| p.manifest.shard.index);
-    let slices = expected_units(count);
-    for part in &parts {
+    Ok(parts)
+}
+
+/// Checks that each of `parts` (as [`read_parts`] gives them) holds its slice of the units
+/// named `names`, of estimated `costs`.
+pub fn check_slices(parts: &[Part], names: &[String], costs: &[f64]) -> Result<(), ShardError> {
+    let count = parts
+        .first()
+        .ok_or(ShardError::NoParts)?
+        .manifest
+        .shard
+        .count;
+    let shard_of = assign(costs, count);
+    for part in parts {
         let index = part.manifest.shard.index;
-        if slices.get(index - 1) != Some(&part.manifest.units) {
+        let slice: Vec<&String> = names
+            .iter()
+            .zip(&shard_of)
+            .filter(|(_, s)| **s == index)
+            .map(|(n, _)| n)
+            .collect();
+        if !slice.iter().copied().eq(&part.manifest.units) {
             return Err(ShardError::WrongUnits {
                 dir: part.dir.clone(),
                 index,
@@ -341,17 +359,7 @@ pub fn read_parts(
             });
         }
     }
-    Ok(parts)
-}
-
-/// The unit names of each of `count` slices, for units named `names` of estimated `costs`.
-pub fn slices(names: &[String], costs: &[f64], count: usize) -> Vec<Vec<String>> {
-    let shard_of = assign(costs, count);
-    let mut slices = vec![Vec::new(); count];
-    for (name, shard) in names.iter().zip(shard_of) {
-        slices[shard - 1].push(name.clone());
-    }
-    slices
+    Ok(())
 }
 
 #[cfg(test)]

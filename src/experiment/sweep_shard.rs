@@ -1,8 +1,6 @@
 //! `babble sweep --shard I/N` and the merge of a sweep's shards (see `shard` for the rules).
 
 use std::collections::BTreeMap;
-use std::path::PathBuf;
-
 use std::time::Instant;
 
 use serde::{Deserialize, Serialize};
@@ -10,7 +8,8 @@ use serde::{Deserialize, Serialize};
 use super::error::ConfigError;
 use super::output_dir::OutputDir;
 use super::shard::{
-    Manifest, MergeError, Part, ShardError, ShardSpec, TrialRecord, slices, write_shard,
+    Manifest, MergeError, Part, ShardError, ShardSpec, TrialRecord, assign, check_slices,
+    write_shard,
 };
 use super::sweep::{Sweep, SweepRun};
 
@@ -49,14 +48,13 @@ impl SweepRequest {
     }
 }
 
-/// Each slice's unit names for `count` shards of `sweep`.
-pub fn sweep_slices(sweep: &Sweep, count: usize) -> Vec<Vec<String>> {
-    let names: Vec<String> = sweep
+/// Every unit's name in `sweep`, in the order of its units.
+fn unit_names(sweep: &Sweep) -> Vec<String> {
+    sweep
         .units()
         .into_iter()
         .map(|u| sweep.unit_name(u))
-        .collect();
-    slices(&names, &sweep.unit_costs(), count)
+        .collect()
 }
 
 /// Runs shard `spec` of `sweep` and writes it into `out`; returns the seconds it took.
@@ -67,12 +65,15 @@ pub fn run_sweep_shard(
     out: &OutputDir,
     progress: &(dyn Fn(u64) + Sync),
 ) -> std::io::Result<f64> {
-    let names = &sweep_slices(sweep, spec.count)[spec.index - 1];
+    let shard_of = assign(&sweep.unit_costs(), spec.count);
     let units: Vec<(usize, usize)> = sweep
         .units()
         .into_iter()
-        .filter(|u| names.contains(&sweep.unit_name(*u)))
+        .zip(shard_of)
+        .filter(|(_, s)| *s == spec.index)
+        .map(|(u, _)| u)
         .collect();
+    let names: Vec<String> = units.iter().map(|&u| sweep.unit_name(u)).collect();
     let start = Instant::now();
     let results = sweep.run_units(&units, progress);
     let secs = start.elapsed().as_secs_f64();
@@ -85,7 +86,7 @@ pub fn run_sweep_shard(
         shard: spec,
         request: serde_json::to_value(request).map_err(std::io::Error::other)?,
         plan: sweep.to_toml(),
-        units: names.clone(),
+        units: names,
         seconds: BTreeMap::from([(RUN.to_string(), secs)]),
     };
     out.remove_earlier_output()?;
@@ -93,9 +94,10 @@ pub fn run_sweep_shard(
     Ok(secs)
 }
 
-/// The sweep the shards in `parts` ran, and its runs merged; the time is the shards' added up.
-pub fn merge_sweep(dirs: &[PathBuf]) -> Result<(Sweep, Vec<SweepRun>, f64), MergeError> {
-    let first = Part::read(dirs.first().ok_or(ShardError::NoParts)?)?;
+/// The sweep the shards in `parts` (as `shard::read_parts` gives them) ran, and its runs
+/// merged; the time is the shards' added up.
+pub fn merge_sweep(parts: &[Part]) -> Result<(Sweep, Vec<SweepRun>, f64), MergeError> {
+    let first = parts.first().ok_or(ShardError::NoParts)?;
     let request: SweepRequest =
         serde_json::from_value(first.manifest.request.clone()).map_err(|e| {
             MergeError::Damaged {
@@ -111,10 +113,10 @@ pub fn merge_sweep(dirs: &[PathBuf]) -> Result<(Sweep, Vec<SweepRun>, f64), Merg
                 .into(),
         });
     }
-    let parts = super::shard::read_parts(dirs, |count| sweep_slices(&sweep, count))?;
+    check_slices(parts, &unit_names(&sweep), &sweep.unit_costs())?;
     let mut results = Vec::new();
     let mut secs = 0.0;
-    for part in &parts {
+    for part in parts {
         secs += part.manifest.seconds.get(RUN).copied().unwrap_or(0.0);
         results.extend(part.trials_of(RUN).map(|t| (t.point, t.result())));
     }

@@ -70,11 +70,12 @@ pub fn sweep_of(plan: &SweepPlan, scale: &Scale) -> Result<Sweep, FigureError> {
 
 /// Epochs the figure will run, for a progress bar.
 pub fn planned_epochs(figure: &Figure, scale: &Scale) -> Result<u64, FigureError> {
+    if let Some(sweep) = sweep_of_figure(figure, scale)? {
+        return Ok(sweep.total_epochs());
+    }
     match figure.plan {
-        Plan::Sweep(plan) | Plan::Solvers(plan) => Ok(sweep_of(&plan, scale)?.total_epochs()),
-        Plan::Conventions => Ok(conventions::sweep(scale)?.total_epochs()),
         Plan::Snapshots(plan) => Ok(snapshot_figure::planned_epochs(plan, scale)),
-        Plan::Reach => reach_figure::planned_epochs(scale),
+        _ => reach_figure::planned_epochs(scale),
     }
 }
 
@@ -133,18 +134,12 @@ pub fn make(
 ) -> Result<Made, FigureError> {
     let dir = out.path();
     let id = figure.id;
-    let (made, data, images) = match figure.plan {
-        Plan::Sweep(plan) | Plan::Solvers(plan) => {
-            let sweep = sweep_of(&plan, scale)?;
+    let (made, data, images) = match (sweep_of_figure(figure, scale)?, figure.plan) {
+        (Some(sweep), _) => {
             let (runs, wall_secs, reused) = run_or_reuse(&sweep, id, dir, force, progress);
             sweep_made(figure, sweep, runs, wall_secs, reused)?
         }
-        Plan::Conventions => {
-            let sweep = conventions::sweep(scale)?;
-            let (runs, wall_secs, reused) = run_or_reuse(&sweep, id, dir, force, progress);
-            sweep_made(figure, sweep, runs, wall_secs, reused)?
-        }
-        Plan::Snapshots(plan) => {
+        (None, Plan::Snapshots(plan)) => {
             let start = std::time::Instant::now();
             let shots = SnapshotFigure::run(figure, plan, scale, progress)?;
             let wall_secs = start.elapsed().as_secs_f64();
@@ -162,7 +157,7 @@ pub fn make(
             };
             (made, Some(data), images)
         }
-        Plan::Reach => {
+        (None, _) => {
             let start = std::time::Instant::now();
             let reach = ReachFigure::run(figure, scale, progress)?;
             let wall_secs = start.elapsed().as_secs_f64();

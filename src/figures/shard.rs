@@ -4,7 +4,6 @@
 //! draws it and writes its part of the report beside it.
 
 use std::collections::BTreeMap;
-use std::path::PathBuf;
 use std::time::Instant;
 
 use serde::{Deserialize, Serialize};
@@ -16,8 +15,8 @@ use super::{
 };
 use crate::experiment::output_dir::{FIGURE_EXTENSIONS, OutputDir};
 use crate::experiment::shard::{
-    Manifest, MergeError, Part, REPORT_PART_SUFFIX, ShardError, ShardSpec, TrialRecord, read_parts,
-    slices, write_shard,
+    Manifest, MergeError, Part, REPORT_PART_SUFFIX, ShardError, ShardSpec, TrialRecord, assign,
+    check_slices, write_shard,
 };
 
 /// What `babble figure` was asked: enough for the merge to plan it again.
@@ -31,38 +30,43 @@ pub struct FigureRequest {
 /// The figures asked for, each with its sweep if it runs one, and every unit of work.
 pub struct FigurePlan {
     pub figures: Vec<(&'static Figure, Option<Sweep>)>,
-    names: Vec<String>,
-    costs: Vec<f64>,
+    units: Vec<FigureUnit>,
+}
+
+/// One unit of a plan: a sweep figure's (value, trial), or a whole figure (`trial` None).
+struct FigureUnit {
+    /// Index into the plan's figures.
+    figure: usize,
+    trial: Option<(usize, usize)>,
+    name: String,
+    cost: f64,
 }
 
 impl FigurePlan {
     pub fn new(chosen: &[&'static Figure], scale: &Scale) -> Result<Self, FigureError> {
         let mut figures = Vec::with_capacity(chosen.len());
-        let (mut names, mut costs) = (Vec::new(), Vec::new());
-        for &figure in chosen {
+        let mut units = Vec::new();
+        for (index, &figure) in chosen.iter().enumerate() {
             let sweep = sweep_of_figure(figure, scale)?;
             match &sweep {
-                Some(sweep) => {
-                    names.extend(
-                        sweep
-                            .units()
-                            .into_iter()
-                            .map(|u| unit_name(figure, sweep, u)),
-                    );
-                    costs.extend(sweep.unit_costs());
-                }
-                None => {
-                    names.push(figure.id.to_string());
-                    costs.push(whole_cost(figure, scale)?);
-                }
+                Some(sweep) => units.extend(sweep.units().into_iter().zip(sweep.unit_costs()).map(
+                    |(trial, cost)| FigureUnit {
+                        figure: index,
+                        trial: Some(trial),
+                        name: unit_name(figure, sweep, trial),
+                        cost,
+                    },
+                )),
+                None => units.push(FigureUnit {
+                    figure: index,
+                    trial: None,
+                    name: figure.id.to_string(),
+                    cost: whole_cost(figure, scale)?,
+                }),
             }
             figures.push((figure, sweep));
         }
-        Ok(Self {
-            figures,
-            names,
-            costs,
-        })
+        Ok(Self { figures, units })
     }
 
     /// Every config the figures run, as text: the sweeps' configs, and for the others the
@@ -78,16 +82,23 @@ impl FigurePlan {
         text
     }
 
-    /// Each slice's unit names for `count` shards.
-    pub fn slices(&self, count: usize) -> Vec<Vec<String>> {
-        slices(&self.names, &self.costs, count)
+    fn names(&self) -> Vec<String> {
+        self.units.iter().map(|u| u.name.clone()).collect()
     }
 
-    pub fn total_epochs(&self, scale: &Scale) -> u64 {
-        self.figures
+    fn costs(&self) -> Vec<f64> {
+        self.units.iter().map(|u| u.cost).collect()
+    }
+
+    /// The units of slice `spec`.
+    fn slice(&self, spec: ShardSpec) -> Vec<&FigureUnit> {
+        let shard_of = assign(&self.costs(), spec.count);
+        self.units
             .iter()
-            .map(|(f, _)| super::planned_epochs(f, scale).unwrap_or(0))
-            .sum()
+            .zip(shard_of)
+            .filter(|(_, s)| *s == spec.index)
+            .map(|(u, _)| u)
+            .collect()
     }
 }
 
@@ -115,18 +126,15 @@ pub fn run_shard(
     progress: &(dyn Fn(u64) + Sync),
 ) -> Result<f64, FigureError> {
     let plan = FigurePlan::new(chosen, scale)?;
-    let names = plan.slices(spec.count)[spec.index - 1].clone();
+    let slice = plan.slice(spec);
     out.remove_earlier_output().map_err(FigureError::Output)?;
     let mut trials = Vec::new();
     let mut seconds = BTreeMap::new();
-    for (figure, sweep) in &plan.figures {
+    for (index, (figure, sweep)) in plan.figures.iter().enumerate() {
+        let mine = slice.iter().filter(|u| u.figure == index);
         match sweep {
             Some(sweep) => {
-                let units: Vec<(usize, usize)> = sweep
-                    .units()
-                    .into_iter()
-                    .filter(|&u| names.contains(&unit_name(figure, sweep, u)))
-                    .collect();
+                let units: Vec<(usize, usize)> = mine.filter_map(|u| u.trial).collect();
                 if units.is_empty() {
                     continue;
                 }
@@ -139,7 +147,7 @@ pub fn run_shard(
                         .map(|(i, r)| TrialRecord::new(figure.id, *i, r)),
                 );
             }
-            None if names.iter().any(|n| n == figure.id) => {
+            None if mine.count() > 0 => {
                 let made = make(figure, scale, out, true, progress)?;
                 let part = FigurePart::of(&made, None);
                 let mut group = out
@@ -166,7 +174,7 @@ pub fn run_shard(
         shard: spec,
         request: serde_json::to_value(&request).map_err(|e| FigureError::Draw(e.to_string()))?,
         plan: plan.text(scale),
-        units: names,
+        units: slice.iter().map(|u| u.name.clone()).collect(),
         seconds,
     };
     write_shard(out, &trials, &manifest).map_err(FigureError::Output)?;
@@ -190,13 +198,10 @@ pub struct Merged {
     pub seconds: Vec<(&'static str, f64)>,
 }
 
-/// The request the shard in `dir` ran and the figures it names.
-pub fn request_of(
-    dir: &std::path::Path,
-) -> Result<(FigureRequest, Vec<&'static Figure>), MergeError> {
-    let part = Part::read(dir)?;
+/// The request `part` ran and the figures it names.
+fn request_of(part: &Part) -> Result<(FigureRequest, Vec<&'static Figure>), MergeError> {
     let damaged = |what: String| MergeError::Damaged {
-        dir: dir.to_path_buf(),
+        dir: part.dir.clone(),
         what,
     };
     let request: FigureRequest = serde_json::from_value(part.manifest.request.clone())
@@ -211,31 +216,35 @@ pub fn request_of(
     Ok((request, chosen))
 }
 
-/// The shards in `dirs`, checked to be every shard of one plan of figures, with the plan.
-fn checked(dirs: &[PathBuf]) -> Result<(FigureRequest, FigurePlan, Vec<Part>), FigureError> {
-    let first = dirs.first().ok_or(MergeError::Shard(ShardError::NoParts))?;
+/// What figures' shards ran, checked against their plan: every shard holds its slice.
+pub struct CheckedPlan {
+    pub request: FigureRequest,
+    plan: FigurePlan,
+}
+
+/// Plans again what `parts` (as `shard::read_parts` gives them) ran and checks that they are
+/// its shards, without writing anything.
+pub fn check(parts: &[Part]) -> Result<CheckedPlan, FigureError> {
+    let first = parts
+        .first()
+        .ok_or(MergeError::Shard(ShardError::NoParts))?;
     let (request, chosen) = request_of(first)?;
     let plan = FigurePlan::new(&chosen, &request.scale)?;
-    let parts = read_parts(dirs, |count| plan.slices(count)).map_err(MergeError::from)?;
-    if parts[0].manifest.plan != plan.text(&request.scale) {
+    if first.manifest.plan != plan.text(&request.scale) {
         return Err(MergeError::Damaged {
-            dir: parts[0].dir.clone(),
+            dir: first.dir.clone(),
             what: "its figures give other configs here (a preset or robot changed since?)".into(),
         }
         .into());
     }
-    Ok((request, plan, parts))
+    check_slices(parts, &plan.names(), &plan.costs()).map_err(MergeError::from)?;
+    Ok(CheckedPlan { request, plan })
 }
 
-/// Checks that `dirs` hold every shard of one plan of figures, without writing anything.
-pub fn check(dirs: &[PathBuf]) -> Result<(), FigureError> {
-    checked(dirs).map(|_| ())
-}
-
-/// Merges the figures' shards in `dirs` into `out`, writing exactly the files one run of the
-/// same command writes there.
-pub fn merge(dirs: &[PathBuf], out: &OutputDir) -> Result<Merged, FigureError> {
-    let (request, plan, parts) = checked(dirs)?;
+/// Merges the figures' shards `parts` of `checked` into `out`, writing exactly the files one
+/// run of the same command writes there.
+pub fn merge(parts: &[Part], checked: CheckedPlan, out: &OutputDir) -> Result<Merged, FigureError> {
+    let CheckedPlan { request, plan } = checked;
     let seconds_of = |id: &str| -> f64 {
         parts
             .iter()
@@ -277,7 +286,7 @@ pub fn merge(dirs: &[PathBuf], out: &OutputDir) -> Result<Merged, FigureError> {
                     .ok_or_else(|| FigureError::Draw(format!("{} was not merged", figure.id)))?;
                 FigurePart::of(m, conventions_runs)
             }
-            None => copy_whole(&parts, figure, out)?,
+            None => copy_whole(parts, figure, out)?,
         };
         seconds.push((figure.id, part.wall_secs));
         report_parts.push(part);
@@ -364,14 +373,15 @@ mod tests {
             .filter_map(|(_, s)| s.as_ref())
             .map(|s| s.units().len())
             .sum();
-        assert_eq!(plan.names.len(), whole + trials);
-        assert!(plan.costs.iter().all(|c| *c > 0.0), "{:?}", plan.costs);
-        for count in [1, 2, 5, 64, plan.names.len() + 3] {
-            let slices = plan.slices(count);
-            assert_eq!(slices.len(), count);
-            let mut all: Vec<&String> = slices.iter().flatten().collect();
+        assert_eq!(plan.units.len(), whole + trials);
+        assert!(plan.costs().iter().all(|c| *c > 0.0), "{:?}", plan.costs());
+        for count in [1, 2, 5, 64, plan.units.len() + 3] {
+            let mut all: Vec<String> = (1..=count)
+                .flat_map(|index| plan.slice(ShardSpec { index, count }))
+                .map(|u| u.name.clone())
+                .collect();
             all.sort();
-            let mut names: Vec<&String> = plan.names.iter().collect();
+            let mut names = plan.names();
             names.sort();
             assert_eq!(all, names, "{count} shards");
         }

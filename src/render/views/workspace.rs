@@ -243,18 +243,24 @@ fn legend_entries(snap: &Snapshot, opts: &FrameOptions) -> Vec<Entry> {
             ));
         }
     } else {
-        entries.push(Entry::new(
-            Swatch::Line(style::TARGET_GRID, 1.5),
-            "X*: target grid",
-        ));
-        if opts.show_reached {
-            entries.push(Entry::new(
-                Swatch::Line(style::REACHED_GRID, 1.5),
-                "f(g(X*)): grid reached",
-            ));
-        }
+        entries.extend(grid_entries(opts, "grid"));
     }
     entries.push(samples_entry(Swatch::Crosses, opts));
+    entries
+}
+
+/// X* and, if shown, f(g(X*)), in either workspace view, which calls its grid `noun`.
+pub fn grid_entries(opts: &FrameOptions, noun: &str) -> Vec<Entry> {
+    let mut entries = vec![Entry::new(
+        Swatch::Line(style::TARGET_GRID, 1.5),
+        format!("X*: target {noun}"),
+    )];
+    if opts.show_reached {
+        entries.push(Entry::new(
+            Swatch::Line(style::REACHED_GRID, 1.5),
+            format!("f(g(X*)): {noun} reached"),
+        ));
+    }
     entries
 }
 

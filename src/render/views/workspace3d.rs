@@ -185,16 +185,7 @@ fn legend_entries(snap: &Snapshot, opts: &FrameOptions) -> Vec<Entry> {
         "g(x*) at X*'s corners and centre",
     ));
     entries.push(Entry::new(Swatch::Line(style::HOME, 6.0), "home posture"));
-    entries.push(Entry::new(
-        Swatch::Line(style::TARGET_GRID, 1.5),
-        "X*: target lattice",
-    ));
-    if opts.show_reached {
-        entries.push(Entry::new(
-            Swatch::Line(style::REACHED_GRID, 1.5),
-            "f(g(X*)): lattice reached",
-        ));
-    }
+    entries.extend(super::workspace::grid_entries(opts, "lattice"));
     entries.push(samples_entry(Swatch::Dots, opts));
     entries
 }
