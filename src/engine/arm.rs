@@ -4,6 +4,7 @@ use serde::{Deserialize, Serialize};
 use wide::f64x4;
 
 use super::kinematics::Observation;
+use super::sin_cos::{Constants, sin_cos_with};
 
 /// What the learner is asked to do: reach heights along a line (n = 1) or points of a target
 /// lattice (n = 1 to 3, the coordinates chosen by an `Observation`).
@@ -134,44 +135,41 @@ impl Arm {
     /// Observes many commands at once: `commands` holds rows of m angles, `out` receives rows
     /// of n observed values. Four rows go through the chain together so that the sines and
     /// cosines, where a learner would otherwise spend most of its time, run as SIMD lanes.
+    /// (Eight rows at a time, two vectors sharing each loaded constant, measured slower.)
     pub fn observe_batch(&self, observation: Observation, commands: &[f64], out: &mut [f64]) {
         let (m, n) = (self.joints(), observation.dims());
         let rows = out.len() / n;
-        let full = rows / 4 * 4;
-        for r in (0..full).step_by(4) {
-            let mut angle = f64x4::ZERO;
-            let (mut x, mut y) = (f64x4::ZERO, f64x4::ZERO);
-            for (i, &li) in self.segments_m.iter().enumerate() {
-                let q = |k: usize| commands[(r + k) * m + i];
-                angle += f64x4::new([q(0), q(1), q(2), q(3)]);
-                let (s, c) = angle.sin_cos();
-                x += c * li;
-                y += s * li;
-            }
-            let (x, y) = (x.to_array(), y.to_array());
-            // The two planar tasks are written directly: this loop is the learner's hot path.
-            match observation {
-                Observation::PLANAR_HEIGHT => out[r..r + 4].copy_from_slice(&y),
-                Observation::PLANAR_POSITION => {
-                    for k in 0..4 {
-                        out[2 * (r + k)] = x[k];
-                        out[2 * (r + k) + 1] = y[k];
-                    }
-                }
-                _ => {
-                    for k in 0..4 {
-                        observation.pick([x[k], y[k], 0.0], &mut out[(r + k) * n..(r + k + 1) * n]);
-                    }
-                }
-            }
+        let mut r = 0;
+        while r + 4 <= rows {
+            let lanes = self.chain_lanes(&commands[r * m..(r + 4) * m]);
+            write_lanes(observation, lanes, &mut out[r * n..(r + 4) * n]);
+            r += 4;
         }
-        for r in full..rows {
+        for r in r..rows {
             self.observe(
                 observation,
                 &commands[r * m..(r + 1) * m],
                 &mut out[r * n..(r + 1) * n],
             );
         }
+    }
+
+    /// The effector (x, y) of four rows of m angles, one row per lane: the sums of the same
+    /// terms in the same order as [`Arm::effector`]'s.
+    #[inline(always)]
+    fn chain_lanes(&self, commands: &[f64]) -> (f64x4, f64x4) {
+        let m = self.joints();
+        let rows: [&[f64]; 4] = std::array::from_fn(|k| &commands[k * m..(k + 1) * m]);
+        let constants = Constants::in_memory();
+        let mut angle = f64x4::ZERO;
+        let (mut x, mut y) = (f64x4::ZERO, f64x4::ZERO);
+        for (i, &li) in self.segments_m[..m].iter().enumerate() {
+            angle += f64x4::new(rows.map(|row| row[i]));
+            let (s, c) = sin_cos_with(angle, constants);
+            x += c * li;
+            y += s * li;
+        }
+        (x, y)
     }
 
     /// Base, every joint and the effector, in order: m + 1 points, for drawing the arm.
@@ -203,6 +201,26 @@ impl Arm {
             jac[m + i] = tip[0] - pivot[0];
         }
         jac
+    }
+}
+
+/// Four rows' effector points (x, y lanes) written as rows of the observed coordinates. The two
+/// planar tasks are written directly: this runs for every sample a learner observes.
+#[inline(always)]
+fn write_lanes(observation: Observation, (x, y): (f64x4, f64x4), out: &mut [f64]) {
+    let (x, y) = (x.to_array(), y.to_array());
+    match observation {
+        Observation::PLANAR_HEIGHT => out[..4].copy_from_slice(&y),
+        Observation::PLANAR_POSITION => {
+            for (point, (x, y)) in out.chunks_exact_mut(2).zip(x.into_iter().zip(y)) {
+                point.copy_from_slice(&[x, y]);
+            }
+        }
+        _ => {
+            for (k, point) in out.chunks_exact_mut(observation.dims()).enumerate() {
+                observation.pick([x[k], y[k], 0.0], point);
+            }
+        }
     }
 }
 

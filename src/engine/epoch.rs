@@ -159,33 +159,23 @@ impl EpochWorkspace {
 
     /// The V perturbed paths and their home rows, from g(x*_t) in `base`.
     fn perturbed_rows(&mut self, setup: &EpochSetup, rng: &mut impl Rng) {
-        let (n, m) = (setup.observation.dims(), setup.robot.joints());
-        let limits = setup.limits;
-        let mut commands = self.rows.commands.chunks_exact_mut(m);
-        let mut kinds = self.rows.kinds.iter_mut();
-        for _ in 0..setup.variations {
+        let m = setup.robot.joints();
+        let steps = setup.targets.path_len();
+        let rows = &mut self.rows;
+        let paths = rows.commands.chunks_exact_mut((steps + 1) * m);
+        let kinds = rows.kinds.chunks_exact_mut(steps + 1);
+        for (path, kinds) in paths.zip(kinds).take(setup.variations) {
             self.perturbation
                 .draw(rng, setup.range_rad, setup.bounds, setup.amplitude);
-            for (target, base) in self
-                .rows
-                .targets
-                .chunks_exact(n)
-                .zip(self.base.chunks_exact(m))
-            {
-                let (Some(q), Some(kind)) = (commands.next(), kinds.next()) else {
-                    break;
-                };
-                self.perturbation.perturb(base, target, limits, q);
-                *kind = SampleKind::Explored;
+            let (explored, home) = path.split_at_mut(steps * m);
+            self.perturbation
+                .perturb_path(&self.base, &rows.targets, setup.limits, explored);
+            home.copy_from_slice(setup.home);
+            if let Some(limits) = setup.limits {
+                limits.clamp(home);
             }
-            let (Some(q), Some(kind)) = (commands.next(), kinds.next()) else {
-                break;
-            };
-            q.copy_from_slice(setup.home);
-            if let Some(limits) = limits {
-                limits.clamp(q);
-            }
-            *kind = SampleKind::Home;
+            kinds[..steps].fill(SampleKind::Explored);
+            kinds[steps] = SampleKind::Home;
         }
     }
 

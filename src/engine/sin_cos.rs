@@ -1,4 +1,5 @@
-//! Sine and cosine of four lanes at once, for the batched forward kinematics.
+//! Sine and cosine of four lanes at once, for the batched forward kinematics of planar arms and
+//! kinematic trees.
 //!
 //! This is `wide`'s `f64x4::sin_cos` (Agner Fog's vector class library algorithm), step for
 //! step, except how the quadrant count q = round(|x|·2/π) reaches the integer unit: `wide`
@@ -15,42 +16,85 @@ const INTEGER_MAGIC: f64 = 6_755_399_441_055_744.0;
 /// The largest quadrant count the mantissa trick represents exactly.
 const QUADRANT_LIMIT: f64 = 2_251_799_813_685_248.0; // 2⁵¹
 
+/// The constants of [`sin_cos_with`], four lanes each. A hot loop takes them once per batch through
+/// [`Constants::in_memory`]: then each multiply-add reads its coefficient straight from memory
+/// as an operand, where a constant the compiler can see costs a broadcast instruction of its
+/// own on every call (the loop has too few registers to keep them all).
+#[derive(Clone, Copy, Debug)]
+pub struct Constants {
+    sin: [f64x4; 6],
+    cos: [f64x4; 6],
+    /// π/2 in three parts (Cody–Waite), the largest first.
+    half_pi: [f64x4; 3],
+    two_over_pi: f64x4,
+    quadrant_limit: f64x4,
+    integer_magic: f64x4,
+    half: f64x4,
+    one: f64x4,
+}
+
+const fn lanes(v: f64) -> f64x4 {
+    f64x4::new([v; 4])
+}
+
 // The coefficients are written as published, digit for digit.
 #[allow(clippy::excessive_precision)]
-#[inline(always)]
-pub fn sin_cos(v: f64x4) -> (f64x4, f64x4) {
-    let p0sin = f64x4::splat(-1.666_666_666_666_663_072_95E-1);
-    let p1sin = f64x4::splat(8.333_333_333_322_118_588_78E-3);
-    let p2sin = f64x4::splat(-1.984_126_982_958_953_859_96E-4);
-    let p3sin = f64x4::splat(2.755_731_362_138_572_452_13E-6);
-    let p4sin = f64x4::splat(-2.505_074_776_285_780_728_66E-8);
-    let p5sin = f64x4::splat(1.589_623_015_765_465_680_60E-10);
+static CONSTANTS: Constants = Constants {
+    sin: [
+        lanes(-1.666_666_666_666_663_072_95E-1),
+        lanes(8.333_333_333_322_118_588_78E-3),
+        lanes(-1.984_126_982_958_953_859_96E-4),
+        lanes(2.755_731_362_138_572_452_13E-6),
+        lanes(-2.505_074_776_285_780_728_66E-8),
+        lanes(1.589_623_015_765_465_680_60E-10),
+    ],
+    cos: [
+        lanes(4.166_666_666_666_659_292_18E-2),
+        lanes(-1.388_888_888_887_305_641_16E-3),
+        lanes(2.480_158_728_885_170_453_48E-5),
+        lanes(-2.755_731_417_929_673_881_12E-7),
+        lanes(2.087_570_084_197_473_167_78E-9),
+        lanes(-1.135_853_652_138_768_173_00E-11),
+    ],
+    half_pi: [
+        lanes(7.853_981_554_508_209_228_515_625E-1 * 2.),
+        lanes(7.946_627_356_147_928_367_14E-9 * 2.),
+        lanes(3.061_616_997_868_382_943_07E-17 * 2.),
+    ],
+    two_over_pi: lanes(2.0 / std::f64::consts::PI),
+    quadrant_limit: lanes(QUADRANT_LIMIT),
+    integer_magic: lanes(INTEGER_MAGIC),
+    half: lanes(0.5),
+    one: lanes(1.0),
+};
 
-    let p0cos = f64x4::splat(4.166_666_666_666_659_292_18E-2);
-    let p1cos = f64x4::splat(-1.388_888_888_887_305_641_16E-3);
-    let p2cos = f64x4::splat(2.480_158_728_885_170_453_48E-5);
-    let p3cos = f64x4::splat(-2.755_731_417_929_673_881_12E-7);
-    let p4cos = f64x4::splat(2.087_570_084_197_473_167_78E-9);
-    let p5cos = f64x4::splat(-1.135_853_652_138_768_173_00E-11);
-
-    let dp1 = f64x4::splat(7.853_981_554_508_209_228_515_625E-1 * 2.);
-    let dp2 = f64x4::splat(7.946_627_356_147_928_367_14E-9 * 2.);
-    let dp3 = f64x4::splat(3.061_616_997_868_382_943_07E-17 * 2.);
-
-    let xa = v.abs();
-    let y = (xa * f64x4::splat(2.0 / std::f64::consts::PI)).round_ties_even();
-    // NaN and infinity fail the comparison too.
-    if !y.simd_lt(f64x4::splat(QUADRANT_LIMIT)).all() {
-        return v.sin_cos();
+impl Constants {
+    /// The constants behind a reference the compiler cannot see through, for hot loops (see
+    /// the type's comment). The values are the same; only where they are read from differs.
+    #[inline(always)]
+    pub fn in_memory() -> &'static Constants {
+        std::hint::black_box(&CONSTANTS)
     }
-    let q: u64x4 = bytemuck::cast(y + f64x4::splat(INTEGER_MAGIC));
+}
 
+/// Sine and cosine of four lanes, with the constants read from `k`.
+#[inline(always)]
+pub fn sin_cos_with(v: f64x4, k: &Constants) -> (f64x4, f64x4) {
+    let xa = v.abs();
+    let y = (xa * k.two_over_pi).round_ties_even();
+    // NaN and infinity fail the comparison too.
+    if !y.simd_lt(k.quadrant_limit).all() {
+        return wide_sin_cos(v);
+    }
+    let q: u64x4 = bytemuck::cast(y + k.integer_magic);
+
+    let [dp1, dp2, dp3] = k.half_pi;
     let x = y.mul_neg_add(dp3, y.mul_neg_add(dp2, y.mul_neg_add(dp1, xa)));
     let x2 = x * x;
-    let mut s = polynomial_5(x2, [p0sin, p1sin, p2sin, p3sin, p4sin, p5sin]);
-    let mut c = polynomial_5(x2, [p0cos, p1cos, p2cos, p3cos, p4cos, p5cos]);
+    let mut s = polynomial_5(x2, &k.sin);
+    let mut c = polynomial_5(x2, &k.cos);
     s = (x * x2).mul_add(s, x);
-    c = (x2 * x2).mul_add(c, x2.mul_neg_add(f64x4::splat(0.5), f64x4::splat(1.0)));
+    c = (x2 * x2).mul_add(c, x2.mul_neg_add(k.half, k.one));
 
     let one = u64x4::splat(1);
     let swap: f64x4 = bytemuck::cast(!(q & one).simd_eq(u64x4::ZERO));
@@ -61,9 +105,17 @@ pub fn sin_cos(v: f64x4) -> (f64x4, f64x4) {
     (sin, cos)
 }
 
+/// `wide`'s own, out of line: the lanes it takes are rare (huge or not finite), and inlined it
+/// would crowd the registers of every loop that calls [`sin_cos_with`].
+#[cold]
+#[inline(never)]
+fn wide_sin_cos(v: f64x4) -> (f64x4, f64x4) {
+    v.sin_cos()
+}
+
 /// `wide`'s `polynomial_5!`: c0 + c1·x + … + c5·x⁵ in its order of operations.
 #[inline(always)]
-fn polynomial_5(x: f64x4, c: [f64x4; 6]) -> f64x4 {
+fn polynomial_5(x: f64x4, c: &[f64x4; 6]) -> f64x4 {
     let x2 = x * x;
     let x4 = x2 * x2;
     c[3].mul_add(x, c[2])
@@ -82,7 +134,7 @@ mod tests {
 
     fn assert_same(lanes: [f64; 4]) {
         let v = f64x4::new(lanes);
-        let (s, c) = sin_cos(v);
+        let (s, c) = sin_cos_with(v, Constants::in_memory());
         let (ws, wc) = v.sin_cos();
         assert_eq!(bits(s), bits(ws), "sin of {lanes:?}");
         assert_eq!(bits(c), bits(wc), "cos of {lanes:?}");

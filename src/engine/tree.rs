@@ -7,7 +7,7 @@
 
 use wide::f64x4;
 
-use super::sin_cos::sin_cos;
+use super::sin_cos::{Constants, sin_cos_with};
 
 /// What a joint does, as URDF names it (floating and planar joints are refused or, off the
 /// effector's path, shown as fixed).
@@ -191,23 +191,23 @@ struct Step {
 impl Step {
     /// The step on four points, one per lane, at joint value v.
     #[inline(always)]
-    fn apply4(&self, v: f64x4, p: [f64x4; 3]) -> [f64x4; 3] {
+    fn apply4(&self, v: f64x4, p: [f64x4; 3], constants: &Constants) -> [f64x4; 3] {
         let p = match self.motion {
             Move::RotX => {
-                let (s, c) = sin_cos(v);
+                let (s, c) = sin_cos_with(v, constants);
                 [p[0], c * p[1] - s * p[2], s * p[1] + c * p[2]]
             }
             Move::RotY => {
-                let (s, c) = sin_cos(v);
+                let (s, c) = sin_cos_with(v, constants);
                 [c * p[0] + s * p[2], p[1], c * p[2] - s * p[0]]
             }
             Move::RotZ => {
-                let (s, c) = sin_cos(v);
+                let (s, c) = sin_cos_with(v, constants);
                 [c * p[0] - s * p[1], s * p[0] + c * p[1], p[2]]
             }
             Move::Rot(k) => {
                 // Rodrigues on the point: p c + (k × p) s + k (k·p)(1 − c).
-                let (s, c) = sin_cos(v);
+                let (s, c) = sin_cos_with(v, constants);
                 let k = k.map(f64x4::splat);
                 let cross = [
                     k[1] * p[2] - k[2] * p[1],
@@ -444,12 +444,13 @@ impl KinematicTree {
             let offsets: [usize; 4 * FK_GROUPS] =
                 std::array::from_fn(|k| (r + k).min(rows - 1) * m);
             let mut p = [self.tail_m.map(f64x4::splat); FK_GROUPS];
+            let constants = Constants::in_memory();
             for step in self.steps.iter().rev() {
                 let a = step.active;
                 let (mid, half) = (f64x4::splat(scale[a].0), f64x4::splat(scale[a].1));
                 for (g, p) in p.iter_mut().enumerate() {
                     let cmd = f64x4::new(std::array::from_fn(|k| commands[offsets[4 * g + k] + a]));
-                    *p = step.apply4(mid + half * cmd, *p);
+                    *p = step.apply4(mid + half * cmd, *p, constants);
                 }
             }
             for (g, p) in p.iter().enumerate() {

@@ -97,8 +97,8 @@ impl Perturbation {
     /// (a, b) is linear, so uniform stays uniform. An axis of zero width gets a_j = 0.
     fn draw_bounded(&mut self, rng: &mut impl Rng, range_rad: f64, bounds: &[(f64, f64)]) {
         let n = self.inputs;
-        let wide: Vec<bool> = bounds.iter().map(|(lo, hi)| hi > lo).collect();
-        let d = 1 + wide.iter().filter(|w| **w).count();
+        let is_wide = |(lo, hi): &(f64, f64)| hi > lo;
+        let d = 1 + bounds.iter().filter(|b| is_wide(b)).count();
         for i in 0..self.b.len() {
             let radius = range_rad * rng.random::<f64>().powf(1.0 / d as f64);
             // 1 − U lies in (0, 1], so the logarithm is finite.
@@ -106,8 +106,8 @@ impl Perturbation {
             let beta = exp();
             let mut total = beta;
             let row = &mut self.a[i * n..(i + 1) * n];
-            for (a, w) in row.iter_mut().zip(&wide) {
-                *a = if *w { exp() } else { 0.0 };
+            for (a, bound) in row.iter_mut().zip(bounds) {
+                *a = if is_wide(bound) { exp() } else { 0.0 };
                 total += *a;
             }
             let scale = if total > 0.0 { radius / total } else { 0.0 };
@@ -124,27 +124,38 @@ impl Perturbation {
         }
     }
 
-    /// Writes base + E(x) to q, clamped to `limits` if given: the command of a perturbed
-    /// sample, from the estimate's `base`.
-    #[inline]
-    pub fn perturb(&self, base: &[f64], x: &[f64], limits: Option<&ClampLimits>, q: &mut [f64]) {
+    /// Writes base + E(x), clamped to `limits` if given, for every row of a path: the
+    /// commands of perturbed samples from the estimate's rows. Rows of m estimates in `base`,
+    /// of n targets in `targets`, of m commands out in `commands`. One call per path keeps the
+    /// dispatch on n and the column slicing out of the per-sample loop.
+    pub fn perturb_path(
+        &self,
+        base: &[f64],
+        targets: &[f64],
+        limits: Option<&ClampLimits>,
+        commands: &mut [f64],
+    ) {
         // A fixed n lets the compiler run the joints as vectors: this runs for every explored
         // sample. Each joint still adds b + a_1·x_1 + … + a_n·x_n in that order.
         match self.inputs {
-            1 => self.perturb_fixed::<1>(base, x, limits, q),
-            2 => self.perturb_fixed::<2>(base, x, limits, q),
-            3 => self.perturb_fixed::<3>(base, x, limits, q),
+            1 => self.perturb_fixed::<1>(base, targets, limits, commands),
+            2 => self.perturb_fixed::<2>(base, targets, limits, commands),
+            3 => self.perturb_fixed::<3>(base, targets, limits, commands),
             n => {
-                let rows = self.a.chunks_exact(n).zip(&self.b);
-                for ((qi, base), (row, b)) in q.iter_mut().zip(base).zip(rows) {
-                    let mut e = *b;
-                    for (a, xj) in row.iter().zip(x) {
-                        e += a * xj;
+                let m = self.b.len();
+                let rows = base.chunks_exact(m).zip(targets.chunks_exact(n));
+                for (q, (base, x)) in commands.chunks_exact_mut(m).zip(rows) {
+                    let joints = self.a.chunks_exact(n).zip(&self.b);
+                    for ((qi, base), (row, b)) in q.iter_mut().zip(base).zip(joints) {
+                        let mut e = *b;
+                        for (a, xj) in row.iter().zip(x) {
+                            e += a * xj;
+                        }
+                        *qi = base + e;
                     }
-                    *qi = base + e;
-                }
-                if let Some(limits) = limits {
-                    limits.clamp(q);
+                    if let Some(limits) = limits {
+                        limits.clamp(q);
+                    }
                 }
             }
         }
@@ -154,38 +165,41 @@ impl Perturbation {
     fn perturb_fixed<const N: usize>(
         &self,
         base: &[f64],
-        x: &[f64],
+        targets: &[f64],
         limits: Option<&ClampLimits>,
-        q: &mut [f64],
+        commands: &mut [f64],
     ) {
         let m = self.b.len();
-        let x: [f64; N] = std::array::from_fn(|j| x[j]);
         let columns: [&[f64]; N] = std::array::from_fn(|j| &self.columns[j * m..(j + 1) * m]);
         // Four joints per vector, the rest one by one (m is often below the 16 a compiler's
         // own vector loop wants). Clamping before the store saves reading q back.
-        let (q4, _) = q[..m].as_chunks_mut::<4>();
         let (b4, _) = self.b.as_chunks::<4>();
-        let (base4, _) = base[..m].as_chunks::<4>();
         let columns4: [&[[f64; 4]]; N] = std::array::from_fn(|j| columns[j].as_chunks::<4>().0);
-        for (c, ((q, b), base)) in q4.iter_mut().zip(b4).zip(base4).enumerate() {
-            let mut e = f64x4::new(*b);
-            for j in 0..N {
-                e += f64x4::new(columns4[j][c]) * f64x4::splat(x[j]);
+        let rows = base.chunks_exact(m).zip(targets.chunks_exact(N));
+        for (q, (base, x)) in commands.chunks_exact_mut(m).zip(rows) {
+            let x: [f64; N] = std::array::from_fn(|j| x[j]);
+            let (q4, _) = q.as_chunks_mut::<4>();
+            let (base4, _) = base.as_chunks::<4>();
+            for (c, ((q, b), base)) in q4.iter_mut().zip(b4).zip(base4).enumerate() {
+                let mut e = f64x4::new(*b);
+                for j in 0..N {
+                    e += f64x4::new(columns4[j][c]) * f64x4::splat(x[j]);
+                }
+                let v = f64x4::new(*base) + e;
+                *q = limits.map_or(v, |l| l.clamp4(c, v)).to_array();
             }
-            let v = f64x4::new(*base) + e;
-            *q = limits.map_or(v, |l| l.clamp4(c, v)).to_array();
-        }
-        for i in m - m % 4..m {
-            let mut e = self.b[i];
-            for j in 0..N {
-                e += columns[j][i] * x[j];
+            for i in m - m % 4..m {
+                let mut e = self.b[i];
+                for j in 0..N {
+                    e += columns[j][i] * x[j];
+                }
+                let v = base[i] + e;
+                q[i] = limits.map_or(v, |l| l.clamp_one(i, v));
             }
-            let v = base[i] + e;
-            q[i] = limits.map_or(v, |l| l.clamp_one(i, v));
         }
     }
 
-    /// A in column-major order, for `perturb`.
+    /// A in column-major order, for `perturb_path`.
     fn refresh_columns(&mut self) {
         let (n, m) = (self.inputs, self.b.len());
         for i in 0..m {
@@ -228,20 +242,24 @@ mod tests {
             let bounds: Vec<(f64, f64)> = (0..n).map(|j| (-0.3 - j as f64, 0.6)).collect();
             let mut e = Perturbation::zero(m, n);
             e.draw(&mut rng, 0.4, &bounds, VariationAmplitude::Bounded);
-            let x: Vec<f64> = (0..n).map(|j| 0.1 * j as f64 - 0.05).collect();
-            let base: Vec<f64> = (0..m).map(|i| 0.3 * i as f64 - 1.0).collect();
-            let mut q = vec![0.0; m];
-            e.perturb(&base, &x, None, &mut q);
-            for i in 0..m {
-                let mut row = e.b[i];
-                for (a, xj) in e.a[i * n..(i + 1) * n].iter().zip(&x) {
-                    row += a * xj;
+            // A path of several rows: every row is its own target and estimate.
+            let steps = 5;
+            let x: Vec<f64> = (0..steps * n).map(|j| 0.1 * j as f64 - 0.05).collect();
+            let base: Vec<f64> = (0..steps * m).map(|i| 0.3 * i as f64 - 1.0).collect();
+            let mut q = vec![0.0; steps * m];
+            e.perturb_path(&base, &x, None, &mut q);
+            for t in 0..steps {
+                for i in 0..m {
+                    let mut row = e.b[i];
+                    for (a, xj) in e.a[i * n..(i + 1) * n].iter().zip(&x[t * n..]) {
+                        row += a * xj;
+                    }
+                    assert_eq!(
+                        q[t * m + i].to_bits(),
+                        (base[t * m + i] + row).to_bits(),
+                        "m={m} n={n} t={t} i={i}"
+                    );
                 }
-                assert_eq!(
-                    q[i].to_bits(),
-                    (base[i] + row).to_bits(),
-                    "m={m} n={n} i={i}"
-                );
             }
         }
     }
@@ -260,7 +278,7 @@ mod tests {
                 for j in 0..=20 {
                     let x = [-0.4 + 0.04 * i as f64, 0.3 + 0.02 * j as f64];
                     let mut q = [0.0; 5];
-                    e.perturb(&[0.0; 5], &x, None, &mut q);
+                    e.perturb_path(&[0.0; 5], &x, None, &mut q);
                     for qi in q {
                         assert!(qi.abs() <= 0.2 + 1e-12);
                         worst = worst.max(qi.abs());
@@ -338,7 +356,7 @@ mod tests {
                 for j in 0..=4 {
                     let x = [-0.4 + 0.1 * i as f64, 0.3 + 0.1 * j as f64];
                     let mut q = [0.0; 4];
-                    e.perturb(&[0.0; 4], &x, None, &mut q);
+                    e.perturb_path(&[0.0; 4], &x, None, &mut q);
                     assert!(q.iter().all(|qi| qi.abs() <= 0.3 + 1e-12), "{q:?}");
                 }
             }

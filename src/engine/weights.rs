@@ -13,6 +13,8 @@
 //! - if the intended motion is zero (two equal consecutive targets), no direction is intended:
 //!   w_dir = ½, the value for a motion orthogonal to the intended one.
 
+use wide::f64x4;
+
 /// eq. (9): ½ (1 + cos of the angle between intended and observed motion).
 #[inline]
 pub fn direction_weight(intended: &[f64], observed: &[f64]) -> f64 {
@@ -97,8 +99,7 @@ impl Path<'_> {
         // running several side by side keeps the core busy while they wait on each other.
         let mut t = 1;
         while t + ROWS_TOGETHER <= rows {
-            let dq2 =
-                squared_steps::<ROWS_TOGETHER>(&commands[(t - 1) * m..(t + ROWS_TOGETHER) * m], m);
+            let dq2 = squared_steps_4(&commands[(t - 1) * m..(t + ROWS_TOGETHER) * m], m);
             for (k, dq2) in dq2.into_iter().enumerate() {
                 let (dx2, projected) = effector(t + k);
                 weights[t + k] = folded_weight(dx2, projected, dq2);
@@ -128,7 +129,7 @@ impl Path<'_> {
     }
 }
 
-/// Rows weighed side by side.
+/// Rows weighed side by side: the four lanes of `squared_steps_4`.
 const ROWS_TOGETHER: usize = 4;
 
 /// ‖q_k+1 − q_k‖² for the R steps between R + 1 consecutive rows of m values, each summed in
@@ -141,6 +142,36 @@ fn squared_steps<const R: usize>(rows: &[f64], m: usize) -> [f64; R] {
         for k in 0..R {
             let d = rows[k][m + j] - rows[k][j];
             sums[k] += d * d;
+        }
+    }
+    sums
+}
+
+/// `squared_steps::<4>`, four joints of the four steps per vector: the squares of a 4 × 4 tile
+/// are transposed so that each lane is one step and adds its joints in order, as the scalar
+/// sum does, bit for bit.
+#[inline(always)]
+fn squared_steps_4(rows: &[f64], m: usize) -> [f64; 4] {
+    let rows: [&[f64]; 5] = std::array::from_fn(|k| &rows[k * m..(k + 1) * m]);
+    let chunks: [&[[f64; 4]]; 5] = rows.map(|row| row.as_chunks::<4>().0);
+    let mut lanes = f64x4::ZERO;
+    for c in 0..m / 4 {
+        let v: [f64x4; 5] = chunks.map(|row| f64x4::new(row[c]));
+        let squares: [f64x4; 4] = std::array::from_fn(|k| {
+            let d = v[k + 1] - v[k];
+            d * d
+        });
+        for joint in f64x4::transpose(squares) {
+            lanes += joint;
+        }
+    }
+    let mut sums = lanes.to_array();
+    // Joint j of five rows: an iterator per row would hide the pattern.
+    #[allow(clippy::needless_range_loop)]
+    for j in m - m % 4..m {
+        for (k, sum) in sums.iter_mut().enumerate() {
+            let d = rows[k + 1][j] - rows[k][j];
+            *sum += d * d;
         }
     }
     sums
@@ -231,6 +262,16 @@ mod tests {
 
     fn close(a: f64, b: f64) -> bool {
         (a - b).abs() < 1e-12
+    }
+
+    #[test]
+    fn vector_squared_steps_are_the_scalar_ones_bit_for_bit() {
+        for m in 1..=13 {
+            let rows: Vec<f64> = (0..5 * m).map(|k| (k as f64 * 0.731).sin() * 2.5).collect();
+            let vector = squared_steps_4(&rows, m);
+            let scalar = squared_steps::<4>(&rows, m);
+            assert_eq!(vector.map(f64::to_bits), scalar.map(f64::to_bits), "m={m}");
+        }
     }
 
     #[test]

@@ -1,0 +1,145 @@
+//! The learner's numbers, bit for bit. Each case runs a fixed number of epochs and compares a
+//! fingerprint of every model weight's bits and of the performance error with the one recorded
+//! before the engine's loops were last rewritten for speed: a faster loop that sums in another
+//! order, or a sine that rounds differently, changes a fingerprint and fails here.
+
+use babble::engine::Learner;
+use babble::experiment::ConfigSource;
+
+/// FNV-1a over the bits of every value, in order.
+fn fingerprint(values: impl IntoIterator<Item = f64>) -> u64 {
+    let mut hash = 0xcbf2_9ce4_8422_2325_u64;
+    for v in values {
+        for byte in v.to_bits().to_le_bytes() {
+            hash ^= u64::from(byte);
+            hash = hash.wrapping_mul(0x0000_0100_0000_01b3);
+        }
+    }
+    hash
+}
+
+/// (case, `--set`s from the defaults, epochs, fingerprint).
+const CASES: &[(&str, &[&str], u64, u64)] = &[
+    (
+        "height m=2 gradient",
+        &["task=height", "joints=2", "solver=gradient"],
+        300,
+        0x90a8_c0db_fa52_0bfc,
+    ),
+    (
+        "height m=2 least-squares",
+        &["task=height", "joints=2", "solver=least-squares"],
+        300,
+        0xb0d1_cb21_9f98_8f09,
+    ),
+    (
+        "position m=3 gradient",
+        &["task=position", "joints=3", "solver=gradient"],
+        100,
+        0x4f4d_ecab_92fd_7ff2,
+    ),
+    (
+        "position m=3 least-squares, peak amplitude",
+        &[
+            "task=position",
+            "joints=3",
+            "solver=least-squares",
+            "variation_amplitude=peak",
+        ],
+        100,
+        0x0604_3536_e856_b392,
+    ),
+    (
+        "position m=7 gradient, joint limits, both noises",
+        &[
+            "task=position",
+            "joints=7",
+            "joint_limits_rad=[-1.0, 1.5]",
+            "noise_effector_m=0.02",
+            "noise_joint_rad=0.01",
+        ],
+        100,
+        0x32db_60a9_28b8_7e4c,
+    ),
+    (
+        "position m=50 gradient",
+        &["task=position", "joints=50", "solver=gradient"],
+        20,
+        0x2e9d_904f_fdd1_34d1,
+    ),
+    (
+        "position m=50 least-squares",
+        &["task=position", "joints=50", "solver=least-squares"],
+        20,
+        0x031f_4a95_dafd_55ac,
+    ),
+    (
+        "position m=3 motor babbling",
+        &["task=position", "joints=3", "strategy=motor"],
+        50,
+        0x888c_f03c_579b_3c24,
+    ),
+    (
+        "position m=3 direct",
+        &["task=position", "joints=3", "strategy=direct"],
+        50,
+        0x707b_a034_618d_b847,
+    ),
+    (
+        "humanoid15 gradient",
+        &[
+            "robot=humanoid15",
+            "waypoints=50",
+            "steps=10",
+            "variations=25",
+            "solver=gradient",
+        ],
+        5,
+        0x3f71_21c7_2693_0101,
+    ),
+    (
+        "humanoid15 least-squares",
+        &[
+            "robot=humanoid15",
+            "waypoints=50",
+            "steps=10",
+            "variations=25",
+            "solver=least-squares",
+        ],
+        5,
+        0x0742_aad1_5ae5_ef7e,
+    ),
+];
+
+fn learned(sets: &[&str], epochs: u64) -> u64 {
+    let config = ConfigSource {
+        overrides: sets.iter().map(|s| s.to_string()).collect(),
+        ..Default::default()
+    }
+    .load()
+    .unwrap_or_else(|e| panic!("{sets:?}: {e}"));
+    let mut learner = Learner::new(config.learner_params(), config.seed, 1);
+    learner.run(epochs);
+    let error = learner.error();
+    let weights = learner.model().weights().iter().copied();
+    fingerprint(weights.chain([error.mean_m, error.rms_m]))
+}
+
+#[test]
+fn every_case_learns_the_recorded_bits() {
+    let mut wrong = Vec::new();
+    for (name, sets, epochs, expected) in CASES {
+        let got = learned(sets, *epochs);
+        if got != *expected {
+            wrong.push(format!("{name}: {got:#018x}, recorded {expected:#018x}"));
+        }
+    }
+    assert!(wrong.is_empty(), "{}", wrong.join("\n"));
+}
+
+#[test]
+fn the_fingerprint_sees_one_bit() {
+    let a = fingerprint([0.1, 0.2]);
+    assert_ne!(a, fingerprint([0.1, f64::from_bits(0.2f64.to_bits() ^ 1)]));
+    assert_ne!(a, fingerprint([0.2, 0.1]), "and the order");
+}
