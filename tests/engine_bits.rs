@@ -4,7 +4,7 @@
 //! order, or a sine that rounds differently, changes a fingerprint and fails here.
 
 use babble::engine::Learner;
-use babble::experiment::ConfigSource;
+use babble::experiment::{ConfigSource, bench};
 
 /// FNV-1a over the bits of every value, in order.
 fn fingerprint(values: impl IntoIterator<Item = f64>) -> u64 {
@@ -18,26 +18,20 @@ fn fingerprint(values: impl IntoIterator<Item = f64>) -> u64 {
     hash
 }
 
-/// (case, `--set`s from the defaults, epochs, fingerprint).
-const CASES: &[(&str, &[&str], u64, u64)] = &[
-    (
-        "height m=2 gradient",
-        &["task=height", "joints=2", "solver=gradient"],
-        300,
-        0x90a8_c0db_fa52_0bfc,
-    ),
-    (
-        "height m=2 least-squares",
-        &["task=height", "joints=2", "solver=least-squares"],
-        300,
-        0xb0d1_cb21_9f98_8f09,
-    ),
-    (
-        "position m=3 gradient",
-        &["task=position", "joints=3", "solver=gradient"],
-        100,
-        0x4f4d_ecab_92fd_7ff2,
-    ),
+/// Every `babble bench` case (by name): epochs, fingerprint.
+const BENCH_CASES: &[(&str, u64, u64)] = &[
+    ("height m=2 gradient", 300, 0x90a8_c0db_fa52_0bfc),
+    ("height m=2 least-squares", 300, 0xb0d1_cb21_9f98_8f09),
+    ("position m=3 gradient", 100, 0x4f4d_ecab_92fd_7ff2),
+    ("position m=3 least-squares", 100, 0x2f62_2170_e2c1_a9cf),
+    ("position m=50 gradient", 20, 0x2e9d_904f_fdd1_34d1),
+    ("position m=50 least-squares", 20, 0x031f_4a95_dafd_55ac),
+    ("humanoid15 gradient", 5, 0x3f71_21c7_2693_0101),
+    ("humanoid15 least-squares", 5, 0x0742_aad1_5ae5_ef7e),
+];
+
+/// Setups the bench does not cover: (case, `--set`s from the defaults, epochs, fingerprint).
+const OTHER_CASES: &[(&str, &[&str], u64, u64)] = &[
     (
         "position m=3 least-squares, peak amplitude",
         &[
@@ -62,18 +56,6 @@ const CASES: &[(&str, &[&str], u64, u64)] = &[
         0x32db_60a9_28b8_7e4c,
     ),
     (
-        "position m=50 gradient",
-        &["task=position", "joints=50", "solver=gradient"],
-        20,
-        0x2e9d_904f_fdd1_34d1,
-    ),
-    (
-        "position m=50 least-squares",
-        &["task=position", "joints=50", "solver=least-squares"],
-        20,
-        0x031f_4a95_dafd_55ac,
-    ),
-    (
         "position m=3 motor babbling",
         &["task=position", "joints=3", "strategy=motor"],
         50,
@@ -84,30 +66,6 @@ const CASES: &[(&str, &[&str], u64, u64)] = &[
         &["task=position", "joints=3", "strategy=direct"],
         50,
         0x707b_a034_618d_b847,
-    ),
-    (
-        "humanoid15 gradient",
-        &[
-            "robot=humanoid15",
-            "waypoints=50",
-            "steps=10",
-            "variations=25",
-            "solver=gradient",
-        ],
-        5,
-        0x3f71_21c7_2693_0101,
-    ),
-    (
-        "humanoid15 least-squares",
-        &[
-            "robot=humanoid15",
-            "waypoints=50",
-            "steps=10",
-            "variations=25",
-            "solver=least-squares",
-        ],
-        5,
-        0x0742_aad1_5ae5_ef7e,
     ),
 ];
 
@@ -128,11 +86,20 @@ fn learned(sets: &[&str], epochs: u64) -> u64 {
 #[test]
 fn every_case_learns_the_recorded_bits() {
     let mut wrong = Vec::new();
-    for (name, sets, epochs, expected) in CASES {
-        let got = learned(sets, *epochs);
-        if got != *expected {
+    let mut check = |name: &str, sets: &[&str], epochs: u64, expected: u64| {
+        let got = learned(sets, epochs);
+        if got != expected {
             wrong.push(format!("{name}: {got:#018x}, recorded {expected:#018x}"));
         }
+    };
+    for case in bench::CASES {
+        let Some((_, epochs, expected)) = BENCH_CASES.iter().find(|(n, ..)| *n == case.name) else {
+            panic!("no fingerprint recorded for the bench case {}", case.name);
+        };
+        check(case.name, case.overrides, *epochs, *expected);
+    }
+    for (name, sets, epochs, expected) in OTHER_CASES {
+        check(name, sets, *epochs, *expected);
     }
     assert!(wrong.is_empty(), "{}", wrong.join("\n"));
 }
