@@ -238,6 +238,18 @@ impl ClampLimits {
         v.simd_gt(hi).select(hi, v)
     }
 
+    /// The last four joints clamped (m ≥ 4).
+    #[inline(always)]
+    pub fn clamp_last4(&self, v: f64x4) -> f64x4 {
+        let first = self.lo.len() - 4;
+        let (lo, hi) = (
+            f64x4::new(std::array::from_fn(|k| self.lo[first + k])),
+            f64x4::new(std::array::from_fn(|k| self.hi[first + k])),
+        );
+        let v = v.simd_lt(lo).select(lo, v);
+        v.simd_gt(hi).select(hi, v)
+    }
+
     /// Joint i clamped.
     #[inline(always)]
     pub fn clamp_one(&self, i: usize, v: f64) -> f64 {
@@ -446,6 +458,13 @@ mod tests {
         for (v, qi) in vector.iter().zip(q) {
             assert_eq!(v.to_bits(), qi.clamp(-0.5, 0.25).to_bits(), "{qi}");
         }
+        let last4 = clamp
+            .clamp_last4(f64x4::new([q[3], q[4], q[5], q[6]]))
+            .to_array();
+        assert_eq!(
+            last4.map(f64::to_bits),
+            [3, 4, 5, 6].map(|i| vector[i].to_bits())
+        );
         assert_eq!(ClampLimits::of(&Robot::Planar(Arm::uniform(3, 0.1))), None);
     }
 

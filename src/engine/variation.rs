@@ -171,8 +171,8 @@ impl Perturbation {
     ) {
         let m = self.b.len();
         let columns: [&[f64]; N] = std::array::from_fn(|j| &self.columns[j * m..(j + 1) * m]);
-        // Four joints per vector, the rest one by one (m is often below the 16 a compiler's
-        // own vector loop wants). Clamping before the store saves reading q back.
+        // Four joints per vector (m is often below the 16 a compiler's own vector loop wants);
+        // below four joints, one by one. Clamping before the store saves reading q back.
         let (b4, _) = self.b.as_chunks::<4>();
         let columns4: [&[[f64; 4]]; N] = std::array::from_fn(|j| columns[j].as_chunks::<4>().0);
         let rows = base.chunks_exact(m).zip(targets.chunks_exact(N));
@@ -188,13 +188,27 @@ impl Perturbation {
                 let v = f64x4::new(*base) + e;
                 *q = limits.map_or(v, |l| l.clamp4(c, v)).to_array();
             }
-            for i in m - m % 4..m {
-                let mut e = self.b[i];
+            if m >= 4 && !m.is_multiple_of(4) {
+                // The last four joints as one vector, overlapping the last whole group: its
+                // joints are computed again the same way, to the same bits.
+                let first = m - 4;
+                let four = |v: &[f64]| f64x4::new(std::array::from_fn(|k| v[first + k]));
+                let mut e = four(&self.b);
                 for j in 0..N {
-                    e += columns[j][i] * x[j];
+                    e += four(columns[j]) * f64x4::splat(x[j]);
                 }
-                let v = base[i] + e;
-                q[i] = limits.map_or(v, |l| l.clamp_one(i, v));
+                let v = four(base) + e;
+                let v = limits.map_or(v, |l| l.clamp_last4(v)).to_array();
+                q[first..].copy_from_slice(&v);
+            } else if m < 4 {
+                for i in 0..m {
+                    let mut e = self.b[i];
+                    for j in 0..N {
+                        e += columns[j][i] * x[j];
+                    }
+                    let v = base[i] + e;
+                    q[i] = limits.map_or(v, |l| l.clamp_one(i, v));
+                }
             }
         }
     }
