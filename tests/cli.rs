@@ -7,7 +7,7 @@ mod waiting;
 use std::path::Path;
 use std::process::Command;
 
-use common::{babble, stderr};
+use common::{babble, file_names, stderr};
 use waiting::wait_at_most;
 
 #[test]
@@ -564,11 +564,7 @@ fn a_diverged_render_says_so_and_names_frames_by_their_epoch() {
     }
     assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
     assert!(stderr(&o).contains("diverged at epoch 1"), "{}", stderr(&o));
-    let mut names: Vec<String> = std::fs::read_dir(&out)
-        .expect("ls")
-        .map(|e| e.expect("entry").file_name().to_string_lossy().into_owned())
-        .collect();
-    names.sort();
+    let names = file_names(&out);
     assert_eq!(names, ["final.png", "frame_000000.png", "frame_000001.png"]);
 }
 
@@ -621,11 +617,7 @@ fn render_writes_numbered_frames_and_final() {
         return;
     }
     assert!(o.status.success(), "{}", stderr(&o));
-    let mut names: Vec<String> = std::fs::read_dir(&out)
-        .expect("ls")
-        .map(|e| e.expect("entry").file_name().to_string_lossy().into_owned())
-        .collect();
-    names.sort();
+    let names = file_names(&out);
     assert_eq!(
         names,
         [

@@ -13,21 +13,18 @@ use std::path::Path;
 use std::process::{Child, Command, Stdio};
 use std::time::{Duration, Instant};
 
-use common::{babble, stderr};
+use common::{babble, file_names, stderr};
 use waiting::wait_at_most;
 
 const RUN_FILES: [&str; 3] = ["config.toml", "curves.csv", "summary.json"];
 
+/// The files in `dir`, none if it does not exist.
 fn names(dir: &Path) -> Vec<String> {
-    let mut n: Vec<String> = std::fs::read_dir(dir)
-        .map(|entries| {
-            entries
-                .map(|e| e.expect("entry").file_name().to_string_lossy().into_owned())
-                .collect()
-        })
-        .unwrap_or_default();
-    n.sort();
-    n
+    if dir.exists() {
+        file_names(dir)
+    } else {
+        Vec::new()
+    }
 }
 
 fn temp_files(dir: &Path) -> Vec<String> {

@@ -7,7 +7,7 @@ mod common;
 
 use std::path::Path;
 
-use common::{babble, stderr};
+use common::{babble, file_names, stderr};
 
 const SWEEP: &[&str] = &[
     "sweep",
@@ -86,20 +86,11 @@ fn without_times(name: &str, text: &str) -> String {
     }
 }
 
-fn names(dir: &Path) -> Vec<String> {
-    let mut n: Vec<String> = std::fs::read_dir(dir)
-        .expect("dir")
-        .map(|e| e.expect("entry").file_name().to_string_lossy().into_owned())
-        .collect();
-    n.sort();
-    n
-}
-
 /// Every file of `single` is in `merged` and equal: text byte for byte but for measured times,
 /// PNGs pixel for pixel; and `merged` holds nothing else.
 fn assert_same_output(single: &Path, merged: &Path) {
-    assert_eq!(names(single), names(merged));
-    for name in names(single) {
+    assert_eq!(file_names(single), file_names(merged));
+    for name in file_names(single) {
         if name.ends_with(".png") {
             let a = image::open(single.join(&name)).expect("png").to_rgba8();
             let b = image::open(merged.join(&name)).expect("png").to_rgba8();

@@ -180,6 +180,13 @@ fn clamp_value(v: f64, lo: f64, hi: f64) -> f64 {
     v
 }
 
+/// [`clamp_value`] lane by lane.
+#[inline(always)]
+fn clamp_lanes(v: f64x4, lo: f64x4, hi: f64x4) -> f64x4 {
+    let v = v.simd_lt(lo).select(lo, v);
+    v.simd_gt(hi).select(hi, v)
+}
+
 /// Per-joint lower and upper limits as two arrays, for clamping every sample's command: the
 /// same result as [`clamp_to`], four joints per vector.
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -189,6 +196,9 @@ pub struct ClampLimits {
     /// The same, four joints per vector (whole groups of four only).
     lo4: Vec<f64x4>,
     hi4: Vec<f64x4>,
+    /// The last four joints' limits (±∞, clamping nothing, below four joints).
+    lo_last4: f64x4,
+    hi_last4: f64x4,
 }
 
 impl ClampLimits {
@@ -210,9 +220,15 @@ impl ClampLimits {
                 .map(|c| f64x4::new(*c))
                 .collect()
         };
+        let last4 = |v: &[f64], unbounded: f64| match v.last_chunk::<4>() {
+            Some(last) => f64x4::new(*last),
+            None => f64x4::splat(unbounded),
+        };
         Some(ClampLimits {
             lo4: vectors(&lo),
             hi4: vectors(&hi),
+            lo_last4: last4(&lo, f64::NEG_INFINITY),
+            hi_last4: last4(&hi, f64::INFINITY),
             lo,
             hi,
         })
@@ -233,21 +249,13 @@ impl ClampLimits {
     /// Joints 4c..4c + 4 clamped.
     #[inline(always)]
     pub fn clamp4(&self, c: usize, v: f64x4) -> f64x4 {
-        let (lo, hi) = (self.lo4[c], self.hi4[c]);
-        let v = v.simd_lt(lo).select(lo, v);
-        v.simd_gt(hi).select(hi, v)
+        clamp_lanes(v, self.lo4[c], self.hi4[c])
     }
 
     /// The last four joints clamped (m ≥ 4).
     #[inline(always)]
     pub fn clamp_last4(&self, v: f64x4) -> f64x4 {
-        let first = self.lo.len() - 4;
-        let (lo, hi) = (
-            f64x4::new(std::array::from_fn(|k| self.lo[first + k])),
-            f64x4::new(std::array::from_fn(|k| self.hi[first + k])),
-        );
-        let v = v.simd_lt(lo).select(lo, v);
-        v.simd_gt(hi).select(hi, v)
+        clamp_lanes(v, self.lo_last4, self.hi_last4)
     }
 
     /// Joint i clamped.

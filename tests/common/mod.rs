@@ -1,5 +1,6 @@
 //! Running the `babble` binary as a user would, shared by the command-line tests.
 
+use std::path::Path;
 use std::process::{Command, Output};
 
 pub fn babble(args: &[&str]) -> Output {
@@ -11,4 +12,15 @@ pub fn babble(args: &[&str]) -> Output {
 
 pub fn stderr(o: &Output) -> String {
     String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+/// The names of the files in `dir`, sorted.
+#[allow(dead_code)] // not every test crate lists a directory
+pub fn file_names(dir: &Path) -> Vec<String> {
+    let mut names: Vec<String> = std::fs::read_dir(dir)
+        .expect("ls")
+        .map(|e| e.expect("entry").file_name().to_string_lossy().into_owned())
+        .collect();
+    names.sort();
+    names
 }
