@@ -1,7 +1,9 @@
 //! The learner's numbers, bit for bit. Each case runs a fixed number of epochs and compares a
 //! fingerprint of every model weight's bits and of the performance error with the one recorded
-//! before the engine's loops were last rewritten for speed: a faster loop that sums in another
-//! order, or a sine that rounds differently, changes a fingerprint and fails here.
+//! when goal babbling's sums last changed order (to four variations per lane, step by step;
+//! `tests/engine_order.rs` checks that this kept every curve within 1e-9 of row order): a
+//! faster loop that sums in another order, or a sine that rounds differently, changes a
+//! fingerprint and fails here.
 
 use babble::engine::Learner;
 use babble::experiment::{ConfigSource, bench};
@@ -20,14 +22,14 @@ fn fingerprint(values: impl IntoIterator<Item = f64>) -> u64 {
 
 /// Every `babble bench` case (by name): epochs, fingerprint.
 const BENCH_CASES: &[(&str, u64, u64)] = &[
-    ("height m=2 gradient", 300, 0x90a8_c0db_fa52_0bfc),
-    ("height m=2 least-squares", 300, 0xb0d1_cb21_9f98_8f09),
-    ("position m=3 gradient", 100, 0x4f4d_ecab_92fd_7ff2),
-    ("position m=3 least-squares", 100, 0x2f62_2170_e2c1_a9cf),
-    ("position m=50 gradient", 20, 0x2e9d_904f_fdd1_34d1),
-    ("position m=50 least-squares", 20, 0x031f_4a95_dafd_55ac),
-    ("humanoid15 gradient", 5, 0x3f71_21c7_2693_0101),
-    ("humanoid15 least-squares", 5, 0x0742_aad1_5ae5_ef7e),
+    ("height m=2 gradient", 300, 0x914b_0c6a_8a2b_d47b),
+    ("height m=2 least-squares", 300, 0x0d20_b5e1_a055_8518),
+    ("position m=3 gradient", 100, 0x0ae5_603d_9199_8293),
+    ("position m=3 least-squares", 100, 0x3eba_84e1_6252_3586),
+    ("position m=50 gradient", 20, 0x20c6_a079_d678_a034),
+    ("position m=50 least-squares", 20, 0x9910_11d7_9233_e258),
+    ("humanoid15 gradient", 5, 0xcd1c_e97e_2c46_2520),
+    ("humanoid15 least-squares", 5, 0xf2fa_2a9b_fa83_4dd2),
 ];
 
 /// Setups the bench does not cover: (case, `--set`s from the defaults, epochs, fingerprint).
@@ -41,7 +43,7 @@ const OTHER_CASES: &[(&str, &[&str], u64, u64)] = &[
             "variation_amplitude=peak",
         ],
         100,
-        0x0604_3536_e856_b392,
+        0xd443_471b_6fb1_e0cd,
     ),
     (
         "position m=7 gradient, joint limits, both noises",
@@ -53,7 +55,7 @@ const OTHER_CASES: &[(&str, &[&str], u64, u64)] = &[
             "noise_joint_rad=0.01",
         ],
         100,
-        0x32db_60a9_28b8_7e4c,
+        0x1dab_8e05_e073_29be,
     ),
     (
         "position m=3 motor babbling",

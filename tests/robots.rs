@@ -1,7 +1,7 @@
 //! Tree robots in the learner: the humanoid of Figs. 10–11 and a URDF of the tests' own, with
 //! reduced runs (fixed seeds). Each test states the result it would fail to show.
 
-use babble::engine::weights::{inverse_target_steps, weigh_path};
+use babble::engine::weights::{inverse_target_steps, path_weights};
 use babble::engine::{Learner, Robot, SampleKind, StepOutcome};
 use babble::experiment::{Config, ConfigSource};
 
@@ -177,13 +177,12 @@ fn clamped_commands_are_what_is_weighted() {
         let (first, home) = (v * (steps + 1), v * (steps + 1) + steps);
         assert_eq!(s.kinds[home], SampleKind::Home);
         let mut expected = vec![0.0; steps];
-        weigh_path(
+        path_weights(
             &s.targets,
             &inv,
             &s.observed[first * n..home * n],
             &s.commands[first * m..home * m],
-            n,
-            m,
+            (n, m),
             &mut expected,
         );
         assert_eq!(&s.weights[first..home], expected.as_slice());

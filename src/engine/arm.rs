@@ -160,11 +160,29 @@ impl Arm {
     fn chain_lanes(&self, commands: &[f64]) -> (f64x4, f64x4) {
         let m = self.joints();
         let rows: [&[f64]; 4] = std::array::from_fn(|k| &commands[k * m..(k + 1) * m]);
+        self.chain(|i| f64x4::new(rows.map(|row| row[i])))
+    }
+
+    /// Observes groups of four samples held in lanes: `q` holds m vectors per group (joint
+    /// i's four angles), `out` receives n vectors per group.
+    pub fn observe_lanes(&self, observation: Observation, q: &[f64x4], out: &mut [f64x4]) {
+        let (m, n) = (self.joints(), observation.dims());
+        for (q, out) in q.chunks_exact(m).zip(out.chunks_exact_mut(n)) {
+            let (x, y) = self.chain(|i| q[i]);
+            for (slot, &axis) in out.iter_mut().zip(observation.axes()) {
+                *slot = [x, y, f64x4::ZERO][axis];
+            }
+        }
+    }
+
+    /// The effector (x, y) of four samples, joint i's angles given by `angles(i)`.
+    #[inline(always)]
+    fn chain(&self, angles: impl Fn(usize) -> f64x4) -> (f64x4, f64x4) {
         let constants = Constants::in_memory();
         let mut angle = f64x4::ZERO;
         let (mut x, mut y) = (f64x4::ZERO, f64x4::ZERO);
-        for (i, &li) in self.segments_m[..m].iter().enumerate() {
-            angle += f64x4::new(rows.map(|row| row[i]));
+        for (i, &li) in self.segments_m.iter().enumerate() {
+            angle += angles(i);
             let (s, c) = sin_cos_with(angle, constants);
             x += c * li;
             y += s * li;

@@ -1,12 +1,15 @@
 //! One epoch: generate samples with the chosen strategy, weight them, and accumulate the
 //! weighted statistics the solver learns from (Algorithm 1, inner loop).
 //!
-//! Samples are generated as rows (commands first, then all observed at once by the batched
-//! forward kinematics, then weighted along their paths), which keeps the hot loop simple and
-//! lets the sines and the regression statistics run as vector operations.
+//! Goal babbling runs four variations per SIMD lane, step by step along the path (see
+//! [`GoalLanes`]). The baselines generate their samples as rows (commands first, then all
+//! observed at once by the batched forward kinematics), four rows per lane.
+
+use std::cell::OnceCell;
 
 use rand::{Rng, RngExt};
 
+use super::goal_lanes::{GoalLanes, PathInputs};
 use super::inverse::{InverseModel, RowScratch};
 use super::kinematics::{ClampLimits, Observation, Robot};
 use super::metrics::commanded;
@@ -15,7 +18,7 @@ use super::solver::WeightedStats;
 use super::strategy::Strategy;
 use super::targets::TargetSet;
 use super::variation::{Perturbation, VariationAmplitude};
-use super::weights::{inverse_target_steps, weigh_path};
+use super::weights::inverse_target_steps;
 
 /// Everything an epoch needs to know about the setup, borrowed from the learner.
 pub struct EpochSetup<'a> {
@@ -86,6 +89,11 @@ pub struct EpochWorkspace {
     perturbation: Perturbation,
     model_scratch: RowScratch,
     inv_target_steps: Vec<f64>,
+    lanes: GoalLanes,
+    /// The latest epoch's samples are still in `lanes`, not in `rows`.
+    packed: bool,
+    /// `rows` with the samples from `lanes`, made when first asked for.
+    unpacked: OnceCell<EpochSamples>,
 }
 
 impl EpochWorkspace {
@@ -97,12 +105,22 @@ impl EpochWorkspace {
             perturbation: Perturbation::zero(joints, inputs),
             model_scratch: RowScratch::default(),
             inv_target_steps: Vec::new(),
+            lanes: GoalLanes::default(),
+            packed: false,
+            unpacked: OnceCell::new(),
         }
     }
 
     /// The latest epoch's samples.
     pub fn samples(&self) -> &EpochSamples {
-        &self.rows
+        if !self.packed {
+            return &self.rows;
+        }
+        self.unpacked.get_or_init(|| {
+            let mut rows = self.rows.clone();
+            self.lanes.unpack(&mut rows);
+            rows
+        })
     }
 
     /// Runs one epoch's exploration and fills `stats` (cleared first).
@@ -113,10 +131,14 @@ impl EpochWorkspace {
         rng: &mut impl Rng,
         stats: &mut WeightedStats,
     ) {
+        self.unpacked.take();
+        self.packed = false;
+        if setup.strategy == Strategy::Goal {
+            return self.goal_babble(setup, model, rng, stats);
+        }
         match setup.strategy {
-            Strategy::Goal => self.goal_commands(setup, model, rng),
             Strategy::Motor => self.motor_commands(setup, rng),
-            Strategy::Direct => self.direct_commands(setup, model, rng),
+            _ => self.direct_commands(setup, model, rng),
         }
         let rows = &mut self.rows;
         setup
@@ -131,73 +153,48 @@ impl EpochWorkspace {
                 setup.noise.corrupt(rng, x, q);
             }
         }
-        match setup.strategy {
-            Strategy::Goal => self.weigh_paths(setup),
-            Strategy::Motor | Strategy::Direct => self.rows.weights.fill(1.0),
-        }
+        rows.weights.fill(1.0);
         stats.clear();
         stats.accumulate_conditioned(
-            &self.rows.observed,
-            &self.rows.commands,
-            &self.rows.weights,
+            &rows.observed,
+            &rows.commands,
+            &rows.weights,
             model.scaling(),
         );
     }
 
-    /// Algorithm 1's inner loop: V variations g^v = g + E^v along the path (eqs. 7, 16); each
-    /// variation's path of T rows is followed by its home posture row (eq. 12).
-    fn goal_commands(&mut self, setup: &EpochSetup, model: &InverseModel, rng: &mut impl Rng) {
+    /// Algorithm 1's inner loop: V variations g^v = g + E^v along the path (eqs. 7, 16), each
+    /// variation's path of T rows followed by its home posture row (eq. 12), weighted along
+    /// the path (eqs. 9–11). The variations run four at a time as SIMD lanes (see
+    /// [`GoalLanes`]).
+    fn goal_babble(
+        &mut self,
+        setup: &EpochSetup,
+        model: &InverseModel,
+        rng: &mut impl Rng,
+        stats: &mut WeightedStats,
+    ) {
         let (n, m) = (setup.observation.dims(), setup.robot.joints());
         let steps = setup.targets.path_len();
-        self.rows.reset(n, m, setup.variations * (steps + 1));
+        let rows = setup.variations * (steps + 1);
+        self.rows.reset(n, m, rows);
         setup.targets.fill_path(rng, &mut self.rows.targets);
         // g(x*_t) is the same for every variation: evaluate it once per epoch.
         self.base.resize(steps * m, 0.0);
         model.eval_rows(&self.rows.targets, &mut self.base, &mut self.model_scratch);
-        self.perturbed_rows(setup, rng);
-    }
-
-    /// The V perturbed paths and their home rows, from g(x*_t) in `base`.
-    fn perturbed_rows(&mut self, setup: &EpochSetup, rng: &mut impl Rng) {
-        let m = setup.robot.joints();
-        let steps = setup.targets.path_len();
-        let rows = &mut self.rows;
-        let paths = rows.commands.chunks_exact_mut((steps + 1) * m);
-        let kinds = rows.kinds.chunks_exact_mut(steps + 1);
-        for (path, kinds) in paths.zip(kinds).take(setup.variations) {
-            self.perturbation
-                .draw(rng, setup.range_rad, setup.bounds, setup.amplitude);
-            let (explored, home) = path.split_at_mut(steps * m);
-            self.perturbation
-                .perturb_path(&self.base, &rows.targets, setup.limits, explored);
-            home.copy_from_slice(setup.home);
-            if let Some(limits) = setup.limits {
-                limits.clamp(home);
-            }
-            kinds[..steps].fill(SampleKind::Explored);
-            kinds[steps] = SampleKind::Home;
-        }
-    }
-
-    /// eqs. (9)–(11) along each variation's path; the home row gets weight 1 (eq. 12).
-    fn weigh_paths(&mut self, setup: &EpochSetup) {
-        let rows = &mut self.rows;
-        let (n, m) = (rows.inputs, rows.joints);
-        let steps = setup.targets.path_len();
-        inverse_target_steps(&rows.targets, n, &mut self.inv_target_steps);
-        for v in 0..setup.variations {
-            let (first, home) = (v * (steps + 1), v * (steps + 1) + steps);
-            weigh_path(
-                &rows.targets,
-                &self.inv_target_steps,
-                &rows.observed[first * n..home * n],
-                &rows.commands[first * m..home * m],
-                n,
-                m,
-                &mut rows.weights[first..home],
-            );
-            rows.weights[home] = 1.0;
-        }
+        self.lanes.draw(setup, &mut self.perturbation, rows, rng);
+        inverse_target_steps(&self.rows.targets, n, &mut self.inv_target_steps);
+        stats.clear();
+        let path = PathInputs {
+            setup,
+            targets: &self.rows.targets,
+            estimates: &self.base,
+            inv_target_steps: &self.inv_target_steps,
+            scaling: model.scaling(),
+        };
+        let lanes = &mut self.lanes;
+        stats.accumulate_blocks(rows, |sums| lanes.run(&path, sums));
+        self.packed = true;
     }
 
     /// Random joint angles from the joint range: as many samples as goal babbling takes,

@@ -258,6 +258,12 @@ impl ClampLimits {
         clamp_lanes(v, self.lo_last4, self.hi_last4)
     }
 
+    /// Four values of joint i clamped.
+    #[inline(always)]
+    pub fn clamp_joint_lanes(&self, i: usize, v: f64x4) -> f64x4 {
+        clamp_lanes(v, f64x4::splat(self.lo[i]), f64x4::splat(self.hi[i]))
+    }
+
     /// Joint i clamped.
     #[inline(always)]
     pub fn clamp_one(&self, i: usize, v: f64) -> f64 {
@@ -360,6 +366,17 @@ impl Robot {
                 t.tree
                     .observe_batch(commands, t.space.scale(), observation.axes(), out)
             }
+        }
+    }
+
+    /// x = f(q) for groups of four samples in lanes: m vectors of commands per group in,
+    /// n vectors of observed coordinates per group out.
+    pub fn observe_lanes(&self, observation: Observation, q: &[f64x4], out: &mut [f64x4]) {
+        match self {
+            Robot::Planar(arm) => arm.observe_lanes(observation, q, out),
+            Robot::Tree(t) => t
+                .tree
+                .observe_lanes(q, t.space.scale(), observation.axes(), out),
         }
     }
 

@@ -1,11 +1,12 @@
 //! The inner sums of the weighted statistics: the moments Σ w·x^e and the cross terms
-//! Σ w·q_j·Φ_k, four rows per SIMD lane.
+//! Σ w·q_j·Φ_k, four samples per SIMD lane.
 //!
-//! Rows are gathered a chunk at a time into structure-of-arrays scratch, so that each sum runs
-//! over the whole chunk with its accumulators held in registers: a tile of cross terms reads
-//! every loaded value several times, where summing one row block at a time loads and stores
-//! each of the p·m accumulators once per block. Every accumulator still adds its row blocks in
-//! order, so the sums are bit for bit those of one block at a time.
+//! Samples come as rows, gathered a chunk at a time into structure-of-arrays scratch, or as
+//! blocks of four already in lanes, written straight into it. Each sum then runs over the whole
+//! chunk with its accumulators held in registers: a tile of cross terms reads every loaded
+//! value several times, where summing one block at a time loads and stores each of the p·m
+//! accumulators once per block. Every accumulator still adds its blocks in order, so the sums
+//! are bit for bit those of one block at a time.
 
 use wide::f64x4;
 
@@ -50,6 +51,8 @@ pub struct LaneSums {
     /// lower term and not in Φ, so each is summed as it is computed. Keeping them out of the
     /// scratch keeps it in the first-level cache.
     stored: usize,
+    /// Blocks written into the chunk by [`LaneSums::push_block`] and not yet summed.
+    pending: usize,
 }
 
 impl LaneSums {
@@ -72,12 +75,14 @@ impl LaneSums {
             monomials: vec![[f64x4::ZERO; CHUNK_BLOCKS]; stored],
             q: vec![[f64x4::ZERO; CHUNK_BLOCKS]; joints],
             stored,
+            pending: 0,
         }
     }
 
     pub fn clear(&mut self) {
         self.moments.fill(f64x4::ZERO);
         self.cross.fill(f64x4::ZERO);
+        self.pending = 0;
     }
 
     /// Adds rows of observed x (n each), observed q (m each) and one weight per row. Lanes
@@ -101,11 +106,56 @@ impl LaneSums {
                     }
                 }
             }
-            self.evaluate_monomials();
-            self.sum_moments();
-            self.sum_top_moments();
-            self.sum_cross();
+            self.sum_chunk();
         }
+    }
+
+    /// Adds one block of four samples already in lanes: n observed inputs, m observed joints
+    /// and the weights. A lane of weight 0 with x = 0 and q = 0 adds exactly nothing. The
+    /// block is summed with its chunk, when the chunk is full or at [`LaneSums::finish`].
+    #[inline]
+    pub fn push_block(
+        &mut self,
+        x: &[f64x4],
+        q: &[f64x4],
+        weight: f64x4,
+        scaling: Option<&InputScaling>,
+    ) {
+        let b = self.pending;
+        self.monomials[0][b] = weight;
+        for (v, (chunk, &x)) in self.x.iter_mut().zip(x).enumerate() {
+            chunk[b] = scaling.map_or(x, |s| s.apply_lanes(v, x));
+        }
+        for (chunk, &q) in self.q.iter_mut().zip(q) {
+            chunk[b] = q;
+        }
+        self.pending += 1;
+        if self.pending == CHUNK_BLOCKS {
+            self.sum_chunk();
+            self.pending = 0;
+        }
+    }
+
+    /// Sums the blocks pushed since the last full chunk.
+    pub fn finish(&mut self) {
+        if self.pending > 0 {
+            for b in self.pending..CHUNK_BLOCKS {
+                self.monomials[0][b] = f64x4::ZERO;
+                for chunk in self.x.iter_mut().chain(&mut self.q) {
+                    chunk[b] = f64x4::ZERO;
+                }
+            }
+            self.sum_chunk();
+            self.pending = 0;
+        }
+    }
+
+    /// Every sum over the chunk's blocks (a partial chunk is zero past its blocks).
+    fn sum_chunk(&mut self) {
+        self.evaluate_monomials();
+        self.sum_moments();
+        self.sum_top_moments();
+        self.sum_cross();
     }
 
     /// Transposes `count` row blocks from `first` into lanes. The monomials' constant term is

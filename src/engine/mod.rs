@@ -5,6 +5,7 @@ pub mod arm;
 pub mod conditioning;
 pub mod epoch;
 pub mod features;
+pub mod goal_lanes;
 pub mod home;
 pub mod inverse;
 pub mod joint_use;
@@ -24,6 +25,7 @@ pub mod text_file;
 pub mod tree;
 pub mod urdf;
 pub mod variation;
+pub mod variation_lanes;
 pub mod weights;
 
 pub use arm::{Arm, JointLimits, Task};

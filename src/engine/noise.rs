@@ -21,6 +21,21 @@ impl SensoryNoise {
     /// Adds noise to an observation in place. Draws nothing when both σ are zero, so a
     /// noise-free run consumes exactly the same random numbers as if this did not exist.
     #[inline]
+    /// The noise `corrupt` would add to a row, drawn in the same order from the same stream:
+    /// σ·N into each value of a kind with noise, the rest left as they are.
+    pub fn draw_into(&self, rng: &mut impl Rng, effector: &mut [f64], joints: &mut [f64]) {
+        if self.effector_m > 0.0 {
+            for x in effector {
+                *x = self.effector_m * rng.sample::<f64, _>(StandardNormal);
+            }
+        }
+        if self.joint_rad > 0.0 {
+            for q in joints {
+                *q = self.joint_rad * rng.sample::<f64, _>(StandardNormal);
+            }
+        }
+    }
+
     pub fn corrupt(&self, rng: &mut impl Rng, effector: &mut [f64], joints: &mut [f64]) {
         if self.effector_m > 0.0 {
             for x in effector {

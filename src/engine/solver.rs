@@ -159,9 +159,18 @@ impl WeightedStats {
         weights: &[f64],
         scaling: Option<&InputScaling>,
     ) {
-        self.samples += weights.len();
+        self.accumulate_blocks(weights.len(), |lanes| {
+            lanes.add_rows(observed, commands, weights, scaling)
+        });
+    }
+
+    /// Adds `samples` samples that `fill` hands to the lane sums, as rows or as blocks of four
+    /// (padding lanes included in neither count nor sums: they carry weight 0).
+    pub fn accumulate_blocks(&mut self, samples: usize, fill: impl FnOnce(&mut LaneSums)) {
+        self.samples += samples;
         self.lanes.clear();
-        self.lanes.add_rows(observed, commands, weights, scaling);
+        fill(&mut self.lanes);
+        self.lanes.finish();
         for (total, lanes) in self.moments.iter_mut().zip(&self.lanes.moments) {
             *total += lanes.reduce_add();
         }

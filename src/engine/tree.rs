@@ -437,22 +437,13 @@ impl KinematicTree {
             return;
         }
         let rows = out.len() / n;
-        // FK_GROUPS groups of four lanes per pass: each group's point goes through the steps one
-        // after another, so independent groups keep the core busy while one waits.
         for r in (0..rows).step_by(4 * FK_GROUPS) {
             // Past the last row, lanes repeat the final row.
             let offsets: [usize; 4 * FK_GROUPS] =
                 std::array::from_fn(|k| (r + k).min(rows - 1) * m);
-            let mut p = [self.tail_m.map(f64x4::splat); FK_GROUPS];
-            let constants = Constants::in_memory();
-            for step in self.steps.iter().rev() {
-                let a = step.active;
-                let (mid, half) = (f64x4::splat(scale[a].0), f64x4::splat(scale[a].1));
-                for (g, p) in p.iter_mut().enumerate() {
-                    let cmd = f64x4::new(std::array::from_fn(|k| commands[offsets[4 * g + k] + a]));
-                    *p = step.apply4(mid + half * cmd, *p, constants);
-                }
-            }
+            let p = self.points_lanes(scale, |g, a| {
+                f64x4::new(std::array::from_fn(|k| commands[offsets[4 * g + k] + a]))
+            });
             for (g, p) in p.iter().enumerate() {
                 let p = p.map(|c| c.to_array());
                 let first = r + 4 * g;
@@ -464,6 +455,52 @@ impl KinematicTree {
                 }
             }
         }
+    }
+
+    /// Observes groups of four samples held in lanes: `q` holds m vectors per group (joint
+    /// a's four commands), `out` receives `axes.len()` vectors per group.
+    pub fn observe_lanes(
+        &self,
+        q: &[f64x4],
+        scale: &[(f64, f64)],
+        axes: &[usize],
+        out: &mut [f64x4],
+    ) {
+        let (m, n) = (self.joints(), axes.len());
+        let groups = out.len() / n.max(1);
+        for first in (0..groups).step_by(FK_GROUPS) {
+            // Past the last group, lanes repeat it.
+            let group = |g: usize| (first + g).min(groups - 1) * m;
+            let p = self.points_lanes(scale, |g, a| q[group(g) + a]);
+            for (g, p) in p.iter().enumerate().take(groups - first) {
+                let slots = &mut out[(first + g) * n..(first + g + 1) * n];
+                for (slot, &axis) in slots.iter_mut().zip(axes) {
+                    *slot = p[axis];
+                }
+            }
+        }
+    }
+
+    /// The effector points of FK_GROUPS groups of four lanes, group g's command of active
+    /// joint a given by `command(g, a)`. Each group's point goes through the steps one after
+    /// another, so the independent groups keep the core busy while one waits; the point walks
+    /// from the hand back to the root, and joints off the path cost nothing.
+    #[inline(always)]
+    fn points_lanes(
+        &self,
+        scale: &[(f64, f64)],
+        command: impl Fn(usize, usize) -> f64x4,
+    ) -> [[f64x4; 3]; FK_GROUPS] {
+        let mut p = [self.tail_m.map(f64x4::splat); FK_GROUPS];
+        let constants = Constants::in_memory();
+        for step in self.steps.iter().rev() {
+            let a = step.active;
+            let (mid, half) = (f64x4::splat(scale[a].0), f64x4::splat(scale[a].1));
+            for (g, p) in p.iter_mut().enumerate() {
+                *p = step.apply4(mid + half * command(g, a), *p, constants);
+            }
+        }
+        p
     }
 
     /// Every link's frame in the root frame, for the whole tree.

@@ -3,9 +3,6 @@
 
 use rand::{Rng, RngExt};
 use serde::{Deserialize, Serialize};
-use wide::f64x4;
-
-use super::kinematics::ClampLimits;
 
 /// How large a drawn disturbance is within the bound R. The paper (III-A): A and b "are chosen
 /// randomly, such that the disturbance of any joint-angle never exceeds a range R within the
@@ -39,8 +36,6 @@ impl VariationAmplitude {
 pub struct Perturbation {
     a: Vec<f64>,
     b: Vec<f64>,
-    /// A again, column-major (n × m).
-    columns: Vec<f64>,
     inputs: usize,
 }
 
@@ -48,7 +43,6 @@ impl Perturbation {
     pub fn zero(joints: usize, inputs: usize) -> Self {
         Self {
             a: vec![0.0; joints * inputs],
-            columns: vec![0.0; joints * inputs],
             b: vec![0.0; joints],
             inputs,
         }
@@ -68,7 +62,6 @@ impl Perturbation {
             VariationAmplitude::Peak => self.draw_peak(rng, range_rad, bounds),
             VariationAmplitude::Bounded => self.draw_bounded(rng, range_rad, bounds),
         }
-        self.refresh_columns();
     }
 
     /// A and b uniform in [−1, 1], each joint's row scaled so its peak on the box is `range_rad`.
@@ -124,103 +117,20 @@ impl Perturbation {
         }
     }
 
-    /// Writes base + E(x), clamped to `limits` if given, for every row of a path: the
-    /// commands of perturbed samples from the estimate's rows. Rows of m estimates in `base`,
-    /// of n targets in `targets`, of m commands out in `commands`. One call per path keeps the
-    /// dispatch on n and the column slicing out of the per-sample loop.
-    pub fn perturb_path(
-        &self,
-        base: &[f64],
-        targets: &[f64],
-        limits: Option<&ClampLimits>,
-        commands: &mut [f64],
-    ) {
-        // A fixed n lets the compiler run the joints as vectors: this runs for every explored
-        // sample. Each joint still adds b + a_1·x_1 + … + a_n·x_n in that order.
-        match self.inputs {
-            1 => self.perturb_fixed::<1>(base, targets, limits, commands),
-            2 => self.perturb_fixed::<2>(base, targets, limits, commands),
-            3 => self.perturb_fixed::<3>(base, targets, limits, commands),
-            n => {
-                let m = self.b.len();
-                let rows = base.chunks_exact(m).zip(targets.chunks_exact(n));
-                for (q, (base, x)) in commands.chunks_exact_mut(m).zip(rows) {
-                    let joints = self.a.chunks_exact(n).zip(&self.b);
-                    for ((qi, base), (row, b)) in q.iter_mut().zip(base).zip(joints) {
-                        let mut e = *b;
-                        for (a, xj) in row.iter().zip(x) {
-                            e += a * xj;
-                        }
-                        *qi = base + e;
-                    }
-                    if let Some(limits) = limits {
-                        limits.clamp(q);
-                    }
-                }
-            }
-        }
+    /// Joint i's row of the disturbance: b_i and a_i1..a_in.
+    pub fn row(&self, i: usize) -> (f64, &[f64]) {
+        let n = self.inputs;
+        (self.b[i], &self.a[i * n..(i + 1) * n])
     }
 
-    #[inline]
-    fn perturb_fixed<const N: usize>(
-        &self,
-        base: &[f64],
-        targets: &[f64],
-        limits: Option<&ClampLimits>,
-        commands: &mut [f64],
-    ) {
-        let m = self.b.len();
-        let columns: [&[f64]; N] = std::array::from_fn(|j| &self.columns[j * m..(j + 1) * m]);
-        // Four joints per vector (m is often below the 16 a compiler's own vector loop wants);
-        // below four joints, one by one. Clamping before the store saves reading q back.
-        let (b4, _) = self.b.as_chunks::<4>();
-        let columns4: [&[[f64; 4]]; N] = std::array::from_fn(|j| columns[j].as_chunks::<4>().0);
-        let rows = base.chunks_exact(m).zip(targets.chunks_exact(N));
-        for (q, (base, x)) in commands.chunks_exact_mut(m).zip(rows) {
-            let x: [f64; N] = std::array::from_fn(|j| x[j]);
-            let (q4, _) = q.as_chunks_mut::<4>();
-            let (base4, _) = base.as_chunks::<4>();
-            for (c, ((q, b), base)) in q4.iter_mut().zip(b4).zip(base4).enumerate() {
-                let mut e = f64x4::new(*b);
-                for j in 0..N {
-                    e += f64x4::new(columns4[j][c]) * f64x4::splat(x[j]);
-                }
-                let v = f64x4::new(*base) + e;
-                *q = limits.map_or(v, |l| l.clamp4(c, v)).to_array();
-            }
-            if m >= 4 && !m.is_multiple_of(4) {
-                // The last four joints as one vector, overlapping the last whole group: its
-                // joints are computed again the same way, to the same bits.
-                let first = m - 4;
-                let four = |v: &[f64]| f64x4::new(std::array::from_fn(|k| v[first + k]));
-                let mut e = four(&self.b);
-                for j in 0..N {
-                    e += four(columns[j]) * f64x4::splat(x[j]);
-                }
-                let v = four(base) + e;
-                let v = limits.map_or(v, |l| l.clamp_last4(v)).to_array();
-                q[first..].copy_from_slice(&v);
-            } else if m < 4 {
-                for i in 0..m {
-                    let mut e = self.b[i];
-                    for j in 0..N {
-                        e += columns[j][i] * x[j];
-                    }
-                    let v = base[i] + e;
-                    q[i] = limits.map_or(v, |l| l.clamp_one(i, v));
-                }
-            }
+    /// e_i(x) = b_i + a_i1·x_1 + … + a_in·x_n, added in that order.
+    pub fn disturbance(&self, i: usize, x: &[f64]) -> f64 {
+        let (b, a) = self.row(i);
+        let mut e = b;
+        for (a, xj) in a.iter().zip(x) {
+            e += a * xj;
         }
-    }
-
-    /// A in column-major order, for `perturb_path`.
-    fn refresh_columns(&mut self) {
-        let (n, m) = (self.inputs, self.b.len());
-        for i in 0..m {
-            for j in 0..n {
-                self.columns[j * m + i] = self.a[i * n + j];
-            }
-        }
+        e
     }
 
     /// max over the box of max_i |e_i(x)|.
@@ -250,35 +160,6 @@ mod tests {
     use rand_chacha::ChaCha8Rng;
 
     #[test]
-    fn perturb_adds_each_row_in_order_for_any_size() {
-        let mut rng = ChaCha8Rng::seed_from_u64(3);
-        for (m, n) in [(1, 1), (2, 2), (4, 3), (7, 3), (15, 3), (17, 2), (5, 4)] {
-            let bounds: Vec<(f64, f64)> = (0..n).map(|j| (-0.3 - j as f64, 0.6)).collect();
-            let mut e = Perturbation::zero(m, n);
-            e.draw(&mut rng, 0.4, &bounds, VariationAmplitude::Bounded);
-            // A path of several rows: every row is its own target and estimate.
-            let steps = 5;
-            let x: Vec<f64> = (0..steps * n).map(|j| 0.1 * j as f64 - 0.05).collect();
-            let base: Vec<f64> = (0..steps * m).map(|i| 0.3 * i as f64 - 1.0).collect();
-            let mut q = vec![0.0; steps * m];
-            e.perturb_path(&base, &x, None, &mut q);
-            for t in 0..steps {
-                for i in 0..m {
-                    let mut row = e.b[i];
-                    for (a, xj) in e.a[i * n..(i + 1) * n].iter().zip(&x[t * n..]) {
-                        row += a * xj;
-                    }
-                    assert_eq!(
-                        q[t * m + i].to_bits(),
-                        (base[t * m + i] + row).to_bits(),
-                        "m={m} n={n} t={t} i={i}"
-                    );
-                }
-            }
-        }
-    }
-
-    #[test]
     fn never_exceeds_range_on_the_target_set() {
         let bounds = [(-0.4, 0.4), (0.3, 0.7)];
         let mut rng = ChaCha8Rng::seed_from_u64(11);
@@ -291,9 +172,7 @@ mod tests {
             for i in 0..=20 {
                 for j in 0..=20 {
                     let x = [-0.4 + 0.04 * i as f64, 0.3 + 0.02 * j as f64];
-                    let mut q = [0.0; 5];
-                    e.perturb_path(&[0.0; 5], &x, None, &mut q);
-                    for qi in q {
+                    for qi in (0..5).map(|i| e.disturbance(i, &x)) {
                         assert!(qi.abs() <= 0.2 + 1e-12);
                         worst = worst.max(qi.abs());
                     }
@@ -369,8 +248,7 @@ mod tests {
             for i in 0..=8 {
                 for j in 0..=4 {
                     let x = [-0.4 + 0.1 * i as f64, 0.3 + 0.1 * j as f64];
-                    let mut q = [0.0; 4];
-                    e.perturb_path(&[0.0; 4], &x, None, &mut q);
+                    let q: Vec<f64> = (0..4).map(|i| e.disturbance(i, &x)).collect();
                     assert!(q.iter().all(|qi| qi.abs() <= 0.3 + 1e-12), "{q:?}");
                 }
             }

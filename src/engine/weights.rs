@@ -40,150 +40,67 @@ pub fn efficiency_weight(observed: &[f64], commanded: &[f64]) -> f64 {
     if dq > 0.0 { dx / dq } else { 0.0 }
 }
 
-/// Weights of every sample on a path, in one pass: eqs. (9)–(11) with the edge cases above,
-/// folded into w = ½ (‖Δx‖ + Δx·Δx*/‖Δx*‖) / ‖Δq‖, which needs no angle and no division by
-/// ‖Δx‖ (tested against the step-by-step definition). `inv_target_steps[t]` is 1/‖x*_t − x*_{t−1}‖ (0 where the targets repeat),
-/// shared by every variation of an epoch; rows are observed x (n each) and q (m each).
-pub fn weigh_path(
+/// The weights of four samples t ≥ 1, one per lane, each against its predecessor t − 1 on
+/// its own path: eqs. (9)–(11) with the edge cases above, folded into
+/// w = ½ (‖Δx‖ + Δx·Δx*/‖Δx*‖)⁺ / ‖Δq‖ (0 when the joints did not move), which needs no angle
+/// and no division by ‖Δx‖ (tested against the step-by-step definition). The lanes share the
+/// target step Δx* (n values) and its `inv_target_step` 1/‖Δx*‖ (0 where the targets repeat);
+/// `x`, `q` are the observed inputs and joints of step t, one vector each, `previous_*` those
+/// of step t − 1. Each lane adds its terms in the order a sample on its own would.
+#[inline(always)]
+pub fn step_weights(
+    target_step: &[f64],
+    inv_target_step: f64,
+    x: &[f64x4],
+    previous_x: &[f64x4],
+    q: &[f64x4],
+    previous_q: &[f64x4],
+) -> f64x4 {
+    let (mut dot, mut dx2) = (f64x4::ZERO, f64x4::ZERO);
+    for ((x, previous), &intended) in x.iter().zip(previous_x).zip(target_step) {
+        let dx = *x - *previous;
+        dot += dx * intended;
+        dx2 += dx * dx;
+    }
+    let mut dq2 = f64x4::ZERO;
+    for (q, previous) in q.iter().zip(previous_q) {
+        let d = *q - *previous;
+        dq2 += d * d;
+    }
+    let projected = dot * inv_target_step;
+    let weight = (f64x4::splat(0.5) * (dx2.sqrt() + projected)).max(f64x4::ZERO) / dq2.sqrt();
+    dq2.simd_gt(f64x4::ZERO).select(weight, f64x4::ZERO)
+}
+
+/// The weights of one path's rows (targets and observed x, n each; observed q, m each), by
+/// [`step_weights`] one row at a time: the weights the lanes give each variation's path.
+pub fn path_weights(
     targets: &[f64],
     inv_target_steps: &[f64],
     observed: &[f64],
     commands: &[f64],
-    n: usize,
-    m: usize,
+    (n, m): (usize, usize),
     weights: &mut [f64],
 ) {
-    // A fixed n unrolls the effector's part: this runs for every explored sample.
-    let path = Path {
-        targets,
-        inv_target_steps,
-        observed,
-        commands,
-        m,
-    };
-    match n {
-        1 => path.weigh::<1>(weights),
-        2 => path.weigh::<2>(weights),
-        3 => path.weigh::<3>(weights),
-        _ => path.weigh_any(n, weights),
-    }
-}
-
-/// The rows `weigh_path` reads.
-struct Path<'a> {
-    targets: &'a [f64],
-    inv_target_steps: &'a [f64],
-    observed: &'a [f64],
-    commands: &'a [f64],
-    m: usize,
-}
-
-impl Path<'_> {
-    #[inline]
-    fn weigh<const N: usize>(&self, weights: &mut [f64]) {
-        let m = self.m;
-        let rows = weights.len();
-        let (targets, observed) = (&self.targets[..rows * N], &self.observed[..rows * N]);
-        let (commands, inv) = (&self.commands[..rows * m], &self.inv_target_steps[..rows]);
-        weights[0] = 0.0;
-        let effector = |t: usize| {
-            let (mut dot, mut dx2) = (0.0, 0.0);
-            for k in 0..N {
-                let dx = observed[t * N + k] - observed[(t - 1) * N + k];
-                dot += dx * (targets[t * N + k] - targets[(t - 1) * N + k]);
-                dx2 += dx * dx;
-            }
-            (dx2, dot * inv[t])
+    let lanes =
+        |values: &[f64]| -> Vec<f64x4> { values.iter().map(|&v| f64x4::splat(v)).collect() };
+    for (t, weight) in weights.iter_mut().enumerate() {
+        *weight = if t == 0 {
+            0.0
+        } else {
+            let step: Vec<f64> = (0..n)
+                .map(|k| targets[t * n + k] - targets[(t - 1) * n + k])
+                .collect();
+            let w = step_weights(
+                &step,
+                inv_target_steps[t],
+                &lanes(&observed[t * n..(t + 1) * n]),
+                &lanes(&observed[(t - 1) * n..t * n]),
+                &lanes(&commands[t * m..(t + 1) * m]),
+                &lanes(&commands[(t - 1) * m..t * m]),
+            );
+            w.to_array()[0]
         };
-        // ‖Δq‖² of ROWS_TOGETHER rows at once: each is a chain of m dependent additions, and
-        // running several side by side keeps the core busy while they wait on each other.
-        let mut t = 1;
-        while t + ROWS_TOGETHER <= rows {
-            let dq2 = squared_steps_4(&commands[(t - 1) * m..(t + ROWS_TOGETHER) * m], m);
-            for (k, dq2) in dq2.into_iter().enumerate() {
-                let (dx2, projected) = effector(t + k);
-                weights[t + k] = folded_weight(dx2, projected, dq2);
-            }
-            t += ROWS_TOGETHER;
-        }
-        for t in t..rows {
-            let [dq2] = squared_steps::<1>(&commands[(t - 1) * m..(t + 1) * m], m);
-            let (dx2, projected) = effector(t);
-            weights[t] = folded_weight(dx2, projected, dq2);
-        }
-    }
-
-    fn weigh_any(&self, n: usize, weights: &mut [f64]) {
-        let m = self.m;
-        weights[0] = 0.0;
-        for (t, weight) in weights.iter_mut().enumerate().skip(1) {
-            let (mut dot, mut dx2) = (0.0, 0.0);
-            for k in 0..n {
-                let dx = self.observed[t * n + k] - self.observed[(t - 1) * n + k];
-                dot += dx * (self.targets[t * n + k] - self.targets[(t - 1) * n + k]);
-                dx2 += dx * dx;
-            }
-            let [dq2] = squared_steps::<1>(&self.commands[(t - 1) * m..(t + 1) * m], m);
-            *weight = folded_weight(dx2, dot * self.inv_target_steps[t], dq2);
-        }
-    }
-}
-
-/// Rows weighed side by side: the four lanes of `squared_steps_4`.
-const ROWS_TOGETHER: usize = 4;
-
-/// ‖q_k+1 − q_k‖² for the R steps between R + 1 consecutive rows of m values, each summed in
-/// joint order.
-#[inline(always)]
-fn squared_steps<const R: usize>(rows: &[f64], m: usize) -> [f64; R] {
-    let rows: [&[f64]; R] = std::array::from_fn(|k| &rows[k * m..(k + 2) * m]);
-    let mut sums = [0.0; R];
-    for j in 0..m {
-        for k in 0..R {
-            let d = rows[k][m + j] - rows[k][j];
-            sums[k] += d * d;
-        }
-    }
-    sums
-}
-
-/// `squared_steps::<4>`, four joints of the four steps per vector: the squares of a 4 × 4 tile
-/// are transposed so that each lane is one step and adds its joints in order, as the scalar
-/// sum does, bit for bit.
-#[inline(always)]
-fn squared_steps_4(rows: &[f64], m: usize) -> [f64; 4] {
-    let rows: [&[f64]; 5] = std::array::from_fn(|k| &rows[k * m..(k + 1) * m]);
-    let chunks: [&[[f64; 4]]; 5] = rows.map(|row| row.as_chunks::<4>().0);
-    let mut lanes = f64x4::ZERO;
-    for c in 0..m / 4 {
-        let v: [f64x4; 5] = chunks.map(|row| f64x4::new(row[c]));
-        let squares: [f64x4; 4] = std::array::from_fn(|k| {
-            let d = v[k + 1] - v[k];
-            d * d
-        });
-        for joint in f64x4::transpose(squares) {
-            lanes += joint;
-        }
-    }
-    let mut sums = lanes.to_array();
-    // Joint j of five rows: an iterator per row would hide the pattern.
-    #[allow(clippy::needless_range_loop)]
-    for j in m - m % 4..m {
-        for (k, sum) in sums.iter_mut().enumerate() {
-            let d = rows[k + 1][j] - rows[k][j];
-            *sum += d * d;
-        }
-    }
-    sums
-}
-
-/// w = ½ (‖Δx‖ + Δx·Δx*/‖Δx*‖)⁺ / ‖Δq‖, or 0 when the joints did not move.
-#[inline]
-fn folded_weight(dx2: f64, projected: f64, dq2: f64) -> f64 {
-    if dq2 > 0.0 {
-        (0.5 * (dx2.sqrt() + projected)).max(0.0) / dq2.sqrt()
-    } else {
-        0.0
     }
 }
 
@@ -202,7 +119,7 @@ mod tests {
     use super::*;
 
     /// The weights straight from eqs. (9)–(11), one sample at a time: the reference that
-    /// `weigh_path` is checked against.
+    /// `step_weights` is checked against.
     #[derive(Clone, Debug, Default)]
     pub struct PathWeigher {
         previous_target: Vec<f64>,
@@ -265,16 +182,6 @@ mod tests {
     }
 
     #[test]
-    fn vector_squared_steps_are_the_scalar_ones_bit_for_bit() {
-        for m in 1..=13 {
-            let rows: Vec<f64> = (0..5 * m).map(|k| (k as f64 * 0.731).sin() * 2.5).collect();
-            let vector = squared_steps_4(&rows, m);
-            let scalar = squared_steps::<4>(&rows, m);
-            assert_eq!(vector.map(f64::to_bits), scalar.map(f64::to_bits), "m={m}");
-        }
-    }
-
-    #[test]
     fn same_direction_is_one_opposite_is_zero() {
         assert!(close(direction_weight(&[1.0, 0.0], &[3.0, 0.0]), 1.0));
         assert!(close(direction_weight(&[1.0, 0.0], &[-0.2, 0.0]), 0.0));
@@ -329,7 +236,7 @@ mod tests {
         inverse_target_steps(&targets, n, &mut inv);
         assert_eq!(inv.len(), 6);
         let mut fast = [0.0; 6];
-        weigh_path(&targets, &inv, &observed, &commands, n, m, &mut fast);
+        path_weights(&targets, &inv, &observed, &commands, (n, m), &mut fast);
         let mut weigher = PathWeigher::new(n, m);
         for t in 0..6 {
             let slow = weigher.weigh(

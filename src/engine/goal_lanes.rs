@@ -1,0 +1,262 @@
+//! Goal babbling's epoch with one variation per SIMD lane (Algorithm 1, inner loop).
+//!
+//! Four variations of the epoch's path run side by side: at step t every lane shares the target
+//! x*_t and the estimate g(x*_t), so the perturbation, the forward kinematics, the weights and
+//! the weighted sums all run as vector operations on the lanes as they are, with nothing
+//! transposed, and the previous step still at hand. Each lane computes its sample exactly as a
+//! sample on its own would; the sums add the samples four variations at a time, step by step.
+
+use rand::Rng;
+use wide::f64x4;
+
+use super::conditioning::InputScaling;
+use super::epoch::{EpochSamples, EpochSetup, SampleKind};
+use super::lane_sums::LaneSums;
+use super::variation::Perturbation;
+use super::variation_lanes::VariationLanes;
+use super::weights::step_weights;
+
+/// What an epoch's path gives every variation.
+#[derive(Clone, Copy)]
+pub struct PathInputs<'a> {
+    pub setup: &'a EpochSetup<'a>,
+    /// x*_t, n per step.
+    pub targets: &'a [f64],
+    /// g(x*_t), m per step.
+    pub estimates: &'a [f64],
+    /// 1/‖x*_t − x*_{t−1}‖ per step.
+    pub inv_target_steps: &'a [f64],
+    /// The model's input conditioning, applied to x as it is summed.
+    pub scaling: Option<&'a InputScaling>,
+}
+
+/// The scratch of one lanes epoch, reused from epoch to epoch.
+#[derive(Clone, Debug, Default)]
+pub struct GoalLanes {
+    disturbances: VariationLanes,
+    /// Commands and observed inputs of the current and the previous step, m and n vectors per
+    /// group of four variations.
+    q: Vec<f64x4>,
+    x: Vec<f64x4>,
+    previous_q: Vec<f64x4>,
+    previous_x: Vec<f64x4>,
+    /// Every sample of the latest epoch as it was summed, (n + m + 1) vectors (x, q, weight)
+    /// per step t (t = T: the home rows) and group: rows are unpacked only when asked for.
+    recorded: Vec<f64x4>,
+    steps: usize,
+    /// V, the variations recorded.
+    variations: usize,
+    /// Sensory noise of every row, drawn in row order before any is used: n effector values,
+    /// then m joint values per row (empty without noise).
+    noise: Vec<f64>,
+}
+
+impl GoalLanes {
+    /// Draws the V disturbances (and the noise of every row, in row order) from `rng`.
+    pub fn draw(
+        &mut self,
+        setup: &EpochSetup,
+        perturbation: &mut Perturbation,
+        rows: usize,
+        rng: &mut impl Rng,
+    ) {
+        let (n, m) = (setup.observation.dims(), setup.robot.joints());
+        self.disturbances.reset(m, n, setup.variations);
+        for v in 0..setup.variations {
+            perturbation.draw(rng, setup.range_rad, setup.bounds, setup.amplitude);
+            self.disturbances.set(v, perturbation);
+        }
+        self.noise.clear();
+        if !setup.noise.is_zero() {
+            self.noise.resize(rows * (n + m), 0.0);
+            for row in self.noise.chunks_exact_mut(n + m) {
+                let (x, q) = row.split_at_mut(n);
+                setup.noise.draw_into(rng, x, q);
+            }
+        }
+    }
+
+    /// Every sample of the epoch: for each step of the path, each group of four variations'
+    /// commands, observations and weights, added to `sums` and recorded for
+    /// [`GoalLanes::unpack`].
+    pub fn run(&mut self, path: &PathInputs, sums: &mut LaneSums) {
+        // A constant n unrolls the loops over the inputs: they run for every sample.
+        match path.setup.observation.dims() {
+            1 => self.run_with(1, path, sums),
+            2 => self.run_with(2, path, sums),
+            3 => self.run_with(3, path, sums),
+            n => self.run_with(n, path, sums),
+        }
+    }
+
+    #[inline(always)]
+    fn run_with(&mut self, n: usize, path: &PathInputs, sums: &mut LaneSums) {
+        let PathInputs {
+            setup,
+            targets,
+            estimates,
+            inv_target_steps,
+            scaling,
+        } = *path;
+        let m = setup.robot.joints();
+        let (steps, variations) = (setup.targets.path_len(), setup.variations);
+        let groups = variations.div_ceil(4);
+        for buffer in [&mut self.q, &mut self.previous_q] {
+            buffer.resize(groups * m, f64x4::ZERO);
+        }
+        for buffer in [&mut self.x, &mut self.previous_x] {
+            buffer.resize(groups * n, f64x4::ZERO);
+        }
+        // Lanes past the last variation follow the unperturbed estimate and weigh nothing.
+        let live: [f64; 4] = std::array::from_fn(|k| if k < variations % 4 { 1.0 } else { 0.0 });
+        let live = |g: usize| {
+            if g + 1 < groups || variations.is_multiple_of(4) {
+                f64x4::ONE
+            } else {
+                f64x4::new(live)
+            }
+        };
+        (self.steps, self.variations) = (steps, variations);
+        let width = n + m + 1;
+        self.recorded
+            .resize((steps + 1) * groups * width, f64x4::ZERO);
+        let mut target_step = vec![0.0; n];
+        for t in 0..steps {
+            let (target, estimate) = (&targets[t * n..(t + 1) * n], &estimates[t * m..(t + 1) * m]);
+            for (g, q) in self.q.chunks_exact_mut(m).enumerate() {
+                self.disturbances
+                    .commands(g, estimate, target, setup.limits, q);
+            }
+            setup
+                .robot
+                .observe_lanes(setup.observation, &self.q, &mut self.x);
+            self.add_noise(t, steps, n, m);
+            if t > 0 {
+                for (k, step) in target_step.iter_mut().enumerate() {
+                    *step = target[k] - targets[(t - 1) * n + k];
+                }
+            }
+            for g in 0..groups {
+                let (x, q) = (&self.x[g * n..(g + 1) * n], &self.q[g * m..(g + 1) * m]);
+                let weight = if t == 0 {
+                    f64x4::ZERO
+                } else {
+                    let previous_x = &self.previous_x[g * n..(g + 1) * n];
+                    let previous_q = &self.previous_q[g * m..(g + 1) * m];
+                    step_weights(
+                        &target_step,
+                        inv_target_steps[t],
+                        x,
+                        previous_x,
+                        q,
+                        previous_q,
+                    )
+                };
+                let weight = weight * live(g);
+                sums.push_block(x, q, weight, scaling);
+                record(
+                    &mut self.recorded[(t * groups + g) * width..][..width],
+                    x,
+                    q,
+                    weight,
+                );
+            }
+            std::mem::swap(&mut self.q, &mut self.previous_q);
+            std::mem::swap(&mut self.x, &mut self.previous_x);
+        }
+        // The home posture of every variation (eq. 12), weight 1.
+        let mut home = setup.home.to_vec();
+        if let Some(limits) = setup.limits {
+            limits.clamp(&mut home);
+        }
+        for q in self.q.chunks_exact_mut(m) {
+            for (lanes, &value) in q.iter_mut().zip(&home) {
+                *lanes = f64x4::splat(value);
+            }
+        }
+        setup
+            .robot
+            .observe_lanes(setup.observation, &self.q, &mut self.x);
+        self.add_noise(steps, steps, n, m);
+        for g in 0..groups {
+            let (x, q) = (&self.x[g * n..(g + 1) * n], &self.q[g * m..(g + 1) * m]);
+            let weight = live(g);
+            sums.push_block(x, q, weight, scaling);
+            record(
+                &mut self.recorded[(steps * groups + g) * width..][..width],
+                x,
+                q,
+                weight,
+            );
+        }
+    }
+
+    /// The latest epoch's samples as rows of `samples` (sized for them already): V paths of T
+    /// rows, each followed by its home row (eq. 12); variation v's step t at row v·(T + 1) + t.
+    pub fn unpack(&self, samples: &mut EpochSamples) {
+        let (n, m) = (samples.inputs, samples.joints);
+        let (steps, variations) = (self.steps, self.variations);
+        let groups = variations.div_ceil(4);
+        for (block, recorded) in self.recorded.chunks_exact(n + m + 1).enumerate() {
+            let (t, g) = (block / groups, block % groups);
+            let lanes: Vec<[f64; 4]> = recorded.iter().map(|v| v.to_array()).collect();
+            for k in 0..(variations - 4 * g).min(4) {
+                let row = (4 * g + k) * (steps + 1) + t;
+                for (slot, x) in samples.observed[row * n..(row + 1) * n]
+                    .iter_mut()
+                    .zip(&lanes)
+                {
+                    *slot = x[k];
+                }
+                let q = &lanes[n..n + m];
+                for (slot, q) in samples.commands[row * m..(row + 1) * m].iter_mut().zip(q) {
+                    *slot = q[k];
+                }
+                samples.weights[row] = lanes[n + m][k];
+                samples.kinds[row] = if t == steps {
+                    SampleKind::Home
+                } else {
+                    SampleKind::Explored
+                };
+            }
+        }
+    }
+
+    /// The pre-drawn noise of step t's rows added to the observed x and q of every lane.
+    fn add_noise(&mut self, t: usize, steps: usize, n: usize, m: usize) {
+        if self.noise.is_empty() {
+            return;
+        }
+        let rows = self.noise.len() / (n + m);
+        for (g, (x, q)) in self
+            .x
+            .chunks_exact_mut(n)
+            .zip(self.q.chunks_exact_mut(m))
+            .enumerate()
+        {
+            let noise: [Option<&[f64]>; 4] = std::array::from_fn(|k| {
+                let row = (4 * g + k) * (steps + 1) + t;
+                (row < rows).then(|| &self.noise[row * (n + m)..(row + 1) * (n + m)])
+            });
+            for (i, value) in x.iter_mut().chain(q.iter_mut()).enumerate() {
+                let mut lanes = value.to_array();
+                for (lane, noise) in lanes.iter_mut().zip(noise) {
+                    if let Some(noise) = noise {
+                        *lane += noise[i];
+                    }
+                }
+                *value = f64x4::new(lanes);
+            }
+        }
+    }
+}
+
+/// One block's inputs, joints and weights, in that order.
+#[inline(always)]
+fn record(slot: &mut [f64x4], x: &[f64x4], q: &[f64x4], weight: f64x4) {
+    let (xs, rest) = slot.split_at_mut(x.len());
+    let (qs, w) = rest.split_at_mut(q.len());
+    xs.copy_from_slice(x);
+    qs.copy_from_slice(q);
+    w[0] = weight;
+}

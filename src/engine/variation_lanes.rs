@@ -1,0 +1,119 @@
+//! The disturbances of four variations side by side, one per SIMD lane (eqs. 7 and 16): at a
+//! path's step every variation perturbs the same estimate g(x*_t) at the same target, each
+//! with its own A and b.
+
+use wide::f64x4;
+
+use super::kinematics::ClampLimits;
+use super::variation::Perturbation;
+
+/// b and A of `groups` groups of four variations, lane k of group g holding variation 4g + k.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct VariationLanes {
+    inputs: usize,
+    joints: usize,
+    /// Per group and joint i: b_i, then a_i1..a_in.
+    coefficients: Vec<f64x4>,
+}
+
+impl VariationLanes {
+    /// Room for `variations` variations; lanes past the last hold the zero disturbance.
+    pub fn reset(&mut self, joints: usize, inputs: usize, variations: usize) {
+        self.inputs = inputs;
+        self.joints = joints;
+        self.coefficients.clear();
+        let per_group = joints * (inputs + 1);
+        self.coefficients
+            .resize(variations.div_ceil(4) * per_group, f64x4::ZERO);
+    }
+
+    /// Variation v's disturbance, into its lane.
+    pub fn set(&mut self, v: usize, perturbation: &Perturbation) {
+        let (n, lane) = (self.inputs, v % 4);
+        let per_group = self.joints * (n + 1);
+        let group: &mut [f64] =
+            bytemuck::cast_slice_mut(&mut self.coefficients[v / 4 * per_group..][..per_group]);
+        // Lane `lane` of coefficient c is value 4c + lane.
+        for (i, row) in group.chunks_exact_mut(4 * (n + 1)).enumerate() {
+            let (b, a) = perturbation.row(i);
+            row[lane] = b;
+            for (j, &a) in a.iter().enumerate() {
+                row[4 * (j + 1) + lane] = a;
+            }
+        }
+    }
+
+    /// Group g's commands at one step: g(x*_t) + E^v(x*_t) per lane, clamped to `limits`.
+    /// Each lane adds b_i + a_i1·x*_1 + … + a_in·x*_n and then the estimate, as
+    /// [`Perturbation::disturbance`] does for one variation.
+    #[inline(always)]
+    pub fn commands(
+        &self,
+        g: usize,
+        estimate: &[f64],
+        target: &[f64],
+        limits: Option<&ClampLimits>,
+        out: &mut [f64x4],
+    ) {
+        let n = self.inputs;
+        let group = &self.coefficients[g * self.joints * (n + 1)..][..self.joints * (n + 1)];
+        for (i, ((q, row), &estimate)) in out
+            .iter_mut()
+            .zip(group.chunks_exact(n + 1))
+            .zip(estimate)
+            .enumerate()
+        {
+            let mut e = row[0];
+            for (a, &x) in row[1..].iter().zip(target) {
+                e += *a * x;
+            }
+            let v = f64x4::splat(estimate) + e;
+            *q = limits.map_or(v, |l| l.clamp_joint_lanes(i, v));
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::engine::variation::VariationAmplitude;
+    use rand::SeedableRng;
+    use rand_chacha::ChaCha8Rng;
+
+    #[test]
+    fn every_lane_is_its_variation_on_its_own_bit_for_bit() {
+        let mut rng = ChaCha8Rng::seed_from_u64(3);
+        for (m, n, variations) in [(1, 1, 1), (2, 2, 4), (7, 3, 6), (15, 3, 25), (5, 4, 9)] {
+            let bounds: Vec<(f64, f64)> = (0..n).map(|j| (-0.3 - j as f64, 0.6)).collect();
+            let mut lanes = VariationLanes::default();
+            lanes.reset(m, n, variations);
+            let drawn: Vec<Perturbation> = (0..variations)
+                .map(|v| {
+                    let mut e = Perturbation::zero(m, n);
+                    e.draw(&mut rng, 0.4, &bounds, VariationAmplitude::Bounded);
+                    lanes.set(v, &e);
+                    e
+                })
+                .collect();
+            let x: Vec<f64> = (0..n).map(|j| 0.1 * j as f64 - 0.05).collect();
+            let estimate: Vec<f64> = (0..m).map(|i| 0.3 * i as f64 - 1.0).collect();
+            let mut q = vec![f64x4::ZERO; m];
+            for g in 0..variations.div_ceil(4) {
+                lanes.commands(g, &estimate, &x, None, &mut q);
+                for (k, i) in (0..4).flat_map(|k| (0..m).map(move |i| (k, i))) {
+                    let lane = q[i].to_array()[k];
+                    let want = match drawn.get(4 * g + k) {
+                        Some(e) => estimate[i] + e.disturbance(i, &x),
+                        None => estimate[i],
+                    };
+                    assert_eq!(
+                        lane.to_bits(),
+                        want.to_bits(),
+                        "m={m} n={n} v={} i={i}",
+                        4 * g + k
+                    );
+                }
+            }
+        }
+    }
+}
