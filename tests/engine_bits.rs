@@ -1,7 +1,8 @@
 //! The learner's numbers, bit for bit. Each case runs a fixed number of epochs and compares a
 //! fingerprint of every model weight's bits and of the performance error with the one recorded
-//! when goal babbling's sums last changed order (to four variations per lane, step by step;
-//! `tests/engine_order.rs` checks that this kept every curve within 1e-9 of row order): a
+//! when goal babbling's sums last changed order (to four variations per lane, step by step)
+//! and took fused multiply-adds (`tests/engine_order.rs` checks that this kept every curve
+//! within 1e-9 of row order): a
 //! faster loop that sums in another order, or a sine that rounds differently, changes a
 //! fingerprint and fails here.
 
@@ -22,14 +23,14 @@ fn fingerprint(values: impl IntoIterator<Item = f64>) -> u64 {
 
 /// Every `babble bench` case (by name): epochs, fingerprint.
 const BENCH_CASES: &[(&str, u64, u64)] = &[
-    ("height m=2 gradient", 300, 0x914b_0c6a_8a2b_d47b),
-    ("height m=2 least-squares", 300, 0x0d20_b5e1_a055_8518),
-    ("position m=3 gradient", 100, 0x0ae5_603d_9199_8293),
-    ("position m=3 least-squares", 100, 0x3eba_84e1_6252_3586),
-    ("position m=50 gradient", 20, 0x20c6_a079_d678_a034),
-    ("position m=50 least-squares", 20, 0x9910_11d7_9233_e258),
-    ("humanoid15 gradient", 5, 0xcd1c_e97e_2c46_2520),
-    ("humanoid15 least-squares", 5, 0xf2fa_2a9b_fa83_4dd2),
+    ("height m=2 gradient", 300, 0x9f04_f514_c8b9_bf05),
+    ("height m=2 least-squares", 300, 0x06f6_754b_6342_5a08),
+    ("position m=3 gradient", 100, 0x9a1e_0edb_f81e_d84e),
+    ("position m=3 least-squares", 100, 0x5d1e_aace_7d19_be02),
+    ("position m=50 gradient", 20, 0x3813_821c_a54f_d728),
+    ("position m=50 least-squares", 20, 0xf154_6cb0_3c9a_7d64),
+    ("humanoid15 gradient", 5, 0x3d17_b2cd_bda4_2287),
+    ("humanoid15 least-squares", 5, 0x381e_1619_0467_b107),
 ];
 
 /// Setups the bench does not cover: (case, `--set`s from the defaults, epochs, fingerprint).
@@ -43,7 +44,7 @@ const OTHER_CASES: &[(&str, &[&str], u64, u64)] = &[
             "variation_amplitude=peak",
         ],
         100,
-        0xd443_471b_6fb1_e0cd,
+        0x40d5_12cf_ea86_b1fc,
     ),
     (
         "position m=7 gradient, joint limits, both noises",
@@ -55,19 +56,19 @@ const OTHER_CASES: &[(&str, &[&str], u64, u64)] = &[
             "noise_joint_rad=0.01",
         ],
         100,
-        0x1dab_8e05_e073_29be,
+        0x54a2_cc3d_f59a_2042,
     ),
     (
         "position m=3 motor babbling",
         &["task=position", "joints=3", "strategy=motor"],
         50,
-        0x888c_f03c_579b_3c24,
+        0x4de4_d28d_f74f_bef4,
     ),
     (
         "position m=3 direct",
         &["task=position", "joints=3", "strategy=direct"],
         50,
-        0x707b_a034_618d_b847,
+        0xfe5f_c98e_1080_d005,
     ),
 ];
 

@@ -1,11 +1,12 @@
 //! Goal babbling's weighted sums add an epoch's samples four variations at a time, step by step
-//! along the path; before, they added the samples in row order (variation by variation) and
-//! computed the same samples otherwise. Summing in another order rounds differently, so the
-//! numbers are not the same bits, but they are the same numbers: every learning curve here
-//! stays within 1e-9 relative of the one the row-order engine wrote.
+//! along the path, and add products as fused multiply-adds (so does the planar chain); before,
+//! they added the samples in row order (variation by variation), rounding every product, and
+//! computed the same samples otherwise. That rounds differently, so the numbers are not the
+//! same bits, but they are the same numbers: every learning curve here stays within 1e-9
+//! relative of the one the row-order engine wrote.
 //!
-//! `tests/reference_curves/NAME.csv` is the `curves.csv` that babble 7ff6b43 (the last engine
-//! with row-order sums) wrote for the command of case NAME below.
+//! `tests/reference_curves/NAME.csv` is the `curves.csv` that babble 7ff6b43 (the last
+//! row-order engine) wrote for the command of case NAME below.
 
 mod common;
 
@@ -39,6 +40,14 @@ const CASES: &[(&str, &str)] = &[
         "least-squares-peak",
         "--preset fig8-position --trials 1 --epochs 5000 --set solver=least-squares \
          --set variation_amplitude=peak --set eval_every=250",
+    ),
+    (
+        "motor",
+        "--preset fig8-position --trials 1 --epochs 3000 --set strategy=motor --set eval_every=250",
+    ),
+    (
+        "direct",
+        "--preset fig8-position --trials 1 --epochs 3000 --set strategy=direct --set eval_every=250",
     ),
 ];
 

@@ -155,7 +155,8 @@ impl Arm {
     }
 
     /// The effector (x, y) of four rows of m angles, one row per lane: the sums of the same
-    /// terms in the same order as [`Arm::effector`]'s.
+    /// terms in the same order as [`Arm::effector`]'s, each product added unrounded (a fused
+    /// multiply-add).
     #[inline(always)]
     fn chain_lanes(&self, commands: &[f64]) -> (f64x4, f64x4) {
         let m = self.joints();
@@ -184,8 +185,9 @@ impl Arm {
         for (i, &li) in self.segments_m.iter().enumerate() {
             angle += angles(i);
             let (s, c) = sin_cos_with(angle, constants);
-            x += c * li;
-            y += s * li;
+            let li = f64x4::splat(li);
+            x = c.mul_add(li, x);
+            y = s.mul_add(li, y);
         }
         (x, y)
     }

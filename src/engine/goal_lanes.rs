@@ -82,15 +82,21 @@ impl GoalLanes {
     pub fn run(&mut self, path: &PathInputs, sums: &mut LaneSums) {
         // A constant n unrolls the loops over the inputs: they run for every sample.
         match path.setup.observation.dims() {
-            1 => self.run_with(1, path, sums),
-            2 => self.run_with(2, path, sums),
-            3 => self.run_with(3, path, sums),
-            n => self.run_with(n, path, sums),
+            1 => self.run_with::<1>(path, sums),
+            2 => self.run_with::<2>(path, sums),
+            3 => self.run_with::<3>(path, sums),
+            _ => self.run_with::<0>(path, sums),
         }
     }
 
+    /// `run` for n = N inputs, or any n for N = 0.
     #[inline(always)]
-    fn run_with(&mut self, n: usize, path: &PathInputs, sums: &mut LaneSums) {
+    fn run_with<const N: usize>(&mut self, path: &PathInputs, sums: &mut LaneSums) {
+        let n = if N > 0 {
+            N
+        } else {
+            path.setup.observation.dims()
+        };
         let PathInputs {
             setup,
             targets,
@@ -125,7 +131,7 @@ impl GoalLanes {
             let (target, estimate) = (&targets[t * n..(t + 1) * n], &estimates[t * m..(t + 1) * m]);
             for (g, q) in self.q.chunks_exact_mut(m).enumerate() {
                 self.disturbances
-                    .commands(g, estimate, target, setup.limits, q);
+                    .commands::<N>(g, estimate, target, setup.limits, q);
             }
             setup
                 .robot

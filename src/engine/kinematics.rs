@@ -258,10 +258,15 @@ impl ClampLimits {
         clamp_lanes(v, self.lo_last4, self.hi_last4)
     }
 
-    /// Four values of joint i clamped.
+    /// Each joint's (lower, upper) limit, in joint order.
+    pub fn bounds(&self) -> impl Iterator<Item = (f64, f64)> + '_ {
+        self.lo.iter().copied().zip(self.hi.iter().copied())
+    }
+
+    /// Four values clamped to (lower, upper) of one joint, as from [`ClampLimits::bounds`].
     #[inline(always)]
-    pub fn clamp_joint_lanes(&self, i: usize, v: f64x4) -> f64x4 {
-        clamp_lanes(v, f64x4::splat(self.lo[i]), f64x4::splat(self.hi[i]))
+    pub fn clamp_to_lanes(v: f64x4, (lo, hi): (f64, f64)) -> f64x4 {
+        clamp_lanes(v, f64x4::splat(lo), f64x4::splat(hi))
     }
 
     /// Joint i clamped.

@@ -6,7 +6,8 @@
 //! chunk with its accumulators held in registers: a tile of cross terms reads every loaded
 //! value several times, where summing one block at a time loads and stores each of the p·m
 //! accumulators once per block. Every accumulator still adds its blocks in order, so the sums
-//! are bit for bit those of one block at a time.
+//! are bit for bit those of one block at a time. Products are added unrounded (fused
+//! multiply-adds) wherever a sum adds them.
 
 use wide::f64x4;
 
@@ -256,7 +257,7 @@ impl LaneSums {
         #[allow(clippy::needless_range_loop)]
         for b in 0..CHUNK_BLOCKS {
             for t in 0..T {
-                acc[t] += lower[t][b] * x[t][b];
+                acc[t] = lower[t][b].mul_add(x[t][b], acc[t]);
             }
         }
         self.moments[k0..k0 + T].copy_from_slice(&acc);
@@ -296,7 +297,7 @@ impl LaneSums {
             for (row, q) in acc.iter_mut().zip(&q) {
                 let qj = q[b];
                 for (sum, f) in row.iter_mut().zip(&f) {
-                    *sum += qj * *f;
+                    *sum = qj.mul_add(*f, *sum);
                 }
             }
         }
@@ -351,13 +352,20 @@ mod tests {
                 let term = terms[parent] * x[var];
                 terms.push(term);
             }
-            for (sum, term) in moments.iter_mut().zip(&terms) {
-                *sum += *term;
+            let top = features.degree() as u32;
+            for (k, (sum, term)) in moments.iter_mut().zip(&terms).enumerate() {
+                // A top-degree term is added as it is computed, its product unrounded.
+                *sum = if features.exponents(k).iter().sum::<u32>() == top && k > 0 {
+                    let (parent, var) = features.recipe()[k];
+                    terms[parent].mul_add(x[var], *sum)
+                } else {
+                    *sum + *term
+                };
             }
             for j in 0..m {
                 let q = f64x4::new([0, 1, 2, 3].map(|k| value(r + k, &|s| commands[s * m + j])));
                 for k in 0..p {
-                    cross[j * p + k] += q * terms[k];
+                    cross[j * p + k] = q.mul_add(terms[k], cross[j * p + k]);
                 }
             }
         }

@@ -12,7 +12,7 @@ use super::variation::Perturbation;
 pub struct VariationLanes {
     inputs: usize,
     joints: usize,
-    /// Per group and joint i: b_i, then a_i1..a_in.
+    /// Per group: b (m vectors), then A row by row (m × n vectors).
     coefficients: Vec<f64x4>,
 }
 
@@ -22,32 +22,36 @@ impl VariationLanes {
         self.inputs = inputs;
         self.joints = joints;
         self.coefficients.clear();
-        let per_group = joints * (inputs + 1);
         self.coefficients
-            .resize(variations.div_ceil(4) * per_group, f64x4::ZERO);
+            .resize(variations.div_ceil(4) * self.per_group(), f64x4::ZERO);
+    }
+
+    fn per_group(&self) -> usize {
+        self.joints * (self.inputs + 1)
     }
 
     /// Variation v's disturbance, into its lane.
     pub fn set(&mut self, v: usize, perturbation: &Perturbation) {
-        let (n, lane) = (self.inputs, v % 4);
-        let per_group = self.joints * (n + 1);
+        let (m, n, lane) = (self.joints, self.inputs, v % 4);
+        let per_group = self.per_group();
         let group: &mut [f64] =
             bytemuck::cast_slice_mut(&mut self.coefficients[v / 4 * per_group..][..per_group]);
-        // Lane `lane` of coefficient c is value 4c + lane.
-        for (i, row) in group.chunks_exact_mut(4 * (n + 1)).enumerate() {
+        // Lane `lane` of vector c is value 4c + lane.
+        for i in 0..m {
             let (b, a) = perturbation.row(i);
-            row[lane] = b;
+            group[4 * i + lane] = b;
             for (j, &a) in a.iter().enumerate() {
-                row[4 * (j + 1) + lane] = a;
+                group[4 * (m + i * n + j) + lane] = a;
             }
         }
     }
 
     /// Group g's commands at one step: g(x*_t) + E^v(x*_t) per lane, clamped to `limits`.
     /// Each lane adds b_i + a_i1·x*_1 + … + a_in·x*_n and then the estimate, as
-    /// [`Perturbation::disturbance`] does for one variation.
+    /// [`Perturbation::disturbance`] does for one variation. A constant N (the inputs, n = N)
+    /// unrolls the sum; N = 0 takes n from the lanes.
     #[inline(always)]
-    pub fn commands(
+    pub fn commands<const N: usize>(
         &self,
         g: usize,
         estimate: &[f64],
@@ -55,20 +59,48 @@ impl VariationLanes {
         limits: Option<&ClampLimits>,
         out: &mut [f64x4],
     ) {
-        let n = self.inputs;
-        let group = &self.coefficients[g * self.joints * (n + 1)..][..self.joints * (n + 1)];
-        for (i, ((q, row), &estimate)) in out
-            .iter_mut()
-            .zip(group.chunks_exact(n + 1))
-            .zip(estimate)
-            .enumerate()
-        {
-            let mut e = row[0];
-            for (a, &x) in row[1..].iter().zip(target) {
-                e += *a * x;
+        let (m, n) = (self.joints, self.inputs);
+        let group = &self.coefficients[g * self.per_group()..][..self.per_group()];
+        let (b, a) = group.split_at(m);
+        if N > 0 {
+            let target: &[f64; N] = target.first_chunk().expect("n targets");
+            let rows = a.as_chunks::<N>().0.iter().map(|row| row.as_slice());
+            perturb(out, b, estimate, rows, target, limits);
+        } else {
+            perturb(out, b, estimate, a.chunks_exact(n), target, limits);
+        }
+    }
+}
+
+/// q_i = estimate_i + b_i + Σ_j a_ij·x*_j per lane for every joint i (A's rows from `rows`),
+/// clamped to `limits`.
+#[inline(always)]
+fn perturb<'a>(
+    out: &mut [f64x4],
+    b: &[f64x4],
+    estimate: &[f64],
+    rows: impl Iterator<Item = &'a [f64x4]>,
+    target: &[f64],
+    limits: Option<&ClampLimits>,
+) {
+    let joints = out.iter_mut().zip(b).zip(estimate).zip(rows);
+    let perturbed = |b: f64x4, a: &[f64x4], estimate: f64| {
+        let mut e = b;
+        for (a, &x) in a.iter().zip(target) {
+            e += *a * x;
+        }
+        f64x4::splat(estimate) + e
+    };
+    match limits {
+        Some(limits) => {
+            for ((((q, b), &estimate), a), bounds) in joints.zip(limits.bounds()) {
+                *q = ClampLimits::clamp_to_lanes(perturbed(*b, a, estimate), bounds);
             }
-            let v = f64x4::splat(estimate) + e;
-            *q = limits.map_or(v, |l| l.clamp_joint_lanes(i, v));
+        }
+        None => {
+            for (((q, b), &estimate), a) in joints {
+                *q = perturbed(*b, a, estimate);
+            }
         }
     }
 }
@@ -99,7 +131,7 @@ mod tests {
             let estimate: Vec<f64> = (0..m).map(|i| 0.3 * i as f64 - 1.0).collect();
             let mut q = vec![f64x4::ZERO; m];
             for g in 0..variations.div_ceil(4) {
-                lanes.commands(g, &estimate, &x, None, &mut q);
+                lanes.commands::<0>(g, &estimate, &x, None, &mut q);
                 for (k, i) in (0..4).flat_map(|k| (0..m).map(move |i| (k, i))) {
                     let lane = q[i].to_array()[k];
                     let want = match drawn.get(4 * g + k) {
