@@ -49,6 +49,8 @@ pub struct GoalLanes {
     /// Sensory noise of every row, drawn in row order before any is used: n effector values,
     /// then m joint values per row (empty without noise).
     noise: Vec<f64>,
+    /// A row of no noise, for the padding lanes.
+    zero_noise: Vec<f64>,
 }
 
 impl GoalLanes {
@@ -113,14 +115,13 @@ impl GoalLanes {
         for buffer in [&mut self.x, &mut self.previous_x] {
             buffer.resize(groups * n, f64x4::ZERO);
         }
-        // Lanes past the last variation follow the unperturbed estimate and weigh nothing.
-        let live: [f64; 4] = std::array::from_fn(|k| if k < variations % 4 { 1.0 } else { 0.0 });
-        let live = |g: usize| {
-            if g + 1 < groups || variations.is_multiple_of(4) {
-                f64x4::ONE
-            } else {
-                f64x4::new(live)
-            }
+        // Lanes past the last variation follow the unperturbed estimate and weigh nothing:
+        // `live(g)` keeps the weights of group g's variations and zeroes the others.
+        let live = |g: usize, weight: f64x4| {
+            let lanes: [f64; 4] = std::array::from_fn(|k| (4 * g + k < variations) as u8 as f64);
+            f64x4::new(lanes)
+                .simd_gt(f64x4::ZERO)
+                .select(weight, f64x4::ZERO)
         };
         (self.steps, self.variations) = (steps, variations);
         let width = n + m + 1;
@@ -158,7 +159,7 @@ impl GoalLanes {
                         previous_q,
                     )
                 };
-                let weight = weight * live(g);
+                let weight = live(g, weight);
                 sums.push_block(x, q, weight, scaling);
                 record(
                     &mut self.recorded[(t * groups + g) * width..][..width],
@@ -186,7 +187,7 @@ impl GoalLanes {
         self.add_noise(steps, steps, n, m);
         for g in 0..groups {
             let (x, q) = (&self.x[g * n..(g + 1) * n], &self.q[g * m..(g + 1) * m]);
-            let weight = live(g);
+            let weight = live(g, f64x4::ONE);
             sums.push_block(x, q, weight, scaling);
             record(
                 &mut self.recorded[(steps * groups + g) * width..][..width],
@@ -228,30 +229,28 @@ impl GoalLanes {
         }
     }
 
-    /// The pre-drawn noise of step t's rows added to the observed x and q of every lane.
+    /// The pre-drawn noise of step t's rows added to the observed x and q of every lane
+    /// (padding lanes add zeros).
     fn add_noise(&mut self, t: usize, steps: usize, n: usize, m: usize) {
         if self.noise.is_empty() {
             return;
         }
-        let rows = self.noise.len() / (n + m);
+        let width = n + m;
+        self.zero_noise.resize(width, 0.0);
         for (g, (x, q)) in self
             .x
             .chunks_exact_mut(n)
             .zip(self.q.chunks_exact_mut(m))
             .enumerate()
         {
-            let noise: [Option<&[f64]>; 4] = std::array::from_fn(|k| {
+            let noise: [&[f64]; 4] = std::array::from_fn(|k| {
                 let row = (4 * g + k) * (steps + 1) + t;
-                (row < rows).then(|| &self.noise[row * (n + m)..(row + 1) * (n + m)])
+                self.noise
+                    .get(row * width..(row + 1) * width)
+                    .unwrap_or(&self.zero_noise)
             });
             for (i, value) in x.iter_mut().chain(q.iter_mut()).enumerate() {
-                let mut lanes = value.to_array();
-                for (lane, noise) in lanes.iter_mut().zip(noise) {
-                    if let Some(noise) = noise {
-                        *lane += noise[i];
-                    }
-                }
-                *value = f64x4::new(lanes);
+                *value += f64x4::new(noise.map(|row| row[i]));
             }
         }
     }

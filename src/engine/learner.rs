@@ -384,6 +384,38 @@ mod tests {
         assert!(!learner.retune(other_arm), "retune follows the same rule");
     }
 
+    /// The lanes' sums are the sums of the rows they unpack to (in another order, so within
+    /// rounding), padding lanes adding nothing when V is not a multiple of four.
+    #[test]
+    fn lane_sums_are_the_sums_of_the_unpacked_rows() {
+        for variations in [5, 20] {
+            let params = LearnerParams {
+                variations,
+                ..height_params()
+            };
+            let mut learner = Learner::new(params, 3, 0);
+            learner.run(3);
+            let s = learner.samples();
+            let m = learner.params().robot.joints();
+            let mut rows = WeightedStats::new(learner.model().features(), m);
+            let scaling = learner.model().scaling();
+            rows.accumulate_conditioned(&s.observed, &s.commands, &s.weights, scaling);
+            assert_eq!(learner.stats.samples(), rows.samples());
+            let ((lanes_m, lanes_c), (rows_m, rows_c)) = (learner.stats.sums(), rows.sums());
+            for (a, b) in lanes_m
+                .iter()
+                .chain(lanes_c)
+                .zip(rows_m.iter().chain(rows_c))
+            {
+                assert!(
+                    (a - b).abs() <= 1e-12 * b.abs().max(1.0),
+                    "V={variations}: {a} vs {b}"
+                );
+            }
+            assert!(rows.weight_sum() > 0.0, "the test needs weighted samples");
+        }
+    }
+
     #[test]
     fn samples_per_epoch_counts_home() {
         let mut learner = Learner::new(height_params(), 1, 0);
