@@ -133,12 +133,10 @@ impl EpochWorkspace {
     ) {
         self.unpacked.take();
         self.packed = false;
-        if setup.strategy == Strategy::Goal {
-            return self.goal_babble(setup, model, rng, stats);
-        }
         match setup.strategy {
+            Strategy::Goal => return self.goal_babble(setup, model, rng, stats),
             Strategy::Motor => self.motor_commands(setup, rng),
-            _ => self.direct_commands(setup, model, rng),
+            Strategy::Direct => self.direct_commands(setup, model, rng),
         }
         let rows = &mut self.rows;
         setup

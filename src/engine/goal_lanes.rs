@@ -51,6 +51,10 @@ pub struct GoalLanes {
     noise: Vec<f64>,
     /// A row of no noise, for the padding lanes.
     zero_noise: Vec<f64>,
+    /// Δx* of the current step and the clamped home posture, kept so an epoch allocates
+    /// nothing after the first.
+    target_step: Vec<f64>,
+    home: Vec<f64>,
 }
 
 impl GoalLanes {
@@ -127,7 +131,9 @@ impl GoalLanes {
         let width = n + m + 1;
         self.recorded
             .resize((steps + 1) * groups * width, f64x4::ZERO);
-        let mut target_step = vec![0.0; n];
+        // Held aside while the steps borrow `self`, and put back.
+        let mut target_step = std::mem::take(&mut self.target_step);
+        target_step.resize(n, 0.0);
         for t in 0..steps {
             let (target, estimate) = (&targets[t * n..(t + 1) * n], &estimates[t * m..(t + 1) * m]);
             for (g, q) in self.q.chunks_exact_mut(m).enumerate() {
@@ -171,13 +177,15 @@ impl GoalLanes {
             std::mem::swap(&mut self.q, &mut self.previous_q);
             std::mem::swap(&mut self.x, &mut self.previous_x);
         }
+        self.target_step = target_step;
         // The home posture of every variation (eq. 12), weight 1.
-        let mut home = setup.home.to_vec();
+        self.home.clear();
+        self.home.extend_from_slice(setup.home);
         if let Some(limits) = setup.limits {
-            limits.clamp(&mut home);
+            limits.clamp(&mut self.home);
         }
         for q in self.q.chunks_exact_mut(m) {
-            for (lanes, &value) in q.iter_mut().zip(&home) {
+            for (lanes, &value) in q.iter_mut().zip(&self.home) {
                 *lanes = f64x4::splat(value);
             }
         }

@@ -140,14 +140,19 @@ impl LaneSums {
     /// Sums the blocks pushed since the last full chunk.
     pub fn finish(&mut self) {
         if self.pending > 0 {
-            for b in self.pending..CHUNK_BLOCKS {
-                self.monomials[0][b] = f64x4::ZERO;
-                for chunk in self.x.iter_mut().chain(&mut self.q) {
-                    chunk[b] = f64x4::ZERO;
-                }
-            }
+            self.zero_from(self.pending);
             self.sum_chunk();
             self.pending = 0;
+        }
+    }
+
+    /// Blocks `first..` of the chunk zeroed: weight, inputs and joints, so they add nothing.
+    fn zero_from(&mut self, first: usize) {
+        for b in first..CHUNK_BLOCKS {
+            self.monomials[0][b] = f64x4::ZERO;
+            for chunk in self.x.iter_mut().chain(&mut self.q) {
+                chunk[b] = f64x4::ZERO;
+            }
         }
     }
 
@@ -170,12 +175,7 @@ impl LaneSums {
         count: usize,
     ) {
         let (n, m, rows) = (self.inputs, self.joints, weights.len());
-        for b in count..CHUNK_BLOCKS {
-            self.monomials[0][b] = f64x4::ZERO;
-            for chunk in self.x.iter_mut().chain(&mut self.q) {
-                chunk[b] = f64x4::ZERO;
-            }
-        }
+        self.zero_from(count);
         for b in 0..count {
             let r = (first + b) * 4;
             if r + 4 <= rows {

@@ -21,30 +21,30 @@ impl SensoryNoise {
     /// Adds noise to an observation in place. Draws nothing when both σ are zero, so a
     /// noise-free run consumes exactly the same random numbers as if this did not exist.
     #[inline]
+    pub fn corrupt(&self, rng: &mut impl Rng, effector: &mut [f64], joints: &mut [f64]) {
+        self.each_draw(rng, effector, joints, |value, noise| *value += noise);
+    }
+
     /// The noise `corrupt` would add to a row, drawn in the same order from the same stream:
     /// σ·N into each value of a kind with noise, the rest left as they are.
     pub fn draw_into(&self, rng: &mut impl Rng, effector: &mut [f64], joints: &mut [f64]) {
-        if self.effector_m > 0.0 {
-            for x in effector {
-                *x = self.effector_m * rng.sample::<f64, _>(StandardNormal);
-            }
-        }
-        if self.joint_rad > 0.0 {
-            for q in joints {
-                *q = self.joint_rad * rng.sample::<f64, _>(StandardNormal);
-            }
-        }
+        self.each_draw(rng, effector, joints, |value, noise| *value = noise);
     }
 
-    pub fn corrupt(&self, rng: &mut impl Rng, effector: &mut [f64], joints: &mut [f64]) {
-        if self.effector_m > 0.0 {
-            for x in effector {
-                *x += self.effector_m * rng.sample::<f64, _>(StandardNormal);
-            }
-        }
-        if self.joint_rad > 0.0 {
-            for q in joints {
-                *q += self.joint_rad * rng.sample::<f64, _>(StandardNormal);
+    /// σ·N for every value of a kind with noise, effector first, handed to `apply`.
+    #[inline]
+    fn each_draw(
+        &self,
+        rng: &mut impl Rng,
+        effector: &mut [f64],
+        joints: &mut [f64],
+        mut apply: impl FnMut(&mut f64, f64),
+    ) {
+        for (sigma, values) in [(self.effector_m, effector), (self.joint_rad, joints)] {
+            if sigma > 0.0 {
+                for value in values {
+                    apply(value, sigma * rng.sample::<f64, _>(StandardNormal));
+                }
             }
         }
     }
