@@ -4,7 +4,7 @@ use serde::{Deserialize, Serialize};
 use wide::f64x4;
 
 use super::kinematics::Observation;
-use super::sin_cos::{Constants, sin_cos_with};
+use super::sin_cos::{GuardedSinCos, exact_sin_cos};
 
 /// What the learner is asked to do: reach heights along a line (n = 1) or points of a target
 /// lattice (n = 1 to 3, the coordinates chosen by an `Observation`).
@@ -177,14 +177,39 @@ impl Arm {
     }
 
     /// The effector (x, y) of four samples, joint i's angles given by `angles(i)`.
+    ///
+    /// (The bounds check of `angles(i)` also keeps the compiler from loading the sine's
+    /// constants into registers before the loop, which it would then spill: without it the
+    /// loop takes more instructions, not fewer.)
     #[inline(always)]
     fn chain(&self, angles: impl Fn(usize) -> f64x4) -> (f64x4, f64x4) {
-        let constants = Constants::in_memory();
+        let mut fast = GuardedSinCos::new();
+        let effector = self.chain_with(&angles, |angle| fast.eval(angle));
+        if fast.all_in_range() {
+            effector
+        } else {
+            self.chain_exact(&angles)
+        }
+    }
+
+    /// The chain again with `wide`'s own sine, for angles past the fast path's range.
+    #[cold]
+    #[inline(never)]
+    fn chain_exact(&self, angles: &dyn Fn(usize) -> f64x4) -> (f64x4, f64x4) {
+        self.chain_with(angles, exact_sin_cos)
+    }
+
+    #[inline(always)]
+    fn chain_with(
+        &self,
+        angles: impl Fn(usize) -> f64x4,
+        mut sin_cos: impl FnMut(f64x4) -> (f64x4, f64x4),
+    ) -> (f64x4, f64x4) {
         let mut angle = f64x4::ZERO;
         let (mut x, mut y) = (f64x4::ZERO, f64x4::ZERO);
         for (i, &li) in self.segments_m.iter().enumerate() {
             angle += angles(i);
-            let (s, c) = sin_cos_with(angle, constants);
+            let (s, c) = sin_cos(angle);
             let li = f64x4::splat(li);
             x = c.mul_add(li, x);
             y = s.mul_add(li, y);
@@ -333,6 +358,34 @@ mod tests {
                 for (a, b) in x.iter().zip(&expected) {
                     assert!((a - b).abs() < 1e-14, "{a} vs {b}");
                 }
+            }
+        }
+    }
+
+    #[test]
+    fn lanes_past_the_fast_sines_range_are_wides_bit_for_bit() {
+        let arm = Arm::with_segments(vec![0.5, 0.3, 0.2]);
+        // Lane 1's angle passes 2⁵¹·π/2 at the second joint and lane 2's is not a number; the
+        // other two are ordinary and are recomputed with them.
+        let q = [
+            f64x4::new([0.3, 1.0, 0.2, -0.4]),
+            f64x4::new([0.5, 4e15, f64::NAN, 0.1]),
+            f64x4::new([-0.2, 0.7, 0.3, 2.0]),
+        ];
+        let mut out = [f64x4::ZERO; 2];
+        arm.observe_lanes(Observation::PLANAR_POSITION, &q, &mut out);
+        for k in 0..4 {
+            // Lane k on its own, through `wide`'s sine.
+            let (mut angle, mut x, mut y) = (0.0, 0.0, 0.0);
+            for (qi, &li) in q.iter().zip(arm.segments_m()) {
+                angle += qi.to_array()[k];
+                let (s, c) = f64x4::splat(angle).sin_cos();
+                x = c.to_array()[0].mul_add(li, x);
+                y = s.to_array()[0].mul_add(li, y);
+            }
+            for (got, want) in [(out[0].to_array()[k], x), (out[1].to_array()[k], y)] {
+                let same = got.to_bits() == want.to_bits() || (got.is_nan() && want.is_nan());
+                assert!(same, "lane {k}: {got} vs {want}");
             }
         }
     }

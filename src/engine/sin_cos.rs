@@ -5,8 +5,8 @@
 //! step, except how the quadrant count q = round(|x|·2/π) reaches the integer unit: `wide`
 //! converts lane by lane (AVX2 has no packed f64 → i64 conversion), which costs more than the
 //! polynomials. Here q is read from the mantissa of q + 1.5·2⁵², exact while q < 2⁵¹. Only
-//! q's two lowest bits are used, so the results are bit for bit `wide`'s; any lane outside that
-//! range (or not finite) sends the four lanes to `wide`'s own.
+//! q's two lowest bits are used, so the results are bit for bit `wide`'s; a loop in which any
+//! lane fell outside that range (or was not finite) runs again with `wide`'s own.
 
 use wide::{f64x4, u64x4};
 
@@ -16,12 +16,12 @@ const INTEGER_MAGIC: f64 = 6_755_399_441_055_744.0;
 /// The largest quadrant count the mantissa trick represents exactly.
 const QUADRANT_LIMIT: f64 = 2_251_799_813_685_248.0; // 2⁵¹
 
-/// The constants of [`sin_cos_with`], four lanes each. A hot loop takes them once per batch through
+/// The constants of the sine and cosine, four lanes each. A loop takes them once through
 /// [`Constants::in_memory`]: then each multiply-add reads its coefficient straight from memory
 /// as an operand, where a constant the compiler can see costs a broadcast instruction of its
 /// own on every call (the loop has too few registers to keep them all).
 #[derive(Clone, Copy, Debug)]
-pub struct Constants {
+struct Constants {
     sin: [f64x4; 6],
     cos: [f64x4; 6],
     /// π/2 in three parts (Cody–Waite), the largest first.
@@ -72,20 +72,60 @@ impl Constants {
     /// The constants behind a reference the compiler cannot see through, for hot loops (see
     /// the type's comment). The values are the same; only where they are read from differs.
     #[inline(always)]
-    pub fn in_memory() -> &'static Constants {
+    fn in_memory() -> &'static Constants {
         std::hint::black_box(&CONSTANTS)
     }
 }
 
-/// Sine and cosine of four lanes, with the constants read from `k`.
+/// Sines and cosines for a loop of many steps that checks the range once, at its end: each
+/// step only notes whether its lanes were in range, so the loop has no branch and no call
+/// that would crowd its registers. Where [`GuardedSinCos::all_in_range`] fails the loop's
+/// results are wrong and it runs again with `wide`'s [`exact_sin_cos`]; otherwise they are bit
+/// for bit the same.
+#[derive(Clone, Copy)]
+pub struct GuardedSinCos<'a> {
+    constants: &'a Constants,
+    in_range: f64x4,
+}
+
+impl GuardedSinCos<'_> {
+    #[inline(always)]
+    pub fn new() -> Self {
+        let constants = Constants::in_memory();
+        Self {
+            constants,
+            in_range: constants.one.simd_eq(constants.one),
+        }
+    }
+
+    #[inline(always)]
+    pub fn eval(&mut self, v: f64x4) -> (f64x4, f64x4) {
+        let (sin, cos, in_range) = sin_cos_unguarded(v, self.constants);
+        self.in_range &= in_range;
+        (sin, cos)
+    }
+
+    /// Whether every lane of every step so far was in the fast path's range.
+    #[inline(always)]
+    pub fn all_in_range(&self) -> bool {
+        self.in_range.all()
+    }
+}
+
+/// `wide`'s sine and cosine, for the rare loop that [`GuardedSinCos`] sends back.
 #[inline(always)]
-pub fn sin_cos_with(v: f64x4, k: &Constants) -> (f64x4, f64x4) {
+pub fn exact_sin_cos(v: f64x4) -> (f64x4, f64x4) {
+    v.sin_cos()
+}
+
+/// The fast path on every lane, with a mask of the lanes it is exact for: the others (huge or
+/// not finite) get meaningless values.
+#[inline(always)]
+fn sin_cos_unguarded(v: f64x4, k: &Constants) -> (f64x4, f64x4, f64x4) {
     let xa = v.abs();
     let y = (xa * k.two_over_pi).round_ties_even();
     // NaN and infinity fail the comparison too.
-    if !y.simd_lt(k.quadrant_limit).all() {
-        return wide_sin_cos(v);
-    }
+    let in_range = y.simd_lt(k.quadrant_limit);
     let q: u64x4 = bytemuck::cast(y + k.integer_magic);
 
     let [dp1, dp2, dp3] = k.half_pi;
@@ -102,15 +142,7 @@ pub fn sin_cos_with(v: f64x4, k: &Constants) -> (f64x4, f64x4) {
     let sin = swap.select(c, s).flip_signs(sign_sin);
     let sign_cos: f64x4 = bytemuck::cast(((q + one) & u64x4::splat(2)) << 62);
     let cos = swap.select(s, c) ^ sign_cos;
-    (sin, cos)
-}
-
-/// `wide`'s own, out of line: the lanes it takes are rare (huge or not finite), and inlined it
-/// would crowd the registers of every loop that calls [`sin_cos_with`].
-#[cold]
-#[inline(never)]
-fn wide_sin_cos(v: f64x4) -> (f64x4, f64x4) {
-    v.sin_cos()
+    (sin, cos, in_range)
 }
 
 /// `wide`'s `polynomial_5!`: c0 + c1·x + … + c5·x⁵ in its order of operations.
@@ -134,10 +166,20 @@ mod tests {
 
     fn assert_same(lanes: [f64; 4]) {
         let v = f64x4::new(lanes);
-        let (s, c) = sin_cos_with(v, Constants::in_memory());
         let (ws, wc) = v.sin_cos();
-        assert_eq!(bits(s), bits(ws), "sin of {lanes:?}");
-        assert_eq!(bits(c), bits(wc), "cos of {lanes:?}");
+        let mut guarded = GuardedSinCos::new();
+        let (s, c) = guarded.eval(v);
+        let in_range = lanes
+            .iter()
+            .all(|x| (x.abs() * (2.0 / std::f64::consts::PI)).round() < QUADRANT_LIMIT);
+        assert_eq!(guarded.all_in_range(), in_range, "range of {lanes:?}");
+        if in_range {
+            assert_eq!(bits(s), bits(ws), "sin of {lanes:?}");
+            assert_eq!(bits(c), bits(wc), "cos of {lanes:?}");
+        }
+        // One lane out of range at any step fails the whole loop.
+        guarded.eval(f64x4::splat(0.5));
+        assert_eq!(guarded.all_in_range(), in_range, "range after {lanes:?}");
     }
 
     #[test]

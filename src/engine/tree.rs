@@ -7,7 +7,7 @@
 
 use wide::f64x4;
 
-use super::sin_cos::{Constants, sin_cos_with};
+use super::sin_cos::{GuardedSinCos, exact_sin_cos};
 
 /// What a joint does, as URDF names it (floating and planar joints are refused or, off the
 /// effector's path, shown as fixed).
@@ -191,23 +191,28 @@ struct Step {
 impl Step {
     /// The step on four points, one per lane, at joint value v.
     #[inline(always)]
-    fn apply4(&self, v: f64x4, p: [f64x4; 3], constants: &Constants) -> [f64x4; 3] {
+    fn apply4(
+        &self,
+        v: f64x4,
+        p: [f64x4; 3],
+        sin_cos: &mut impl FnMut(f64x4) -> (f64x4, f64x4),
+    ) -> [f64x4; 3] {
         let p = match self.motion {
             Move::RotX => {
-                let (s, c) = sin_cos_with(v, constants);
+                let (s, c) = sin_cos(v);
                 [p[0], c * p[1] - s * p[2], s * p[1] + c * p[2]]
             }
             Move::RotY => {
-                let (s, c) = sin_cos_with(v, constants);
+                let (s, c) = sin_cos(v);
                 [c * p[0] + s * p[2], p[1], c * p[2] - s * p[0]]
             }
             Move::RotZ => {
-                let (s, c) = sin_cos_with(v, constants);
+                let (s, c) = sin_cos(v);
                 [c * p[0] - s * p[1], s * p[0] + c * p[1], p[2]]
             }
             Move::Rot(k) => {
                 // Rodrigues on the point: p c + (k × p) s + k (k·p)(1 − c).
-                let (s, c) = sin_cos_with(v, constants);
+                let (s, c) = sin_cos(v);
                 let k = k.map(f64x4::splat);
                 let cross = [
                     k[1] * p[2] - k[2] * p[1],
@@ -491,13 +496,39 @@ impl KinematicTree {
         scale: &[(f64, f64)],
         command: impl Fn(usize, usize) -> f64x4,
     ) -> [[f64x4; 3]; FK_GROUPS] {
+        let mut fast = GuardedSinCos::new();
+        let p = self.points_with(scale, &command, |v| fast.eval(v));
+        if fast.all_in_range() {
+            p
+        } else {
+            self.points_exact(scale, &command)
+        }
+    }
+
+    /// The points again with `wide`'s own sine, for angles past the fast path's range.
+    #[cold]
+    #[inline(never)]
+    fn points_exact(
+        &self,
+        scale: &[(f64, f64)],
+        command: &dyn Fn(usize, usize) -> f64x4,
+    ) -> [[f64x4; 3]; FK_GROUPS] {
+        self.points_with(scale, command, exact_sin_cos)
+    }
+
+    #[inline(always)]
+    fn points_with(
+        &self,
+        scale: &[(f64, f64)],
+        command: impl Fn(usize, usize) -> f64x4,
+        mut sin_cos: impl FnMut(f64x4) -> (f64x4, f64x4),
+    ) -> [[f64x4; 3]; FK_GROUPS] {
         let mut p = [self.tail_m.map(f64x4::splat); FK_GROUPS];
-        let constants = Constants::in_memory();
         for step in self.steps.iter().rev() {
             let a = step.active;
             let (mid, half) = (f64x4::splat(scale[a].0), f64x4::splat(scale[a].1));
             for (g, p) in p.iter_mut().enumerate() {
-                *p = step.apply4(mid + half * command(g, a), *p, constants);
+                *p = step.apply4(mid + half * command(g, a), *p, &mut sin_cos);
             }
         }
         p
@@ -769,6 +800,45 @@ mod tests {
                 }
             }
         }
+    }
+
+    #[test]
+    fn lanes_past_the_fast_sines_range_are_wides_bit_for_bit() {
+        let tree = humanoid();
+        let scale = match normalising_scales(&tree) {
+            Ok(scale) => scale,
+            Err(e) => panic!("humanoid15 scales: {e}"),
+        };
+        let ordinary = |g: usize, a: usize| {
+            f64x4::new(std::array::from_fn(|k| {
+                ((g * 31 + a * 4 + k) as f64 * 0.37).sin()
+            }))
+        };
+        // In range, the fast sine is wide's to the bit.
+        assert_eq!(
+            bits(&tree.points_lanes(&scale, ordinary)),
+            bits(&tree.points_exact(&scale, &ordinary))
+        );
+        // One huge command in one lane of one joint: every lane is wide's.
+        let huge = |g: usize, a: usize| {
+            let v = ordinary(g, a);
+            let mut lanes = v.to_array();
+            if (g, a) == (1, 3) {
+                lanes[2] = 1e17;
+            }
+            f64x4::new(lanes)
+        };
+        let fast = tree.points_lanes(&scale, huge);
+        assert_eq!(bits(&fast), bits(&tree.points_exact(&scale, &huge)));
+        assert_ne!(bits(&fast), bits(&tree.points_lanes(&scale, ordinary)));
+    }
+
+    fn bits(points: &[[f64x4; 3]]) -> Vec<[u64; 4]> {
+        points
+            .iter()
+            .flatten()
+            .map(|v| v.to_array().map(f64::to_bits))
+            .collect()
     }
 
     #[test]
