@@ -183,7 +183,7 @@ impl Arm {
     /// loop takes more instructions, not fewer.)
     #[inline(always)]
     fn chain(&self, angles: impl Fn(usize) -> f64x4) -> (f64x4, f64x4) {
-        let mut fast = GuardedSinCos::new();
+        let mut fast = GuardedSinCos::default();
         let effector = self.chain_with(&angles, |angle| fast.eval(angle));
         if fast.all_in_range() {
             effector

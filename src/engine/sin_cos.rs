@@ -88,16 +88,18 @@ pub struct GuardedSinCos<'a> {
     in_range: f64x4,
 }
 
-impl GuardedSinCos<'_> {
+impl Default for GuardedSinCos<'_> {
     #[inline(always)]
-    pub fn new() -> Self {
+    fn default() -> Self {
         let constants = Constants::in_memory();
         Self {
             constants,
             in_range: constants.one.simd_eq(constants.one),
         }
     }
+}
 
+impl GuardedSinCos<'_> {
     #[inline(always)]
     pub fn eval(&mut self, v: f64x4) -> (f64x4, f64x4) {
         let (sin, cos, in_range) = sin_cos_unguarded(v, self.constants);
@@ -167,7 +169,7 @@ mod tests {
     fn assert_same(lanes: [f64; 4]) {
         let v = f64x4::new(lanes);
         let (ws, wc) = v.sin_cos();
-        let mut guarded = GuardedSinCos::new();
+        let mut guarded = GuardedSinCos::default();
         let (s, c) = guarded.eval(v);
         let in_range = lanes
             .iter()

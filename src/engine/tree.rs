@@ -496,7 +496,7 @@ impl KinematicTree {
         scale: &[(f64, f64)],
         command: impl Fn(usize, usize) -> f64x4,
     ) -> [[f64x4; 3]; FK_GROUPS] {
-        let mut fast = GuardedSinCos::new();
+        let mut fast = GuardedSinCos::default();
         let p = self.points_with(scale, &command, |v| fast.eval(v));
         if fast.all_in_range() {
             p
