@@ -22,10 +22,12 @@ const CHUNK_BLOCKS: usize = 16;
 /// One quantity's values over a chunk's row blocks.
 type Chunk = [f64x4; CHUNK_BLOCKS];
 
-/// Joints × features per cross-term tile: 12 accumulators, 3 + 4 operands, within the 16
-/// vector registers of AVX2.
-const TILE_JOINTS: usize = 2;
-const TILE_FEATURES: usize = 4;
+/// Features per cross-term tile, the widest first: one joint's value is loaded once per block
+/// and multiplied into up to eight accumulators, each feature read straight from memory as the
+/// multiply-add's operand (within the 16 vector registers of AVX2). Two joints per tile, the
+/// tiles before, loaded every feature into a register of its own: more instructions for the
+/// same multiply-adds.
+const TILE_FEATURES: [usize; 4] = [8, 4, 2, 1];
 
 /// Moment accumulators per pass over a chunk.
 const TILE_MOMENTS: usize = 8;
@@ -203,9 +205,11 @@ impl LaneSums {
         for (k, &(parent, var)) in self.recipe[..self.stored].iter().enumerate().skip(1) {
             // parent < k: the lower-degree term is already done.
             let (done, rest) = self.monomials.split_at_mut(k);
-            let (lower, x) = (&done[parent], &self.x[var]);
-            for ((term, lower), x) in rest[0].iter_mut().zip(lower).zip(x) {
-                *term = *lower * *x;
+            let (term, lower, x): (&mut Chunk, &Chunk, &Chunk) =
+                (&mut rest[0], &done[parent], &self.x[var]);
+            // Indexed over whole chunks, so the loop unrolls with no bounds checks.
+            for b in 0..CHUNK_BLOCKS {
+                term[b] = lower[b] * x[b];
             }
         }
     }
@@ -264,47 +268,41 @@ impl LaneSums {
     }
 
     fn sum_cross(&mut self) {
-        let (m, p) = (self.joints, self.features);
-        let (whole_j, whole_k) = (m - m % TILE_JOINTS, p - p % TILE_FEATURES);
-        for j in (0..whole_j).step_by(TILE_JOINTS) {
-            for k in (0..whole_k).step_by(TILE_FEATURES) {
-                self.cross_tile::<TILE_JOINTS, TILE_FEATURES>(j, k);
-            }
-            for k in whole_k..p {
-                self.cross_tile::<TILE_JOINTS, 1>(j, k);
-            }
-        }
-        for j in whole_j..m {
-            for k in (0..whole_k).step_by(TILE_FEATURES) {
-                self.cross_tile::<1, TILE_FEATURES>(j, k);
-            }
-            for k in whole_k..p {
-                self.cross_tile::<1, 1>(j, k);
+        for j in 0..self.joints {
+            let mut k = 0;
+            for width in TILE_FEATURES {
+                while self.features - k >= width {
+                    match width {
+                        8 => self.cross_tile::<8>(j, k),
+                        4 => self.cross_tile::<4>(j, k),
+                        2 => self.cross_tile::<2>(j, k),
+                        _ => self.cross_tile::<1>(j, k),
+                    }
+                    k += width;
+                }
             }
         }
     }
 
-    /// Cross terms of joints j0..j0 + TJ and features k0..k0 + TK summed over the chunk.
+    /// Cross terms of joint j and features k0..k0 + T summed over the chunk.
     #[inline(always)]
-    fn cross_tile<const TJ: usize, const TK: usize>(&mut self, j0: usize, k0: usize) {
-        let p = self.features;
-        let q: [&Chunk; TJ] = std::array::from_fn(|t| &self.q[j0 + t]);
-        let phi: [&Chunk; TK] = std::array::from_fn(|t| &self.monomials[k0 + t]);
-        let mut acc: [[f64x4; TK]; TJ] =
-            std::array::from_fn(|tj| std::array::from_fn(|tk| self.cross[(j0 + tj) * p + k0 + tk]));
+    fn cross_tile<const T: usize>(&mut self, j: usize, k0: usize) {
+        let start = j * self.features + k0;
+        let q: &Chunk = &self.q[j];
+        let phi: &[Chunk; T] = self.monomials[k0..k0 + T]
+            .first_chunk()
+            .expect("T features");
+        let sums: &mut [f64x4; T] = (&mut self.cross[start..start + T])
+            .try_into()
+            .expect("T sums");
+        let mut acc = *sums;
         for b in 0..CHUNK_BLOCKS {
-            let f: [f64x4; TK] = std::array::from_fn(|tk| phi[tk][b]);
-            for (row, q) in acc.iter_mut().zip(&q) {
-                let qj = q[b];
-                for (sum, f) in row.iter_mut().zip(&f) {
-                    *sum = qj.mul_add(*f, *sum);
-                }
+            let qj = q[b];
+            for t in 0..T {
+                acc[t] = qj.mul_add(phi[t][b], acc[t]);
             }
         }
-        for (tj, row) in acc.iter().enumerate() {
-            let start = (j0 + tj) * p + k0;
-            self.cross[start..start + TK].copy_from_slice(row);
-        }
+        *sums = acc;
     }
 }
 
