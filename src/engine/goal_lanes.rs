@@ -55,6 +55,8 @@ pub struct GoalLanes {
     /// nothing after the first.
     target_step: Vec<f64>,
     home: Vec<f64>,
+    /// Per group, the mask of the lanes that hold a variation.
+    live: Vec<f64x4>,
 }
 
 impl GoalLanes {
@@ -120,13 +122,13 @@ impl GoalLanes {
             buffer.resize(groups * n, f64x4::ZERO);
         }
         // Lanes past the last variation follow the unperturbed estimate and weigh nothing:
-        // `live(g)` keeps the weights of group g's variations and zeroes the others.
-        let live = |g: usize, weight: f64x4| {
+        // group g's mask keeps the weights of its variations and zeroes the others.
+        self.live.clear();
+        self.live.extend((0..groups).map(|g| {
             let lanes: [f64; 4] = std::array::from_fn(|k| (4 * g + k < variations) as u8 as f64);
-            f64x4::new(lanes)
-                .simd_gt(f64x4::ZERO)
-                .select(weight, f64x4::ZERO)
-        };
+            f64x4::new(lanes).simd_gt(f64x4::ZERO)
+        }));
+        let live = |mask: &f64x4, weight: f64x4| mask.select(weight, f64x4::ZERO);
         (self.steps, self.variations) = (steps, variations);
         let width = n + m + 1;
         self.recorded
@@ -149,13 +151,20 @@ impl GoalLanes {
                     *step = target[k] - targets[(t - 1) * n + k];
                 }
             }
-            for g in 0..groups {
-                let (x, q) = (&self.x[g * n..(g + 1) * n], &self.q[g * m..(g + 1) * m]);
+            let step_recorded = &mut self.recorded[t * groups * width..][..groups * width];
+            let current = self.x.chunks_exact(n).zip(self.q.chunks_exact(m));
+            let previous = self
+                .previous_x
+                .chunks_exact(n)
+                .zip(self.previous_q.chunks_exact(m));
+            for ((((x, q), (previous_x, previous_q)), mask), slot) in current
+                .zip(previous)
+                .zip(&self.live)
+                .zip(step_recorded.chunks_exact_mut(width))
+            {
                 let weight = if t == 0 {
                     f64x4::ZERO
                 } else {
-                    let previous_x = &self.previous_x[g * n..(g + 1) * n];
-                    let previous_q = &self.previous_q[g * m..(g + 1) * m];
                     step_weights(
                         &target_step,
                         inv_target_steps[t],
@@ -165,14 +174,9 @@ impl GoalLanes {
                         previous_q,
                     )
                 };
-                let weight = live(g, weight);
+                let weight = live(mask, weight);
                 sums.push_block(x, q, weight, scaling);
-                record(
-                    &mut self.recorded[(t * groups + g) * width..][..width],
-                    x,
-                    q,
-                    weight,
-                );
+                record(slot, x, q, weight);
             }
             std::mem::swap(&mut self.q, &mut self.previous_q);
             std::mem::swap(&mut self.x, &mut self.previous_x);
@@ -193,16 +197,17 @@ impl GoalLanes {
             .robot
             .observe_lanes(setup.observation, &self.q, &mut self.x);
         self.add_noise(steps, steps, n, m);
-        for g in 0..groups {
-            let (x, q) = (&self.x[g * n..(g + 1) * n], &self.q[g * m..(g + 1) * m]);
-            let weight = live(g, f64x4::ONE);
+        let home_recorded = &mut self.recorded[steps * groups * width..][..groups * width];
+        for (((x, q), mask), slot) in self
+            .x
+            .chunks_exact(n)
+            .zip(self.q.chunks_exact(m))
+            .zip(&self.live)
+            .zip(home_recorded.chunks_exact_mut(width))
+        {
+            let weight = live(mask, f64x4::ONE);
             sums.push_block(x, q, weight, scaling);
-            record(
-                &mut self.recorded[(steps * groups + g) * width..][..width],
-                x,
-                q,
-                weight,
-            );
+            record(slot, x, q, weight);
         }
     }
 
