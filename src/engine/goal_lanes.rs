@@ -88,18 +88,21 @@ impl GoalLanes {
     /// commands, observations and weights, added to `sums` and recorded for
     /// [`GoalLanes::unpack`].
     pub fn run(&mut self, path: &PathInputs, sums: &mut LaneSums) {
-        // A constant n unrolls the loops over the inputs: they run for every sample.
-        match path.setup.observation.dims() {
-            1 => self.run_with::<1>(path, sums),
-            2 => self.run_with::<2>(path, sums),
-            3 => self.run_with::<3>(path, sums),
-            _ => self.run_with::<0>(path, sums),
+        // A constant n unrolls the loops over the inputs: they run for every sample. So does
+        // a constant m, for the paper's two planar tasks (most of its figures' samples).
+        match (path.setup.observation.dims(), path.setup.robot.joints()) {
+            (1, 2) => self.run_with::<1, 2>(path, sums),
+            (2, 3) => self.run_with::<2, 3>(path, sums),
+            (1, _) => self.run_with::<1, 0>(path, sums),
+            (2, _) => self.run_with::<2, 0>(path, sums),
+            (3, _) => self.run_with::<3, 0>(path, sums),
+            _ => self.run_with::<0, 0>(path, sums),
         }
     }
 
-    /// `run` for n = N inputs, or any n for N = 0.
+    /// `run` for n = N inputs and m = M joints; N = 0 or M = 0 takes them from the setup.
     #[inline(always)]
-    fn run_with<const N: usize>(&mut self, path: &PathInputs, sums: &mut LaneSums) {
+    fn run_with<const N: usize, const M: usize>(&mut self, path: &PathInputs, sums: &mut LaneSums) {
         let n = if N > 0 {
             N
         } else {
@@ -112,7 +115,7 @@ impl GoalLanes {
             inv_target_steps,
             scaling,
         } = *path;
-        let m = setup.robot.joints();
+        let m = if M > 0 { M } else { setup.robot.joints() };
         let (steps, variations) = (setup.targets.path_len(), setup.variations);
         let groups = variations.div_ceil(4);
         for buffer in [&mut self.q, &mut self.previous_q] {
