@@ -143,7 +143,7 @@ impl GoalLanes {
             let (target, estimate) = (&targets[t * n..(t + 1) * n], &estimates[t * m..(t + 1) * m]);
             for (g, q) in self.q.chunks_exact_mut(m).enumerate() {
                 self.disturbances
-                    .commands::<N>(g, estimate, target, setup.limits, q);
+                    .commands::<N, M>(g, estimate, target, setup.limits, q);
             }
             setup
                 .robot

@@ -49,9 +49,10 @@ impl VariationLanes {
     /// Group g's commands at one step: g(x*_t) + E^v(x*_t) per lane, clamped to `limits`.
     /// Each lane adds b_i + a_i1·x*_1 + … + a_in·x*_n and then the estimate, as
     /// [`Perturbation::disturbance`] does for one variation. A constant N (the inputs, n = N)
-    /// unrolls the sum; N = 0 takes n from the lanes.
+    /// unrolls the sum and a constant M (the joints) the loop over them; 0 takes either from
+    /// the lanes.
     #[inline(always)]
-    pub fn commands<const N: usize>(
+    pub fn commands<const N: usize, const M: usize>(
         &self,
         g: usize,
         estimate: &[f64],
@@ -59,9 +60,11 @@ impl VariationLanes {
         limits: Option<&ClampLimits>,
         out: &mut [f64x4],
     ) {
-        let (m, n) = (self.joints, self.inputs);
+        let m = if M > 0 { M } else { self.joints };
+        let n = self.inputs;
         let group = &self.coefficients[g * self.per_group()..][..self.per_group()];
         let (b, a) = group.split_at(m);
+        let (out, estimate) = (&mut out[..m], &estimate[..m]);
         if N > 0 {
             let target: &[f64; N] = target.first_chunk().expect("n targets");
             let rows = a.as_chunks::<N>().0.iter().map(|row| row.as_slice());
@@ -131,7 +134,7 @@ mod tests {
             let estimate: Vec<f64> = (0..m).map(|i| 0.3 * i as f64 - 1.0).collect();
             let mut q = vec![f64x4::ZERO; m];
             for g in 0..variations.div_ceil(4) {
-                lanes.commands::<0>(g, &estimate, &x, None, &mut q);
+                lanes.commands::<0, 0>(g, &estimate, &x, None, &mut q);
                 for (k, i) in (0..4).flat_map(|k| (0..m).map(move |i| (k, i))) {
                     let lane = q[i].to_array()[k];
                     let want = match drawn.get(4 * g + k) {
