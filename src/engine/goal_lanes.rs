@@ -89,10 +89,12 @@ impl GoalLanes {
     /// [`GoalLanes::unpack`].
     pub fn run(&mut self, path: &PathInputs, sums: &mut LaneSums) {
         // A constant n unrolls the loops over the inputs: they run for every sample. So does
-        // a constant m, for the paper's two planar tasks (most of its figures' samples).
+        // a constant m, for the paper's robots: the planar tasks' arms (most of its figures'
+        // samples) and the humanoid.
         match (path.setup.observation.dims(), path.setup.robot.joints()) {
             (1, 2) => self.run_with::<1, 2>(path, sums),
             (2, 3) => self.run_with::<2, 3>(path, sums),
+            (3, 15) => self.run_with::<3, 15>(path, sums),
             (1, _) => self.run_with::<1, 0>(path, sums),
             (2, _) => self.run_with::<2, 0>(path, sums),
             (3, _) => self.run_with::<3, 0>(path, sums),
