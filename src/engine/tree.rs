@@ -189,59 +189,73 @@ struct Step {
 }
 
 impl Step {
-    /// The step on four points, one per lane, at joint value v.
+    /// The step on G groups of four points, one point per lane, group g at joint values
+    /// v[g]: the motion is matched once for all of them.
     #[inline(always)]
-    fn apply4(
+    fn apply_groups<const G: usize>(
         &self,
-        v: f64x4,
-        p: [f64x4; 3],
+        v: [f64x4; G],
+        mut p: [[f64x4; 3]; G],
         sin_cos: &mut impl FnMut(f64x4) -> (f64x4, f64x4),
-    ) -> [f64x4; 3] {
-        let p = match self.motion {
+    ) -> [[f64x4; 3]; G] {
+        match self.motion {
             Move::RotX => {
-                let (s, c) = sin_cos(v);
-                [p[0], c * p[1] - s * p[2], s * p[1] + c * p[2]]
+                for (p, v) in p.iter_mut().zip(v) {
+                    let (s, c) = sin_cos(v);
+                    *p = [p[0], c * p[1] - s * p[2], s * p[1] + c * p[2]];
+                }
             }
             Move::RotY => {
-                let (s, c) = sin_cos(v);
-                [c * p[0] + s * p[2], p[1], c * p[2] - s * p[0]]
+                for (p, v) in p.iter_mut().zip(v) {
+                    let (s, c) = sin_cos(v);
+                    *p = [c * p[0] + s * p[2], p[1], c * p[2] - s * p[0]];
+                }
             }
             Move::RotZ => {
-                let (s, c) = sin_cos(v);
-                [c * p[0] - s * p[1], s * p[0] + c * p[1], p[2]]
+                for (p, v) in p.iter_mut().zip(v) {
+                    let (s, c) = sin_cos(v);
+                    *p = [c * p[0] - s * p[1], s * p[0] + c * p[1], p[2]];
+                }
             }
             Move::Rot(k) => {
-                // Rodrigues on the point: p c + (k × p) s + k (k·p)(1 − c).
-                let (s, c) = sin_cos(v);
                 let k = k.map(f64x4::splat);
-                let cross = [
-                    k[1] * p[2] - k[2] * p[1],
-                    k[2] * p[0] - k[0] * p[2],
-                    k[0] * p[1] - k[1] * p[0],
-                ];
-                let along = (k[0] * p[0] + k[1] * p[1] + k[2] * p[2]) * (f64x4::ONE - c);
-                [
-                    p[0] * c + cross[0] * s + k[0] * along,
-                    p[1] * c + cross[1] * s + k[1] * along,
-                    p[2] * c + cross[2] * s + k[2] * along,
-                ]
+                for (p, v) in p.iter_mut().zip(v) {
+                    // Rodrigues on the point: p c + (k × p) s + k (k·p)(1 − c).
+                    let (s, c) = sin_cos(v);
+                    let cross = [
+                        k[1] * p[2] - k[2] * p[1],
+                        k[2] * p[0] - k[0] * p[2],
+                        k[0] * p[1] - k[1] * p[0],
+                    ];
+                    let along = (k[0] * p[0] + k[1] * p[1] + k[2] * p[2]) * (f64x4::ONE - c);
+                    *p = [
+                        p[0] * c + cross[0] * s + k[0] * along,
+                        p[1] * c + cross[1] * s + k[1] * along,
+                        p[2] * c + cross[2] * s + k[2] * along,
+                    ];
+                }
             }
-            Move::Slide(k) => [
-                p[0] + f64x4::splat(k[0]) * v,
-                p[1] + f64x4::splat(k[1]) * v,
-                p[2] + f64x4::splat(k[2]) * v,
-            ],
-        };
-        if self.translation_only {
-            let t = &self.fixed.t;
-            [
-                p[0] + f64x4::splat(t[0]),
-                p[1] + f64x4::splat(t[1]),
-                p[2] + f64x4::splat(t[2]),
-            ]
-        } else {
-            self.fixed.apply4(p)
+            Move::Slide(k) => {
+                for (p, v) in p.iter_mut().zip(v) {
+                    *p = [
+                        p[0] + f64x4::splat(k[0]) * v,
+                        p[1] + f64x4::splat(k[1]) * v,
+                        p[2] + f64x4::splat(k[2]) * v,
+                    ];
+                }
+            }
         }
+        if self.translation_only {
+            let t = self.fixed.t.map(f64x4::splat);
+            for p in &mut p {
+                *p = [p[0] + t[0], p[1] + t[1], p[2] + t[2]];
+            }
+        } else {
+            for p in &mut p {
+                *p = self.fixed.apply4(*p);
+            }
+        }
+        p
     }
 }
 
@@ -527,9 +541,8 @@ impl KinematicTree {
         for step in self.steps.iter().rev() {
             let a = step.active;
             let (mid, half) = (f64x4::splat(scale[a].0), f64x4::splat(scale[a].1));
-            for (g, p) in p.iter_mut().enumerate() {
-                *p = step.apply4(mid + half * command(g, a), *p, &mut sin_cos);
-            }
+            let v: [f64x4; FK_GROUPS] = std::array::from_fn(|g| mid + half * command(g, a));
+            p = step.apply_groups(v, p, &mut sin_cos);
         }
         p
     }
