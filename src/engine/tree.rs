@@ -460,7 +460,7 @@ impl KinematicTree {
             // Past the last row, lanes repeat the final row.
             let offsets: [usize; 4 * FK_GROUPS] =
                 std::array::from_fn(|k| (r + k).min(rows - 1) * m);
-            let p = self.points_lanes(scale, |g, a| {
+            let p = self.points_lanes::<FK_GROUPS>(scale, |g, a| {
                 f64x4::new(std::array::from_fn(|k| commands[offsets[4 * g + k] + a]))
             });
             for (g, p) in p.iter().enumerate() {
@@ -487,61 +487,68 @@ impl KinematicTree {
     ) {
         let (m, n) = (self.joints(), axes.len());
         let groups = out.len() / n.max(1);
-        for first in (0..groups).step_by(FK_GROUPS) {
-            // Past the last group, lanes repeat it.
-            let group = |g: usize| (first + g).min(groups - 1) * m;
-            let p = self.points_lanes(scale, |g, a| q[group(g) + a]);
-            for (g, p) in p.iter().enumerate().take(groups - first) {
+        let write = |out: &mut [f64x4], first: usize, points: &[[f64x4; 3]]| {
+            for (g, p) in points.iter().enumerate() {
                 let slots = &mut out[(first + g) * n..(first + g + 1) * n];
                 for (slot, &axis) in slots.iter_mut().zip(axes) {
                     *slot = p[axis];
                 }
             }
+        };
+        let whole = groups - groups % FK_GROUPS;
+        for first in (0..whole).step_by(FK_GROUPS) {
+            let p = self.points_lanes::<FK_GROUPS>(scale, |g, a| q[(first + g) * m + a]);
+            write(out, first, &p);
+        }
+        // The groups left over go alone rather than beside a repeated one.
+        for first in whole..groups {
+            let p = self.points_lanes::<1>(scale, |_, a| q[first * m + a]);
+            write(out, first, &p);
         }
     }
 
-    /// The effector points of FK_GROUPS groups of four lanes, group g's command of active
+    /// The effector points of G groups of four lanes, group g's command of active
     /// joint a given by `command(g, a)`. Each group's point goes through the steps one after
     /// another, so the independent groups keep the core busy while one waits; the point walks
     /// from the hand back to the root, and joints off the path cost nothing.
     #[inline(always)]
-    fn points_lanes(
+    fn points_lanes<const G: usize>(
         &self,
         scale: &[(f64, f64)],
         command: impl Fn(usize, usize) -> f64x4,
-    ) -> [[f64x4; 3]; FK_GROUPS] {
+    ) -> [[f64x4; 3]; G] {
         let mut fast = GuardedSinCos::default();
         let p = self.points_with(scale, &command, |v| fast.eval(v));
         if fast.all_in_range() {
             p
         } else {
-            self.points_exact(scale, &command)
+            self.points_exact::<G>(scale, &command)
         }
     }
 
     /// The points again with `wide`'s own sine, for angles past the fast path's range.
     #[cold]
     #[inline(never)]
-    fn points_exact(
+    fn points_exact<const G: usize>(
         &self,
         scale: &[(f64, f64)],
         command: &dyn Fn(usize, usize) -> f64x4,
-    ) -> [[f64x4; 3]; FK_GROUPS] {
+    ) -> [[f64x4; 3]; G] {
         self.points_with(scale, command, exact_sin_cos)
     }
 
     #[inline(always)]
-    fn points_with(
+    fn points_with<const G: usize>(
         &self,
         scale: &[(f64, f64)],
         command: impl Fn(usize, usize) -> f64x4,
         mut sin_cos: impl FnMut(f64x4) -> (f64x4, f64x4),
-    ) -> [[f64x4; 3]; FK_GROUPS] {
-        let mut p = [self.tail_m.map(f64x4::splat); FK_GROUPS];
+    ) -> [[f64x4; 3]; G] {
+        let mut p = [self.tail_m.map(f64x4::splat); G];
         for step in self.steps.iter().rev() {
             let a = step.active;
             let (mid, half) = (f64x4::splat(scale[a].0), f64x4::splat(scale[a].1));
-            let v: [f64x4; FK_GROUPS] = std::array::from_fn(|g| mid + half * command(g, a));
+            let v: [f64x4; G] = std::array::from_fn(|g| mid + half * command(g, a));
             p = step.apply_groups(v, p, &mut sin_cos);
         }
         p
@@ -829,8 +836,8 @@ mod tests {
         };
         // In range, the fast sine is wide's to the bit.
         assert_eq!(
-            bits(&tree.points_lanes(&scale, ordinary)),
-            bits(&tree.points_exact(&scale, &ordinary))
+            bits(&tree.points_lanes::<2>(&scale, ordinary)),
+            bits(&tree.points_exact::<2>(&scale, &ordinary))
         );
         // One huge command in one lane of one joint: every lane is wide's.
         let huge = |g: usize, a: usize| {
@@ -841,9 +848,9 @@ mod tests {
             }
             f64x4::new(lanes)
         };
-        let fast = tree.points_lanes(&scale, huge);
-        assert_eq!(bits(&fast), bits(&tree.points_exact(&scale, &huge)));
-        assert_ne!(bits(&fast), bits(&tree.points_lanes(&scale, ordinary)));
+        let fast = tree.points_lanes::<2>(&scale, huge);
+        assert_eq!(bits(&fast), bits(&tree.points_exact::<2>(&scale, &huge)));
+        assert_ne!(bits(&fast), bits(&tree.points_lanes::<2>(&scale, ordinary)));
     }
 
     fn bits(points: &[[f64x4; 3]]) -> Vec<[u64; 4]> {
