@@ -129,10 +129,12 @@ impl GoalLanes {
         // Lanes past the last variation follow the unperturbed estimate and weigh nothing:
         // group g's mask keeps the weights of its variations and zeroes the others.
         self.live.clear();
-        self.live.extend((0..groups).map(|g| {
-            let lanes: [f64; 4] = std::array::from_fn(|k| (4 * g + k < variations) as u8 as f64);
-            f64x4::new(lanes).simd_gt(f64x4::ZERO)
-        }));
+        let (lane, count) = (
+            f64x4::new([0.0, 1.0, 2.0, 3.0]),
+            f64x4::splat(variations as f64),
+        );
+        self.live
+            .extend((0..groups).map(|g| (lane + f64x4::splat(4.0 * g as f64)).simd_lt(count)));
         let live = |mask: &f64x4, weight: f64x4| mask.select(weight, f64x4::ZERO);
         (self.steps, self.variations) = (steps, variations);
         let width = n + m + 1;

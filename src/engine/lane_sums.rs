@@ -24,9 +24,9 @@ type Chunk = [f64x4; CHUNK_BLOCKS];
 
 /// Features per cross-term tile, the widest first: one joint's value is loaded once per block
 /// and multiplied into up to eight accumulators, each feature read straight from memory as the
-/// multiply-add's operand (within the 16 vector registers of AVX2). Two joints per tile, the
-/// tiles before, loaded every feature into a register of its own: more instructions for the
-/// same multiply-adds.
+/// multiply-add's operand (within the 16 vector registers of AVX2). Two joints per tile
+/// would load every feature into a register of its own: more instructions for the same
+/// multiply-adds.
 const TILE_FEATURES: [usize; 4] = [8, 4, 2, 1];
 
 /// Moment accumulators per pass over a chunk.

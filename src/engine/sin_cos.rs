@@ -81,8 +81,7 @@ impl Constants {
 /// step only notes whether its lanes were in range, so the loop has no branch and no call
 /// that would crowd its registers. Where [`GuardedSinCos::all_in_range`] fails the loop's
 /// results are wrong and it runs again with `wide`'s [`exact_sin_cos`]; otherwise they are bit
-/// for bit the same.
-#[derive(Clone, Copy)]
+/// for bit the same. Not `Copy`: a copy would keep its own record of the range.
 pub struct GuardedSinCos<'a> {
     constants: &'a Constants,
     in_range: f64x4,
