@@ -12,6 +12,8 @@ use wide::f64x4;
 use super::conditioning::InputScaling;
 use super::epoch::{EpochSamples, EpochSetup, SampleKind};
 use super::lane_sums::LaneSums;
+use super::noise::SensoryNoise;
+use super::standard_normals::StandardNormals;
 use super::variation::Perturbation;
 use super::variation_lanes::VariationLanes;
 use super::weights::step_weights;
@@ -46,9 +48,11 @@ pub struct GoalLanes {
     steps: usize,
     /// V, the variations recorded.
     variations: usize,
-    /// Sensory noise of every row, drawn in row order before any is used: n effector values,
-    /// then m joint values per row (empty without noise).
+    /// Sensory noise of every row as standard normal draws, in row order before any is used:
+    /// per row n effector values, then m joint values, each kind only if it has noise (empty
+    /// without noise).
     noise: Vec<f64>,
+    normals: StandardNormals,
     /// A row of no noise, for the padding lanes.
     zero_noise: Vec<f64>,
     /// Δx* of the current step and the clamped home posture, kept so an epoch allocates
@@ -75,13 +79,9 @@ impl GoalLanes {
             self.disturbances.set(v, perturbation);
         }
         self.noise.clear();
-        if !setup.noise.is_zero() {
-            self.noise.resize(rows * (n + m), 0.0);
-            for row in self.noise.chunks_exact_mut(n + m) {
-                let (x, q) = row.split_at_mut(n);
-                setup.noise.draw_into(rng, x, q);
-            }
-        }
+        self.noise
+            .resize(rows * setup.noise.draws_per_row(n, m), 0.0);
+        self.normals.fill(rng, &mut self.noise);
     }
 
     /// Every sample of the epoch: for each step of the path, each group of four variations'
@@ -152,7 +152,7 @@ impl GoalLanes {
             setup
                 .robot
                 .observe_lanes(setup.observation, &self.q, &mut self.x);
-            self.add_noise(t, steps, n, m);
+            self.add_noise(setup.noise, t, steps, n, m);
             if t > 0 {
                 for (k, step) in target_step.iter_mut().enumerate() {
                     *step = target[k] - targets[(t - 1) * n + k];
@@ -203,7 +203,7 @@ impl GoalLanes {
         setup
             .robot
             .observe_lanes(setup.observation, &self.q, &mut self.x);
-        self.add_noise(steps, steps, n, m);
+        self.add_noise(setup.noise, steps, steps, n, m);
         let home_recorded = &mut self.recorded[steps * groups * width..][..groups * width];
         for (((x, q), mask), slot) in self
             .x
@@ -249,28 +249,40 @@ impl GoalLanes {
         }
     }
 
-    /// The pre-drawn noise of step t's rows added to the observed x and q of every lane
-    /// (padding lanes add zeros).
-    fn add_noise(&mut self, t: usize, steps: usize, n: usize, m: usize) {
+    /// The pre-drawn noise of step t's rows, σ times each draw, added to the observed x and q
+    /// of every lane (padding lanes add zeros).
+    fn add_noise(&mut self, noise: SensoryNoise, t: usize, steps: usize, n: usize, m: usize) {
         if self.noise.is_empty() {
             return;
         }
-        let width = n + m;
+        let width = noise.draws_per_row(n, m);
         self.zero_noise.resize(width, 0.0);
+        let kinds = [(noise.effector_m, n), (noise.joint_rad, m)];
+        // Variation v's row of step t starts at (v·(T + 1) + t)·width.
+        let between_variations = (steps + 1) * width;
         for (g, (x, q)) in self
             .x
             .chunks_exact_mut(n)
             .zip(self.q.chunks_exact_mut(m))
             .enumerate()
         {
-            let noise: [&[f64]; 4] = std::array::from_fn(|k| {
-                let row = (4 * g + k) * (steps + 1) + t;
+            let start = (4 * g * (steps + 1) + t) * width;
+            let draws: [&[f64]; 4] = std::array::from_fn(|k| {
                 self.noise
-                    .get(row * width..(row + 1) * width)
+                    .get(start + k * between_variations..)
+                    .and_then(|rest| rest.get(..width))
                     .unwrap_or(&self.zero_noise)
             });
-            for (i, value) in x.iter_mut().chain(q.iter_mut()).enumerate() {
-                *value += f64x4::new(noise.map(|row| row[i]));
+            let mut first = 0;
+            for ((sigma, count), values) in kinds.into_iter().zip([x, q]) {
+                if sigma > 0.0 {
+                    let sigma = f64x4::splat(sigma);
+                    let draws = draws.map(|row| &row[first..first + count]);
+                    for (i, value) in values.iter_mut().enumerate() {
+                        *value += sigma * f64x4::new(draws.map(|row| row[i]));
+                    }
+                    first += count;
+                }
             }
         }
     }

@@ -19,6 +19,7 @@ pub mod sin_cos;
 pub mod snapshot;
 pub mod solver;
 pub mod stages;
+pub mod standard_normals;
 pub mod strategy;
 pub mod targets;
 pub mod text_file;

@@ -22,31 +22,20 @@ impl SensoryNoise {
     /// noise-free run consumes exactly the same random numbers as if this did not exist.
     #[inline]
     pub fn corrupt(&self, rng: &mut impl Rng, effector: &mut [f64], joints: &mut [f64]) {
-        self.each_draw(rng, effector, joints, |value, noise| *value += noise);
-    }
-
-    /// The noise `corrupt` would add to a row, drawn in the same order from the same stream:
-    /// σ·N into each value of a kind with noise, the rest left as they are.
-    pub fn draw_into(&self, rng: &mut impl Rng, effector: &mut [f64], joints: &mut [f64]) {
-        self.each_draw(rng, effector, joints, |value, noise| *value = noise);
-    }
-
-    /// σ·N for every value of a kind with noise, effector first, handed to `apply`.
-    #[inline]
-    fn each_draw(
-        &self,
-        rng: &mut impl Rng,
-        effector: &mut [f64],
-        joints: &mut [f64],
-        mut apply: impl FnMut(&mut f64, f64),
-    ) {
         for (sigma, values) in [(self.effector_m, effector), (self.joint_rad, joints)] {
             if sigma > 0.0 {
                 for value in values {
-                    apply(value, sigma * rng.sample::<f64, _>(StandardNormal));
+                    *value += sigma * rng.sample::<f64, _>(StandardNormal);
                 }
             }
         }
+    }
+
+    /// The standard normal draws `corrupt` takes for a row of n effector values and m joint
+    /// values: the effector's first, then the joints', each kind only if its σ is not zero.
+    pub fn draws_per_row(&self, n: usize, m: usize) -> usize {
+        let drawn = |sigma: f64, count| if sigma > 0.0 { count } else { 0 };
+        drawn(self.effector_m, n) + drawn(self.joint_rad, m)
     }
 }
 
