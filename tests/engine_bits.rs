@@ -72,7 +72,9 @@ const OTHER_CASES: &[(&str, &[&str], u64, u64)] = &[
     ),
 ];
 
-fn learned(sets: &[&str], epochs: u64) -> u64 {
+/// The fingerprint of what a learner of `sets` has learned after `epochs`, keeping its samples
+/// (as a window's learner does) or not (as `babble run`'s trials do).
+fn learned(sets: &[&str], epochs: u64, keeps_samples: bool) -> u64 {
     let config = ConfigSource {
         overrides: sets.iter().map(|s| s.to_string()).collect(),
         ..Default::default()
@@ -80,6 +82,9 @@ fn learned(sets: &[&str], epochs: u64) -> u64 {
     .load()
     .unwrap_or_else(|e| panic!("{sets:?}: {e}"));
     let mut learner = Learner::new(config.learner_params(), config.seed, 1);
+    if !keeps_samples {
+        learner = learner.without_samples();
+    }
     learner.run(epochs);
     let error = learner.error();
     let weights = learner.model().weights().iter().copied();
@@ -90,9 +95,13 @@ fn learned(sets: &[&str], epochs: u64) -> u64 {
 fn every_case_learns_the_recorded_bits() {
     let mut wrong = Vec::new();
     let mut check = |name: &str, sets: &[&str], epochs: u64, expected: u64| {
-        let got = learned(sets, epochs);
-        if got != expected {
-            wrong.push(format!("{name}: {got:#018x}, recorded {expected:#018x}"));
+        for keeps_samples in [true, false] {
+            let got = learned(sets, epochs, keeps_samples);
+            if got != expected {
+                wrong.push(format!(
+                    "{name} (keeping samples: {keeps_samples}): {got:#018x}, recorded {expected:#018x}"
+                ));
+            }
         }
     };
     for case in bench::CASES {

@@ -111,16 +111,25 @@ impl EpochWorkspace {
         }
     }
 
-    /// The latest epoch's samples.
+    /// The latest epoch's samples (none of goal babbling's after `discard_samples`).
     pub fn samples(&self) -> &EpochSamples {
         if !self.packed {
             return &self.rows;
         }
         self.unpacked.get_or_init(|| {
+            if self.lanes.unrecorded {
+                return EpochSamples::default();
+            }
             let mut rows = self.rows.clone();
             self.lanes.unpack(&mut rows);
             rows
         })
+    }
+
+    /// Goal babbling's samples are summed and not kept from now on, for a learner that never
+    /// shows them: keeping them writes every sample once more (up to 5% of an epoch's time).
+    pub fn discard_samples(&mut self) {
+        self.lanes.unrecorded = true;
     }
 
     /// Runs one epoch's exploration and fills `stats` (cleared first).

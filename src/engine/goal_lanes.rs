@@ -45,6 +45,8 @@ pub struct GoalLanes {
     /// Every sample of the latest epoch as it was summed, (n + m + 1) vectors (x, q, weight)
     /// per step t (t = T: the home rows) and group: rows are unpacked only when asked for.
     recorded: Vec<f64x4>,
+    /// Nothing will ask for the samples (a headless trial's learner): none is recorded.
+    pub unrecorded: bool,
     steps: usize,
     /// V, the variations recorded.
     variations: usize,
@@ -88,23 +90,36 @@ impl GoalLanes {
     /// commands, observations and weights, added to `sums` and recorded for
     /// [`GoalLanes::unpack`].
     pub fn run(&mut self, path: &PathInputs, sums: &mut LaneSums) {
+        if self.unrecorded {
+            self.run_sized::<false>(path, sums)
+        } else {
+            self.run_sized::<true>(path, sums)
+        }
+    }
+
+    /// `run`, recording the samples if RECORD.
+    fn run_sized<const RECORD: bool>(&mut self, path: &PathInputs, sums: &mut LaneSums) {
         // A constant n unrolls the loops over the inputs: they run for every sample. So does
         // a constant m, for the paper's robots: the planar tasks' arms (most of its figures'
         // samples) and the humanoid.
         match (path.setup.observation.dims(), path.setup.robot.joints()) {
-            (1, 2) => self.run_with::<1, 2>(path, sums),
-            (2, 3) => self.run_with::<2, 3>(path, sums),
-            (3, 15) => self.run_with::<3, 15>(path, sums),
-            (1, _) => self.run_with::<1, 0>(path, sums),
-            (2, _) => self.run_with::<2, 0>(path, sums),
-            (3, _) => self.run_with::<3, 0>(path, sums),
-            _ => self.run_with::<0, 0>(path, sums),
+            (1, 2) => self.run_with::<1, 2, RECORD>(path, sums),
+            (2, 3) => self.run_with::<2, 3, RECORD>(path, sums),
+            (3, 15) => self.run_with::<3, 15, RECORD>(path, sums),
+            (1, _) => self.run_with::<1, 0, RECORD>(path, sums),
+            (2, _) => self.run_with::<2, 0, RECORD>(path, sums),
+            (3, _) => self.run_with::<3, 0, RECORD>(path, sums),
+            _ => self.run_with::<0, 0, RECORD>(path, sums),
         }
     }
 
     /// `run` for n = N inputs and m = M joints; N = 0 or M = 0 takes them from the setup.
     #[inline(always)]
-    fn run_with<const N: usize, const M: usize>(&mut self, path: &PathInputs, sums: &mut LaneSums) {
+    fn run_with<const N: usize, const M: usize, const RECORD: bool>(
+        &mut self,
+        path: &PathInputs,
+        sums: &mut LaneSums,
+    ) {
         let n = if N > 0 {
             N
         } else {
@@ -138,8 +153,11 @@ impl GoalLanes {
         let live = |mask: &f64x4, weight: f64x4| mask.select(weight, f64x4::ZERO);
         (self.steps, self.variations) = (steps, variations);
         let width = n + m + 1;
+        // Unrecorded, one step's slots stand for all (and are left as they are).
+        let recorded_steps = if RECORD { steps + 1 } else { 1 };
         self.recorded
-            .resize((steps + 1) * groups * width, f64x4::ZERO);
+            .resize(recorded_steps * groups * width, f64x4::ZERO);
+        let step_start = |t: usize| if RECORD { t * groups * width } else { 0 };
         // Held aside while the steps borrow `self`, and put back.
         let mut target_step = std::mem::take(&mut self.target_step);
         target_step.resize(n, 0.0);
@@ -158,7 +176,7 @@ impl GoalLanes {
                     *step = target[k] - targets[(t - 1) * n + k];
                 }
             }
-            let step_recorded = &mut self.recorded[t * groups * width..][..groups * width];
+            let step_recorded = &mut self.recorded[step_start(t)..][..groups * width];
             let current = self.x.chunks_exact(n).zip(self.q.chunks_exact(m));
             let previous = self
                 .previous_x
@@ -183,7 +201,9 @@ impl GoalLanes {
                 };
                 let weight = live(mask, weight);
                 sums.push_block(x, q, weight, scaling);
-                record(slot, x, q, weight);
+                if RECORD {
+                    record(slot, x, q, weight);
+                }
             }
             std::mem::swap(&mut self.q, &mut self.previous_q);
             std::mem::swap(&mut self.x, &mut self.previous_x);
@@ -204,7 +224,7 @@ impl GoalLanes {
             .robot
             .observe_lanes(setup.observation, &self.q, &mut self.x);
         self.add_noise(setup.noise, steps, steps, n, m);
-        let home_recorded = &mut self.recorded[steps * groups * width..][..groups * width];
+        let home_recorded = &mut self.recorded[step_start(steps)..][..groups * width];
         for (((x, q), mask), slot) in self
             .x
             .chunks_exact(n)
@@ -214,7 +234,9 @@ impl GoalLanes {
         {
             let weight = live(mask, f64x4::ONE);
             sums.push_block(x, q, weight, scaling);
-            record(slot, x, q, weight);
+            if RECORD {
+                record(slot, x, q, weight);
+            }
         }
     }
 

@@ -225,9 +225,17 @@ impl Learner {
         &self.evaluation_points
     }
 
-    /// The latest epoch's samples (empty before the first epoch).
+    /// The latest epoch's samples (empty before the first epoch, and for goal babbling in a
+    /// learner made [`Learner::without_samples`]).
     pub fn samples(&self) -> &EpochSamples {
         self.workspace.samples()
+    }
+
+    /// This learner, keeping no goal-babbling samples for [`Learner::samples`]: for a trial that
+    /// only needs its curve. It learns exactly as it would have.
+    pub fn without_samples(mut self) -> Self {
+        self.workspace.discard_samples();
+        self
     }
 
     /// Samples the latest epoch generated (zero-weight ones included).
@@ -321,6 +329,34 @@ mod tests {
             c.model().weights(),
             "another trial is another stream"
         );
+    }
+
+    /// A learner keeping no samples learns the same model, bit for bit, with noise too (its
+    /// draws are read in the same pass as the samples'), and has none to show.
+    #[test]
+    fn a_learner_without_samples_learns_the_same_bits() {
+        let params = LearnerParams {
+            noise: SensoryNoise {
+                effector_m: 0.01,
+                joint_rad: 0.02,
+            },
+            ..height_params()
+        };
+        let mut kept = Learner::new(params.clone(), 7, 3);
+        let mut discarded = Learner::new(params, 7, 3).without_samples();
+        kept.run(50);
+        discarded.run(50);
+        let bits = |learner: &Learner| -> Vec<u64> {
+            learner
+                .model()
+                .weights()
+                .iter()
+                .map(|w| w.to_bits())
+                .collect()
+        };
+        assert_eq!(bits(&kept), bits(&discarded));
+        assert_eq!(kept.samples().len(), 20 * 26);
+        assert!(discarded.samples().is_empty());
     }
 
     #[test]

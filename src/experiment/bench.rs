@@ -105,7 +105,8 @@ pub fn measure(case: &BenchCase, budget: Budget) -> Result<BenchResult, ConfigEr
         ..Default::default()
     };
     let config = source.load()?;
-    let mut learner = Learner::new(config.learner_params(), config.seed, 0);
+    // As a trial of `babble run` learns: keeping no samples.
+    let mut learner = Learner::new(config.learner_params(), config.seed, 0).without_samples();
     learner.run(WARM_UP_EPOCHS);
     let start = Instant::now();
     let mut epochs = 0;

@@ -46,7 +46,8 @@ impl TrialResult {
 /// last called.
 pub fn run_trial(config: &Config, trial: usize, progress: &(dyn Fn(u64) + Sync)) -> TrialResult {
     let start = Instant::now();
-    let mut learner = Learner::new(config.learner_params(), config.seed, trial as u64);
+    let mut learner =
+        Learner::new(config.learner_params(), config.seed, trial as u64).without_samples();
     let mut curve = vec![CurvePoint {
         epoch: 0,
         error: learner.error(),
