@@ -170,8 +170,14 @@ impl Arm {
         let (m, n) = (self.joints(), observation.dims());
         for (q, out) in q.chunks_exact(m).zip(out.chunks_exact_mut(n)) {
             let (x, y) = self.chain(|i| q[i]);
+            // A match, where indexing an array of x, y and 0 by the axis would put them in
+            // memory first, for every group.
             for (slot, &axis) in out.iter_mut().zip(observation.axes()) {
-                *slot = [x, y, f64x4::ZERO][axis];
+                *slot = match axis {
+                    0 => x,
+                    1 => y,
+                    _ => f64x4::ZERO,
+                };
             }
         }
     }

@@ -46,7 +46,7 @@ pub struct GoalLanes {
     /// per step t (t = T: the home rows) and group: rows are unpacked only when asked for.
     recorded: Vec<f64x4>,
     /// Nothing will ask for the samples (a headless trial's learner): none is recorded.
-    pub unrecorded: bool,
+    pub(super) unrecorded: bool,
     steps: usize,
     /// V, the variations recorded.
     variations: usize,
