@@ -127,7 +127,7 @@ impl EpochWorkspace {
     }
 
     /// Goal babbling's samples are summed and not kept from now on, for a learner that never
-    /// shows them: keeping them writes every sample once more (up to 5% of an epoch's time).
+    /// shows them: keeping them writes every sample once more (a few percent of an epoch).
     pub fn discard_samples(&mut self) {
         self.lanes.unrecorded = true;
     }

@@ -87,8 +87,8 @@ impl GoalLanes {
     }
 
     /// Every sample of the epoch: for each step of the path, each group of four variations'
-    /// commands, observations and weights, added to `sums` and recorded for
-    /// [`GoalLanes::unpack`].
+    /// commands, observations and weights, added to `sums` and (unless `unrecorded`) recorded
+    /// for [`GoalLanes::unpack`].
     pub fn run(&mut self, path: &PathInputs, sums: &mut LaneSums) {
         if self.unrecorded {
             self.run_sized::<false>(path, sums)
@@ -153,7 +153,7 @@ impl GoalLanes {
         let live = |mask: &f64x4, weight: f64x4| mask.select(weight, f64x4::ZERO);
         (self.steps, self.variations) = (steps, variations);
         let width = n + m + 1;
-        // Unrecorded, one step's slots stand for all (and are left as they are).
+        // Unrecorded, the loops still walk one step's slots, which are never written.
         let recorded_steps = if RECORD { steps + 1 } else { 1 };
         self.recorded
             .resize(recorded_steps * groups * width, f64x4::ZERO);
