@@ -80,7 +80,7 @@ impl GoalLanes {
             perturbation.draw(rng, setup.range_rad, setup.bounds, setup.amplitude);
             self.disturbances.set(v, perturbation);
         }
-        self.noise.clear();
+        // Every value is drawn over: the buffer is only sized.
         self.noise
             .resize(rows * setup.noise.draws_per_row(n, m), 0.0);
         self.normals.fill(rng, &mut self.noise);
@@ -279,7 +279,6 @@ impl GoalLanes {
         }
         let width = noise.draws_per_row(n, m);
         self.zero_noise.resize(width, 0.0);
-        let kinds = [(noise.effector_m, n), (noise.joint_rad, m)];
         // Variation v's row of step t starts at (v·(T + 1) + t)·width.
         let between_variations = (steps + 1) * width;
         for (g, (x, q)) in self
@@ -296,15 +295,13 @@ impl GoalLanes {
                     .unwrap_or(&self.zero_noise)
             });
             let mut first = 0;
-            for ((sigma, count), values) in kinds.into_iter().zip([x, q]) {
-                if sigma > 0.0 {
-                    let sigma = f64x4::splat(sigma);
-                    let draws = draws.map(|row| &row[first..first + count]);
-                    for (i, value) in values.iter_mut().enumerate() {
-                        *value += sigma * f64x4::new(draws.map(|row| row[i]));
-                    }
-                    first += count;
+            for (sigma, values) in noise.noisy_kinds(x, q) {
+                let sigma = f64x4::splat(sigma);
+                let draws = draws.map(|row| &row[first..first + values.len()]);
+                for (i, value) in values.iter_mut().enumerate() {
+                    *value += sigma * f64x4::new(draws.map(|row| row[i]));
                 }
+                first += values.len();
             }
         }
     }

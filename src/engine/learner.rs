@@ -331,8 +331,8 @@ mod tests {
         );
     }
 
-    /// A learner keeping no samples learns the same model, bit for bit, with noise too (its
-    /// draws are read in the same pass as the samples'), and has none to show.
+    /// A learner keeping no samples learns the same model, bit for bit, with noise too, and
+    /// has none to show.
     #[test]
     fn a_learner_without_samples_learns_the_same_bits() {
         let params = LearnerParams {

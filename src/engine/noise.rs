@@ -22,20 +22,25 @@ impl SensoryNoise {
     /// noise-free run consumes exactly the same random numbers as if this did not exist.
     #[inline]
     pub fn corrupt(&self, rng: &mut impl Rng, effector: &mut [f64], joints: &mut [f64]) {
-        for (sigma, values) in [(self.effector_m, effector), (self.joint_rad, joints)] {
-            if sigma > 0.0 {
-                for value in values {
-                    *value += sigma * rng.sample::<f64, _>(StandardNormal);
-                }
+        for (sigma, values) in self.noisy_kinds(effector, joints) {
+            for value in values {
+                *value += sigma * rng.sample::<f64, _>(StandardNormal);
             }
         }
     }
 
     /// The standard normal draws `corrupt` takes for a row of n effector values and m joint
-    /// values: the effector's first, then the joints', each kind only if its σ is not zero.
+    /// values.
     pub fn draws_per_row(&self, n: usize, m: usize) -> usize {
-        let drawn = |sigma: f64, count| if sigma > 0.0 { count } else { 0 };
-        drawn(self.effector_m, n) + drawn(self.joint_rad, m)
+        self.noisy_kinds(n, m).map(|(_, count)| count).sum()
+    }
+
+    /// The kinds of observation that have noise, each with its σ and `effector` or `joints`,
+    /// in the order their draws are taken: the effector's, then the joints'.
+    pub fn noisy_kinds<T>(&self, effector: T, joints: T) -> impl Iterator<Item = (f64, T)> {
+        [(self.effector_m, effector), (self.joint_rad, joints)]
+            .into_iter()
+            .filter(|(sigma, _)| *sigma > 0.0)
     }
 }
 
