@@ -370,8 +370,13 @@ fn a_write_that_fails_names_the_file_and_leaves_no_partial_output() {
         16 * 1024,
     );
     assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    // Both frames (epochs 0 and 10) are too large; two writers encode them at once, and the
+    // error names whichever failed first.
+    let named_frame = ["frame_000000.png", "frame_000010.png"]
+        .iter()
+        .any(|frame| stderr(&o).contains(frame));
     assert!(
-        stderr(&o).contains("frame_000000.png") && stderr(&o).contains("File too large"),
+        named_frame && stderr(&o).contains("File too large"),
         "the frame and the cause, not only that the writers stopped: {}",
         stderr(&o)
     );
