@@ -59,6 +59,12 @@ const OTHER_CASES: &[(&str, &[&str], u64, u64)] = &[
         0x54a2_cc3d_f59a_2042,
     ),
     (
+        "position m=3 gradient, degree 10 (the solver's largest Gram matrix in a figure)",
+        &["task=position", "joints=3", "degree=10"],
+        100,
+        0x94aa_646a_1c8c_1c7d,
+    ),
+    (
         "position m=3 motor babbling",
         &["task=position", "joints=3", "strategy=motor"],
         50,

@@ -29,7 +29,7 @@ type Chunk = [f64x4; CHUNK_BLOCKS];
 /// multiply-adds.
 const TILE_FEATURES: [usize; 4] = [8, 4, 2, 1];
 
-/// Moment accumulators per pass over a chunk.
+/// Top-degree moment accumulators per pass over a chunk.
 const TILE_MOMENTS: usize = 8;
 
 /// Per-lane sums of one batch and the scratch they are computed in.
@@ -160,8 +160,7 @@ impl LaneSums {
 
     /// Every sum over the chunk's blocks (a partial chunk is zero past its blocks).
     fn sum_chunk(&mut self) {
-        self.evaluate_monomials();
-        self.sum_moments();
+        self.evaluate_and_sum_moments();
         self.sum_top_moments();
         self.sum_cross();
     }
@@ -200,44 +199,25 @@ impl LaneSums {
         }
     }
 
-    /// Every stored monomial of the chunk, term by term: one multiplication per term and block.
-    fn evaluate_monomials(&mut self) {
+    /// Every stored monomial of the chunk, term by term (one multiplication per term and block),
+    /// each summed into its moment as it is computed: the constant term, the weight, first.
+    /// Summing in a second pass read the whole scratch again, which at P = 10 (210 stored terms,
+    /// 105 KiB) is three times the first-level cache. Each moment still adds its blocks in order.
+    fn evaluate_and_sum_moments(&mut self) {
+        self.moments[0] = sum_blocks(self.moments[0], &self.monomials[0]);
         for (k, &(parent, var)) in self.recipe[..self.stored].iter().enumerate().skip(1) {
             // parent < k: the lower-degree term is already done.
             let (done, rest) = self.monomials.split_at_mut(k);
             let (term, lower, x): (&mut Chunk, &Chunk, &Chunk) =
                 (&mut rest[0], &done[parent], &self.x[var]);
+            let mut acc = self.moments[k];
             // Indexed over whole chunks, so the loop unrolls with no bounds checks.
             for b in 0..CHUNK_BLOCKS {
                 term[b] = lower[b] * x[b];
+                acc += term[b];
             }
+            self.moments[k] = acc;
         }
-    }
-
-    fn sum_moments(&mut self) {
-        let terms = self.stored;
-        let whole = terms - terms % TILE_MOMENTS;
-        for k in (0..whole).step_by(TILE_MOMENTS) {
-            self.moment_tile::<TILE_MOMENTS>(k);
-        }
-        for k in whole..terms {
-            self.moment_tile::<1>(k);
-        }
-    }
-
-    /// Moments k0..k0 + T summed over the chunk.
-    #[inline(always)]
-    fn moment_tile<const T: usize>(&mut self, k0: usize) {
-        let terms: [&Chunk; T] = std::array::from_fn(|t| &self.monomials[k0 + t]);
-        let mut acc: [f64x4; T] = std::array::from_fn(|t| self.moments[k0 + t]);
-        // Blocks outside, terms inside: T independent additions per block, not one chain.
-        #[allow(clippy::needless_range_loop)]
-        for b in 0..CHUNK_BLOCKS {
-            for t in 0..T {
-                acc[t] += terms[t][b];
-            }
-        }
-        self.moments[k0..k0 + T].copy_from_slice(&acc);
     }
 
     /// The top-degree moments, each term computed from its lower term and summed at once.
@@ -304,6 +284,15 @@ impl LaneSums {
         }
         *sums = acc;
     }
+}
+
+/// `sum` plus the chunk's blocks, in order.
+#[inline(always)]
+fn sum_blocks(mut sum: f64x4, chunk: &Chunk) -> f64x4 {
+    for block in chunk {
+        sum += *block;
+    }
+    sum
 }
 
 /// Four rows of `width` values into block `b` of one chunk per column.

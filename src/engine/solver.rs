@@ -13,6 +13,7 @@ use super::inverse::InverseModel;
 use super::lane_sums::LaneSums;
 use nalgebra::{DMatrix, DVector};
 use serde::{Deserialize, Serialize};
+use wide::f64x4;
 
 /// How M is updated once per epoch.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -94,6 +95,9 @@ pub struct WeightedStats {
     samples: usize,
     /// Per-lane sums and scratch of `accumulate`.
     lanes: LaneSums,
+    /// The gradient step's scratch, kept so an epoch allocates nothing after the first.
+    gram: DenseGram,
+    gradient: Vec<f64>,
 }
 
 impl WeightedStats {
@@ -125,6 +129,8 @@ impl WeightedStats {
             cross_t: vec![0.0; p * joints],
             weight_sum: 0.0,
             samples: 0,
+            gram: DenseGram::default(),
+            gradient: Vec::new(),
         }
     }
 
@@ -199,7 +205,7 @@ impl WeightedStats {
     }
 
     /// Applies the chosen update to `model`. Does nothing when every weight was zero.
-    pub fn update(&self, model: &mut InverseModel, solver: SolverKind, gradient: GradientStep) {
+    pub fn update(&mut self, model: &mut InverseModel, solver: SolverKind, gradient: GradientStep) {
         if self.weight_sum <= 0.0 {
             return;
         }
@@ -224,38 +230,50 @@ impl WeightedStats {
     /// that direction. Beyond 2·s* a step increases the error it descends and the model
     /// diverges, which happens when a few samples far outside X* inflate G (large R, high P).
     /// Where η / S ≤ s*, as on the planar tasks, the step is the plain one.
-    fn gradient_step(&self, model: &mut InverseModel, gradient: GradientStep) {
+    fn gradient_step(&mut self, model: &mut InverseModel, gradient: GradientStep) {
         let (p, m) = (self.features, self.joints);
+        let (mut gram, mut grads) = (
+            std::mem::take(&mut self.gram),
+            std::mem::take(&mut self.gradient),
+        );
+        gram.fill(self);
+        grads.resize(m * p, 0.0);
         let weights = model.weights_mut();
-        let mut grads = vec![0.0; m * p];
         for (i, (row, grad)) in weights
             .chunks_exact(p)
             .zip(grads.chunks_exact_mut(p))
             .enumerate()
         {
+            // (M·G)_ij = Σ_k M_ik·G_kj for four j at once, each lane adding over k in order.
+            let mg = gram.times(row);
             for (j, g) in grad.iter_mut().enumerate() {
-                let mg: f64 = row.iter().enumerate().map(|(k, w)| w * self.g(k, j)).sum();
-                *g = mg - self.c(j, i);
+                *g = mg[j] - self.c(j, i);
             }
         }
-        let step = self.step_size(gradient).min(self.line_search_step(&grads));
+        let step = self
+            .step_size(gradient)
+            .min(self.line_search_along(&mut gram, &grads));
         for (w, g) in weights.iter_mut().zip(&grads) {
             *w -= step * g;
         }
+        (self.gram, self.gradient) = (gram, grads);
     }
 
     /// s* along the gradient `grads` (row-major m × p); infinite when the curvature is zero.
     pub fn line_search_step(&self, grads: &[f64]) -> f64 {
+        let mut gram = DenseGram::default();
+        gram.fill(self);
+        self.line_search_along(&mut gram, grads)
+    }
+
+    fn line_search_along(&self, gram: &mut DenseGram, grads: &[f64]) -> f64 {
         let p = self.features;
         let (mut norm2, mut curvature) = (0.0, 0.0);
         for grad in grads.chunks_exact(p) {
-            for (i, gi) in grad.iter().enumerate() {
+            // (G·∇_i)_k = Σ_j G_kj·∇_ij, G symmetric: the same sums as row by row.
+            let gg = gram.times(grad);
+            for (gi, gg) in grad.iter().zip(gg) {
                 norm2 += gi * gi;
-                let gg: f64 = grad
-                    .iter()
-                    .enumerate()
-                    .map(|(j, gj)| self.g(i, j) * gj)
-                    .sum();
                 curvature += gi * gg;
             }
         }
@@ -284,6 +302,53 @@ impl WeightedStats {
             let solution = cholesky.solve(&rhs);
             weights[i * p..(i + 1) * p].copy_from_slice(solution.as_slice());
         }
+    }
+}
+
+/// G written out row by row from its moments, each row padded to whole groups of four columns
+/// with zeros, so that a vector times G runs on four columns at a time.
+#[derive(Clone, Debug, Default)]
+struct DenseGram {
+    /// Groups of four columns per row.
+    column_groups: usize,
+    rows: Vec<f64x4>,
+    /// The last product [`DenseGram::times`] computed.
+    product: Vec<f64x4>,
+}
+
+impl DenseGram {
+    /// G of `stats`' moments.
+    fn fill(&mut self, stats: &WeightedStats) {
+        let p = stats.features;
+        self.column_groups = p.div_ceil(4);
+        self.rows.clear();
+        self.rows.resize(p * self.column_groups, f64x4::ZERO);
+        let moment_rows = stats.gram_index.chunks_exact(p);
+        for (row, moments) in self
+            .rows
+            .chunks_exact_mut(self.column_groups)
+            .zip(moment_rows)
+        {
+            let row: &mut [f64] = bytemuck::cast_slice_mut(row);
+            for (g, &moment) in row.iter_mut().zip(moments) {
+                *g = stats.moments[moment];
+            }
+        }
+    }
+
+    /// (v·G)_j = Σ_k v_k·G_kj for every column j (and zeros past the last), each sum from −0
+    /// over k in order with every product rounded, as `(0..p).map(|k| v[k] * g(k, j)).sum()`
+    /// adds it.
+    fn times(&mut self, v: &[f64]) -> &[f64] {
+        self.product.clear();
+        self.product.resize(self.column_groups, f64x4::splat(-0.0));
+        for (vk, row) in v.iter().zip(self.rows.chunks_exact(self.column_groups)) {
+            let vk = f64x4::splat(*vk);
+            for (o, g) in self.product.iter_mut().zip(row) {
+                *o += vk * *g;
+            }
+        }
+        bytemuck::cast_slice(&self.product)
     }
 }
 
