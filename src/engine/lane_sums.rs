@@ -247,19 +247,21 @@ impl LaneSums {
         self.moments[k0..k0 + T].copy_from_slice(&acc);
     }
 
+    /// Tile by tile, every joint's cross terms with the tile's features: the tile's monomials
+    /// stay in the first-level cache while each joint reads them.
     fn sum_cross(&mut self) {
-        for j in 0..self.joints {
-            let mut k = 0;
-            for width in TILE_FEATURES {
-                while self.features - k >= width {
+        let mut k = 0;
+        for width in TILE_FEATURES {
+            while self.features - k >= width {
+                for j in 0..self.joints {
                     match width {
                         8 => self.cross_tile::<8>(j, k),
                         4 => self.cross_tile::<4>(j, k),
                         2 => self.cross_tile::<2>(j, k),
                         _ => self.cross_tile::<1>(j, k),
                     }
-                    k += width;
                 }
+                k += width;
             }
         }
     }
