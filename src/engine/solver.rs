@@ -478,6 +478,27 @@ mod tests {
     }
 
     #[test]
+    fn the_written_out_gram_multiplies_as_the_scalar_sums_do_bit_for_bit() {
+        // p = 10: two whole groups of four columns and a padded one.
+        let f = PolynomialFeatures::new(2, 3);
+        let mut stats = WeightedStats::new(&f, 2);
+        let x = [0.3, -0.5, 0.9, 0.2, -0.1, 0.7, 0.45, -0.8];
+        let q = [1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0];
+        stats.accumulate(&x, &q, &[0.5, 1.5, 0.25, 0.75]);
+        let p = f.len();
+        let v: Vec<f64> = (0..p).map(|k| (k as f64 * 0.37).sin() * 1e3).collect();
+        let mut gram = DenseGram::default();
+        gram.fill(&stats);
+        let product = gram.times(&v).to_vec();
+        assert_eq!(product.len(), 12);
+        for (j, got) in product[..p].iter().enumerate() {
+            let want: f64 = (0..p).map(|k| v[k] * stats.g(k, j)).sum();
+            assert_eq!(got.to_bits(), want.to_bits(), "column {j}");
+        }
+        assert!(product[p..].iter().all(|z| *z == 0.0));
+    }
+
+    #[test]
     fn moments_give_the_gram_matrix() {
         let f = PolynomialFeatures::new(2, 3);
         let mut stats = WeightedStats::new(&f, 2);
