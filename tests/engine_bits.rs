@@ -1,10 +1,10 @@
 //! The learner's numbers, bit for bit. Each case runs a fixed number of epochs and compares a
 //! fingerprint of every model weight's bits and of the performance error with the one recorded
-//! when goal babbling's sums last changed order (to four variations per lane, step by step)
-//! and took fused multiply-adds (`tests/engine_order.rs` checks that this kept every curve
-//! within 1e-9 of row order): a
-//! faster loop that sums in another order, or a sine that rounds differently, changes a
-//! fingerprint and fails here.
+//! when goal babbling's sums last changed order (for V not a multiple of four, to the last
+//! variations' rows four to a vector after the groups of four; before that, to four variations
+//! per lane, step by step, with fused multiply-adds; `tests/engine_order.rs` checks that every
+//! curve stays within 1e-9 of row order): a faster loop that sums in another order, or a sine
+//! that rounds differently, changes a fingerprint and fails here.
 
 use babble::engine::Learner;
 use babble::experiment::{ConfigSource, bench};
@@ -29,8 +29,8 @@ const BENCH_CASES: &[(&str, u64, u64)] = &[
     ("position m=3 least-squares", 100, 0x5d1e_aace_7d19_be02),
     ("position m=50 gradient", 20, 0x3813_821c_a54f_d728),
     ("position m=50 least-squares", 20, 0xf154_6cb0_3c9a_7d64),
-    ("humanoid15 gradient", 5, 0x3d17_b2cd_bda4_2287),
-    ("humanoid15 least-squares", 5, 0x381e_1619_0467_b107),
+    ("humanoid15 gradient", 5, 0xfaef_9ee8_59dc_914b),
+    ("humanoid15 least-squares", 5, 0xefb0_9cac_4337_2a68),
 ];
 
 /// Setups the bench does not cover: (case, `--set`s from the defaults, epochs, fingerprint).
@@ -57,6 +57,18 @@ const OTHER_CASES: &[(&str, &[&str], u64, u64)] = &[
         ],
         100,
         0x54a2_cc3d_f59a_2042,
+    ),
+    (
+        "position m=7 gradient, V=5 (one variation past the groups of four), both noises",
+        &[
+            "task=position",
+            "joints=7",
+            "variations=5",
+            "noise_effector_m=0.02",
+            "noise_joint_rad=0.01",
+        ],
+        100,
+        0x448a_72eb_7d85_a71e,
     ),
     (
         "position m=3 gradient, degree 10 (the solver's largest Gram matrix in a figure)",
@@ -127,4 +139,69 @@ fn the_fingerprint_sees_one_bit() {
     let a = fingerprint([0.1, 0.2]);
     assert_ne!(a, fingerprint([0.1, f64::from_bits(0.2f64.to_bits() ^ 1)]));
     assert_ne!(a, fingerprint([0.2, 0.1]), "and the order");
+}
+
+/// Setups whose V is not a multiple of four: (case, `--set`s, fingerprint of the first epoch's
+/// samples). The rows themselves (observed x and q, weights) are recorded from the lanes engine
+/// that left the last group's spare lanes empty; the rows of the variations past the last whole
+/// group, now computed four rows to a vector, must be the same bits. (Only the first epoch: the
+/// second starts from a model whose sums added the rows in another order.)
+const FIRST_EPOCH_ROWS: &[(&str, &[&str], u64)] = &[
+    (
+        "position m=7, V=5, both noises",
+        &[
+            "task=position",
+            "joints=7",
+            "variations=5",
+            "noise_effector_m=0.02",
+            "noise_joint_rad=0.01",
+        ],
+        0x8e11_132b_ddb5_694a,
+    ),
+    (
+        "height m=2, V=3, effector noise",
+        &["variations=3", "noise_effector_m=0.01"],
+        0xba75_849c_c57f_4ede,
+    ),
+    (
+        "humanoid, V=25",
+        &[
+            "robot=humanoid15",
+            "waypoints=50",
+            "steps=10",
+            "variations=25",
+        ],
+        0x5c67_c88a_0208_e2c2,
+    ),
+];
+
+#[test]
+fn the_rows_of_every_variation_are_the_recorded_bits() {
+    let mut wrong = Vec::new();
+    for (name, sets, expected) in FIRST_EPOCH_ROWS {
+        let config = ConfigSource {
+            overrides: sets.iter().map(|s| s.to_string()).collect(),
+            ..Default::default()
+        }
+        .load()
+        .unwrap_or_else(|e| panic!("{sets:?}: {e}"));
+        let mut learner = Learner::new(config.learner_params(), config.seed, 1);
+        learner.step();
+        let rows = learner.samples();
+        assert_eq!(
+            rows.len(),
+            config.variations * (rows.targets.len() / rows.inputs + 1)
+        );
+        let got = fingerprint(
+            rows.observed
+                .iter()
+                .chain(&rows.commands)
+                .chain(&rows.weights)
+                .copied(),
+        );
+        if got != *expected {
+            wrong.push(format!("{name}: {got:#018x}, recorded {expected:#018x}"));
+        }
+    }
+    assert!(wrong.is_empty(), "{}", wrong.join("\n"));
 }

@@ -1,5 +1,6 @@
 //! Goal babbling's weighted sums add an epoch's samples four variations at a time, step by step
-//! along the path, and add products as fused multiply-adds (so does the planar chain); before,
+//! along the path (then the rows of the variations past the last group of four, four rows at a
+//! time), and add products as fused multiply-adds (so does the planar chain); before,
 //! they added the samples in row order (variation by variation), rounding every product, and
 //! computed the same samples otherwise. That rounds differently, so the numbers are not the
 //! same bits, but they are the same numbers: every learning curve here stays within 1e-9

@@ -5,6 +5,8 @@
 //! the weighted sums all run as vector operations on the lanes as they are, with nothing
 //! transposed, and the previous step still at hand. Each lane computes its sample exactly as a
 //! sample on its own would; the sums add the samples four variations at a time, step by step.
+//! The variations past the last whole group of four (V mod 4) follow, four rows to a vector
+//! (see [`TailRows`]), rather than leave lanes empty.
 
 use rand::Rng;
 use wide::f64x4;
@@ -14,6 +16,7 @@ use super::epoch::{EpochSamples, EpochSetup, SampleKind};
 use super::lane_sums::LaneSums;
 use super::noise::SensoryNoise;
 use super::standard_normals::StandardNormals;
+use super::tail_rows::{TailInputs, TailRows};
 use super::variation::Perturbation;
 use super::variation_lanes::VariationLanes;
 use super::weights::step_weights;
@@ -55,14 +58,12 @@ pub struct GoalLanes {
     /// without noise).
     noise: Vec<f64>,
     normals: StandardNormals,
-    /// A row of no noise, for the padding lanes.
-    zero_noise: Vec<f64>,
     /// Δx* of the current step and the clamped home posture, kept so an epoch allocates
     /// nothing after the first.
     target_step: Vec<f64>,
     home: Vec<f64>,
-    /// Per group, the mask of the lanes that hold a variation.
-    live: Vec<f64x4>,
+    /// The variations past the last whole group of four, four rows to a vector.
+    tail: TailRows,
 }
 
 impl GoalLanes {
@@ -134,23 +135,14 @@ impl GoalLanes {
         } = *path;
         let m = if M > 0 { M } else { setup.robot.joints() };
         let (steps, variations) = (setup.targets.path_len(), setup.variations);
-        let groups = variations.div_ceil(4);
+        // The whole groups of four run in the lanes; the variations past them, in `tail`.
+        let groups = variations / 4;
         for buffer in [&mut self.q, &mut self.previous_q] {
             buffer.resize(groups * m, f64x4::ZERO);
         }
         for buffer in [&mut self.x, &mut self.previous_x] {
             buffer.resize(groups * n, f64x4::ZERO);
         }
-        // Lanes past the last variation follow the unperturbed estimate and weigh nothing:
-        // group g's mask keeps the weights of its variations and zeroes the others.
-        self.live.clear();
-        let (lane, count) = (
-            f64x4::new([0.0, 1.0, 2.0, 3.0]),
-            f64x4::splat(variations as f64),
-        );
-        self.live
-            .extend((0..groups).map(|g| (lane + f64x4::splat(4.0 * g as f64)).simd_lt(count)));
-        let live = |mask: &f64x4, weight: f64x4| mask.select(weight, f64x4::ZERO);
         (self.steps, self.variations) = (steps, variations);
         let width = n + m + 1;
         // Unrecorded, the loops still walk one step's slots, which are never written.
@@ -182,9 +174,8 @@ impl GoalLanes {
                 .previous_x
                 .chunks_exact(n)
                 .zip(self.previous_q.chunks_exact(m));
-            for ((((x, q), (previous_x, previous_q)), mask), slot) in current
+            for (((x, q), (previous_x, previous_q)), slot) in current
                 .zip(previous)
-                .zip(&self.live)
                 .zip(step_recorded.chunks_exact_mut(width))
             {
                 let weight = if t == 0 {
@@ -199,7 +190,6 @@ impl GoalLanes {
                         previous_q,
                     )
                 };
-                let weight = live(mask, weight);
                 sums.push_block(x, q, weight, scaling);
                 if RECORD {
                     record(slot, x, q, weight);
@@ -225,18 +215,29 @@ impl GoalLanes {
             .observe_lanes(setup.observation, &self.q, &mut self.x);
         self.add_noise(setup.noise, steps, steps, n, m);
         let home_recorded = &mut self.recorded[step_start(steps)..][..groups * width];
-        for (((x, q), mask), slot) in self
+        for ((x, q), slot) in self
             .x
             .chunks_exact(n)
             .zip(self.q.chunks_exact(m))
-            .zip(&self.live)
             .zip(home_recorded.chunks_exact_mut(width))
         {
-            let weight = live(mask, f64x4::ONE);
-            sums.push_block(x, q, weight, scaling);
+            sums.push_block(x, q, f64x4::ONE, scaling);
             if RECORD {
-                record(slot, x, q, weight);
+                record(slot, x, q, f64x4::ONE);
             }
+        }
+        if variations % 4 == 0 {
+            self.tail.clear();
+        } else {
+            let tail = TailInputs {
+                disturbances: &self.disturbances,
+                group: groups,
+                variations: variations % 4,
+                home: &self.home,
+                noise_draws: &self.noise,
+                noise: setup.noise,
+            };
+            self.tail.run::<N, M>(path, &tail, sums);
         }
     }
 
@@ -245,11 +246,17 @@ impl GoalLanes {
     pub fn unpack(&self, samples: &mut EpochSamples) {
         let (n, m) = (samples.inputs, samples.joints);
         let (steps, variations) = (self.steps, self.variations);
-        let groups = variations.div_ceil(4);
-        for (block, recorded) in self.recorded.chunks_exact(n + m + 1).enumerate() {
+        let groups = variations / 4;
+        let blocks = groups * (steps + 1);
+        for (block, recorded) in self
+            .recorded
+            .chunks_exact(n + m + 1)
+            .take(blocks)
+            .enumerate()
+        {
             let (t, g) = (block / groups, block % groups);
             let lanes: Vec<[f64; 4]> = recorded.iter().map(|v| v.to_array()).collect();
-            for k in 0..(variations - 4 * g).min(4) {
+            for k in 0..4 {
                 let row = (4 * g + k) * (steps + 1) + t;
                 for (slot, x) in samples.observed[row * n..(row + 1) * n]
                     .iter_mut()
@@ -269,16 +276,19 @@ impl GoalLanes {
                 };
             }
         }
+        self.tail.unpack(samples);
     }
 
     /// The pre-drawn noise of step t's rows, σ times each draw, added to the observed x and q
-    /// of every lane (padding lanes add zeros).
+    /// of every lane. In line, so that a constant n and m (see `run_with`) unroll the loops:
+    /// the indexing around the additions cost several times the additions themselves.
+    #[inline(always)]
     fn add_noise(&mut self, noise: SensoryNoise, t: usize, steps: usize, n: usize, m: usize) {
         if self.noise.is_empty() {
             return;
         }
-        let width = noise.draws_per_row(n, m);
-        self.zero_noise.resize(width, 0.0);
+        let (effector_draws, joint_draws) = noise.draws_per_kind(n, m);
+        let width = effector_draws + joint_draws;
         // Variation v's row of step t starts at (v·(T + 1) + t)·width.
         let between_variations = (steps + 1) * width;
         for (g, (x, q)) in self
@@ -288,22 +298,25 @@ impl GoalLanes {
             .enumerate()
         {
             let start = (4 * g * (steps + 1) + t) * width;
-            let draws: [&[f64]; 4] = std::array::from_fn(|k| {
-                self.noise
-                    .get(start + k * between_variations..)
-                    .and_then(|rest| rest.get(..width))
-                    .unwrap_or(&self.zero_noise)
-            });
-            let mut first = 0;
-            for (sigma, values) in noise.noisy_kinds(x, q) {
-                let sigma = f64x4::splat(sigma);
-                let draws = draws.map(|row| &row[first..first + values.len()]);
-                for (i, value) in values.iter_mut().enumerate() {
-                    *value += sigma * f64x4::new(draws.map(|row| row[i]));
-                }
-                first += values.len();
-            }
+            let rows: [&[f64]; 4] =
+                std::array::from_fn(|k| &self.noise[start + k * between_variations..][..width]);
+            let (effector, joints) = (
+                rows.map(|row| &row[..effector_draws]),
+                rows.map(|row| &row[effector_draws..]),
+            );
+            add_scaled(&mut x[..effector_draws], noise.effector_m, effector);
+            add_scaled(&mut q[..joint_draws], noise.joint_rad, joints);
         }
+    }
+}
+
+/// values[i] += σ·(rows[0][i], …, rows[3][i]), lane k's draw from row k.
+#[inline(always)]
+fn add_scaled(values: &mut [f64x4], sigma: f64, rows: [&[f64]; 4]) {
+    let sigma = f64x4::splat(sigma);
+    let [r0, r1, r2, r3] = rows;
+    for ((((value, &a), &b), &c), &d) in values.iter_mut().zip(r0).zip(r1).zip(r2).zip(r3) {
+        *value += sigma * f64x4::new([a, b, c, d]);
     }
 }
 

@@ -421,12 +421,17 @@ mod tests {
     }
 
     /// The lanes' sums are the sums of the rows they unpack to (in another order, so within
-    /// rounding), padding lanes adding nothing when V is not a multiple of four.
+    /// rounding), with or without variations past the last whole group of four (V = 1 and 3:
+    /// no whole group at all), with noise on both kinds of observation.
     #[test]
     fn lane_sums_are_the_sums_of_the_unpacked_rows() {
-        for variations in [5, 20] {
+        for variations in [1, 3, 5, 6, 7, 20] {
             let params = LearnerParams {
                 variations,
+                noise: SensoryNoise {
+                    effector_m: 0.01,
+                    joint_rad: 0.02,
+                },
                 ..height_params()
             };
             let mut learner = Learner::new(params, 3, 0);

@@ -21,6 +21,7 @@ pub mod solver;
 pub mod stages;
 pub mod standard_normals;
 pub mod strategy;
+pub mod tail_rows;
 pub mod targets;
 pub mod text_file;
 pub mod tree;

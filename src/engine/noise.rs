@@ -32,7 +32,15 @@ impl SensoryNoise {
     /// The standard normal draws `corrupt` takes for a row of n effector values and m joint
     /// values.
     pub fn draws_per_row(&self, n: usize, m: usize) -> usize {
-        self.noisy_kinds(n, m).map(|(_, count)| count).sum()
+        let (effector, joints) = self.draws_per_kind(n, m);
+        effector + joints
+    }
+
+    /// Of a row's draws, how many are the effector's (n, or 0 without effector noise) and how
+    /// many the joints' (m, or 0), which follow them, in the order of [`Self::noisy_kinds`].
+    pub fn draws_per_kind(&self, n: usize, m: usize) -> (usize, usize) {
+        let count = |n, m| self.noisy_kinds(n, m).map(|(_, count)| count).sum();
+        (count(n, 0), count(0, m))
     }
 
     /// The kinds of observation that have noise, each with its σ and `effector` or `joints`,
@@ -49,6 +57,19 @@ mod tests {
     use super::*;
     use rand::SeedableRng;
     use rand_chacha::ChaCha8Rng;
+
+    #[test]
+    fn a_row_draws_only_for_the_kinds_with_noise() {
+        let noise = |effector_m, joint_rad| SensoryNoise {
+            effector_m,
+            joint_rad,
+        };
+        assert_eq!(noise(0.0, 0.0).draws_per_kind(2, 3), (0, 0));
+        assert_eq!(noise(0.1, 0.0).draws_per_kind(2, 3), (2, 0));
+        assert_eq!(noise(0.0, 0.1).draws_per_kind(2, 3), (0, 3));
+        assert_eq!(noise(0.1, 0.1).draws_per_kind(2, 3), (2, 3));
+        assert_eq!(noise(0.1, 0.1).draws_per_row(2, 3), 5);
+    }
 
     #[test]
     fn noise_has_the_requested_spread() {

@@ -56,10 +56,31 @@ pub fn step_weights(
     q: &[f64x4],
     previous_q: &[f64x4],
 ) -> f64x4 {
+    lane_step_weights(
+        |k| f64x4::splat(target_step[k]),
+        f64x4::splat(inv_target_step),
+        x,
+        previous_x,
+        q,
+        previous_q,
+    )
+}
+
+/// [`step_weights`] for four samples each at a step of its own: lane k's target step Δx* is
+/// lane k of `target_step(i)` for input i, its 1/‖Δx*‖ lane k of `inv_target_step`.
+#[inline(always)]
+pub fn lane_step_weights(
+    target_step: impl Fn(usize) -> f64x4,
+    inv_target_step: f64x4,
+    x: &[f64x4],
+    previous_x: &[f64x4],
+    q: &[f64x4],
+    previous_q: &[f64x4],
+) -> f64x4 {
     let (mut dot, mut dx2) = (f64x4::ZERO, f64x4::ZERO);
-    for ((x, previous), &intended) in x.iter().zip(previous_x).zip(target_step) {
+    for (i, (x, previous)) in x.iter().zip(previous_x).enumerate() {
         let dx = *x - *previous;
-        dot += dx * intended;
+        dot += dx * target_step(i);
         dx2 += dx * dx;
     }
     let mut dq2 = f64x4::ZERO;
