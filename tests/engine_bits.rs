@@ -90,16 +90,22 @@ const OTHER_CASES: &[(&str, &[&str], u64, u64)] = &[
     ),
 ];
 
-/// The fingerprint of what a learner of `sets` has learned after `epochs`, keeping its samples
-/// (as a window's learner does) or not (as `babble run`'s trials do).
-fn learned(sets: &[&str], epochs: u64, keeps_samples: bool) -> u64 {
+/// A learner of `sets` from the defaults, trial 1 of their seed, and V.
+fn learner_of(sets: &[&str]) -> (Learner, usize) {
     let config = ConfigSource {
         overrides: sets.iter().map(|s| s.to_string()).collect(),
         ..Default::default()
     }
     .load()
     .unwrap_or_else(|e| panic!("{sets:?}: {e}"));
-    let mut learner = Learner::new(config.learner_params(), config.seed, 1);
+    let learner = Learner::new(config.learner_params(), config.seed, 1);
+    (learner, config.variations)
+}
+
+/// The fingerprint of what a learner of `sets` has learned after `epochs`, keeping its samples
+/// (as a window's learner does) or not (as `babble run`'s trials do).
+fn learned(sets: &[&str], epochs: u64, keeps_samples: bool) -> u64 {
+    let (mut learner, _) = learner_of(sets);
     if !keeps_samples {
         learner = learner.without_samples();
     }
@@ -179,18 +185,12 @@ const FIRST_EPOCH_ROWS: &[(&str, &[&str], u64)] = &[
 fn the_rows_of_every_variation_are_the_recorded_bits() {
     let mut wrong = Vec::new();
     for (name, sets, expected) in FIRST_EPOCH_ROWS {
-        let config = ConfigSource {
-            overrides: sets.iter().map(|s| s.to_string()).collect(),
-            ..Default::default()
-        }
-        .load()
-        .unwrap_or_else(|e| panic!("{sets:?}: {e}"));
-        let mut learner = Learner::new(config.learner_params(), config.seed, 1);
+        let (mut learner, variations) = learner_of(sets);
         learner.step();
         let rows = learner.samples();
         assert_eq!(
             rows.len(),
-            config.variations * (rows.targets.len() / rows.inputs + 1)
+            variations * (rows.targets.len() / rows.inputs + 1)
         );
         let got = fingerprint(
             rows.observed
