@@ -18,7 +18,7 @@ use super::solver::WeightedStats;
 use super::strategy::Strategy;
 use super::targets::TargetSet;
 use super::variation::{Perturbation, VariationAmplitude};
-use super::weights::inverse_target_steps;
+use super::weights::{inverse_target_steps, target_steps};
 
 /// Everything an epoch needs to know about the setup, borrowed from the learner.
 pub struct EpochSetup<'a> {
@@ -88,6 +88,7 @@ pub struct EpochWorkspace {
     phi: Vec<f64>,
     perturbation: Perturbation,
     model_scratch: RowScratch,
+    target_steps: Vec<f64>,
     inv_target_steps: Vec<f64>,
     lanes: GoalLanes,
     /// The latest epoch's samples are still in `lanes`, not in `rows`.
@@ -104,6 +105,7 @@ impl EpochWorkspace {
             phi: vec![0.0; features],
             perturbation: Perturbation::zero(joints, inputs),
             model_scratch: RowScratch::default(),
+            target_steps: Vec::new(),
             inv_target_steps: Vec::new(),
             lanes: GoalLanes::default(),
             packed: false,
@@ -190,12 +192,14 @@ impl EpochWorkspace {
         self.base.resize(steps * m, 0.0);
         model.eval_rows(&self.rows.targets, &mut self.base, &mut self.model_scratch);
         self.lanes.draw(setup, &mut self.perturbation, rows, rng);
+        target_steps(&self.rows.targets, n, &mut self.target_steps);
         inverse_target_steps(&self.rows.targets, n, &mut self.inv_target_steps);
         stats.clear();
         let path = PathInputs {
             setup,
             targets: &self.rows.targets,
             estimates: &self.base,
+            target_steps: &self.target_steps,
             inv_target_steps: &self.inv_target_steps,
             scaling: model.scaling(),
         };

@@ -29,7 +29,9 @@ pub struct PathInputs<'a> {
     pub targets: &'a [f64],
     /// g(x*_t), m per step.
     pub estimates: &'a [f64],
-    /// 1/‖x*_t − x*_{t−1}‖ per step.
+    /// Δx*_t = x*_t − x*_{t−1}, n per step (0 at t = 0).
+    pub target_steps: &'a [f64],
+    /// 1/‖x*_t − x*_{t−1}‖ per step (0 at t = 0).
     pub inv_target_steps: &'a [f64],
     /// The model's input conditioning, applied to x as it is summed.
     pub scaling: Option<&'a InputScaling>,
@@ -58,9 +60,7 @@ pub struct GoalLanes {
     /// without noise).
     noise: Vec<f64>,
     normals: StandardNormals,
-    /// Δx* of the current step and the clamped home posture, kept so an epoch allocates
-    /// nothing after the first.
-    target_step: Vec<f64>,
+    /// The clamped home posture, kept so an epoch allocates nothing after the first.
     home: Vec<f64>,
     /// The variations past the last whole group of four, four rows to a vector.
     tail: TailRows,
@@ -130,6 +130,7 @@ impl GoalLanes {
             setup,
             targets,
             estimates,
+            target_steps,
             inv_target_steps,
             scaling,
         } = *path;
@@ -150,9 +151,6 @@ impl GoalLanes {
         self.recorded
             .resize(recorded_steps * groups * width, f64x4::ZERO);
         let step_start = |t: usize| if RECORD { t * groups * width } else { 0 };
-        // Held aside while the steps borrow `self`, and put back.
-        let mut target_step = std::mem::take(&mut self.target_step);
-        target_step.resize(n, 0.0);
         for t in 0..steps {
             let (target, estimate) = (&targets[t * n..(t + 1) * n], &estimates[t * m..(t + 1) * m]);
             for (g, q) in self.q.chunks_exact_mut(m).enumerate() {
@@ -163,11 +161,6 @@ impl GoalLanes {
                 .robot
                 .observe_lanes(setup.observation, &self.q, &mut self.x);
             self.add_noise(setup.noise, t, steps, n, m);
-            if t > 0 {
-                for (k, step) in target_step.iter_mut().enumerate() {
-                    *step = target[k] - targets[(t - 1) * n + k];
-                }
-            }
             let step_recorded = &mut self.recorded[step_start(t)..][..groups * width];
             let current = self.x.chunks_exact(n).zip(self.q.chunks_exact(m));
             let previous = self
@@ -182,7 +175,7 @@ impl GoalLanes {
                     f64x4::ZERO
                 } else {
                     step_weights(
-                        &target_step,
+                        &target_steps[t * n..(t + 1) * n],
                         inv_target_steps[t],
                         x,
                         previous_x,
@@ -198,7 +191,6 @@ impl GoalLanes {
             std::mem::swap(&mut self.q, &mut self.previous_q);
             std::mem::swap(&mut self.x, &mut self.previous_x);
         }
-        self.target_step = target_step;
         // The home posture of every variation (eq. 12), weight 1.
         self.home.clear();
         self.home.extend_from_slice(setup.home);

@@ -39,9 +39,6 @@ pub struct TailRows {
     /// Each row's predecessor on its path, four rows to a vector, for the weights.
     previous_x_lanes: Vec<f64x4>,
     previous_q_lanes: Vec<f64x4>,
-    /// Δx*_t (n each) and 1/‖Δx*_t‖ per step t = 0..=T, 0 where no weight uses them.
-    target_steps: Vec<f64>,
-    inv_target_steps: Vec<f64>,
     /// A row of zeros, for the last block's spare lanes.
     zeros: Vec<f64>,
 }
@@ -222,27 +219,17 @@ impl TailRows {
             before,
             &mut self.previous_q_lanes,
         );
-        // Δx*_t and 1/‖Δx*_t‖ at every step t the weights use (1 ≤ t < T), 0 elsewhere: the
-        // other rows' weights are set whatever the formula gives.
-        self.target_steps.clear();
-        self.target_steps.resize(per_variation * n, 0.0);
-        self.inv_target_steps.clear();
-        self.inv_target_steps.resize(per_variation, 0.0);
-        for t in 1..steps {
-            for i in 0..n {
-                self.target_steps[t * n + i] =
-                    path.targets[t * n + i] - path.targets[(t - 1) * n + i];
-            }
-            self.inv_target_steps[t] = path.inv_target_steps[t];
-        }
         for b in 0..rows.div_ceil(4) {
             // Lane k's step t along its path; a spare lane counts as a path's first step.
             let t: [usize; 4] = std::array::from_fn(|k| {
                 let row = 4 * b + k;
                 if row < rows { row % per_variation } else { 0 }
             });
-            let target_step = |i: usize| f64x4::new(t.map(|t| self.target_steps[t * n + i]));
-            let inv_target_step = f64x4::new(t.map(|t| self.inv_target_steps[t]));
+            // The home row (t = T) reads step 0's zeros: its weight is set whatever the formula
+            // gives, as are those of t = 0 and the spare lanes.
+            let step = t.map(|t| if t == steps { 0 } else { t });
+            let target_step = |i: usize| f64x4::new(step.map(|t| path.target_steps[t * n + i]));
+            let inv_target_step = f64x4::new(step.map(|t| path.inv_target_steps[t]));
             let (x, q) = (&self.x_lanes[b * n..][..n], &self.q_lanes[b * m..][..m]);
             let mut weight = lane_step_weights(
                 target_step,

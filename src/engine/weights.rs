@@ -125,6 +125,15 @@ pub fn path_weights(
     }
 }
 
+/// Δx*_t = x*_t − x*_{t−1} for t ≥ 1, n values per step (0 for t = 0).
+pub fn target_steps(targets: &[f64], n: usize, out: &mut Vec<f64>) {
+    out.clear();
+    out.resize(n, 0.0);
+    for pair in targets.windows(2 * n).step_by(n) {
+        out.extend((0..n).map(|k| pair[n + k] - pair[k]));
+    }
+}
+
 /// 1/‖x*_t − x*_{t−1}‖ for t ≥ 1 (0 for t = 0 and where consecutive targets are equal).
 pub fn inverse_target_steps(targets: &[f64], n: usize, out: &mut Vec<f64>) {
     out.clear();
