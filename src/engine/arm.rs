@@ -5,6 +5,9 @@ use wide::f64x4;
 
 use super::kinematics::Observation;
 use super::sin_cos::{GuardedSinCos, exact_sin_cos};
+#[cfg(target_arch = "x86_64")]
+use super::sin_cos_x8::Guarded8;
+use super::sin_cos_x8::SinCosX8;
 
 /// What the learner is asked to do: reach heights along a line (n = 1) or points of a target
 /// lattice (n = 1 to 3, the coordinates chosen by an `Observation`).
@@ -189,6 +192,21 @@ impl Arm {
     /// loop takes more instructions, not fewer.)
     #[inline(always)]
     fn chain(&self, angles: impl Fn(usize) -> f64x4) -> (f64x4, f64x4) {
+        self.chain_using(SinCosX8::detect(), angles)
+    }
+
+    /// The chain with eight-lane sines where `x8` is given, four-lane ones otherwise: the same
+    /// bits either way.
+    #[inline(always)]
+    fn chain_using(&self, x8: Option<SinCosX8>, angles: impl Fn(usize) -> f64x4) -> (f64x4, f64x4) {
+        #[cfg(target_arch = "x86_64")]
+        if let Some(proof) = x8 {
+            // SAFETY: `proof` exists only where the CPU runs AVX-512F.
+            return unsafe { self.chain_by_pairs(proof, &angles) }
+                .unwrap_or_else(|| self.chain_exact(&angles));
+        }
+        #[cfg(not(target_arch = "x86_64"))]
+        let _ = x8;
         let mut fast = GuardedSinCos::default();
         let effector = self.chain_with(&angles, |angle| fast.eval(angle));
         if fast.all_in_range() {
@@ -196,6 +214,41 @@ impl Arm {
         } else {
             self.chain_exact(&angles)
         }
+    }
+
+    /// [`Arm::chain_with`] with the sines and cosines of two joints at a time in one
+    /// eight-lane evaluation: the same operations on every lane, so the same bits. `None`
+    /// where a lane fell outside the fast sine's range.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx512f")]
+    fn chain_by_pairs(
+        &self,
+        proof: SinCosX8,
+        angles: &impl Fn(usize) -> f64x4,
+    ) -> Option<(f64x4, f64x4)> {
+        let mut fast = Guarded8::new(proof);
+        let mut angle = f64x4::ZERO;
+        let (mut x, mut y) = (f64x4::ZERO, f64x4::ZERO);
+        let pairs = self.segments_m.chunks_exact(2);
+        let last = pairs.remainder().first();
+        for (p, pair) in pairs.enumerate() {
+            let first = angle + angles(2 * p);
+            angle = first + angles(2 * p + 1);
+            let ((s0, c0), (s1, c1)) = fast.eval_pair(first, angle);
+            let (l0, l1) = (f64x4::splat(pair[0]), f64x4::splat(pair[1]));
+            x = c0.mul_add(l0, x);
+            y = s0.mul_add(l0, y);
+            x = c1.mul_add(l1, x);
+            y = s1.mul_add(l1, y);
+        }
+        if let Some(&l) = last {
+            angle += angles(self.segments_m.len() - 1);
+            let ((s, c), _) = fast.eval_pair(angle, angle);
+            let l = f64x4::splat(l);
+            x = c.mul_add(l, x);
+            y = s.mul_add(l, y);
+        }
+        fast.all_in_range().then_some((x, y))
     }
 
     /// The chain again with `wide`'s own sine, for angles past the fast path's range.
@@ -278,6 +331,8 @@ fn write_lanes(observation: Observation, (x, y): (f64x4, f64x4), out: &mut [f64]
 #[cfg(test)]
 mod tests {
     use super::*;
+    use rand::{RngExt, SeedableRng};
+    use rand_chacha::ChaCha8Rng;
     use std::f64::consts::{FRAC_PI_2, PI};
 
     fn close(a: f64, b: f64) -> bool {
@@ -392,6 +447,37 @@ mod tests {
             for (got, want) in [(out[0].to_array()[k], x), (out[1].to_array()[k], y)] {
                 let same = got.to_bits() == want.to_bits() || (got.is_nan() && want.is_nan());
                 assert!(same, "lane {k}: {got} vs {want}");
+            }
+        }
+    }
+
+    #[test]
+    fn eight_lane_sines_give_the_four_lane_bits() {
+        let Some(x8) = SinCosX8::detect() else {
+            eprintln!("this CPU has no AVX-512: the eight-lane chain is not exercised");
+            return;
+        };
+        let mut rng = ChaCha8Rng::seed_from_u64(3);
+        // Odd and even chains; the last scale puts some loops past the fast sine's range.
+        for joints in [1, 2, 3, 4, 7, 50] {
+            let arm = Arm::with_segments((0..joints).map(|i| 0.1 + 0.03 * i as f64).collect());
+            for scale in [0.5, 3.0, 40.0, 1e15] {
+                for _ in 0..200 {
+                    let q: Vec<f64x4> = (0..joints)
+                        .map(|_| {
+                            f64x4::new(std::array::from_fn(|_| rng.random_range(-scale..scale)))
+                        })
+                        .collect();
+                    let four = arm.chain_using(None, |i| q[i]);
+                    let eight = arm.chain_using(Some(x8), |i| q[i]);
+                    for (a, b) in [(four.0, eight.0), (four.1, eight.1)] {
+                        let (a, b) = (
+                            a.to_array().map(f64::to_bits),
+                            b.to_array().map(f64::to_bits),
+                        );
+                        assert_eq!(a, b, "{joints} joints, angles up to {scale}");
+                    }
+                }
             }
         }
     }

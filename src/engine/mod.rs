@@ -16,6 +16,7 @@ pub mod metrics;
 pub mod noise;
 pub mod posing;
 pub mod sin_cos;
+pub mod sin_cos_x8;
 pub mod snapshot;
 pub mod solver;
 pub mod stages;

@@ -11,10 +11,40 @@
 use wide::{f64x4, u64x4};
 
 /// 1.5·2⁵²: adding it to an integer-valued 0 ≤ q < 2⁵¹ puts q in the low mantissa bits.
-const INTEGER_MAGIC: f64 = 6_755_399_441_055_744.0;
+pub(super) const INTEGER_MAGIC: f64 = 6_755_399_441_055_744.0;
 
 /// The largest quadrant count the mantissa trick represents exactly.
-const QUADRANT_LIMIT: f64 = 2_251_799_813_685_248.0; // 2⁵¹
+pub(super) const QUADRANT_LIMIT: f64 = 2_251_799_813_685_248.0; // 2⁵¹
+
+/// The sine's polynomial coefficients, as published, digit for digit.
+#[allow(clippy::excessive_precision)]
+pub(super) const SIN_COEFFICIENTS: [f64; 6] = [
+    -1.666_666_666_666_663_072_95E-1,
+    8.333_333_333_322_118_588_78E-3,
+    -1.984_126_982_958_953_859_96E-4,
+    2.755_731_362_138_572_452_13E-6,
+    -2.505_074_776_285_780_728_66E-8,
+    1.589_623_015_765_465_680_60E-10,
+];
+
+/// The cosine's polynomial coefficients, as published.
+#[allow(clippy::excessive_precision)]
+pub(super) const COS_COEFFICIENTS: [f64; 6] = [
+    4.166_666_666_666_659_292_18E-2,
+    -1.388_888_888_887_305_641_16E-3,
+    2.480_158_728_885_170_453_48E-5,
+    -2.755_731_417_929_673_881_12E-7,
+    2.087_570_084_197_473_167_78E-9,
+    -1.135_853_652_138_768_173_00E-11,
+];
+
+/// π/2 in three parts (Cody–Waite), the largest first.
+#[allow(clippy::excessive_precision)]
+pub(super) const HALF_PI_PARTS: [f64; 3] = [
+    7.853_981_554_508_209_228_515_625E-1 * 2.,
+    7.946_627_356_147_928_367_14E-9 * 2.,
+    3.061_616_997_868_382_943_07E-17 * 2.,
+];
 
 /// The constants of the sine and cosine, four lanes each. A loop takes them once through
 /// [`Constants::in_memory`]: then each multiply-add reads its coefficient straight from memory
@@ -24,7 +54,6 @@ const QUADRANT_LIMIT: f64 = 2_251_799_813_685_248.0; // 2⁵¹
 struct Constants {
     sin: [f64x4; 6],
     cos: [f64x4; 6],
-    /// π/2 in three parts (Cody–Waite), the largest first.
     half_pi: [f64x4; 3],
     two_over_pi: f64x4,
     quadrant_limit: f64x4,
@@ -37,30 +66,20 @@ const fn lanes(v: f64) -> f64x4 {
     f64x4::new([v; 4])
 }
 
-// The coefficients are written as published, digit for digit.
-#[allow(clippy::excessive_precision)]
+const fn lanes_of<const N: usize>(values: [f64; N]) -> [f64x4; N] {
+    let mut out = [lanes(0.0); N];
+    let mut i = 0;
+    while i < N {
+        out[i] = lanes(values[i]);
+        i += 1;
+    }
+    out
+}
+
 static CONSTANTS: Constants = Constants {
-    sin: [
-        lanes(-1.666_666_666_666_663_072_95E-1),
-        lanes(8.333_333_333_322_118_588_78E-3),
-        lanes(-1.984_126_982_958_953_859_96E-4),
-        lanes(2.755_731_362_138_572_452_13E-6),
-        lanes(-2.505_074_776_285_780_728_66E-8),
-        lanes(1.589_623_015_765_465_680_60E-10),
-    ],
-    cos: [
-        lanes(4.166_666_666_666_659_292_18E-2),
-        lanes(-1.388_888_888_887_305_641_16E-3),
-        lanes(2.480_158_728_885_170_453_48E-5),
-        lanes(-2.755_731_417_929_673_881_12E-7),
-        lanes(2.087_570_084_197_473_167_78E-9),
-        lanes(-1.135_853_652_138_768_173_00E-11),
-    ],
-    half_pi: [
-        lanes(7.853_981_554_508_209_228_515_625E-1 * 2.),
-        lanes(7.946_627_356_147_928_367_14E-9 * 2.),
-        lanes(3.061_616_997_868_382_943_07E-17 * 2.),
-    ],
+    sin: lanes_of(SIN_COEFFICIENTS),
+    cos: lanes_of(COS_COEFFICIENTS),
+    half_pi: lanes_of(HALF_PI_PARTS),
     two_over_pi: lanes(2.0 / std::f64::consts::PI),
     quadrant_limit: lanes(QUADRANT_LIMIT),
     integer_magic: lanes(INTEGER_MAGIC),

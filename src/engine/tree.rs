@@ -8,6 +8,9 @@
 use wide::f64x4;
 
 use super::sin_cos::{GuardedSinCos, exact_sin_cos};
+#[cfg(target_arch = "x86_64")]
+use super::sin_cos_x8::Guarded8;
+use super::sin_cos_x8::SinCosX8;
 
 /// What a joint does, as URDF names it (floating and planar joints are refused or, off the
 /// effector's path, shown as fixed).
@@ -196,32 +199,28 @@ impl Step {
         &self,
         v: [f64x4; G],
         mut p: [[f64x4; 3]; G],
-        sin_cos: &mut impl FnMut(f64x4) -> (f64x4, f64x4),
+        sin_cos: &mut impl FnMut([f64x4; G]) -> [(f64x4, f64x4); G],
     ) -> [[f64x4; 3]; G] {
         match self.motion {
             Move::RotX => {
-                for (p, v) in p.iter_mut().zip(v) {
-                    let (s, c) = sin_cos(v);
+                for (p, (s, c)) in p.iter_mut().zip(sin_cos(v)) {
                     *p = [p[0], c * p[1] - s * p[2], s * p[1] + c * p[2]];
                 }
             }
             Move::RotY => {
-                for (p, v) in p.iter_mut().zip(v) {
-                    let (s, c) = sin_cos(v);
+                for (p, (s, c)) in p.iter_mut().zip(sin_cos(v)) {
                     *p = [c * p[0] + s * p[2], p[1], c * p[2] - s * p[0]];
                 }
             }
             Move::RotZ => {
-                for (p, v) in p.iter_mut().zip(v) {
-                    let (s, c) = sin_cos(v);
+                for (p, (s, c)) in p.iter_mut().zip(sin_cos(v)) {
                     *p = [c * p[0] - s * p[1], s * p[0] + c * p[1], p[2]];
                 }
             }
             Move::Rot(k) => {
                 let k = k.map(f64x4::splat);
-                for (p, v) in p.iter_mut().zip(v) {
+                for (p, (s, c)) in p.iter_mut().zip(sin_cos(v)) {
                     // Rodrigues on the point: p c + (k × p) s + k (k·p)(1 − c).
-                    let (s, c) = sin_cos(v);
                     let cross = [
                         k[1] * p[2] - k[2] * p[1],
                         k[2] * p[0] - k[0] * p[2],
@@ -517,13 +516,59 @@ impl KinematicTree {
         scale: &[(f64, f64)],
         command: impl Fn(usize, usize) -> f64x4,
     ) -> [[f64x4; 3]; G] {
+        self.points_using::<G>(SinCosX8::detect(), scale, command)
+    }
+
+    /// The points with the sines of two groups in one eight-lane evaluation where `x8` is
+    /// given, each group's in four lanes otherwise: the same bits either way.
+    #[inline(always)]
+    fn points_using<const G: usize>(
+        &self,
+        x8: Option<SinCosX8>,
+        scale: &[(f64, f64)],
+        command: impl Fn(usize, usize) -> f64x4,
+    ) -> [[f64x4; 3]; G] {
+        #[cfg(target_arch = "x86_64")]
+        if let Some(proof) = x8 {
+            // SAFETY: `proof` exists only where the CPU runs AVX-512F.
+            return unsafe { self.points_by_pairs::<G>(proof, scale, &command) }
+                .unwrap_or_else(|| self.points_exact::<G>(scale, &command));
+        }
+        #[cfg(not(target_arch = "x86_64"))]
+        let _ = x8;
         let mut fast = GuardedSinCos::default();
-        let p = self.points_with(scale, &command, |v| fast.eval(v));
+        let p = self.points_with(scale, &command, |v| v.map(|v| fast.eval(v)));
         if fast.all_in_range() {
             p
         } else {
             self.points_exact::<G>(scale, &command)
         }
+    }
+
+    /// [`KinematicTree::points_with`] with groups 2k and 2k + 1's sines in one eight-lane
+    /// evaluation (a lone last group fills both halves). `None` where a lane fell outside the
+    /// fast sine's range.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx512f")]
+    fn points_by_pairs<const G: usize>(
+        &self,
+        proof: SinCosX8,
+        scale: &[(f64, f64)],
+        command: &impl Fn(usize, usize) -> f64x4,
+    ) -> Option<[[f64x4; 3]; G]> {
+        let mut fast = Guarded8::new(proof);
+        let p = self.points_with(scale, command, |v: [f64x4; G]| {
+            let mut out = [(f64x4::ZERO, f64x4::ZERO); G];
+            for (out, v) in out.chunks_mut(2).zip(v.chunks(2)) {
+                let (first, second) = fast.eval_pair(v[0], *v.last().unwrap_or(&v[0]));
+                out[0] = first;
+                if let Some(slot) = out.get_mut(1) {
+                    *slot = second;
+                }
+            }
+            out
+        });
+        fast.all_in_range().then_some(p)
     }
 
     /// The points again with `wide`'s own sine, for angles past the fast path's range.
@@ -534,7 +579,7 @@ impl KinematicTree {
         scale: &[(f64, f64)],
         command: &dyn Fn(usize, usize) -> f64x4,
     ) -> [[f64x4; 3]; G] {
-        self.points_with(scale, command, exact_sin_cos)
+        self.points_with(scale, command, |v| v.map(exact_sin_cos))
     }
 
     #[inline(always)]
@@ -542,7 +587,7 @@ impl KinematicTree {
         &self,
         scale: &[(f64, f64)],
         command: impl Fn(usize, usize) -> f64x4,
-        mut sin_cos: impl FnMut(f64x4) -> (f64x4, f64x4),
+        mut sin_cos: impl FnMut([f64x4; G]) -> [(f64x4, f64x4); G],
     ) -> [[f64x4; 3]; G] {
         let mut p = [self.tail_m.map(f64x4::splat); G];
         for step in self.steps.iter().rev() {
@@ -851,6 +896,42 @@ mod tests {
         let fast = tree.points_lanes::<2>(&scale, huge);
         assert_eq!(bits(&fast), bits(&tree.points_exact::<2>(&scale, &huge)));
         assert_ne!(bits(&fast), bits(&tree.points_lanes::<2>(&scale, ordinary)));
+    }
+
+    #[test]
+    fn eight_lane_sines_give_the_four_lane_bits() {
+        let Some(x8) = SinCosX8::detect() else {
+            eprintln!("this CPU has no AVX-512: the eight-lane tree is not exercised");
+            return;
+        };
+        let tree = humanoid();
+        let scale = match normalising_scales(&tree) {
+            Ok(scale) => scale,
+            Err(e) => panic!("humanoid15 scales: {e}"),
+        };
+        for seed in 0..200u64 {
+            // Commands of growing size; the last seeds put lanes past the fast sine's range.
+            let size = if seed < 190 {
+                0.5 + seed as f64 * 0.05
+            } else {
+                1e16
+            };
+            let command = |g: usize, a: usize| {
+                f64x4::new(std::array::from_fn(|k| {
+                    size * ((seed as usize * 97 + g * 31 + a * 4 + k) as f64 * 0.73).sin()
+                }))
+            };
+            assert_eq!(
+                bits(&tree.points_using::<2>(None, &scale, command)),
+                bits(&tree.points_using::<2>(Some(x8), &scale, command)),
+                "two groups, seed {seed}"
+            );
+            assert_eq!(
+                bits(&tree.points_using::<1>(None, &scale, command)),
+                bits(&tree.points_using::<1>(Some(x8), &scale, command)),
+                "one group, seed {seed}"
+            );
+        }
     }
 
     fn bits(points: &[[f64x4; 3]]) -> Vec<[u64; 4]> {
