@@ -11,14 +11,14 @@
 use wide::{f64x4, u64x4};
 
 /// 1.5·2⁵²: adding it to an integer-valued 0 ≤ q < 2⁵¹ puts q in the low mantissa bits.
-pub(super) const INTEGER_MAGIC: f64 = 6_755_399_441_055_744.0;
+const INTEGER_MAGIC: f64 = 6_755_399_441_055_744.0;
 
 /// The largest quadrant count the mantissa trick represents exactly.
-pub(super) const QUADRANT_LIMIT: f64 = 2_251_799_813_685_248.0; // 2⁵¹
+const QUADRANT_LIMIT: f64 = 2_251_799_813_685_248.0; // 2⁵¹
 
 /// The sine's polynomial coefficients, as published, digit for digit.
 #[allow(clippy::excessive_precision)]
-pub(super) const SIN_COEFFICIENTS: [f64; 6] = [
+const SIN_COEFFICIENTS: [f64; 6] = [
     -1.666_666_666_666_663_072_95E-1,
     8.333_333_333_322_118_588_78E-3,
     -1.984_126_982_958_953_859_96E-4,
@@ -29,7 +29,7 @@ pub(super) const SIN_COEFFICIENTS: [f64; 6] = [
 
 /// The cosine's polynomial coefficients, as published.
 #[allow(clippy::excessive_precision)]
-pub(super) const COS_COEFFICIENTS: [f64; 6] = [
+const COS_COEFFICIENTS: [f64; 6] = [
     4.166_666_666_666_659_292_18E-2,
     -1.388_888_888_887_305_641_16E-3,
     2.480_158_728_885_170_453_48E-5,
@@ -40,26 +40,43 @@ pub(super) const COS_COEFFICIENTS: [f64; 6] = [
 
 /// π/2 in three parts (Cody–Waite), the largest first.
 #[allow(clippy::excessive_precision)]
-pub(super) const HALF_PI_PARTS: [f64; 3] = [
+const HALF_PI_PARTS: [f64; 3] = [
     7.853_981_554_508_209_228_515_625E-1 * 2.,
     7.946_627_356_147_928_367_14E-9 * 2.,
     3.061_616_997_868_382_943_07E-17 * 2.,
 ];
 
-/// The constants of the sine and cosine, four lanes each. A loop takes them once through
-/// [`Constants::in_memory`]: then each multiply-add reads its coefficient straight from memory
-/// as an operand, where a constant the compiler can see costs a broadcast instruction of its
-/// own on every call (the loop has too few registers to keep them all).
+/// The constants of the sine and cosine, one vector `V` of lanes each. A four-lane loop takes
+/// them once through [`Constants::in_memory`]: then each multiply-add reads its coefficient
+/// straight from memory as an operand, where a constant the compiler can see costs a broadcast
+/// instruction of its own on every call (the loop has too few registers to keep them all).
 #[derive(Clone, Copy, Debug)]
-struct Constants {
-    sin: [f64x4; 6],
-    cos: [f64x4; 6],
-    half_pi: [f64x4; 3],
-    two_over_pi: f64x4,
-    quadrant_limit: f64x4,
-    integer_magic: f64x4,
-    half: f64x4,
-    one: f64x4,
+pub(super) struct Constants<V> {
+    pub(super) sin: [V; 6],
+    pub(super) cos: [V; 6],
+    pub(super) half_pi: [V; 3],
+    pub(super) two_over_pi: V,
+    pub(super) quadrant_limit: V,
+    pub(super) integer_magic: V,
+    pub(super) half: V,
+    pub(super) one: V,
+}
+
+impl<V: Copy> Constants<V> {
+    /// Every constant through `f`, for vectors of another width.
+    #[inline(always)]
+    pub(super) fn map<W>(&self, f: impl Fn(V) -> W) -> Constants<W> {
+        Constants {
+            sin: self.sin.map(&f),
+            cos: self.cos.map(&f),
+            half_pi: self.half_pi.map(&f),
+            two_over_pi: f(self.two_over_pi),
+            quadrant_limit: f(self.quadrant_limit),
+            integer_magic: f(self.integer_magic),
+            half: f(self.half),
+            one: f(self.one),
+        }
+    }
 }
 
 const fn lanes(v: f64) -> f64x4 {
@@ -76,7 +93,7 @@ const fn lanes_of<const N: usize>(values: [f64; N]) -> [f64x4; N] {
     out
 }
 
-static CONSTANTS: Constants = Constants {
+pub(super) static CONSTANTS: Constants<f64x4> = Constants {
     sin: lanes_of(SIN_COEFFICIENTS),
     cos: lanes_of(COS_COEFFICIENTS),
     half_pi: lanes_of(HALF_PI_PARTS),
@@ -87,11 +104,11 @@ static CONSTANTS: Constants = Constants {
     one: lanes(1.0),
 };
 
-impl Constants {
+impl Constants<f64x4> {
     /// The constants behind a reference the compiler cannot see through, for hot loops (see
     /// the type's comment). The values are the same; only where they are read from differs.
     #[inline(always)]
-    fn in_memory() -> &'static Constants {
+    fn in_memory() -> &'static Constants<f64x4> {
         std::hint::black_box(&CONSTANTS)
     }
 }
@@ -102,7 +119,7 @@ impl Constants {
 /// results are wrong and it runs again with `wide`'s [`exact_sin_cos`]; otherwise they are bit
 /// for bit the same. Not `Copy`: a copy would keep its own record of the range.
 pub struct GuardedSinCos<'a> {
-    constants: &'a Constants,
+    constants: &'a Constants<f64x4>,
     in_range: f64x4,
 }
 
@@ -141,7 +158,7 @@ pub fn exact_sin_cos(v: f64x4) -> (f64x4, f64x4) {
 /// The fast path on every lane, with a mask of the lanes it is exact for: the others (huge or
 /// not finite) get meaningless values.
 #[inline(always)]
-fn sin_cos_unguarded(v: f64x4, k: &Constants) -> (f64x4, f64x4, f64x4) {
+fn sin_cos_unguarded(v: f64x4, k: &Constants<f64x4>) -> (f64x4, f64x4, f64x4) {
     let xa = v.abs();
     let y = (xa * k.two_over_pi).round_ties_even();
     // NaN and infinity fail the comparison too.

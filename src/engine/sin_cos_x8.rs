@@ -10,9 +10,8 @@ use std::arch::x86_64::*;
 
 use wide::f64x4;
 
-use super::sin_cos::{
-    COS_COEFFICIENTS, HALF_PI_PARTS, INTEGER_MAGIC, QUADRANT_LIMIT, SIN_COEFFICIENTS,
-};
+#[cfg(target_arch = "x86_64")]
+use super::sin_cos::{CONSTANTS, Constants};
 
 /// Proof that the CPU runs AVX-512F, obtained only from [`SinCosX8::detect`].
 #[derive(Clone, Copy, Debug)]
@@ -45,23 +44,10 @@ pub use x86::Guarded8;
 mod x86 {
     use super::*;
 
-    /// The eight-lane constants, each a broadcast of [`super::super::sin_cos`]'s.
-    #[derive(Clone, Copy)]
-    struct Constants8 {
-        sin: [__m512d; 6],
-        cos: [__m512d; 6],
-        half_pi: [__m512d; 3],
-        two_over_pi: __m512d,
-        quadrant_limit: __m512d,
-        integer_magic: __m512d,
-        half: __m512d,
-        one: __m512d,
-    }
-
     /// Sines and cosines of pairs of four-lane vectors for a loop that checks the range once,
     /// at its end, as [`super::super::sin_cos::GuardedSinCos`] does.
     pub struct Guarded8 {
-        k: Constants8,
+        k: Constants<__m512d>,
         in_range: __mmask8,
     }
 
@@ -82,18 +68,9 @@ mod x86 {
         /// enabled inlines the whole evaluation.
         #[target_feature(enable = "avx512f")]
         pub fn new(_proof: SinCosX8) -> Self {
-            let lanes = |v| _mm512_set1_pd(v);
             Self {
-                k: Constants8 {
-                    sin: SIN_COEFFICIENTS.map(lanes),
-                    cos: COS_COEFFICIENTS.map(lanes),
-                    half_pi: HALF_PI_PARTS.map(lanes),
-                    two_over_pi: lanes(2.0 / std::f64::consts::PI),
-                    quadrant_limit: lanes(QUADRANT_LIMIT),
-                    integer_magic: lanes(INTEGER_MAGIC),
-                    half: lanes(0.5),
-                    one: lanes(1.0),
-                },
+                // Each four-lane constant in both halves.
+                k: CONSTANTS.map(|v| _mm512_broadcast_f64x4(to_m256d(v))),
                 in_range: 0xff,
             }
         }
@@ -123,7 +100,7 @@ mod x86 {
     /// [`super::super::sin_cos`]'s fast path, operation for operation, on eight lanes.
     #[target_feature(enable = "avx512f")]
     #[inline]
-    fn sin_cos_unguarded(v: __m512d, k: &Constants8) -> (__m512d, __m512d, __mmask8) {
+    fn sin_cos_unguarded(v: __m512d, k: &Constants<__m512d>) -> (__m512d, __m512d, __mmask8) {
         let xa = _mm512_abs_pd(v);
         let y = _mm512_roundscale_pd::<{ _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC }>(
             _mm512_mul_pd(xa, k.two_over_pi),
