@@ -142,9 +142,10 @@ impl Arm {
     pub fn observe_batch(&self, observation: Observation, commands: &[f64], out: &mut [f64]) {
         let (m, n) = (self.joints(), observation.dims());
         let rows = out.len() / n;
+        let x8 = SinCosX8::detect();
         let mut r = 0;
         while r + 4 <= rows {
-            let lanes = self.chain_lanes(&commands[r * m..(r + 4) * m]);
+            let lanes = self.chain_lanes(x8, &commands[r * m..(r + 4) * m]);
             write_lanes(observation, lanes, &mut out[r * n..(r + 4) * n]);
             r += 4;
         }
@@ -161,18 +162,19 @@ impl Arm {
     /// terms in the same order as [`Arm::effector`]'s, each product added unrounded (a fused
     /// multiply-add).
     #[inline(always)]
-    fn chain_lanes(&self, commands: &[f64]) -> (f64x4, f64x4) {
+    fn chain_lanes(&self, x8: Option<SinCosX8>, commands: &[f64]) -> (f64x4, f64x4) {
         let m = self.joints();
         let rows: [&[f64]; 4] = std::array::from_fn(|k| &commands[k * m..(k + 1) * m]);
-        self.chain(|i| f64x4::new(rows.map(|row| row[i])))
+        self.chain(x8, |i| f64x4::new(rows.map(|row| row[i])))
     }
 
     /// Observes groups of four samples held in lanes: `q` holds m vectors per group (joint
     /// i's four angles), `out` receives n vectors per group.
     pub fn observe_lanes(&self, observation: Observation, q: &[f64x4], out: &mut [f64x4]) {
         let (m, n) = (self.joints(), observation.dims());
+        let x8 = SinCosX8::detect();
         for (q, out) in q.chunks_exact(m).zip(out.chunks_exact_mut(n)) {
-            let (x, y) = self.chain(|i| q[i]);
+            let (x, y) = self.chain(x8, |i| q[i]);
             // A match, where indexing an array of x, y and 0 by the axis would put them in
             // memory first, for every group.
             for (slot, &axis) in out.iter_mut().zip(observation.axes()) {
@@ -185,20 +187,15 @@ impl Arm {
         }
     }
 
-    /// The effector (x, y) of four samples, joint i's angles given by `angles(i)`.
+    /// The effector (x, y) of four samples, joint i's angles given by `angles(i)`, with
+    /// eight-lane sines where `x8` is given and four-lane ones otherwise: the same bits either
+    /// way. Callers ask the CPU once, before their loop over the groups.
     ///
     /// (The bounds check of `angles(i)` also keeps the compiler from loading the sine's
     /// constants into registers before the loop, which it would then spill: without it the
     /// loop takes more instructions, not fewer.)
     #[inline(always)]
-    fn chain(&self, angles: impl Fn(usize) -> f64x4) -> (f64x4, f64x4) {
-        self.chain_using(SinCosX8::detect(), angles)
-    }
-
-    /// The chain with eight-lane sines where `x8` is given, four-lane ones otherwise: the same
-    /// bits either way.
-    #[inline(always)]
-    fn chain_using(&self, x8: Option<SinCosX8>, angles: impl Fn(usize) -> f64x4) -> (f64x4, f64x4) {
+    fn chain(&self, x8: Option<SinCosX8>, angles: impl Fn(usize) -> f64x4) -> (f64x4, f64x4) {
         #[cfg(target_arch = "x86_64")]
         if let Some(proof) = x8 {
             // SAFETY: `proof` exists only where the CPU runs AVX-512F.
@@ -468,8 +465,8 @@ mod tests {
                             f64x4::new(std::array::from_fn(|_| rng.random_range(-scale..scale)))
                         })
                         .collect();
-                    let four = arm.chain_using(None, |i| q[i]);
-                    let eight = arm.chain_using(Some(x8), |i| q[i]);
+                    let four = arm.chain(None, |i| q[i]);
+                    let eight = arm.chain(Some(x8), |i| q[i]);
                     for (a, b) in [(four.0, eight.0), (four.1, eight.1)] {
                         let (a, b) = (
                             a.to_array().map(f64::to_bits),

@@ -455,11 +455,12 @@ impl KinematicTree {
             return;
         }
         let rows = out.len() / n;
+        let x8 = SinCosX8::detect();
         for r in (0..rows).step_by(4 * FK_GROUPS) {
             // Past the last row, lanes repeat the final row.
             let offsets: [usize; 4 * FK_GROUPS] =
                 std::array::from_fn(|k| (r + k).min(rows - 1) * m);
-            let p = self.points_lanes::<FK_GROUPS>(scale, |g, a| {
+            let p = self.points_lanes::<FK_GROUPS>(x8, scale, |g, a| {
                 f64x4::new(std::array::from_fn(|k| commands[offsets[4 * g + k] + a]))
             });
             for (g, p) in p.iter().enumerate() {
@@ -495,13 +496,14 @@ impl KinematicTree {
             }
         };
         let whole = groups - groups % FK_GROUPS;
+        let x8 = SinCosX8::detect();
         for first in (0..whole).step_by(FK_GROUPS) {
-            let p = self.points_lanes::<FK_GROUPS>(scale, |g, a| q[(first + g) * m + a]);
+            let p = self.points_lanes::<FK_GROUPS>(x8, scale, |g, a| q[(first + g) * m + a]);
             write(out, first, &p);
         }
         // The groups left over go alone rather than beside a repeated one.
         for first in whole..groups {
-            let p = self.points_lanes::<1>(scale, |_, a| q[first * m + a]);
+            let p = self.points_lanes::<1>(x8, scale, |_, a| q[first * m + a]);
             write(out, first, &p);
         }
     }
@@ -509,20 +511,12 @@ impl KinematicTree {
     /// The effector points of G groups of four lanes, group g's command of active
     /// joint a given by `command(g, a)`. Each group's point goes through the steps one after
     /// another, so the independent groups keep the core busy while one waits; the point walks
-    /// from the hand back to the root, and joints off the path cost nothing.
+    /// from the hand back to the root, and joints off the path cost nothing. The sines of two
+    /// groups go through one eight-lane evaluation where `x8` is given, each group's through
+    /// four lanes otherwise: the same bits either way. Callers ask the CPU once, before their
+    /// loop over the groups.
     #[inline(always)]
     fn points_lanes<const G: usize>(
-        &self,
-        scale: &[(f64, f64)],
-        command: impl Fn(usize, usize) -> f64x4,
-    ) -> [[f64x4; 3]; G] {
-        self.points_using::<G>(SinCosX8::detect(), scale, command)
-    }
-
-    /// The points with the sines of two groups in one eight-lane evaluation where `x8` is
-    /// given, each group's in four lanes otherwise: the same bits either way.
-    #[inline(always)]
-    fn points_using<const G: usize>(
         &self,
         x8: Option<SinCosX8>,
         scale: &[(f64, f64)],
@@ -881,7 +875,7 @@ mod tests {
         };
         // In range, the fast sine is wide's to the bit.
         assert_eq!(
-            bits(&tree.points_lanes::<2>(&scale, ordinary)),
+            bits(&tree.points_lanes::<2>(SinCosX8::detect(), &scale, ordinary)),
             bits(&tree.points_exact::<2>(&scale, &ordinary))
         );
         // One huge command in one lane of one joint: every lane is wide's.
@@ -893,9 +887,12 @@ mod tests {
             }
             f64x4::new(lanes)
         };
-        let fast = tree.points_lanes::<2>(&scale, huge);
+        let fast = tree.points_lanes::<2>(SinCosX8::detect(), &scale, huge);
         assert_eq!(bits(&fast), bits(&tree.points_exact::<2>(&scale, &huge)));
-        assert_ne!(bits(&fast), bits(&tree.points_lanes::<2>(&scale, ordinary)));
+        assert_ne!(
+            bits(&fast),
+            bits(&tree.points_lanes::<2>(SinCosX8::detect(), &scale, ordinary))
+        );
     }
 
     #[test]
@@ -922,13 +919,13 @@ mod tests {
                 }))
             };
             assert_eq!(
-                bits(&tree.points_using::<2>(None, &scale, command)),
-                bits(&tree.points_using::<2>(Some(x8), &scale, command)),
+                bits(&tree.points_lanes::<2>(None, &scale, command)),
+                bits(&tree.points_lanes::<2>(Some(x8), &scale, command)),
                 "two groups, seed {seed}"
             );
             assert_eq!(
-                bits(&tree.points_using::<1>(None, &scale, command)),
-                bits(&tree.points_using::<1>(Some(x8), &scale, command)),
+                bits(&tree.points_lanes::<1>(None, &scale, command)),
+                bits(&tree.points_lanes::<1>(Some(x8), &scale, command)),
                 "one group, seed {seed}"
             );
         }
