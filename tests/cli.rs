@@ -413,9 +413,10 @@ fn bench_runs_exactly_the_epochs_asked_of_the_cases_named() {
         ["position m=50 gradient", "position m=50 least-squares"]
     );
     assert!(results.iter().all(|r| r["epochs"] == 7), "{results:?}");
-    // The sines' width on this CPU, which the figures depend on.
-    let lanes = babble::engine::sin_cos_x8::SinCosX8::lanes_here();
-    assert_eq!(json["sine_lanes"].as_u64(), Some(lanes as u64));
+    // The width of the sines and cross terms on this CPU, which the figures depend on.
+    let lanes = babble::engine::avx512::Avx512::lanes_here();
+    assert_eq!(json["lanes"].as_u64(), Some(lanes as u64));
+    assert!(json.get("sine_lanes").is_none(), "the width's old key");
     let o = babble(&["bench", "--case", "m=7"]);
     assert_eq!(o.status.code(), Some(2));
     let err = stderr(&o);

@@ -4,7 +4,7 @@ use std::time::Duration;
 
 use clap::Args;
 
-use babble::engine::sin_cos_x8::SinCosX8;
+use babble::engine::avx512::Avx512;
 use babble::experiment::bench::{Budget, CASES, cases_matching, measure};
 
 use super::UsageError;
@@ -55,13 +55,13 @@ pub fn main(args: BenchArgs) -> anyhow::Result<()> {
         None => Budget::Time(Duration::from_secs_f64(args.seconds)),
     };
     let mut results = Vec::new();
-    let sine_lanes = SinCosX8::lanes_here();
+    let lanes = Avx512::lanes_here();
     if !args.json {
         match args.epochs {
             Some(n) => print!("single thread, {n} epochs per case"),
             None => print!("single thread, {:.1} s per case", args.seconds),
         }
-        println!(", sines {sine_lanes} lanes at a time");
+        println!(", sines and cross terms {lanes} lanes at a time");
         println!(
             "{:<30} {:>12} {:>14} {:>10}",
             "case", "epochs/s", "samples/s", "samples/ep"
@@ -83,8 +83,7 @@ pub fn main(args: BenchArgs) -> anyhow::Result<()> {
         None
     };
     if args.json {
-        let json =
-            serde_json::json!({ "learner": results, "frames": frames, "sine_lanes": sine_lanes });
+        let json = serde_json::json!({ "learner": results, "frames": frames, "lanes": lanes });
         println!("{}", serde_json::to_string_pretty(&json)?);
     } else {
         for f in frames.iter().flatten() {

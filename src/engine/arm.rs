@@ -3,11 +3,11 @@
 use serde::{Deserialize, Serialize};
 use wide::f64x4;
 
+use super::avx512::Avx512;
 use super::kinematics::Observation;
 use super::sin_cos::{GuardedSinCos, exact_sin_cos};
 #[cfg(target_arch = "x86_64")]
 use super::sin_cos_x8::Guarded8;
-use super::sin_cos_x8::SinCosX8;
 
 /// What the learner is asked to do: reach heights along a line (n = 1) or points of a target
 /// lattice (n = 1 to 3, the coordinates chosen by an `Observation`).
@@ -142,7 +142,7 @@ impl Arm {
     pub fn observe_batch(&self, observation: Observation, commands: &[f64], out: &mut [f64]) {
         let (m, n) = (self.joints(), observation.dims());
         let rows = out.len() / n;
-        let x8 = SinCosX8::detect();
+        let x8 = Avx512::detect();
         let mut r = 0;
         while r + 4 <= rows {
             let lanes = self.chain_lanes(x8, &commands[r * m..(r + 4) * m]);
@@ -162,7 +162,7 @@ impl Arm {
     /// terms in the same order as [`Arm::effector`]'s, each product added unrounded (a fused
     /// multiply-add).
     #[inline(always)]
-    fn chain_lanes(&self, x8: Option<SinCosX8>, commands: &[f64]) -> (f64x4, f64x4) {
+    fn chain_lanes(&self, x8: Option<Avx512>, commands: &[f64]) -> (f64x4, f64x4) {
         let m = self.joints();
         let rows: [&[f64]; 4] = std::array::from_fn(|k| &commands[k * m..(k + 1) * m]);
         self.chain(x8, |i| f64x4::new(rows.map(|row| row[i])))
@@ -172,7 +172,7 @@ impl Arm {
     /// i's four angles), `out` receives n vectors per group.
     pub fn observe_lanes(&self, observation: Observation, q: &[f64x4], out: &mut [f64x4]) {
         let (m, n) = (self.joints(), observation.dims());
-        let x8 = SinCosX8::detect();
+        let x8 = Avx512::detect();
         for (q, out) in q.chunks_exact(m).zip(out.chunks_exact_mut(n)) {
             let (x, y) = self.chain(x8, |i| q[i]);
             // A match, where indexing an array of x, y and 0 by the axis would put them in
@@ -195,7 +195,7 @@ impl Arm {
     /// constants into registers before the loop, which it would then spill: without it the
     /// loop takes more instructions, not fewer.)
     #[inline(always)]
-    fn chain(&self, x8: Option<SinCosX8>, angles: impl Fn(usize) -> f64x4) -> (f64x4, f64x4) {
+    fn chain(&self, x8: Option<Avx512>, angles: impl Fn(usize) -> f64x4) -> (f64x4, f64x4) {
         #[cfg(target_arch = "x86_64")]
         if let Some(proof) = x8 {
             // SAFETY: `proof` exists only where the CPU runs AVX-512F.
@@ -220,7 +220,7 @@ impl Arm {
     #[target_feature(enable = "avx512f")]
     fn chain_by_pairs(
         &self,
-        proof: SinCosX8,
+        proof: Avx512,
         angles: &impl Fn(usize) -> f64x4,
     ) -> Option<(f64x4, f64x4)> {
         let mut fast = Guarded8::new(proof);
@@ -450,7 +450,7 @@ mod tests {
 
     #[test]
     fn eight_lane_sines_give_the_four_lane_bits() {
-        let Some(x8) = SinCosX8::detect() else {
+        let Some(x8) = Avx512::detect() else {
             eprintln!("this CPU has no AVX-512: the eight-lane chain is not exercised");
             return;
         };

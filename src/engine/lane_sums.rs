@@ -7,20 +7,28 @@
 //! value several times, where summing one block at a time loads and stores each of the p·m
 //! accumulators once per block. Every accumulator still adds its blocks in order, so the sums
 //! are bit for bit those of one block at a time. Products are added unrounded (fused
-//! multiply-adds) wherever a sum adds them.
+//! multiply-adds) wherever a sum adds them. Where the CPU has AVX-512, the cross terms of two
+//! joints run in one eight-lane instruction ([`super::cross_sums_x8`]), with the same bits.
 
 use wide::f64x4;
 
+use super::avx512::Avx512;
 use super::conditioning::InputScaling;
+#[cfg(target_arch = "x86_64")]
+use super::cross_sums_x8::sum_cross_by_pairs;
 use super::features::PolynomialFeatures;
 
 /// Row blocks (four rows each) gathered per chunk. The humanoid's scratch (56 stored
 /// monomials, 15 joints and 3 inputs over 16 blocks) takes 37 KiB and stays in the first-level
 /// cache while the sums run over it; 8 and 32 blocks were measured slower.
-const CHUNK_BLOCKS: usize = 16;
+pub(super) const CHUNK_BLOCKS: usize = 16;
 
 /// One quantity's values over a chunk's row blocks.
-type Chunk = [f64x4; CHUNK_BLOCKS];
+pub(super) type Chunk = [f64x4; CHUNK_BLOCKS];
+
+/// Two joints' values over a chunk's row blocks, block by block: joint 2i's four lanes, then
+/// joint 2i + 1's, side by side as the eight-lane cross terms read them.
+pub(super) type PairChunk = [[f64x4; 2]; CHUNK_BLOCKS];
 
 /// Features per cross-term tile, the widest first: one joint's value is loaded once per block
 /// and multiplied into up to eight accumulators, each feature read straight from memory as the
@@ -42,20 +50,25 @@ pub struct LaneSums {
     joints: usize,
     /// Σ w·x^e per moment, one sum per lane.
     pub moments: Vec<f64x4>,
-    /// Σ w·q_j·Φ_k, row-major m × p, one sum per lane.
-    pub cross: Vec<f64x4>,
+    /// Σ w·q_j·Φ_k, one sum per lane, in joint pairs: entry i·p + k holds joints 2i and
+    /// 2i + 1's sums for feature k side by side (an odd m's last second half is unused).
+    /// [`LaneSums::cross`] reads them row-major.
+    cross: Vec<[f64x4; 2]>,
     /// Chunk scratch, one array of blocks per input, weighted monomial and joint. A chunk is
     /// always whole: blocks past the rows are zero, which adds exactly nothing (the sums start
     /// at +0 and so never are −0, the one value that adding +0 would change).
     x: Vec<Chunk>,
     monomials: Vec<Chunk>,
-    q: Vec<Chunk>,
+    /// Joints in pairs; an odd m's last pair stays zero in its second half.
+    q: Vec<PairChunk>,
     /// Terms below the top degree, the only ones stored: the top-degree terms are nobody's
     /// lower term and not in Φ, so each is summed as it is computed. Keeping them out of the
     /// scratch keeps it in the first-level cache.
     stored: usize,
     /// Blocks written into the chunk by [`LaneSums::push_block`] and not yet summed.
     pending: usize,
+    /// The eight-lane cross terms, where this CPU runs them.
+    avx512: Option<Avx512>,
 }
 
 impl LaneSums {
@@ -73,19 +86,26 @@ impl LaneSums {
             features,
             joints,
             moments: vec![f64x4::ZERO; terms],
-            cross: vec![f64x4::ZERO; features * joints],
+            cross: vec![[f64x4::ZERO; 2]; features * joints.div_ceil(2)],
             x: vec![[f64x4::ZERO; CHUNK_BLOCKS]; n],
             monomials: vec![[f64x4::ZERO; CHUNK_BLOCKS]; stored],
-            q: vec![[f64x4::ZERO; CHUNK_BLOCKS]; joints],
+            q: vec![[[f64x4::ZERO; 2]; CHUNK_BLOCKS]; joints.div_ceil(2)],
             stored,
             pending: 0,
+            avx512: Avx512::detect(),
         }
     }
 
     pub fn clear(&mut self) {
         self.moments.fill(f64x4::ZERO);
-        self.cross.fill(f64x4::ZERO);
+        self.cross.fill([f64x4::ZERO; 2]);
         self.pending = 0;
+    }
+
+    /// Σ w·q_j·Φ_k, row-major m × p, one sum per lane.
+    pub fn cross(&self) -> impl Iterator<Item = f64x4> + '_ {
+        let p = self.features;
+        (0..self.joints).flat_map(move |j| (0..p).map(move |k| self.cross[j / 2 * p + k][j % 2]))
     }
 
     /// Adds rows of observed x (n each), observed q (m each) and one weight per row. Lanes
@@ -129,8 +149,12 @@ impl LaneSums {
         for (v, (chunk, &x)) in self.x.iter_mut().zip(x).enumerate() {
             chunk[b] = scaling.map_or(x, |s| s.apply_lanes(v, x));
         }
-        for (chunk, &q) in self.q.iter_mut().zip(q) {
-            chunk[b] = q;
+        let pairs = q.chunks_exact(2);
+        if let ([last], Some(pair)) = (pairs.remainder(), self.q.last_mut()) {
+            pair[b][0] = *last;
+        }
+        for (pair, q) in self.q.iter_mut().zip(pairs) {
+            pair[b] = [q[0], q[1]];
         }
         self.pending += 1;
         if self.pending == CHUNK_BLOCKS {
@@ -152,8 +176,11 @@ impl LaneSums {
     fn zero_from(&mut self, first: usize) {
         for b in first..CHUNK_BLOCKS {
             self.monomials[0][b] = f64x4::ZERO;
-            for chunk in self.x.iter_mut().chain(&mut self.q) {
+            for chunk in &mut self.x {
                 chunk[b] = f64x4::ZERO;
+            }
+            for pair in &mut self.q {
+                pair[b] = [f64x4::ZERO; 2];
             }
         }
     }
@@ -182,8 +209,10 @@ impl LaneSums {
             if r + 4 <= rows {
                 // A whole block: each input's and joint's four values straight from the rows.
                 self.monomials[0][b] = f64x4::new(std::array::from_fn(|k| weights[r + k]));
-                transpose_block(&observed[r * n..(r + 4) * n], n, &mut self.x, b);
-                transpose_block(&commands[r * m..(r + 4) * m], m, &mut self.q, b);
+                transpose_block(&observed[r * n..(r + 4) * n], n, |v, x| self.x[v][b] = x);
+                transpose_block(&commands[r * m..(r + 4) * m], m, |j, q| {
+                    self.q[j / 2][b][j % 2] = q;
+                });
             } else {
                 let lane = |k: usize, f: &dyn Fn(usize) -> f64| {
                     if r + k < rows { f(r + k) } else { 0.0 }
@@ -192,8 +221,9 @@ impl LaneSums {
                 for (v, x) in self.x.iter_mut().enumerate() {
                     x[b] = f64x4::new([0, 1, 2, 3].map(|k| lane(k, &|s| observed[s * n + v])));
                 }
-                for (j, q) in self.q.iter_mut().enumerate() {
-                    q[b] = f64x4::new([0, 1, 2, 3].map(|k| lane(k, &|s| commands[s * m + j])));
+                for j in 0..m {
+                    self.q[j / 2][b][j % 2] =
+                        f64x4::new([0, 1, 2, 3].map(|k| lane(k, &|s| commands[s * m + j])));
                 }
             }
         }
@@ -248,8 +278,16 @@ impl LaneSums {
     }
 
     /// Tile by tile, every joint's cross terms with the tile's features: the tile's monomials
-    /// stay in the first-level cache while each joint reads them.
+    /// stay in the first-level cache while each joint reads them. With AVX-512, two joints at
+    /// a time instead.
     fn sum_cross(&mut self) {
+        #[cfg(target_arch = "x86_64")]
+        if let Some(proof) = self.avx512 {
+            let phi = &self.monomials[..self.features];
+            // SAFETY: `proof` exists only where the CPU runs AVX-512F.
+            unsafe { sum_cross_by_pairs(proof, &self.q, phi, &mut self.cross) };
+            return;
+        }
         let mut k = 0;
         for width in TILE_FEATURES {
             while self.features - k >= width {
@@ -269,22 +307,24 @@ impl LaneSums {
     /// Cross terms of joint j and features k0..k0 + T summed over the chunk.
     #[inline(always)]
     fn cross_tile<const T: usize>(&mut self, j: usize, k0: usize) {
-        let start = j * self.features + k0;
-        let q: &Chunk = &self.q[j];
+        let (start, half) = (j / 2 * self.features + k0, j % 2);
+        let q: &PairChunk = &self.q[j / 2];
         let phi: &[Chunk; T] = self.monomials[k0..k0 + T]
             .first_chunk()
             .expect("T features");
-        let sums: &mut [f64x4; T] = (&mut self.cross[start..start + T])
+        let sums: &mut [[f64x4; 2]; T] = (&mut self.cross[start..start + T])
             .try_into()
             .expect("T sums");
-        let mut acc = *sums;
+        let mut acc: [f64x4; T] = std::array::from_fn(|t| sums[t][half]);
         for b in 0..CHUNK_BLOCKS {
-            let qj = q[b];
+            let qj = q[b][half];
             for t in 0..T {
                 acc[t] = qj.mul_add(phi[t][b], acc[t]);
             }
         }
-        *sums = acc;
+        for (sum, acc) in sums.iter_mut().zip(acc) {
+            sum[half] = acc;
+        }
     }
 }
 
@@ -297,14 +337,14 @@ fn sum_blocks(mut sum: f64x4, chunk: &Chunk) -> f64x4 {
     sum
 }
 
-/// Four rows of `width` values into block `b` of one chunk per column.
+/// Four rows of `width` values, column by column: `set(column, its four values)`.
 #[inline(always)]
-fn transpose_block(rows: &[f64], width: usize, columns: &mut [Chunk], b: usize) {
+fn transpose_block(rows: &[f64], width: usize, mut set: impl FnMut(usize, f64x4)) {
     let (r0, rest) = rows.split_at(width);
     let (r1, rest) = rest.split_at(width);
     let (r2, r3) = rest.split_at(width);
-    for ((((column, a), b1), c), d) in columns.iter_mut().zip(r0).zip(r1).zip(r2).zip(r3) {
-        column[b] = f64x4::new([*a, *b1, *c, *d]);
+    for (column, (((a, b), c), d)) in r0.iter().zip(r1).zip(r2).zip(r3).enumerate() {
+        set(column, f64x4::new([*a, *b, *c, *d]));
     }
 }
 
@@ -371,50 +411,82 @@ mod tests {
             (3, 3, 15, 4 * CHUNK_BLOCKS * 2 + 7),
             (3, 1, 7, 9),
             (2, 5, 50, 257),
+            (2, 3, 16, 64),
+            (1, 3, 31, 70),
         ] {
             let phi = PolynomialFeatures::new(n, degree);
             let moment_features = PolynomialFeatures::new(n, 2 * degree);
             let observed: Vec<f64> = (0..rows * n).map(|_| rng.random_range(-2.0..2.0)).collect();
             let commands: Vec<f64> = (0..rows * m).map(|_| rng.random_range(-1.0..1.0)).collect();
             let weights: Vec<f64> = (0..rows).map(|_| rng.random_range(0.0..3.0)).collect();
-            let mut sums = LaneSums::new(&moment_features, phi.len(), m);
-            sums.add_rows(&observed, &commands, &weights, None);
-            let (moments, cross) =
-                block_by_block(&moment_features, phi.len(), &observed, &commands, &weights);
             let bits = |v: &[f64x4]| -> Vec<[u64; 4]> {
                 v.iter().map(|x| x.to_array().map(f64::to_bits)).collect()
             };
-            assert_eq!(
-                bits(&sums.moments),
-                bits(&moments),
-                "moments, n={n} P={degree} m={m}"
-            );
-            assert_eq!(
-                bits(&sums.cross),
-                bits(&cross),
-                "cross, n={n} P={degree} m={m}"
-            );
-            // Conditioning while gathering equals conditioning the rows first.
+            let (moments, cross) =
+                block_by_block(&moment_features, phi.len(), &observed, &commands, &weights);
             let bounds: Vec<(f64, f64)> = (0..n).map(|v| (0.1 * v as f64, 0.7)).collect();
             let scaling = InputScaling::from_bounds(&bounds);
             let mut scaled = Vec::new();
             scaling.apply_rows(&observed, &mut scaled);
-            let mut conditioned = LaneSums::new(&moment_features, phi.len(), m);
-            conditioned.add_rows(&observed, &commands, &weights, Some(&scaling));
-            let (moments, cross) =
+            let (scaled_moments, scaled_cross) =
                 block_by_block(&moment_features, phi.len(), &scaled, &commands, &weights);
-            assert_eq!(
-                bits(&conditioned.moments),
-                bits(&moments),
-                "conditioned moments"
-            );
-            assert_eq!(bits(&conditioned.cross), bits(&cross), "conditioned cross");
+            // Both widths of the cross terms, where this CPU has both.
+            let eight = Avx512::detect();
+            if eight.is_none() {
+                eprintln!("this CPU has no AVX-512: the eight-lane cross terms are not exercised");
+            }
+            for avx512 in std::iter::once(None).chain(eight.map(Some)) {
+                let lanes = if avx512.is_some() { 8 } else { 4 };
+                let new_sums = || LaneSums {
+                    avx512,
+                    ..LaneSums::new(&moment_features, phi.len(), m)
+                };
+                let mut sums = new_sums();
+                sums.add_rows(&observed, &commands, &weights, None);
+                let case = format!("n={n} P={degree} m={m}, {lanes} lanes");
+                assert_eq!(bits(&sums.moments), bits(&moments), "moments, {case}");
+                let sums_cross: Vec<f64x4> = sums.cross().collect();
+                assert_eq!(bits(&sums_cross), bits(&cross), "cross, {case}");
+                // Blocks pushed in lanes sum as their rows do.
+                let mut pushed = new_sums();
+                let lane = |r: usize, f: &dyn Fn(usize) -> f64| {
+                    f64x4::new([0, 1, 2, 3].map(|k| if r + k < rows { f(r + k) } else { 0.0 }))
+                };
+                for r in (0..rows).step_by(4) {
+                    let x: Vec<f64x4> = (0..n).map(|v| lane(r, &|s| observed[s * n + v])).collect();
+                    let q: Vec<f64x4> = (0..m).map(|j| lane(r, &|s| commands[s * m + j])).collect();
+                    pushed.push_block(&x, &q, lane(r, &|s| weights[s]), None);
+                }
+                pushed.finish();
+                assert_eq!(
+                    bits(&pushed.moments),
+                    bits(&moments),
+                    "pushed moments, {case}"
+                );
+                let pushed_cross: Vec<f64x4> = pushed.cross().collect();
+                assert_eq!(bits(&pushed_cross), bits(&cross), "pushed cross, {case}");
+                // Conditioning while gathering equals conditioning the rows first.
+                let mut conditioned = new_sums();
+                conditioned.add_rows(&observed, &commands, &weights, Some(&scaling));
+                assert_eq!(
+                    bits(&conditioned.moments),
+                    bits(&scaled_moments),
+                    "conditioned moments, {case}"
+                );
+                assert_eq!(
+                    bits(&conditioned.cross().collect::<Vec<_>>()),
+                    bits(&scaled_cross),
+                    "conditioned cross, {case}"
+                );
+            }
+            let mut sums = LaneSums::new(&moment_features, phi.len(), m);
+            sums.add_rows(&observed, &commands, &weights, None);
             // Clearing starts the next batch from zero.
             sums.clear();
             assert!(
                 sums.moments
                     .iter()
-                    .chain(&sums.cross)
+                    .chain(sums.cross.iter().flatten())
                     .all(|v| *v == f64x4::ZERO)
             );
         }

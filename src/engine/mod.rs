@@ -2,7 +2,9 @@
 //! Gienger, "Goal Babbling Permits Direct Learning of Inverse Kinematics", IEEE TAMD 2010.
 
 pub mod arm;
+pub mod avx512;
 pub mod conditioning;
+pub mod cross_sums_x8;
 pub mod epoch;
 pub mod features;
 pub mod goal_lanes;

@@ -2,40 +2,18 @@
 //! AVX-512: two four-lane vectors of angles go through one 512-bit evaluation. Every lane
 //! goes through the same operations in the same order as on four lanes (the same fused
 //! multiply-adds, the same rounding, the same bit logic), so the results are the same bits;
-//! only the instructions are twice as wide. Where the CPU lacks AVX-512 (or under valgrind,
-//! which does not emulate it), [`SinCosX8::detect`] says so and the four-lane path runs.
+//! only the instructions are twice as wide. Callers hold an [`Avx512`] proof, or run the
+//! four-lane path.
 
 #[cfg(target_arch = "x86_64")]
 use std::arch::x86_64::*;
 
 use wide::f64x4;
 
+use super::avx512::Avx512;
+
 #[cfg(target_arch = "x86_64")]
 use super::sin_cos::{CONSTANTS, Constants};
-
-/// Proof that the CPU runs AVX-512F, obtained only from [`SinCosX8::detect`].
-#[derive(Clone, Copy, Debug)]
-pub struct SinCosX8 {
-    _detected: (),
-}
-
-impl SinCosX8 {
-    /// `Some` where this CPU runs AVX-512F (the check is cached by the standard library).
-    #[inline(always)]
-    pub fn detect() -> Option<Self> {
-        #[cfg(target_arch = "x86_64")]
-        if std::arch::is_x86_feature_detected!("avx512f") {
-            return Some(Self { _detected: () });
-        }
-        None
-    }
-
-    /// How many lanes the forward kinematics' sines run at a time on this CPU: 8 with
-    /// AVX-512, 4 otherwise. For reports, beside figures that depend on it.
-    pub fn lanes_here() -> usize {
-        if Self::detect().is_some() { 8 } else { 4 }
-    }
-}
 
 #[cfg(target_arch = "x86_64")]
 pub use x86::Guarded8;
@@ -67,7 +45,7 @@ mod x86 {
         /// Only where the CPU runs AVX-512F, as `_proof` shows; a caller compiled with it
         /// enabled inlines the whole evaluation.
         #[target_feature(enable = "avx512f")]
-        pub fn new(_proof: SinCosX8) -> Self {
+        pub fn new(_proof: Avx512) -> Self {
             Self {
                 // Each four-lane constant in both halves.
                 k: CONSTANTS.map(|v| _mm512_broadcast_f64x4(to_m256d(v))),
@@ -178,7 +156,7 @@ mod tests {
 
     #[test]
     fn pairs_are_the_four_lane_bits() {
-        let Some(proof) = SinCosX8::detect() else {
+        let Some(proof) = Avx512::detect() else {
             eprintln!("this CPU has no AVX-512: the eight-lane sine is not exercised");
             return;
         };

@@ -180,7 +180,7 @@ impl WeightedStats {
         for (total, lanes) in self.moments.iter_mut().zip(&self.lanes.moments) {
             *total += lanes.reduce_add();
         }
-        for (total, lanes) in self.cross_t.iter_mut().zip(&self.lanes.cross) {
+        for (total, lanes) in self.cross_t.iter_mut().zip(self.lanes.cross()) {
             *total += lanes.reduce_add();
         }
         self.weight_sum = self.moments[0];

@@ -7,10 +7,10 @@
 
 use wide::f64x4;
 
+use super::avx512::Avx512;
 use super::sin_cos::{GuardedSinCos, exact_sin_cos};
 #[cfg(target_arch = "x86_64")]
 use super::sin_cos_x8::Guarded8;
-use super::sin_cos_x8::SinCosX8;
 
 /// What a joint does, as URDF names it (floating and planar joints are refused or, off the
 /// effector's path, shown as fixed).
@@ -455,7 +455,7 @@ impl KinematicTree {
             return;
         }
         let rows = out.len() / n;
-        let x8 = SinCosX8::detect();
+        let x8 = Avx512::detect();
         for r in (0..rows).step_by(4 * FK_GROUPS) {
             // Past the last row, lanes repeat the final row.
             let offsets: [usize; 4 * FK_GROUPS] =
@@ -496,7 +496,7 @@ impl KinematicTree {
             }
         };
         let whole = groups - groups % FK_GROUPS;
-        let x8 = SinCosX8::detect();
+        let x8 = Avx512::detect();
         for first in (0..whole).step_by(FK_GROUPS) {
             let p = self.points_lanes::<FK_GROUPS>(x8, scale, |g, a| q[(first + g) * m + a]);
             write(out, first, &p);
@@ -518,7 +518,7 @@ impl KinematicTree {
     #[inline(always)]
     fn points_lanes<const G: usize>(
         &self,
-        x8: Option<SinCosX8>,
+        x8: Option<Avx512>,
         scale: &[(f64, f64)],
         command: impl Fn(usize, usize) -> f64x4,
     ) -> [[f64x4; 3]; G] {
@@ -546,7 +546,7 @@ impl KinematicTree {
     #[target_feature(enable = "avx512f")]
     fn points_by_pairs<const G: usize>(
         &self,
-        proof: SinCosX8,
+        proof: Avx512,
         scale: &[(f64, f64)],
         command: &impl Fn(usize, usize) -> f64x4,
     ) -> Option<[[f64x4; 3]; G]> {
@@ -875,7 +875,7 @@ mod tests {
         };
         // In range, the fast sine is wide's to the bit.
         assert_eq!(
-            bits(&tree.points_lanes::<2>(SinCosX8::detect(), &scale, ordinary)),
+            bits(&tree.points_lanes::<2>(Avx512::detect(), &scale, ordinary)),
             bits(&tree.points_exact::<2>(&scale, &ordinary))
         );
         // One huge command in one lane of one joint: every lane is wide's.
@@ -887,17 +887,17 @@ mod tests {
             }
             f64x4::new(lanes)
         };
-        let fast = tree.points_lanes::<2>(SinCosX8::detect(), &scale, huge);
+        let fast = tree.points_lanes::<2>(Avx512::detect(), &scale, huge);
         assert_eq!(bits(&fast), bits(&tree.points_exact::<2>(&scale, &huge)));
         assert_ne!(
             bits(&fast),
-            bits(&tree.points_lanes::<2>(SinCosX8::detect(), &scale, ordinary))
+            bits(&tree.points_lanes::<2>(Avx512::detect(), &scale, ordinary))
         );
     }
 
     #[test]
     fn eight_lane_sines_give_the_four_lane_bits() {
-        let Some(x8) = SinCosX8::detect() else {
+        let Some(x8) = Avx512::detect() else {
             eprintln!("this CPU has no AVX-512: the eight-lane tree is not exercised");
             return;
         };

@@ -1,0 +1,30 @@
+//! Whether this CPU runs AVX-512, asked once per batch. The eight-lane paths
+//! ([`super::sin_cos_x8`], [`super::cross_sums_x8`]) put two four-lane vectors side by side in
+//! one 512-bit register and give every lane the four-lane path's operations in its order, so
+//! their results are the same bits; where the CPU lacks AVX-512 (or under valgrind, which does
+//! not emulate it), [`Avx512::detect`] says so and the four-lane paths run.
+
+/// Proof that the CPU runs AVX-512F, obtained only from [`Avx512::detect`].
+#[derive(Clone, Copy, Debug)]
+pub struct Avx512 {
+    _detected: (),
+}
+
+impl Avx512 {
+    /// `Some` where this CPU runs AVX-512F (the check is cached by the standard library).
+    #[inline(always)]
+    pub fn detect() -> Option<Self> {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx512f") {
+            return Some(Self { _detected: () });
+        }
+        None
+    }
+
+    /// How many lanes the forward kinematics' sines and the statistics' cross terms run at a
+    /// time on this CPU: 8 with AVX-512, 4 otherwise. For reports, beside figures that depend
+    /// on it.
+    pub fn lanes_here() -> usize {
+        if Self::detect().is_some() { 8 } else { 4 }
+    }
+}
