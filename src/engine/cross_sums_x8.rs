@@ -16,10 +16,11 @@ mod x86 {
     use super::super::avx512::Avx512;
     use super::super::lane_sums::{CHUNK_BLOCKS, Chunk, PairChunk};
 
-    /// Joint pairs per tile, the widest first. A tile of P pairs takes up to 8 / P features,
-    /// so that it always has up to eight accumulators to keep the multiply-adds busy: each
-    /// feature's value is broadcast once per block, each pair read straight from memory as
-    /// the multiply-add's operand.
+    /// Joint pairs per tile, the widest first, each tile with up to four features (eight for
+    /// a lone pair): per block it broadcasts each feature's value once and loads each pair
+    /// once, for P·F independent multiply-adds. Eight pairs by one feature, each pair read as
+    /// the multiply-add's memory operand, takes fewer instructions but loads more per
+    /// multiply-add, and measured slower (docs/speed.md).
     const TILE_PAIRS: [usize; 3] = [4, 2, 1];
 
     /// Adds the chunk's cross terms into `cross` (entry i·p + k: joints 2i and 2i + 1's sums

@@ -10,8 +10,8 @@ use std::arch::x86_64::*;
 
 use wide::f64x4;
 
+#[cfg(target_arch = "x86_64")]
 use super::avx512::Avx512;
-
 #[cfg(target_arch = "x86_64")]
 use super::sin_cos::{CONSTANTS, Constants};
 
