@@ -30,6 +30,12 @@ pub(super) type Chunk = [f64x4; CHUNK_BLOCKS];
 /// joint 2i + 1's, side by side as the eight-lane cross terms read them.
 pub(super) type PairChunk = [[f64x4; 2]; CHUNK_BLOCKS];
 
+/// Where joint j sits among the pairs: (pair, half).
+#[inline(always)]
+const fn pair_slot(j: usize) -> (usize, usize) {
+    (j / 2, j % 2)
+}
+
 /// Features per cross-term tile, the widest first: one joint's value is loaded once per block
 /// and multiplied into up to eight accumulators, each feature read straight from memory as the
 /// multiply-add's operand (within the 16 vector registers of AVX2). Two joints per tile
@@ -105,7 +111,10 @@ impl LaneSums {
     /// Σ w·q_j·Φ_k, row-major m × p, one sum per lane.
     pub fn cross(&self) -> impl Iterator<Item = f64x4> + '_ {
         let p = self.features;
-        (0..self.joints).flat_map(move |j| (0..p).map(move |k| self.cross[j / 2 * p + k][j % 2]))
+        (0..self.joints).flat_map(move |j| {
+            let (pair, half) = pair_slot(j);
+            (0..p).map(move |k| self.cross[pair * p + k][half])
+        })
     }
 
     /// Adds rows of observed x (n each), observed q (m each) and one weight per row. Lanes
@@ -211,7 +220,8 @@ impl LaneSums {
                 self.monomials[0][b] = f64x4::new(std::array::from_fn(|k| weights[r + k]));
                 transpose_block(&observed[r * n..(r + 4) * n], n, |v, x| self.x[v][b] = x);
                 transpose_block(&commands[r * m..(r + 4) * m], m, |j, q| {
-                    self.q[j / 2][b][j % 2] = q;
+                    let (pair, half) = pair_slot(j);
+                    self.q[pair][b][half] = q;
                 });
             } else {
                 let lane = |k: usize, f: &dyn Fn(usize) -> f64| {
@@ -222,7 +232,8 @@ impl LaneSums {
                     x[b] = f64x4::new([0, 1, 2, 3].map(|k| lane(k, &|s| observed[s * n + v])));
                 }
                 for j in 0..m {
-                    self.q[j / 2][b][j % 2] =
+                    let (pair, half) = pair_slot(j);
+                    self.q[pair][b][half] =
                         f64x4::new([0, 1, 2, 3].map(|k| lane(k, &|s| commands[s * m + j])));
                 }
             }
@@ -307,8 +318,8 @@ impl LaneSums {
     /// Cross terms of joint j and features k0..k0 + T summed over the chunk.
     #[inline(always)]
     fn cross_tile<const T: usize>(&mut self, j: usize, k0: usize) {
-        let (start, half) = (j / 2 * self.features + k0, j % 2);
-        let q: &PairChunk = &self.q[j / 2];
+        let (pair, half) = pair_slot(j);
+        let (start, q): (usize, &PairChunk) = (pair * self.features + k0, &self.q[pair]);
         let phi: &[Chunk; T] = self.monomials[k0..k0 + T]
             .first_chunk()
             .expect("T features");
