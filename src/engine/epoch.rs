@@ -8,6 +8,7 @@
 use std::cell::OnceCell;
 
 use rand::{Rng, RngExt};
+use rand_chacha::ChaCha8Rng;
 
 use super::goal_lanes::{GoalLanes, PathInputs};
 use super::inverse::{InverseModel, RowScratch};
@@ -139,7 +140,7 @@ impl EpochWorkspace {
         &mut self,
         setup: &EpochSetup,
         model: &InverseModel,
-        rng: &mut impl Rng,
+        rng: &mut ChaCha8Rng,
         stats: &mut WeightedStats,
     ) {
         self.unpacked.take();
@@ -180,7 +181,7 @@ impl EpochWorkspace {
         &mut self,
         setup: &EpochSetup,
         model: &InverseModel,
-        rng: &mut impl Rng,
+        rng: &mut ChaCha8Rng,
         stats: &mut WeightedStats,
     ) {
         let (n, m) = (setup.observation.dims(), setup.robot.joints());

@@ -8,7 +8,7 @@
 //! The variations past the last whole group of four (V mod 4) follow, four rows to a vector
 //! (see [`TailRows`]), rather than leave lanes empty.
 
-use rand::Rng;
+use rand_chacha::ChaCha8Rng;
 use wide::f64x4;
 
 use super::conditioning::InputScaling;
@@ -73,7 +73,7 @@ impl GoalLanes {
         setup: &EpochSetup,
         perturbation: &mut Perturbation,
         rows: usize,
-        rng: &mut impl Rng,
+        rng: &mut ChaCha8Rng,
     ) {
         let (n, m) = (setup.observation.dims(), setup.robot.joints());
         self.disturbances.reset(m, n, setup.variations);

@@ -3,6 +3,7 @@
 
 pub mod arm;
 pub mod avx512;
+pub mod chacha_words;
 pub mod conditioning;
 pub mod cross_sums_x8;
 pub mod epoch;

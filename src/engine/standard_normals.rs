@@ -13,7 +13,10 @@ use std::convert::Infallible;
 use std::sync::OnceLock;
 
 use rand::{Rng, RngExt, TryRng};
+use rand_chacha::ChaCha8Rng;
 use rand_distr::StandardNormal;
+
+use super::chacha_words::fill_words;
 
 /// The layers drawn in line: the top two (whose x_{i+1} are x_255, and x_256 = 0) are left to
 /// `StandardNormal`, which keeps the probe below to one word per layer.
@@ -35,9 +38,8 @@ pub struct StandardNormals {
 
 impl StandardNormals {
     /// Fills `out` with standard normal draws from `rng`, in order: bit for bit what
-    /// `rng.sample(StandardNormal)` gives one after another, for a generator whose bytes are its
-    /// 64-bit words in order (ChaCha's, the engine's, as rand_core's `BlockRng` hands them out).
-    pub fn fill(&mut self, rng: &mut impl Rng, out: &mut [f64]) {
+    /// `rng.sample(StandardNormal)` gives one after another.
+    pub fn fill(&mut self, rng: &mut ChaCha8Rng, out: &mut [f64]) {
         let Some(layers) = layers() else {
             out.iter_mut()
                 .for_each(|value| *value = rng.sample(StandardNormal));
@@ -46,7 +48,7 @@ impl StandardNormals {
         // Every draw reads at least one word, so reading one per draw ahead never reads past
         // the last; the generator's bookkeeping is paid once for all of them.
         self.words.resize(out.len(), 0);
-        rng.fill_bytes(bytemuck::cast_slice_mut(&mut self.words));
+        fill_words(rng, &mut self.words);
         let mut stream = ReadAhead {
             words: &self.words,
             next: 0,
@@ -212,7 +214,6 @@ impl<R: Rng + ?Sized> TryRng for ReadAhead<'_, R> {
 mod tests {
     use super::*;
     use rand::SeedableRng;
-    use rand_chacha::ChaCha8Rng;
 
     #[test]
     fn the_layer_edges_are_read_out_of_rand_distr() {
@@ -236,7 +237,7 @@ mod tests {
     /// and the stream after them are rand_distr's.
     #[test]
     fn draws_and_the_stream_after_them_are_rand_distrs_bit_for_bit() {
-        for (seed, count) in [(1, 1), (2, 7), (3, 2_000_003)] {
+        for (seed, count) in [(1, 1), (2, 7), (4, 1000), (3, 2_000_003)] {
             let mut ours = ChaCha8Rng::seed_from_u64(seed);
             let mut theirs = ours.clone();
             let mut drawn = vec![0.0; count];
