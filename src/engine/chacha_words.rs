@@ -102,24 +102,15 @@ mod x86 {
         let splat = |word: u32| _mm512_set1_epi32(word as i32);
         // SAFETY: sixteen u32 in a row; the load needs no alignment.
         let lanes = |words: &[u32; 16]| unsafe { _mm512_loadu_si512(words.as_ptr().cast()) };
-        let start: [__m512i; BLOCK_WORDS] = [
-            splat(SIGMA[0]),
-            splat(SIGMA[1]),
-            splat(SIGMA[2]),
-            splat(SIGMA[3]),
-            splat(key[0]),
-            splat(key[1]),
-            splat(key[2]),
-            splat(key[3]),
-            splat(key[4]),
-            splat(key[5]),
-            splat(key[6]),
-            splat(key[7]),
-            lanes(&low),
-            lanes(&high),
-            splat(stream as u32),
-            splat((stream >> 32) as u32),
-        ];
+        // The constants, the key, the counter (low and high halves) and the stream.
+        let mut start = [_mm512_setzero_si512(); BLOCK_WORDS];
+        for (word, value) in start.iter_mut().zip(SIGMA.iter().chain(key)) {
+            *word = splat(*value);
+        }
+        start[12] = lanes(&low);
+        start[13] = lanes(&high);
+        start[14] = splat(stream as u32);
+        start[15] = splat((stream >> 32) as u32);
         let mut x = start;
         for _ in 0..DOUBLE_ROUNDS {
             quarter_round(&mut x, 0, 4, 8, 12);
@@ -140,6 +131,7 @@ mod x86 {
         }
     }
 
+    /// ChaCha's quarter round on words a, b, c and d, in all sixteen blocks at once.
     #[target_feature(enable = "avx512f")]
     #[inline]
     fn quarter_round(x: &mut [__m512i; 16], a: usize, b: usize, c: usize, d: usize) {
