@@ -58,15 +58,7 @@ mod x86 {
     /// `super::fill_words`, a pass at a time.
     pub(super) fn fill(proof: Avx512, rng: &mut ChaCha8Rng, words: &mut [u64]) {
         let start = rng.get_word_pos();
-        let seed = rng.get_seed();
-        let key: [u32; 8] = std::array::from_fn(|i| {
-            u32::from_le_bytes([
-                seed[4 * i],
-                seed[4 * i + 1],
-                seed[4 * i + 2],
-                seed[4 * i + 3],
-            ])
-        });
+        let key = bytemuck::cast::<[u8; 32], [u32; 8]>(rng.get_seed()).map(u32::from_le);
         let stream = rng.get_stream();
         // The counter is 64 bits, as rand_chacha's, which drops a position's higher bits.
         let mut block = (start / BLOCK_WORDS as u128) as u64;
