@@ -1,5 +1,5 @@
-//! Many words of the engine's ChaCha8 stream at a time. An epoch's sensory noise reads
-//! thousands of words; rand_chacha makes them four blocks per AVX2 pass. Where the CPU has
+//! Many words of the engine's ChaCha8 stream at a time. An epoch's perturbations and sensory
+//! noise read hundreds to thousands of words; rand_chacha makes them four blocks per AVX2 pass. Where the CPU has
 //! AVX-512 this makes them sixteen blocks per pass, one block per 32-bit lane, with the
 //! rotations as single instructions. ChaCha's words depend only on the key, the stream, and
 //! the block's counter, so they are the same bits `ChaCha8Rng::fill_bytes` gives; the
@@ -11,9 +11,9 @@ use rand_chacha::ChaCha8Rng;
 #[cfg(target_arch = "x86_64")]
 use super::avx512::Avx512;
 
-/// Fills `words` with the stream's next 64-bit words (each from two 32-bit words, the first
-/// the low half, as `fill_bytes` lays them out) and moves `rng` past them.
-pub fn fill_words(rng: &mut ChaCha8Rng, words: &mut [u64]) {
+/// Fills `words` with the stream's next 32-bit words and moves `rng` past them. Cast to 64-bit
+/// words they are those `next_u64` gives (the first of each two the low half).
+pub fn fill_words(rng: &mut ChaCha8Rng, words: &mut [u32]) {
     #[cfg(target_arch = "x86_64")]
     if let Some(proof) = Avx512::detect() {
         return fill_words_with(Some(proof), rng, words);
@@ -24,15 +24,15 @@ pub fn fill_words(rng: &mut ChaCha8Rng, words: &mut [u64]) {
 /// `fill_words`, sixteen blocks at a time if `proof` is given and the words fill at least a
 /// pass (fewer are not worth moving the generator for).
 #[cfg(target_arch = "x86_64")]
-fn fill_words_with(proof: Option<Avx512>, rng: &mut ChaCha8Rng, words: &mut [u64]) {
+fn fill_words_with(proof: Option<Avx512>, rng: &mut ChaCha8Rng, words: &mut [u32]) {
     match proof {
-        Some(proof) if 2 * words.len() >= x86::PASS_WORDS => x86::fill(proof, rng, words),
+        Some(proof) if words.len() >= x86::PASS_WORDS => x86::fill(proof, rng, words),
         _ => rng.fill_bytes(bytemuck::cast_slice_mut(words)),
     }
 }
 
 #[cfg(not(target_arch = "x86_64"))]
-fn fill_words_with(_proof: Option<()>, rng: &mut ChaCha8Rng, words: &mut [u64]) {
+fn fill_words_with(_proof: Option<()>, rng: &mut ChaCha8Rng, words: &mut [u32]) {
     rng.fill_bytes(bytemuck::cast_slice_mut(words));
 }
 
@@ -56,14 +56,13 @@ mod x86 {
     const SIGMA: [u32; 4] = [0x6170_7865, 0x3320_646e, 0x7962_2d32, 0x6b20_6574];
 
     /// `super::fill_words`, a pass at a time.
-    pub(super) fn fill(proof: Avx512, rng: &mut ChaCha8Rng, words: &mut [u64]) {
+    pub(super) fn fill(proof: Avx512, rng: &mut ChaCha8Rng, out: &mut [u32]) {
         let start = rng.get_word_pos();
         let key = bytemuck::cast::<[u8; 32], [u32; 8]>(rng.get_seed()).map(u32::from_le);
         let stream = rng.get_stream();
         // The counter is 64 bits, as rand_chacha's, which drops a position's higher bits.
         let mut block = (start / BLOCK_WORDS as u128) as u64;
         let mut skip = (start % BLOCK_WORDS as u128) as usize;
-        let out: &mut [u32] = bytemuck::cast_slice_mut(words);
         let mut pass = [0u32; PASS_WORDS];
         let mut written = 0;
         while written < out.len() {
@@ -191,7 +190,7 @@ mod tests {
         }
         let mut case = ChaCha8Rng::seed_from_u64(9);
         for proof in widths {
-            for (trial, count) in [0, 1, 127, 128, 129, 255, 1000, 3001]
+            for (trial, count) in [0, 1, 255, 256, 257, 511, 2000, 6003]
                 .into_iter()
                 .enumerate()
             {
@@ -206,9 +205,9 @@ mod tests {
                 };
                 ours.set_word_pos(start);
                 let mut theirs = ours.clone();
-                let mut got = vec![0u64; count];
+                let mut got = vec![0u32; count];
                 fill_words_with(proof, &mut ours, &mut got);
-                let mut expected = vec![0u64; count];
+                let mut expected = vec![0u32; count];
                 theirs.fill_bytes(bytemuck::cast_slice_mut(&mut expected));
                 assert_eq!(got, expected, "{count} words from {start}, {proof:?}");
                 assert_eq!(ours.get_word_pos(), theirs.get_word_pos());

@@ -11,10 +11,12 @@
 use rand_chacha::ChaCha8Rng;
 use wide::f64x4;
 
+use super::chacha_words::fill_words;
 use super::conditioning::InputScaling;
 use super::epoch::{EpochSamples, EpochSetup, SampleKind};
 use super::lane_sums::LaneSums;
 use super::noise::SensoryNoise;
+use super::read_ahead::ReadAhead;
 use super::standard_normals::StandardNormals;
 use super::tail_rows::{TailInputs, TailRows};
 use super::variation::Perturbation;
@@ -60,6 +62,8 @@ pub struct GoalLanes {
     /// without noise).
     noise: Vec<f64>,
     normals: StandardNormals,
+    /// The stream's words the epoch's perturbations read.
+    perturbation_words: Vec<u32>,
     /// The clamped home posture, kept so an epoch allocates nothing after the first.
     home: Vec<f64>,
     /// The variations past the last whole group of four, four rows to a vector.
@@ -77,9 +81,21 @@ impl GoalLanes {
     ) {
         let (n, m) = (setup.observation.dims(), setup.robot.joints());
         self.disturbances.reset(m, n, setup.variations);
+        // Their words in one go; each draw then reads them as it would the generator's.
+        let words_per_draw = perturbation.words_per_draw(setup.bounds, setup.amplitude);
+        self.perturbation_words
+            .resize(setup.variations * words_per_draw, 0);
+        fill_words(rng, &mut self.perturbation_words);
+        let mut stream = ReadAhead::new(&self.perturbation_words, 0, rng);
         for v in 0..setup.variations {
-            perturbation.draw(rng, setup.range_rad, setup.bounds, setup.amplitude);
+            perturbation.draw(&mut stream, setup.range_rad, setup.bounds, setup.amplitude);
             self.disturbances.set(v, perturbation);
+        }
+        // Words the draws did not read go back to the stream (none, while `words_per_draw`
+        // counts right).
+        let unread = stream.unread() as u128;
+        if unread > 0 {
+            rng.set_word_pos(rng.get_word_pos() - unread);
         }
         // Every value is drawn over: the buffer is only sized.
         self.noise

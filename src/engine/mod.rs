@@ -18,6 +18,7 @@ pub mod learner;
 pub mod metrics;
 pub mod noise;
 pub mod posing;
+pub mod read_ahead;
 pub mod sin_cos;
 pub mod sin_cos_x8;
 pub mod snapshot;

@@ -12,11 +12,12 @@
 use std::convert::Infallible;
 use std::sync::OnceLock;
 
-use rand::{Rng, RngExt, TryRng};
+use rand::{RngExt, TryRng};
 use rand_chacha::ChaCha8Rng;
 use rand_distr::StandardNormal;
 
 use super::chacha_words::fill_words;
+use super::read_ahead::ReadAhead;
 
 /// The layers drawn in line: the top two (whose x_{i+1} are x_255, and x_256 = 0) are left to
 /// `StandardNormal`, which keeps the probe below to one word per layer.
@@ -48,30 +49,43 @@ impl StandardNormals {
         // Every draw reads at least one word, so reading one per draw ahead never reads past
         // the last; the generator's bookkeeping is paid once for all of them.
         self.words.resize(out.len(), 0);
-        fill_words(rng, &mut self.words);
-        let mut stream = ReadAhead {
-            words: &self.words,
-            next: 0,
-            rng,
-        };
-        for value in out {
-            *value = draw(&mut stream, layers);
+        fill_words(rng, bytemuck::cast_slice_mut(&mut self.words));
+        let mut next = 0;
+        let mut written = 0;
+        while written < out.len() {
+            let drawn = in_line(layers, &self.words[next..], &mut out[written..]);
+            next += drawn;
+            written += drawn;
+            if written == out.len() {
+                break;
+            }
+            // The word at `next` is not in line (or the words read ahead are used up):
+            // `StandardNormal` draws from there.
+            let mut stream = ReadAhead::new(bytemuck::cast_slice(&self.words), 2 * next, rng);
+            out[written] = drawn_by_rand_distr(&mut stream);
+            // It reads whole 64-bit words.
+            next = stream.next() / 2;
+            written += 1;
         }
     }
 }
 
-/// One draw: in line when its word allows (the ziggurat's common case, x = u·x_i when
-/// |x| < x_{i+1}), else by `StandardNormal`.
+/// Draws from `words` into `out`, one word each, up to the first word whose draw is not in
+/// line; returns how many it drew. The position stays in a register here, where a stream
+/// handed to the uncommon cases' call would keep it in memory.
 #[inline(always)]
-fn draw<R: Rng + ?Sized>(rng: &mut R, layers: &Layers) -> f64 {
-    let word = rng.next_u64();
-    let layer = layer_of(word);
-    let x = point(word) * layers.edge[layer];
-    if x.abs() < layers.inner[layer] {
-        x
-    } else {
-        drawn_by_rand_distr(rng, word)
+fn in_line(layers: &Layers, words: &[u64], out: &mut [f64]) -> usize {
+    for (drawn, (value, &word)) in out.iter_mut().zip(words).enumerate() {
+        let word = u64::from_le(word);
+        let layer = layer_of(word);
+        let x = point(word) * layers.edge[layer];
+        // x is finite (u in [−1, 1), x_i finite), so this is "not |x| < x_{i+1}".
+        if x.abs() >= layers.inner[layer] {
+            return drawn;
+        }
+        *value = x;
     }
+    out.len().min(words.len())
 }
 
 /// The layer a word picks: its low 8 bits.
@@ -80,16 +94,11 @@ fn layer_of(word: u64) -> usize {
     (word & 0xff) as usize
 }
 
-/// The uncommon cases: `StandardNormal` starts again from the same word.
+/// The uncommon cases: `StandardNormal`'s own draw.
 #[cold]
 #[inline(never)]
-fn drawn_by_rand_distr<R: Rng + ?Sized>(rng: &mut R, word: u64) -> f64 {
-    ReadAhead {
-        words: &[word.to_le()],
-        next: 0,
-        rng,
-    }
-    .sample(StandardNormal)
+fn drawn_by_rand_distr(stream: &mut ReadAhead<'_, ChaCha8Rng>) -> f64 {
+    stream.sample(StandardNormal)
 }
 
 /// u in [−1, 1) as `rand_distr` makes it: the word's top 52 bits as the fraction of a float in
@@ -165,47 +174,6 @@ impl TryRng for Script {
             let word = self.try_next_u64()?.to_le_bytes();
             chunk.copy_from_slice(&word[..chunk.len()]);
         }
-        Ok(())
-    }
-}
-
-/// `rng` with words already read from it, `words[next..]` (as little-endian bytes), in front.
-struct ReadAhead<'a, R: ?Sized> {
-    words: &'a [u64],
-    next: usize,
-    rng: &'a mut R,
-}
-
-impl<R: Rng + ?Sized> TryRng for ReadAhead<'_, R> {
-    type Error = Infallible;
-
-    #[inline(always)]
-    fn try_next_u64(&mut self) -> Result<u64, Infallible> {
-        Ok(match self.words.get(self.next) {
-            Some(&word) => {
-                self.next += 1;
-                u64::from_le(word)
-            }
-            None => self.rng.next_u64(),
-        })
-    }
-
-    /// `StandardNormal` reads only whole words; a 32-bit read takes a word read ahead's low
-    /// half, as a 64-bit generator's would.
-    fn try_next_u32(&mut self) -> Result<u32, Infallible> {
-        Ok(match self.words.get(self.next) {
-            Some(_) => self.try_next_u64()? as u32,
-            None => self.rng.next_u32(),
-        })
-    }
-
-    fn try_fill_bytes(&mut self, dst: &mut [u8]) -> Result<(), Infallible> {
-        let ahead = (self.words.len() - self.next).min(dst.len().div_ceil(8));
-        let (head, tail) = dst.split_at_mut((8 * ahead).min(dst.len()));
-        for chunk in head.chunks_mut(8) {
-            chunk.copy_from_slice(&self.try_next_u64()?.to_le_bytes()[..chunk.len()]);
-        }
-        self.rng.fill_bytes(tail);
         Ok(())
     }
 }

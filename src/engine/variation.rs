@@ -64,6 +64,21 @@ impl Perturbation {
         }
     }
 
+    /// The stream's 32-bit words one [`Perturbation::draw`] reads over `bounds`: per joint,
+    /// `Peak` a 64-bit word for each of the n + 1 coefficients; `Bounded` one for the radius
+    /// and one for each of the d exponential draws (d = 1 + the axes of nonzero width), and a
+    /// 32-bit word for each of the d signs.
+    pub fn words_per_draw(&self, bounds: &[(f64, f64)], amplitude: VariationAmplitude) -> usize {
+        let joints = self.b.len();
+        match amplitude {
+            VariationAmplitude::Peak => joints * 2 * (self.inputs + 1),
+            VariationAmplitude::Bounded => {
+                let d = 1 + bounds.iter().filter(|(lo, hi)| hi > lo).count();
+                joints * (2 + 3 * d)
+            }
+        }
+    }
+
     /// A and b uniform in [−1, 1], each joint's row scaled so its peak on the box is `range_rad`.
     fn draw_peak(&mut self, rng: &mut impl Rng, range_rad: f64, bounds: &[(f64, f64)]) {
         let n = self.inputs;
@@ -181,6 +196,32 @@ mod tests {
         }
         // The bound is reached, not merely respected: the range R is really explored.
         assert!(worst > 0.2 - 1e-9);
+    }
+
+    /// A draw reads exactly the words `words_per_draw` counts, for both amplitudes, with an
+    /// axis of zero width and without: the epoch reads that many ahead.
+    #[test]
+    fn a_draw_reads_the_words_counted() {
+        let mut rng = ChaCha8Rng::seed_from_u64(4);
+        for bounds in [
+            vec![(-1.0, 1.0)],
+            vec![(-0.4, 0.4), (0.3, 0.7)],
+            vec![(-0.4, 0.4), (0.5, 0.5), (0.0, 1.0)],
+        ] {
+            for amplitude in [VariationAmplitude::Peak, VariationAmplitude::Bounded] {
+                let mut e = Perturbation::zero(5, bounds.len());
+                for _ in 0..3 {
+                    let start = rng.get_word_pos();
+                    e.draw(&mut rng, 0.3, &bounds, amplitude);
+                    let read = (rng.get_word_pos() - start) as usize;
+                    assert_eq!(
+                        read,
+                        e.words_per_draw(&bounds, amplitude),
+                        "{bounds:?} {amplitude:?}"
+                    );
+                }
+            }
+        }
     }
 
     #[test]

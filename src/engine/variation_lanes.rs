@@ -2,6 +2,8 @@
 //! path's step every variation perturbs the same estimate g(x*_t) at the same target, each
 //! with its own A and b.
 
+use std::ops::Mul;
+
 use wide::f64x4;
 
 use super::kinematics::ClampLimits;
@@ -67,8 +69,10 @@ impl VariationLanes {
         let (out, estimate) = (&mut out[..m], &estimate[..m]);
         if N > 0 {
             let target: &[f64; N] = target.first_chunk().expect("n targets");
+            // Splat once for all m joints, where each joint would load it again.
+            let target = target.map(f64x4::splat);
             let rows = a.as_chunks::<N>().0.iter().map(|row| row.as_slice());
-            perturb(out, b, estimate, rows, target, limits);
+            perturb(out, b, estimate, rows, &target, limits);
         } else {
             perturb(out, b, estimate, a.chunks_exact(n), target, limits);
         }
@@ -76,16 +80,18 @@ impl VariationLanes {
 }
 
 /// q_i = estimate_i + b_i + Σ_j a_ij·x*_j per lane for every joint i (A's rows from `rows`),
-/// clamped to `limits`.
+/// clamped to `limits`; x*_j as a value or already in every lane (the same product).
 #[inline(always)]
-fn perturb<'a>(
+fn perturb<'a, X: Copy>(
     out: &mut [f64x4],
     b: &[f64x4],
     estimate: &[f64],
     rows: impl Iterator<Item = &'a [f64x4]>,
-    target: &[f64],
+    target: &[X],
     limits: Option<&ClampLimits>,
-) {
+) where
+    f64x4: Mul<X, Output = f64x4>,
+{
     let joints = out.iter_mut().zip(b).zip(estimate).zip(rows);
     let perturbed = |b: f64x4, a: &[f64x4], estimate: f64| {
         let mut e = b;
