@@ -1,9 +1,9 @@
 //! Many words of the engine's ChaCha8 stream at a time. An epoch's perturbations and sensory
 //! noise read hundreds to thousands of words; rand_chacha makes them four blocks per AVX2
 //! pass. Where the CPU has AVX-512 this makes them sixteen blocks per pass, one block per
-//! 32-bit lane, with the rotations as single instructions. ChaCha's words depend only on the key, the stream, and
-//! the block's counter, so they are the same bits `ChaCha8Rng::fill_bytes` gives; the
-//! generator is then moved past them.
+//! 32-bit lane, with the rotations as single instructions. ChaCha's words depend only on the
+//! key, the stream, and the block's counter, so they are the same bits `ChaCha8Rng::fill_bytes`
+//! gives; the generator is then moved past them.
 
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;

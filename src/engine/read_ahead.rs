@@ -18,19 +18,21 @@ pub struct ReadAhead<'a, R: ?Sized> {
 }
 
 impl<'a, R: Rng + ?Sized> ReadAhead<'a, R> {
-    /// The stream of `words[next..]`, then `rng`.
+    /// The stream of `words[next..]` (`next` at most their length), then `rng`.
     pub fn new(words: &'a [u32], next: usize, rng: &'a mut R) -> Self {
+        debug_assert!(next <= words.len());
         Self { words, next, rng }
     }
 
-    /// The position in `words` of the next word read ahead (their length once all are read).
+    /// The position in `words` of the next word read ahead (their length once all are read:
+    /// reads move it only over words they take).
     pub fn next(&self) -> usize {
-        self.next.min(self.words.len())
+        self.next
     }
 
     /// The words read ahead that no read has taken.
     pub fn unread(&self) -> usize {
-        self.words.len() - self.next()
+        self.words.len() - self.next
     }
 }
 

@@ -72,10 +72,7 @@ impl Perturbation {
         let joints = self.b.len();
         match amplitude {
             VariationAmplitude::Peak => joints * 2 * (self.inputs + 1),
-            VariationAmplitude::Bounded => {
-                let d = 1 + bounds.iter().filter(|(lo, hi)| hi > lo).count();
-                joints * (2 + 3 * d)
-            }
+            VariationAmplitude::Bounded => joints * (2 + 3 * bounded_coefficients(bounds)),
         }
     }
 
@@ -106,7 +103,7 @@ impl Perturbation {
     fn draw_bounded(&mut self, rng: &mut impl Rng, range_rad: f64, bounds: &[(f64, f64)]) {
         let n = self.inputs;
         let is_wide = |(lo, hi): &(f64, f64)| hi > lo;
-        let d = 1 + bounds.iter().filter(|b| is_wide(b)).count();
+        let d = bounded_coefficients(bounds);
         for i in 0..self.b.len() {
             let radius = range_rad * rng.random::<f64>().powf(1.0 / d as f64);
             // 1 − U lies in (0, 1], so the logarithm is finite.
@@ -155,6 +152,11 @@ impl Perturbation {
             .map(|i| row_peak(&self.a[i * n..(i + 1) * n], self.b[i], bounds))
             .fold(0.0, f64::max)
     }
+}
+
+/// d, a bounded row's coefficients drawn: b and one a_j for each axis of nonzero width.
+fn bounded_coefficients(bounds: &[(f64, f64)]) -> usize {
+    1 + bounds.iter().filter(|(lo, hi)| hi > lo).count()
 }
 
 /// max over the box of |a·x + b|: at the centre c with half-widths h, |a·c + b| + Σ|a_j|·h_j.
