@@ -169,21 +169,18 @@ impl Arm {
     }
 
     /// Observes groups of four samples held in lanes: `q` holds m vectors per group (joint
-    /// i's four angles), `out` receives n vectors per group.
+    /// i's four angles), `out` receives n vectors per group. With AVX-512 the groups go two at
+    /// a time through [`Arm::observe_lanes_x8`]; the bits are the four-lane chain's.
     pub fn observe_lanes(&self, observation: Observation, q: &[f64x4], out: &mut [f64x4]) {
         let (m, n) = (self.joints(), observation.dims());
-        let x8 = Avx512::detect();
+        #[cfg(target_arch = "x86_64")]
+        if let Some(proof) = Avx512::detect() {
+            // SAFETY: `proof` exists only where the CPU runs AVX-512F.
+            unsafe { self.observe_lanes_x8(proof, observation, q, out) };
+            return;
+        }
         for (q, out) in q.chunks_exact(m).zip(out.chunks_exact_mut(n)) {
-            let (x, y) = self.chain(x8, |i| q[i]);
-            // A match, where indexing an array of x, y and 0 by the axis would put them in
-            // memory first, for every group.
-            for (slot, &axis) in out.iter_mut().zip(observation.axes()) {
-                *slot = match axis {
-                    0 => x,
-                    1 => y,
-                    _ => f64x4::ZERO,
-                };
-            }
+            write_effector(observation, self.chain(None, |i| q[i]), out);
         }
     }
 
@@ -195,7 +192,11 @@ impl Arm {
     /// constants into registers before the loop, which it would then spill: without it the
     /// loop takes more instructions, not fewer.)
     #[inline(always)]
-    fn chain(&self, x8: Option<Avx512>, angles: impl Fn(usize) -> f64x4) -> (f64x4, f64x4) {
+    pub(super) fn chain(
+        &self,
+        x8: Option<Avx512>,
+        angles: impl Fn(usize) -> f64x4,
+    ) -> (f64x4, f64x4) {
         #[cfg(target_arch = "x86_64")]
         if let Some(proof) = x8 {
             // SAFETY: `proof` exists only where the CPU runs AVX-512F.
@@ -218,7 +219,7 @@ impl Arm {
     /// where a lane fell outside the fast sine's range.
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx512f")]
-    fn chain_by_pairs(
+    pub(super) fn chain_by_pairs(
         &self,
         proof: Avx512,
         angles: &impl Fn(usize) -> f64x4,
@@ -251,7 +252,7 @@ impl Arm {
     /// The chain again with `wide`'s own sine, for angles past the fast path's range.
     #[cold]
     #[inline(never)]
-    fn chain_exact(&self, angles: &dyn Fn(usize) -> f64x4) -> (f64x4, f64x4) {
+    pub(super) fn chain_exact(&self, angles: &dyn Fn(usize) -> f64x4) -> (f64x4, f64x4) {
         self.chain_with(angles, exact_sin_cos)
     }
 
@@ -302,6 +303,26 @@ impl Arm {
             jac[m + i] = tip[0] - pivot[0];
         }
         jac
+    }
+}
+
+/// A group's effector (x, y lanes) written as the n vectors of the observed coordinates. The
+/// two planar tasks are written directly, the others through a match, where indexing an array
+/// of x, y and 0 by the axis would put them in memory first, for every group.
+#[inline(always)]
+pub(super) fn write_effector(observation: Observation, (x, y): (f64x4, f64x4), out: &mut [f64x4]) {
+    match (observation, out) {
+        (Observation::PLANAR_POSITION, [out_x, out_y]) => (*out_x, *out_y) = (x, y),
+        (Observation::PLANAR_HEIGHT, [out_y]) => *out_y = y,
+        (_, out) => {
+            for (slot, &axis) in out.iter_mut().zip(observation.axes()) {
+                *slot = match axis {
+                    0 => x,
+                    1 => y,
+                    _ => f64x4::ZERO,
+                };
+            }
+        }
     }
 }
 

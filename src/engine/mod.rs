@@ -2,6 +2,8 @@
 //! Gienger, "Goal Babbling Permits Direct Learning of Inverse Kinematics", IEEE TAMD 2010.
 
 pub mod arm;
+#[cfg(target_arch = "x86_64")]
+mod arm_x8;
 pub mod avx512;
 pub mod chacha_words;
 pub mod conditioning;

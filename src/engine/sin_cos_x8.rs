@@ -16,7 +16,7 @@ use super::avx512::Avx512;
 use super::sin_cos::{CONSTANTS, Constants};
 
 #[cfg(target_arch = "x86_64")]
-pub use x86::Guarded8;
+pub use x86::{Guarded8, halves, join};
 
 #[cfg(target_arch = "x86_64")]
 mod x86 {
@@ -40,6 +40,29 @@ mod x86 {
         bytemuck::cast(v)
     }
 
+    /// `a` in lanes 0–3 and `b` in lanes 4–7 of one register.
+    ///
+    /// # Safety
+    /// Only where the CPU runs AVX-512F: callers hold an [`Avx512`] proof.
+    #[target_feature(enable = "avx512f")]
+    #[inline]
+    pub fn join(a: f64x4, b: f64x4) -> __m512d {
+        _mm512_insertf64x4::<1>(_mm512_castpd256_pd512(to_m256d(a)), to_m256d(b))
+    }
+
+    /// [`join`] undone: (lanes 0–3, lanes 4–7).
+    ///
+    /// # Safety
+    /// As for [`join`].
+    #[target_feature(enable = "avx512f")]
+    #[inline]
+    pub fn halves(v: __m512d) -> (f64x4, f64x4) {
+        (
+            from_m256d(_mm512_castpd512_pd256(v)),
+            from_m256d(_mm512_extractf64x4_pd::<1>(v)),
+        )
+    }
+
     impl Guarded8 {
         /// # Safety
         /// Only where the CPU runs AVX-512F, as `_proof` shows; a caller compiled with it
@@ -60,18 +83,34 @@ mod x86 {
         #[target_feature(enable = "avx512f")]
         #[inline]
         pub fn eval_pair(&mut self, a: f64x4, b: f64x4) -> ((f64x4, f64x4), (f64x4, f64x4)) {
-            let v = _mm512_insertf64x4::<1>(_mm512_castpd256_pd512(to_m256d(a)), to_m256d(b));
+            let (sin, cos) = self.eval(join(a, b));
+            let ((sin_a, sin_b), (cos_a, cos_b)) = (halves(sin), halves(cos));
+            ((sin_a, cos_a), (sin_b, cos_b))
+        }
+
+        /// (sin v, cos v) of eight lanes already in one register.
+        ///
+        /// # Safety
+        /// As for `eval_pair`.
+        #[target_feature(enable = "avx512f")]
+        #[inline]
+        pub fn eval(&mut self, v: __m512d) -> (__m512d, __m512d) {
             let (sin, cos, in_range) = sin_cos_unguarded(v, &self.k);
             self.in_range &= in_range;
-            let low = |v: __m512d| from_m256d(_mm512_castpd512_pd256(v));
-            let high = |v: __m512d| from_m256d(_mm512_extractf64x4_pd::<1>(v));
-            ((low(sin), low(cos)), (high(sin), high(cos)))
+            (sin, cos)
         }
 
         /// Whether every lane of every pair so far was in the fast path's range.
         #[inline(always)]
         pub fn all_in_range(&self) -> bool {
             self.in_range == 0xff
+        }
+
+        /// Whether every lane of every evaluation since the last call (or since `new`) was in
+        /// the fast path's range; the count starts again.
+        #[inline(always)]
+        pub fn take_all_in_range(&mut self) -> bool {
+            std::mem::replace(&mut self.in_range, 0xff) == 0xff
         }
     }
 
