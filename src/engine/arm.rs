@@ -170,7 +170,7 @@ impl Arm {
 
     /// Observes groups of four samples held in lanes: `q` holds m vectors per group (joint
     /// i's four angles), `out` receives n vectors per group. With AVX-512 the groups go two at
-    /// a time through [`Arm::observe_lanes_x8`]; the bits are the four-lane chain's.
+    /// a time (`observe_lanes_x8`); the bits are the four-lane chain's.
     pub fn observe_lanes(&self, observation: Observation, q: &[f64x4], out: &mut [f64x4]) {
         let (m, n) = (self.joints(), observation.dims());
         #[cfg(target_arch = "x86_64")]

@@ -438,7 +438,7 @@ impl KinematicTree {
     }
 
     /// Batched: `commands` holds rows of m values in the learner's units; the physical value is
-    /// q_i = scale[i].0 + scale[i].1 · command_i ((mid, half) for normalised joints, (0, 1)
+    /// q_i = scale\[i\].0 + scale\[i\].1 · command_i ((mid, half) for normalised joints, (0, 1)
     /// otherwise). `axes` picks coordinates (x = 0, y = 1, z = 2); `out` receives rows of
     /// `axes.len()` values. Rows go through the path four at a time as SIMD lanes (FK_GROUPS
     /// such groups side by side), walking the effector point from the hand back to the root;
