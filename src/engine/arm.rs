@@ -172,13 +172,23 @@ impl Arm {
     /// i's four angles), `out` receives n vectors per group. With AVX-512 the groups go two at
     /// a time (`observe_lanes_x8`); the bits are the four-lane chain's.
     pub fn observe_lanes(&self, observation: Observation, q: &[f64x4], out: &mut [f64x4]) {
-        let (m, n) = (self.joints(), observation.dims());
         #[cfg(target_arch = "x86_64")]
         if let Some(proof) = Avx512::detect() {
             // SAFETY: `proof` exists only where the CPU runs AVX-512F.
             unsafe { self.observe_lanes_x8(proof, observation, q, out) };
             return;
         }
+        self.observe_lanes_x4(observation, q, out);
+    }
+
+    /// [`Arm::observe_lanes`] on four lanes, a group at a time.
+    pub(super) fn observe_lanes_x4(
+        &self,
+        observation: Observation,
+        q: &[f64x4],
+        out: &mut [f64x4],
+    ) {
+        let (m, n) = (self.joints(), observation.dims());
         for (q, out) in q.chunks_exact(m).zip(out.chunks_exact_mut(n)) {
             write_effector(observation, self.chain(None, |i| q[i]), out);
         }
@@ -192,11 +202,7 @@ impl Arm {
     /// constants into registers before the loop, which it would then spill: without it the
     /// loop takes more instructions, not fewer.)
     #[inline(always)]
-    pub(super) fn chain(
-        &self,
-        x8: Option<Avx512>,
-        angles: impl Fn(usize) -> f64x4,
-    ) -> (f64x4, f64x4) {
+    fn chain(&self, x8: Option<Avx512>, angles: impl Fn(usize) -> f64x4) -> (f64x4, f64x4) {
         #[cfg(target_arch = "x86_64")]
         if let Some(proof) = x8 {
             // SAFETY: `proof` exists only where the CPU runs AVX-512F.

@@ -87,15 +87,11 @@ mod tests {
     use rand::{RngExt, SeedableRng};
     use rand_chacha::ChaCha8Rng;
 
-    /// Each group through the four-lane chain (`wide`'s sine again where a lane leaves the
-    /// fast one's range), written as `observe_lanes` writes it.
-    fn four_lanes(arm: &Arm, observation: Observation, q: &[f64x4]) -> Vec<[u64; 4]> {
-        let (m, n) = (arm.joints(), observation.dims());
-        let mut out = vec![f64x4::ZERO; q.len() / m * n];
-        for (q, out) in q.chunks_exact(m).zip(out.chunks_exact_mut(n)) {
-            write_effector(observation, arm.chain(None, |i| q[i]), out);
-        }
-        out.iter().map(|v| v.to_array().map(f64::to_bits)).collect()
+    fn bits(lanes: &[f64x4]) -> Vec<[u64; 4]> {
+        lanes
+            .iter()
+            .map(|v| v.to_array().map(f64::to_bits))
+            .collect()
     }
 
     #[test]
@@ -126,14 +122,14 @@ mod tests {
                         Observation::SPATIAL,
                     ] {
                         let n = observation.dims();
-                        let mut out = vec![f64x4::ZERO; groups * n];
+                        let (mut eight, mut four) =
+                            (vec![f64x4::ZERO; groups * n], vec![f64x4::ZERO; groups * n]);
                         // SAFETY: `proof` exists only where the CPU runs AVX-512F.
-                        unsafe { arm.observe_lanes_x8(proof, observation, &q, &mut out) };
-                        let eight: Vec<[u64; 4]> =
-                            out.iter().map(|v| v.to_array().map(f64::to_bits)).collect();
+                        unsafe { arm.observe_lanes_x8(proof, observation, &q, &mut eight) };
+                        arm.observe_lanes_x4(observation, &q, &mut four);
                         assert_eq!(
-                            eight,
-                            four_lanes(&arm, observation, &q),
+                            bits(&eight),
+                            bits(&four),
                             "{joints} joints, {groups} groups, angles up to {scale}, {n} axes"
                         );
                     }

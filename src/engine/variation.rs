@@ -102,7 +102,6 @@ impl Perturbation {
     /// (a, b) is linear, so uniform stays uniform. An axis of zero width gets a_j = 0.
     fn draw_bounded(&mut self, rng: &mut impl Rng, range_rad: f64, bounds: &[(f64, f64)]) {
         let n = self.inputs;
-        let is_wide = |(lo, hi): &(f64, f64)| hi > lo;
         let d = bounded_coefficients(bounds);
         for i in 0..self.b.len() {
             let radius = range_rad * rng.random::<f64>().powf(1.0 / d as f64);
@@ -118,8 +117,8 @@ impl Perturbation {
             let scale = if total > 0.0 { radius / total } else { 0.0 };
             let mut sign = || if rng.random::<bool>() { 1.0 } else { -1.0 };
             let mut b = sign() * beta * scale;
-            for (a, (lo, hi)) in row.iter_mut().zip(bounds) {
-                if hi > lo {
+            for (a, bound @ (lo, hi)) in row.iter_mut().zip(bounds) {
+                if is_wide(bound) {
                     let (centre, half) = (0.5 * (lo + hi), 0.5 * (hi - lo));
                     *a = sign() * *a * scale / half;
                     b -= *a * centre;
@@ -154,9 +153,14 @@ impl Perturbation {
     }
 }
 
+/// Whether an axis of the target box has nonzero width: only those get a drawn a_j.
+fn is_wide((lo, hi): &(f64, f64)) -> bool {
+    hi > lo
+}
+
 /// d, a bounded row's coefficients drawn: b and one a_j for each axis of nonzero width.
 fn bounded_coefficients(bounds: &[(f64, f64)]) -> usize {
-    1 + bounds.iter().filter(|(lo, hi)| hi > lo).count()
+    1 + bounds.iter().filter(|b| is_wide(b)).count()
 }
 
 /// max over the box of |a·x + b|: at the centre c with half-widths h, |a·c + b| + Σ|a_j|·h_j.
