@@ -205,3 +205,69 @@ fn the_rows_of_every_variation_are_the_recorded_bits() {
     }
     assert!(wrong.is_empty(), "{}", wrong.join("\n"));
 }
+
+/// Every preset as `babble run` runs it, shortened (`epochs`, `eval_every`, and for the
+/// humanoid fewer variations): (preset, `--set`s, fingerprint of every trial's curve and
+/// final model). Recorded before the engine's files were laid out anew, so a move that
+/// changes what any preset learns fails here.
+const PRESETS: &[(&str, &[&str], u64)] = &[
+    (
+        "fig7-height",
+        &["epochs=400", "eval_every=100", "trials=2"],
+        0x3118_5bb4_47d3_2702,
+    ),
+    (
+        "fig8-position",
+        &["epochs=200", "eval_every=50", "trials=2"],
+        0xef13_e924_b0ee_c690,
+    ),
+    (
+        "fig12-noise",
+        &["epochs=200", "eval_every=50", "trials=2"],
+        0x923f_78b6_b3cf_bd30,
+    ),
+    (
+        "fig10-humanoid",
+        &["epochs=20", "eval_every=10", "trials=2"],
+        0x6bc8_83cf_84c6_a858,
+    ),
+];
+
+/// The fingerprint of `preset`'s curves (epoch and both errors at every evaluation) and final
+/// models, trial by trial, as `babble run` computes them.
+fn preset_digest(preset: &str, sets: &[&str]) -> u64 {
+    let config = ConfigSource::preset(preset, sets)
+        .load()
+        .unwrap_or_else(|e| panic!("{preset}: {e}"));
+    let mut values = Vec::new();
+    for trial in 0..config.trials {
+        let result = babble::experiment::run_trial(&config, trial, &|_| {});
+        for point in &result.curve {
+            values.extend([
+                point.epoch as f64,
+                point.error.mean_m,
+                point.error.rms_m,
+            ]);
+        }
+        let mut learner = Learner::new(config.learner_params(), config.seed, trial as u64);
+        learner.run(config.epochs);
+        values.extend(learner.model().weights());
+    }
+    fingerprint(values)
+}
+
+#[test]
+fn every_preset_learns_the_recorded_bits() {
+    let names: Vec<&str> = babble::experiment::preset::all().map(|p| p.name).collect();
+    let mut wrong = Vec::new();
+    for name in &names {
+        let Some((_, sets, expected)) = PRESETS.iter().find(|(n, ..)| n == name) else {
+            panic!("no digest recorded for the preset {name}");
+        };
+        let got = preset_digest(name, sets);
+        if got != *expected {
+            wrong.push(format!("{name}: {got:#018x}, recorded {expected:#018x}"));
+        }
+    }
+    assert!(wrong.is_empty(), "{}", wrong.join("\n"));
+}
