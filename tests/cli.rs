@@ -860,6 +860,68 @@ fn gui_refuses_a_bad_speed_or_exit_with_one_line_and_status_2() {
     }
 }
 
+/// `--set engine=reference` reruns a command on the plain reference epoch: the same curve
+/// within rounding (`tests/engine_reference.rs` states the tolerances), the key written into
+/// the run's config so the run can be repeated; the default engine is left out of it.
+#[test]
+fn a_run_on_the_reference_engine_gives_the_same_curve() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let curve = |engine: &str| -> (Vec<Vec<f64>>, toml::Table) {
+        let out = dir.path().join(engine);
+        let o = babble(&[
+            "run",
+            "--preset",
+            "fig8-position",
+            "--trials",
+            "1",
+            "--epochs",
+            "300",
+            "--set",
+            "eval_every=100",
+            "--set",
+            &format!("engine={engine}"),
+            "--out",
+            out.to_str().expect("utf-8 path"),
+        ]);
+        assert!(o.status.success(), "{}", stderr(&o));
+        let csv = std::fs::read_to_string(out.join("curves.csv")).expect("curves");
+        let rows = csv
+            .lines()
+            .skip(1)
+            .map(|l| l.split(',').map(|v| v.parse().expect("number")).collect())
+            .collect();
+        let config = std::fs::read_to_string(out.join("config.toml"))
+            .expect("config")
+            .parse()
+            .expect("toml");
+        (rows, config)
+    };
+    let (lanes, lanes_config) = curve("lanes");
+    let (reference, reference_config) = curve("reference");
+    assert_eq!(lanes.len(), 4, "epochs 0, 100, 200 and 300");
+    assert_eq!(lanes.len(), reference.len());
+    for (a, b) in lanes.iter().zip(&reference) {
+        assert_eq!(a[1], b[1], "the same epochs");
+        assert!((a[2] - b[2]).abs() <= 1e-9 * b[2], "{a:?} against {b:?}");
+    }
+    assert!(lanes[3][2] < lanes[0][2], "the curve falls");
+    assert_eq!(reference_config["engine"].as_str(), Some("reference"));
+    assert!(!lanes_config.contains_key("engine"));
+    let refused = dir.path().join("refused");
+    let o = babble(&[
+        "run",
+        "--preset",
+        "fig7-height",
+        "--set",
+        "engine=scalar",
+        "--out",
+        refused.to_str().expect("utf-8 path"),
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("lanes, reference"), "{}", stderr(&o));
+    assert!(!refused.exists(), "nothing is written for a refused key");
+}
+
 #[test]
 fn keys_lists_every_key_with_its_type_range_and_default() {
     let o = babble(&["keys"]);

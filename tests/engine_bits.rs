@@ -243,11 +243,7 @@ fn preset_digest(preset: &str, sets: &[&str]) -> u64 {
     for trial in 0..config.trials {
         let result = babble::experiment::run_trial(&config, trial, &|_| {});
         for point in &result.curve {
-            values.extend([
-                point.epoch as f64,
-                point.error.mean_m,
-                point.error.rms_m,
-            ]);
+            values.extend([point.epoch as f64, point.error.mean_m, point.error.rms_m]);
         }
         let mut learner = Learner::new(config.learner_params(), config.seed, trial as u64);
         learner.run(config.epochs);

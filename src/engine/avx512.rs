@@ -4,7 +4,10 @@
 //! path's operations in its order, so their results are the same bits; [`super::chacha_words`]
 //! makes the noise's ChaCha blocks sixteen at a time, the same words. Where the CPU lacks
 //! AVX-512 (or under valgrind, which does not emulate it), [`Avx512::detect`] says so and the
-//! four-lane paths run.
+//! four-lane paths run, and so they do where the environment sets `BABBLE_SIMD=avx2`: the
+//! same numbers, for checking the four-lane paths on a CPU that has both.
+
+use std::sync::OnceLock;
 
 /// Proof that the CPU runs AVX-512F, obtained only from [`Avx512::detect`].
 #[derive(Clone, Copy, Debug)]
@@ -13,14 +16,18 @@ pub struct Avx512 {
 }
 
 impl Avx512 {
-    /// `Some` where this CPU runs AVX-512F (the check is cached by the standard library).
+    /// `Some` where this CPU runs AVX-512F and `BABBLE_SIMD` is not `avx2` (both asked once).
     #[inline(always)]
     pub fn detect() -> Option<Self> {
-        #[cfg(target_arch = "x86_64")]
-        if std::arch::is_x86_feature_detected!("avx512f") {
-            return Some(Self { _detected: () });
-        }
-        None
+        static USABLE: OnceLock<bool> = OnceLock::new();
+        let usable = *USABLE.get_or_init(|| {
+            #[cfg(target_arch = "x86_64")]
+            if std::arch::is_x86_feature_detected!("avx512f") {
+                return std::env::var("BABBLE_SIMD").as_deref() != Ok("avx2");
+            }
+            false
+        });
+        usable.then_some(Self { _detected: () })
     }
 
     /// How many lanes the forward kinematics' sines and the statistics' cross terms run at a

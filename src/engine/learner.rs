@@ -9,6 +9,8 @@ use super::epoch::{EpochSamples, EpochSetup, EpochWorkspace};
 use super::features::PolynomialFeatures;
 use super::inverse::InverseModel;
 use super::kinematics::{ClampLimits, Observation, Robot};
+use super::learn::engine_kind::EngineKind;
+use super::learn::reference;
 use super::metrics::{PerformanceError, performance_error};
 use super::noise::SensoryNoise;
 use super::solver::{GradientScale, GradientStep, SolverKind, WeightedStats};
@@ -43,6 +45,8 @@ pub struct LearnerParams {
     /// What the gradient step is divided by.
     pub gradient_scale: GradientScale,
     pub noise: SensoryNoise,
+    /// The code the epochs run on.
+    pub engine: EngineKind,
 }
 
 /// Result of one call to `Learner::step`.
@@ -74,6 +78,8 @@ pub struct Learner {
     epoch: u64,
     workspace: EpochWorkspace,
     stats: WeightedStats,
+    /// The latest epoch's samples when the reference engine computed them.
+    reference_samples: EpochSamples,
     /// The robot's limits as the epoch clamps to them.
     limits: Option<ClampLimits>,
     diverged_at: Option<u64>,
@@ -110,6 +116,7 @@ impl Learner {
             epoch: 0,
             workspace: EpochWorkspace::new(n, m, p),
             stats,
+            reference_samples: EpochSamples::default(),
             limits: ClampLimits::of(&params.robot),
             diverged_at: None,
             params,
@@ -135,16 +142,21 @@ impl Learner {
             variations: p.variations,
             noise: p.noise,
         };
-        self.workspace
-            .explore(&setup, &self.model, &mut self.rng, &mut self.stats);
-        self.stats.update(
-            &mut self.model,
-            p.solver,
-            GradientStep {
-                learning_rate: p.learning_rate,
-                scale: p.gradient_scale,
-            },
-        );
+        let step = GradientStep {
+            learning_rate: p.learning_rate,
+            scale: p.gradient_scale,
+        };
+        match p.engine {
+            EngineKind::Lanes => {
+                self.workspace
+                    .explore(&setup, &self.model, &mut self.rng, &mut self.stats);
+                self.stats.update(&mut self.model, p.solver, step);
+            }
+            EngineKind::Reference => {
+                self.reference_samples =
+                    reference::epoch(&setup, &mut self.model, &mut self.rng, p.solver, step);
+            }
+        }
         self.epoch += 1;
         if self.model.is_finite() {
             StepOutcome::Learned
@@ -228,7 +240,10 @@ impl Learner {
     /// The latest epoch's samples (empty before the first epoch, and for goal babbling in a
     /// learner made [`Learner::without_samples`]).
     pub fn samples(&self) -> &EpochSamples {
-        self.workspace.samples()
+        match self.params.engine {
+            EngineKind::Lanes => self.workspace.samples(),
+            EngineKind::Reference => &self.reference_samples,
+        }
     }
 
     /// This learner, keeping no goal-babbling samples for [`Learner::samples`]: for a trial that
@@ -240,7 +255,10 @@ impl Learner {
 
     /// Samples the latest epoch generated (zero-weight ones included).
     pub fn samples_per_epoch(&self) -> usize {
-        self.stats.samples()
+        match self.params.engine {
+            EngineKind::Lanes => self.stats.samples(),
+            EngineKind::Reference => self.reference_samples.len(),
+        }
     }
 
     /// Changes parameters that a learner carries over (see [`LearnerParams::carries_over_to`])
@@ -308,6 +326,7 @@ pub(crate) fn height_params() -> LearnerParams {
         learning_rate: 0.2,
         gradient_scale: GradientScale::default(),
         noise: SensoryNoise::default(),
+        engine: EngineKind::Lanes,
     }
 }
 

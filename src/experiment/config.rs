@@ -20,9 +20,9 @@ use super::robot_keys;
 use crate::engine::features::term_count;
 use crate::engine::text_file::read_text_file;
 use crate::engine::{
-    Arm, GradientScale, GridAxis, InputConditioning, JointLimits, LearnerParams, Observation,
-    Robot, SensoryNoise, SolverKind, Strategy, TargetSet, Task, TreeRobot, VariationAmplitude,
-    home,
+    Arm, EngineKind, GradientScale, GridAxis, InputConditioning, JointLimits, LearnerParams,
+    Observation, Robot, SensoryNoise, SolverKind, Strategy, TargetSet, Task, TreeRobot,
+    VariationAmplitude, home,
 };
 
 /// One axis of the target grid as written in TOML: [min, max, count].
@@ -89,6 +89,8 @@ pub struct Config {
     /// [min, max] for every joint; None means no limits.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub joint_limits_rad: Option<[f64; 2]>,
+    /// The code the epochs run on.
+    pub engine: EngineKind,
     /// The tree robot `robot` names, loaded once when the config is read.
     #[serde(skip)]
     pub loaded_robot: Option<Arc<TreeRobot>>,
@@ -140,6 +142,7 @@ impl Config {
             eval_every,
             segments_m: None,
             joint_limits_rad: None,
+            engine: EngineKind::default(),
             loaded_robot: None,
         }
     }
@@ -298,6 +301,16 @@ impl Config {
                 )?
             }
             "variations" => self.variations = parse_count(key, v)? as usize,
+            "engine" => {
+                self.engine = parse_enum(
+                    key,
+                    v,
+                    &[
+                        ("lanes", EngineKind::Lanes),
+                        ("reference", EngineKind::Reference),
+                    ],
+                )?
+            }
             "epochs" => self.epochs = parse_count(key, v)?,
             "learning_rate" => self.learning_rate = parse_number(key, v)?,
             "waypoints" => self.waypoints = parse_count(key, v)? as usize,
@@ -558,6 +571,7 @@ impl Config {
                 effector_m: self.noise_effector_m,
                 joint_rad: self.noise_joint_rad,
             },
+            engine: self.engine,
             robot,
         }
     }
@@ -567,12 +581,16 @@ impl Config {
     /// A planar arm's config leaves out the keys of tree robots (`robot`, `normalise_joints`,
     /// `targets_z`) and `observe` and `input_conditioning` where they hold their defaults, so
     /// it reads as it did before robots were keys and earlier results stay comparable by their
-    /// config. A tree robot's leaves out `joints`, which its robot sets.
+    /// config. A tree robot's leaves out `joints`, which its robot sets. Either leaves out
+    /// `engine` where it is the default `lanes`, for the same reason.
     pub fn to_toml(&self) -> String {
         let mut table = match toml::Table::try_from(self) {
             Ok(table) => table,
             Err(e) => return format!("# could not write the config: {e}\n"),
         };
+        if self.engine.is_lanes() {
+            table.remove("engine");
+        }
         if self.loaded_robot.is_some() {
             table.remove("joints");
         } else {
@@ -956,6 +974,7 @@ mod tests {
                     | "targets_z"
                     | "observe"
                     | "input_conditioning"
+                    | "engine"
             )
         }) {
             assert!(table.contains_key(*key), "resolved config lists `{key}`");

@@ -462,6 +462,15 @@ pub const SPECS: &[KeySpec] = &[
         meaning: "σ of Gaussian noise on observed joint angles (normalised units for tree robots)",
     },
     KeySpec {
+        name: "engine",
+        kind: Kind::Choice(&["lanes", "reference"]),
+        unit: None,
+        default: same("\"lanes\""),
+        meaning: "the code epochs run on: `lanes` (several samples per SIMD lane, fast) or \
+                  `reference` (one sample at a time, the plain definition the lanes are tested \
+                  against; slower, the same numbers within rounding)",
+    },
+    KeySpec {
         name: "seed",
         kind: count(0, i64::MAX as u64),
         unit: None,
@@ -662,7 +671,7 @@ mod tests {
             }
             checked += 1;
         }
-        assert_eq!(checked, 6);
+        assert_eq!(checked, 7);
     }
 
     #[test]

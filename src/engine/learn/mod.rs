@@ -1,0 +1,4 @@
+//! Learning: what an epoch of Algorithm 1 does, defined plainly.
+
+pub mod engine_kind;
+pub mod reference;
