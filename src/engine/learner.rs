@@ -5,15 +5,15 @@ use rand_chacha::ChaCha8Rng;
 
 use super::arm::Task;
 use super::conditioning::{InputConditioning, InputScaling};
-use super::epoch::{EpochSamples, EpochSetup, EpochWorkspace};
+use super::epoch::{EpochSamples, EpochSetup};
 use super::features::PolynomialFeatures;
 use super::inverse::InverseModel;
 use super::kinematics::{ClampLimits, Observation, Robot};
 use super::learn::engine_kind::EngineKind;
-use super::learn::reference;
+use super::learn::learning_loop::{LearningLoop, UpdateRule, new_loop};
 use super::metrics::{PerformanceError, performance_error};
 use super::noise::SensoryNoise;
-use super::solver::{GradientScale, GradientStep, SolverKind, WeightedStats};
+use super::solver::{GradientScale, GradientStep, SolverKind};
 use super::strategy::Strategy;
 use super::targets::TargetSet;
 use super::variation::VariationAmplitude;
@@ -76,10 +76,10 @@ pub struct Learner {
     model: InverseModel,
     rng: ChaCha8Rng,
     epoch: u64,
-    workspace: EpochWorkspace,
-    stats: WeightedStats,
-    /// The latest epoch's samples when the reference engine computed them.
-    reference_samples: EpochSamples,
+    /// How each epoch explores and learns.
+    learning: Box<dyn LearningLoop>,
+    /// Whether [`Learner::samples`] shows the latest epoch's samples.
+    keeps_samples: bool,
     /// The robot's limits as the epoch clamps to them.
     limits: Option<ClampLimits>,
     diverged_at: Option<u64>,
@@ -94,7 +94,6 @@ impl Learner {
         let n = params.observation.dims();
         let m = params.robot.joints();
         let features = PolynomialFeatures::new(n, params.degree);
-        let p = features.len();
         let evaluation_points = params.targets.evaluation_points();
         let scaling = match params.conditioning {
             InputConditioning::Raw => None,
@@ -107,16 +106,15 @@ impl Learner {
             &evaluation_points,
             &mut rng,
         );
-        let stats = WeightedStats::new(model.features(), m);
+        let learning = new_loop(params.engine, &model, (n, m));
         Self {
             bounds: params.targets.bounds(),
             evaluation_points,
             model,
             rng,
             epoch: 0,
-            workspace: EpochWorkspace::new(n, m, p),
-            stats,
-            reference_samples: EpochSamples::default(),
+            learning,
+            keeps_samples: true,
             limits: ClampLimits::of(&params.robot),
             diverged_at: None,
             params,
@@ -142,21 +140,15 @@ impl Learner {
             variations: p.variations,
             noise: p.noise,
         };
-        let step = GradientStep {
-            learning_rate: p.learning_rate,
-            scale: p.gradient_scale,
+        let update = UpdateRule {
+            solver: p.solver,
+            step: GradientStep {
+                learning_rate: p.learning_rate,
+                scale: p.gradient_scale,
+            },
         };
-        match p.engine {
-            EngineKind::Lanes => {
-                self.workspace
-                    .explore(&setup, &self.model, &mut self.rng, &mut self.stats);
-                self.stats.update(&mut self.model, p.solver, step);
-            }
-            EngineKind::Reference => {
-                self.reference_samples =
-                    reference::epoch(&setup, &mut self.model, &mut self.rng, p.solver, step);
-            }
-        }
+        self.learning
+            .learn(&setup, &mut self.model, &mut self.rng, update);
         self.epoch += 1;
         if self.model.is_finite() {
             StepOutcome::Learned
@@ -240,25 +232,20 @@ impl Learner {
     /// The latest epoch's samples (empty before the first epoch, and for goal babbling in a
     /// learner made [`Learner::without_samples`]).
     pub fn samples(&self) -> &EpochSamples {
-        match self.params.engine {
-            EngineKind::Lanes => self.workspace.samples(),
-            EngineKind::Reference => &self.reference_samples,
-        }
+        self.learning.samples()
     }
 
     /// This learner, keeping no goal-babbling samples for [`Learner::samples`]: for a trial that
     /// only needs its curve. It learns exactly as it would have.
     pub fn without_samples(mut self) -> Self {
-        self.workspace.discard_samples();
+        self.learning.discard_samples();
+        self.keeps_samples = false;
         self
     }
 
     /// Samples the latest epoch generated (zero-weight ones included).
     pub fn samples_per_epoch(&self) -> usize {
-        match self.params.engine {
-            EngineKind::Lanes => self.stats.samples(),
-            EngineKind::Reference => self.reference_samples.len(),
-        }
+        self.learning.samples_per_round()
     }
 
     /// Changes parameters that a learner carries over (see [`LearnerParams::carries_over_to`])
@@ -270,6 +257,13 @@ impl Learner {
         }
         self.bounds = params.targets.bounds();
         self.evaluation_points = params.targets.evaluation_points();
+        if params.engine != self.params.engine {
+            let dims = (params.observation.dims(), params.robot.joints());
+            self.learning = new_loop(params.engine, &self.model, dims);
+            if !self.keeps_samples {
+                self.learning.discard_samples();
+            }
+        }
         self.params = params;
         true
     }
@@ -441,9 +435,12 @@ mod tests {
 
     /// The lanes' sums are the sums of the rows they unpack to (in another order, so within
     /// rounding), with or without variations past the last whole group of four (V = 1 and 3:
-    /// no whole group at all), with noise on both kinds of observation.
+    /// no whole group at all), with noise on both kinds of observation: the update from the
+    /// rows' statistics is the update the lanes made.
     #[test]
     fn lane_sums_are_the_sums_of_the_unpacked_rows() {
+        use super::super::solver::WeightedStats;
+
         for variations in [1, 3, 5, 6, 7, 20] {
             let params = LearnerParams {
                 variations,
@@ -453,26 +450,29 @@ mod tests {
                 },
                 ..height_params()
             };
-            let mut learner = Learner::new(params, 3, 0);
-            learner.run(3);
+            let mut learner = Learner::new(params.clone(), 3, 0);
+            learner.run(2);
+            let before = learner.state();
+            learner.step();
             let s = learner.samples();
-            let m = learner.params().robot.joints();
-            let mut rows = WeightedStats::new(learner.model().features(), m);
-            let scaling = learner.model().scaling();
-            rows.accumulate_conditioned(&s.observed, &s.commands, &s.weights, scaling);
-            assert_eq!(learner.stats.samples(), rows.samples());
-            let ((lanes_m, lanes_c), (rows_m, rows_c)) = (learner.stats.sums(), rows.sums());
-            for (a, b) in lanes_m
-                .iter()
-                .chain(lanes_c)
-                .zip(rows_m.iter().chain(rows_c))
-            {
+            let resumed = Learner::resume(params.clone(), 3, 0, &before).expect("same shape");
+            let mut model = resumed.model().clone();
+            let mut rows = WeightedStats::new(model.features(), params.robot.joints());
+            rows.accumulate_conditioned(&s.observed, &s.commands, &s.weights, model.scaling());
+            assert_eq!(learner.samples_per_epoch(), rows.samples());
+            assert!(rows.weight_sum() > 0.0, "the test needs weighted samples");
+            let step = GradientStep {
+                learning_rate: params.learning_rate,
+                scale: params.gradient_scale,
+            };
+            rows.update(&mut model, params.solver, step);
+            for (a, b) in learner.model().weights().iter().zip(model.weights()) {
                 assert!(
                     (a - b).abs() <= 1e-12 * b.abs().max(1.0),
                     "V={variations}: {a} vs {b}"
                 );
             }
-            assert!(rows.weight_sum() > 0.0, "the test needs weighted samples");
+            assert_ne!(model.weights(), resumed.model().weights(), "it learned");
         }
     }
 

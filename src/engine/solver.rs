@@ -186,12 +186,6 @@ impl WeightedStats {
         self.weight_sum = self.moments[0];
     }
 
-    /// The moments and the cross terms, for tests that compare two ways of summing.
-    #[cfg(test)]
-    pub(crate) fn sums(&self) -> (&[f64], &[f64]) {
-        (&self.moments, &self.cross_t)
-    }
-
     /// G[i][j].
     #[inline]
     fn g(&self, i: usize, j: usize) -> f64 {

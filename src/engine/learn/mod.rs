@@ -1,4 +1,5 @@
 //! Learning: what an epoch of Algorithm 1 does, defined plainly.
 
 pub mod engine_kind;
+pub mod learning_loop;
 pub mod reference;

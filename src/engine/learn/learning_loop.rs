@@ -1,0 +1,134 @@
+//! The learning loop: how a learner gathers samples and learns from them, a round at a time.
+//!
+//! A round of the paper's batch goal babbling is an epoch: Algorithm 1's inner loop, then one
+//! update of the inverse estimate. It has two implementations that compute the same thing, the
+//! reference (the definition, [`super::reference`]) and the lanes (the fast path,
+//! [`crate::engine::epoch`]); [`EngineKind`] chooses. Another loop, such as learning from every
+//! movement rather than from every epoch, is one more implementation and one more arm in
+//! [`new_loop`].
+
+use rand_chacha::ChaCha8Rng;
+
+use super::engine_kind::EngineKind;
+use super::reference;
+use crate::engine::epoch::{EpochSamples, EpochSetup, EpochWorkspace};
+use crate::engine::solver::{GradientStep, WeightedStats};
+use crate::engine::{InverseModel, SolverKind};
+
+/// How a round's samples update the model: the solver, and the gradient solver's step.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct UpdateRule {
+    pub solver: SolverKind,
+    pub step: GradientStep,
+}
+
+/// One way of learning: explore, weight, update.
+pub trait LearningLoop: std::fmt::Debug + Send {
+    /// One round: explores as `setup` says, drawing from `rng`, and updates `model`.
+    fn learn(
+        &mut self,
+        setup: &EpochSetup,
+        model: &mut InverseModel,
+        rng: &mut ChaCha8Rng,
+        update: UpdateRule,
+    );
+
+    /// The latest round's samples (none before the first, or once discarded).
+    fn samples(&self) -> &EpochSamples;
+
+    /// How many samples the latest round learned from, zero-weight ones included.
+    fn samples_per_round(&self) -> usize;
+
+    /// Keeps no samples from now on, for a learner nobody watches; it learns the same bits.
+    fn discard_samples(&mut self);
+}
+
+/// The loop for `engine`, sized for n inputs, m joints and p features.
+pub fn new_loop(
+    engine: EngineKind,
+    model: &InverseModel,
+    (inputs, joints): (usize, usize),
+) -> Box<dyn LearningLoop> {
+    match engine {
+        EngineKind::Lanes => Box::new(LanesEpoch::new(model, inputs, joints)),
+        EngineKind::Reference => Box::new(ReferenceEpoch::default()),
+    }
+}
+
+/// The batch epoch on the SIMD lanes: its samples summed as they are made.
+#[derive(Clone, Debug)]
+struct LanesEpoch {
+    workspace: EpochWorkspace,
+    stats: WeightedStats,
+}
+
+impl LanesEpoch {
+    fn new(model: &InverseModel, inputs: usize, joints: usize) -> Self {
+        Self {
+            workspace: EpochWorkspace::new(inputs, joints, model.features().len()),
+            stats: WeightedStats::new(model.features(), joints),
+        }
+    }
+}
+
+impl LearningLoop for LanesEpoch {
+    fn learn(
+        &mut self,
+        setup: &EpochSetup,
+        model: &mut InverseModel,
+        rng: &mut ChaCha8Rng,
+        update: UpdateRule,
+    ) {
+        self.workspace.explore(setup, model, rng, &mut self.stats);
+        self.stats.update(model, update.solver, update.step);
+    }
+
+    fn samples(&self) -> &EpochSamples {
+        self.workspace.samples()
+    }
+
+    fn samples_per_round(&self) -> usize {
+        self.stats.samples()
+    }
+
+    fn discard_samples(&mut self) {
+        self.workspace.discard_samples();
+    }
+}
+
+/// The batch epoch as the reference defines it, one sample at a time.
+#[derive(Clone, Debug, Default)]
+struct ReferenceEpoch {
+    samples: EpochSamples,
+    samples_made: usize,
+    discarding: bool,
+}
+
+impl LearningLoop for ReferenceEpoch {
+    fn learn(
+        &mut self,
+        setup: &EpochSetup,
+        model: &mut InverseModel,
+        rng: &mut ChaCha8Rng,
+        update: UpdateRule,
+    ) {
+        let samples = reference::epoch(setup, model, rng, update.solver, update.step);
+        self.samples_made = samples.len();
+        if !self.discarding {
+            self.samples = samples;
+        }
+    }
+
+    fn samples(&self) -> &EpochSamples {
+        &self.samples
+    }
+
+    fn samples_per_round(&self) -> usize {
+        self.samples_made
+    }
+
+    fn discard_samples(&mut self) {
+        self.discarding = true;
+        self.samples = EpochSamples::default();
+    }
+}
