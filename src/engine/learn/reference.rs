@@ -12,11 +12,13 @@
 //! the sensory noise (III-E). Motor babbling draws all its postures before their noise.
 
 use nalgebra::{DMatrix, DVector};
-use rand::{Rng, RngExt};
+use rand::RngExt;
+use rand_chacha::ChaCha8Rng;
+
+use super::exploration::{Exploration, new_exploration};
 
 use crate::engine::epoch::{EpochSamples, EpochSetup, SampleKind};
 use crate::engine::solver::{GradientScale, GradientStep, RIDGE_RELATIVE};
-use crate::engine::variation::Perturbation;
 use crate::engine::weights::{direction_weight, efficiency_weight};
 use crate::engine::{InverseModel, SolverKind, Strategy};
 
@@ -37,7 +39,7 @@ pub struct EpochStatistics {
 pub fn epoch(
     setup: &EpochSetup,
     model: &mut InverseModel,
-    rng: &mut impl Rng,
+    rng: &mut ChaCha8Rng,
     solver: SolverKind,
     step: GradientStep,
 ) -> EpochSamples {
@@ -48,7 +50,7 @@ pub fn epoch(
 }
 
 /// The epoch's samples, for the chosen strategy.
-pub fn explore(setup: &EpochSetup, model: &InverseModel, rng: &mut impl Rng) -> EpochSamples {
+pub fn explore(setup: &EpochSetup, model: &InverseModel, rng: &mut ChaCha8Rng) -> EpochSamples {
     match setup.strategy {
         Strategy::Goal => goal_babbling(setup, model, rng),
         Strategy::Motor => motor_babbling(setup, rng),
@@ -59,7 +61,7 @@ pub fn explore(setup: &EpochSetup, model: &InverseModel, rng: &mut impl Rng) -> 
 /// Goal babbling (II-D, III-A): V variations g^v = g + E^v follow the epoch's target path,
 /// each path's samples weighted along it (eqs. 9–11), each path followed by the home posture
 /// (eq. 12). Variation v's step t is row v·(T + 1) + t, its home sample row v·(T + 1) + T.
-fn goal_babbling(setup: &EpochSetup, model: &InverseModel, rng: &mut impl Rng) -> EpochSamples {
+fn goal_babbling(setup: &EpochSetup, model: &InverseModel, rng: &mut ChaCha8Rng) -> EpochSamples {
     let mut samples = empty_samples(setup);
     samples.targets = target_path(setup, rng);
     let variations = draw_variations(setup, rng);
@@ -68,7 +70,7 @@ fn goal_babbling(setup: &EpochSetup, model: &InverseModel, rng: &mut impl Rng) -
     for variation in &variations {
         let path_start = samples.len();
         for target in samples.targets.clone().chunks_exact(n) {
-            let q = perturbed_command(setup, model, variation, target);
+            let q = perturbed_command(setup, model, variation.as_ref(), target);
             push_observed(setup, rng, &mut samples, &q, SampleKind::Explored);
         }
         weigh_path(&mut samples, path_start, (n, m));
@@ -81,7 +83,7 @@ fn goal_babbling(setup: &EpochSetup, model: &InverseModel, rng: &mut impl Rng) -
 
 /// Motor babbling, the baseline of III-C: as many postures as goal babbling's epoch has
 /// samples, V·(T + 1), each joint uniform in its range, every sample weighing 1.
-fn motor_babbling(setup: &EpochSetup, rng: &mut impl Rng) -> EpochSamples {
+fn motor_babbling(setup: &EpochSetup, rng: &mut ChaCha8Rng) -> EpochSamples {
     let mut samples = empty_samples(setup);
     let rows = setup.variations * (setup.targets.path_len() + 1);
     let m = setup.robot.joints();
@@ -100,7 +102,7 @@ fn motor_babbling(setup: &EpochSetup, rng: &mut impl Rng) -> EpochSamples {
 
 /// Plain goal-directed exploration, the baseline of III-C: the unperturbed estimate
 /// q_t = g(x*_t) along the path, no home sample, every sample weighing 1.
-fn goal_directed(setup: &EpochSetup, model: &InverseModel, rng: &mut impl Rng) -> EpochSamples {
+fn goal_directed(setup: &EpochSetup, model: &InverseModel, rng: &mut ChaCha8Rng) -> EpochSamples {
     let mut samples = empty_samples(setup);
     samples.targets = target_path(setup, rng);
     for target in samples.targets.clone().chunks_exact(dims(setup).0) {
@@ -128,19 +130,19 @@ fn empty_samples(setup: &EpochSetup) -> EpochSamples {
 
 /// The epoch's targets x*_1..x*_T (eq. 17: straight lines between random lattice points of
 /// X*; the height task's path is the same every epoch).
-fn target_path(setup: &EpochSetup, rng: &mut impl Rng) -> Vec<f64> {
+fn target_path(setup: &EpochSetup, rng: &mut ChaCha8Rng) -> Vec<f64> {
     let mut targets = Vec::new();
     setup.targets.fill_path(rng, &mut targets);
     targets
 }
 
 /// E^1..E^V, each E^v(x) = A^v·x + b^v bounded by R on X* (eq. 16).
-fn draw_variations(setup: &EpochSetup, rng: &mut impl Rng) -> Vec<Perturbation> {
+fn draw_variations(setup: &EpochSetup, rng: &mut ChaCha8Rng) -> Vec<Box<dyn Exploration>> {
     let (n, m) = dims(setup);
     (0..setup.variations)
         .map(|_| {
-            let mut e = Perturbation::zero(m, n);
-            e.draw(rng, setup.range_rad, setup.bounds, setup.amplitude);
+            let mut e = new_exploration((m, n), setup.range_rad, setup.bounds, setup.amplitude);
+            e.draw(rng);
             e
         })
         .collect()
@@ -158,13 +160,11 @@ fn estimate(model: &InverseModel, target: &[f64]) -> Vec<f64> {
 fn perturbed_command(
     setup: &EpochSetup,
     model: &InverseModel,
-    variation: &Perturbation,
+    variation: &dyn Exploration,
     target: &[f64],
 ) -> Vec<f64> {
     let mut q = estimate(model, target);
-    for (i, qi) in q.iter_mut().enumerate() {
-        *qi += variation.disturbance(i, target);
-    }
+    variation.disturb(target, &mut q);
     setup.robot.clamp(&mut q);
     q
 }
@@ -180,7 +180,7 @@ fn home_posture(setup: &EpochSetup) -> Vec<f64> {
 /// x and on q (III-E). Its weight is set by the caller's strategy.
 fn push_observed(
     setup: &EpochSetup,
-    rng: &mut impl Rng,
+    rng: &mut ChaCha8Rng,
     samples: &mut EpochSamples,
     q: &[f64],
     kind: SampleKind,
