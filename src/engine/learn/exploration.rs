@@ -3,8 +3,8 @@
 //! The paper's exploration is a linear disturbance E^v(x) = A^v·x + b^v, drawn anew for every
 //! variation and fixed along its path (eqs. 7, 16): [`LinearPerturbation`]. Another rule is one
 //! more implementation of [`Exploration`], which [`new_exploration`] returns for the setups that
-//! ask for it. The lanes engine computes the linear
-//! perturbation only, many variations at a time.
+//! ask for it. The lanes engine computes the linear perturbation only, many variations at a
+//! time.
 
 use rand_chacha::ChaCha8Rng;
 
