@@ -16,7 +16,7 @@ use crate::experiment::session::{self, Session};
 use crate::experiment::{Config, preset};
 use crate::render::encoder::encode_png;
 use crate::render::scene3d::CameraChoice;
-use crate::render::views::learning_curve::ComparedCurve;
+use crate::render::views::curve_overlays::ComparedCurve;
 use crate::render::views::{workspace, workspace3d};
 use crate::render::{FrameOptions, View, frame};
 

@@ -6,7 +6,7 @@ use std::sync::Arc;
 use crate::engine::Snapshot;
 use crate::experiment::Config;
 use crate::render::FrameOptions;
-use crate::render::views::learning_curve::{CurveMark, GhostCurve};
+use crate::render::views::curve_overlays::{CurveMark, GhostCurve};
 
 /// Changes remembered in one run at most (the oldest go first).
 pub const MAX_MARKS: usize = 50;

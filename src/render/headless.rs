@@ -5,7 +5,8 @@ use egui_wgpu::{Renderer, RendererOptions, ScreenDescriptor};
 use image::RgbaImage;
 
 use super::field::FieldPipeline;
-use super::frame::{self, FrameOptions, View};
+use super::frame::{self, View};
+use super::frame_options::FrameOptions;
 use super::gpu::Gpu;
 use super::primitives::PrimitiveResources;
 use super::scene3d::Scene3dResources;

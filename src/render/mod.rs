@@ -9,6 +9,7 @@ pub mod compare;
 pub mod encoder;
 pub mod field;
 pub mod frame;
+pub mod frame_options;
 pub mod gpu;
 pub mod headless;
 pub mod pipeline;
@@ -20,6 +21,7 @@ pub mod target;
 pub mod uniform;
 pub mod views;
 
-pub use frame::{FrameOptions, JointPlot, JointView, View};
+pub use frame::View;
+pub use frame_options::{FrameOptions, JointPlot, JointView};
 pub use gpu::{AdapterChoice, Gpu, GpuError};
 pub use headless::FrameRenderer;

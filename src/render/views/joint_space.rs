@@ -13,7 +13,7 @@ use super::legend::{self, Corner, Entry, Swatch};
 use super::{height_colour, left_out, marker_targets, weight_shades};
 use crate::engine::{Snapshot, TargetSet, Task};
 use crate::render::field::{FieldCallback, FieldView};
-use crate::render::frame::{FrameOptions, JointPlot};
+use crate::render::frame_options::{FrameOptions, JointPlot};
 use crate::render::plot::Plot;
 use crate::render::primitives::Primitives;
 use crate::render::style::{self, with_alpha};

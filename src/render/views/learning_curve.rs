@@ -3,56 +3,16 @@
 //! run before the last restart as a grey ghost, where a setting changed, and in compare mode
 //! the other learner's curve on the same axes.
 
-use std::sync::Arc;
-
 use egui::{Painter, Rect};
 
+use super::curve_overlays::ComparedCurve;
 use super::legend::{self, Corner, Entry, Swatch};
 use crate::engine::stages::{Stage, StageBounds};
 use crate::engine::{PerformanceError, Snapshot};
-use crate::render::frame::FrameOptions;
+use crate::render::frame_options::FrameOptions;
 use crate::render::plot::Plot;
 use crate::render::primitives::Primitives;
 use crate::render::style;
-
-/// An earlier run's curve, drawn under this one.
-#[derive(Clone, Debug, PartialEq)]
-pub struct GhostCurve {
-    /// What it was, for the legend ("before the reset").
-    pub label: String,
-    pub history: Arc<[(u64, PerformanceError)]>,
-}
-
-/// Compare mode: the other learner's curve on the same axes, and what each run is.
-#[derive(Clone, Debug, PartialEq)]
-pub struct ComparedCurve {
-    /// This frame's run ("this learner").
-    pub this: String,
-    /// The other run ("compared: motor babbling").
-    pub other: String,
-    pub history: Arc<[(u64, PerformanceError)]>,
-    /// This frame's run is the compared learner: the main learner's curve keeps its colour
-    /// in both frames, and so does the compared one's.
-    pub this_is_compared: bool,
-}
-
-impl ComparedCurve {
-    /// The colours of this frame's curve and of the other one, with their names.
-    fn colours(&self) -> (style::Rgba, style::Rgba, &'static str) {
-        if self.this_is_compared {
-            (style::COMPARED_CURVE, style::CURVE, "orange")
-        } else {
-            (style::CURVE, style::COMPARED_CURVE, "purple")
-        }
-    }
-}
-
-/// An epoch at which a setting changed, and what changed.
-#[derive(Clone, Debug, PartialEq)]
-pub struct CurveMark {
-    pub epoch: u64,
-    pub text: String,
-}
 
 /// Marks written out at most; older ones keep only their line.
 const MARKS_WRITTEN: usize = 4;

@@ -1,17 +1,20 @@
 //! The views of a frame. Each paints into a rectangle: its fills into `back` (drawn first), its
 //! lines and markers into `prims` (drawn over the field), and text and axes on `fg` (on top).
 
+pub mod curve_overlays;
 pub mod drawn;
 pub mod header;
 pub mod joint_space;
 pub mod joint_usage;
 pub mod learning_curve;
 pub mod legend;
+pub mod view_box_2d;
 pub mod workspace;
 pub mod workspace3d;
 
 use crate::engine::Snapshot;
 use crate::engine::TargetSet;
+use crate::render::frame_options::FrameOptions;
 
 /// sRGB of the colour map at a target height, so markers match the field's contours.
 pub fn height_colour(snap: &Snapshot, height_m: f64) -> [f32; 4] {
@@ -84,7 +87,7 @@ pub fn panel_title(fg: &egui::Painter, rect: egui::Rect, title: impl ToString) {
 
 /// `opts.note` at the bottom right of a view's plot (clear of the legend and of what the view
 /// leaves out), on a pale box so it reads over the data.
-pub fn note(fg: &egui::Painter, plot: egui::Rect, opts: &crate::render::FrameOptions) {
+pub fn note(fg: &egui::Painter, plot: egui::Rect, opts: &FrameOptions) {
     use crate::render::style;
     let Some(text) = &opts.note else { return };
     let galley = fg.layout(

@@ -12,7 +12,7 @@ use super::workspace::{lift, samples_entry};
 use super::{default_target, left_out, marker_targets, weight_shades};
 use crate::engine::kinematics::AXIS_NAMES;
 use crate::engine::{Robot, Snapshot, TargetSet};
-use crate::render::frame::FrameOptions;
+use crate::render::frame_options::FrameOptions;
 use crate::render::primitives::Primitives;
 use crate::render::scene3d::{Bounds3, Camera, Scene3d, Scene3dCallback};
 use crate::render::style::{self, with_alpha};

@@ -1,0 +1,46 @@
+//! What the window adds to a learning curve: the run before its last restart (the ghost), the
+//! epochs where a setting changed, and in compare mode the other learner's curve.
+
+use std::sync::Arc;
+
+use crate::engine::PerformanceError;
+use crate::render::style;
+
+/// An earlier run's curve, drawn under this one.
+#[derive(Clone, Debug, PartialEq)]
+pub struct GhostCurve {
+    /// What it was, for the legend ("before the reset").
+    pub label: String,
+    pub history: Arc<[(u64, PerformanceError)]>,
+}
+
+/// Compare mode: the other learner's curve on the same axes, and what each run is.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ComparedCurve {
+    /// This frame's run ("this learner").
+    pub this: String,
+    /// The other run ("compared: motor babbling").
+    pub other: String,
+    pub history: Arc<[(u64, PerformanceError)]>,
+    /// This frame's run is the compared learner: the main learner's curve keeps its colour
+    /// in both frames, and so does the compared one's.
+    pub this_is_compared: bool,
+}
+
+impl ComparedCurve {
+    /// The colours of this frame's curve and of the other one, with their names.
+    pub fn colours(&self) -> (style::Rgba, style::Rgba, &'static str) {
+        if self.this_is_compared {
+            (style::COMPARED_CURVE, style::CURVE, "orange")
+        } else {
+            (style::CURVE, style::COMPARED_CURVE, "purple")
+        }
+    }
+}
+
+/// An epoch at which a setting changed, and what changed.
+#[derive(Clone, Debug, PartialEq)]
+pub struct CurveMark {
+    pub epoch: u64,
+    pub text: String,
+}
