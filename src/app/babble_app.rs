@@ -15,7 +15,8 @@ use crate::experiment::restart::needs_new_learner;
 use crate::experiment::session::{self, Session};
 use crate::experiment::{Config, preset};
 use crate::render::encoder::encode_png;
-use crate::render::scene3d::CameraChoice;
+use crate::render::frame_layout::{FrameLayout, WorkspaceLayout};
+use crate::render::scene3d::{Camera, CameraChoice};
 use crate::render::views::curve_overlays::ComparedCurve;
 use crate::render::views::{workspace, workspace3d};
 use crate::render::{FrameOptions, View, frame};
@@ -149,8 +150,10 @@ pub struct BabbleApp {
     slow_pending: SlowPending,
     /// What the current drag in the 2-D workspace does.
     drag_2d: Option<Drag2d>,
-    /// Where the last frame drew the 2-D workspace's data.
+    /// Where the last frame drew the 2-D workspace's data, after its zoom and pan.
     workspace_plot_2d: Option<crate::render::plot::Plot>,
+    /// Where the last frame put each view, and how it drew the workspace.
+    laid_out: Option<FrameLayout>,
     /// The session file to load, as typed.
     session_file: String,
     /// Where exports go, as typed.
@@ -234,6 +237,7 @@ impl BabbleApp {
             slow_pending: SlowPending::None,
             drag_2d: None,
             workspace_plot_2d: None,
+            laid_out: None,
             session_file: String::new(),
             export_folder: ".".into(),
             on_screen: None,
@@ -942,29 +946,24 @@ impl BabbleApp {
             None => rect,
         };
         let response = ui.allocate_rect(rect, egui::Sense::click_and_drag());
-        // Where the workspace is, if it is shown.
-        let workspace = match self.maximised {
-            None => Some(frame::layout(rect).workspace),
-            Some(View::Workspace) => Some(frame::maximised_body(rect)),
-            Some(_) => None,
-        };
+        // The 3-D camera and probe take their input over the scene the last frame drew.
+        let last_workspace = self.laid_out.and_then(|l| l.workspace);
         if workspace3d::is_3d(snap) {
-            if let Some(view) = workspace {
-                self.workspace_3d(ui, &response, view, snap);
+            if let Some(WorkspaceLayout::Scene { scene, camera, .. }) = last_workspace {
+                self.workspace_3d(ui, &response, scene, camera, snap);
             }
-            self.paint_arranged(ui.ctx(), rect, snap);
-            if let Some(view) = workspace {
-                self.probe_3d(ui, view, snap);
+            let layout = self.paint_arranged(ui.ctx(), rect, snap);
+            if let Some(WorkspaceLayout::Scene { scene, camera, .. }) = layout.workspace {
+                self.probe_3d(ui, scene, &camera, snap);
             }
             return;
         }
-        self.paint_arranged(ui.ctx(), rect, snap);
-        let Some(workspace) = workspace else {
+        let layout = self.paint_arranged(ui.ctx(), rect, snap);
+        let Some(WorkspaceLayout::Plane { fitted, .. }) = layout.workspace else {
             return;
         };
-        let fitted = workspace::fitted_plot(workspace, snap);
         self.zoom_and_pan_2d(ui, &response, &fitted, snap);
-        let plot = workspace::plot_for(workspace, snap, &self.options.workspace_view);
+        let plot = self.options.workspace_view.apply(&fitted);
         self.workspace_plot_2d = Some(plot);
         if let Some(pointer) = response
             .interact_pointer_pos()
@@ -1011,9 +1010,18 @@ impl BabbleApp {
         }
     }
 
-    /// All three views, or the one maximised under the header.
-    fn paint_arranged(&self, ctx: &egui::Context, rect: egui::Rect, snap: &Snapshot) {
-        frame::paint_arranged(ctx, rect, snap, &self.options, self.maximised, self.frame);
+    /// All three views, or the one maximised under the header; kept as the last frame's
+    /// layout.
+    fn paint_arranged(
+        &mut self,
+        ctx: &egui::Context,
+        rect: egui::Rect,
+        snap: &Snapshot,
+    ) -> FrameLayout {
+        let layout =
+            frame::paint_arranged(ctx, rect, snap, &self.options, self.maximised, self.frame);
+        self.laid_out = Some(layout);
+        layout
     }
 
     /// The 2-D workspace's zoom (the wheel, about the pointer) and pan (a drag that does not
@@ -1061,24 +1069,23 @@ impl BabbleApp {
         }
     }
 
-    /// The 3-D workspace's input: the camera (`camera_control`), and a click on a target
-    /// lattice point probes it.
+    /// The 3-D workspace's input over `scene`, drawn through `camera` by the last frame: the
+    /// camera (`camera_control`), and a click on a target lattice point probes it.
     fn workspace_3d(
         &mut self,
         ui: &egui::Ui,
         response: &egui::Response,
-        view: egui::Rect,
+        scene: egui::Rect,
+        camera: Camera,
         snap: &Snapshot,
     ) {
-        let scene = workspace3d::scene_rect(view);
-        let current = workspace3d::camera_for(snap, &self.options, view);
-        camera_control::handle(ui, response, scene, &mut self.options.camera, current);
+        camera_control::handle(ui, response, scene, &mut self.options.camera, camera);
         if response.clicked()
             && let Some(pointer) = response
                 .interact_pointer_pos()
                 .filter(|p| scene.contains(*p))
         {
-            let near = workspace3d::target_near(snap, &self.options, view, pointer, 12.0);
+            let near = workspace3d::target_near(snap, scene, &camera, pointer, 12.0);
             if near.is_some() && near == self.probe_3d {
                 // A second click on the probed point clears it.
                 self.clear_probe();
@@ -1090,12 +1097,10 @@ impl BabbleApp {
     }
 
     /// The probed target's label: g(x*) is drawn reaching for it, and its error is written.
-    fn probe_3d(&self, ui: &egui::Ui, view: egui::Rect, snap: &Snapshot) {
+    fn probe_3d(&self, ui: &egui::Ui, scene: egui::Rect, camera: &Camera, snap: &Snapshot) {
         let Some(target) = &self.probe_3d else {
             return;
         };
-        let scene = workspace3d::scene_rect(view);
-        let camera = workspace3d::camera_for(snap, &self.options, view);
         if let Some(at) = camera.project(workspace::lift(snap, target), scene) {
             probe_label(&ui.painter_at(scene), at, snap, target);
         }

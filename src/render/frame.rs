@@ -5,9 +5,11 @@
 
 use egui::{Id, LayerId, Order, Rect};
 
+use super::frame_layout::{FrameLayout, WorkspaceLayout};
 use super::frame_options::{FrameOptions, JointPlot};
 use super::primitives::{Primitives, PrimitivesCallback};
 use super::views::view_box_2d::ViewBox2d;
+use super::views::view_context::ViewContext;
 use super::views::{header, joint_space, joint_usage, learning_curve, workspace, workspace3d};
 use crate::engine::Snapshot;
 
@@ -23,7 +25,8 @@ pub enum View {
 
 pub const HEADER_HEIGHT: f32 = 32.0;
 
-/// Paints `view` of `snap` filling `screen`. `frame` must differ between frames.
+/// Paints `view` of `snap` filling `screen`, and says where it put what. `frame` must differ
+/// between frames.
 pub fn paint(
     ctx: &egui::Context,
     screen: Rect,
@@ -31,7 +34,7 @@ pub fn paint(
     opts: &FrameOptions,
     view: View,
     frame: u64,
-) {
+) -> FrameLayout {
     let bg = ctx
         .layer_painter(LayerId::new(Order::Background, Id::unique("babble-bg")))
         .with_clip_rect(screen);
@@ -41,25 +44,49 @@ pub fn paint(
     let fg = ctx
         .layer_painter(LayerId::new(Order::Foreground, Id::unique("babble-fg")))
         .with_clip_rect(screen);
+    let mut laid_out = FrameLayout::default();
     // No fill of the whole screen: the render pass clears to `style::BACKGROUND` (headless and
     // window alike), and every pixel filled twice costs a software rasterizer real time.
     // Fills go on the background layer, the field and the data between, text and axes on top.
-    let draw = |rect: Rect, which: View| {
+    let mut draw = |rect: Rect, which: View| {
         let (mut back, mut prims) = (Primitives::default(), Primitives::default());
         let mid = mid.with_clip_rect(rect);
+        let cx = ViewContext {
+            back: &mut back,
+            prims: &mut prims,
+            mid: &mid,
+            fg: &fg,
+            rect,
+            snap,
+            opts,
+            frame,
+        };
+        let mut marks_clip = rect;
         match which {
-            View::Workspace if workspace3d::is_3d(snap) => {
-                workspace3d::paint(&mut back, &mid, &fg, rect, snap, opts, frame)
-            }
-            View::Workspace => workspace::paint(&mut back, &fg, rect, snap, opts, &mut prims),
-            View::JointSpace => match opts.joint_view.resolve(snap.params.robot.joints()) {
-                JointPlot::Usage => joint_usage::paint(&mut back, &fg, rect, snap, &mut prims),
-                JointPlot::Pair(_) => {
-                    joint_space::paint(&mut back, &mid, &fg, rect, snap, opts, &mut prims)
+            View::Workspace => {
+                let workspace = if workspace3d::is_3d(snap) {
+                    workspace3d::paint(cx)
+                } else {
+                    workspace::paint(cx)
+                };
+                // A zoomed 2-D workspace keeps its marks inside its plot.
+                if let WorkspaceLayout::Plane { plot, .. } = workspace
+                    && opts.workspace_view != ViewBox2d::default()
+                {
+                    marks_clip = plot.rect;
                 }
-            },
+                laid_out.workspace = Some(workspace);
+            }
+            View::JointSpace => {
+                match opts.joint_view.resolve(snap.params.robot.joints()) {
+                    JointPlot::Usage => joint_usage::paint(cx),
+                    JointPlot::Pair(_) => joint_space::paint(cx),
+                }
+                laid_out.joint_space = Some(rect);
+            }
             View::LearningCurve => {
-                learning_curve::paint(&mut back, &fg, rect, snap, opts, &mut prims)
+                learning_curve::paint(cx);
+                laid_out.learning_curve = Some(rect);
             }
             View::Frame => {}
         }
@@ -67,15 +94,6 @@ pub fn paint(
             rect,
             PrimitivesCallback::fills(back, frame),
         ));
-        // A zoomed 2-D workspace keeps its marks inside its plot.
-        let marks_clip = match which {
-            View::Workspace
-                if !workspace3d::is_3d(snap) && opts.workspace_view != ViewBox2d::default() =>
-            {
-                workspace::plot_for(rect, snap, &opts.workspace_view).rect
-            }
-            _ => rect,
-        };
         // egui scissors a callback to its painter's clip rectangle.
         mid.with_clip_rect(marks_clip)
             .add(egui_wgpu::Callback::new_paint_callback(
@@ -90,9 +108,11 @@ pub fn paint(
             draw(l.workspace, View::Workspace);
             draw(l.joint_space, View::JointSpace);
             draw(l.learning_curve, View::LearningCurve);
+            laid_out.header = Some(l.header);
         }
         single => draw(screen, single),
     }
+    laid_out
 }
 
 /// The body under the header, where a maximised view goes.
@@ -108,13 +128,16 @@ fn paint_maximised(
     opts: &FrameOptions,
     view: View,
     frame: u64,
-) {
+) -> FrameLayout {
     let (header_rect, body) = screen.split_top_bottom_at_y(screen.top() + HEADER_HEIGHT);
     let fg = ctx
         .layer_painter(LayerId::new(Order::Foreground, Id::unique("babble-header")))
         .with_clip_rect(screen);
     header::paint(&fg, header_rect, snap);
-    paint(ctx, body, snap, opts, view, frame);
+    FrameLayout {
+        header: Some(header_rect),
+        ..paint(ctx, body, snap, opts, view, frame)
+    }
 }
 
 /// What the window's frame area shows: all views, or one `maximised` under the header.
@@ -125,7 +148,7 @@ pub fn paint_arranged(
     opts: &FrameOptions,
     maximised: Option<View>,
     frame: u64,
-) {
+) -> FrameLayout {
     match maximised {
         None | Some(View::Frame) => paint(ctx, screen, snap, opts, View::Frame, frame),
         Some(view) => paint_maximised(ctx, screen, snap, opts, view, frame),

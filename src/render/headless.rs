@@ -52,7 +52,9 @@ impl FrameRenderer {
         opts: &FrameOptions,
         view: View,
     ) -> Result<RgbaImage, ReadbackError> {
-        self.submit(|ctx, screen, frame_id| frame::paint(ctx, screen, snap, opts, view, frame_id));
+        self.submit(|ctx, screen, frame_id| {
+            frame::paint(ctx, screen, snap, opts, view, frame_id);
+        });
         self.target.read(&self.gpu.device)
     }
 
@@ -65,7 +67,7 @@ impl FrameRenderer {
         maximised: Option<View>,
     ) -> Result<RgbaImage, ReadbackError> {
         self.submit(|ctx, screen, frame_id| {
-            frame::paint_arranged(ctx, screen, snap, opts, maximised, frame_id)
+            frame::paint_arranged(ctx, screen, snap, opts, maximised, frame_id);
         });
         self.target.read(&self.gpu.device)
     }

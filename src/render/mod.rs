@@ -9,6 +9,7 @@ pub mod compare;
 pub mod encoder;
 pub mod field;
 pub mod frame;
+pub mod frame_layout;
 pub mod frame_options;
 pub mod gpu;
 pub mod headless;

@@ -6,10 +6,11 @@
 
 use std::f64::consts::PI;
 
-use egui::{Painter, Pos2, Rect};
+use egui::{Pos2, Rect};
 
 use super::drawn::{self, DrawnLattice};
 use super::legend::{self, Corner, Entry, Swatch};
+use super::view_context::ViewContext;
 use super::{height_colour, left_out, marker_targets, weight_shades};
 use crate::engine::{Snapshot, TargetSet, Task};
 use crate::render::field::{FieldCallback, FieldView};
@@ -106,15 +107,17 @@ pub fn fit_box(points: &[[f64; 2]], periodic: bool) -> [FittedAxis; 2] {
     })
 }
 
-pub fn paint(
-    back: &mut Primitives,
-    mid: &Painter,
-    fg: &Painter,
-    rect: Rect,
-    snap: &Snapshot,
-    opts: &FrameOptions,
-    prims: &mut Primitives,
-) {
+pub fn paint(cx: ViewContext<'_>) {
+    let ViewContext {
+        back,
+        prims,
+        mid,
+        fg,
+        rect,
+        snap,
+        opts,
+        ..
+    } = cx;
     let m = snap.params.robot.joints();
     let [i, j] = match opts.joint_view.resolve(m) {
         JointPlot::Pair(pair) => pair,

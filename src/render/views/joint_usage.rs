@@ -7,9 +7,10 @@
 use egui::{Align2, Painter, Pos2, Rect, pos2, vec2};
 
 use super::drawn::{self, DrawnLattice};
+use super::view_context::ViewContext;
 use super::{left_out, panel_title};
 use crate::engine::joint_use::{JointUse, joint_uses};
-use crate::engine::{EpochSamples, Robot, Snapshot};
+use crate::engine::{EpochSamples, Robot};
 use crate::render::plot::{Plot, axis_stroke};
 use crate::render::primitives::Primitives;
 use crate::render::style::{self, Rgba};
@@ -19,13 +20,15 @@ const MAX_LABEL_CHARS: usize = 24;
 /// Room around the limits on each side, as a share of their span.
 const MARGIN_SHARE: f64 = 0.03;
 
-pub fn paint(
-    back: &mut Primitives,
-    fg: &Painter,
-    rect: Rect,
-    snap: &Snapshot,
-    prims: &mut Primitives,
-) {
+pub fn paint(cx: ViewContext<'_>) {
+    let ViewContext {
+        back,
+        prims,
+        fg,
+        rect,
+        snap,
+        ..
+    } = cx;
     let robot = &snap.params.robot;
     let m = robot.joints();
     let plural = if m == 1 { "" } else { "s" };

@@ -3,13 +3,13 @@
 //! run before the last restart as a grey ghost, where a setting changed, and in compare mode
 //! the other learner's curve on the same axes.
 
-use egui::{Painter, Rect};
+use egui::Rect;
 
 use super::curve_overlays::ComparedCurve;
 use super::legend::{self, Corner, Entry, Swatch};
+use super::view_context::ViewContext;
+use crate::engine::PerformanceError;
 use crate::engine::stages::{Stage, StageBounds};
-use crate::engine::{PerformanceError, Snapshot};
-use crate::render::frame_options::FrameOptions;
 use crate::render::plot::Plot;
 use crate::render::primitives::Primitives;
 use crate::render::style;
@@ -17,14 +17,16 @@ use crate::render::style;
 /// Marks written out at most; older ones keep only their line.
 const MARKS_WRITTEN: usize = 4;
 
-pub fn paint(
-    back: &mut Primitives,
-    fg: &Painter,
-    rect: Rect,
-    snap: &Snapshot,
-    opts: &FrameOptions,
-    prims: &mut Primitives,
-) {
+pub fn paint(cx: ViewContext<'_>) {
+    let ViewContext {
+        back,
+        prims,
+        fg,
+        rect,
+        snap,
+        opts,
+        ..
+    } = cx;
     let ghost = opts.ghost_curve.as_ref();
     let ghost_points = ghost.map_or(&[][..], |g| &g.history[..]);
     let compared = opts.compared_curve.as_ref();

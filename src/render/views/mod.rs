@@ -9,6 +9,7 @@ pub mod joint_usage;
 pub mod learning_curve;
 pub mod legend;
 pub mod view_box_2d;
+pub mod view_context;
 pub mod workspace;
 pub mod workspace3d;
 

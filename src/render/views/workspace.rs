@@ -1,15 +1,16 @@
 //! Workspace view (the paper's Fig. 1 right, Fig. 9): the arm, its home posture, the targets
 //! and what the estimate reaches, and the latest samples.
 
-use egui::{Painter, Pos2, Rect};
+use egui::{Pos2, Rect};
 
 use super::drawn::{self, DrawnLattice};
 use super::legend::{self, Corner, Entry, Swatch};
-use super::view_box_2d::ViewBox2d;
+use super::view_context::ViewContext;
 use super::{default_target, height_colour, left_out, marker_targets, weight_shades};
 use crate::engine::kinematics::AXIS_NAMES;
 use crate::engine::metrics::reached;
 use crate::engine::{Robot, Snapshot, TargetSet};
+use crate::render::frame_layout::WorkspaceLayout;
 use crate::render::frame_options::FrameOptions;
 use crate::render::plot::Plot;
 use crate::render::primitives::Primitives;
@@ -40,19 +41,23 @@ pub fn lift(snap: &Snapshot, target: &[f64]) -> [f64; 3] {
     p
 }
 
-pub fn paint(
-    back: &mut Primitives,
-    fg: &Painter,
-    rect: Rect,
-    snap: &Snapshot,
-    opts: &FrameOptions,
-    prims: &mut Primitives,
-) {
+/// Paints the 2-D workspace; returns where its data went.
+pub fn paint(cx: ViewContext<'_>) -> WorkspaceLayout {
+    let ViewContext {
+        back,
+        prims,
+        fg,
+        rect,
+        snap,
+        opts,
+        ..
+    } = cx;
     super::panel_title(fg, rect, "Workspace");
     let robot = &snap.params.robot;
     let is_height = matches!(snap.params.targets, TargetSet::Height { .. });
     let [ha, va] = view_axes(snap);
-    let plot = plot_for(rect, snap, &opts.workspace_view);
+    let fitted = fitted_plot(rect, snap);
+    let plot = opts.workspace_view.apply(&fitted);
     back.rect_around(rect, plot.rect, style::PANEL);
     plot.axes(fg, &axis_label(ha), &axis_label(va));
     let to = |p: [f64; 3]| plot.to_screen(p[ha], p[va]);
@@ -206,6 +211,7 @@ pub fn paint(
         legend::paint(fg, plot.rect, Corner::TopLeft, &legend_entries(snap, opts));
     }
     super::note(fg, plot.rect, opts);
+    WorkspaceLayout::Plane { rect, fitted, plot }
 }
 
 /// What the marks of the 2-D workspace mean, as drawn for `snap`.
@@ -273,11 +279,6 @@ pub fn samples_entry(swatch: fn(style::Rgba) -> Swatch, opts: &FrameOptions) -> 
         "samples"
     };
     Entry::new(swatch(opts.samples_colour()), text)
-}
-
-/// The workspace's data area inside `rect` as `view` shows it.
-pub fn plot_for(rect: Rect, snap: &Snapshot, view: &ViewBox2d) -> Plot {
-    view.apply(&fitted_plot(rect, snap))
 }
 
 /// The workspace's data area inside `rect`, one metre as long across as up, fitting the arm

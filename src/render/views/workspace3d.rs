@@ -4,16 +4,17 @@
 //! corners and centre, the target lattice X* in grey and the reached one f(g(X*)) in black, and
 //! the latest samples fading with weight; seen through an orbit camera.
 
-use egui::{Painter, Pos2, Rect};
+use egui::{Pos2, Rect};
 
 use super::drawn::{self, DrawnLattice};
 use super::legend::{self, Corner, Entry, Swatch};
+use super::view_context::ViewContext;
 use super::workspace::{lift, samples_entry};
 use super::{default_target, left_out, marker_targets, weight_shades};
 use crate::engine::kinematics::AXIS_NAMES;
 use crate::engine::{Robot, Snapshot, TargetSet};
+use crate::render::frame_layout::WorkspaceLayout;
 use crate::render::frame_options::FrameOptions;
-use crate::render::primitives::Primitives;
 use crate::render::scene3d::{Bounds3, Camera, Scene3d, Scene3dCallback};
 use crate::render::style::{self, with_alpha};
 
@@ -65,16 +66,15 @@ fn camera_framing(bounds: &Bounds3, opts: &FrameOptions, rect: Rect) -> Camera {
     opts.camera.camera(bounds, aspect)
 }
 
-/// The target lattice point drawn nearest to `pointer` within `within_pt`, if any.
+/// The target lattice point drawn nearest to `pointer` within `within_pt`, if any, in a
+/// `scene` seen through `camera`.
 pub fn target_near(
     snap: &Snapshot,
-    opts: &FrameOptions,
-    rect: Rect,
+    scene: Rect,
+    camera: &Camera,
     pointer: Pos2,
     within_pt: f32,
 ) -> Option<Vec<f64>> {
-    let camera = camera_for(snap, opts, rect);
-    let scene = scene_rect(rect);
     let n = snap.params.observation.dims();
     let candidates: Vec<Vec<f64>> = match &snap.params.targets {
         TargetSet::Lattice { .. } => DrawnLattice::of(&snap.params.targets)?
@@ -97,15 +97,18 @@ pub fn target_near(
         .map(|(_, t)| t)
 }
 
-pub fn paint(
-    back: &mut Primitives,
-    mid: &Painter,
-    fg: &Painter,
-    rect: Rect,
-    snap: &Snapshot,
-    opts: &FrameOptions,
-    frame: u64,
-) {
+/// Paints the 3-D workspace; returns where its scene went and the camera it was seen through.
+pub fn paint(cx: ViewContext<'_>) -> WorkspaceLayout {
+    let ViewContext {
+        back,
+        mid,
+        fg,
+        rect,
+        snap,
+        opts,
+        frame,
+        ..
+    } = cx;
     super::panel_title(fg, rect, "Workspace (3-D)");
     let scene_area = scene_rect(rect);
     back.rect_around(rect, scene_area, style::PANEL);
@@ -155,6 +158,11 @@ pub fn paint(
         legend::paint(fg, scene_area, Corner::TopLeft, &legend_entries(snap, opts));
     }
     super::note(fg, scene_area, opts);
+    WorkspaceLayout::Scene {
+        rect,
+        scene: scene_area,
+        camera,
+    }
 }
 
 /// What the marks of the 3-D workspace mean.
