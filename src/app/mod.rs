@@ -1,32 +1,48 @@
 //! The interactive visualizer: eframe drives winit, egui and egui-wgpu on the main (render)
 //! thread; a learner thread steps goal babbling and hands snapshots over (`learner_thread`).
 
+pub mod auto_exit;
 pub mod babble_app;
 pub mod camera_control;
 pub mod compare;
+pub mod compare_choice;
 pub mod compared_learner;
 pub mod controls;
 pub mod curve_notes;
 pub mod draft;
+pub mod export_panel;
 pub mod exports;
 pub mod frame_clock;
+pub mod frame_pacing;
 pub mod history;
 pub mod joint_view_picker;
 pub mod key_help;
 pub mod keys;
 pub mod learner_thread;
 pub mod pace;
+pub mod presentation;
+pub mod probe;
 pub mod raster_threads;
+pub mod rate_report;
+pub mod screenshots;
 pub mod seed_field;
+pub mod settings;
 pub mod slow_motion;
+pub mod slow_motion_control;
 pub mod span_slider;
 pub mod speed_picker;
+pub mod status_strip;
 pub mod timeline;
+pub mod view_controls;
+pub mod window_options;
+pub mod workspace_2d_input;
+pub mod workspace_3d_input;
 
 use crate::experiment::Config;
 use crate::render::headless::install_resources;
 
-pub use babble_app::{AutoExit, BabbleApp, ExitAfter, WindowOptions};
+pub use babble_app::BabbleApp;
+pub use window_options::{AutoExit, ExitAfter, WindowOptions};
 
 #[derive(Debug, thiserror::Error)]
 pub enum AppError {

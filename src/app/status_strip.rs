@@ -1,0 +1,78 @@
+//! The panel's top, never scrolled away: Run / Pause / Step / Reset, slow motion, the
+//! learner's epoch, error and stage, what went wrong if anything did, and its speed.
+
+use crate::engine::stages::{self, StageBounds};
+
+use super::learner_thread::{Command, LearnerThread, Published, Speed};
+use super::slow_motion_control::SlowMotionControl;
+use super::speed_picker;
+use super::timeline::Timeline;
+
+/// Draws the strip; returns whether the user asked for a fresh learner.
+pub fn show(
+    ui: &mut egui::Ui,
+    published: &Published,
+    stages: &StageBounds,
+    learner: &LearnerThread,
+    speed: &mut Speed,
+    slow_motion: &mut SlowMotionControl,
+    timeline: &mut Timeline,
+) -> bool {
+    let mut reset = false;
+    ui.heading("babble");
+    ui.horizontal(|ui| {
+        if published.running {
+            if ui.button("Pause").on_hover_text("Space").clicked() {
+                learner.send(Command::Pause);
+            }
+        } else if ui.button("Run").on_hover_text("Space").clicked() {
+            learner.send(Command::Run);
+        }
+        if ui
+            .button("Step")
+            .on_hover_text("Right arrow: one epoch, then pause")
+            .clicked()
+        {
+            learner.send(Command::Step);
+        }
+        if ui
+            .button("Reset")
+            .on_hover_text("R: a fresh learner with these settings")
+            .clicked()
+        {
+            reset = true;
+        }
+    });
+    slow_motion.controls(ui, learner, timeline);
+    let snap = &published.snapshot;
+    ui.label(if published.running {
+        format!(
+            "epoch {} · {:.0} epochs/s",
+            snap.epoch, published.epochs_per_sec
+        )
+    } else {
+        format!("epoch {} · paused", snap.epoch)
+    });
+    let stage = stages.stage_at(snap.epoch);
+    ui.label(format!(
+        "error {:.2} cm · stage: {}",
+        100.0 * snap.error.mean_m,
+        stage.name()
+    ))
+    .on_hover_text(stages::RULE.replace("**", ""));
+    if let Some(epoch) = snap.diverged_at {
+        ui.colored_label(
+            egui::Color32::RED,
+            format!("Diverged at epoch {epoch}: the model is no longer finite."),
+        );
+        reset |= ui.button("Reset the learner").clicked();
+    }
+    if let Some(panic) = &published.panic {
+        ui.colored_label(egui::Color32::RED, format!("The learner stopped: {panic}"));
+        reset |= ui.button("Reset the learner").clicked();
+    }
+    if speed_picker::show(ui, speed) {
+        learner.send(Command::Speed(*speed));
+    }
+    reset
+}

@@ -1,0 +1,31 @@
+//! The panel's controls of how the frame looks: text and line scale, legends, and what the
+//! joint-space slot shows.
+
+use crate::engine::Snapshot;
+use crate::render::FrameOptions;
+
+use super::joint_view_picker;
+
+pub fn show(ui: &mut egui::Ui, options: &mut FrameOptions, snap: &Snapshot) {
+    let mut scale = ui.ctx().zoom_factor();
+    let scaled = ui
+        .add(
+            egui::Slider::new(&mut scale, 0.5..=3.0)
+                .text("text and line scale")
+                .custom_formatter(|v, _| format!("{:.0}%", 100.0 * v)),
+        )
+        .on_hover_text("Ctrl + and Ctrl − do the same; Ctrl 0 goes back to 100%");
+    if scaled.changed() {
+        ui.ctx().set_zoom_factor(scale);
+    }
+    ui.checkbox(
+        &mut options.show_legend,
+        "legends (L): what each mark means",
+    );
+    ui.label("keys: H lists them; P presents; 1 2 3 one view");
+    joint_view_picker::show(
+        ui,
+        &mut options.joint_view,
+        &snap.params.robot.joint_names(),
+    );
+}
