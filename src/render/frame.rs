@@ -115,11 +115,6 @@ pub fn paint(
     laid_out
 }
 
-/// The body under the header, where a maximised view goes.
-pub fn maximised_body(screen: Rect) -> Rect {
-    screen.split_top_bottom_at_y(screen.top() + HEADER_HEIGHT).1
-}
-
 /// The header over one view filling the rest (the window's keys 1, 2 and 3).
 fn paint_maximised(
     ctx: &egui::Context,
@@ -176,5 +171,69 @@ pub fn layout(screen: Rect) -> Layout {
         workspace: left.shrink(gap * 0.5),
         joint_space: upper.shrink2(egui::vec2(0.0, gap * 0.5)),
         learning_curve: lower.shrink2(egui::vec2(0.0, gap * 0.5)),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::experiment::ConfigSource;
+    use crate::experiment::record::RecordedTrial;
+    use crate::render::views::workspace3d;
+
+    fn snapshot(preset: &str) -> Snapshot {
+        let config = ConfigSource::preset(preset, &[]).load().expect("preset");
+        RecordedTrial::new(&config, 0).snapshot()
+    }
+
+    /// Paints on an egui context (no GPU: the callbacks are only recorded) and returns what
+    /// the painting laid out.
+    fn painted(
+        screen: Rect,
+        snap: &Snapshot,
+        opts: &FrameOptions,
+        maximised: Option<View>,
+    ) -> FrameLayout {
+        let ctx = egui::Context::default();
+        let mut laid_out = None;
+        let mut output = ctx.run_ui(egui::RawInput::default(), |ui| {
+            laid_out = Some(paint_arranged(ui.ctx(), screen, snap, opts, maximised, 1));
+        });
+        // No renderer takes the font atlas here.
+        output.textures_delta.clear();
+        laid_out.expect("painted")
+    }
+
+    #[test]
+    fn paint_returns_where_it_put_each_view_and_how_it_drew_the_workspace() {
+        let screen = Rect::from_min_size(egui::Pos2::ZERO, egui::vec2(1200.0, 800.0));
+        let l = layout(screen);
+        let snap = snapshot("fig7-height");
+        let opts = FrameOptions::default();
+        let all = painted(screen, &snap, &opts, None);
+        assert_eq!(all.header, Some(l.header));
+        assert_eq!(all.joint_space, Some(l.joint_space));
+        assert_eq!(all.learning_curve, Some(l.learning_curve));
+        let Some(WorkspaceLayout::Plane { rect, fitted, plot }) = all.workspace else {
+            panic!("a planar arm's workspace is a plane: {:?}", all.workspace);
+        };
+        assert_eq!(rect, l.workspace);
+        assert_eq!(fitted, workspace::fitted_plot(l.workspace, &snap));
+        assert_eq!(plot, opts.workspace_view.apply(&fitted));
+
+        let humanoid = snapshot("fig10-humanoid");
+        let alone = painted(screen, &humanoid, &opts, Some(View::Workspace));
+        assert!(alone.joint_space.is_none() && alone.learning_curve.is_none());
+        let Some(WorkspaceLayout::Scene {
+            rect,
+            scene,
+            camera,
+        }) = alone.workspace
+        else {
+            panic!("a humanoid's workspace is a scene: {:?}", alone.workspace);
+        };
+        assert_eq!(rect.top(), screen.top() + HEADER_HEIGHT);
+        assert_eq!(scene, workspace3d::scene_rect(rect));
+        assert_eq!(camera, workspace3d::camera_for(&humanoid, &opts, rect));
     }
 }

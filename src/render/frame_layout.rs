@@ -32,12 +32,3 @@ pub enum WorkspaceLayout {
         camera: Camera,
     },
 }
-
-impl WorkspaceLayout {
-    /// The whole view's rectangle, title included.
-    pub fn rect(&self) -> Rect {
-        match self {
-            WorkspaceLayout::Plane { rect, .. } | WorkspaceLayout::Scene { rect, .. } => *rect,
-        }
-    }
-}
