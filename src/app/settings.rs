@@ -15,7 +15,7 @@ pub struct Settings {
     /// What the panel shows (and will apply).
     pub draft: Config,
     /// What the learner was last given.
-    pub applied: Config,
+    applied: Config,
     /// Why the panel's last edit was undone (it broke a rule of the config).
     refused: Option<String>,
 }
