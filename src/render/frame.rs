@@ -3,114 +3,15 @@
 //! (right), or any one view alone. Painted through an egui context, so the window and headless
 //! rendering share it.
 
-use std::sync::Arc;
-
 use egui::{Id, LayerId, Order, Rect};
 
+use super::frame_layout::{FrameLayout, WorkspaceLayout};
+use super::frame_options::{FrameOptions, JointPlot};
 use super::primitives::{Primitives, PrimitivesCallback};
-use super::scene3d::CameraChoice;
-use super::style::Rgba;
-use super::views::learning_curve::{ComparedCurve, CurveMark, GhostCurve};
-use super::views::workspace::ViewBox2d;
+use super::views::view_box_2d::ViewBox2d;
+use super::views::view_context::ViewContext;
 use super::views::{header, joint_space, joint_usage, learning_curve, workspace, workspace3d};
 use crate::engine::Snapshot;
-
-/// What to draw; the `show_*` switches exist so tests can prove a comparison notices them.
-#[derive(Clone, Debug, PartialEq)]
-pub struct FrameOptions {
-    /// The target the arm reaches for in the workspace view; None: a default one.
-    pub target: Option<Vec<f64>>,
-    /// What the joint-space slot shows.
-    pub joint_view: JointView,
-    pub show_arm: bool,
-    pub show_reached: bool,
-    pub show_field: bool,
-    /// Samples fade with lower weight.
-    pub shade_weights: bool,
-    /// How the 3-D workspace is looked at.
-    pub camera: CameraChoice,
-    /// The run before the window's last restart, drawn under the learning curve.
-    pub ghost_curve: Option<GhostCurve>,
-    /// Where a setting changed in this run, marked on the learning curve.
-    pub curve_marks: Vec<CurveMark>,
-    /// Each view says what its marks mean, and the field has its colour bar.
-    pub show_legend: bool,
-    /// Compare mode: the other learner's curve, on the same axes.
-    pub compared_curve: Option<ComparedCurve>,
-    /// How the 2-D workspace is zoomed and panned.
-    pub workspace_view: ViewBox2d,
-    /// Samples in this colour instead of the usual green (one epoch in slow motion gives each
-    /// path its own).
-    pub sample_colour: Option<Rgba>,
-    /// A line written at the top of the workspace (what slow motion is showing).
-    pub note: Option<String>,
-    /// The estimate before the epoch's update, drawn in grey beside the one after it.
-    pub estimate_before: Option<Arc<Snapshot>>,
-}
-
-impl FrameOptions {
-    /// The colour samples are drawn in.
-    pub fn samples_colour(&self) -> Rgba {
-        self.sample_colour.unwrap_or(super::style::SAMPLE)
-    }
-}
-
-impl Default for FrameOptions {
-    fn default() -> Self {
-        Self {
-            target: None,
-            joint_view: JointView::Auto,
-            show_arm: true,
-            show_reached: true,
-            show_field: true,
-            shade_weights: true,
-            camera: CameraChoice::default(),
-            ghost_curve: None,
-            curve_marks: Vec::new(),
-            show_legend: false,
-            compared_curve: None,
-            workspace_view: ViewBox2d::default(),
-            sample_colour: None,
-            note: None,
-            estimate_before: None,
-        }
-    }
-}
-
-/// What the joint-space slot shows: the choice as made (by default, or in the window).
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub enum JointView {
-    /// Decided by the robot: the pair (q1, q2) for m = 2, where it is all of joint space (and
-    /// the height task's field is drawn over it); the joint-usage view for any other m, where
-    /// one pair would hide the other joints (or, for m = 1, there is no pair).
-    #[default]
-    Auto,
-    /// One row per joint: its range over X*, its home value and the epoch's samples.
-    Usage,
-    /// Joints i and j (0-based) projected against each other. A pair that is not two distinct
-    /// joints of the robot shown falls back to `Auto`.
-    Pair([usize; 2]),
-}
-
-/// What the joint-space slot draws for a robot: a [`JointView`] resolved for its m.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum JointPlot {
-    Usage,
-    Pair([usize; 2]),
-}
-
-impl JointView {
-    pub fn resolve(self, joints: usize) -> JointPlot {
-        match self {
-            JointView::Usage => JointPlot::Usage,
-            JointView::Pair([i, j]) if i < joints && j < joints && i != j => {
-                JointPlot::Pair([i, j])
-            }
-            _ if joints == 2 => JointPlot::Pair([0, 1]),
-            _ => JointPlot::Usage,
-        }
-    }
-}
 
 /// Which part to draw.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -124,7 +25,8 @@ pub enum View {
 
 pub const HEADER_HEIGHT: f32 = 32.0;
 
-/// Paints `view` of `snap` filling `screen`. `frame` must differ between frames.
+/// Paints `view` of `snap` filling `screen`, and says where it put what. `frame` must differ
+/// between frames.
 pub fn paint(
     ctx: &egui::Context,
     screen: Rect,
@@ -132,7 +34,7 @@ pub fn paint(
     opts: &FrameOptions,
     view: View,
     frame: u64,
-) {
+) -> FrameLayout {
     let bg = ctx
         .layer_painter(LayerId::new(Order::Background, Id::unique("babble-bg")))
         .with_clip_rect(screen);
@@ -142,25 +44,49 @@ pub fn paint(
     let fg = ctx
         .layer_painter(LayerId::new(Order::Foreground, Id::unique("babble-fg")))
         .with_clip_rect(screen);
+    let mut laid_out = FrameLayout::default();
     // No fill of the whole screen: the render pass clears to `style::BACKGROUND` (headless and
     // window alike), and every pixel filled twice costs a software rasterizer real time.
     // Fills go on the background layer, the field and the data between, text and axes on top.
-    let draw = |rect: Rect, which: View| {
+    let mut draw = |rect: Rect, which: View| {
         let (mut back, mut prims) = (Primitives::default(), Primitives::default());
         let mid = mid.with_clip_rect(rect);
+        let cx = ViewContext {
+            back: &mut back,
+            prims: &mut prims,
+            mid: &mid,
+            fg: &fg,
+            rect,
+            snap,
+            opts,
+            frame,
+        };
+        let mut marks_clip = rect;
         match which {
-            View::Workspace if workspace3d::is_3d(snap) => {
-                workspace3d::paint(&mut back, &mid, &fg, rect, snap, opts, frame)
-            }
-            View::Workspace => workspace::paint(&mut back, &fg, rect, snap, opts, &mut prims),
-            View::JointSpace => match opts.joint_view.resolve(snap.params.robot.joints()) {
-                JointPlot::Usage => joint_usage::paint(&mut back, &fg, rect, snap, &mut prims),
-                JointPlot::Pair(_) => {
-                    joint_space::paint(&mut back, &mid, &fg, rect, snap, opts, &mut prims)
+            View::Workspace => {
+                let workspace = if workspace3d::is_3d(snap) {
+                    workspace3d::paint(cx)
+                } else {
+                    workspace::paint(cx)
+                };
+                // A zoomed 2-D workspace keeps its marks inside its plot.
+                if let WorkspaceLayout::Plane { plot, .. } = workspace
+                    && opts.workspace_view != ViewBox2d::default()
+                {
+                    marks_clip = plot.rect;
                 }
-            },
+                laid_out.workspace = Some(workspace);
+            }
+            View::JointSpace => {
+                match opts.joint_view.resolve(snap.params.robot.joints()) {
+                    JointPlot::Usage => joint_usage::paint(cx),
+                    JointPlot::Pair(_) => joint_space::paint(cx),
+                }
+                laid_out.joint_space = Some(rect);
+            }
             View::LearningCurve => {
-                learning_curve::paint(&mut back, &fg, rect, snap, opts, &mut prims)
+                learning_curve::paint(cx);
+                laid_out.learning_curve = Some(rect);
             }
             View::Frame => {}
         }
@@ -168,15 +94,6 @@ pub fn paint(
             rect,
             PrimitivesCallback::fills(back, frame),
         ));
-        // A zoomed 2-D workspace keeps its marks inside its plot.
-        let marks_clip = match which {
-            View::Workspace
-                if !workspace3d::is_3d(snap) && opts.workspace_view != ViewBox2d::default() =>
-            {
-                workspace::plot_for(rect, snap, &opts.workspace_view).rect
-            }
-            _ => rect,
-        };
         // egui scissors a callback to its painter's clip rectangle.
         mid.with_clip_rect(marks_clip)
             .add(egui_wgpu::Callback::new_paint_callback(
@@ -191,14 +108,11 @@ pub fn paint(
             draw(l.workspace, View::Workspace);
             draw(l.joint_space, View::JointSpace);
             draw(l.learning_curve, View::LearningCurve);
+            laid_out.header = Some(l.header);
         }
         single => draw(screen, single),
     }
-}
-
-/// The body under the header, where a maximised view goes.
-pub fn maximised_body(screen: Rect) -> Rect {
-    screen.split_top_bottom_at_y(screen.top() + HEADER_HEIGHT).1
+    laid_out
 }
 
 /// The header over one view filling the rest (the window's keys 1, 2 and 3).
@@ -209,13 +123,16 @@ fn paint_maximised(
     opts: &FrameOptions,
     view: View,
     frame: u64,
-) {
+) -> FrameLayout {
     let (header_rect, body) = screen.split_top_bottom_at_y(screen.top() + HEADER_HEIGHT);
     let fg = ctx
         .layer_painter(LayerId::new(Order::Foreground, Id::unique("babble-header")))
         .with_clip_rect(screen);
     header::paint(&fg, header_rect, snap);
-    paint(ctx, body, snap, opts, view, frame);
+    FrameLayout {
+        header: Some(header_rect),
+        ..paint(ctx, body, snap, opts, view, frame)
+    }
 }
 
 /// What the window's frame area shows: all views, or one `maximised` under the header.
@@ -226,7 +143,7 @@ pub fn paint_arranged(
     opts: &FrameOptions,
     maximised: Option<View>,
     frame: u64,
-) {
+) -> FrameLayout {
     match maximised {
         None | Some(View::Frame) => paint(ctx, screen, snap, opts, View::Frame, frame),
         Some(view) => paint_maximised(ctx, screen, snap, opts, view, frame),
@@ -260,17 +177,63 @@ pub fn layout(screen: Rect) -> Layout {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::experiment::ConfigSource;
+    use crate::experiment::record::RecordedTrial;
+    use crate::render::views::workspace3d;
+
+    fn snapshot(preset: &str) -> Snapshot {
+        let config = ConfigSource::preset(preset, &[]).load().expect("preset");
+        RecordedTrial::new(&config, 0).snapshot()
+    }
+
+    /// Paints on an egui context (no GPU: the callbacks are only recorded) and returns what
+    /// the painting laid out.
+    fn painted(
+        screen: Rect,
+        snap: &Snapshot,
+        opts: &FrameOptions,
+        maximised: Option<View>,
+    ) -> FrameLayout {
+        let ctx = egui::Context::default();
+        let mut laid_out = None;
+        let mut output = ctx.run_ui(egui::RawInput::default(), |ui| {
+            laid_out = Some(paint_arranged(ui.ctx(), screen, snap, opts, maximised, 1));
+        });
+        // No renderer takes the font atlas here.
+        output.textures_delta.clear();
+        laid_out.expect("painted")
+    }
 
     #[test]
-    fn auto_is_the_pair_for_two_joints_and_the_usage_otherwise() {
-        assert_eq!(JointView::Auto.resolve(2), JointPlot::Pair([0, 1]));
-        assert_eq!(JointView::Auto.resolve(1), JointPlot::Usage);
-        assert_eq!(JointView::Auto.resolve(15), JointPlot::Usage);
-        assert_eq!(JointView::Usage.resolve(2), JointPlot::Usage);
-        assert_eq!(JointView::Pair([4, 2]).resolve(15), JointPlot::Pair([4, 2]));
-        // Not a pair of this robot's joints: as Auto.
-        assert_eq!(JointView::Pair([4, 4]).resolve(15), JointPlot::Usage);
-        assert_eq!(JointView::Pair([1, 9]).resolve(2), JointPlot::Pair([0, 1]));
-        assert_eq!(JointView::Pair([1, 0]).resolve(2), JointPlot::Pair([1, 0]));
+    fn paint_returns_where_it_put_each_view_and_how_it_drew_the_workspace() {
+        let screen = Rect::from_min_size(egui::Pos2::ZERO, egui::vec2(1200.0, 800.0));
+        let l = layout(screen);
+        let snap = snapshot("fig7-height");
+        let opts = FrameOptions::default();
+        let all = painted(screen, &snap, &opts, None);
+        assert_eq!(all.header, Some(l.header));
+        assert_eq!(all.joint_space, Some(l.joint_space));
+        assert_eq!(all.learning_curve, Some(l.learning_curve));
+        let Some(WorkspaceLayout::Plane { rect, fitted, plot }) = all.workspace else {
+            panic!("a planar arm's workspace is a plane: {:?}", all.workspace);
+        };
+        assert_eq!(rect, l.workspace);
+        assert_eq!(fitted, workspace::fitted_plot(l.workspace, &snap));
+        assert_eq!(plot, opts.workspace_view.apply(&fitted));
+
+        let humanoid = snapshot("fig10-humanoid");
+        let alone = painted(screen, &humanoid, &opts, Some(View::Workspace));
+        assert!(alone.joint_space.is_none() && alone.learning_curve.is_none());
+        let Some(WorkspaceLayout::Scene {
+            rect,
+            scene,
+            camera,
+        }) = alone.workspace
+        else {
+            panic!("a humanoid's workspace is a scene: {:?}", alone.workspace);
+        };
+        assert_eq!(rect.top(), screen.top() + HEADER_HEIGHT);
+        assert_eq!(scene, workspace3d::scene_rect(rect));
+        assert_eq!(camera, workspace3d::camera_for(&humanoid, &opts, rect));
     }
 }

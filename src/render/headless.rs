@@ -5,7 +5,8 @@ use egui_wgpu::{Renderer, RendererOptions, ScreenDescriptor};
 use image::RgbaImage;
 
 use super::field::FieldPipeline;
-use super::frame::{self, FrameOptions, View};
+use super::frame::{self, View};
+use super::frame_options::FrameOptions;
 use super::gpu::Gpu;
 use super::primitives::PrimitiveResources;
 use super::scene3d::Scene3dResources;
@@ -51,7 +52,9 @@ impl FrameRenderer {
         opts: &FrameOptions,
         view: View,
     ) -> Result<RgbaImage, ReadbackError> {
-        self.submit(|ctx, screen, frame_id| frame::paint(ctx, screen, snap, opts, view, frame_id));
+        self.submit(|ctx, screen, frame_id| {
+            frame::paint(ctx, screen, snap, opts, view, frame_id);
+        });
         self.target.read(&self.gpu.device)
     }
 
@@ -64,7 +67,7 @@ impl FrameRenderer {
         maximised: Option<View>,
     ) -> Result<RgbaImage, ReadbackError> {
         self.submit(|ctx, screen, frame_id| {
-            frame::paint_arranged(ctx, screen, snap, opts, maximised, frame_id)
+            frame::paint_arranged(ctx, screen, snap, opts, maximised, frame_id);
         });
         self.target.read(&self.gpu.device)
     }
