@@ -206,7 +206,7 @@ fn posing_the_humanoid_by_damped_least_squares() {
     };
     let before = distance(&q);
     for _ in 0..10 {
-        babble::engine::posing::pose_towards(&p.robot, &mut q, goal, &[0, 1, 2], 5);
+        babble::engine::pose_towards(&p.robot, &mut q, goal, &[0, 1, 2], 5);
     }
     assert!(
         distance(&q) < 1e-3 && before > 0.03,

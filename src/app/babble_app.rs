@@ -6,7 +6,7 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
-use crate::engine::posing::pose_towards;
+use crate::engine::pose_towards;
 use crate::engine::stages::{self, StageBounds};
 use crate::engine::{Snapshot, Task};
 use crate::experiment::output::write_atomic;

@@ -1,5 +1,5 @@
 //! Whether this CPU runs AVX-512, asked once per batch. The eight-lane paths
-//! ([`super::sin_cos_x8`], the planar chain's `arm_x8`, [`super::cross_sums_x8`]) put two
+//! (the robots' sines and forward kinematics in `robot::lanes`, [`super::cross_sums_x8`]) put two
 //! four-lane vectors side by side in one 512-bit register and give every lane the four-lane
 //! path's operations in its order, so their results are the same bits; [`super::chacha_words`]
 //! makes the noise's ChaCha blocks sixteen at a time, the same words. Where the CPU lacks

@@ -12,9 +12,11 @@ use rand_chacha::ChaCha8Rng;
 
 use super::goal_lanes::{GoalLanes, PathInputs};
 use super::inverse::{InverseModel, RowScratch};
-use super::kinematics::{ClampLimits, Observation, Robot};
 use super::metrics::commanded;
 use super::noise::SensoryNoise;
+use super::robot::clamp_limits::ClampLimits;
+use super::robot::kinematics::Robot;
+use super::robot::task::Observation;
 use super::solver::WeightedStats;
 use super::strategy::Strategy;
 use super::targets::TargetSet;

@@ -119,7 +119,7 @@ mod tests {
     #[test]
     fn a_tree_robot_says_which_joints_move_its_effector() {
         let mut params = height_params();
-        params.robot = crate::engine::kinematics::humanoid_normalised();
+        params.robot = crate::engine::robot::test_robots::humanoid_normalised();
         let moves: Vec<bool> = params
             .robot
             .as_tree()

@@ -3,14 +3,15 @@
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 
-use super::arm::Task;
 use super::conditioning::{InputConditioning, InputScaling};
 use super::epoch::{EpochSamples, EpochSetup, EpochWorkspace};
 use super::features::PolynomialFeatures;
 use super::inverse::InverseModel;
-use super::kinematics::{ClampLimits, Observation, Robot};
 use super::metrics::{PerformanceError, performance_error};
 use super::noise::SensoryNoise;
+use super::robot::clamp_limits::ClampLimits;
+use super::robot::kinematics::Robot;
+use super::robot::task::{Observation, Task};
 use super::solver::{GradientScale, GradientStep, SolverKind, WeightedStats};
 use super::strategy::Strategy;
 use super::targets::TargetSet;

@@ -1,7 +1,8 @@
 //! Performance error (eq. 3): how far f(g(x*)) lands from x*, over the evaluation set.
 
 use super::inverse::InverseModel;
-use super::kinematics::{Observation, Robot};
+use super::robot::kinematics::Robot;
+use super::robot::task::Observation;
 
 /// Distances ‖f(g(x*)) − x*‖ over the evaluation set, in metres.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -6,7 +6,7 @@ use std::ops::Mul;
 
 use wide::f64x4;
 
-use super::kinematics::ClampLimits;
+use super::robot::clamp_limits::ClampLimits;
 use super::variation::Perturbation;
 
 /// b and A of `groups` groups of four variations, lane k of group g holding variation 4g + k.

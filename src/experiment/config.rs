@@ -18,11 +18,11 @@ use super::keys;
 use super::preset;
 use super::robot_keys;
 use crate::engine::features::term_count;
+use crate::engine::robot::home;
 use crate::engine::text_file::read_text_file;
 use crate::engine::{
     Arm, GradientScale, GridAxis, InputConditioning, JointLimits, LearnerParams, Observation,
     Robot, SensoryNoise, SolverKind, Strategy, TargetSet, Task, TreeRobot, VariationAmplitude,
-    home,
 };
 
 /// One axis of the target grid as written in TOML: [min, max, count].

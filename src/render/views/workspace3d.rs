@@ -10,7 +10,7 @@ use super::drawn::{self, DrawnLattice};
 use super::legend::{self, Corner, Entry, Swatch};
 use super::workspace::{lift, samples_entry};
 use super::{default_target, left_out, marker_targets, weight_shades};
-use crate::engine::kinematics::AXIS_NAMES;
+use crate::engine::robot::task::AXIS_NAMES;
 use crate::engine::{Robot, Snapshot, TargetSet};
 use crate::render::frame::FrameOptions;
 use crate::render::primitives::Primitives;

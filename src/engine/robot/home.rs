@@ -5,11 +5,12 @@
 //!   slightly curved posture: a uniform arc (q_1 = θ0, q_2 = … = q_m = β, β > 0) whose effector
 //!   lies at the centre of the target grid X*.
 
-use super::arm::{Arm, Task};
+use super::arm::Arm;
+use super::task::Task;
 
 /// The default home posture for `task` on `arm`, reaching towards `centre` for the position
 /// task (for the height task, `centre` is ignored).
-pub fn default_home(task: Task, arm: &Arm, centre: [f64; 2]) -> Vec<f64> {
+pub(crate) fn default_home(task: Task, arm: &Arm, centre: [f64; 2]) -> Vec<f64> {
     let m = arm.joints();
     match task {
         Task::Height => vec![0.0; m],
@@ -18,7 +19,7 @@ pub fn default_home(task: Task, arm: &Arm, centre: [f64; 2]) -> Vec<f64> {
 }
 
 /// Uniform arc whose effector is at `goal` (or as close as the arm reaches along its direction).
-pub fn uniform_arc_reaching(arm: &Arm, goal: [f64; 2]) -> Vec<f64> {
+pub(crate) fn uniform_arc_reaching(arm: &Arm, goal: [f64; 2]) -> Vec<f64> {
     let m = arm.joints();
     let distance_m = goal[0].hypot(goal[1]);
     let direction = goal[1].atan2(goal[0]);

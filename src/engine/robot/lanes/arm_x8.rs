@@ -1,21 +1,57 @@
-//! The planar chain of [`Arm::observe_lanes`] two groups of four samples at a time, where the
-//! CPU has AVX-512: one group's angles in the low half of a 512-bit register, the next group's
-//! in the high half. Each joint is then one eight-lane sine and two eight-lane multiply-adds
-//! for both groups, where [`Arm::chain_by_pairs`] evaluates two joints of one group per sine
-//! (and both halves for an odd chain's last joint) and leaves the register to add on four
-//! lanes. Every lane goes through the four-lane chain's operations in its order, so the results
-//! are the same bits.
+//! The planar chain of [`Arm::chain_x4`] on eight lanes, where the CPU has AVX-512: the same
+//! operations on every lane in the same order, so the same bits, twice as wide.
+//!
+//! One group of four samples goes through [`Arm::chain_by_pairs`], two joints per eight-lane
+//! sine (both halves for an odd chain's last joint). Two groups go through
+//! [`Arm::observe_lanes_x8`]: one group's angles in the low half of a 512-bit register, the next
+//! group's in the high half, so each joint is one eight-lane sine and two eight-lane
+//! multiply-adds for both groups.
 
 use std::arch::x86_64::*;
 
 use wide::f64x4;
 
-use super::arm::{Arm, write_effector};
-use super::avx512::Avx512;
-use super::kinematics::Observation;
+use super::arm_x4::write_effector;
 use super::sin_cos_x8::{Guarded8, halves, join};
+use crate::engine::avx512::Avx512;
+use crate::engine::robot::arm::Arm;
+use crate::engine::robot::task::Observation;
 
 impl Arm {
+    /// [`Arm::chain_x4`] with the sines and cosines of two joints at a time in one eight-lane
+    /// evaluation: the same operations on every lane, so the same bits. `None` where a lane
+    /// fell outside the fast sine's range.
+    #[target_feature(enable = "avx512f")]
+    pub(crate) fn chain_by_pairs(
+        &self,
+        proof: Avx512,
+        angles: &impl Fn(usize) -> f64x4,
+    ) -> Option<(f64x4, f64x4)> {
+        let mut fast = Guarded8::new(proof);
+        let mut angle = f64x4::ZERO;
+        let (mut x, mut y) = (f64x4::ZERO, f64x4::ZERO);
+        let pairs = self.segments_m().chunks_exact(2);
+        let last = pairs.remainder().first();
+        for (p, pair) in pairs.enumerate() {
+            let first = angle + angles(2 * p);
+            angle = first + angles(2 * p + 1);
+            let ((s0, c0), (s1, c1)) = fast.eval_pair(first, angle);
+            let (l0, l1) = (f64x4::splat(pair[0]), f64x4::splat(pair[1]));
+            x = c0.mul_add(l0, x);
+            y = s0.mul_add(l0, y);
+            x = c1.mul_add(l1, x);
+            y = s1.mul_add(l1, y);
+        }
+        if let Some(&l) = last {
+            angle += angles(self.segments_m().len() - 1);
+            let ((s, c), _) = fast.eval_pair(angle, angle);
+            let l = f64x4::splat(l);
+            x = c.mul_add(l, x);
+            y = s.mul_add(l, y);
+        }
+        fast.all_in_range().then_some((x, y))
+    }
+
     /// [`Arm::observe_lanes`] with the groups paired; an odd last group goes through
     /// [`Arm::chain_by_pairs`]. A pair with a lane past the fast sine's range is computed again
     /// with `wide`'s sine, whose bits the fast one's are wherever it is in range.
@@ -23,7 +59,7 @@ impl Arm {
     /// # Safety
     /// Only where the CPU runs AVX-512F, as `proof` shows.
     #[target_feature(enable = "avx512f")]
-    pub(super) fn observe_lanes_x8(
+    pub(crate) fn observe_lanes_x8(
         &self,
         proof: Avx512,
         observation: Observation,
@@ -92,6 +128,37 @@ mod tests {
             .iter()
             .map(|v| v.to_array().map(f64::to_bits))
             .collect()
+    }
+
+    #[test]
+    fn eight_lane_sines_give_the_four_lane_bits() {
+        let Some(x8) = Avx512::detect() else {
+            eprintln!("this CPU has no AVX-512: the eight-lane chain is not exercised");
+            return;
+        };
+        let mut rng = ChaCha8Rng::seed_from_u64(3);
+        // Odd and even chains; the last scale puts some loops past the fast sine's range.
+        for joints in [1, 2, 3, 4, 7, 50] {
+            let arm = Arm::with_segments((0..joints).map(|i| 0.1 + 0.03 * i as f64).collect());
+            for scale in [0.5, 3.0, 40.0, 1e15] {
+                for _ in 0..200 {
+                    let q: Vec<f64x4> = (0..joints)
+                        .map(|_| {
+                            f64x4::new(std::array::from_fn(|_| rng.random_range(-scale..scale)))
+                        })
+                        .collect();
+                    let four = arm.chain_x4(|i| q[i]);
+                    // SAFETY: `x8` exists only where the CPU runs AVX-512F.
+                    let eight = unsafe { arm.chain_by_pairs(x8, &|i| q[i]) }
+                        .unwrap_or_else(|| arm.chain_exact(&|i| q[i]));
+                    assert_eq!(
+                        bits(&[four.0, four.1]),
+                        bits(&[eight.0, eight.1]),
+                        "{joints} joints, angles up to {scale}"
+                    );
+                }
+            }
+        }
     }
 
     #[test]

@@ -1,4 +1,4 @@
-//! The fast sine and cosine of [`super::sin_cos`] on eight lanes at once, for CPUs with
+//! The fast sine and cosine of [`super::sin_cos_x4`] on eight lanes at once, for CPUs with
 //! AVX-512: two four-lane vectors of angles go through one 512-bit evaluation. Every lane
 //! goes through the same operations in the same order as on four lanes (the same fused
 //! multiply-adds, the same rounding, the same bit logic), so the results are the same bits;
@@ -11,20 +11,20 @@ use std::arch::x86_64::*;
 use wide::f64x4;
 
 #[cfg(target_arch = "x86_64")]
-use super::avx512::Avx512;
+use super::sin_cos_x4::{CONSTANTS, Constants};
 #[cfg(target_arch = "x86_64")]
-use super::sin_cos::{CONSTANTS, Constants};
+use crate::engine::avx512::Avx512;
 
 #[cfg(target_arch = "x86_64")]
-pub use x86::{Guarded8, halves, join};
+pub(crate) use x86::{Guarded8, halves, join};
 
 #[cfg(target_arch = "x86_64")]
 mod x86 {
     use super::*;
 
     /// Sines and cosines of pairs of four-lane vectors for a loop that checks the range once,
-    /// at its end, as [`super::super::sin_cos::GuardedSinCos`] does.
-    pub struct Guarded8 {
+    /// at its end, as [`super::super::sin_cos_x4::GuardedSinCos`] does.
+    pub(crate) struct Guarded8 {
         k: Constants<__m512d>,
         in_range: __mmask8,
     }
@@ -46,7 +46,7 @@ mod x86 {
     /// Only where the CPU runs AVX-512F: callers hold an [`Avx512`] proof.
     #[target_feature(enable = "avx512f")]
     #[inline]
-    pub fn join(a: f64x4, b: f64x4) -> __m512d {
+    pub(crate) fn join(a: f64x4, b: f64x4) -> __m512d {
         _mm512_insertf64x4::<1>(_mm512_castpd256_pd512(to_m256d(a)), to_m256d(b))
     }
 
@@ -56,7 +56,7 @@ mod x86 {
     /// As for [`join`].
     #[target_feature(enable = "avx512f")]
     #[inline]
-    pub fn halves(v: __m512d) -> (f64x4, f64x4) {
+    pub(crate) fn halves(v: __m512d) -> (f64x4, f64x4) {
         (
             from_m256d(_mm512_castpd512_pd256(v)),
             from_m256d(_mm512_extractf64x4_pd::<1>(v)),
@@ -68,7 +68,7 @@ mod x86 {
         /// Only where the CPU runs AVX-512F, as `_proof` shows; a caller compiled with it
         /// enabled inlines the whole evaluation.
         #[target_feature(enable = "avx512f")]
-        pub fn new(_proof: Avx512) -> Self {
+        pub(crate) fn new(_proof: Avx512) -> Self {
             Self {
                 // Each four-lane constant in both halves.
                 k: CONSTANTS.map(|v| _mm512_broadcast_f64x4(to_m256d(v))),
@@ -82,7 +82,7 @@ mod x86 {
         /// Only where the CPU runs AVX-512F, which `self`'s existence shows (see `new`).
         #[target_feature(enable = "avx512f")]
         #[inline]
-        pub fn eval_pair(&mut self, a: f64x4, b: f64x4) -> ((f64x4, f64x4), (f64x4, f64x4)) {
+        pub(crate) fn eval_pair(&mut self, a: f64x4, b: f64x4) -> ((f64x4, f64x4), (f64x4, f64x4)) {
             let (sin, cos) = self.eval(join(a, b));
             let ((sin_a, sin_b), (cos_a, cos_b)) = (halves(sin), halves(cos));
             ((sin_a, cos_a), (sin_b, cos_b))
@@ -94,7 +94,7 @@ mod x86 {
         /// As for `eval_pair`.
         #[target_feature(enable = "avx512f")]
         #[inline]
-        pub fn eval(&mut self, v: __m512d) -> (__m512d, __m512d) {
+        pub(crate) fn eval(&mut self, v: __m512d) -> (__m512d, __m512d) {
             let (sin, cos, in_range) = sin_cos_unguarded(v, &self.k);
             self.in_range &= in_range;
             (sin, cos)
@@ -102,19 +102,19 @@ mod x86 {
 
         /// Whether every lane of every pair so far was in the fast path's range.
         #[inline(always)]
-        pub fn all_in_range(&self) -> bool {
+        pub(crate) fn all_in_range(&self) -> bool {
             self.in_range == 0xff
         }
 
         /// Whether every lane of every evaluation since the last call (or since `new`) was in
         /// the fast path's range; the count starts again.
         #[inline(always)]
-        pub fn take_all_in_range(&mut self) -> bool {
+        pub(crate) fn take_all_in_range(&mut self) -> bool {
             std::mem::replace(&mut self.in_range, 0xff) == 0xff
         }
     }
 
-    /// [`super::super::sin_cos`]'s fast path, operation for operation, on eight lanes.
+    /// [`super::super::sin_cos_x4`]'s fast path, operation for operation, on eight lanes.
     #[target_feature(enable = "avx512f")]
     #[inline]
     fn sin_cos_unguarded(v: __m512d, k: &Constants<__m512d>) -> (__m512d, __m512d, __mmask8) {
@@ -164,7 +164,7 @@ mod x86 {
         (_mm512_castsi512_pd(sin), _mm512_castsi512_pd(cos), in_range)
     }
 
-    /// `wide`'s `polynomial_5!` in its order of operations, as in `sin_cos`.
+    /// `wide`'s `polynomial_5!` in its order of operations, as in `sin_cos_x4`.
     #[target_feature(enable = "avx512f")]
     #[inline]
     fn polynomial_5(x: __m512d, c: &[__m512d; 6]) -> __m512d {
@@ -185,7 +185,7 @@ mod x86 {
 #[cfg(all(test, target_arch = "x86_64"))]
 mod tests {
     use super::*;
-    use crate::engine::sin_cos::GuardedSinCos;
+    use crate::engine::robot::lanes::sin_cos_x4::GuardedSinCos;
     use rand::{RngExt, SeedableRng};
     use rand_chacha::ChaCha8Rng;
 

@@ -51,21 +51,21 @@ const HALF_PI_PARTS: [f64; 3] = [
 /// straight from memory as an operand, where a constant the compiler can see costs a broadcast
 /// instruction of its own on every call (the loop has too few registers to keep them all).
 #[derive(Clone, Copy, Debug)]
-pub(super) struct Constants<V> {
-    pub(super) sin: [V; 6],
-    pub(super) cos: [V; 6],
-    pub(super) half_pi: [V; 3],
-    pub(super) two_over_pi: V,
-    pub(super) quadrant_limit: V,
-    pub(super) integer_magic: V,
-    pub(super) half: V,
-    pub(super) one: V,
+pub(crate) struct Constants<V> {
+    pub(crate) sin: [V; 6],
+    pub(crate) cos: [V; 6],
+    pub(crate) half_pi: [V; 3],
+    pub(crate) two_over_pi: V,
+    pub(crate) quadrant_limit: V,
+    pub(crate) integer_magic: V,
+    pub(crate) half: V,
+    pub(crate) one: V,
 }
 
 impl<V: Copy> Constants<V> {
     /// Every constant through `f`, for vectors of another width.
     #[inline(always)]
-    pub(super) fn map<W>(&self, f: impl Fn(V) -> W) -> Constants<W> {
+    pub(crate) fn map<W>(&self, f: impl Fn(V) -> W) -> Constants<W> {
         Constants {
             sin: self.sin.map(&f),
             cos: self.cos.map(&f),
@@ -93,7 +93,7 @@ const fn lanes_of<const N: usize>(values: [f64; N]) -> [f64x4; N] {
     out
 }
 
-pub(super) static CONSTANTS: Constants<f64x4> = Constants {
+pub(crate) static CONSTANTS: Constants<f64x4> = Constants {
     sin: lanes_of(SIN_COEFFICIENTS),
     cos: lanes_of(COS_COEFFICIENTS),
     half_pi: lanes_of(HALF_PI_PARTS),
@@ -118,7 +118,7 @@ impl Constants<f64x4> {
 /// that would crowd its registers. Where [`GuardedSinCos::all_in_range`] fails the loop's
 /// results are wrong and it runs again with `wide`'s [`exact_sin_cos`]; otherwise they are bit
 /// for bit the same. Not `Copy`: a copy would keep its own record of the range.
-pub struct GuardedSinCos<'a> {
+pub(crate) struct GuardedSinCos<'a> {
     constants: &'a Constants<f64x4>,
     in_range: f64x4,
 }
@@ -136,7 +136,7 @@ impl Default for GuardedSinCos<'_> {
 
 impl GuardedSinCos<'_> {
     #[inline(always)]
-    pub fn eval(&mut self, v: f64x4) -> (f64x4, f64x4) {
+    pub(crate) fn eval(&mut self, v: f64x4) -> (f64x4, f64x4) {
         let (sin, cos, in_range) = sin_cos_unguarded(v, self.constants);
         self.in_range &= in_range;
         (sin, cos)
@@ -144,14 +144,14 @@ impl GuardedSinCos<'_> {
 
     /// Whether every lane of every step so far was in the fast path's range.
     #[inline(always)]
-    pub fn all_in_range(&self) -> bool {
+    pub(crate) fn all_in_range(&self) -> bool {
         self.in_range.all()
     }
 }
 
 /// `wide`'s sine and cosine, for the rare loop that [`GuardedSinCos`] sends back.
 #[inline(always)]
-pub fn exact_sin_cos(v: f64x4) -> (f64x4, f64x4) {
+pub(crate) fn exact_sin_cos(v: f64x4) -> (f64x4, f64x4) {
     v.sin_cos()
 }
 

@@ -7,7 +7,7 @@ use nalgebra::{DMatrix, DVector};
 use super::kinematics::Robot;
 
 /// λ of Δq = Jᵀ (J Jᵀ + λ² I)⁻¹ e, in metres: keeps steps bounded near singular postures.
-pub const DAMPING_M: f64 = 0.05;
+const DAMPING_M: f64 = 0.05;
 
 /// Moves `q` (learner units) so that the effector's coordinates `axes` approach `goal`
 /// (metres, indexed by coordinate), with `iterations` half steps of damped least squares.
@@ -44,10 +44,11 @@ pub fn pose_towards(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::engine::Arm;
+    use crate::engine::robot::arm::Arm;
+    use crate::engine::robot::test_robots::humanoid_normalised;
 
     /// ∂p/∂q of `robot` at `q` against central differences, in every coordinate.
-    pub(crate) fn assert_jacobian_matches(robot: &Robot, q: &[f64]) {
+    fn assert_jacobian_matches(robot: &Robot, q: &[f64]) {
         let m = q.len();
         let jac = robot.jacobian(q);
         let h = 1e-6;
@@ -75,7 +76,7 @@ mod tests {
 
     #[test]
     fn tree_jacobian_in_normalised_units_matches_finite_differences() {
-        let robot = crate::engine::kinematics::humanoid_normalised();
+        let robot = humanoid_normalised();
         let q: Vec<f64> = (0..15).map(|i| (0.37 * i as f64).sin() * 0.8).collect();
         assert_jacobian_matches(&robot, &q);
     }

@@ -1,0 +1,87 @@
+//! A serial chain read out of a kinematic tree (a robot described by URDF): the effector's
+//! forward kinematics f(q), which the batched kernels in [`super::super::lanes`] are checked
+//! against, and what the tree is made of.
+//!
+//! URDF convention: child = parent · Trans(xyz) · Rz(yaw)·Ry(pitch)·Rx(roll) · motion, with the
+//! motion Rot(axis, q) for revolute and continuous joints, Trans(axis · q) for prismatic ones and
+//! the identity for fixed ones. Built by `engine::urdf`, which checks the file first.
+
+use super::affine::Affine;
+use super::joints::{ActiveJoint, TreeJoint};
+use super::path::{Move, Step};
+
+/// A robot described by URDF, read as the serial chain from its root to one effector point,
+/// with the rest of the tree kept for drawing.
+#[derive(Clone, Debug, PartialEq)]
+pub struct KinematicTree {
+    pub(in crate::engine::robot) name: String,
+    pub(in crate::engine::robot) links: Vec<String>,
+    pub(in crate::engine::robot) root: usize,
+    /// Parents before children.
+    pub(in crate::engine::robot) joints: Vec<TreeJoint>,
+    pub(in crate::engine::robot) active: Vec<ActiveJoint>,
+    /// For each active joint, its index into `joints`.
+    pub(in crate::engine::robot) active_index: Vec<usize>,
+    pub(in crate::engine::robot) effector_link: usize,
+    pub(in crate::engine::robot) effector_point_m: [f64; 3],
+    /// The active joints between root and effector, root first.
+    pub(in crate::engine::robot) steps: Vec<Step>,
+    /// The effector point in the frame after the last step.
+    pub(in crate::engine::robot) tail_m: [f64; 3],
+}
+
+impl KinematicTree {
+    /// m, the active joints in the learner's order.
+    pub fn joints(&self) -> usize {
+        self.active.len()
+    }
+
+    pub fn active(&self) -> &[ActiveJoint] {
+        &self.active
+    }
+
+    /// The robot's name in its URDF.
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+
+    pub fn root_link(&self) -> &str {
+        &self.links[self.root]
+    }
+
+    pub fn effector_link(&self) -> &str {
+        &self.links[self.effector_link]
+    }
+
+    /// The effector point in the effector link's frame, metres.
+    pub fn effector_point_m(&self) -> [f64; 3] {
+        self.effector_point_m
+    }
+
+    /// Effector position (x, y, z) in metres in the root frame for active joint values `q`
+    /// (radians, or metres for prismatic joints).
+    pub fn effector(&self, q: &[f64]) -> [f64; 3] {
+        let mut p = self.tail_m;
+        for step in self.steps.iter().rev() {
+            let v = q[step.active];
+            p = match step.motion {
+                Move::RotX => {
+                    let (s, c) = v.sin_cos();
+                    [p[0], c * p[1] - s * p[2], s * p[1] + c * p[2]]
+                }
+                Move::RotY => {
+                    let (s, c) = v.sin_cos();
+                    [c * p[0] + s * p[2], p[1], -s * p[0] + c * p[2]]
+                }
+                Move::RotZ => {
+                    let (s, c) = v.sin_cos();
+                    [c * p[0] - s * p[1], s * p[0] + c * p[1], p[2]]
+                }
+                Move::Rot(axis) => Affine::rotation(axis, v).apply(p),
+                Move::Slide(axis) => [p[0] + axis[0] * v, p[1] + axis[1] * v, p[2] + axis[2] * v],
+            };
+            p = step.fixed.apply(p);
+        }
+        p
+    }
+}

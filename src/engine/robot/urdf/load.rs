@@ -1,0 +1,232 @@
+//! From a URDF to a [`KinematicTree`]: which joints the learner commands, which link carries the
+//! effector point, the checks on the effector's path, and the joint units for normalising.
+
+use std::collections::HashMap;
+use std::path::Path;
+
+use super::error::UrdfError;
+use super::parse::{finite, kind_name, list, movable, parse, structure};
+use crate::engine::robot::tree::affine::Affine;
+use crate::engine::robot::tree::joints::{JointKind, TreeJoint};
+use crate::engine::robot::tree::kinematic_tree::KinematicTree;
+use crate::engine::text_file::read_text_file;
+
+/// What babble needs beyond the URDF: the effector and the joints it learns.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RobotSpec {
+    pub effector_link: String,
+    /// In the effector link's frame, metres.
+    pub effector_point: [f64; 3],
+    /// None: every revolute, continuous and prismatic joint of the URDF that is not a mimic
+    /// joint, in file order.
+    pub active_joints: Option<Vec<String>>,
+    /// Values of joints that are neither active nor fixed; the others stay at 0.
+    pub frozen_joints: Vec<(String, f64)>,
+}
+
+/// The largest URDF file read: meshes live in files of their own, so robot descriptions are
+/// far smaller than this.
+pub const URDF_FILE_LIMIT_BYTES: u64 = 16 << 20;
+
+/// The text of the URDF file at `path`, refused past [`URDF_FILE_LIMIT_BYTES`].
+pub fn read_urdf_file(path: &Path) -> Result<String, UrdfError> {
+    Ok(read_text_file(path, URDF_FILE_LIMIT_BYTES, "URDF")?)
+}
+
+/// [`load_tree`] on the URDF file at `path`.
+pub fn load_tree_file(path: &Path, spec: &RobotSpec) -> Result<KinematicTree, UrdfError> {
+    load_tree(&read_urdf_file(path)?, spec)
+}
+
+/// The limits babble uses: none for continuous joints; none when `<limit>` is absent (urdf-rs
+/// then gives lower = upper = 0) or, from URDF 1.2, unbounded; otherwise both finite.
+fn limits_of(joint: &urdf_rs::Joint) -> Result<Option<(f64, f64)>, UrdfError> {
+    let (lower, upper) = (joint.limit.lower, joint.limit.upper);
+    let none = matches!(joint.joint_type, urdf_rs::JointType::Continuous)
+        || (lower == 0.0 && upper == 0.0)
+        || (lower == f64::NEG_INFINITY && upper == f64::INFINITY);
+    if none {
+        return Ok(None);
+    }
+    finite(&[lower, upper], || {
+        format!("the limits of joint {:?}", joint.name)
+    })?;
+    if lower > upper {
+        return Err(UrdfError::LowerAboveUpper {
+            joint: joint.name.clone(),
+            lower,
+            upper,
+        });
+    }
+    Ok(Some((lower, upper)))
+}
+
+/// Loads the chain from the root to `spec.effector_link` and the rest of the tree for drawing.
+pub fn load_tree(urdf_text: &str, spec: &RobotSpec) -> Result<KinematicTree, UrdfError> {
+    let robot = parse(urdf_text)?;
+    let s = structure(&robot)?;
+    let effector = s
+        .links
+        .iter()
+        .position(|l| *l == spec.effector_link)
+        .ok_or_else(|| UrdfError::UnknownEffectorLink {
+            link: spec.effector_link.clone(),
+            known: list(&s.links),
+        })?;
+    finite(&spec.effector_point, || "the effector point".into())?;
+
+    let by_name: HashMap<&str, usize> = robot
+        .joints
+        .iter()
+        .enumerate()
+        .map(|(j, joint)| (joint.name.as_str(), j))
+        .collect();
+    let known = || {
+        list(
+            robot
+                .joints
+                .iter()
+                .filter(|j| movable(&j.joint_type))
+                .map(|j| &j.name),
+        )
+    };
+    let find = |role: &'static str, name: &str| {
+        by_name
+            .get(name)
+            .copied()
+            .ok_or_else(|| UrdfError::UnknownJoint {
+                role,
+                name: name.to_owned(),
+                known: known(),
+            })
+    };
+
+    let active: Vec<usize> = match &spec.active_joints {
+        Some(names) => names
+            .iter()
+            .map(|n| find("active", n))
+            .collect::<Result<_, _>>()?,
+        None => (0..robot.joints.len())
+            .filter(|&j| movable(&robot.joints[j].joint_type) && robot.joints[j].mimic.is_none())
+            .collect(),
+    };
+    let mut frozen = vec![0.0; robot.joints.len()];
+    let mut named = vec![false; robot.joints.len()];
+    for &j in &active {
+        let joint = &robot.joints[j];
+        if std::mem::replace(&mut named[j], true) {
+            return Err(UrdfError::RepeatedJoint(joint.name.clone()));
+        }
+        if !movable(&joint.joint_type) {
+            return Err(UrdfError::ActiveKind {
+                joint: joint.name.clone(),
+                kind: kind_name(&joint.joint_type),
+            });
+        }
+        if joint.mimic.is_some() {
+            return Err(UrdfError::MimicActive(joint.name.clone()));
+        }
+    }
+    for (name, value) in &spec.frozen_joints {
+        let j = find("frozen", name)?;
+        let joint = &robot.joints[j];
+        if std::mem::replace(&mut named[j], true) {
+            return Err(UrdfError::RepeatedJoint(joint.name.clone()));
+        }
+        if !movable(&joint.joint_type) {
+            return Err(UrdfError::FrozenKind {
+                joint: joint.name.clone(),
+                kind: kind_name(&joint.joint_type),
+            });
+        }
+        finite(&[*value], || format!("the frozen value of joint {name:?}"))?;
+        frozen[j] = *value;
+    }
+
+    // The joints from the effector link up to the root.
+    let mut on_path = vec![false; robot.joints.len()];
+    let mut link = effector;
+    while let Some(j) = s.ends.iter().position(|&(_, c)| c == link) {
+        on_path[j] = true;
+        link = s.ends[j].0;
+    }
+
+    let mut joints = Vec::with_capacity(robot.joints.len());
+    for (j, joint) in robot.joints.iter().enumerate() {
+        let name = &joint.name;
+        finite(&joint.origin.xyz[..], || {
+            format!("the origin xyz of joint {name:?}")
+        })?;
+        finite(&joint.origin.rpy[..], || {
+            format!("the origin rpy of joint {name:?}")
+        })?;
+        if on_path[j] {
+            if !movable(&joint.joint_type) && joint.joint_type != urdf_rs::JointType::Fixed {
+                return Err(UrdfError::UnsupportedOnPath {
+                    joint: name.clone(),
+                    kind: kind_name(&joint.joint_type),
+                });
+            }
+            if joint.mimic.is_some() {
+                return Err(UrdfError::MimicOnPath(name.clone()));
+            }
+        }
+        let kind = match joint.joint_type {
+            urdf_rs::JointType::Revolute => JointKind::Revolute,
+            urdf_rs::JointType::Continuous => JointKind::Continuous,
+            urdf_rs::JointType::Prismatic => JointKind::Prismatic,
+            // Floating, planar and spherical joints off the path are drawn at their zero pose.
+            _ => JointKind::Fixed,
+        };
+        let (axis, limits) = if kind == JointKind::Fixed {
+            ([1.0, 0.0, 0.0], None)
+        } else {
+            let a = *joint.axis.xyz;
+            finite(&a, || format!("the axis of joint {name:?}"))?;
+            let norm = (a[0] * a[0] + a[1] * a[1] + a[2] * a[2]).sqrt();
+            if norm == 0.0 {
+                return Err(UrdfError::ZeroAxis(name.clone()));
+            }
+            (a.map(|c| c / norm), limits_of(joint)?)
+        };
+        joints.push(TreeJoint {
+            name: name.clone(),
+            kind,
+            parent: s.ends[j].0,
+            child: s.ends[j].1,
+            origin: Affine::from_origin(*joint.origin.xyz, *joint.origin.rpy),
+            axis,
+            limits,
+            active: None,
+            frozen: frozen[j],
+        });
+    }
+    Ok(KinematicTree::build(
+        robot.name.clone(),
+        s.links,
+        s.root,
+        joints,
+        &active,
+        effector,
+        spec.effector_point,
+    ))
+}
+
+/// Errors naming the first active joint without finite limits lower < upper, which babble
+/// needs to learn in normalised joint units (q = mid + q_n · half).
+pub fn check_limits_for_normalising(tree: &KinematicTree) -> Result<(), UrdfError> {
+    normalising_scales(tree).map(|_| ())
+}
+
+/// (mid, half) of every active joint, for `KinematicTree::observe_batch`.
+pub fn normalising_scales(tree: &KinematicTree) -> Result<Vec<(f64, f64)>, UrdfError> {
+    tree.active()
+        .iter()
+        .map(|joint| match joint.limits {
+            Some((lower, upper)) if lower < upper => {
+                Ok(((lower + upper) / 2.0, (upper - lower) / 2.0))
+            }
+            _ => Err(UrdfError::NoLimits(joint.name.clone())),
+        })
+        .collect()
+}

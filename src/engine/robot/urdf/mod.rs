@@ -1,0 +1,23 @@
+//! Robots from URDF files: which joints the learner commands, which link carries the effector
+//! point, and the checks that make the result a tree babble can drive. Meshes, inertia and
+//! dynamics are ignored.
+//!
+//! - `parse`: the text read and checked to be one tree of links and joints;
+//! - `load`: [`load_tree`], the tree the learner drives, as a [`RobotSpec`] asks for it;
+//! - `built_in`: the robots babble brings along;
+//! - `error`: [`UrdfError`], why a URDF can't be used.
+
+pub(crate) mod built_in;
+pub(crate) mod error;
+pub(crate) mod load;
+pub(crate) mod parse;
+#[cfg(test)]
+mod tests;
+
+pub use built_in::{BUILT_IN_ROBOTS, built_in_spec, built_in_tree, built_in_urdf};
+pub use error::UrdfError;
+pub use load::{
+    RobotSpec, URDF_FILE_LIMIT_BYTES, check_limits_for_normalising, load_tree, load_tree_file,
+    normalising_scales, read_urdf_file,
+};
+pub use parse::{leaf_links, sole_leaf_link};

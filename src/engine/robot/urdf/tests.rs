@@ -1,0 +1,299 @@
+//! The URDF loader on small robots written for each check, and on the files in `tests/robots`.
+
+use std::path::Path;
+
+use super::built_in::{BUILT_IN_ROBOTS, built_in_spec, built_in_tree, built_in_urdf};
+use super::error::UrdfError;
+use super::load::{RobotSpec, check_limits_for_normalising, load_tree, load_tree_file};
+use super::parse::sole_leaf_link;
+use crate::engine::robot::arm::Arm;
+
+const LIMIT: &str = r#"<limit lower="-1" upper="1" effort="1" velocity="1"/>"#;
+
+/// base → a (j1) → b (j2) → c (j3, fixed), with `extra` links and joints added.
+fn robot(extra: &str) -> String {
+    format!(
+        r#"<robot name="t">
+          <link name="base"/><link name="a"/><link name="b"/><link name="c"/>
+          <joint name="j1" type="revolute"><parent link="base"/><child link="a"/>
+            <origin xyz="0 0 0.1"/><axis xyz="0 0 1"/>{LIMIT}</joint>
+          <joint name="j2" type="revolute"><parent link="a"/><child link="b"/>
+            <origin xyz="0.3 0 0"/><axis xyz="0 1 0"/>{LIMIT}</joint>
+          <joint name="j3" type="fixed"><parent link="b"/><child link="c"/>
+            <origin xyz="0.2 0 0"/></joint>
+          {extra}
+        </robot>"#
+    )
+}
+
+fn spec(effector: &str) -> RobotSpec {
+    RobotSpec {
+        effector_link: effector.into(),
+        effector_point: [0.0; 3],
+        active_joints: None,
+        frozen_joints: Vec::new(),
+    }
+}
+
+fn active(names: &[&str]) -> RobotSpec {
+    RobotSpec {
+        active_joints: Some(names.iter().map(|n| n.to_string()).collect()),
+        ..spec("c")
+    }
+}
+
+fn err(text: &str, spec: &RobotSpec) -> UrdfError {
+    match load_tree(text, spec) {
+        Ok(tree) => panic!("loaded {tree:?}"),
+        Err(e) => {
+            let line = e.to_string();
+            assert!(!line.contains('\n') && !line.is_empty(), "{line}");
+            e
+        }
+    }
+}
+
+#[test]
+fn planar3_matches_the_planar_arm() {
+    let text = include_str!("../../../../tests/robots/planar3.urdf");
+    let tree = match load_tree(text, &spec("tip")) {
+        Ok(t) => t,
+        Err(e) => panic!("{e}"),
+    };
+    assert_eq!(sole_leaf_link(text).ok().as_deref(), Some("tip"));
+    let arm = Arm::with_segments(vec![0.5, 0.3, 0.2]);
+    for q in [
+        [0.0, 0.0, 0.0],
+        [0.3, -1.1, 2.0],
+        [3.0, 1.5, -2.5],
+        [-0.7, 0.2, 0.9],
+    ] {
+        let (p, expected) = (tree.effector(&q), arm.effector(&q));
+        assert!((p[0] - expected[0]).abs() < 1e-12 && (p[1] - expected[1]).abs() < 1e-12);
+        assert!(p[2].abs() < 1e-12);
+    }
+}
+
+#[test]
+fn the_template_loads_and_takes_every_movable_joint() {
+    let tree = match load_tree(&robot(""), &spec("c")) {
+        Ok(t) => t,
+        Err(e) => panic!("{e}"),
+    };
+    let names: Vec<&str> = tree.active().iter().map(|j| j.name.as_str()).collect();
+    assert_eq!(names, ["j1", "j2"]);
+    let p = tree.effector(&[0.0, 0.0]);
+    assert!((p[0] - 0.5).abs() < 1e-12 && (p[2] - 0.1).abs() < 1e-12);
+    assert!(check_limits_for_normalising(&tree).is_ok());
+}
+
+#[test]
+fn missing_file() {
+    let e = load_tree_file(Path::new("/no/such/dir/robot.urdf"), &spec("c"));
+    assert!(matches!(e, Err(UrdfError::Io(_))), "{e:?}");
+}
+
+#[test]
+fn not_urdf_and_malformed_xml() {
+    let e = err(
+        include_str!("../../../../tests/robots/bad/not_urdf.urdf"),
+        &spec("a"),
+    );
+    assert!(
+        matches!(&e, UrdfError::NotUrdf(root) if root == "model"),
+        "{e}"
+    );
+    let e = err(
+        include_str!("../../../../tests/robots/bad/malformed.urdf"),
+        &spec("a"),
+    );
+    assert!(matches!(e, UrdfError::MalformedXml(_)), "{e}");
+    let e = err("robot, but not XML", &spec("a"));
+    assert!(matches!(e, UrdfError::MalformedXml(_)), "{e}");
+}
+
+#[test]
+fn unknown_names() {
+    let e = err(&robot(""), &spec("hand"));
+    assert!(matches!(e, UrdfError::UnknownEffectorLink { .. }), "{e}");
+    let e = err(&robot(""), &active(&["j1", "j9"]));
+    assert!(
+        matches!(&e, UrdfError::UnknownJoint { role: "active", name, .. } if name == "j9"),
+        "{e}"
+    );
+    let frozen = RobotSpec {
+        frozen_joints: vec![("nope".into(), 0.1)],
+        ..active(&["j1"])
+    };
+    let e = err(&robot(""), &frozen);
+    assert!(
+        matches!(e, UrdfError::UnknownJoint { role: "frozen", .. }),
+        "{e}"
+    );
+    let e = err(&robot(""), &active(&["j1", "j1"]));
+    assert!(matches!(e, UrdfError::RepeatedJoint(_)), "{e}");
+}
+
+#[test]
+fn frozen_joints_fold_into_the_chain() {
+    let frozen = RobotSpec {
+        frozen_joints: vec![("j2".into(), -std::f64::consts::FRAC_PI_2)],
+        ..active(&["j1"])
+    };
+    let tree = match load_tree(&robot(""), &frozen) {
+        Ok(t) => t,
+        Err(e) => panic!("{e}"),
+    };
+    // j2 about y by −90° turns the last 0.2 m from +x to +z.
+    let p = tree.effector(&[0.0]);
+    assert!(
+        (p[0] - 0.3).abs() < 1e-12 && (p[2] - 0.3).abs() < 1e-12,
+        "{p:?}"
+    );
+    let e = err(
+        &robot(""),
+        &RobotSpec {
+            frozen_joints: vec![("j3".into(), 0.0)],
+            ..active(&["j1"])
+        },
+    );
+    assert!(matches!(e, UrdfError::FrozenKind { .. }), "{e}");
+}
+
+#[test]
+fn not_a_tree() {
+    let e = err(
+        include_str!("../../../../tests/robots/bad/loop.urdf"),
+        &spec("a"),
+    );
+    assert!(matches!(e, UrdfError::Loop(_)), "{e}");
+    let two_parents =
+        robot(r#"<joint name="j4" type="fixed"><parent link="a"/><child link="c"/></joint>"#);
+    let e = err(&two_parents, &spec("c"));
+    assert!(matches!(e, UrdfError::TwoParents { .. }), "{e}");
+    let e = err(&robot(r#"<link name="stray"/>"#), &spec("c"));
+    assert!(matches!(e, UrdfError::SeveralRoots(_)), "{e}");
+}
+
+#[test]
+fn joint_kinds_on_and_off_the_path() {
+    let e = err(&robot(""), &active(&["j1", "j3"]));
+    assert!(
+        matches!(e, UrdfError::ActiveKind { kind: "fixed", .. }),
+        "{e}"
+    );
+    for kind in ["floating", "planar"] {
+        let text = robot(&format!(
+            r#"<link name="d"/><joint name="free" type="{kind}"><parent link="c"/><child link="d"/></joint>"#
+        ));
+        let e = err(&text, &spec("d"));
+        assert!(matches!(e, UrdfError::UnsupportedOnPath { .. }), "{e}");
+        // Off the path it is drawn and ignored.
+        assert!(load_tree(&text, &spec("c")).is_ok());
+    }
+    let mimic = robot(&format!(
+        r#"<link name="d"/><joint name="copy" type="revolute"><parent link="c"/><child link="d"/>
+           <axis xyz="1 0 0"/>{LIMIT}<mimic joint="j1"/></joint>"#
+    ));
+    let e = err(&mimic, &spec("d"));
+    assert!(matches!(e, UrdfError::MimicOnPath(_)), "{e}");
+    // Off the path, a mimic joint is left out of the default active joints ...
+    let tree = load_tree(&mimic, &spec("c"));
+    assert_eq!(tree.map(|t| t.joints()).ok(), Some(2));
+    // ... and refused as an active one.
+    let e = err(&mimic, &active(&["j1", "copy"]));
+    assert!(matches!(e, UrdfError::MimicActive(_)), "{e}");
+}
+
+#[test]
+fn off_path_active_joints_do_not_move_the_effector() {
+    let text = robot(&format!(
+        r#"<link name="head"/><joint name="pan" type="revolute"><parent link="a"/><child link="head"/>
+           <origin xyz="0 0 0.2"/><axis xyz="0 0 1"/>{LIMIT}</joint>"#
+    ));
+    let tree = match load_tree(&text, &spec("c")) {
+        Ok(t) => t,
+        Err(e) => panic!("{e}"),
+    };
+    let moves: Vec<bool> = tree.active().iter().map(|j| j.moves_effector).collect();
+    assert_eq!(moves, [true, true, false]);
+    assert_eq!(
+        tree.effector(&[0.2, 0.3, 0.0]),
+        tree.effector(&[0.2, 0.3, 1.0])
+    );
+}
+
+#[test]
+fn numbers_must_be_finite() {
+    let cases = [
+        robot("").replacen(r#"xyz="0.3 0 0""#, r#"xyz="0.3 NaN 0""#, 1),
+        robot("").replacen(
+            r#"<origin xyz="0 0 0.1"/>"#,
+            r#"<origin xyz="0 0 0.1" rpy="inf 0 0"/>"#,
+            1,
+        ),
+        robot("").replacen(r#"<axis xyz="0 0 1"/>"#, r#"<axis xyz="0 0 inf"/>"#, 1),
+        robot("").replacen(r#"lower="-1""#, r#"lower="nan""#, 1),
+        robot("").replacen(r#"upper="1""#, r#"upper="inf""#, 1),
+    ];
+    for text in &cases {
+        let e = err(text, &spec("c"));
+        assert!(matches!(e, UrdfError::NonFinite(_)), "{e}");
+    }
+    let point = RobotSpec {
+        effector_point: [0.0, f64::NAN, 0.0],
+        ..spec("c")
+    };
+    assert!(matches!(err(&robot(""), &point), UrdfError::NonFinite(_)));
+    let frozen = RobotSpec {
+        frozen_joints: vec![("j2".into(), f64::INFINITY)],
+        ..active(&["j1"])
+    };
+    assert!(matches!(err(&robot(""), &frozen), UrdfError::NonFinite(_)));
+}
+
+#[test]
+fn axes_and_limits() {
+    let zero = robot("").replacen(r#"<axis xyz="0 0 1"/>"#, r#"<axis xyz="0 0 0"/>"#, 1);
+    assert!(matches!(err(&zero, &spec("c")), UrdfError::ZeroAxis(_)));
+    let crossed = robot("").replacen(r#"lower="-1" upper="1""#, r#"lower="1" upper="-1""#, 1);
+    let e = err(&crossed, &spec("c"));
+    assert!(matches!(e, UrdfError::LowerAboveUpper { .. }), "{e}");
+    // A continuous joint, and a revolute one without <limit>, can't be normalised.
+    for (from, to) in [(r#"type="revolute""#, r#"type="continuous""#), (LIMIT, "")] {
+        let text = robot("").replacen(from, to, 1);
+        let tree = match load_tree(&text, &spec("c")) {
+            Ok(t) => t,
+            Err(e) => panic!("{e}"),
+        };
+        assert_eq!(tree.active()[0].limits, None);
+        let e = check_limits_for_normalising(&tree);
+        assert!(
+            matches!(&e, Err(UrdfError::NoLimits(j)) if j == "j1"),
+            "{e:?}"
+        );
+    }
+    // A non-unit axis is normalised.
+    let long = robot("").replacen(r#"<axis xyz="0 0 1"/>"#, r#"<axis xyz="0 0 2"/>"#, 1);
+    let tree = load_tree(&long, &spec("c"));
+    assert_eq!(tree.map(|t| t.active()[0].axis).ok(), Some([0.0, 0.0, 1.0]));
+}
+
+#[test]
+fn leaves() {
+    let text = include_str!("../../../../tests/robots/bad/two_leaves.urdf");
+    let e = sole_leaf_link(text);
+    assert!(
+        matches!(&e, Err(UrdfError::SeveralLeaves(l)) if l == "left, right"),
+        "{e:?}"
+    );
+}
+
+#[test]
+fn built_ins_load() {
+    for name in BUILT_IN_ROBOTS {
+        let tree = built_in_tree(name).map(|t| t.map(|t| t.joints()).ok());
+        assert_eq!(tree, Some(Some(15)));
+    }
+    assert!(built_in_urdf("nope").is_none() && built_in_spec("nope").is_none());
+}
