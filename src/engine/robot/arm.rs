@@ -75,20 +75,13 @@ impl Arm {
         }
     }
 
-    /// Effector position (x, y) in metres.
+    /// Effector position (x, y) in metres: f(q) = Σ_i l_i·(cos, sin)(q_1 + … + q_i).
     pub fn effector(&self, q: &[f64]) -> [f64; 2] {
-        let mut angle = 0.0;
-        let mut pos = [0.0, 0.0];
-        for (qi, li) in q.iter().zip(&self.segments_m) {
-            angle += qi;
-            let (s, c) = angle.sin_cos();
-            pos[0] += li * c;
-            pos[1] += li * s;
-        }
-        pos
+        self.segment_ends(q).last().unwrap_or([0.0, 0.0])
     }
 
-    /// Effector height in metres; cheaper than `effector` because it needs no cosines.
+    /// Effector height in metres, `effector(q)[1]` to the bit; cheaper because it needs no
+    /// cosines.
     pub fn height(&self, q: &[f64]) -> f64 {
         let mut angle = 0.0;
         let mut y = 0.0;
@@ -109,19 +102,22 @@ impl Arm {
         }
     }
 
-    /// Base, every joint and the effector, in order: m + 1 points, for drawing the arm.
-    pub fn joint_positions(&self, q: &[f64]) -> Vec<[f64; 2]> {
-        let mut angle = 0.0;
-        let mut pos = [0.0, 0.0];
-        let mut points = Vec::with_capacity(q.len() + 1);
-        points.push(pos);
-        for (qi, li) in q.iter().zip(&self.segments_m) {
+    /// The end of each segment in turn, the last one the effector: the partial sums of f(q).
+    fn segment_ends<'a>(&'a self, q: &'a [f64]) -> impl Iterator<Item = [f64; 2]> + 'a {
+        let (mut angle, mut pos) = (0.0, [0.0, 0.0]);
+        q.iter().zip(&self.segments_m).map(move |(qi, li)| {
             angle += qi;
             let (s, c) = angle.sin_cos();
             pos = [pos[0] + li * c, pos[1] + li * s];
-            points.push(pos);
-        }
-        points
+            pos
+        })
+    }
+
+    /// Base, every joint and the effector, in order: m + 1 points, for drawing the arm.
+    pub fn joint_positions(&self, q: &[f64]) -> Vec<[f64; 2]> {
+        std::iter::once([0.0, 0.0])
+            .chain(self.segment_ends(q))
+            .collect()
     }
 
     /// Positional Jacobian ∂(x, y)/∂q, row-major 2 × m. Used only by tools that pose the arm
@@ -165,6 +161,21 @@ mod tests {
             let expected = 0.5 * q1.sin() + 0.5 * (q1 + q2).sin();
             assert!(close(arm.height(&[q1, q2]), expected));
             assert!(close(arm.effector(&[q1, q2])[1], expected));
+        }
+    }
+
+    #[test]
+    fn height_is_the_effectors_y_to_the_bit() {
+        let arm = Arm::with_segments(vec![0.5, 0.3, 0.2, 0.4]);
+        for k in 0..200 {
+            let q: Vec<f64> = (0..4)
+                .map(|i| ((k * 4 + i) as f64 * 0.71).sin() * 4.0)
+                .collect();
+            assert_eq!(
+                arm.height(&q).to_bits(),
+                arm.effector(&q)[1].to_bits(),
+                "{q:?}"
+            );
         }
     }
 

@@ -135,16 +135,9 @@ mod tests {
         ];
         let mut out = [f64x4::ZERO; 2];
         arm.observe_lanes(Observation::PLANAR_POSITION, &q, &mut out);
-        for k in 0..4 {
-            // Lane k on its own, through `wide`'s sine.
-            let (mut angle, mut x, mut y) = (0.0, 0.0, 0.0);
-            for (qi, &li) in q.iter().zip(arm.segments_m()) {
-                angle += qi.to_array()[k];
-                let (s, c) = f64x4::splat(angle).sin_cos();
-                x = c.to_array()[0].mul_add(li, x);
-                y = s.to_array()[0].mul_add(li, y);
-            }
-            for (got, want) in [(out[0].to_array()[k], x), (out[1].to_array()[k], y)] {
+        let (x, y) = arm.chain_exact(&|i| q[i]);
+        for (got, want) in [(out[0], x), (out[1], y)] {
+            for (k, (got, want)) in got.to_array().into_iter().zip(want.to_array()).enumerate() {
                 let same = got.to_bits() == want.to_bits() || (got.is_nan() && want.is_nan());
                 assert!(same, "lane {k}: {got} vs {want}");
             }

@@ -86,3 +86,43 @@ pub(crate) fn write_effector(observation: Observation, (x, y): (f64x4, f64x4), o
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::{RngExt, SeedableRng};
+    use rand_chacha::ChaCha8Rng;
+
+    /// Each lane against [`Arm::effector`]: the fused multiply-adds and `wide`'s sine round
+    /// differently from the scalar sum, by at most a few units in the last place per joint.
+    #[test]
+    fn four_lanes_are_the_scalar_chain_within_rounding() {
+        let mut rng = ChaCha8Rng::seed_from_u64(4);
+        for joints in [1, 2, 3, 7, 50] {
+            let arm = Arm::with_segments((0..joints).map(|i| 0.1 + 0.03 * i as f64).collect());
+            let tolerance_m = 4.0 * joints as f64 * f64::EPSILON * arm.length_m();
+            for scale in [0.5, 3.0, 40.0] {
+                for _ in 0..200 {
+                    let q: Vec<f64x4> = (0..joints)
+                        .map(|_| {
+                            f64x4::new(std::array::from_fn(|_| rng.random_range(-scale..scale)))
+                        })
+                        .collect();
+                    for (x, y) in [arm.chain_x4(|i| q[i]), arm.chain_exact(&|i| q[i])] {
+                        for k in 0..4 {
+                            let lane: Vec<f64> = q.iter().map(|v| v.to_array()[k]).collect();
+                            let [want_x, want_y] = arm.effector(&lane);
+                            let (got_x, got_y) = (x.to_array()[k], y.to_array()[k]);
+                            assert!(
+                                (got_x - want_x).abs() <= tolerance_m
+                                    && (got_y - want_y).abs() <= tolerance_m,
+                                "{joints} joints, lane {k}: ({got_x}, {got_y}) vs \
+                                 ({want_x}, {want_y})"
+                            );
+                        }
+                    }
+                }
+            }
+        }
+    }
+}

@@ -139,3 +139,44 @@ impl Affine {
         [row(0), row(1), row(2)]
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::engine::robot::test_robots::{humanoid_tree, skew_tree};
+
+    /// Each lane against [`KinematicTree::effector`] at the same physical joint values.
+    #[test]
+    fn four_lanes_are_the_scalar_chain_within_rounding() {
+        for tree in [humanoid_tree(), skew_tree()] {
+            let m = tree.joints();
+            let scale = vec![(0.1, 0.9); m];
+            let command = |g: usize, a: usize| {
+                f64x4::new(std::array::from_fn(|k| {
+                    3.0 * ((g * 31 + a * 4 + k) as f64 * 0.37).sin()
+                }))
+            };
+            for p in [
+                tree.points_x4::<2>(&scale, command),
+                tree.points_exact::<2>(&scale, &command),
+            ] {
+                for (g, p) in p.iter().enumerate() {
+                    for k in 0..4 {
+                        let q: Vec<f64> = (0..m)
+                            .map(|a| 0.1 + 0.9 * command(g, a).to_array()[k])
+                            .collect();
+                        let want = tree.effector(&q);
+                        for axis in 0..3 {
+                            let got = p[axis].to_array()[k];
+                            assert!(
+                                (got - want[axis]).abs() < 1e-12,
+                                "group {g}, lane {k}, axis {axis}: {got} vs {}",
+                                want[axis]
+                            );
+                        }
+                    }
+                }
+            }
+        }
+    }
+}

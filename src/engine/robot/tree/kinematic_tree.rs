@@ -59,7 +59,9 @@ impl KinematicTree {
     }
 
     /// Effector position (x, y, z) in metres in the root frame for active joint values `q`
-    /// (radians, or metres for prismatic joints).
+    /// (radians, or metres for prismatic joints): f(q), the point carried from the hand back to
+    /// the root one step at a time. The batched kernels are checked against it, and it against
+    /// the product of every link's frame.
     pub fn effector(&self, q: &[f64]) -> [f64; 3] {
         let mut p = self.tail_m;
         for step in self.steps.iter().rev() {

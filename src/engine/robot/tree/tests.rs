@@ -131,3 +131,18 @@ fn segments_cover_the_whole_tree() {
     assert_eq!(tree.root_link(), "base");
     assert_eq!(tree.effector_link(), "r_wrist");
 }
+
+/// The path walk of [`KinematicTree::effector`] against the product of every link's frame.
+#[test]
+fn the_effector_is_the_whole_trees_frames_within_rounding() {
+    for tree in [humanoid_tree(), skew_tree()] {
+        let m = tree.joints();
+        for k in 0..20 {
+            let q: Vec<f64> = (0..m)
+                .map(|i| ((i * 5 + k * 11) as f64 * 0.43).sin())
+                .collect();
+            let hand = tree.segments(&q).last().copied().unwrap_or_default().1;
+            assert_close(tree.effector(&q), hand, 1e-12);
+        }
+    }
+}
