@@ -133,13 +133,18 @@ mod tests {
             f64x4::new([0.5, 4e15, f64::NAN, 0.1]),
             f64x4::new([-0.2, 0.7, 0.3, 2.0]),
         ];
-        let mut out = [f64x4::ZERO; 2];
-        arm.observe_lanes(Observation::PLANAR_POSITION, &q, &mut out);
         let (x, y) = arm.chain_exact(&|i| q[i]);
-        for (got, want) in [(out[0], x), (out[1], y)] {
-            for (k, (got, want)) in got.to_array().into_iter().zip(want.to_array()).enumerate() {
-                let same = got.to_bits() == want.to_bits() || (got.is_nan() && want.is_nan());
-                assert!(same, "lane {k}: {got} vs {want}");
+        // As the CPU runs it (eight lanes where it has AVX-512), and on four lanes.
+        let (mut here, mut four) = ([f64x4::ZERO; 2], [f64x4::ZERO; 2]);
+        arm.observe_lanes(Observation::PLANAR_POSITION, &q, &mut here);
+        arm.observe_lanes_x4(Observation::PLANAR_POSITION, &q, &mut four);
+        for out in [here, four] {
+            for (got, want) in [(out[0], x), (out[1], y)] {
+                for (k, (got, want)) in got.to_array().into_iter().zip(want.to_array()).enumerate()
+                {
+                    let same = got.to_bits() == want.to_bits() || (got.is_nan() && want.is_nan());
+                    assert!(same, "lane {k}: {got} vs {want}");
+                }
             }
         }
     }

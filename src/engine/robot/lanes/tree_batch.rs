@@ -163,12 +163,6 @@ mod tests {
                 ((g * 31 + a * 4 + k) as f64 * 0.37).sin()
             }))
         };
-        // In range, the fast sine is wide's to the bit.
-        assert_eq!(
-            bits(&tree.points_lanes::<2>(Avx512::detect(), &scale, ordinary)),
-            bits(&tree.points_exact::<2>(&scale, &ordinary))
-        );
-        // One huge command in one lane of one joint: every lane is wide's.
         let huge = |g: usize, a: usize| {
             let v = ordinary(g, a);
             let mut lanes = v.to_array();
@@ -177,12 +171,19 @@ mod tests {
             }
             f64x4::new(lanes)
         };
-        let fast = tree.points_lanes::<2>(Avx512::detect(), &scale, huge);
-        assert_eq!(bits(&fast), bits(&tree.points_exact::<2>(&scale, &huge)));
-        assert_ne!(
-            bits(&fast),
-            bits(&tree.points_lanes::<2>(Avx512::detect(), &scale, ordinary))
-        );
+        // The four-lane sines, and the eight-lane ones where this CPU has them.
+        for x8 in [None, Avx512::detect()] {
+            // In range, the fast sine is wide's to the bit.
+            let fast = tree.points_lanes::<2>(x8, &scale, ordinary);
+            assert_eq!(
+                bits(&fast),
+                bits(&tree.points_exact::<2>(&scale, &ordinary))
+            );
+            // One huge command in one lane of one joint: every lane is wide's.
+            let past = tree.points_lanes::<2>(x8, &scale, huge);
+            assert_eq!(bits(&past), bits(&tree.points_exact::<2>(&scale, &huge)));
+            assert_ne!(bits(&past), bits(&fast));
+        }
     }
 
     fn bits(points: &[[f64x4; 3]]) -> Vec<[u64; 4]> {
