@@ -60,7 +60,7 @@ impl KinematicTree {
 
 impl Step {
     /// The step on G groups of four points, one point per lane, group g at joint values
-    /// v[g]: the motion is matched once for all of them.
+    /// v\[g\]: the motion is matched once for all of them.
     #[inline(always)]
     pub(crate) fn apply_groups<const G: usize>(
         &self,

@@ -8,6 +8,10 @@
 //! - `affine`: rigid transforms in URDF's convention.
 //!
 //! The batched forward kinematics on SIMD lanes is in [`super::lanes`].
+//!
+//! [`KinematicTree`]: kinematic_tree::KinematicTree
+//! [`JointKind`]: joints::JointKind
+//! [`ActiveJoint`]: joints::ActiveJoint
 
 pub(crate) mod affine;
 pub(crate) mod build;
