@@ -3,7 +3,7 @@
 //! probes a target (`probe`).
 
 use crate::engine::Snapshot;
-use crate::engine::posing::pose_towards;
+use crate::engine::pose_towards;
 use crate::experiment::Config;
 use crate::render::FrameOptions;
 use crate::render::plot::Plot;

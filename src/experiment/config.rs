@@ -18,11 +18,12 @@ use super::keys;
 use super::preset;
 use super::robot_keys;
 use crate::engine::features::term_count;
+use crate::engine::robot::home;
 use crate::engine::text_file::read_text_file;
 use crate::engine::{
     Arm, EngineKind, GradientScale, GridAxis, InputConditioning, JointLimits, LearnerParams,
     Observation, Robot, SensoryNoise, SolverKind, Strategy, TargetSet, Task, TreeRobot,
-    VariationAmplitude, home,
+    VariationAmplitude,
 };
 
 /// One axis of the target grid as written in TOML: [min, max, count].

@@ -11,7 +11,7 @@ use super::legend::{self, Corner, Entry, Swatch};
 use super::view_context::ViewContext;
 use super::workspace::{lift, samples_entry};
 use super::{default_target, left_out, marker_targets, weight_shades};
-use crate::engine::kinematics::AXIS_NAMES;
+use crate::engine::robot::task::AXIS_NAMES;
 use crate::engine::{Robot, Snapshot, TargetSet};
 use crate::render::frame_layout::WorkspaceLayout;
 use crate::render::frame_options::FrameOptions;
