@@ -1,7 +1,7 @@
 //! Tree robots in the learner: the humanoid of Figs. 10–11 and a URDF of the tests' own, with
 //! reduced runs (fixed seeds). Each test states the result it would fail to show.
 
-use babble::engine::weights::{inverse_target_steps, path_weights};
+use babble::engine::learn::weights::sample_weight;
 use babble::engine::{Learner, Robot, SampleKind, StepOutcome};
 use babble::experiment::{Config, ConfigSource};
 
@@ -171,21 +171,30 @@ fn clamped_commands_are_what_is_weighted() {
     );
     assert!(s.commands.iter().all(|q| (-1.0..=1.0).contains(q)));
     let steps = learner.params().targets.path_len();
-    let mut inv = Vec::new();
-    inverse_target_steps(&s.targets, n, &mut inv);
+    let step = |values: &[f64], width: usize, row: usize| -> Vec<f64> {
+        (0..width)
+            .map(|k| values[row * width + k] - values[(row - 1) * width + k])
+            .collect()
+    };
+    let largest = s.weights.iter().copied().fold(0.0, f64::max);
     for v in 0..learner.params().variations {
         let (first, home) = (v * (steps + 1), v * (steps + 1) + steps);
         assert_eq!(s.kinds[home], SampleKind::Home);
-        let mut expected = vec![0.0; steps];
-        path_weights(
-            &s.targets,
-            &inv,
-            &s.observed[first * n..home * n],
-            &s.commands[first * m..home * m],
-            (n, m),
-            &mut expected,
-        );
-        assert_eq!(&s.weights[first..home], expected.as_slice());
+        assert_eq!(s.weights[first], 0.0, "a path's first sample");
+        for t in 1..steps {
+            // eq. (11) on the stored samples, as the reference epoch weighs them; the lanes'
+            // folded formula rounds differently (see tests/engine_reference.rs).
+            let expected = sample_weight(
+                &step(&s.targets, n, t),
+                &step(&s.observed, n, first + t),
+                &step(&s.commands, m, first + t),
+            );
+            let got = s.weights[first + t];
+            assert!(
+                (got - expected).abs() <= 2e-10 * largest,
+                "{got} against {expected}"
+            );
+        }
     }
     // And the observation is f of the clamped command.
     for (x, q) in s.observed.chunks(n).zip(s.commands.chunks(m)).take(50) {

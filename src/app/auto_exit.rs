@@ -6,7 +6,7 @@
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-use crate::engine::stages::StageBounds;
+use crate::engine::learn::stages::StageBounds;
 use crate::experiment::output::write_atomic;
 
 use super::learner_thread::Published;

@@ -5,7 +5,7 @@ use std::sync::Arc;
 use std::time::Duration;
 
 use crate::engine::Snapshot;
-use crate::engine::stages::StageBounds;
+use crate::engine::learn::stages::StageBounds;
 use crate::experiment::Config;
 use crate::experiment::record::RecordedTrial;
 use crate::experiment::session::Session;

@@ -12,7 +12,7 @@ use std::thread::JoinHandle;
 use std::time::{Duration, Instant};
 
 use crate::engine::Snapshot;
-use crate::engine::learner::LearnerState;
+use crate::engine::learn::learner::LearnerState;
 use crate::experiment::Config;
 use crate::experiment::record::RecordedTrial;
 use crate::experiment::restart::needs_new_learner;

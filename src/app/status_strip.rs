@@ -1,7 +1,7 @@
 //! The panel's top, never scrolled away: Run / Pause / Step / Reset, slow motion, the
 //! learner's epoch, error and stage, what went wrong if anything did, and its speed.
 
-use crate::engine::stages::{self, StageBounds};
+use crate::engine::learn::stages::{self, StageBounds};
 
 use super::learner_thread::{Command, LearnerThread, Published, Speed};
 use super::slow_motion_control::SlowMotionControl;

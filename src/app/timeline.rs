@@ -7,7 +7,7 @@ use std::time::{Duration, Instant};
 
 use super::history::{History, MAX_BYTES, MAX_KEPT};
 use crate::engine::Snapshot;
-use crate::engine::stages::StageBounds;
+use crate::engine::learn::stages::StageBounds;
 
 /// A replay shows each kept moment this long.
 pub const REPLAY_STEP: Duration = Duration::from_millis(100);

@@ -17,7 +17,7 @@ use super::error::{ConfigError, one_line};
 use super::keys;
 use super::preset;
 use super::robot_keys;
-use crate::engine::features::term_count;
+use crate::engine::learn::model::features::term_count;
 use crate::engine::robot::home;
 use crate::engine::text_file::read_text_file;
 use crate::engine::{

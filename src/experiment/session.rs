@@ -8,7 +8,7 @@ use thiserror::Error;
 use super::config::Config;
 use super::error::ConfigError;
 use super::record::RecordedTrial;
-use crate::engine::learner::LearnerState;
+use crate::engine::learn::learner::LearnerState;
 use crate::engine::{Learner, PerformanceError, Snapshot};
 
 /// The table a session adds to its config; a config loader skips it.

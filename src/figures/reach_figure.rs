@@ -7,8 +7,8 @@ use plotters::prelude::*;
 
 use super::canvas::{Drawing, draw_error, font, titled};
 use super::{Figure, FigureError, Scale};
+use crate::engine::learn::targets::lattice_edges;
 use crate::engine::robot::task::AXIS_NAMES;
-use crate::engine::targets::lattice_edges;
 use crate::engine::{JointUse, Learner, Snapshot, StepOutcome, joint_uses};
 use crate::experiment::Config;
 use crate::render::views::marker_targets;

@@ -8,7 +8,7 @@ use super::catalog::{Plan, SweepPlan};
 use super::conventions::{self, NOISE_M, Outcome, combination_name};
 use super::reach_figure::{self, ReachFigure};
 use super::{Content, Made, Scale};
-use crate::engine::joint_use::{JointUse, irrelevant_range, relevant_used};
+use crate::engine::learn::joint_use::{JointUse, irrelevant_range, relevant_used};
 use crate::experiment::SweepRun;
 use crate::experiment::output::Spread;
 

@@ -11,7 +11,7 @@ use plotters::prelude::*;
 use super::canvas::{Drawing, draw_error, font, titled};
 use super::contours::contour_segments;
 use super::{Figure, FigureError, Scale, SnapshotPlan};
-use crate::engine::stages::StageBounds;
+use crate::engine::learn::stages::StageBounds;
 use crate::engine::{SampleKind, Snapshot, TargetSet, Task};
 use crate::experiment::Config;
 use crate::experiment::record::RecordedTrial;

@@ -9,7 +9,7 @@
 use rand_chacha::ChaCha8Rng;
 
 use crate::engine::VariationAmplitude;
-use crate::engine::variation::Perturbation;
+use crate::engine::learn::variation::Perturbation;
 
 /// A disturbance of the inverse estimate's command, q = g(x*) + e(x*).
 pub trait Exploration: std::fmt::Debug + Send {

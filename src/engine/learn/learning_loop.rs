@@ -3,16 +3,18 @@
 //! A round of the paper's batch goal babbling is an epoch: Algorithm 1's inner loop, then one
 //! update of the inverse estimate. It has two implementations that compute the same thing, the
 //! reference (the definition, [`super::reference`]) and the lanes (the fast path,
-//! [`crate::engine::epoch`]); [`EngineKind`] chooses. Another loop, such as learning from every
+//! [`crate::engine::lanes::lanes_epoch`]); [`EngineKind`] chooses. Another loop, such as learning from every
 //! movement rather than from every epoch, is one more implementation and one more arm in
 //! [`new_loop`].
 
 use rand_chacha::ChaCha8Rng;
 
 use super::engine_kind::EngineKind;
+use super::epoch_setup::EpochSetup;
 use super::reference;
-use crate::engine::epoch::{EpochSamples, EpochSetup, EpochWorkspace};
-use crate::engine::solver::{GradientStep, WeightedStats};
+use super::samples::EpochSamples;
+use crate::engine::lanes::lanes_epoch::EpochWorkspace;
+use crate::engine::learn::model::solver::{GradientStep, WeightedStats};
 use crate::engine::{InverseModel, SolverKind};
 
 /// How a round's samples update the model: the solver, and the gradient solver's step.

@@ -2,7 +2,7 @@
 //!
 //! Every step is one short function, in the order the paper gives them, one sample at a time,
 //! with no lanes, no `unsafe` and nothing read ahead. The engine's fast path
-//! ([`crate::engine::epoch`], four or eight samples per SIMD lane) is an optimisation of this
+//! ([`crate::engine::lanes::lanes_epoch`], four or eight samples per SIMD lane) is an optimisation of this
 //! code: its samples, weights and models are tested against the ones computed here
 //! (`tests/engine_reference.rs`), and `--set engine=reference` runs any command on this code
 //! instead, so a number that looks wrong can be recomputed on the plain version.
@@ -17,9 +17,10 @@ use rand_chacha::ChaCha8Rng;
 
 use super::exploration::{Exploration, new_exploration};
 
-use crate::engine::epoch::{EpochSamples, EpochSetup, SampleKind};
-use crate::engine::solver::{GradientScale, GradientStep, RIDGE_RELATIVE};
-use crate::engine::weights::{direction_weight, efficiency_weight};
+use super::epoch_setup::EpochSetup;
+use super::samples::{EpochSamples, SampleKind};
+use crate::engine::learn::model::solver::{GradientScale, GradientStep, RIDGE_RELATIVE};
+use crate::engine::learn::weights::sample_weight;
 use crate::engine::{InverseModel, SolverKind, Strategy};
 
 /// The weighted sufficient statistics of eq. (14) over one epoch's samples D:
@@ -214,11 +215,6 @@ fn weigh_path(samples: &mut EpochSamples, start: usize, (n, m): (usize, usize)) 
         let turned = difference(&samples.commands, m);
         samples.weights[row] = sample_weight(&intended, &moved, &turned);
     }
-}
-
-/// eq. (11): w = w_dir · w_eff, with w_dir of eq. (9) and w_eff of eq. (10).
-fn sample_weight(intended: &[f64], moved: &[f64], turned: &[f64]) -> f64 {
-    direction_weight(intended, moved) * efficiency_weight(moved, turned)
 }
 
 /// Φ(x) on the model's conditioned inputs (eq. 13's features).

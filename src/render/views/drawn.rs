@@ -4,7 +4,7 @@
 //! budgets then stays far inside the GPU's buffer limits and a frame's time, and the view says
 //! what it left out.
 
-use crate::engine::targets::lattice_edges;
+use crate::engine::learn::targets::lattice_edges;
 use crate::engine::{EpochSamples, GridAxis, SampleKind, TargetSet};
 
 /// Samples a 2-D view draws at most; the paper's largest setup (the humanoid) has 12 300.

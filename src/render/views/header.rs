@@ -73,7 +73,7 @@ pub fn paint(fg: &Painter, rect: Rect, snap: &Snapshot) {
 mod tests {
     use super::*;
     use crate::engine::Learner;
-    use crate::engine::learner::height_params;
+    use crate::engine::learn::learner::height_params;
 
     fn header(params: crate::engine::LearnerParams) -> String {
         text(&Snapshot::capture(&Learner::new(params, 1, 0), &[]))

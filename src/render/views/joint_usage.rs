@@ -9,7 +9,7 @@ use egui::{Align2, Painter, Pos2, Rect, pos2, vec2};
 use super::drawn::{self, DrawnLattice};
 use super::view_context::ViewContext;
 use super::{left_out, panel_title};
-use crate::engine::joint_use::{JointUse, joint_uses};
+use crate::engine::learn::joint_use::{JointUse, joint_uses};
 use crate::engine::{EpochSamples, Robot};
 use crate::render::plot::{Plot, axis_stroke};
 use crate::render::primitives::Primitives;

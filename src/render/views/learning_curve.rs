@@ -9,7 +9,7 @@ use super::curve_overlays::ComparedCurve;
 use super::legend::{self, Corner, Entry, Swatch};
 use super::view_context::ViewContext;
 use crate::engine::PerformanceError;
-use crate::engine::stages::{Stage, StageBounds};
+use crate::engine::learn::stages::{Stage, StageBounds};
 use crate::render::plot::Plot;
 use crate::render::primitives::Primitives;
 use crate::render::style;

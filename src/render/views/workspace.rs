@@ -7,7 +7,7 @@ use super::drawn::{self, DrawnLattice};
 use super::legend::{self, Corner, Entry, Swatch};
 use super::view_context::ViewContext;
 use super::{default_target, height_colour, left_out, marker_targets, weight_shades};
-use crate::engine::metrics::reached;
+use crate::engine::learn::metrics::reached;
 use crate::engine::robot::task::AXIS_NAMES;
 use crate::engine::{Robot, Snapshot, TargetSet};
 use crate::render::frame_layout::WorkspaceLayout;

@@ -3,7 +3,7 @@
 //! task-irrelevant joints stay put and the relevant ones are used). The figure and the
 //! window's joint-usage view both read it from here, so they cannot disagree.
 
-use super::snapshot::Snapshot;
+use crate::engine::learn::snapshot::Snapshot;
 
 /// How one joint is used by the estimate over the given targets.
 #[derive(Clone, Debug, PartialEq)]
@@ -75,9 +75,9 @@ pub fn relevant_used(joints: &[JointUse], threshold: f64) -> (usize, usize) {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::engine::features::PolynomialFeatures;
-    use crate::engine::inverse::InverseModel;
-    use crate::engine::learner::height_params;
+    use crate::engine::learn::learner::height_params;
+    use crate::engine::learn::model::features::PolynomialFeatures;
+    use crate::engine::learn::model::inverse::InverseModel;
     use crate::engine::{Arm, Learner, Robot};
 
     /// A 3-joint arm on the height task whose estimate is g_i(x) = home_i + c_i·x: over the

@@ -6,8 +6,8 @@ use std::ops::Mul;
 
 use wide::f64x4;
 
-use super::robot::clamp_limits::ClampLimits;
-use super::variation::Perturbation;
+use crate::engine::learn::variation::Perturbation;
+use crate::engine::robot::clamp_limits::ClampLimits;
 
 /// b and A of `groups` groups of four variations, lane k of group g holding variation 4g + k.
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -117,7 +117,7 @@ fn perturb<'a, X: Copy>(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::engine::variation::VariationAmplitude;
+    use crate::engine::learn::variation::VariationAmplitude;
     use rand::SeedableRng;
     use rand_chacha::ChaCha8Rng;
 

@@ -2,10 +2,10 @@
 //! frame (the model, the latest epoch's samples and weights, the error history) and nothing
 //! tied to the learner's thread.
 
-use super::epoch::EpochSamples;
-use super::inverse::InverseModel;
-use super::learner::{Learner, LearnerParams};
-use super::metrics::{PerformanceError, commanded};
+use crate::engine::learn::learner::{Learner, LearnerParams};
+use crate::engine::learn::metrics::{PerformanceError, commanded};
+use crate::engine::learn::model::inverse::InverseModel;
+use crate::engine::learn::samples::EpochSamples;
 
 #[derive(Clone, Debug, PartialEq)]
 pub struct Snapshot {
@@ -53,7 +53,7 @@ mod tests {
     #[test]
     fn snapshot_is_plain_data_of_the_latest_epoch() {
         assert_send::<Snapshot>();
-        let mut learner = Learner::new(crate::engine::learner::height_params(), 1, 0);
+        let mut learner = Learner::new(crate::engine::learn::learner::height_params(), 1, 0);
         let before = Snapshot::capture(&learner, &[]);
         assert!(before.samples.is_empty() && before.epoch == 0);
         learner.run(5);

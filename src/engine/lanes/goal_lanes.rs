@@ -11,33 +11,18 @@
 use rand_chacha::ChaCha8Rng;
 use wide::f64x4;
 
-use super::chacha_words::fill_words;
-use super::conditioning::InputScaling;
-use super::epoch::{EpochSamples, EpochSetup, SampleKind};
-use super::lane_sums::LaneSums;
-use super::noise::SensoryNoise;
-use super::read_ahead::ReadAhead;
-use super::standard_normals::StandardNormals;
-use super::tail_rows::{TailInputs, TailRows};
-use super::variation::Perturbation;
-use super::variation_lanes::VariationLanes;
-use super::weights::step_weights;
-
-/// What an epoch's path gives every variation.
-#[derive(Clone, Copy)]
-pub struct PathInputs<'a> {
-    pub setup: &'a EpochSetup<'a>,
-    /// x*_t, n per step.
-    pub targets: &'a [f64],
-    /// g(x*_t), m per step.
-    pub estimates: &'a [f64],
-    /// Δx*_t = x*_t − x*_{t−1}, n per step (0 at t = 0).
-    pub target_steps: &'a [f64],
-    /// 1/‖x*_t − x*_{t−1}‖ per step (0 at t = 0).
-    pub inv_target_steps: &'a [f64],
-    /// The model's input conditioning, applied to x as it is summed.
-    pub scaling: Option<&'a InputScaling>,
-}
+use super::path_inputs::PathInputs;
+use crate::engine::lanes::lane_sums::LaneSums;
+use crate::engine::lanes::step_weights::step_weights;
+use crate::engine::lanes::tail_rows::{TailInputs, TailRows};
+use crate::engine::lanes::variation_lanes::VariationLanes;
+use crate::engine::learn::epoch_setup::EpochSetup;
+use crate::engine::learn::noise::SensoryNoise;
+use crate::engine::learn::samples::{EpochSamples, SampleKind};
+use crate::engine::learn::variation::Perturbation;
+use crate::engine::random::chacha_words::fill_words;
+use crate::engine::random::read_ahead::ReadAhead;
+use crate::engine::random::standard_normals::StandardNormals;
 
 /// The scratch of one lanes epoch, reused from epoch to epoch.
 #[derive(Clone, Debug, Default)]

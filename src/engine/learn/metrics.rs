@@ -1,8 +1,8 @@
 //! Performance error (eq. 3): how far f(g(x*)) lands from x*, over the evaluation set.
 
-use super::inverse::InverseModel;
-use super::robot::kinematics::Robot;
-use super::robot::task::Observation;
+use crate::engine::learn::model::inverse::InverseModel;
+use crate::engine::robot::kinematics::Robot;
+use crate::engine::robot::task::Observation;
 
 /// Distances ‖f(g(x*)) − x*‖ over the evaluation set, in metres.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -82,7 +82,7 @@ pub fn reached(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::engine::features::PolynomialFeatures;
+    use crate::engine::learn::model::features::PolynomialFeatures;
 
     #[test]
     fn constant_estimate_error_is_mean_distance() {

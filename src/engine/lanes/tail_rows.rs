@@ -11,12 +11,12 @@
 
 use wide::f64x4;
 
-use super::epoch::{EpochSamples, SampleKind};
-use super::goal_lanes::PathInputs;
-use super::lane_sums::LaneSums;
-use super::noise::SensoryNoise;
-use super::variation_lanes::VariationLanes;
-use super::weights::lane_step_weights;
+use crate::engine::lanes::lane_sums::LaneSums;
+use crate::engine::lanes::path_inputs::PathInputs;
+use crate::engine::lanes::step_weights::lane_step_weights;
+use crate::engine::lanes::variation_lanes::VariationLanes;
+use crate::engine::learn::noise::SensoryNoise;
+use crate::engine::learn::samples::{EpochSamples, SampleKind};
 
 /// The rows of the last variations and the scratch they are computed in, reused from epoch to
 /// epoch.

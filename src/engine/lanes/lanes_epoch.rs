@@ -1,5 +1,6 @@
-//! One epoch: generate samples with the chosen strategy, weight them, and accumulate the
-//! weighted statistics the solver learns from (Algorithm 1, inner loop).
+//! One epoch on the lanes: generate samples with the chosen strategy, weight them, and
+//! accumulate the weighted statistics the solver learns from (Algorithm 1, inner loop), as
+//! [`crate::engine::learn::reference`] defines them.
 //!
 //! Goal babbling runs four variations per SIMD lane, step by step along the path (see
 //! [`GoalLanes`]). The baselines generate their samples as rows (commands first, then all
@@ -10,78 +11,16 @@ use std::cell::OnceCell;
 use rand::{Rng, RngExt};
 use rand_chacha::ChaCha8Rng;
 
-use super::goal_lanes::{GoalLanes, PathInputs};
-use super::inverse::{InverseModel, RowScratch};
-use super::metrics::commanded;
-use super::noise::SensoryNoise;
-use super::robot::clamp_limits::ClampLimits;
-use super::robot::kinematics::Robot;
-use super::robot::task::Observation;
-use super::solver::WeightedStats;
-use super::strategy::Strategy;
-use super::targets::TargetSet;
-use super::variation::{Perturbation, VariationAmplitude};
-use super::weights::{inverse_target_steps, target_steps};
-
-/// Everything an epoch needs to know about the setup, borrowed from the learner.
-pub struct EpochSetup<'a> {
-    pub observation: Observation,
-    pub strategy: Strategy,
-    pub robot: &'a Robot,
-    /// What commands are clamped to: the robot's limits, if it has any.
-    pub limits: Option<&'a ClampLimits>,
-    pub targets: &'a TargetSet,
-    pub bounds: &'a [(f64, f64)],
-    /// The home posture in learner units.
-    pub home: &'a [f64],
-    pub range_rad: f64,
-    pub amplitude: VariationAmplitude,
-    pub variations: usize,
-    pub noise: SensoryNoise,
-}
-
-/// Where a sample came from.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum SampleKind {
-    /// Along the target path (goal, direct) or drawn at random (motor).
-    Explored,
-    /// The home posture sample of eq. (12).
-    Home,
-}
-
-/// The samples of one epoch: observed x (n per row), observed q (m per row), weights, kinds,
-/// and the epoch's target path (n per target; empty for motor babbling).
-#[derive(Clone, Debug, Default, PartialEq)]
-pub struct EpochSamples {
-    pub inputs: usize,
-    pub joints: usize,
-    pub targets: Vec<f64>,
-    pub observed: Vec<f64>,
-    pub commands: Vec<f64>,
-    pub weights: Vec<f64>,
-    pub kinds: Vec<SampleKind>,
-}
-
-impl EpochSamples {
-    pub fn len(&self) -> usize {
-        self.weights.len()
-    }
-
-    pub fn is_empty(&self) -> bool {
-        self.weights.is_empty()
-    }
-
-    /// Sets up `rows` rows (contents unspecified until written).
-    fn reset(&mut self, inputs: usize, joints: usize, rows: usize) {
-        self.inputs = inputs;
-        self.joints = joints;
-        self.targets.clear();
-        self.observed.resize(rows * inputs, 0.0);
-        self.commands.resize(rows * joints, 0.0);
-        self.weights.resize(rows, 0.0);
-        self.kinds.resize(rows, SampleKind::Explored);
-    }
-}
+use crate::engine::lanes::goal_lanes::GoalLanes;
+use crate::engine::lanes::path_inputs::PathInputs;
+use crate::engine::learn::epoch_setup::EpochSetup;
+use crate::engine::learn::metrics::commanded;
+use crate::engine::learn::model::inverse::{InverseModel, RowScratch};
+use crate::engine::learn::model::solver::WeightedStats;
+use crate::engine::learn::samples::{EpochSamples, SampleKind};
+use crate::engine::learn::strategy::Strategy;
+use crate::engine::learn::variation::Perturbation;
+use crate::engine::learn::weights::{inverse_target_steps, target_steps};
 
 /// Reusable buffers, so an epoch allocates nothing after the first.
 #[derive(Clone, Debug)]

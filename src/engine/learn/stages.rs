@@ -2,7 +2,7 @@
 //!
 #![doc = include_str!("stage_rule.md")]
 
-use super::metrics::PerformanceError;
+use crate::engine::learn::metrics::PerformanceError;
 
 /// The rule in words (Markdown), as this module's documentation states it: the window shows
 /// it beside the stage.

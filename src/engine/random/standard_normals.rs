@@ -16,8 +16,8 @@ use rand::{RngExt, TryRng};
 use rand_chacha::ChaCha8Rng;
 use rand_distr::StandardNormal;
 
-use super::chacha_words::fill_words;
-use super::read_ahead::ReadAhead;
+use crate::engine::random::chacha_words::fill_words;
+use crate::engine::random::read_ahead::ReadAhead;
 
 /// The layers drawn in line: the top two (whose x_{i+1} are x_255, and x_256 = 0) are left to
 /// `StandardNormal`, which keeps the probe below to one word per layer.

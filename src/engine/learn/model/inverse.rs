@@ -3,8 +3,8 @@
 use rand::{Rng, RngExt};
 use wide::f64x4;
 
-use super::conditioning::InputScaling;
-use super::features::PolynomialFeatures;
+use crate::engine::learn::model::conditioning::InputScaling;
+use crate::engine::learn::model::features::PolynomialFeatures;
 
 /// Polynomial inverse model. `weights` is M, row-major m × p: row i maps Φ(x) to q_i, or
 /// Φ(x̃) when the inputs are conditioned (x̃ = (x − c)/h, see `conditioning`).
@@ -249,7 +249,7 @@ mod tests {
 
     #[test]
     fn conditioned_model_computes_its_features_on_the_scaled_input() {
-        use crate::engine::conditioning::InputScaling;
+        use crate::engine::learn::model::conditioning::InputScaling;
         let scaling = InputScaling::from_bounds(&[(0.35, 0.55), (-0.4, -0.2)]);
         let features = PolynomialFeatures::new(2, 2);
         let mut model =

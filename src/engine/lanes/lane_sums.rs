@@ -8,27 +8,16 @@
 //! accumulators once per block. Every accumulator still adds its blocks in order, so the sums
 //! are bit for bit those of one block at a time. Products are added unrounded (fused
 //! multiply-adds) wherever a sum adds them. Where the CPU has AVX-512, the cross terms of two
-//! joints run in one eight-lane instruction ([`super::cross_sums_x8`]), with the same bits.
+//! joints run in one eight-lane instruction ([`crate::engine::lanes::cross_sums_x8`]), with the same bits.
 
 use wide::f64x4;
 
-use super::avx512::Avx512;
-use super::conditioning::InputScaling;
+use crate::engine::avx512::Avx512;
+use crate::engine::lanes::chunk::{CHUNK_BLOCKS, Chunk, PairChunk};
 #[cfg(target_arch = "x86_64")]
-use super::cross_sums_x8::sum_cross_by_pairs;
-use super::features::PolynomialFeatures;
-
-/// Row blocks (four rows each) gathered per chunk. The humanoid's scratch (56 stored
-/// monomials, 15 joints and 3 inputs over 16 blocks) takes 37 KiB and stays in the first-level
-/// cache while the sums run over it; 8 and 32 blocks were measured slower.
-pub(super) const CHUNK_BLOCKS: usize = 16;
-
-/// One quantity's values over a chunk's row blocks.
-pub(super) type Chunk = [f64x4; CHUNK_BLOCKS];
-
-/// Two joints' values over a chunk's row blocks, block by block: joint 2i's four lanes, then
-/// joint 2i + 1's, side by side as the eight-lane cross terms read them.
-pub(super) type PairChunk = [[f64x4; 2]; CHUNK_BLOCKS];
+use crate::engine::lanes::cross_sums_x8::sum_cross_by_pairs;
+use crate::engine::learn::model::conditioning::InputScaling;
+use crate::engine::learn::model::features::PolynomialFeatures;
 
 /// Where joint j sits among the pairs: (pair, half).
 #[inline(always)]

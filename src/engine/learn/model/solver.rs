@@ -7,10 +7,10 @@
 
 use std::collections::HashMap;
 
-use super::conditioning::InputScaling;
-use super::features::PolynomialFeatures;
-use super::inverse::InverseModel;
-use super::lane_sums::LaneSums;
+use crate::engine::lanes::lane_sums::LaneSums;
+use crate::engine::learn::model::conditioning::InputScaling;
+use crate::engine::learn::model::features::PolynomialFeatures;
+use crate::engine::learn::model::inverse::InverseModel;
 use nalgebra::{DMatrix, DVector};
 use serde::{Deserialize, Serialize};
 use wide::f64x4;
@@ -349,7 +349,7 @@ impl DenseGram {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::engine::features::PolynomialFeatures;
+    use crate::engine::learn::model::features::PolynomialFeatures;
 
     const BY_WEIGHT_SUM: GradientStep = GradientStep {
         learning_rate: 0.2,

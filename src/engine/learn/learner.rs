@@ -3,21 +3,22 @@
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 
-use super::conditioning::{InputConditioning, InputScaling};
-use super::epoch::{EpochSamples, EpochSetup};
-use super::features::PolynomialFeatures;
-use super::inverse::InverseModel;
-use super::learn::engine_kind::EngineKind;
-use super::learn::learning_loop::{LearningLoop, UpdateRule, new_loop};
-use super::metrics::{PerformanceError, performance_error};
-use super::noise::SensoryNoise;
-use super::robot::clamp_limits::ClampLimits;
-use super::robot::kinematics::Robot;
-use super::robot::task::{Observation, Task};
-use super::solver::{GradientScale, GradientStep, SolverKind};
-use super::strategy::Strategy;
-use super::targets::TargetSet;
-use super::variation::VariationAmplitude;
+use crate::engine::learn::engine_kind::EngineKind;
+use crate::engine::learn::epoch_setup::EpochSetup;
+use crate::engine::learn::learning_loop::{LearningLoop, UpdateRule, new_loop};
+use crate::engine::learn::metrics::{PerformanceError, performance_error};
+use crate::engine::learn::model::conditioning::{InputConditioning, InputScaling};
+use crate::engine::learn::model::features::PolynomialFeatures;
+use crate::engine::learn::model::inverse::InverseModel;
+use crate::engine::learn::model::solver::{GradientScale, GradientStep, SolverKind};
+use crate::engine::learn::noise::SensoryNoise;
+use crate::engine::learn::samples::EpochSamples;
+use crate::engine::learn::strategy::Strategy;
+use crate::engine::learn::targets::TargetSet;
+use crate::engine::learn::variation::VariationAmplitude;
+use crate::engine::robot::clamp_limits::ClampLimits;
+use crate::engine::robot::kinematics::Robot;
+use crate::engine::robot::task::{Observation, Task};
 
 /// Everything that defines a run. Validated by the experiment layer before it gets here.
 #[derive(Clone, Debug, PartialEq)]
@@ -296,7 +297,7 @@ impl LearnerParams {
 /// The 2-DOF height task of Fig. 5 with the paper's parameters, for tests.
 #[cfg(test)]
 pub(crate) fn height_params() -> LearnerParams {
-    use crate::engine::targets::GridAxis;
+    use crate::engine::learn::targets::GridAxis;
 
     LearnerParams {
         task: Task::Height,
@@ -440,7 +441,7 @@ mod tests {
     /// rows' statistics is the update the lanes made.
     #[test]
     fn lane_sums_are_the_sums_of_the_unpacked_rows() {
-        use super::super::solver::WeightedStats;
+        use crate::engine::learn::model::solver::WeightedStats;
 
         for variations in [1, 3, 5, 6, 7, 20] {
             let params = LearnerParams {

@@ -9,7 +9,7 @@ use rand::Rng;
 use rand_chacha::ChaCha8Rng;
 
 #[cfg(target_arch = "x86_64")]
-use super::avx512::Avx512;
+use crate::engine::avx512::Avx512;
 
 /// Fills `words` with the stream's next 32-bit words and moves `rng` past them. Cast to 64-bit
 /// words they are those `next_u64` gives (the first of each two the low half).
@@ -42,7 +42,7 @@ mod x86 {
 
     use rand_chacha::ChaCha8Rng;
 
-    use super::super::avx512::Avx512;
+    use crate::engine::avx512::Avx512;
 
     /// 32-bit words per block.
     const BLOCK_WORDS: usize = 16;

@@ -13,8 +13,6 @@
 //! - if the intended motion is zero (two equal consecutive targets), no direction is intended:
 //!   w_dir = ½, the value for a motion orthogonal to the intended one.
 
-use wide::f64x4;
-
 /// eq. (9): ½ (1 + cos of the angle between intended and observed motion).
 #[inline]
 pub fn direction_weight(intended: &[f64], observed: &[f64]) -> f64 {
@@ -40,89 +38,12 @@ pub fn efficiency_weight(observed: &[f64], commanded: &[f64]) -> f64 {
     if dq > 0.0 { dx / dq } else { 0.0 }
 }
 
-/// The weights of four samples t ≥ 1, one per lane, each against its predecessor t − 1 on
-/// its own path: eqs. (9)–(11) with the edge cases above, folded into
-/// w = ½ (‖Δx‖ + Δx·Δx*/‖Δx*‖)⁺ / ‖Δq‖ (0 when the joints did not move), which needs no angle
-/// and no division by ‖Δx‖ (tested against the step-by-step definition). The lanes share the
-/// target step Δx* (n values) and its `inv_target_step` 1/‖Δx*‖ (0 where the targets repeat);
-/// `x`, `q` are the observed inputs and joints of step t, one vector each, `previous_*` those
-/// of step t − 1. Each lane adds its terms in the order a sample on its own would.
-#[inline(always)]
-pub fn step_weights(
-    target_step: &[f64],
-    inv_target_step: f64,
-    x: &[f64x4],
-    previous_x: &[f64x4],
-    q: &[f64x4],
-    previous_q: &[f64x4],
-) -> f64x4 {
-    lane_step_weights(
-        |k| f64x4::splat(target_step[k]),
-        f64x4::splat(inv_target_step),
-        x,
-        previous_x,
-        q,
-        previous_q,
-    )
-}
-
-/// [`step_weights`] for four samples each at a step of its own: lane k's target step Δx* is
-/// lane k of `target_step(i)` for input i, its 1/‖Δx*‖ lane k of `inv_target_step`.
-#[inline(always)]
-pub fn lane_step_weights(
-    target_step: impl Fn(usize) -> f64x4,
-    inv_target_step: f64x4,
-    x: &[f64x4],
-    previous_x: &[f64x4],
-    q: &[f64x4],
-    previous_q: &[f64x4],
-) -> f64x4 {
-    let (mut dot, mut dx2) = (f64x4::ZERO, f64x4::ZERO);
-    for (i, (x, previous)) in x.iter().zip(previous_x).enumerate() {
-        let dx = *x - *previous;
-        dot += dx * target_step(i);
-        dx2 += dx * dx;
-    }
-    let mut dq2 = f64x4::ZERO;
-    for (q, previous) in q.iter().zip(previous_q) {
-        let d = *q - *previous;
-        dq2 += d * d;
-    }
-    let projected = dot * inv_target_step;
-    let weight = (f64x4::splat(0.5) * (dx2.sqrt() + projected)).max(f64x4::ZERO) / dq2.sqrt();
-    dq2.simd_gt(f64x4::ZERO).select(weight, f64x4::ZERO)
-}
-
-/// The weights of one path's rows (targets and observed x, n each; observed q, m each), by
-/// [`step_weights`] one row at a time: the weights the lanes give each variation's path.
-pub fn path_weights(
-    targets: &[f64],
-    inv_target_steps: &[f64],
-    observed: &[f64],
-    commands: &[f64],
-    (n, m): (usize, usize),
-    weights: &mut [f64],
-) {
-    let lanes =
-        |values: &[f64]| -> Vec<f64x4> { values.iter().map(|&v| f64x4::splat(v)).collect() };
-    for (t, weight) in weights.iter_mut().enumerate() {
-        *weight = if t == 0 {
-            0.0
-        } else {
-            let step: Vec<f64> = (0..n)
-                .map(|k| targets[t * n + k] - targets[(t - 1) * n + k])
-                .collect();
-            let w = step_weights(
-                &step,
-                inv_target_steps[t],
-                &lanes(&observed[t * n..(t + 1) * n]),
-                &lanes(&observed[(t - 1) * n..t * n]),
-                &lanes(&commands[t * m..(t + 1) * m]),
-                &lanes(&commands[(t - 1) * m..t * m]),
-            );
-            w.to_array()[0]
-        };
-    }
+/// eq. (11): w = w_dir · w_eff, with w_dir of eq. (9) and w_eff of eq. (10), for a sample whose
+/// target moved by `intended`, its effector by `moved` and its joints by `turned` since the
+/// sample before it on its path.
+#[inline]
+pub fn sample_weight(intended: &[f64], moved: &[f64], turned: &[f64]) -> f64 {
+    direction_weight(intended, moved) * efficiency_weight(moved, turned)
 }
 
 /// Δx*_t = x*_t − x*_{t−1} for t ≥ 1, n values per step (0 for t = 0).
@@ -148,8 +69,7 @@ pub fn inverse_target_steps(targets: &[f64], n: usize, out: &mut Vec<f64>) {
 mod tests {
     use super::*;
 
-    /// The weights straight from eqs. (9)–(11), one sample at a time: the reference that
-    /// `step_weights` is checked against.
+    /// eq. (11) along a path, one sample after another, for the hand-computed cases.
     #[derive(Clone, Debug, Default)]
     pub struct PathWeigher {
         previous_target: Vec<f64>,
@@ -187,8 +107,7 @@ mod tests {
                 diff(target, &self.previous_target, &mut self.d_target);
                 diff(observed, &self.previous_observed, &mut self.d_observed);
                 diff(command, &self.previous_command, &mut self.d_command);
-                direction_weight(&self.d_target, &self.d_observed)
-                    * efficiency_weight(&self.d_observed, &self.d_command)
+                sample_weight(&self.d_target, &self.d_observed, &self.d_command)
             } else {
                 0.0
             };
@@ -249,40 +168,6 @@ mod tests {
         // A restart makes the next sample a first sample again.
         w.restart();
         assert_eq!(w.weigh(&[0.4], &[0.4], &[1.0, 1.0]), 0.0);
-    }
-
-    #[test]
-    fn one_pass_matches_the_definition() {
-        let (n, m) = (2, 3);
-        let targets = [0.0, 0.0, 0.1, 0.0, 0.1, 0.0, 0.1, 0.2, 0.3, 0.1, 0.2, -0.1];
-        let observed = [
-            0.0, 0.0, 0.05, 0.01, 0.07, -0.02, 0.06, 0.1, 0.06, 0.1, 0.3, 0.2,
-        ];
-        let commands = [
-            0.0, 0.0, 0.0, 0.1, 0.0, 0.1, 0.2, 0.1, 0.1, 0.2, 0.1, 0.1, 0.2, 0.1, 0.1, 0.3, 0.2,
-            0.0,
-        ];
-        let mut inv = Vec::new();
-        inverse_target_steps(&targets, n, &mut inv);
-        assert_eq!(inv.len(), 6);
-        let mut fast = [0.0; 6];
-        path_weights(&targets, &inv, &observed, &commands, (n, m), &mut fast);
-        let mut weigher = PathWeigher::new(n, m);
-        for t in 0..6 {
-            let slow = weigher.weigh(
-                &targets[t * n..][..n],
-                &observed[t * n..][..n],
-                &commands[t * m..][..m],
-            );
-            assert!(
-                (fast[t] - slow).abs() < 1e-12,
-                "t={t}: {} vs {slow}",
-                fast[t]
-            );
-        }
-        // The case list: t=2 repeats a target, t=4 keeps the joints still.
-        assert_eq!(inv[2], 0.0);
-        assert_eq!(fast[4], 0.0);
     }
 
     #[test]

@@ -1,4 +1,4 @@
-//! The statistics' cross terms Σ w·q_j·Φ_k of [`super::lane_sums`] eight lanes at a time, for
+//! The statistics' cross terms Σ w·q_j·Φ_k of [`crate::engine::lanes::lane_sums`] eight lanes at a time, for
 //! CPUs with AVX-512: joints 2i and 2i + 1 share one 512-bit accumulator per feature, the
 //! feature's four lanes in both halves. Each half does the four-lane path's fused
 //! multiply-add, block after block in the same order, so every sum is the same bits; one
@@ -13,8 +13,8 @@ mod x86 {
 
     use wide::f64x4;
 
-    use super::super::avx512::Avx512;
-    use super::super::lane_sums::{CHUNK_BLOCKS, Chunk, PairChunk};
+    use crate::engine::avx512::Avx512;
+    use crate::engine::lanes::chunk::{CHUNK_BLOCKS, Chunk, PairChunk};
 
     /// Joint pairs per tile, the widest first, each tile with up to four features (eight for
     /// a lone pair): per block it broadcasts each feature's value once and loads each pair
