@@ -2,7 +2,7 @@
 //! full-scale numbers are measured with `babble run`. Each test states the result it would fail
 //! to show.
 
-use babble::engine::learn::metrics::reached;
+use babble::engine::reached;
 use babble::engine::{Learner, StepOutcome};
 use babble::experiment::{Config, ConfigSource, RunResult, run_trials};
 

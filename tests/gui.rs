@@ -667,11 +667,9 @@ fn the_timeline_shows_an_earlier_moment_jumps_to_a_stage_and_replays() {
     );
 
     // Jump to where expansion began: the first kept moment at or after it.
-    let from = babble::engine::learn::stages::StageBounds::detect(
-        &harness.state().latest().snapshot.history,
-    )
-    .expansion_from
-    .expect("the height task expands within 2000 epochs");
+    let from = babble::engine::StageBounds::detect(&harness.state().latest().snapshot.history)
+        .expansion_from
+        .expect("the height task expands within 2000 epochs");
     harness.get_by_label("expansion").click();
     harness.step();
     harness.step();

@@ -1,7 +1,7 @@
 //! Tree robots in the learner: the humanoid of Figs. 10–11 and a URDF of the tests' own, with
 //! reduced runs (fixed seeds). Each test states the result it would fail to show.
 
-use babble::engine::learn::weights::sample_weight;
+use babble::engine::sample_weight;
 use babble::engine::{Learner, Robot, SampleKind, StepOutcome};
 use babble::experiment::{Config, ConfigSource};
 

@@ -10,9 +10,10 @@ pub mod text_file;
 
 // Learning (`learn/`): the learner, what it is made of, and what it reports.
 pub use learn::engine_kind::EngineKind;
+pub use learn::epoch_setup::EpochSetup;
 pub use learn::joint_use::{JointUse, joint_uses};
 pub use learn::learner::{Learner, LearnerParams, LearnerState, StepOutcome};
-pub use learn::metrics::PerformanceError;
+pub use learn::metrics::{PerformanceError, reached};
 pub use learn::model::conditioning::InputConditioning;
 pub use learn::model::features::PolynomialFeatures;
 pub use learn::model::inverse::InverseModel;
@@ -20,9 +21,11 @@ pub use learn::model::solver::{GradientScale, SolverKind};
 pub use learn::noise::SensoryNoise;
 pub use learn::samples::{EpochSamples, SampleKind};
 pub use learn::snapshot::Snapshot;
+pub use learn::stages::{Stage, StageBounds};
 pub use learn::strategy::Strategy;
 pub use learn::targets::{GridAxis, TargetSet};
 pub use learn::variation::VariationAmplitude;
+pub use learn::weights::sample_weight;
 
 // The robot models (`robot/`): what the learner drives and observes.
 pub use robot::arm::{Arm, JointLimits};

@@ -1,20 +1,21 @@
 //! Learning: Algorithm 1 and its parts, defined plainly. [`reference`] is the definition of an
-//! epoch; the lanes (`engine/lanes/`) compute the same, faster.
+//! epoch; the lanes (`engine/lanes/`) compute the same, faster. [`learning_loop`] and
+//! [`exploration`] are where another way of learning or of exploring plugs in.
 
 pub mod engine_kind;
-pub mod epoch_setup;
+pub(crate) mod epoch_setup;
 pub mod exploration;
-pub mod joint_use;
-pub mod learner;
+pub(crate) mod joint_use;
+pub(crate) mod learner;
 pub mod learning_loop;
-pub mod metrics;
-pub mod model;
-pub mod noise;
+pub(crate) mod metrics;
+pub(crate) mod model;
+pub(crate) mod noise;
 pub mod reference;
-pub mod samples;
-pub mod snapshot;
-pub mod stages;
-pub mod strategy;
-pub mod targets;
-pub mod variation;
-pub mod weights;
+pub(crate) mod samples;
+pub(crate) mod snapshot;
+pub(crate) mod stages;
+pub(crate) mod strategy;
+pub(crate) mod targets;
+pub(crate) mod variation;
+pub(crate) mod weights;

@@ -144,6 +144,7 @@ impl Perturbation {
         e
     }
 
+    #[cfg(test)]
     /// max over the box of max_i |e_i(x)|.
     pub fn peak_on(&self, bounds: &[(f64, f64)]) -> f64 {
         let n = self.inputs;

@@ -141,6 +141,7 @@ impl WeightedStats {
         self.samples = 0;
     }
 
+    #[cfg(test)]
     pub fn weight_sum(&self) -> f64 {
         self.weight_sum
     }
@@ -150,6 +151,7 @@ impl WeightedStats {
         self.samples
     }
 
+    #[cfg(test)]
     /// Adds a batch of samples: rows of observed x (n each), rows of observed q (m each), and
     /// one weight per row. The monomials are evaluated already multiplied by the weight, so a
     /// zero-weight row adds exactly nothing.
@@ -253,6 +255,7 @@ impl WeightedStats {
         (self.gram, self.gradient) = (gram, grads);
     }
 
+    #[cfg(test)]
     /// s* along the gradient `grads` (row-major m × p); infinite when the curvature is zero.
     pub fn line_search_step(&self, grads: &[f64]) -> f64 {
         let mut gram = DenseGram::default();
