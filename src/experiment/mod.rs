@@ -5,6 +5,7 @@ pub mod budget;
 pub mod cleanup;
 pub mod config;
 pub mod error;
+pub mod figure_catalog;
 pub mod keys;
 pub mod output;
 pub mod output_dir;

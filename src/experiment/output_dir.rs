@@ -63,7 +63,7 @@ impl OutputKind {
                     || is_figure_file(name)
                     || name
                         .strip_suffix(super::shard::REPORT_PART_SUFFIX)
-                        .is_some_and(|id| crate::figures::catalog::find(id).is_some())
+                        .is_some_and(|id| super::figure_catalog::find(id).is_some())
             }
         }
     }
@@ -81,7 +81,7 @@ fn is_frame_file(name: &str) -> bool {
 /// `ID.png`, `ID.svg`, `ID.csv`, `ID.json` or `ID.toml` for a figure ID.
 fn is_figure_file(name: &str) -> bool {
     name.rsplit_once('.').is_some_and(|(id, ext)| {
-        FIGURE_EXTENSIONS.contains(&ext) && crate::figures::catalog::find(id).is_some()
+        FIGURE_EXTENSIONS.contains(&ext) && super::figure_catalog::find(id).is_some()
     })
 }
 

@@ -7,8 +7,8 @@ use std::sync::OnceLock;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use super::catalog::Figure;
 use super::error::FigureError;
+use crate::experiment::figure_catalog::Figure;
 
 /// The family name figures ask for; registered once with the embedded font.
 pub const FONT: &str = "babble-sans";

@@ -8,12 +8,12 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 
 use super::canvas::{Drawing, draw_error, font, series_colour, titled};
-use super::catalog::Figure;
 use super::error::FigureError;
 use super::report::epochs_to;
 use super::scale::Scale;
 use super::sweep_figure::{LOG_TICKS, tick_label};
 use crate::engine::{GradientScale, VariationAmplitude};
+use crate::experiment::figure_catalog::Figure;
 use crate::experiment::output::Spread;
 use crate::experiment::{Sweep, SweepRun};
 

@@ -7,7 +7,6 @@
 //! would be the same bit for bit. `force` runs it anyway.
 
 pub mod canvas;
-pub mod catalog;
 pub mod contours;
 pub mod conventions;
 pub mod error;
@@ -22,11 +21,12 @@ pub mod sweep_figure;
 
 use std::path::Path;
 
+use crate::experiment::figure_catalog;
 use crate::experiment::output_dir::{FIGURE_EXTENSIONS, OutputDir};
 use crate::experiment::sweep::{parse_sweep_csv, sweep_csv};
 use crate::experiment::{Sweep, SweepRun, SweepSummary};
 
-pub use catalog::{FIGURES, Figure, Plan, SnapshotPlan, SweepPlan};
+pub use crate::experiment::figure_catalog::{FIGURES, Figure, Plan, SnapshotPlan, SweepPlan};
 pub use error::FigureError;
 use reach_figure::ReachFigure;
 pub use scale::Scale;
@@ -49,13 +49,13 @@ pub struct Made {
 }
 
 pub fn find(id: &str) -> Result<&'static Figure, FigureError> {
-    catalog::find(id).ok_or_else(|| FigureError::UnknownFigure {
+    figure_catalog::find(id).ok_or_else(|| FigureError::UnknownFigure {
         id: id.to_string(),
         // The error's text ends with its list, so the suggestion follows it.
         available: format!(
             "{}{}",
-            catalog::ids().join(", "),
-            crate::experiment::suggest::did_you_mean(id, catalog::ids())
+            figure_catalog::ids().join(", "),
+            crate::experiment::suggest::did_you_mean(id, figure_catalog::ids())
         ),
     })
 }

@@ -4,12 +4,12 @@
 
 use std::path::{Path, PathBuf};
 
-use super::catalog::{Plan, SweepPlan};
 use super::conventions::{self, NOISE_M, Outcome, combination_name};
 use super::reach_figure::{self, ReachFigure};
 use super::{Content, Made, Scale};
 use crate::engine::joint_use::{JointUse, irrelevant_range, relevant_used};
 use crate::experiment::SweepRun;
+use crate::experiment::figure_catalog::{Plan, SweepPlan};
 use crate::experiment::output::Spread;
 
 /// One claim of the paper, tested on our data.

@@ -210,7 +210,8 @@ fn request_of(part: &Part) -> Result<(FigureRequest, Vec<&'static Figure>), Merg
         .ids
         .iter()
         .map(|id| {
-            super::catalog::find(id).ok_or_else(|| damaged(format!("it names no figure `{id}`")))
+            crate::experiment::figure_catalog::find(id)
+                .ok_or_else(|| damaged(format!("it names no figure `{id}`")))
         })
         .collect::<Result<_, _>>()?;
     Ok((request, chosen))

@@ -7,9 +7,9 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 
 use super::canvas::{Drawing, draw_error, font, series_colour, titled};
-use super::catalog::{Figure, SweepPlan};
 use super::error::FigureError;
 use crate::experiment::SweepRun;
+use crate::experiment::figure_catalog::{Figure, SweepPlan};
 use crate::experiment::output::Spread;
 
 pub struct SweepFigure<'a> {

@@ -1,4 +1,6 @@
-//! The figures babble reproduces: what each runs, and what the paper says about it.
+//! The figures babble reproduces: what each runs, and what the paper says about it. Kept with
+//! the experiments, below the figures that draw them, because an output directory's rule must
+//! know a figure's files by its ID.
 
 /// A figure whose data is a parameter sweep: error over epochs per value, final error per value.
 #[derive(Clone, Copy, Debug)]
