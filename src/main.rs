@@ -14,7 +14,8 @@ use babble::experiment::output_dir::OutputError;
 use babble::experiment::shard::{MergeError, ShardError};
 use babble::figures::FigureError;
 use babble::render::GpuError;
-use cli::{Cli, Command, UsageError};
+use cli::args::UsageError;
+use cli::{Cli, Command};
 
 fn main() -> ExitCode {
     restore_sigpipe();

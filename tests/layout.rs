@@ -15,7 +15,7 @@ use std::path::{Path, PathBuf};
 const MAX_LINES: usize = 700;
 
 #[test]
-#[ignore = "the engine, render and cli trees still have import cycles"]
+#[ignore = "src/engine and src/render still have import cycles"]
 fn no_import_cycles_between_files() {
     let graph = ImportGraph::from_sources(&read_src());
     let report = graph.cycle_report();
@@ -23,7 +23,7 @@ fn no_import_cycles_between_files() {
 }
 
 #[test]
-#[ignore = "src/app, src/engine and src/experiment still have files over 700 lines"]
+#[ignore = "src/app and src/engine still have files over 700 lines"]
 fn no_file_in_src_over_700_lines() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
     let mut long = Vec::new();

@@ -7,7 +7,7 @@ use clap::Args;
 use babble::engine::avx512::Avx512;
 use babble::experiment::bench::{Budget, CASES, cases_matching, measure};
 
-use super::UsageError;
+use super::args::UsageError;
 
 #[derive(Args)]
 pub struct BenchArgs {

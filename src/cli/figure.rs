@@ -6,11 +6,13 @@ use anyhow::Context;
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
 
-use babble::experiment::output_dir::{OutputDir, OutputKind};
+use babble::experiment::output_dir::OutputDir;
+use babble::experiment::output_files::OutputKind;
 use babble::experiment::shard::ShardSpec;
 use babble::figures::{self, FIGURES, Figure, Made, Scale};
 
-use super::{UsageError, epochs_bar, print_shard_written};
+use super::args::UsageError;
+use super::progress::{epochs_bar, print_shard_written};
 
 #[derive(Args)]
 pub struct FigureArgs {

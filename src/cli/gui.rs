@@ -12,7 +12,7 @@ use babble::engine::text_file::read_text_file;
 use babble::experiment::ConfigSource;
 use babble::experiment::session::{FILE_LIMIT_BYTES, Session};
 
-use super::UsageError;
+use super::args::UsageError;
 
 #[derive(Args)]
 pub struct GuiArgs {

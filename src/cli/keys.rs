@@ -5,7 +5,8 @@ use std::io::Write;
 
 use clap::Args;
 
-use babble::experiment::keys::{KeySpec, SPECS};
+use babble::experiment::key_spec::KeySpec;
+use babble::experiment::keys::SPECS;
 use babble::experiment::robot_keys::built_in_names;
 
 #[derive(Args)]

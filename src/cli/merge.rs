@@ -5,13 +5,13 @@ use std::path::PathBuf;
 use clap::Args;
 
 use babble::experiment::output::{check_writable_target, write_atomic};
-use babble::experiment::output_dir::OutputKind;
+use babble::experiment::output_files::OutputKind;
 use babble::experiment::shard::{MergeError, read_parts};
 use babble::experiment::sweep::write_sweep;
 use babble::experiment::sweep_shard::merge_sweep;
 use babble::figures;
 
-use super::UsageError;
+use super::args::UsageError;
 use super::figure::claim_figure_dir;
 use super::sweep::print_summary;
 
@@ -24,7 +24,7 @@ pub struct MergeArgs {
     #[arg(long, value_name = "FILE")]
     pub report: Option<PathBuf>,
     #[command(flatten)]
-    pub output: super::OutArgs,
+    pub output: super::args::OutArgs,
 }
 
 pub fn main(args: MergeArgs) -> anyhow::Result<()> {

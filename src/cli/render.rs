@@ -8,14 +8,14 @@ use image::{Delay, Frame};
 
 use babble::app::history::History;
 use babble::experiment::output::{PendingFile, check_writable_target, write_atomic};
-use babble::experiment::output_dir::OutputKind;
+use babble::experiment::output_files::OutputKind;
 use babble::experiment::record::RecordedTrial;
 use babble::render::encoder::{PngWriter, encode_png};
 use babble::render::scene3d::camera::CAMERA_HELP;
 use babble::render::scene3d::{CameraAngle, CameraChoice};
 use babble::render::{AdapterChoice, FrameOptions, FrameRenderer, Gpu, View};
 
-use super::{OutArgs, SourceArgs, UsageError};
+use super::args::{OutArgs, SourceArgs, UsageError};
 
 #[derive(Args)]
 pub struct RenderArgs {

@@ -7,7 +7,7 @@ use clap::{Args, Subcommand};
 use babble::engine::KinematicTree;
 use babble::engine::urdf::{self, RobotSpec};
 
-use super::UsageError;
+use super::args::UsageError;
 
 #[derive(Args)]
 pub struct RobotArgs {

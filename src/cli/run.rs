@@ -4,10 +4,10 @@ use anyhow::Context;
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
 
-use babble::experiment::output_dir::OutputKind;
+use babble::experiment::output_files::OutputKind;
 use babble::experiment::{run_trials, write_run};
 
-use super::{OutArgs, SourceArgs};
+use super::args::{OutArgs, SourceArgs};
 
 #[derive(Args)]
 pub struct RunArgs {

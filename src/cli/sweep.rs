@@ -3,13 +3,14 @@
 use clap::Args;
 
 use babble::experiment::output::final_error_line;
-use babble::experiment::output_dir::OutputKind;
+use babble::experiment::output_files::OutputKind;
 use babble::experiment::shard::ShardSpec;
 use babble::experiment::sweep::write_sweep;
 use babble::experiment::sweep_shard::{SweepRequest, run_sweep_shard};
 use babble::experiment::{Sweep, SweepSummary};
 
-use super::{OutArgs, SourceArgs, epochs_bar, print_shard_written};
+use super::args::{OutArgs, SourceArgs};
+use super::progress::{epochs_bar, print_shard_written};
 
 #[derive(Args)]
 pub struct SweepArgs {

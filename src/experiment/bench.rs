@@ -4,7 +4,7 @@ use std::time::{Duration, Instant};
 
 use serde::Serialize;
 
-use super::config::ConfigSource;
+use super::config_source::ConfigSource;
 use super::error::ConfigError;
 use crate::engine::Learner;
 

@@ -20,73 +20,7 @@ use std::sync::Mutex;
 
 use super::cleanup;
 use super::output::{check_writable_target, create_temp_in, is_temp_file, write_atomic};
-
-/// A command that writes into `--out`, and the files it writes there.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum OutputKind {
-    Run,
-    Sweep,
-    Render,
-    Figure,
-    /// One shard of a sweep or of figures (`--shard I/N`).
-    Shard,
-}
-
-impl OutputKind {
-    pub const ALL: [OutputKind; 5] = [
-        Self::Run,
-        Self::Sweep,
-        Self::Render,
-        Self::Figure,
-        Self::Shard,
-    ];
-
-    pub fn command(self) -> &'static str {
-        match self {
-            Self::Run => "babble run",
-            Self::Sweep => "babble sweep",
-            Self::Render => "babble render",
-            Self::Figure => "babble figure",
-            Self::Shard => "babble sweep/figure --shard",
-        }
-    }
-
-    /// Whether this command writes a file called `name` into its output directory.
-    pub fn writes(self, name: &str) -> bool {
-        match self {
-            Self::Run => super::runner::RUN_FILES.contains(&name),
-            Self::Sweep => super::sweep::SWEEP_FILES.contains(&name),
-            Self::Render => is_frame_file(name),
-            Self::Figure => is_figure_file(name),
-            Self::Shard => {
-                super::shard::SHARD_FILES.contains(&name)
-                    || is_figure_file(name)
-                    || name
-                        .strip_suffix(super::shard::REPORT_PART_SUFFIX)
-                        .is_some_and(|id| super::figure_catalog::find(id).is_some())
-            }
-        }
-    }
-}
-
-/// `final.png` or `frame_NNNNNN.png` (six digits or more: the epoch).
-fn is_frame_file(name: &str) -> bool {
-    name == "final.png"
-        || name
-            .strip_prefix("frame_")
-            .and_then(|rest| rest.strip_suffix(".png"))
-            .is_some_and(|epoch| epoch.len() >= 6 && epoch.bytes().all(|b| b.is_ascii_digit()))
-}
-
-/// `ID.png`, `ID.svg`, `ID.csv`, `ID.json` or `ID.toml` for a figure ID.
-fn is_figure_file(name: &str) -> bool {
-    name.rsplit_once('.').is_some_and(|(id, ext)| {
-        FIGURE_EXTENSIONS.contains(&ext) && super::figure_catalog::find(id).is_some()
-    })
-}
-
-/// What `babble figure` writes for each figure.
-pub const FIGURE_EXTENSIONS: [&str; 5] = ["csv", "json", "toml", "png", "svg"];
+use super::output_files::{MANIFEST_FILE, OutputKind, is_figure_file};
 
 #[derive(Debug, thiserror::Error)]
 pub enum OutputError {
@@ -252,7 +186,7 @@ impl OutputDir {
         let mut stale = Vec::new();
         // A shard writes figures' files too; they are a shard's only beside its manifest, else
         // they are `babble figure`'s, which a shard must not take for its own and remove.
-        let shard_here = names.iter().any(|n| n == super::shard::MANIFEST_FILE);
+        let shard_here = names.iter().any(|n| n == MANIFEST_FILE);
         for name in names {
             let path = self.dir.join(&name);
             if is_temp_file(&name) {
@@ -398,19 +332,6 @@ mod tests {
     }
 
     #[test]
-    fn commands_know_their_files() {
-        assert!(OutputKind::Run.writes("curves.csv"));
-        assert!(!OutputKind::Sweep.writes("curves.csv"));
-        assert!(OutputKind::Render.writes("frame_000100.png"));
-        assert!(OutputKind::Render.writes("frame_1000000.png"));
-        assert!(!OutputKind::Render.writes("frame_12.png"));
-        assert!(!OutputKind::Render.writes("frame_00010a.png"));
-        assert!(OutputKind::Figure.writes("fig7a.png"));
-        assert!(!OutputKind::Figure.writes("fig7z.png"));
-        assert!(!OutputKind::Figure.writes("fig7a.md"));
-    }
-
-    #[test]
     fn an_earlier_output_of_the_same_command_is_replaced_whole() {
         let root = tempfile::tempdir().expect("tempdir");
         let dir = root.path().join("a/b");
@@ -470,7 +391,9 @@ mod tests {
         let dir = root.path().join("new");
         let out = OutputDir::claim(&dir, OutputKind::Run, &[], false).expect("claim");
         {
-            let mut group = out.begin(&super::super::runner::RUN_FILES).expect("begin");
+            let mut group = out
+                .begin(&super::super::output_files::RUN_FILES)
+                .expect("begin");
             group.write("config.toml", b"x").expect("write");
             // Dropped before its last file: as when the next write fails.
         }

@@ -11,13 +11,11 @@
 
 use std::path::Path;
 
-use super::config::{Axis, Config};
+use super::config::{Config, PLANAR};
 use super::error::ConfigError;
+use super::toml_values::Axis;
 use crate::engine::urdf::{self, RobotSpec};
 use crate::engine::{JointSpace, Robot, TreeRobot};
-
-/// The value of `robot` that means the planar arm.
-pub const PLANAR: &str = "planar";
 
 /// Keys read before the robot is loaded, because loading it needs them.
 pub const KEYS: &[&str] = &[

@@ -7,6 +7,7 @@ use rayon::prelude::*;
 use super::config::Config;
 use super::output::{Summary, curves_csv};
 use super::output_dir::OutputDir;
+use super::output_files::RUN_FILES;
 use super::trial::{TrialResult, run_trial};
 
 pub struct RunResult {
@@ -25,10 +26,6 @@ pub fn run_trials(config: &Config, progress: &(dyn Fn(u64) + Sync)) -> RunResult
     let summary = Summary::new(&trials, config.epochs, start.elapsed().as_secs_f64());
     RunResult { trials, summary }
 }
-
-/// The files `write_run` writes, in the order it writes them: `summary.json` last, so a run
-/// directory holding it is complete.
-pub const RUN_FILES: [&str; 3] = ["config.toml", "curves.csv", "summary.json"];
 
 /// Writes the run's files (`RUN_FILES`) into `out`, each atomically, as one group: if one
 /// cannot be written, those already written are removed again.

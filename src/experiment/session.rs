@@ -6,13 +6,11 @@
 use thiserror::Error;
 
 use super::config::Config;
+use super::config_source::SESSION_TABLE;
 use super::error::ConfigError;
 use super::record::RecordedTrial;
 use crate::engine::learner::LearnerState;
 use crate::engine::{Learner, PerformanceError, Snapshot};
-
-/// The table a session adds to its config; a config loader skips it.
-pub const TABLE: &str = "session";
 
 /// The largest session file read: a model and a curve, far below this for every robot.
 pub const FILE_LIMIT_BYTES: u64 = 16 << 20;
@@ -121,7 +119,7 @@ impl Session {
             .collect();
         table.insert("moments".into(), toml::Value::Array(moments));
         let mut outer = toml::Table::new();
-        outer.insert(TABLE.into(), toml::Value::Table(table));
+        outer.insert(SESSION_TABLE.into(), toml::Value::Table(table));
         let state = toml::to_string(&outer).unwrap_or_default();
         format!(
             "# A babble session: `babble gui --session FILE` goes on from it; `babble run --config \
@@ -139,7 +137,7 @@ impl Session {
         let mut table: toml::Table = text
             .parse()
             .map_err(|e: toml::de::Error| malformed(&e.message().replace('\n', " ")))?;
-        let Some(toml::Value::Table(state)) = table.remove(TABLE) else {
+        let Some(toml::Value::Table(state)) = table.remove(SESSION_TABLE) else {
             return Err(malformed(
                 "it has no [session] table (a config file alone?)",
             ));
@@ -293,7 +291,7 @@ mod tests {
         let readme = include_str!("../../README.md").replace('\n', " ");
         let stated = format!(
             "config files are read up to {} MiB, session files up to {} MiB",
-            crate::experiment::config::CONFIG_FILE_LIMIT_BYTES >> 20,
+            crate::experiment::config_source::CONFIG_FILE_LIMIT_BYTES >> 20,
             FILE_LIMIT_BYTES >> 20
         );
         assert!(readme.contains(&stated), "README: {stated}");

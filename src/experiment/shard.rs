@@ -16,22 +16,13 @@ use std::path::{Path, PathBuf};
 
 use serde::{Deserialize, Serialize};
 
+use super::output_files::{MANIFEST_FILE, SHARD_FILES};
 use super::trial::{CurvePoint, TrialResult};
 use crate::engine::PerformanceError;
 use crate::engine::text_file::read_text_file;
 
 /// The most shards a run may be cut into (a Slurm array of this many tasks is already large).
 pub const MAX_SHARDS: usize = 100_000;
-
-/// A shard's trials.
-pub const TRIALS_FILE: &str = "trials.json";
-/// The file that says a directory holds a finished shard: what it ran.
-pub const MANIFEST_FILE: &str = "shard.json";
-/// The files every shard writes, in order: the manifest last, so a directory holding it is a
-/// complete shard.
-pub const SHARD_FILES: [&str; 2] = [TRIALS_FILE, MANIFEST_FILE];
-/// What a whole figure's shard adds beside its files: the figure's part of the report.
-pub const REPORT_PART_SUFFIX: &str = ".report.json";
 
 /// `I/N`: the I-th (1-based) of N slices.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]

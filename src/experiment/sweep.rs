@@ -10,6 +10,7 @@ use serde::Serialize;
 use super::config::{Config, KEYS, parse_override};
 use super::error::ConfigError;
 use super::output::Spread;
+use super::output_files::SWEEP_FILES;
 use super::trial::{CurvePoint, TrialResult, run_trial};
 use crate::engine::PerformanceError;
 
@@ -197,6 +198,14 @@ impl SweepRun {
         self.mean_over_trials(|p| p.error.mean_m)
     }
 
+    /// The first epoch at which the mean curve is at or below `threshold_m`.
+    pub fn epochs_to(&self, threshold_m: f64) -> Option<u64> {
+        self.mean_curve_m()
+            .into_iter()
+            .find(|(_, e)| *e <= threshold_m)
+            .map(|(t, _)| t)
+    }
+
     /// (epoch, mean over the trials that did not diverge of their time to that epoch).
     pub fn mean_elapsed_secs(&self) -> Vec<(u64, f64)> {
         self.mean_over_trials(|p| p.elapsed_secs)
@@ -279,9 +288,6 @@ pub fn write_sweep(
 }
 
 /// The columns of `sweep.csv`; figures add `elapsed_secs` (a trial's own time to that epoch).
-/// The files `babble sweep` writes into `--out`, in the order it writes them: `summary.json`
-/// last, so a sweep directory holding it is complete.
-pub const SWEEP_FILES: [&str; 3] = ["sweep.csv", "config.toml", "summary.json"];
 
 const COLUMNS: &str = "value,trial,epoch,error_mean_m,error_rms_m";
 

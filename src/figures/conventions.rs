@@ -9,7 +9,6 @@ use plotters::prelude::*;
 
 use super::canvas::{Drawing, draw_error, font, series_colour, titled};
 use super::error::FigureError;
-use super::report::epochs_to;
 use super::scale::Scale;
 use super::sweep_figure::{LOG_TICKS, tick_label};
 use crate::engine::{GradientScale, VariationAmplitude};
@@ -148,10 +147,7 @@ impl<'a> Outcome<'a> {
     /// Epochs until the mean error is at most 10 cm, per noise level.
     pub fn bootstrap_epochs(&self) -> Vec<Option<u64>> {
         (0..NOISE_M.len())
-            .map(|k| {
-                self.run(noise_experiment(k))
-                    .and_then(|r| epochs_to(r, 0.1))
-            })
+            .map(|k| self.run(noise_experiment(k)).and_then(|r| r.epochs_to(0.1)))
             .collect()
     }
 

@@ -14,6 +14,8 @@ pub mod error;
 pub(crate) mod made_up;
 pub mod reach_figure;
 pub mod report;
+mod report_checks;
+mod report_explanations;
 pub mod scale;
 pub mod shard;
 pub mod snapshot_figure;
@@ -22,7 +24,8 @@ pub mod sweep_figure;
 use std::path::Path;
 
 use crate::experiment::figure_catalog;
-use crate::experiment::output_dir::{FIGURE_EXTENSIONS, OutputDir};
+use crate::experiment::output_dir::OutputDir;
+use crate::experiment::output_files::FIGURE_EXTENSIONS;
 use crate::experiment::sweep::{parse_sweep_csv, sweep_csv};
 use crate::experiment::{Sweep, SweepRun, SweepSummary};
 

@@ -3,7 +3,7 @@
 
 use crate::engine::Task;
 use crate::experiment::ConfigSource;
-use crate::experiment::robot_keys::PLANAR;
+use crate::experiment::config::PLANAR;
 
 #[derive(Clone, Debug, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub struct Scale {

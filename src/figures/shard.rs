@@ -13,10 +13,11 @@ use super::{
     Figure, FigureError, Made, Plan, Scale, Sweep, make, reach_figure, snapshot_figure, sweep_made,
     sweep_of_figure, write_figure,
 };
-use crate::experiment::output_dir::{FIGURE_EXTENSIONS, OutputDir};
+use crate::experiment::output_dir::OutputDir;
+use crate::experiment::output_files::{FIGURE_EXTENSIONS, REPORT_PART_SUFFIX};
 use crate::experiment::shard::{
-    Manifest, MergeError, Part, REPORT_PART_SUFFIX, ShardError, ShardSpec, TrialRecord, assign,
-    check_slices, write_shard,
+    Manifest, MergeError, Part, ShardError, ShardSpec, TrialRecord, assign, check_slices,
+    write_shard,
 };
 
 /// What `babble figure` was asked: enough for the merge to plan it again.

@@ -1,0 +1,331 @@
+//! Where a run's keys come from: a built-in preset or a `--config` file, then `--set`
+//! overrides.
+
+use super::config::Config;
+use super::error::ConfigError;
+use super::preset;
+use super::toml_values::{parse_override, parse_toml};
+use crate::engine::text_file::read_text_file;
+
+/// The table a session adds to its config; a config loader skips it.
+pub const SESSION_TABLE: &str = "session";
+
+/// Where a run's keys come from, applied in this order: a preset or a file, then `--set`s.
+#[derive(Clone, Debug, Default)]
+pub struct ConfigSource {
+    pub preset: Option<String>,
+    pub file: Option<std::path::PathBuf>,
+    pub overrides: Vec<String>,
+}
+
+impl ConfigSource {
+    /// A built-in preset with `--set`-style overrides (`"joints=10"`).
+    pub fn preset(name: &str, overrides: &[&str]) -> Self {
+        Self {
+            preset: Some(name.to_string()),
+            file: None,
+            overrides: overrides.iter().map(|s| s.to_string()).collect(),
+        }
+    }
+
+    pub fn load(&self) -> Result<Config, ConfigError> {
+        Config::from_table(&self.table()?)
+    }
+
+    /// The keys as written: the preset's or file's, with the `--set`s applied, not yet checked.
+    pub fn table(&self) -> Result<toml::Table, ConfigError> {
+        let mut table = self.base_table()?;
+        for assignment in &self.overrides {
+            let (key, value) = parse_override(assignment)?;
+            table.insert(key, value);
+        }
+        Ok(table)
+    }
+
+    fn base_table(&self) -> Result<toml::Table, ConfigError> {
+        if let Some(name) = &self.preset {
+            let preset = preset::find(name)?;
+            return parse_toml(preset.toml, &format!("preset `{name}`"));
+        }
+        if let Some(path) = &self.file {
+            let text = read_text_file(path, CONFIG_FILE_LIMIT_BYTES, "config")?;
+            let mut table = parse_toml(&text, &path.display().to_string())?;
+            // A session file holds its learner's state beside the config; the config alone
+            // runs from the start.
+            table.remove(SESSION_TABLE);
+            return Ok(table);
+        }
+        Ok(toml::Table::new())
+    }
+}
+
+/// The largest config file read: configs are a few hundred bytes, so this only stops a wrong
+/// path (a log, a device) from being read into memory.
+pub const CONFIG_FILE_LIMIT_BYTES: u64 = 1 << 20;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::engine::{GradientScale, InputConditioning, Strategy, VariationAmplitude};
+    use crate::experiment::config::{Axis, KEYS};
+
+    fn load(preset: Option<&str>, sets: &[&str]) -> Result<Config, ConfigError> {
+        ConfigSource {
+            preset: preset.map(String::from),
+            file: None,
+            overrides: sets.iter().map(|s| s.to_string()).collect(),
+        }
+        .load()
+    }
+
+    fn message(sets: &[&str]) -> String {
+        load(Some("fig8-position"), sets)
+            .expect_err("must be rejected")
+            .to_string()
+    }
+
+    #[test]
+    fn presets_load() {
+        for p in preset::all() {
+            let config = load(Some(p.name), &[]).unwrap_or_else(|e| panic!("{}: {e}", p.name));
+            assert_eq!(config.home_rad.as_ref().map(Vec::len), Some(config.joints));
+            assert!(!p.description().is_empty());
+        }
+        let fig7 = load(Some("fig7-height"), &[]).expect("fig7");
+        assert_eq!(
+            (
+                fig7.joints,
+                fig7.degree,
+                fig7.variations,
+                fig7.epochs,
+                fig7.trials
+            ),
+            (2, 3, 20, 10_000, 20)
+        );
+        assert_eq!(fig7.range_rad, 0.2);
+        let fig8 = load(Some("fig8-position"), &[]).expect("fig8");
+        assert_eq!(
+            (fig8.joints, fig8.waypoints, fig8.steps, fig8.epochs),
+            (3, 15, 7, 100_000)
+        );
+        assert!(
+            load(Some("fig12-noise"), &[])
+                .expect("fig12")
+                .noise_effector_m
+                > 0.0
+        );
+    }
+
+    #[test]
+    fn overrides_apply_in_order() {
+        let c = load(
+            Some("fig7-height"),
+            &[
+                "range_rad=0.5",
+                "joints=5",
+                "strategy=motor",
+                "home_rad=[0,0,0,0,1]",
+            ],
+        )
+        .expect("valid");
+        assert_eq!(
+            (c.range_rad, c.joints, c.strategy),
+            (0.5, 5, Strategy::Motor)
+        );
+        assert_eq!(c.home_rad, Some(vec![0.0, 0.0, 0.0, 0.0, 1.0]));
+        let c = load(None, &["task=position", "targets_x=[-0.2, 0.2, 3]"]).expect("valid");
+        assert_eq!(c.targets_x, Axis(-0.2, 0.2, 3));
+        assert_eq!(c.joints, 3, "position defaults");
+    }
+
+    #[test]
+    fn conventions_are_keys_and_reach_the_engine() {
+        let c = load(
+            Some("fig8-position"),
+            &["variation_amplitude=peak", "gradient_scale=samples"],
+        )
+        .expect("valid");
+        let p = c.learner_params();
+        assert_eq!(p.variation_amplitude, VariationAmplitude::Peak);
+        assert_eq!(p.gradient_scale, GradientScale::Samples);
+        let c = load(
+            Some("fig8-position"),
+            &["variation_amplitude=bounded", "gradient_scale=weight_sum"],
+        )
+        .expect("valid");
+        let p = c.learner_params();
+        assert_eq!(p.variation_amplitude, VariationAmplitude::Bounded);
+        assert_eq!(p.gradient_scale, GradientScale::WeightSum);
+        let toml = c.to_toml();
+        assert!(toml.contains("variation_amplitude = \"bounded\""), "{toml}");
+        assert!(toml.contains("gradient_scale = \"weight_sum\""), "{toml}");
+    }
+
+    #[test]
+    fn resolved_toml_round_trips() {
+        let c = load(Some("fig8-position"), &["joints=4"]).expect("valid");
+        let table: toml::Table = c.to_toml().parse().expect("valid TOML");
+        for key in KEYS.iter().filter(|k| {
+            !matches!(
+                **k,
+                "segments_m"
+                    | "joint_limits_rad"
+                    | "effector_link"
+                    | "effector_point"
+                    | "active_joints"
+                    | "frozen_joints"
+                    | "robot"
+                    | "normalise_joints"
+                    | "targets_z"
+                    | "observe"
+                    | "input_conditioning"
+            )
+        }) {
+            assert!(table.contains_key(*key), "resolved config lists `{key}`");
+        }
+        assert_eq!(Config::from_table(&table).expect("reloads"), c);
+    }
+
+    /// Found by the fuzz properties: a tree robot's written config named `joints`, which its
+    /// robot sets, so it did not load again; a planar one dropped tree-robot keys it had set.
+    #[test]
+    fn written_configs_load_back_equal_for_every_robot() {
+        for (preset, sets) in [
+            ("fig10-humanoid", &[][..]),
+            (
+                "fig10-humanoid",
+                &["task=height", "normalise_joints=false"][..],
+            ),
+            (
+                "fig7-height",
+                &["normalise_joints=false", "targets_z=[0, 1, 3]"][..],
+            ),
+        ] {
+            let c = load(Some(preset), sets).expect("valid");
+            let written = c.to_toml();
+            let again = Config::from_toml(&written, "config.toml")
+                .unwrap_or_else(|e| panic!("{preset} {sets:?}: {e}\n{written}"));
+            assert_eq!(again, c, "{preset} {sets:?}");
+        }
+    }
+
+    #[test]
+    fn bad_input_names_the_key_and_what_is_allowed() {
+        let m = message(&["ragne_rad=0.2"]);
+        assert!(
+            m.contains("unknown key `ragne_rad`") && m.contains("range_rad"),
+            "{m}"
+        );
+        let m = message(&["range_rad=-0.1"]);
+        assert!(m.contains("range_rad") && m.contains("≥ 0"), "{m}");
+        let m = message(&["range_rad=nan"]);
+        assert!(m.contains("range_rad") && m.contains("NaN"), "{m}");
+        let m = message(&["variations=0"]);
+        assert!(m.contains("variations") && m.contains("between 1"), "{m}");
+        let m = message(&["degree=0"]);
+        assert!(m.contains("degree"), "{m}");
+        let m = message(&["joints=0"]);
+        assert!(m.contains("joints"), "{m}");
+        let m = message(&["joints=2.5"]);
+        assert!(m.contains("joints") && m.contains("whole number"), "{m}");
+        let m = message(&["range_rad=wide"]);
+        assert!(m.contains("range_rad") && m.contains("a number"), "{m}");
+        let m = message(&["home_rad=[0.1, 0.2]"]);
+        assert!(
+            m.contains("home_rad") && m.contains("one value per joint (3)"),
+            "{m}"
+        );
+        let m = message(&["solver=newton"]);
+        assert!(m.contains("gradient, least-squares"), "{m}");
+        let m = message(&["variation_amplitude=max"]);
+        assert!(
+            m.contains("variation_amplitude") && m.contains("peak, bounded"),
+            "{m}"
+        );
+        let m = message(&["gradient_scale=mean"]);
+        assert!(
+            m.contains("gradient_scale") && m.contains("weight_sum, samples"),
+            "{m}"
+        );
+        let m = message(&["targets_x=[0.5, 0.1, 3]"]);
+        assert!(m.contains("targets_x"), "{m}");
+        let m = message(&["justakey"]);
+        assert!(m.contains("KEY=VALUE"), "{m}");
+        for m in [message(&["range_rad=nan"]), message(&["ragne_rad=1"])] {
+            assert!(!m.contains('\n'), "one line: {m}");
+        }
+    }
+
+    #[test]
+    fn observe_picks_the_lattice_axes() {
+        let c = load(Some("fig8-position"), &["observe=[\"x\"]"]).expect("valid");
+        let p = c.learner_params();
+        assert_eq!(p.observation.axes(), &[0]);
+        assert_eq!(p.targets.dims(), 1);
+        assert_eq!(p.targets.point_count(), 9, "targets_x alone");
+        let c = load(Some("fig8-position"), &[]).expect("valid");
+        assert_eq!(c.observe, Some(vec!["x".to_string(), "y".to_string()]));
+        assert_eq!(c.input_conditioning, Some(InputConditioning::Raw));
+        let c = load(Some("fig7-height"), &[]).expect("valid");
+        assert_eq!(c.observe, Some(vec!["y".to_string()]));
+        let m = message(&["observe=[\"x\", \"z\"]"]);
+        assert!(m.contains("observe") && m.contains("z is always 0"), "{m}");
+        let m = message(&["observe=[\"x\", \"x\"]"]);
+        assert!(m.contains("observe") && m.contains("distinct"), "{m}");
+        let m = load(Some("fig7-height"), &["observe=[\"x\", \"y\"]"])
+            .expect_err("height observes one coordinate")
+            .to_string();
+        assert!(m.contains("one coordinate"), "{m}");
+    }
+
+    #[test]
+    fn robot_names_are_checked() {
+        let m = message(&["robot=puma"]);
+        assert!(
+            m.contains("robot") && m.contains("planar, humanoid15") && m.contains(".urdf"),
+            "{m}"
+        );
+        let m = message(&["robot=5"]);
+        assert!(m.contains("robot") && m.contains("URDF"), "{m}");
+        let m = message(&["robot=/nonexistent/arm.urdf"]);
+        assert!(
+            m.contains("/nonexistent/arm.urdf") && !m.contains('\n'),
+            "{m}"
+        );
+    }
+
+    #[test]
+    fn unreadable_file_and_bad_toml() {
+        let missing = ConfigSource {
+            file: Some("/nonexistent/babble.toml".into()),
+            ..Default::default()
+        };
+        assert!(
+            missing
+                .load()
+                .expect_err("missing")
+                .to_string()
+                .contains("cannot read")
+        );
+        let dir = tempfile::tempdir().expect("tempdir");
+        let path = dir.path().join("bad.toml");
+        std::fs::write(&path, "range_rad = = 2").expect("write");
+        let bad = ConfigSource {
+            file: Some(path),
+            ..Default::default()
+        };
+        let m = bad.load().expect_err("syntax").to_string();
+        assert!(m.contains("not valid TOML") && !m.contains('\n'), "{m}");
+        let unknown = ConfigSource {
+            preset: Some("fig99".into()),
+            ..Default::default()
+        };
+        assert!(
+            unknown
+                .load()
+                .expect_err("preset")
+                .to_string()
+                .contains("fig7-height")
+        );
+    }
+}
