@@ -409,7 +409,7 @@ fn declarations(text: &str) -> FileDecls {
                     .find(|&j| is(j, &Token::Punct(';')))
                     .unwrap_or(toks.len());
                 let mut trees = Vec::new();
-                use_tree(&toks[i + 1..end], &mut Vec::new(), &mut trees);
+                use_tree(&toks[i + 1..end], &[], &mut trees);
                 let here = scope(&braces);
                 for (segments, binds) in trees {
                     let text = format!("use {}", segments.join("::"));
@@ -452,12 +452,8 @@ fn declarations(text: &str) -> FileDecls {
 }
 
 /// Flattens a use tree (the tokens after `use`) into paths and the names they bind.
-fn use_tree(
-    toks: &[Token],
-    prefix: &mut Vec<String>,
-    out: &mut Vec<(Vec<String>, Option<String>)>,
-) {
-    let mut path = prefix.clone();
+fn use_tree(toks: &[Token], prefix: &[String], out: &mut Vec<(Vec<String>, Option<String>)>) {
+    let mut path = prefix.to_vec();
     let mut i = 0;
     if toks.first() == Some(&Token::PathSep) {
         i += 1;
@@ -492,14 +488,14 @@ fn use_tree(
                         Token::Punct('{') => depth += 1,
                         Token::Punct('}') if depth == 0 => {
                             if start < j {
-                                use_tree(&toks[start..j], &mut path.clone(), out);
+                                use_tree(&toks[start..j], &path, out);
                             }
                             return;
                         }
                         Token::Punct('}') => depth -= 1,
                         Token::Punct(',') if depth == 0 => {
                             if start < j {
-                                use_tree(&toks[start..j], &mut path.clone(), out);
+                                use_tree(&toks[start..j], &path, out);
                             }
                             start = j + 1;
                         }

@@ -4,9 +4,11 @@
 //! A key is stated in [`keys::SPECS`](super::keys::SPECS) (default, range, meaning), held in a
 //! field of [`Config`] with its default in `Config::defaults`, parsed in `Config::apply`
 //! (config_load.rs), and handed to the engine in `Config::learner_params` (config_engine.rs);
-//! key_spec_tests.rs holds the specs and the loader together. Why the position task's X* and home posture are what they
-//! are: 45 targets 10 cm apart, at most 0.81 m from the base, so none needs the 1 m arm
-//! stretched to its singular boundary, and a uniform arc whose effector lies at their centre.
+//! key_spec_tests.rs holds the specs and the loader together.
+//!
+//! Why the position task's X* and home posture are what they are: 45 targets 10 cm apart, at
+//! most 0.81 m from the base, so none needs the 1 m arm stretched to its singular boundary, and
+//! a uniform arc whose effector lies at their centre.
 
 use std::collections::BTreeMap;
 use std::sync::Arc;

@@ -288,7 +288,6 @@ pub fn write_sweep(
 }
 
 /// The columns of `sweep.csv`; figures add `elapsed_secs` (a trial's own time to that epoch).
-
 const COLUMNS: &str = "value,trial,epoch,error_mean_m,error_rms_m";
 
 /// `value,trial,epoch,error_mean_m,error_rms_m[,elapsed_secs]`, one row per evaluation.

@@ -1,6 +1,7 @@
 //! The reproduction report: for every figure, the paper's stated result, ours measured from the
 //! data just plotted, a check of each claim the paper makes that our data can test, the figure,
-//! and, where a check fails, what we think causes the difference.
+//! and, where a check fails, what we think causes the difference. This file writes it as
+//! Markdown; the checks are in `report_checks`, the explanations in `report_explanations`.
 
 use std::path::{Path, PathBuf};
 
@@ -15,6 +16,7 @@ use super::{Content, Made, Scale};
 use crate::experiment::SweepRun;
 use crate::experiment::figure_catalog::{Plan, SweepPlan};
 
+/// Each joint's use, as the figure's lower panel shows it.
 fn reach_table(reach: &ReachFigure) -> String {
     let mut t = String::from(
         "| joint | moves the hand | home | min g_i | max g_i | range |\n|---|---|---|---|---|---|\n",
@@ -32,8 +34,6 @@ fn reach_table(reach: &ReachFigure) -> String {
     }
     t
 }
-
-/// The snapshot figures' claims, on each panel's mean error (in panel order).
 
 fn conventions_table(runs: &[SweepRun]) -> String {
     let mut t = String::from(

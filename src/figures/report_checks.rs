@@ -414,8 +414,7 @@ pub(super) fn reach_checks(joints: &[JointUse], corner_errors_m: &[f64]) -> Vec<
     ]
 }
 
-/// Each joint's use, as the figure's lower panel shows it.
-
+/// The snapshot figures' claims, on each panel's mean error (in panel order).
 pub(super) fn snapshot_checks(id: &str, errors_m: &[f64]) -> Vec<Check> {
     let err = |k: usize| errors_m.get(k).copied().unwrap_or(f64::INFINITY);
     let last = errors_m.len().saturating_sub(1);
