@@ -1,5 +1,5 @@
 //! One key's value as written in TOML, read and checked against the key's spec in
-//! [`keys`](super::keys): its type, its range, its choices. Also the text forms a value comes
+//! [`keys`]: its type, its range, its choices. Also the text forms a value comes
 //! in (a TOML document, a `--set KEY=VALUE`).
 
 use serde::Serialize;
