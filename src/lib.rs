@@ -1,5 +1,31 @@
 //! babble: goal babbling (Rolf, Steil, Gienger 2010) made visible, reproducible and fast.
 //!
+//! Learn the inverse kinematics of the 2-DOF height task of Fig. 5 from scratch, then ask the
+//! learned estimate g(x*) for the joint angles that reach a height, and check where they lead:
+//!
+//! ```
+//! use babble::engine::Learner;
+//! use babble::experiment::ConfigSource;
+//!
+//! let config = ConfigSource::preset("fig7-height", &[]).load()?;
+//! let mut learner = Learner::new(config.learner_params(), config.seed, 0);
+//! let before_m = learner.error().mean_m;
+//! learner.run(400);
+//! let after_m = learner.error().mean_m;
+//! assert!(before_m > 0.3 && after_m < 0.02, "{before_m} m, then {after_m} m");
+//!
+//! // g(x*) for the target height x* = 0.5 m, and the height f(g(x*)) the arm reaches there.
+//! let target_m = [0.5];
+//! let model = learner.model();
+//! let (mut phi, mut q_rad) = (vec![0.0; model.features().len()], vec![0.0; model.joints()]);
+//! model.eval(&target_m, &mut phi, &mut q_rad);
+//! let params = learner.params();
+//! let mut reached_m = [0.0];
+//! params.robot.observe(params.observation, &q_rad, &mut reached_m);
+//! assert!((reached_m[0] - target_m[0]).abs() < 0.02, "reached {reached_m:?}");
+//! # Ok::<(), babble::experiment::ConfigError>(())
+//! ```
+//!
 //! - [`engine`]: Algorithm 1 and its baselines, pure Rust with no GPU or UI dependency;
 //! - [`experiment`]: configs, presets, parallel trials and sweeps, their CSV / JSON output;
 //! - `render`: the wgpu scene renderer, for the window and headless PNG frames;
