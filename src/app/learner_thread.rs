@@ -1,5 +1,5 @@
-//! The learner thread: steps epochs on its speed's schedule (`pace`) and publishes snapshots for the
-//! UI, keeping log-spaced ones in its history (`history`).
+//! The learner thread: steps epochs on its speed's schedule (`pace`) and publishes snapshots for
+//! the UI, keeping log-spaced ones in its history (`history`).
 //!
 //! UI → learner: commands on a channel, applied at the next epoch boundary.
 //! Learner → UI: the newest snapshot behind a mutex that is held only to swap an `Arc`, never

@@ -1,8 +1,9 @@
-//! Whether this CPU runs AVX-512, asked once per batch. The eight-lane paths
-//! (the robots' sines and forward kinematics in `robot::lanes`, [`crate::engine::lanes::cross_sums_x8`]) put two
-//! four-lane vectors side by side in one 512-bit register and give every lane the four-lane
-//! path's operations in its order, so their results are the same bits; [`crate::engine::random::chacha_words`]
-//! makes the noise's ChaCha blocks sixteen at a time, the same words. Where the CPU lacks
+//! Whether this CPU runs AVX-512, asked once per batch. The eight-lane paths (the robots'
+//! sines and forward kinematics in `robot/lanes/`, the statistics' cross terms in
+//! `lanes/cross_sums_x8.rs`) put two four-lane vectors side by side in one 512-bit register and
+//! give every lane the four-lane path's operations in its order, so their results are the same
+//! bits; `random/chacha_words.rs` makes the noise's ChaCha blocks sixteen at a time, the same
+//! words. Where the CPU lacks
 //! AVX-512 (or under valgrind, which does not emulate it), [`Avx512::detect`] says so and the
 //! four-lane paths run, and so they do where the environment sets `BABBLE_SIMD=avx2`: the
 //! same numbers, for checking the four-lane paths on a CPU that has both.

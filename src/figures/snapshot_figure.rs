@@ -226,7 +226,7 @@ impl SnapshotFigure {
                     ));
                 }
                 note = format!(
-                    "Trial 0. Stages read off its error curve (src/engine/stages.rs): expansion \
+                    "Trial 0. Stages read off its error curve (src/engine/learn/stages.rs): expansion \
                      from epoch {expansion}, tuning from epoch {}.",
                     bounds
                         .tuning_from

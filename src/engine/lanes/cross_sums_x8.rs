@@ -1,8 +1,8 @@
-//! The statistics' cross terms Σ w·q_j·Φ_k of [`crate::engine::lanes::lane_sums`] eight lanes at a time, for
-//! CPUs with AVX-512: joints 2i and 2i + 1 share one 512-bit accumulator per feature, the
-//! feature's four lanes in both halves. Each half does the four-lane path's fused
-//! multiply-add, block after block in the same order, so every sum is the same bits; one
-//! instruction does two joints' work.
+//! The statistics' cross terms Σ w·q_j·Φ_k of [`crate::engine::lanes::lane_sums`] eight lanes at a
+//! time, for CPUs with AVX-512: joints 2i and 2i + 1 share one 512-bit accumulator per feature, the
+//! feature's four lanes in both halves. Each half does the four-lane path's fused multiply-add,
+//! block after block in the same order, so every sum is the same bits; one instruction does two
+//! joints' work.
 
 #[cfg(target_arch = "x86_64")]
 pub(super) use x86::sum_cross_by_pairs;

@@ -303,7 +303,7 @@ impl GoalLanes {
     }
 }
 
-/// values[i] += σ·(rows[0][i], …, rows[3][i]), lane k's draw from row k.
+/// values\[i\] += σ·(rows\[0\]\[i\], …, rows\[3\]\[i\]), lane k's draw from row k.
 #[inline(always)]
 fn add_scaled(values: &mut [f64x4], sigma: f64, rows: [&[f64]; 4]) {
     let sigma = f64x4::splat(sigma);

@@ -1,14 +1,14 @@
 //! The inner sums of the weighted statistics: the moments Σ w·x^e and the cross terms
 //! Σ w·q_j·Φ_k, four samples per SIMD lane.
 //!
-//! Samples come as rows, gathered a chunk at a time into structure-of-arrays scratch, or as
-//! blocks of four already in lanes, written straight into it. Each sum then runs over the whole
-//! chunk with its accumulators held in registers: a tile of cross terms reads every loaded
-//! value several times, where summing one block at a time loads and stores each of the p·m
-//! accumulators once per block. Every accumulator still adds its blocks in order, so the sums
-//! are bit for bit those of one block at a time. Products are added unrounded (fused
-//! multiply-adds) wherever a sum adds them. Where the CPU has AVX-512, the cross terms of two
-//! joints run in one eight-lane instruction ([`crate::engine::lanes::cross_sums_x8`]), with the same bits.
+//! Samples come as rows, gathered a chunk at a time into structure-of-arrays scratch, or as blocks
+//! of four already in lanes, written straight into it. Each sum then runs over the whole chunk with
+//! its accumulators held in registers: a tile of cross terms reads every loaded value several
+//! times, where summing one block at a time loads and stores each of the p·m accumulators once per
+//! block. Every accumulator still adds its blocks in order, so the sums are bit for bit those of
+//! one block at a time. Products are added unrounded (fused multiply-adds) wherever a sum adds
+//! them. Where the CPU has AVX-512, the cross terms of two joints run in one eight-lane instruction
+//! ([`crate::engine::lanes::cross_sums_x8`]), with the same bits.
 
 use wide::f64x4;
 

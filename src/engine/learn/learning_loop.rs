@@ -3,7 +3,7 @@
 //! A round of the paper's batch goal babbling is an epoch: Algorithm 1's inner loop, then one
 //! update of the inverse estimate. It has two implementations that compute the same thing, the
 //! reference (the definition, [`super::reference`]) and the lanes (the fast path,
-//! [`crate::engine::lanes::lanes_epoch`]); [`EngineKind`] chooses. Another loop, such as learning from every
+//! `engine/lanes/`); [`EngineKind`] chooses. Another loop, such as learning from every
 //! movement rather than from every epoch, is one more implementation and one more arm in
 //! [`new_loop`].
 

@@ -1,4 +1,4 @@
-//! Learning: Algorithm 1 and its parts, defined plainly. [`reference`] is the definition of an
+//! Learning: Algorithm 1 and its parts, defined plainly. [`mod@reference`] is the definition of an
 //! epoch; the lanes (`engine/lanes/`) compute the same, faster. [`learning_loop`] and
 //! [`exploration`] are where another way of learning or of exploring plugs in.
 

@@ -1,11 +1,11 @@
 //! One epoch of Algorithm 1, written to be read beside the paper: **this is the definition**.
 //!
-//! Every step is one short function, in the order the paper gives them, one sample at a time,
-//! with no lanes, no `unsafe` and nothing read ahead. The engine's fast path
-//! ([`crate::engine::lanes::lanes_epoch`], four or eight samples per SIMD lane) is an optimisation of this
-//! code: its samples, weights and models are tested against the ones computed here
-//! (`tests/engine_reference.rs`), and `--set engine=reference` runs any command on this code
-//! instead, so a number that looks wrong can be recomputed on the plain version.
+//! Every step is one short function, in the order the paper gives them, one sample at a time, with
+//! no lanes, no `unsafe` and nothing read ahead. The engine's fast path (`engine/lanes/`, four or
+//! eight samples per SIMD lane) is an optimisation of this code: its samples, weights and models
+//! are tested against the ones computed here (`tests/engine_reference.rs`), and `--set
+//! engine=reference` runs any command on this code instead, so a number that looks wrong can be
+//! recomputed on the plain version.
 //!
 //! Both read the trial's random stream in the same order, so they draw the same numbers:
 //! first the epoch's target path (eq. 17), then the V disturbances (eq. 16), then, row by row,

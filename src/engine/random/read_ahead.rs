@@ -1,8 +1,8 @@
 //! The engine's random stream with words already read from it in front. An epoch reads its
-//! perturbations' and its noise's words in one go ([`crate::engine::random::chacha_words`], sixteen ChaCha
-//! blocks at a time where the CPU has AVX-512) and then draws from them through the same
-//! `rand` and `rand_distr` code, which reads the same words in the same order as from the
-//! generator itself.
+//! perturbations' and its noise's words in one go ([`crate::engine::random::chacha_words`], sixteen
+//! ChaCha blocks at a time where the CPU has AVX-512) and then draws from them through the same
+//! `rand` and `rand_distr` code, which reads the same words in the same order as from the generator
+//! itself.
 
 use std::convert::Infallible;
 

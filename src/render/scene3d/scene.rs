@@ -1,5 +1,5 @@
-//! A 3-D scene in metres, with no GPU in it: shaded solids (tubes as triangles, spheres as
-//! squares shaded round), and lines and markers whose widths are in screen points. Built from a snapshot by
+//! A 3-D scene in metres, with no GPU in it: shaded solids (tubes as triangles, spheres as squares
+//! shaded round), and lines and markers whose widths are in screen points. Built from a snapshot by
 //! `views::workspace3d` and drawn by `scene3d::draw`.
 
 use bytemuck::{Pod, Zeroable};

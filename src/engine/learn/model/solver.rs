@@ -188,13 +188,13 @@ impl WeightedStats {
         self.weight_sum = self.moments[0];
     }
 
-    /// G[i][j].
+    /// G\[i\]\[j\].
     #[inline]
     fn g(&self, i: usize, j: usize) -> f64 {
         self.moments[self.gram_index[i * self.features + j]]
     }
 
-    /// C[k][j] = Σ w·Φ_k·q_j.
+    /// C\[k\]\[j\] = Σ w·Φ_k·q_j.
     #[inline]
     fn c(&self, k: usize, j: usize) -> f64 {
         self.cross_t[j * self.features + k]
