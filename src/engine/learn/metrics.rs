@@ -1,6 +1,6 @@
 //! Performance error (eq. 3): how far f(g(x*)) lands from x*, over the evaluation set.
 
-use crate::engine::learn::model::inverse::InverseModel;
+use crate::engine::learn::model::inverse_estimate::InverseEstimate;
 use crate::engine::robot::kinematics::Robot;
 use crate::engine::robot::task::Observation;
 
@@ -18,15 +18,15 @@ impl PerformanceError {
 }
 
 /// The posture the estimate commands for `target`, as the robot executes it (joint limits
-/// applied); `phi` is scratch space of length p, `q` receives m joint values.
+/// applied); `scratch` is the estimate's working memory, `q` receives m joint values.
 pub fn commanded(
     robot: &Robot,
-    model: &InverseModel,
+    model: &(impl InverseEstimate + ?Sized),
     target: &[f64],
-    phi: &mut [f64],
+    scratch: &mut Vec<f64>,
     q: &mut [f64],
 ) {
-    model.eval(target, phi, q);
+    model.estimate(target, scratch, q);
     robot.clamp(q);
 }
 
@@ -35,17 +35,17 @@ pub fn commanded(
 pub fn performance_error(
     robot: &Robot,
     observation: Observation,
-    model: &InverseModel,
+    model: &(impl InverseEstimate + ?Sized),
     points: &[f64],
 ) -> PerformanceError {
     let n = observation.dims();
-    let mut phi = vec![0.0; model.features().len()];
+    let mut scratch = Vec::new();
     let mut q = vec![0.0; model.joints()];
     let mut x = [0.0; 3];
     let (mut sum, mut sum_sq) = (0.0, 0.0);
     let count = points.len() / n;
     for target in points.chunks_exact(n) {
-        commanded(robot, model, target, &mut phi, &mut q);
+        commanded(robot, model, target, &mut scratch, &mut q);
         robot.observe(observation, &q, &mut x[..n]);
         let d2: f64 = x[..n]
             .iter()
@@ -65,15 +65,15 @@ pub fn performance_error(
 pub fn reached(
     robot: &Robot,
     observation: Observation,
-    model: &InverseModel,
+    model: &(impl InverseEstimate + ?Sized),
     points: &[f64],
 ) -> Vec<f64> {
     let n = observation.dims();
-    let mut phi = vec![0.0; model.features().len()];
+    let mut scratch = Vec::new();
     let mut q = vec![0.0; model.joints()];
     let mut out = vec![0.0; points.len()];
     for (target, x) in points.chunks_exact(n).zip(out.chunks_exact_mut(n)) {
-        commanded(robot, model, target, &mut phi, &mut q);
+        commanded(robot, model, target, &mut scratch, &mut q);
         robot.observe(observation, &q, x);
     }
     out
@@ -83,6 +83,7 @@ pub fn reached(
 mod tests {
     use super::*;
     use crate::engine::learn::model::features::PolynomialFeatures;
+    use crate::engine::learn::model::inverse::InverseModel;
 
     #[test]
     fn constant_estimate_error_is_mean_distance() {

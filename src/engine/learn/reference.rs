@@ -16,6 +16,7 @@ use rand::RngExt;
 use rand_chacha::ChaCha8Rng;
 
 use super::exploration::{Exploration, new_exploration};
+use super::model::inverse_estimate::InverseEstimate;
 
 use super::epoch_setup::EpochSetup;
 use super::samples::{EpochSamples, SampleKind};
@@ -44,14 +45,18 @@ pub fn epoch(
     solver: SolverKind,
     step: GradientStep,
 ) -> EpochSamples {
-    let samples = explore(setup, model, rng);
+    let samples = explore(setup, &*model, rng);
     let stats = statistics(&samples, model);
     update(model, &stats, solver, step);
     samples
 }
 
 /// The epoch's samples, for the chosen strategy.
-pub fn explore(setup: &EpochSetup, model: &InverseModel, rng: &mut ChaCha8Rng) -> EpochSamples {
+pub fn explore(
+    setup: &EpochSetup,
+    model: &dyn InverseEstimate,
+    rng: &mut ChaCha8Rng,
+) -> EpochSamples {
     match setup.strategy {
         Strategy::Goal => goal_babbling(setup, model, rng),
         Strategy::Motor => motor_babbling(setup, rng),
@@ -62,7 +67,11 @@ pub fn explore(setup: &EpochSetup, model: &InverseModel, rng: &mut ChaCha8Rng) -
 /// Goal babbling (II-D, III-A): V variations g^v = g + E^v follow the epoch's target path,
 /// each path's samples weighted along it (eqs. 9–11), each path followed by the home posture
 /// (eq. 12). Variation v's step t is row v·(T + 1) + t, its home sample row v·(T + 1) + T.
-fn goal_babbling(setup: &EpochSetup, model: &InverseModel, rng: &mut ChaCha8Rng) -> EpochSamples {
+fn goal_babbling(
+    setup: &EpochSetup,
+    model: &dyn InverseEstimate,
+    rng: &mut ChaCha8Rng,
+) -> EpochSamples {
     let mut samples = empty_samples(setup);
     samples.targets = target_path(setup, rng);
     let variations = draw_variations(setup, rng);
@@ -103,7 +112,11 @@ fn motor_babbling(setup: &EpochSetup, rng: &mut ChaCha8Rng) -> EpochSamples {
 
 /// Plain goal-directed exploration, the baseline of III-C: the unperturbed estimate
 /// q_t = g(x*_t) along the path, no home sample, every sample weighing 1.
-fn goal_directed(setup: &EpochSetup, model: &InverseModel, rng: &mut ChaCha8Rng) -> EpochSamples {
+fn goal_directed(
+    setup: &EpochSetup,
+    model: &dyn InverseEstimate,
+    rng: &mut ChaCha8Rng,
+) -> EpochSamples {
     let mut samples = empty_samples(setup);
     samples.targets = target_path(setup, rng);
     for target in samples.targets.clone().chunks_exact(dims(setup).0) {
@@ -149,18 +162,17 @@ fn draw_variations(setup: &EpochSetup, rng: &mut ChaCha8Rng) -> Vec<Box<dyn Expl
         .collect()
 }
 
-/// g(x*): the inverse estimate's posture for a target (eq. 13).
-fn estimate(model: &InverseModel, target: &[f64]) -> Vec<f64> {
-    let mut phi = vec![0.0; model.features().len()];
+/// g(x*): the inverse estimate's posture for a target (eq. 15).
+fn estimate(model: &dyn InverseEstimate, target: &[f64]) -> Vec<f64> {
     let mut q = vec![0.0; model.joints()];
-    model.eval(target, &mut phi, &mut q);
+    model.estimate(target, &mut Vec::new(), &mut q);
     q
 }
 
 /// q = g(x*) + E^v(x*) (eq. 7), clamped to the joint limits: the posture the robot executes.
 fn perturbed_command(
     setup: &EpochSetup,
-    model: &InverseModel,
+    model: &dyn InverseEstimate,
     variation: &dyn Exploration,
     target: &[f64],
 ) -> Vec<f64> {

@@ -37,9 +37,14 @@ impl Snapshot {
 
     /// g(x*) for one target: the posture the estimate commands, joint limits applied.
     pub fn posture(&self, target: &[f64]) -> Vec<f64> {
-        let mut phi = vec![0.0; self.model.features().len()];
         let mut q = vec![0.0; self.model.joints()];
-        commanded(&self.params.robot, &self.model, target, &mut phi, &mut q);
+        commanded(
+            &self.params.robot,
+            &self.model,
+            target,
+            &mut Vec::new(),
+            &mut q,
+        );
         q
     }
 }

@@ -4,4 +4,5 @@
 pub mod conditioning;
 pub mod features;
 pub mod inverse;
+pub mod inverse_estimate;
 pub mod solver;
