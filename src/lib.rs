@@ -4,7 +4,7 @@
 //! learned estimate g(x*) for the joint angles that reach a height, and check where they lead:
 //!
 //! ```
-//! use babble::engine::Learner;
+//! use babble::engine::{InverseEstimate, Learner};
 //! use babble::experiment::ConfigSource;
 //!
 //! let config = ConfigSource::preset("fig7-height", &[]).load()?;
@@ -17,8 +17,8 @@
 //! // g(x*) for the target height x* = 0.5 m, and the height f(g(x*)) the arm reaches there.
 //! let target_m = [0.5];
 //! let model = learner.model();
-//! let (mut phi, mut q_rad) = (vec![0.0; model.features().len()], vec![0.0; model.joints()]);
-//! model.eval(&target_m, &mut phi, &mut q_rad);
+//! let mut q_rad = vec![0.0; model.joints()];
+//! model.estimate(&target_m, &mut Vec::new(), &mut q_rad);
 //! let params = learner.params();
 //! let mut reached_m = [0.0];
 //! params.robot.observe(params.observation, &q_rad, &mut reached_m);
