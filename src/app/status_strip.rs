@@ -1,7 +1,7 @@
 //! The panel's top, never scrolled away: Run / Pause / Step / Reset, slow motion, the
 //! learner's epoch, error and stage, what went wrong if anything did, and its speed.
 
-use crate::engine::learn::stages::{self, StageBounds};
+use crate::engine::{STAGE_RULE, StageBounds};
 
 use super::learner_thread::{Command, LearnerThread, Published, Speed};
 use super::slow_motion_control::SlowMotionControl;
@@ -59,7 +59,7 @@ pub fn show(
         100.0 * snap.error.mean_m,
         stage.name()
     ))
-    .on_hover_text(stages::RULE.replace("**", ""));
+    .on_hover_text(STAGE_RULE.replace("**", ""));
     if let Some(epoch) = snap.diverged_at {
         ui.colored_label(
             egui::Color32::RED,

@@ -11,7 +11,7 @@ pub mod text_file;
 // Learning (`learn/`): the learner, what it is made of, and what it reports.
 pub use learn::engine_kind::EngineKind;
 pub use learn::epoch_setup::EpochSetup;
-pub use learn::joint_use::{JointUse, joint_uses};
+pub use learn::joint_use::{JointUse, irrelevant_range, joint_uses, relevant_used};
 pub use learn::learner::{Learner, LearnerParams, LearnerState, StepOutcome};
 pub use learn::metrics::{PerformanceError, reached};
 pub use learn::model::conditioning::InputConditioning;
@@ -22,9 +22,9 @@ pub use learn::model::solver::{GradientScale, SolverKind};
 pub use learn::noise::SensoryNoise;
 pub use learn::samples::{EpochSamples, SampleKind};
 pub use learn::snapshot::Snapshot;
-pub use learn::stages::{Stage, StageBounds};
+pub use learn::stages::{STAGE_RULE, Stage, StageBounds};
 pub use learn::strategy::Strategy;
-pub use learn::targets::{GridAxis, TargetSet};
+pub use learn::targets::{GridAxis, TargetSet, lattice_edges};
 pub use learn::variation::VariationAmplitude;
 pub use learn::weights::sample_weight;
 

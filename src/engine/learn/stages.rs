@@ -6,7 +6,7 @@ use crate::engine::learn::metrics::PerformanceError;
 
 /// The rule in words (Markdown), as this module's documentation states it: the window shows
 /// it beside the stage.
-pub const RULE: &str = include_str!("stage_rule.md");
+pub const STAGE_RULE: &str = include_str!("stage_rule.md");
 
 /// Tuning can start only once the error is at most this fraction of e₀: the expansion's rapid
 /// decrease comes first (II-E), and a slowdown above it is a pause within expansion.
