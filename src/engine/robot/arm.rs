@@ -6,7 +6,9 @@ use super::task::Observation;
 /// Lower and upper bound applied to every joint angle.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct JointLimits {
+    /// The smallest angle every joint can take, in radians.
     pub min_rad: f64,
+    /// The largest angle every joint can take, in radians.
     pub max_rad: f64,
 }
 
@@ -29,6 +31,7 @@ impl Arm {
         }
     }
 
+    /// An arm with these segment lengths in metres, from base to tip, and no joint limits.
     pub fn with_segments(segments_m: Vec<f64>) -> Self {
         Self {
             segments_m,
@@ -36,23 +39,28 @@ impl Arm {
         }
     }
 
+    /// This arm with `limits` on every joint, or with none.
     pub fn with_limits(mut self, limits: Option<JointLimits>) -> Self {
         self.limits = limits;
         self
     }
 
+    /// m, the number of joints, one per segment.
     pub fn joints(&self) -> usize {
         self.segments_m.len()
     }
 
+    /// The segment lengths in metres, from base to tip.
     pub fn segments_m(&self) -> &[f64] {
         &self.segments_m
     }
 
+    /// The limits on every joint, if there are any.
     pub fn limits(&self) -> Option<JointLimits> {
         self.limits
     }
 
+    /// The arm's total length in metres, the sum of its segments.
     pub fn length_m(&self) -> f64 {
         self.segments_m.iter().sum()
     }

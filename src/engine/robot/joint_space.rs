@@ -41,6 +41,7 @@ impl JointSpace {
         }
     }
 
+    /// Whether the learner sees normalised joint values in [−1, 1] rather than physical ones.
     pub fn is_normalised(&self) -> bool {
         self.normalised
     }
@@ -55,6 +56,8 @@ impl JointSpace {
         &self.bounds
     }
 
+    /// The robot's joint values (radians, or metres for prismatic joints) for the learner's
+    /// values `q`: mid + half·q per joint.
     pub fn to_physical(&self, q: &[f64]) -> Vec<f64> {
         q.iter()
             .zip(&self.scale)
@@ -62,6 +65,8 @@ impl JointSpace {
             .collect()
     }
 
+    /// The learner's joint values for the robot's values `q`: (q − mid) / half per joint, the
+    /// inverse of [`to_physical`](Self::to_physical).
     pub fn to_learner(&self, q: &[f64]) -> Vec<f64> {
         q.iter()
             .zip(&self.scale)

@@ -15,7 +15,9 @@ use super::tree::kinematic_tree::KinematicTree;
 pub struct TreeRobot {
     /// A built-in name or the file it came from.
     pub name: String,
+    /// The robot's links and joints.
     pub tree: KinematicTree,
+    /// The units the learner commands the tree's active joints in.
     pub space: JointSpace,
 }
 
@@ -23,7 +25,9 @@ pub struct TreeRobot {
 /// monomorphic.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Robot {
+    /// A planar arm, its joint angles commanded in radians.
     Planar(Arm),
+    /// A kinematic tree, built in or loaded from a URDF file.
     Tree(Arc<TreeRobot>),
 }
 
@@ -36,6 +40,7 @@ impl Robot {
         }
     }
 
+    /// The planar arm, if this robot is one.
     pub fn as_planar(&self) -> Option<&Arm> {
         match self {
             Robot::Planar(arm) => Some(arm),
@@ -43,6 +48,7 @@ impl Robot {
         }
     }
 
+    /// The tree robot, if this robot is one.
     pub fn as_tree(&self) -> Option<&TreeRobot> {
         match self {
             Robot::Planar(_) => None,

@@ -18,6 +18,7 @@ pub enum Task {
 }
 
 impl Task {
+    /// The task's name as configs write it: "height" or "position".
     pub fn name(self) -> &'static str {
         match self {
             Task::Height => "height",
@@ -91,6 +92,7 @@ impl Observation {
         &self.axes[..self.len]
     }
 
+    /// The names ("x", "y", "z") of the observed coordinates, in order.
     pub fn names(&self) -> Vec<&'static str> {
         self.axes().iter().map(|&a| AXIS_NAMES[a]).collect()
     }

@@ -8,13 +8,18 @@ use super::affine::Affine;
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
 #[serde(rename_all = "lowercase")]
 pub enum JointKind {
+    /// Turns about its axis between limits, its value in radians.
     Revolute,
+    /// Turns about its axis without limits, its value in radians.
     Continuous,
+    /// Slides along its axis, its value in metres.
     Prismatic,
+    /// Does not move.
     Fixed,
 }
 
 impl JointKind {
+    /// The kind's name as URDF writes it, such as "revolute".
     pub fn name(self) -> &'static str {
         match self {
             JointKind::Revolute => "revolute",
@@ -28,6 +33,7 @@ impl JointKind {
 /// A joint the learner commands.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ActiveJoint {
+    /// The joint's name in the URDF.
     pub name: String,
     /// Never `Fixed`.
     pub kind: JointKind,

@@ -36,6 +36,7 @@ impl KinematicTree {
         self.active.len()
     }
 
+    /// The joints the learner commands, in its order.
     pub fn active(&self) -> &[ActiveJoint] {
         &self.active
     }
@@ -45,10 +46,12 @@ impl KinematicTree {
         &self.name
     }
 
+    /// The name of the root link, the one that is no joint's child.
     pub fn root_link(&self) -> &str {
         &self.links[self.root]
     }
 
+    /// The name of the link that carries the effector point.
     pub fn effector_link(&self) -> &str {
         &self.links[self.effector_link]
     }

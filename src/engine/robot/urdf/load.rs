@@ -14,6 +14,7 @@ use crate::engine::text_file::read_text_file;
 /// What babble needs beyond the URDF: the effector and the joints it learns.
 #[derive(Clone, Debug, PartialEq)]
 pub struct RobotSpec {
+    /// The name of the URDF link that carries the effector point.
     pub effector_link: String,
     /// In the effector link's frame, metres.
     pub effector_point: [f64; 3],
