@@ -17,6 +17,7 @@ pub enum EngineKind {
 }
 
 impl EngineKind {
+    /// The engine's name as configs write it: "lanes" or "reference".
     pub fn name(self) -> &'static str {
         match self {
             EngineKind::Lanes => "lanes",
@@ -24,6 +25,7 @@ impl EngineKind {
         }
     }
 
+    /// Whether epochs run on the lanes.
     pub fn is_lanes(&self) -> bool {
         *self == EngineKind::Lanes
     }

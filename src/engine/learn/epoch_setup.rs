@@ -11,17 +11,27 @@ use crate::engine::robot::task::Observation;
 
 /// Everything an epoch needs to know about the setup, borrowed from the learner.
 pub struct EpochSetup<'a> {
+    /// Which effector coordinates x consists of.
     pub observation: Observation,
+    /// How the epoch explores.
     pub strategy: Strategy,
+    /// The robot the epoch drives and observes.
     pub robot: &'a Robot,
     /// What commands are clamped to: the robot's limits, if it has any.
     pub limits: Option<&'a ClampLimits>,
+    /// X*, which the epoch's target path runs through.
     pub targets: &'a TargetSet,
+    /// The bounding box of X*, (min, max) per coordinate in metres, on which disturbances
+    /// are bounded.
     pub bounds: &'a [(f64, f64)],
     /// The home posture in learner units.
     pub home: &'a [f64],
+    /// R, the largest disturbance of any joint on X*, in learner units.
     pub range_rad: f64,
+    /// How the disturbances spread within R.
     pub amplitude: VariationAmplitude,
+    /// V, the number of variations per epoch.
     pub variations: usize,
+    /// The sensory noise on what the epoch observes (III-E).
     pub noise: SensoryNoise,
 }

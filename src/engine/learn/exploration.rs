@@ -24,8 +24,11 @@ pub trait Exploration: std::fmt::Debug + Send {
 /// draws spread below R.
 #[derive(Clone, Debug, PartialEq)]
 pub struct LinearPerturbation {
+    /// R, the largest disturbance of any joint on X* (eq. 16), in learner units.
     pub range_rad: f64,
+    /// The bounding box of X*, (min, max) per coordinate in metres, on which |e_i| ≤ R.
     pub bounds: Vec<(f64, f64)>,
+    /// How the draws spread below R.
     pub amplitude: VariationAmplitude,
     current: Perturbation,
 }

@@ -8,15 +8,21 @@ use crate::engine::learn::snapshot::Snapshot;
 /// How one joint is used by the estimate over the given targets.
 #[derive(Clone, Debug, PartialEq)]
 pub struct JointUse {
+    /// The joint's name: its URDF name, or q1, q2, ... for a planar arm.
     pub name: String,
+    /// Whether the joint moves the effector: it lies between the root and the effector link
+    /// (every joint of a planar arm does).
     pub moves_effector: bool,
-    /// The home posture and the least and greatest g_i(x*) over the targets, in learner units.
+    /// The joint's value in the home posture, in learner units.
     pub home: f64,
+    /// The least g_i(x*) over the targets, joint limits applied, in learner units.
     pub min: f64,
+    /// The greatest g_i(x*) over the targets, joint limits applied, in learner units.
     pub max: f64,
 }
 
 impl JointUse {
+    /// How far g_i(x*) spans over the targets, max − min, in learner units.
     pub fn range(&self) -> f64 {
         self.max - self.min
     }

@@ -23,16 +23,21 @@ use crate::engine::robot::task::{Observation, Task};
 /// Everything that defines a run. Validated by the experiment layer before it gets here.
 #[derive(Clone, Debug, PartialEq)]
 pub struct LearnerParams {
+    /// The kind of task: heights along a line or positions on a lattice.
     pub task: Task,
     /// Which effector coordinates x consists of; n = `observation.dims()`.
     pub observation: Observation,
+    /// How the learner explores: goal babbling or one of its baselines.
     pub strategy: Strategy,
+    /// How each epoch reduces the weighted command error (eq. 14).
     pub solver: SolverKind,
+    /// The robot whose inverse kinematics is learned, with its forward kinematics f(q).
     pub robot: Robot,
     /// P, the polynomial degree.
     pub degree: usize,
     /// What the features are computed on.
     pub conditioning: InputConditioning,
+    /// X*, the targets: each epoch's path through them and the evaluation set.
     pub targets: TargetSet,
     /// The home posture, in learner units (radians for a planar arm, normalised joints for a
     /// tree robot).
@@ -43,9 +48,11 @@ pub struct LearnerParams {
     pub variation_amplitude: VariationAmplitude,
     /// V, the number of variations per epoch.
     pub variations: usize,
+    /// η, the gradient solver's learning rate (0.2 in the paper, III-A).
     pub learning_rate: f64,
     /// What the gradient step is divided by.
     pub gradient_scale: GradientScale,
+    /// The sensory noise on what the learner observes (III-E).
     pub noise: SensoryNoise,
     /// The code the epochs run on.
     pub engine: EngineKind,
@@ -54,6 +61,7 @@ pub struct LearnerParams {
 /// Result of one call to `Learner::step`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum StepOutcome {
+    /// Every epoch asked for ran, and the model is still finite.
     Learned,
     /// The model became non-finite; the learner stops here and keeps reporting this.
     Diverged,
@@ -63,14 +71,18 @@ pub enum StepOutcome {
 /// its model, its random stream's position and its epoch.
 #[derive(Clone, Debug, PartialEq)]
 pub struct LearnerState {
+    /// The number of epochs learned so far.
     pub epoch: u64,
     /// The regression matrix M, as `InverseModel::weights`.
     pub weights: Vec<f64>,
     /// Words of the trial's ChaCha stream used so far.
     pub stream_position: u128,
+    /// The epoch, counted from 1, whose update made the model non-finite, if one did.
     pub diverged_at: Option<u64>,
 }
 
+/// A goal-babbling learner: the inverse estimate g(x*), its random stream and the epoch
+/// loop of Algorithm 1 (or of a baseline).
 pub struct Learner {
     params: LearnerParams,
     bounds: Vec<(f64, f64)>,
@@ -211,22 +223,27 @@ impl Learner {
         )
     }
 
+    /// The number of epochs learned so far.
     pub fn epoch(&self) -> u64 {
         self.epoch
     }
 
+    /// The epoch, counted from 1, whose update made the model non-finite, if one did.
     pub fn diverged_at(&self) -> Option<u64> {
         self.diverged_at
     }
 
+    /// The current inverse estimate g(x*) (eq. 15).
     pub fn model(&self) -> &InverseModel {
         &self.model
     }
 
+    /// The parameters the learner runs with.
     pub fn params(&self) -> &LearnerParams {
         &self.params
     }
 
+    /// The targets the performance error is measured on, flattened (n per target).
     pub fn evaluation_points(&self) -> &[f64] {
         &self.evaluation_points
     }

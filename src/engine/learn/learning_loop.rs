@@ -20,7 +20,9 @@ use crate::engine::{InverseModel, SolverKind};
 /// How a round's samples update the model: the solver, and the gradient solver's step.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct UpdateRule {
+    /// The solver that reduces the weighted command error (eq. 14).
     pub solver: SolverKind,
+    /// The gradient solver's learning rate and scale.
     pub step: GradientStep,
 }
 

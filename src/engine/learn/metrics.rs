@@ -7,11 +7,14 @@ use crate::engine::robot::task::Observation;
 /// Distances ‖f(g(x*)) − x*‖ over the evaluation set, in metres.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PerformanceError {
+    /// The mean distance over the evaluation set, in metres.
     pub mean_m: f64,
+    /// The root mean square distance in metres, √(E^X / K) over the K targets (eq. 3).
     pub rms_m: f64,
 }
 
 impl PerformanceError {
+    /// Whether both the mean and the root mean square are finite.
     pub fn is_finite(&self) -> bool {
         self.mean_m.is_finite() && self.rms_m.is_finite()
     }

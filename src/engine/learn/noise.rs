@@ -5,6 +5,7 @@
 use rand::{Rng, RngExt};
 use rand_distr::StandardNormal;
 
+/// Gaussian white noise on the observed effector position and joint angles (III-E).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct SensoryNoise {
     /// σ of the noise on each effector coordinate, in metres.
@@ -14,6 +15,7 @@ pub struct SensoryNoise {
 }
 
 impl SensoryNoise {
+    /// Whether both σ are zero, so observations are exact.
     pub fn is_zero(&self) -> bool {
         self.effector_m == 0.0 && self.joint_rad == 0.0
     }

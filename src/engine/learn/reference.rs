@@ -31,7 +31,9 @@ pub struct EpochStatistics {
     pub gram: Vec<f64>,
     /// p × m, row-major.
     pub cross: Vec<f64>,
+    /// W = Σ w, the sum of the epoch's weights.
     pub weight_sum: f64,
+    /// N = |D|, the number of the epoch's samples, home and zero-weight ones included.
     pub samples: usize,
 }
 

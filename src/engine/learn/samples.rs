@@ -14,20 +14,31 @@ pub enum SampleKind {
 /// and the epoch's target path (n per target; empty for motor babbling).
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct EpochSamples {
+    /// n, the number of observed effector coordinates per row.
     pub inputs: usize,
+    /// m, the number of joint values per row.
     pub joints: usize,
+    /// x*_t, the epoch's target path, n values per target in metres; empty for motor
+    /// babbling.
     pub targets: Vec<f64>,
+    /// x_t^v, the observed effector positions, n per row in metres, sensory noise included.
     pub observed: Vec<f64>,
+    /// q_t^v, the observed joint values, m per row in learner units: the executed posture,
+    /// joint limits applied, sensory noise included.
     pub commands: Vec<f64>,
+    /// w_t^v, the weight of each row (eq. 11; 1 for the home posture and the baselines).
     pub weights: Vec<f64>,
+    /// Where each row came from.
     pub kinds: Vec<SampleKind>,
 }
 
 impl EpochSamples {
+    /// The number of rows.
     pub fn len(&self) -> usize {
         self.weights.len()
     }
 
+    /// Whether there are no rows, as before the first epoch or in a learner keeping none.
     pub fn is_empty(&self) -> bool {
         self.weights.is_empty()
     }

@@ -7,11 +7,16 @@ use crate::engine::learn::metrics::{PerformanceError, commanded};
 use crate::engine::learn::model::inverse::InverseModel;
 use crate::engine::learn::samples::EpochSamples;
 
+/// What a learner shows at one epoch, copied out of it so another thread can draw it.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Snapshot {
+    /// The parameters the learner runs with.
     pub params: LearnerParams,
+    /// The inverse estimate g(x*) after epoch `epoch`.
     pub model: InverseModel,
+    /// The number of epochs learned so far.
     pub epoch: u64,
+    /// The epoch, counted from 1, whose update made the model non-finite, if one did.
     pub diverged_at: Option<u64>,
     /// The samples of epoch `epoch` (empty at epoch 0).
     pub samples: EpochSamples,

@@ -12,14 +12,21 @@ pub const RULE: &str = include_str!("stage_rule.md");
 /// decrease comes first (II-E), and a slowdown above it is a pause within expansion.
 pub const TUNING_BELOW_START: f64 = 0.25;
 
+/// One of the three learning stages of II-E.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Stage {
+    /// The estimate stays near the home posture while it aligns with the directions of
+    /// movement; the error barely moves.
     Orientation,
+    /// The estimate unfolds and the performance error drops rapidly.
     Expansion,
+    /// The estimate finds the nonlinearities for the extreme targets; the error decreases
+    /// slowly until it converges.
     Tuning,
 }
 
 impl Stage {
+    /// The stage's name in lower case, such as "orientation".
     pub fn name(self) -> &'static str {
         match self {
             Stage::Orientation => "orientation",
@@ -33,11 +40,16 @@ impl Stage {
 /// starts, each None if not reached yet.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub struct StageBounds {
+    /// The first epoch of expansion, if it has begun.
     pub expansion_from: Option<u64>,
+    /// The first epoch of tuning, if it has been seen.
     pub tuning_from: Option<u64>,
 }
 
 impl StageBounds {
+    /// The stage bounds of an error curve, (epoch, error) oldest first: expansion from the first
+    /// error at most 90% of e₀, tuning from the first one after it at most ¼·e₀ that has not
+    /// halved one doubling of epochs later.
     pub fn detect(history: &[(u64, PerformanceError)]) -> Self {
         let Some(&(_, first)) = history.first() else {
             return Self::default();
@@ -62,6 +74,7 @@ impl StageBounds {
         }
     }
 
+    /// The stage the learner is in at `epoch`.
     pub fn stage_at(&self, epoch: u64) -> Stage {
         match (self.expansion_from, self.tuning_from) {
             (_, Some(t)) if epoch >= t => Stage::Tuning,

@@ -2,6 +2,7 @@
 
 use serde::{Deserialize, Serialize};
 
+/// How a learner explores: goal babbling or one of the baselines.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum Strategy {
@@ -17,6 +18,7 @@ pub enum Strategy {
 }
 
 impl Strategy {
+    /// The strategy's name as configs write it: "goal", "motor" or "direct".
     pub fn name(self) -> &'static str {
         match self {
             Strategy::Goal => "goal",

@@ -6,12 +6,16 @@ use rand::{Rng, RngExt};
 /// One axis of a rectangular grid: `count` evenly spaced values from `min` to `max`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct GridAxis {
+    /// The first value, in metres.
     pub min: f64,
+    /// The last value, in metres.
     pub max: f64,
+    /// The number of values.
     pub count: usize,
 }
 
 impl GridAxis {
+    /// The `i`-th value, counting from 0; the midpoint of `min` and `max` when `count` ≤ 1.
     pub fn value(&self, i: usize) -> f64 {
         if self.count <= 1 {
             0.5 * (self.min + self.max)
@@ -26,14 +30,22 @@ impl GridAxis {
 pub enum TargetSet {
     /// Height task: one linear target motion from `range.min` to `range.max` in `path_steps`
     /// steps every epoch; the error is evaluated on `range.count` evenly spaced heights.
-    Height { range: GridAxis, path_steps: usize },
+    Height {
+        /// The heights: the path runs from `min` to `max`, and `count` of them are evaluated.
+        range: GridAxis,
+        /// T, the number of targets on each epoch's path (25 in III-B).
+        path_steps: usize,
+    },
     /// Position task: a lattice X*, one axis per observed coordinate. Every epoch, `waypoints`
     /// lattice points are drawn at random (no two consecutive ones equal) and joined by straight
     /// target motions of `steps` intermediate targets each (eq. 17), so one epoch's path has
     /// (K − 1)·L + 1 targets.
     Lattice {
+        /// The lattice's axes, one per observed coordinate.
         axes: Vec<GridAxis>,
+        /// K, the number of lattice points each epoch's path joins.
         waypoints: usize,
+        /// L, the number of targets per straight motion between two waypoints.
         steps: usize,
     },
 }

@@ -23,6 +23,7 @@ pub enum VariationAmplitude {
 }
 
 impl VariationAmplitude {
+    /// The amplitude's name as configs write it: "peak" or "bounded".
     pub fn name(self) -> &'static str {
         match self {
             VariationAmplitude::Peak => "peak",

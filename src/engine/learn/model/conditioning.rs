@@ -23,6 +23,7 @@ pub enum InputConditioning {
 }
 
 impl InputConditioning {
+    /// The conditioning's name as configs write it: "raw" or "targets".
     pub fn name(self) -> &'static str {
         match self {
             InputConditioning::Raw => "raw",

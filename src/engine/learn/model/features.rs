@@ -15,6 +15,7 @@ pub struct PolynomialFeatures {
 }
 
 impl PolynomialFeatures {
+    /// Φ^P for `inputs` = n coordinates and `degree` = P: p = C(n + P, P) terms.
     pub fn new(inputs: usize, degree: usize) -> Self {
         // Monomials as non-decreasing lists of input indices; degree d lists in lexicographic
         // order give exactly the paper's order (x1², x1·x2, x2² for n = 2).
@@ -71,6 +72,7 @@ impl PolynomialFeatures {
         self.recipe.len()
     }
 
+    /// Whether there are no terms, which never happens: the constant term is always there.
     pub fn is_empty(&self) -> bool {
         self.recipe.is_empty()
     }

@@ -97,10 +97,12 @@ impl InverseModel {
         model
     }
 
+    /// Φ^P, the feature map the model is linear in.
     pub fn features(&self) -> &PolynomialFeatures {
         &self.features
     }
 
+    /// m, the number of joint values g returns.
     pub fn joints(&self) -> usize {
         self.joints
     }
@@ -110,6 +112,7 @@ impl InverseModel {
         &self.weights
     }
 
+    /// M, row-major m × p, to write.
     pub fn weights_mut(&mut self) -> &mut [f64] {
         &mut self.weights
     }
@@ -172,6 +175,7 @@ impl InverseModel {
         }
     }
 
+    /// Whether every entry of M is finite.
     pub fn is_finite(&self) -> bool {
         self.weights.iter().all(|w| w.is_finite())
     }

@@ -30,6 +30,7 @@ pub enum SolverKind {
 }
 
 impl SolverKind {
+    /// The solver's name as configs write it: "gradient" or "least-squares".
     pub fn name(self) -> &'static str {
         match self {
             SolverKind::Gradient => "gradient",
@@ -58,6 +59,7 @@ pub enum GradientScale {
 }
 
 impl GradientScale {
+    /// The scale's name as configs write it: "weight_sum" or "samples".
     pub fn name(self) -> &'static str {
         match self {
             GradientScale::WeightSum => "weight_sum",
