@@ -1,3 +1,5 @@
+#![warn(missing_docs)]
+
 //! The goal-babbling engine: pure Rust, no GPU, no UI. Equation numbers refer to Rolf, Steil,
 //! Gienger, "Goal Babbling Permits Direct Learning of Inverse Kinematics", IEEE TAMD 2010.
 

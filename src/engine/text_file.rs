@@ -7,23 +7,35 @@ use std::path::Path;
 
 use thiserror::Error;
 
+/// Why a text file the user named can't be read.
 #[derive(Debug, Error)]
 pub enum TextFileError {
+    /// The file can't be inspected, opened or read, or its contents are not UTF-8.
     #[error("cannot read {path}: {source}")]
     Io {
+        /// The path as given, for display.
         path: String,
+        /// What the operating system reported, or why the bytes are not UTF-8.
         source: std::io::Error,
     },
+    /// The path names a directory, FIFO, device or socket instead of a regular file.
     #[error("{path} is {kind}, not a regular file; give the path of a {what} file")]
     NotRegular {
+        /// The path as given, for display.
         path: String,
+        /// What the path names instead, such as "a directory".
         kind: &'static str,
+        /// The kind of file expected, such as "config" or "URDF".
         what: &'static str,
     },
+    /// The file holds more than the limit, either before reading or by the time it is read.
     #[error("{path} is larger than {limit_bytes} bytes, the limit for a {what} file")]
     TooLarge {
+        /// The path as given, for display.
         path: String,
+        /// The largest size accepted, in bytes.
         limit_bytes: u64,
+        /// The kind of file expected, such as "config" or "URDF".
         what: &'static str,
     },
 }
