@@ -10,7 +10,8 @@ use rand_distr::StandardNormal;
 pub struct SensoryNoise {
     /// σ of the noise on each effector coordinate, in metres.
     pub effector_m: f64,
-    /// σ of the noise on each joint angle, in radians.
+    /// σ of the noise on each joint value, in learner units: radians on a planar arm,
+    /// normalised units on a tree robot, as the key `noise_joint_rad` says.
     pub joint_rad: f64,
 }
 
