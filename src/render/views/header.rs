@@ -1,5 +1,5 @@
-//! The header line: task, strategy, m, P, R, V, a convention that is not the default, epoch and
-//! the current error.
+//! The header line: task, strategy, m, P, R, V, a convention or engine that is not the default,
+//! epoch and the current error.
 
 use egui::{Align2, Painter, Rect};
 
@@ -19,6 +19,10 @@ pub fn text(snap: &Snapshot) -> String {
     }
     if p.gradient_scale != GradientScale::default() {
         conventions.push_str(&format!(" · {} scale", p.gradient_scale.name()));
+    }
+    // So is the engine, when a frame was learned on the reference epoch.
+    if !p.engine.is_lanes() {
+        conventions.push_str(&format!(" · {} engine", p.engine.name()));
     }
     // A planar arm is the default and goes unnamed.
     let robot = match &p.robot {
@@ -94,5 +98,11 @@ mod tests {
             other.contains("peak amplitude") && other.contains("samples scale"),
             "{other}"
         );
+        assert!(!other.contains("engine"), "{other}");
+        let reference = header(crate::engine::LearnerParams {
+            engine: crate::engine::EngineKind::Reference,
+            ..height_params()
+        });
+        assert!(reference.contains("· reference engine ·"), "{reference}");
     }
 }
