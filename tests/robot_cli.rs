@@ -175,3 +175,54 @@ fn render_draws_the_humanoid() {
     let blue = in_workspace(&|[r, g, b]| r < 90 && (80..170).contains(&g) && b > 150);
     assert!(blue > 300, "the robot's links are drawn: {blue} pixels");
 }
+
+/// A robot with no joint left to command is refused when the config is read, with one line
+/// naming what is allowed, by every command that learns and by the window, and leaves no
+/// output behind: an empty `active_joints`, a URDF of fixed joints only, a URDF of one link.
+#[test]
+fn a_robot_with_no_joint_to_command_is_refused() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let fixed_only = dir.path().join("fixed.urdf");
+    std::fs::write(
+        &fixed_only,
+        r#"<robot name="stiff"><link name="a"/><link name="b"/>
+           <joint name="weld" type="fixed"><parent link="a"/><child link="b"/></joint></robot>"#,
+    )
+    .expect("write");
+    let one_link = dir.path().join("one.urdf");
+    std::fs::write(&one_link, r#"<robot name="one"><link name="a"/></robot>"#).expect("write");
+    let robots = [
+        (
+            "humanoid15",
+            "active_joints = []\n",
+            "active_joints is empty",
+        ),
+        (fixed_only.to_str().expect("utf-8"), "", "no movable joint"),
+        (one_link.to_str().expect("utf-8"), "", "no movable joint"),
+    ];
+    for (k, (robot, extra, why)) in robots.into_iter().enumerate() {
+        let config = dir.path().join(format!("robot-{k}.toml"));
+        std::fs::write(&config, format!("robot = {robot:?}\n{extra}")).expect("write");
+        for command in ["run", "render", "sweep"] {
+            let out = dir.path().join(format!("out-{command}"));
+            let mut args = vec![command, "--config", config.to_str().expect("utf-8")];
+            match command {
+                "sweep" => args.extend(["--param", "range_rad", "--values", "0.1,0.2"]),
+                "render" => args.extend(["--epochs", "2"]),
+                _ => {}
+            }
+            args.extend(["--out", out.to_str().expect("utf-8")]);
+            assert_usage_error(&args, why);
+            assert_usage_error(
+                &args,
+                "at least one active revolute, continuous or prismatic",
+            );
+            assert!(
+                !out.exists(),
+                "{command} {robot}: the output is left behind"
+            );
+        }
+        // The window reads its config the same way, before it opens.
+        assert_usage_error(&["gui", "--config", config.to_str().expect("utf-8")], why);
+    }
+}

@@ -132,6 +132,12 @@ pub enum UrdfError {
         "joint {0:?} has no finite limits (lower < upper); babble learns robots from URDF in normalised joint units, which need them"
     )]
     NoLimits(String),
+    /// No joint is left for the learner to command: `active_joints` is empty, or the URDF has
+    /// no revolute, continuous or prismatic joint that is not a mimic joint.
+    #[error(
+        "no joint to command: {0}; the learner needs at least one active revolute, continuous or prismatic joint"
+    )]
+    NoActiveJoints(String),
     /// No effector link is named and the URDF has more than one leaf link to choose from.
     #[error("the URDF has several leaf links ({0}); name the effector link")]
     SeveralLeaves(String),

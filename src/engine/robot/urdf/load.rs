@@ -111,6 +111,17 @@ pub fn load_tree(urdf_text: &str, spec: &RobotSpec) -> Result<KinematicTree, Urd
             .filter(|&j| movable(&robot.joints[j].joint_type) && robot.joints[j].mimic.is_none())
             .collect(),
     };
+    if active.is_empty() {
+        return Err(UrdfError::NoActiveJoints(match spec.active_joints {
+            Some(_) => match known() {
+                none if none.is_empty() => {
+                    "active_joints is empty, and the URDF has no movable joint".into()
+                }
+                known => format!("active_joints is empty; the movable joints are {known}"),
+            },
+            None => "the URDF has no movable joint that is not a mimic joint".to_string(),
+        }));
+    }
     let mut frozen = vec![0.0; robot.joints.len()];
     let mut named = vec![false; robot.joints.len()];
     for &j in &active {
