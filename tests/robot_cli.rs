@@ -195,7 +195,7 @@ fn a_robot_with_no_joint_to_command_is_refused() {
         (
             "humanoid15",
             "active_joints = []\n",
-            "active_joints is empty",
+            "active joints: none given",
         ),
         (fixed_only.to_str().expect("utf-8"), "", "no movable joint"),
         (one_link.to_str().expect("utf-8"), "", "no movable joint"),

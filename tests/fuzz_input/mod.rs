@@ -347,7 +347,12 @@ fn joint_text() -> BoxedStrategy<JointText> {
         "1 2",
         "inf 0 0",
     ]));
-    let limit = proptest::option::of((float_text(), float_text()));
+    // Mostly limits a real robot has, so that whole robots load and the round trip runs;
+    // sometimes any pair of numbers, to be refused.
+    let limit = proptest::option::of(prop_oneof![
+        4 => Just(("-1.5".to_string(), "1.5".to_string())),
+        1 => (float_text(), float_text()),
+    ]);
     let xyz = select(vec![
         "0 0 0",
         "0.3 0 0",

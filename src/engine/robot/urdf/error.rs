@@ -135,7 +135,7 @@ pub enum UrdfError {
     /// No joint is left for the learner to command: `active_joints` is empty, or the URDF has
     /// no revolute, continuous or prismatic joint that is not a mimic joint.
     #[error(
-        "no joint to command: {0}; the learner needs at least one active revolute, continuous or prismatic joint"
+        "{0}; the learner needs at least one active revolute, continuous or prismatic joint to command"
     )]
     NoActiveJoints(String),
     /// No effector link is named and the URDF has more than one leaf link to choose from.

@@ -115,9 +115,9 @@ pub fn load_tree(urdf_text: &str, spec: &RobotSpec) -> Result<KinematicTree, Urd
         return Err(UrdfError::NoActiveJoints(match spec.active_joints {
             Some(_) => match known() {
                 none if none.is_empty() => {
-                    "active_joints is empty, and the URDF has no movable joint".into()
+                    "active joints: none given, and the URDF has no movable joint".into()
                 }
-                known => format!("active_joints is empty; the movable joints are {known}"),
+                known => format!("active joints: none given; the movable joints are {known}"),
             },
             None => "the URDF has no movable joint that is not a mimic joint".to_string(),
         }));
