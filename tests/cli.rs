@@ -1073,3 +1073,41 @@ fn render_camera_takes_named_views_and_angles_for_3d_robots_only() {
         .to_rgba8();
     assert_ne!(a, b, "another camera draws another frame");
 }
+
+/// The keys that choose a tree robot's effector and joints mean nothing to the planar arm: set
+/// there, each is refused with one line naming what they describe, and nothing is written.
+#[test]
+fn tree_robot_keys_are_refused_on_the_planar_arm() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let out = dir.path().join("run");
+    for set in [
+        "effector_link=\"tip\"",
+        "effector_point=[0.1, 0, 0]",
+        "active_joints=[\"j1\"]",
+        "frozen_joints={ j1 = 0.5 }",
+        "normalise_joints=false",
+    ] {
+        let o = babble(&[
+            "run",
+            "--preset",
+            "fig7-height",
+            "--epochs",
+            "10",
+            "--set",
+            set,
+            "--out",
+            out.to_str().expect("utf-8"),
+        ]);
+        let err = stderr(&o);
+        assert_eq!(o.status.code(), Some(2), "{set}: {err}");
+        assert_eq!(err.trim_end().lines().count(), 1, "{set}: {err}");
+        let key = set.split('=').next().expect("a key");
+        assert!(
+            err.contains(&format!("key `{key}`"))
+                && err.contains("describe a tree robot")
+                && err.contains("the planar arm does not have them"),
+            "{set}: {err}"
+        );
+        assert!(!out.exists(), "{set}: nothing is written");
+    }
+}

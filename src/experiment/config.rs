@@ -146,8 +146,7 @@ impl Config {
         ] {
             check_number(key, x)?;
         }
-        // Checked for the planar arm too, which ignores them: a config holding NaN is not one
-        // that could be written out and read back equal.
+        // A config holding NaN is not one that could be written out and read back equal.
         if let Some((joint, value)) = self.frozen_joints.iter().find(|(_, v)| !v.is_finite()) {
             return Err(ConfigError::range(
                 "frozen_joints",

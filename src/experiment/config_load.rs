@@ -26,6 +26,14 @@ impl Config {
             None => PLANAR.to_string(),
         };
         let planar = robot == PLANAR;
+        if planar && let Some(key) = robot_keys::tree_only_key(table) {
+            return Err(ConfigError::range(
+                key,
+                "effector_link, effector_point, active_joints, frozen_joints and \
+                 normalise_joints describe a tree robot (a built-in or a URDF given with \
+                 `robot`); the planar arm does not have them",
+            ));
+        }
         let task = match table.get("task") {
             Some(v) => parse_enum(
                 "task",

@@ -188,7 +188,7 @@ mod tests {
     }
 
     /// Found by the fuzz properties: a tree robot's written config named `joints`, which its
-    /// robot sets, so it did not load again; a planar one dropped tree-robot keys it had set.
+    /// robot sets, so it did not load again.
     #[test]
     fn written_configs_load_back_equal_for_every_robot() {
         for (preset, sets) in [
@@ -197,10 +197,7 @@ mod tests {
                 "fig10-humanoid",
                 &["task=height", "normalise_joints=false"][..],
             ),
-            (
-                "fig7-height",
-                &["normalise_joints=false", "targets_z=[0, 1, 3]"][..],
-            ),
+            ("fig7-height", &["targets_z=[0, 1, 3]"][..]),
         ] {
             let c = load(Some(preset), sets).expect("valid");
             let written = c.to_toml();

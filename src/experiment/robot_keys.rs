@@ -27,6 +27,20 @@ pub const KEYS: &[&str] = &[
     "normalise_joints",
 ];
 
+/// The first key of `table` that only a tree robot has (all of `KEYS` but `robot`).
+/// `normalise_joints = true` is let through: it is the default every config holds, and so
+/// what a planar config written out as a whole table states.
+pub fn tree_only_key(table: &toml::Table) -> Option<&'static str> {
+    KEYS.iter()
+        .copied()
+        .filter(|key| *key != "robot")
+        .find(|key| match table.get(*key) {
+            None => false,
+            Some(toml::Value::Boolean(true)) => *key != "normalise_joints",
+            Some(_) => true,
+        })
+}
+
 /// Built-in robots' default keys, by name.
 const DEFAULTS: &[(&str, &str)] = &[(
     "humanoid15",
