@@ -35,10 +35,7 @@ fn main() -> ExitCode {
         .unwrap_or_else(|| Command::Gui(Default::default()))
     {
         Command::Gui(args) => cli::gui::main(args),
-        Command::Presets => {
-            cli::presets::main();
-            Ok(())
-        }
+        Command::Presets => cli::presets::main(),
         Command::Keys(args) => cli::keys::main(args),
         Command::Run(args) => cli::run::main(args),
         Command::Bench(args) => cli::bench::main(args),

@@ -1111,3 +1111,32 @@ fn tree_robot_keys_are_refused_on_the_planar_arm() {
         assert!(!out.exists(), "{set}: nothing is written");
     }
 }
+
+/// A full stdout after the results are written: one line on stderr and a failing status, not
+/// a panic; the results stay, complete.
+#[cfg(target_os = "linux")]
+#[test]
+fn run_reports_a_full_stdout_without_panicking() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let out = dir.path().join("run");
+    let full = std::fs::OpenOptions::new()
+        .write(true)
+        .open("/dev/full")
+        .expect("/dev/full");
+    let o = Command::new(env!("CARGO_BIN_EXE_babble"))
+        .args(["run", "--preset", "fig7-height", "--epochs", "20", "--out"])
+        .arg(&out)
+        .stdout(full)
+        .output()
+        .expect("babble runs");
+    let err = stderr(&o);
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert!(!err.contains("panicked"), "{err}");
+    assert_eq!(err.trim_end().lines().count(), 1, "{err}");
+    assert!(err.contains("standard output"), "{err}");
+    assert_eq!(
+        file_names(&out),
+        ["config.toml", "curves.csv", "summary.json"],
+        "the results are complete"
+    );
+}

@@ -8,6 +8,7 @@ use babble::engine::avx512::Avx512;
 use babble::experiment::bench::{Budget, CASES, cases_matching, measure};
 
 use super::args::UsageError;
+use super::stdout;
 
 #[derive(Args)]
 pub struct BenchArgs {
@@ -58,22 +59,24 @@ pub fn main(args: BenchArgs) -> anyhow::Result<()> {
     let lanes = Avx512::lanes_here();
     if !args.json {
         match args.epochs {
-            Some(n) => print!("single thread, {n} epochs per case"),
-            None => print!("single thread, {:.1} s per case", args.seconds),
+            Some(n) => stdout::print(&format!("single thread, {n} epochs per case"))?,
+            None => stdout::print(&format!("single thread, {:.1} s per case", args.seconds))?,
         }
-        println!(", sines and cross terms {lanes} lanes at a time");
-        println!(
+        stdout::line(format_args!(
+            ", sines and cross terms {lanes} lanes at a time"
+        ))?;
+        stdout::line(format_args!(
             "{:<30} {:>12} {:>14} {:>10}",
             "case", "epochs/s", "samples/s", "samples/ep"
-        );
+        ))?;
     }
     for case in cases {
         let r = measure(case, budget)?;
         if !args.json {
-            println!(
+            stdout::line(format_args!(
                 "{:<30} {:>12.0} {:>14.0} {:>10}",
                 r.case, r.epochs_per_sec, r.samples_per_sec, r.samples_per_epoch
-            );
+            ))?;
         }
         results.push(r);
     }
@@ -84,14 +87,14 @@ pub fn main(args: BenchArgs) -> anyhow::Result<()> {
     };
     if args.json {
         let json = serde_json::json!({ "learner": results, "frames": frames, "lanes": lanes });
-        println!("{}", serde_json::to_string_pretty(&json)?);
+        stdout::line(format_args!("{}", serde_json::to_string_pretty(&json)?))?;
     } else {
         for f in frames.iter().flatten() {
-            println!(
+            stdout::line(format_args!(
                 "frame {}x{} ({}) on {}: render + readback mean {:.1} ms, p95 {:.1} ms over {} \
                  frames",
                 f.width, f.height, f.case, f.adapter, f.mean_ms, f.p95_ms, f.frames
-            );
+            ))?;
         }
     }
     Ok(())

@@ -13,6 +13,7 @@ use babble::figures::{self, FIGURES, Figure, Made, Scale};
 
 use super::args::UsageError;
 use super::progress::{epochs_bar, print_shard_written};
+use super::stdout;
 
 #[derive(Args)]
 pub struct FigureArgs {
@@ -56,7 +57,7 @@ pub struct FigureArgs {
 pub fn main(args: FigureArgs) -> anyhow::Result<()> {
     if args.list {
         for f in FIGURES {
-            println!("{:<8} {}", f.id, f.title);
+            stdout::line(format_args!("{:<8} {}", f.id, f.title))?;
         }
         return Ok(());
     }
@@ -109,7 +110,7 @@ pub fn main(args: FigureArgs) -> anyhow::Result<()> {
         let bar = epochs_bar(total.div_ceil(spec.count as u64));
         let secs = figures::shard::run_shard(&chosen, &scale, spec, &out_dir, &|n| bar.inc(n))?;
         bar.finish_and_clear();
-        print_shard_written(spec, "", out, secs);
+        print_shard_written(spec, "", out, secs)?;
         return Ok(());
     }
     let out_dir = claim_figure_dir(out, args.report.as_deref(), args.force)?;
@@ -133,17 +134,17 @@ pub fn main(args: FigureArgs) -> anyhow::Result<()> {
         } else {
             format!("{:.1} s", m.wall_secs)
         };
-        println!(
+        stdout::line(format_args!(
             "{:<8} {} ({how})",
             figure.id,
             out.join(format!("{}.png", figure.id)).display()
-        );
+        ))?;
         made.push(m);
     }
     if let Some(path) = &args.report {
         let text = figures::report::markdown(&made, &scale, out, path);
         babble::experiment::output::write_atomic(path, text.as_bytes())?;
-        println!("report   {}", path.display());
+        stdout::line(format_args!("report   {}", path.display()))?;
     }
     Ok(())
 }

@@ -1,13 +1,13 @@
 //! `babble keys`: every config key with its type, the values it allows, its default and what it
 //! means, as the loader enforces them (`experiment::keys`).
 
-use std::io::Write;
-
 use clap::Args;
 
 use babble::experiment::key_spec::KeySpec;
 use babble::experiment::keys::SPECS;
 use babble::experiment::robot_keys::built_in_names;
+
+use super::stdout;
 
 #[derive(Args)]
 pub struct KeysArgs {
@@ -18,8 +18,7 @@ pub struct KeysArgs {
 
 pub fn main(args: KeysArgs) -> anyhow::Result<()> {
     let text = if args.markdown { markdown() } else { listing() };
-    std::io::stdout().write_all(text.as_bytes())?;
-    Ok(())
+    stdout::print(&text)
 }
 
 /// Where the meaning is wrapped in the terminal listing.

@@ -11,6 +11,7 @@ pub mod progress;
 pub mod render;
 pub mod robot;
 pub mod run;
+pub mod stdout;
 pub mod sweep;
 
 use clap::{Parser, Subcommand};

@@ -2,8 +2,11 @@
 
 use babble::experiment::preset;
 
-pub fn main() {
+use super::stdout;
+
+pub fn main() -> anyhow::Result<()> {
     for p in preset::all() {
-        println!("{:<16} {}", p.name, p.description());
+        stdout::line(format_args!("{:<16} {}", p.name, p.description()))?;
     }
+    Ok(())
 }

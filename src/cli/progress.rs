@@ -2,6 +2,8 @@
 
 use babble::experiment::shard::ShardSpec;
 
+use super::stdout;
+
 /// A progress bar over `epochs`.
 pub fn epochs_bar(epochs: u64) -> indicatif::ProgressBar {
     indicatif::ProgressBar::new(epochs).with_style(
@@ -13,11 +15,16 @@ pub fn epochs_bar(epochs: u64) -> indicatif::ProgressBar {
 }
 
 /// What a `--shard` run prints once its shard is written.
-pub fn print_shard_written(spec: ShardSpec, what: &str, out: &std::path::Path, secs: f64) {
-    println!(
+pub fn print_shard_written(
+    spec: ShardSpec,
+    what: &str,
+    out: &std::path::Path,
+    secs: f64,
+) -> anyhow::Result<()> {
+    stdout::line(format_args!(
         "shard {spec}{what} in {} ({secs:.1} s); merge the {} shards with `babble merge DIR... \
          --out DIR`",
         out.display(),
         spec.count
-    );
+    ))
 }

@@ -16,6 +16,7 @@ use babble::render::scene3d::{CameraAngle, CameraChoice};
 use babble::render::{AdapterChoice, FrameOptions, FrameRenderer, Gpu, View};
 
 use super::args::{OutArgs, SourceArgs, UsageError};
+use super::stdout;
 
 #[derive(Args)]
 pub struct RenderArgs {
@@ -246,19 +247,19 @@ pub fn main(args: RenderArgs) -> anyhow::Result<()> {
             out.path().display()
         );
     }
-    println!(
+    stdout::line(format_args!(
         "{frames} frames of {width}x{height} on {} in {}; epoch {}, error {:.2} cm",
         renderer.gpu().describe(),
         out.path().display(),
         snap.epoch,
         100.0 * snap.error.mean_m
-    );
+    ))?;
     if let Some(path) = &args.gif {
-        println!(
+        stdout::line(format_args!(
             "the same {frames} frames at {} frames/s in {}",
             args.fps,
             path.display()
-        );
+        ))?;
     }
     Ok(())
 }

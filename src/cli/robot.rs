@@ -4,10 +4,11 @@ use std::path::Path;
 
 use clap::{Args, Subcommand};
 
-use babble::engine::KinematicTree;
 use babble::engine::urdf::{self, RobotSpec};
+use babble::engine::{ActiveJoint, JointKind, KinematicTree};
 
 use super::args::UsageError;
+use super::stdout;
 
 #[derive(Args)]
 pub struct RobotArgs {
@@ -74,14 +75,23 @@ fn list() -> anyhow::Result<()> {
     for name in urdf::BUILT_IN_ROBOTS {
         let tree = urdf::built_in_tree(name)
             .ok_or_else(|| anyhow::anyhow!("built-in robot {name} is missing"))??;
-        println!(
+        stdout::line(format_args!(
             "{name:<12} {} joints, effector {}: {}",
             tree.joints(),
             tree.effector_link(),
             description(name)
-        );
+        ))?;
     }
     Ok(())
+}
+
+/// The unit of a joint's values: metres for a prismatic joint, radians otherwise.
+fn unit(joint: &ActiveJoint) -> &'static str {
+    if joint.kind == JointKind::Prismatic {
+        "m"
+    } else {
+        "rad"
+    }
 }
 
 /// Comma-separated finite numbers.
@@ -151,38 +161,38 @@ fn show(source: &RobotSource) -> anyhow::Result<()> {
     let p = tree.effector_point_m();
     let moving = tree.active().iter().filter(|j| j.moves_effector).count();
     if built_in {
-        println!("robot     {} (built-in)", tree.name());
+        stdout::line(format_args!("robot     {} (built-in)", tree.name()))?;
     } else {
-        println!("robot     {} (URDF {})", tree.name(), source.robot);
+        stdout::line(format_args!(
+            "robot     {} (URDF {})",
+            tree.name(),
+            source.robot
+        ))?;
     }
-    println!("root      {}", tree.root_link());
-    println!(
+    stdout::line(format_args!("root      {}", tree.root_link()))?;
+    stdout::line(format_args!(
         "effector  link {}, point ({}, {}, {}) m",
         tree.effector_link(),
         p[0],
         p[1],
         p[2]
-    );
-    println!(
+    ))?;
+    stdout::line(format_args!(
         "joints    {} active, {moving} move the effector",
         tree.joints()
-    );
-    println!(
+    ))?;
+    stdout::line(format_args!(
         "{:>3}  {:<14} {:<10} {:<11} {:<28} moves effector",
         "#", "name", "type", "axis", "limits"
-    );
+    ))?;
     for (i, joint) in tree.active().iter().enumerate() {
-        let unit = if joint.kind == babble::engine::JointKind::Prismatic {
-            "m"
-        } else {
-            "rad"
-        };
+        let unit = unit(joint);
         let limits = match joint.limits {
             Some((lower, upper)) => format!("[{lower}, {upper}] {unit}"),
             None => format!("none ({unit})"),
         };
         let [x, y, z] = joint.axis;
-        println!(
+        stdout::line(format_args!(
             "{:>3}  {:<14} {:<10} {:<11} {:<28} {}",
             i + 1,
             joint.name,
@@ -190,7 +200,7 @@ fn show(source: &RobotSource) -> anyhow::Result<()> {
             format!("({x}, {y}, {z})"),
             limits,
             if joint.moves_effector { "yes" } else { "no" }
-        );
+        ))?;
     }
     Ok(())
 }
@@ -218,6 +228,5 @@ fn fk(args: &FkArgs) -> anyhow::Result<()> {
         values
     };
     let p = tree.effector(&q);
-    println!("{:.6} {:.6} {:.6}", p[0], p[1], p[2]);
-    Ok(())
+    stdout::line(format_args!("{:.6} {:.6} {:.6}", p[0], p[1], p[2]))
 }

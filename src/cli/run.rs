@@ -8,6 +8,7 @@ use babble::experiment::output_files::OutputKind;
 use babble::experiment::{run_trials, write_run};
 
 use super::args::{OutArgs, SourceArgs};
+use super::stdout;
 
 #[derive(Args)]
 pub struct RunArgs {
@@ -62,6 +63,5 @@ pub fn main(args: RunArgs) -> anyhow::Result<()> {
     bar.finish_and_clear();
     write_run(&out, &config, &result)
         .with_context(|| format!("writing results to {}", out.path().display()))?;
-    println!("{}", result.summary.line());
-    Ok(())
+    stdout::line(format_args!("{}", result.summary.line()))
 }

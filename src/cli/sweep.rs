@@ -11,6 +11,7 @@ use babble::experiment::{Sweep, SweepSummary};
 
 use super::args::{OutArgs, SourceArgs};
 use super::progress::{epochs_bar, print_shard_written};
+use super::stdout;
 
 #[derive(Args)]
 pub struct SweepArgs {
@@ -46,7 +47,7 @@ pub fn main(args: SweepArgs) -> anyhow::Result<()> {
         let secs = run_sweep_shard(&sweep, &request, spec, &out, &|n| bar.inc(n))?;
         bar.finish_and_clear();
         let what = format!(" of the sweep over {}", sweep.key);
-        print_shard_written(spec, &what, &args.output.out, secs);
+        print_shard_written(spec, &what, &args.output.out, secs)?;
         return Ok(());
     }
     let out = args.output.claim(OutputKind::Sweep)?;
@@ -54,20 +55,25 @@ pub fn main(args: SweepArgs) -> anyhow::Result<()> {
     let (runs, wall_secs) = sweep.run_timed(&|n| bar.inc(n));
     bar.finish_and_clear();
     let summary = write_sweep(&out, &sweep, &runs, wall_secs)?;
-    print_summary(&sweep.key, &summary);
-    Ok(())
+    stdout::print(&summary_text(&sweep.key, &summary))
 }
 
 /// What `babble sweep` prints when its files are written: a line per value, then the time.
-pub fn print_summary(key: &str, summary: &SweepSummary) {
+pub fn summary_text(key: &str, summary: &SweepSummary) -> String {
+    let mut text = String::new();
     for v in &summary.values {
         let errors = final_error_line(v.final_error_m);
-        println!(
-            "{key} = {}: {errors}; {} of {} diverged",
+        text += &format!(
+            "{key} = {}: {errors}; {} of {} diverged\n",
             v.value, v.diverged, v.trials
         );
     }
-    println!("{:.1} s", summary.wall_secs);
+    text + &format!("{:.1} s\n", summary.wall_secs)
+}
+
+/// Prints `summary_text`, panicking where standard output fails (`stdout::print` reports it).
+pub fn print_summary(key: &str, summary: &SweepSummary) {
+    print!("{}", summary_text(key, summary));
 }
 
 /// `a,b,c` split at the commas outside brackets and quotes, so a value may be a TOML array.
