@@ -226,3 +226,34 @@ fn a_robot_with_no_joint_to_command_is_refused() {
         assert_usage_error(&["gui", "--config", config.to_str().expect("utf-8")], why);
     }
 }
+
+/// `--normalised` values span each joint's limits with [−1, 1], and plain values must lie
+/// within the limits: outside, one line names the joint and its range, and nothing is printed.
+#[test]
+fn fk_refuses_values_outside_the_joints_range() {
+    let mut q = vec!["0"; 15];
+    q[1] = "1e308";
+    let q = q.join(",");
+    let o = babble(&["robot", "fk", "humanoid15", "--q", &q, "--normalised"]);
+    assert!(o.stdout.is_empty(), "{}", stdout(&o));
+    assert_usage_error(
+        &["robot", "fk", "humanoid15", "--q", &q, "--normalised"],
+        "WAIST_Y",
+    );
+    assert_usage_error(
+        &["robot", "fk", "humanoid15", "--q", &q, "--normalised"],
+        "[-1, 1]",
+    );
+    let o = babble(&["robot", "fk", "humanoid15", "--q", &q]);
+    assert!(o.stdout.is_empty(), "{}", stdout(&o));
+    assert_usage_error(&["robot", "fk", "humanoid15", "--q", &q], "WAIST_Y");
+    assert_usage_error(&["robot", "fk", "humanoid15", "--q", &q], "limits");
+    // The ends of the ranges are allowed.
+    let ones = vec!["1"; 15].join(",");
+    let o = babble(&["robot", "fk", "humanoid15", "--q", &ones, "--normalised"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let planar = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/robots/planar3.urdf");
+    let o = babble(&["robot", "fk", planar, "--q", "3.141593,-3.141593,0"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_usage_error(&["robot", "fk", planar, "--q", "3.2,0,0"], "\"j1\"");
+}

@@ -219,14 +219,42 @@ fn fk(args: &FkArgs) -> anyhow::Result<()> {
     }
     let q: Vec<f64> = if args.normalised {
         let scales = urdf::normalising_scales(&tree).map_err(usage)?;
+        for (joint, &v) in tree.active().iter().zip(&values) {
+            if !(-1.0..=1.0).contains(&v) {
+                return Err(usage(format!(
+                    "--q: joint {:?} is given {v:?}; --normalised values lie in [-1, 1], the \
+                     joint's limits",
+                    joint.name
+                )));
+            }
+        }
         values
             .iter()
             .zip(&scales)
             .map(|(v, (mid, half))| mid + v * half)
             .collect()
     } else {
+        for (joint, &v) in tree.active().iter().zip(&values) {
+            if let Some((lower, upper)) = joint.limits
+                && !(lower..=upper).contains(&v)
+            {
+                return Err(usage(format!(
+                    "--q: joint {:?} is given {v:?} {unit}, outside its limits [{lower}, \
+                     {upper}] {unit}",
+                    joint.name,
+                    unit = unit(joint)
+                )));
+            }
+        }
         values
     };
     let p = tree.effector(&q);
+    // Values of unlimited prismatic joints may be large enough to overflow.
+    if p.iter().any(|x| !x.is_finite()) {
+        return Err(usage(format!(
+            "--q: these values put the effector at ({}, {}, {}) m, not a finite point",
+            p[0], p[1], p[2]
+        )));
+    }
     stdout::line(format_args!("{:.6} {:.6} {:.6}", p[0], p[1], p[2]))
 }
