@@ -62,6 +62,23 @@ fn limits_of(joint: &urdf_rs::Joint) -> Result<Option<(f64, f64)>, UrdfError> {
     Ok(Some((lower, upper)))
 }
 
+/// `a` scaled to length 1, None if it is the zero vector. The squared norm overflows past
+/// about 1e154 and loses precision below about 1e-154: such axes are first divided by their
+/// largest component.
+fn unit_axis(a: [f64; 3]) -> Option<[f64; 3]> {
+    let unit = |a: [f64; 3]| {
+        let norm_squared = a[0] * a[0] + a[1] * a[1] + a[2] * a[2];
+        (norm_squared.is_finite() && norm_squared >= f64::MIN_POSITIVE)
+            .then(|| a.map(|c| c / norm_squared.sqrt()))
+    };
+    unit(a).or_else(|| {
+        let largest = a.iter().fold(0.0f64, |m, c| m.max(c.abs()));
+        (largest > 0.0)
+            .then(|| unit(a.map(|c| c / largest)))
+            .flatten()
+    })
+}
+
 /// Loads the chain from the root to `spec.effector_link` and the rest of the tree for drawing.
 pub fn load_tree(urdf_text: &str, spec: &RobotSpec) -> Result<KinematicTree, UrdfError> {
     let robot = parse(urdf_text)?;
@@ -195,11 +212,8 @@ pub fn load_tree(urdf_text: &str, spec: &RobotSpec) -> Result<KinematicTree, Urd
         } else {
             let a = *joint.axis.xyz;
             finite(&a, || format!("the axis of joint {name:?}"))?;
-            let norm = (a[0] * a[0] + a[1] * a[1] + a[2] * a[2]).sqrt();
-            if norm == 0.0 {
-                return Err(UrdfError::ZeroAxis(name.clone()));
-            }
-            (a.map(|c| c / norm), limits_of(joint)?)
+            let axis = unit_axis(a).ok_or_else(|| UrdfError::ZeroAxis(name.clone()))?;
+            (axis, limits_of(joint)?)
         };
         joints.push(TreeJoint {
             name: name.clone(),

@@ -297,3 +297,37 @@ fn built_ins_load() {
     }
     assert!(built_in_urdf("nope").is_none() && built_in_spec("nope").is_none());
 }
+
+#[test]
+fn extreme_axes_are_normalised_without_overflow() {
+    let axis = |xyz: &str| {
+        let text = robot("").replacen(
+            r#"<axis xyz="0 0 1"/>"#,
+            &format!(r#"<axis xyz="{xyz}"/>"#),
+            1,
+        );
+        match load_tree(&text, &spec("c")) {
+            Ok(tree) => tree.active()[0].axis,
+            Err(e) => panic!("{xyz}: {e}"),
+        }
+    };
+    let diagonal = axis("1e200 1e200 0");
+    let half = std::f64::consts::FRAC_1_SQRT_2;
+    assert!(
+        (diagonal[0] - half).abs() < 1e-15 && (diagonal[1] - half).abs() < 1e-15,
+        "{diagonal:?}"
+    );
+    assert_eq!(diagonal[2], 0.0);
+    assert_eq!(axis("1e-200 0 0"), [1.0, 0.0, 0.0]);
+    assert_eq!(axis("0 -5e-324 0"), [0.0, -1.0, 0.0]);
+    let largest = axis("1.7976931348623157e308 1.7976931348623157e308 1.7976931348623157e308");
+    assert!(
+        largest
+            .iter()
+            .all(|c| (c - 3f64.sqrt().recip()).abs() < 1e-15),
+        "{largest:?}"
+    );
+    // Ordinary axes keep the bits they had.
+    let tilted = axis("0 3 4");
+    assert_eq!(tilted, [0.0, 3.0 / 5.0, 4.0 / 5.0]);
+}
