@@ -226,3 +226,23 @@ fn a_robot_with_no_joint_to_command_is_refused() {
         assert_usage_error(&["gui", "--config", config.to_str().expect("utf-8")], why);
     }
 }
+
+#[test]
+fn deeply_nested_urdf_is_refused_with_status_2() {
+    let dir = tempfile::tempdir().expect("a temporary directory");
+    let file = dir.path().join("deep.urdf");
+    // 15 000 nested elements, about 105 KB: deep enough to overflow the stack if converted.
+    let levels = 15_000;
+    let text = format!(
+        r#"<robot name="deep"><link name="a">{}{}</link></robot>"#,
+        "<x>".repeat(levels),
+        "</x>".repeat(levels)
+    );
+    std::fs::write(&file, text).expect("writing the URDF");
+    let path = file.to_str().expect("utf-8");
+    assert_usage_error(&["robot", "show", path], "nested more than 256 levels deep");
+    assert_eq!(
+        std::fs::read_dir(dir.path()).map(|d| d.count()).ok(),
+        Some(1)
+    );
+}

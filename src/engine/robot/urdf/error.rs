@@ -11,6 +11,14 @@ pub enum UrdfError {
     /// The text is not well-formed XML.
     #[error("malformed XML: {0}")]
     MalformedXml(String),
+    /// The elements nest deeper than
+    /// [`URDF_DEPTH_LIMIT`](super::scan::URDF_DEPTH_LIMIT) levels, the limit given.
+    #[error("the URDF has elements nested more than {0} levels deep; at most {0} are allowed")]
+    TooDeep(usize),
+    /// The text holds more than [`URDF_ELEMENT_LIMIT`](super::scan::URDF_ELEMENT_LIMIT)
+    /// elements, the limit given.
+    #[error("the URDF has more than {0} elements; at most {0} are allowed")]
+    TooManyElements(usize),
     /// The root element is not `<robot>`, or there is no element at all.
     #[error("not a URDF file: the root element is <{0}>, a URDF's is <robot>")]
     NotUrdf(String),
@@ -109,10 +117,15 @@ pub enum UrdfError {
         "joint {0:?} between the root and the effector link is a mimic joint; babble does not support mimic joints there"
     )]
     MimicOnPath(String),
-    /// The effector point, a frozen value, or a joint's origin, axis or limits holds a NaN or
-    /// an infinity.
+    /// The effector point, a frozen value, or a joint's origin (`xyz`, `rpy` or `quat_xyzw`),
+    /// axis or limits holds a NaN or an infinity.
     #[error("non-finite number in {0}; every number must be finite")]
     NonFinite(String),
+    /// A joint's origin has `quat_xyzw="0 0 0 0"`, which is no rotation.
+    #[error(
+        "joint {0:?} has the zero quaternion as its origin quat_xyzw; a rotation's quaternion must be non-zero"
+    )]
+    ZeroQuaternion(String),
     /// A revolute, continuous or prismatic joint's axis is the zero vector.
     #[error("joint {0:?} has a zero axis; its axis must be a non-zero vector")]
     ZeroAxis(String),

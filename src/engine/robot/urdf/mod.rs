@@ -2,6 +2,7 @@
 //! point, and the checks that make the result a tree babble can drive. Meshes, inertia and
 //! dynamics are ignored.
 //!
+//! - `scan`: a first pass bounding the XML's nesting and size before urdf-rs reads it;
 //! - `parse`: the text read and checked to be one tree of links and joints;
 //! - `load`: [`load_tree`], the tree the learner drives, as a [`RobotSpec`] asks for it;
 //! - `built_in`: the robots babble brings along;
@@ -11,6 +12,7 @@ pub(crate) mod built_in;
 pub(crate) mod error;
 pub(crate) mod load;
 pub(crate) mod parse;
+pub(crate) mod scan;
 #[cfg(test)]
 mod tests;
 
@@ -21,3 +23,4 @@ pub use load::{
     normalising_scales, read_urdf_file,
 };
 pub use parse::{leaf_links, sole_leaf_link};
+pub use scan::{URDF_DEPTH_LIMIT, URDF_ELEMENT_LIMIT};

@@ -298,6 +298,53 @@ fn built_ins_load() {
     assert!(built_in_urdf("nope").is_none() && built_in_spec("nope").is_none());
 }
 
+/// The template with link c holding `inner` (urdf-rs ignores a link's other elements).
+fn robot_with_link_c_holding(inner: &str) -> String {
+    robot("").replacen(
+        r#"<link name="c"/>"#,
+        &format!(r#"<link name="c">{inner}</link>"#),
+        1,
+    )
+}
+
+/// `levels` elements nested inside link c, itself at depth 2.
+fn nested_in_link_c(levels: usize) -> String {
+    robot_with_link_c_holding(&format!(
+        "{}{}",
+        "<x>".repeat(levels),
+        "</x>".repeat(levels)
+    ))
+}
+
+#[test]
+fn deep_xml_is_refused_before_it_is_converted() {
+    use super::scan::{URDF_DEPTH_LIMIT, URDF_ELEMENT_LIMIT};
+    // Deep enough to overflow the stack in urdf-rs's conversion.
+    let e = err(&nested_in_link_c(15_000), &spec("c"));
+    assert!(matches!(e, UrdfError::TooDeep(URDF_DEPTH_LIMIT)), "{e}");
+    assert!(e.to_string().contains("at most 256"), "{e}");
+    assert!(load_tree(&nested_in_link_c(URDF_DEPTH_LIMIT - 2), &spec("c")).is_ok());
+    let e = err(&nested_in_link_c(URDF_DEPTH_LIMIT - 1), &spec("c"));
+    assert!(matches!(e, UrdfError::TooDeep(URDF_DEPTH_LIMIT)), "{e}");
+    assert!(matches!(
+        sole_leaf_link(&nested_in_link_c(15_000)),
+        Err(UrdfError::TooDeep(URDF_DEPTH_LIMIT))
+    ));
+
+    let flat = robot_with_link_c_holding(&"<x/>".repeat(URDF_ELEMENT_LIMIT));
+    let e = err(&flat, &spec("c"));
+    assert!(matches!(e, UrdfError::TooManyElements(_)), "{e}");
+
+    // Past a syntax error the first pass can't follow, deep text is refused as malformed ...
+    let deep_after_error = format!("<robot><!x>{}", "<x>".repeat(15_000));
+    let e = err(&deep_after_error, &spec("c"));
+    assert!(matches!(e, UrdfError::MalformedXml(_)), "{e}");
+    // ... and shallow text is left to urdf-rs, in its words as before.
+    let e = err("<robot><!x><link name=\"a\"/></robot>", &spec("a"));
+    assert!(matches!(e, UrdfError::MalformedXml(_)), "{e}");
+    assert!(!e.to_string().contains(" at byte "), "{e}");
+}
+
 #[test]
 fn extreme_axes_are_normalised_without_overflow() {
     let axis = |xyz: &str| {
@@ -330,4 +377,43 @@ fn extreme_axes_are_normalised_without_overflow() {
     // Ordinary axes keep the bits they had.
     let tilted = axis("0 3 4");
     assert_eq!(tilted, [0.0, 3.0 / 5.0, 4.0 / 5.0]);
+}
+
+/// The template as URDF `version`, with j1's origin rotated by `quat_xyzw`.
+fn rotated_j1(version: &str, quat_xyzw: &str) -> String {
+    robot("")
+        .replacen(
+            r#"<robot name="t">"#,
+            &format!(r#"<robot name="t" version="{version}">"#),
+            1,
+        )
+        .replacen(
+            r#"<origin xyz="0 0 0.1"/>"#,
+            &format!(r#"<origin xyz="0 0 0.1" quat_xyzw="{quat_xyzw}"/>"#),
+            1,
+        )
+}
+
+#[test]
+fn origin_quaternions_must_be_finite_and_non_zero() {
+    for quat in ["NaN 0 0 1", "0 0 inf 1", "0 -inf 0 0"] {
+        let e = err(&rotated_j1("1.1", quat), &spec("c"));
+        assert!(matches!(e, UrdfError::NonFinite(_)), "{quat}: {e}");
+        assert!(e.to_string().contains(r#"quat_xyzw of joint "j1""#), "{e}");
+    }
+    let e = err(&rotated_j1("1.2", "0 0 0 0"), &spec("c"));
+    assert!(
+        matches!(&e, UrdfError::ZeroQuaternion(j) if j == "j1"),
+        "{e}"
+    );
+    // A quarter turn about z takes the arm from +x to +y.
+    let quarter = format!("0 0 {h} {h}", h = std::f64::consts::FRAC_1_SQRT_2);
+    let tree = match load_tree(&rotated_j1("1.1", &quarter), &spec("c")) {
+        Ok(t) => t,
+        Err(e) => panic!("{e}"),
+    };
+    let p = tree.effector(&[0.0, 0.0]);
+    assert!(p[0].abs() < 1e-12 && (p[1] - 0.5).abs() < 1e-12, "{p:?}");
+    // Before URDF 1.1, quat_xyzw is ignored, as urdfdom does.
+    assert!(load_tree(&rotated_j1("1.0", "NaN 0 0 0"), &spec("c")).is_ok());
 }
