@@ -3,6 +3,7 @@
 //! dynamics are ignored.
 //!
 //! - `scan`: a first pass bounding the XML's nesting and size before urdf-rs reads it;
+//! - `origin_quaternion`: the joints' `quat_xyzw` origins checked;
 //! - `parse`: the text read and checked to be one tree of links and joints;
 //! - `load`: [`load_tree`], the tree the learner drives, as a [`RobotSpec`] asks for it;
 //! - `built_in`: the robots babble brings along;
@@ -11,6 +12,7 @@
 pub(crate) mod built_in;
 pub(crate) mod error;
 pub(crate) mod load;
+pub(crate) mod origin_quaternion;
 pub(crate) mod parse;
 pub(crate) mod scan;
 #[cfg(test)]

@@ -4,7 +4,8 @@
 use std::collections::HashMap;
 
 use super::error::UrdfError;
-use super::scan::{Scan, scan};
+use super::origin_quaternion::check_quaternions;
+use super::scan::scan;
 
 /// The name of the first element, once urdf-rs has found the text well-formed: serde does not
 /// check the root's name, so `<foo>` would otherwise pass for an empty robot.
@@ -29,29 +30,9 @@ fn root_element(text: &str) -> Option<&str> {
 
 pub(super) fn parse(text: &str) -> Result<urdf_rs::Robot, UrdfError> {
     let scanned = scan(text)?;
-    let robot = parse_scanned(text)?;
-    check_quaternions(&robot, &scanned)?;
+    let mut robot = parse_scanned(text)?;
+    check_quaternions(&mut robot, &scanned)?;
     Ok(robot)
-}
-
-/// urdf-rs turns a joint's `quat_xyzw` into `rpy`, and a NaN or zero quaternion into the
-/// identity: both are refused instead.
-fn check_quaternions(robot: &urdf_rs::Robot, scanned: &Scan) -> Result<(), UrdfError> {
-    for (j, quat) in &scanned.joint_quaternions {
-        let name = robot.joints.get(*j).map_or("", |joint| joint.name.as_str());
-        // urdf-rs has read these as four numbers.
-        let values: Vec<f64> = quat
-            .split_whitespace()
-            .filter_map(|v| v.parse().ok())
-            .collect();
-        finite(&values, || {
-            format!("the origin quat_xyzw of joint {name:?}")
-        })?;
-        if values.iter().all(|&v| v == 0.0) {
-            return Err(UrdfError::ZeroQuaternion(name.to_owned()));
-        }
-    }
-    Ok(())
 }
 
 fn parse_scanned(text: &str) -> Result<urdf_rs::Robot, UrdfError> {

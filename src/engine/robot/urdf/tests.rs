@@ -414,6 +414,19 @@ fn origin_quaternions_must_be_finite_and_non_zero() {
     };
     let p = tree.effector(&[0.0, 0.0]);
     assert!(p[0].abs() < 1e-12 && (p[1] - 0.5).abs() < 1e-12, "{p:?}");
+    // Quaternions too large or too small to square are the rotations they stand for.
+    for (quat, expected) in [
+        ("0 0 1e200 1e200", [0.0, 0.5]),
+        ("0 0 -1e-200 0", [-0.5, 0.0]),
+    ] {
+        let tree = match load_tree(&rotated_j1("1.1", quat), &spec("c")) {
+            Ok(t) => t,
+            Err(e) => panic!("{quat}: {e}"),
+        };
+        let p = tree.effector(&[0.0, 0.0]);
+        let off = (p[0] - expected[0]).abs() + (p[1] - expected[1]).abs();
+        assert!(off < 1e-12, "{quat}: {p:?}");
+    }
     // Before URDF 1.1, quat_xyzw is ignored, as urdfdom does.
     assert!(load_tree(&rotated_j1("1.0", "NaN 0 0 0"), &spec("c")).is_ok());
 }
