@@ -4,6 +4,8 @@
 use std::collections::HashMap;
 
 use super::error::UrdfError;
+use super::origin_quaternion::check_quaternions;
+use super::scan::scan;
 
 /// The name of the first element, once urdf-rs has found the text well-formed: serde does not
 /// check the root's name, so `<foo>` would otherwise pass for an empty robot.
@@ -27,6 +29,13 @@ fn root_element(text: &str) -> Option<&str> {
 }
 
 pub(super) fn parse(text: &str) -> Result<urdf_rs::Robot, UrdfError> {
+    let scanned = scan(text)?;
+    let mut robot = parse_scanned(text)?;
+    check_quaternions(&mut robot, &scanned)?;
+    Ok(robot)
+}
+
+fn parse_scanned(text: &str) -> Result<urdf_rs::Robot, UrdfError> {
     let parsed = urdf_rs::read_from_string(text);
     let message = |e: &dyn std::fmt::Display| e.to_string().replace('\n', " ");
     match parsed {
