@@ -4,6 +4,7 @@
 //! refused with one line, status 2, and nothing written.
 
 mod common;
+mod waiting;
 
 use std::path::Path;
 
@@ -305,4 +306,108 @@ fn shards_that_do_not_belong_together_are_refused_and_nothing_is_written() {
         "--report",
     );
     assert!(!Path::new(&out).exists());
+}
+
+/// Runs `babble merge` with at most 4 GiB of address space and 60 s, so a merge that
+/// allocates by what a file claims fails here instead of taking the machine's memory.
+#[cfg(unix)]
+fn merge_bounded(dirs: &[&str], out: &str) -> std::process::Output {
+    use std::process::{Command, Stdio};
+    let mut child = Command::new("sh")
+        .arg("-c")
+        .arg("ulimit -v 4194304 && exec \"$0\" \"$@\"")
+        .arg(env!("CARGO_BIN_EXE_babble"))
+        .arg("merge")
+        .args(dirs)
+        .args(["--out", out])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("babble runs");
+    waiting::wait_at_most(
+        &mut child,
+        std::time::Duration::from_secs(60),
+        "babble merge",
+    );
+    child.wait_with_output().expect("output")
+}
+
+#[cfg(unix)]
+fn refused_bounded(dirs: &[&str], out: &str, names: &[&str]) {
+    let output = merge_bounded(dirs, out);
+    let err = stderr(&output);
+    assert_eq!(output.status.code(), Some(2), "{dirs:?}: {err}");
+    assert_eq!(err.trim().lines().count(), 1, "{err}");
+    for name in names {
+        assert!(err.contains(name), "{err} should name {name}");
+    }
+    assert!(!Path::new(out).exists(), "a refused merge writes nothing");
+}
+
+/// Edits the JSON file `name` of shard directory `dir` in place.
+fn edit_json(dir: &Path, name: &str, edit: impl FnOnce(&mut serde_json::Value)) {
+    let path = dir.join(name);
+    let mut value: serde_json::Value = serde_json::from_str(&read(dir, name)).expect("json");
+    edit(&mut value);
+    std::fs::write(&path, serde_json::to_vec(&value).expect("json")).expect("write");
+}
+
+/// A fresh copy of shard directory `from` as `to`.
+fn copy_shard(from: &Path, to: &Path) {
+    std::fs::create_dir_all(to).expect("mkdir");
+    for name in file_names(from) {
+        std::fs::copy(from.join(&name), to.join(&name)).expect("copy");
+    }
+}
+
+#[cfg(unix)]
+#[test]
+fn a_shard_count_or_index_out_of_range_is_refused_before_anything_is_sized_by_it() {
+    let tmp = tempfile::tempdir().expect("tmp");
+    let parts = run_shards(SWEEP, tmp.path(), 2);
+    let (p1, p2) = (Path::new(&parts[0]), Path::new(&parts[1]));
+    let out = path(tmp.path(), "merged");
+
+    // The most shards `--shard I/N` accepts is the most a merge takes.
+    let huge = tmp.path().join("huge");
+    copy_shard(p1, &huge);
+    edit_json(&huge, "shard.json", |m| {
+        m["shard"]["count"] = serde_json::json!(u64::MAX);
+    });
+    let huge_s = huge.display().to_string();
+    refused_bounded(
+        &[&huge_s],
+        &out,
+        &[&huge.join("shard.json").display().to_string(), "≤ 100000"],
+    );
+    let over = with(SWEEP, &["--shard", "1/100001", "--out", &out]);
+    refused(
+        &over.iter().map(String::as_str).collect::<Vec<_>>(),
+        "≤ 100000",
+    );
+
+    // An index above the count, with no units and no trials, would otherwise fit its slice.
+    let extra = tmp.path().join("extra");
+    copy_shard(p2, &extra);
+    edit_json(&extra, "shard.json", |m| {
+        m["shard"]["index"] = serde_json::json!(3);
+        m["units"] = serde_json::json!([]);
+    });
+    std::fs::write(extra.join("trials.json"), "[]").expect("write");
+    let extra_s = extra.display().to_string();
+    refused_bounded(
+        &[&parts[0], &parts[1], &extra_s],
+        &out,
+        &["shard 3/2", "1 ≤ I ≤ N"],
+    );
+    edit_json(&extra, "shard.json", |m| {
+        m["shard"]["index"] = serde_json::json!(0);
+    });
+    refused_bounded(&[&parts[0], &parts[1], &extra_s], &out, &["shard 0/2"]);
+
+    // Every shard has the same count.
+    edit_json(p1, "shard.json", |m| {
+        m["shard"]["count"] = serde_json::json!(3);
+    });
+    refused_bounded(&[&parts[0], &parts[1]], &out, &["the shard counts differ"]);
 }

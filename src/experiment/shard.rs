@@ -9,7 +9,8 @@
 //! A shard's directory holds its trials (`trials.json`: every curve point, floats written so
 //! they read back bit for bit), any whole figures' files, and last `shard.json`, whose presence
 //! says the shard finished. Merging refuses shards of different plans (configs, seeds, scale),
-//! of another babble version, of different counts, and a missing or duplicated shard.
+//! of another babble version, of different counts or a count or index out of range, and a
+//! missing or duplicated shard.
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -68,6 +69,12 @@ pub enum ShardError {
         index: usize,
         count: usize,
     },
+    #[error("{}: says it is shard {index}/{count}, but a shard is I/N with 1 ≤ I ≤ N ≤ {MAX_SHARDS}; run that shard again", file.display())]
+    OutOfRange {
+        file: PathBuf,
+        index: usize,
+        count: usize,
+    },
     #[error("babble merge needs at least one shard directory")]
     NoParts,
 }
@@ -101,10 +108,18 @@ impl std::str::FromStr for ShardSpec {
         let (i, n) = text.trim().split_once('/').ok_or_else(bad)?;
         let index: usize = i.trim().parse().map_err(|_| bad())?;
         let count: usize = n.trim().parse().map_err(|_| bad())?;
-        if index == 0 || index > count || count > MAX_SHARDS {
+        let spec = Self { index, count };
+        if !spec.is_valid() {
             return Err(bad());
         }
-        Ok(Self { index, count })
+        Ok(spec)
+    }
+}
+
+impl ShardSpec {
+    /// Whether this is a slice `--shard` accepts: 1 ≤ index ≤ count ≤ [`MAX_SHARDS`].
+    pub fn is_valid(self) -> bool {
+        (1..=self.count).contains(&self.index) && self.count <= MAX_SHARDS
     }
 }
 
@@ -239,6 +254,14 @@ impl Part {
         };
         let manifest: Manifest = serde_json::from_str(&read(MANIFEST_FILE)?)
             .map_err(|e| unreadable(format!("{MANIFEST_FILE} does not read as a shard's: {e}")))?;
+        // Checked before anything is sized by the count or indexed by the index.
+        if !manifest.shard.is_valid() {
+            return Err(ShardError::OutOfRange {
+                file: manifest_path,
+                index: manifest.shard.index,
+                count: manifest.shard.count,
+            });
+        }
         let trials: Vec<TrialRecord> =
             serde_json::from_str(&read(SHARD_FILES[0])?).map_err(|e| {
                 unreadable(format!(
@@ -365,6 +388,17 @@ mod tests {
         for bad in ["0/4", "5/4", "1/0", "a/2", "2", "1/100001", "-1/3", ""] {
             assert!(bad.parse::<ShardSpec>().is_err(), "{bad}");
         }
+        // A shard read back from a file is held to the same bounds.
+        for (index, count) in [(1, usize::MAX), (3, 2), (0, 2), (0, 0)] {
+            assert!(!ShardSpec { index, count }.is_valid(), "{index}/{count}");
+        }
+        assert!(
+            ShardSpec {
+                index: 2,
+                count: MAX_SHARDS
+            }
+            .is_valid()
+        );
     }
 
     #[test]
