@@ -141,6 +141,28 @@ fn a_sweep_in_three_processes_merges_into_the_files_one_run_writes() {
 }
 
 #[test]
+fn a_sweep_whose_trials_diverge_in_two_processes_merges_into_what_one_run_writes() {
+    // Effector noise this large makes the model non-finite within the first epochs.
+    let diverging: Vec<&str> = SWEEP
+        .iter()
+        .map(|a| match *a {
+            "range_rad" => "noise_effector_m",
+            "0.1,0.5" => "0,1e300",
+            other => other,
+        })
+        .collect();
+    let tmp = tempfile::tempdir().expect("tmp");
+    let single = tmp.path().join("single");
+    run_with(&diverging, &["--out", &single.display().to_string()]);
+    assert!(read(&single, "summary.json").contains("\"diverged\": 3"));
+    let parts = run_shards(&diverging, tmp.path(), 2);
+    let merged = tmp.path().join("merged");
+    let out = merged.display().to_string();
+    run_ok(&["merge", &parts[0], &parts[1], "--out", &out]);
+    assert_same_output(&single, &merged);
+}
+
+#[test]
 fn figures_in_three_processes_merge_into_the_files_and_report_one_run_writes() {
     let tmp = tempfile::tempdir().expect("tmp");
     let single = tmp.path().join("single");
@@ -410,4 +432,136 @@ fn a_shard_count_or_index_out_of_range_is_refused_before_anything_is_sized_by_it
         m["shard"]["count"] = serde_json::json!(3);
     });
     refused_bounded(&[&parts[0], &parts[1]], &out, &["the shard counts differ"]);
+}
+
+/// Runs sweep shards `1/2` and `2/2` into `dir`; returns their directories.
+fn sweep_shards(dir: &Path) -> (std::path::PathBuf, std::path::PathBuf) {
+    let parts = run_shards(SWEEP, dir, 2);
+    (parts[0].clone().into(), parts[1].clone().into())
+}
+
+#[cfg(unix)]
+#[test]
+fn trial_records_that_are_not_the_shards_slice_are_refused_naming_the_file() {
+    let tmp = tempfile::tempdir().expect("tmp");
+    let (p1, p2) = sweep_shards(tmp.path());
+    let out = path(tmp.path(), "merged");
+    let edited = tmp.path().join("edited");
+    let trials_json = edited.join("trials.json").display().to_string();
+    let edited_s = edited.display().to_string();
+    let p2_s = p2.display().to_string();
+    // Each edit of shard 1's trials, and what the refusal names.
+    type Edit = Box<dyn Fn(&mut serde_json::Value)>;
+    let edits: Vec<(Edit, &str)> = vec![
+        (
+            Box::new(|t| {
+                for record in t.as_array_mut().expect("array") {
+                    for point in record["curve"].as_array_mut().expect("curve") {
+                        let e = point[0].as_u64().expect("epoch");
+                        point[0] = serde_json::json!(e * 1000 + 7);
+                    }
+                }
+            }),
+            "evaluation 1 at epoch 7",
+        ),
+        (
+            Box::new(|t| {
+                let curve = t[0]["curve"].as_array_mut().expect("curve");
+                curve.pop();
+            }),
+            "stops at epoch 250",
+        ),
+        (
+            Box::new(|t| {
+                let curve = t[0]["curve"].as_array_mut().expect("curve");
+                let last = curve.last().expect("point").clone();
+                curve.push(last);
+            }),
+            "8 evaluations, more than the 7",
+        ),
+        (
+            Box::new(|t| t[0]["diverged_at"] = serde_json::json!(40)),
+            "diverged at epoch 40",
+        ),
+        (
+            Box::new(|t| t[0]["trial"] = serde_json::json!(7)),
+            "trial 7",
+        ),
+        (
+            Box::new(|t| t[0]["point"] = serde_json::json!(1)),
+            "range_rad=0.5#",
+        ),
+        (
+            Box::new(|t| {
+                let twin = t[0].clone();
+                t.as_array_mut().expect("array").push(twin);
+            }),
+            "twice",
+        ),
+        (
+            Box::new(|t| {
+                t.as_array_mut().expect("array").pop();
+            }),
+            "lacks",
+        ),
+        (
+            Box::new(|t| t[0]["curve"][1][1] = serde_json::json!(-0.5)),
+            "negative",
+        ),
+        (
+            Box::new(|t| t[0]["run"] = serde_json::json!("fig7a")),
+            "fig7a",
+        ),
+    ];
+    for (edit, names) in &edits {
+        let _ = std::fs::remove_dir_all(&edited);
+        copy_shard(&p1, &edited);
+        edit_json(&edited, "trials.json", edit);
+        refused_bounded(&[&edited_s, &p2_s], &out, &[&trials_json, names]);
+    }
+    // A trial moved from one shard's file to the other's, each still a trial of the sweep.
+    let moved = tmp.path().join("moved");
+    copy_shard(&p2, &moved);
+    let _ = std::fs::remove_dir_all(&edited);
+    copy_shard(&p1, &edited);
+    let mut taken = serde_json::Value::Null;
+    edit_json(&edited, "trials.json", |t| {
+        taken = t.as_array_mut().expect("array").remove(0);
+    });
+    edit_json(&moved, "trials.json", |t| {
+        t.as_array_mut().expect("array").push(taken);
+    });
+    let moved_s = moved.display().to_string();
+    refused_bounded(&[&edited_s, &moved_s], &out, &["trials.json", "shard 1/2"]);
+    // Unedited, they merge.
+    let merged = merge_bounded(&[&p1.display().to_string(), &p2_s], &out);
+    assert!(merged.status.success(), "{}", stderr(&merged));
+}
+
+#[cfg(unix)]
+#[test]
+fn a_figure_shard_with_rewritten_epochs_is_refused() {
+    let tmp = tempfile::tempdir().expect("tmp");
+    let part = tmp.path().join("part");
+    run_with(
+        &["figure", "fig7a", "--quick", "--trials", "1"],
+        &["--shard", "1/1", "--out", &part.display().to_string()],
+    );
+    edit_json(&part, "trials.json", |t| {
+        for record in t.as_array_mut().expect("array") {
+            for point in record["curve"].as_array_mut().expect("curve") {
+                let e = point[0].as_u64().expect("epoch");
+                point[0] = serde_json::json!(e * 1000 + 7);
+            }
+        }
+    });
+    let out = path(tmp.path(), "merged");
+    refused_bounded(
+        &[&part.display().to_string()],
+        &out,
+        &[
+            &part.join("trials.json").display().to_string(),
+            "evaluation 1 at epoch 7",
+        ],
+    );
 }

@@ -24,6 +24,7 @@ pub mod robot_keys;
 pub mod runner;
 pub mod session;
 pub mod shard;
+pub mod shard_slices;
 pub mod suggest;
 pub mod sweep;
 pub mod sweep_shard;

@@ -9,8 +9,8 @@
 //! A shard's directory holds its trials (`trials.json`: every curve point, floats written so
 //! they read back bit for bit), any whole figures' files, and last `shard.json`, whose presence
 //! says the shard finished. Merging refuses shards of different plans (configs, seeds, scale),
-//! of another babble version, of different counts or a count or index out of range, and a
-//! missing or duplicated shard.
+//! of another babble version, of different counts or a count or index out of range, a missing
+//! or duplicated shard, and one that holds other trials than its slice (see `shard_slices`).
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -75,6 +75,8 @@ pub enum ShardError {
         index: usize,
         count: usize,
     },
+    #[error("{}: {what}; run that shard again", file.display())]
+    WrongTrials { file: PathBuf, what: String },
     #[error("babble merge needs at least one shard directory")]
     NoParts,
 }
@@ -286,8 +288,8 @@ impl Part {
 pub const PART_FILE_LIMIT_BYTES: u64 = 1 << 30;
 
 /// Reads the shards in `dirs` and checks they are all the shards of one plan by this babble:
-/// returns them in shard order. Whether each holds its slice is [`check_slices`]'s to say, once
-/// the plan is known.
+/// returns them in shard order. Whether each holds its slice is `shard_slices::check_slices`'s
+/// to say, once the plan is known.
 pub fn read_parts(dirs: &[PathBuf]) -> Result<Vec<Part>, ShardError> {
     let mut parts: Vec<Part> = Vec::with_capacity(dirs.len());
     for dir in dirs {
@@ -345,35 +347,6 @@ pub fn read_parts(dirs: &[PathBuf]) -> Result<Vec<Part>, ShardError> {
     }
     parts.sort_by_key(|p| p.manifest.shard.index);
     Ok(parts)
-}
-
-/// Checks that each of `parts` (as [`read_parts`] gives them) holds its slice of the units
-/// named `names`, of estimated `costs`.
-pub fn check_slices(parts: &[Part], names: &[String], costs: &[f64]) -> Result<(), ShardError> {
-    let count = parts
-        .first()
-        .ok_or(ShardError::NoParts)?
-        .manifest
-        .shard
-        .count;
-    let shard_of = assign(costs, count);
-    for part in parts {
-        let index = part.manifest.shard.index;
-        let slice: Vec<&String> = names
-            .iter()
-            .zip(&shard_of)
-            .filter(|(_, s)| **s == index)
-            .map(|(n, _)| n)
-            .collect();
-        if !slice.iter().copied().eq(&part.manifest.units) {
-            return Err(ShardError::WrongUnits {
-                dir: part.dir.clone(),
-                index,
-                count,
-            });
-        }
-    }
-    Ok(())
 }
 
 #[cfg(test)]

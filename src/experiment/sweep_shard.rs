@@ -8,9 +8,9 @@ use serde::{Deserialize, Serialize};
 use super::error::ConfigError;
 use super::output_dir::OutputDir;
 use super::shard::{
-    Manifest, MergeError, Part, ShardError, ShardSpec, TrialRecord, assign, check_slices,
-    write_shard,
+    Manifest, MergeError, Part, ShardError, ShardSpec, TrialRecord, assign, write_shard,
 };
+use super::shard_slices::{PlannedTrial, PlannedUnit, check_slices};
 use super::sweep::{Sweep, SweepRun};
 
 /// The run name of a sweep's trials in a shard.
@@ -48,12 +48,26 @@ impl SweepRequest {
     }
 }
 
-/// Every unit's name in `sweep`, in the order of its units.
-fn unit_names(sweep: &Sweep) -> Vec<String> {
+/// Every unit of `sweep`, in the order of its units, as a shard must hold it.
+fn planned_units(sweep: &Sweep) -> Vec<PlannedUnit> {
     sweep
         .units()
         .into_iter()
-        .map(|u| sweep.unit_name(u))
+        .zip(sweep.unit_costs())
+        .map(|((point, trial), cost)| {
+            let config = &sweep.points[point].config;
+            PlannedUnit {
+                name: sweep.unit_name((point, trial)),
+                cost,
+                trial: Some(PlannedTrial {
+                    run: RUN,
+                    point,
+                    trial,
+                    epochs: config.epochs,
+                    eval_every: config.eval_every,
+                }),
+            }
+        })
         .collect()
 }
 
@@ -113,7 +127,7 @@ pub fn merge_sweep(parts: &[Part]) -> Result<(Sweep, Vec<SweepRun>, f64), MergeE
                 .into(),
         });
     }
-    check_slices(parts, &unit_names(&sweep), &sweep.unit_costs())?;
+    check_slices(parts, &planned_units(&sweep))?;
     let mut results = Vec::new();
     let mut secs = 0.0;
     for part in parts {

@@ -16,9 +16,9 @@ use super::{
 use crate::experiment::output_dir::OutputDir;
 use crate::experiment::output_files::{FIGURE_EXTENSIONS, REPORT_PART_SUFFIX};
 use crate::experiment::shard::{
-    Manifest, MergeError, Part, ShardError, ShardSpec, TrialRecord, assign, check_slices,
-    write_shard,
+    Manifest, MergeError, Part, ShardError, ShardSpec, TrialRecord, assign, write_shard,
 };
+use crate::experiment::shard_slices::{PlannedTrial, PlannedUnit, check_slices};
 
 /// What `babble figure` was asked: enough for the merge to plan it again.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -83,8 +83,29 @@ impl FigurePlan {
         text
     }
 
-    fn names(&self) -> Vec<String> {
-        self.units.iter().map(|u| u.name.clone()).collect()
+    /// Every unit, as a shard must hold it.
+    fn planned_units(&self) -> Vec<PlannedUnit> {
+        self.units
+            .iter()
+            .map(|u| {
+                let (figure, sweep) = &self.figures[u.figure];
+                let trial = u.trial.zip(sweep.as_ref()).map(|((point, trial), sweep)| {
+                    let config = &sweep.points[point].config;
+                    PlannedTrial {
+                        run: figure.id,
+                        point,
+                        trial,
+                        epochs: config.epochs,
+                        eval_every: config.eval_every,
+                    }
+                });
+                PlannedUnit {
+                    name: u.name.clone(),
+                    cost: u.cost,
+                    trial,
+                }
+            })
+            .collect()
     }
 
     fn costs(&self) -> Vec<f64> {
@@ -239,7 +260,7 @@ pub fn check(parts: &[Part]) -> Result<CheckedPlan, FigureError> {
         }
         .into());
     }
-    check_slices(parts, &plan.names(), &plan.costs()).map_err(MergeError::from)?;
+    check_slices(parts, &plan.planned_units()).map_err(MergeError::from)?;
     Ok(CheckedPlan { request, plan })
 }
 
@@ -383,7 +404,7 @@ mod tests {
                 .map(|u| u.name.clone())
                 .collect();
             all.sort();
-            let mut names = plan.names();
+            let mut names: Vec<String> = plan.units.iter().map(|u| u.name.clone()).collect();
             names.sort();
             assert_eq!(all, names, "{count} shards");
         }
