@@ -564,4 +564,13 @@ fn a_figure_shard_with_rewritten_epochs_is_refused() {
             "evaluation 1 at epoch 7",
         ],
     );
+    // `babble figure` plans each figure once.
+    edit_json(&part, "shard.json", |m| {
+        m["request"]["ids"] = serde_json::json!(["fig7a", "fig7a"]);
+    });
+    refused_bounded(
+        &[&part.display().to_string()],
+        &out,
+        &["figure `fig7a` twice"],
+    );
 }

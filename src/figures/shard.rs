@@ -228,14 +228,18 @@ fn request_of(part: &Part) -> Result<(FigureRequest, Vec<&'static Figure>), Merg
     };
     let request: FigureRequest = serde_json::from_value(part.manifest.request.clone())
         .map_err(|e| damaged(format!("its request is not babble figure's ({e})")))?;
-    let chosen = request
-        .ids
-        .iter()
-        .map(|id| {
-            crate::experiment::figure_catalog::find(id)
-                .ok_or_else(|| damaged(format!("it names no figure `{id}`")))
-        })
-        .collect::<Result<_, _>>()?;
+    let mut chosen: Vec<&'static Figure> = Vec::with_capacity(request.ids.len().min(64));
+    for id in &request.ids {
+        let figure = crate::experiment::figure_catalog::find(id)
+            .ok_or_else(|| damaged(format!("it names no figure `{id}`")))?;
+        // `babble figure` plans each figure once, however often it is named.
+        if chosen.iter().any(|f| f.id == figure.id) {
+            return Err(damaged(format!(
+                "it names figure `{id}` twice, where a shard's request names each once"
+            )));
+        }
+        chosen.push(figure);
+    }
     Ok((request, chosen))
 }
 
