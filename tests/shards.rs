@@ -4,6 +4,7 @@
 //! refused with one line, status 2, and nothing written.
 
 mod common;
+mod waiting;
 
 use std::path::Path;
 
@@ -137,6 +138,28 @@ fn a_sweep_in_three_processes_merges_into_the_files_one_run_writes() {
     run_ok(&args);
     assert_same_output(&single, &merged);
     assert_eq!(read(&single, "sweep.csv"), read(&merged, "sweep.csv"));
+}
+
+#[test]
+fn a_sweep_whose_trials_diverge_in_two_processes_merges_into_what_one_run_writes() {
+    // Effector noise this large makes the model non-finite within the first epochs.
+    let diverging: Vec<&str> = SWEEP
+        .iter()
+        .map(|a| match *a {
+            "range_rad" => "noise_effector_m",
+            "0.1,0.5" => "0,1e300",
+            other => other,
+        })
+        .collect();
+    let tmp = tempfile::tempdir().expect("tmp");
+    let single = tmp.path().join("single");
+    run_with(&diverging, &["--out", &single.display().to_string()]);
+    assert!(read(&single, "summary.json").contains("\"diverged\": 3"));
+    let parts = run_shards(&diverging, tmp.path(), 2);
+    let merged = tmp.path().join("merged");
+    let out = merged.display().to_string();
+    run_ok(&["merge", &parts[0], &parts[1], "--out", &out]);
+    assert_same_output(&single, &merged);
 }
 
 #[test]
@@ -305,4 +328,249 @@ fn shards_that_do_not_belong_together_are_refused_and_nothing_is_written() {
         "--report",
     );
     assert!(!Path::new(&out).exists());
+}
+
+/// Runs `babble merge` with at most 4 GiB of address space and 60 s, so a merge that
+/// allocates by what a file claims fails here instead of taking the machine's memory.
+#[cfg(unix)]
+fn merge_bounded(dirs: &[&str], out: &str) -> std::process::Output {
+    use std::process::{Command, Stdio};
+    let mut child = Command::new("sh")
+        .arg("-c")
+        .arg("ulimit -v 4194304 && exec \"$0\" \"$@\"")
+        .arg(env!("CARGO_BIN_EXE_babble"))
+        .arg("merge")
+        .args(dirs)
+        .args(["--out", out])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("babble runs");
+    waiting::wait_at_most(
+        &mut child,
+        std::time::Duration::from_secs(60),
+        "babble merge",
+    );
+    child.wait_with_output().expect("output")
+}
+
+#[cfg(unix)]
+fn refused_bounded(dirs: &[&str], out: &str, names: &[&str]) {
+    let output = merge_bounded(dirs, out);
+    let err = stderr(&output);
+    assert_eq!(output.status.code(), Some(2), "{dirs:?}: {err}");
+    assert_eq!(err.trim().lines().count(), 1, "{err}");
+    for name in names {
+        assert!(err.contains(name), "{err} should name {name}");
+    }
+    assert!(!Path::new(out).exists(), "a refused merge writes nothing");
+}
+
+/// Edits the JSON file `name` of shard directory `dir` in place.
+fn edit_json(dir: &Path, name: &str, edit: impl FnOnce(&mut serde_json::Value)) {
+    let path = dir.join(name);
+    let mut value: serde_json::Value = serde_json::from_str(&read(dir, name)).expect("json");
+    edit(&mut value);
+    std::fs::write(&path, serde_json::to_vec(&value).expect("json")).expect("write");
+}
+
+/// A fresh copy of shard directory `from` as `to`.
+fn copy_shard(from: &Path, to: &Path) {
+    std::fs::create_dir_all(to).expect("mkdir");
+    for name in file_names(from) {
+        std::fs::copy(from.join(&name), to.join(&name)).expect("copy");
+    }
+}
+
+#[cfg(unix)]
+#[test]
+fn a_shard_count_or_index_out_of_range_is_refused_before_anything_is_sized_by_it() {
+    let tmp = tempfile::tempdir().expect("tmp");
+    let parts = run_shards(SWEEP, tmp.path(), 2);
+    let (p1, p2) = (Path::new(&parts[0]), Path::new(&parts[1]));
+    let out = path(tmp.path(), "merged");
+
+    // The most shards `--shard I/N` accepts is the most a merge takes.
+    let huge = tmp.path().join("huge");
+    copy_shard(p1, &huge);
+    edit_json(&huge, "shard.json", |m| {
+        m["shard"]["count"] = serde_json::json!(u64::MAX);
+    });
+    let huge_s = huge.display().to_string();
+    refused_bounded(
+        &[&huge_s],
+        &out,
+        &[&huge.join("shard.json").display().to_string(), "≤ 100000"],
+    );
+    let over = with(SWEEP, &["--shard", "1/100001", "--out", &out]);
+    refused(
+        &over.iter().map(String::as_str).collect::<Vec<_>>(),
+        "≤ 100000",
+    );
+
+    // An index above the count, with no units and no trials, would otherwise fit its slice.
+    let extra = tmp.path().join("extra");
+    copy_shard(p2, &extra);
+    edit_json(&extra, "shard.json", |m| {
+        m["shard"]["index"] = serde_json::json!(3);
+        m["units"] = serde_json::json!([]);
+    });
+    std::fs::write(extra.join("trials.json"), "[]").expect("write");
+    let extra_s = extra.display().to_string();
+    refused_bounded(
+        &[&parts[0], &parts[1], &extra_s],
+        &out,
+        &["shard 3/2", "1 ≤ I ≤ N"],
+    );
+    edit_json(&extra, "shard.json", |m| {
+        m["shard"]["index"] = serde_json::json!(0);
+    });
+    refused_bounded(&[&parts[0], &parts[1], &extra_s], &out, &["shard 0/2"]);
+
+    // Every shard has the same count.
+    edit_json(p1, "shard.json", |m| {
+        m["shard"]["count"] = serde_json::json!(3);
+    });
+    refused_bounded(&[&parts[0], &parts[1]], &out, &["the shard counts differ"]);
+}
+
+/// Runs sweep shards `1/2` and `2/2` into `dir`; returns their directories.
+fn sweep_shards(dir: &Path) -> (std::path::PathBuf, std::path::PathBuf) {
+    let parts = run_shards(SWEEP, dir, 2);
+    (parts[0].clone().into(), parts[1].clone().into())
+}
+
+#[cfg(unix)]
+#[test]
+fn trial_records_that_are_not_the_shards_slice_are_refused_naming_the_file() {
+    let tmp = tempfile::tempdir().expect("tmp");
+    let (p1, p2) = sweep_shards(tmp.path());
+    let out = path(tmp.path(), "merged");
+    let edited = tmp.path().join("edited");
+    let trials_json = edited.join("trials.json").display().to_string();
+    let edited_s = edited.display().to_string();
+    let p2_s = p2.display().to_string();
+    // Each edit of shard 1's trials, and what the refusal names.
+    type Edit = Box<dyn Fn(&mut serde_json::Value)>;
+    let edits: Vec<(Edit, &str)> = vec![
+        (
+            Box::new(|t| {
+                for record in t.as_array_mut().expect("array") {
+                    for point in record["curve"].as_array_mut().expect("curve") {
+                        let e = point[0].as_u64().expect("epoch");
+                        point[0] = serde_json::json!(e * 1000 + 7);
+                    }
+                }
+            }),
+            "evaluation 1 at epoch 7",
+        ),
+        (
+            Box::new(|t| {
+                let curve = t[0]["curve"].as_array_mut().expect("curve");
+                curve.pop();
+            }),
+            "stops at epoch 250",
+        ),
+        (
+            Box::new(|t| {
+                let curve = t[0]["curve"].as_array_mut().expect("curve");
+                let last = curve.last().expect("point").clone();
+                curve.push(last);
+            }),
+            "8 evaluations, more than the 7",
+        ),
+        (
+            Box::new(|t| t[0]["diverged_at"] = serde_json::json!(40)),
+            "diverged at epoch 40",
+        ),
+        (
+            Box::new(|t| t[0]["trial"] = serde_json::json!(7)),
+            "trial 7",
+        ),
+        (
+            Box::new(|t| t[0]["point"] = serde_json::json!(1)),
+            "range_rad=0.5#",
+        ),
+        (
+            Box::new(|t| {
+                let twin = t[0].clone();
+                t.as_array_mut().expect("array").push(twin);
+            }),
+            "twice",
+        ),
+        (
+            Box::new(|t| {
+                t.as_array_mut().expect("array").pop();
+            }),
+            "lacks",
+        ),
+        (
+            Box::new(|t| t[0]["curve"][1][1] = serde_json::json!(-0.5)),
+            "negative",
+        ),
+        (
+            Box::new(|t| t[0]["run"] = serde_json::json!("fig7a")),
+            "fig7a",
+        ),
+    ];
+    for (edit, names) in &edits {
+        let _ = std::fs::remove_dir_all(&edited);
+        copy_shard(&p1, &edited);
+        edit_json(&edited, "trials.json", edit);
+        refused_bounded(&[&edited_s, &p2_s], &out, &[&trials_json, names]);
+    }
+    // A trial moved from one shard's file to the other's, each still a trial of the sweep.
+    let moved = tmp.path().join("moved");
+    copy_shard(&p2, &moved);
+    let _ = std::fs::remove_dir_all(&edited);
+    copy_shard(&p1, &edited);
+    let mut taken = serde_json::Value::Null;
+    edit_json(&edited, "trials.json", |t| {
+        taken = t.as_array_mut().expect("array").remove(0);
+    });
+    edit_json(&moved, "trials.json", |t| {
+        t.as_array_mut().expect("array").push(taken);
+    });
+    let moved_s = moved.display().to_string();
+    refused_bounded(&[&edited_s, &moved_s], &out, &["trials.json", "shard 1/2"]);
+    // Unedited, they merge.
+    let merged = merge_bounded(&[&p1.display().to_string(), &p2_s], &out);
+    assert!(merged.status.success(), "{}", stderr(&merged));
+}
+
+#[cfg(unix)]
+#[test]
+fn a_figure_shard_with_rewritten_epochs_is_refused() {
+    let tmp = tempfile::tempdir().expect("tmp");
+    let part = tmp.path().join("part");
+    run_with(
+        &["figure", "fig7a", "--quick", "--trials", "1"],
+        &["--shard", "1/1", "--out", &part.display().to_string()],
+    );
+    edit_json(&part, "trials.json", |t| {
+        for record in t.as_array_mut().expect("array") {
+            for point in record["curve"].as_array_mut().expect("curve") {
+                let e = point[0].as_u64().expect("epoch");
+                point[0] = serde_json::json!(e * 1000 + 7);
+            }
+        }
+    });
+    let out = path(tmp.path(), "merged");
+    refused_bounded(
+        &[&part.display().to_string()],
+        &out,
+        &[
+            &part.join("trials.json").display().to_string(),
+            "evaluation 1 at epoch 7",
+        ],
+    );
+    // `babble figure` plans each figure once.
+    edit_json(&part, "shard.json", |m| {
+        m["request"]["ids"] = serde_json::json!(["fig7a", "fig7a"]);
+    });
+    refused_bounded(
+        &[&part.display().to_string()],
+        &out,
+        &["figure `fig7a` twice"],
+    );
 }
