@@ -574,3 +574,29 @@ fn a_figure_shard_with_rewritten_epochs_is_refused() {
         &["figure `fig7a` twice"],
     );
 }
+
+/// A merge whose standard output will not take its summary (a full disk) says so on one line
+/// with a failing status, as `run` does, and leaves the merged files it wrote complete.
+#[cfg(target_os = "linux")]
+#[test]
+fn a_merge_to_a_full_stdout_fails_on_one_line_without_panicking() {
+    let tmp = tempfile::tempdir().expect("tmp");
+    let parts = run_shards(SWEEP, tmp.path(), 2);
+    let merged = tmp.path().join("merged");
+    let full = std::fs::OpenOptions::new()
+        .write(true)
+        .open("/dev/full")
+        .expect("/dev/full");
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_babble"))
+        .args(["merge", &parts[0], &parts[1], "--out"])
+        .arg(&merged)
+        .stdout(full)
+        .output()
+        .expect("babble runs");
+    let err = stderr(&o);
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert!(!err.contains("panicked"), "{err}");
+    assert_eq!(err.trim_end().lines().count(), 1, "{err}");
+    assert!(err.contains("standard output"), "{err}");
+    assert!(file_names(&merged).contains(&"sweep.csv".to_string()));
+}

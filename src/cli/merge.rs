@@ -13,7 +13,8 @@ use babble::figures;
 
 use super::args::UsageError;
 use super::figure::claim_figure_dir;
-use super::sweep::print_summary;
+use super::stdout;
+use super::sweep::summary_text;
 
 #[derive(Args)]
 pub struct MergeArgs {
@@ -47,7 +48,7 @@ pub fn main(args: MergeArgs) -> anyhow::Result<()> {
             let (sweep, runs, wall_secs) = merge_sweep(&parts)?;
             let out = args.output.claim(OutputKind::Sweep)?;
             let summary = write_sweep(&out, &sweep, &runs, wall_secs)?;
-            print_summary(&sweep.key, &summary);
+            stdout::print(&summary_text(&sweep.key, &summary))?;
         }
         Some("figure") => {
             if let Some(report) = &args.report {
@@ -59,11 +60,11 @@ pub fn main(args: MergeArgs) -> anyhow::Result<()> {
                 claim_figure_dir(&args.output.out, args.report.as_deref(), args.output.force)?;
             let merged = figures::shard::merge(&parts, checked, &out_dir)?;
             for (id, secs) in &merged.seconds {
-                println!(
+                stdout::line(format_args!(
                     "{:<8} {} ({secs:.1} s in the shards)",
                     id,
                     args.output.out.join(format!("{id}.png")).display()
-                );
+                ))?;
             }
             if let Some(path) = &args.report {
                 let text = figures::report::assemble(
@@ -73,7 +74,7 @@ pub fn main(args: MergeArgs) -> anyhow::Result<()> {
                     path,
                 );
                 write_atomic(path, text.as_bytes())?;
-                println!("report   {}", path.display());
+                stdout::line(format_args!("report   {}", path.display()))?;
             }
         }
         _ => {

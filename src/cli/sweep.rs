@@ -71,11 +71,6 @@ pub fn summary_text(key: &str, summary: &SweepSummary) -> String {
     text + &format!("{:.1} s\n", summary.wall_secs)
 }
 
-/// Prints `summary_text`, panicking where standard output fails (`stdout::print` reports it).
-pub fn print_summary(key: &str, summary: &SweepSummary) {
-    print!("{}", summary_text(key, summary));
-}
-
 /// `a,b,c` split at the commas outside brackets and quotes, so a value may be a TOML array.
 fn split_values(list: &str) -> Vec<String> {
     let (mut values, mut current) = (Vec::new(), String::new());
