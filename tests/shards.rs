@@ -600,3 +600,68 @@ fn a_merge_to_a_full_stdout_fails_on_one_line_without_panicking() {
     assert!(err.contains("standard output"), "{err}");
     assert!(file_names(&merged).contains(&"sweep.csv".to_string()));
 }
+
+/// A whole figure's files in a shard are read as babble reads every input: each one the shard
+/// ran must be there, a regular file (not a link to elsewhere, a FIFO or a device) within a
+/// size limit checked before reading; anything else is refused before `--out` is touched.
+#[cfg(unix)]
+#[test]
+fn a_figure_shard_whose_files_are_links_fifos_huge_or_missing_is_refused() {
+    let tmp = tempfile::tempdir().expect("tmp");
+    let part = tmp.path().join("part");
+    run_with(
+        &["figure", "fig2", "--quick", "--trials", "1"],
+        &["--shard", "1/1", "--out", &part.display().to_string()],
+    );
+    let secret = tmp.path().join("secret.csv");
+    std::fs::write(&secret, "not the figure's\n").expect("write");
+    let out = path(tmp.path(), "merged");
+    let case = |name: &str, damage: &dyn Fn(&Path), names: &[&str]| {
+        let copy = tmp.path().join(name);
+        copy_shard(&part, &copy);
+        damage(&copy);
+        refused_bounded(&[&copy.display().to_string()], &out, names);
+    };
+    case(
+        "linked",
+        &|dir| {
+            std::fs::remove_file(dir.join("fig2.csv")).expect("rm");
+            std::os::unix::fs::symlink(&secret, dir.join("fig2.csv")).expect("symlink");
+        },
+        &["fig2.csv is a symbolic link", "regular files"],
+    );
+    case(
+        "fifo",
+        &|dir| {
+            std::fs::remove_file(dir.join("fig2.svg")).expect("rm");
+            let made = std::process::Command::new("mkfifo")
+                .arg(dir.join("fig2.svg"))
+                .status()
+                .expect("mkfifo runs");
+            assert!(made.success());
+        },
+        &["fig2.svg is a FIFO", "regular files"],
+    );
+    // Sparse: larger than the limit on its size alone, without filling the disk.
+    case(
+        "huge",
+        &|dir| {
+            let csv = std::fs::OpenOptions::new()
+                .write(true)
+                .open(dir.join("fig2.csv"))
+                .expect("open");
+            csv.set_len((64 << 20) + 1).expect("grow");
+        },
+        &["fig2.csv is too large", "at most 67108864 bytes"],
+    );
+    for name in ["fig2.svg", "fig2.csv", "fig2.toml", "fig2.png"] {
+        case(
+            &format!("without-{name}"),
+            &|dir| std::fs::remove_file(dir.join(name)).expect("rm"),
+            &[&format!("{name} is missing")],
+        );
+    }
+    // The shard as written merges.
+    run_ok(&["merge", &part.display().to_string(), "--out", &out]);
+    assert!(Path::new(&out).join("fig2.csv").is_file());
+}

@@ -1,6 +1,6 @@
-//! Reading the text files a user names (configs, URDF) without trusting them: only regular
-//! files (a FIFO would block forever, `/dev/zero` would never end) and only up to a size limit,
-//! checked before reading and enforced while reading (a file may grow in between).
+//! Reading the files babble is given (configs, URDFs, shards' files) without trusting them:
+//! only regular files (a FIFO would block forever, `/dev/zero` would never end) and only up to
+//! a size limit, checked before reading and enforced while reading (a file may grow in between).
 
 use std::io::Read;
 use std::path::Path;
@@ -40,6 +40,15 @@ pub enum TextFileError {
     },
 }
 
+/// Whether a symbolic link at the path itself is followed to its target or refused.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Links {
+    /// A link the user typed names its target (configs, URDFs).
+    Follow,
+    /// Files babble wrote itself (a shard's) are never links: one would copy what it points to.
+    Refuse,
+}
+
 /// The contents of the regular file at `path` (symlinks followed) as UTF-8 text, if it holds
 /// at most `limit_bytes`. `what` names the kind of file in the messages ("config", "URDF").
 pub fn read_text_file(
@@ -47,12 +56,34 @@ pub fn read_text_file(
     limit_bytes: u64,
     what: &'static str,
 ) -> Result<String, TextFileError> {
+    let bytes = read_regular_file(path, limit_bytes, what, Links::Follow)?;
+    String::from_utf8(bytes).map_err(|e| TextFileError::Io {
+        path: path.display().to_string(),
+        source: std::io::Error::new(
+            std::io::ErrorKind::InvalidData,
+            format!("not UTF-8 text ({e})"),
+        ),
+    })
+}
+
+/// The bytes of the regular file at `path`, if it holds at most `limit_bytes`; a symbolic
+/// link at `path` is followed or refused as `links` says.
+pub fn read_regular_file(
+    path: &Path,
+    limit_bytes: u64,
+    what: &'static str,
+    links: Links,
+) -> Result<Vec<u8>, TextFileError> {
     let shown = || path.display().to_string();
     let io = |source| TextFileError::Io {
         path: shown(),
         source,
     };
-    let metadata = std::fs::metadata(path).map_err(io)?;
+    let metadata = match links {
+        Links::Follow => std::fs::metadata(path),
+        Links::Refuse => std::fs::symlink_metadata(path),
+    }
+    .map_err(io)?;
     if !metadata.is_file() {
         return Err(TextFileError::NotRegular {
             path: shown(),
@@ -77,12 +108,7 @@ pub fn read_text_file(
     if bytes.len() as u64 > limit_bytes {
         return Err(too_large());
     }
-    String::from_utf8(bytes).map_err(|e| {
-        io(std::io::Error::new(
-            std::io::ErrorKind::InvalidData,
-            format!("not UTF-8 text ({e})"),
-        ))
-    })
+    Ok(bytes)
 }
 
 fn file_kind(metadata: &std::fs::Metadata) -> &'static str {
@@ -103,7 +129,9 @@ fn file_kind(metadata: &std::fs::Metadata) -> &'static str {
             return "a socket";
         }
     }
-    if metadata.is_dir() {
+    if metadata.is_symlink() {
+        "a symbolic link"
+    } else if metadata.is_dir() {
         "a directory"
     } else {
         "not a regular file"
@@ -135,6 +163,17 @@ mod tests {
         {
             let err = read_text_file(Path::new("/dev/zero"), 100, "config").expect_err("device");
             assert!(err.to_string().contains("a character device"), "{err}");
+        }
+        #[cfg(unix)]
+        {
+            let link = dir.join("link.toml");
+            std::os::unix::fs::symlink(&small, &link).expect("symlink");
+            assert_eq!(
+                read_regular_file(&link, 100, "shard", Links::Follow).expect("followed"),
+                b"epochs = 3\n"
+            );
+            let err = read_regular_file(&link, 100, "shard", Links::Refuse).expect_err("link");
+            assert!(err.to_string().contains("a symbolic link"), "{err}");
         }
         std::fs::remove_dir_all(&dir).ok();
     }

@@ -13,6 +13,7 @@ use super::{
     Figure, FigureError, Made, Plan, Scale, Sweep, make, reach_figure, snapshot_figure, sweep_made,
     sweep_of_figure, write_figure,
 };
+use crate::engine::text_file::{Links, TextFileError, read_regular_file};
 use crate::experiment::output_dir::OutputDir;
 use crate::experiment::output_files::{FIGURE_EXTENSIONS, REPORT_PART_SUFFIX};
 use crate::experiment::shard::{
@@ -243,11 +244,28 @@ fn request_of(part: &Part) -> Result<(FigureRequest, Vec<&'static Figure>), Merg
     Ok((request, chosen))
 }
 
-/// What figures' shards ran, checked against their plan: every shard holds its slice.
+/// What figures' shards ran, checked against their plan: every shard holds its slice, and
+/// the files of each whole figure, read.
 pub struct CheckedPlan {
     pub request: FigureRequest,
     plan: FigurePlan,
+    wholes: Vec<WholeFigure>,
 }
+
+/// A whole figure as the shard that ran it holds it: its part of the report and its files.
+struct WholeFigure {
+    id: &'static str,
+    report: FigurePart,
+    files: Vec<(String, Vec<u8>)>,
+}
+
+/// The files a shard holds for a whole figure, beside its part of the report: all of its
+/// `make`'s (a whole figure has no JSON).
+const WHOLE_FIGURE_EXTENSIONS: [&str; 4] = ["csv", "toml", "png", "svg"];
+
+/// The largest file of a whole figure read back from a shard: its images and data are a few
+/// MB, but a file is bounded before it is read.
+pub const FIGURE_FILE_LIMIT_BYTES: u64 = 64 << 20;
 
 /// Plans again what `parts` (as `shard::read_parts` gives them) ran and checks that they are
 /// its shards, without writing anything.
@@ -265,13 +283,27 @@ pub fn check(parts: &[Part]) -> Result<CheckedPlan, FigureError> {
         .into());
     }
     check_slices(parts, &plan.planned_units()).map_err(MergeError::from)?;
-    Ok(CheckedPlan { request, plan })
+    let wholes = plan
+        .figures
+        .iter()
+        .filter(|(_, sweep)| sweep.is_none())
+        .map(|(figure, _)| read_whole(parts, figure))
+        .collect::<Result<_, _>>()?;
+    Ok(CheckedPlan {
+        request,
+        plan,
+        wholes,
+    })
 }
 
 /// Merges the figures' shards `parts` of `checked` into `out`, writing exactly the files one
 /// run of the same command writes there.
 pub fn merge(parts: &[Part], checked: CheckedPlan, out: &OutputDir) -> Result<Merged, FigureError> {
-    let CheckedPlan { request, plan } = checked;
+    let CheckedPlan {
+        request,
+        plan,
+        wholes,
+    } = checked;
     let seconds_of = |id: &str| -> f64 {
         parts
             .iter()
@@ -313,7 +345,13 @@ pub fn merge(parts: &[Part], checked: CheckedPlan, out: &OutputDir) -> Result<Me
                     .ok_or_else(|| FigureError::Draw(format!("{} was not merged", figure.id)))?;
                 FigurePart::of(m, conventions_runs)
             }
-            None => copy_whole(parts, figure, out)?,
+            None => {
+                let whole = wholes
+                    .iter()
+                    .find(|w| w.id == figure.id)
+                    .ok_or_else(|| FigureError::Draw(format!("{} was not read", figure.id)))?;
+                write_whole(whole, out)?
+            }
         };
         seconds.push((figure.id, part.wall_secs));
         report_parts.push(part);
@@ -325,9 +363,9 @@ pub fn merge(parts: &[Part], checked: CheckedPlan, out: &OutputDir) -> Result<Me
     })
 }
 
-/// Copies a whole figure's files from the shard that ran it into `out`; returns its part of
-/// the report.
-fn copy_whole(parts: &[Part], figure: &Figure, out: &OutputDir) -> Result<FigurePart, FigureError> {
+/// Reads a whole figure's part of the report and files from the shard that ran it: every one
+/// present, a regular file (not a link, FIFO or device) of at most [`FIGURE_FILE_LIMIT_BYTES`].
+fn read_whole(parts: &[Part], figure: &'static Figure) -> Result<WholeFigure, FigureError> {
     let part = parts
         .iter()
         .find(|p| p.manifest.units.iter().any(|u| u == figure.id))
@@ -339,36 +377,61 @@ fn copy_whole(parts: &[Part], figure: &Figure, out: &OutputDir) -> Result<Figure
         })
     };
     let read = |name: &str| {
-        std::fs::read(part.dir.join(name)).map_err(|e| damaged(format!("cannot read {name}: {e}")))
+        read_regular_file(
+            &part.dir.join(name),
+            FIGURE_FILE_LIMIT_BYTES,
+            "figure",
+            Links::Refuse,
+        )
+        .map_err(|e| damaged(refusal(name, e)))
     };
-    let report: FigurePart =
-        serde_json::from_slice(&read(&report_part_name(figure.id))?).map_err(|e| {
-            damaged(format!(
-                "{} does not read ({e})",
-                report_part_name(figure.id)
-            ))
-        })?;
-    // The files the shard's `make` wrote (a whole figure has no JSON); all five names are
-    // replaced, so none of an earlier run's survives beside them.
+    let report_name = report_part_name(figure.id);
+    let report: FigurePart = serde_json::from_slice(&read(&report_name)?)
+        .map_err(|e| damaged(format!("{report_name} does not read ({e})")))?;
+    let files = WHOLE_FIGURE_EXTENSIONS
+        .iter()
+        .map(|ext| {
+            let name = format!("{}.{ext}", figure.id);
+            read(&name).map(|bytes| (name, bytes))
+        })
+        .collect::<Result<_, _>>()?;
+    Ok(WholeFigure {
+        id: figure.id,
+        report,
+        files,
+    })
+}
+
+/// Why shard file `name` can't be merged, and what a shard's file must be.
+fn refusal(name: &str, error: TextFileError) -> String {
+    let allowed = format!(
+        "a shard's figure files are regular files of at most {FIGURE_FILE_LIMIT_BYTES} bytes"
+    );
+    match error {
+        TextFileError::Io { source, .. } if source.kind() == std::io::ErrorKind::NotFound => {
+            format!("{name} is missing, where the shard ran its figure")
+        }
+        TextFileError::Io { source, .. } => format!("cannot read {name}: {source}"),
+        TextFileError::NotRegular { kind, .. } => format!("{name} is {kind}; {allowed}"),
+        TextFileError::TooLarge { .. } => format!("{name} is too large; {allowed}"),
+    }
+}
+
+/// Writes a whole figure's files, read from its shard, into `out`; returns its part of the
+/// report.
+fn write_whole(whole: &WholeFigure, out: &OutputDir) -> Result<FigurePart, FigureError> {
+    // All five names are replaced, so none of an earlier run's survives beside them.
     let names: Vec<String> = FIGURE_EXTENSIONS
         .iter()
-        .map(|ext| format!("{}.{ext}", figure.id))
+        .map(|ext| format!("{}.{ext}", whole.id))
         .collect();
-    let files: Vec<(&String, Vec<u8>)> = names
-        .iter()
-        .filter(|name| part.dir.join(name).is_file())
-        .map(|name| read(name).map(|bytes| (name, bytes)))
-        .collect::<Result<_, _>>()?;
-    if !files.iter().any(|(n, _)| n.ends_with(".png")) {
-        return Err(damaged(format!("{}.png is missing", figure.id)));
-    }
     let names: Vec<&str> = names.iter().map(String::as_str).collect();
     let mut group = out.begin(&names).map_err(FigureError::Output)?;
-    for (name, bytes) in &files {
+    for (name, bytes) in &whole.files {
         group.write(name, bytes).map_err(FigureError::Output)?;
     }
     group.finish();
-    Ok(report)
+    Ok(whole.report.clone())
 }
 
 #[cfg(test)]
