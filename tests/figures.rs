@@ -621,3 +621,24 @@ fn bad_figure_and_sweep_input_is_one_line_status_2_and_no_output() {
         assert!(!out.exists(), "{args:?} left output behind");
     }
 }
+
+#[test]
+fn quick_keeps_the_epochs_and_trials_the_user_sets() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let out = dir.path().to_str().expect("utf-8");
+    let o = babble(&[
+        "figure",
+        "fig7b",
+        "--quick",
+        "--set",
+        "trials=1",
+        "--set",
+        "epochs=100",
+        "--out",
+        out,
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let toml = read(&dir.path().join("fig7b.toml"));
+    assert_eq!(toml.matches("\nepochs = 100\n").count(), 5, "{toml}");
+    assert_eq!(toml.matches("\ntrials = 1\n").count(), 5, "{toml}");
+}

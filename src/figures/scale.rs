@@ -43,6 +43,15 @@ impl Scale {
         source
     }
 
+    /// Whether the user gave `key` with `--set`: such a key keeps the user's value under
+    /// `--quick`, as `--trials` does.
+    fn set_by_user(&self, key: &str) -> bool {
+        self.sets
+            .iter()
+            .filter_map(|s| s.split_once('='))
+            .any(|(k, _)| k.trim() == key)
+    }
+
     /// Applies the scale to a table of keys (before the swept key is set).
     pub fn apply(&self, table: &mut toml::Table) {
         if self.quick {
@@ -54,19 +63,32 @@ impl Scale {
                 .get("robot")
                 .and_then(|v| v.as_str())
                 .is_none_or(|r| r == PLANAR);
-            let epochs = if planar {
+            let quick_epochs = if planar {
                 Self::quick_epochs(task)
             } else {
                 Self::QUICK_EPOCHS_3D
             };
-            let every = table
-                .get("eval_every")
-                .and_then(|v| v.as_integer())
-                .map_or(u64::MAX, |e| e.max(1) as u64)
-                .min(epochs / QUICK_EVALUATIONS);
-            table.insert("trials".into(), toml::Value::Integer(QUICK_TRIALS as i64));
-            table.insert("epochs".into(), toml::Value::Integer(epochs as i64));
-            table.insert("eval_every".into(), toml::Value::Integer(every as i64));
+            if !self.set_by_user("trials") {
+                table.insert("trials".into(), toml::Value::Integer(QUICK_TRIALS as i64));
+            }
+            let epochs = if self.set_by_user("epochs") {
+                // The user's value; one that is not a count is left to the config check.
+                table
+                    .get("epochs")
+                    .and_then(|v| v.as_integer())
+                    .and_then(|e| u64::try_from(e).ok())
+            } else {
+                table.insert("epochs".into(), toml::Value::Integer(quick_epochs as i64));
+                Some(quick_epochs)
+            };
+            if let Some(epochs) = epochs.filter(|_| !self.set_by_user("eval_every")) {
+                let every = table
+                    .get("eval_every")
+                    .and_then(|v| v.as_integer())
+                    .map_or(u64::MAX, |e| e.max(1) as u64)
+                    .min((epochs / QUICK_EVALUATIONS).max(1));
+                table.insert("eval_every".into(), toml::Value::Integer(every as i64));
+            }
         }
         if let Some(trials) = self.trials {
             table.insert("trials".into(), toml::Value::Integer(trials as i64));
