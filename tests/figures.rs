@@ -642,3 +642,45 @@ fn quick_keeps_the_epochs_and_trials_the_user_sets() {
     assert_eq!(toml.matches("\nepochs = 100\n").count(), 5, "{toml}");
     assert_eq!(toml.matches("\ntrials = 1\n").count(), 5, "{toml}");
 }
+
+#[test]
+fn a_report_into_a_missing_directory_is_refused_before_any_figure_runs() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let out = dir.path().join("figures");
+    let report = dir.path().join("missing").join("report.md");
+    let o = babble(&[
+        "figure",
+        "fig7b",
+        "--quick",
+        "--trials",
+        "1",
+        "--out",
+        out.to_str().expect("utf-8"),
+        "--report",
+        report.to_str().expect("utf-8"),
+    ]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    let e = stderr(&o);
+    assert!(
+        e.contains("report.md") && e.contains("does not exist"),
+        "{e}"
+    );
+    assert_eq!(e.trim().lines().count(), 1, "{e}");
+    assert!(!out.exists(), "figures were written");
+    // A report beside the figures, in a directory the command creates, still works.
+    let nested = dir.path().join("new").join("figures");
+    let beside = dir.path().join("new").join("report.md");
+    let o = babble(&[
+        "figure",
+        "fig7b",
+        "--quick",
+        "--trials",
+        "1",
+        "--out",
+        nested.to_str().expect("utf-8"),
+        "--report",
+        beside.to_str().expect("utf-8"),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(beside.is_file());
+}

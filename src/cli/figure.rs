@@ -83,6 +83,7 @@ pub fn main(args: FigureArgs) -> anyhow::Result<()> {
     if let Some(report) = &args.report {
         babble::experiment::output::check_writable_target(report)
             .map_err(|e| UsageError(e.to_string()))?;
+        check_report_dir(report, out)?;
     }
     let scale = Scale {
         quick: args.quick,
@@ -147,6 +148,35 @@ pub fn main(args: FigureArgs) -> anyhow::Result<()> {
         stdout::line(format_args!("report   {}", path.display()))?;
     }
     Ok(())
+}
+
+/// Refuses a report whose directory is missing or not a directory, before the figures run:
+/// otherwise the report fails only after all the drawing. `out`, and the directories above it,
+/// are created when it is claimed, so a report there is fine.
+fn check_report_dir(report: &std::path::Path, out: &std::path::Path) -> Result<(), UsageError> {
+    let dir = report
+        .parent()
+        .filter(|p| !p.as_os_str().is_empty())
+        .unwrap_or(std::path::Path::new("."));
+    let problem = match std::fs::metadata(dir) {
+        Ok(m) if m.is_dir() => return Ok(()),
+        Ok(_) => "is not a directory",
+        Err(_) if lexical(out).starts_with(lexical(dir)) => return Ok(()),
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => "does not exist",
+        Err(_) => "cannot be read",
+    };
+    Err(UsageError(format!(
+        "cannot write {}: its directory {} {problem}",
+        report.display(),
+        dir.display()
+    )))
+}
+
+/// `path` without its `.` components, so `./figs` and `figs` compare equal.
+fn lexical(path: &std::path::Path) -> std::path::PathBuf {
+    path.components()
+        .filter(|c| !matches!(c, std::path::Component::CurDir))
+        .collect()
 }
 
 /// Claims `out` for figures; a report written into it is one of this command's files there.
