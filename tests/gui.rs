@@ -1167,3 +1167,35 @@ fn a_saved_session_loads_back_at_its_epoch_with_its_config() {
         saved.snapshot.epoch
     );
 }
+
+/// A session given at the start (`babble gui --session FILE`) brings its saved moments into
+/// the history, as the window's own Load does: the timeline scrubs back before its epoch.
+#[test]
+fn a_session_given_at_the_start_brings_its_saved_moments() {
+    use babble::app::history::History;
+    use babble::experiment::record::RecordedTrial;
+    use babble::experiment::session::Session;
+    use std::sync::Arc;
+    let config = load(&[]);
+    let mut trial = RecordedTrial::new(&config, 0);
+    let mut kept = vec![Arc::new(trial.snapshot())];
+    for epoch in 1..=40 {
+        trial.advance_to(epoch);
+        if History::keeps(epoch) {
+            kept.push(Arc::new(trial.snapshot()));
+        }
+    }
+    let options = WindowOptions {
+        session: Some(Session::of(&config, &trial).with_moments(&kept)),
+        ..WindowOptions::default()
+    };
+    let app = BabbleApp::new(config, options, |_| {});
+    let epochs: Vec<u64> = app.history().kept().iter().map(|s| s.epoch).collect();
+    let before: Vec<u64> = epochs.iter().copied().filter(|&e| e < 40).collect();
+    let saved: Vec<u64> = kept.iter().map(|s| s.epoch).filter(|&e| e < 40).collect();
+    assert_eq!(
+        before, saved,
+        "the saved moments, then the learner's own: {epochs:?}"
+    );
+    assert!(epochs.contains(&40), "{epochs:?}");
+}

@@ -98,11 +98,12 @@ impl BabbleApp {
             publish_hz: frames_per_sec,
             pause_at: auto.pause_at(),
         };
-        let trial = session
-            .and_then(|s| s.trial("the session").ok())
-            .unwrap_or_else(|| RecordedTrial::new(&config, 0));
+        // A session's learner and its saved moments, as the panel's Load brings them.
+        let (trial, saved) = session
+            .and_then(|s| Some((s.trial("the session").ok()?, s.moment_snapshots())))
+            .unwrap_or_else(|| (RecordedTrial::new(&config, 0), Vec::new()));
         let learner =
-            LearnerThread::spawn_from(config.clone(), trial, start, pacing.at_next_tick());
+            LearnerThread::spawn_from(config.clone(), trial, saved, start, pacing.at_next_tick());
         Self {
             learner,
             pacing,

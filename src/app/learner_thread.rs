@@ -89,13 +89,15 @@ impl LearnerThread {
     /// Starts a learner for `config`; `repaint` is called after each publish.
     pub fn spawn(config: Config, start: Start, repaint: impl Fn() + Send + 'static) -> Self {
         let trial = RecordedTrial::new(&config, 0);
-        Self::spawn_from(config, trial, start, repaint)
+        Self::spawn_from(config, trial, Vec::new(), start, repaint)
     }
 
-    /// Starts a learner thread on `trial` (of `config`), wherever it is.
+    /// Starts a learner thread on `trial` (of `config`), wherever it is, with `earlier` (a
+    /// loaded session's saved moments) in its history before the trial's own.
     pub fn spawn_from(
         config: Config,
         trial: RecordedTrial,
+        earlier: Vec<Snapshot>,
         start: Start,
         repaint: impl Fn() + Send + 'static,
     ) -> Self {
@@ -114,8 +116,7 @@ impl LearnerThread {
         let now = Instant::now();
         let history = Arc::new(Mutex::new(History::default()));
         if let Ok(mut h) = history.lock() {
-            // Whatever the trial's epoch (a loaded session's), the history starts there.
-            h.restore(vec![trial.snapshot()]);
+            h.restore(history_from(earlier, &trial));
         }
         let compared_history = Arc::new(Mutex::new(History::default()));
         let state = State {
@@ -433,10 +434,7 @@ fn apply(state: &mut State, command: Command) {
                 if let Ok(mut h) = state.compared_history.lock() {
                     h.clear();
                 }
-                // The moments saved before the learner's own, then its own.
-                let mut moments = session.moment_snapshots();
-                moments.retain(|m| m.epoch < state.trial.epoch());
-                moments.push(state.trial.snapshot());
+                let moments = history_from(session.moment_snapshots(), &state.trial);
                 if let Ok(mut h) = state.history.lock() {
                     h.restore(moments);
                 }
@@ -450,6 +448,13 @@ fn apply(state: &mut State, command: Command) {
             }
         }
     }
+}
+
+/// A history going on from `trial`: the moments saved before its epoch, then its own.
+fn history_from(mut saved: Vec<Snapshot>, trial: &RecordedTrial) -> Vec<Snapshot> {
+    saved.retain(|m| m.epoch < trial.epoch());
+    saved.push(trial.snapshot());
+    saved
 }
 
 /// Epochs as the schedule has them due, publishing at most once a publishing period.
