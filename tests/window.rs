@@ -222,3 +222,73 @@ fn gui_session_goes_on_from_the_saved_epoch() {
         "the same learner, at epoch 60: {facts}"
     );
 }
+
+/// Writes a session of fig7-height's learner at `epoch` to `file`.
+fn session_at(file: &std::path::Path, epoch: u64) {
+    use babble::experiment::ConfigSource;
+    use babble::experiment::record::RecordedTrial;
+    use babble::experiment::session::Session;
+    let config = ConfigSource::preset("fig7-height", &[])
+        .load()
+        .expect("preset");
+    let mut saved = RecordedTrial::new(&config, 0);
+    saved.advance_to(epoch);
+    std::fs::write(file, Session::of(&config, &saved).to_toml()).expect("write");
+}
+
+/// `--exit-after-epochs N` before a session's epoch can never be reached: refused at the start
+/// with one line and status 2, rather than a window that waits forever.
+#[test]
+fn gui_refuses_an_exit_epoch_before_the_sessions() {
+    let _server = ONE_SERVER.lock().unwrap_or_else(|e| e.into_inner());
+    let dir = tempfile::tempdir().expect("tempdir");
+    let (file, shot) = (dir.path().join("s.toml"), dir.path().join("never.png"));
+    session_at(&file, 40);
+    let Some((mut command, _)) = drivers::windowed(env!("CARGO_BIN_EXE_babble")) else {
+        return;
+    };
+    let mut child = command
+        .arg("gui")
+        .arg("--session")
+        .arg(&file)
+        .args(["--exit-after-epochs", "20", "--screenshot"])
+        .arg(&shot)
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("the window starts");
+    let status = wait_at_most(
+        &mut child,
+        Duration::from_secs(60),
+        "the window waited for an epoch its session is past",
+    );
+    let mut stderr = String::new();
+    std::io::Read::read_to_string(&mut child.stderr.take().expect("stderr"), &mut stderr)
+        .expect("read stderr");
+    assert_eq!(status.code(), Some(2), "{stderr}");
+    assert!(
+        stderr.contains("--exit-after-epochs 20 is before the session's epoch 40"),
+        "{stderr}"
+    );
+    assert!(!shot.exists());
+}
+
+/// `--exit-after-epochs N` at a session's own epoch: the learner stays there and the window
+/// saves that moment at once.
+#[test]
+fn gui_exit_at_the_sessions_own_epoch_saves_it_at_once() {
+    let _server = ONE_SERVER.lock().unwrap_or_else(|e| e.into_inner());
+    let dir = tempfile::tempdir().expect("tempdir");
+    let (file, shot) = (dir.path().join("s.toml"), dir.path().join("at-once.png"));
+    session_at(&file, 40);
+    let Some((command, _)) = drivers::windowed(env!("CARGO_BIN_EXE_babble")) else {
+        return;
+    };
+    let session = file.to_str().expect("utf-8");
+    let args = ["--session", session, "--exit-after-epochs", "40"];
+    let status = run_gui(command, &args, &shot);
+    assert!(status.success(), "babble gui exited with {status}");
+    let facts = facts_beside(&shot);
+    assert_eq!(facts["epoch"], 40, "{facts}");
+    assert_eq!(facts["paused"], true, "{facts}");
+}

@@ -55,17 +55,22 @@ impl AutoScreenshot {
             ExitAfter::Epochs(n) => {
                 let stuck = match (&published.panic, snap.diverged_at) {
                     (Some(panic), _) => Some(format!(
-                        "the learner failed at epoch {}: {panic}",
+                        "the learner failed at epoch {}: {panic}, before",
                         snap.epoch
                     )),
                     (None, Some(at)) if snap.epoch < n => Some(format!(
-                        "the learner diverged at epoch {at} (its model became non-finite)"
+                        "the learner diverged at epoch {at} (its model became non-finite), \
+                         before"
                     )),
+                    // Only a later session loaded meanwhile takes it there: N never comes.
+                    (None, _) if snap.epoch > n => {
+                        Some(format!("the learner is at epoch {}, past", snap.epoch))
+                    }
                     _ => None,
                 };
                 if let Some(why) = stuck {
                     eprintln!(
-                        "error: {why}, before --exit-after-epochs {n}; no screenshot saved to {}",
+                        "error: {why} --exit-after-epochs {n}; no screenshot saved to {}",
                         path.display()
                     );
                     std::process::exit(1);

@@ -101,7 +101,8 @@ impl LearnerThread {
         start: Start,
         repaint: impl Fn() + Send + 'static,
     ) -> Self {
-        let running = start.running && start.pause_at != Some(0);
+        // Already at the epoch to pause at (a session saved there): not one epoch past it.
+        let running = start.running && start.pause_at != Some(trial.epoch());
         let shared = Arc::new(Mutex::new(Published {
             snapshot: Arc::new(trial.snapshot()),
             config: config.clone(),

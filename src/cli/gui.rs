@@ -70,6 +70,16 @@ impl Default for GuiArgs {
 
 pub fn main(args: GuiArgs) -> anyhow::Result<()> {
     let session = args.session.as_deref().map(load_session).transpose()?;
+    if let (Some(s), Some(n)) = (&session, args.exit_after_epochs) {
+        // The learner only goes forward: it could never pause there.
+        let at = s.state.epoch;
+        if n < at {
+            return Err(UsageError(format!(
+                "--exit-after-epochs {n} is before the session's epoch {at}"
+            ))
+            .into());
+        }
+    }
     let config = match &session {
         Some(s) => s.config.clone(),
         None => {
