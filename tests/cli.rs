@@ -1119,16 +1119,10 @@ fn tree_robot_keys_are_refused_on_the_planar_arm() {
 fn run_reports_a_full_stdout_without_panicking() {
     let dir = tempfile::tempdir().expect("tempdir");
     let out = dir.path().join("run");
-    let full = std::fs::OpenOptions::new()
-        .write(true)
-        .open("/dev/full")
-        .expect("/dev/full");
-    let o = Command::new(env!("CARGO_BIN_EXE_babble"))
-        .args(["run", "--preset", "fig7-height", "--epochs", "20", "--out"])
-        .arg(&out)
-        .stdout(full)
-        .output()
-        .expect("babble runs");
+    let args = ["run", "--preset", "fig7-height", "--epochs", "20", "--out"];
+    let mut args: Vec<&std::ffi::OsStr> = args.iter().map(std::ffi::OsStr::new).collect();
+    args.push(out.as_os_str());
+    let o = common::babble_to_full_stdout(&args);
     let err = stderr(&o);
     assert_eq!(o.status.code(), Some(1), "{err}");
     assert!(!err.contains("panicked"), "{err}");

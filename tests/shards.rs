@@ -583,16 +583,10 @@ fn a_merge_to_a_full_stdout_fails_on_one_line_without_panicking() {
     let tmp = tempfile::tempdir().expect("tmp");
     let parts = run_shards(SWEEP, tmp.path(), 2);
     let merged = tmp.path().join("merged");
-    let full = std::fs::OpenOptions::new()
-        .write(true)
-        .open("/dev/full")
-        .expect("/dev/full");
-    let o = std::process::Command::new(env!("CARGO_BIN_EXE_babble"))
-        .args(["merge", &parts[0], &parts[1], "--out"])
-        .arg(&merged)
-        .stdout(full)
-        .output()
-        .expect("babble runs");
+    let args = ["merge", &parts[0], &parts[1], "--out"];
+    let mut args: Vec<&std::ffi::OsStr> = args.iter().map(std::ffi::OsStr::new).collect();
+    args.push(merged.as_os_str());
+    let o = common::babble_to_full_stdout(&args);
     let err = stderr(&o);
     assert_eq!(o.status.code(), Some(1), "{err}");
     assert!(!err.contains("panicked"), "{err}");

@@ -14,6 +14,22 @@ pub fn stderr(o: &Output) -> String {
     String::from_utf8_lossy(&o.stderr).into_owned()
 }
 
+/// Runs babble with `args` and its standard output on /dev/full, which takes nothing: the
+/// command's results have nowhere to go.
+#[cfg(target_os = "linux")]
+#[allow(dead_code)] // not every test crate needs a full standard output
+pub fn babble_to_full_stdout(args: &[&std::ffi::OsStr]) -> Output {
+    let full = std::fs::OpenOptions::new()
+        .write(true)
+        .open("/dev/full")
+        .expect("/dev/full");
+    Command::new(env!("CARGO_BIN_EXE_babble"))
+        .args(args)
+        .stdout(full)
+        .output()
+        .expect("babble runs")
+}
+
 /// The names of the files in `dir`, sorted.
 #[allow(dead_code)] // not every test crate lists a directory
 pub fn file_names(dir: &Path) -> Vec<String> {

@@ -75,13 +75,14 @@ fn goal_babbling(
     rng: &mut ChaCha8Rng,
 ) -> EpochSamples {
     let mut samples = empty_samples(setup);
-    samples.targets = target_path(setup, rng);
+    let targets = target_path(setup, rng);
+    samples.targets.clone_from(&targets);
     let variations = draw_variations(setup, rng);
     let home = home_posture(setup);
     let (n, m) = dims(setup);
     for variation in &variations {
         let path_start = samples.len();
-        for target in samples.targets.clone().chunks_exact(n) {
+        for target in targets.chunks_exact(n) {
             let q = perturbed_command(setup, model, variation.as_ref(), target);
             push_observed(setup, rng, &mut samples, &q, SampleKind::Explored);
         }
@@ -120,8 +121,9 @@ fn goal_directed(
     rng: &mut ChaCha8Rng,
 ) -> EpochSamples {
     let mut samples = empty_samples(setup);
-    samples.targets = target_path(setup, rng);
-    for target in samples.targets.clone().chunks_exact(dims(setup).0) {
+    let targets = target_path(setup, rng);
+    samples.targets.clone_from(&targets);
+    for target in targets.chunks_exact(dims(setup).0) {
         let mut q = estimate(model, target);
         setup.robot.clamp(&mut q);
         push_observed(setup, rng, &mut samples, &q, SampleKind::Explored);
