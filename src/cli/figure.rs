@@ -23,7 +23,8 @@ pub struct FigureArgs {
     /// List the figure IDs and what each shows.
     #[arg(long)]
     pub list: bool,
-    /// Few trials and epochs: every figure in a few minutes (for tests and a first look).
+    /// Few trials and epochs: every figure in a few minutes (for tests and a first look). A
+    /// value given with --trials or --set (trials, epochs, eval_every) is kept.
     #[arg(long)]
     pub quick: bool,
     /// Trials per value, instead of the paper's (or --quick's) count.
