@@ -111,7 +111,7 @@ fn learned(sets: &[&str], epochs: u64, keeps_samples: bool) -> u64 {
     }
     learner.run(epochs);
     let error = learner.error();
-    let weights = learner.model().weights().iter().copied();
+    let weights = learner.model().parameters().iter().copied();
     fingerprint(weights.chain([error.mean_m, error.rms_m]))
 }
 
@@ -247,7 +247,7 @@ fn preset_digest(preset: &str, sets: &[&str]) -> u64 {
         }
         let mut learner = Learner::new(config.learner_params(), config.seed, trial as u64);
         learner.run(config.epochs);
-        values.extend(learner.model().weights());
+        values.extend(learner.model().parameters());
     }
     fingerprint(values)
 }

@@ -84,8 +84,9 @@ fn moved_home(snap: &Snapshot, joint: usize, by: f64) -> Snapshot {
 /// `snap` with joint `joint`'s estimate g_joint moved by `by` everywhere (its constant term).
 fn moved_estimate(snap: &Snapshot, joint: usize, by: f64) -> Snapshot {
     let mut moved = snap.clone();
-    let p = moved.model.features().len();
-    moved.model.weights_mut()[joint * p] += by;
+    let model = moved.model.polynomial_mut().expect("a polynomial");
+    let p = model.features().len();
+    model.weights_mut()[joint * p] += by;
     moved
 }
 

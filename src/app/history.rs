@@ -96,7 +96,7 @@ fn bytes_of(s: &Snapshot) -> usize {
         + s.samples.observed.len()
         + s.samples.commands.len()
         + s.samples.weights.len()
-        + s.model.weights().len();
+        + s.model.parameters().len();
     let curve = s.history.len() * std::mem::size_of::<(u64, PerformanceError)>();
     std::mem::size_of::<Snapshot>()
         + 8 * f64s

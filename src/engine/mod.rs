@@ -20,6 +20,7 @@ pub use learn::model::conditioning::InputConditioning;
 pub use learn::model::features::PolynomialFeatures;
 pub use learn::model::inverse::InverseModel;
 pub use learn::model::inverse_estimate::InverseEstimate;
+pub use learn::model::learned_model::LearnedModel;
 pub use learn::model::solver::{GradientScale, SolverKind};
 pub use learn::noise::SensoryNoise;
 pub use learn::samples::{EpochSamples, SampleKind};

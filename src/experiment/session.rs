@@ -31,7 +31,7 @@ pub struct Session {
     pub config: Config,
     pub state: LearnerState,
     pub curve: Vec<(u64, PerformanceError)>,
-    /// Earlier moments to scrub back to: each epoch and its model's weights.
+    /// Earlier moments to scrub back to: each epoch and its model's parameters.
     pub moments: Vec<(u64, Vec<f64>)>,
 }
 
@@ -50,7 +50,7 @@ impl Session {
     pub fn with_moments(mut self, kept: &[impl AsRef<Snapshot>]) -> Self {
         self.moments = kept
             .iter()
-            .map(|s| (s.as_ref().epoch, s.as_ref().model.weights().to_vec()))
+            .map(|s| (s.as_ref().epoch, s.as_ref().model.parameters().to_vec()))
             .collect();
         self
     }
@@ -64,7 +64,7 @@ impl Session {
             .filter_map(|(epoch, weights)| {
                 let state = LearnerState {
                     epoch: *epoch,
-                    weights: weights.clone(),
+                    parameters: weights.clone(),
                     stream_position: 0,
                     diverged_at: None,
                 };
@@ -94,7 +94,7 @@ impl Session {
         }
         let floats =
             |v: &[f64]| toml::Value::Array(v.iter().map(|x| toml::Value::Float(*x)).collect());
-        table.insert("weights".into(), floats(&self.state.weights));
+        table.insert("weights".into(), floats(&self.state.parameters));
         let curve = self
             .curve
             .iter()
@@ -210,7 +210,7 @@ impl Session {
             config,
             state: LearnerState {
                 epoch,
-                weights,
+                parameters: weights,
                 stream_position,
                 diverged_at,
             },
@@ -231,7 +231,7 @@ impl Session {
             origin: origin.to_string(),
             why: format!(
                 "its model has {} numbers, which its config's model does not",
-                self.state.weights.len()
+                self.state.parameters.len()
             ),
         })?;
         Ok(RecordedTrial::resume(learner, self.curve.clone()))
@@ -278,8 +278,8 @@ mod tests {
             assert_eq!(loaded.epoch(), 40);
             loaded.advance_to(90);
             assert_eq!(
-                loaded.learner().model().weights(),
-                through.learner().model().weights(),
+                loaded.learner().model().parameters(),
+                through.learner().model().parameters(),
                 "{preset}"
             );
             assert_eq!(loaded.history(), through.history(), "{preset}");
@@ -325,7 +325,7 @@ mod tests {
         assert!(e.to_string().contains("plain.toml") && e.to_string().contains("[session]"));
         let trial = RecordedTrial::new(&config, TRIAL);
         let mut session = Session::of(&config, &trial);
-        session.state.weights.pop();
+        session.state.parameters.pop();
         let e = session.trial("short.toml").err().expect("wrong size");
         assert!(e.to_string().contains("short.toml"), "{e}");
     }

@@ -101,7 +101,7 @@ mod tests {
         for (i, c) in slopes.iter().enumerate() {
             model.weights_mut()[2 * i + 1] = *c;
         }
-        snap.model = model;
+        snap.model = model.into();
         let uses = joint_uses(&snap, &[-1.0, 0.5, 1.0]);
         let expected = [
             ("q1", 0.1, -0.4, 0.6),

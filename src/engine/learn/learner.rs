@@ -10,6 +10,8 @@ use crate::engine::learn::metrics::{PerformanceError, performance_error};
 use crate::engine::learn::model::conditioning::{InputConditioning, InputScaling};
 use crate::engine::learn::model::features::PolynomialFeatures;
 use crate::engine::learn::model::inverse::InverseModel;
+use crate::engine::learn::model::inverse_estimate::InverseEstimate;
+use crate::engine::learn::model::learned_model::LearnedModel;
 use crate::engine::learn::model::solver::{GradientScale, GradientStep, SolverKind};
 use crate::engine::learn::noise::SensoryNoise;
 use crate::engine::learn::samples::EpochSamples;
@@ -73,8 +75,8 @@ pub enum StepOutcome {
 pub struct LearnerState {
     /// The number of epochs learned so far.
     pub epoch: u64,
-    /// The regression matrix M, as `InverseModel::weights`.
-    pub weights: Vec<f64>,
+    /// The model's learned parameters, as [`LearnedModel::parameters`] gives them.
+    pub parameters: Vec<f64>,
     /// Words of the trial's ChaCha stream used so far.
     pub stream_position: u128,
     /// The epoch, counted from 1, whose update made the model non-finite, if one did.
@@ -87,7 +89,7 @@ pub struct Learner {
     params: LearnerParams,
     bounds: Vec<(f64, f64)>,
     evaluation_points: Vec<f64>,
-    model: InverseModel,
+    model: LearnedModel,
     rng: ChaCha8Rng,
     epoch: u64,
     /// How each epoch explores and learns.
@@ -113,14 +115,15 @@ impl Learner {
             InputConditioning::Raw => None,
             InputConditioning::Targets => Some(InputScaling::from_bounds(&params.targets.bounds())),
         };
-        let model = InverseModel::initialise(
+        let model = LearnedModel::Polynomial(InverseModel::initialise(
             features,
             scaling,
             &params.home,
             &evaluation_points,
             &mut rng,
-        );
-        let learning = new_loop(params.engine, &model, (n, m));
+        ));
+        debug_assert_eq!((model.inputs(), model.joints()), (n, m));
+        let learning = new_loop(params.engine, &model);
         Self {
             bounds: params.targets.bounds(),
             evaluation_points,
@@ -176,7 +179,7 @@ impl Learner {
     pub fn state(&self) -> LearnerState {
         LearnerState {
             epoch: self.epoch,
-            weights: self.model.weights().to_vec(),
+            parameters: self.model.parameters().to_vec(),
             stream_position: self.rng.get_word_pos(),
             diverged_at: self.diverged_at,
         }
@@ -193,10 +196,9 @@ impl Learner {
         state: &LearnerState,
     ) -> Option<Self> {
         let mut learner = Self::new(params, seed, trial);
-        if learner.model.weights().len() != state.weights.len() {
+        if !learner.model.restore(&state.parameters) {
             return None;
         }
-        learner.model.weights_mut().copy_from_slice(&state.weights);
         learner.rng.set_word_pos(state.stream_position);
         learner.epoch = state.epoch;
         learner.diverged_at = state.diverged_at;
@@ -234,7 +236,7 @@ impl Learner {
     }
 
     /// The current inverse estimate g(x*) (eq. 15).
-    pub fn model(&self) -> &InverseModel {
+    pub fn model(&self) -> &LearnedModel {
         &self.model
     }
 
@@ -277,8 +279,7 @@ impl Learner {
         self.bounds = params.targets.bounds();
         self.evaluation_points = params.targets.evaluation_points();
         if params.engine != self.params.engine {
-            let dims = (params.observation.dims(), params.robot.joints());
-            self.learning = new_loop(params.engine, &self.model, dims);
+            self.learning = new_loop(params.engine, &self.model);
             if !self.keeps_samples {
                 self.learning.discard_samples();
             }
@@ -353,12 +354,12 @@ mod tests {
         let mut b = Learner::new(height_params(), 7, 3);
         a.run(200);
         b.run(200);
-        assert_eq!(a.model().weights(), b.model().weights());
+        assert_eq!(a.model().parameters(), b.model().parameters());
         let mut c = Learner::new(height_params(), 7, 4);
         c.run(200);
         assert_ne!(
-            a.model().weights(),
-            c.model().weights(),
+            a.model().parameters(),
+            c.model().parameters(),
             "another trial is another stream"
         );
     }
@@ -381,7 +382,7 @@ mod tests {
         let bits = |learner: &Learner| -> Vec<u64> {
             learner
                 .model()
-                .weights()
+                .parameters()
                 .iter()
                 .map(|w| w.to_bits())
                 .collect()
@@ -475,7 +476,7 @@ mod tests {
             learner.step();
             let s = learner.samples();
             let resumed = Learner::resume(params.clone(), 3, 0, &before).expect("same shape");
-            let mut model = resumed.model().clone();
+            let mut model = resumed.model().polynomial().expect("a polynomial").clone();
             let mut rows = WeightedStats::new(model.features(), params.robot.joints());
             rows.accumulate_conditioned(&s.observed, &s.commands, &s.weights, model.scaling());
             assert_eq!(learner.samples_per_epoch(), rows.samples());
@@ -485,13 +486,13 @@ mod tests {
                 scale: params.gradient_scale,
             };
             rows.update(&mut model, params.solver, step);
-            for (a, b) in learner.model().weights().iter().zip(model.weights()) {
+            for (a, b) in learner.model().parameters().iter().zip(model.weights()) {
                 assert!(
                     (a - b).abs() <= 1e-12 * b.abs().max(1.0),
                     "V={variations}: {a} vs {b}"
                 );
             }
-            assert_ne!(model.weights(), resumed.model().weights(), "it learned");
+            assert_ne!(model.weights(), resumed.model().parameters(), "it learned");
         }
     }
 

@@ -15,7 +15,7 @@ use super::reference;
 use super::samples::EpochSamples;
 use crate::engine::lanes::lanes_epoch::EpochWorkspace;
 use crate::engine::learn::model::solver::{GradientStep, WeightedStats};
-use crate::engine::{InverseModel, SolverKind};
+use crate::engine::{InverseModel, LearnedModel, SolverKind};
 
 /// How a round's samples update the model: the solver, and the gradient solver's step.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -32,7 +32,7 @@ pub trait LearningLoop: std::fmt::Debug + Send {
     fn learn(
         &mut self,
         setup: &EpochSetup,
-        model: &mut InverseModel,
+        model: &mut LearnedModel,
         rng: &mut ChaCha8Rng,
         update: UpdateRule,
     );
@@ -47,16 +47,24 @@ pub trait LearningLoop: std::fmt::Debug + Send {
     fn discard_samples(&mut self);
 }
 
-/// The loop for `engine`, sized for n inputs, m joints and p features.
-pub fn new_loop(
-    engine: EngineKind,
-    model: &InverseModel,
-    (inputs, joints): (usize, usize),
-) -> Box<dyn LearningLoop> {
+/// The loop for `engine`, sized for `model`'s n inputs and m joints.
+pub fn new_loop(engine: EngineKind, model: &LearnedModel) -> Box<dyn LearningLoop> {
     match engine {
-        EngineKind::Lanes => Box::new(LanesEpoch::new(model, inputs, joints)),
+        EngineKind::Lanes => Box::new(LanesEpoch::new(polynomial(model))),
         EngineKind::Reference => Box::new(ReferenceEpoch::default()),
     }
+}
+
+/// Why a batch epoch can assume a polynomial: it fits M by the statistics of eq. (14), and the
+/// config layer builds a batch learner only with a model that has an M.
+const BATCH_LEARNS_A_POLYNOMIAL: &str = "a batch epoch learns a polynomial model (eq. 14)";
+
+fn polynomial(model: &LearnedModel) -> &InverseModel {
+    model.polynomial().expect(BATCH_LEARNS_A_POLYNOMIAL)
+}
+
+fn polynomial_mut(model: &mut LearnedModel) -> &mut InverseModel {
+    model.polynomial_mut().expect(BATCH_LEARNS_A_POLYNOMIAL)
 }
 
 /// The batch epoch on the SIMD lanes: its samples summed as they are made.
@@ -67,7 +75,8 @@ struct LanesEpoch {
 }
 
 impl LanesEpoch {
-    fn new(model: &InverseModel, inputs: usize, joints: usize) -> Self {
+    fn new(model: &InverseModel) -> Self {
+        let (inputs, joints) = (model.features().inputs(), model.joints());
         Self {
             workspace: EpochWorkspace::new(inputs, joints, model.features().len()),
             stats: WeightedStats::new(model.features(), joints),
@@ -79,10 +88,11 @@ impl LearningLoop for LanesEpoch {
     fn learn(
         &mut self,
         setup: &EpochSetup,
-        model: &mut InverseModel,
+        model: &mut LearnedModel,
         rng: &mut ChaCha8Rng,
         update: UpdateRule,
     ) {
+        let model = polynomial_mut(model);
         self.workspace.explore(setup, model, rng, &mut self.stats);
         self.stats.update(model, update.solver, update.step);
     }
@@ -112,11 +122,17 @@ impl LearningLoop for ReferenceEpoch {
     fn learn(
         &mut self,
         setup: &EpochSetup,
-        model: &mut InverseModel,
+        model: &mut LearnedModel,
         rng: &mut ChaCha8Rng,
         update: UpdateRule,
     ) {
-        let samples = reference::epoch(setup, model, rng, update.solver, update.step);
+        let samples = reference::epoch(
+            setup,
+            polynomial_mut(model),
+            rng,
+            update.solver,
+            update.step,
+        );
         self.samples_made = samples.len();
         if !self.discarding {
             self.samples = samples;

@@ -4,7 +4,8 @@
 
 use crate::engine::learn::learner::{Learner, LearnerParams};
 use crate::engine::learn::metrics::{PerformanceError, commanded};
-use crate::engine::learn::model::inverse::InverseModel;
+use crate::engine::learn::model::inverse_estimate::InverseEstimate;
+use crate::engine::learn::model::learned_model::LearnedModel;
 use crate::engine::learn::samples::EpochSamples;
 
 /// What a learner shows at one epoch, copied out of it so another thread can draw it.
@@ -13,7 +14,7 @@ pub struct Snapshot {
     /// The parameters the learner runs with.
     pub params: LearnerParams,
     /// The inverse estimate g(x*) after epoch `epoch`.
-    pub model: InverseModel,
+    pub model: LearnedModel,
     /// The number of epochs learned so far.
     pub epoch: u64,
     /// The epoch, counted from 1, whose update made the model non-finite, if one did.
