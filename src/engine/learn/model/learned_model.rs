@@ -116,7 +116,7 @@ mod tests {
         model.estimate(&[0.5], &mut scratch, &mut q);
         let mut expected = [0.0; 2];
         let polynomial = model.polynomial().expect("a polynomial");
-        polynomial.eval(&[0.5], &mut vec![0.0; 3], &mut expected);
+        polynomial.eval(&[0.5], &mut [0.0; 3], &mut expected);
         assert_eq!(q, expected);
         assert_eq!((model.inputs(), model.joints()), (1, 2));
     }
