@@ -46,7 +46,8 @@ const FREE_RUN_TOLERANCE: f64 = 5e-8;
 
 /// The setups, as `--set`s from the defaults: every strategy, both solvers and amplitudes,
 /// both gradient scales, noise on and off, limits that bind, m from 1 to 60, V that is not a
-/// multiple of four or eight, the height and position tasks, the humanoid and a URDF.
+/// multiple of four or eight, the height and position tasks, the humanoid and a URDF, and
+/// weightings by fewer factors than the paper's.
 const SETUPS: &[&[&str]] = &[
     &[],
     &[
@@ -102,6 +103,18 @@ const SETUPS: &[&[&str]] = &[
         "variations=6",
         "waypoints=4",
     ],
+    &[
+        "task=position",
+        "joints=5",
+        "variations=11",
+        "weighting=[\"direction\"]",
+    ],
+    &[
+        "joints=4",
+        "weighting=[\"efficiency\"]",
+        "noise_effector_m=0.01",
+    ],
+    &["robot=humanoid15", "waypoints=3", "steps=4", "weighting=[]"],
 ];
 
 /// Random setups beyond the list: this many, drawn from a fixed seed.
@@ -121,7 +134,8 @@ fn params(sets: &[String], engine: EngineKind) -> (LearnerParams, u64) {
     (params, config.seed)
 }
 
-/// A planar setup drawn at random: task, m, V, solver, amplitude, noise and limits.
+/// A planar setup drawn at random: task, m, V, solver, amplitude, noise, limits and
+/// weighting.
 fn random_setup(rng: &mut ChaCha8Rng) -> Vec<String> {
     let mut sets = Vec::new();
     if rng.random_bool(0.7) {
@@ -154,6 +168,10 @@ fn random_setup(rng: &mut ChaCha8Rng) -> Vec<String> {
     }
     sets.push(format!("range_rad={}", rng.random_range(0.05..0.6)));
     sets.push(format!("seed={}", rng.random_range(0..1000)));
+    if rng.random_bool(0.3) {
+        let factors = ["[\"direction\"]", "[\"efficiency\"]", "[]"];
+        sets.push(format!("weighting={}", factors[rng.random_range(0..3)]));
+    }
     sets
 }
 

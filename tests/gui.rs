@@ -7,7 +7,7 @@ use babble::app::compare::Variant;
 use babble::app::learner_thread::{Command, Published};
 use babble::app::pace::{self, Speed};
 use babble::app::{BabbleApp, WindowOptions};
-use babble::engine::Task;
+use babble::engine::{Task, WeightFactor};
 use babble::experiment::{Config, ConfigSource};
 use babble::render::scene3d::{Camera, CameraAngle, CameraChoice};
 use babble::render::{JointPlot, JointView, View};
@@ -55,6 +55,28 @@ fn moving_the_r_slider_reaches_the_learner() {
         (latest.snapshot.params.range_rad - 0.55).abs() < 1e-9,
         "and learns with it"
     );
+}
+
+/// Unticking a factor of eq. (11) reaches the learner at its next epoch, keeping its model.
+#[test]
+fn unticking_a_weight_factor_reaches_the_learner() {
+    let mut harness = Harness::new_ui_state(|ui, app: &mut BabbleApp| app.ui(ui), app());
+    harness.step();
+    let before = wait_for(&mut harness, |p| p.snapshot.epoch > 0)
+        .snapshot
+        .epoch;
+    harness
+        .get_by_role_and_label(Role::CheckBox, "direction")
+        .click();
+    let latest = wait_for(&mut harness, |p| {
+        !p.snapshot.params.weighting.has(WeightFactor::Direction)
+    });
+    let weighting = latest.snapshot.params.weighting;
+    assert!(
+        !weighting.has(WeightFactor::Direction) && weighting.has(WeightFactor::Efficiency),
+        "the learner weighs by {weighting:?}"
+    );
+    assert!(latest.snapshot.epoch >= before, "the same learner goes on");
 }
 
 #[test]

@@ -10,7 +10,7 @@ use super::draft::{DraftError, reshaped};
 use super::key_help::{self, Effect};
 use super::seed_field;
 use super::span_slider::SpanSlider;
-use crate::engine::{GradientScale, SolverKind, Strategy, Task, VariationAmplitude};
+use crate::engine::{GradientScale, SolverKind, Strategy, Task, VariationAmplitude, WeightFactor};
 use crate::experiment::Config;
 
 /// A tooltip for a key that applies at the next epoch.
@@ -55,6 +55,18 @@ pub fn show(ui: &mut Ui, draft: &mut Config) -> Result<(), DraftError> {
         })
         .response
         .on_hover_text(live("strategy"));
+    // Leaving a factor of eq. (11) out shows what it is for.
+    ui.horizontal(|ui| {
+        ui.label("weights:");
+        for factor in WeightFactor::ALL {
+            let mut included = draft.weighting.has(factor);
+            if ui.checkbox(&mut included, factor.name()).changed() {
+                draft.weighting = draft.weighting.with(factor, included);
+            }
+        }
+    })
+    .response
+    .on_hover_text(live("weighting"));
     egui::ComboBox::from_label("solver")
         .selected_text(draft.solver.name())
         .show_ui(ui, |ui| {

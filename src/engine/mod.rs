@@ -29,7 +29,7 @@ pub use learn::stages::{STAGE_RULE, Stage, StageBounds};
 pub use learn::strategy::Strategy;
 pub use learn::targets::{GridAxis, TargetSet, lattice_edges};
 pub use learn::variation::VariationAmplitude;
-pub use learn::weights::sample_weight;
+pub use learn::weights::{WeightFactor, Weighting, sample_weight};
 
 // The robot models (`robot/`): what the learner drives and observes.
 pub use robot::arm::{Arm, JointLimits};

@@ -21,7 +21,7 @@ use super::toml_values::{check_axis, check_joint_list, check_number};
 use crate::engine::learn::model::features::term_count;
 use crate::engine::{
     EngineKind, GradientScale, InputConditioning, Observation, SolverKind, Strategy, Task,
-    TreeRobot, VariationAmplitude,
+    TreeRobot, VariationAmplitude, Weighting,
 };
 
 pub use super::keys::KEYS;
@@ -60,6 +60,7 @@ pub struct Config {
     pub epochs: u64,
     pub learning_rate: f64,
     pub gradient_scale: GradientScale,
+    pub weighting: Weighting,
     pub waypoints: usize,
     pub steps: usize,
     pub path_steps: usize,
@@ -117,6 +118,7 @@ impl Config {
             epochs,
             learning_rate: 0.2,
             gradient_scale: GradientScale::default(),
+            weighting: Weighting::PAPER,
             waypoints: 15,
             steps: 7,
             path_steps: 25,

@@ -72,6 +72,7 @@ impl Config {
             variations: self.variations,
             learning_rate: self.learning_rate,
             gradient_scale: self.gradient_scale,
+            weighting: self.weighting,
             noise: SensoryNoise {
                 effector_m: self.noise_effector_m,
                 joint_rad: self.noise_joint_rad,

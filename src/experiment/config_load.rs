@@ -13,6 +13,7 @@ use super::toml_values::{
 use crate::engine::robot::home;
 use crate::engine::{
     EngineKind, GradientScale, InputConditioning, SolverKind, Strategy, Task, VariationAmplitude,
+    Weighting,
 };
 
 impl Config {
@@ -178,6 +179,10 @@ impl Config {
                 )?
             }
             "variations" => self.variations = parse_count(key, v)? as usize,
+            "weighting" => {
+                self.weighting = Weighting::from_names(&parse_strings(key, v)?)
+                    .map_err(|why| ConfigError::range(key, why))?
+            }
             "engine" => {
                 self.engine = parse_enum(
                     key,

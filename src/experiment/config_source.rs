@@ -180,11 +180,35 @@ mod tests {
                     | "observe"
                     | "input_conditioning"
                     | "engine"
+                    | "weighting"
             )
         }) {
             assert!(table.contains_key(*key), "resolved config lists `{key}`");
         }
         assert_eq!(Config::from_table(&table).expect("reloads"), c);
+    }
+
+    /// A weighting other than the paper's is written, and reads back as itself; the paper's
+    /// is left out, as the default.
+    #[test]
+    fn a_weighting_is_written_when_it_is_not_the_papers() {
+        for (set, written) in [
+            (
+                "weighting=[\"direction\"]",
+                Some("weighting = [\"direction\"]"),
+            ),
+            ("weighting=[]", Some("weighting = []")),
+            ("weighting=[\"efficiency\", \"direction\"]", None),
+        ] {
+            let c = load(Some("fig8-position"), &[set]).expect("valid");
+            let toml = c.to_toml();
+            match written {
+                Some(line) => assert!(toml.contains(line), "{set}: {toml}"),
+                None => assert!(!toml.contains("weighting"), "{set}: {toml}"),
+            }
+            let table: toml::Table = toml.parse().expect("valid TOML");
+            assert_eq!(Config::from_table(&table).expect("reloads"), c, "{set}");
+        }
     }
 
     /// Found by the fuzz properties: a tree robot's written config named `joints`, which its

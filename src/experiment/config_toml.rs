@@ -1,7 +1,7 @@
 //! A resolved config written out as TOML, to load back equal.
 
 use super::config::Config;
-use crate::engine::InputConditioning;
+use crate::engine::{InputConditioning, Weighting};
 
 impl Config {
     /// The fully resolved config as TOML, every key written out, so that it loads back equal.
@@ -10,7 +10,7 @@ impl Config {
     /// `targets_z`) and `observe` and `input_conditioning` where they hold their defaults, so
     /// it reads as it did before robots were keys and earlier results stay comparable by their
     /// config. A tree robot's leaves out `joints`, which its robot sets. Either leaves out
-    /// `engine` where it is the default `lanes`, for the same reason.
+    /// `engine` and `weighting` where they hold their defaults, for the same reason.
     pub fn to_toml(&self) -> String {
         let mut table = match toml::Table::try_from(self) {
             Ok(table) => table,
@@ -18,6 +18,9 @@ impl Config {
         };
         if self.engine.is_lanes() {
             table.remove("engine");
+        }
+        if self.weighting == Weighting::PAPER {
+            table.remove("weighting");
         }
         if self.loaded_robot.is_some() {
             table.remove("joints");

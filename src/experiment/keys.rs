@@ -8,6 +8,8 @@
 // The specs' types are named from here too, beside the table written in them.
 pub use super::key_spec::{KeyDefault, KeySpec, Kind, Lower};
 
+use crate::engine::learn::weights::WEIGHT_FACTOR_NAMES;
+
 const fn count(min: u64, max: u64) -> Kind {
     Kind::Count { min, max }
 }
@@ -171,6 +173,14 @@ pub const SPECS: &[KeySpec] = &[
         unit: None,
         default: same("20"),
         meaning: "V, perturbed attempts g^v per epoch (eq. 7)",
+    },
+    KeySpec {
+        name: "weighting",
+        kind: Kind::Names(WEIGHT_FACTOR_NAMES),
+        unit: None,
+        default: same("[\"direction\", \"efficiency\"]"),
+        meaning: "the factors of eq. (11) that weight a goal-babbling sample, multiplied; \
+                  leaving one out shows what it does",
     },
     KeySpec {
         name: "epochs",

@@ -176,6 +176,7 @@ impl GoalLanes {
                     f64x4::ZERO
                 } else {
                     step_weights(
+                        setup.weighting,
                         &target_steps[t * n..(t + 1) * n],
                         inv_target_steps[t],
                         x,

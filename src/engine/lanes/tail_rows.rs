@@ -232,6 +232,7 @@ impl TailRows {
             let inv_target_step = f64x4::new(step.map(|t| path.inv_target_steps[t]));
             let (x, q) = (&self.x_lanes[b * n..][..n], &self.q_lanes[b * m..][..m]);
             let mut weight = lane_step_weights(
+                path.setup.weighting,
                 target_step,
                 inv_target_step,
                 x,

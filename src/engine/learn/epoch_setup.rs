@@ -5,6 +5,7 @@ use crate::engine::learn::noise::SensoryNoise;
 use crate::engine::learn::strategy::Strategy;
 use crate::engine::learn::targets::TargetSet;
 use crate::engine::learn::variation::VariationAmplitude;
+use crate::engine::learn::weights::Weighting;
 use crate::engine::robot::clamp_limits::ClampLimits;
 use crate::engine::robot::kinematics::Robot;
 use crate::engine::robot::task::Observation;
@@ -32,6 +33,8 @@ pub struct EpochSetup<'a> {
     pub amplitude: VariationAmplitude,
     /// V, the number of variations per epoch.
     pub variations: usize,
+    /// The factors of eq. (11) that weight a goal-babbling sample.
+    pub weighting: Weighting,
     /// The sensory noise on what the epoch observes (III-E).
     pub noise: SensoryNoise,
 }

@@ -18,6 +18,7 @@ use crate::engine::learn::samples::EpochSamples;
 use crate::engine::learn::strategy::Strategy;
 use crate::engine::learn::targets::TargetSet;
 use crate::engine::learn::variation::VariationAmplitude;
+use crate::engine::learn::weights::Weighting;
 use crate::engine::robot::clamp_limits::ClampLimits;
 use crate::engine::robot::kinematics::Robot;
 use crate::engine::robot::task::{Observation, Task};
@@ -50,6 +51,8 @@ pub struct LearnerParams {
     pub variation_amplitude: VariationAmplitude,
     /// V, the number of variations per epoch.
     pub variations: usize,
+    /// The factors of eq. (11) that weight a goal-babbling sample.
+    pub weighting: Weighting,
     /// η, the gradient solver's learning rate (0.2 in the paper, III-A).
     pub learning_rate: f64,
     /// What the gradient step is divided by.
@@ -155,6 +158,7 @@ impl Learner {
             range_rad: p.range_rad,
             amplitude: p.variation_amplitude,
             variations: p.variations,
+            weighting: p.weighting,
             noise: p.noise,
         };
         let update = UpdateRule {
@@ -297,7 +301,7 @@ impl LearnerParams {
     /// conditioning, one output per home joint), when the robot changes in any way (the model
     /// was learned on its kinematics, and its joint limits are fixed when the learner is
     /// built), or, for a conditioned model, when the box of X* changes (its features are
-    /// scaled to it). Strategy, solver, R, V, η, the conventions, noise, the home posture and
+    /// scaled to it). Strategy, solver, R, V, the weighting, η, the conventions, noise, the home posture and
     /// the targets of an unconditioned model carry over.
     pub fn carries_over_to(&self, next: &LearnerParams) -> bool {
         let same_shape = next.task == self.task
@@ -337,6 +341,7 @@ pub(crate) fn height_params() -> LearnerParams {
         range_rad: 0.2,
         variation_amplitude: VariationAmplitude::default(),
         variations: 20,
+        weighting: Weighting::PAPER,
         learning_rate: 0.2,
         gradient_scale: GradientScale::default(),
         noise: SensoryNoise::default(),

@@ -21,7 +21,6 @@ use super::model::inverse_estimate::InverseEstimate;
 use super::epoch_setup::EpochSetup;
 use super::samples::{EpochSamples, SampleKind};
 use crate::engine::learn::model::solver::{GradientScale, GradientStep, RIDGE_RELATIVE};
-use crate::engine::learn::weights::sample_weight;
 use crate::engine::{InverseModel, SolverKind, Strategy};
 
 /// The weighted sufficient statistics of eq. (14) over one epoch's samples D:
@@ -86,7 +85,7 @@ fn goal_babbling(
             let q = perturbed_command(setup, model, variation.as_ref(), target);
             push_observed(setup, rng, &mut samples, &q, SampleKind::Explored);
         }
-        weigh_path(&mut samples, path_start, (n, m));
+        weigh_path(setup, &mut samples, path_start, (n, m));
         push_observed(setup, rng, &mut samples, &home, SampleKind::Home);
         // eq. (12): the home sample weighs 1.
         *samples.weights.last_mut().expect("just pushed") = 1.0;
@@ -212,10 +211,15 @@ fn push_observed(
     samples.kinds.push(kind);
 }
 
-/// The weights of one path's samples, rows `start..` (eqs. 9–11), each against the sample
-/// before it on the path. The first sample has no predecessor: neither its direction nor its
-/// efficiency can be observed, so it weighs 0.
-fn weigh_path(samples: &mut EpochSamples, start: usize, (n, m): (usize, usize)) {
+/// The weights of one path's samples, rows `start..` (eqs. 9–11, with the factors of
+/// `setup.weighting`), each against the sample before it on the path. The first sample has no
+/// predecessor: neither its direction nor its efficiency can be observed, so it weighs 0.
+fn weigh_path(
+    setup: &EpochSetup,
+    samples: &mut EpochSamples,
+    start: usize,
+    (n, m): (usize, usize),
+) {
     let steps = samples.len() - start;
     for t in 1..steps {
         let (row, before) = (start + t, start + t - 1);
@@ -229,7 +233,7 @@ fn weigh_path(samples: &mut EpochSamples, start: usize, (n, m): (usize, usize)) 
             .collect::<Vec<f64>>();
         let moved = difference(&samples.observed, n);
         let turned = difference(&samples.commands, m);
-        samples.weights[row] = sample_weight(&intended, &moved, &turned);
+        samples.weights[row] = setup.weighting.weight(&intended, &moved, &turned);
     }
 }
 

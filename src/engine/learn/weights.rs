@@ -1,4 +1,5 @@
-//! Sample weights along a path (eqs. 9–11): direction × efficiency.
+//! Sample weights along a path (eqs. 9–11): direction × efficiency, or the factors a
+//! [`Weighting`] names.
 //!
 //! Each sample t ≥ 1 is compared with its predecessor t − 1 on the same path:
 //! - direction (eq. 9): w_dir = ½ (1 + cos ∠(x*_t − x*_{t−1}, x_t − x_{t−1}));
@@ -44,6 +45,115 @@ pub fn efficiency_weight(observed: &[f64], commanded: &[f64]) -> f64 {
 #[inline]
 pub fn sample_weight(intended: &[f64], moved: &[f64], turned: &[f64]) -> f64 {
     direction_weight(intended, moved) * efficiency_weight(moved, turned)
+}
+
+/// A factor of eq. (11).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum WeightFactor {
+    /// w_dir (eq. 9): how well the observed motion followed the intended one.
+    Direction,
+    /// w_eff (eq. 10): effector motion per joint motion.
+    Efficiency,
+}
+
+/// What `weighting` may list, as `babble keys` states it.
+pub const WEIGHT_FACTOR_NAMES: &str =
+    "distinct of \"direction\" (w_dir, eq. 9) and \"efficiency\" (w_eff, eq. 10); [] for none";
+
+impl WeightFactor {
+    /// Every factor, in the order a weighting lists and multiplies them.
+    pub const ALL: [WeightFactor; 2] = [WeightFactor::Direction, WeightFactor::Efficiency];
+
+    /// The factor's name in `weighting`.
+    pub fn name(self) -> &'static str {
+        match self {
+            WeightFactor::Direction => "direction",
+            WeightFactor::Efficiency => "efficiency",
+        }
+    }
+
+    /// This factor of a sample whose target moved by `intended`, its effector by `moved` and
+    /// its joints by `turned` since the sample before it.
+    pub fn of(self, intended: &[f64], moved: &[f64], turned: &[f64]) -> f64 {
+        match self {
+            WeightFactor::Direction => direction_weight(intended, moved),
+            WeightFactor::Efficiency => efficiency_weight(moved, turned),
+        }
+    }
+
+    fn bit(self) -> u8 {
+        1 << self as u8
+    }
+}
+
+/// Which factors of eq. (11) weight a goal-babbling sample: by default the paper's product of
+/// all of them; leaving one out shows what it does. A path's first sample weighs 0 whatever
+/// the factors, and the home sample 1 (eq. 12).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Weighting {
+    factors: u8,
+}
+
+impl Default for Weighting {
+    fn default() -> Self {
+        Self::PAPER
+    }
+}
+
+impl Weighting {
+    /// w = w_dir · w_eff (eq. 11).
+    pub const PAPER: Weighting = Weighting { factors: 0b11 };
+
+    /// The weighting by `names` (as `weighting` lists them), or why they are not one.
+    pub fn from_names(names: &[String]) -> Result<Self, String> {
+        let mut factors = 0;
+        for name in names {
+            let factor = WeightFactor::ALL
+                .into_iter()
+                .find(|f| f.name() == name)
+                .ok_or_else(|| {
+                    format!("`{name}` is not a weight factor; allowed: {WEIGHT_FACTOR_NAMES}")
+                })?;
+            if factors & factor.bit() != 0 {
+                return Err(format!("`{name}` is listed twice"));
+            }
+            factors |= factor.bit();
+        }
+        Ok(Self { factors })
+    }
+
+    /// This weighting with `factor` in it or not.
+    pub fn with(self, factor: WeightFactor, included: bool) -> Self {
+        let factors = if included {
+            self.factors | factor.bit()
+        } else {
+            self.factors & !factor.bit()
+        };
+        Self { factors }
+    }
+
+    /// Whether `factor` weights the samples.
+    pub fn has(self, factor: WeightFactor) -> bool {
+        self.factors & factor.bit() != 0
+    }
+
+    /// The factors, in [`WeightFactor::ALL`]'s order.
+    pub fn factors(self) -> impl Iterator<Item = WeightFactor> {
+        WeightFactor::ALL.into_iter().filter(move |&f| self.has(f))
+    }
+
+    /// The product of the factors (1 for none): eq. (11) for [`Weighting::PAPER`], bit for bit
+    /// [`sample_weight`].
+    pub fn weight(self, intended: &[f64], moved: &[f64], turned: &[f64]) -> f64 {
+        self.factors()
+            .fold(1.0, |w, factor| w * factor.of(intended, moved, turned))
+    }
+}
+
+impl serde::Serialize for Weighting {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        serializer.collect_seq(self.factors().map(WeightFactor::name))
+    }
 }
 
 /// Δx*_t = x*_t − x*_{t−1} for t ≥ 1, n values per step (0 for t = 0).
@@ -168,6 +278,45 @@ mod tests {
         // A restart makes the next sample a first sample again.
         w.restart();
         assert_eq!(w.weigh(&[0.4], &[0.4], &[1.0, 1.0]), 0.0);
+    }
+
+    #[test]
+    fn a_weighting_multiplies_the_factors_it_names() {
+        let names = |list: &[&str]| list.iter().map(|s| s.to_string()).collect::<Vec<_>>();
+        let (intended, moved, turned) = ([1.0, 0.0], [0.0, 0.2], [0.3, 0.4]);
+        let paper = Weighting::from_names(&names(&["efficiency", "direction"])).expect("valid");
+        assert_eq!(
+            paper,
+            Weighting::PAPER,
+            "the order of the names does not matter"
+        );
+        assert_eq!(paper, Weighting::default());
+        let w = paper.weight(&intended, &moved, &turned);
+        assert_eq!(
+            w.to_bits(),
+            sample_weight(&intended, &moved, &turned).to_bits()
+        );
+        assert!(close(w, 0.5 * 0.4));
+        let direction = Weighting::from_names(&names(&["direction"])).expect("valid");
+        assert!(close(direction.weight(&intended, &moved, &turned), 0.5));
+        let efficiency = Weighting::from_names(&names(&["efficiency"])).expect("valid");
+        assert!(close(efficiency.weight(&intended, &moved, &turned), 0.4));
+        assert_eq!(paper.with(WeightFactor::Efficiency, false), direction);
+        assert_eq!(direction.with(WeightFactor::Efficiency, true), paper);
+        let none = Weighting::from_names(&[]).expect("valid");
+        assert_eq!(none.weight(&intended, &moved, &turned), 1.0);
+        assert!(Weighting::from_names(&names(&["direction", "direction"])).is_err());
+        let unknown = Weighting::from_names(&names(&["speed"])).expect_err("not a factor");
+        assert!(
+            unknown.contains("`speed`") && unknown.contains("direction"),
+            "{unknown}"
+        );
+        for factor in WeightFactor::ALL {
+            assert!(
+                WEIGHT_FACTOR_NAMES.contains(factor.name()),
+                "{factor:?} is listed"
+            );
+        }
     }
 
     #[test]
