@@ -1,6 +1,7 @@
 //! Learning: Algorithm 1 and its parts, defined plainly. [`mod@reference`] is the definition of an
-//! epoch; the lanes (`engine/lanes/`) compute the same, faster. [`learning_loop`] and
-//! [`exploration`] are where another way of learning or of exploring plugs in.
+//! epoch; the lanes (`engine/lanes/`) compute the same, faster. [`learning_loop`],
+//! [`exploration`] and `model/learned_model.rs` ([`LearnedModel`](crate::engine::LearnedModel))
+//! are where another way of learning, of exploring, or another kind of inverse model plugs in.
 
 pub mod engine_kind;
 pub(crate) mod epoch_setup;
