@@ -58,7 +58,7 @@ pub enum WeightFactor {
 
 /// What `weighting` may list, as `babble keys` states it.
 pub const WEIGHT_FACTOR_NAMES: &str =
-    "distinct of \"direction\" (w_dir, eq. 9) and \"efficiency\" (w_eff, eq. 10); [] for none";
+    "\"direction\" (eq. 9), \"efficiency\" (eq. 10); [] for none";
 
 impl WeightFactor {
     /// Every factor, in the order a weighting lists and multiplies them.
