@@ -1134,3 +1134,57 @@ fn run_reports_a_full_stdout_without_panicking() {
         "the results are complete"
     );
 }
+
+/// A robot file runs with no preset or config, and on a preset written for the planar arm its
+/// arm's keys give way with a note instead of refusing the robot.
+#[test]
+fn a_robot_file_runs_alone_or_on_a_preset_for_another_robot() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let alone = dir.path().join("alone");
+    let o = babble(&[
+        "run",
+        "--set",
+        "robot=tests/robots/arm4.urdf",
+        "--epochs",
+        "20",
+        "--trials",
+        "1",
+        "--out",
+        alone.to_str().expect("utf-8"),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(
+        !stderr(&o).contains("note:"),
+        "nothing gave way: {}",
+        stderr(&o)
+    );
+    let config = std::fs::read_to_string(alone.join("config.toml")).expect("config.toml");
+    assert!(config.contains("arm4.urdf"), "{config}");
+    let on_preset = dir.path().join("on-preset");
+    let o = babble(&[
+        "run",
+        "--preset",
+        "fig8-position",
+        "--set",
+        "robot=tests/robots/arm4.urdf",
+        "--epochs",
+        "20",
+        "--trials",
+        "1",
+        "--out",
+        on_preset.to_str().expect("utf-8"),
+    ]);
+    let err = stderr(&o);
+    assert!(o.status.success(), "{err}");
+    let notes: Vec<&str> = err.lines().filter(|l| l.starts_with("note:")).collect();
+    assert_eq!(notes.len(), 1, "{err}");
+    assert!(
+        notes[0].contains("preset `fig8-position`") && notes[0].contains("joints"),
+        "{err}"
+    );
+    let config = std::fs::read_to_string(on_preset.join("config.toml")).expect("config.toml");
+    assert!(
+        config.contains("waypoints = 15"),
+        "the preset's other keys stay: {config}"
+    );
+}

@@ -5,13 +5,14 @@ use std::path::PathBuf;
 
 use clap::Args;
 
-use babble::experiment::ConfigSource;
 use babble::experiment::output_dir::{OutputDir, OutputError};
 use babble::experiment::output_files::OutputKind;
+use babble::experiment::{Config, ConfigError, ConfigSource};
 
-/// Where the config comes from: exactly one of a preset or a file, then `--set`s.
+/// Where the config comes from: a preset or a file, or neither (the defaults, e.g. with
+/// `--set robot=FILE`), then `--set`s.
 #[derive(Args, Clone, Debug)]
-#[group(required = true, multiple = false, id = "source")]
+#[group(required = false, multiple = false, id = "source")]
 pub struct SourceArgs {
     /// A built-in preset (see `babble presets`).
     #[arg(long, value_name = "NAME", group = "source")]
@@ -28,6 +29,28 @@ impl SourceArgs {
             file: self.config.clone(),
             overrides: overrides.to_vec(),
         }
+    }
+
+    /// The config of these sources and `overrides`, saying on stderr which keys gave way to a
+    /// robot set with `--set robot=`.
+    pub fn load(&self, overrides: &[String]) -> Result<Config, ConfigError> {
+        let (config, note) = self.with_overrides(overrides).load_with_note()?;
+        print_note(note);
+        Ok(config)
+    }
+
+    /// [`SourceArgs::load`]'s table, not yet checked, for a command that varies keys first.
+    pub fn table(&self, overrides: &[String]) -> Result<toml::Table, ConfigError> {
+        let (table, note) = self.with_overrides(overrides).table_with_note()?;
+        print_note(note);
+        Ok(table)
+    }
+}
+
+/// One line on stderr, beside the results on stdout.
+pub fn print_note(note: Option<String>) {
+    if let Some(note) = note {
+        eprintln!("note: {note}");
     }
 }
 

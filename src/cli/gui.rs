@@ -12,7 +12,7 @@ use babble::engine::text_file::read_text_file;
 use babble::experiment::ConfigSource;
 use babble::experiment::session::{FILE_LIMIT_BYTES, Session};
 
-use super::args::UsageError;
+use super::args::{UsageError, print_note};
 
 #[derive(Args)]
 pub struct GuiArgs {
@@ -87,12 +87,14 @@ pub fn main(args: GuiArgs) -> anyhow::Result<()> {
                 (None, None) => Some("fig7-height".to_string()),
                 (p, _) => p.clone(),
             };
-            ConfigSource {
+            let (config, note) = ConfigSource {
                 preset,
                 file: args.config.clone(),
                 overrides: args.set.clone(),
             }
-            .load()?
+            .load_with_note()?;
+            print_note(note);
+            config
         }
     };
     if let Some(path) = &args.screenshot {

@@ -50,7 +50,7 @@ pub fn main(args: RunArgs) -> anyhow::Result<()> {
             ("seed", &args.seed),
         ],
     );
-    let config = args.source.with_overrides(&overrides).load()?;
+    let config = args.source.load(&overrides)?;
     let out = args.output.claim(OutputKind::Run)?;
     let total = config.trials as u64 * config.epochs;
     let bar = ProgressBar::new(total).with_style(

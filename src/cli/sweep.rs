@@ -36,7 +36,7 @@ pub struct SweepArgs {
 }
 
 pub fn main(args: SweepArgs) -> anyhow::Result<()> {
-    let table = args.source.with_overrides(&args.set).table()?;
+    let table = args.source.table(&args.set)?;
     let values: Vec<String> = args.values.iter().flat_map(|v| split_values(v)).collect();
     let sweep = Sweep::new(&table, &args.param, &values)?;
     let shard: Option<ShardSpec> = args.shard.as_deref().map(str::parse).transpose()?;

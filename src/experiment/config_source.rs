@@ -4,6 +4,7 @@
 use super::config::Config;
 use super::error::ConfigError;
 use super::preset;
+use super::robot_keys;
 use super::toml_values::{parse_override, parse_toml};
 use crate::engine::text_file::read_text_file;
 
@@ -32,14 +33,50 @@ impl ConfigSource {
         Config::from_table(&self.table()?)
     }
 
+    /// The config, and a note to show the user when keys of the preset or file gave way to
+    /// another robot given with `--set robot=` (see [`ConfigSource::table_with_note`]).
+    pub fn load_with_note(&self) -> Result<(Config, Option<String>), ConfigError> {
+        let (table, note) = self.table_with_note()?;
+        Ok((Config::from_table(&table)?, note))
+    }
+
     /// The keys as written: the preset's or file's, with the `--set`s applied, not yet checked.
     pub fn table(&self) -> Result<toml::Table, ConfigError> {
+        Ok(self.table_with_note()?.0)
+    }
+
+    /// [`ConfigSource::table`], and what gave way: when the `--set`s name another robot than
+    /// the preset's or file's, the keys that describe the old robot (its joints, home posture,
+    /// X*, ...; `robot_keys::DESCRIBE_THE_ROBOT`) are left to the new robot's defaults, and the
+    /// note names them.
+    pub fn table_with_note(&self) -> Result<(toml::Table, Option<String>), ConfigError> {
         let mut table = self.base_table()?;
-        for assignment in &self.overrides {
-            let (key, value) = parse_override(assignment)?;
+        let overrides = self
+            .overrides
+            .iter()
+            .map(|assignment| parse_override(assignment))
+            .collect::<Result<Vec<_>, _>>()?;
+        let note = robot_keys::give_way(&mut table, &overrides).map(|keys| {
+            format!(
+                "{} was written for another robot; with `robot` set here, its {} give way to \
+                 the new robot's defaults",
+                self.origin(),
+                keys.join(", ")
+            )
+        });
+        for (key, value) in overrides {
             table.insert(key, value);
         }
-        Ok(table)
+        Ok((table, note))
+    }
+
+    /// The preset or file the keys start from, as a note names it.
+    fn origin(&self) -> String {
+        match (&self.preset, &self.file) {
+            (Some(name), _) => format!("preset `{name}`"),
+            (None, Some(path)) => format!("`{}`", path.display()),
+            (None, None) => "the defaults".to_string(),
+        }
     }
 
     fn base_table(&self) -> Result<toml::Table, ConfigError> {
@@ -159,6 +196,43 @@ mod tests {
         let toml = c.to_toml();
         assert!(toml.contains("variation_amplitude = \"bounded\""), "{toml}");
         assert!(toml.contains("gradient_scale = \"weight_sum\""), "{toml}");
+    }
+
+    /// Keys of the preset's planar arm give way to a robot set with `--set`, and the note
+    /// names them; keys set beside the robot stay, and the same robot moves nothing.
+    #[test]
+    fn another_robot_takes_its_own_defaults_with_a_note() {
+        let urdf = "robot=tests/robots/arm4.urdf";
+        let (config, note) = ConfigSource::preset("fig8-position", &[urdf])
+            .load_with_note()
+            .expect("the arm's keys give way");
+        assert!(config.loaded_robot.is_some());
+        assert_eq!(config.waypoints, 15, "the preset's other keys stay");
+        let note = note.expect("a note");
+        assert!(
+            note.contains("preset `fig8-position`") && note.contains("give way"),
+            "{note}"
+        );
+        assert!(
+            note.contains("joints") && !note.contains("targets_x"),
+            "{note}"
+        );
+        let kept = ConfigSource::preset("fig8-position", &[urdf, "targets_x=[0.1, 0.2, 3]"])
+            .load()
+            .expect("valid");
+        assert_eq!(kept.targets_x, Axis(0.1, 0.2, 3), "set beside the robot");
+        let (_, same) = ConfigSource::preset("fig8-position", &["robot=planar"])
+            .load_with_note()
+            .expect("valid");
+        assert_eq!(same, None, "the same robot");
+        let (four, none) = ConfigSource::preset("fig8-position", &["joints=4"])
+            .load_with_note()
+            .expect("valid");
+        assert_eq!(
+            (four.joints, none),
+            (4, None),
+            "no robot set, nothing gives way"
+        );
     }
 
     #[test]

@@ -41,6 +41,48 @@ pub fn tree_only_key(table: &toml::Table) -> Option<&'static str> {
         })
 }
 
+/// Keys that describe the robot a preset or file was written for, and mean nothing, or
+/// something else, on another robot: its planar arm's shape, the active and frozen joints, the
+/// effector, the home posture, X* and what it observes.
+pub const DESCRIBE_THE_ROBOT: &[&str] = &[
+    "joints",
+    "segments_m",
+    "joint_limits_rad",
+    "effector_link",
+    "effector_point",
+    "active_joints",
+    "frozen_joints",
+    "home_rad",
+    "observe",
+    "targets_x",
+    "targets_y",
+    "targets_z",
+];
+
+/// When `overrides` set `robot` to another robot than `table`'s (the planar arm if unset),
+/// removes from `table` the keys of [`DESCRIBE_THE_ROBOT`] that the overrides do not set
+/// themselves, and returns them, in that order. None when nothing gave way.
+pub fn give_way(
+    table: &mut toml::Table,
+    overrides: &[(String, toml::Value)],
+) -> Option<Vec<String>> {
+    let new_robot = overrides.iter().rev().find(|(key, _)| key == "robot")?;
+    let old_robot = table
+        .get("robot")
+        .cloned()
+        .unwrap_or_else(|| toml::Value::String(PLANAR.to_string()));
+    if new_robot.1 == old_robot {
+        return None;
+    }
+    let removed: Vec<String> = DESCRIBE_THE_ROBOT
+        .iter()
+        .filter(|key| !overrides.iter().any(|(set, _)| set == *key))
+        .filter(|key| table.remove(**key).is_some())
+        .map(|key| key.to_string())
+        .collect();
+    (!removed.is_empty()).then_some(removed)
+}
+
 /// Built-in robots' default keys, by name.
 const DEFAULTS: &[(&str, &str)] = &[(
     "humanoid15",

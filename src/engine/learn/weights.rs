@@ -57,8 +57,7 @@ pub enum WeightFactor {
 }
 
 /// What `weighting` may list, as `babble keys` states it.
-pub const WEIGHT_FACTOR_NAMES: &str =
-    "\"direction\" (eq. 9), \"efficiency\" (eq. 10); [] for none";
+pub const WEIGHT_FACTOR_NAMES: &str = "\"direction\" (eq. 9), \"efficiency\" (eq. 10); [] for none";
 
 impl WeightFactor {
     /// Every factor, in the order a weighting lists and multiplies them.
