@@ -1188,3 +1188,64 @@ fn a_robot_file_runs_alone_or_on_a_preset_for_another_robot() {
         "the preset's other keys stay: {config}"
     );
 }
+
+/// `robot task` prints a config that runs as it is, says how much of X* is reachable, and a
+/// run on an X* partly out of reach says so in one note.
+#[test]
+fn robot_task_prints_a_runnable_task_and_runs_warn_of_unreachable_targets() {
+    let o = babble(&["robot", "task", "tests/robots/arm4.urdf"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = String::from_utf8_lossy(&o.stdout).into_owned();
+    assert!(text.contains("125 targets, 100 % reachable"), "{text}");
+    let table: toml::Table = text.parse().expect("the task is TOML");
+    for key in [
+        "robot",
+        "effector_link",
+        "home_rad",
+        "targets_x",
+        "range_rad",
+    ] {
+        assert!(table.contains_key(key), "{key}: {text}");
+    }
+    let dir = tempfile::tempdir().expect("tempdir");
+    let file = dir.path().join("task.toml");
+    std::fs::write(&file, &text).expect("write");
+    let out = dir.path().join("run");
+    let o = babble(&[
+        "run",
+        "--config",
+        file.to_str().expect("utf-8"),
+        "--epochs",
+        "10",
+        "--trials",
+        "1",
+        "--out",
+        out.to_str().expect("utf-8"),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(
+        !stderr(&o).contains("out of the robot's reach"),
+        "{}",
+        stderr(&o)
+    );
+    let far = dir.path().join("far");
+    let o = babble(&[
+        "run",
+        "--config",
+        file.to_str().expect("utf-8"),
+        "--set",
+        "targets_x=[0.3, 3.0, 5]",
+        "--epochs",
+        "10",
+        "--trials",
+        "1",
+        "--out",
+        far.to_str().expect("utf-8"),
+    ]);
+    let err = stderr(&o);
+    assert!(o.status.success(), "{err}");
+    assert!(
+        err.contains("of the 125 targets of X* are out of the robot's reach from home"),
+        "{err}"
+    );
+}

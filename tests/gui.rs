@@ -45,14 +45,14 @@ fn moving_the_r_slider_reaches_the_learner() {
     harness
         .get_by_role_and_label(Role::Slider, "R (rad)")
         .set_value_accesskit(0.55);
-    let latest = wait_for(&mut harness, |p| (p.config.range_rad - 0.55).abs() < 1e-9);
+    let latest = wait_for(&mut harness, |p| (p.config.range().0 - 0.55).abs() < 1e-9);
     assert!(
-        (latest.config.range_rad - 0.55).abs() < 1e-9,
+        (latest.config.range().0 - 0.55).abs() < 1e-9,
         "the learner has R = {}",
-        latest.config.range_rad
+        latest.config.range().0
     );
     assert!(
-        (latest.snapshot.params.range_rad - 0.55).abs() < 1e-9,
+        (latest.snapshot.params.range - 0.55).abs() < 1e-9,
         "and learns with it"
     );
 }
@@ -153,11 +153,11 @@ fn compare_asks_before_restarting_keeps_both_learners_in_step_and_off_keeps_this
     }
     // A live change reaches both, each with its own difference.
     let mut draft = harness.state().draft().clone();
-    draft.range_rad = 0.3;
+    *draft.range_mut() = 0.3;
     harness.state_mut().send(Command::Apply(Box::new(draft)));
-    let retuned = wait_for(&mut harness, |p| (p.config.range_rad - 0.3).abs() < 1e-12);
+    let retuned = wait_for(&mut harness, |p| (p.config.range().0 - 0.3).abs() < 1e-12);
     let c = retuned.compared.as_ref().expect("comparing");
-    assert!((c.config.range_rad - 0.3).abs() < 1e-12);
+    assert!((c.config.range().0 - 0.3).abs() < 1e-12);
     assert_eq!(c.config.strategy, babble::engine::Strategy::Motor);
 
     // Off: the compared learner goes, this one carries on from where it was.

@@ -159,7 +159,7 @@ fn observing_a_subset_of_coordinates() {
 #[test]
 fn clamped_commands_are_what_is_weighted() {
     // R = 1.0 in normalised units pushes many commands into the limits.
-    let c = config(None, &[ARM4[0], ARM4[1], "range_rad=1.0"]);
+    let c = config(None, &[ARM4[0], ARM4[1], "range_normalised=1.0"]);
     let mut learner = Learner::new(c.learner_params(), c.seed, 0);
     learner.run(5);
     let s = learner.samples();

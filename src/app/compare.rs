@@ -38,8 +38,8 @@ impl Variant {
         match self {
             Variant::Motor => c.strategy = Strategy::Motor,
             Variant::Direct => c.strategy = Strategy::Direct,
-            Variant::HalfRange => c.range_rad = base.range_rad / 2.0,
-            Variant::DoubleRange => c.range_rad = base.range_rad * 2.0,
+            Variant::HalfRange => *c.range_mut() = base.range().0 / 2.0,
+            Variant::DoubleRange => *c.range_mut() = base.range().0 * 2.0,
             Variant::LeastSquares => c.solver = SolverKind::LeastSquares,
         }
         c
@@ -65,6 +65,6 @@ mod tests {
             assert_ne!(c, base, "{v:?} changes something");
             assert!(c.validate().is_ok());
         }
-        assert_eq!(Variant::HalfRange.apply(&base).range_rad, 0.1);
+        assert_eq!(Variant::HalfRange.apply(&base).range().0, 0.1);
     }
 }

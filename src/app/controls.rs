@@ -10,7 +10,9 @@ use super::draft::{DraftError, reshaped};
 use super::key_help::{self, Effect};
 use super::seed_field;
 use super::span_slider::SpanSlider;
-use crate::engine::{GradientScale, SolverKind, Strategy, Task, VariationAmplitude, WeightFactor};
+use crate::engine::{
+    GradientScale, RangeUnit, SolverKind, Strategy, Task, VariationAmplitude, WeightFactor,
+};
 use crate::experiment::Config;
 
 /// A tooltip for a key that applies at the next epoch.
@@ -36,12 +38,13 @@ pub fn show(ui: &mut Ui, draft: &mut Config) -> Result<(), DraftError> {
         None => "rad",
     };
     ui.heading("Exploration");
-    ui.add(SpanSlider::new(
-        &mut draft.range_rad,
-        0.0..=1.0,
-        format!("R ({unit})"),
-    ))
-    .on_hover_text(live("range_rad"));
+    let range_unit = draft.range().1;
+    let range_label = match range_unit {
+        RangeUnit::Radians => "R (rad)",
+        RangeUnit::Normalised => "R (normalised)",
+    };
+    ui.add(SpanSlider::new(draft.range_mut(), 0.0..=1.0, range_label))
+        .on_hover_text(live(range_unit.key()));
     ui.add(SpanSlider::new(&mut draft.variations, 1..=100, "V"))
         .on_hover_text(live("variations"));
     ui.add(SpanSlider::new(&mut draft.learning_rate, 0.01..=1.0, "learning rate").logarithmic())

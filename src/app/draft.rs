@@ -157,7 +157,7 @@ mod tests {
         assert!(m.contains("variations") && m.contains("between 1"), "{m}");
         draft.variations = 10_000;
         assert!(check(&draft).is_ok(), "the config's upper bound");
-        draft.range_rad = -0.1;
+        *draft.range_mut() = -0.1;
         assert!(check(&draft).is_err());
         let humanoid = load("fig10-humanoid", &[]);
         assert!(

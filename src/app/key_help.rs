@@ -50,7 +50,10 @@ mod tests {
     fn a_controls_tooltip_says_what_the_key_means_allows_and_does() {
         let text = text("range_rad", Effect::NextEpoch);
         assert!(text.starts_with("R, the largest perturbation"), "{text}");
-        assert!(text.contains("number (rad)"), "{text}");
+        assert!(
+            text.contains("number (rad; m for a prismatic joint)"),
+            "{text}"
+        );
         assert!(text.contains("default 0.2"), "{text}");
         assert!(text.contains("keeps the model"), "{text}");
         assert!(super::text("degree", Effect::Restarts).contains("restarts the learner"));

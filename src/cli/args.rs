@@ -7,6 +7,8 @@ use clap::Args;
 
 use babble::experiment::output_dir::{OutputDir, OutputError};
 use babble::experiment::output_files::OutputKind;
+
+use super::robot_task::reach_note;
 use babble::experiment::{Config, ConfigError, ConfigSource};
 
 /// Where the config comes from: a preset or a file, or neither (the defaults, e.g. with
@@ -36,6 +38,7 @@ impl SourceArgs {
     pub fn load(&self, overrides: &[String]) -> Result<Config, ConfigError> {
         let (config, note) = self.with_overrides(overrides).load_with_note()?;
         print_note(note);
+        print_note(unreachable_note(&config));
         Ok(config)
     }
 
@@ -45,6 +48,20 @@ impl SourceArgs {
         print_note(note);
         Ok(table)
     }
+}
+
+/// A note when some of a tree robot's targets are out of its reach from home.
+pub fn unreachable_note(config: &Config) -> Option<String> {
+    config.loaded_robot.as_ref()?;
+    let (share, count) = reach_note(config);
+    (share < 1.0).then(|| {
+        let out = count - (share * count as f64).round() as usize;
+        format!(
+            "{out} of the {count} targets of X* are out of the robot's reach from home; \
+             `babble robot task {}` suggests a reachable X*",
+            config.robot
+        )
+    })
 }
 
 /// One line on stderr, beside the results on stdout.

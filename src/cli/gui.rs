@@ -12,7 +12,7 @@ use babble::engine::text_file::read_text_file;
 use babble::experiment::ConfigSource;
 use babble::experiment::session::{FILE_LIMIT_BYTES, Session};
 
-use super::args::{UsageError, print_note};
+use super::args::{UsageError, print_note, unreachable_note};
 
 #[derive(Args)]
 pub struct GuiArgs {
@@ -94,6 +94,7 @@ pub fn main(args: GuiArgs) -> anyhow::Result<()> {
             }
             .load_with_note()?;
             print_note(note);
+            print_note(unreachable_note(&config));
             config
         }
     };

@@ -10,6 +10,7 @@ pub mod presets;
 pub mod progress;
 pub mod render;
 pub mod robot;
+pub mod robot_task;
 pub mod run;
 pub mod stdout;
 pub mod sweep;

@@ -1,4 +1,4 @@
-//! `babble robot`: the built-in robots, a robot's joints, its forward kinematics.
+//! `babble robot`: the built-in robots, a robot's joints, its forward kinematics, its task.
 
 use std::path::Path;
 
@@ -8,6 +8,7 @@ use babble::engine::urdf::{self, RobotSpec};
 use babble::engine::{ActiveJoint, JointKind, KinematicTree};
 
 use super::args::UsageError;
+use super::robot_task::{TaskArgs, task};
 use super::stdout;
 
 #[derive(Args)]
@@ -24,6 +25,9 @@ pub enum RobotCommand {
     Show(RobotSource),
     /// Print the effector position (x y z, metres) for joint values.
     Fk(FkArgs),
+    /// Print the task babble chooses for a robot (home posture, X*, R) as a config to edit,
+    /// with the share of X* it can reach and its manipulability at home.
+    Task(TaskArgs),
 }
 
 /// Which robot, and where its effector is.
@@ -57,6 +61,7 @@ pub fn main(args: RobotArgs) -> anyhow::Result<()> {
         RobotCommand::List => list(),
         RobotCommand::Show(source) => show(&source),
         RobotCommand::Fk(args) => fk(&args),
+        RobotCommand::Task(args) => task(&args),
     }
 }
 

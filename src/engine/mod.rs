@@ -13,6 +13,7 @@ pub mod text_file;
 // Learning (`learn/`): the learner, what it is made of, and what it reports.
 pub use learn::engine_kind::EngineKind;
 pub use learn::epoch_setup::EpochSetup;
+pub use learn::exploration_range::{RangeUnit, joint_ranges};
 pub use learn::joint_use::{JointUse, irrelevant_range, joint_uses, relevant_used};
 pub use learn::learner::{Learner, LearnerParams, LearnerState, StepOutcome};
 pub use learn::metrics::{PerformanceError, reached};
@@ -36,6 +37,9 @@ pub use robot::arm::{Arm, JointLimits};
 pub use robot::joint_space::JointSpace;
 pub use robot::kinematics::{Robot, TreeRobot};
 pub use robot::posing::pose_towards;
+pub use robot::suggested_task::{
+    LATTICE_POINTS, REACHED_M, SuggestedTask, manipulability, reachable_share, suggest,
+};
 pub use robot::task::{Observation, Task};
 pub use robot::tree::joints::{ActiveJoint, JointKind};
 pub use robot::tree::kinematic_tree::KinematicTree;

@@ -20,8 +20,8 @@ use super::error::ConfigError;
 use super::toml_values::{check_axis, check_joint_list, check_number};
 use crate::engine::learn::model::features::term_count;
 use crate::engine::{
-    EngineKind, GradientScale, InputConditioning, Observation, SolverKind, Strategy, Task,
-    TreeRobot, VariationAmplitude, Weighting,
+    EngineKind, GradientScale, InputConditioning, Observation, RangeUnit, SolverKind, Strategy,
+    Task, TreeRobot, VariationAmplitude, Weighting,
 };
 
 pub use super::keys::KEYS;
@@ -54,7 +54,12 @@ pub struct Config {
     /// None until resolved: raw for planar arms, conditioned on X* for tree robots.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub input_conditioning: Option<InputConditioning>,
-    pub range_rad: f64,
+    /// R in radians (see `engine::RangeUnit`); None when `range_normalised` gives it.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub range_rad: Option<f64>,
+    /// R as a share of each joint's half-range; None when `range_rad` gives it.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub range_normalised: Option<f64>,
     pub variation_amplitude: VariationAmplitude,
     pub variations: usize,
     pub epochs: u64,
@@ -112,7 +117,8 @@ impl Config {
             joints,
             degree: 3,
             input_conditioning: None,
-            range_rad: 0.2,
+            range_rad: Some(0.2),
+            range_normalised: None,
             variation_amplitude: VariationAmplitude::default(),
             variations: 20,
             epochs,
@@ -138,16 +144,70 @@ impl Config {
         }
     }
 
+    /// R and what it is measured in: the one of `range_rad` and `range_normalised` given.
+    pub fn range(&self) -> (f64, RangeUnit) {
+        match (self.range_rad, self.range_normalised) {
+            (_, Some(r)) => (r, RangeUnit::Normalised),
+            (r, None) => (r.unwrap_or(0.0), RangeUnit::Radians),
+        }
+    }
+
+    /// R, to change in its own unit.
+    pub fn range_mut(&mut self) -> &mut f64 {
+        match self.range_normalised.as_mut() {
+            Some(r) => r,
+            None => self.range_rad.get_or_insert(0.0),
+        }
+    }
+
+    /// Sets R in `unit`; the other key is unset.
+    pub fn set_range(&mut self, range: f64, unit: RangeUnit) {
+        (self.range_rad, self.range_normalised) = match unit {
+            RangeUnit::Radians => (Some(range), None),
+            RangeUnit::Normalised => (None, Some(range)),
+        };
+    }
+
+    /// `range_normalised` needs joints with finite limits to take a share of.
+    fn check_range_unit(&self) -> Result<(), ConfigError> {
+        if self.range().1 != RangeUnit::Normalised {
+            return Ok(());
+        }
+        let Some(robot) = &self.loaded_robot else {
+            return Err(ConfigError::range(
+                "range_normalised",
+                "the planar arm's R is given in radians, with range_rad",
+            ));
+        };
+        let unlimited = robot
+            .tree
+            .active()
+            .iter()
+            .find(|joint| joint.limits.is_none());
+        match unlimited {
+            Some(joint) if !robot.space.is_normalised() => Err(ConfigError::range(
+                "range_normalised",
+                format!(
+                    "joint {:?} has no limits to take a share of; give R in radians with range_rad",
+                    joint.name
+                ),
+            )),
+            _ => Ok(()),
+        }
+    }
+
     /// Checks what single keys cannot: finiteness, ranges and lengths that depend on `joints`.
     pub fn validate(&self) -> Result<(), ConfigError> {
+        let (range, unit) = self.range();
         for (key, x) in [
-            ("range_rad", self.range_rad),
+            (unit.key(), range),
             ("learning_rate", self.learning_rate),
             ("noise_effector_m", self.noise_effector_m),
             ("noise_joint_rad", self.noise_joint_rad),
         ] {
             check_number(key, x)?;
         }
+        self.check_range_unit()?;
         // A config holding NaN is not one that could be written out and read back equal.
         if let Some((joint, value)) = self.frozen_joints.iter().find(|(_, v)| !v.is_finite()) {
             return Err(ConfigError::range(

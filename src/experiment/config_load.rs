@@ -12,8 +12,8 @@ use super::toml_values::{
 };
 use crate::engine::robot::home;
 use crate::engine::{
-    EngineKind, GradientScale, InputConditioning, SolverKind, Strategy, Task, VariationAmplitude,
-    Weighting,
+    EngineKind, GradientScale, InputConditioning, RangeUnit, SolverKind, Strategy, Task,
+    VariationAmplitude, Weighting,
 };
 
 impl Config {
@@ -44,6 +44,13 @@ impl Config {
             None if planar => Task::Height,
             None => Task::Position,
         };
+        if table.contains_key("range_rad") && table.contains_key("range_normalised") {
+            return Err(ConfigError::range(
+                "range_normalised",
+                "R is given once: in radians with range_rad, or as a share of each joint's \
+                 half-range with range_normalised",
+            ));
+        }
         let mut config = Self::defaults(task);
         config.robot = robot;
         for key in robot_keys::KEYS {
@@ -157,7 +164,8 @@ impl Config {
             }
             "joints" => self.joints = parse_count(key, v)? as usize,
             "degree" => self.degree = parse_count(key, v)? as usize,
-            "range_rad" => self.range_rad = parse_number(key, v)?,
+            "range_rad" => self.set_range(parse_number(key, v)?, RangeUnit::Radians),
+            "range_normalised" => self.set_range(parse_number(key, v)?, RangeUnit::Normalised),
             "variation_amplitude" => {
                 self.variation_amplitude = parse_enum(
                     key,

@@ -65,7 +65,7 @@ impl ConfigSource {
             )
         });
         for (key, value) in overrides {
-            table.insert(key, value);
+            set_key(&mut table, key, value);
         }
         Ok((table, note))
     }
@@ -96,6 +96,20 @@ impl ConfigSource {
     }
 }
 
+/// Sets `key` in `table` as a `--set` or a sweep's value does: R is given once, so setting it
+/// in one unit unsets it in the other.
+pub fn set_key(table: &mut toml::Table, key: String, value: toml::Value) {
+    let other_unit = match key.as_str() {
+        "range_rad" => Some("range_normalised"),
+        "range_normalised" => Some("range_rad"),
+        _ => None,
+    };
+    if let Some(other) = other_unit {
+        table.remove(other);
+    }
+    table.insert(key, value);
+}
+
 /// The largest config file read: configs are a few hundred bytes, so this only stops a wrong
 /// path (a log, a device) from being read into memory.
 pub const CONFIG_FILE_LIMIT_BYTES: u64 = 1 << 20;
@@ -103,7 +117,9 @@ pub const CONFIG_FILE_LIMIT_BYTES: u64 = 1 << 20;
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::engine::{GradientScale, InputConditioning, Strategy, VariationAmplitude};
+    use crate::engine::{
+        GradientScale, InputConditioning, RangeUnit, Strategy, VariationAmplitude,
+    };
     use crate::experiment::config::{Axis, KEYS};
 
     fn load(preset: Option<&str>, sets: &[&str]) -> Result<Config, ConfigError> {
@@ -139,7 +155,7 @@ mod tests {
             ),
             (2, 3, 20, 10_000, 20)
         );
-        assert_eq!(fig7.range_rad, 0.2);
+        assert_eq!(fig7.range_rad, Some(0.2));
         let fig8 = load(Some("fig8-position"), &[]).expect("fig8");
         assert_eq!(
             (fig8.joints, fig8.waypoints, fig8.steps, fig8.epochs),
@@ -167,7 +183,7 @@ mod tests {
         .expect("valid");
         assert_eq!(
             (c.range_rad, c.joints, c.strategy),
-            (0.5, 5, Strategy::Motor)
+            (Some(0.5), 5, Strategy::Motor)
         );
         assert_eq!(c.home_rad, Some(vec![0.0, 0.0, 0.0, 0.0, 1.0]));
         let c = load(None, &["task=position", "targets_x=[-0.2, 0.2, 3]"]).expect("valid");
@@ -235,6 +251,34 @@ mod tests {
         );
     }
 
+    /// R is given once: the humanoid's in normalised units unless set in radians, which then
+    /// replaces it; a table with both is refused.
+    #[test]
+    fn r_is_given_in_one_unit() {
+        let paper = load(Some("fig10-humanoid"), &[]).expect("valid");
+        assert_eq!(paper.range(), (0.2, RangeUnit::Normalised));
+        let radians = load(Some("fig10-humanoid"), &["range_rad=0.1"]).expect("valid");
+        assert_eq!(radians.range(), (0.1, RangeUnit::Radians));
+        assert!(radians.to_toml().contains("range_rad = 0.1"));
+        assert!(!radians.to_toml().contains("range_normalised"));
+        let urdf = load(None, &["robot=tests/robots/arm4.urdf"]).expect("valid");
+        assert_eq!(
+            urdf.range(),
+            (0.2, RangeUnit::Radians),
+            "a URDF's R is in radians"
+        );
+        let both: toml::Table = "range_rad = 0.1\nrange_normalised = 0.2\nrobot = \"humanoid15\""
+            .parse()
+            .expect("TOML");
+        let e = Config::from_table(&both).expect_err("R twice").to_string();
+        assert!(
+            e.contains("range_rad") && e.contains("range_normalised"),
+            "{e}"
+        );
+        let planar = message(&["range_normalised=0.2"]);
+        assert!(planar.contains("radians"), "{planar}");
+    }
+
     #[test]
     fn resolved_toml_round_trips() {
         let c = load(Some("fig8-position"), &["joints=4"]).expect("valid");
@@ -255,6 +299,7 @@ mod tests {
                     | "input_conditioning"
                     | "engine"
                     | "weighting"
+                    | "range_normalised"
             )
         }) {
             assert!(table.contains_key(*key), "resolved config lists `{key}`");

@@ -235,7 +235,7 @@ pub const FIGURES: &[Figure] = &[
         plan: Plan::Sweep(SweepPlan {
             preset: "fig10-humanoid",
             fixed: HUMANOID_EVAL,
-            key: "range_rad",
+            key: "range_normalised",
             values: &["0.05", "0.1", "0.2", "0.5", "1.0"],
             symbol: "R",
             unit: "",

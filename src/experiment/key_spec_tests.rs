@@ -155,16 +155,21 @@ fn number_bounds_are_enforced_as_stated() {
         let Some(lower) = spec.lower() else {
             continue;
         };
-        let accepts = |text: &str| load(&[(spec.name, text)]).is_ok();
+        // A share of the joints' ranges needs a robot with limits: the humanoid's.
+        let robot = match spec.name {
+            "range_normalised" => ("robot", "\"humanoid15\""),
+            _ => ("task", "\"height\""),
+        };
+        let accepts = |text: &str| load(&[robot, (spec.name, text)]).is_ok();
         assert!(accepts("0.3"), "{}", spec.name);
         assert_eq!(accepts("0.0"), lower == Lower::NonNegative, "{}", spec.name);
         for bad in ["-0.1", "nan", "inf", "-inf"] {
-            let e = load(&[(spec.name, bad)]).expect_err("outside the bound");
+            let e = load(&[robot, (spec.name, bad)]).expect_err("outside the bound");
             assert!(e.contains(lower.bound()), "{e}");
         }
         checked += 1;
     }
-    assert_eq!(checked, 4);
+    assert_eq!(checked, 5);
 }
 
 /// Every field a config writes has a spec, and every spec is a key the loader takes.

@@ -26,8 +26,9 @@ const AXIS: Kind = Kind::Axis {
 
 /// A tree robot's target lattice, for `targets_x`, `_y`, `_z`.
 const TREE_TARGETS: KeyDefault = KeyDefault::Derived(
-    "a built-in robot's own; a URDF's: 5 points, a tenth of its reach either side of the home \
-     effector",
+    "a built-in robot's own; a URDF's: 5 points around the suggested home's effector, a tenth \
+     of its reach (at most 10 cm) either side, shrunk until every target is reachable (`babble \
+     robot task`)",
 );
 
 /// Every key, in the order they are documented.
@@ -154,10 +155,21 @@ pub const SPECS: &[KeySpec] = &[
     KeySpec {
         name: "range_rad",
         kind: Kind::Number(Lower::NonNegative),
-        unit: Some("rad"),
-        default: same("0.2"),
-        meaning: "R, the largest perturbation E^v(x) = A·x + b (eqs. 7, 16) of any joint on X* \
-                  (normalised units for tree robots)",
+        unit: Some("rad; m for a prismatic joint"),
+        default: KeyDefault::PerRobot {
+            planar: &same("0.2"),
+            tree: &KeyDefault::Derived("0.2; humanoid15: none, range_normalised instead"),
+        },
+        meaning: "R, the largest perturbation E^v(x) = A·x + b (eqs. 7, 16) of any joint on X*, \
+                  the same size on any robot",
+    },
+    KeySpec {
+        name: "range_normalised",
+        kind: Kind::Number(Lower::NonNegative),
+        unit: None,
+        default: KeyDefault::Derived("none, R is range_rad's; humanoid15: 0.2 (the paper's)"),
+        meaning: "R as a share of each joint's half-range (the paper's unit for its humanoid, \
+                  IV-D): joint i is perturbed by at most R·half_i; instead of range_rad",
     },
     KeySpec {
         name: "variation_amplitude",
@@ -234,7 +246,8 @@ pub const SPECS: &[KeySpec] = &[
         unit: Some("rad; m for a prismatic joint"),
         default: KeyDefault::Derived(
             "height: q = 0; position: an arc reaching X*'s centre; a built-in robot's own; a \
-             URDF's q = 0 within its limits",
+             URDF's: the posture of largest manipulability in the middle of its limits \
+             (`babble robot task`)",
         ),
         meaning: "the home posture, whose sample (f(q_home), q_home) joins every epoch's (eq. 12)",
     },

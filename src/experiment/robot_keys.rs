@@ -5,9 +5,9 @@
 //! `effector_link`, `effector_point`, `active_joints` and `frozen_joints`. A built-in robot's
 //! defaults for what a URDF cannot say (home posture, X*) are a TOML fragment of ordinary keys
 //! in `assets/robots/NAME.toml`, applied before the user's keys (the home posture only when
-//! the built-in active joints are used). A URDF of the user's gets:
-//! the home posture q = 0 clamped into the limits, and X* a 5 × 5 × 5 lattice of half-edge one
-//! tenth of the robot's reach centred on the home posture's effector.
+//! the built-in active joints are used). A URDF of the user's gets the task its kinematics
+//! suggest (`engine::robot::suggested_task`): a home posture of large manipulability in the
+//! middle of its limits, and X* a 5 × 5 × 5 lattice around its effector that it can reach.
 
 use std::path::Path;
 
@@ -15,7 +15,7 @@ use super::config::{Config, PLANAR};
 use super::error::ConfigError;
 use super::toml_values::Axis;
 use crate::engine::urdf::{self, RobotSpec};
-use crate::engine::{JointSpace, Robot, TreeRobot};
+use crate::engine::{JointSpace, LATTICE_POINTS, Robot, TreeRobot, suggest};
 
 /// Keys read before the robot is loaded, because loading it needs them.
 pub const KEYS: &[&str] = &[
@@ -43,7 +43,7 @@ pub fn tree_only_key(table: &toml::Table) -> Option<&'static str> {
 
 /// Keys that describe the robot a preset or file was written for, and mean nothing, or
 /// something else, on another robot: its planar arm's shape, the active and frozen joints, the
-/// effector, the home posture, X* and what it observes.
+/// effector, the home posture, X*, what it observes, and R as a share of its joints' ranges.
 pub const DESCRIBE_THE_ROBOT: &[&str] = &[
     "joints",
     "segments_m",
@@ -57,6 +57,7 @@ pub const DESCRIBE_THE_ROBOT: &[&str] = &[
     "targets_x",
     "targets_y",
     "targets_z",
+    "range_normalised",
 ];
 
 /// When `overrides` set `robot` to another robot than `table`'s (the planar arm if unset),
@@ -192,15 +193,13 @@ pub fn apply_defaults(config: &mut Config, robot: &TreeRobot) -> Result<(), Conf
         }
         return Ok(());
     }
-    let home_rad = zero_home(robot);
-    let learner_home = robot.space.to_learner(&home_rad);
     let wrapped = Robot::Tree(std::sync::Arc::new(robot.clone()));
-    let centre = wrapped.effector(&learner_home);
-    let half_m = (0.1 * wrapped.reach_m(&learner_home)).max(1e-3);
-    config.targets_x = Axis(centre[0] - half_m, centre[0] + half_m, 5);
-    config.targets_y = Axis(centre[1] - half_m, centre[1] + half_m, 5);
-    config.targets_z = Axis(centre[2] - half_m, centre[2] + half_m, 5);
-    config.home_rad = Some(home_rad);
+    let task = suggest(&wrapped);
+    let axis = |(lo, hi): (f64, f64)| Axis(lo, hi, LATTICE_POINTS);
+    config.targets_x = axis(task.bounds[0]);
+    config.targets_y = axis(task.bounds[1]);
+    config.targets_z = axis(task.bounds[2]);
+    config.home_rad = Some(robot.space.to_physical(&task.home));
     Ok(())
 }
 

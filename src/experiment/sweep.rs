@@ -8,6 +8,7 @@ use rayon::prelude::*;
 use serde::Serialize;
 
 use super::config::{Config, KEYS, parse_override};
+use super::config_source::set_key;
 use super::error::ConfigError;
 use super::output::Spread;
 use super::output_files::SWEEP_FILES;
@@ -58,7 +59,7 @@ impl Sweep {
             let label = raw.trim().to_string();
             let (_, value) = parse_override(&format!("{key}={label}"))?;
             let mut table = base.clone();
-            table.insert(key.to_string(), value);
+            set_key(&mut table, key.to_string(), value);
             tables.push((label, table));
         }
         Self::from_tables(key, tables)
@@ -379,7 +380,7 @@ mod tests {
         let values = ["0.1".to_string(), "0.5".to_string()];
         let sweep = Sweep::new(&base(), "range_rad", &values).expect("sweep");
         assert_eq!(sweep.points.len(), 2);
-        assert_eq!(sweep.points[1].config.range_rad, 0.5);
+        assert_eq!(sweep.points[1].config.range_rad, Some(0.5));
         assert_eq!(sweep.total_epochs(), 800);
         let bad = ["-1".to_string()];
         assert!(Sweep::new(&base(), "range_rad", &bad).is_err());

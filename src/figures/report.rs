@@ -221,7 +221,7 @@ impl FigurePart {
                     reach_figure::PRESET,
                     c.epochs,
                     c.degree,
-                    c.range_rad,
+                    c.range().0,
                     c.seed,
                     cm(reach.snapshot.error.mean_m)
                 ));

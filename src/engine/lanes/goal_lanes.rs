@@ -73,7 +73,7 @@ impl GoalLanes {
         fill_words(rng, &mut self.perturbation_words);
         let mut stream = ReadAhead::new(&self.perturbation_words, 0, rng);
         for v in 0..setup.variations {
-            perturbation.draw(&mut stream, setup.range_rad, setup.bounds, setup.amplitude);
+            perturbation.draw(&mut stream, setup.ranges, setup.bounds, setup.amplitude);
             self.disturbances.set(v, perturbation);
         }
         // Words the draws did not read go back to the stream (none, while `words_per_draw`

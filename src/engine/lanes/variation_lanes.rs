@@ -131,7 +131,12 @@ mod tests {
             let drawn: Vec<Perturbation> = (0..variations)
                 .map(|v| {
                     let mut e = Perturbation::zero(m, n);
-                    e.draw(&mut rng, 0.4, &bounds, VariationAmplitude::Bounded);
+                    e.draw(
+                        &mut rng,
+                        &vec![0.4; m],
+                        &bounds,
+                        VariationAmplitude::Bounded,
+                    );
                     lanes.set(v, &e);
                     e
                 })

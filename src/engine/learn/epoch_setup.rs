@@ -27,8 +27,8 @@ pub struct EpochSetup<'a> {
     pub bounds: &'a [(f64, f64)],
     /// The home posture in learner units.
     pub home: &'a [f64],
-    /// R, the largest disturbance of any joint on X*, in learner units.
-    pub range_rad: f64,
+    /// R_i, the largest disturbance of each joint on X*, in learner units.
+    pub ranges: &'a [f64],
     /// How the disturbances spread within R.
     pub amplitude: VariationAmplitude,
     /// V, the number of variations per epoch.

@@ -24,8 +24,8 @@ pub trait Exploration: std::fmt::Debug + Send {
 /// draws spread below R.
 #[derive(Clone, Debug, PartialEq)]
 pub struct LinearPerturbation {
-    /// R, the largest disturbance of any joint on X* (eq. 16), in learner units.
-    pub range_rad: f64,
+    /// R_i, the largest disturbance of each joint on X* (eq. 16), in learner units.
+    pub ranges: Vec<f64>,
     /// The bounding box of X*, (min, max) per coordinate in metres, on which |e_i| ≤ R.
     pub bounds: Vec<(f64, f64)>,
     /// How the draws spread below R.
@@ -37,12 +37,12 @@ impl LinearPerturbation {
     /// The zero disturbance of m joints over n inputs, until the first draw.
     pub fn new(
         (joints, inputs): (usize, usize),
-        range_rad: f64,
+        ranges: &[f64],
         bounds: &[(f64, f64)],
         amplitude: VariationAmplitude,
     ) -> Self {
         Self {
-            range_rad,
+            ranges: ranges.to_vec(),
             bounds: bounds.to_vec(),
             amplitude,
             current: Perturbation::zero(joints, inputs),
@@ -51,10 +51,10 @@ impl LinearPerturbation {
 }
 
 impl Exploration for LinearPerturbation {
-    /// A^v and b^v with |e_i(x)| ≤ R for every joint on X* (eq. 16).
+    /// A^v and b^v with |e_i(x)| ≤ R_i for every joint on X* (eq. 16).
     fn draw(&mut self, rng: &mut ChaCha8Rng) {
         self.current
-            .draw(rng, self.range_rad, &self.bounds, self.amplitude);
+            .draw(rng, &self.ranges, &self.bounds, self.amplitude);
     }
 
     /// q_i += b_i + a_i1·x*_1 + … + a_in·x*_n (eq. 7).
@@ -68,9 +68,9 @@ impl Exploration for LinearPerturbation {
 /// The exploration a learner's epoch draws its variations from.
 pub fn new_exploration(
     dims: (usize, usize),
-    range_rad: f64,
+    ranges: &[f64],
     bounds: &[(f64, f64)],
     amplitude: VariationAmplitude,
 ) -> Box<dyn Exploration> {
-    Box::new(LinearPerturbation::new(dims, range_rad, bounds, amplitude))
+    Box::new(LinearPerturbation::new(dims, ranges, bounds, amplitude))
 }

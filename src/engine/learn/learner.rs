@@ -5,6 +5,7 @@ use rand_chacha::ChaCha8Rng;
 
 use crate::engine::learn::engine_kind::EngineKind;
 use crate::engine::learn::epoch_setup::EpochSetup;
+use crate::engine::learn::exploration_range::{RangeUnit, joint_ranges};
 use crate::engine::learn::learning_loop::{LearningLoop, UpdateRule, new_loop};
 use crate::engine::learn::metrics::{PerformanceError, performance_error};
 use crate::engine::learn::model::conditioning::{InputConditioning, InputScaling};
@@ -45,8 +46,11 @@ pub struct LearnerParams {
     /// The home posture, in learner units (radians for a planar arm, normalised joints for a
     /// tree robot).
     pub home: Vec<f64>,
-    /// R, the largest perturbation of any joint on X*, in learner units.
-    pub range_rad: f64,
+    /// R, the largest perturbation of a joint on X*, in `range_unit`.
+    pub range: f64,
+    /// What R is measured in; the learner perturbs each joint by its share of R (see
+    /// [`joint_ranges`]).
+    pub range_unit: RangeUnit,
     /// How the disturbances spread within R.
     pub variation_amplitude: VariationAmplitude,
     /// V, the number of variations per epoch.
@@ -92,6 +96,8 @@ pub struct Learner {
     params: LearnerParams,
     bounds: Vec<(f64, f64)>,
     evaluation_points: Vec<f64>,
+    /// R_i per joint, in learner units.
+    ranges: Vec<f64>,
     model: LearnedModel,
     rng: ChaCha8Rng,
     epoch: u64,
@@ -130,6 +136,7 @@ impl Learner {
         Self {
             bounds: params.targets.bounds(),
             evaluation_points,
+            ranges: joint_ranges(params.range, params.range_unit, &params.robot),
             model,
             rng,
             epoch: 0,
@@ -155,7 +162,7 @@ impl Learner {
             targets: &p.targets,
             bounds: &self.bounds,
             home: &p.home,
-            range_rad: p.range_rad,
+            ranges: &self.ranges,
             amplitude: p.variation_amplitude,
             variations: p.variations,
             weighting: p.weighting,
@@ -282,6 +289,7 @@ impl Learner {
         }
         self.bounds = params.targets.bounds();
         self.evaluation_points = params.targets.evaluation_points();
+        self.ranges = joint_ranges(params.range, params.range_unit, &params.robot);
         if params.engine != self.params.engine {
             self.learning = new_loop(params.engine, &self.model);
             if !self.keeps_samples {
@@ -338,7 +346,8 @@ pub(crate) fn height_params() -> LearnerParams {
             path_steps: 25,
         },
         home: vec![0.0, 0.0],
-        range_rad: 0.2,
+        range: 0.2,
+        range_unit: RangeUnit::Radians,
         variation_amplitude: VariationAmplitude::default(),
         variations: 20,
         weighting: Weighting::PAPER,
@@ -413,7 +422,7 @@ mod tests {
         learner.run(3);
         let model = learner.model().clone();
         let wider = LearnerParams {
-            range_rad: 0.5,
+            range: 0.5,
             variations: 7,
             ..height_params()
         };

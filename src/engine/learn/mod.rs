@@ -6,6 +6,7 @@
 pub mod engine_kind;
 pub(crate) mod epoch_setup;
 pub mod exploration;
+pub(crate) mod exploration_range;
 pub(crate) mod joint_use;
 pub(crate) mod learner;
 pub mod learning_loop;

@@ -158,7 +158,7 @@ fn draw_variations(setup: &EpochSetup, rng: &mut ChaCha8Rng) -> Vec<Box<dyn Expl
     let (n, m) = dims(setup);
     (0..setup.variations)
         .map(|_| {
-            let mut e = new_exploration((m, n), setup.range_rad, setup.bounds, setup.amplitude);
+            let mut e = new_exploration((m, n), setup.ranges, setup.bounds, setup.amplitude);
             e.draw(rng);
             e
         })

@@ -49,19 +49,20 @@ impl Perturbation {
         }
     }
 
-    /// Draws A and b so that |e_i(x)| ≤ `range_rad` for every joint i over the box `bounds`
+    /// Draws A and b so that |e_i(x)| ≤ `ranges[i]` for every joint i over the box `bounds`
     /// (which contains X*). A linear function takes its extremes at the box's corners, so the
     /// bound holds everywhere on X*.
     pub fn draw(
         &mut self,
         rng: &mut impl Rng,
-        range_rad: f64,
+        ranges: &[f64],
         bounds: &[(f64, f64)],
         amplitude: VariationAmplitude,
     ) {
+        debug_assert_eq!(ranges.len(), self.b.len(), "one range per joint");
         match amplitude {
-            VariationAmplitude::Peak => self.draw_peak(rng, range_rad, bounds),
-            VariationAmplitude::Bounded => self.draw_bounded(rng, range_rad, bounds),
+            VariationAmplitude::Peak => self.draw_peak(rng, ranges, bounds),
+            VariationAmplitude::Bounded => self.draw_bounded(rng, ranges, bounds),
         }
     }
 
@@ -77,17 +78,17 @@ impl Perturbation {
         }
     }
 
-    /// A and b uniform in [−1, 1], each joint's row scaled so its peak on the box is `range_rad`.
-    fn draw_peak(&mut self, rng: &mut impl Rng, range_rad: f64, bounds: &[(f64, f64)]) {
+    /// A and b uniform in [−1, 1], each joint's row scaled so its peak on the box is its range.
+    fn draw_peak(&mut self, rng: &mut impl Rng, ranges: &[f64], bounds: &[(f64, f64)]) {
         let n = self.inputs;
-        for i in 0..self.b.len() {
+        for (i, &range) in ranges.iter().enumerate().take(self.b.len()) {
             let row = &mut self.a[i * n..(i + 1) * n];
             for a in row.iter_mut() {
                 *a = rng.random_range(-1.0..=1.0);
             }
             self.b[i] = rng.random_range(-1.0..=1.0);
             let peak = row_peak(row, self.b[i], bounds);
-            let scale = if peak > 0.0 { range_rad / peak } else { 0.0 };
+            let scale = if peak > 0.0 { range / peak } else { 0.0 };
             for a in row.iter_mut() {
                 *a *= scale;
             }
@@ -95,17 +96,17 @@ impl Perturbation {
         }
     }
 
-    /// Each joint's row uniform in { (a, b) : peak on the box ≤ `range_rad` }. On the box's
+    /// Each joint's row uniform in { (a, b) : peak on the box ≤ its range R }. On the box's
     /// centred, half-width-scaled coordinates u ∈ [−1, 1]ⁿ the row is e = β + Σ α_j·u_j with peak
     /// |β| + Σ|α_j|, so that set is the cross-polytope (L1 ball) of radius R in the d = n + 1
     /// coefficients. A uniform point of it: radius R·U^(1/d) (volume grows as r^d), a direction
     /// uniform on the simplex (normalised exponential draws) with random signs. The map back to
     /// (a, b) is linear, so uniform stays uniform. An axis of zero width gets a_j = 0.
-    fn draw_bounded(&mut self, rng: &mut impl Rng, range_rad: f64, bounds: &[(f64, f64)]) {
+    fn draw_bounded(&mut self, rng: &mut impl Rng, ranges: &[f64], bounds: &[(f64, f64)]) {
         let n = self.inputs;
         let d = bounded_coefficients(bounds);
-        for i in 0..self.b.len() {
-            let radius = range_rad * rng.random::<f64>().powf(1.0 / d as f64);
+        for (i, &range) in ranges.iter().enumerate().take(self.b.len()) {
+            let radius = range * rng.random::<f64>().powf(1.0 / d as f64);
             // 1 − U lies in (0, 1], so the logarithm is finite.
             let mut exp = || -(1.0 - rng.random::<f64>()).ln();
             let beta = exp();
@@ -189,7 +190,7 @@ mod tests {
         let mut e = Perturbation::zero(5, 2);
         let mut worst: f64 = 0.0;
         for _ in 0..200 {
-            e.draw(&mut rng, 0.2, &bounds, VariationAmplitude::Peak);
+            e.draw(&mut rng, &[0.2; 5], &bounds, VariationAmplitude::Peak);
             assert!((e.peak_on(&bounds) - 0.2).abs() < 1e-12);
             // Check densely, corners included.
             for i in 0..=20 {
@@ -220,7 +221,7 @@ mod tests {
                 let mut e = Perturbation::zero(5, bounds.len());
                 for _ in 0..3 {
                     let start = rng.get_word_pos();
-                    e.draw(&mut rng, 0.3, &bounds, amplitude);
+                    e.draw(&mut rng, &[0.3; 5], &bounds, amplitude);
                     let read = (rng.get_word_pos() - start) as usize;
                     assert_eq!(
                         read,
@@ -232,13 +233,36 @@ mod tests {
         }
     }
 
+    /// Each joint's row peaks at its own range, under both amplitudes.
+    #[test]
+    fn each_joint_keeps_to_its_own_range() {
+        let bounds = [(-1.0, 1.0)];
+        let ranges = [0.5, 0.05];
+        for amplitude in [VariationAmplitude::Peak, VariationAmplitude::Bounded] {
+            let mut e = Perturbation::zero(2, 1);
+            let mut rng = ChaCha8Rng::seed_from_u64(9);
+            let mut largest = [0.0f64; 2];
+            for _ in 0..200 {
+                e.draw(&mut rng, &ranges, &bounds, amplitude);
+                for (i, top) in largest.iter_mut().enumerate() {
+                    let peak = (e.a[i] + e.b[i]).abs().max((-e.a[i] + e.b[i]).abs());
+                    assert!(peak <= ranges[i] * (1.0 + 1e-12), "{amplitude:?} joint {i}");
+                    *top = top.max(peak);
+                }
+            }
+            for (top, range) in largest.iter().zip(ranges) {
+                assert!(*top > 0.8 * range, "{amplitude:?}: {top} of {range}");
+            }
+        }
+    }
+
     #[test]
     fn height_bound_on_unit_interval() {
         let bounds = [(-1.0, 1.0)];
         let mut e = Perturbation::zero(2, 1);
         e.draw(
             &mut ChaCha8Rng::seed_from_u64(5),
-            0.5,
+            &[0.5; 2],
             &bounds,
             VariationAmplitude::Peak,
         );
@@ -255,7 +279,7 @@ mod tests {
         let mut e = Perturbation::zero(3, bounds.len());
         let mut peaks = Vec::new();
         for _ in 0..4000 {
-            e.draw(&mut rng, 0.2, bounds, VariationAmplitude::Bounded);
+            e.draw(&mut rng, &[0.2; 3], bounds, VariationAmplitude::Bounded);
             for i in 0..3 {
                 let n = bounds.len();
                 peaks.push(row_peak(&e.a[i * n..(i + 1) * n], e.b[i], bounds));
@@ -293,7 +317,7 @@ mod tests {
         let mut rng = ChaCha8Rng::seed_from_u64(2);
         let mut e = Perturbation::zero(4, 2);
         for _ in 0..200 {
-            e.draw(&mut rng, 0.3, &bounds, VariationAmplitude::Bounded);
+            e.draw(&mut rng, &[0.3; 4], &bounds, VariationAmplitude::Bounded);
             for i in 0..=8 {
                 for j in 0..=4 {
                     let x = [-0.4 + 0.1 * i as f64, 0.3 + 0.1 * j as f64];

@@ -6,7 +6,8 @@
 //! - `urdf`: kinematic trees loaded from URDF files;
 //! - `kinematics`: [`Robot`], either kind in the learner's joint units;
 //! - `joint_space`: those units ([`JointSpace`]); `clamp_limits`: the limits as vectors;
-//! - `home`: default home postures; `posing`: posing a robot by hand;
+//! - `home`: default home postures; `posing`: posing a robot by hand; `suggested_task`: a home
+//!   posture and a reachable X* chosen from a robot's kinematics;
 //! - `lanes`: kernels, the forward kinematics of many samples at once on SIMD lanes.
 //!
 //! [`Task`]: task::Task
@@ -23,6 +24,7 @@ pub(crate) mod joint_space;
 pub(crate) mod kinematics;
 pub(crate) mod lanes;
 pub(crate) mod posing;
+pub(crate) mod suggested_task;
 pub(crate) mod task;
 #[cfg(test)]
 pub(crate) mod test_robots;

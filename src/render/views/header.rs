@@ -37,12 +37,8 @@ pub fn text(snap: &Snapshot) -> String {
         p.solver.name(),
         p.robot.joints(),
         p.degree,
-        p.range_rad,
-        if p.robot.is_planar() {
-            "rad"
-        } else {
-            "(normalised)"
-        },
+        p.range,
+        p.range_unit.symbol(),
         p.variations,
         snap.epoch,
     )
