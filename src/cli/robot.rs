@@ -122,8 +122,9 @@ fn load(source: &RobotSource) -> anyhow::Result<(KinematicTree, bool)> {
         None => None,
     };
     let name = source.robot.as_str();
-    let (text, built_in, mut spec) = match (urdf::built_in_urdf(name), urdf::built_in_spec(name)) {
-        (Some(text), Some(spec)) => (text.to_owned(), true, spec),
+    let (parsed, built_in, mut spec) = match (urdf::built_in_urdf(name), urdf::built_in_spec(name))
+    {
+        (Some(text), Some(spec)) => (urdf::ParsedUrdf::parse(text).map_err(usage)?, true, spec),
         _ => {
             let path = Path::new(name);
             if !path.exists() {
@@ -133,9 +134,10 @@ fn load(source: &RobotSource) -> anyhow::Result<(KinematicTree, bool)> {
                 )));
             }
             let text = urdf::read_urdf_file(path).map_err(usage)?;
+            let parsed = urdf::ParsedUrdf::parse(&text).map_err(usage)?;
             let effector_link = match &source.effector_link {
                 Some(link) => link.clone(),
-                None => urdf::sole_leaf_link(&text).map_err(usage)?,
+                None => parsed.sole_leaf_link().map_err(usage)?,
             };
             let spec = RobotSpec {
                 effector_link,
@@ -143,7 +145,7 @@ fn load(source: &RobotSource) -> anyhow::Result<(KinematicTree, bool)> {
                 active_joints: None,
                 frozen_joints: Vec::new(),
             };
-            (text, false, spec)
+            (parsed, false, spec)
         }
     };
     if let Some(link) = &source.effector_link {
@@ -152,7 +154,7 @@ fn load(source: &RobotSource) -> anyhow::Result<(KinematicTree, bool)> {
     if let Some(p) = point_m {
         spec.effector_point = p;
     }
-    let tree = urdf::load_tree(&text, &spec).map_err(usage)?;
+    let tree = parsed.into_tree(&spec).map_err(usage)?;
     Ok((tree, built_in))
 }
 

@@ -98,9 +98,10 @@ pub fn load(config: &Config) -> Result<TreeRobot, ConfigError> {
         Some(text) => text.to_string(),
         None => urdf::read_urdf_file(Path::new(name)).map_err(|e| robot_error(config, e))?,
     };
+    let parsed = urdf::ParsedUrdf::parse(&text).map_err(|e| robot_error(config, e))?;
     // A file given without an effector link observes its only leaf link.
     if spec.effector_link.is_empty() {
-        let leaves = urdf::leaf_links(&text).map_err(|e| robot_error(config, e))?;
+        let leaves = parsed.leaf_links();
         let [leaf] = &leaves[..] else {
             return Err(ConfigError::range(
                 "effector_link",
@@ -114,7 +115,9 @@ pub fn load(config: &Config) -> Result<TreeRobot, ConfigError> {
         };
         spec.effector_link = leaf.clone();
     }
-    let tree = urdf::load_tree(&text, &spec).map_err(|e| robot_error(config, e))?;
+    let tree = parsed
+        .into_tree(&spec)
+        .map_err(|e| robot_error(config, e))?;
     let space = if config.normalise_joints {
         urdf::check_limits_for_normalising(&tree).map_err(|e| robot_error(config, e))?;
         let limits: Vec<(f64, f64)> = tree

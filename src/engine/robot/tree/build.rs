@@ -35,23 +35,31 @@ impl KinematicTree {
         }
         path.reverse();
 
-        // Order parents before children (breadth first from the root) for the full-tree pass.
+        // Order parents before children for the full-tree pass: from each link taken off the
+        // stack, the joints leaving it in their given order.
+        let mut leaving: Vec<Vec<usize>> = vec![Vec::new(); links.len()];
+        for (j, joint) in joints.iter().enumerate() {
+            leaving[joint.parent].push(j);
+        }
         let mut order = Vec::with_capacity(joints.len());
         let mut frontier = vec![root];
         while let Some(l) = frontier.pop() {
-            for (j, joint) in joints.iter().enumerate() {
-                if joint.parent == l {
-                    order.push(j);
-                    frontier.push(joint.child);
-                }
+            for &j in &leaving[l] {
+                order.push(j);
+                frontier.push(joints[j].child);
             }
         }
         let mut remap = vec![0; joints.len()];
         for (new, &old) in order.iter().enumerate() {
             remap[old] = new;
         }
-        let joints: Vec<TreeJoint> = order.iter().map(|&j| joints[j].clone()).collect();
+        let mut given: Vec<Option<TreeJoint>> = joints.into_iter().map(Some).collect();
+        let joints: Vec<TreeJoint> = order.iter().filter_map(|&j| given[j].take()).collect();
         let path: Vec<usize> = path.iter().map(|&j| remap[j]).collect();
+        let mut on_path = vec![false; joints.len()];
+        for &j in &path {
+            on_path[j] = true;
+        }
 
         let mut steps = Vec::new();
         let mut fixed = Affine::IDENTITY;
@@ -82,20 +90,21 @@ impl KinematicTree {
         let tail_m = fixed.apply(effector_point_m);
 
         let mut active_index = vec![0; active_order.len()];
-        let active = (0..active_order.len())
-            .map(|a| {
-                let j = joints
-                    .iter()
-                    .position(|joint| joint.active == Some(a))
-                    .unwrap_or_default();
+        for (j, joint) in joints.iter().enumerate() {
+            if let Some(a) = joint.active {
                 active_index[a] = j;
+            }
+        }
+        let active = active_index
+            .iter()
+            .map(|&j| {
                 let joint = &joints[j];
                 ActiveJoint {
                     name: joint.name.clone(),
                     kind: joint.kind,
                     axis: joint.axis,
                     limits: joint.limits,
-                    moves_effector: path.contains(&j),
+                    moves_effector: on_path[j],
                 }
             })
             .collect();

@@ -5,7 +5,7 @@ use std::collections::HashMap;
 use std::path::Path;
 
 use super::error::UrdfError;
-use super::parse::{finite, kind_name, list, movable, parse, structure};
+use super::parse::{ParsedUrdf, Structure, finite, kind_name, list, movable};
 use crate::engine::robot::tree::affine::Affine;
 use crate::engine::robot::tree::joints::{JointKind, TreeJoint};
 use crate::engine::robot::tree::kinematic_tree::KinematicTree;
@@ -81,8 +81,21 @@ fn unit_axis(a: [f64; 3]) -> Option<[f64; 3]> {
 
 /// Loads the chain from the root to `spec.effector_link` and the rest of the tree for drawing.
 pub fn load_tree(urdf_text: &str, spec: &RobotSpec) -> Result<KinematicTree, UrdfError> {
-    let robot = parse(urdf_text)?;
-    let s = structure(&robot)?;
+    ParsedUrdf::parse(urdf_text)?.into_tree(spec)
+}
+
+impl ParsedUrdf {
+    /// [`load_tree`] on a URDF already read.
+    pub fn into_tree(self, spec: &RobotSpec) -> Result<KinematicTree, UrdfError> {
+        tree_of(self.robot, self.structure, spec)
+    }
+}
+
+fn tree_of(
+    robot: urdf_rs::Robot,
+    s: Structure,
+    spec: &RobotSpec,
+) -> Result<KinematicTree, UrdfError> {
     let effector = s
         .links
         .iter()
@@ -175,7 +188,7 @@ pub fn load_tree(urdf_text: &str, spec: &RobotSpec) -> Result<KinematicTree, Urd
     // The joints from the effector link up to the root.
     let mut on_path = vec![false; robot.joints.len()];
     let mut link = effector;
-    while let Some(j) = s.ends.iter().position(|&(_, c)| c == link) {
+    while let Some(j) = s.parent_joint[link] {
         on_path[j] = true;
         link = s.ends[j].0;
     }

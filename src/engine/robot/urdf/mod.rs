@@ -12,6 +12,8 @@
 pub(crate) mod built_in;
 pub(crate) mod error;
 pub(crate) mod load;
+#[cfg(test)]
+mod many_joints_tests;
 pub(crate) mod origin_quaternion;
 pub(crate) mod parse;
 pub(crate) mod scan;
@@ -24,5 +26,5 @@ pub use load::{
     RobotSpec, URDF_FILE_LIMIT_BYTES, check_limits_for_normalising, load_tree, load_tree_file,
     normalising_scales, read_urdf_file,
 };
-pub use parse::{leaf_links, sole_leaf_link};
+pub use parse::{ParsedUrdf, leaf_links, sole_leaf_link};
 pub use scan::{URDF_DEPTH_LIMIT, URDF_ELEMENT_LIMIT};

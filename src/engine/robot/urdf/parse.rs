@@ -104,11 +104,13 @@ pub(super) fn list(names: impl IntoIterator<Item = impl AsRef<str>>) -> String {
         .join(", ")
 }
 
-/// Links and structure checked: the links by index, each joint's (parent, child) indices, and
-/// the root.
+/// Links and structure checked: the links by index, each joint's (parent, child) indices, the
+/// joint each link is the child of, and the root.
 pub(super) struct Structure {
     pub(super) links: Vec<String>,
     pub(super) ends: Vec<(usize, usize)>,
+    /// By link: the joint that has it as its child, None for the root.
+    pub(super) parent_joint: Vec<Option<usize>>,
     pub(super) root: usize,
 }
 
@@ -161,12 +163,16 @@ pub(super) fn structure(robot: &urdf_rs::Robot) -> Result<Structure, UrdfError> 
         }
     };
     // With one parent each and a single root, links the root can't reach sit on a loop.
+    let mut children: Vec<Vec<usize>> = vec![Vec::new(); links.len()];
+    for &(p, c) in &ends {
+        children[p].push(c);
+    }
     let mut reached = vec![false; links.len()];
     reached[root] = true;
     let mut frontier = vec![root];
     while let Some(l) = frontier.pop() {
-        for &(p, c) in &ends {
-            if p == l && !reached[c] {
+        for &c in &children[l] {
+            if !reached[c] {
                 reached[c] = true;
                 frontier.push(c);
             }
@@ -176,25 +182,61 @@ pub(super) fn structure(robot: &urdf_rs::Robot) -> Result<Structure, UrdfError> 
         let on_loop = (0..links.len()).filter(|&l| !reached[l]).map(|l| &links[l]);
         return Err(UrdfError::Loop(list(on_loop)));
     }
-    Ok(Structure { links, ends, root })
+    Ok(Structure {
+        links,
+        ends,
+        parent_joint: parent_of,
+        root,
+    })
+}
+
+/// A URDF read and checked to be one tree, before a [`RobotSpec`] picks its effector and
+/// joints: a file given without an effector link is read once for its leaves and its tree.
+///
+/// [`RobotSpec`]: super::load::RobotSpec
+pub struct ParsedUrdf {
+    pub(super) robot: urdf_rs::Robot,
+    pub(super) structure: Structure,
+}
+
+impl ParsedUrdf {
+    /// Reads `urdf_text` and checks its links and joints form one tree.
+    pub fn parse(urdf_text: &str) -> Result<Self, UrdfError> {
+        let robot = parse(urdf_text)?;
+        let structure = structure(&robot)?;
+        Ok(Self { robot, structure })
+    }
+
+    /// The links no joint leaves from, in file order.
+    pub fn leaf_links(&self) -> Vec<String> {
+        let s = &self.structure;
+        let mut has_child = vec![false; s.links.len()];
+        for &(p, _) in &s.ends {
+            has_child[p] = true;
+        }
+        (0..s.links.len())
+            .filter(|&l| !has_child[l])
+            .map(|l| s.links[l].clone())
+            .collect()
+    }
+
+    /// The only leaf link, for a file given without an effector link.
+    pub fn sole_leaf_link(&self) -> Result<String, UrdfError> {
+        let mut leaves = self.leaf_links();
+        if leaves.len() == 1 {
+            Ok(leaves.remove(0))
+        } else {
+            Err(UrdfError::SeveralLeaves(list(&leaves)))
+        }
+    }
 }
 
 /// The links no joint leaves from, in file order.
 pub fn leaf_links(urdf_text: &str) -> Result<Vec<String>, UrdfError> {
-    let robot = parse(urdf_text)?;
-    let s = structure(&robot)?;
-    Ok((0..s.links.len())
-        .filter(|&l| s.ends.iter().all(|&(p, _)| p != l))
-        .map(|l| s.links[l].clone())
-        .collect())
+    Ok(ParsedUrdf::parse(urdf_text)?.leaf_links())
 }
 
 /// The only leaf link, for a file given without an effector link.
 pub fn sole_leaf_link(urdf_text: &str) -> Result<String, UrdfError> {
-    let mut leaves = leaf_links(urdf_text)?;
-    if leaves.len() == 1 {
-        Ok(leaves.remove(0))
-    } else {
-        Err(UrdfError::SeveralLeaves(list(&leaves)))
-    }
+    ParsedUrdf::parse(urdf_text)?.sole_leaf_link()
 }
