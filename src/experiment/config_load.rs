@@ -1,10 +1,9 @@
 //! A config from a table of keys: the order keys are applied in, each key's parsing
 //! (`Config::apply`, where a new key is read), and the defaults that depend on other keys.
 
-use std::sync::Arc;
-
 use super::config::{Config, KEYS, PLANAR};
 use super::error::ConfigError;
+use super::robot_cache::RobotCache;
 use super::robot_keys;
 use super::toml_values::{
     parse_axis, parse_count, parse_enum, parse_list, parse_number, parse_string, parse_strings,
@@ -20,6 +19,15 @@ impl Config {
     /// then the robot's keys and the robot's defaults, then every other key applied and
     /// checked, then the whole validated and resolved.
     pub fn from_table(table: &toml::Table) -> Result<Self, ConfigError> {
+        Self::from_table_sharing(table, &mut RobotCache::default())
+    }
+
+    /// [`from_table`](Self::from_table), taking the robot from `robots` if a config built
+    /// with it before loaded the same one.
+    pub fn from_table_sharing(
+        table: &toml::Table,
+        robots: &mut RobotCache,
+    ) -> Result<Self, ConfigError> {
         let robot = match table.get("robot") {
             Some(toml::Value::String(name)) => name.clone(),
             Some(v) => return Err(wrong("robot", "a robot name or a path to a URDF file", v)),
@@ -51,7 +59,7 @@ impl Config {
             }
         }
         if !planar {
-            let loaded = robot_keys::load(&config)?;
+            let loaded = robots.load(&config)?;
             robot_keys::apply_defaults(&mut config, &loaded)?;
             if table.contains_key("joints") {
                 return Err(ConfigError::range(
@@ -71,7 +79,7 @@ impl Config {
                 ));
             }
             config.joints = loaded.tree.joints();
-            config.loaded_robot = Some(Arc::new(loaded));
+            config.loaded_robot = Some(loaded);
         }
         for (key, value) in table {
             if !robot_keys::KEYS.contains(&key.as_str()) {

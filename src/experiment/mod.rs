@@ -20,6 +20,7 @@ pub mod output_files;
 pub mod preset;
 pub mod record;
 pub mod restart;
+pub mod robot_cache;
 pub mod robot_keys;
 pub mod runner;
 pub mod session;

@@ -10,6 +10,7 @@
 //! tenth of the robot's reach centred on the home posture's effector.
 
 use std::path::Path;
+use std::sync::Arc;
 
 use super::config::{Config, PLANAR};
 use super::error::ConfigError;
@@ -58,8 +59,9 @@ fn robot_error(config: &Config, message: impl std::fmt::Display) -> ConfigError 
     ConfigError::range("robot", format!("`{}`: {message}", config.robot))
 }
 
-/// Loads the tree robot `config.robot` names, with the joint units the learner will see.
-pub fn load(config: &Config) -> Result<TreeRobot, ConfigError> {
+/// What loading `config.robot` starts from: the spec its keys give (an empty effector link
+/// for a file given without one) and the URDF's text.
+pub fn request(config: &Config) -> Result<(RobotSpec, String), ConfigError> {
     let name = config.robot.as_str();
     let built_in = urdf::built_in_spec(name);
     let is_path = name.ends_with(".urdf") || name.contains('/');
@@ -98,7 +100,18 @@ pub fn load(config: &Config) -> Result<TreeRobot, ConfigError> {
         Some(text) => text.to_string(),
         None => urdf::read_urdf_file(Path::new(name)).map_err(|e| robot_error(config, e))?,
     };
-    let parsed = urdf::ParsedUrdf::parse(&text).map_err(|e| robot_error(config, e))?;
+    Ok((spec, text))
+}
+
+/// Loads the tree robot `config.robot` names from what [`request`] gave, with the joint units
+/// the learner will see.
+pub fn load_text(
+    config: &Config,
+    mut spec: RobotSpec,
+    text: &str,
+) -> Result<TreeRobot, ConfigError> {
+    let name = config.robot.as_str();
+    let parsed = urdf::ParsedUrdf::parse(text).map_err(|e| robot_error(config, e))?;
     // A file given without an effector link observes its only leaf link.
     if spec.effector_link.is_empty() {
         let leaves = parsed.leaf_links();
@@ -138,7 +151,7 @@ pub fn load(config: &Config) -> Result<TreeRobot, ConfigError> {
 }
 
 /// The robot's defaults: a built-in robot's keys, or those derived from the model.
-pub fn apply_defaults(config: &mut Config, robot: &TreeRobot) -> Result<(), ConfigError> {
+pub fn apply_defaults(config: &mut Config, robot: &Arc<TreeRobot>) -> Result<(), ConfigError> {
     if let Some((_, text)) = DEFAULTS.iter().find(|(n, _)| *n == robot.name) {
         let table: toml::Table = text.parse().map_err(|e: toml::de::Error| {
             robot_error(config, format!("built-in defaults: {}", e.message()))
@@ -155,7 +168,7 @@ pub fn apply_defaults(config: &mut Config, robot: &TreeRobot) -> Result<(), Conf
     }
     let home_rad = zero_home(robot);
     let learner_home = robot.space.to_learner(&home_rad);
-    let wrapped = Robot::Tree(std::sync::Arc::new(robot.clone()));
+    let wrapped = Robot::Tree(Arc::clone(robot));
     let centre = wrapped.effector(&learner_home);
     let half_m = (0.1 * wrapped.reach_m(&learner_home)).max(1e-3);
     config.targets_x = Axis(centre[0] - half_m, centre[0] + half_m, 5);

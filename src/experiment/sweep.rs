@@ -11,6 +11,7 @@ use super::config::{Config, KEYS, parse_override};
 use super::error::ConfigError;
 use super::output::Spread;
 use super::output_files::SWEEP_FILES;
+use super::robot_cache::RobotCache;
 use super::trial::{CurvePoint, TrialResult, run_trial};
 use crate::engine::PerformanceError;
 
@@ -68,6 +69,8 @@ impl Sweep {
     /// once); `key` names what varies in the output.
     pub fn from_tables(key: &str, tables: Vec<(String, toml::Table)>) -> Result<Self, ConfigError> {
         let mut points: Vec<SweepPoint> = Vec::with_capacity(tables.len());
+        // The values share a robot they all name, loaded once.
+        let mut robots = RobotCache::default();
         for (label, table) in tables {
             if points.iter().any(|p| p.label == label) {
                 return Err(ConfigError::range(
@@ -77,7 +80,7 @@ impl Sweep {
             }
             points.push(SweepPoint {
                 label,
-                config: Config::from_table(&table)?,
+                config: Config::from_table_sharing(&table, &mut robots)?,
             });
         }
         Ok(Self {
@@ -387,6 +390,30 @@ mod tests {
         assert!(Sweep::new(&base(), "range_rad", &[]).is_err());
         let twice = ["0.1".to_string(), "0.1".to_string()];
         assert!(Sweep::new(&base(), "range_rad", &twice).is_err());
+    }
+
+    #[test]
+    fn the_values_share_one_robot_loaded_once() {
+        let arm4 = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/robots/arm4.urdf");
+        let mut table = base();
+        table.remove("task");
+        table.insert("robot".into(), toml::Value::from(arm4));
+        let seeds = ["1".to_string(), "2".to_string(), "3".to_string()];
+        let sweep = Sweep::new(&table, "seed", &seeds).expect("sweep");
+        let robots: Vec<_> = sweep
+            .points
+            .iter()
+            .filter_map(|p| p.config.loaded_robot.clone())
+            .collect();
+        assert_eq!(robots.len(), 3);
+        assert!(robots.iter().all(|r| std::sync::Arc::ptr_eq(r, &robots[0])));
+        // Another effector point is another robot.
+        let points = ["[0, 0, 0]".to_string(), "[0, 0, 0.1]".to_string()];
+        let sweep = Sweep::new(&table, "effector_point", &points).expect("sweep");
+        let [a, b] = &sweep.points[..] else {
+            panic!("two values");
+        };
+        assert_ne!(a.config.loaded_robot, b.config.loaded_robot);
     }
 
     #[test]
