@@ -57,16 +57,19 @@ fn read(path: &Path) -> String {
 
 /// Rows of a CSV with a header, as maps from column to text.
 fn csv_rows(text: &str) -> (Vec<String>, Vec<Vec<String>>) {
-    let mut lines = text.lines();
-    let header: Vec<String> = lines
-        .next()
-        .expect("a header")
-        .split(',')
-        .map(str::to_string)
-        .collect();
-    let rows = lines
-        .map(|l| l.split(',').map(str::to_string).collect::<Vec<_>>())
-        .collect::<Vec<_>>();
+    let mut records = csv::ReaderBuilder::new()
+        .has_headers(false)
+        .flexible(true)
+        .from_reader(text.as_bytes())
+        .into_records()
+        .map(|r| {
+            r.expect("CSV")
+                .iter()
+                .map(str::to_string)
+                .collect::<Vec<_>>()
+        });
+    let header = records.next().expect("a header");
+    let rows = records.collect::<Vec<_>>();
     for r in &rows {
         assert_eq!(r.len(), header.len(), "row {r:?}");
     }

@@ -68,14 +68,15 @@ fn read(dir: &Path, name: &str) -> String {
 /// The text without the lines (JSON) or columns (CSV) that hold measured times.
 fn without_times(name: &str, text: &str) -> String {
     if name.ends_with(".csv") {
-        let header: Vec<&str> = text.lines().next().unwrap_or("").split(',').collect();
+        let rows = csv_rows(text);
+        let header = rows.first().cloned().unwrap_or_default();
         let keep: Vec<usize> = (0..header.len())
             .filter(|&i| header[i] != "elapsed_secs")
             .collect();
-        text.lines()
-            .map(|l| {
-                let f: Vec<&str> = l.split(',').collect();
-                keep.iter().map(|&i| f[i]).collect::<Vec<_>>().join(",")
+        rows.iter()
+            .map(|f| {
+                let kept: Vec<&str> = keep.iter().map(|&i| f[i].as_str()).collect();
+                format!("{kept:?}")
             })
             .collect::<Vec<_>>()
             .join("\n")
@@ -138,6 +139,82 @@ fn a_sweep_in_three_processes_merges_into_the_files_one_run_writes() {
     run_ok(&args);
     assert_same_output(&single, &merged);
     assert_eq!(read(&single, "sweep.csv"), read(&merged, "sweep.csv"));
+}
+
+/// The rows of CSV `text`, each as its fields.
+fn csv_rows(text: &str) -> Vec<Vec<String>> {
+    csv::ReaderBuilder::new()
+        .has_headers(false)
+        .flexible(true)
+        .from_reader(text.as_bytes())
+        .records()
+        .map(|r| r.expect("CSV").iter().map(String::from).collect())
+        .collect()
+}
+
+/// Sweeps over list values (the README's `--values '[0, 0],[0.5, 0.5]'`), whole and merged from
+/// two processes: `sweep.csv` reads back with one field per column, each value whole in its
+/// field, quoted as CSV quotes it.
+#[test]
+fn list_values_stay_one_field_of_sweep_csv_whole_and_merged() {
+    let tmp = tempfile::tempdir().expect("tmp");
+    let cases = [
+        (
+            "fig7-height",
+            "home_rad",
+            "[0, 0],[0.5, 0.5]",
+            ["[0, 0]", "[0.5, 0.5]"],
+        ),
+        (
+            "fig7-height",
+            "observe",
+            r#"["y"],["x"]"#,
+            [r#"["y"]"#, r#"["x"]"#],
+        ),
+    ];
+    for (preset, param, values, labels) in cases {
+        let sweep = [
+            "sweep",
+            "--preset",
+            preset,
+            "--set",
+            "epochs=100",
+            "--set",
+            "trials=2",
+            "--set",
+            "eval_every=50",
+            "--param",
+            param,
+            "--values",
+            values,
+        ];
+        let single = tmp.path().join(format!("{param}-single"));
+        run_with(&sweep, &["--out", &single.display().to_string()]);
+        let parts = run_shards(&sweep, &tmp.path().join(param), 2);
+        let merged = tmp.path().join(format!("{param}-merged"));
+        let out = merged.display().to_string();
+        run_ok(&["merge", &parts[0], &parts[1], "--out", &out]);
+        for dir in [&single, &merged] {
+            let text = read(dir, "sweep.csv");
+            let rows = csv_rows(&text);
+            assert_eq!(
+                rows[0].join(","),
+                "value,trial,epoch,error_mean_m,error_rms_m"
+            );
+            assert!(rows.iter().all(|r| r.len() == 5), "{param}:\n{text}");
+            let mut seen: Vec<&str> = rows[1..].iter().map(|r| r[0].as_str()).collect();
+            seen.dedup();
+            assert_eq!(seen, labels, "{param}:\n{text}");
+            // Written as CSV writes those fields: quoted where they must be, nowhere else.
+            let mut again = csv::Writer::from_writer(Vec::new());
+            for row in &rows {
+                again.write_record(row).expect("write");
+            }
+            let again = String::from_utf8(again.into_inner().expect("flush")).expect("UTF-8");
+            assert_eq!(text, again, "{param}");
+        }
+        assert_eq!(read(&single, "sweep.csv"), read(&merged, "sweep.csv"));
+    }
 }
 
 #[test]

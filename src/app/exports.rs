@@ -4,6 +4,7 @@
 use std::path::{Path, PathBuf};
 
 use crate::engine::Snapshot;
+use crate::experiment::csv_text::CsvText;
 
 /// A name in `dir` no file has yet: `babble-KIND-epoch-EPOCH.EXT`, else with `-2`, `-3`, ….
 pub fn free_path(dir: &Path, kind: &str, epoch: u64, ext: &str) -> PathBuf {
@@ -38,19 +39,18 @@ pub fn check_folder(dir: &Path) -> Result<(), String> {
 /// The learning curves shown, one row per evaluation: `learner,epoch,error_mean_m,error_rms_m`,
 /// `learner` naming the run ("this", or what the compared learner differs in).
 pub fn curves_csv(runs: &[(&str, &Snapshot)]) -> String {
-    let mut csv = String::from("learner,epoch,error_mean_m,error_rms_m\n");
+    let mut csv = CsvText::new(&["learner", "epoch", "error_mean_m", "error_rms_m"]);
     for (name, snap) in runs {
-        // A name with a comma or quote is quoted, as CSV has it.
-        let name = if name.contains([',', '"']) {
-            format!("\"{}\"", name.replace('"', "\"\""))
-        } else {
-            name.to_string()
-        };
         for (epoch, e) in &snap.history {
-            csv.push_str(&format!("{name},{epoch},{},{}\n", e.mean_m, e.rms_m));
+            csv.row([
+                name.to_string(),
+                epoch.to_string(),
+                e.mean_m.to_string(),
+                e.rms_m.to_string(),
+            ]);
         }
     }
-    csv
+    csv.finish()
 }
 
 #[cfg(test)]

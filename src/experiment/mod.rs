@@ -8,6 +8,7 @@ mod config_engine;
 mod config_load;
 pub mod config_source;
 mod config_toml;
+pub mod csv_text;
 pub mod error;
 pub mod figure_catalog;
 pub mod key_spec;

@@ -8,6 +8,7 @@ use std::sync::atomic::{AtomicU64, Ordering};
 use serde::Serialize;
 
 use super::cleanup;
+use super::csv_text::CsvText;
 use super::trial::TrialResult;
 
 /// Writes `contents` to `path` atomically (temp file in the same directory + rename). Errors
@@ -163,16 +164,18 @@ fn refuse_special(path: &Path) -> std::io::Result<()> {
 
 /// `trial,epoch,error_mean_m,error_rms_m`, one row per evaluation.
 pub fn curves_csv(trials: &[TrialResult]) -> String {
-    let mut csv = String::from("trial,epoch,error_mean_m,error_rms_m\n");
+    let mut csv = CsvText::new(&["trial", "epoch", "error_mean_m", "error_rms_m"]);
     for t in trials {
         for p in &t.curve {
-            csv.push_str(&format!(
-                "{},{},{},{}\n",
-                t.trial, p.epoch, p.error.mean_m, p.error.rms_m
-            ));
+            csv.row([
+                t.trial.to_string(),
+                p.epoch.to_string(),
+                p.error.mean_m.to_string(),
+                p.error.rms_m.to_string(),
+            ]);
         }
     }
-    csv
+    csv.finish()
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]

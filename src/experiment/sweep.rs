@@ -8,6 +8,7 @@ use rayon::prelude::*;
 use serde::Serialize;
 
 use super::config::{Config, KEYS, parse_override};
+use super::csv_text::{CsvText, csv_rows};
 use super::error::ConfigError;
 use super::output::Spread;
 use super::output_files::SWEEP_FILES;
@@ -291,39 +292,43 @@ pub fn write_sweep(
 }
 
 /// The columns of `sweep.csv`; figures add `elapsed_secs` (a trial's own time to that epoch).
-const COLUMNS: &str = "value,trial,epoch,error_mean_m,error_rms_m";
+const COLUMNS: [&str; 5] = ["value", "trial", "epoch", "error_mean_m", "error_rms_m"];
 
-/// `value,trial,epoch,error_mean_m,error_rms_m[,elapsed_secs]`, one row per evaluation.
+/// `value,trial,epoch,error_mean_m,error_rms_m[,elapsed_secs]`, one row per evaluation; a value
+/// holding a comma or a quote (`[0, 0.5]`) is quoted.
 pub fn sweep_csv(runs: &[SweepRun], with_elapsed: bool) -> String {
-    let mut csv = String::from(COLUMNS);
-    csv.push_str(if with_elapsed {
-        ",elapsed_secs\n"
-    } else {
-        "\n"
-    });
+    let elapsed: &[&str] = if with_elapsed { &["elapsed_secs"] } else { &[] };
+    let mut csv = CsvText::new(&[&COLUMNS[..], elapsed].concat());
     for run in runs {
         for t in &run.trials {
             for p in &t.curve {
-                csv.push_str(&format!(
-                    "{},{},{},{},{}",
-                    run.label, t.trial, p.epoch, p.error.mean_m, p.error.rms_m
-                ));
+                let mut row = vec![
+                    run.label.clone(),
+                    t.trial.to_string(),
+                    p.epoch.to_string(),
+                    p.error.mean_m.to_string(),
+                    p.error.rms_m.to_string(),
+                ];
                 if with_elapsed {
-                    csv.push_str(&format!(",{:.6}", p.elapsed_secs));
+                    row.push(format!("{:.6}", p.elapsed_secs));
                 }
-                csv.push('\n');
+                csv.row(row);
             }
         }
     }
-    csv
+    csv.finish()
 }
 
 /// Reads back what `sweep_csv(…, true)` wrote for `sweep`; None if it does not fit (other
 /// values, trials, or a cut-off file). A trial whose curve stops before the last epoch diverged
 /// after its last row.
 pub fn parse_sweep_csv(text: &str, sweep: &Sweep) -> Option<Vec<SweepRun>> {
-    let mut lines = text.lines();
-    if lines.next()? != format!("{COLUMNS},elapsed_secs") {
+    let rows = csv_rows(text)?;
+    let (header, rows) = rows.split_first()?;
+    if !header
+        .iter()
+        .eq(COLUMNS.iter().copied().chain(["elapsed_secs"]))
+    {
         return None;
     }
     let mut runs: Vec<SweepRun> = sweep
@@ -340,8 +345,8 @@ pub fn parse_sweep_csv(text: &str, sweep: &Sweep) -> Option<Vec<SweepRun>> {
                 .collect(),
         })
         .collect();
-    for line in lines {
-        let f: Vec<&str> = line.split(',').collect();
+    for row in rows {
+        let f: Vec<&str> = row.iter().collect();
         let [label, trial, epoch, mean, rms, elapsed] = f[..] else {
             return None;
         };
@@ -390,6 +395,20 @@ mod tests {
         assert!(Sweep::new(&base(), "range_rad", &[]).is_err());
         let twice = ["0.1".to_string(), "0.1".to_string()];
         assert!(Sweep::new(&base(), "range_rad", &twice).is_err());
+    }
+
+    #[test]
+    fn list_values_round_trip_through_the_csv() {
+        let values = ["[0, 0]".to_string(), "[0.5, 0.5]".to_string()];
+        let sweep = Sweep::new(&base(), "home_rad", &values).expect("sweep");
+        let runs = sweep.run(&|_| {});
+        let csv = sweep_csv(&runs, true);
+        assert!(csv.contains("\n\"[0.5, 0.5]\",1,200,"), "{csv}");
+        let back = parse_sweep_csv(&csv, &sweep).expect("parses");
+        for (a, b) in runs.iter().zip(&back) {
+            assert_eq!(a.label, b.label);
+            assert_eq!(a.mean_curve_m(), b.mean_curve_m());
+        }
     }
 
     #[test]

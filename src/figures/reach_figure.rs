@@ -11,6 +11,7 @@ use crate::engine::learn::targets::lattice_edges;
 use crate::engine::robot::task::AXIS_NAMES;
 use crate::engine::{JointUse, Learner, Snapshot, StepOutcome, joint_uses};
 use crate::experiment::Config;
+use crate::experiment::csv_text::CsvText;
 use crate::render::views::marker_targets;
 use crate::render::views::workspace::lift;
 
@@ -95,20 +96,27 @@ impl ReachFigure {
 
     /// `ID.csv`: one row per joint, the numbers the joint panel and the report show.
     pub fn csv(&self) -> String {
-        let mut out = String::from("joint,name,moves_effector,home,min,max,range\n");
+        let mut out = CsvText::new(&[
+            "joint",
+            "name",
+            "moves_effector",
+            "home",
+            "min",
+            "max",
+            "range",
+        ]);
         for (i, j) in self.joints.iter().enumerate() {
-            out.push_str(&format!(
-                "{},{},{},{},{},{},{}\n",
-                i + 1,
-                j.name,
-                j.moves_effector,
-                j.home,
-                j.min,
-                j.max,
-                j.range()
-            ));
+            out.row([
+                (i + 1).to_string(),
+                j.name.clone(),
+                j.moves_effector.to_string(),
+                j.home.to_string(),
+                j.min.to_string(),
+                j.max.to_string(),
+                j.range().to_string(),
+            ]);
         }
-        out
+        out.finish()
     }
 
     /// `ID.toml`: the config run, as one `[[run]]` table like every figure's.

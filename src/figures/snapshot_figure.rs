@@ -14,6 +14,7 @@ use super::{Figure, FigureError, Scale, SnapshotPlan};
 use crate::engine::learn::stages::StageBounds;
 use crate::engine::{SampleKind, Snapshot, TargetSet, Task};
 use crate::experiment::Config;
+use crate::experiment::csv_text::CsvText;
 use crate::experiment::record::RecordedTrial;
 use crate::render::colormap::viridis;
 use crate::render::views::joint_space::wrap;
@@ -313,17 +314,17 @@ impl SnapshotFigure {
 
     /// `panel,series,x,y`: every point drawn (joint angles in rad, positions in m).
     pub fn csv(&self) -> String {
-        let mut csv = String::from("panel,series,x,y\n");
+        let mut csv = CsvText::new(&["panel", "series", "x", "y"]);
         for (k, panel) in self.panels.iter().enumerate() {
             for s in &panel.series {
                 for (x, y) in &s.points {
                     if x.is_finite() && y.is_finite() {
-                        csv.push_str(&format!("{k},{},{x},{y}\n", s.name));
+                        csv.row([k.to_string(), s.name.clone(), x.to_string(), y.to_string()]);
                     }
                 }
             }
         }
-        csv
+        csv.finish()
     }
 
     pub fn configs_toml(&self) -> String {
