@@ -4,8 +4,10 @@
 //!
 //! A figure whose `ID.toml` in the output directory already equals the configs it would run
 //! (same keys, same seed) is redrawn from its `ID.csv` instead of being run again: the numbers
-//! would be the same bit for bit. `force` runs it anyway.
+//! would be the same bit for bit (`cache`, which reads those files bounded). `force` runs it
+//! anyway.
 
+mod cache;
 pub mod canvas;
 pub mod contours;
 pub mod conventions;
@@ -26,10 +28,11 @@ use std::path::Path;
 use crate::experiment::figure_catalog;
 use crate::experiment::output_dir::OutputDir;
 use crate::experiment::output_files::FIGURE_EXTENSIONS;
-use crate::experiment::sweep::{parse_sweep_csv, sweep_csv};
+use crate::experiment::sweep::sweep_csv;
 use crate::experiment::{Sweep, SweepRun, SweepSummary};
 
 pub use crate::experiment::figure_catalog::{FIGURES, Figure, Plan, SnapshotPlan, SweepPlan};
+use cache::reuse;
 pub use error::FigureError;
 use reach_figure::ReachFigure;
 pub use scale::Scale;
@@ -80,23 +83,6 @@ pub fn planned_epochs(figure: &Figure, scale: &Scale) -> Result<u64, FigureError
         Plan::Snapshots(plan) => Ok(snapshot_figure::planned_epochs(plan, scale)),
         _ => reach_figure::planned_epochs(scale),
     }
-}
-
-/// The runs of an earlier identical sweep in `dir`, and the time it took.
-fn reuse(dir: &Path, id: &str, toml: &str, sweep: &Sweep) -> Option<(Vec<SweepRun>, f64)> {
-    let old_toml = std::fs::read_to_string(dir.join(format!("{id}.toml"))).ok()?;
-    if old_toml != toml {
-        return None;
-    }
-    let csv = std::fs::read_to_string(dir.join(format!("{id}.csv"))).ok()?;
-    let runs = parse_sweep_csv(&csv, sweep)?;
-    let json = std::fs::read_to_string(dir.join(format!("{id}.json"))).ok()?;
-    let summary: serde_json::Value = serde_json::from_str(&json).ok()?;
-    let wall_secs = summary["wall_secs"].as_f64()?;
-    // The summary was written from the same runs as the CSV, and both print floats exactly:
-    // a CSV cut short or edited since gives other trials, divergences or final errors.
-    let recomputed = serde_json::to_value(SweepSummary::new(&sweep.key, &runs, wall_secs)).ok()?;
-    (recomputed == summary).then_some((runs, wall_secs))
 }
 
 /// The runs of `sweep`: an earlier identical run's from `dir` unless `force`, else run now.
