@@ -10,6 +10,7 @@
 //! middle of its limits, and X* a 5 × 5 × 5 lattice around its effector that it can reach.
 
 use std::path::Path;
+use std::sync::Arc;
 
 use super::config::{Config, PLANAR};
 use super::error::ConfigError;
@@ -101,8 +102,9 @@ fn robot_error(config: &Config, message: impl std::fmt::Display) -> ConfigError 
     ConfigError::range("robot", format!("`{}`: {message}", config.robot))
 }
 
-/// Loads the tree robot `config.robot` names, with the joint units the learner will see.
-pub fn load(config: &Config) -> Result<TreeRobot, ConfigError> {
+/// What loading `config.robot` starts from: the spec its keys give (an empty effector link
+/// for a file given without one) and the URDF's text.
+pub fn request(config: &Config) -> Result<(RobotSpec, String), ConfigError> {
     let name = config.robot.as_str();
     let built_in = urdf::built_in_spec(name);
     let is_path = name.ends_with(".urdf") || name.contains('/');
@@ -141,9 +143,21 @@ pub fn load(config: &Config) -> Result<TreeRobot, ConfigError> {
         Some(text) => text.to_string(),
         None => urdf::read_urdf_file(Path::new(name)).map_err(|e| robot_error(config, e))?,
     };
+    Ok((spec, text))
+}
+
+/// Loads the tree robot `config.robot` names from what [`request`] gave, with the joint units
+/// the learner will see.
+pub fn load_text(
+    config: &Config,
+    mut spec: RobotSpec,
+    text: &str,
+) -> Result<TreeRobot, ConfigError> {
+    let name = config.robot.as_str();
+    let parsed = urdf::ParsedUrdf::parse(text).map_err(|e| robot_error(config, e))?;
     // A file given without an effector link observes its only leaf link.
     if spec.effector_link.is_empty() {
-        let leaves = urdf::leaf_links(&text).map_err(|e| robot_error(config, e))?;
+        let leaves = parsed.leaf_links();
         let [leaf] = &leaves[..] else {
             return Err(ConfigError::range(
                 "effector_link",
@@ -157,7 +171,9 @@ pub fn load(config: &Config) -> Result<TreeRobot, ConfigError> {
         };
         spec.effector_link = leaf.clone();
     }
-    let tree = urdf::load_tree(&text, &spec).map_err(|e| robot_error(config, e))?;
+    let tree = parsed
+        .into_tree(&spec)
+        .map_err(|e| robot_error(config, e))?;
     let space = if config.normalise_joints {
         urdf::check_limits_for_normalising(&tree).map_err(|e| robot_error(config, e))?;
         let limits: Vec<(f64, f64)> = tree
@@ -178,7 +194,7 @@ pub fn load(config: &Config) -> Result<TreeRobot, ConfigError> {
 }
 
 /// The robot's defaults: a built-in robot's keys, or those derived from the model.
-pub fn apply_defaults(config: &mut Config, robot: &TreeRobot) -> Result<(), ConfigError> {
+pub fn apply_defaults(config: &mut Config, robot: &Arc<TreeRobot>) -> Result<(), ConfigError> {
     if let Some((_, text)) = DEFAULTS.iter().find(|(n, _)| *n == robot.name) {
         let table: toml::Table = text.parse().map_err(|e: toml::de::Error| {
             robot_error(config, format!("built-in defaults: {}", e.message()))
@@ -193,7 +209,7 @@ pub fn apply_defaults(config: &mut Config, robot: &TreeRobot) -> Result<(), Conf
         }
         return Ok(());
     }
-    let wrapped = Robot::Tree(std::sync::Arc::new(robot.clone()));
+    let wrapped = Robot::Tree(Arc::clone(robot));
     let task = suggest(&wrapped);
     let axis = |(lo, hi): (f64, f64)| Axis(lo, hi, LATTICE_POINTS);
     config.targets_x = axis(task.bounds[0]);
