@@ -3,6 +3,8 @@
 //! dynamics are ignored.
 //!
 //! - `scan`: a first pass bounding the XML's nesting and size before urdf-rs reads it;
+//! - `unused_elements`: what babble does not read (visuals, materials, ...), blanked out so
+//!   that urdf-rs can't refuse a robot for it;
 //! - `origin_quaternion`: the joints' `quat_xyzw` origins checked;
 //! - `parse`: the text read and checked to be one tree of links and joints;
 //! - `load`: [`load_tree`], the tree the learner drives, as a [`RobotSpec`] asks for it;
@@ -17,6 +19,9 @@ mod many_joints_tests;
 pub(crate) mod origin_quaternion;
 pub(crate) mod parse;
 pub(crate) mod scan;
+pub(crate) mod unused_elements;
+#[cfg(test)]
+mod unused_elements_tests;
 #[cfg(test)]
 mod tests;
 

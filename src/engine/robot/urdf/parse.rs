@@ -30,13 +30,14 @@ fn root_element(text: &str) -> Option<&str> {
 
 pub(super) fn parse(text: &str) -> Result<urdf_rs::Robot, UrdfError> {
     let scanned = scan(text)?;
-    let mut robot = parse_scanned(text)?;
+    let mut robot = parse_scanned(&scanned.unused.blanked(text), text)?;
     check_quaternions(&mut robot, &scanned)?;
     Ok(robot)
 }
 
-fn parse_scanned(text: &str) -> Result<urdf_rs::Robot, UrdfError> {
-    let parsed = urdf_rs::read_from_string(text);
+/// `read` is the text urdf-rs reads, `text` as given; they name the same root element.
+fn parse_scanned(read: &str, text: &str) -> Result<urdf_rs::Robot, UrdfError> {
+    let parsed = urdf_rs::read_from_string(read);
     let message = |e: &dyn std::fmt::Display| e.to_string().replace('\n', " ");
     match parsed {
         Err(e) => {

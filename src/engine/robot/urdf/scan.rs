@@ -1,10 +1,12 @@
 //! A first, flat pass over a URDF's XML before urdf-rs reads it: urdf-rs converts the element
-//! tree recursively, so the nesting is bounded here first, and the joints' `quat_xyzw`
-//! origins, which urdf-rs turns into `rpy`, are kept to be checked.
+//! tree recursively, so the nesting is bounded here first, the joints' `quat_xyzw` origins,
+//! which urdf-rs turns into `rpy`, are kept to be checked, and the elements babble does not
+//! read are found, to be blanked out.
 
 use quick_xml::events::{BytesStart, Event};
 
 use super::error::UrdfError;
+use super::unused_elements::{UnusedElements, is_read};
 
 /// The deepest nesting of elements read, the `<robot>` element being level 1. urdf-rs converts
 /// the element tree recursively, and a few thousand levels overflow the stack; real robots
@@ -20,6 +22,8 @@ pub(super) struct Scan {
     /// `quat_xyzw` of each `<origin>` in a `<joint>`, by the joint's position among the
     /// `<robot>`'s joints; only from URDF 1.1 on, as urdf-rs ignores it before.
     pub(super) joint_quaternions: Vec<(usize, String)>,
+    /// The elements babble does not read.
+    pub(super) unused: UnusedElements,
 }
 
 /// Whether the `<robot>`'s `version` is 1.1 or later, read as urdf-rs reads it: a missing or
@@ -53,14 +57,20 @@ pub(super) fn scan(text: &str) -> Result<Scan, UrdfError> {
     reader.config_mut().allow_unmatched_ends = true;
     let mut scan = Scan {
         joint_quaternions: Vec::new(),
+        unused: UnusedElements::default(),
+    };
+    let position = |reader: &quick_xml::Reader<&[u8]>| {
+        usize::try_from(reader.buffer_position()).unwrap_or(usize::MAX)
     };
     let (mut depth, mut elements, mut joints) = (0usize, 0usize, 0usize);
     let (mut quaternions, mut in_joint) = (false, false);
     loop {
+        let before = position(&reader);
         let (element, opens) = match reader.read_event() {
             Ok(Event::Start(e)) => (e, true),
             Ok(Event::Empty(e)) => (e, false),
-            Ok(Event::End(_)) => {
+            Ok(Event::End(e)) => {
+                scan.unused.end(e.name().as_ref(), position(&reader));
                 depth = depth.saturating_sub(1);
                 continue;
             }
@@ -73,6 +83,7 @@ pub(super) fn scan(text: &str) -> Result<Scan, UrdfError> {
                 let rest = text.as_bytes().get(at..).unwrap_or_default();
                 let more = rest.iter().filter(|&&b| b == b'<').count();
                 if depth + more <= URDF_DEPTH_LIMIT && elements + more <= URDF_ELEMENT_LIMIT {
+                    scan.unused.clear();
                     return Ok(scan);
                 }
                 let line = e.to_string().replace('\n', " ");
@@ -87,6 +98,11 @@ pub(super) fn scan(text: &str) -> Result<Scan, UrdfError> {
             return Err(UrdfError::TooDeep(URDF_DEPTH_LIMIT));
         }
         let name = element.local_name();
+        if scan.unused.skipping() || !is_read(depth, in_joint, name.as_ref()) {
+            let end = position(&reader);
+            scan.unused
+                .start(element.name().as_ref(), before, end, opens);
+        }
         match (depth, name.as_ref()) {
             (0, _) => quaternions = reads_quaternions(&element),
             (1, kind) => {
