@@ -51,7 +51,11 @@ impl KinematicTree {
         for step in self.steps.iter().rev() {
             let a = step.active;
             let (mid, half) = (f64x4::splat(scale[a].0), f64x4::splat(scale[a].1));
-            let v: [f64x4; G] = std::array::from_fn(|g| mid + half * command(g, a));
+            let mut v: [f64x4; G] = std::array::from_fn(|g| mid + half * command(g, a));
+            if let Some(follow) = &step.follow {
+                let (times, plus) = (f64x4::splat(follow.multiplier), f64x4::splat(follow.offset));
+                v = v.map(|v| times * v + plus);
+            }
             p = step.apply_groups(v, p, &mut sin_cos);
         }
         p

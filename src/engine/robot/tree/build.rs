@@ -63,11 +63,18 @@ impl KinematicTree {
 
         let mut steps = Vec::new();
         let mut fixed = Affine::IDENTITY;
+        // The active joints that move the effector through a mimic joint on the path.
+        let mut drives_path = vec![false; active_order.len()];
         for &j in &path {
             let joint = &joints[j];
             fixed = fixed.then(&joint.origin);
-            match joint.active {
-                Some(a) if joint.kind != JointKind::Fixed => {
+            let driver = match (joint.active, joint.follows) {
+                (Some(a), _) => Some((a, None)),
+                (None, Some(follow)) => Some((follow.active, Some(follow))),
+                (None, None) => None,
+            };
+            match driver {
+                Some((a, follow)) if joint.kind != JointKind::Fixed => {
                     let axis = joint.axis;
                     let motion = match joint.kind {
                         JointKind::Prismatic => Move::Slide(axis),
@@ -81,7 +88,9 @@ impl KinematicTree {
                         translation_only: fixed.r == Affine::IDENTITY.r,
                         motion,
                         active: a,
+                        follow,
                     });
+                    drives_path[a] |= follow.is_some();
                     fixed = Affine::IDENTITY;
                 }
                 _ => fixed = fixed.then(&motion(joint.kind, joint.axis, joint.frozen)),
@@ -97,14 +106,15 @@ impl KinematicTree {
         }
         let active = active_index
             .iter()
-            .map(|&j| {
+            .enumerate()
+            .map(|(a, &j)| {
                 let joint = &joints[j];
                 ActiveJoint {
                     name: joint.name.clone(),
                     kind: joint.kind,
                     axis: joint.axis,
                     limits: joint.limits,
-                    moves_effector: on_path[j],
+                    moves_effector: on_path[j] || drives_path[a],
                 }
             })
             .collect();
@@ -119,6 +129,8 @@ impl KinematicTree {
             effector_point_m,
             steps,
             tail_m,
+            path,
+            mimics: Vec::new(),
         }
     }
 }

@@ -2,7 +2,7 @@
 //! and the tree's shape for drawing.
 
 use super::affine::Affine;
-use super::joints::{JointKind, motion};
+use super::joints::{JointKind, TreeJoint, motion};
 use super::kinematic_tree::KinematicTree;
 
 impl KinematicTree {
@@ -10,7 +10,7 @@ impl KinematicTree {
     fn link_frames(&self, q: &[f64]) -> Vec<Affine> {
         let mut frames = vec![Affine::IDENTITY; self.links.len()];
         for joint in &self.joints {
-            let v = joint.active.map_or(joint.frozen, |a| q[a]);
+            let v = joint.value(q);
             frames[joint.child] = frames[joint.parent]
                 .then(&joint.origin)
                 .then(&motion(joint.kind, joint.axis, v));
@@ -19,21 +19,19 @@ impl KinematicTree {
     }
 
     /// Positional Jacobian ∂p/∂q (radians, metres), row-major 3 × m; zero columns for joints
-    /// that don't move the effector.
+    /// that don't move the effector. A mimic joint on the path adds its own column, times its
+    /// multiplier, to the column of the active joint it follows.
     pub fn jacobian(&self, q: &[f64]) -> Vec<f64> {
         let m = self.joints();
         let frames = self.link_frames(q);
         let tip = frames[self.effector_link].apply(self.effector_point_m);
         let mut jac = vec![0.0; 3 * m];
-        for (a, joint) in self.active.iter().enumerate() {
-            if !joint.moves_effector {
-                continue;
-            }
-            let tj = &self.joints[self.active_index[a]];
-            // The joint's own frame: its parent's frame and origin, before its motion.
+        // The motion's own column: the joint's frame is its parent's frame and origin, before
+        // its motion.
+        let column = |tj: &TreeJoint| {
             let frame = frames[tj.parent].then(&tj.origin);
             let k = frame.rotate(tj.axis);
-            let column = match tj.kind {
+            match tj.kind {
                 JointKind::Prismatic => k,
                 _ => {
                     let d = [
@@ -47,9 +45,26 @@ impl KinematicTree {
                         k[0] * d[1] - k[1] * d[0],
                     ]
                 }
-            };
-            for (row, value) in column.iter().enumerate() {
-                jac[row * m + a] = *value;
+            }
+        };
+        let moving = || {
+            self.path
+                .iter()
+                .map(|&j| &self.joints[j])
+                .filter(|tj| tj.kind != JointKind::Fixed)
+        };
+        for tj in moving() {
+            if let Some(a) = tj.active {
+                for (row, value) in column(tj).iter().enumerate() {
+                    jac[row * m + a] = *value;
+                }
+            }
+        }
+        for tj in moving() {
+            if let (None, Some(follow)) = (tj.active, tj.follows) {
+                for (row, value) in column(tj).iter().enumerate() {
+                    jac[row * m + follow.active] += follow.multiplier * value;
+                }
             }
         }
         jac

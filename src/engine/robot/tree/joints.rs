@@ -45,6 +45,37 @@ pub struct ActiveJoint {
     pub moves_effector: bool,
 }
 
+/// A joint that follows another instead of being commanded, as its URDF `<mimic>` says: its
+/// value is multiplier · (the master's value) + offset.
+#[derive(Clone, Debug, PartialEq)]
+pub struct MimicJoint {
+    /// The joint's name in the URDF.
+    pub name: String,
+    /// The joint it follows, as the URDF names it (itself perhaps a mimic joint).
+    pub master: String,
+    /// 1 unless the URDF gives another.
+    pub multiplier: f64,
+    /// Radians or metres; 0 unless the URDF gives another.
+    pub offset: f64,
+}
+
+/// How a mimic joint follows an active joint, its chain of masters composed into one line:
+/// value = multiplier · q\[active\] + offset.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Follow {
+    pub(crate) active: usize,
+    pub(crate) multiplier: f64,
+    pub(crate) offset: f64,
+}
+
+impl Follow {
+    /// The mimic joint's value for its active master's value `q`.
+    #[inline(always)]
+    pub(crate) fn value(&self, q: f64) -> f64 {
+        self.multiplier * q + self.offset
+    }
+}
+
 /// One joint of the whole tree, as the builder hands it over.
 #[derive(Clone, Debug, PartialEq)]
 pub(crate) struct TreeJoint {
@@ -59,8 +90,21 @@ pub(crate) struct TreeJoint {
     pub(crate) limits: Option<(f64, f64)>,
     /// Index into the active joints, if the learner commands this joint.
     pub(crate) active: Option<usize>,
-    /// The value of a joint that is neither active nor fixed.
+    /// The active joint a mimic joint follows, if its chain of masters ends at one.
+    pub(crate) follows: Option<Follow>,
+    /// The value of a joint that is neither active nor fixed and follows no active joint.
     pub(crate) frozen: f64,
+}
+
+impl TreeJoint {
+    /// The joint's value at active joint values `q`.
+    pub(crate) fn value(&self, q: &[f64]) -> f64 {
+        match (self.active, self.follows) {
+            (Some(a), _) => q[a],
+            (None, Some(follow)) => follow.value(q[follow.active]),
+            (None, None) => self.frozen,
+        }
+    }
 }
 
 /// A joint's motion, given its value q (radians or metres).

@@ -4,10 +4,11 @@
 //!
 //! URDF convention: child = parent · Trans(xyz) · Rz(yaw)·Ry(pitch)·Rx(roll) · motion, with the
 //! motion Rot(axis, q) for revolute and continuous joints, Trans(axis · q) for prismatic ones and
-//! the identity for fixed ones. Built by `engine::urdf`, which checks the file first.
+//! the identity for fixed ones. A mimic joint's q is its master's times its multiplier plus its
+//! offset. Built by `engine::urdf`, which checks the file first.
 
 use super::affine::Affine;
-use super::joints::{ActiveJoint, TreeJoint};
+use super::joints::{ActiveJoint, MimicJoint, TreeJoint};
 use super::path::{Move, Step};
 
 /// A robot described by URDF, read as the serial chain from its root to one effector point,
@@ -28,6 +29,10 @@ pub struct KinematicTree {
     pub(in crate::engine::robot) steps: Vec<Step>,
     /// The effector point in the frame after the last step.
     pub(in crate::engine::robot) tail_m: [f64; 3],
+    /// The joints from the root to the effector link, root first, as indices into `joints`.
+    pub(in crate::engine::robot) path: Vec<usize>,
+    /// The joints that follow another, in file order.
+    pub(in crate::engine::robot) mimics: Vec<MimicJoint>,
 }
 
 impl KinematicTree {
@@ -39,6 +44,11 @@ impl KinematicTree {
     /// The joints the learner commands, in its order.
     pub fn active(&self) -> &[ActiveJoint] {
         &self.active
+    }
+
+    /// The joints that follow another instead of being commanded, in file order.
+    pub fn mimic_joints(&self) -> &[MimicJoint] {
+        &self.mimics
     }
 
     /// The robot's name in its URDF.
@@ -68,7 +78,7 @@ impl KinematicTree {
     pub fn effector(&self, q: &[f64]) -> [f64; 3] {
         let mut p = self.tail_m;
         for step in self.steps.iter().rev() {
-            let v = q[step.active];
+            let v = step.value(q[step.active]);
             p = match step.motion {
                 Move::RotX => {
                     let (s, c) = v.sin_cos();

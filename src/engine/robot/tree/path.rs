@@ -3,6 +3,7 @@
 //! into the steps' constant transforms.
 
 use super::affine::Affine;
+use super::joints::Follow;
 
 /// How a path joint moves the point beyond it; axis-aligned rotations are the common case in
 /// URDF and need no Rodrigues.
@@ -15,7 +16,8 @@ pub(crate) enum Move {
     Slide([f64; 3]),
 }
 
-/// p ← fixed · Motion(q_active) · p.
+/// p ← fixed · Motion(v) · p, v the active joint's value, or the value of a mimic joint that
+/// follows it.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(crate) struct Step {
     pub(crate) fixed: Affine,
@@ -24,4 +26,17 @@ pub(crate) struct Step {
     pub(crate) translation_only: bool,
     pub(crate) motion: Move,
     pub(crate) active: usize,
+    /// The step's joint is a mimic joint following the active one.
+    pub(crate) follow: Option<Follow>,
+}
+
+impl Step {
+    /// The step's joint value for its active joint's value `q`.
+    #[inline(always)]
+    pub(crate) fn value(&self, q: f64) -> f64 {
+        match &self.follow {
+            None => q,
+            Some(follow) => follow.value(q),
+        }
+    }
 }

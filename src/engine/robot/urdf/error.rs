@@ -112,11 +112,46 @@ pub enum UrdfError {
         /// The joint's URDF type: "floating", "planar" or "spherical".
         kind: &'static str,
     },
-    /// A joint on the chain from the root to the effector link has a `<mimic>` element.
+    /// A joint listed as frozen has a `<mimic>` element: it follows its master instead.
     #[error(
-        "joint {0:?} between the root and the effector link is a mimic joint; babble does not support mimic joints there"
+        "frozen joint {joint:?} is a mimic joint; it follows joint {master:?}, which can be frozen instead"
     )]
-    MimicOnPath(String),
+    FrozenMimic {
+        /// The joint's name.
+        joint: String,
+        /// The joint its `<mimic>` names.
+        master: String,
+    },
+    /// A `<mimic>` names a joint the URDF does not define.
+    #[error("joint {joint:?} mimics joint {master:?}, which the URDF does not define")]
+    UnknownMimicMaster {
+        /// The mimic joint's name.
+        joint: String,
+        /// The name its `<mimic>` gives.
+        master: String,
+    },
+    /// A `<mimic>` names a joint that does not move.
+    #[error(
+        "joint {joint:?} mimics joint {master:?}, which is {kind}; a mimic joint's master must be revolute, continuous or prismatic"
+    )]
+    MimicMasterKind {
+        /// The mimic joint's name.
+        joint: String,
+        /// Its master's name.
+        master: String,
+        /// The master's URDF type, such as "fixed".
+        kind: &'static str,
+    },
+    /// Mimic joints follow one another round in a circle.
+    #[error(
+        "joint {joint:?} follows itself through a cycle of mimic joints ({cycle}); a chain of mimic joints must end at a joint that is no mimic"
+    )]
+    MimicCycle {
+        /// A joint on the cycle.
+        joint: String,
+        /// The joints on the cycle, comma-separated, each followed by its master.
+        cycle: String,
+    },
     /// The effector point, a frozen value, or a joint's origin (`xyz`, `rpy` or `quat_xyzw`),
     /// axis or limits holds a NaN or an infinity.
     #[error("non-finite number in {0}; every number must be finite")]

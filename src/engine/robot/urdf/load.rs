@@ -5,9 +5,10 @@ use std::collections::HashMap;
 use std::path::Path;
 
 use super::error::UrdfError;
+use super::mimic::{mimic_joints, resolve};
 use super::parse::{ParsedUrdf, Structure, finite, kind_name, list, movable};
 use crate::engine::robot::tree::affine::Affine;
-use crate::engine::robot::tree::joints::{JointKind, TreeJoint};
+use crate::engine::robot::tree::joints::{Follow, JointKind, TreeJoint};
 use crate::engine::robot::tree::kinematic_tree::KinematicTree;
 use crate::engine::text_file::read_text_file;
 
@@ -21,7 +22,8 @@ pub struct RobotSpec {
     /// None: every revolute, continuous and prismatic joint of the URDF that is not a mimic
     /// joint, in file order.
     pub active_joints: Option<Vec<String>>,
-    /// Values of joints that are neither active nor fixed; the others stay at 0.
+    /// Values of joints that are neither active, fixed nor mimic joints; the others stay at 0,
+    /// and mimic joints follow their masters.
     pub frozen_joints: Vec<(String, f64)>,
 }
 
@@ -181,8 +183,39 @@ fn tree_of(
                 kind: kind_name(&joint.joint_type),
             });
         }
+        if let Some(mimic) = &joint.mimic {
+            return Err(UrdfError::FrozenMimic {
+                joint: joint.name.clone(),
+                master: mimic.joint.clone(),
+            });
+        }
         finite(&[*value], || format!("the frozen value of joint {name:?}"))?;
         frozen[j] = *value;
+    }
+
+    // A mimic joint follows the active joint its masters lead to, or keeps the frozen value
+    // it gets from a master that is not active.
+    let mimics = mimic_joints(&robot, &by_name)?;
+    let resolved = resolve(robot.joints.len(), &mimics, |j| {
+        robot.joints[j].name.clone()
+    })?;
+    let mut active_of = vec![None; robot.joints.len()];
+    for (a, &j) in active.iter().enumerate() {
+        active_of[j] = Some(a);
+    }
+    let mut follows = vec![None; robot.joints.len()];
+    for (j, r) in resolved.iter().enumerate() {
+        let Some(r) = r else { continue };
+        match active_of[r.master] {
+            Some(active) => {
+                follows[j] = Some(Follow {
+                    active,
+                    multiplier: r.multiplier,
+                    offset: r.offset,
+                });
+            }
+            None => frozen[j] = r.multiplier * frozen[r.master] + r.offset,
+        }
     }
 
     // The joints from the effector link up to the root.
@@ -202,16 +235,14 @@ fn tree_of(
         finite(&joint.origin.rpy[..], || {
             format!("the origin rpy of joint {name:?}")
         })?;
-        if on_path[j] {
-            if !movable(&joint.joint_type) && joint.joint_type != urdf_rs::JointType::Fixed {
-                return Err(UrdfError::UnsupportedOnPath {
-                    joint: name.clone(),
-                    kind: kind_name(&joint.joint_type),
-                });
-            }
-            if joint.mimic.is_some() {
-                return Err(UrdfError::MimicOnPath(name.clone()));
-            }
+        if on_path[j]
+            && !movable(&joint.joint_type)
+            && joint.joint_type != urdf_rs::JointType::Fixed
+        {
+            return Err(UrdfError::UnsupportedOnPath {
+                joint: name.clone(),
+                kind: kind_name(&joint.joint_type),
+            });
         }
         let kind = match joint.joint_type {
             urdf_rs::JointType::Revolute => JointKind::Revolute,
@@ -237,10 +268,11 @@ fn tree_of(
             axis,
             limits,
             active: None,
+            follows: follows[j],
             frozen: frozen[j],
         });
     }
-    Ok(KinematicTree::build(
+    let mut tree = KinematicTree::build(
         robot.name.clone(),
         s.links,
         s.root,
@@ -248,7 +280,9 @@ fn tree_of(
         &active,
         effector,
         spec.effector_point,
-    ))
+    );
+    tree.mimics = mimics.into_iter().map(|(_, _, mimic)| mimic).collect();
+    Ok(tree)
 }
 
 /// Errors naming the first active joint without finite limits lower < upper, which babble

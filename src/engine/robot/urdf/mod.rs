@@ -7,6 +7,7 @@
 //!   that urdf-rs can't refuse a robot for it;
 //! - `origin_quaternion`: the joints' `quat_xyzw` origins checked;
 //! - `parse`: the text read and checked to be one tree of links and joints;
+//! - `mimic`: joints that follow another, chains of them resolved;
 //! - `load`: [`load_tree`], the tree the learner drives, as a [`RobotSpec`] asks for it;
 //! - `built_in`: the robots babble brings along;
 //! - `error`: [`UrdfError`], why a URDF can't be used.
@@ -16,14 +17,17 @@ pub(crate) mod error;
 pub(crate) mod load;
 #[cfg(test)]
 mod many_joints_tests;
+pub(crate) mod mimic;
+#[cfg(test)]
+mod mimic_tests;
 pub(crate) mod origin_quaternion;
 pub(crate) mod parse;
 pub(crate) mod scan;
+#[cfg(test)]
+mod tests;
 pub(crate) mod unused_elements;
 #[cfg(test)]
 mod unused_elements_tests;
-#[cfg(test)]
-mod tests;
 
 pub use built_in::{BUILT_IN_ROBOTS, built_in_spec, built_in_tree, built_in_urdf};
 pub use error::UrdfError;

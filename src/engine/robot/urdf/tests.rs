@@ -195,11 +195,11 @@ fn joint_kinds_on_and_off_the_path() {
         r#"<link name="d"/><joint name="copy" type="revolute"><parent link="c"/><child link="d"/>
            <axis xyz="1 0 0"/>{LIMIT}<mimic joint="j1"/></joint>"#
     ));
-    let e = err(&mimic, &spec("d"));
-    assert!(matches!(e, UrdfError::MimicOnPath(_)), "{e}");
-    // Off the path, a mimic joint is left out of the default active joints ...
-    let tree = load_tree(&mimic, &spec("c"));
-    assert_eq!(tree.map(|t| t.joints()).ok(), Some(2));
+    // On the path or off it, a mimic joint is left out of the default active joints ...
+    for effector in ["c", "d"] {
+        let tree = load_tree(&mimic, &spec(effector));
+        assert_eq!(tree.map(|t| t.joints()).ok(), Some(2));
+    }
     // ... and refused as an active one.
     let e = err(&mimic, &active(&["j1", "copy"]));
     assert!(matches!(e, UrdfError::MimicActive(_)), "{e}");
