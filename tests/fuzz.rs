@@ -308,6 +308,7 @@ fn the_corpus_replays() {
         corpus("tests/fuzz/urdf", "urdf"),
         corpus("tests/robots", "urdf"),
         corpus("tests/robots/bad", "urdf"),
+        corpus("tests/robots/real", "urdf"),
         corpus("assets/robots", "urdf"),
     ]
     .concat();

@@ -227,3 +227,78 @@ fn posing_the_humanoid_by_damped_least_squares() {
         "stays within the limits"
     );
 }
+
+/// Real robots' files from example-robot-data (`tests/robots/real`, see the README there):
+/// babble's effector positions at several postures against pinocchio's, written by
+/// `scripts/robot-fk-reference.py` into `tests/robots/real/fk-reference.json` (the script says
+/// how to regenerate it). Mimic joints, Panda's and Romeo's fingers among them, follow their
+/// masters. `BABBLE_FK_REFERENCE=FILE` checks another reference file, its URDF files beside it.
+#[test]
+fn real_robots_effectors_are_pinocchios_to_a_nanometre() {
+    use babble::engine::urdf::{RobotSpec, load_tree_file};
+    use std::path::PathBuf;
+
+    let reference = std::env::var_os("BABBLE_FK_REFERENCE")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| PathBuf::from("tests/robots/real/fk-reference.json"));
+    let dir = reference.parent().map(PathBuf::from).unwrap_or_default();
+    let text = std::fs::read_to_string(&reference)
+        .unwrap_or_else(|e| panic!("{}: {e}", reference.display()));
+    let document: serde_json::Value =
+        serde_json::from_str(&text).unwrap_or_else(|e| panic!("{}: {e}", reference.display()));
+    let numbers = |v: &serde_json::Value| -> Vec<f64> {
+        let values = v.as_array().map(Vec::as_slice).unwrap_or_default();
+        values
+            .iter()
+            .filter_map(serde_json::Value::as_f64)
+            .collect()
+    };
+    let robots = document["robots"]
+        .as_array()
+        .map(Vec::as_slice)
+        .unwrap_or_default();
+    assert!(!robots.is_empty(), "{}: no robots", reference.display());
+    let mut compared = 0;
+    let mut wrong = Vec::new();
+    for robot in robots {
+        let (file, link) = (
+            robot["file"].as_str().unwrap_or_default(),
+            robot["effector_link"].as_str().unwrap_or_default(),
+        );
+        let spec = RobotSpec {
+            effector_link: link.to_owned(),
+            effector_point: [0.0; 3],
+            active_joints: None,
+            frozen_joints: Vec::new(),
+        };
+        let tree = load_tree_file(&dir.join(file), &spec)
+            .unwrap_or_else(|e| panic!("{file}, effector {link}: {e}"));
+        let names: Vec<&str> = tree.active().iter().map(|j| j.name.as_str()).collect();
+        let listed: Vec<&str> = robot["joints"]
+            .as_array()
+            .map(Vec::as_slice)
+            .unwrap_or_default()
+            .iter()
+            .filter_map(serde_json::Value::as_str)
+            .collect();
+        assert_eq!(names, listed, "{file}: the active joints");
+        let configurations = robot["configurations"].as_array();
+        for configuration in configurations.map(Vec::as_slice).unwrap_or_default() {
+            let q = numbers(&configuration["q"]);
+            let want = numbers(&configuration["position_m"]);
+            assert_eq!((q.len(), want.len()), (names.len(), 3), "{file}");
+            let got = tree.effector(&q);
+            let off_m = (0..3).map(|i| (got[i] - want[i]).abs()).fold(0.0, f64::max);
+            if off_m.is_nan() || off_m > 1e-9 {
+                wrong.push(format!("{file} {link} at {q:?}: {got:?} vs {want:?}"));
+            }
+            compared += 1;
+        }
+    }
+    assert!(
+        wrong.is_empty(),
+        "off by more than 1e-9 m:\n{}",
+        wrong.join("\n")
+    );
+    assert!(compared >= robots.len() * 2, "{compared} postures");
+}
