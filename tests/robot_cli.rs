@@ -3,6 +3,9 @@
 
 mod common;
 
+use std::path::Path;
+
+use babble::engine::urdf::{RobotSpec, load_tree_file};
 use common::{babble, stderr};
 
 fn stdout(o: &std::process::Output) -> String {
@@ -96,9 +99,125 @@ fn fk_normalised_and_from_a_file() {
     assert!(o.status.success(), "{}", stderr(&o));
     assert!(stdout(&o).starts_with("0.52468"), "{}", stdout(&o));
     let planar = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/robots/planar3.urdf");
-    let o = babble(&["robot", "fk", planar, "--q", "1.5707963267948966,0,0"]);
+    let q = ["--q", "1.5707963267948966,0,0"];
+    let o = babble(&[&["robot", "fk", planar][..], &q, &["--precision", "6"]].concat());
     assert!(o.status.success(), "{}", stderr(&o));
     assert_eq!(stdout(&o).trim(), "0.000000 1.000000 0.000000");
+}
+
+#[test]
+fn fk_prints_every_digit_unless_told_how_many() {
+    let planar = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/robots/planar3.urdf");
+    let spec = RobotSpec {
+        effector_link: "tip".into(),
+        effector_point: [0.0; 3],
+        active_joints: None,
+        frozen_joints: Vec::new(),
+    };
+    let tree = load_tree_file(Path::new(planar), &spec).unwrap_or_else(|e| panic!("{e}"));
+    let p = tree.effector(&[0.3, -0.7, 1.1]);
+    let o = babble(&["robot", "fk", planar, "--q", "0.3,-0.7,1.1"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    // Read back, the numbers are the ones computed, to the bit.
+    let printed: Vec<f64> = stdout(&o)
+        .split_whitespace()
+        .filter_map(|v| v.parse().ok())
+        .collect();
+    assert_eq!(printed, p, "{}", stdout(&o));
+    for (n, decimals) in [("0", 0), ("3", 3), ("12", 12)] {
+        let o = babble(&[
+            "robot",
+            "fk",
+            planar,
+            "--q",
+            "0.3,-0.7,1.1",
+            "--precision",
+            n,
+        ]);
+        assert!(o.status.success(), "{}", stderr(&o));
+        let want = p.map(|v| format!("{v:.decimals$}")).join(" ");
+        assert_eq!(stdout(&o).trim(), want);
+    }
+    let o = babble(&["robot", "fk", planar, "--q", "0,0,0", "--precision", "41"]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(stderr(&o).contains("--precision"), "{}", stderr(&o));
+}
+
+/// The joint table's rows, split at the columns the header's labels start at.
+fn columns(text: &str) -> Vec<Vec<String>> {
+    let lines: Vec<&str> = text.lines().collect();
+    let header = lines
+        .iter()
+        .position(|l| l.trim_start().starts_with("# "))
+        .unwrap_or_else(|| panic!("no joint table: {text}"));
+    let labels = ["name", "type", "axis", "limits", "moves effector"];
+    let starts: Vec<usize> = labels
+        .iter()
+        .map(|l| lines[header].find(l).unwrap_or(usize::MAX))
+        .collect();
+    lines[header + 1..]
+        .iter()
+        .take_while(|l| l.trim_start().starts_with(|c: char| c.is_ascii_digit()))
+        .map(|row| {
+            let chars: Vec<char> = row.chars().collect();
+            let mut cells = Vec::new();
+            for (k, &start) in starts.iter().enumerate() {
+                let end = starts.get(k + 1).copied().unwrap_or(chars.len());
+                let cell: String = chars[start.min(chars.len())..end.min(chars.len())]
+                    .iter()
+                    .collect();
+                // A cell neither starts mid-word nor runs into the next column.
+                assert!(
+                    start == 0 || chars.get(start - 1) == Some(&' '),
+                    "{row:?}\n{text}"
+                );
+                cells.push(cell.trim().to_owned());
+            }
+            cells
+        })
+        .collect()
+}
+
+#[test]
+fn show_fits_its_columns_to_long_names_and_lists_the_mimic_joints() {
+    let panda = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/robots/real/panda.urdf");
+    let o = babble(&["robot", "show", panda, "--effector-link", "panda_hand_tcp"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = stdout(&o);
+    let rows = columns(&text);
+    assert_eq!(rows.len(), 8, "{text}");
+    assert_eq!(rows[7][0], "panda_finger_joint1", "{text}");
+    assert_eq!(rows[7][1], "prismatic", "{text}");
+    assert_eq!(rows[7][3], "[0, 0.04] m", "{text}");
+    assert_eq!(rows[7][4], "no", "{text}");
+    assert!(
+        rows.iter()
+            .all(|r| r[1] == "revolute" || r[1] == "prismatic"),
+        "{text}"
+    );
+    let mimic: Vec<&str> = text
+        .lines()
+        .skip_while(|l| !l.starts_with("mimic "))
+        .collect();
+    assert_eq!(mimic.len(), 3, "{text}");
+    assert!(mimic[0].contains("1 joint follows another"), "{text}");
+    let words: Vec<&str> = mimic[2].split_whitespace().collect();
+    assert_eq!(
+        words,
+        ["panda_finger_joint2", "panda_finger_joint1", "1", "0"],
+        "{text}"
+    );
+    // Behind the mimic finger, the master finger moves the effector.
+    let o = babble(&[
+        "robot",
+        "show",
+        panda,
+        "--effector-link",
+        "panda_rightfinger",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let rows = columns(&stdout(&o));
+    assert!(rows.iter().all(|r| r[4] == "yes"), "{}", stdout(&o));
 }
 
 #[test]

@@ -20,7 +20,7 @@ pub struct RobotArgs {
 pub enum RobotCommand {
     /// List the built-in robots.
     List,
-    /// Show a robot's effector and its active joints in the learner's order.
+    /// Show a robot's effector, its active joints in the learner's order and its mimic joints.
     Show(RobotSource),
     /// Print the effector position (x y z, metres) for joint values.
     Fk(FkArgs),
@@ -50,7 +50,13 @@ pub struct FkArgs {
     /// The values are normalised: q = mid + v · half over each joint's limits.
     #[arg(long)]
     pub normalised: bool,
+    /// Decimals printed (default: as many as it takes to read the same numbers back).
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u8).range(..=MAX_PRECISION))]
+    pub precision: Option<u8>,
 }
+
+/// The most decimals `--precision` prints: past 17 significant digits they carry nothing.
+const MAX_PRECISION: i64 = 40;
 
 pub fn main(args: RobotArgs) -> anyhow::Result<()> {
     match args.command {
@@ -183,26 +189,86 @@ fn show(source: &RobotSource) -> anyhow::Result<()> {
         "joints    {} active, {moving} move the effector",
         tree.joints()
     ))?;
+    let header = ["#", "name", "type", "axis", "limits", "moves effector"].map(String::from);
+    let rows: Vec<[String; 6]> = tree
+        .active()
+        .iter()
+        .enumerate()
+        .map(|(i, joint)| {
+            let unit = unit(joint);
+            let limits = match joint.limits {
+                Some((lower, upper)) => format!("[{lower}, {upper}] {unit}"),
+                None => format!("none ({unit})"),
+            };
+            let [x, y, z] = joint.axis;
+            [
+                (i + 1).to_string(),
+                joint.name.clone(),
+                joint.kind.name().to_owned(),
+                format!("({x}, {y}, {z})"),
+                limits,
+                (if joint.moves_effector { "yes" } else { "no" }).to_owned(),
+            ]
+        })
+        .collect();
+    // At least as wide as the columns always were.
+    let widths = column_widths([3, 14, 10, 11, 28, 0], &rows);
+    for row in std::iter::once(&header).chain(&rows) {
+        let [i, rest @ ..] = row;
+        let mut line = format!("{i:>w$} ", w = widths[0]);
+        for (cell, &w) in rest.iter().zip(&widths[1..]) {
+            line.push_str(&format!(" {cell:<w$}"));
+        }
+        stdout::line(format_args!("{}", line.trim_end()))?;
+    }
+    show_mimics(&tree)
+}
+
+/// Each column's width: its widest cell's, or `minimum` if wider.
+fn column_widths<const N: usize>(minimum: [usize; N], rows: &[[String; N]]) -> [usize; N] {
+    let mut widths = minimum;
+    for row in rows {
+        for (width, cell) in widths.iter_mut().zip(row) {
+            *width = (*width).max(cell.chars().count());
+        }
+    }
+    widths
+}
+
+/// The joints that follow another, in a table of their own.
+fn show_mimics(tree: &KinematicTree) -> anyhow::Result<()> {
+    let mimics = tree.mimic_joints();
+    if mimics.is_empty() {
+        return Ok(());
+    }
+    let follow = if mimics.len() == 1 {
+        "joint follows"
+    } else {
+        "joints follow"
+    };
     stdout::line(format_args!(
-        "{:>3}  {:<14} {:<10} {:<11} {:<28} moves effector",
-        "#", "name", "type", "axis", "limits"
+        "mimic     {} {follow} another: value = multiplier · master + offset",
+        mimics.len()
     ))?;
-    for (i, joint) in tree.active().iter().enumerate() {
-        let unit = unit(joint);
-        let limits = match joint.limits {
-            Some((lower, upper)) => format!("[{lower}, {upper}] {unit}"),
-            None => format!("none ({unit})"),
-        };
-        let [x, y, z] = joint.axis;
-        stdout::line(format_args!(
-            "{:>3}  {:<14} {:<10} {:<11} {:<28} {}",
-            i + 1,
-            joint.name,
-            joint.kind.name(),
-            format!("({x}, {y}, {z})"),
-            limits,
-            if joint.moves_effector { "yes" } else { "no" }
-        ))?;
+    let header = ["name", "master", "multiplier", "offset"].map(String::from);
+    let rows: Vec<[String; 4]> = mimics
+        .iter()
+        .map(|m| {
+            [
+                m.name.clone(),
+                m.master.clone(),
+                m.multiplier.to_string(),
+                m.offset.to_string(),
+            ]
+        })
+        .collect();
+    let widths = column_widths([0; 4], &[&[header.clone()][..], &rows].concat());
+    for row in std::iter::once(&header).chain(&rows) {
+        let mut line = String::from("    ");
+        for (cell, &w) in row.iter().zip(&widths) {
+            line.push_str(&format!(" {cell:<w$}"));
+        }
+        stdout::line(format_args!("{}", line.trim_end()))?;
     }
     Ok(())
 }
@@ -258,5 +324,11 @@ fn fk(args: &FkArgs) -> anyhow::Result<()> {
             p[0], p[1], p[2]
         )));
     }
-    stdout::line(format_args!("{:.6} {:.6} {:.6}", p[0], p[1], p[2]))
+    match args.precision {
+        Some(n) => {
+            let n = usize::from(n);
+            stdout::line(format_args!("{:.n$} {:.n$} {:.n$}", p[0], p[1], p[2]))
+        }
+        None => stdout::line(format_args!("{} {} {}", p[0], p[1], p[2])),
+    }
 }
