@@ -3,8 +3,11 @@
 //! dynamics are ignored.
 //!
 //! - `scan`: a first pass bounding the XML's nesting and size before urdf-rs reads it;
+//! - `unused_elements`: what babble does not read (visuals, materials, ...), blanked out so
+//!   that urdf-rs can't refuse a robot for it;
 //! - `origin_quaternion`: the joints' `quat_xyzw` origins checked;
 //! - `parse`: the text read and checked to be one tree of links and joints;
+//! - `mimic`: joints that follow another, chains of them resolved;
 //! - `load`: [`load_tree`], the tree the learner drives, as a [`RobotSpec`] asks for it;
 //! - `built_in`: the robots babble brings along;
 //! - `error`: [`UrdfError`], why a URDF can't be used.
@@ -14,11 +17,17 @@ pub(crate) mod error;
 pub(crate) mod load;
 #[cfg(test)]
 mod many_joints_tests;
+pub(crate) mod mimic;
+#[cfg(test)]
+mod mimic_tests;
 pub(crate) mod origin_quaternion;
 pub(crate) mod parse;
 pub(crate) mod scan;
 #[cfg(test)]
 mod tests;
+pub(crate) mod unused_elements;
+#[cfg(test)]
+mod unused_elements_tests;
 
 pub use built_in::{BUILT_IN_ROBOTS, built_in_spec, built_in_tree, built_in_urdf};
 pub use error::UrdfError;
