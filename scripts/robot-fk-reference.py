@@ -35,10 +35,10 @@ import pinocchio as pin
 
 # (URDF file, effector link): the end of an arm, a finger or a foot.
 ROBOTS = [
-    ("ur5_robot.urdf", "tool0"),
-    ("panda.urdf", "panda_hand_tcp"),
+    ("../../../assets/robots/ur5.urdf", "tool0"),
+    ("../../../assets/robots/panda.urdf", "panda_hand_tcp"),
     # Behind panda_finger_joint2, which mimics panda_finger_joint1.
-    ("panda.urdf", "panda_rightfinger"),
+    ("../../../assets/robots/panda.urdf", "panda_rightfinger"),
     ("solo12.urdf", "FL_FOOT"),
     ("romeo.urdf", "r_gripper"),
     # Behind RFinger12 and RFinger13, which mimic RHand.

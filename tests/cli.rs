@@ -1248,4 +1248,14 @@ fn robot_task_prints_a_runnable_task_and_runs_warn_of_unreachable_targets() {
         err.contains("of the 125 targets of X* are out of the robot's reach from home"),
         "{err}"
     );
+    let out_text = String::from_utf8_lossy(&o.stdout).into_owned();
+    assert!(out_text.contains("% of X* reachable)"), "{out_text}");
+    let share = |dir: &Path| -> Option<f64> {
+        let text = std::fs::read_to_string(dir.join("summary.json")).expect("summary.json");
+        let summary: serde_json::Value = serde_json::from_str(&text).expect("JSON");
+        summary["reachable_share"].as_f64()
+    };
+    assert_eq!(share(&out), Some(1.0), "the suggested X* is reached");
+    let partly = share(&far).expect("a tree robot's summary gives the share");
+    assert!(partly > 0.0 && partly < 1.0, "{partly}");
 }

@@ -304,3 +304,13 @@ fn effector_noise_speeds_up_bootstrapping_only_under_the_samples_scale() {
         "weight_sum bootstraps faster without noise"
     );
 }
+
+/// The real arms' presets, on the X* babble chose for them, every trial within 1 mm after
+/// 10 000 epochs of least squares.
+#[test]
+fn the_ur5_and_the_panda_reach_their_cube_to_a_millimetre() {
+    for preset in ["ur5", "panda"] {
+        let finals = run(preset, &["trials=2", "eval_every=10000"]);
+        assert!(finals.iter().all(|&e| e < 1e-3), "{preset}: {finals:?}");
+    }
+}

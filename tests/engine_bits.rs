@@ -208,8 +208,8 @@ fn the_rows_of_every_variation_are_the_recorded_bits() {
 
 /// Every preset as `babble run` runs it, shortened (`epochs`, `eval_every`, and for the
 /// humanoid fewer variations): (preset, `--set`s, fingerprint of every trial's curve and
-/// final model). Recorded before the engine's files were laid out anew, so a move that
-/// changes what any preset learns fails here.
+/// final model). The paper's presets were recorded before the engine's files were laid out
+/// anew, so a move that changes what any preset learns fails here; the arms' when they came.
 const PRESETS: &[(&str, &[&str], u64)] = &[
     (
         "fig7-height",
@@ -230,6 +230,16 @@ const PRESETS: &[(&str, &[&str], u64)] = &[
         "fig10-humanoid",
         &["epochs=20", "eval_every=10", "trials=2"],
         0x6bc8_83cf_84c6_a858,
+    ),
+    (
+        "ur5",
+        &["epochs=100", "eval_every=50", "trials=2"],
+        0x1612_678e_a6d2_7cba,
+    ),
+    (
+        "panda",
+        &["epochs=100", "eval_every=50", "trials=2"],
+        0x26f5_5bf2_0626_3bcb,
     ),
 ];
 

@@ -180,7 +180,7 @@ fn columns(text: &str) -> Vec<Vec<String>> {
 
 #[test]
 fn show_fits_its_columns_to_long_names_and_lists_the_mimic_joints() {
-    let panda = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/robots/real/panda.urdf");
+    let panda = concat!(env!("CARGO_MANIFEST_DIR"), "/assets/robots/panda.urdf");
     let o = babble(&["robot", "show", panda, "--effector-link", "panda_hand_tcp"]);
     assert!(o.status.success(), "{}", stderr(&o));
     let text = stdout(&o);
@@ -250,15 +250,25 @@ fn bad_input_is_one_line_and_status_2() {
         &[
             "robot",
             "fk",
-            &bad("two_leaves.urdf"),
-            "--effector-link",
-            "right",
+            &bad("unlimited_revolute.urdf"),
             "--q",
-            "0,0",
+            "0",
             "--normalised",
         ],
-        "\"jr\" has no finite limits",
+        "\"j\" has no finite limits",
     );
+    // A continuous joint is normalised over one turn: q_n = 1 is π.
+    let o = babble(&[
+        "robot",
+        "fk",
+        &bad("two_leaves.urdf"),
+        "--effector-link",
+        "right",
+        "--q",
+        "0,1",
+        "--normalised",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
 }
 
 /// The headless frame of a 3-D robot: its front projection in the workspace. The links are

@@ -134,7 +134,7 @@ mod tests {
             "epochs: whole number; 1 to 1000000000",
             "targets_x: [min, max, count] (m); finite min < max; count 2 to 10000",
             "strategy: choice; goal, motor, direct",
-            "robot: text; planar, humanoid15 or a path to a .urdf file",
+            "robot: text; planar, humanoid15, ur5, panda or a path to a .urdf file",
             "default: 2 (height), 3 (position); tree robots:",
         ] {
             assert!(text.contains(stated), "`{stated}` missing:\n{text}");

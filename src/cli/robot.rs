@@ -74,6 +74,8 @@ pub fn main(args: RobotArgs) -> anyhow::Result<()> {
 fn description(name: &str) -> &'static str {
     match name {
         "humanoid15" => "the paper's 15-DOF humanoid (JVRC-1 layout), right hand",
+        "ur5" => "Universal Robots UR5, its tool flange (example-robot-data, BSD)",
+        "panda" => "Franka Emika Panda, its hand, fingers closed (example-robot-data, Apache-2.0)",
         _ => "",
     }
 }

@@ -3,7 +3,7 @@
 
 use clap::Args;
 
-use babble::engine::{REACHED_M, manipulability, reachable_share};
+use babble::engine::{REACHED_M, manipulability};
 use babble::experiment::{Config, ConfigSource};
 
 use super::stdout;
@@ -51,13 +51,11 @@ fn toml_string(text: &str) -> String {
     toml::Value::String(text.to_string()).to_string()
 }
 
-/// The share of `config`'s X* the robot reaches from home, as `babble robot task` states it.
+/// The share of `config`'s X* the robot reaches from home, and X*'s size.
 pub fn reach_note(config: &Config) -> (f64, usize) {
     let params = config.learner_params();
-    let targets = params.targets.evaluation_points();
-    let count = targets.len() / params.observation.dims();
-    let share = reachable_share(&params.robot, params.observation, &params.home, &targets);
-    (share, count)
+    let count = params.targets.evaluation_points().len() / params.observation.dims();
+    (config.reachable_share().unwrap_or(1.0), count)
 }
 
 /// The config's task keys as TOML, under comments on reach and manipulability.

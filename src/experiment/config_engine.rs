@@ -4,6 +4,7 @@
 use super::config::Config;
 use crate::engine::{
     Arm, JointLimits, LearnerParams, Observation, Robot, SensoryNoise, TargetSet, Task,
+    reachable_share,
 };
 
 impl Config {
@@ -81,5 +82,19 @@ impl Config {
             engine: self.engine,
             robot,
         }
+    }
+
+    /// For a tree robot, the share of X*'s targets it reaches from home (see
+    /// `engine::reachable_share`); None for the planar arm, whose X* the paper chose.
+    pub fn reachable_share(&self) -> Option<f64> {
+        self.loaded_robot.as_ref()?;
+        let params = self.learner_params();
+        let targets = params.targets.evaluation_points();
+        Some(reachable_share(
+            &params.robot,
+            params.observation,
+            &params.home,
+            &targets,
+        ))
     }
 }

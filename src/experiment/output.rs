@@ -222,6 +222,10 @@ pub struct Summary {
     pub wall_secs: f64,
     /// Epochs of all trials together per second of wall time.
     pub epochs_per_sec: f64,
+    /// For a tree robot, the share of X*'s targets it reaches from home (`babble robot task`
+    /// says how that is judged): an error over targets it cannot reach is not all learning's.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub reachable_share: Option<f64>,
 }
 
 impl Summary {
@@ -246,14 +250,25 @@ impl Summary {
             } else {
                 0.0
             },
+            reachable_share: None,
         }
+    }
+
+    /// With the share of X* the robot reaches from home.
+    pub fn with_reachable_share(mut self, share: Option<f64>) -> Self {
+        self.reachable_share = share;
+        self
     }
 
     /// One line for the terminal.
     pub fn line(&self) -> String {
         let errors = final_error_line(self.final_error_m);
+        let reach = match self.reachable_share {
+            Some(share) if share < 1.0 => format!(" ({:.0} % of X* reachable)", 100.0 * share),
+            _ => String::new(),
+        };
         format!(
-            "{} trials × {} epochs: {errors}; {} diverged; {:.1} s ({:.0} epochs/s)",
+            "{} trials × {} epochs: {errors}{reach}; {} diverged; {:.1} s ({:.0} epochs/s)",
             self.trials, self.epochs, self.diverged, self.wall_secs, self.epochs_per_sec
         )
     }

@@ -21,6 +21,8 @@ const PRESETS: &[(&str, &str)] = &[
         "fig10-humanoid",
         include_str!("../../assets/presets/fig10-humanoid.toml"),
     ),
+    ("ur5", include_str!("../../assets/presets/ur5.toml")),
+    ("panda", include_str!("../../assets/presets/panda.toml")),
 ];
 
 pub struct Preset {

@@ -179,7 +179,7 @@ pub fn load_text(
         let limits: Vec<(f64, f64)> = tree
             .active()
             .iter()
-            .map(|j| j.limits.unwrap_or((-1.0, 1.0)))
+            .map(|j| urdf::normalising_limits(j).unwrap_or((-1.0, 1.0)))
             .collect();
         JointSpace::normalised(&limits)
     } else {

@@ -23,7 +23,8 @@ pub fn run_trials(config: &Config, progress: &(dyn Fn(u64) + Sync)) -> RunResult
         .into_par_iter()
         .map(|trial| run_trial(config, trial, progress))
         .collect();
-    let summary = Summary::new(&trials, config.epochs, start.elapsed().as_secs_f64());
+    let summary = Summary::new(&trials, config.epochs, start.elapsed().as_secs_f64())
+        .with_reachable_share(config.reachable_share());
     RunResult { trials, summary }
 }
 

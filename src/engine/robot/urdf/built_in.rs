@@ -5,20 +5,36 @@ use super::load::{RobotSpec, load_tree};
 use crate::engine::robot::tree::kinematic_tree::KinematicTree;
 
 /// The built-in robots (`assets/robots/NAME.urdf`).
-pub const BUILT_IN_ROBOTS: &[&str] = &["humanoid15"];
+pub const BUILT_IN_ROBOTS: &[&str] = &["humanoid15", "ur5", "panda"];
 
 /// The text of a built-in robot's URDF.
 pub fn built_in_urdf(name: &str) -> Option<&'static str> {
     match name {
         "humanoid15" => Some(include_str!("../../../../assets/robots/humanoid15.urdf")),
+        "ur5" => Some(include_str!("../../../../assets/robots/ur5.urdf")),
+        "panda" => Some(include_str!("../../../../assets/robots/panda.urdf")),
         _ => None,
     }
 }
 
-/// The right hand of the paper's humanoid: the thumb base, off the forearm axis so that the
-/// forearm roll moves it; the 15 joints in the order of `shared/robots/humanoid15.md`.
+/// What each built-in robot learns with. The paper's humanoid: its right hand's thumb base,
+/// off the forearm axis so that the forearm roll moves it, and the 15 joints of IV-D. The UR5:
+/// its tool flange, all six joints. The Panda: the frame its hand is mounted by, the seven arm
+/// joints (the fingers stay closed).
 pub fn built_in_spec(name: &str) -> Option<RobotSpec> {
     match name {
+        "ur5" => Some(RobotSpec {
+            effector_link: "tool0".into(),
+            effector_point: [0.0; 3],
+            active_joints: None,
+            frozen_joints: Vec::new(),
+        }),
+        "panda" => Some(RobotSpec {
+            effector_link: "panda_hand".into(),
+            effector_point: [0.0; 3],
+            active_joints: Some((1..=7).map(|k| format!("panda_joint{k}")).collect()),
+            frozen_joints: Vec::new(),
+        }),
         "humanoid15" => Some(RobotSpec {
             effector_link: "r_wrist".into(),
             effector_point: [0.0, 0.033, -0.084],

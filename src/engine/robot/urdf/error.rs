@@ -177,7 +177,7 @@ pub enum UrdfError {
     /// An active joint, about to be normalised, is continuous, has no `<limit>`, is unbounded,
     /// or has equal lower and upper limits.
     #[error(
-        "joint {0:?} has no finite limits (lower < upper); babble learns robots from URDF in normalised joint units, which need them"
+        "joint {0:?} has no finite limits (lower < upper); babble learns robots from URDF in normalised joint units, which need them (a continuous joint spans one turn)"
     )]
     NoLimits(String),
     /// No joint is left for the learner to command: `active_joints` is empty, or the URDF has

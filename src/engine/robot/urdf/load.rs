@@ -8,7 +8,7 @@ use super::error::UrdfError;
 use super::mimic::{mimic_joints, resolve};
 use super::parse::{ParsedUrdf, Structure, finite, kind_name, list, movable};
 use crate::engine::robot::tree::affine::Affine;
-use crate::engine::robot::tree::joints::{Follow, JointKind, TreeJoint};
+use crate::engine::robot::tree::joints::{ActiveJoint, Follow, JointKind, TreeJoint};
 use crate::engine::robot::tree::kinematic_tree::KinematicTree;
 use crate::engine::text_file::read_text_file;
 
@@ -291,15 +291,26 @@ pub fn check_limits_for_normalising(tree: &KinematicTree) -> Result<(), UrdfErro
     normalising_scales(tree).map(|_| ())
 }
 
-/// (mid, half) of every active joint, for `KinematicTree::observe_batch`.
+/// (mid, half) of every active joint, for `KinematicTree::observe_batch`: over its limits, or
+/// over one turn, [−π, π], for a continuous joint without them.
 pub fn normalising_scales(tree: &KinematicTree) -> Result<Vec<(f64, f64)>, UrdfError> {
     tree.active()
         .iter()
-        .map(|joint| match joint.limits {
+        .map(|joint| match normalising_limits(joint) {
             Some((lower, upper)) if lower < upper => {
                 Ok(((lower + upper) / 2.0, (upper - lower) / 2.0))
             }
             _ => Err(UrdfError::NoLimits(joint.name.clone())),
         })
         .collect()
+}
+
+/// The interval a joint's normalised value spans: its limits, or one turn for a continuous
+/// joint without them.
+pub fn normalising_limits(joint: &ActiveJoint) -> Option<(f64, f64)> {
+    match (joint.limits, joint.kind) {
+        (Some(limits), _) => Some(limits),
+        (None, JointKind::Continuous) => Some((-std::f64::consts::PI, std::f64::consts::PI)),
+        (None, _) => None,
+    }
 }

@@ -4,7 +4,9 @@ use std::path::Path;
 
 use super::built_in::{BUILT_IN_ROBOTS, built_in_spec, built_in_tree, built_in_urdf};
 use super::error::UrdfError;
-use super::load::{RobotSpec, check_limits_for_normalising, load_tree, load_tree_file};
+use super::load::{
+    RobotSpec, check_limits_for_normalising, load_tree, load_tree_file, normalising_scales,
+};
 use super::parse::sole_leaf_link;
 use crate::engine::robot::arm::Arm;
 
@@ -259,20 +261,24 @@ fn axes_and_limits() {
     let crossed = robot("").replacen(r#"lower="-1" upper="1""#, r#"lower="1" upper="-1""#, 1);
     let e = err(&crossed, &spec("c"));
     assert!(matches!(e, UrdfError::LowerAboveUpper { .. }), "{e}");
-    // A continuous joint, and a revolute one without <limit>, can't be normalised.
-    for (from, to) in [(r#"type="revolute""#, r#"type="continuous""#), (LIMIT, "")] {
+    // A revolute joint without <limit> can't be normalised; a continuous one spans one turn.
+    let unlimited = |from: &str, to: &str| {
         let text = robot("").replacen(from, to, 1);
         let tree = match load_tree(&text, &spec("c")) {
             Ok(t) => t,
             Err(e) => panic!("{e}"),
         };
         assert_eq!(tree.active()[0].limits, None);
-        let e = check_limits_for_normalising(&tree);
-        assert!(
-            matches!(&e, Err(UrdfError::NoLimits(j)) if j == "j1"),
-            "{e:?}"
-        );
-    }
+        tree
+    };
+    let e = check_limits_for_normalising(&unlimited(LIMIT, ""));
+    assert!(
+        matches!(&e, Err(UrdfError::NoLimits(j)) if j == "j1"),
+        "{e:?}"
+    );
+    let continuous = unlimited(r#"type="revolute""#, r#"type="continuous""#);
+    let scales = normalising_scales(&continuous).expect("one turn");
+    assert_eq!(scales[0], (0.0, std::f64::consts::PI));
     // A non-unit axis is normalised.
     let long = robot("").replacen(r#"<axis xyz="0 0 1"/>"#, r#"<axis xyz="0 0 2"/>"#, 1);
     let tree = load_tree(&long, &spec("c"));
@@ -291,10 +297,11 @@ fn leaves() {
 
 #[test]
 fn built_ins_load() {
-    for name in BUILT_IN_ROBOTS {
-        let tree = built_in_tree(name).map(|t| t.map(|t| t.joints()).ok());
-        assert_eq!(tree, Some(Some(15)));
-    }
+    let joints: Vec<Option<usize>> = BUILT_IN_ROBOTS
+        .iter()
+        .map(|name| built_in_tree(name).and_then(|t| t.ok()).map(|t| t.joints()))
+        .collect();
+    assert_eq!(joints, [Some(15), Some(6), Some(7)], "{BUILT_IN_ROBOTS:?}");
     assert!(built_in_urdf("nope").is_none() && built_in_spec("nope").is_none());
 }
 
