@@ -181,6 +181,33 @@ fn gui_exit_after_seconds_saves_the_paced_window_and_what_it_shows() {
     );
 }
 
+/// `babble gui --set robot=FILE` opens the window on that robot and the task chosen for it,
+/// not on the default demo's planar height task.
+#[test]
+fn gui_opens_a_robot_file_on_its_own_task() {
+    let _server = ONE_SERVER.lock().unwrap_or_else(|e| e.into_inner());
+    let dir = tempfile::tempdir().expect("tempdir");
+    let shot = dir.path().join("arm4.png");
+    let Some((command, _)) = drivers::windowed(env!("CARGO_BIN_EXE_babble")) else {
+        return;
+    };
+    let args = [
+        "--set",
+        "robot=tests/robots/arm4.urdf",
+        "--exit-after-epochs",
+        "20",
+    ];
+    let status = run_gui(command, &args, &shot);
+    assert!(status.success(), "babble gui exited with {status}");
+    let facts = facts_beside(&shot);
+    assert!(
+        facts["robot"].as_str().is_some_and(|r| r.contains("arm4")),
+        "{facts}"
+    );
+    assert_eq!(facts["task"], "position", "{facts}");
+    assert_eq!(facts["epoch"], 20, "{facts}");
+}
+
 /// `babble gui --session FILE` goes on from a saved learner: started at its epoch 40 and told
 /// to stop at 60, the window shows epoch 60 of the same learner.
 #[test]

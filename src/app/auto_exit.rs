@@ -108,6 +108,8 @@ impl AutoScreenshot {
 /// What `PATH.json` says beside an automatic screenshot.
 #[derive(Clone, Debug, serde::Serialize)]
 struct ShotFacts {
+    robot: String,
+    task: &'static str,
     epoch: u64,
     stage: &'static str,
     speed: String,
@@ -120,6 +122,8 @@ impl ShotFacts {
         let snap = &published.snapshot;
         let stage = StageBounds::detect(&snap.history).stage_at(snap.epoch);
         Self {
+            robot: snap.params.robot.name(),
+            task: snap.params.task.name(),
             epoch: snap.epoch,
             stage: stage.name(),
             speed: published.speed.to_string(),

@@ -16,7 +16,8 @@ use super::args::{UsageError, print_note, unreachable_note};
 
 #[derive(Args)]
 pub struct GuiArgs {
-    /// A built-in preset (default: fig7-height, the 2-DOF height task of Fig. 5).
+    /// A built-in preset (default: fig7-height, the 2-DOF height task of Fig. 5; with
+    /// `--set robot=...`, none: the robot's own task).
     #[arg(long, value_name = "NAME", conflicts_with = "config")]
     pub preset: Option<String>,
     /// A TOML config file.
@@ -83,8 +84,11 @@ pub fn main(args: GuiArgs) -> anyhow::Result<()> {
     let config = match &session {
         Some(s) => s.config.clone(),
         None => {
+            // The default demo is the planar arm's; a robot of the user's starts from the
+            // defaults, its own task chosen for it.
+            let sets_robot = args.set.iter().any(|s| s.trim_start().starts_with("robot"));
             let preset = match (&args.preset, &args.config) {
-                (None, None) => Some("fig7-height".to_string()),
+                (None, None) if !sets_robot => Some("fig7-height".to_string()),
                 (p, _) => p.clone(),
             };
             let (config, note) = ConfigSource {

@@ -82,11 +82,11 @@ fn task_text(config: &Config) -> String {
         "# The task babble learns `{}` on unless told otherwise.\n\
          # Edit it, save it as a file and run it with `babble run --config FILE`.\n\
          # X*: {count} targets, {:.0} % reachable from home (to {:.0} mm by damped least squares).\n\
-         # Manipulability at home: {:.4} (√det(J·Jᵀ) of the effector position, m per rad).\n\
+         # Manipulability at home: {:.4} (√det(J·Jᵀ) of the observed coordinates, m per rad).\n\
          {body}",
         config.robot,
         100.0 * share,
         REACHED_M * 1e3,
-        manipulability(&params.robot, &params.home),
+        manipulability(&params.robot, params.observation, &params.home),
     )
 }

@@ -99,7 +99,9 @@ pub const SPECS: &[KeySpec] = &[
             },
             tree: &KeyDefault::PerTask {
                 height: &same("[\"z\"]"),
-                position: &same("[\"x\", \"y\", \"z\"]"),
+                position: &KeyDefault::Derived(
+                    "[\"x\", \"y\", \"z\"]; a URDF's effector moving in a plane: that plane's two",
+                ),
             },
         },
         meaning: "which effector coordinates form x",

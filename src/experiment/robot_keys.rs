@@ -16,7 +16,7 @@ use super::config::{Config, PLANAR};
 use super::error::ConfigError;
 use super::toml_values::Axis;
 use crate::engine::urdf::{self, RobotSpec};
-use crate::engine::{JointSpace, LATTICE_POINTS, Robot, TreeRobot, suggest};
+use crate::engine::{JointSpace, LATTICE_POINTS, Robot, Task, TreeRobot, suggest};
 
 /// Keys read before the robot is loaded, because loading it needs them.
 pub const KEYS: &[&str] = &[
@@ -216,6 +216,11 @@ pub fn apply_defaults(config: &mut Config, robot: &Arc<TreeRobot>) -> Result<(),
     config.targets_y = axis(task.bounds[1]);
     config.targets_z = axis(task.bounds[2]);
     config.home_rad = Some(robot.space.to_physical(&task.home));
+    // A robot that moves its effector in a plane observes that plane's coordinates.
+    if config.task == Task::Position && task.observation.dims() < 3 {
+        let names = task.observation.names();
+        config.observe = Some(names.iter().map(|n| n.to_string()).collect());
+    }
     Ok(())
 }
 

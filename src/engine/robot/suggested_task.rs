@@ -10,6 +10,9 @@
 //!   tenth of the robot's reach but at most [`MAX_HALF_EDGE_M`] (the paper's humanoid cube is
 //!   20 cm), shrunk by a quarter at a time (at most [`SHRINK_STEPS`] times) until every target
 //!   is reachable.
+//! - **Observed coordinates**: those the effector moves along at all (over the candidate
+//!   postures); a robot whose effector stays in a plane, such as a double pendulum, observes
+//!   the two coordinates of that plane, and its manipulability and reach are judged in them.
 //! - **Reachable**: a target is, when damped least squares from the home posture, within the
 //!   joint limits, brings the effector to [`REACHED_M`] of it. This finds postures near the home
 //!   posture's branch, which is where goal babbling from that home looks for them.
@@ -48,7 +51,9 @@ const IK_DAMPING_M: f64 = 1e-3;
 pub struct SuggestedTask {
     /// The home posture, in learner units.
     pub home: Vec<f64>,
-    /// √det(J·Jᵀ) of the effector position at home, J in metres per radian (or per metre).
+    /// The coordinates of the effector that move at all: the ones to observe.
+    pub observation: Observation,
+    /// √det(J·Jᵀ) of the observed coordinates at home, J in metres per radian (or per metre).
     pub manipulability: f64,
     /// X*'s box, (min, max) in metres for x, y and z.
     pub bounds: [(f64, f64); 3],
@@ -58,50 +63,55 @@ pub struct SuggestedTask {
 
 /// The task [`SuggestedTask`] describes, for a tree robot (a planar arm keeps the paper's).
 pub fn suggest(robot: &Robot) -> SuggestedTask {
-    let home = suggest_home(robot);
-    let manipulability = manipulability(robot, &home);
+    let candidates = home_candidates(robot);
+    let observation = moving_axes(robot, &candidates);
+    let home = best_home(robot, observation, candidates);
+    let manipulability = manipulability(robot, observation, &home);
     let centre = robot.effector(&home);
     let mut half_m = (0.1 * robot.reach_m(&home)).clamp(1e-3, MAX_HALF_EDGE_M);
     let cube = |half_m: f64| -> [(f64, f64); 3] {
         std::array::from_fn(|k| (centre[k] - half_m, centre[k] + half_m))
     };
     let mut bounds = cube(half_m);
-    let mut share = reachable_share(robot, Observation::SPATIAL, &home, &lattice(&bounds));
+    let mut share = reachable_share(robot, observation, &home, &lattice(&bounds, observation));
     for _ in 0..SHRINK_STEPS {
         if share >= 1.0 {
             break;
         }
         half_m *= 0.75;
         bounds = cube(half_m);
-        share = reachable_share(robot, Observation::SPATIAL, &home, &lattice(&bounds));
+        share = reachable_share(robot, observation, &home, &lattice(&bounds, observation));
     }
     SuggestedTask {
         home,
+        observation,
         manipulability,
         bounds,
         reachable_share: share,
     }
 }
 
-/// The [`LATTICE_POINTS`]³ targets spanning `bounds`, flattened (x, y, z per target).
-fn lattice(bounds: &[(f64, f64); 3]) -> Vec<f64> {
+/// The [`LATTICE_POINTS`]ⁿ targets spanning `bounds` on the observed axes, flattened.
+fn lattice(bounds: &[(f64, f64); 3], observation: Observation) -> Vec<f64> {
     let at =
         |(lo, hi): (f64, f64), i: usize| lo + (hi - lo) * i as f64 / (LATTICE_POINTS - 1) as f64;
-    let mut targets = Vec::with_capacity(3 * LATTICE_POINTS.pow(3));
-    for i in 0..LATTICE_POINTS {
-        for j in 0..LATTICE_POINTS {
-            for k in 0..LATTICE_POINTS {
-                targets.extend([at(bounds[0], i), at(bounds[1], j), at(bounds[2], k)]);
-            }
+    let axes = observation.axes();
+    let count = LATTICE_POINTS.pow(axes.len() as u32);
+    let mut targets = Vec::with_capacity(axes.len() * count);
+    for index in 0..count {
+        let mut rest = index;
+        for &axis in axes {
+            targets.push(at(bounds[axis], rest % LATTICE_POINTS));
+            rest /= LATTICE_POINTS;
         }
     }
     targets
 }
 
-/// The candidate of largest manipulability: q = 0 clamped, then [`HOME_CANDIDATES`] draws.
-fn suggest_home(robot: &Robot) -> Vec<f64> {
+/// q = 0 clamped into the limits, then [`HOME_CANDIDATES`] draws, in learner units.
+fn home_candidates(robot: &Robot) -> Vec<Vec<f64>> {
     let Some(tree) = robot.as_tree() else {
-        return vec![0.0; robot.joints()];
+        return vec![vec![0.0; robot.joints()]];
     };
     let mut zero = vec![0.0f64; robot.joints()];
     for (q, joint) in zero.iter_mut().zip(tree.tree.active()) {
@@ -110,8 +120,10 @@ fn suggest_home(robot: &Robot) -> Vec<f64> {
         }
     }
     let mut rng = ChaCha8Rng::seed_from_u64(0);
-    let draws = (0..HOME_CANDIDATES).map(|_| {
-        tree.tree
+    let mut candidates = vec![tree.space.to_learner(&zero)];
+    for _ in 0..HOME_CANDIDATES {
+        let physical: Vec<f64> = tree
+            .tree
             .active()
             .iter()
             .map(|joint| {
@@ -122,32 +134,68 @@ fn suggest_home(robot: &Robot) -> Vec<f64> {
                     (None, _) => std::f64::consts::PI * u,
                 }
             })
-            .collect::<Vec<f64>>()
-    });
-    let mut best = tree.space.to_learner(&zero);
-    let mut best_w = manipulability(robot, &best);
-    for physical in draws.collect::<Vec<_>>() {
-        let q = tree.space.to_learner(&physical);
-        let w = manipulability(robot, &q);
-        if w > best_w {
-            (best, best_w) = (q, w);
-        }
+            .collect();
+        candidates.push(tree.space.to_learner(&physical));
     }
-    best
+    candidates
 }
 
-/// √det(J·Jᵀ) of the effector position at `q` (learner units), J per radian or metre.
-pub fn manipulability(robot: &Robot, q: &[f64]) -> f64 {
+/// The coordinates the effector moves along at any of `candidates` (all three if none).
+fn moving_axes(robot: &Robot, candidates: &[Vec<f64>]) -> Observation {
+    let mut motion = [0.0f64; 3];
+    for q in candidates {
+        let jac = physical_jacobian(robot, q);
+        for (k, row) in jac.chunks_exact(q.len().max(1)).enumerate() {
+            motion[k] += row.iter().map(|d| d * d).sum::<f64>();
+        }
+    }
+    let largest = motion.iter().copied().fold(0.0, f64::max);
+    let axes: Vec<usize> = (0..3).filter(|&k| motion[k] > 1e-12 * largest).collect();
+    Observation::new(&axes).unwrap_or(Observation::SPATIAL)
+}
+
+/// The candidate of largest manipulability in the observed coordinates; the first on a tie.
+fn best_home(robot: &Robot, observation: Observation, candidates: Vec<Vec<f64>>) -> Vec<f64> {
+    let mut best: Option<(Vec<f64>, f64)> = None;
+    for q in candidates {
+        let w = manipulability(robot, observation, &q);
+        if best.as_ref().is_none_or(|(_, best_w)| w > *best_w) {
+            best = Some((q, w));
+        }
+    }
+    best.map(|(q, _)| q)
+        .unwrap_or_else(|| vec![0.0; robot.joints()])
+}
+
+/// ∂p/∂q at `q` (learner units), row-major 3 × m, per radian or metre of each joint.
+fn physical_jacobian(robot: &Robot, q: &[f64]) -> Vec<f64> {
     let m = q.len();
     let mut jac = robot.jacobian(q);
     if let Some(tree) = robot.as_tree() {
-        for row in jac.chunks_exact_mut(m) {
+        for row in jac.chunks_exact_mut(m.max(1)) {
             for (d, (_, half)) in row.iter_mut().zip(tree.space.scale()) {
                 *d /= half;
             }
         }
     }
-    let jjt = Matrix3::from_fn(|r, c| (0..m).map(|k| jac[r * m + k] * jac[c * m + k]).sum::<f64>());
+    jac
+}
+
+/// √det(J·Jᵀ) of the observed coordinates at `q` (learner units), J per radian or metre.
+pub fn manipulability(robot: &Robot, observation: Observation, q: &[f64]) -> f64 {
+    let m = q.len();
+    let jac = physical_jacobian(robot, q);
+    let n = observation.dims();
+    let row = |r: usize| &jac[observation.axes()[r] * m..][..m];
+    let jjt = Matrix3::from_fn(|r, c| {
+        if r < n && c < n {
+            row(r).iter().zip(row(c)).map(|(a, b)| a * b).sum::<f64>()
+        } else if r == c {
+            1.0
+        } else {
+            0.0
+        }
+    });
     jjt.determinant().max(0.0).sqrt()
 }
 
@@ -238,7 +286,7 @@ mod tests {
     fn the_suggested_home_bends_the_arm_and_its_cube_is_reachable() {
         let robot = arm4();
         let task = suggest(&robot);
-        let zero_w = manipulability(&robot, &vec![0.0; robot.joints()]);
+        let zero_w = manipulability(&robot, Observation::SPATIAL, &vec![0.0; robot.joints()]);
         assert!(
             task.manipulability > zero_w,
             "{} ≤ {zero_w}",
@@ -250,12 +298,45 @@ mod tests {
             task.home
         );
         assert_eq!(task.reachable_share, 1.0);
+        assert_eq!(task.observation, Observation::SPATIAL, "it moves in 3-D");
         let centre = robot.effector(&task.home);
         for (k, (lo, hi)) in task.bounds.iter().enumerate() {
             assert!((0.5 * (lo + hi) - centre[k]).abs() < 1e-12);
             assert!(hi > lo);
         }
         assert_eq!(suggest(&robot), task, "the same every time");
+    }
+
+    /// A robot whose effector stays in the x–y plane observes x and y, and its square of
+    /// targets is reached; judged in 3-D, its manipulability would be 0 everywhere.
+    #[test]
+    fn a_planar_robot_observes_its_plane() {
+        let text = std::fs::read_to_string("tests/robots/planar3.urdf").expect("test robot");
+        let spec = RobotSpec {
+            effector_link: "tip".into(),
+            effector_point: [0.0; 3],
+            active_joints: None,
+            frozen_joints: Vec::new(),
+        };
+        let tree = urdf::load_tree(&text, &spec).expect("loads");
+        let limits: Vec<(f64, f64)> = tree
+            .active()
+            .iter()
+            .map(|j| j.limits.unwrap_or((-1.0, 1.0)))
+            .collect();
+        let robot = Robot::Tree(std::sync::Arc::new(TreeRobot {
+            name: "planar3".into(),
+            tree,
+            space: JointSpace::normalised(&limits),
+        }));
+        let task = suggest(&robot);
+        assert_eq!(task.observation, Observation::PLANAR_POSITION);
+        assert!(task.manipulability > 0.0);
+        assert_eq!(
+            manipulability(&robot, Observation::SPATIAL, &task.home),
+            0.0
+        );
+        assert_eq!(task.reachable_share, 1.0);
     }
 
     #[test]
