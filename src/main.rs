@@ -37,6 +37,7 @@ fn main() -> ExitCode {
         Command::Gui(args) => cli::gui::main(args),
         Command::Presets => cli::presets::main(),
         Command::Keys(args) => cli::keys::main(args),
+        Command::Limits => cli::limits::main(),
         Command::Run(args) => cli::run::main(args),
         Command::Bench(args) => cli::bench::main(args),
         Command::Render(args) => cli::render::main(args),

@@ -5,6 +5,7 @@ pub mod bench;
 pub mod figure;
 pub mod gui;
 pub mod keys;
+pub mod limits;
 pub mod merge;
 pub mod presets;
 pub mod progress;
@@ -37,6 +38,8 @@ pub enum Command {
     Presets,
     /// List every config key: its type, allowed values, default and meaning.
     Keys(keys::KeysArgs),
+    /// List the limits inputs and outputs are held to (file sizes, nesting, budgets, shards).
+    Limits,
     /// Run trials of a config in parallel and write config.toml, curves.csv, summary.json.
     Run(run::RunArgs),
     /// Measure single-threaded epochs/s and samples/s on standard setups.

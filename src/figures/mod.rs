@@ -8,6 +8,7 @@
 //! anyway.
 
 mod cache;
+pub use cache::FIGURE_CACHE_LIMIT_BYTES;
 pub mod canvas;
 pub mod contours;
 pub mod conventions;
