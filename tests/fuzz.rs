@@ -285,6 +285,69 @@ fn generated_small_urdfs() {
     });
 }
 
+/// Deep nesting (past the limit, where the loader must refuse before converting) and long
+/// chains, in the parts babble reads and in those it does not.
+#[test]
+fn deep_and_long_urdfs() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let file = dir.path().join("robot.urdf");
+    fuzz(fuzz_input::deep_or_long_urdf(), 40, 10, |text| {
+        check_urdf_text(text, &file)
+    });
+}
+
+/// A saved session (a config, its learner's state, its curve and moments) with changes: it
+/// loads, resumes and rebuilds its moments within the allocation bound, or is refused in one
+/// line naming the session or the key.
+#[test]
+fn mutated_sessions() {
+    use babble::experiment::ConfigSource;
+    use babble::experiment::record::RecordedTrial;
+    use babble::experiment::session::Session;
+
+    let config = ConfigSource::preset("fig7-height", &[])
+        .load()
+        .expect("preset");
+    let mut saved = RecordedTrial::new(&config, 0);
+    saved.advance_to(30);
+    let kept: Vec<std::sync::Arc<_>> = [0, 10, 20]
+        .iter()
+        .map(|&epoch| {
+            let mut trial = RecordedTrial::new(&config, 0);
+            trial.advance_to(epoch);
+            std::sync::Arc::new(trial.snapshot())
+        })
+        .collect();
+    let base = Session::of(&config, &saved).with_moments(&kept).to_toml();
+    let origin = "fuzz.toml";
+    let mut starts = config_message_starts(origin);
+    starts.push(format!("{origin}: not a babble session: "));
+    fuzz(fuzz_input::mutated_session(base), 400, 40, |text| {
+        let (loaded, peak_bytes) = peak_of(|| Session::from_toml(text, origin));
+        if peak_bytes > MAX_LOAD_BYTES {
+            return Err(format!("loading allocated {peak_bytes} bytes at once"));
+        }
+        let session = match loaded {
+            Err(e) => {
+                check_message(&e.to_string(), &starts)?;
+                return Ok(false);
+            }
+            Ok(session) => session,
+        };
+        let (moments, peak_bytes) = peak_of(|| session.moment_snapshots());
+        if peak_bytes > MAX_LOAD_BYTES || moments.len() > session.moments.len() {
+            return Err(format!(
+                "{} moments rebuilt with {peak_bytes} bytes at once",
+                moments.len()
+            ));
+        }
+        match session.trial(origin) {
+            Ok(_) => Ok(true),
+            Err(e) => check_message(&e.to_string(), &starts).map(|()| false),
+        }
+    });
+}
+
 fn corpus(dir: &str, extension: &str) -> Vec<PathBuf> {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join(dir);
     let mut files: Vec<PathBuf> = std::fs::read_dir(&dir)

@@ -113,11 +113,10 @@ mod tests {
     #[test]
     fn the_readme_states_the_historys_bounds() {
         let readme = include_str!("../../README.md").replace('\n', " ");
+        // The bounds themselves are README's Limits table (`babble limits`).
         let stated = format!(
-            "then {KEPT_PER_DECADE} a decade (about {} by epoch 1 000 000), at most {MAX_KEPT} of \
-             them and {} MiB",
+            "then {KEPT_PER_DECADE} a decade (about {} by epoch 1 000 000)",
             (0..=1_000_000).filter(|&e| History::keeps(e)).count() / 10 * 10,
-            MAX_BYTES >> 20
         );
         assert!(readme.contains(&stated), "README should say `{stated}`");
     }

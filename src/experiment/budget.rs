@@ -99,25 +99,6 @@ mod tests {
         }
     }
 
-    /// The README states each budget; this keeps it stating the ones the code applies.
-    #[test]
-    fn the_readme_states_the_budgets() {
-        let readme = include_str!("../../README.md").replace('\n', " ");
-        for (limit, what) in [
-            (MAX_SAMPLES_PER_EPOCH, "samples (V·(path length + 1))"),
-            (MAX_EPOCH_VALUES, "values (samples × (n + m))"),
-            (MAX_TARGET_POINTS, "points;"),
-            (MAX_MODEL_WEIGHTS, "weights (features × joints)"),
-            (
-                MAX_CURVE_POINTS,
-                "points ((epochs / eval_every + 2) × trials)",
-            ),
-        ] {
-            let stated = format!("{limit} {what}");
-            assert!(readme.contains(&stated), "README should say `{stated}`");
-        }
-    }
-
     #[test]
     fn the_paper_s_largest_setup_fits_and_each_product_is_caught() {
         assert!(humanoid().check().is_ok());

@@ -287,17 +287,6 @@ mod tests {
     }
 
     #[test]
-    fn the_readme_states_the_file_limits() {
-        let readme = include_str!("../../README.md").replace('\n', " ");
-        let stated = format!(
-            "config files are read up to {} MiB, session files up to {} MiB",
-            crate::experiment::config_source::CONFIG_FILE_LIMIT_BYTES >> 20,
-            FILE_LIMIT_BYTES >> 20
-        );
-        assert!(readme.contains(&stated), "README: {stated}");
-    }
-
-    #[test]
     fn a_session_is_a_config_babble_run_takes() {
         let config = ConfigSource::preset("fig7-height", &[])
             .load()

@@ -425,3 +425,41 @@ pub fn small_urdf() -> BoxedStrategy<String> {
         })
         .boxed()
 }
+
+/// `base` (a saved session's text) with a few changes.
+pub fn mutated_session(base: String) -> BoxedStrategy<String> {
+    vec(mutation(), 0..4)
+        .prop_map(move |mutations| mutate(&base, &mutations))
+        .boxed()
+}
+
+/// A chain of `joints` revolute joints, with an element nested `depth` levels deep in a part
+/// babble does not read (a `<gazebo>` block), or, when `in_joint`, inside the last joint.
+pub fn deep_or_long_urdf() -> BoxedStrategy<String> {
+    (0usize..600, 1usize..300, any::<bool>())
+        .prop_map(|(depth, joints, in_joint)| {
+            let mut text = String::from("<robot name=\"long\">\n<link name=\"l0\"/>\n");
+            let nested = format!("{}{}", "<a>".repeat(depth), "</a>".repeat(depth));
+            for i in 1..=joints {
+                let extra = if in_joint && i == joints {
+                    nested.as_str()
+                } else {
+                    ""
+                };
+                text.push_str(&format!(
+                    "<link name=\"l{i}\"/><joint name=\"j{i}\" type=\"revolute\">\
+                     <parent link=\"l{}\"/><child link=\"l{i}\"/><origin xyz=\"0.01 0 0\"/>\
+                     <axis xyz=\"0 {} 1\"/><limit lower=\"-1\" upper=\"1\" effort=\"1\" \
+                     velocity=\"1\"/>{extra}</joint>\n",
+                    i - 1,
+                    i % 2
+                ));
+            }
+            if !in_joint {
+                text.push_str(&format!("<gazebo>{nested}</gazebo>\n"));
+            }
+            text.push_str("</robot>\n");
+            text
+        })
+        .boxed()
+}
