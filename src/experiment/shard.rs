@@ -12,7 +12,8 @@
 //! of another babble version, of different counts or a count or index out of range, a missing
 //! or duplicated shard, and one that holds other trials than its slice (see `shard_slices`).
 
-use std::collections::BTreeMap;
+use std::cmp::Reverse;
+use std::collections::{BTreeMap, BinaryHeap};
 use std::path::{Path, PathBuf};
 
 use serde::{Deserialize, Serialize};
@@ -132,23 +133,54 @@ impl std::fmt::Display for ShardSpec {
 }
 
 /// The shard (1-based) each unit goes to, for units of the given estimated `costs`: largest
-/// first to the least loaded shard, ties to the earlier unit and the lower shard.
+/// first to the least loaded shard, ties to the earlier unit and the lower shard. The shards
+/// wait in a heap by (load, index), so dealing takes O(units · log shards).
 pub fn assign(costs: &[f64], count: usize) -> Vec<usize> {
     let mut order: Vec<usize> = (0..costs.len()).collect();
     order.sort_by(|&a, &b| costs[b].total_cmp(&costs[a]).then(a.cmp(&b)));
-    let mut load = vec![0.0f64; count.max(1)];
+    let mut shards: BinaryHeap<Reverse<ShardLoad>> = (0..count.max(1))
+        .map(|index| Reverse(ShardLoad { load: 0.0, index }))
+        .collect();
     let mut shard_of = vec![0; costs.len()];
     for unit in order {
-        let (lightest, _) = load
-            .iter()
-            .enumerate()
-            .min_by(|(i, a), (j, b)| a.total_cmp(b).then(i.cmp(j)))
-            .expect("at least one shard");
-        load[lightest] += costs[unit].max(0.0);
-        shard_of[unit] = lightest + 1;
+        let Some(Reverse(mut lightest)) = shards.pop() else {
+            break;
+        };
+        lightest.load += costs[unit].max(0.0);
+        shard_of[unit] = lightest.index + 1;
+        shards.push(Reverse(lightest));
     }
     shard_of
 }
+
+/// A shard's load so far, ordered by load and then by index, as dealing picks them.
+#[derive(Clone, Copy, Debug)]
+struct ShardLoad {
+    load: f64,
+    index: usize,
+}
+
+impl Ord for ShardLoad {
+    fn cmp(&self, other: &Self) -> std::cmp::Ordering {
+        self.load
+            .total_cmp(&other.load)
+            .then(self.index.cmp(&other.index))
+    }
+}
+
+impl PartialOrd for ShardLoad {
+    fn partial_cmp(&self, other: &Self) -> Option<std::cmp::Ordering> {
+        Some(self.cmp(other))
+    }
+}
+
+impl PartialEq for ShardLoad {
+    fn eq(&self, other: &Self) -> bool {
+        self.cmp(other).is_eq()
+    }
+}
+
+impl Eq for ShardLoad {}
 
 /// What a shard says of itself in `shard.json`.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -402,6 +434,45 @@ mod tests {
             shard_of[..10].iter().all(|&s| s != shard_of[10]),
             "{shard_of:?}"
         );
+    }
+
+    /// The heap deals exactly as a scan of every shard for the lightest would, ties included,
+    /// and deals half a million units to the most shards a run may have.
+    #[test]
+    fn the_heap_deals_as_the_scan_did_and_scales() {
+        let scan = |costs: &[f64], count: usize| -> Vec<usize> {
+            let mut order: Vec<usize> = (0..costs.len()).collect();
+            order.sort_by(|&a, &b| costs[b].total_cmp(&costs[a]).then(a.cmp(&b)));
+            let mut load = vec![0.0f64; count.max(1)];
+            let mut shard_of = vec![0; costs.len()];
+            for unit in order {
+                let (lightest, _) = load
+                    .iter()
+                    .enumerate()
+                    .min_by(|(i, a), (j, b)| a.total_cmp(b).then(i.cmp(j)))
+                    .expect("at least one shard");
+                load[lightest] += costs[unit].max(0.0);
+                shard_of[unit] = lightest + 1;
+            }
+            shard_of
+        };
+        for (units, count) in [(1, 1), (7, 3), (40, 7), (100, 100), (300, 17), (5, 0)] {
+            // Repeated costs make ties, the case the order of the heap must settle as before.
+            let costs: Vec<f64> = (0..units).map(|i| ((i * 7919) % 13) as f64).collect();
+            assert_eq!(
+                assign(&costs, count),
+                scan(&costs, count),
+                "{units} over {count}"
+            );
+        }
+        let costs: Vec<f64> = (0..500_000).map(|i| 1.0 + (i % 97) as f64).collect();
+        let shard_of = assign(&costs, MAX_SHARDS);
+        assert!(shard_of.iter().all(|&s| (1..=MAX_SHARDS).contains(&s)));
+        let mut used = vec![false; MAX_SHARDS];
+        for s in &shard_of {
+            used[s - 1] = true;
+        }
+        assert!(used.iter().all(|&u| u), "every shard gets units");
     }
 
     #[test]
