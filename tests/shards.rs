@@ -253,6 +253,17 @@ fn figures_in_three_processes_merge_into_the_files_and_report_one_run_writes() {
         .filter(|p| Path::new(p).join("fig11.png").is_file())
         .collect();
     assert_eq!(holding.len(), 1, "{parts:?}");
+    // A report into a directory that does not exist is refused before anything is merged.
+    let elsewhere = tmp.path().join("elsewhere");
+    let nowhere = path(&tmp.path().join("no-such-dir"), "report.md");
+    let mut args = vec!["merge"];
+    args.extend(parts.iter().map(String::as_str));
+    let elsewhere_s = elsewhere.display().to_string();
+    args.extend(["--out", &elsewhere_s, "--report", &nowhere]);
+    let o = babble(&args);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(stderr(&o).contains("does not exist"), "{}", stderr(&o));
+    assert!(!elsewhere.exists(), "nothing merged");
     let merged = tmp.path().join("merged");
     let merged_s = merged.display().to_string();
     let merged_report = path(&merged, "report.md");

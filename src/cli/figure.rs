@@ -154,7 +154,7 @@ pub fn main(args: FigureArgs) -> anyhow::Result<()> {
 /// Refuses a report whose directory is missing or not a directory, before the figures run:
 /// otherwise the report fails only after all the drawing. `out`, and the directories above it,
 /// are created when it is claimed, so a report there is fine.
-fn check_report_dir(report: &std::path::Path, out: &std::path::Path) -> Result<(), UsageError> {
+pub fn check_report_dir(report: &std::path::Path, out: &std::path::Path) -> Result<(), UsageError> {
     let dir = report
         .parent()
         .filter(|p| !p.as_os_str().is_empty())

@@ -12,7 +12,7 @@ use babble::experiment::sweep_shard::merge_sweep;
 use babble::figures;
 
 use super::args::UsageError;
-use super::figure::claim_figure_dir;
+use super::figure::{check_report_dir, claim_figure_dir};
 use super::stdout;
 use super::sweep::summary_text;
 
@@ -53,6 +53,7 @@ pub fn main(args: MergeArgs) -> anyhow::Result<()> {
         Some("figure") => {
             if let Some(report) = &args.report {
                 check_writable_target(report).map_err(|e| UsageError(e.to_string()))?;
+                check_report_dir(report, &args.output.out)?;
             }
             // Checked before the directory is claimed, so a bad set of shards leaves it alone.
             let checked = figures::shard::check(&parts)?;
