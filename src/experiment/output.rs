@@ -30,9 +30,15 @@ pub fn write_atomic(path: &Path, contents: &[u8]) -> std::io::Result<()> {
         .write_all(contents)
         .and_then(|()| file.sync_all())
         .inspect_err(|_| cleanup::discard_temp(&temp));
+    // Held, and so locked, through the rename where an open file can be renamed: a command
+    // claiming the directory meanwhile never takes it for abandoned.
+    #[cfg(not(unix))]
     drop(file);
     written.map_err(named)?;
-    cleanup::rename_temp(&temp, path).map_err(named)
+    let renamed = cleanup::rename_temp(&temp, path).map_err(named);
+    #[cfg(unix)]
+    drop(file);
+    renamed
 }
 
 /// A file written in pieces (a GIF, frame by frame) under a temporary name in its directory,
@@ -72,15 +78,24 @@ impl PendingFile {
             return Ok(());
         };
         let named = |e| naming(&self.path, e);
-        let written = writer
-            .into_inner()
-            .map_err(std::io::IntoInnerError::into_error)
-            .and_then(|file| file.sync_all());
-        if let Err(e) = written {
+        let file = match writer.into_inner() {
+            Ok(file) => file,
+            Err(e) => {
+                cleanup::discard_temp(&self.temp);
+                return Err(named(e.into_error()));
+            }
+        };
+        if let Err(e) = file.sync_all() {
             cleanup::discard_temp(&self.temp);
             return Err(named(e));
         }
-        cleanup::rename_temp(&self.temp, &self.path).map_err(named)
+        // Locked through the rename, as in `write_atomic`.
+        #[cfg(not(unix))]
+        drop(file);
+        let renamed = cleanup::rename_temp(&self.temp, &self.path).map_err(named);
+        #[cfg(unix)]
+        drop(file);
+        renamed
     }
 }
 
@@ -103,7 +118,9 @@ pub fn is_temp_file(name: &str) -> bool {
 }
 
 /// A new temporary file in `dir`, registered for removal on an interrupt. Named by process and
-/// a counter rather than at random, so it can be registered before it exists.
+/// a counter rather than at random, so it can be registered before it exists. It is locked
+/// while its handle lives, so a command claiming `dir` can tell it from one a killed process
+/// left (see [`is_abandoned_temp`]).
 pub(crate) fn create_temp_in(dir: &Path) -> std::io::Result<(PathBuf, std::fs::File)> {
     static NEXT: AtomicU64 = AtomicU64::new(0);
     loop {
@@ -121,11 +138,24 @@ pub(crate) fn create_temp_in(dir: &Path) -> std::io::Result<(PathBuf, std::fs::F
             options.mode(0o644);
         }
         match cleanup::create_temp(&temp, || options.open(&temp)) {
-            Ok(file) => return Ok((temp, file)),
+            Ok(file) => {
+                // A new file: no one else can hold its lock yet.
+                let _ = file.try_lock();
+                return Ok((temp, file));
+            }
             // Left by a killed process that had the same id: take the next name.
             Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => continue,
             Err(e) => return Err(e),
         }
+    }
+}
+
+/// Whether the temporary file at `path` was left by a process that no longer writes it: its
+/// writer holds its lock for as long as it writes.
+pub(crate) fn is_abandoned_temp(path: &Path) -> bool {
+    match std::fs::File::open(path) {
+        Ok(file) => file.try_lock().is_ok(),
+        Err(_) => false,
     }
 }
 

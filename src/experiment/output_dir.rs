@@ -19,7 +19,9 @@ use std::path::{Path, PathBuf};
 use std::sync::Mutex;
 
 use super::cleanup;
-use super::output::{check_writable_target, create_temp_in, is_temp_file, write_atomic};
+use super::output::{
+    check_writable_target, create_temp_in, is_abandoned_temp, is_temp_file, write_atomic,
+};
 use super::output_files::{MANIFEST_FILE, OutputKind, is_figure_file};
 
 #[derive(Debug, thiserror::Error)]
@@ -190,9 +192,12 @@ impl OutputDir {
         for name in names {
             let path = self.dir.join(&name);
             if is_temp_file(&name) {
-                // Ours, from a process killed before it could clean up; the lock says no
-                // other babble process is writing here now.
-                let _ = std::fs::remove_file(&path);
+                // Ours, from a process killed before it could clean up, unless another
+                // babble process is writing it now (a GIF given a path in this directory,
+                // say), which its lock on the file says.
+                if is_abandoned_temp(&path) {
+                    let _ = std::fs::remove_file(&path);
+                }
                 continue;
             }
             let other = OutputKind::ALL
@@ -321,6 +326,24 @@ fn remove_empty(made: &[PathBuf]) {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A temporary file another command is writing now survives a claim of its directory; one
+    /// whose writer is gone is removed.
+    #[test]
+    fn a_claim_leaves_a_temporary_file_that_is_being_written() {
+        let dir = tempfile::tempdir().expect("tempdir");
+        let (temp, file) = create_temp_in(dir.path()).expect("a temporary file");
+        let name = temp
+            .file_name()
+            .expect("a name")
+            .to_string_lossy()
+            .into_owned();
+        drop(OutputDir::claim(dir.path(), OutputKind::Run, &[], false).expect("claims"));
+        assert!(temp.exists(), "{name} is being written");
+        drop(file);
+        drop(OutputDir::claim(dir.path(), OutputKind::Run, &[], false).expect("claims"));
+        assert!(!temp.exists(), "{name} was left behind");
+    }
 
     fn names(dir: &Path) -> Vec<String> {
         let mut n: Vec<String> = std::fs::read_dir(dir)
