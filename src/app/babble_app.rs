@@ -23,7 +23,7 @@ use super::compare_choice::CompareChoice;
 use super::curve_notes::CurveNotes;
 use super::export_panel::{ExportPanel, OnScreen};
 use super::frame_pacing::FramePacing;
-use super::history::History;
+use super::history::{self, History};
 use super::keys::{self, KeyAction};
 use super::learner_thread::{Command, ComparedPublished, LearnerThread, Published, Speed, Start};
 use super::presentation::Presentation;
@@ -100,7 +100,11 @@ impl BabbleApp {
         };
         // A session's learner and its saved moments, as the panel's Load brings them.
         let (trial, saved) = session
-            .and_then(|s| Some((s.trial("the session").ok()?, s.moment_snapshots())))
+            .and_then(|s| {
+                let trial = s.trial("the session").ok()?;
+                let saved = s.moment_snapshots(trial.epoch(), history::SESSION_MOMENTS);
+                Some((trial, saved))
+            })
             .unwrap_or_else(|| (RecordedTrial::new(&config, 0), Vec::new()));
         let learner =
             LearnerThread::spawn_from(config.clone(), trial, saved, start, pacing.at_next_tick());

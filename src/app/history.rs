@@ -7,6 +7,7 @@
 use std::sync::Arc;
 
 use crate::engine::{PerformanceError, SampleKind, Snapshot};
+use crate::experiment::session::MomentBound;
 
 /// Snapshots kept per tenfold of epochs, once past epoch 10.
 pub const KEPT_PER_DECADE: f64 = 20.0;
@@ -14,6 +15,12 @@ pub const KEPT_PER_DECADE: f64 = 20.0;
 pub const MAX_KEPT: usize = 240;
 /// ...taking at most this much memory (the humanoid's take about 2 MB each).
 pub const MAX_BYTES: usize = 256 << 20;
+/// What a loaded session's moments may take: the history's bounds, less room for the learner's
+/// own moment, which follows them.
+pub const SESSION_MOMENTS: MomentBound = MomentBound {
+    count: MAX_KEPT - 1,
+    bytes: MAX_BYTES,
+};
 
 /// Kept snapshots, oldest first, of one learner (cleared when it restarts).
 #[derive(Clone, Debug, Default)]

@@ -20,7 +20,7 @@ use crate::experiment::session::Session;
 
 use super::compare::Variant;
 use super::compared_learner::ComparedLearner;
-use super::history::History;
+use super::history::{History, SESSION_MOMENTS};
 
 pub use super::pace::Speed;
 
@@ -435,7 +435,10 @@ fn apply(state: &mut State, command: Command) {
                 if let Ok(mut h) = state.compared_history.lock() {
                     h.clear();
                 }
-                let moments = history_from(session.moment_snapshots(), &state.trial);
+                let moments = history_from(
+                    session.moment_snapshots(state.trial.epoch(), SESSION_MOMENTS),
+                    &state.trial,
+                );
                 if let Ok(mut h) = state.history.lock() {
                     h.restore(moments);
                 }

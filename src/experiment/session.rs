@@ -15,8 +15,19 @@ use crate::engine::{Learner, PerformanceError, Snapshot};
 /// The largest session file read: a model and a curve, far below this for every robot.
 pub const FILE_LIMIT_BYTES: u64 = 16 << 20;
 
+/// The most moments a session file may hold: the window saves at most the 240 its history
+/// keeps, so a file with more was not saved by it and is refused rather than loaded in part.
+pub const MOMENTS_LIMIT: usize = 1000;
+
 /// The trial a window's learner runs, which a session restores.
 const TRIAL: u64 = 0;
+
+/// How many moments, and about how much memory of them, loading a session builds at most.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct MomentBound {
+    pub count: usize,
+    pub bytes: usize,
+}
 
 #[derive(Debug, Error)]
 pub enum SessionError {
@@ -55,29 +66,46 @@ impl Session {
         self
     }
 
-    /// The moments as snapshots, each drawn with the session's settings (the ones its learner
-    /// had when saved) and without samples, which a session does not hold. A moment whose
-    /// model does not fit is left out.
-    pub fn moment_snapshots(&self) -> Vec<Snapshot> {
-        self.moments
-            .iter()
-            .filter_map(|(epoch, weights)| {
-                let state = LearnerState {
-                    epoch: *epoch,
-                    parameters: weights.clone(),
-                    stream_position: 0,
-                    diverged_at: None,
-                };
-                let learner = Learner::resume(
-                    self.config.learner_params(),
-                    self.config.seed,
-                    TRIAL,
-                    &state,
-                )?;
-                let until = self.curve.partition_point(|(t, _)| t <= epoch);
-                Some(Snapshot::capture(&learner, &self.curve[..until]))
-            })
-            .collect()
+    /// The moments before `before_epoch` as snapshots, each drawn with the session's settings
+    /// (the ones its learner had when saved) and without samples, which a session does not
+    /// hold. Built newest first, and only as many as `bound` allows, since each holds its own
+    /// copy of the curve up to its epoch. A moment whose model does not fit is left out.
+    pub fn moment_snapshots(&self, before_epoch: u64, bound: MomentBound) -> Vec<Snapshot> {
+        let mut built = Vec::new();
+        let mut bytes = 0usize;
+        for (epoch, weights) in self.moments.iter().rev() {
+            if built.len() >= bound.count {
+                break;
+            }
+            if *epoch >= before_epoch {
+                continue;
+            }
+            let until = self.curve.partition_point(|(t, _)| t <= epoch);
+            let footprint = std::mem::size_of::<Snapshot>()
+                + std::mem::size_of::<f64>() * weights.len()
+                + std::mem::size_of::<(u64, PerformanceError)>() * until;
+            if bytes.saturating_add(footprint) > bound.bytes {
+                break;
+            }
+            let state = LearnerState {
+                epoch: *epoch,
+                parameters: weights.clone(),
+                stream_position: 0,
+                diverged_at: None,
+            };
+            let Some(learner) = Learner::resume(
+                self.config.learner_params(),
+                self.config.seed,
+                TRIAL,
+                &state,
+            ) else {
+                continue;
+            };
+            bytes += footprint;
+            built.push(Snapshot::capture(&learner, &self.curve[..until]));
+        }
+        built.reverse();
+        built
     }
 
     pub fn to_toml(&self) -> String {
@@ -194,6 +222,13 @@ impl Session {
         };
         let moments = match state.get("moments") {
             None => Some(Vec::new()),
+            Some(toml::Value::Array(list)) if list.len() > MOMENTS_LIMIT => {
+                return Err(malformed(&format!(
+                    "session.moments holds {} moments, more than the {MOMENTS_LIMIT} a session \
+                     holds",
+                    list.len()
+                )));
+            }
             Some(toml::Value::Array(list)) => list
                 .iter()
                 .map(|m| match m.get("epoch") {
@@ -243,6 +278,76 @@ mod tests {
     use super::*;
     use crate::experiment::ConfigSource;
 
+    const UNBOUNDED: MomentBound = MomentBound {
+        count: usize::MAX,
+        bytes: usize::MAX,
+    };
+
+    /// A long run's curve with more moments than the window keeps: loading builds only what
+    /// the bound allows, newest first, so the curve is not copied once per moment.
+    #[test]
+    fn loading_many_moments_of_a_long_curve_stays_within_the_bound() {
+        let config = ConfigSource::preset("fig7-height", &[])
+            .load()
+            .expect("preset");
+        let trial = RecordedTrial::new(&config, TRIAL);
+        let mut session = Session::of(&config, &trial);
+        let point = PerformanceError {
+            mean_m: 0.1,
+            rms_m: 0.2,
+        };
+        session.curve = (0..150_000).map(|t| (t, point)).collect();
+        let weights = trial.learner().model().parameters().to_vec();
+        session.moments = (0..MOMENTS_LIMIT as u64)
+            .map(|i| (i * 150, weights.clone()))
+            .collect();
+        let bound = MomentBound {
+            count: 239,
+            bytes: 64 << 20,
+        };
+        let built = session.moment_snapshots(u64::MAX, bound);
+        let points: usize = built.iter().map(|s| s.history.len()).sum();
+        assert!(
+            !built.is_empty() && built.len() <= bound.count,
+            "{}",
+            built.len()
+        );
+        let point_bytes = std::mem::size_of::<(u64, PerformanceError)>();
+        assert!(
+            points * point_bytes <= bound.bytes,
+            "{points} curve points held"
+        );
+        let newest = session.moments.last().expect("moments").0;
+        assert_eq!(
+            built.last().map(|s| s.epoch),
+            Some(newest),
+            "the newest stays"
+        );
+        assert!(
+            built.windows(2).all(|w| w[0].epoch < w[1].epoch),
+            "oldest first"
+        );
+        let before = session.moment_snapshots(300, bound);
+        assert_eq!(before.iter().map(|s| s.epoch).collect::<Vec<_>>(), [0, 150]);
+    }
+
+    #[test]
+    fn a_session_with_more_moments_than_a_session_holds_is_refused() {
+        let config = ConfigSource::preset("fig7-height", &[])
+            .load()
+            .expect("preset");
+        let mut session = Session::of(&config, &RecordedTrial::new(&config, TRIAL));
+        session.moments = (0..=MOMENTS_LIMIT as u64).map(|i| (i, vec![0.0])).collect();
+        let e = Session::from_toml(&session.to_toml(), "big.toml").expect_err("too many");
+        let e = e.to_string();
+        assert!(
+            e.contains("big.toml") && e.contains(&MOMENTS_LIMIT.to_string()),
+            "{e}"
+        );
+        session.moments.pop();
+        assert!(Session::from_toml(&session.to_toml(), "ok.toml").is_ok());
+    }
+
     /// Saved at epoch 40 and loaded, the learner reaches epoch 90 with the very numbers of the
     /// learner that never stopped.
     #[test]
@@ -266,7 +371,7 @@ mod tests {
             let session = Session::from_toml(&text, "test").expect("a session");
             assert_eq!(session.config, config);
             assert_eq!(session.curve, saved.history());
-            let moments = session.moment_snapshots();
+            let moments = session.moment_snapshots(u64::MAX, UNBOUNDED);
             assert_eq!(moments.len(), kept.len());
             for (moment, original) in moments.iter().zip(&kept) {
                 assert_eq!(moment.epoch, original.epoch);
