@@ -6,7 +6,7 @@ use super::error::ConfigError;
 use super::preset;
 use super::robot_keys;
 use super::toml_values::{parse_override, parse_toml};
-use crate::engine::text_file::read_text_file;
+use crate::engine::text_file::{TextFileError, read_text_file};
 
 /// The table a session adds to its config; a config loader skips it.
 pub const SESSION_TABLE: &str = "session";
@@ -85,11 +85,20 @@ impl ConfigSource {
             return parse_toml(preset.toml, &format!("preset `{name}`"));
         }
         if let Some(path) = &self.file {
-            let text = read_text_file(path, CONFIG_FILE_LIMIT_BYTES, "config")?;
+            // A session is a config too, and may be as large as a session file.
+            let text = read_text_file(path, SESSION_FILE_LIMIT_BYTES, "config")?;
             let mut table = parse_toml(&text, &path.display().to_string())?;
             // A session file holds its learner's state beside the config; the config alone
             // runs from the start.
-            table.remove(SESSION_TABLE);
+            let session = table.remove(SESSION_TABLE);
+            if session.is_none() && text.len() as u64 > CONFIG_FILE_LIMIT_BYTES {
+                return Err(TextFileError::TooLarge {
+                    path: path.display().to_string(),
+                    limit_bytes: CONFIG_FILE_LIMIT_BYTES,
+                    what: "config",
+                }
+                .into());
+            }
             return Ok(table);
         }
         Ok(toml::Table::new())
@@ -113,6 +122,9 @@ pub fn set_key(table: &mut toml::Table, key: String, value: toml::Value) {
 /// The largest config file read: configs are a few hundred bytes, so this only stops a wrong
 /// path (a log, a device) from being read into memory.
 pub const CONFIG_FILE_LIMIT_BYTES: u64 = 1 << 20;
+
+/// The largest session file read: a model and a curve, far below this for every robot.
+pub const SESSION_FILE_LIMIT_BYTES: u64 = 16 << 20;
 
 #[cfg(test)]
 mod tests {
@@ -433,6 +445,42 @@ mod tests {
             m.contains("/nonexistent/arm.urdf") && !m.contains('\n'),
             "{m}"
         );
+    }
+
+    /// A session is a config: one past the config limit runs, a config as large does not.
+    #[test]
+    fn a_session_file_past_the_config_limit_is_a_config() {
+        let dir = tempfile::tempdir().expect("tempdir");
+        let config = load(Some("fig7-height"), &[]).expect("preset");
+        let curve: Vec<String> = (0..60_000).map(|t| format!("[{t}, 0.125, 0.25]")).collect();
+        let state = format!(
+            "[session]\nepoch = 60000\nstream_position = \"0\"\nweights = []\ncurve = [{}]\n",
+            curve.join(", ")
+        );
+        let session = dir.path().join("session.toml");
+        std::fs::write(&session, format!("{}\n{state}", config.to_toml())).expect("write");
+        let size = std::fs::metadata(&session).expect("size").len();
+        assert!(size > CONFIG_FILE_LIMIT_BYTES, "{size} bytes");
+        let from_session = ConfigSource {
+            file: Some(session),
+            ..Default::default()
+        };
+        assert_eq!(from_session.load().expect("a session is a config"), config);
+        let padding = format!("# {}\n", "x".repeat(CONFIG_FILE_LIMIT_BYTES as usize));
+        let plain = dir.path().join("plain.toml");
+        std::fs::write(&plain, format!("{}{padding}", config.to_toml())).expect("write");
+        let m = ConfigSource {
+            file: Some(plain),
+            ..Default::default()
+        }
+        .load()
+        .expect_err("a config past its limit")
+        .to_string();
+        assert!(
+            m.contains("plain.toml") && m.contains(&CONFIG_FILE_LIMIT_BYTES.to_string()),
+            "{m}"
+        );
+        assert!(!m.contains('\n'), "one line: {m}");
     }
 
     #[test]

@@ -12,8 +12,8 @@ use super::record::RecordedTrial;
 use crate::engine::learn::learner::LearnerState;
 use crate::engine::{Learner, PerformanceError, Snapshot};
 
-/// The largest session file read: a model and a curve, far below this for every robot.
-pub const FILE_LIMIT_BYTES: u64 = 16 << 20;
+/// The largest session file read.
+pub const FILE_LIMIT_BYTES: u64 = super::config_source::SESSION_FILE_LIMIT_BYTES;
 
 /// The most moments a session file may hold: the window saves at most the 240 its history
 /// keeps, so a file with more was not saved by it and is refused rather than loaded in part.
