@@ -1259,3 +1259,62 @@ fn robot_task_prints_a_runnable_task_and_runs_warn_of_unreachable_targets() {
     let partly = share(&far).expect("a tree robot's summary gives the share");
     assert!(partly > 0.0 && partly < 1.0, "{partly}");
 }
+
+/// A written config names its robot file by an absolute path, so it runs again from another
+/// directory; a robot file a config names lies beside the config.
+#[test]
+fn a_written_config_runs_again_from_another_directory() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let first = dir.path().join("first");
+    let o = babble(&[
+        "run",
+        "--set",
+        "robot=tests/robots/arm4.urdf",
+        "--epochs",
+        "20",
+        "--trials",
+        "1",
+        "--out",
+        first.to_str().expect("utf-8"),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let robot_of = |run: &Path| {
+        let text = std::fs::read_to_string(run.join("config.toml")).expect("config.toml");
+        let table: toml::Table = text.parse().expect("TOML");
+        table
+            .get("robot")
+            .and_then(|r| r.as_str())
+            .map(str::to_string)
+    };
+    let arm4 = std::path::absolute("tests/robots/arm4.urdf").expect("absolute");
+    let named = robot_of(&first).expect("a robot");
+    assert_eq!(Path::new(&named), arm4);
+    let elsewhere = dir.path().join("elsewhere");
+    std::fs::create_dir(&elsewhere).expect("mkdir");
+    let run_in = |cwd: &Path, config: &str, out: &str| {
+        Command::new(env!("CARGO_BIN_EXE_babble"))
+            .current_dir(cwd)
+            .args(["run", "--config", config, "--epochs", "20", "--out", out])
+            .output()
+            .expect("babble runs")
+    };
+    let first_config = first.join("config.toml");
+    let o = run_in(&elsewhere, first_config.to_str().expect("utf-8"), "second");
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(robot_of(&elsewhere.join("second")), Some(named));
+    let beside = dir.path().join("configs");
+    std::fs::create_dir(&beside).expect("mkdir");
+    std::fs::copy(&arm4, beside.join("arm.urdf")).expect("copy");
+    std::fs::write(
+        beside.join("arm.toml"),
+        "robot = \"arm.urdf\"\ntrials = 1\n",
+    )
+    .expect("write");
+    let o = run_in(dir.path(), "configs/arm.toml", "third");
+    assert!(o.status.success(), "{}", stderr(&o));
+    let third = robot_of(&dir.path().join("third")).expect("a robot");
+    assert_eq!(
+        Path::new(&third),
+        std::path::absolute(beside.join("arm.urdf")).expect("absolute")
+    );
+}

@@ -109,7 +109,11 @@ fn humanoid_gradient_bootstraps_and_leaves_irrelevant_joints_alone() {
 fn own_urdf_loads_and_learns() {
     let c = config(None, ARM4);
     let p = c.learner_params();
-    assert_eq!(p.robot.name(), "tests/robots/arm4.urdf");
+    assert_eq!(
+        std::path::Path::new(&p.robot.name()),
+        std::path::absolute("tests/robots/arm4.urdf").expect("absolute"),
+        "a robot file given with --set is named from the current directory"
+    );
     assert_eq!(
         p.robot.joint_names(),
         vec!["yaw", "shoulder", "elbow", "wrist"]

@@ -1,6 +1,8 @@
 //! Where a run's keys come from: a built-in preset or a `--config` file, then `--set`
 //! overrides.
 
+use std::path::Path;
+
 use super::config::Config;
 use super::error::ConfigError;
 use super::preset;
@@ -51,11 +53,15 @@ impl ConfigSource {
     /// note names them.
     pub fn table_with_note(&self) -> Result<(toml::Table, Option<String>), ConfigError> {
         let mut table = self.base_table()?;
-        let overrides = self
+        let mut overrides = self
             .overrides
             .iter()
             .map(|assignment| parse_override(assignment))
             .collect::<Result<Vec<_>, _>>()?;
+        // A robot file given on the command line is where the user stands.
+        for (_, robot) in overrides.iter_mut().filter(|(key, _)| key == "robot") {
+            robot_keys::resolve_robot_path(robot, Path::new(""));
+        }
         let note = robot_keys::give_way(&mut table, &overrides).map(|keys| {
             format!(
                 "{} was written for another robot; with `robot` set here, its {} give way to \
@@ -91,6 +97,11 @@ impl ConfigSource {
             // A session file holds its learner's state beside the config; the config alone
             // runs from the start.
             let session = table.remove(SESSION_TABLE);
+            // A robot file the config names lies beside the config.
+            if let Some(robot) = table.get_mut("robot") {
+                let dir = path.parent().unwrap_or(Path::new(""));
+                robot_keys::resolve_robot_path(robot, dir);
+            }
             if session.is_none() && text.len() as u64 > CONFIG_FILE_LIMIT_BYTES {
                 return Err(TextFileError::TooLarge {
                     path: path.display().to_string(),
@@ -481,6 +492,29 @@ mod tests {
             "{m}"
         );
         assert!(!m.contains('\n'), "one line: {m}");
+    }
+
+    /// A relative robot file a config names lies beside the config, one given with `--set`
+    /// in the current directory; either is named absolutely, and a built-in name stays.
+    #[test]
+    fn relative_robot_files_are_named_absolutely() {
+        let dir = tempfile::tempdir().expect("tempdir");
+        let arm4 = std::path::absolute("tests/robots/arm4.urdf").expect("absolute");
+        std::fs::copy(&arm4, dir.path().join("arm.urdf")).expect("copy");
+        let file = dir.path().join("arm.toml");
+        std::fs::write(&file, "robot = \"arm.urdf\"\n").expect("write");
+        let from_file = ConfigSource {
+            file: Some(file),
+            ..Default::default()
+        };
+        let beside = std::path::absolute(dir.path().join("arm.urdf")).expect("absolute");
+        let robot = from_file.load().expect("the file beside the config").robot;
+        assert_eq!(Path::new(&robot), beside);
+        let set = load(None, &["robot=tests/robots/arm4.urdf"]).expect("valid");
+        assert_eq!(Path::new(&set.robot), arm4);
+        let built_in = load(None, &["robot=humanoid15"]).expect("valid");
+        assert_eq!(built_in.robot, "humanoid15");
+        assert!(built_in.to_toml().contains("robot = \"humanoid15\""));
     }
 
     #[test]

@@ -85,6 +85,25 @@ pub fn give_way(
     (!removed.is_empty()).then_some(removed)
 }
 
+/// Makes `robot`, when it is the relative path of a URDF file, absolute against `dir` (the
+/// directory of the config file it came from; empty for the current one), so that a written
+/// config names the same file wherever it runs from. Built-in names stay as they are.
+pub fn resolve_robot_path(robot: &mut toml::Value, dir: &Path) {
+    let toml::Value::String(name) = robot else {
+        return;
+    };
+    let is_path = name.ends_with(".urdf") || name.contains('/');
+    if urdf::built_in_spec(name).is_some() || !is_path || Path::new(name.as_str()).is_absolute() {
+        return;
+    }
+    if let Some(absolute) = std::path::absolute(dir.join(name.as_str()))
+        .ok()
+        .and_then(|p| p.to_str().map(str::to_string))
+    {
+        *name = absolute;
+    }
+}
+
 /// Built-in robots' default keys, by name.
 const DEFAULTS: &[(&str, &str)] = &[(
     "humanoid15",
