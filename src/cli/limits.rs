@@ -7,7 +7,8 @@ use babble::experiment::budget::{
     MAX_CURVE_POINTS, MAX_EPOCH_VALUES, MAX_MODEL_WEIGHTS, MAX_SAMPLES_PER_EPOCH, MAX_TARGET_POINTS,
 };
 use babble::experiment::config_source::CONFIG_FILE_LIMIT_BYTES;
-use babble::experiment::session::FILE_LIMIT_BYTES as SESSION_FILE_LIMIT_BYTES;
+use babble::experiment::config_source::SESSION_FILE_LIMIT_BYTES;
+use babble::experiment::session::MOMENTS_LIMIT;
 use babble::experiment::shard::{MAX_SHARDS, PART_FILE_LIMIT_BYTES};
 use babble::figures::FIGURE_CACHE_LIMIT_BYTES;
 use babble::figures::shard::FIGURE_FILE_LIMIT_BYTES;
@@ -56,7 +57,16 @@ fn rows() -> Vec<(&'static str, String, &'static str)> {
             bytes(CONFIG_FILE_LIMIT_BYTES),
             refused,
         ),
-        ("a session file", bytes(SESSION_FILE_LIMIT_BYTES), refused),
+        (
+            "a session file (also as `--config`)",
+            bytes(SESSION_FILE_LIMIT_BYTES),
+            refused,
+        ),
+        (
+            "moments a session file holds",
+            count(MOMENTS_LIMIT as u128),
+            refused,
+        ),
         (
             "samples per epoch, V·(path length + 1)",
             count(MAX_SAMPLES_PER_EPOCH),

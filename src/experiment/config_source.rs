@@ -1,12 +1,14 @@
 //! Where a run's keys come from: a built-in preset or a `--config` file, then `--set`
 //! overrides.
 
+use std::path::Path;
+
 use super::config::Config;
 use super::error::ConfigError;
 use super::preset;
 use super::robot_keys;
 use super::toml_values::{parse_override, parse_toml};
-use crate::engine::text_file::read_text_file;
+use crate::engine::text_file::{TextFileError, read_text_file};
 
 /// The table a session adds to its config; a config loader skips it.
 pub const SESSION_TABLE: &str = "session";
@@ -51,11 +53,15 @@ impl ConfigSource {
     /// note names them.
     pub fn table_with_note(&self) -> Result<(toml::Table, Option<String>), ConfigError> {
         let mut table = self.base_table()?;
-        let overrides = self
+        let mut overrides = self
             .overrides
             .iter()
             .map(|assignment| parse_override(assignment))
             .collect::<Result<Vec<_>, _>>()?;
+        // A robot file given on the command line is where the user stands.
+        for (_, robot) in overrides.iter_mut().filter(|(key, _)| key == "robot") {
+            robot_keys::resolve_robot_path(robot, Path::new(""));
+        }
         let note = robot_keys::give_way(&mut table, &overrides).map(|keys| {
             format!(
                 "{} was written for another robot; with `robot` set here, its {} give way to \
@@ -85,11 +91,25 @@ impl ConfigSource {
             return parse_toml(preset.toml, &format!("preset `{name}`"));
         }
         if let Some(path) = &self.file {
-            let text = read_text_file(path, CONFIG_FILE_LIMIT_BYTES, "config")?;
+            // A session is a config too, and may be as large as a session file.
+            let text = read_text_file(path, SESSION_FILE_LIMIT_BYTES, "config")?;
             let mut table = parse_toml(&text, &path.display().to_string())?;
             // A session file holds its learner's state beside the config; the config alone
             // runs from the start.
-            table.remove(SESSION_TABLE);
+            let session = table.remove(SESSION_TABLE);
+            // A robot file the config names lies beside the config.
+            if let Some(robot) = table.get_mut("robot") {
+                let dir = path.parent().unwrap_or(Path::new(""));
+                robot_keys::resolve_robot_path(robot, dir);
+            }
+            if session.is_none() && text.len() as u64 > CONFIG_FILE_LIMIT_BYTES {
+                return Err(TextFileError::TooLarge {
+                    path: path.display().to_string(),
+                    limit_bytes: CONFIG_FILE_LIMIT_BYTES,
+                    what: "config",
+                }
+                .into());
+            }
             return Ok(table);
         }
         Ok(toml::Table::new())
@@ -113,6 +133,9 @@ pub fn set_key(table: &mut toml::Table, key: String, value: toml::Value) {
 /// The largest config file read: configs are a few hundred bytes, so this only stops a wrong
 /// path (a log, a device) from being read into memory.
 pub const CONFIG_FILE_LIMIT_BYTES: u64 = 1 << 20;
+
+/// The largest session file read: a model and a curve, far below this for every robot.
+pub const SESSION_FILE_LIMIT_BYTES: u64 = 16 << 20;
 
 #[cfg(test)]
 mod tests {
@@ -433,6 +456,65 @@ mod tests {
             m.contains("/nonexistent/arm.urdf") && !m.contains('\n'),
             "{m}"
         );
+    }
+
+    /// A session is a config: one past the config limit runs, a config as large does not.
+    #[test]
+    fn a_session_file_past_the_config_limit_is_a_config() {
+        let dir = tempfile::tempdir().expect("tempdir");
+        let config = load(Some("fig7-height"), &[]).expect("preset");
+        let curve: Vec<String> = (0..60_000).map(|t| format!("[{t}, 0.125, 0.25]")).collect();
+        let state = format!(
+            "[session]\nepoch = 60000\nstream_position = \"0\"\nweights = []\ncurve = [{}]\n",
+            curve.join(", ")
+        );
+        let session = dir.path().join("session.toml");
+        std::fs::write(&session, format!("{}\n{state}", config.to_toml())).expect("write");
+        let size = std::fs::metadata(&session).expect("size").len();
+        assert!(size > CONFIG_FILE_LIMIT_BYTES, "{size} bytes");
+        let from_session = ConfigSource {
+            file: Some(session),
+            ..Default::default()
+        };
+        assert_eq!(from_session.load().expect("a session is a config"), config);
+        let padding = format!("# {}\n", "x".repeat(CONFIG_FILE_LIMIT_BYTES as usize));
+        let plain = dir.path().join("plain.toml");
+        std::fs::write(&plain, format!("{}{padding}", config.to_toml())).expect("write");
+        let m = ConfigSource {
+            file: Some(plain),
+            ..Default::default()
+        }
+        .load()
+        .expect_err("a config past its limit")
+        .to_string();
+        assert!(
+            m.contains("plain.toml") && m.contains(&CONFIG_FILE_LIMIT_BYTES.to_string()),
+            "{m}"
+        );
+        assert!(!m.contains('\n'), "one line: {m}");
+    }
+
+    /// A relative robot file a config names lies beside the config, one given with `--set`
+    /// in the current directory; either is named absolutely, and a built-in name stays.
+    #[test]
+    fn relative_robot_files_are_named_absolutely() {
+        let dir = tempfile::tempdir().expect("tempdir");
+        let arm4 = std::path::absolute("tests/robots/arm4.urdf").expect("absolute");
+        std::fs::copy(&arm4, dir.path().join("arm.urdf")).expect("copy");
+        let file = dir.path().join("arm.toml");
+        std::fs::write(&file, "robot = \"arm.urdf\"\n").expect("write");
+        let from_file = ConfigSource {
+            file: Some(file),
+            ..Default::default()
+        };
+        let beside = std::path::absolute(dir.path().join("arm.urdf")).expect("absolute");
+        let robot = from_file.load().expect("the file beside the config").robot;
+        assert_eq!(Path::new(&robot), beside);
+        let set = load(None, &["robot=tests/robots/arm4.urdf"]).expect("valid");
+        assert_eq!(Path::new(&set.robot), arm4);
+        let built_in = load(None, &["robot=humanoid15"]).expect("valid");
+        assert_eq!(built_in.robot, "humanoid15");
+        assert!(built_in.to_toml().contains("robot = \"humanoid15\""));
     }
 
     #[test]
