@@ -303,7 +303,7 @@ fn deep_and_long_urdfs() {
 fn mutated_sessions() {
     use babble::experiment::ConfigSource;
     use babble::experiment::record::RecordedTrial;
-    use babble::experiment::session::Session;
+    use babble::experiment::session::{MomentBound, Session};
 
     let config = ConfigSource::preset("fig7-height", &[])
         .load()
@@ -334,7 +334,13 @@ fn mutated_sessions() {
             }
             Ok(session) => session,
         };
-        let (moments, peak_bytes) = peak_of(|| session.moment_snapshots());
+        // As the window's history bounds them (`app::history::SESSION_MOMENTS`).
+        let bound = MomentBound {
+            count: 239,
+            bytes: 256 << 20,
+        };
+        let (moments, peak_bytes) =
+            peak_of(|| session.moment_snapshots(session.state.epoch, bound));
         if peak_bytes > MAX_LOAD_BYTES || moments.len() > session.moments.len() {
             return Err(format!(
                 "{} moments rebuilt with {peak_bytes} bytes at once",
