@@ -24,10 +24,10 @@ pub fn text(snap: &Snapshot) -> String {
     if !p.engine.is_lanes() {
         conventions.push_str(&format!(" · {} engine", p.engine.name()));
     }
-    // A planar arm is the default and goes unnamed.
+    // A planar arm is the default and goes unnamed; a robot file by its name, not its path.
     let robot = match &p.robot {
         crate::engine::Robot::Planar(_) => String::new(),
-        other => format!("{} · ", other.name()),
+        other => format!("{} · ", robot_label(&other.name())),
     };
     format!(
         "{}{} · {} · {} · m = {} · P = {} · R = {:.2} {} · V = {}{conventions} · epoch {} · {status}",
@@ -42,6 +42,13 @@ pub fn text(snap: &Snapshot) -> String {
         p.variations,
         snap.epoch,
     )
+}
+
+/// A robot as the header names it: a built-in by its name, a robot file by its file name.
+fn robot_label(name: &str) -> String {
+    std::path::Path::new(name)
+        .file_name()
+        .map_or(name.to_string(), |file| file.to_string_lossy().into_owned())
 }
 
 /// The header's type size, and the least it shrinks to so the whole line fits a narrow window.
@@ -77,6 +84,16 @@ mod tests {
 
     fn header(params: crate::engine::LearnerParams) -> String {
         text(&Snapshot::capture(&Learner::new(params, 1, 0), &[]))
+    }
+
+    #[test]
+    fn a_robot_file_is_named_by_its_file_name() {
+        assert_eq!(
+            robot_label("/home/me/robots/ur5_robot.urdf"),
+            "ur5_robot.urdf"
+        );
+        assert_eq!(robot_label("tests/robots/arm4.urdf"), "arm4.urdf");
+        assert_eq!(robot_label("humanoid15"), "humanoid15");
     }
 
     #[test]
