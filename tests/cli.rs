@@ -1120,14 +1120,7 @@ fn run_reports_a_full_stdout_without_panicking() {
     let dir = tempfile::tempdir().expect("tempdir");
     let out = dir.path().join("run");
     let args = ["run", "--preset", "fig7-height", "--epochs", "20", "--out"];
-    let mut args: Vec<&std::ffi::OsStr> = args.iter().map(std::ffi::OsStr::new).collect();
-    args.push(out.as_os_str());
-    let o = common::babble_to_full_stdout(&args);
-    let err = stderr(&o);
-    assert_eq!(o.status.code(), Some(1), "{err}");
-    assert!(!err.contains("panicked"), "{err}");
-    assert_eq!(err.trim_end().lines().count(), 1, "{err}");
-    assert!(err.contains("standard output"), "{err}");
+    common::assert_fails_on_full_stdout(&args, &out);
     assert_eq!(
         file_names(&out),
         ["config.toml", "curves.csv", "summary.json"],

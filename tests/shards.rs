@@ -672,14 +672,7 @@ fn a_merge_to_a_full_stdout_fails_on_one_line_without_panicking() {
     let parts = run_shards(SWEEP, tmp.path(), 2);
     let merged = tmp.path().join("merged");
     let args = ["merge", &parts[0], &parts[1], "--out"];
-    let mut args: Vec<&std::ffi::OsStr> = args.iter().map(std::ffi::OsStr::new).collect();
-    args.push(merged.as_os_str());
-    let o = common::babble_to_full_stdout(&args);
-    let err = stderr(&o);
-    assert_eq!(o.status.code(), Some(1), "{err}");
-    assert!(!err.contains("panicked"), "{err}");
-    assert_eq!(err.trim_end().lines().count(), 1, "{err}");
-    assert!(err.contains("standard output"), "{err}");
+    common::assert_fails_on_full_stdout(&args, &merged);
     assert!(file_names(&merged).contains(&"sweep.csv".to_string()));
 }
 

@@ -8,7 +8,7 @@ use clap::Args;
 use babble::experiment::output_dir::{OutputDir, OutputError};
 use babble::experiment::output_files::OutputKind;
 
-use super::robot_task::reach_note;
+use super::robot_task::target_count;
 use babble::experiment::{Config, ConfigError, ConfigSource};
 
 /// Where the config comes from: a preset or a file, or neither (the defaults, e.g. with
@@ -33,13 +33,15 @@ impl SourceArgs {
         }
     }
 
-    /// The config of these sources and `overrides`, saying on stderr which keys gave way to a
-    /// robot set with `--set robot=`.
-    pub fn load(&self, overrides: &[String]) -> Result<Config, ConfigError> {
+    /// The config of these sources and `overrides`, and for a tree robot the share of X* it
+    /// reaches from home, saying on stderr which keys gave way to a robot set with
+    /// `--set robot=` and how many targets are out of reach.
+    pub fn load(&self, overrides: &[String]) -> Result<(Config, Option<f64>), ConfigError> {
         let (config, note) = self.with_overrides(overrides).load_with_note()?;
         print_note(note);
-        print_note(unreachable_note(&config));
-        Ok(config)
+        let share = config.reachable_share();
+        print_note(unreachable_note(&config, share));
+        Ok((config, share))
     }
 
     /// [`SourceArgs::load`]'s table, not yet checked, for a command that varies keys first.
@@ -50,10 +52,11 @@ impl SourceArgs {
     }
 }
 
-/// A note when some of a tree robot's targets are out of its reach from home.
-pub fn unreachable_note(config: &Config) -> Option<String> {
-    config.loaded_robot.as_ref()?;
-    let (share, count) = reach_note(config);
+/// A note when some of a tree robot's targets are out of its reach from home, `share` of them
+/// (`Config::reachable_share`) being within it.
+pub fn unreachable_note(config: &Config, share: Option<f64>) -> Option<String> {
+    let share = share?;
+    let count = target_count(config);
     (share < 1.0).then(|| {
         let out = count - (share * count as f64).round() as usize;
         format!(

@@ -10,6 +10,7 @@ use babble::app::raster_threads::{MESA_RASTER_THREADS_VAR, raster_threads};
 use babble::app::{self, AutoExit, ExitAfter, WindowOptions};
 use babble::engine::text_file::read_text_file;
 use babble::experiment::ConfigSource;
+use babble::experiment::config::parse_override;
 use babble::experiment::session::{FILE_LIMIT_BYTES, Session};
 
 use super::args::{UsageError, print_note, unreachable_note};
@@ -86,7 +87,10 @@ pub fn main(args: GuiArgs) -> anyhow::Result<()> {
         None => {
             // The default demo is the planar arm's; a robot of the user's starts from the
             // defaults, its own task chosen for it.
-            let sets_robot = args.set.iter().any(|s| s.trim_start().starts_with("robot"));
+            let sets_robot = args
+                .set
+                .iter()
+                .any(|s| parse_override(s).is_ok_and(|(key, _)| key == "robot"));
             let preset = match (&args.preset, &args.config) {
                 (None, None) if !sets_robot => Some("fig7-height".to_string()),
                 (p, _) => p.clone(),
@@ -98,7 +102,7 @@ pub fn main(args: GuiArgs) -> anyhow::Result<()> {
             }
             .load_with_note()?;
             print_note(note);
-            print_note(unreachable_note(&config));
+            print_note(unreachable_note(&config, config.reachable_share()));
             config
         }
     };

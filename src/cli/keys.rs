@@ -99,19 +99,8 @@ mod tests {
     /// the keys the loader enforces. After changing a key, paste `babble keys --markdown` there.
     #[test]
     fn the_readme_table_is_the_generated_one() {
-        let readme = include_str!("../../README.md");
-        let section = readme
-            .split_once("### Config keys\n")
-            .map(|(_, rest)| rest)
-            .expect("README has a Config keys section");
-        let table: String = section
-            .lines()
-            .skip_while(|line| !line.starts_with('|'))
-            .take_while(|line| line.starts_with('|'))
-            .map(|line| format!("{line}\n"))
-            .collect();
         assert_eq!(
-            table,
+            crate::cli::readme_table::readme_table("Config keys"),
             markdown(),
             "README.md's config-keys table differs from `babble keys --markdown`"
         );

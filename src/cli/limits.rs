@@ -152,19 +152,8 @@ mod tests {
     /// After changing a limit, paste the table the failure prints.
     #[test]
     fn the_readme_states_the_limits_the_code_enforces() {
-        let readme = include_str!("../../README.md");
-        let section = readme
-            .split_once("### Limits\n")
-            .map(|(_, rest)| rest)
-            .expect("README has a Limits section");
-        let table: String = section
-            .lines()
-            .skip_while(|line| !line.starts_with('|'))
-            .take_while(|line| line.starts_with('|'))
-            .map(|line| format!("{line}\n"))
-            .collect();
         assert_eq!(
-            table,
+            crate::cli::readme_table::readme_table("Limits"),
             markdown(),
             "README.md's limits table is not this:\n{}",
             markdown()

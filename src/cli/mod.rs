@@ -9,6 +9,8 @@ pub mod limits;
 pub mod merge;
 pub mod presets;
 pub mod progress;
+#[cfg(test)]
+mod readme_table;
 pub mod render;
 pub mod robot;
 pub mod robot_task;

@@ -129,7 +129,7 @@ pub fn main(args: RenderArgs) -> anyhow::Result<()> {
         &args.set,
         &[("epochs", &Some(args.epochs.clone())), ("seed", &args.seed)],
     );
-    let config = args.source.load(&overrides)?;
+    let (config, _) = args.source.load(&overrides)?;
     let (width, height) = parse_size(&args.size)?;
     let every = match args.every {
         Some(0) => return Err(UsageError("--every must be at least 1".into()).into()),

@@ -51,17 +51,19 @@ fn toml_string(text: &str) -> String {
     toml::Value::String(text.to_string()).to_string()
 }
 
-/// The share of `config`'s X* the robot reaches from home, and X*'s size.
-pub fn reach_note(config: &Config) -> (f64, usize) {
+/// How many targets `config`'s X* has.
+pub fn target_count(config: &Config) -> usize {
     let params = config.learner_params();
-    let count = params.targets.evaluation_points().len() / params.observation.dims();
-    (config.reachable_share().unwrap_or(1.0), count)
+    params.targets.evaluation_points().len() / params.observation.dims()
 }
 
 /// The config's task keys as TOML, under comments on reach and manipulability.
 fn task_text(config: &Config) -> String {
     let params = config.learner_params();
-    let (share, count) = reach_note(config);
+    let (share, count) = (
+        config.reachable_share().unwrap_or(1.0),
+        target_count(config),
+    );
     let written: toml::Table = config.to_toml().parse().unwrap_or_default();
     let effector_link = config
         .loaded_robot

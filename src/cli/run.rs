@@ -5,7 +5,7 @@ use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
 
 use babble::experiment::output_files::OutputKind;
-use babble::experiment::{run_trials, write_run};
+use babble::experiment::{run_trials_with, write_run};
 
 use super::args::{OutArgs, SourceArgs};
 use super::stdout;
@@ -50,7 +50,7 @@ pub fn main(args: RunArgs) -> anyhow::Result<()> {
             ("seed", &args.seed),
         ],
     );
-    let config = args.source.load(&overrides)?;
+    let (config, reachable_share) = args.source.load(&overrides)?;
     let out = args.output.claim(OutputKind::Run)?;
     let total = config.trials as u64 * config.epochs;
     let bar = ProgressBar::new(total).with_style(
@@ -59,7 +59,7 @@ pub fn main(args: RunArgs) -> anyhow::Result<()> {
         )
         .unwrap_or_else(|_| ProgressStyle::default_bar()),
     );
-    let result = run_trials(&config, &|epochs| bar.inc(epochs));
+    let result = run_trials_with(&config, reachable_share, &|epochs| bar.inc(epochs));
     bar.finish_and_clear();
     write_run(&out, &config, &result)
         .with_context(|| format!("writing results to {}", out.path().display()))?;

@@ -36,6 +36,6 @@ pub mod trial;
 pub use config::Config;
 pub use config_source::ConfigSource;
 pub use error::ConfigError;
-pub use runner::{RunResult, run_trials, write_run};
+pub use runner::{RunResult, run_trials, run_trials_with, write_run};
 pub use sweep::{Sweep, SweepRun, SweepSummary};
 pub use trial::{CurvePoint, TrialResult, run_trial};

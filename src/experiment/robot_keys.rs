@@ -221,7 +221,7 @@ pub fn apply_defaults(config: &mut Config, robot: &Arc<TreeRobot>) -> Result<(),
         for (key, value) in &table {
             // The built-in home posture is one value per built-in active joint.
             if key == "home_rad" && config.active_joints.is_some() {
-                config.home_rad = Some(zero_home(robot));
+                config.home_rad = Some(robot.zero_posture());
                 continue;
             }
             config.apply(key, value)?;
@@ -241,14 +241,4 @@ pub fn apply_defaults(config: &mut Config, robot: &Arc<TreeRobot>) -> Result<(),
         config.observe = Some(names.iter().map(|n| n.to_string()).collect());
     }
     Ok(())
-}
-
-/// q = 0 clamped into each joint's limits, in radians or metres.
-fn zero_home(robot: &TreeRobot) -> Vec<f64> {
-    robot
-        .tree
-        .active()
-        .iter()
-        .map(|j| j.limits.map_or(0.0, |(lo, hi)| 0.0f64.clamp(lo, hi)))
-        .collect()
 }

@@ -18,13 +18,23 @@ pub struct RunResult {
 /// Every trial of `config`, in trial order whatever the thread count (each trial has its own
 /// random stream). `progress` receives epochs completed, from any thread.
 pub fn run_trials(config: &Config, progress: &(dyn Fn(u64) + Sync)) -> RunResult {
+    run_trials_with(config, config.reachable_share(), progress)
+}
+
+/// [`run_trials`] for a caller that already knows `config.reachable_share()`, which the summary
+/// gives.
+pub fn run_trials_with(
+    config: &Config,
+    reachable_share: Option<f64>,
+    progress: &(dyn Fn(u64) + Sync),
+) -> RunResult {
     let start = Instant::now();
     let trials: Vec<TrialResult> = (0..config.trials)
         .into_par_iter()
         .map(|trial| run_trial(config, trial, progress))
         .collect();
     let summary = Summary::new(&trials, config.epochs, start.elapsed().as_secs_f64())
-        .with_reachable_share(config.reachable_share());
+        .with_reachable_share(reachable_share);
     RunResult { trials, summary }
 }
 

@@ -14,20 +14,27 @@ pub fn stderr(o: &Output) -> String {
     String::from_utf8_lossy(&o.stderr).into_owned()
 }
 
-/// Runs babble with `args` and its standard output on /dev/full, which takes nothing: the
-/// command's results have nowhere to go.
+/// Runs `babble ARGS OUT` with its standard output on `/dev/full`, where a command's results
+/// have nowhere to go, and checks it fails as it should: status 1 and one line on stderr
+/// naming standard output, not a panic. What it wrote into OUT is the caller's to check.
 #[cfg(target_os = "linux")]
 #[allow(dead_code)] // not every test crate needs a full standard output
-pub fn babble_to_full_stdout(args: &[&std::ffi::OsStr]) -> Output {
+pub fn assert_fails_on_full_stdout(args: &[&str], out: &Path) {
     let full = std::fs::OpenOptions::new()
         .write(true)
         .open("/dev/full")
         .expect("/dev/full");
-    Command::new(env!("CARGO_BIN_EXE_babble"))
+    let o = Command::new(env!("CARGO_BIN_EXE_babble"))
         .args(args)
+        .arg(out)
         .stdout(full)
         .output()
-        .expect("babble runs")
+        .expect("babble runs");
+    let err = stderr(&o);
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert!(!err.contains("panicked"), "{err}");
+    assert_eq!(err.trim_end().lines().count(), 1, "{err}");
+    assert!(err.contains("standard output"), "{err}");
 }
 
 /// The names of the files in `dir`, sorted.

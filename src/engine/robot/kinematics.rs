@@ -21,6 +21,17 @@ pub struct TreeRobot {
     pub space: JointSpace,
 }
 
+impl TreeRobot {
+    /// q = 0 clamped into each active joint's limits, in radians or metres.
+    pub fn zero_posture(&self) -> Vec<f64> {
+        self.tree
+            .active()
+            .iter()
+            .map(|j| j.limits.map_or(0.0, |(lo, hi)| 0.0f64.clamp(lo, hi)))
+            .collect()
+    }
+}
+
 /// Everything the learner can drive. Dispatch happens once per batch, so the loops inside stay
 /// monomorphic.
 #[derive(Clone, Debug, PartialEq)]

@@ -113,14 +113,8 @@ fn home_candidates(robot: &Robot) -> Vec<Vec<f64>> {
     let Some(tree) = robot.as_tree() else {
         return vec![vec![0.0; robot.joints()]];
     };
-    let mut zero = vec![0.0f64; robot.joints()];
-    for (q, joint) in zero.iter_mut().zip(tree.tree.active()) {
-        if let Some((lo, hi)) = joint.limits {
-            *q = q.clamp(lo, hi);
-        }
-    }
     let mut rng = ChaCha8Rng::seed_from_u64(0);
-    let mut candidates = vec![tree.space.to_learner(&zero)];
+    let mut candidates = vec![tree.space.to_learner(&tree.zero_posture())];
     for _ in 0..HOME_CANDIDATES {
         let physical: Vec<f64> = tree
             .tree
@@ -257,29 +251,10 @@ fn reach_error_m(robot: &Robot, observation: Observation, home: &[f64], target: 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::engine::urdf::{self, RobotSpec};
-    use crate::engine::{JointSpace, TreeRobot};
+    use crate::engine::robot::test_robots::normalised_test_file;
 
     fn arm4() -> Robot {
-        let text = std::fs::read_to_string("tests/robots/arm4.urdf").expect("test robot");
-        let spec = RobotSpec {
-            effector_link: "hand".into(),
-            effector_point: [0.2, 0.0, 0.0],
-            active_joints: None,
-            frozen_joints: Vec::new(),
-        };
-        let tree = urdf::load_tree(&text, &spec).expect("loads");
-        let limits: Vec<(f64, f64)> = tree
-            .active()
-            .iter()
-            .map(|j| j.limits.unwrap_or((-1.0, 1.0)))
-            .collect();
-        let space = JointSpace::normalised(&limits);
-        Robot::Tree(std::sync::Arc::new(TreeRobot {
-            name: "arm4".into(),
-            tree,
-            space,
-        }))
+        normalised_test_file("arm4.urdf", "hand", [0.2, 0.0, 0.0])
     }
 
     #[test]
@@ -311,24 +286,7 @@ mod tests {
     /// targets is reached; judged in 3-D, its manipulability would be 0 everywhere.
     #[test]
     fn a_planar_robot_observes_its_plane() {
-        let text = std::fs::read_to_string("tests/robots/planar3.urdf").expect("test robot");
-        let spec = RobotSpec {
-            effector_link: "tip".into(),
-            effector_point: [0.0; 3],
-            active_joints: None,
-            frozen_joints: Vec::new(),
-        };
-        let tree = urdf::load_tree(&text, &spec).expect("loads");
-        let limits: Vec<(f64, f64)> = tree
-            .active()
-            .iter()
-            .map(|j| j.limits.unwrap_or((-1.0, 1.0)))
-            .collect();
-        let robot = Robot::Tree(std::sync::Arc::new(TreeRobot {
-            name: "planar3".into(),
-            tree,
-            space: JointSpace::normalised(&limits),
-        }));
+        let robot = normalised_test_file("planar3.urdf", "tip", [0.0; 3]);
         let task = suggest(&robot);
         assert_eq!(task.observation, Observation::PLANAR_POSITION);
         assert!(task.manipulability > 0.0);

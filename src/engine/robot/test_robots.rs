@@ -1,5 +1,6 @@
-//! Robots the tests share: the built-in humanoid, as a tree and as the learner drives it, and a
-//! small chain with a prismatic joint, a general axis and rotated origins.
+//! Robots the tests share: the built-in humanoid, as a tree and as the learner drives it, the
+//! files of `tests/robots`, and a small chain with a prismatic joint, a general axis and
+//! rotated origins.
 
 use std::sync::Arc;
 
@@ -27,6 +28,29 @@ pub(crate) fn humanoid_normalised() -> Robot {
         .collect();
     Robot::Tree(Arc::new(TreeRobot {
         name: "humanoid15".into(),
+        space: JointSpace::normalised(&limits),
+        tree,
+    }))
+}
+
+/// A file of `tests/robots`, observed at `point_m` in `effector_link`, in normalised units.
+pub(crate) fn normalised_test_file(file: &str, effector_link: &str, point_m: [f64; 3]) -> Robot {
+    let path = format!("tests/robots/{file}");
+    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
+    let spec = RobotSpec {
+        effector_link: effector_link.into(),
+        effector_point: point_m,
+        active_joints: None,
+        frozen_joints: Vec::new(),
+    };
+    let tree = load_tree(&text, &spec).unwrap_or_else(|e| panic!("{path}: {e}"));
+    let limits: Vec<(f64, f64)> = tree
+        .active()
+        .iter()
+        .map(|j| j.limits.expect("limited"))
+        .collect();
+    Robot::Tree(Arc::new(TreeRobot {
+        name: file.into(),
         space: JointSpace::normalised(&limits),
         tree,
     }))
