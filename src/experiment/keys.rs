@@ -10,6 +10,9 @@ pub use super::key_spec::{KeyDefault, KeySpec, Kind, Lower};
 
 use crate::engine::learn::weights::WEIGHT_FACTOR_NAMES;
 
+/// The highest polynomial degree P a config (and so a model file) may have.
+pub const MAX_DEGREE: usize = 20;
+
 const fn count(min: u64, max: u64) -> Kind {
     Kind::Count { min, max }
 }
@@ -138,7 +141,7 @@ pub const SPECS: &[KeySpec] = &[
     },
     KeySpec {
         name: "degree",
-        kind: count(1, 20),
+        kind: count(1, MAX_DEGREE as u64),
         unit: None,
         default: same("3"),
         meaning: "P, the polynomial degree of g(x*) = M·Φ^P(x*) (eq. 15)",

@@ -22,7 +22,7 @@ impl Axis {
     }
 }
 
-pub(super) fn parse_toml(text: &str, origin: &str) -> Result<toml::Table, ConfigError> {
+pub(crate) fn parse_toml(text: &str, origin: &str) -> Result<toml::Table, ConfigError> {
     text.parse::<toml::Table>()
         .map_err(|e| ConfigError::Syntax {
             origin: one_line(origin),

@@ -65,8 +65,32 @@ impl InputScaling {
         }
     }
 
+    /// The map x ↦ (x − centre)·scale for the given centre and scale per input (at most three),
+    /// as a model file writes them.
+    pub fn from_parts(centre: &[f64], scale: &[f64]) -> Self {
+        let (mut c, mut s) = ([0.0; 3], [1.0; 3]);
+        let inputs = centre.len().min(scale.len()).min(3);
+        c[..inputs].copy_from_slice(&centre[..inputs]);
+        s[..inputs].copy_from_slice(&scale[..inputs]);
+        Self {
+            centre: c,
+            inv_half: s,
+            inputs,
+        }
+    }
+
     pub fn inputs(&self) -> usize {
         self.inputs
+    }
+
+    /// c, per input.
+    pub fn centre(&self) -> &[f64] {
+        &self.centre[..self.inputs]
+    }
+
+    /// 1/(TARGET_SPAN·h), the factor x − c is multiplied by, per input.
+    pub fn inverse_half_widths(&self) -> &[f64] {
+        &self.inv_half[..self.inputs]
     }
 
     /// x̃ for one input row.

@@ -1,0 +1,212 @@
+//! A model file for the model a learner holds: its robot, what it observes, its coefficients,
+//! the region it was trained on with its error there, and what learned it.
+
+use crate::engine::learn::metrics::commanded;
+use crate::engine::{
+    InverseEstimate, JointKind, LearnedModel, LearnerParams, Robot, TreeRobot, urdf,
+};
+use crate::experiment::{Config, robot_keys};
+
+use super::digest::sha256_hex;
+use super::error::ModelError;
+use super::model_file::{
+    ConditioningEntry, JointEntry, MODEL_FORMAT, ModelFile, ObservedEntry, PolynomialEntry,
+    Provenance, RegionEntry, RegionError, RobotEntry,
+};
+
+/// The file of `model`, learned with `config` (as loaded) in trial `trial` for `epochs`.
+pub fn model_file_of(
+    config: &Config,
+    model: &LearnedModel,
+    trial: usize,
+    epochs: u64,
+) -> Result<ModelFile, ModelError> {
+    let params = config.learner_params();
+    if !model.is_finite() {
+        return Err(ModelError::NotSavable(
+            "the model has diverged: some coefficients are not finite".into(),
+        ));
+    }
+    let Some(polynomial) = model.polynomial() else {
+        return Err(ModelError::NotSavable(format!(
+            "a {} model has no model file format yet",
+            model.kind()
+        )));
+    };
+    if polynomial.joints() != params.robot.joints()
+        || polynomial.features().inputs() != params.observation.dims()
+    {
+        return Err(ModelError::NotSavable(
+            "the model was learned for another robot or task than this config's".into(),
+        ));
+    }
+    let features = polynomial.features();
+    let (n, p) = (features.inputs(), features.len());
+    let (centre, scale, kind) = match polynomial.scaling() {
+        Some(s) => (
+            s.centre().to_vec(),
+            s.inverse_half_widths().to_vec(),
+            "targets",
+        ),
+        None => (vec![0.0; n], vec![1.0; n], "raw"),
+    };
+    Ok(ModelFile {
+        format: MODEL_FORMAT.to_string(),
+        robot: robot_entry(config, &params.robot)?,
+        observed: ObservedEntry {
+            axes: params
+                .observation
+                .names()
+                .into_iter()
+                .map(String::from)
+                .collect(),
+            unit: "m".into(),
+        },
+        input_conditioning: ConditioningEntry {
+            kind: kind.into(),
+            centre,
+            scale,
+        },
+        model: PolynomialEntry {
+            kind: model.kind().into(),
+            degree: features.degree(),
+            exponents: (0..p).map(|k| features.exponents(k).to_vec()).collect(),
+            coefficients: polynomial
+                .weights()
+                .chunks_exact(p)
+                .map(<[f64]>::to_vec)
+                .collect(),
+        },
+        region: region_entry(&params, model),
+        provenance: Provenance {
+            babble_version: env!("CARGO_PKG_VERSION").into(),
+            config: config.to_toml(),
+            seed: config.seed,
+            trial,
+            epochs,
+        },
+    })
+}
+
+fn robot_entry(config: &Config, robot: &Robot) -> Result<RobotEntry, ModelError> {
+    match robot {
+        Robot::Planar(arm) => {
+            let limits = arm.limits().map(|l| [l.min_rad, l.max_rad]);
+            Ok(RobotEntry {
+                kind: "planar".into(),
+                name: "planar".into(),
+                built_in: true,
+                path: None,
+                sha256: None,
+                segments_m: Some(arm.segments_m().to_vec()),
+                effector_link: None,
+                effector_point_m: None,
+                joints: robot
+                    .joint_names()
+                    .into_iter()
+                    .map(|name| JointEntry {
+                        name,
+                        kind: JointKind::Revolute.name().into(),
+                        unit: "rad".into(),
+                        limits,
+                        mid: 0.0,
+                        half: 1.0,
+                    })
+                    .collect(),
+                frozen_joints: Default::default(),
+            })
+        }
+        Robot::Tree(tree_robot) => tree_entry(config, tree_robot),
+    }
+}
+
+fn tree_entry(config: &Config, robot: &TreeRobot) -> Result<RobotEntry, ModelError> {
+    // The file is read again for its digest; it must still be the robot that was learned on.
+    let (spec, text) =
+        robot_keys::request(config).map_err(|e| ModelError::NotSavable(e.to_string()))?;
+    let again = robot_keys::load_text(config, spec.clone(), &text)
+        .map_err(|e| ModelError::NotSavable(e.to_string()))?;
+    if again.tree != robot.tree || again.space != robot.space {
+        return Err(ModelError::NotSavable(format!(
+            "{} has changed since the model was learned on it",
+            config.robot
+        )));
+    }
+    let built_in = urdf::built_in_urdf(&config.robot).is_some();
+    let path = std::path::Path::new(&config.robot);
+    let name = match built_in {
+        true => config.robot.clone(),
+        false => path
+            .file_name()
+            .map_or(config.robot.clone(), |f| f.to_string_lossy().into_owned()),
+    };
+    let tree = &robot.tree;
+    let joints = tree
+        .active()
+        .iter()
+        .zip(robot.space.scale().iter().zip(robot.space.bounds()))
+        .map(|(joint, (&(mid, half), &(lo, hi)))| {
+            // Where commands are clamped to: the normalised interval's ends are the joint's
+            // limits (one turn for a continuous joint); physical bounds are the limits.
+            let limits = match robot.space.is_normalised() {
+                true => urdf::normalising_limits(joint).map(|(lo, hi)| [lo, hi]),
+                false => (lo.is_finite() && hi.is_finite()).then_some([lo, hi]),
+            };
+            JointEntry {
+                name: joint.name.clone(),
+                kind: joint.kind.name().into(),
+                unit: match joint.kind {
+                    JointKind::Prismatic => "m",
+                    _ => "rad",
+                }
+                .into(),
+                limits,
+                mid,
+                half,
+            }
+        })
+        .collect();
+    Ok(RobotEntry {
+        kind: "urdf".into(),
+        name,
+        built_in,
+        path: (!built_in).then(|| config.robot.clone()),
+        sha256: Some(sha256_hex(text.as_bytes())),
+        segments_m: None,
+        effector_link: Some(tree.effector_link().to_string()),
+        effector_point_m: Some(tree.effector_point_m()),
+        joints,
+        frozen_joints: spec.frozen_joints.into_iter().collect(),
+    })
+}
+
+fn region_entry(params: &LearnerParams, model: &LearnedModel) -> RegionEntry {
+    let points = params.targets.evaluation_points();
+    let n = params.observation.dims();
+    let (mut scratch, mut q, mut x) = (Vec::new(), vec![0.0; model.joints()], vec![0.0; n]);
+    let (mut sum, mut sum_sq, mut max) = (0.0, 0.0, 0.0f64);
+    for target in points.chunks_exact(n) {
+        commanded(&params.robot, model, target, &mut scratch, &mut q);
+        params.robot.observe(params.observation, &q, &mut x);
+        let d2: f64 = x.iter().zip(target).map(|(a, b)| (a - b) * (a - b)).sum();
+        sum += d2.sqrt();
+        sum_sq += d2;
+        max = max.max(d2.sqrt());
+    }
+    let count = points.len() / n;
+    RegionEntry {
+        bounds: params
+            .targets
+            .bounds()
+            .into_iter()
+            .map(|(lo, hi)| [lo, hi])
+            .collect(),
+        lattice_points: params.targets.counts(),
+        error: RegionError {
+            mean_m: sum / count as f64,
+            rms_m: (sum_sq / count as f64).sqrt(),
+            max_m: max,
+            points: count,
+        },
+    }
+}

@@ -1,0 +1,186 @@
+//! Reading a model file without trusting it: its size bounded before reading, its format and
+//! version first, then every field checked against the others before anything is built.
+
+use std::path::Path;
+
+use crate::engine::Observation;
+use crate::engine::learn::model::features::{PolynomialFeatures, term_count};
+use crate::engine::text_file::read_text_file;
+use crate::experiment::keys::MAX_DEGREE;
+
+use super::error::ModelError;
+use super::model_file::{MODEL_FILE_LIMIT_BYTES, MODEL_FORMAT, ModelFile};
+
+/// Reads `path` as a model file of [`MODEL_FORMAT`] and checks it is whole.
+pub(super) fn read_model_file(path: &Path) -> Result<ModelFile, ModelError> {
+    let text = read_text_file(path, MODEL_FILE_LIMIT_BYTES, "model")?;
+    parse_model_file(&text, &path.display().to_string())
+}
+
+/// [`read_model_file`] on text already read; `origin` names it in messages.
+pub(super) fn parse_model_file(text: &str, origin: &str) -> Result<ModelFile, ModelError> {
+    let json = |e: serde_json::Error| ModelError::Json {
+        path: origin.to_string(),
+        reason: e.to_string(),
+    };
+    // The format first: a file of another version is named as such, not by a missing field.
+    #[derive(serde::Deserialize)]
+    struct Format {
+        format: Option<serde_json::Value>,
+    }
+    let format: Format = serde_json::from_str(text).map_err(json)?;
+    match format.format {
+        Some(serde_json::Value::String(f)) if f == MODEL_FORMAT => {}
+        Some(found) => {
+            return Err(ModelError::Format {
+                path: origin.to_string(),
+                found: found.as_str().map_or(found.to_string(), String::from),
+                expected: MODEL_FORMAT,
+            });
+        }
+        None => {
+            return Err(ModelError::Json {
+                path: origin.to_string(),
+                reason: format!("it has no \"format\" field (expected {MODEL_FORMAT:?})"),
+            });
+        }
+    }
+    let file: ModelFile = serde_json::from_str(text).map_err(json)?;
+    check_fields(&file).map_err(|(field, reason)| ModelError::Field {
+        path: origin.to_string(),
+        field: field.to_string(),
+        reason,
+    })?;
+    Ok(file)
+}
+
+/// The observation a model file's axes name.
+pub(super) fn observation_of(file: &ModelFile) -> Option<Observation> {
+    Observation::from_names(&file.observed.axes)
+}
+
+type FieldError = (&'static str, String);
+
+fn check_fields(file: &ModelFile) -> Result<(), FieldError> {
+    let observation = observation_of(file).ok_or((
+        "observed.axes",
+        format!(
+            "{:?} is not 1 to 3 distinct names out of \"x\", \"y\", \"z\"",
+            file.observed.axes
+        ),
+    ))?;
+    let n = observation.dims();
+    if file.observed.unit != "m" {
+        return Err(("observed.unit", "must be \"m\"".into()));
+    }
+    let conditioning = &file.input_conditioning;
+    if !["raw", "targets"].contains(&conditioning.kind.as_str()) {
+        return Err((
+            "input_conditioning.kind",
+            "must be \"raw\" or \"targets\"".into(),
+        ));
+    }
+    for (field, values) in [
+        ("input_conditioning.centre", &conditioning.centre),
+        ("input_conditioning.scale", &conditioning.scale),
+    ] {
+        if values.len() != n || values.iter().any(|v| !v.is_finite()) {
+            return Err((
+                field,
+                format!("must be {n} finite numbers, one per observed axis"),
+            ));
+        }
+    }
+    let model = &file.model;
+    if model.kind != "polynomial" {
+        return Err((
+            "model.kind",
+            format!("{:?} is not \"polynomial\"", model.kind),
+        ));
+    }
+    if model.degree > MAX_DEGREE {
+        return Err(("model.degree", format!("must be at most {MAX_DEGREE}")));
+    }
+    let p = term_count(n, model.degree);
+    let features = PolynomialFeatures::new(n, model.degree);
+    let in_order = model.exponents.len() == p
+        && model
+            .exponents
+            .iter()
+            .enumerate()
+            .all(|(k, e)| e.as_slice() == features.exponents(k));
+    if !in_order {
+        return Err((
+            "model.exponents",
+            format!(
+                "must be the {p} monomials of degree ≤ {} in {n} coordinates, ordered by degree, \
+                 then lexicographically (docs/model-format.md)",
+                model.degree
+            ),
+        ));
+    }
+    let m = file.robot.joints.len();
+    if m == 0 {
+        return Err(("robot.joints", "must name at least one joint".into()));
+    }
+    if model.coefficients.len() != m
+        || model
+            .coefficients
+            .iter()
+            .any(|row| row.len() != p || row.iter().any(|c| !c.is_finite()))
+    {
+        return Err((
+            "model.coefficients",
+            format!("must be {m} rows (one per joint) of {p} finite numbers (one per feature)"),
+        ));
+    }
+    for joint in &file.robot.joints {
+        let unit = match joint.kind.as_str() {
+            "revolute" | "continuous" => "rad",
+            "prismatic" => "m",
+            _ => {
+                return Err((
+                    "robot.joints",
+                    format!(
+                        "joint {:?}: type {:?} is not revolute, continuous or prismatic",
+                        joint.name, joint.kind
+                    ),
+                ));
+            }
+        };
+        if joint.unit != unit {
+            return Err((
+                "robot.joints",
+                format!(
+                    "joint {:?}: a {} joint's unit is {unit:?}",
+                    joint.name, joint.kind
+                ),
+            ));
+        }
+        let limits_ok = joint
+            .limits
+            .is_none_or(|[lo, hi]| lo.is_finite() && hi.is_finite() && lo <= hi);
+        if !(limits_ok && joint.mid.is_finite() && joint.half.is_finite() && joint.half > 0.0) {
+            return Err((
+                "robot.joints",
+                format!(
+                    "joint {:?}: limits must be finite [min, max] or null, mid finite, half positive",
+                    joint.name
+                ),
+            ));
+        }
+    }
+    let region = &file.region;
+    if region.bounds.len() != n
+        || region
+            .bounds
+            .iter()
+            .any(|[lo, hi]| !(lo.is_finite() && hi.is_finite() && lo <= hi))
+    {
+        return Err(("region.box", format!("must be {n} finite [min, max] pairs")));
+    }
+    if region.lattice_points.len() != n {
+        return Err(("region.lattice_points", format!("must be {n} counts")));
+    }
+    Ok(())
+}
