@@ -13,6 +13,7 @@ use babble::experiment::cleanup;
 use babble::experiment::output_dir::OutputError;
 use babble::experiment::shard::{MergeError, ShardError};
 use babble::figures::FigureError;
+use babble::ik::ModelError;
 use babble::render::GpuError;
 use cli::args::UsageError;
 use cli::{Cli, Command};
@@ -45,6 +46,8 @@ fn main() -> ExitCode {
         Command::Figure(args) => cli::figure::main(args),
         Command::Merge(args) => cli::merge::main(args),
         Command::Robot(args) => cli::robot::main(args),
+        Command::Ik(args) => cli::ik::main(args),
+        Command::Model(args) => cli::model::main(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -55,6 +58,9 @@ fn main() -> ExitCode {
                 || e.is::<OutputError>()
                 || e.is::<MergeError>()
                 || e.is::<ShardError>()
+                || e
+                    .downcast_ref::<ModelError>()
+                    .is_some_and(ModelError::is_input)
                 || matches!(
                     e.downcast_ref::<GpuError>(),
                     Some(GpuError::UnknownBackend { .. })

@@ -4,9 +4,12 @@ pub mod args;
 pub mod bench;
 pub mod figure;
 pub mod gui;
+pub mod ik;
+pub mod ik_targets;
 pub mod keys;
 pub mod limits;
 pub mod merge;
+pub mod model;
 pub mod presets;
 pub mod progress;
 #[cfg(test)]
@@ -56,4 +59,8 @@ pub enum Command {
     Merge(merge::MergeArgs),
     /// Inspect robots: list the built-ins, show a robot's joints, compute its forward kinematics.
     Robot(robot::RobotArgs),
+    /// Ask a learned model (a model file) for the joint values that reach targets.
+    Ik(ik::IkArgs),
+    /// Describe a model file, or export a session's model as one.
+    Model(model::ModelArgs),
 }

@@ -38,4 +38,4 @@ pub use config_source::ConfigSource;
 pub use error::ConfigError;
 pub use runner::{RunResult, run_trials, run_trials_with, write_run};
 pub use sweep::{Sweep, SweepRun, SweepSummary};
-pub use trial::{CurvePoint, TrialResult, run_trial};
+pub use trial::{CurvePoint, TrialResult, run_trial, run_trial_keeping_model};

@@ -116,13 +116,18 @@ impl OutputDir {
     /// Removes the files of this command's earlier output now (a render, whose frames are
     /// written as it goes), along with the stale files.
     pub fn remove_earlier_output(&self) -> std::io::Result<()> {
-        let own: Vec<String> = self
+        let own = self.earlier_output()?;
+        self.begin(&own.iter().map(String::as_str).collect::<Vec<_>>())
+            .map(OutputGroup::finish)
+    }
+
+    /// The files of this command's earlier output in the directory, by name.
+    pub fn earlier_output(&self) -> std::io::Result<Vec<String>> {
+        Ok(self
             .entries()?
             .into_iter()
             .filter(|name| self.kind.writes(name))
-            .collect();
-        self.begin(&own.iter().map(String::as_str).collect::<Vec<_>>())
-            .map(OutputGroup::finish)
+            .collect())
     }
 
     /// Starts writing one output: removes the stale files and the files `replaced` (the ones the

@@ -7,6 +7,22 @@ use super::figure_catalog;
 /// directory holding it is complete.
 pub const RUN_FILES: [&str; 3] = ["config.toml", "curves.csv", "summary.json"];
 
+/// The model file `babble run` writes for trial `trial` (see `babble::ik`), before
+/// `summary.json`.
+pub fn trial_model_file(trial: usize) -> String {
+    format!("{MODEL_PREFIX}{trial}{MODEL_SUFFIX}")
+}
+
+const MODEL_PREFIX: &str = "model-trial-";
+const MODEL_SUFFIX: &str = ".json";
+
+/// `model-trial-K.json`, K a trial's number.
+pub fn is_trial_model_file(name: &str) -> bool {
+    name.strip_prefix(MODEL_PREFIX)
+        .and_then(|rest| rest.strip_suffix(MODEL_SUFFIX))
+        .is_some_and(|k| !k.is_empty() && k.bytes().all(|b| b.is_ascii_digit()))
+}
+
 /// The files `babble sweep` writes into `--out`, in the order it writes them: `summary.json`
 /// last, so a sweep directory holding it is complete.
 pub const SWEEP_FILES: [&str; 3] = ["sweep.csv", "config.toml", "summary.json"];
@@ -54,7 +70,7 @@ impl OutputKind {
     /// Whether this command writes a file called `name` into its output directory.
     pub fn writes(self, name: &str) -> bool {
         match self {
-            Self::Run => RUN_FILES.contains(&name),
+            Self::Run => RUN_FILES.contains(&name) || is_trial_model_file(name),
             Self::Sweep => SWEEP_FILES.contains(&name),
             Self::Render => is_frame_file(name),
             Self::Figure => is_figure_file(name),
@@ -96,6 +112,9 @@ mod tests {
     fn commands_know_their_files() {
         assert!(OutputKind::Run.writes("curves.csv"));
         assert!(!OutputKind::Sweep.writes("curves.csv"));
+        assert!(OutputKind::Run.writes(&trial_model_file(12)));
+        assert!(!OutputKind::Run.writes("model-trial-.json"));
+        assert!(!OutputKind::Run.writes("model-trial-1a.json"));
         assert!(OutputKind::Render.writes("frame_000100.png"));
         assert!(OutputKind::Render.writes("frame_1000000.png"));
         assert!(!OutputKind::Render.writes("frame_12.png"));

@@ -1,4 +1,5 @@
-//! Runs a config's trials in parallel and writes `config.toml`, `curves.csv`, `summary.json`.
+//! Runs a config's trials in parallel and writes `config.toml`, `curves.csv`, each trial's model
+//! file and `summary.json`.
 
 use std::time::Instant;
 
@@ -7,12 +8,16 @@ use rayon::prelude::*;
 use super::config::Config;
 use super::output::{Summary, curves_csv};
 use super::output_dir::OutputDir;
-use super::output_files::RUN_FILES;
-use super::trial::{TrialResult, run_trial};
+use super::output_files::{RUN_FILES, trial_model_file};
+use super::trial::{TrialResult, run_trial_keeping_model};
+use crate::engine::LearnedModel;
+use crate::ik::IkModel;
 
 pub struct RunResult {
     pub trials: Vec<TrialResult>,
     pub summary: Summary,
+    /// The model each trial learned by its end, in trial order.
+    pub models: Vec<LearnedModel>,
 }
 
 /// Every trial of `config`, in trial order whatever the thread count (each trial has its own
@@ -29,22 +34,46 @@ pub fn run_trials_with(
     progress: &(dyn Fn(u64) + Sync),
 ) -> RunResult {
     let start = Instant::now();
-    let trials: Vec<TrialResult> = (0..config.trials)
+    let (trials, models): (Vec<TrialResult>, Vec<LearnedModel>) = (0..config.trials)
         .into_par_iter()
-        .map(|trial| run_trial(config, trial, progress))
-        .collect();
+        .map(|trial| run_trial_keeping_model(config, trial, progress))
+        .unzip();
     let summary = Summary::new(&trials, config.epochs, start.elapsed().as_secs_f64())
         .with_reachable_share(reachable_share);
-    RunResult { trials, summary }
+    RunResult {
+        trials,
+        summary,
+        models,
+    }
 }
 
-/// Writes the run's files (`RUN_FILES`) into `out`, each atomically, as one group: if one
-/// cannot be written, those already written are removed again.
+/// Writes the run's files (`RUN_FILES`, and `model-trial-K.json` for each trial that did not
+/// diverge) into `out`, each atomically, as one group: if one cannot be written, those already
+/// written are removed again. An earlier run's model files go, so none of a trial this run
+/// does not have survives.
 pub fn write_run(out: &OutputDir, config: &Config, result: &RunResult) -> std::io::Result<()> {
-    let mut group = out.begin(&RUN_FILES)?;
+    let models: Vec<(String, String)> = result
+        .trials
+        .iter()
+        .zip(&result.models)
+        .filter(|(trial, _)| trial.diverged_at.is_none())
+        .map(|(trial, model)| {
+            let epochs = trial.curve.last().map_or(0, |p| p.epoch);
+            let file = IkModel::from_learned(config, model, trial.trial, epochs)
+                .map_err(std::io::Error::other)?;
+            Ok((trial_model_file(trial.trial), file.to_json()))
+        })
+        .collect::<std::io::Result<_>>()?;
+    let mut replaced = out.earlier_output()?;
+    replaced.extend(RUN_FILES.iter().map(|name| name.to_string()));
+    replaced.extend(models.iter().map(|(name, _)| name.clone()));
+    let mut group = out.begin(&replaced.iter().map(String::as_str).collect::<Vec<_>>())?;
     let [config_file, curves_file, summary_file] = RUN_FILES;
     group.write(config_file, config.to_toml().as_bytes())?;
     group.write(curves_file, curves_csv(&result.trials).as_bytes())?;
+    for (name, json) in &models {
+        group.write(name, json.as_bytes())?;
+    }
     let json = serde_json::to_string_pretty(&result.summary).map_err(std::io::Error::other)?;
     group.write(summary_file, json.as_bytes())?;
     group.finish();

@@ -2,7 +2,7 @@
 
 use std::time::Instant;
 
-use crate::engine::{Learner, PerformanceError, StepOutcome};
+use crate::engine::{LearnedModel, Learner, PerformanceError, StepOutcome};
 
 use super::config::Config;
 
@@ -45,6 +45,15 @@ impl TrialResult {
 /// Runs trial `trial` of `config`; `progress` is told how many epochs have passed since it was
 /// last called.
 pub fn run_trial(config: &Config, trial: usize, progress: &(dyn Fn(u64) + Sync)) -> TrialResult {
+    run_trial_keeping_model(config, trial, progress).0
+}
+
+/// [`run_trial`], and the model the trial learned by its end.
+pub fn run_trial_keeping_model(
+    config: &Config,
+    trial: usize,
+    progress: &(dyn Fn(u64) + Sync),
+) -> (TrialResult, LearnedModel) {
     let start = Instant::now();
     let mut learner =
         Learner::new(config.learner_params(), config.seed, trial as u64).without_samples();
@@ -70,9 +79,10 @@ pub fn run_trial(config: &Config, trial: usize, progress: &(dyn Fn(u64) + Sync))
             elapsed_secs: start.elapsed().as_secs_f64(),
         });
     }
-    TrialResult {
+    let result = TrialResult {
         trial,
         curve,
         diverged_at,
-    }
+    };
+    (result, learner.model().clone())
 }

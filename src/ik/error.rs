@@ -45,3 +45,10 @@ pub enum ModelError {
     #[error("{0}")]
     Write(#[from] std::io::Error),
 }
+
+impl ModelError {
+    /// Whether the error is in what the user gave (a file, a field, a robot), not in writing.
+    pub fn is_input(&self) -> bool {
+        !matches!(self, ModelError::Write(_))
+    }
+}
