@@ -11,6 +11,9 @@ mod config_toml;
 pub mod csv_text;
 pub mod error;
 pub mod figure_catalog;
+pub mod ik_bench;
+pub mod ik_bench_methods;
+pub mod ik_bench_stats;
 pub mod key_spec;
 #[cfg(test)]
 mod key_spec_tests;
