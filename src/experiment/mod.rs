@@ -11,6 +11,8 @@ mod config_toml;
 pub mod csv_text;
 pub mod error;
 pub mod figure_catalog;
+#[cfg(feature = "ik-baseline")]
+pub mod ik_baseline;
 pub mod ik_bench;
 pub mod ik_bench_methods;
 pub mod ik_bench_stats;
