@@ -29,6 +29,14 @@ pub struct BenchArgs {
     /// Only the cases whose name contains TEXT (e.g. `m=50`, `humanoid15 gradient`).
     #[arg(long, value_name = "TEXT")]
     pub case: Option<String>,
+    /// Instead, learn planar m = 10 and 50, the humanoid and the UR5, then time inverse
+    /// kinematics on one thread: the learned g(x*), damped least squares from home, the two
+    /// together, and (with the `ik-baseline` feature) the `k` crate's Jacobian solver.
+    #[arg(long, conflicts_with_all = ["render", "epochs", "case", "seconds"])]
+    pub ik: bool,
+    /// With `--ik`: learn every setup for N epochs instead of its own (20 000 or 50 000).
+    #[arg(long, value_name = "N", requires = "ik", value_parser = clap::value_parser!(u64).range(1..=10_000_000))]
+    pub ik_epochs: Option<u64>,
 }
 
 fn parse_seconds(s: &str) -> Result<f64, String> {
@@ -41,6 +49,9 @@ fn parse_seconds(s: &str) -> Result<f64, String> {
 }
 
 pub fn main(args: BenchArgs) -> anyhow::Result<()> {
+    if args.ik {
+        return super::bench_ik::main(args.ik_epochs, args.json);
+    }
     let cases = cases_matching(args.case.as_deref());
     if cases.is_empty() {
         let names: Vec<&str> = CASES.iter().map(|c| c.name).collect();

@@ -2,6 +2,7 @@
 
 pub mod args;
 pub mod bench;
+pub mod bench_ik;
 pub mod figure;
 pub mod gui;
 pub mod ik;
