@@ -13,6 +13,9 @@ use babble::experiment::shard::{MAX_SHARDS, PART_FILE_LIMIT_BYTES};
 use babble::figures::FIGURE_CACHE_LIMIT_BYTES;
 use babble::figures::shard::FIGURE_FILE_LIMIT_BYTES;
 
+use babble::ik::MODEL_FILE_LIMIT_BYTES;
+
+use super::ik_targets::TARGETS_FILE_LIMIT_BYTES;
 use super::render::{MAX_FPS, MAX_SIDE_PX, MIN_FPS, MIN_SIDE_PX};
 
 /// "16 MiB", "1 GiB", "512 bytes".
@@ -60,6 +63,16 @@ fn rows() -> Vec<(&'static str, String, &'static str)> {
         (
             "a session file (also as `--config`)",
             bytes(SESSION_FILE_LIMIT_BYTES),
+            refused,
+        ),
+        (
+            "a model file (`babble ik`, `babble model show`)",
+            bytes(MODEL_FILE_LIMIT_BYTES),
+            refused,
+        ),
+        (
+            "a targets file (`babble ik --targets`)",
+            bytes(TARGETS_FILE_LIMIT_BYTES),
             refused,
         ),
         (

@@ -6,6 +6,7 @@ use std::path::Path;
 use crate::engine::Observation;
 use crate::engine::learn::model::features::{PolynomialFeatures, term_count};
 use crate::engine::text_file::read_text_file;
+use crate::experiment::budget::MAX_MODEL_WEIGHTS;
 use crate::experiment::keys::MAX_DEGREE;
 
 use super::error::ModelError;
@@ -122,6 +123,14 @@ fn check_fields(file: &ModelFile) -> Result<(), FieldError> {
     let m = file.robot.joints.len();
     if m == 0 {
         return Err(("robot.joints", "must name at least one joint".into()));
+    }
+    if (m as u128) * (p as u128) > MAX_MODEL_WEIGHTS {
+        return Err((
+            "model.coefficients",
+            format!(
+                "{m} joints × {p} features is more than the {MAX_MODEL_WEIGHTS} weights a model may have"
+            ),
+        ));
     }
     if model.coefficients.len() != m
         || model
