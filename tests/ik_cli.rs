@@ -290,3 +290,51 @@ fn a_session_s_model_is_exported_as_a_model_file() {
     );
     assert!(!Path::new("x.json").exists());
 }
+
+#[test]
+fn a_sweep_asked_for_models_writes_one_per_value_and_trial() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let out = dir.path().join("sweep");
+    let o = babble(&[
+        "sweep",
+        "--preset",
+        "fig8-position",
+        "--set",
+        "epochs=100",
+        "--set",
+        "trials=2",
+        "--param",
+        "degree",
+        "--values",
+        "2,3",
+        "--models",
+        "--out",
+        &out.display().to_string(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    for (value, degree) in [(0, 2), (1, 3)] {
+        for trial in 0..2 {
+            let path = out.join(format!("model-value-{value}-trial-{trial}.json"));
+            let json: serde_json::Value =
+                serde_json::from_str(&std::fs::read_to_string(&path).expect("model"))
+                    .expect("json");
+            assert_eq!(json["model"]["degree"], degree, "{}", path.display());
+            assert_eq!(json["provenance"]["trial"], trial);
+        }
+    }
+    let o = babble(&[
+        "sweep",
+        "--preset",
+        "fig8-position",
+        "--param",
+        "degree",
+        "--values",
+        "2",
+        "--models",
+        "--shard",
+        "1/2",
+        "--out",
+        &dir.path().join("shard").display().to_string(),
+    ]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+}

@@ -47,7 +47,7 @@ pub fn main(args: MergeArgs) -> anyhow::Result<()> {
             }
             let (sweep, runs, wall_secs) = merge_sweep(&parts)?;
             let out = args.output.claim(OutputKind::Sweep)?;
-            let summary = write_sweep(&out, &sweep, &runs, wall_secs)?;
+            let summary = write_sweep(&out, &sweep, &runs, None, wall_secs)?;
             stdout::print(&summary_text(&sweep.key, &summary))?;
         }
         Some("figure") => {

@@ -29,8 +29,12 @@ pub struct SweepArgs {
     pub values: Vec<String>,
     /// Run only the I-th of N balanced slices of the (value, trial) pairs and write them as a
     /// shard into --out; `babble merge` combines the N shards into the sweep's files.
-    #[arg(long, value_name = "I/N")]
+    #[arg(long, value_name = "I/N", conflicts_with = "models")]
     pub shard: Option<String>,
+    /// Also write each trial's model file, `model-value-I-trial-K.json` (I counts the values
+    /// from 0, in the order given).
+    #[arg(long)]
+    pub models: bool,
     #[command(flatten)]
     pub output: OutArgs,
 }
@@ -52,9 +56,17 @@ pub fn main(args: SweepArgs) -> anyhow::Result<()> {
     }
     let out = args.output.claim(OutputKind::Sweep)?;
     let bar = epochs_bar(sweep.total_epochs());
-    let (runs, wall_secs) = sweep.run_timed(&|n| bar.inc(n));
+    let start = std::time::Instant::now();
+    let (runs, models) = match args.models {
+        true => {
+            let (runs, models) = sweep.run_keeping_models(&|n| bar.inc(n));
+            (runs, Some(models))
+        }
+        false => (sweep.run(&|n| bar.inc(n)), None),
+    };
+    let wall_secs = start.elapsed().as_secs_f64();
     bar.finish_and_clear();
-    let summary = write_sweep(&out, &sweep, &runs, wall_secs)?;
+    let summary = write_sweep(&out, &sweep, &runs, models.as_deref(), wall_secs)?;
     stdout::print(&summary_text(&sweep.key, &summary))
 }
 

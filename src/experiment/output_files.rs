@@ -23,6 +23,23 @@ pub fn is_trial_model_file(name: &str) -> bool {
         .is_some_and(|k| !k.is_empty() && k.bytes().all(|b| b.is_ascii_digit()))
 }
 
+/// The model file `babble sweep --models` writes for trial `trial` of the `value`-th value
+/// (counting from 0, in the order of `--values`).
+pub fn sweep_model_file(value: usize, trial: usize) -> String {
+    format!("{SWEEP_MODEL_PREFIX}{value}-trial-{trial}{MODEL_SUFFIX}")
+}
+
+const SWEEP_MODEL_PREFIX: &str = "model-value-";
+
+/// `model-value-I-trial-K.json`.
+pub fn is_sweep_model_file(name: &str) -> bool {
+    let digits = |k: &str| !k.is_empty() && k.bytes().all(|b| b.is_ascii_digit());
+    name.strip_prefix(SWEEP_MODEL_PREFIX)
+        .and_then(|rest| rest.strip_suffix(MODEL_SUFFIX))
+        .and_then(|rest| rest.split_once("-trial-"))
+        .is_some_and(|(value, trial)| digits(value) && digits(trial))
+}
+
 /// The files `babble sweep` writes into `--out`, in the order it writes them: `summary.json`
 /// last, so a sweep directory holding it is complete.
 pub const SWEEP_FILES: [&str; 3] = ["sweep.csv", "config.toml", "summary.json"];
@@ -71,7 +88,7 @@ impl OutputKind {
     pub fn writes(self, name: &str) -> bool {
         match self {
             Self::Run => RUN_FILES.contains(&name) || is_trial_model_file(name),
-            Self::Sweep => SWEEP_FILES.contains(&name),
+            Self::Sweep => SWEEP_FILES.contains(&name) || is_sweep_model_file(name),
             Self::Render => is_frame_file(name),
             Self::Figure => is_figure_file(name),
             Self::Shard => {
@@ -115,6 +132,9 @@ mod tests {
         assert!(OutputKind::Run.writes(&trial_model_file(12)));
         assert!(!OutputKind::Run.writes("model-trial-.json"));
         assert!(!OutputKind::Run.writes("model-trial-1a.json"));
+        assert!(OutputKind::Sweep.writes(&sweep_model_file(2, 10)));
+        assert!(!OutputKind::Sweep.writes(&trial_model_file(2)));
+        assert!(!OutputKind::Sweep.writes("model-value-1-trial-.json"));
         assert!(OutputKind::Render.writes("frame_000100.png"));
         assert!(OutputKind::Render.writes("frame_1000000.png"));
         assert!(!OutputKind::Render.writes("frame_12.png"));

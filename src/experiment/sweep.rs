@@ -12,10 +12,12 @@ use super::config_source::set_key;
 use super::csv_text::{CsvText, csv_rows};
 use super::error::ConfigError;
 use super::output::Spread;
-use super::output_files::SWEEP_FILES;
+use super::output_files::{SWEEP_FILES, sweep_model_file};
 use super::robot_cache::RobotCache;
-use super::trial::{CurvePoint, TrialResult, run_trial};
+use super::trial::{CurvePoint, TrialResult, run_trial, run_trial_keeping_model};
+use crate::engine::LearnedModel;
 use crate::engine::PerformanceError;
+use crate::ik::IkModel;
 
 /// One value of the swept key and the config it gives.
 #[derive(Clone, Debug, PartialEq)]
@@ -162,6 +164,28 @@ impl Sweep {
         )
     }
 
+    /// [`Sweep::run`], and the model each trial learned by its end: one list per value, in
+    /// trial order.
+    pub fn run_keeping_models(
+        &self,
+        progress: &(dyn Fn(u64) + Sync),
+    ) -> (Vec<SweepRun>, Vec<Vec<LearnedModel>>) {
+        let units = self.units();
+        let (results, models): (Vec<(usize, TrialResult)>, Vec<LearnedModel>) = units
+            .par_iter()
+            .map(|&(i, t)| {
+                let (result, model) = run_trial_keeping_model(&self.points[i].config, t, progress);
+                ((i, result), model)
+            })
+            .unzip();
+        let runs = self.assemble(results).expect("every unit was run");
+        let mut by_value: Vec<Vec<LearnedModel>> = vec![Vec::new(); self.points.len()];
+        for ((i, _), model) in units.into_iter().zip(models) {
+            by_value[i].push(model);
+        }
+        (runs, by_value)
+    }
+
     /// `run`, timed.
     pub fn run_timed(&self, progress: &(dyn Fn(u64) + Sync)) -> (Vec<SweepRun>, f64) {
         let start = Instant::now();
@@ -269,19 +293,40 @@ impl SweepSummary {
     }
 }
 
-/// Writes `runs` of `sweep` into `out` as `babble sweep` does: the CSV, the configs and last
-/// the summary, as one group.
+/// Writes `runs` of `sweep` into `out` as `babble sweep` does: the CSV, the configs, the model
+/// of each trial that did not diverge if `models` are given (one list per value, as
+/// [`Sweep::run_keeping_models`] gives them), and last the summary, as one group.
 pub fn write_sweep(
     out: &super::output_dir::OutputDir,
     sweep: &Sweep,
     runs: &[SweepRun],
+    models: Option<&[Vec<LearnedModel>]>,
     wall_secs: f64,
 ) -> std::io::Result<SweepSummary> {
     let summary = SweepSummary::new(&sweep.key, runs, wall_secs);
+    let mut model_files = Vec::new();
+    for (value, (run, models)) in runs.iter().zip(models.unwrap_or_default()).enumerate() {
+        let config = &sweep.points[value].config;
+        for (trial, model) in run.trials.iter().zip(models) {
+            if trial.diverged_at.is_some() {
+                continue;
+            }
+            let epochs = trial.curve.last().map_or(0, |p| p.epoch);
+            let file = IkModel::from_learned(config, model, trial.trial, epochs)
+                .map_err(std::io::Error::other)?;
+            model_files.push((sweep_model_file(value, trial.trial), file.to_json()));
+        }
+    }
     let [csv_file, config_file, summary_file] = SWEEP_FILES;
-    let mut group = out.begin(&SWEEP_FILES)?;
+    let mut replaced = out.earlier_output()?;
+    replaced.extend(SWEEP_FILES.iter().map(|name| name.to_string()));
+    replaced.extend(model_files.iter().map(|(name, _)| name.clone()));
+    let mut group = out.begin(&replaced.iter().map(String::as_str).collect::<Vec<_>>())?;
     group.write(csv_file, sweep_csv(runs, false).as_bytes())?;
     group.write(config_file, sweep.to_toml().as_bytes())?;
+    for (name, json) in &model_files {
+        group.write(name, json.as_bytes())?;
+    }
     group.write(
         summary_file,
         serde_json::to_string_pretty(&summary)
