@@ -9,7 +9,8 @@ use babble::experiment::budget::{
 use babble::experiment::config_source::CONFIG_FILE_LIMIT_BYTES;
 use babble::experiment::config_source::SESSION_FILE_LIMIT_BYTES;
 use babble::experiment::session::MOMENTS_LIMIT;
-use babble::experiment::shard::{MAX_SHARDS, PART_FILE_LIMIT_BYTES};
+use babble::experiment::shard::{MANIFEST_FILE_LIMIT_BYTES, MAX_SHARDS, PART_FILE_LIMIT_BYTES};
+use babble::experiment::shard_trials::MAX_MERGED_CURVE_POINTS;
 use babble::figures::FIGURE_CACHE_LIMIT_BYTES;
 use babble::figures::shard::FIGURE_FILE_LIMIT_BYTES;
 
@@ -110,6 +111,16 @@ fn rows() -> Vec<(&'static str, String, &'static str)> {
             "a sweep shard's part file, read by `merge`",
             bytes(PART_FILE_LIMIT_BYTES),
             refused,
+        ),
+        (
+            "a shard's `shard.json`, read by `merge`",
+            bytes(MANIFEST_FILE_LIMIT_BYTES),
+            refused,
+        ),
+        (
+            "curve points `merge` reads, over all its shards",
+            count(MAX_MERGED_CURVE_POINTS),
+            "refused while reading, before the next shard is read",
         ),
         (
             "a figure shard's files, read by `merge`",

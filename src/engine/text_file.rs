@@ -74,6 +74,23 @@ pub fn read_regular_file(
     what: &'static str,
     links: Links,
 ) -> Result<Vec<u8>, TextFileError> {
+    let mut bytes = Vec::new();
+    open_regular_file(path, limit_bytes, what, links)?
+        .read_to_end(&mut bytes)
+        .map_err(|source| read_error(path, limit_bytes, what, source))?;
+    Ok(bytes)
+}
+
+/// The regular file at `path` opened for reading, checked as [`read_regular_file`] checks it,
+/// for a reader that parses as it reads rather than holding the whole text: reading past
+/// `limit_bytes` fails (the file may have grown since it was checked). Map the reader's errors
+/// with [`read_error`].
+pub fn open_regular_file(
+    path: &Path,
+    limit_bytes: u64,
+    what: &'static str,
+    links: Links,
+) -> Result<LimitedReader, TextFileError> {
     let shown = || path.display().to_string();
     let io = |source| TextFileError::Io {
         path: shown(),
@@ -91,24 +108,62 @@ pub fn read_regular_file(
             what,
         });
     }
-    let too_large = || TextFileError::TooLarge {
-        path: shown(),
-        limit_bytes,
-        what,
-    };
     if metadata.len() > limit_bytes {
-        return Err(too_large());
+        return Err(TextFileError::TooLarge {
+            path: shown(),
+            limit_bytes,
+            what,
+        });
     }
-    let mut bytes = Vec::new();
-    std::fs::File::open(path)
-        .map_err(io)?
-        .take(limit_bytes + 1)
-        .read_to_end(&mut bytes)
-        .map_err(io)?;
-    if bytes.len() as u64 > limit_bytes {
-        return Err(too_large());
+    let file = std::fs::File::open(path).map_err(io)?;
+    Ok(LimitedReader {
+        inner: file.take(limit_bytes + 1),
+        left: limit_bytes,
+    })
+}
+
+/// A file's reader that fails once more than its limit has been read.
+pub struct LimitedReader {
+    inner: std::io::Take<std::fs::File>,
+    left: u64,
+}
+
+/// What [`LimitedReader`] fails with past its limit.
+const PAST_THE_LIMIT: &str = "past the size limit";
+
+impl Read for LimitedReader {
+    fn read(&mut self, buf: &mut [u8]) -> std::io::Result<usize> {
+        let n = self.inner.read(buf)?;
+        match self.left.checked_sub(n as u64) {
+            Some(left) => {
+                self.left = left;
+                Ok(n)
+            }
+            None => Err(std::io::Error::other(PAST_THE_LIMIT)),
+        }
     }
-    Ok(bytes)
+}
+
+/// The error of reading `path` through a [`LimitedReader`]: too large past its limit, else
+/// the operating system's.
+pub fn read_error(
+    path: &Path,
+    limit_bytes: u64,
+    what: &'static str,
+    source: std::io::Error,
+) -> TextFileError {
+    if source.to_string() == PAST_THE_LIMIT {
+        TextFileError::TooLarge {
+            path: path.display().to_string(),
+            limit_bytes,
+            what,
+        }
+    } else {
+        TextFileError::Io {
+            path: path.display().to_string(),
+            source,
+        }
+    }
 }
 
 fn file_kind(metadata: &std::fs::Metadata) -> &'static str {

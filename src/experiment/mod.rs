@@ -27,6 +27,7 @@ pub mod runner;
 pub mod session;
 pub mod shard;
 pub mod shard_slices;
+pub mod shard_trials;
 pub mod suggest;
 pub mod sweep;
 pub mod sweep_shard;

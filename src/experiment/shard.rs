@@ -19,6 +19,7 @@ use std::path::{Path, PathBuf};
 use serde::{Deserialize, Serialize};
 
 use super::output_files::{MANIFEST_FILE, SHARD_FILES};
+use super::shard_trials::{MAX_MERGED_CURVE_POINTS, TrialBudget, read_trials};
 use super::trial::{CurvePoint, TrialResult};
 use crate::engine::PerformanceError;
 use crate::engine::text_file::read_text_file;
@@ -272,22 +273,20 @@ pub struct Part {
 }
 
 impl Part {
-    pub fn read(dir: &Path) -> Result<Self, ShardError> {
+    /// A shard's manifest, read and checked before anything is sized by it.
+    fn read_manifest(dir: &Path) -> Result<Manifest, ShardError> {
         let manifest_path = dir.join(MANIFEST_FILE);
         if !manifest_path.is_file() {
             return Err(ShardError::NotAShard(dir.to_path_buf()));
         }
-        let unreadable = |message: String| ShardError::Unreadable {
-            dir: dir.to_path_buf(),
-            message: super::error::one_line(&message),
-        };
-        let read = |name: &str| -> Result<String, ShardError> {
-            let path = dir.join(name);
-            read_text_file(&path, PART_FILE_LIMIT_BYTES, "shard")
-                .map_err(|e| unreadable(e.to_string()))
-        };
-        let manifest: Manifest = serde_json::from_str(&read(MANIFEST_FILE)?)
-            .map_err(|e| unreadable(format!("{MANIFEST_FILE} does not read as a shard's: {e}")))?;
+        let text = read_text_file(&manifest_path, MANIFEST_FILE_LIMIT_BYTES, "shard")
+            .map_err(|e| unreadable(dir, e.to_string()))?;
+        let manifest: Manifest = serde_json::from_str(&text).map_err(|e| {
+            unreadable(
+                dir,
+                format!("{MANIFEST_FILE} does not read as a shard's: {e}"),
+            )
+        })?;
         // Checked before anything is sized by the count or indexed by the index.
         if !manifest.shard.is_valid() {
             return Err(ShardError::OutOfRange {
@@ -296,18 +295,13 @@ impl Part {
                 count: manifest.shard.count,
             });
         }
-        let trials: Vec<TrialRecord> =
-            serde_json::from_str(&read(SHARD_FILES[0])?).map_err(|e| {
-                unreadable(format!(
-                    "{} does not read as a shard's: {e}",
-                    SHARD_FILES[0]
-                ))
-            })?;
-        Ok(Self {
-            dir: dir.to_path_buf(),
-            manifest,
-            trials,
-        })
+        Ok(manifest)
+    }
+
+    /// A shard's trials, spending `budget`.
+    fn read_trials(dir: &Path, budget: &mut TrialBudget) -> Result<Vec<TrialRecord>, ShardError> {
+        read_trials(&dir.join(SHARD_FILES[0]), PART_FILE_LIMIT_BYTES, budget)
+            .map_err(|message| unreadable(dir, message))
     }
 
     /// The trials of run `run`, by (point, trial).
@@ -319,22 +313,34 @@ impl Part {
 /// The largest shard file read back: curves are small, but a file is bounded before it is read.
 pub const PART_FILE_LIMIT_BYTES: u64 = 1 << 30;
 
+/// The largest `shard.json` read: it lists the plan's configs and the shard's units.
+pub const MANIFEST_FILE_LIMIT_BYTES: u64 = 64 << 20;
+
+fn unreadable(dir: &Path, message: String) -> ShardError {
+    ShardError::Unreadable {
+        dir: dir.to_path_buf(),
+        message: super::error::one_line(&message),
+    }
+}
+
 /// Reads the shards in `dirs` and checks they are all the shards of one plan by this babble:
-/// returns them in shard order. Whether each holds its slice is `shard_slices::check_slices`'s
-/// to say, once the plan is known.
+/// returns them in shard order. Every manifest is read and checked first; then each shard's
+/// trials, within what is left of [`MAX_MERGED_CURVE_POINTS`] curve points, before the next
+/// shard's. Whether each holds its slice is `shard_slices::check_slices`'s to say, once the
+/// plan is known.
 pub fn read_parts(dirs: &[PathBuf]) -> Result<Vec<Part>, ShardError> {
-    let mut parts: Vec<Part> = Vec::with_capacity(dirs.len());
+    let mut manifests: Vec<(&PathBuf, Manifest)> = Vec::with_capacity(dirs.len());
     for dir in dirs {
-        let part = Part::read(dir)?;
-        if part.manifest.babble != Manifest::version() {
+        let manifest = Part::read_manifest(dir)?;
+        if manifest.babble != Manifest::version() {
             return Err(ShardError::Version {
                 dir: dir.clone(),
-                found: super::error::one_line(&part.manifest.babble),
+                found: super::error::one_line(&manifest.babble),
                 ours: Manifest::version(),
             });
         }
-        if let Some(first) = parts.first() {
-            let (a, b) = (&first.manifest, &part.manifest);
+        if let Some((first_dir, a)) = manifests.first() {
+            let b = &manifest;
             let what = if a.request.get("command") != b.request.get("command") {
                 Some("the commands")
             } else if a.plan != b.plan {
@@ -348,37 +354,54 @@ pub fn read_parts(dirs: &[PathBuf]) -> Result<Vec<Part>, ShardError> {
             };
             if let Some(what) = what {
                 return Err(ShardError::Mismatch {
-                    first: first.dir.clone(),
+                    first: (*first_dir).clone(),
                     other: dir.clone(),
                     what,
                 });
             }
         }
-        if let Some(twin) = parts
+        if let Some((twin, _)) = manifests
             .iter()
-            .find(|p| p.manifest.shard.index == part.manifest.shard.index)
+            .find(|(_, m)| m.shard.index == manifest.shard.index)
         {
             return Err(ShardError::Duplicate {
-                index: part.manifest.shard.index,
-                count: part.manifest.shard.count,
-                first: twin.dir.clone(),
+                index: manifest.shard.index,
+                count: manifest.shard.count,
+                first: (*twin).clone(),
                 second: dir.clone(),
             });
         }
-        parts.push(part);
+        manifests.push((dir, manifest));
     }
-    let Some(first) = parts.first() else {
+    let Some((_, first)) = manifests.first() else {
         return Err(ShardError::NoParts);
     };
-    let count = first.manifest.shard.count;
+    let count = first.shard.count;
     let missing: Vec<usize> = (1..=count)
-        .filter(|i| !parts.iter().any(|p| p.manifest.shard.index == *i))
+        .filter(|i| !manifests.iter().any(|(_, m)| m.shard.index == *i))
         .collect();
     if !missing.is_empty() {
         return Err(ShardError::Missing { missing, count });
     }
-    parts.sort_by_key(|p| p.manifest.shard.index);
-    Ok(parts)
+    manifests.sort_by_key(|(_, m)| m.shard.index);
+    // A trial twice or in the wrong shard is the slices' check to name, so records are bounded
+    // with room to spare: twice the units all manifests list.
+    let units: usize = manifests.iter().map(|(_, m)| m.units.len()).sum();
+    let mut budget = TrialBudget {
+        records: units.saturating_mul(2).saturating_add(1),
+        points: MAX_MERGED_CURVE_POINTS,
+    };
+    manifests
+        .into_iter()
+        .map(|(dir, manifest)| {
+            let trials = Part::read_trials(dir, &mut budget)?;
+            Ok(Part {
+                dir: dir.clone(),
+                manifest,
+                trials,
+            })
+        })
+        .collect()
 }
 
 #[cfg(test)]

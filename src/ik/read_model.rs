@@ -92,6 +92,14 @@ fn check_fields(file: &ModelFile) -> Result<(), FieldError> {
             ));
         }
     }
+    let unconditioned = conditioning.centre.iter().all(|c| *c == 0.0)
+        && conditioning.scale.iter().all(|s| *s == 1.0);
+    if conditioning.kind == "raw" && !unconditioned {
+        return Err((
+            "input_conditioning",
+            "\"raw\" inputs have centre 0 and scale 1".into(),
+        ));
+    }
     let model = &file.model;
     if model.kind != "polynomial" {
         return Err((
