@@ -87,8 +87,18 @@ fn run_writes_config_curves_and_summary() {
     assert_eq!(summary["trials"], 3);
     let e = &summary["final_error_m"];
     assert!(e["min"].as_f64() <= e["mean"].as_f64() && e["mean"].as_f64() <= e["max"].as_f64());
-    let leftovers = std::fs::read_dir(&out).expect("ls").count();
-    assert_eq!(leftovers, 3, "no temporary files remain");
+    assert_eq!(
+        file_names(&out),
+        [
+            "config.toml",
+            "curves.csv",
+            "model-trial-0.json",
+            "model-trial-1.json",
+            "model-trial-2.json",
+            "summary.json"
+        ],
+        "each trial's model, and no temporary files"
+    );
 }
 
 fn assert_rejected(args: &[&str], out: &Path, expect: &[&str]) {
@@ -1121,11 +1131,7 @@ fn run_reports_a_full_stdout_without_panicking() {
     let out = dir.path().join("run");
     let args = ["run", "--preset", "fig7-height", "--epochs", "20", "--out"];
     common::assert_fails_on_full_stdout(&args, &out);
-    assert_eq!(
-        file_names(&out),
-        ["config.toml", "curves.csv", "summary.json"],
-        "the results are complete"
-    );
+    assert_eq!(file_names(&out), run_files(20), "the results are complete");
 }
 
 /// A robot file runs with no preset or config, and on a preset written for the planar arm its
@@ -1310,4 +1316,16 @@ fn a_written_config_runs_again_from_another_directory() {
         Path::new(&third),
         std::path::absolute(beside.join("arm.urdf")).expect("absolute")
     );
+}
+
+/// What a run of `trials` trials writes, sorted by name.
+#[cfg(target_os = "linux")]
+fn run_files(trials: usize) -> Vec<String> {
+    let mut names: Vec<String> = ["config.toml", "curves.csv", "summary.json"]
+        .map(String::from)
+        .into_iter()
+        .chain((0..trials).map(|k| format!("model-trial-{k}.json")))
+        .collect();
+    names.sort();
+    names
 }

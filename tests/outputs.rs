@@ -18,6 +18,20 @@ use waiting::wait_at_most;
 
 const RUN_FILES: [&str; 3] = ["config.toml", "curves.csv", "summary.json"];
 
+/// Everything a run of `trials` trials writes, sorted by name: its files and each trial's model.
+fn run_output(trials: usize) -> Vec<String> {
+    let mut names: Vec<String> = RUN_FILES
+        .map(String::from)
+        .into_iter()
+        .chain((0..trials).map(|k| format!("model-trial-{k}.json")))
+        .collect();
+    names.sort();
+    names
+}
+
+/// The trials of `fig7-height`, as `run_args` runs it.
+const PRESET_TRIALS: usize = 20;
+
 /// The files in `dir`, none if it does not exist.
 fn names(dir: &Path) -> Vec<String> {
     if dir.exists() {
@@ -153,17 +167,15 @@ fn an_interrupted_run_leaves_no_temporary_file_and_no_partial_output() {
             "the run ends on SIGINT",
         );
         assert_eq!(temp_files(&out), Vec::<String>::new(), "no temporary file");
-        let present: Vec<&str> = RUN_FILES
-            .into_iter()
-            .filter(|f| out.join(f).exists())
-            .collect();
         if status.signal() == Some(libc::SIGINT) {
             interrupted += 1;
-            assert!(present.is_empty(), "interrupted, yet {present:?} remain");
-            assert!(!out.exists(), "the directory it made is gone");
+            assert!(
+                !out.exists(),
+                "interrupted, yet the directory it made remains"
+            );
         } else {
             assert!(status.success(), "{status:?}");
-            assert_eq!(present, RUN_FILES, "finished: every file");
+            assert_eq!(names(&out), run_output(2), "finished: every file");
         }
     }
     assert!(interrupted > 0, "no attempt was interrupted while writing");
@@ -228,7 +240,7 @@ fn temporary_files_of_a_killed_run_are_removed_by_the_next() {
         &["--set", "epochs=10"],
     ));
     assert!(o.status.success(), "{}", stderr(&o));
-    assert_eq!(names(&out), RUN_FILES);
+    assert_eq!(names(&out), run_output(PRESET_TRIALS));
 }
 
 /// The one overwrite rule: the same command replaces its earlier output whole; another
@@ -261,7 +273,11 @@ fn one_rule_for_what_may_be_in_out() {
         stderr(&o)
     );
     assert!(stderr(&o).contains("babble run") && stderr(&o).contains("--force"));
-    assert_eq!(names(&out), RUN_FILES, "the run is untouched");
+    assert_eq!(
+        names(&out),
+        run_output(PRESET_TRIALS),
+        "the run is untouched"
+    );
 
     std::fs::write(out.join("notes.txt"), "mine").expect("write");
     let o = sweep(true);
