@@ -30,6 +30,16 @@ pub struct Sizes {
 }
 
 impl Sizes {
+    /// Values in one epoch's rows: samples × (inputs + joints).
+    pub fn epoch_values(&self) -> u128 {
+        self.variations * (self.path_len + 1) * (self.inputs + self.joints)
+    }
+
+    /// Points of one config's learning curves, all its trials together.
+    pub fn curve_points(&self) -> u128 {
+        (self.epochs / self.eval_every + 2) * self.trials
+    }
+
     /// An error naming the first product over its budget and the keys behind it.
     pub fn check(&self) -> Result<(), ConfigError> {
         let samples = self.variations * (self.path_len + 1);
@@ -64,11 +74,30 @@ impl Sizes {
         over(
             "eval_every",
             "(epochs / eval_every + 2) × trials curve points",
-            (self.epochs / self.eval_every + 2) * self.trials,
+            self.curve_points(),
             MAX_CURVE_POINTS,
             "raise eval_every or lower epochs or trials",
         )
     }
+}
+
+/// How many trials whose epochs hold `epoch_values` values each may run at once, so that
+/// together they hold at most [`MAX_EPOCH_VALUES`] whatever the machine's thread count: the
+/// budget bounds a command, not one trial. At least one.
+pub fn trials_at_once(epoch_values: u128) -> usize {
+    (MAX_EPOCH_VALUES / epoch_values.max(1)).clamp(1, usize::MAX as u128) as usize
+}
+
+/// A sweep's values run in one command and their curves are held together until written: an
+/// error naming the budget when their points, summed, pass it.
+pub fn check_sweep_curves(points: &[u128]) -> Result<(), ConfigError> {
+    over(
+        "eval_every",
+        "the curve points of every value of the sweep together",
+        points.iter().sum(),
+        MAX_CURVE_POINTS,
+        "raise eval_every or lower epochs, trials or the number of values",
+    )
 }
 
 fn over(key: &str, what: &str, value: u128, limit: u128, advice: &str) -> Result<(), ConfigError> {
@@ -97,6 +126,24 @@ mod tests {
             eval_every: 500,
             trials: 5,
         }
+    }
+
+    #[test]
+    fn a_command_s_trials_and_values_share_the_budgets() {
+        let humanoid = humanoid();
+        assert_eq!(humanoid.epoch_values(), 25 * 492 * 18);
+        // The humanoid's epochs hold 221 400 values: 225 of them fit at once.
+        assert_eq!(trials_at_once(humanoid.epoch_values()), 225);
+        assert_eq!(trials_at_once(MAX_EPOCH_VALUES), 1);
+        assert_eq!(trials_at_once(MAX_EPOCH_VALUES / 3), 3);
+        assert_eq!(trials_at_once(0), MAX_EPOCH_VALUES as usize);
+        let third = MAX_CURVE_POINTS / 3;
+        assert!(check_sweep_curves(&[third, third, third]).is_ok());
+        let e = check_sweep_curves(&[third, third, third, 2]).expect_err("over");
+        assert!(
+            e.to_string().contains("every value of the sweep together"),
+            "{e}"
+        );
     }
 
     #[test]

@@ -275,6 +275,18 @@ impl Config {
         samples * (s.joints as f64 * (s.features as f64 + 10.0) + 20.0)
     }
 
+    /// Values one trial's epoch holds (see `budget::trials_at_once`).
+    pub fn epoch_values(&self) -> u128 {
+        self.observation()
+            .map_or(0, |observation| self.sizes(observation).epoch_values())
+    }
+
+    /// Points of this config's learning curves, all trials together.
+    pub fn curve_points(&self) -> u128 {
+        self.observation()
+            .map_or(0, |observation| self.sizes(observation).curve_points())
+    }
+
     /// What this config asks to allocate, for the budgets (before any of it is).
     fn sizes(&self, observation: Observation) -> Sizes {
         let path_len = match self.task {

@@ -33,6 +33,7 @@ pub mod sweep;
 pub mod sweep_shard;
 pub mod toml_values;
 pub mod trial;
+pub mod waves;
 
 pub use config::Config;
 pub use config_source::ConfigSource;

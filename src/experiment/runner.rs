@@ -3,13 +3,13 @@
 
 use std::time::Instant;
 
-use rayon::prelude::*;
-
+use super::budget::trials_at_once;
 use super::config::Config;
 use super::output::{Summary, curves_csv};
 use super::output_dir::OutputDir;
 use super::output_files::{RUN_FILES, trial_model_file};
 use super::trial::{TrialResult, run_trial_keeping_model};
+use super::waves::map_in_waves;
 use crate::engine::LearnedModel;
 use crate::ik::IkModel;
 
@@ -21,7 +21,7 @@ pub struct RunResult {
 }
 
 /// Every trial of `config`, in trial order whatever the thread count (each trial has its own
-/// random stream). `progress` receives epochs completed, from any thread.
+/// random stream), as many at once as the epoch budget allows. `progress` receives epochs completed, from any thread.
 pub fn run_trials(config: &Config, progress: &(dyn Fn(u64) + Sync)) -> RunResult {
     run_trials_with(config, config.reachable_share(), progress)
 }
@@ -34,9 +34,13 @@ pub fn run_trials_with(
     progress: &(dyn Fn(u64) + Sync),
 ) -> RunResult {
     let start = Instant::now();
-    let (trials, models): (Vec<TrialResult>, Vec<LearnedModel>) = (0..config.trials)
-        .into_par_iter()
-        .map(|trial| run_trial_keeping_model(config, trial, progress))
+    let trials: Vec<usize> = (0..config.trials).collect();
+    let at_once = trials_at_once(config.epoch_values());
+    let (trials, models): (Vec<TrialResult>, Vec<LearnedModel>) =
+        map_in_waves(&trials, at_once, |&trial| {
+            run_trial_keeping_model(config, trial, progress)
+        })
+        .into_iter()
         .unzip();
     let summary = Summary::new(&trials, config.epochs, start.elapsed().as_secs_f64())
         .with_reachable_share(reachable_share);

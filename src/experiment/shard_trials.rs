@@ -45,12 +45,6 @@ pub fn read_trials(
     Ok(trials)
 }
 
-fn file_name(path: &Path) -> String {
-    path.file_name().map_or(path.display().to_string(), |n| {
-        n.to_string_lossy().into_owned()
-    })
-}
-
 struct TrialsSeed<'a> {
     budget: &'a mut TrialBudget,
 }

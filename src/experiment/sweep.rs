@@ -4,9 +4,9 @@
 
 use std::time::Instant;
 
-use rayon::prelude::*;
 use serde::Serialize;
 
+use super::budget::{check_sweep_curves, trials_at_once};
 use super::config::{Config, KEYS, parse_override};
 use super::config_source::set_key;
 use super::csv_text::{CsvText, csv_rows};
@@ -15,6 +15,7 @@ use super::output::Spread;
 use super::output_files::{SWEEP_FILES, sweep_model_file};
 use super::robot_cache::RobotCache;
 use super::trial::{CurvePoint, TrialResult, run_trial, run_trial_keeping_model};
+use super::waves::map_in_waves;
 use crate::engine::LearnedModel;
 use crate::engine::PerformanceError;
 use crate::ik::IkModel;
@@ -87,6 +88,8 @@ impl Sweep {
                 config: Config::from_table_sharing(&table, &mut robots)?,
             });
         }
+        let curves: Vec<u128> = points.iter().map(|p| p.config.curve_points()).collect();
+        check_sweep_curves(&curves)?;
         Ok(Self {
             key: key.to_string(),
             points,
@@ -134,10 +137,9 @@ impl Sweep {
         units: &[(usize, usize)],
         progress: &(dyn Fn(u64) + Sync),
     ) -> Vec<(usize, TrialResult)> {
-        units
-            .par_iter()
-            .map(|&(i, t)| (i, run_trial(&self.points[i].config, t, progress)))
-            .collect()
+        map_in_waves(units, self.trials_at_once(), |&(i, t)| {
+            (i, run_trial(&self.points[i].config, t, progress))
+        })
     }
 
     /// The runs of every value from its trials' results, given in any order; None unless each
@@ -171,12 +173,12 @@ impl Sweep {
         progress: &(dyn Fn(u64) + Sync),
     ) -> (Vec<SweepRun>, Vec<Vec<LearnedModel>>) {
         let units = self.units();
-        let (results, models): (Vec<(usize, TrialResult)>, Vec<LearnedModel>) = units
-            .par_iter()
-            .map(|&(i, t)| {
+        let (results, models): (Vec<(usize, TrialResult)>, Vec<LearnedModel>) =
+            map_in_waves(&units, self.trials_at_once(), |&(i, t)| {
                 let (result, model) = run_trial_keeping_model(&self.points[i].config, t, progress);
                 ((i, result), model)
             })
+            .into_iter()
             .unzip();
         let runs = self.assemble(results).expect("every unit was run");
         let mut by_value: Vec<Vec<LearnedModel>> = vec![Vec::new(); self.points.len()];
@@ -184,6 +186,13 @@ impl Sweep {
             by_value[i].push(model);
         }
         (runs, by_value)
+    }
+
+    /// How many trials may run at once: as many of the value with the largest epochs as fit
+    /// the epoch budget together.
+    fn trials_at_once(&self) -> usize {
+        let largest = self.points.iter().map(|p| p.config.epoch_values()).max();
+        trials_at_once(largest.unwrap_or(0))
     }
 
     /// `run`, timed.
@@ -426,6 +435,22 @@ mod tests {
         "task = \"height\"\nepochs = 200\ntrials = 2\neval_every = 50"
             .parse()
             .expect("toml")
+    }
+
+    #[test]
+    fn values_that_each_fit_the_curve_budget_are_refused_together() {
+        let mut table = base();
+        table.insert("epochs".into(), toml::Value::Integer(4_000_000));
+        table.insert("eval_every".into(), toml::Value::Integer(1));
+        table.insert("trials".into(), toml::Value::Integer(1));
+        let one = Sweep::new(&table, "range_rad", &["0.1".to_string()]);
+        assert!(one.is_ok(), "one value of 4 000 002 points fits");
+        let values = ["0.1", "0.2", "0.3"].map(String::from);
+        let e = Sweep::new(&table, "range_rad", &values).expect_err("three do not");
+        assert!(
+            e.to_string().contains("every value of the sweep together"),
+            "{e}"
+        );
     }
 
     #[test]
