@@ -399,3 +399,57 @@ fn a_write_that_fails_names_the_file_and_leaves_no_partial_output() {
     assert_eq!(temp_files(&frames), Vec::<String>::new());
     assert!(!frames.join("final.png").exists());
 }
+
+/// A render's GIF written into its own `--out` is one of its files: the next render there
+/// replaces it as it replaces the frames, while a user's GIF of that name needs `--force`.
+#[test]
+fn a_render_s_own_gif_in_its_directory_does_not_block_the_next() {
+    if drivers::no_adapter() {
+        return;
+    }
+    let dir = tempfile::tempdir().expect("tempdir");
+    let out = dir.path().join("frames");
+    let out_str = out.to_str().expect("utf-8");
+    let gif = out.join("anim.gif");
+    let gif_str = gif.to_str().expect("utf-8");
+    let render = |extra: &[&str]| {
+        let mut args = vec![
+            "render",
+            "--preset",
+            "fig7-height",
+            "--epochs",
+            "20",
+            "--every",
+            "10",
+            "--size",
+            "64x48",
+            "--gif",
+            gif_str,
+            "--out",
+            out_str,
+        ];
+        args.extend_from_slice(extra);
+        babble(&args)
+    };
+    let o = render(&[]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(gif.exists());
+    let o = render(&[]);
+    assert!(o.status.success(), "its own GIF: {}", stderr(&o));
+    assert_eq!(
+        names(&out),
+        [
+            "anim.gif",
+            "final.png",
+            "frame_000000.png",
+            "frame_000010.png",
+            "frame_000020.png"
+        ]
+    );
+    // The user's own GIF at that path is theirs: refused without --force.
+    std::fs::write(&gif, "my animation").expect("write");
+    let o = render(&[]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(stderr(&o).contains("anim.gif"), "{}", stderr(&o));
+    assert_eq!(std::fs::read(&gif).ok(), Some(b"my animation".to_vec()));
+}

@@ -17,7 +17,7 @@ use babble::figures::shard::FIGURE_FILE_LIMIT_BYTES;
 use babble::ik::MODEL_FILE_LIMIT_BYTES;
 
 use super::ik_targets::TARGETS_FILE_LIMIT_BYTES;
-use super::render::{MAX_FPS, MAX_SIDE_PX, MIN_FPS, MIN_SIDE_PX};
+use super::render::{MAX_FPS, MAX_FRAMES, MAX_SIDE_PX, MIN_FPS, MIN_SIDE_PX};
 
 /// "16 MiB", "1 GiB", "512 bytes".
 fn bytes(n: u64) -> String {
@@ -151,6 +151,7 @@ fn rows() -> Vec<(&'static str, String, &'static str)> {
             format!("{MIN_FPS} to {MAX_FPS} frames/s"),
             refused,
         ),
+        ("frames of one render", count(MAX_FRAMES as u128), refused),
     ]
 }
 

@@ -8,6 +8,7 @@ use image::{Delay, Frame};
 
 use babble::app::history::History;
 use babble::experiment::output::{PendingFile, check_writable_target, write_atomic};
+use babble::experiment::output_dir::OutputDir;
 use babble::experiment::output_files::OutputKind;
 use babble::experiment::record::RecordedTrial;
 use babble::render::encoder::{PngWriter, encode_png};
@@ -83,6 +84,9 @@ impl ShownView {
 
 /// The GIF's frame rates: a GIF's delays are whole hundredths of a second.
 pub const MIN_FPS: u32 = 1;
+/// The most frames one render writes.
+pub const MAX_FRAMES: usize = 1_000_000;
+
 pub const MAX_FPS: u32 = 50;
 
 fn fps_help() -> String {
@@ -144,7 +148,7 @@ pub fn main(args: RenderArgs) -> anyhow::Result<()> {
         .into());
     }
     if let Some(gif) = &args.gif {
-        check_gif_path(gif, args.output.force)?;
+        check_gif_path(gif, &args.output.out)?;
     }
     let adapter: AdapterChoice = args
         .adapter
@@ -179,7 +183,38 @@ pub fn main(args: RenderArgs) -> anyhow::Result<()> {
         }
         options.camera = CameraChoice::Framed(angle);
     }
-    let out = args.output.claim(OutputKind::Render)?;
+    // A GIF written into the output directory is one of the render's files.
+    let gif_here = args
+        .gif
+        .as_deref()
+        .and_then(|gif| gif_in(gif, &args.output.out));
+    let frames = frame_epochs(config.epochs, &next_after).count();
+    if frames > MAX_FRAMES {
+        return Err(UsageError(format!(
+            "--every: {} epochs make more than {MAX_FRAMES} frames, the most a render writes; \
+             raise --every or lower --epochs",
+            config.epochs
+        ))
+        .into());
+    }
+    let out = OutputDir::claim(
+        &args.output.out,
+        OutputKind::Render,
+        gif_here.as_slice(),
+        args.output.force,
+    )?;
+    if let Some(gif) = &args.gif {
+        let earlier = gif_here
+            .as_deref()
+            .is_some_and(|name| out.is_earlier_output(name));
+        if gif.exists() && !args.output.force && !earlier {
+            return Err(UsageError(format!(
+                "--gif {}: the file exists; --force replaces it",
+                gif.display()
+            ))
+            .into());
+        }
+    }
     let gpu = Gpu::headless(adapter)?;
     let max_side = gpu.device.limits().max_texture_dimension_2d;
     if width > max_side || height > max_side {
@@ -190,6 +225,10 @@ pub fn main(args: RenderArgs) -> anyhow::Result<()> {
     }
     // Frames are written as they are drawn: an earlier render's go first, so none survives.
     out.remove_earlier_output()?;
+    let mut planned = vec!["final.png".to_string()];
+    planned.extend(gif_here.iter().cloned());
+    planned.extend(frame_epochs(config.epochs, &next_after).map(frame_name));
+    out.expect(&planned)?;
     let mut renderer = FrameRenderer::new(gpu, width, height);
     let writer = PngWriter::new(2, 4);
     // Written frame by frame to a temporary file, renamed into place only once complete.
@@ -221,7 +260,7 @@ pub fn main(args: RenderArgs) -> anyhow::Result<()> {
         let last = epoch >= config.epochs || diverged;
         let kept = last.then(|| image.clone());
         writer
-            .write(out.path().join(format!("frame_{epoch:06}.png")), image)
+            .write(out.path().join(frame_name(epoch)), image)
             .map_err(anyhow::Error::msg)?;
         frames += 1;
         if let Some(image) = kept {
@@ -237,6 +276,7 @@ pub fn main(args: RenderArgs) -> anyhow::Result<()> {
     // Written once every frame is: a directory holding final.png is a finished render.
     let final_png = encode_png(&last_image)?;
     write_atomic(&out.path().join("final.png"), &final_png)?;
+    out.settle()?;
     let snap = trial.snapshot();
     if let Some(at) = trial.learner().diverged_at() {
         anyhow::bail!(
@@ -269,7 +309,7 @@ const GIF_QUANTISER_SPEED: i32 = 10;
 
 /// Refuses, before any work, a GIF path babble would not write: not ending in .gif, in a
 /// directory that does not exist, an existing file without --force, or anything but a file.
-fn check_gif_path(path: &std::path::Path, force: bool) -> Result<(), UsageError> {
+fn check_gif_path(path: &std::path::Path, out: &std::path::Path) -> Result<(), UsageError> {
     let shown = path.display();
     if path.extension().and_then(|e| e.to_str()) != Some("gif") {
         return Err(UsageError(format!(
@@ -280,7 +320,8 @@ fn check_gif_path(path: &std::path::Path, force: bool) -> Result<(), UsageError>
         .parent()
         .filter(|p| !p.as_os_str().is_empty())
         .unwrap_or(std::path::Path::new("."));
-    if !dir.is_dir() {
+    // The output directory is made if need be.
+    if !dir.is_dir() && gif_in(path, out).is_none() {
         return Err(UsageError(format!(
             "--gif {shown}: its directory {} does not exist",
             dir.display()
@@ -289,12 +330,38 @@ fn check_gif_path(path: &std::path::Path, force: bool) -> Result<(), UsageError>
     if let Err(e) = check_writable_target(path) {
         return Err(UsageError(format!("--gif: {e}")));
     }
-    if path.exists() && !force {
-        return Err(UsageError(format!(
-            "--gif {shown}: the file exists; --force replaces it"
-        )));
-    }
     Ok(())
+}
+
+/// The epochs a render draws a frame at: 0, then `next_after` each until `epochs`. Stops
+/// counting past [`MAX_FRAMES`].
+fn frame_epochs(epochs: u64, next_after: &impl Fn(u64) -> u64) -> impl Iterator<Item = u64> {
+    let mut next = Some(0);
+    std::iter::from_fn(move || {
+        let epoch = next?;
+        next = (epoch < epochs).then(|| next_after(epoch));
+        Some(epoch)
+    })
+    .take(MAX_FRAMES + 1)
+}
+
+/// A frame's file name: its epoch, six digits or more.
+fn frame_name(epoch: u64) -> String {
+    format!("frame_{epoch:06}.png")
+}
+
+/// The GIF's file name if it is to be written into the output directory `out`.
+fn gif_in(gif: &std::path::Path, out: &std::path::Path) -> Option<String> {
+    let dir = gif
+        .parent()
+        .filter(|p| !p.as_os_str().is_empty())
+        .unwrap_or(std::path::Path::new("."));
+    let same = match (dir.canonicalize(), out.canonicalize()) {
+        (Ok(a), Ok(b)) => a == b,
+        _ => dir == out,
+    };
+    same.then(|| gif.file_name().map(|n| n.to_string_lossy().into_owned()))
+        .flatten()
 }
 
 #[cfg(test)]

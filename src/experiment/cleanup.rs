@@ -18,6 +18,9 @@ struct Unfinished {
     made_dirs: Vec<PathBuf>,
     /// Private directories removed with whatever they hold (the runtime directory).
     private_dirs: Vec<PathBuf>,
+    /// Files that say which of their directory's files babble wrote: removed when nothing
+    /// else is left beside them.
+    bookkeeping: BTreeSet<PathBuf>,
 }
 
 static UNFINISHED: Mutex<Unfinished> = Mutex::new(Unfinished {
@@ -25,6 +28,7 @@ static UNFINISHED: Mutex<Unfinished> = Mutex::new(Unfinished {
     partial: BTreeSet::new(),
     made_dirs: Vec::new(),
     private_dirs: Vec::new(),
+    bookkeeping: BTreeSet::new(),
 });
 
 fn lock() -> MutexGuard<'static, Unfinished> {
@@ -81,6 +85,12 @@ pub(crate) fn add_made_dir(dir: &Path) {
     lock().made_dirs.push(dir.to_path_buf());
 }
 
+/// `path` lists what babble wrote beside it: removed on an interrupt if nothing else is left
+/// in its directory.
+pub(crate) fn add_bookkeeping(path: &Path) {
+    lock().bookkeeping.insert(path.to_path_buf());
+}
+
 /// `dir` is this process's alone: removed with its contents on an interrupt.
 pub fn add_private_dir(dir: &Path) {
     lock().private_dirs.push(dir.to_path_buf());
@@ -92,6 +102,19 @@ pub fn remove_unfinished() {
     let unfinished = lock();
     for path in unfinished.temps.iter().chain(&unfinished.partial) {
         let _ = std::fs::remove_file(path);
+    }
+    for path in &unfinished.bookkeeping {
+        let alone = path
+            .parent()
+            .and_then(|dir| std::fs::read_dir(dir).ok())
+            .is_some_and(|entries| {
+                entries
+                    .filter_map(|e| e.ok())
+                    .all(|e| Some(e.file_name().as_os_str()) == path.file_name())
+            });
+        if alone {
+            let _ = std::fs::remove_file(path);
+        }
     }
     // Innermost first; `remove_dir` leaves a directory that still holds anything.
     for dir in unfinished.made_dirs.iter().rev() {

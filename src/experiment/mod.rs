@@ -18,6 +18,7 @@ pub mod keys;
 pub mod output;
 pub mod output_dir;
 pub mod output_files;
+pub mod output_manifest;
 pub mod preset;
 pub mod record;
 pub mod restart;

@@ -9,6 +9,9 @@
 //!   not write are left alone.
 //! - The directory is locked while a command writes into it: a second command is refused.
 //! - Temporary files left by a killed babble process are removed.
+//! - A file is babble's only if the directory's manifest (`output_manifest`) lists it, as
+//!   babble left it; a file it does not list is the user's, whatever its name, and one that
+//!   has the name of a file the command writes is never replaced, even with `--force`.
 //!
 //! An output's files are written as one group, its completing file last; if the group is not
 //! finished (an error, an interrupt) the files already written are removed again, so a
@@ -22,7 +25,8 @@ use super::cleanup;
 use super::output::{
     check_writable_target, create_temp_in, is_abandoned_temp, is_temp_file, write_atomic,
 };
-use super::output_files::{MANIFEST_FILE, OutputKind, is_figure_file};
+use super::output_files::OutputKind;
+use super::output_manifest::{OUTPUT_MANIFEST, OutputManifest};
 
 #[derive(Debug, thiserror::Error)]
 pub enum OutputError {
@@ -50,6 +54,17 @@ pub enum OutputError {
         whose: String,
         what: &'static str,
     },
+    /// A file babble did not write, with the name of one the command writes.
+    #[error(
+        "cannot write into {}: it holds {file}, which babble did not write and `{command}` \
+         would replace; move it away or choose another directory",
+        dir.display()
+    )]
+    Foreign {
+        dir: PathBuf,
+        file: String,
+        command: &'static str,
+    },
     /// Something at an output path that babble does not replace; the error names it.
     #[error(transparent)]
     Special(std::io::Error),
@@ -64,6 +79,8 @@ pub struct OutputDir {
     _lock: File,
     /// Files to remove before the first new one is written.
     stale: Mutex<Vec<PathBuf>>,
+    /// Which files here babble wrote, kept on disk as each changes.
+    manifest: Mutex<OutputManifest>,
     /// Directories made for this output, outermost first: removed again if left empty.
     made: Vec<PathBuf>,
 }
@@ -99,8 +116,15 @@ impl OutputDir {
             kind,
             _lock: lock,
             stale: Mutex::new(Vec::new()),
+            manifest: Mutex::new(OutputManifest::default()),
             made,
         };
+        let mut manifest = OutputManifest::read(dir);
+        manifest.drop_missing(dir);
+        *claimed.manifest_mut() = manifest;
+        // Removed on an interrupt if it is all that is left, so an output that did not finish
+        // leaves no directory behind.
+        cleanup::add_bookkeeping(&dir.join(OUTPUT_MANIFEST));
         claimed.probe_writable()?;
         let stale = claimed.survey(also, force)?;
         if let Ok(mut s) = claimed.stale.lock() {
@@ -123,11 +147,33 @@ impl OutputDir {
 
     /// The files of this command's earlier output in the directory, by name.
     pub fn earlier_output(&self) -> std::io::Result<Vec<String>> {
-        Ok(self
-            .entries()?
-            .into_iter()
-            .filter(|name| self.kind.writes(name))
-            .collect())
+        Ok(self.manifest_mut().files_of(&self.dir, self.kind))
+    }
+
+    /// Whether `name` is a file of this command's earlier output here.
+    pub fn is_earlier_output(&self, name: &str) -> bool {
+        self.manifest_mut().owner(&self.dir, name) == Some(self.kind)
+    }
+
+    /// Lists `names` as files this command is about to write here, outside a group (a render's
+    /// frames, written as they are drawn); [`OutputDir::settle`] stamps them once written.
+    pub fn expect(&self, names: &[String]) -> std::io::Result<()> {
+        let mut manifest = self.manifest_mut();
+        manifest.expect(self.kind, names.iter().map(String::as_str));
+        manifest.write(&self.dir)
+    }
+
+    /// Stamps every file listed as being written that is there now, and forgets the others.
+    pub fn settle(&self) -> std::io::Result<()> {
+        let mut manifest = self.manifest_mut();
+        manifest.settle_all(&self.dir);
+        manifest.write(&self.dir)
+    }
+
+    fn manifest_mut(&self) -> std::sync::MutexGuard<'_, OutputManifest> {
+        self.manifest
+            .lock()
+            .unwrap_or_else(|poisoned| poisoned.into_inner())
     }
 
     /// Starts writing one output: removes the stale files and the files `replaced` (the ones the
@@ -139,6 +185,7 @@ impl OutputDir {
             .lock()
             .map(|mut s| std::mem::take(&mut *s))
             .unwrap_or_default();
+        let mut removed: Vec<String> = Vec::new();
         for path in stale
             .into_iter()
             .chain(replaced.iter().map(|n| self.dir.join(n)))
@@ -153,7 +200,14 @@ impl OutputDir {
                 }
                 _ => {}
             }
+            if let Some(name) = path.file_name() {
+                removed.push(name.to_string_lossy().into_owned());
+            }
         }
+        let mut manifest = self.manifest_mut();
+        manifest.forget(removed.iter().map(String::as_str));
+        manifest.write(&self.dir)?;
+        drop(manifest);
         Ok(OutputGroup {
             out: self,
             written: Vec::new(),
@@ -191,11 +245,12 @@ impl OutputDir {
             source,
         })?;
         let mut stale = Vec::new();
-        // A shard writes figures' files too; they are a shard's only beside its manifest, else
-        // they are `babble figure`'s, which a shard must not take for its own and remove.
-        let shard_here = names.iter().any(|n| n == MANIFEST_FILE);
+        let manifest = self.manifest_mut();
         for name in names {
             let path = self.dir.join(&name);
+            if name == OUTPUT_MANIFEST {
+                continue;
+            }
             if is_temp_file(&name) {
                 // Ours, from a process killed before it could clean up, unless another
                 // babble process is writing it now (a GIF given a path in this directory,
@@ -205,39 +260,48 @@ impl OutputDir {
                 }
                 continue;
             }
-            let other = OutputKind::ALL
-                .into_iter()
-                .find(|k| *k != self.kind && k.writes(&name));
-            let ours = self.kind.writes(&name)
-                && (self.kind != OutputKind::Shard || shard_here || !is_figure_file(&name));
-            if ours || also.contains(&name) {
+            let owner = manifest.owner(&self.dir, &name);
+            if owner == Some(self.kind) || also.contains(&name) {
                 check_writable_target(&path).map_err(OutputError::Special)?;
-            } else if force {
-                if other.is_some() {
+                continue;
+            }
+            let refusal = |whose: String, what: &'static str| OutputError::Occupied {
+                dir: self.dir.clone(),
+                file: name.clone(),
+                whose,
+                what,
+            };
+            match owner {
+                Some(_) if force => {
                     check_writable_target(&path).map_err(OutputError::Special)?;
                     stale.push(path);
                 }
-            } else {
-                let (whose, what) = match other {
-                    Some(k) => (
+                Some(other) => {
+                    return Err(refusal(
                         format!(
                             "an output of `{}`, not `{}`",
-                            k.command(),
+                            other.command(),
                             self.kind.command()
                         ),
                         "replace babble's files there",
-                    ),
-                    None => (
+                    ));
+                }
+                // A file of the user's that this command would write over.
+                None if self.kind.writes(&name) => {
+                    check_writable_target(&path).map_err(OutputError::Special)?;
+                    return Err(OutputError::Foreign {
+                        dir: self.dir.clone(),
+                        file: name,
+                        command: self.kind.command(),
+                    });
+                }
+                None if force => {}
+                None => {
+                    return Err(refusal(
                         "which babble did not write".to_string(),
                         "write beside it (babble leaves files it did not write alone)",
-                    ),
-                };
-                return Err(OutputError::Occupied {
-                    dir: self.dir.clone(),
-                    file: name,
-                    whose,
-                    what,
-                });
+                    ));
+                }
             }
         }
         Ok(stale)
@@ -262,6 +326,13 @@ impl OutputGroup<'_> {
     /// Writes `name` atomically into the directory.
     pub fn write(&mut self, name: &str, contents: &[u8]) -> std::io::Result<()> {
         let path = self.out.dir.join(name);
+        // Listed as babble's before it exists, so a process killed while writing it leaves
+        // it listed.
+        {
+            let mut manifest = self.out.manifest_mut();
+            manifest.expect(self.out.kind, [name]);
+            manifest.write(&self.out.dir)?;
+        }
         // Registered first: an interrupt between the rename and a later registration would
         // otherwise leave this file behind.
         cleanup::add_partial(&path);
@@ -273,6 +344,19 @@ impl OutputGroup<'_> {
     pub fn finish(mut self) {
         self.finished = true;
         cleanup::forget_partial(&self.written);
+        let names = self.names();
+        let mut manifest = self.out.manifest_mut();
+        manifest.settle(&self.out.dir, names.iter().map(String::as_str));
+        // Left unstamped, the files are still listed as babble's.
+        let _ = manifest.write(&self.out.dir);
+    }
+
+    fn names(&self) -> Vec<String> {
+        self.written
+            .iter()
+            .filter_map(|p| p.file_name())
+            .map(|n| n.to_string_lossy().into_owned())
+            .collect()
     }
 }
 
@@ -283,6 +367,10 @@ impl Drop for OutputGroup<'_> {
                 let _ = std::fs::remove_file(path);
             }
             cleanup::forget_partial(&self.written);
+            let names = self.names();
+            let mut manifest = self.out.manifest_mut();
+            manifest.forget(names.iter().map(String::as_str));
+            let _ = manifest.write(&self.out.dir);
         }
     }
 }
@@ -364,9 +452,12 @@ mod tests {
         let root = tempfile::tempdir().expect("tempdir");
         let dir = root.path().join("a/b");
         let out = OutputDir::claim(&dir, OutputKind::Render, &[], false).expect("new");
-        for name in ["frame_000000.png", "frame_000100.png", "final.png"] {
+        let frames = ["frame_000000.png", "frame_000100.png", "final.png"].map(String::from);
+        out.expect(&frames).expect("listed");
+        for name in &frames {
             std::fs::write(dir.join(name), "old").expect("write");
         }
+        out.settle().expect("stamped");
         drop(out);
         std::fs::write(dir.join(".babble-9-9.tmp"), "left by a killed run").expect("write");
         let out = OutputDir::claim(&dir, OutputKind::Render, &[], false).expect("same command");
@@ -379,7 +470,11 @@ mod tests {
     fn other_files_are_refused_unless_forced() {
         let root = tempfile::tempdir().expect("tempdir");
         let dir = root.path();
-        std::fs::write(dir.join("curves.csv"), "a run's").expect("write");
+        let run = OutputDir::claim(dir, OutputKind::Run, &[], false).expect("a run");
+        let mut group = run.begin(&["curves.csv"]).expect("begin");
+        group.write("curves.csv", b"a run's").expect("write");
+        group.finish();
+        drop(run);
         let e = OutputDir::claim(dir, OutputKind::Sweep, &[], false)
             .err()
             .expect("a run's output");
@@ -391,7 +486,7 @@ mod tests {
         group.finish();
         assert_eq!(
             names(dir),
-            ["notes.txt", "sweep.csv"],
+            [OUTPUT_MANIFEST, "notes.txt", "sweep.csv"],
             "the run's file is gone"
         );
         drop(out);
@@ -399,6 +494,45 @@ mod tests {
             .err()
             .expect("a foreign file");
         assert!(e.to_string().contains("notes.txt") && e.to_string().contains("did not write"));
+    }
+
+    #[test]
+    fn a_file_is_babble_s_by_the_manifest_not_by_its_name() {
+        let root = tempfile::tempdir().expect("tempdir");
+        let dir = root.path();
+        // The user's own config.toml: a run would write over it, so not even --force does.
+        std::fs::write(dir.join("config.toml"), "my notes").expect("write");
+        for force in [false, true] {
+            let e = OutputDir::claim(dir, OutputKind::Run, &[], force)
+                .err()
+                .expect("refused");
+            assert!(matches!(e, OutputError::Foreign { .. }), "{e}");
+            assert!(e.to_string().contains("config.toml"), "{e}");
+        }
+        std::fs::remove_file(dir.join("config.toml")).expect("remove");
+        // The user's own final.png beside a run's output: --force for a sweep removes the
+        // run's files and leaves the user's.
+        std::fs::write(dir.join("final.png"), "my picture").expect("write");
+        let run = OutputDir::claim(dir, OutputKind::Run, &[], true).expect("beside it");
+        let mut group = run.begin(&["curves.csv"]).expect("begin");
+        group.write("curves.csv", b"a run's").expect("write");
+        group.finish();
+        drop(run);
+        let sweep = OutputDir::claim(dir, OutputKind::Sweep, &[], true).expect("forced");
+        sweep.begin(&[]).expect("begin").finish();
+        drop(sweep);
+        assert_eq!(names(dir), ["final.png"], "the user's file stays");
+        // A babble file changed by the user is the user's.
+        let run = OutputDir::claim(dir, OutputKind::Run, &[], true).expect("beside it");
+        let mut group = run.begin(&["curves.csv"]).expect("begin");
+        group.write("curves.csv", b"a run's").expect("write");
+        group.finish();
+        drop(run);
+        std::fs::write(dir.join("curves.csv"), "edited by hand, longer").expect("write");
+        let e = OutputDir::claim(dir, OutputKind::Run, &[], true)
+            .err()
+            .expect("now the user's");
+        assert!(matches!(e, OutputError::Foreign { .. }), "{e}");
     }
 
     #[test]

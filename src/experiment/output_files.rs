@@ -74,6 +74,22 @@ impl OutputKind {
         Self::Shard,
     ];
 
+    /// The command's name in an output directory's manifest (`output_manifest`).
+    pub fn key(self) -> &'static str {
+        match self {
+            Self::Run => "run",
+            Self::Sweep => "sweep",
+            Self::Render => "render",
+            Self::Figure => "figure",
+            Self::Shard => "shard",
+        }
+    }
+
+    /// The command a manifest's key names.
+    pub fn from_key(key: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|k| k.key() == key)
+    }
+
     pub fn command(self) -> &'static str {
         match self {
             Self::Run => "babble run",

@@ -37,12 +37,13 @@ pub fn assert_fails_on_full_stdout(args: &[&str], out: &Path) {
     assert!(err.contains("standard output"), "{err}");
 }
 
-/// The names of the files in `dir`, sorted.
+/// The names of the files in `dir`, sorted, but for the list of them babble keeps there.
 #[allow(dead_code)] // not every test crate lists a directory
 pub fn file_names(dir: &Path) -> Vec<String> {
     let mut names: Vec<String> = std::fs::read_dir(dir)
         .expect("ls")
         .map(|e| e.expect("entry").file_name().to_string_lossy().into_owned())
+        .filter(|name| name != babble::experiment::output_manifest::OUTPUT_MANIFEST)
         .collect();
     names.sort();
     names
