@@ -9,11 +9,15 @@ use babble::experiment::budget::{
 use babble::experiment::config_source::CONFIG_FILE_LIMIT_BYTES;
 use babble::experiment::config_source::SESSION_FILE_LIMIT_BYTES;
 use babble::experiment::session::MOMENTS_LIMIT;
-use babble::experiment::shard::{MAX_SHARDS, PART_FILE_LIMIT_BYTES};
+use babble::experiment::shard::{MANIFEST_FILE_LIMIT_BYTES, MAX_SHARDS, PART_FILE_LIMIT_BYTES};
+use babble::experiment::shard_trials::MAX_MERGED_CURVE_POINTS;
 use babble::figures::FIGURE_CACHE_LIMIT_BYTES;
 use babble::figures::shard::FIGURE_FILE_LIMIT_BYTES;
 
-use super::render::{MAX_FPS, MAX_SIDE_PX, MIN_FPS, MIN_SIDE_PX};
+use babble::ik::MODEL_FILE_LIMIT_BYTES;
+
+use super::ik_targets::TARGETS_FILE_LIMIT_BYTES;
+use super::render::{MAX_FPS, MAX_FRAMES, MAX_SIDE_PX, MIN_FPS, MIN_SIDE_PX};
 
 /// "16 MiB", "1 GiB", "512 bytes".
 fn bytes(n: u64) -> String {
@@ -63,6 +67,16 @@ fn rows() -> Vec<(&'static str, String, &'static str)> {
             refused,
         ),
         (
+            "a model file (`babble ik`, `babble model show`)",
+            bytes(MODEL_FILE_LIMIT_BYTES),
+            refused,
+        ),
+        (
+            "a targets file (`babble ik --targets`)",
+            bytes(TARGETS_FILE_LIMIT_BYTES),
+            refused,
+        ),
+        (
             "moments a session file holds",
             count(MOMENTS_LIMIT as u128),
             refused,
@@ -99,6 +113,16 @@ fn rows() -> Vec<(&'static str, String, &'static str)> {
             refused,
         ),
         (
+            "a shard's `shard.json`, read by `merge`",
+            bytes(MANIFEST_FILE_LIMIT_BYTES),
+            refused,
+        ),
+        (
+            "curve points `merge` reads, over all its shards",
+            count(MAX_MERGED_CURVE_POINTS),
+            "refused while reading, before the next shard is read",
+        ),
+        (
             "a figure shard's files, read by `merge`",
             bytes(FIGURE_FILE_LIMIT_BYTES),
             refused,
@@ -127,6 +151,7 @@ fn rows() -> Vec<(&'static str, String, &'static str)> {
             format!("{MIN_FPS} to {MAX_FPS} frames/s"),
             refused,
         ),
+        ("frames of one render", count(MAX_FRAMES as u128), refused),
     ]
 }
 

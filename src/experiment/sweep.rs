@@ -4,18 +4,21 @@
 
 use std::time::Instant;
 
-use rayon::prelude::*;
 use serde::Serialize;
 
+use super::budget::{check_sweep_curves, trials_at_once};
 use super::config::{Config, KEYS, parse_override};
 use super::config_source::set_key;
 use super::csv_text::{CsvText, csv_rows};
 use super::error::ConfigError;
 use super::output::Spread;
-use super::output_files::SWEEP_FILES;
+use super::output_files::{SWEEP_FILES, sweep_model_file};
 use super::robot_cache::RobotCache;
-use super::trial::{CurvePoint, TrialResult, run_trial};
+use super::trial::{CurvePoint, TrialResult, run_trial, run_trial_keeping_model};
+use super::waves::map_in_waves;
+use crate::engine::LearnedModel;
 use crate::engine::PerformanceError;
+use crate::ik::IkModel;
 
 /// One value of the swept key and the config it gives.
 #[derive(Clone, Debug, PartialEq)]
@@ -85,6 +88,8 @@ impl Sweep {
                 config: Config::from_table_sharing(&table, &mut robots)?,
             });
         }
+        let curves: Vec<u128> = points.iter().map(|p| p.config.curve_points()).collect();
+        check_sweep_curves(&curves)?;
         Ok(Self {
             key: key.to_string(),
             points,
@@ -132,10 +137,9 @@ impl Sweep {
         units: &[(usize, usize)],
         progress: &(dyn Fn(u64) + Sync),
     ) -> Vec<(usize, TrialResult)> {
-        units
-            .par_iter()
-            .map(|&(i, t)| (i, run_trial(&self.points[i].config, t, progress)))
-            .collect()
+        map_in_waves(units, self.trials_at_once(), |&(i, t)| {
+            (i, run_trial(&self.points[i].config, t, progress))
+        })
     }
 
     /// The runs of every value from its trials' results, given in any order; None unless each
@@ -160,6 +164,35 @@ impl Sweep {
                 })
                 .collect(),
         )
+    }
+
+    /// [`Sweep::run`], and the model each trial learned by its end: one list per value, in
+    /// trial order.
+    pub fn run_keeping_models(
+        &self,
+        progress: &(dyn Fn(u64) + Sync),
+    ) -> (Vec<SweepRun>, Vec<Vec<LearnedModel>>) {
+        let units = self.units();
+        let (results, models): (Vec<(usize, TrialResult)>, Vec<LearnedModel>) =
+            map_in_waves(&units, self.trials_at_once(), |&(i, t)| {
+                let (result, model) = run_trial_keeping_model(&self.points[i].config, t, progress);
+                ((i, result), model)
+            })
+            .into_iter()
+            .unzip();
+        let runs = self.assemble(results).expect("every unit was run");
+        let mut by_value: Vec<Vec<LearnedModel>> = vec![Vec::new(); self.points.len()];
+        for ((i, _), model) in units.into_iter().zip(models) {
+            by_value[i].push(model);
+        }
+        (runs, by_value)
+    }
+
+    /// How many trials may run at once: as many of the value with the largest epochs as fit
+    /// the epoch budget together.
+    fn trials_at_once(&self) -> usize {
+        let largest = self.points.iter().map(|p| p.config.epoch_values()).max();
+        trials_at_once(largest.unwrap_or(0))
     }
 
     /// `run`, timed.
@@ -269,19 +302,40 @@ impl SweepSummary {
     }
 }
 
-/// Writes `runs` of `sweep` into `out` as `babble sweep` does: the CSV, the configs and last
-/// the summary, as one group.
+/// Writes `runs` of `sweep` into `out` as `babble sweep` does: the CSV, the configs, the model
+/// of each trial that did not diverge if `models` are given (one list per value, as
+/// [`Sweep::run_keeping_models`] gives them), and last the summary, as one group.
 pub fn write_sweep(
     out: &super::output_dir::OutputDir,
     sweep: &Sweep,
     runs: &[SweepRun],
+    models: Option<&[Vec<LearnedModel>]>,
     wall_secs: f64,
 ) -> std::io::Result<SweepSummary> {
     let summary = SweepSummary::new(&sweep.key, runs, wall_secs);
+    let mut model_files = Vec::new();
+    for (value, (run, models)) in runs.iter().zip(models.unwrap_or_default()).enumerate() {
+        let config = &sweep.points[value].config;
+        for (trial, model) in run.trials.iter().zip(models) {
+            if trial.diverged_at.is_some() {
+                continue;
+            }
+            let epochs = trial.curve.last().map_or(0, |p| p.epoch);
+            let file = IkModel::from_learned(config, model, trial.trial, epochs)
+                .map_err(std::io::Error::other)?;
+            model_files.push((sweep_model_file(value, trial.trial), file.to_json()));
+        }
+    }
     let [csv_file, config_file, summary_file] = SWEEP_FILES;
-    let mut group = out.begin(&SWEEP_FILES)?;
+    let mut replaced = out.earlier_output()?;
+    replaced.extend(SWEEP_FILES.iter().map(|name| name.to_string()));
+    replaced.extend(model_files.iter().map(|(name, _)| name.clone()));
+    let mut group = out.begin(&replaced.iter().map(String::as_str).collect::<Vec<_>>())?;
     group.write(csv_file, sweep_csv(runs, false).as_bytes())?;
     group.write(config_file, sweep.to_toml().as_bytes())?;
+    for (name, json) in &model_files {
+        group.write(name, json.as_bytes())?;
+    }
     group.write(
         summary_file,
         serde_json::to_string_pretty(&summary)
@@ -381,6 +435,22 @@ mod tests {
         "task = \"height\"\nepochs = 200\ntrials = 2\neval_every = 50"
             .parse()
             .expect("toml")
+    }
+
+    #[test]
+    fn values_that_each_fit_the_curve_budget_are_refused_together() {
+        let mut table = base();
+        table.insert("epochs".into(), toml::Value::Integer(4_000_000));
+        table.insert("eval_every".into(), toml::Value::Integer(1));
+        table.insert("trials".into(), toml::Value::Integer(1));
+        let one = Sweep::new(&table, "range_rad", &["0.1".to_string()]);
+        assert!(one.is_ok(), "one value of 4 000 002 points fits");
+        let values = ["0.1", "0.2", "0.3"].map(String::from);
+        let e = Sweep::new(&table, "range_rad", &values).expect_err("three do not");
+        assert!(
+            e.to_string().contains("every value of the sweep together"),
+            "{e}"
+        );
     }
 
     #[test]
