@@ -3,16 +3,58 @@
 
 use std::path::Path;
 
-/// The `[[package]]` entry of `name` in Cargo.lock.
-fn lock_entry(name: &str) -> String {
+/// Packages in Cargo.lock that only the `ik-baseline` feature builds: the urdf-rs the `k` crate
+/// reads robots with and its quick-xml. The default build, which these tests are about, has
+/// neither.
+const IK_BASELINE_ONLY: &[&str] = &["urdf-rs 0.9.1", "quick-xml 0.39.4"];
+
+/// Cargo.lock's `[[package]]` entries but the `ik-baseline` feature's own.
+fn lock_entries() -> Vec<String> {
     let lock = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("Cargo.lock"))
         .expect("Cargo.lock");
-    let entries: Vec<&str> = lock
-        .split("[[package]]")
+    lock.split("[[package]]")
+        .filter(|e| !IK_BASELINE_ONLY.contains(&id(e).as_str()))
+        .map(str::to_string)
+        .collect()
+}
+
+/// "name version" of a `[[package]]` entry, as another entry's dependencies name it.
+fn id(entry: &str) -> String {
+    let field = |key: &str| {
+        entry
+            .lines()
+            .find_map(|l| l.strip_prefix(&format!("{key} = \"")))
+            .map(|v| v.trim_end_matches('"').to_string())
+            .unwrap_or_default()
+    };
+    format!("{} {}", field("name"), field("version"))
+}
+
+/// The `[[package]]` entry of `name` in Cargo.lock.
+fn lock_entry(name: &str) -> String {
+    let entries: Vec<String> = lock_entries()
+        .into_iter()
         .filter(|e| e.contains(&format!("name = \"{name}\"\n")))
         .collect();
     assert_eq!(entries.len(), 1, "one {name} in Cargo.lock: {entries:?}");
-    entries[0].to_string()
+    entries[0].clone()
+}
+
+#[test]
+fn only_babble_and_k_depend_on_the_ik_baseline_packages() {
+    for package in IK_BASELINE_ONLY {
+        let dependents: Vec<String> = lock_entries()
+            .iter()
+            .filter(|e| e.contains(&format!("\"{package}\"")))
+            .map(|e| id(e))
+            .collect();
+        assert!(
+            dependents
+                .iter()
+                .all(|d| d.starts_with("babble ") || d.starts_with("k ")),
+            "{package} is depended on by {dependents:?}"
+        );
+    }
 }
 
 #[test]
@@ -53,7 +95,5 @@ fn urdf_rs_carries_its_recorded_change() {
         assert!(!manifest.lines().any(|l| l == line), "replaced: {line}");
     }
     // And the build has one quick-xml.
-    let lock = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("Cargo.lock"))
-        .expect("Cargo.lock");
-    assert_eq!(lock.matches("name = \"quick-xml\"\n").count(), 1);
+    lock_entry("quick-xml");
 }
