@@ -178,8 +178,8 @@ pub fn numeric_from_home(
 }
 
 /// The smallest error damped least squares leaves from any of `restarts` random postures
-/// (uniform within the joints' ranges, `seed`), for the targets `wanted` says; 0 elsewhere
-/// is not claimed: those get infinity.
+/// (uniform within the joints' ranges, `seed`), stopping at the first within the tolerance,
+/// for the targets `wanted` says; infinity for the others.
 pub fn dls_from_random_starts(
     model: &IkModel,
     targets: &[f64],
