@@ -401,7 +401,7 @@ fn a_write_that_fails_names_the_file_and_leaves_no_partial_output() {
 }
 
 /// A render's GIF written into its own `--out` is one of its files: the next render there
-/// replaces it as it replaces the frames, while a user's GIF of that name needs `--force`.
+/// replaces it as it replaces the frames, while a GIF of the user's needs `--force`.
 #[test]
 fn a_render_s_own_gif_in_its_directory_does_not_block_the_next() {
     if drivers::no_adapter() {
@@ -446,10 +446,26 @@ fn a_render_s_own_gif_in_its_directory_does_not_block_the_next() {
             "frame_000020.png"
         ]
     );
-    // The user's own GIF at that path is theirs: refused without --force.
-    std::fs::write(&gif, "my animation").expect("write");
-    let o = render(&[]);
+    // A GIF of the user's there is theirs: refused without --force.
+    let mine = out.join("mine.gif");
+    std::fs::write(&mine, "my animation").expect("write");
+    let mine_str = mine.to_str().expect("utf-8");
+    let o = babble(&[
+        "render",
+        "--preset",
+        "fig7-height",
+        "--epochs",
+        "20",
+        "--every",
+        "10",
+        "--size",
+        "64x48",
+        "--gif",
+        mine_str,
+        "--out",
+        out_str,
+    ]);
     assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
-    assert!(stderr(&o).contains("anim.gif"), "{}", stderr(&o));
-    assert_eq!(std::fs::read(&gif).ok(), Some(b"my animation".to_vec()));
+    assert!(stderr(&o).contains("mine.gif"), "{}", stderr(&o));
+    assert_eq!(std::fs::read(&mine).ok(), Some(b"my animation".to_vec()));
 }

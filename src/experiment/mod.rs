@@ -34,6 +34,7 @@ pub mod sweep;
 pub mod sweep_shard;
 pub mod toml_values;
 pub mod trial;
+pub mod trial_record;
 pub mod waves;
 
 pub use config::Config;

@@ -9,9 +9,9 @@
 //!   not write are left alone.
 //! - The directory is locked while a command writes into it: a second command is refused.
 //! - Temporary files left by a killed babble process are removed.
-//! - A file is babble's only if the directory's manifest (`output_manifest`) lists it, as
-//!   babble left it; a file it does not list is the user's, whatever its name, and one that
-//!   has the name of a file the command writes is never replaced, even with `--force`.
+//! - A file is babble's only if the directory's manifest (`output_manifest`) lists it; a file
+//!   it does not list is the user's, whatever its name, and one that has the name of a file the
+//!   command writes is never replaced, even with `--force`.
 //!
 //! An output's files are written as one group, its completing file last; if the group is not
 //! finished (an error, an interrupt) the files already written are removed again, so a
@@ -152,21 +152,21 @@ impl OutputDir {
 
     /// Whether `name` is a file of this command's earlier output here.
     pub fn is_earlier_output(&self, name: &str) -> bool {
-        self.manifest_mut().owner(&self.dir, name) == Some(self.kind)
+        self.manifest_mut().owner(name) == Some(self.kind)
     }
 
     /// Lists `names` as files this command is about to write here, outside a group (a render's
-    /// frames, written as they are drawn); [`OutputDir::settle`] stamps them once written.
+    /// frames, written as they are drawn); [`OutputDir::settle`] forgets those it did not.
     pub fn expect(&self, names: &[String]) -> std::io::Result<()> {
         let mut manifest = self.manifest_mut();
         manifest.expect(self.kind, names.iter().map(String::as_str));
         manifest.write(&self.dir)
     }
 
-    /// Stamps every file listed as being written that is there now, and forgets the others.
+    /// Forgets the files listed that were not written (a render that stopped early).
     pub fn settle(&self) -> std::io::Result<()> {
         let mut manifest = self.manifest_mut();
-        manifest.settle_all(&self.dir);
+        manifest.drop_missing(&self.dir);
         manifest.write(&self.dir)
     }
 
@@ -260,7 +260,7 @@ impl OutputDir {
                 }
                 continue;
             }
-            let owner = manifest.owner(&self.dir, &name);
+            let owner = manifest.owner(&name);
             if owner == Some(self.kind) || also.contains(&name) {
                 check_writable_target(&path).map_err(OutputError::Special)?;
                 continue;
@@ -344,11 +344,6 @@ impl OutputGroup<'_> {
     pub fn finish(mut self) {
         self.finished = true;
         cleanup::forget_partial(&self.written);
-        let names = self.names();
-        let mut manifest = self.out.manifest_mut();
-        manifest.settle(&self.out.dir, names.iter().map(String::as_str));
-        // Left unstamped, the files are still listed as babble's.
-        let _ = manifest.write(&self.out.dir);
     }
 
     fn names(&self) -> Vec<String> {
@@ -457,7 +452,7 @@ mod tests {
         for name in &frames {
             std::fs::write(dir.join(name), "old").expect("write");
         }
-        out.settle().expect("stamped");
+        out.settle().expect("settled");
         drop(out);
         std::fs::write(dir.join(".babble-9-9.tmp"), "left by a killed run").expect("write");
         let out = OutputDir::claim(&dir, OutputKind::Render, &[], false).expect("same command");
@@ -522,17 +517,6 @@ mod tests {
         sweep.begin(&[]).expect("begin").finish();
         drop(sweep);
         assert_eq!(names(dir), ["final.png"], "the user's file stays");
-        // A babble file changed by the user is the user's.
-        let run = OutputDir::claim(dir, OutputKind::Run, &[], true).expect("beside it");
-        let mut group = run.begin(&["curves.csv"]).expect("begin");
-        group.write("curves.csv", b"a run's").expect("write");
-        group.finish();
-        drop(run);
-        std::fs::write(dir.join("curves.csv"), "edited by hand, longer").expect("write");
-        let e = OutputDir::claim(dir, OutputKind::Run, &[], true)
-            .err()
-            .expect("now the user's");
-        assert!(matches!(e, OutputError::Foreign { .. }), "{e}");
     }
 
     #[test]

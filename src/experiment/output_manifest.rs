@@ -1,14 +1,12 @@
 //! Which files in an output directory babble wrote, and for which command: a small JSON file
-//! beside them (`.babble-files.json`) listing each file with its size and modification time
-//! when written. A file is babble's only if it is listed and still as babble left it, so a
-//! user's own `config.toml` or `final.png` is never taken for one of babble's by its name.
+//! beside them (`.babble-files.json`). A file is babble's only if it is listed, so a user's own
+//! `config.toml` or `final.png` is never taken for one of babble's by its name.
 //!
-//! A file is listed before it is written (without a stamp: being written) and stamped once
-//! written, so a process killed in between leaves it listed, as babble's.
+//! A file is listed before it is written, so a process killed in between leaves it listed, as
+//! babble's; listed files that are not there are forgotten.
 
 use std::collections::BTreeMap;
 use std::path::Path;
-use std::time::UNIX_EPOCH;
 
 use serde::{Deserialize, Serialize};
 
@@ -21,8 +19,8 @@ pub const OUTPUT_MANIFEST: &str = ".babble-files.json";
 
 const FORMAT: &str = "babble-files/1";
 
-/// The largest manifest read: a render of a million frames lists about 100 MB; anything
-/// larger is not babble's and lists nothing.
+/// The largest manifest read: a render of a million frames lists about 50 MB; anything larger
+/// is not babble's and lists nothing.
 const MANIFEST_LIMIT_BYTES: u64 = 256 << 20;
 
 /// The files babble wrote in one directory.
@@ -36,32 +34,10 @@ pub struct OutputManifest {
 struct Entry {
     /// The command's key (`OutputKind::key`).
     command: String,
-    /// How the file was left; None while it is being written.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    written: Option<Stamp>,
 }
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
-struct Stamp {
-    bytes: u64,
-    modified_ns: u64,
-}
-
-fn stamp(path: &Path) -> Option<Stamp> {
-    let metadata = std::fs::symlink_metadata(path).ok()?;
-    if !metadata.is_file() {
-        return None;
-    }
-    let modified_ns = metadata
-        .modified()
-        .ok()?
-        .duration_since(UNIX_EPOCH)
-        .ok()?
-        .as_nanos();
-    Some(Stamp {
-        bytes: metadata.len(),
-        modified_ns: u64::try_from(modified_ns).ok()?,
-    })
+fn exists(dir: &Path, name: &str) -> bool {
+    std::fs::symlink_metadata(dir.join(name)).is_ok()
 }
 
 impl OutputManifest {
@@ -77,22 +53,16 @@ impl OutputManifest {
         manifest
     }
 
-    /// The command that wrote `name` in `dir`, if babble did and the file is as it left it (or
-    /// still being written).
-    pub fn owner(&self, dir: &Path, name: &str) -> Option<OutputKind> {
-        let entry = self.files.get(name)?;
-        let kind = OutputKind::from_key(&entry.command)?;
-        match entry.written {
-            None => Some(kind),
-            Some(written) => (stamp(&dir.join(name)) == Some(written)).then_some(kind),
-        }
+    /// The command that wrote `name`, if babble did.
+    pub fn owner(&self, name: &str) -> Option<OutputKind> {
+        OutputKind::from_key(&self.files.get(name)?.command)
     }
 
-    /// The files `kind` wrote here that are still there as it left them.
+    /// The files `kind` wrote in `dir` that are there.
     pub fn files_of(&self, dir: &Path, kind: OutputKind) -> Vec<String> {
         self.files
             .keys()
-            .filter(|name| self.owner(dir, name) == Some(kind) && dir.join(name).exists())
+            .filter(|name| self.owner(name) == Some(kind) && exists(dir, name))
             .cloned()
             .collect()
     }
@@ -104,37 +74,9 @@ impl OutputManifest {
                 name.to_string(),
                 Entry {
                     command: kind.key().to_string(),
-                    written: None,
                 },
             );
         }
-    }
-
-    /// `names` are written (those that are not there are forgotten).
-    pub fn settle<'a>(&mut self, dir: &Path, names: impl IntoIterator<Item = &'a str>) {
-        for name in names {
-            match stamp(&dir.join(name)) {
-                Some(written) => {
-                    if let Some(entry) = self.files.get_mut(name) {
-                        entry.written = Some(written);
-                    }
-                }
-                None => {
-                    self.files.remove(name);
-                }
-            }
-        }
-    }
-
-    /// Every file being written that is there now is stamped; the others are forgotten.
-    pub fn settle_all(&mut self, dir: &Path) {
-        let pending: Vec<String> = self
-            .files
-            .iter()
-            .filter(|(_, e)| e.written.is_none())
-            .map(|(n, _)| n.clone())
-            .collect();
-        self.settle(dir, pending.iter().map(String::as_str));
     }
 
     /// `names` are gone.
@@ -144,10 +86,9 @@ impl OutputManifest {
         }
     }
 
-    /// Listed files that are no longer there are forgotten.
+    /// Listed files that are not there (never written, or removed) are forgotten.
     pub fn drop_missing(&mut self, dir: &Path) {
-        self.files
-            .retain(|name, _| std::fs::symlink_metadata(dir.join(name)).is_ok());
+        self.files.retain(|name, _| exists(dir, name));
     }
 
     /// Writes the manifest into `dir` atomically, or removes it when it lists nothing.
@@ -169,20 +110,20 @@ mod tests {
     use super::*;
 
     #[test]
-    fn a_file_is_babble_s_while_it_is_as_babble_left_it() {
+    fn a_file_is_babble_s_while_it_is_listed_and_there() {
         let dir = tempfile::tempdir().expect("tempdir");
         let dir = dir.path();
         let mut manifest = OutputManifest::read(dir);
         manifest.expect(OutputKind::Run, ["curves.csv", "config.toml"]);
         assert_eq!(
-            manifest.owner(dir, "curves.csv"),
+            manifest.owner("curves.csv"),
             Some(OutputKind::Run),
             "being written"
         );
         std::fs::write(dir.join("curves.csv"), "trial,epoch\n").expect("write");
-        manifest.settle_all(dir);
+        manifest.drop_missing(dir);
         assert_eq!(
-            manifest.owner(dir, "config.toml"),
+            manifest.owner("config.toml"),
             None,
             "never written: forgotten"
         );
@@ -190,10 +131,8 @@ mod tests {
         let read = OutputManifest::read(dir);
         assert_eq!(read, manifest);
         assert_eq!(read.files_of(dir, OutputKind::Run), ["curves.csv"]);
-        assert_eq!(read.owner(dir, "summary.json"), None, "not listed");
-        // Rewritten by someone else, it is not babble's any more.
-        std::fs::write(dir.join("curves.csv"), "mine, and longer\n").expect("write");
-        assert_eq!(read.owner(dir, "curves.csv"), None);
+        assert_eq!(read.files_of(dir, OutputKind::Sweep), Vec::<String>::new());
+        assert_eq!(read.owner("summary.json"), None, "not listed");
         let mut emptied = read.clone();
         emptied.forget(["curves.csv"]);
         emptied.write(dir).expect("write");
@@ -202,9 +141,6 @@ mod tests {
             "an empty manifest is removed"
         );
         std::fs::write(dir.join(OUTPUT_MANIFEST), "{not json").expect("write");
-        assert_eq!(
-            OutputManifest::read(dir).files_of(dir, OutputKind::Run),
-            Vec::<String>::new()
-        );
+        assert_eq!(OutputManifest::read(dir).owner("curves.csv"), None);
     }
 }

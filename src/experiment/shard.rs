@@ -20,8 +20,7 @@ use serde::{Deserialize, Serialize};
 
 use super::output_files::{MANIFEST_FILE, SHARD_FILES};
 use super::shard_trials::{MAX_MERGED_CURVE_POINTS, TrialBudget, read_trials};
-use super::trial::{CurvePoint, TrialResult};
-use crate::engine::PerformanceError;
+pub use super::trial_record::TrialRecord;
 use crate::engine::text_file::read_text_file;
 
 /// The most shards a run may be cut into (a Slurm array of this many tasks is already large).
@@ -205,49 +204,6 @@ impl Manifest {
     }
 }
 
-/// One trial a shard ran: of run `run` (a figure ID, or `sweep`), value `point`.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct TrialRecord {
-    pub run: String,
-    pub point: usize,
-    pub trial: usize,
-    /// (epoch, mean error m, rms error m, elapsed s) at each evaluation.
-    pub curve: Vec<(u64, f64, f64, f64)>,
-    pub diverged_at: Option<u64>,
-}
-
-impl TrialRecord {
-    pub fn new(run: &str, point: usize, result: &TrialResult) -> Self {
-        Self {
-            run: run.to_string(),
-            point,
-            trial: result.trial,
-            curve: result
-                .curve
-                .iter()
-                .map(|p| (p.epoch, p.error.mean_m, p.error.rms_m, p.elapsed_secs))
-                .collect(),
-            diverged_at: result.diverged_at,
-        }
-    }
-
-    pub fn result(&self) -> TrialResult {
-        TrialResult {
-            trial: self.trial,
-            curve: self
-                .curve
-                .iter()
-                .map(|&(epoch, mean_m, rms_m, elapsed_secs)| CurvePoint {
-                    epoch,
-                    error: PerformanceError { mean_m, rms_m },
-                    elapsed_secs,
-                })
-                .collect(),
-            diverged_at: self.diverged_at,
-        }
-    }
-}
-
 /// Writes a shard's trials, then its manifest (which says it is complete), into `out`.
 pub fn write_shard(
     out: &super::output_dir::OutputDir,
@@ -407,6 +363,8 @@ pub fn read_parts(dirs: &[PathBuf]) -> Result<Vec<Part>, ShardError> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::engine::PerformanceError;
+    use crate::experiment::trial::{CurvePoint, TrialResult};
 
     #[test]
     fn specs_parse_within_their_bounds() {

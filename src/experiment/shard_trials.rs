@@ -10,7 +10,7 @@ use std::path::Path;
 use serde::de::{self, DeserializeSeed, Deserializer, MapAccess, SeqAccess, Visitor};
 
 use super::budget::MAX_CURVE_POINTS;
-use super::shard::TrialRecord;
+use super::trial_record::TrialRecord;
 use crate::engine::text_file::{Links, open_regular_file, read_error};
 
 /// The curve points a merge reads, over all its shards: as many as one run may hold.
