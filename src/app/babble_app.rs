@@ -29,6 +29,7 @@ use super::learner_thread::{Command, ComparedPublished, LearnerThread, Published
 use super::presentation::Presentation;
 use super::probe::Probe;
 use super::rate_report::RateReport;
+use super::reach::ReachMode;
 use super::screenshots::Screenshots;
 use super::settings::Settings;
 use super::slow_motion_control::SlowMotionControl;
@@ -67,6 +68,7 @@ pub struct BabbleApp {
     presentation: Presentation,
     options: FrameOptions,
     probe: Probe,
+    reach: ReachMode,
     input_2d: Workspace2dInput,
     last_frame: LastFrame,
     screenshots: Screenshots,
@@ -90,10 +92,12 @@ impl BabbleApp {
             frames_per_sec,
             speed,
             session,
+            paused,
+            reach,
         } = options;
         let pacing = FramePacing::new(frames_per_sec, repaint);
         let start = Start {
-            running: true,
+            running: !paused,
             speed,
             publish_hz: frames_per_sec,
             pause_at: auto.pause_at(),
@@ -124,6 +128,7 @@ impl BabbleApp {
                 ..FrameOptions::default()
             },
             probe: Probe::default(),
+            reach: ReachMode::starting(reach),
             input_2d: Workspace2dInput::default(),
             last_frame: LastFrame::default(),
             screenshots: Screenshots::default(),
@@ -205,6 +210,11 @@ impl BabbleApp {
     /// The learner's kept moments, for tests.
     pub fn history(&self) -> History {
         self.learner.history()
+    }
+
+    /// The reach target, while reach mode is on, for tests.
+    pub fn reach_target(&self) -> Option<&[f64]> {
+        self.reach.target()
     }
 
     /// The window's 3-D camera, for tests.
@@ -338,6 +348,19 @@ impl BabbleApp {
                 KeyAction::SlowNext => self.slow_motion.next(),
                 KeyAction::SlowPrevious => self.slow_motion.previous(),
                 KeyAction::Help => self.presentation.help_open = !self.presentation.help_open,
+                KeyAction::Reach => {
+                    self.reach.toggle(self.options.target.as_deref());
+                    self.probe.clear(&mut self.options);
+                }
+                KeyAction::ReachDepth(steps) => {
+                    if let (true, Some(WorkspaceLayout::Scene { camera, .. })) = (
+                        self.reach.on,
+                        self.last_frame.layout.and_then(|l| l.workspace),
+                    ) {
+                        self.reach
+                            .step_depth(&published.snapshot, &camera, f64::from(steps));
+                    }
+                }
                 KeyAction::Dismiss => {
                     self.presentation.help_open = false;
                     self.slow_motion.leave();
@@ -352,6 +375,15 @@ impl BabbleApp {
     fn controls(&mut self, ui: &mut egui::Ui, published: &Published) {
         let snap = &published.snapshot;
         view_controls::show(ui, &mut self.options, snap);
+        let shown = self.last_frame.on_screen.as_ref().map_or(snap, |(s, _)| s);
+        let was_on = self.reach.on;
+        self.reach.panel(ui, shown, &self.options);
+        if self.reach.on && !was_on {
+            let probed = self.options.target.clone();
+            self.reach.on = false;
+            self.reach.toggle(probed.as_deref());
+            self.probe.clear(&mut self.options);
+        }
         if let Some(why) = self
             .settings
             .preset_menu(ui, &self.learner, &mut self.curve_notes)
@@ -455,16 +487,23 @@ impl BabbleApp {
         if workspace3d::is_3d(snap)
             && let Some(WorkspaceLayout::Scene { scene, camera, .. }) = last_workspace
         {
-            workspace_3d_input::handle(
-                ui,
-                &response,
-                scene,
-                camera,
-                snap,
-                &mut self.options,
-                &mut self.probe,
-            );
+            if self.reach.on {
+                if !self.reach.handle_3d(&response, scene, &camera, snap) {
+                    camera_control::handle(ui, &response, scene, &mut self.options.camera, camera);
+                }
+            } else {
+                workspace_3d_input::handle(
+                    ui,
+                    &response,
+                    scene,
+                    camera,
+                    snap,
+                    &mut self.options,
+                    &mut self.probe,
+                );
+            }
         }
+        self.reach.apply(snap, &mut self.options);
         let layout = frame::paint_arranged(ui.ctx(), rect, snap, &self.options, maximised, number);
         self.last_frame.layout = Some(layout);
         match layout.workspace {
@@ -472,8 +511,14 @@ impl BabbleApp {
                 self.probe.show_3d(ui, scene, &camera, snap);
             }
             Some(WorkspaceLayout::Plane { fitted, .. }) => {
-                self.input_2d
-                    .zoom_and_pan(ui, &response, &fitted, snap, &mut self.options);
+                self.input_2d.zoom_and_pan(
+                    ui,
+                    &response,
+                    &fitted,
+                    snap,
+                    &mut self.options,
+                    self.reach.on,
+                );
                 let plot = self.options.workspace_view.apply(&fitted);
                 self.input_2d.pose_or_probe(
                     &response,
@@ -481,6 +526,7 @@ impl BabbleApp {
                     snap,
                     &mut self.options,
                     &mut self.probe,
+                    &mut self.reach,
                     &mut self.settings.draft,
                 );
                 self.probe.show_2d(ui.ctx(), &plot, snap, &mut self.options);

@@ -27,10 +27,14 @@ pub enum KeyAction {
     Help,
     /// Close the list of keys, and clear a probed target.
     Dismiss,
+    /// Reach mode on or off: the robot reaches for a target the user places.
+    Reach,
+    /// Reach mode in 3-D: the target one step away from the camera (-1: towards it).
+    ReachDepth(i8),
 }
 
 /// Every key, its action and what the help says of it.
-pub const KEYS: [(Key, KeyAction, &str); 14] = [
+pub const KEYS: [(Key, KeyAction, &str); 17] = [
     (Key::Space, KeyAction::RunOrPause, "run / pause"),
     (Key::ArrowRight, KeyAction::Step, "one epoch, then pause"),
     (Key::R, KeyAction::Reset, "reset the learner"),
@@ -75,6 +79,21 @@ pub const KEYS: [(Key, KeyAction, &str); 14] = [
         KeyAction::SlowPrevious,
         "slow motion: the path before",
     ),
+    (
+        Key::T,
+        KeyAction::Reach,
+        "reach mode: click or drag a target x*, the robot reaches for it",
+    ),
+    (
+        Key::PageUp,
+        KeyAction::ReachDepth(1),
+        "reach mode, 3-D: the target away from the camera",
+    ),
+    (
+        Key::PageDown,
+        KeyAction::ReachDepth(-1),
+        "reach mode, 3-D: the target towards the camera",
+    ),
     (Key::H, KeyAction::Help, "this list of keys"),
     (
         Key::Escape,
@@ -102,6 +121,8 @@ pub fn label(key: Key) -> &'static str {
         Key::ArrowRight => "Right arrow",
         Key::Period => ".",
         Key::Comma => ",",
+        Key::PageUp => "Page Up",
+        Key::PageDown => "Page Down",
         other => other.name(),
     }
 }

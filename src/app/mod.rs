@@ -24,6 +24,7 @@ pub mod presentation;
 pub mod probe;
 pub mod raster_threads;
 pub mod rate_report;
+pub mod reach;
 pub mod screenshots;
 pub mod seed_field;
 pub mod settings;

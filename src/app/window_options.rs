@@ -18,6 +18,10 @@ pub struct WindowOptions {
     pub speed: Speed,
     /// A saved session to go on from (its config is the one the window gets).
     pub session: Option<Session>,
+    /// The learner starts paused.
+    pub paused: bool,
+    /// The window opens in reach mode.
+    pub reach: bool,
 }
 
 impl Default for WindowOptions {
@@ -27,6 +31,8 @@ impl Default for WindowOptions {
             frames_per_sec: DEFAULT_FRAMES_PER_SEC,
             speed: Speed::default(),
             session: None,
+            paused: false,
+            reach: false,
         }
     }
 }

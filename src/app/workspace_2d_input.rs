@@ -1,6 +1,6 @@
 //! The 2-D workspace's input: the wheel zooms about the pointer, a drag pans (or, started on
 //! the home posture's tip, poses it), a double-click fits the arm and X* again, and a click
-//! probes a target (`probe`).
+//! probes a target (`probe`); in reach mode a click or a plain drag places the reach target.
 
 use crate::engine::Snapshot;
 use crate::engine::pose_towards;
@@ -10,6 +10,7 @@ use crate::render::plot::Plot;
 use crate::render::views::workspace;
 
 use super::probe::Probe;
+use super::reach::ReachMode;
 
 /// How near the home posture's tip a drag must start to pose it, in points.
 const TIP_GRAB_PT: f32 = 16.0;
@@ -21,6 +22,8 @@ const ZOOM_PER_SCROLL_PT: f32 = 0.004;
 enum Drag2d {
     /// From the home posture's tip: pose it.
     Pose,
+    /// In reach mode: move the reach target.
+    Reach,
     Pan,
 }
 
@@ -32,7 +35,9 @@ pub struct Workspace2dInput {
 
 impl Workspace2dInput {
     /// A drag that poses the home posture in `draft`, or a click that probes a target, on the
-    /// data area `plot` (as zoomed and panned after `zoom_and_pan`).
+    /// data area `plot` (as zoomed and panned after `zoom_and_pan`); in reach mode a click or
+    /// a drag places the reach target instead.
+    #[allow(clippy::too_many_arguments)]
     pub fn pose_or_probe(
         &self,
         response: &egui::Response,
@@ -40,6 +45,7 @@ impl Workspace2dInput {
         snap: &Snapshot,
         options: &mut FrameOptions,
         probe: &mut Probe,
+        reach: &mut ReachMode,
         draft: &mut Config,
     ) {
         let Some(pointer) = response
@@ -49,9 +55,13 @@ impl Workspace2dInput {
             return;
         };
         if response.dragged() {
-            if self.drag == Some(Drag2d::Pose) {
-                nudge_home(draft, snap, plot.from_screen(pointer));
+            match self.drag {
+                Some(Drag2d::Pose) => nudge_home(draft, snap, plot.from_screen(pointer)),
+                Some(Drag2d::Reach) => reach.place_2d(snap, plot.from_screen(pointer)),
+                _ => {}
             }
+        } else if response.clicked() && reach.on {
+            reach.place_2d(snap, plot.from_screen(pointer));
         } else if response.clicked() {
             probe.click_2d(plot, pointer, options);
         }
@@ -59,7 +69,8 @@ impl Workspace2dInput {
 
     /// The zoom (the wheel, about the pointer) and pan (a drag that does not start on the home
     /// posture's tip, or a right- or shift-drag) of the workspace drawn in `fitted` (its data
-    /// area before zoom and pan); a double-click fits the arm and X* again.
+    /// area before zoom and pan); a double-click fits the arm and X* again. While `reaching`
+    /// (reach mode) a plain drag moves the reach target instead.
     pub fn zoom_and_pan(
         &mut self,
         ui: &egui::Ui,
@@ -67,6 +78,7 @@ impl Workspace2dInput {
         fitted: &Plot,
         snap: &Snapshot,
         options: &mut FrameOptions,
+        reaching: bool,
     ) {
         let view = &mut options.workspace_view;
         let plot = view.apply(fitted);
@@ -89,7 +101,11 @@ impl Workspace2dInput {
             let on_tip = plot.to_screen(tip[ha], tip[va]).distance(start) < TIP_GRAB_PT;
             let panning = response.dragged_by(egui::PointerButton::Secondary)
                 || ui.input(|i| i.modifiers.shift);
-            self.drag = Some(if on_tip && !panning && snap.params.robot.is_planar() {
+            self.drag = Some(if panning {
+                Drag2d::Pan
+            } else if reaching {
+                Drag2d::Reach
+            } else if on_tip && snap.params.robot.is_planar() {
                 Drag2d::Pose
             } else {
                 Drag2d::Pan

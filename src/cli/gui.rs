@@ -136,6 +136,8 @@ pub fn main(args: GuiArgs) -> anyhow::Result<()> {
         frames_per_sec: f64::from(args.fps),
         speed: args.speed.unwrap_or_default(),
         session,
+        paused: false,
+        reach: false,
     };
     app::run(config, options)?;
     Ok(())

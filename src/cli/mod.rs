@@ -9,6 +9,7 @@ pub mod limits;
 pub mod merge;
 pub mod presets;
 pub mod progress;
+mod reach_arg;
 #[cfg(test)]
 mod readme_table;
 pub mod render;

@@ -15,7 +15,11 @@ use babble::render::scene3d::camera::CAMERA_HELP;
 use babble::render::scene3d::{CameraAngle, CameraChoice};
 use babble::render::{AdapterChoice, FrameOptions, FrameRenderer, Gpu, View};
 
+use babble::render::views::default_target;
+use babble::render::views::reach_marks::ReachRequest;
+
 use super::args::{OutArgs, SourceArgs, UsageError};
+use super::reach_arg::parse_reach;
 use super::stdout;
 
 #[derive(Args)]
@@ -42,6 +46,10 @@ pub struct RenderArgs {
     /// Each view says what its marks mean, and the field gets a colour bar (as in the window).
     #[arg(long)]
     pub legend: bool,
+    /// Each frame reaches for this target x* (metres, one number per observed coordinate, as
+    /// the window's Reach mode): the posture g(x*), where it arrived and the error in mm.
+    #[arg(long, value_name = "X,Y[,Z]", allow_hyphen_values = true)]
+    pub reach: Option<String>,
     /// What each frame shows: every view, or one under the header as the window's keys 1, 2
     /// and 3 show it (for slides).
     #[arg(long, value_enum, default_value_t = ShownView::Frame)]
@@ -178,6 +186,14 @@ pub fn main(args: RenderArgs) -> anyhow::Result<()> {
             .into());
         }
         options.camera = CameraChoice::Framed(angle);
+    }
+    if let Some(text) = &args.reach {
+        let observation = config.observation()?;
+        let example = default_target(&config.learner_params().targets);
+        options.reach = Some(ReachRequest {
+            target: parse_reach(text, observation, &example)?,
+            refine: false,
+        });
     }
     let out = args.output.claim(OutputKind::Render)?;
     let gpu = Gpu::headless(adapter)?;

@@ -6,6 +6,7 @@ use std::sync::Arc;
 use super::scene3d::CameraChoice;
 use super::style::Rgba;
 use super::views::curve_overlays::{ComparedCurve, CurveMark, GhostCurve};
+use super::views::reach_marks::ReachRequest;
 use super::views::view_box_2d::ViewBox2d;
 use crate::engine::Snapshot;
 
@@ -14,6 +15,8 @@ use crate::engine::Snapshot;
 pub struct FrameOptions {
     /// The target the arm reaches for in the workspace view; None: a default one.
     pub target: Option<Vec<f64>>,
+    /// Reaching for a chosen target, with its marks (overrides `target`).
+    pub reach: Option<ReachRequest>,
     /// What the joint-space slot shows.
     pub joint_view: JointView,
     pub show_arm: bool,
@@ -53,6 +56,7 @@ impl Default for FrameOptions {
     fn default() -> Self {
         Self {
             target: None,
+            reach: None,
             joint_view: JointView::Auto,
             show_arm: true,
             show_reached: true,

@@ -5,6 +5,7 @@ use egui::{Pos2, Rect};
 
 use super::drawn::{self, DrawnLattice};
 use super::legend::{self, Corner, Entry, Swatch};
+use super::reach_marks::{self, Reach};
 use super::view_context::ViewContext;
 use super::{default_target, height_colour, left_out, marker_targets, weight_shades};
 use crate::engine::learn::metrics::reached;
@@ -165,12 +166,19 @@ pub fn paint(cx: ViewContext<'_>) -> WorkspaceLayout {
     }
     robot_links(prims, robot, &snap.params.home, &to, 5.0, style::HOME);
 
-    if opts.show_arm {
-        let target = opts
-            .target
-            .clone()
-            .unwrap_or_else(|| default_target(&snap.params.targets));
-        let q = snap.posture(&target);
+    let reach = opts.reach.as_ref().map(|r| Reach::of(snap, r));
+    if opts.show_arm || reach.is_some() {
+        let target = match &reach {
+            Some(r) => r.target.clone(),
+            None => opts
+                .target
+                .clone()
+                .unwrap_or_else(|| default_target(&snap.params.targets)),
+        };
+        let q = match &reach {
+            Some(r) => r.commanded.posture.clone(),
+            None => snap.posture(&target),
+        };
         let tip = to(robot.effector(&q));
         match robot.as_planar() {
             Some(arm) => {
@@ -205,20 +213,34 @@ pub fn paint(cx: ViewContext<'_>) -> WorkspaceLayout {
         } else {
             lift(snap, &target)
         };
-        prims.ring(to(goal), 7.0, 2.0, style::CURVE);
+        match &reach {
+            Some(reach) => {
+                let links = |p: &mut Primitives, q: &[f64], width: f32, colour: style::Rgba| {
+                    robot_links(p, robot, q, &to, width, colour)
+                };
+                reach_marks::paint_2d(prims, reach, &to, &links);
+            }
+            None => prims.ring(to(goal), 7.0, 2.0, style::CURVE),
+        }
     }
     if opts.show_legend {
-        legend::paint(fg, plot.rect, Corner::TopLeft, &legend_entries(snap, opts));
+        let entries = legend_entries(snap, opts, reach.as_ref());
+        legend::paint(fg, plot.rect, Corner::TopLeft, &entries);
+    }
+    if let Some(reach) = &reach {
+        reach_marks::paint_label(&fg.with_clip_rect(plot.rect), to(reach.goal_m), reach);
     }
     super::note(fg, plot.rect, opts);
     WorkspaceLayout::Plane { rect, fitted, plot }
 }
 
 /// What the marks of the 2-D workspace mean, as drawn for `snap`.
-fn legend_entries(snap: &Snapshot, opts: &FrameOptions) -> Vec<Entry> {
+fn legend_entries(snap: &Snapshot, opts: &FrameOptions, reach: Option<&Reach>) -> Vec<Entry> {
     let is_height = matches!(snap.params.targets, TargetSet::Height { .. });
     let mut entries = Vec::new();
-    if opts.show_arm {
+    if let Some(reach) = reach {
+        entries.extend(reach_marks::legend_entries(reach, "arm"));
+    } else if opts.show_arm {
         entries.push(Entry::new(
             Swatch::Line(style::ARM, 5.0),
             "arm at g(x*), reaching for the ring",

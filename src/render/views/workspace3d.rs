@@ -8,6 +8,7 @@ use egui::{Pos2, Rect};
 
 use super::drawn::{self, DrawnLattice};
 use super::legend::{self, Corner, Entry, Swatch};
+use super::reach_marks::{self, Reach};
 use super::view_context::ViewContext;
 use super::workspace::{lift, samples_entry};
 use super::{default_target, left_out, marker_targets, weight_shades};
@@ -119,7 +120,8 @@ pub fn paint(cx: ViewContext<'_>) -> WorkspaceLayout {
     let floor = floor_and_axes(&mut scene, &bounds);
     let stride = samples(&mut scene, snap, opts);
     targets_and_reached(&mut scene, snap, opts);
-    robots(&mut scene, snap, opts, &bounds);
+    let reach = opts.reach.as_ref().map(|r| Reach::of(snap, r));
+    robots(&mut scene, snap, opts, &bounds, reach.as_ref());
 
     mid.add(egui_wgpu::Callback::new_paint_callback(
         scene_area,
@@ -155,7 +157,16 @@ pub fn paint(cx: ViewContext<'_>) -> WorkspaceLayout {
     ));
     left_out(fg, scene_area, &notes);
     if opts.show_legend {
-        legend::paint(fg, scene_area, Corner::TopLeft, &legend_entries(snap, opts));
+        let entries = legend_entries(snap, opts, reach.as_ref());
+        legend::paint(fg, scene_area, Corner::TopLeft, &entries);
+    }
+    if let Some(reach) = &reach {
+        let over = fg.with_clip_rect(scene_area);
+        let project = |p: [f64; 3]| camera.project(p, scene_area);
+        reach_marks::paint_over_3d(&over, reach, &project);
+        if let Some(at) = project(reach.goal_m) {
+            reach_marks::paint_label(&over, at, reach);
+        }
     }
     super::note(fg, scene_area, opts);
     WorkspaceLayout::Scene {
@@ -166,14 +177,18 @@ pub fn paint(cx: ViewContext<'_>) -> WorkspaceLayout {
 }
 
 /// What the marks of the 3-D workspace mean.
-fn legend_entries(snap: &Snapshot, opts: &FrameOptions) -> Vec<Entry> {
+fn legend_entries(snap: &Snapshot, opts: &FrameOptions, reach: Option<&Reach>) -> Vec<Entry> {
     let mut entries = Vec::new();
-    if opts.show_arm {
+    if let Some(reach) = reach {
+        entries.extend(reach_marks::legend_entries(reach, "robot"));
+    } else if opts.show_arm {
         entries.push(Entry::new(
             Swatch::Line(style::ARM, 5.0),
             "robot at g(x*), reaching for the ring",
         ));
         entries.push(Entry::new(Swatch::Ring(style::CURVE), "x*: the target"));
+    }
+    if opts.show_arm || reach.is_some() {
         entries.push(Entry::new(
             Swatch::Marker(style::JOINT),
             "joint that moves the effector",
@@ -335,8 +350,15 @@ fn samples(scene: &mut Scene3d, snap: &Snapshot, opts: &FrameOptions) -> drawn::
     stride
 }
 
-/// The overlaid postures, the home ghost and the robot reaching for the chosen target.
-fn robots(scene: &mut Scene3d, snap: &Snapshot, opts: &FrameOptions, bounds: &Bounds3) {
+/// The overlaid postures, the home ghost and the robot reaching for the chosen target (with
+/// the reach marks, when reaching).
+fn robots(
+    scene: &mut Scene3d,
+    snap: &Snapshot,
+    opts: &FrameOptions,
+    bounds: &Bounds3,
+    reach: Option<&Reach>,
+) {
     let robot = &snap.params.robot;
     let link_m = 0.03 * bounds.radius().max(0.1);
     for target in marker_targets(&snap.params.targets) {
@@ -349,14 +371,20 @@ fn robots(scene: &mut Scene3d, snap: &Snapshot, opts: &FrameOptions, bounds: &Bo
         scene.line(a, b, 7.0, style::HOME);
     }
     scene.sphere([0.0; 3], 2.2 * link_m, style::JOINT);
-    if !opts.show_arm {
+    if !opts.show_arm && reach.is_none() {
         return;
     }
-    let target = opts
-        .target
-        .clone()
-        .unwrap_or_else(|| default_target(&snap.params.targets));
-    let q = snap.posture(&target);
+    let target = match reach {
+        Some(r) => r.target.clone(),
+        None => opts
+            .target
+            .clone()
+            .unwrap_or_else(|| default_target(&snap.params.targets)),
+    };
+    let q = match reach {
+        Some(r) => r.commanded.posture.clone(),
+        None => snap.posture(&target),
+    };
     for (a, b) in robot.skeleton(&q) {
         scene.tube(a, b, link_m, style::ARM);
     }
@@ -369,7 +397,10 @@ fn robots(scene: &mut Scene3d, snap: &Snapshot, opts: &FrameOptions, bounds: &Bo
         scene.sphere(at, 1.7 * link_m, colour);
     }
     scene.disc(robot.effector(&q), 4.0, style::ARM);
-    scene.ring(lift(snap, &target), 7.0, 2.0, style::CURVE);
+    match reach {
+        Some(reach) => reach_marks::paint_3d(scene, reach, robot),
+        None => scene.ring(lift(snap, &target), 7.0, 2.0, style::CURVE),
+    }
 }
 
 /// Each joint's place at posture `q` and whether it moves the effector.
