@@ -1,0 +1,183 @@
+//! The window's Reach mode, driven through egui_kittest: on a trained model, a click or a drag
+//! in the workspace places x* and the robot drawn at g(x*) arrives there; in 3-D, Page Up and
+//! Page Down move x* in depth; T turns the mode on and off.
+
+use std::time::Duration;
+
+use babble::app::{BabbleApp, WindowOptions};
+use babble::engine::Snapshot;
+use babble::experiment::ConfigSource;
+use babble::experiment::record::RecordedTrial;
+use babble::experiment::session::Session;
+use babble::render::views::reach_marks::Reach;
+use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable;
+
+/// A window on `preset` trained for `epochs`, opened paused (in reach mode if `reach`).
+fn trained_window(preset: &str, epochs: u64, reach: bool) -> Harness<'static, BabbleApp> {
+    let config = ConfigSource::preset(preset, &[]).load().expect("preset");
+    let mut trial = RecordedTrial::new(&config, 0);
+    trial.advance_to(epochs);
+    trial.record_now();
+    let options = WindowOptions {
+        session: Some(Session::of(&config, &trial)),
+        paused: true,
+        reach,
+        ..WindowOptions::default()
+    };
+    let app = BabbleApp::new(config, options, |_| {});
+    let mut harness = Harness::builder()
+        .with_size([1280.0, 800.0])
+        .build_ui_state(|ui, app: &mut BabbleApp| app.ui(ui), app);
+    for _ in 0..4 {
+        harness.step();
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    harness
+}
+
+/// What the frame draws for the reach target: g(x*), where it arrived, the error.
+fn drawn_reach(harness: &Harness<'_, BabbleApp>) -> (Snapshot, Reach) {
+    let snap = (*harness.state().latest().snapshot).clone();
+    let request = harness
+        .state()
+        .frame_options()
+        .reach
+        .clone()
+        .expect("reach mode draws a reach");
+    let reach = Reach::of(&snap, &request);
+    (snap, reach)
+}
+
+fn distance(a: &[f64], b: &[f64]) -> f64 {
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| (x - y).powi(2))
+        .sum::<f64>()
+        .sqrt()
+}
+
+#[test]
+fn on_a_trained_model_a_click_or_drag_moves_the_drawn_arm_to_the_target() {
+    let mut harness = trained_window("fig8-position", 20_000, true);
+    let latest = harness.state().latest();
+    assert!(!latest.running, "a model to look at opens paused");
+    assert_eq!(latest.snapshot.epoch, 20_000);
+    let bounds = latest.snapshot.params.targets.bounds();
+    let inside = |share: [f64; 2]| -> Vec<f64> {
+        (0..2)
+            .map(|k| bounds[k].0 + share[k] * (bounds[k].1 - bounds[k].0))
+            .collect()
+    };
+    let (first, second) = (inside([0.3, 0.35]), inside([0.75, 0.7]));
+    let plot = harness
+        .state()
+        .workspace_plot_2d()
+        .expect("a 2-D workspace");
+    let screen = |t: &[f64]| plot.to_screen(t[0], t[1]);
+    // One point on screen, in metres: how near a placed target is to the point asked for.
+    let m_per_pt = 1.0 / f64::from(plot.to_screen(1.0, 0.0).x - plot.to_screen(0.0, 0.0).x);
+
+    harness.hover_at(screen(&first));
+    harness.drag_at(screen(&first));
+    harness.step();
+    harness.drop_at(screen(&first));
+    harness.step();
+    harness.step();
+    let placed = harness
+        .state()
+        .reach_target()
+        .expect("in reach mode")
+        .to_vec();
+    assert!(
+        distance(&placed, &first) < 1.5 * m_per_pt,
+        "a click places x* under the pointer: {placed:?}, asked {first:?}"
+    );
+    let (_, at_first) = drawn_reach(&harness);
+    assert_eq!(at_first.target, placed, "and the frame reaches for it");
+    assert!(
+        at_first.commanded.error_m < 0.03,
+        "the trained arm arrives within 3 cm: {} m",
+        at_first.commanded.error_m
+    );
+
+    // A drag carries x*, and the arm follows it.
+    let (from, to) = (screen(&first), screen(&second));
+    harness.hover_at(from);
+    harness.drag_at(from);
+    harness.step();
+    for k in 1..=5 {
+        harness.hover_at(from + (to - from) * (k as f32 / 5.0));
+        harness.step();
+    }
+    harness.drop_at(to);
+    harness.step();
+    harness.step();
+    let dragged = harness
+        .state()
+        .reach_target()
+        .expect("in reach mode")
+        .to_vec();
+    assert!(
+        distance(&dragged, &second) < 1.5 * m_per_pt,
+        "the drag left x* where it ended: {dragged:?}, asked {second:?}"
+    );
+    let (_, at_second) = drawn_reach(&harness);
+    assert!(at_second.commanded.error_m < 0.03, "{at_second:?}");
+    let moved = distance(
+        &at_second.commanded.arrived_m[..2],
+        &at_first.commanded.arrived_m[..2],
+    );
+    let asked = distance(&second, &first);
+    assert!(
+        (moved - asked).abs() < 0.05,
+        "the effector moved {moved} m with a target moved {asked} m"
+    );
+    assert_ne!(at_second.commanded.posture, at_first.commanded.posture);
+    assert!(
+        harness.query_by_label_contains("g(x*) arrives").is_some(),
+        "the panel says how far the arm is from x*"
+    );
+    eprintln!(
+        "reach: {:.3} mm at {first:?}, {:.3} mm at {second:?}",
+        1000.0 * at_first.commanded.error_m,
+        1000.0 * at_second.commanded.error_m
+    );
+
+    // T leaves reach mode; the frame draws no reach.
+    harness.key_press(egui::Key::T);
+    harness.step();
+    harness.step();
+    assert!(harness.state().reach_target().is_none());
+    assert!(harness.state().frame_options().reach.is_none());
+}
+
+#[test]
+fn t_starts_reaching_and_page_keys_move_the_target_in_depth_in_3d() {
+    let mut harness = trained_window("fig10-humanoid", 10, false);
+    assert!(harness.state().frame_options().reach.is_none());
+    harness.key_press(egui::Key::T);
+    for _ in 0..3 {
+        harness.step();
+    }
+    let start = harness
+        .state()
+        .reach_target()
+        .expect("T turns it on")
+        .to_vec();
+    assert_eq!(start.len(), 3);
+    harness.key_press(egui::Key::PageUp);
+    harness.step();
+    harness.step();
+    let away = harness.state().reach_target().expect("on").to_vec();
+    let step = distance(&away, &start);
+    assert!(step > 1e-3, "Page Up moved x*: {start:?} → {away:?}");
+    harness.key_press(egui::Key::PageDown);
+    harness.step();
+    harness.step();
+    let back = harness.state().reach_target().expect("on").to_vec();
+    assert!(
+        distance(&back, &start) < 1e-3 * step.max(1e-3) + 1e-9,
+        "Page Down brought it back: {start:?} → {back:?}"
+    );
+}
