@@ -58,8 +58,7 @@ fn main() -> ExitCode {
                 || e.is::<OutputError>()
                 || e.is::<MergeError>()
                 || e.is::<ShardError>()
-                || e
-                    .downcast_ref::<ModelError>()
+                || e.downcast_ref::<ModelError>()
                     .is_some_and(ModelError::is_input)
                 || matches!(
                     e.downcast_ref::<GpuError>(),

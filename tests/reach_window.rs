@@ -1,14 +1,17 @@
 //! The window's Reach mode, driven through egui_kittest: on a trained model, a click or a drag
 //! in the workspace places x* and the robot drawn at g(x*) arrives there; in 3-D, Page Up and
-//! Page Down move x* in depth; T turns the mode on and off.
+//! Page Down move x* in depth; T turns the mode on and off; an exported model file opens on
+//! the same model, in reach mode.
 
 use std::time::Duration;
 
+use babble::app::model_start::session_of_model;
 use babble::app::{BabbleApp, WindowOptions};
 use babble::engine::Snapshot;
 use babble::experiment::ConfigSource;
 use babble::experiment::record::RecordedTrial;
 use babble::experiment::session::Session;
+use babble::ik::IkModel;
 use babble::render::views::reach_marks::Reach;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
@@ -179,5 +182,81 @@ fn t_starts_reaching_and_page_keys_move_the_target_in_depth_in_3d() {
     assert!(
         distance(&back, &start) < 1e-3 * step.max(1e-3) + 1e-9,
         "Page Down brought it back: {start:?} → {back:?}"
+    );
+}
+
+/// Export model writes a model file that `babble gui --model` opens on: the same config, the
+/// model restored (g(x*) as the file solves it), paused, in reach mode.
+#[test]
+fn an_exported_model_opens_in_reach_mode_with_the_same_postures() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let mut harness = trained_window("fig8-position", 2_000, false);
+    harness
+        .get_by_label("export folder")
+        .set_text_value_accesskit(dir.path().to_str().expect("utf-8"));
+    harness.step();
+    harness.get_by_label("Export model").click_accesskit();
+    harness.step();
+    let path = dir.path().join("babble-model-epoch-2000.json");
+    assert!(
+        harness.query_by_label_contains("saved").is_some() && path.exists(),
+        "Export model saved {}",
+        path.display()
+    );
+    let exported = harness.state().latest();
+
+    let model = IkModel::load(&path).expect("the exported model loads");
+    let session = session_of_model(&model, "the model").expect("a learner holds it");
+    assert_eq!(session.config, exported.config);
+    let options = WindowOptions {
+        session: Some(session),
+        paused: true,
+        reach: true,
+        ..WindowOptions::default()
+    };
+    let app = BabbleApp::new(exported.config.clone(), options, |_| {});
+    let mut opened = Harness::builder()
+        .with_size([1280.0, 800.0])
+        .build_ui_state(|ui, app: &mut BabbleApp| app.ui(ui), app);
+    for _ in 0..3 {
+        opened.step();
+    }
+    let latest = opened.state().latest();
+    assert!(!latest.running);
+    assert_eq!(latest.snapshot.epoch, 2_000);
+    assert_eq!(latest.snapshot.model, exported.snapshot.model);
+    let (snap, reach) = drawn_reach(&opened);
+    // The posture drawn is the file's g(x*), in its physical units.
+    let mut q = vec![0.0; model.joints()];
+    model.solve(&reach.target, &mut q);
+    let drawn = snap.posture(&reach.target);
+    assert!(
+        distance(&q, &drawn) < 1e-9,
+        "the window draws the file's g(x*): {q:?} vs {drawn:?}"
+    );
+}
+
+/// Ticking refine draws the posture damped least squares reach from g(x*), nearer x*.
+#[test]
+fn the_refine_box_adds_a_refined_posture_that_lands_on_the_target() {
+    let mut harness = trained_window("fig8-position", 2_000, true);
+    let (_, plain) = drawn_reach(&harness);
+    assert!(plain.refined.is_none(), "not refined unless asked");
+    harness
+        .get_by_label("refine: damped least squares from g(x*)")
+        .click_accesskit();
+    harness.step();
+    harness.step();
+    let (_, reach) = drawn_reach(&harness);
+    let refined = reach.refined.as_ref().expect("refine ticked");
+    assert!(
+        refined.error_m < 1e-4 && refined.error_m < reach.commanded.error_m,
+        "refined {} m, g(x*) {} m",
+        refined.error_m,
+        reach.commanded.error_m
+    );
+    assert!(
+        harness.query_by_label_contains("; refined").is_some(),
+        "the panel gives the refined error too"
     );
 }

@@ -376,6 +376,8 @@ impl BabbleApp {
         let snap = &published.snapshot;
         view_controls::show(ui, &mut self.options, snap);
         let shown = self.last_frame.on_screen.as_ref().map_or(snap, |(s, _)| s);
+        ui.separator();
+        ui.heading("Reach");
         let was_on = self.reach.on;
         self.reach.panel(ui, shown, &self.options);
         if self.reach.on && !was_on {

@@ -1,6 +1,6 @@
 //! The panel's exports: screenshot, curves and config into the chosen folder, named by the
-//! epoch on screen and never over an existing file (`exports`); the session as the learner is
-//! now; the config to the clipboard; and a session file to go on from.
+//! epoch on screen and never over an existing file (`exports`); the session and the model file
+//! as the learner is now; the config to the clipboard; and a session file to go on from.
 
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
@@ -8,6 +8,7 @@ use std::sync::Arc;
 use crate::engine::Snapshot;
 use crate::experiment::output::write_atomic;
 use crate::experiment::session::{self, Session};
+use crate::ik::IkModel;
 
 use super::compare::Variant;
 use super::exports;
@@ -69,7 +70,14 @@ impl ExportPanel {
                      curve, as the learner is now: loaded, it goes on exactly as it would have",
                 )
                 .clicked();
-            if (screenshot || curves || config || session)
+            let model = ui
+                .button("Export model")
+                .on_hover_text(
+                    "The learned inverse kinematics g(x*) as the learner holds it now, as a \
+                     model file (JSON) that `babble gui --model` and `babble ik` read",
+                )
+                .clicked();
+            if (screenshot || curves || config || session || model)
                 && let Err(e) = exports::check_folder(&dir)
             {
                 *message = Some(e);
@@ -103,6 +111,18 @@ impl ExportPanel {
                 .with_moments(learner.history().kept());
                 let path = exports::free_path(&dir, "session", live.epoch, "toml");
                 *message = Some(saved(&path, session.to_toml().as_bytes()));
+            }
+            if model {
+                let live = &published.snapshot;
+                let path = exports::free_path(&dir, "model", live.epoch, "json");
+                *message = Some(
+                    match IkModel::from_learned(&published.config, &live.model, 0, live.epoch)
+                        .and_then(|m| m.save(&path))
+                    {
+                        Ok(()) => format!("saved {}", path.display()),
+                        Err(e) => e.to_string(),
+                    },
+                );
             }
         });
         let loaded = ui

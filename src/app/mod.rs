@@ -19,6 +19,7 @@ pub mod joint_view_picker;
 pub mod key_help;
 pub mod keys;
 pub mod learner_thread;
+pub mod model_start;
 pub mod pace;
 pub mod presentation;
 pub mod probe;

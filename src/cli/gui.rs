@@ -5,6 +5,7 @@ use std::path::PathBuf;
 use clap::Args;
 
 use babble::app::frame_clock::DEFAULT_FRAMES_PER_SEC;
+use babble::app::model_start::session_of_model;
 use babble::app::pace::{Speed, speed_help};
 use babble::app::raster_threads::{MESA_RASTER_THREADS_VAR, raster_threads};
 use babble::app::{self, AutoExit, ExitAfter, WindowOptions};
@@ -12,6 +13,7 @@ use babble::engine::text_file::read_text_file;
 use babble::experiment::ConfigSource;
 use babble::experiment::config::parse_override;
 use babble::experiment::session::{FILE_LIMIT_BYTES, Session};
+use babble::ik::IkModel;
 
 use super::args::{UsageError, print_note, unreachable_note};
 
@@ -28,6 +30,10 @@ pub struct GuiArgs {
     /// exactly where it was.
     #[arg(long, value_name = "FILE", conflicts_with_all = ["preset", "set"])]
     pub session: Option<PathBuf>,
+    /// A model file (Export model, `babble run`'s model.json): the window opens on the config
+    /// it was learned with, its model restored, paused, in Reach mode.
+    #[arg(long, value_name = "FILE", conflicts_with_all = ["preset", "config", "session", "set"])]
+    pub model: Option<PathBuf>,
     /// Override a config key (repeatable).
     #[arg(long = "set", value_name = "KEY=VALUE")]
     pub set: Vec<String>,
@@ -60,6 +66,7 @@ impl Default for GuiArgs {
             preset: None,
             config: None,
             session: None,
+            model: None,
             set: Vec::new(),
             screenshot: None,
             exit_after_epochs: None,
@@ -71,7 +78,12 @@ impl Default for GuiArgs {
 }
 
 pub fn main(args: GuiArgs) -> anyhow::Result<()> {
-    let session = args.session.as_deref().map(load_session).transpose()?;
+    let from_model = args.model.is_some();
+    let session = match (&args.session, &args.model) {
+        (_, Some(model)) => Some(load_model(model)?),
+        (Some(session), None) => Some(load_session(session)?),
+        (None, None) => None,
+    };
     if let (Some(s), Some(n)) = (&session, args.exit_after_epochs) {
         // The learner only goes forward: it could never pause there.
         let at = s.state.epoch;
@@ -136,8 +148,9 @@ pub fn main(args: GuiArgs) -> anyhow::Result<()> {
         frames_per_sec: f64::from(args.fps),
         speed: args.speed.unwrap_or_default(),
         session,
-        paused: false,
-        reach: false,
+        // A model opens to be looked at, unless asked to run to an epoch.
+        paused: from_model && args.exit_after_epochs.is_none(),
+        reach: from_model,
     };
     app::run(config, options)?;
     Ok(())
@@ -154,6 +167,13 @@ fn load_session(path: &std::path::Path) -> Result<Session, UsageError> {
         .trial(&origin)
         .map_err(|e| UsageError(format!("--session: {e}")))?;
     Ok(session)
+}
+
+/// A model file, as a session of the learner holding its model; a bad one is refused by name.
+fn load_model(path: &std::path::Path) -> anyhow::Result<Session> {
+    let model = IkModel::load(path)?;
+    let origin = path.display().to_string();
+    Ok(session_of_model(&model, &origin).map_err(|e| UsageError(format!("--model: {e}")))?)
 }
 
 /// Limits a software rasterizer's threads so the learner keeps its core (see

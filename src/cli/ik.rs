@@ -20,7 +20,12 @@ pub struct IkArgs {
     #[arg(value_name = "MODEL")]
     pub model: PathBuf,
     /// One target, its coordinates in metres, comma-separated (as many as the model observes).
-    #[arg(long, value_name = "X,Y[,Z]", allow_hyphen_values = true, conflicts_with = "targets")]
+    #[arg(
+        long,
+        value_name = "X,Y[,Z]",
+        allow_hyphen_values = true,
+        conflicts_with = "targets"
+    )]
     pub target: Option<String>,
     /// A CSV file of targets, its header naming the model's axes (x, y, z); the answers are CSV.
     #[arg(long, value_name = "FILE.csv", required_unless_present = "target")]
@@ -194,8 +199,18 @@ fn text(model: &IkModel, a: &Answer) -> String {
         "OUTSIDE the region the model was trained on: the answer is an extrapolation"
     };
     let mut out = format!("target   {} m  ({region})\n", point(&a.target));
-    let width = model.joint_names().iter().map(|n| n.len()).max().unwrap_or(0);
-    for ((name, q), unit) in model.joint_names().iter().zip(&a.q).zip(model.joint_units()) {
+    let width = model
+        .joint_names()
+        .iter()
+        .map(|n| n.len())
+        .max()
+        .unwrap_or(0);
+    for ((name, q), unit) in model
+        .joint_names()
+        .iter()
+        .zip(&a.q)
+        .zip(model.joint_units())
+    {
         out.push_str(&format!("  {name:<width$}  {q:>12.9} {unit}\n"));
     }
     out.push_str(&format!("reached  {} m\n", point(&a.reached)));
@@ -204,7 +219,11 @@ fn text(model: &IkModel, a: &Answer) -> String {
             "error    {:.4} mm after {} refinement step(s){}; g(x*) alone: {:.4} mm\n",
             a.error_m * 1e3,
             r.steps,
-            if r.converged { "" } else { ", not within the tolerance" },
+            if r.converged {
+                ""
+            } else {
+                ", not within the tolerance"
+            },
             r.learned_error_m * 1e3
         )),
         None => out.push_str(&format!("error    {:.4} mm\n", a.error_m * 1e3)),

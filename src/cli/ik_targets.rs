@@ -102,16 +102,25 @@ mod tests {
         let dir = tempfile::tempdir().expect("tempdir");
         let path = dir.path().join("t.csv");
         std::fs::write(&path, "x,y,label\n0.1,0.2,a\n0.3,nan,b\n").expect("write");
-        let e = targets_file(&path, &["x", "y"]).expect_err("refused").to_string();
+        let e = targets_file(&path, &["x", "y"])
+            .expect_err("refused")
+            .to_string();
         assert!(e.contains("line 3") && e.contains("y = \"nan\""), "{e}");
         std::fs::write(&path, "y,x\n0.2,0.1\n").expect("write");
         assert_eq!(targets_file(&path, &["x", "y"]).expect("read"), [0.1, 0.2]);
         std::fs::write(&path, "x\n0.2\n").expect("write");
-        let e = targets_file(&path, &["x", "y"]).expect_err("refused").to_string();
+        let e = targets_file(&path, &["x", "y"])
+            .expect_err("refused")
+            .to_string();
         assert!(e.contains("no column \"y\""), "{e}");
-        let e = one_target("0.1,0.2,0.3", &["x", "y"]).expect_err("refused").to_string();
+        let e = one_target("0.1,0.2,0.3", &["x", "y"])
+            .expect_err("refused")
+            .to_string();
         assert!(e.contains("3 value(s)") && e.contains("x, y"), "{e}");
         assert!(one_target("0.1,inf", &["x", "y"]).is_err());
-        assert_eq!(one_target("-0.1, 0.2", &["x", "y"]).expect("ok"), [-0.1, 0.2]);
+        assert_eq!(
+            one_target("-0.1, 0.2", &["x", "y"]).expect("ok"),
+            [-0.1, 0.2]
+        );
     }
 }

@@ -109,7 +109,12 @@ fn describe(model: &IkModel) -> String {
         error.max_m * 1e3
     ));
     out.push_str("joints\n");
-    let width = model.joint_names().iter().map(|n| n.len()).max().unwrap_or(0);
+    let width = model
+        .joint_names()
+        .iter()
+        .map(|n| n.len())
+        .max()
+        .unwrap_or(0);
     for joint in &robot.joints {
         let limits = joint
             .limits

@@ -19,6 +19,8 @@ pub enum Swatch {
     /// The 3-D view's samples: points, at full weight and faded.
     Dots(Rgba),
     Ring(Rgba),
+    /// A ring with a cross in it: a target chosen to reach for.
+    Target(Rgba),
     /// A disc with a dark rim, as the joint-space markers.
     Marker(Rgba),
     /// The height task's fan: a line ending in a dot.
@@ -144,6 +146,12 @@ fn paint_swatch(fg: &Painter, r: Rect, swatch: Swatch) {
         }
         Swatch::Ring(rgba) => {
             fg.circle_stroke(c, 6.0, Stroke::new(2.0, colour(rgba)));
+        }
+        Swatch::Target(rgba) => {
+            fg.circle_stroke(c, 6.0, Stroke::new(2.0, colour(rgba)));
+            for d in [vec2(4.0, 0.0), vec2(0.0, 4.0)] {
+                fg.line_segment([c - d, c + d], Stroke::new(1.5, colour(rgba)));
+            }
         }
         Swatch::Marker(rgba) => {
             fg.circle_filled(c, 6.5, colour(style::ESTIMATE));

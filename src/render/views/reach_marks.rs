@@ -5,7 +5,7 @@
 
 use egui::{Painter, Pos2};
 
-use super::legend::{Entry, Swatch};
+use super::legend::{Corner, Entry, Swatch};
 use super::reach_refine::refine_posture;
 use crate::engine::Snapshot;
 use crate::render::primitives::Primitives;
@@ -191,28 +191,51 @@ pub fn paint_over_3d(fg: &Painter, reach: &Reach, project: &impl Fn([f64; 3]) ->
     }
 }
 
-/// The label at x*, drawn at `at` on `fg`, kept inside its clip rectangle on a pale box.
-pub fn paint_label(fg: &Painter, at: Pos2, reach: &Reach) {
+/// The label at x*, drawn near `at` on `fg` on a pale box: beside it where it stays inside the
+/// clip rectangle and clear of `avoid` (the legend), if any such place is.
+pub fn paint_label(fg: &Painter, at: Pos2, reach: &Reach, avoid: Option<egui::Rect>) {
     let colour = if reach.in_targets {
         style::TEXT
     } else {
         egui::Color32::from_rgb(170, 60, 0)
     };
     let galley = fg.layout_no_wrap(reach.label(), style::font(12.0), colour);
+    let size = galley.size();
     let clip = fg.clip_rect();
-    let mut min = at + egui::vec2(12.0, -12.0 - galley.size().y);
-    min.x = min
-        .x
-        .min(clip.right() - galley.size().x - 4.0)
-        .max(clip.left() + 4.0);
-    min.y = min.y.max(clip.top() + 4.0);
-    let frame = egui::Rect::from_min_size(min, galley.size()).expand(3.0);
+    let (gap, w, h) = (12.0, size.x, size.y);
+    let places = [
+        egui::vec2(gap, -gap - h),
+        egui::vec2(gap, gap),
+        egui::vec2(-gap - w, -gap - h),
+        egui::vec2(-gap - w, gap),
+    ]
+    .map(|offset| {
+        let mut min = at + offset;
+        min.x = min.x.min(clip.right() - w - 4.0).max(clip.left() + 4.0);
+        min.y = min.y.min(clip.bottom() - h - 4.0).max(clip.top() + 4.0);
+        egui::Rect::from_min_size(min, size)
+    });
+    let clear = |r: &egui::Rect| avoid.is_none_or(|a| !a.intersects(r.expand(3.0)));
+    let place = places
+        .iter()
+        .find(|r| clear(r))
+        .copied()
+        .unwrap_or(places[0]);
     fg.rect_filled(
-        frame,
+        place.expand(3.0),
         3.0,
         egui::Color32::from_rgba_unmultiplied(255, 255, 255, 230),
     );
-    fg.galley(min, galley, colour);
+    fg.galley(place.min, galley, colour);
+}
+
+/// Where a view's legend goes so that it does not cover x* (at `goal` on the screen, if
+/// reaching): the bottom left when x* is in the upper half of `plot`.
+pub fn legend_corner(goal: Option<Pos2>, plot: egui::Rect) -> Corner {
+    match goal {
+        Some(at) if at.y < plot.center().y => Corner::BottomLeft,
+        _ => Corner::TopLeft,
+    }
 }
 
 /// What the reach marks mean, for either workspace's legend; `robot` names the arm or robot.

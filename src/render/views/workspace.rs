@@ -4,7 +4,7 @@
 use egui::{Pos2, Rect};
 
 use super::drawn::{self, DrawnLattice};
-use super::legend::{self, Corner, Entry, Swatch};
+use super::legend::{self, Entry, Swatch};
 use super::reach_marks::{self, Reach};
 use super::view_context::ViewContext;
 use super::{default_target, height_colour, left_out, marker_targets, weight_shades};
@@ -223,12 +223,16 @@ pub fn paint(cx: ViewContext<'_>) -> WorkspaceLayout {
             None => prims.ring(to(goal), 7.0, 2.0, style::CURVE),
         }
     }
-    if opts.show_legend {
+    let legend_box = if opts.show_legend {
         let entries = legend_entries(snap, opts, reach.as_ref());
-        legend::paint(fg, plot.rect, Corner::TopLeft, &entries);
-    }
+        let corner = reach_marks::legend_corner(reach.as_ref().map(|r| to(r.goal_m)), plot.rect);
+        legend::paint(fg, plot.rect, corner, &entries)
+    } else {
+        None
+    };
     if let Some(reach) = &reach {
-        reach_marks::paint_label(&fg.with_clip_rect(plot.rect), to(reach.goal_m), reach);
+        let over = fg.with_clip_rect(plot.rect);
+        reach_marks::paint_label(&over, to(reach.goal_m), reach, legend_box);
     }
     super::note(fg, plot.rect, opts);
     WorkspaceLayout::Plane { rect, fitted, plot }

@@ -7,7 +7,7 @@
 use egui::{Pos2, Rect};
 
 use super::drawn::{self, DrawnLattice};
-use super::legend::{self, Corner, Entry, Swatch};
+use super::legend::{self, Entry, Swatch};
 use super::reach_marks::{self, Reach};
 use super::view_context::ViewContext;
 use super::workspace::{lift, samples_entry};
@@ -156,16 +156,22 @@ pub fn paint(cx: ViewContext<'_>) -> WorkspaceLayout {
         DrawnLattice::of(&snap.params.targets).as_ref(),
     ));
     left_out(fg, scene_area, &notes);
-    if opts.show_legend {
+    let legend_box = if opts.show_legend {
         let entries = legend_entries(snap, opts, reach.as_ref());
-        legend::paint(fg, scene_area, Corner::TopLeft, &entries);
-    }
+        let goal = reach
+            .as_ref()
+            .and_then(|r| camera.project(r.goal_m, scene_area));
+        let corner = reach_marks::legend_corner(goal, scene_area);
+        legend::paint(fg, scene_area, corner, &entries)
+    } else {
+        None
+    };
     if let Some(reach) = &reach {
         let over = fg.with_clip_rect(scene_area);
         let project = |p: [f64; 3]| camera.project(p, scene_area);
         reach_marks::paint_over_3d(&over, reach, &project);
         if let Some(at) = project(reach.goal_m) {
-            reach_marks::paint_label(&over, at, reach);
+            reach_marks::paint_label(&over, at, reach, legend_box);
         }
     }
     super::note(fg, scene_area, opts);

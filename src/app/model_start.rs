@@ -1,0 +1,35 @@
+//! A model file opened in the window (`babble gui --model`): the config it was learned with and
+//! a learner holding its model at the epoch it was saved, as a session the window resumes.
+
+use crate::engine::Learner;
+use crate::engine::learn::learner::LearnerState;
+use crate::experiment::session::Session;
+use crate::ik::IkModel;
+
+/// The session that starts the window on `model`; why not, naming `origin`, if its model does
+/// not fit the learner its config builds.
+pub fn session_of_model(model: &IkModel, origin: &str) -> Result<Session, String> {
+    let config = model.config().map_err(|e| e.to_string())?;
+    let provenance = &model.file().provenance;
+    let state = LearnerState {
+        epoch: provenance.epochs,
+        parameters: model.learned().parameters().to_vec(),
+        // Where the random stream was is not in a model file: running on explores afresh.
+        stream_position: 0,
+        diverged_at: None,
+    };
+    let learner =
+        Learner::resume(config.learner_params(), config.seed, 0, &state).ok_or_else(|| {
+            format!(
+                "{origin}: its model has {} numbers, which its config's learner does not",
+                state.parameters.len()
+            )
+        })?;
+    let curve = vec![(state.epoch, learner.error())];
+    Ok(Session {
+        config,
+        state,
+        curve,
+        moments: Vec::new(),
+    })
+}
