@@ -16,6 +16,10 @@ const SIZE: (u32, u32) = (960, 540);
 const EPOCHS: u64 = 300;
 
 fn render(out: &std::path::Path, reach: Option<&str>) -> RgbaImage {
+    render_with(out, reach, &[])
+}
+
+fn render_with(out: &std::path::Path, reach: Option<&str>, more: &[&str]) -> RgbaImage {
     let epochs = EPOCHS.to_string();
     let size = format!("{}x{}", SIZE.0, SIZE.1);
     let mut args = vec!["render", "--preset", "fig8-position", "--epochs", &epochs];
@@ -23,6 +27,7 @@ fn render(out: &std::path::Path, reach: Option<&str>) -> RgbaImage {
     if let Some(target) = reach {
         args.extend(["--reach", target]);
     }
+    args.extend(more);
     let o = babble(&args);
     assert!(o.status.success(), "{}", stderr(&o));
     image::open(out.join("final.png"))
@@ -149,4 +154,42 @@ fn a_bad_reach_target_is_refused_in_one_line_naming_what_is_allowed() {
         assert!(err.contains(why) && err.contains(allowed), "{err}");
         assert!(!out.exists(), "nothing written for {target}");
     }
+}
+
+#[test]
+fn a_model_file_that_cannot_be_read_is_refused_in_one_line() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let missing = dir.path().join("missing.json");
+    let not_a_model = dir.path().join("empty.json");
+    std::fs::write(&not_a_model, "{}").expect("write");
+    for (path, why) in [
+        (&missing, "cannot read"),
+        (&not_a_model, "not a model file"),
+    ] {
+        let o = babble(&["gui", "--model", path.to_str().expect("utf-8")]);
+        let err = stderr(&o);
+        assert_eq!(o.status.code(), Some(2), "{err}");
+        assert_eq!(err.trim_end().lines().count(), 1, "one line: {err}");
+        assert!(
+            err.contains(why) && err.contains(&*path.to_string_lossy()),
+            "{err}"
+        );
+    }
+}
+
+/// `--refine` adds the refined posture in reddish purple, which no other mark of a frame uses.
+#[test]
+fn render_reach_refine_draws_the_refined_posture() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let target = Some("0.1,0.45");
+    let plain = render(&dir.path().join("plain"), target);
+    let refined = render_with(&dir.path().join("refined"), target, &["--refine"]);
+    let everywhere = egui::pos2(SIZE.0 as f32 / 2.0, SIZE.1 as f32 / 2.0);
+    let radius = SIZE.0 as f32;
+    let with = count_near(&refined, everywhere, radius, reach_marks::REFINED, 12);
+    let without = count_near(&plain, everywhere, radius, reach_marks::REFINED, 12);
+    assert!(
+        with > 100 && without < 10,
+        "the refined posture's pixels: {with} with --refine, {without} without"
+    );
 }

@@ -50,6 +50,9 @@ pub struct RenderArgs {
     /// the window's Reach mode): the posture g(x*), where it arrived and the error in mm.
     #[arg(long, value_name = "X,Y[,Z]", allow_hyphen_values = true)]
     pub reach: Option<String>,
+    /// With --reach: also the posture damped least squares reach from g(x*), and its error.
+    #[arg(long, requires = "reach")]
+    pub refine: bool,
     /// What each frame shows: every view, or one under the header as the window's keys 1, 2
     /// and 3 show it (for slides).
     #[arg(long, value_enum, default_value_t = ShownView::Frame)]
@@ -192,7 +195,7 @@ pub fn main(args: RenderArgs) -> anyhow::Result<()> {
         let example = default_target(&config.learner_params().targets);
         options.reach = Some(ReachRequest {
             target: parse_reach(text, observation, &example)?,
-            refine: false,
+            refine: args.refine,
         });
     }
     let out = args.output.claim(OutputKind::Render)?;

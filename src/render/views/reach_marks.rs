@@ -119,7 +119,9 @@ fn arrival(snap: &Snapshot, target: &[f64], posture: Vec<f64>) -> Arrival {
 /// A distance in millimetres, as the marks write it.
 pub fn mm_text(m: f64) -> String {
     let mm = 1000.0 * m;
-    if mm < 10.0 {
+    if mm < 0.01 {
+        "under 0.01 mm".into()
+    } else if mm < 10.0 {
         format!("{mm:.2} mm")
     } else {
         format!("{mm:.1} mm")
