@@ -260,3 +260,38 @@ fn the_refine_box_adds_a_refined_posture_that_lands_on_the_target() {
         "the panel gives the refined error too"
     );
 }
+
+/// While the learner runs, the reach follows the model: the same x*, reached better later.
+#[test]
+fn the_reach_follows_the_model_as_it_learns() {
+    let config = ConfigSource::preset("fig7-height", &[])
+        .load()
+        .expect("preset");
+    let options = WindowOptions {
+        speed: babble::app::pace::Speed::Max,
+        reach: true,
+        ..WindowOptions::default()
+    };
+    let app = BabbleApp::new(config, options, |_| {});
+    let mut harness = Harness::builder()
+        .with_size([1280.0, 800.0])
+        .build_ui_state(|ui, app: &mut BabbleApp| app.ui(ui), app);
+    harness.step();
+    let (early, at_start) = drawn_reach(&harness);
+    let started = std::time::Instant::now();
+    while harness.state().latest().snapshot.epoch < 3_000 && started.elapsed().as_secs() < 60 {
+        harness.step();
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    let (late, later) = drawn_reach(&harness);
+    assert!(late.epoch >= 3_000, "the learner ran: epoch {}", late.epoch);
+    assert_eq!(later.target, at_start.target, "the same target");
+    assert!(
+        later.commanded.error_m < 0.02 && later.commanded.error_m < at_start.commanded.error_m,
+        "epoch {}: {} m, epoch {}: {} m",
+        early.epoch,
+        at_start.commanded.error_m,
+        late.epoch,
+        later.commanded.error_m
+    );
+}
