@@ -82,7 +82,7 @@ pub const KEYS: [(Key, KeyAction, &str); 17] = [
     (
         Key::T,
         KeyAction::Reach,
-        "reach mode: click or drag a target x*, the robot reaches for it",
+        "reach mode: place a target, the robot reaches for it",
     ),
     (
         Key::PageUp,
