@@ -295,3 +295,34 @@ fn the_reach_follows_the_model_as_it_learns() {
         later.commanded.error_m
     );
 }
+
+/// In 3-D a drag that starts on x* carries it across the screen, and the camera stays.
+#[test]
+fn a_drag_from_the_target_moves_it_in_3d_and_leaves_the_camera() {
+    let mut harness = trained_window("fig10-humanoid", 10, true);
+    let camera_before = harness.state().camera();
+    let (scene, camera) = harness
+        .state()
+        .workspace_scene_3d()
+        .expect("a 3-D workspace");
+    let (_, reach) = drawn_reach(&harness);
+    let from = camera.project(reach.goal_m, scene).expect("x* in view");
+    let to = from + egui::vec2(40.0, -30.0);
+    harness.hover_at(from);
+    harness.drag_at(from);
+    harness.step();
+    for k in 1..=4 {
+        harness.hover_at(from + (to - from) * (k as f32 / 4.0));
+        harness.step();
+    }
+    harness.drop_at(to);
+    harness.step();
+    harness.step();
+    let (_, moved) = drawn_reach(&harness);
+    let now = camera.project(moved.goal_m, scene).expect("x* in view");
+    assert!(
+        (now - to).length() < 2.0,
+        "x* follows the pointer: drawn at {now:?}, dragged to {to:?}"
+    );
+    assert_eq!(harness.state().camera(), camera_before, "the camera stayed");
+}

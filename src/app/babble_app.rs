@@ -11,7 +11,7 @@ use crate::experiment::record::RecordedTrial;
 use crate::experiment::session::Session;
 use crate::render::frame_layout::{FrameLayout, WorkspaceLayout};
 use crate::render::plot::Plot;
-use crate::render::scene3d::CameraChoice;
+use crate::render::scene3d::{Camera, CameraChoice};
 use crate::render::views::curve_overlays::ComparedCurve;
 use crate::render::views::workspace3d;
 use crate::render::{FrameOptions, View, frame};
@@ -162,6 +162,15 @@ impl BabbleApp {
                 Some(self.options.workspace_view.apply(&fitted))
             }
             WorkspaceLayout::Scene { .. } => None,
+        }
+    }
+
+    /// Where the 3-D workspace's scene is and the camera it was seen through, as the last
+    /// frame drew it, for tests that point into it.
+    pub fn workspace_scene_3d(&self) -> Option<(egui::Rect, Camera)> {
+        match self.last_frame.layout?.workspace? {
+            WorkspaceLayout::Scene { scene, camera, .. } => Some((scene, camera)),
+            WorkspaceLayout::Plane { .. } => None,
         }
     }
 

@@ -93,7 +93,11 @@ impl ReachMode {
         };
         let at = camera.project(goal, scene);
         if response.drag_started() {
-            let start = response.interact_pointer_pos();
+            // Where the button went down: the pointer may be well past it by now.
+            let start = response
+                .ctx
+                .input(|i| i.pointer.press_origin())
+                .or(response.interact_pointer_pos());
             self.dragging_3d = matches!((at, start), (Some(a), Some(s))
                 if a.distance(s) <= GRAB_PT && scene.contains(s));
         }
