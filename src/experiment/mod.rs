@@ -27,11 +27,13 @@ pub mod runner;
 pub mod session;
 pub mod shard;
 pub mod shard_slices;
+pub mod shard_trials;
 pub mod suggest;
 pub mod sweep;
 pub mod sweep_shard;
 pub mod toml_values;
 pub mod trial;
+pub mod waves;
 
 pub use config::Config;
 pub use config_source::ConfigSource;
