@@ -5,6 +5,7 @@
 
 use std::time::Duration;
 
+use babble::app::learner_thread::Command;
 use babble::app::model_start::session_of_model;
 use babble::app::{BabbleApp, WindowOptions};
 use babble::engine::Snapshot;
@@ -269,6 +270,7 @@ fn the_reach_follows_the_model_as_it_learns() {
         .expect("preset");
     let options = WindowOptions {
         speed: babble::app::pace::Speed::Max,
+        paused: true,
         reach: true,
         ..WindowOptions::default()
     };
@@ -278,6 +280,8 @@ fn the_reach_follows_the_model_as_it_learns() {
         .build_ui_state(|ui, app: &mut BabbleApp| app.ui(ui), app);
     harness.step();
     let (early, at_start) = drawn_reach(&harness);
+    assert_eq!(early.epoch, 0, "paused at the start");
+    harness.state().send(Command::Run);
     let started = std::time::Instant::now();
     while harness.state().latest().snapshot.epoch < 3_000 && started.elapsed().as_secs() < 60 {
         harness.step();

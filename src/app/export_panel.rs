@@ -59,7 +59,8 @@ impl ExportPanel {
             None => (Arc::clone(&published.snapshot), None),
         };
         let dir = PathBuf::from(&self.folder);
-        ui.horizontal(|ui| {
+        // Wrapped: the row is wider than the panel is by default.
+        ui.horizontal_wrapped(|ui| {
             let screenshot = ui.button("Screenshot (PNG)").clicked();
             let curves = ui.button("Curves (CSV)").clicked();
             let config = ui.button("Config (TOML)").clicked();
