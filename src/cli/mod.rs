@@ -13,6 +13,7 @@ pub mod merge;
 pub mod model;
 pub mod presets;
 pub mod progress;
+mod reach_arg;
 #[cfg(test)]
 mod readme_table;
 pub mod render;
