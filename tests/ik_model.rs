@@ -217,3 +217,10 @@ fn a_urdf_whose_bytes_differ_is_refused_and_one_beside_the_model_is_found() {
     let line = IkModel::load(&path).expect_err("refused").to_string();
     assert!(line.contains("--robot"), "{line}");
 }
+
+#[test]
+fn the_home_posture_is_the_config_s() {
+    let (config, learner) = learned("ur5", &[], 1);
+    let model = IkModel::from_learned(&config, learner.model(), 0, 1).expect("model");
+    assert_eq!(Some(model.home()), config.home_rad);
+}

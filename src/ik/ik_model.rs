@@ -283,11 +283,19 @@ impl IkModel {
         refined
     }
 
-    /// The posture the model was learned from, physical units.
+    /// The home posture the model was learned from, physical units: its config's `home_rad`
+    /// (a config babble writes always gives it), or q = 0 if a hand-written file's does not.
     pub fn home(&self) -> Vec<f64> {
-        self.config()
+        let written = parse_toml(&self.file.provenance.config, "provenance.config")
             .ok()
-            .and_then(|c| c.home_rad)
-            .unwrap_or_else(|| vec![0.0; self.joints()])
+            .and_then(|table| match table.get("home_rad") {
+                Some(toml::Value::Array(values)) => values
+                    .iter()
+                    .map(|v| v.as_float().or_else(|| v.as_integer().map(|i| i as f64)))
+                    .collect::<Option<Vec<f64>>>(),
+                _ => None,
+            })
+            .filter(|home| home.len() == self.joints());
+        written.unwrap_or_else(|| vec![0.0; self.joints()])
     }
 }
