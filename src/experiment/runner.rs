@@ -65,7 +65,10 @@ pub fn write_run(out: &OutputDir, config: &Config, result: &RunResult) -> std::i
             let epochs = trial.curve.last().map_or(0, |p| p.epoch);
             let file = IkModel::from_learned(config, model, trial.trial, epochs)
                 .map_err(std::io::Error::other)?;
-            Ok((trial_model_file(trial.trial), file.to_json()))
+            Ok((
+                trial_model_file(trial.trial),
+                file.to_json().map_err(std::io::Error::other)?,
+            ))
         })
         .collect::<std::io::Result<_>>()?;
     let mut replaced = out.earlier_output()?;

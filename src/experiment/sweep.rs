@@ -323,7 +323,10 @@ pub fn write_sweep(
             let epochs = trial.curve.last().map_or(0, |p| p.epoch);
             let file = IkModel::from_learned(config, model, trial.trial, epochs)
                 .map_err(std::io::Error::other)?;
-            model_files.push((sweep_model_file(value, trial.trial), file.to_json()));
+            model_files.push((
+                sweep_model_file(value, trial.trial),
+                file.to_json().map_err(std::io::Error::other)?,
+            ));
         }
     }
     let [csv_file, config_file, summary_file] = SWEEP_FILES;

@@ -50,6 +50,13 @@ pub fn model_file_of(
         ),
         None => (vec![0.0; n], vec![1.0; n], "raw"),
     };
+    let region = region_entry(&params, model);
+    let error = &region.error;
+    if !(error.mean_m.is_finite() && error.rms_m.is_finite() && error.max_m.is_finite()) {
+        return Err(ModelError::NotSavable(
+            "the robot does not reach a finite point with it on X*".into(),
+        ));
+    }
     Ok(ModelFile {
         format: MODEL_FORMAT.to_string(),
         robot: robot_entry(config, &params.robot)?,
@@ -77,7 +84,7 @@ pub fn model_file_of(
                 .map(<[f64]>::to_vec)
                 .collect(),
         },
-        region: region_entry(&params, model),
+        region,
         provenance: Provenance {
             babble_version: env!("CARGO_PKG_VERSION").into(),
             config: config.to_toml(),

@@ -119,16 +119,16 @@ impl IkModel {
 
     /// Writes the model file to `path` atomically: a reader never sees half a file.
     pub fn save(&self, path: &Path) -> Result<(), ModelError> {
-        crate::experiment::output::write_atomic(path, self.to_json().as_bytes())?;
+        crate::experiment::output::write_atomic(path, self.to_json()?.as_bytes())?;
         Ok(())
     }
 
     /// The model file's JSON text.
-    pub fn to_json(&self) -> String {
+    pub fn to_json(&self) -> Result<String, ModelError> {
         let mut text = serde_json::to_string_pretty(&self.file)
-            .unwrap_or_else(|e| format!("{{\"error\": \"{e}\"}}"));
+            .map_err(|e| ModelError::NotSavable(e.to_string()))?;
         text.push('\n');
-        text
+        Ok(text)
     }
 
     /// The model file as read or made.
