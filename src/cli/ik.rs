@@ -15,6 +15,7 @@ use super::ik_targets::{one_target, targets_file};
 use super::stdout;
 
 #[derive(Args)]
+#[command(group(clap::ArgGroup::new("query").required(true).args(["target", "targets"])))]
 pub struct IkArgs {
     /// A model file (`babble run` writes `model-trial-K.json`; see docs/model-format.md).
     #[arg(value_name = "MODEL")]
@@ -28,7 +29,7 @@ pub struct IkArgs {
     )]
     pub target: Option<String>,
     /// A CSV file of targets, its header naming the model's axes (x, y, z); the answers are CSV.
-    #[arg(long, value_name = "FILE.csv", required_unless_present = "target")]
+    #[arg(long, value_name = "FILE.csv")]
     pub targets: Option<PathBuf>,
     /// Then up to N damped-least-squares steps on the robot's kinematics from g(x*).
     #[arg(long, value_name = "N", default_value_t = 0)]
@@ -89,7 +90,9 @@ pub fn main(args: IkArgs) -> anyhow::Result<()> {
     let targets = match (&args.target, &args.targets) {
         (Some(text), _) => one_target(text, &axes)?,
         (None, Some(path)) => targets_file(path, &axes)?,
-        (None, None) => unreachable!("clap requires --target or --targets"),
+        (None, None) => {
+            return Err(UsageError("give --target X,Y[,Z] or --targets FILE.csv".into()).into());
+        }
     };
     let options = RefineOptions {
         max_steps: args.refine,
