@@ -13,6 +13,7 @@ pub mod learning_loop;
 pub(crate) mod metrics;
 pub(crate) mod model;
 pub(crate) mod noise;
+pub mod online;
 pub mod reference;
 pub(crate) mod samples;
 pub(crate) mod snapshot;

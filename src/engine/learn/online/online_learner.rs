@@ -1,0 +1,257 @@
+//! Online goal babbling (Rolf, Steil, Gienger, ICDL 2011), defined plainly: the robot moves
+//! continuously from goal to goal, learning from every sample as it is made.
+//!
+//! A movement runs the targets on a straight line from the current target to a goal in S
+//! equal steps, one sample each: q_t = g(x*_t) + A_t·x*_t + b_t (the exploration walk),
+//! clamped to the limits and observed. Each sample is weighted against the previous one,
+//! w = w_dir·w_eff with w_dir = ½(1 + cos∠(x_t − x_{t−1}, x*_t − x*_{t−1})) and
+//! w_eff = min(1, ‖x_t − x_{t−1}‖ / ‖q_t − q_{t−1}‖), and learned from at once. After a goal,
+//! with probability `home_probability` the robot returns home on a straight joint-space line
+//! in S steps, learning those samples with w_eff alone; never twice in a row, and the next
+//! movement starts from home.
+
+use rand::{RngExt, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+
+use super::exploration_walk::ExplorationWalk;
+use super::local_linear_map::{LocalLinearMap, MapScratch};
+use crate::engine::learn::metrics::{PerformanceError, performance_error};
+use crate::engine::{Observation, Robot};
+
+/// What defines an online learner.
+#[derive(Clone, Debug, PartialEq)]
+pub struct OnlineParams {
+    /// The robot, in learner units.
+    pub robot: Robot,
+    /// Which effector coordinates x consists of.
+    pub observation: Observation,
+    /// The goals: X*'s points, n values each.
+    pub goals: Vec<f64>,
+    /// The home posture, learner units.
+    pub home: Vec<f64>,
+    /// σ of the exploration walk, learner units.
+    pub exploration_sigma: f64,
+    /// σ_Δ as a share of σ.
+    pub sigma_delta: f64,
+    /// S, the samples of one movement.
+    pub movement_steps: usize,
+    /// The chance of returning home after a goal.
+    pub home_probability: f64,
+    /// The local linear map's radius, metres.
+    pub radius_m: f64,
+    /// η.
+    pub learning_rate: f64,
+}
+
+/// Where the current movement is.
+#[derive(Clone, Debug, PartialEq)]
+enum Movement {
+    /// From target `from` to goal `to`, `done` of S steps made.
+    ToGoal {
+        from: Vec<f64>,
+        to: Vec<f64>,
+        done: usize,
+    },
+    /// From posture `from` to home, `done` of S steps made.
+    Home { from: Vec<f64>, done: usize },
+}
+
+/// An online goal-babbling learner with a local linear map.
+pub struct OnlineLearner {
+    params: OnlineParams,
+    map: LocalLinearMap,
+    rng: ChaCha8Rng,
+    walk: ExplorationWalk,
+    movement: Movement,
+    /// The previous sample: target, observed point, posture.
+    last_target: Vec<f64>,
+    last_x: Vec<f64>,
+    last_q: Vec<f64>,
+    samples: u64,
+    scratch: MapScratch,
+    responsibilities: Vec<f64>,
+}
+
+impl OnlineLearner {
+    /// A learner at home, its map one prototype at the home effector with offset q_home.
+    pub fn new(params: OnlineParams, seed: u64, trial: u64) -> Self {
+        let mut rng = ChaCha8Rng::seed_from_u64(seed);
+        rng.set_stream(trial);
+        let n = params.observation.dims();
+        let m = params.robot.joints();
+        let mut home_x = vec![0.0; n];
+        params
+            .robot
+            .observe(params.observation, &params.home, &mut home_x);
+        let map = LocalLinearMap::new(&home_x, &params.home, params.radius_m);
+        let walk = ExplorationWalk::new(
+            (m, n),
+            params.exploration_sigma,
+            params.sigma_delta,
+            &mut rng,
+        );
+        let mut learner = Self {
+            movement: Movement::Home {
+                from: params.home.clone(),
+                done: 0,
+            },
+            last_target: home_x.clone(),
+            last_x: home_x,
+            last_q: params.home.clone(),
+            map,
+            rng,
+            walk,
+            samples: 0,
+            scratch: MapScratch::default(),
+            responsibilities: Vec::new(),
+            params,
+        };
+        learner.movement = learner.next_goal();
+        learner
+    }
+
+    /// The samples learned from so far.
+    pub fn samples(&self) -> u64 {
+        self.samples
+    }
+
+    /// The map learned so far.
+    pub fn map(&self) -> &LocalLinearMap {
+        &self.map
+    }
+
+    /// The performance error on X*, as batch learning measures it.
+    pub fn error(&self) -> PerformanceError {
+        performance_error(
+            &self.params.robot,
+            self.params.observation,
+            &self.map,
+            &self.params.goals,
+        )
+    }
+
+    /// Learns from `count` more samples.
+    pub fn run(&mut self, count: u64) {
+        for _ in 0..count {
+            self.sample();
+        }
+    }
+
+    /// A goal movement from the current target to a goal of X* other than it.
+    fn next_goal(&mut self) -> Movement {
+        let n = self.params.observation.dims();
+        let goals = self.params.goals.len() / n;
+        let to = loop {
+            let k = self.rng.random_range(0..goals);
+            let goal = &self.params.goals[k * n..(k + 1) * n];
+            if goals == 1 || goal != self.last_target.as_slice() {
+                break goal.to_vec();
+            }
+        };
+        Movement::ToGoal {
+            from: self.last_target.clone(),
+            to,
+            done: 0,
+        }
+    }
+
+    /// One sample of the current movement, learned from; then the next movement if this one
+    /// is over.
+    fn sample(&mut self) {
+        let steps = self.params.movement_steps;
+        let (n, m) = (self.params.observation.dims(), self.params.robot.joints());
+        let mut q = vec![0.0; m];
+        let mut target = vec![0.0; n];
+        let going_home = matches!(self.movement, Movement::Home { .. });
+        let finished = match &mut self.movement {
+            Movement::ToGoal { from, to, done } => {
+                *done += 1;
+                let share = *done as f64 / steps as f64;
+                for ((t, a), b) in target.iter_mut().zip(from.iter()).zip(to.iter()) {
+                    *t = a + share * (b - a);
+                }
+                self.map.eval(&target, &mut q, &mut self.responsibilities);
+                self.walk.disturb(&target, &mut q);
+                *done == steps
+            }
+            Movement::Home { from, done } => {
+                *done += 1;
+                let share = *done as f64 / steps as f64;
+                for ((qi, a), b) in q.iter_mut().zip(from.iter()).zip(&self.params.home) {
+                    *qi = a + share * (b - a);
+                }
+                *done == steps
+            }
+        };
+        self.params.robot.clamp(&mut q);
+        let mut x = vec![0.0; n];
+        self.params
+            .robot
+            .observe(self.params.observation, &q, &mut x);
+        let weight = self.weight(&x, &q, &target, going_home);
+        self.map.grow(&x, &mut self.scratch);
+        self.map.learn(
+            &x,
+            &q,
+            self.params.learning_rate * weight,
+            &mut self.scratch,
+        );
+        if !going_home {
+            self.walk.step(&mut self.rng);
+            self.last_target = target;
+        } else {
+            self.last_target = x.clone();
+        }
+        self.last_x = x;
+        self.last_q = q;
+        self.samples += 1;
+        if finished {
+            let home = !going_home && self.rng.random::<f64>() < self.params.home_probability;
+            self.movement = match home {
+                true => Movement::Home {
+                    from: self.last_q.clone(),
+                    done: 0,
+                },
+                false => self.next_goal(),
+            };
+        }
+    }
+
+    /// w_dir·w_eff against the previous sample (w_eff alone on the way home).
+    fn weight(&self, x: &[f64], q: &[f64], target: &[f64], going_home: bool) -> f64 {
+        let moved: Vec<f64> = x.iter().zip(&self.last_x).map(|(a, b)| a - b).collect();
+        let moved_m = norm(&moved);
+        let joints_moved = q
+            .iter()
+            .zip(&self.last_q)
+            .map(|(a, b)| (a - b) * (a - b))
+            .sum::<f64>()
+            .sqrt();
+        let efficiency = if joints_moved > 0.0 {
+            (moved_m / joints_moved).min(1.0)
+        } else {
+            0.0
+        };
+        if going_home {
+            return efficiency;
+        }
+        let intended: Vec<f64> = target
+            .iter()
+            .zip(&self.last_target)
+            .map(|(a, b)| a - b)
+            .collect();
+        let intended_m = norm(&intended);
+        let direction = if moved_m > 0.0 && intended_m > 0.0 {
+            let cos = moved.iter().zip(&intended).map(|(a, b)| a * b).sum::<f64>()
+                / (moved_m * intended_m);
+            0.5 * (1.0 + cos)
+        } else {
+            0.0
+        };
+        direction * efficiency
+    }
+}
+
+fn norm(v: &[f64]) -> f64 {
+    v.iter().map(|a| a * a).sum::<f64>().sqrt()
+}
