@@ -13,6 +13,9 @@
 /// change nothing measurable, and skipping them keeps a step local.
 const NOTICEABLE: f64 = 1e-3;
 
+/// Responsibilities whose exponent relative to the nearest prototype's is below this are 0.
+const FAR_EXPONENT: f64 = -40.0;
+
 /// A local linear map from n inputs to m outputs.
 #[derive(Clone, Debug, PartialEq)]
 pub struct LocalLinearMap {
@@ -89,7 +92,8 @@ impl LocalLinearMap {
 
     /// The normalised responsibilities b_k(x) into `out` (one per prototype). Computed
     /// relative to the nearest prototype, so that a point far from all of them still has
-    /// responsibilities that sum to 1.
+    /// responsibilities that sum to 1; one below e^−40 of the nearest's (a share under 1e-17)
+    /// is 0, which spares the exponentials of the far prototypes.
     fn responsibilities(&self, x: &[f64], out: &mut Vec<f64>) {
         let count = self.prototypes();
         out.clear();
@@ -98,7 +102,12 @@ impl LocalLinearMap {
         let scale = -0.5 / (self.radius_m * self.radius_m);
         let mut sum = 0.0;
         for d in out.iter_mut() {
-            *d = ((*d - nearest) * scale).exp();
+            let exponent = (*d - nearest) * scale;
+            *d = if exponent > FAR_EXPONENT {
+                exponent.exp()
+            } else {
+                0.0
+            };
             sum += *d;
         }
         for b in out.iter_mut() {

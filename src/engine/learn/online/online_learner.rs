@@ -70,6 +70,10 @@ pub struct OnlineLearner {
     samples: u64,
     scratch: MapScratch,
     responsibilities: Vec<f64>,
+    /// This sample's command, target and observed point.
+    q: Vec<f64>,
+    target: Vec<f64>,
+    x: Vec<f64>,
 }
 
 impl OnlineLearner {
@@ -104,6 +108,9 @@ impl OnlineLearner {
             samples: 0,
             scratch: MapScratch::default(),
             responsibilities: Vec::new(),
+            q: vec![0.0; m],
+            target: vec![0.0; n],
+            x: vec![0.0; n],
             params,
         };
         learner.movement = learner.next_goal();
@@ -159,9 +166,11 @@ impl OnlineLearner {
     /// is over.
     fn sample(&mut self) {
         let steps = self.params.movement_steps;
-        let (n, m) = (self.params.observation.dims(), self.params.robot.joints());
-        let mut q = vec![0.0; m];
-        let mut target = vec![0.0; n];
+        let (mut q, mut target, mut x) = (
+            std::mem::take(&mut self.q),
+            std::mem::take(&mut self.target),
+            std::mem::take(&mut self.x),
+        );
         let going_home = matches!(self.movement, Movement::Home { .. });
         let finished = match &mut self.movement {
             Movement::ToGoal { from, to, done } => {
@@ -184,7 +193,6 @@ impl OnlineLearner {
             }
         };
         self.params.robot.clamp(&mut q);
-        let mut x = vec![0.0; n];
         self.params
             .robot
             .observe(self.params.observation, &q, &mut x);
@@ -196,14 +204,15 @@ impl OnlineLearner {
             self.params.learning_rate * weight,
             &mut self.scratch,
         );
-        if !going_home {
-            self.walk.step(&mut self.rng);
-            self.last_target = target;
+        if going_home {
+            self.last_target.copy_from_slice(&x);
         } else {
-            self.last_target = x.clone();
+            self.walk.step(&mut self.rng);
+            self.last_target.copy_from_slice(&target);
         }
-        self.last_x = x;
-        self.last_q = q;
+        self.last_x.copy_from_slice(&x);
+        self.last_q.copy_from_slice(&q);
+        (self.q, self.target, self.x) = (q, target, x);
         self.samples += 1;
         if finished {
             let home = !going_home && self.rng.random::<f64>() < self.params.home_probability;
@@ -219,14 +228,8 @@ impl OnlineLearner {
 
     /// w_dir·w_eff against the previous sample (w_eff alone on the way home).
     fn weight(&self, x: &[f64], q: &[f64], target: &[f64], going_home: bool) -> f64 {
-        let moved: Vec<f64> = x.iter().zip(&self.last_x).map(|(a, b)| a - b).collect();
-        let moved_m = norm(&moved);
-        let joints_moved = q
-            .iter()
-            .zip(&self.last_q)
-            .map(|(a, b)| (a - b) * (a - b))
-            .sum::<f64>()
-            .sqrt();
+        let moved_m = distance(x, &self.last_x);
+        let joints_moved = distance(q, &self.last_q);
         let efficiency = if joints_moved > 0.0 {
             (moved_m / joints_moved).min(1.0)
         } else {
@@ -235,16 +238,12 @@ impl OnlineLearner {
         if going_home {
             return efficiency;
         }
-        let intended: Vec<f64> = target
-            .iter()
-            .zip(&self.last_target)
-            .map(|(a, b)| a - b)
-            .collect();
-        let intended_m = norm(&intended);
+        let intended_m = distance(target, &self.last_target);
         let direction = if moved_m > 0.0 && intended_m > 0.0 {
-            let cos = moved.iter().zip(&intended).map(|(a, b)| a * b).sum::<f64>()
-                / (moved_m * intended_m);
-            0.5 * (1.0 + cos)
+            let dot: f64 = (0..x.len())
+                .map(|k| (x[k] - self.last_x[k]) * (target[k] - self.last_target[k]))
+                .sum();
+            0.5 * (1.0 + dot / (moved_m * intended_m))
         } else {
             0.0
         };
@@ -252,6 +251,10 @@ impl OnlineLearner {
     }
 }
 
-fn norm(v: &[f64]) -> f64 {
-    v.iter().map(|a| a * a).sum::<f64>().sqrt()
+fn distance(a: &[f64], b: &[f64]) -> f64 {
+    a.iter()
+        .zip(b)
+        .map(|(a, b)| (a - b) * (a - b))
+        .sum::<f64>()
+        .sqrt()
 }
