@@ -6,6 +6,7 @@ use anyhow::Context;
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
 
+use babble::experiment::config::parse_override;
 use babble::experiment::output_dir::OutputDir;
 use babble::experiment::output_files::OutputKind;
 use babble::experiment::shard::ShardSpec;
@@ -86,6 +87,7 @@ pub fn main(args: FigureArgs) -> anyhow::Result<()> {
             .map_err(|e| UsageError(e.to_string()))?;
         check_report_dir(report, out)?;
     }
+    refuse_online_sets(&args.sets)?;
     let scale = Scale {
         quick: args.quick,
         trials: args.trials,
@@ -203,4 +205,20 @@ fn same_dir(parent: Option<&std::path::Path>, dir: &std::path::Path) -> bool {
         (Ok(a), Ok(b)) => a == b,
         _ => parent == dir,
     }
+}
+
+/// Figures are made by batch learning: `--set learning=online` is refused before anything runs.
+fn refuse_online_sets(sets: &[String]) -> anyhow::Result<()> {
+    for set in sets {
+        let (key, value) = parse_override(set)?;
+        if key == "learning" && value.as_str() != Some("batch") {
+            return Err(UsageError(
+                "`learning`: `babble figure` supports learning = \"batch\" only, so far; \
+                 online learning runs with `babble run` and `babble sweep`"
+                    .into(),
+            )
+            .into());
+        }
+    }
+    Ok(())
 }

@@ -145,6 +145,7 @@ pub fn main(args: RenderArgs) -> anyhow::Result<()> {
         &[("epochs", &Some(args.epochs.clone())), ("seed", &args.seed)],
     );
     let (config, _) = args.source.load(&overrides)?;
+    config.refuse_online("`babble render`")?;
     let (width, height) = parse_size(&args.size)?;
     let every = match args.every {
         Some(0) => return Err(UsageError("--every must be at least 1".into()).into()),

@@ -7,7 +7,9 @@ use indicatif::{ProgressBar, ProgressStyle};
 use babble::experiment::output_files::OutputKind;
 use babble::experiment::{run_trials_with, write_run};
 
-use super::args::{OutArgs, SourceArgs};
+use babble::experiment::learning::Learning;
+
+use super::args::{OutArgs, SourceArgs, print_note};
 use super::stdout;
 
 #[derive(Args)]
@@ -52,11 +54,19 @@ pub fn main(args: RunArgs) -> anyhow::Result<()> {
     );
     let (config, reachable_share) = args.source.load(&overrides)?;
     let out = args.output.claim(OutputKind::Run)?;
-    let total = config.trials as u64 * config.epochs;
+    if config.learning == Learning::Online {
+        print_note(Some(
+            "online trials write no model-trial-K.json: the model format has no local \
+             linear map yet"
+                .to_string(),
+        ));
+    }
+    let total = config.trials as u64 * config.trial_length();
     let bar = ProgressBar::new(total).with_style(
-        ProgressStyle::with_template(
-            "{bar:40} {percent:>3}% {human_pos}/{human_len} epochs, {eta} left",
-        )
+        ProgressStyle::with_template(&format!(
+            "{{bar:40}} {{percent:>3}}% {{human_pos}}/{{human_len}} {}, {{eta}} left",
+            config.length_unit()
+        ))
         .unwrap_or_else(|_| ProgressStyle::default_bar()),
     );
     let result = run_trials_with(&config, reachable_share, &|epochs| bar.inc(epochs));

@@ -44,6 +44,12 @@ pub fn main(args: SweepArgs) -> anyhow::Result<()> {
     let values: Vec<String> = args.values.iter().flat_map(|v| split_values(v)).collect();
     let sweep = Sweep::new(&table, &args.param, &values)?;
     let shard: Option<ShardSpec> = args.shard.as_deref().map(str::parse).transpose()?;
+    if shard.is_some() {
+        sweep.refuse_online("`--shard`")?;
+    }
+    if args.models {
+        sweep.refuse_online("`--models` (the model format has no local linear map yet)")?;
+    }
     if let Some(spec) = shard {
         let out = args.output.claim(OutputKind::Shard)?;
         let request = SweepRequest::new(&table, &args.param, &values);
@@ -55,6 +61,7 @@ pub fn main(args: SweepArgs) -> anyhow::Result<()> {
         return Ok(());
     }
     let out = args.output.claim(OutputKind::Sweep)?;
+    // Online values count samples, batch ones epochs: the bar counts both as steps.
     let bar = epochs_bar(sweep.total_epochs());
     let start = std::time::Instant::now();
     let (runs, models) = match args.models {

@@ -17,6 +17,7 @@ use serde::Serialize;
 
 use super::budget::Sizes;
 use super::error::ConfigError;
+use super::learning::{InverseModel, Learning};
 use super::toml_values::{check_axis, check_joint_list, check_number};
 use crate::engine::learn::model::features::term_count;
 use crate::engine::{
@@ -88,6 +89,28 @@ pub struct Config {
     pub joint_limits_rad: Option<[f64; 2]>,
     /// The code the epochs run on.
     pub engine: EngineKind,
+    /// Batch epochs or online; the online keys below are None in batch learning.
+    pub learning: Learning,
+    /// None in batch learning unless set: then the polynomial.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub inverse_model: Option<InverseModel>,
+    /// σ of the online exploration walk, radians (normalised units on a tree robot).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub exploration_sigma: Option<f64>,
+    /// σ_Δ as a share of σ.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub sigma_delta: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub movement_steps: Option<usize>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub home_probability: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub llm_radius_m: Option<f64>,
+    /// An online trial's length.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub samples: Option<u64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub eval_every_samples: Option<u64>,
     /// The tree robot `robot` names, loaded once when the config is read.
     #[serde(skip)]
     pub loaded_robot: Option<Arc<TreeRobot>>,
@@ -140,6 +163,15 @@ impl Config {
             segments_m: None,
             joint_limits_rad: None,
             engine: EngineKind::default(),
+            learning: Learning::Batch,
+            inverse_model: None,
+            exploration_sigma: None,
+            sigma_delta: None,
+            movement_steps: None,
+            home_probability: None,
+            llm_radius_m: None,
+            samples: None,
+            eval_every_samples: None,
             loaded_robot: None,
         }
     }
@@ -208,6 +240,7 @@ impl Config {
             check_number(key, x)?;
         }
         self.check_range_unit()?;
+        self.check_learning()?;
         // A config holding NaN is not one that could be written out and read back equal.
         if let Some((joint, value)) = self.frozen_joints.iter().find(|(_, v)| !v.is_finite()) {
             return Err(ConfigError::range(
@@ -273,6 +306,14 @@ impl Config {
         let s = self.sizes(observation);
         let samples = (s.variations * (s.path_len + 1)) as f64 * s.epochs as f64;
         samples * (s.joints as f64 * (s.features as f64 + 10.0) + 20.0)
+    }
+
+    /// The samples one batch epoch makes: V paths and the home sample each.
+    pub fn epoch_samples(&self) -> u64 {
+        self.observation().map_or(0, |observation| {
+            let s = self.sizes(observation);
+            (s.variations * (s.path_len + 1)) as u64
+        })
     }
 
     /// Values one trial's epoch holds (see `budget::trials_at_once`).

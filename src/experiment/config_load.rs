@@ -3,6 +3,7 @@
 
 use super::config::{Config, KEYS, PLANAR};
 use super::error::ConfigError;
+use super::learning::{InverseModel, Learning, ONLINE_LEARNING_RATE};
 use super::robot_cache::RobotCache;
 use super::robot_keys;
 use super::toml_values::{
@@ -93,6 +94,9 @@ impl Config {
             if !robot_keys::KEYS.contains(&key.as_str()) {
                 config.apply(key, value)?;
             }
+        }
+        if config.learning == Learning::Online && !table.contains_key("learning_rate") {
+            config.learning_rate = ONLINE_LEARNING_RATE;
         }
         config.validate()?;
         config.resolve();
@@ -211,6 +215,30 @@ impl Config {
             }
             "epochs" => self.epochs = parse_count(key, v)?,
             "learning_rate" => self.learning_rate = parse_number(key, v)?,
+            "learning" => {
+                self.learning = parse_enum(
+                    key,
+                    v,
+                    &[("batch", Learning::Batch), ("online", Learning::Online)],
+                )?
+            }
+            "inverse_model" => {
+                self.inverse_model = Some(parse_enum(
+                    key,
+                    v,
+                    &[
+                        ("polynomial", InverseModel::Polynomial),
+                        ("llm", InverseModel::Llm),
+                    ],
+                )?)
+            }
+            "exploration_sigma" => self.exploration_sigma = Some(parse_number(key, v)?),
+            "sigma_delta" => self.sigma_delta = Some(parse_number(key, v)?),
+            "movement_steps" => self.movement_steps = Some(parse_count(key, v)? as usize),
+            "home_probability" => self.home_probability = Some(parse_number(key, v)?),
+            "llm_radius_m" => self.llm_radius_m = Some(parse_number(key, v)?),
+            "samples" => self.samples = Some(parse_count(key, v)?),
+            "eval_every_samples" => self.eval_every_samples = Some(parse_count(key, v)?),
             "waypoints" => self.waypoints = parse_count(key, v)? as usize,
             "steps" => self.steps = parse_count(key, v)? as usize,
             "path_steps" => self.path_steps = parse_count(key, v)? as usize,
@@ -241,6 +269,7 @@ impl Config {
     /// Fills in the defaults that depend on other keys (the home posture, the observed
     /// coordinates and the conditioning, when unset).
     pub fn resolve(&mut self) {
+        self.resolve_online();
         if self.observe.is_none()
             && let Ok(observation) = self.observation()
         {

@@ -78,6 +78,11 @@ pub enum KeyDefault {
         planar: &'static KeyDefault,
         tree: &'static KeyDefault,
     },
+    /// One default for batch learning, another for online learning.
+    PerLearning {
+        batch: &'static KeyDefault,
+        online: &'static KeyDefault,
+    },
     /// Worked out from other keys or the robot, as the text says; unset until then.
     Derived(&'static str),
 }
@@ -175,6 +180,11 @@ impl KeyDefault {
                 "{}; tree robots: {}",
                 planar.describe(value),
                 tree.describe(value)
+            ),
+            KeyDefault::PerLearning { batch, online } => format!(
+                "{} (batch), {} (online)",
+                batch.describe(value),
+                online.describe(value)
             ),
             KeyDefault::Derived(text) => text.to_string(),
         }

@@ -3,7 +3,7 @@
 
 use super::config::Config;
 use super::key_spec::{KeyDefault, Kind, Lower};
-use super::keys::{KEYS, SPECS, find};
+use super::keys::{KEYS, ONLINE_KEYS, SPECS, find};
 use super::robot_keys;
 use crate::engine::Task;
 
@@ -24,18 +24,30 @@ fn serialized(config: &Config) -> toml::Table {
     toml::Table::try_from(config).expect("a config serializes")
 }
 
-/// The default a spec states for a robot kind and task, if it states a value.
-fn stated(default: &KeyDefault, tree: bool, task: Task) -> Option<&'static str> {
+/// The default a spec states for a robot kind, task and learning, if it states a value.
+fn stated(default: &KeyDefault, tree: bool, task: Task, online: bool) -> Option<&'static str> {
     match *default {
         KeyDefault::Value(v) => Some(v),
         KeyDefault::PerTask { height, position } => match task {
-            Task::Height => stated(height, tree, task),
-            Task::Position => stated(position, tree, task),
+            Task::Height => stated(height, tree, task, online),
+            Task::Position => stated(position, tree, task, online),
         },
         KeyDefault::PerRobot { planar, tree: t } => {
-            stated(if tree { t } else { planar }, tree, task)
+            stated(if tree { t } else { planar }, tree, task, online)
+        }
+        KeyDefault::PerLearning { batch, online: o } => {
+            stated(if online { o } else { batch }, tree, task, online)
         }
         KeyDefault::Derived(_) => None,
+    }
+}
+
+/// Keys a choice or number needs beside it to load: online learning's keys need it on.
+fn companions(key: &str, choice: &str) -> Vec<(&'static str, &'static str)> {
+    let online = ONLINE_KEYS.contains(&key) || (key == "inverse_model" && choice == "llm");
+    match online {
+        true => vec![("learning", "\"online\"")],
+        false => vec![],
     }
 }
 
@@ -44,18 +56,37 @@ fn stated(default: &KeyDefault, tree: bool, task: Task) -> Option<&'static str> 
 /// kinds of robot.
 #[test]
 fn stated_defaults_are_the_resolved_ones() {
+    let online = ("learning", "\"online\"");
     let cases = [
-        (false, Task::Height, vec![]),
-        (false, Task::Position, vec![("task", "\"position\"")]),
-        (true, Task::Position, vec![("robot", "\"humanoid15\"")]),
+        (false, Task::Height, false, vec![]),
+        (false, Task::Position, false, vec![("task", "\"position\"")]),
+        (
+            true,
+            Task::Position,
+            false,
+            vec![("robot", "\"humanoid15\"")],
+        ),
         (
             true,
             Task::Height,
+            false,
             vec![("robot", "\"humanoid15\""), ("task", "\"height\"")],
+        ),
+        (
+            false,
+            Task::Position,
+            true,
+            vec![("task", "\"position\""), online],
+        ),
+        (
+            true,
+            Task::Position,
+            true,
+            vec![("robot", "\"humanoid15\""), online],
         ),
     ];
     let mut compared = 0;
-    for (tree, task, keys) in cases {
+    for (tree, task, learns_online, keys) in cases {
         let config = load(&keys).expect("defaults load");
         assert_eq!(config.task, task);
         let table = serialized(&config);
@@ -63,11 +94,11 @@ fn stated_defaults_are_the_resolved_ones() {
             .iter()
             .filter(|s| !keys.iter().any(|(k, _)| *k == s.name))
         {
-            if let Some(value) = stated(&spec.default, tree, task) {
+            if let Some(value) = stated(&spec.default, tree, task, learns_online) {
                 assert_eq!(
                     table.get(spec.name),
                     Some(&toml_value(value)),
-                    "default of `{}` (tree robot: {tree}, {task:?})",
+                    "default of `{}` (tree robot: {tree}, {task:?}, online: {learns_online})",
                     spec.name
                 );
                 compared += 1;
@@ -79,7 +110,7 @@ fn stated_defaults_are_the_resolved_ones() {
     for task in [Task::Height, Task::Position] {
         let table = serialized(&Config::defaults(task));
         for spec in SPECS {
-            if stated(&spec.default, false, task).is_none() {
+            if stated(&spec.default, false, task, false).is_none() {
                 assert!(
                     !table.contains_key(spec.name),
                     "`{}` is documented as derived but defaults to {:?}",
@@ -113,7 +144,7 @@ fn counts_are_enforced_as_stated() {
         }
         checked += 1;
     }
-    assert_eq!(checked, 13, "every whole-number key and axis count");
+    assert_eq!(checked, 16, "every whole-number key and axis count");
 }
 
 #[test]
@@ -124,8 +155,10 @@ fn listed_choices_parse_and_nothing_else() {
             continue;
         };
         for choice in choices {
-            let config = load(&[(spec.name, &format!("\"{choice}\""))])
-                .unwrap_or_else(|e| panic!("{} = {choice}: {e}", spec.name));
+            let quoted = format!("\"{choice}\"");
+            let mut pairs = companions(spec.name, choice);
+            pairs.push((spec.name, &quoted));
+            let config = load(&pairs).unwrap_or_else(|e| panic!("{} = {choice}: {e}", spec.name));
             // The choice reaches the config as itself, not as another variant.
             assert_eq!(
                 serialized(&config).get(spec.name),
@@ -145,7 +178,7 @@ fn listed_choices_parse_and_nothing_else() {
         }
         checked += 1;
     }
-    assert_eq!(checked, 7);
+    assert_eq!(checked, 9);
 }
 
 #[test]
@@ -160,16 +193,21 @@ fn number_bounds_are_enforced_as_stated() {
             "range_normalised" => ("robot", "\"humanoid15\""),
             _ => ("task", "\"height\""),
         };
-        let accepts = |text: &str| load(&[robot, (spec.name, text)]).is_ok();
+        let with = |text: &str| {
+            let mut pairs: Vec<(&str, &str)> = companions(spec.name, "");
+            pairs.extend([robot, (spec.name, text)]);
+            load(&pairs)
+        };
+        let accepts = |text: &str| with(text).is_ok();
         assert!(accepts("0.3"), "{}", spec.name);
         assert_eq!(accepts("0.0"), lower == Lower::NonNegative, "{}", spec.name);
         for bad in ["-0.1", "nan", "inf", "-inf"] {
-            let e = load(&[robot, (spec.name, bad)]).expect_err("outside the bound");
+            let e = with(bad).expect_err("outside the bound");
             assert!(e.contains(lower.bound()), "{e}");
         }
         checked += 1;
     }
-    assert_eq!(checked, 5);
+    assert_eq!(checked, 9);
 }
 
 /// Every field a config writes has a spec, and every spec is a key the loader takes.

@@ -34,6 +34,27 @@ const TREE_TARGETS: KeyDefault = KeyDefault::Derived(
      robot task`)",
 );
 
+/// The default of a key of online learning only: set in a batch config, it is refused.
+macro_rules! online {
+    ($value:literal) => {
+        KeyDefault::PerLearning {
+            batch: &KeyDefault::Derived("none (online only)"),
+            online: &KeyDefault::Value($value),
+        }
+    };
+}
+
+/// The keys only online learning reads.
+pub const ONLINE_KEYS: &[&str] = &[
+    "exploration_sigma",
+    "sigma_delta",
+    "movement_steps",
+    "home_probability",
+    "llm_radius_m",
+    "samples",
+    "eval_every_samples",
+];
+
 /// Every key, in the order they are documented.
 pub const SPECS: &[KeySpec] = &[
     KeySpec {
@@ -213,8 +234,12 @@ pub const SPECS: &[KeySpec] = &[
         name: "learning_rate",
         kind: Kind::Number(Lower::Positive),
         unit: None,
-        default: same("0.2"),
-        meaning: "η of the gradient solver: its step on the weighted error (eq. 14)",
+        default: KeyDefault::PerLearning {
+            batch: &same("0.2"),
+            online: &same("0.5"),
+        },
+        meaning: "η of the gradient solver: its step on the weighted error (eq. 14); online, \
+                  of every sample's step on the local linear map",
     },
     KeySpec {
         name: "gradient_scale",
@@ -350,6 +375,75 @@ pub const SPECS: &[KeySpec] = &[
         unit: Some("rad"),
         default: KeyDefault::Derived("no limits"),
         meaning: "the planar arm's limits, the same for every joint",
+    },
+    KeySpec {
+        name: "learning",
+        kind: Kind::Choice(&["batch", "online"]),
+        unit: None,
+        default: same("\"batch\""),
+        meaning: "`batch` (epochs of V paths, the 2010 algorithm) or `online` (online goal \
+                  babbling: learning from every sample along continuous movements); online \
+                  ignores the batch keys (strategy, solver, degree, variations, epochs, \
+                  eval_every, range, paths) and refuses sensory noise",
+    },
+    KeySpec {
+        name: "inverse_model",
+        kind: Kind::Choice(&["polynomial", "llm"]),
+        unit: None,
+        default: KeyDefault::PerLearning {
+            batch: &KeyDefault::Derived("polynomial (batch learning's only model)"),
+            online: &same("\"llm\""),
+        },
+        meaning: "g(x*): `polynomial` (M·Φ^P, batch) or `llm` (a local linear map, online)",
+    },
+    KeySpec {
+        name: "exploration_sigma",
+        kind: Kind::Number(Lower::Positive),
+        unit: Some("rad; normalised units on a tree robot"),
+        default: online!("0.1"),
+        meaning: "σ of the online exploration q = g(x*) + A·x* + b, A and b a slow random walk",
+    },
+    KeySpec {
+        name: "sigma_delta",
+        kind: Kind::Number(Lower::NonNegative),
+        unit: None,
+        default: online!("0.1"),
+        meaning: "σ_Δ / σ: the walk's step per sample, as a share of σ",
+    },
+    KeySpec {
+        name: "movement_steps",
+        kind: count(1, 100_000),
+        unit: None,
+        default: online!("25"),
+        meaning: "samples of one online movement, to a goal or home",
+    },
+    KeySpec {
+        name: "home_probability",
+        kind: Kind::Number(Lower::NonNegative),
+        unit: None,
+        default: online!("0.1"),
+        meaning: "the chance of returning home after a goal (at most 1; never twice in a row)",
+    },
+    KeySpec {
+        name: "llm_radius_m",
+        kind: Kind::Number(Lower::Positive),
+        unit: Some("m"),
+        default: online!("0.1"),
+        meaning: "the local linear map's radius: prototype distance and Gaussian width",
+    },
+    KeySpec {
+        name: "samples",
+        kind: count(1, 1_000_000_000_000),
+        unit: None,
+        default: online!("50000"),
+        meaning: "samples per online trial",
+    },
+    KeySpec {
+        name: "eval_every_samples",
+        kind: count(1, 1_000_000_000_000),
+        unit: None,
+        default: online!("1000"),
+        meaning: "samples between evaluations of the error online (sample 0 and the last too)",
     },
 ];
 

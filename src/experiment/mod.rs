@@ -20,6 +20,8 @@ pub mod key_spec;
 #[cfg(test)]
 mod key_spec_tests;
 pub mod keys;
+pub mod learning;
+pub mod online_trial;
 pub mod output;
 pub mod output_dir;
 pub mod output_files;

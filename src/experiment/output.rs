@@ -192,14 +192,16 @@ fn refuse_special(path: &Path) -> std::io::Result<()> {
     ))
 }
 
-/// `trial,epoch,error_mean_m,error_rms_m`, one row per evaluation.
+/// `trial,epoch,samples,error_mean_m,error_rms_m`, one row per evaluation; `samples` puts
+/// batch and online learning on one axis (online, `epoch` counts samples too).
 pub fn curves_csv(trials: &[TrialResult]) -> String {
-    let mut csv = CsvText::new(&["trial", "epoch", "error_mean_m", "error_rms_m"]);
+    let mut csv = CsvText::new(&["trial", "epoch", "samples", "error_mean_m", "error_rms_m"]);
     for t in trials {
         for p in &t.curve {
             csv.row([
                 t.trial.to_string(),
                 p.epoch.to_string(),
+                p.samples.to_string(),
                 p.error.mean_m.to_string(),
                 p.error.rms_m.to_string(),
             ]);
@@ -245,7 +247,11 @@ pub fn final_error_line(spread_m: Option<Spread>) -> String {
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Summary {
     pub trials: usize,
+    /// Epochs per trial; online, samples per trial.
     pub epochs: u64,
+    /// Samples per trial, for online learning (its `epochs` count samples too).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub samples: Option<u64>,
     pub diverged: usize,
     /// Over the trials that did not diverge; null when all did.
     pub final_error_m: Option<Spread>,
@@ -272,6 +278,7 @@ impl Summary {
         Self {
             trials: trials.len(),
             epochs,
+            samples: None,
             diverged: trials.iter().filter(|t| t.diverged_at.is_some()).count(),
             final_error_m: Spread::of(&finals),
             wall_secs,
@@ -282,6 +289,12 @@ impl Summary {
             },
             reachable_share: None,
         }
+    }
+
+    /// For online learning, whose trials are `samples` long.
+    pub fn online(mut self, samples: u64) -> Self {
+        self.samples = Some(samples);
+        self
     }
 
     /// With the share of X* the robot reaches from home.
@@ -297,8 +310,12 @@ impl Summary {
             Some(share) if share < 1.0 => format!(" ({:.0} % of X* reachable)", 100.0 * share),
             _ => String::new(),
         };
+        let unit = match self.samples {
+            Some(_) => "samples",
+            None => "epochs",
+        };
         format!(
-            "{} trials × {} epochs: {errors}{reach}; {} diverged; {:.1} s ({:.0} epochs/s)",
+            "{} trials × {} {unit}: {errors}{reach}; {} diverged; {:.1} s ({:.0} {unit}/s)",
             self.trials, self.epochs, self.diverged, self.wall_secs, self.epochs_per_sec
         )
     }

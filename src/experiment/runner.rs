@@ -5,6 +5,7 @@ use std::time::Instant;
 
 use super::budget::trials_at_once;
 use super::config::Config;
+use super::learning::Learning;
 use super::output::{Summary, curves_csv};
 use super::output_dir::OutputDir;
 use super::output_files::{RUN_FILES, trial_model_file};
@@ -16,8 +17,9 @@ use crate::ik::IkModel;
 pub struct RunResult {
     pub trials: Vec<TrialResult>,
     pub summary: Summary,
-    /// The model each trial learned by its end, in trial order.
-    pub models: Vec<LearnedModel>,
+    /// The model each trial learned by its end, in trial order; none online (the model
+    /// format has no local linear map yet).
+    pub models: Vec<Option<LearnedModel>>,
 }
 
 /// Every trial of `config`, in trial order whatever the thread count (each trial has its own
@@ -36,14 +38,21 @@ pub fn run_trials_with(
     let start = Instant::now();
     let trials: Vec<usize> = (0..config.trials).collect();
     let at_once = trials_at_once(config.epoch_values());
-    let (trials, models): (Vec<TrialResult>, Vec<LearnedModel>) =
+    let (trials, models): (Vec<TrialResult>, Vec<Option<LearnedModel>>) =
         map_in_waves(&trials, at_once, |&trial| {
             run_trial_keeping_model(config, trial, progress)
         })
         .into_iter()
         .unzip();
-    let summary = Summary::new(&trials, config.epochs, start.elapsed().as_secs_f64())
-        .with_reachable_share(reachable_share);
+    let mut summary = Summary::new(
+        &trials,
+        config.trial_length(),
+        start.elapsed().as_secs_f64(),
+    )
+    .with_reachable_share(reachable_share);
+    if config.learning == Learning::Online {
+        summary = summary.online(config.trial_length());
+    }
     RunResult {
         trials,
         summary,
@@ -61,6 +70,7 @@ pub fn write_run(out: &OutputDir, config: &Config, result: &RunResult) -> std::i
         .iter()
         .zip(&result.models)
         .filter(|(trial, _)| trial.diverged_at.is_none())
+        .filter_map(|(trial, model)| Some((trial, model.as_ref()?)))
         .map(|(trial, model)| {
             let epochs = trial.curve.last().map_or(0, |p| p.epoch);
             let file = IkModel::from_learned(config, model, trial.trial, epochs)

@@ -463,6 +463,7 @@ mod tests {
             curve: vec![
                 CurvePoint {
                     epoch: 0,
+                    samples: 0,
                     error: PerformanceError {
                         mean_m: 0.1 + 0.2,
                         rms_m: std::f64::consts::PI / 7.0,
@@ -471,6 +472,7 @@ mod tests {
                 },
                 CurvePoint {
                     epoch: 50,
+                    samples: 50 * 7,
                     error: PerformanceError {
                         mean_m: 5e-324,
                         rms_m: 1.0 / 3.0,
@@ -482,7 +484,7 @@ mod tests {
         };
         let text = serde_json::to_string(&TrialRecord::new("fig7a", 2, &result)).expect("json");
         let back: TrialRecord = serde_json::from_str(&text).expect("reads");
-        let back = back.result();
+        let back = back.result(7);
         assert_eq!(back, result);
         for (a, b) in back.curve.iter().zip(&result.curve) {
             assert_eq!(a.error.mean_m.to_bits(), b.error.mean_m.to_bits());

@@ -99,8 +99,16 @@ impl Sweep {
     pub fn total_epochs(&self) -> u64 {
         self.points
             .iter()
-            .map(|p| p.config.trials as u64 * p.config.epochs)
+            .map(|p| p.config.trials as u64 * p.config.trial_length())
             .sum()
+    }
+
+    /// An error naming `what` if a value of this sweep learns online, which `what` does not
+    /// support yet.
+    pub fn refuse_online(&self, what: &str) -> Result<(), super::error::ConfigError> {
+        self.points
+            .iter()
+            .try_for_each(|p| p.config.refuse_online(what))
     }
 
     /// Every trial of every value; `progress` receives epochs completed, from any thread.
@@ -171,9 +179,9 @@ impl Sweep {
     pub fn run_keeping_models(
         &self,
         progress: &(dyn Fn(u64) + Sync),
-    ) -> (Vec<SweepRun>, Vec<Vec<LearnedModel>>) {
+    ) -> (Vec<SweepRun>, Vec<Vec<Option<LearnedModel>>>) {
         let units = self.units();
-        let (results, models): (Vec<(usize, TrialResult)>, Vec<LearnedModel>) =
+        let (results, models): (Vec<(usize, TrialResult)>, Vec<Option<LearnedModel>>) =
             map_in_waves(&units, self.trials_at_once(), |&(i, t)| {
                 let (result, model) = run_trial_keeping_model(&self.points[i].config, t, progress);
                 ((i, result), model)
@@ -181,7 +189,7 @@ impl Sweep {
             .into_iter()
             .unzip();
         let runs = self.assemble(results).expect("every unit was run");
-        let mut by_value: Vec<Vec<LearnedModel>> = vec![Vec::new(); self.points.len()];
+        let mut by_value: Vec<Vec<Option<LearnedModel>>> = vec![Vec::new(); self.points.len()];
         for ((i, _), model) in units.into_iter().zip(models) {
             by_value[i].push(model);
         }
@@ -309,7 +317,7 @@ pub fn write_sweep(
     out: &super::output_dir::OutputDir,
     sweep: &Sweep,
     runs: &[SweepRun],
-    models: Option<&[Vec<LearnedModel>]>,
+    models: Option<&[Vec<Option<LearnedModel>>]>,
     wall_secs: f64,
 ) -> std::io::Result<SweepSummary> {
     let summary = SweepSummary::new(&sweep.key, runs, wall_secs);
@@ -317,9 +325,9 @@ pub fn write_sweep(
     for (value, (run, models)) in runs.iter().zip(models.unwrap_or_default()).enumerate() {
         let config = &sweep.points[value].config;
         for (trial, model) in run.trials.iter().zip(models) {
-            if trial.diverged_at.is_some() {
+            let (None, Some(model)) = (trial.diverged_at, model) else {
                 continue;
-            }
+            };
             let epochs = trial.curve.last().map_or(0, |p| p.epoch);
             let file = IkModel::from_learned(config, model, trial.trial, epochs)
                 .map_err(std::io::Error::other)?;
@@ -347,9 +355,16 @@ pub fn write_sweep(
 }
 
 /// The columns of `sweep.csv`; figures add `elapsed_secs` (a trial's own time to that epoch).
-const COLUMNS: [&str; 5] = ["value", "trial", "epoch", "error_mean_m", "error_rms_m"];
+const COLUMNS: [&str; 6] = [
+    "value",
+    "trial",
+    "epoch",
+    "samples",
+    "error_mean_m",
+    "error_rms_m",
+];
 
-/// `value,trial,epoch,error_mean_m,error_rms_m[,elapsed_secs]`, one row per evaluation; a value
+/// `value,trial,epoch,samples,error_mean_m,error_rms_m[,elapsed_secs]`, one row per evaluation; a value
 /// holding a comma or a quote (`[0, 0.5]`) is quoted.
 pub fn sweep_csv(runs: &[SweepRun], with_elapsed: bool) -> String {
     let elapsed: &[&str] = if with_elapsed { &["elapsed_secs"] } else { &[] };
@@ -361,6 +376,7 @@ pub fn sweep_csv(runs: &[SweepRun], with_elapsed: bool) -> String {
                     run.label.clone(),
                     t.trial.to_string(),
                     p.epoch.to_string(),
+                    p.samples.to_string(),
                     p.error.mean_m.to_string(),
                     p.error.rms_m.to_string(),
                 ];
@@ -402,13 +418,14 @@ pub fn parse_sweep_csv(text: &str, sweep: &Sweep) -> Option<Vec<SweepRun>> {
         .collect();
     for row in rows {
         let f: Vec<&str> = row.iter().collect();
-        let [label, trial, epoch, mean, rms, elapsed] = f[..] else {
+        let [label, trial, epoch, samples, mean, rms, elapsed] = f[..] else {
             return None;
         };
         let run = runs.iter_mut().find(|r| r.label == label)?;
         let trial = run.trials.get_mut(trial.parse::<usize>().ok()?)?;
         trial.curve.push(CurvePoint {
             epoch: epoch.parse().ok()?,
+            samples: samples.parse().ok()?,
             error: PerformanceError {
                 mean_m: mean.parse().ok()?,
                 rms_m: rms.parse().ok()?,

@@ -132,7 +132,13 @@ pub fn merge_sweep(parts: &[Part]) -> Result<(Sweep, Vec<SweepRun>, f64), MergeE
     let mut secs = 0.0;
     for part in parts {
         secs += part.manifest.seconds.get(RUN).copied().unwrap_or(0.0);
-        results.extend(part.trials_of(RUN).map(|t| (t.point, t.result())));
+        results.extend(part.trials_of(RUN).map(|t| {
+            let epoch_samples = sweep
+                .points
+                .get(t.point)
+                .map_or(0, |p| p.config.epoch_samples());
+            (t.point, t.result(epoch_samples))
+        }));
     }
     let runs = sweep.assemble(results).ok_or_else(|| MergeError::Damaged {
         dir: parts[0].dir.clone(),

@@ -5,11 +5,15 @@ use std::time::Instant;
 use crate::engine::{LearnedModel, Learner, PerformanceError, StepOutcome};
 
 use super::config::Config;
+use super::learning::Learning;
+use super::online_trial::run_online_trial;
 
-/// The performance error at one epoch.
+/// The performance error at one epoch (online: at one sample, `epoch` counting samples too).
 #[derive(Clone, Copy, Debug)]
 pub struct CurvePoint {
     pub epoch: u64,
+    /// The samples learned from by then: epochs × an epoch's samples in batch learning.
+    pub samples: u64,
     pub error: PerformanceError,
     /// The trial's own time from its start to this evaluation (evaluations included).
     pub elapsed_secs: f64,
@@ -19,7 +23,7 @@ pub struct CurvePoint {
 /// machine, the rest is determined by the config and seed.
 impl PartialEq for CurvePoint {
     fn eq(&self, other: &Self) -> bool {
-        self.epoch == other.epoch && self.error == other.error
+        self.epoch == other.epoch && self.samples == other.samples && self.error == other.error
     }
 }
 
@@ -48,17 +52,23 @@ pub fn run_trial(config: &Config, trial: usize, progress: &(dyn Fn(u64) + Sync))
     run_trial_keeping_model(config, trial, progress).0
 }
 
-/// [`run_trial`], and the model the trial learned by its end.
+/// [`run_trial`], and the model the trial learned by its end (none online: the model format
+/// has no local linear map yet). `progress` counts epochs, or samples online.
 pub fn run_trial_keeping_model(
     config: &Config,
     trial: usize,
     progress: &(dyn Fn(u64) + Sync),
-) -> (TrialResult, LearnedModel) {
+) -> (TrialResult, Option<LearnedModel>) {
+    if config.learning == Learning::Online {
+        return (run_online_trial(config, trial, progress), None);
+    }
     let start = Instant::now();
     let mut learner =
         Learner::new(config.learner_params(), config.seed, trial as u64).without_samples();
+    let epoch_samples = config.epoch_samples();
     let mut curve = vec![CurvePoint {
         epoch: 0,
+        samples: 0,
         error: learner.error(),
         elapsed_secs: start.elapsed().as_secs_f64(),
     }];
@@ -75,6 +85,7 @@ pub fn run_trial_keeping_model(
         }
         curve.push(CurvePoint {
             epoch: learner.epoch(),
+            samples: learner.epoch() * epoch_samples,
             error,
             elapsed_secs: start.elapsed().as_secs_f64(),
         });
@@ -84,5 +95,5 @@ pub fn run_trial_keeping_model(
         curve,
         diverged_at,
     };
-    (result, learner.model().clone())
+    (result, Some(learner.model().clone()))
 }

@@ -32,7 +32,8 @@ impl TrialRecord {
         }
     }
 
-    pub fn result(&self) -> TrialResult {
+    /// The trial, its samples worked out as epochs × `epoch_samples` (shards are batch only).
+    pub fn result(&self, epoch_samples: u64) -> TrialResult {
         TrialResult {
             trial: self.trial,
             curve: self
@@ -40,6 +41,7 @@ impl TrialRecord {
                 .iter()
                 .map(|&(epoch, mean_m, rms_m, elapsed_secs)| CurvePoint {
                     epoch,
+                    samples: epoch * epoch_samples,
                     error: PerformanceError { mean_m, rms_m },
                     elapsed_secs,
                 })

@@ -12,6 +12,7 @@ pub fn trial(trial: usize, curve_m: &[(u64, f64)], diverged_at: Option<u64>) -> 
             .iter()
             .map(|&(epoch, mean_m)| CurvePoint {
                 epoch,
+                samples: 0,
                 error: PerformanceError {
                     mean_m,
                     rms_m: mean_m,

@@ -316,7 +316,15 @@ pub fn merge(parts: &[Part], checked: CheckedPlan, out: &OutputDir) -> Result<Me
         let Some(sweep) = sweep else { continue };
         let results = parts
             .iter()
-            .flat_map(|p| p.trials_of(figure.id).map(|t| (t.point, t.result())))
+            .flat_map(|p| {
+                p.trials_of(figure.id).map(|t| {
+                    let epoch_samples = sweep
+                        .points
+                        .get(t.point)
+                        .map_or(0, |p| p.config.epoch_samples());
+                    (t.point, t.result(epoch_samples))
+                })
+            })
             .collect();
         let runs = sweep.assemble(results).ok_or_else(|| MergeError::Damaged {
             dir: parts[0].dir.clone(),

@@ -1,0 +1,175 @@
+//! Which learning a config runs: batch epochs (the 2010 algorithm) or online goal babbling,
+//! learning from every sample as it is made; and the keys that mean something for only one.
+
+use serde::Serialize;
+
+use super::config::Config;
+use super::error::ConfigError;
+use super::toml_values::check_number;
+use crate::engine::Strategy;
+
+/// `learning`: how the inverse model learns.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Learning {
+    /// Epochs of V perturbed paths, fitted together (Rolf, Steil, Gienger 2010).
+    #[default]
+    Batch,
+    /// One sample at a time along continuous movements (Rolf, Steil, Gienger 2011).
+    Online,
+}
+
+/// `inverse_model`: what g(x*) is.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum InverseModel {
+    /// g(x*) = M·Φ^P(x*).
+    Polynomial,
+    /// A local linear map.
+    Llm,
+}
+
+/// The online keys' defaults, filled in by `resolve` when learning is online.
+pub const ONLINE_LEARNING_RATE: f64 = 0.5;
+pub const EXPLORATION_SIGMA: f64 = 0.1;
+pub const SIGMA_DELTA: f64 = 0.1;
+pub const MOVEMENT_STEPS: usize = 25;
+pub const HOME_PROBABILITY: f64 = 0.1;
+pub const LLM_RADIUS_M: f64 = 0.1;
+pub const SAMPLES: u64 = 50_000;
+pub const EVAL_EVERY_SAMPLES: u64 = 1000;
+
+impl Config {
+    /// The online-only keys this config sets, by name.
+    fn online_keys_set(&self) -> Vec<&'static str> {
+        [
+            ("exploration_sigma", self.exploration_sigma.is_some()),
+            ("sigma_delta", self.sigma_delta.is_some()),
+            ("movement_steps", self.movement_steps.is_some()),
+            ("home_probability", self.home_probability.is_some()),
+            ("llm_radius_m", self.llm_radius_m.is_some()),
+            ("samples", self.samples.is_some()),
+            ("eval_every_samples", self.eval_every_samples.is_some()),
+        ]
+        .into_iter()
+        .filter_map(|(key, set)| set.then_some(key))
+        .collect()
+    }
+
+    /// Online keys in a batch config are refused (nothing would read them); batch keys in an
+    /// online config are ignored, as presets and config files for batch learning state them.
+    /// What online learning does not do yet is refused.
+    pub(super) fn check_learning(&self) -> Result<(), ConfigError> {
+        match self.learning {
+            Learning::Batch => {
+                if let Some(key) = self.online_keys_set().first() {
+                    return Err(ConfigError::range(
+                        key,
+                        "is a key of online learning; set learning = \"online\" to use it",
+                    ));
+                }
+                if self.inverse_model == Some(InverseModel::Llm) {
+                    return Err(ConfigError::range(
+                        "inverse_model",
+                        "batch learning fits the polynomial; the local linear map (llm) \
+                         learns with learning = \"online\"",
+                    ));
+                }
+                Ok(())
+            }
+            Learning::Online => self.check_online(),
+        }
+    }
+
+    fn check_online(&self) -> Result<(), ConfigError> {
+        if self.inverse_model == Some(InverseModel::Polynomial) {
+            return Err(ConfigError::range(
+                "inverse_model",
+                "online learning supports the local linear map (llm) only, so far; the \
+                 polynomial learns with learning = \"batch\"",
+            ));
+        }
+        if self.strategy != Strategy::Goal {
+            return Err(ConfigError::range(
+                "strategy",
+                "online learning is goal babbling (strategy = \"goal\"); motor and direct \
+                 exploration learn with learning = \"batch\"",
+            ));
+        }
+        if self.noise_effector_m != 0.0 || self.noise_joint_rad != 0.0 {
+            let key = match self.noise_effector_m != 0.0 {
+                true => "noise_effector_m",
+                false => "noise_joint_rad",
+            };
+            return Err(ConfigError::range(
+                key,
+                "online learning has no sensory noise yet; it is 0 there, or learn with \
+                 learning = \"batch\"",
+            ));
+        }
+        for (key, x) in [
+            ("exploration_sigma", self.exploration_sigma),
+            ("sigma_delta", self.sigma_delta),
+            ("home_probability", self.home_probability),
+            ("llm_radius_m", self.llm_radius_m),
+        ] {
+            if let Some(x) = x {
+                check_number(key, x)?;
+            }
+        }
+        if let Some(p) = self.home_probability
+            && p > 1.0
+        {
+            return Err(ConfigError::range(
+                "home_probability",
+                format!("is a probability, from 0 to 1; got {p}"),
+            ));
+        }
+        Ok(())
+    }
+
+    /// The online keys' defaults, where a key is unset and learning is online.
+    pub(super) fn resolve_online(&mut self) {
+        if self.learning != Learning::Online {
+            return;
+        }
+        self.inverse_model.get_or_insert(InverseModel::Llm);
+        self.exploration_sigma.get_or_insert(EXPLORATION_SIGMA);
+        self.sigma_delta.get_or_insert(SIGMA_DELTA);
+        self.movement_steps.get_or_insert(MOVEMENT_STEPS);
+        self.home_probability.get_or_insert(HOME_PROBABILITY);
+        self.llm_radius_m.get_or_insert(LLM_RADIUS_M);
+        self.samples.get_or_insert(SAMPLES);
+        self.eval_every_samples.get_or_insert(EVAL_EVERY_SAMPLES);
+    }
+
+    /// A trial's length in its own steps: epochs in batch learning, samples online.
+    pub fn trial_length(&self) -> u64 {
+        match self.learning {
+            Learning::Batch => self.epochs,
+            Learning::Online => self.samples.unwrap_or(SAMPLES),
+        }
+    }
+
+    /// What [`trial_length`](Self::trial_length) counts: "epochs" or "samples".
+    pub fn length_unit(&self) -> &'static str {
+        match self.learning {
+            Learning::Batch => "epochs",
+            Learning::Online => "samples",
+        }
+    }
+
+    /// An error naming `what` if this config learns online, which it does not support yet.
+    pub fn refuse_online(&self, what: &str) -> Result<(), ConfigError> {
+        match self.learning {
+            Learning::Batch => Ok(()),
+            Learning::Online => Err(ConfigError::range(
+                "learning",
+                format!(
+                    "{what} supports learning = \"batch\" only, so far; online learning runs \
+                     with `babble run` and `babble sweep`"
+                ),
+            )),
+        }
+    }
+}

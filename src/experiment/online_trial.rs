@@ -1,0 +1,71 @@
+//! One online trial: an online learner run for the configured samples, evaluated along the way.
+
+use std::time::Instant;
+
+use super::config::Config;
+use super::learning;
+use super::trial::{CurvePoint, TrialResult};
+use crate::engine::learn::online::online_learner::{OnlineLearner, OnlineParams};
+
+impl Config {
+    /// The online learner's view of this config.
+    pub fn online_params(&self) -> OnlineParams {
+        let params = self.learner_params();
+        OnlineParams {
+            goals: params.targets.evaluation_points(),
+            robot: params.robot,
+            observation: params.observation,
+            home: params.home,
+            exploration_sigma: self
+                .exploration_sigma
+                .unwrap_or(learning::EXPLORATION_SIGMA),
+            sigma_delta: self.sigma_delta.unwrap_or(learning::SIGMA_DELTA),
+            movement_steps: self.movement_steps.unwrap_or(learning::MOVEMENT_STEPS),
+            home_probability: self.home_probability.unwrap_or(learning::HOME_PROBABILITY),
+            radius_m: self.llm_radius_m.unwrap_or(learning::LLM_RADIUS_M),
+            learning_rate: self.learning_rate,
+        }
+    }
+}
+
+/// Runs online trial `trial` of `config`: errors at sample 0, every `eval_every_samples` and
+/// the last; `progress` is told the samples since it was last called. Each curve point's
+/// epoch is its sample count, online learning having no epochs.
+pub fn run_online_trial(
+    config: &Config,
+    trial: usize,
+    progress: &(dyn Fn(u64) + Sync),
+) -> TrialResult {
+    let start = Instant::now();
+    let total = config.trial_length();
+    let every = config
+        .eval_every_samples
+        .unwrap_or(learning::EVAL_EVERY_SAMPLES)
+        .max(1);
+    let mut learner = OnlineLearner::new(config.online_params(), config.seed, trial as u64);
+    let point = |learner: &OnlineLearner, error| CurvePoint {
+        epoch: learner.samples(),
+        samples: learner.samples(),
+        error,
+        elapsed_secs: start.elapsed().as_secs_f64(),
+    };
+    let mut curve = vec![point(&learner, learner.error())];
+    let mut diverged_at = None;
+    while learner.samples() < total {
+        let chunk = every.min(total - learner.samples());
+        learner.run(chunk);
+        progress(chunk);
+        let error = learner.error();
+        if !error.is_finite() {
+            diverged_at = Some(learner.samples());
+            progress(total - learner.samples());
+            break;
+        }
+        curve.push(point(&learner, error));
+    }
+    TrialResult {
+        trial,
+        curve,
+        diverged_at,
+    }
+}
