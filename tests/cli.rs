@@ -57,7 +57,10 @@ fn run_writes_config_curves_and_summary() {
 
     let csv = std::fs::read_to_string(out.join("curves.csv")).expect("curves");
     let mut lines = csv.lines();
-    assert_eq!(lines.next(), Some("trial,epoch,error_mean_m,error_rms_m"));
+    assert_eq!(
+        lines.next(),
+        Some("trial,epoch,samples,error_mean_m,error_rms_m")
+    );
     let rows: Vec<Vec<f64>> = lines
         .map(|l| l.split(',').map(|v| v.parse().expect("number")).collect())
         .collect();
@@ -67,9 +70,14 @@ fn run_writes_config_curves_and_summary() {
         "epochs 0, 100, 200, 300, 400 for each trial"
     );
     for r in &rows {
-        assert!(r[3] >= r[2] && r[2] >= 0.0, "RMS ≥ mean ≥ 0");
+        assert!(r[4] >= r[3] && r[3] >= 0.0, "RMS ≥ mean ≥ 0");
+        assert_eq!(
+            r[2],
+            r[1] * 20.0 * 26.0,
+            "samples: 20 paths of 26 per epoch"
+        );
     }
-    assert!(rows[4][2] < rows[0][2], "the error falls");
+    assert!(rows[4][3] < rows[0][3], "the error falls");
 
     let summary: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).expect("summary"))
@@ -912,9 +920,9 @@ fn a_run_on_the_reference_engine_gives_the_same_curve() {
     assert_eq!(lanes.len(), reference.len());
     for (a, b) in lanes.iter().zip(&reference) {
         assert_eq!(a[1], b[1], "the same epochs");
-        assert!((a[2] - b[2]).abs() <= 1e-9 * b[2], "{a:?} against {b:?}");
+        assert!((a[3] - b[3]).abs() <= 1e-9 * b[3], "{a:?} against {b:?}");
     }
-    assert!(lanes[3][2] < lanes[0][2], "the curve falls");
+    assert!(lanes[3][3] < lanes[0][3], "the curve falls");
     assert_eq!(reference_config["engine"].as_str(), Some("reference"));
     assert!(!lanes_config.contains_key("engine"));
     let refused = dir.path().join("refused");

@@ -54,14 +54,29 @@ const CASES: &[(&str, &str)] = &[
 
 const TOLERANCE: f64 = 1e-9;
 
-/// (trial, epoch, mean, rms) rows of a curves.csv.
+/// (trial, epoch, mean, rms) rows of a curves.csv, its columns found by name (the reference
+/// files predate the `samples` column).
 fn curve(text: &str) -> Vec<(String, String, f64, f64)> {
-    text.lines()
-        .skip(1)
+    let mut lines = text.lines();
+    let header: Vec<&str> = lines.next().expect("a header").split(',').collect();
+    let column = |name: &str| {
+        header
+            .iter()
+            .position(|h| *h == name)
+            .unwrap_or_else(|| panic!("no column {name}"))
+    };
+    let [trial, epoch, mean, rms] =
+        ["trial", "epoch", "error_mean_m", "error_rms_m"].map(|name| column(name));
+    lines
         .map(|line| {
             let f: Vec<&str> = line.split(',').collect();
             let number = |s: &str| s.parse::<f64>().unwrap_or_else(|e| panic!("{line}: {e}"));
-            (f[0].to_owned(), f[1].to_owned(), number(f[2]), number(f[3]))
+            (
+                f[trial].to_owned(),
+                f[epoch].to_owned(),
+                number(f[mean]),
+                number(f[rms]),
+            )
         })
         .collect()
 }

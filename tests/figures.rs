@@ -139,6 +139,7 @@ fn mean_curves(csv: &str) -> Vec<(String, Vec<(u64, f64)>)> {
             "value",
             "trial",
             "epoch",
+            "samples",
             "error_mean_m",
             "error_rms_m",
             "elapsed_secs"
@@ -149,7 +150,7 @@ fn mean_curves(csv: &str) -> Vec<(String, Vec<(u64, f64)>)> {
     let mut curves: Vec<(String, Sums)> = Vec::new();
     for r in rows {
         let epoch: u64 = r[2].parse().expect("epoch");
-        let error: f64 = r[3].parse().expect("error");
+        let error: f64 = r[4].parse().expect("error");
         assert!(error.is_finite() && error >= 0.0);
         if curves.last().is_none_or(|(v, _)| *v != r[0]) {
             curves.push((r[0].clone(), Vec::new()));
@@ -454,12 +455,12 @@ fn a_second_run_reuses_the_data_and_force_reruns() {
     );
     let last = lines.last().expect("rows");
     let mut fields: Vec<String> = last.split(',').map(String::from).collect();
-    let error: f64 = fields[3].parse().expect("error_mean_m");
-    fields[3] = (2.0 * error).to_string();
+    let error: f64 = fields[4].parse().expect("error_mean_m");
+    fields[4] = (2.0 * error).to_string();
     let now = read(&dir.path().join("fig7b.csv"));
     let now_last = now.lines().last().expect("rows").to_string();
     let mut now_fields: Vec<String> = now_last.split(',').map(String::from).collect();
-    now_fields[3] = fields[3].clone();
+    now_fields[4] = fields[4].clone();
     std::fs::write(
         dir.path().join("fig7b.csv"),
         now.replace(&now_last, &now_fields.join(",")),
@@ -503,7 +504,14 @@ fn sweep_writes_csv_and_summary_per_value() {
     let (header, rows) = csv_rows(&read(&out.join("sweep.csv")));
     assert_eq!(
         header,
-        ["value", "trial", "epoch", "error_mean_m", "error_rms_m"]
+        [
+            "value",
+            "trial",
+            "epoch",
+            "samples",
+            "error_mean_m",
+            "error_rms_m"
+        ]
     );
     assert!(
         rows.iter()

@@ -199,9 +199,9 @@ fn list_values_stay_one_field_of_sweep_csv_whole_and_merged() {
             let rows = csv_rows(&text);
             assert_eq!(
                 rows[0].join(","),
-                "value,trial,epoch,error_mean_m,error_rms_m"
+                "value,trial,epoch,samples,error_mean_m,error_rms_m"
             );
-            assert!(rows.iter().all(|r| r.len() == 5), "{param}:\n{text}");
+            assert!(rows.iter().all(|r| r.len() == 6), "{param}:\n{text}");
             let mut seen: Vec<&str> = rows[1..].iter().map(|r| r[0].as_str()).collect();
             seen.dedup();
             assert_eq!(seen, labels, "{param}:\n{text}");

@@ -144,6 +144,7 @@ mod tests {
         GradientScale, InputConditioning, RangeUnit, Strategy, VariationAmplitude,
     };
     use crate::experiment::config::{Axis, KEYS};
+    use crate::experiment::keys::ONLINE_KEYS;
 
     fn load(preset: Option<&str>, sets: &[&str]) -> Result<Config, ConfigError> {
         ConfigSource {
@@ -323,10 +324,27 @@ mod tests {
                     | "engine"
                     | "weighting"
                     | "range_normalised"
-            )
+                    | "learning"
+                    | "inverse_model"
+            ) && !ONLINE_KEYS.contains(k)
         }) {
             assert!(table.contains_key(*key), "resolved config lists `{key}`");
         }
+        assert_eq!(Config::from_table(&table).expect("reloads"), c);
+    }
+
+    #[test]
+    fn an_online_config_round_trips_with_its_keys() {
+        let c = load(
+            Some("fig8-position"),
+            &["learning=\"online\"", "samples=2000"],
+        )
+        .expect("valid");
+        let table: toml::Table = c.to_toml().parse().expect("valid TOML");
+        for key in ONLINE_KEYS.iter().chain(&["learning", "inverse_model"]) {
+            assert!(table.contains_key(*key), "resolved config lists `{key}`");
+        }
+        assert_eq!(table.get("samples"), Some(&toml::Value::Integer(2000)));
         assert_eq!(Config::from_table(&table).expect("reloads"), c);
     }
 

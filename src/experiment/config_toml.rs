@@ -1,6 +1,7 @@
 //! A resolved config written out as TOML, to load back equal.
 
 use super::config::Config;
+use super::learning::Learning;
 use crate::engine::{InputConditioning, Weighting};
 
 impl Config {
@@ -10,7 +11,7 @@ impl Config {
     /// `targets_z`) and `observe` and `input_conditioning` where they hold their defaults, so
     /// it reads as it did before robots were keys and earlier results stay comparable by their
     /// config. A tree robot's leaves out `joints`, which its robot sets. Either leaves out
-    /// `engine` and `weighting` where they hold their defaults, for the same reason.
+    /// `engine`, `weighting` and `learning` where they hold their defaults, for the same reason.
     pub fn to_toml(&self) -> String {
         let mut table = match toml::Table::try_from(self) {
             Ok(table) => table,
@@ -21,6 +22,9 @@ impl Config {
         }
         if self.weighting == Weighting::PAPER {
             table.remove("weighting");
+        }
+        if self.learning == Learning::Batch {
+            table.remove("learning");
         }
         if self.loaded_robot.is_some() {
             table.remove("joints");

@@ -182,7 +182,7 @@ impl KeyDefault {
                 tree.describe(value)
             ),
             KeyDefault::PerLearning { batch, online } => format!(
-                "{} (batch), {} (online)",
+                "batch: {}; online: {}",
                 batch.describe(value),
                 online.describe(value)
             ),

@@ -38,7 +38,7 @@ const TREE_TARGETS: KeyDefault = KeyDefault::Derived(
 macro_rules! online {
     ($value:literal) => {
         KeyDefault::PerLearning {
-            batch: &KeyDefault::Derived("none (online only)"),
+            batch: &KeyDefault::Derived("refused"),
             online: &KeyDefault::Value($value),
         }
     };
@@ -391,7 +391,7 @@ pub const SPECS: &[KeySpec] = &[
         kind: Kind::Choice(&["polynomial", "llm"]),
         unit: None,
         default: KeyDefault::PerLearning {
-            batch: &KeyDefault::Derived("polynomial (batch learning's only model)"),
+            batch: &KeyDefault::Derived("polynomial, its only model"),
             online: &same("\"llm\""),
         },
         meaning: "g(x*): `polynomial` (M·Φ^P, batch) or `llm` (a local linear map, online)",

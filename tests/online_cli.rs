@@ -1,0 +1,264 @@
+//! `learning = "online"` from the command line: runs and sweeps, their files, the same numbers
+//! on any thread count, and what is refused.
+
+mod common;
+
+use std::path::Path;
+use std::process::Command;
+
+use common::{babble, file_names, stderr};
+
+fn read(dir: &Path, name: &str) -> String {
+    std::fs::read_to_string(dir.join(name)).unwrap_or_else(|e| panic!("{name}: {e}"))
+}
+
+/// The rows of a curves.csv after its header, which it checks.
+fn curve_rows(csv: &str) -> Vec<Vec<f64>> {
+    let mut lines = csv.lines();
+    assert_eq!(
+        lines.next(),
+        Some("trial,epoch,samples,error_mean_m,error_rms_m")
+    );
+    lines
+        .map(|l| l.split(',').map(|v| v.parse().expect("number")).collect())
+        .collect()
+}
+
+/// The figure: planar m = 5, σ = 0.1 rad, η = 0.5, radius 0.1 m, 50 000 samples.
+#[test]
+fn five_joints_learn_online_from_27_cm_to_under_3_cm() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let out = dir.path().join("online");
+    let o = babble(&[
+        "run",
+        "--preset",
+        "fig8-position",
+        "--set",
+        "learning=online",
+        "--set",
+        "joints=5",
+        "--set",
+        "exploration_sigma=0.1",
+        "--set",
+        "learning_rate=0.5",
+        "--set",
+        "samples=50000",
+        "--set",
+        "eval_every_samples=10000",
+        "--trials",
+        "2",
+        "--out",
+        out.to_str().expect("utf-8"),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("no model-trial-K.json"),
+        "{}",
+        stderr(&o)
+    );
+    assert_eq!(
+        file_names(&out),
+        ["config.toml", "curves.csv", "summary.json"],
+        "no model file online"
+    );
+    let rows = curve_rows(&read(&out, "curves.csv"));
+    assert_eq!(rows.len(), 2 * 6, "samples 0, 10 000, … 50 000 per trial");
+    for trial in rows.chunks(6) {
+        assert_eq!(trial[0][2], 0.0);
+        assert_eq!(trial[5][2], 50_000.0);
+        assert_eq!(trial[5][1], trial[5][2], "online, epoch counts samples");
+        assert!(trial[0][3] > 0.25, "starts near 27 cm: {}", trial[0][3]);
+        assert!(trial[5][3] < 0.03, "ends under 3 cm: {}", trial[5][3]);
+    }
+    let config: toml::Table = read(&out, "config.toml").parse().expect("toml");
+    assert_eq!(config["learning"].as_str(), Some("online"));
+    assert_eq!(config["inverse_model"].as_str(), Some("llm"));
+    assert_eq!(config["samples"].as_integer(), Some(50_000));
+    let summary: serde_json::Value =
+        serde_json::from_str(&read(&out, "summary.json")).expect("json");
+    assert_eq!(summary["samples"], 50_000);
+    let line = String::from_utf8_lossy(&o.stdout);
+    assert!(line.contains("2 trials × 50000 samples"), "{line}");
+}
+
+#[test]
+fn online_curves_are_the_same_on_one_thread_and_two() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let curves = |threads: &str| {
+        let out = dir.path().join(format!("threads-{threads}"));
+        let o = Command::new(env!("CARGO_BIN_EXE_babble"))
+            .env("RAYON_NUM_THREADS", threads)
+            .args([
+                "run",
+                "--preset",
+                "fig8-position",
+                "--set",
+                "learning=online",
+                "--set",
+                "samples=3000",
+                "--set",
+                "eval_every_samples=500",
+                "--trials",
+                "3",
+                "--out",
+                out.to_str().expect("utf-8"),
+            ])
+            .output()
+            .expect("babble runs");
+        assert!(o.status.success(), "{}", stderr(&o));
+        read(&out, "curves.csv")
+    };
+    let one = curves("1");
+    assert_eq!(curve_rows(&one).len(), 3 * 7);
+    assert_eq!(one, curves("2"));
+}
+
+#[test]
+fn a_sweep_runs_online_values_with_a_samples_column() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let out = dir.path().join("sweep");
+    let o = babble(&[
+        "sweep",
+        "--preset",
+        "fig8-position",
+        "--set",
+        "learning=online",
+        "--set",
+        "samples=1000",
+        "--set",
+        "trials=1",
+        "--param",
+        "llm_radius_m",
+        "--values",
+        "0.1,0.2",
+        "--out",
+        out.to_str().expect("utf-8"),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let csv = read(&out, "sweep.csv");
+    let mut lines = csv.lines();
+    assert_eq!(
+        lines.next(),
+        Some("value,trial,epoch,samples,error_mean_m,error_rms_m")
+    );
+    assert!(lines.any(|l| l.starts_with("0.2,0,1000,1000,")), "{csv}");
+}
+
+/// A bad or meaningless value: status 2, one line naming the key, nothing written.
+fn refused(args: &[&str], key: &str) {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let out = dir.path().join("out");
+    let mut all = args.to_vec();
+    all.extend(["--out", out.to_str().expect("utf-8")]);
+    let o = babble(&all);
+    let err = stderr(&o);
+    assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
+    assert_eq!(err.trim_end().lines().count(), 1, "{args:?}: {err}");
+    assert!(err.contains(key) && !err.contains("panicked"), "{err}");
+    assert!(!out.exists(), "{args:?} wrote nothing");
+}
+
+fn run_with(sets: &[&'static str]) -> Vec<&'static str> {
+    let mut args = vec!["run", "--preset", "fig8-position", "--trials", "1"];
+    for set in sets {
+        args.extend(["--set", set]);
+    }
+    args
+}
+
+#[test]
+fn bad_online_values_are_refused_with_one_line() {
+    for (sets, key) in [
+        (&["learning=offline"][..], "learning"),
+        (&["learning=online", "samples=0"], "samples"),
+        (
+            &["learning=online", "eval_every_samples=0"],
+            "eval_every_samples",
+        ),
+        (&["learning=online", "movement_steps=0"], "movement_steps"),
+        (
+            &["learning=online", "home_probability=1.5"],
+            "home_probability",
+        ),
+        (
+            &["learning=online", "exploration_sigma=0"],
+            "exploration_sigma",
+        ),
+        (&["learning=online", "sigma_delta=-0.1"], "sigma_delta"),
+        (&["learning=online", "llm_radius_m=nan"], "llm_radius_m"),
+        (&["learning=online", "inverse_model=cubic"], "inverse_model"),
+        (
+            &["learning=online", "inverse_model=polynomial"],
+            "inverse_model",
+        ),
+        (&["learning=online", "strategy=motor"], "strategy"),
+        (
+            &["learning=online", "noise_effector_m=0.01"],
+            "noise_effector_m",
+        ),
+        // Online keys mean nothing to batch learning.
+        (&["samples=1000"], "samples"),
+        (&["exploration_sigma=0.1"], "exploration_sigma"),
+        (&["inverse_model=llm"], "inverse_model"),
+    ] {
+        refused(&run_with(sets), key);
+    }
+}
+
+#[test]
+fn what_does_not_learn_online_yet_refuses_it() {
+    let online = ["--set", "learning=online"];
+    refused(
+        &[
+            &["render", "--preset", "fig8-position", "--epochs", "1"][..],
+            &online,
+        ]
+        .concat(),
+        "babble render",
+    );
+    refused(
+        &[
+            &[
+                "sweep",
+                "--preset",
+                "fig8-position",
+                "--param",
+                "seed",
+                "--values",
+                "1,2",
+                "--shard",
+                "1/2",
+            ][..],
+            &online,
+        ]
+        .concat(),
+        "--shard",
+    );
+    refused(
+        &[
+            &[
+                "sweep",
+                "--preset",
+                "fig8-position",
+                "--param",
+                "seed",
+                "--values",
+                "1,2",
+                "--models",
+            ][..],
+            &online,
+        ]
+        .concat(),
+        "--models",
+    );
+    refused(
+        &[&["figure", "fig7a"][..], &online].concat(),
+        "babble figure",
+    );
+    // The window refuses before it opens.
+    let o = babble(&[&["gui", "--preset", "fig8-position"][..], &online].concat());
+    let err = stderr(&o);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert_eq!(err.trim_end().lines().count(), 1, "{err}");
+    assert!(err.contains("babble gui"), "{err}");
+}
