@@ -81,6 +81,50 @@ fn five_joints_learn_online_from_27_cm_to_under_3_cm() {
     assert!(line.contains("2 trials × 50000 samples"), "{line}");
 }
 
+/// Goals chosen by their error, and a trial that stops at a mean error, saying so.
+#[test]
+fn goals_by_error_and_a_stop_at_an_error_are_reported() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let out = dir.path().join("stop");
+    let o = babble(&[
+        "run",
+        "--preset",
+        "fig8-position",
+        "--set",
+        "learning=online",
+        "--set",
+        "learning_rate=0.5",
+        "--set",
+        "goal_selection=error",
+        "--set",
+        "stop=error=0.03",
+        "--set",
+        "samples=50000",
+        "--trials",
+        "2",
+        "--out",
+        out.to_str().expect("utf-8"),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let rows = curve_rows(&read(&out, "curves.csv"));
+    let summary: serde_json::Value =
+        serde_json::from_str(&read(&out, "summary.json")).expect("json");
+    let reasons = summary["stop_reasons"].as_array().expect("reasons");
+    assert_eq!(reasons.len(), 2);
+    for (trial, reason) in reasons.iter().enumerate() {
+        let last = rows.iter().rfind(|r| r[0] == trial as f64).expect("rows");
+        assert!(last[2] < 50_000.0 && last[3] <= 0.03, "{last:?}");
+        let reason = reason.as_str().expect("text");
+        assert!(
+            reason.starts_with("error: ") && reason.contains(&format!("sample {}", last[2])),
+            "{reason}"
+        );
+    }
+    let config: toml::Table = read(&out, "config.toml").parse().expect("toml");
+    assert_eq!(config["stop"].as_str(), Some("error=0.03"));
+    assert_eq!(config["goal_selection"].as_str(), Some("error"));
+}
+
 #[test]
 fn online_curves_are_the_same_on_one_thread_and_two() {
     let dir = tempfile::tempdir().expect("tempdir");
@@ -98,6 +142,8 @@ fn online_curves_are_the_same_on_one_thread_and_two() {
                 "samples=3000",
                 "--set",
                 "eval_every_samples=500",
+                "--set",
+                "goal_selection=error",
                 "--trials",
                 "3",
                 "--out",

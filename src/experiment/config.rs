@@ -18,8 +18,10 @@ use serde::Serialize;
 use super::budget::Sizes;
 use super::error::ConfigError;
 use super::learning::{InverseModel, Learning};
+use super::online_stop::StopRule;
 use super::toml_values::{check_axis, check_joint_list, check_number};
 use crate::engine::learn::model::features::term_count;
+use crate::engine::learn::online::goal_selection::GoalSelection;
 use crate::engine::{
     EngineKind, GradientScale, InputConditioning, Observation, RangeUnit, SolverKind, Strategy,
     Task, TreeRobot, VariationAmplitude, Weighting,
@@ -111,6 +113,11 @@ pub struct Config {
     pub samples: Option<u64>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub eval_every_samples: Option<u64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub goal_selection: Option<GoalSelection>,
+    /// When an online trial stops.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub stop: Option<StopRule>,
     /// The tree robot `robot` names, loaded once when the config is read.
     #[serde(skip)]
     pub loaded_robot: Option<Arc<TreeRobot>>,
@@ -172,6 +179,8 @@ impl Config {
             llm_radius_m: None,
             samples: None,
             eval_every_samples: None,
+            goal_selection: None,
+            stop: None,
             loaded_robot: None,
         }
     }

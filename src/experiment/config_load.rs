@@ -4,12 +4,14 @@
 use super::config::{Config, KEYS, PLANAR};
 use super::error::ConfigError;
 use super::learning::{InverseModel, Learning, ONLINE_LEARNING_RATE};
+use super::online_stop::StopRule;
 use super::robot_cache::RobotCache;
 use super::robot_keys;
 use super::toml_values::{
     parse_axis, parse_count, parse_enum, parse_list, parse_number, parse_string, parse_strings,
     parse_toml, wrong,
 };
+use crate::engine::learn::online::goal_selection::GoalSelection;
 use crate::engine::robot::home;
 use crate::engine::{
     EngineKind, GradientScale, InputConditioning, RangeUnit, SolverKind, Strategy, Task,
@@ -239,6 +241,17 @@ impl Config {
             "llm_radius_m" => self.llm_radius_m = Some(parse_number(key, v)?),
             "samples" => self.samples = Some(parse_count(key, v)?),
             "eval_every_samples" => self.eval_every_samples = Some(parse_count(key, v)?),
+            "goal_selection" => {
+                self.goal_selection = Some(parse_enum(
+                    key,
+                    v,
+                    &[
+                        ("random", GoalSelection::Random),
+                        ("error", GoalSelection::Error),
+                    ],
+                )?)
+            }
+            "stop" => self.stop = Some(StopRule::parse(key, &parse_string(key, v)?)?),
             "waypoints" => self.waypoints = parse_count(key, v)? as usize,
             "steps" => self.steps = parse_count(key, v)? as usize,
             "path_steps" => self.path_steps = parse_count(key, v)? as usize,

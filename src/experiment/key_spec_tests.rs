@@ -178,7 +178,7 @@ fn listed_choices_parse_and_nothing_else() {
         }
         checked += 1;
     }
-    assert_eq!(checked, 9);
+    assert_eq!(checked, 10);
 }
 
 #[test]

@@ -53,6 +53,8 @@ pub const ONLINE_KEYS: &[&str] = &[
     "llm_radius_m",
     "samples",
     "eval_every_samples",
+    "goal_selection",
+    "stop",
 ];
 
 /// Every key, in the order they are documented.
@@ -444,6 +446,24 @@ pub const SPECS: &[KeySpec] = &[
         unit: None,
         default: online!("1000"),
         meaning: "samples between evaluations of the error online (sample 0 and the last too)",
+    },
+    KeySpec {
+        name: "goal_selection",
+        kind: Kind::Choice(&["random", "error"]),
+        unit: None,
+        default: online!("\"random\""),
+        meaning: "how online learning picks its next goal of X*: `random` (uniformly) or \
+                  `error` (with probability proportional to the error ‖x − x*‖ when it last \
+                  arrived there; at first the distance from the home effector)",
+    },
+    KeySpec {
+        name: "stop",
+        kind: Kind::Name("samples, error=E (E > 0, metres) or plateau"),
+        unit: None,
+        default: online!("\"samples\""),
+        meaning: "when an online trial stops: after `samples`, at the first evaluation whose \
+                  mean error is ≤ E, or at a `plateau` (the best of the last 10 evaluations \
+                  not 1 % below the best before them); summary.json gives each trial's reason",
     },
 ];
 

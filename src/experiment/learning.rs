@@ -50,6 +50,8 @@ impl Config {
             ("llm_radius_m", self.llm_radius_m.is_some()),
             ("samples", self.samples.is_some()),
             ("eval_every_samples", self.eval_every_samples.is_some()),
+            ("goal_selection", self.goal_selection.is_some()),
+            ("stop", self.stop.is_some()),
         ]
         .into_iter()
         .filter_map(|(key, set)| set.then_some(key))
@@ -141,6 +143,8 @@ impl Config {
         self.llm_radius_m.get_or_insert(LLM_RADIUS_M);
         self.samples.get_or_insert(SAMPLES);
         self.eval_every_samples.get_or_insert(EVAL_EVERY_SAMPLES);
+        self.goal_selection.get_or_insert_default();
+        self.stop.get_or_insert_default();
     }
 
     /// A trial's length in its own steps: epochs in batch learning, samples online.

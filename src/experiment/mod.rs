@@ -21,6 +21,7 @@ pub mod key_spec;
 mod key_spec_tests;
 pub mod keys;
 pub mod learning;
+pub mod online_stop;
 pub mod online_trial;
 pub mod output;
 pub mod output_dir;

@@ -29,7 +29,7 @@ impl Config {
 }
 
 /// Runs online trial `trial` of `config`: errors at sample 0, every `eval_every_samples` and
-/// the last; `progress` is told the samples since it was last called. Each curve point's
+/// the last, or up to where its `stop` rule ends it; `progress` is told the samples since it was last called. Each curve point's
 /// epoch is its sample count, online learning having no epochs.
 pub fn run_online_trial(
     config: &Config,
@@ -42,7 +42,9 @@ pub fn run_online_trial(
         .eval_every_samples
         .unwrap_or(learning::EVAL_EVERY_SAMPLES)
         .max(1);
-    let mut learner = OnlineLearner::new(config.online_params(), config.seed, trial as u64);
+    let stop = config.stop.unwrap_or_default();
+    let mut learner = OnlineLearner::new(config.online_params(), config.seed, trial as u64)
+        .with_goal_selection(config.goal_selection.unwrap_or_default());
     let point = |learner: &OnlineLearner, error| CurvePoint {
         epoch: learner.samples(),
         samples: learner.samples(),
@@ -62,6 +64,10 @@ pub fn run_online_trial(
             break;
         }
         curve.push(point(&learner, error));
+        if stop.stops(&curve) {
+            progress(total - learner.samples());
+            break;
+        }
     }
     TrialResult {
         trial,

@@ -252,6 +252,9 @@ pub struct Summary {
     /// Samples per trial, for online learning (its `epochs` count samples too).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub samples: Option<u64>,
+    /// Online, why each trial ended, in trial order.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub stop_reasons: Option<Vec<String>>,
     pub diverged: usize,
     /// Over the trials that did not diverge; null when all did.
     pub final_error_m: Option<Spread>,
@@ -279,6 +282,7 @@ impl Summary {
             trials: trials.len(),
             epochs,
             samples: None,
+            stop_reasons: None,
             diverged: trials.iter().filter(|t| t.diverged_at.is_some()).count(),
             final_error_m: Spread::of(&finals),
             wall_secs,
@@ -291,9 +295,10 @@ impl Summary {
         }
     }
 
-    /// For online learning, whose trials are `samples` long.
-    pub fn online(mut self, samples: u64) -> Self {
+    /// For online learning, whose trials are `samples` long and ended for `stop_reasons`.
+    pub fn online(mut self, samples: u64, stop_reasons: Vec<String>) -> Self {
         self.samples = Some(samples);
+        self.stop_reasons = Some(stop_reasons);
         self
     }
 

@@ -51,7 +51,12 @@ pub fn run_trials_with(
     )
     .with_reachable_share(reachable_share);
     if config.learning == Learning::Online {
-        summary = summary.online(config.trial_length());
+        let stop = config.stop.unwrap_or_default();
+        let reasons = trials
+            .iter()
+            .map(|t| stop.reason(t, config.trial_length()))
+            .collect();
+        summary = summary.online(config.trial_length(), reasons);
     }
     RunResult {
         trials,

@@ -1,5 +1,6 @@
 //! Online goal babbling: learning from every movement as it is made, with a local linear map.
 
 pub mod exploration_walk;
+pub mod goal_selection;
 pub mod local_linear_map;
 pub mod online_learner;

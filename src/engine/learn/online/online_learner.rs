@@ -14,6 +14,7 @@ use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
 use super::exploration_walk::ExplorationWalk;
+use super::goal_selection::{GoalChooser, GoalSelection};
 use super::local_linear_map::{LocalLinearMap, MapScratch};
 use crate::engine::learn::metrics::{PerformanceError, performance_error};
 use crate::engine::{Observation, Robot};
@@ -74,6 +75,7 @@ pub struct OnlineLearner {
     q: Vec<f64>,
     target: Vec<f64>,
     x: Vec<f64>,
+    goal_chooser: GoalChooser,
 }
 
 impl OnlineLearner {
@@ -111,10 +113,27 @@ impl OnlineLearner {
             q: vec![0.0; m],
             target: vec![0.0; n],
             x: vec![0.0; n],
+            goal_chooser: GoalChooser::new(GoalSelection::Random, &[], &[]),
             params,
         };
         learner.movement = learner.next_goal();
         learner
+    }
+
+    /// This learner choosing its goals by `rule` from the next goal on (the first movement,
+    /// drawn when it was made, is uniform).
+    pub fn with_goal_selection(mut self, rule: GoalSelection) -> Self {
+        let mut home_x = vec![0.0; self.params.observation.dims()];
+        let params = &self.params;
+        params
+            .robot
+            .observe(params.observation, &params.home, &mut home_x);
+        self.goal_chooser = GoalChooser::new(rule, &params.goals, &home_x);
+        if let Movement::ToGoal { to, .. } = &self.movement {
+            let k = params.goals.chunks(to.len().max(1)).position(|g| g == to);
+            self.goal_chooser.going_to(k.unwrap_or(0));
+        }
+        self
     }
 
     /// The samples learned from so far.
@@ -149,7 +168,7 @@ impl OnlineLearner {
         let n = self.params.observation.dims();
         let goals = self.params.goals.len() / n;
         let to = loop {
-            let k = self.rng.random_range(0..goals);
+            let k = self.goal_chooser.choose(goals, &mut self.rng);
             let goal = &self.params.goals[k * n..(k + 1) * n];
             if goals == 1 || goal != self.last_target.as_slice() {
                 break goal.to_vec();
@@ -215,6 +234,9 @@ impl OnlineLearner {
         (self.q, self.target, self.x) = (q, target, x);
         self.samples += 1;
         if finished {
+            if let Movement::ToGoal { to, .. } = &self.movement {
+                self.goal_chooser.arrived(&self.last_x, to);
+            }
             let home = !going_home && self.rng.random::<f64>() < self.params.home_probability;
             self.movement = match home {
                 true => Movement::Home {
