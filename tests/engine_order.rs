@@ -65,8 +65,7 @@ fn curve(text: &str) -> Vec<(String, String, f64, f64)> {
             .position(|h| *h == name)
             .unwrap_or_else(|| panic!("no column {name}"))
     };
-    let [trial, epoch, mean, rms] =
-        ["trial", "epoch", "error_mean_m", "error_rms_m"].map(|name| column(name));
+    let [trial, epoch, mean, rms] = ["trial", "epoch", "error_mean_m", "error_rms_m"].map(column);
     lines
         .map(|line| {
             let f: Vec<&str> = line.split(',').collect();

@@ -79,7 +79,7 @@ impl StopRule {
         match *self {
             _ if last.samples >= samples => format!("samples: all {samples} learned from"),
             Self::Error(target_m) => format!(
-                "error: {} m ≤ {target_m} m at sample {}",
+                "error: {:.4} m ≤ {target_m} m at sample {}",
                 last.error.mean_m, last.samples
             ),
             _ => format!(
