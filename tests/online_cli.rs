@@ -242,7 +242,22 @@ fn bad_online_values_are_refused_with_one_line() {
             &["learning=online", "noise_effector_m=0.01"],
             "noise_effector_m",
         ),
+        (
+            &["learning=online", "goal_selection=worst"],
+            "goal_selection",
+        ),
+        (&["learning=online", "stop=error=0"], "stop"),
+        (&["learning=online", "stop=never"], "stop"),
+        (
+            &[
+                "learning=online",
+                "samples=1000000000000",
+                "eval_every_samples=1",
+            ],
+            "eval_every_samples",
+        ),
         // Online keys mean nothing to batch learning.
+        (&["goal_selection=error"], "goal_selection"),
         (&["samples=1000"], "samples"),
         (&["exploration_sigma=0.1"], "exploration_sigma"),
         (&["inverse_model=llm"], "inverse_model"),

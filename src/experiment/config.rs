@@ -333,6 +333,9 @@ impl Config {
 
     /// Points of this config's learning curves, all trials together.
     pub fn curve_points(&self) -> u128 {
+        if let Some(points) = self.online_curve_points() {
+            return points;
+        }
         self.observation()
             .map_or(0, |observation| self.sizes(observation).curve_points())
     }

@@ -238,3 +238,18 @@ fn the_specs_are_the_loader_s_keys() {
     names.dedup();
     assert_eq!(names.len(), SPECS.len(), "each key once");
 }
+
+/// Each key of online learning, set in a batch config, is refused by name.
+#[test]
+fn online_keys_are_refused_in_batch_learning() {
+    for key in ONLINE_KEYS {
+        let spec = find(key).expect("a spec");
+        let value = stated(&spec.default, false, Task::Position, true).expect("a value");
+        assert!(load(&[("learning", "\"online\""), (key, value)]).is_ok());
+        let e = load(&[(key, value)]).expect_err("batch");
+        assert!(
+            e.contains(key) && e.contains("learning = \"online\""),
+            "{e}"
+        );
+    }
+}

@@ -9,6 +9,7 @@ mod config_load;
 pub mod config_source;
 mod config_toml;
 pub mod csv_text;
+pub mod curve;
 pub mod error;
 pub mod figure_catalog;
 #[cfg(feature = "ik-baseline")]
@@ -21,6 +22,7 @@ pub mod key_spec;
 mod key_spec_tests;
 pub mod keys;
 pub mod learning;
+mod online_keys;
 pub mod online_stop;
 pub mod online_trial;
 pub mod output;

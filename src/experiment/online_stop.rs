@@ -3,8 +3,8 @@
 
 use serde::{Serialize, Serializer};
 
+use super::curve::{CurvePoint, TrialResult};
 use super::error::ConfigError;
-use super::trial::{CurvePoint, TrialResult};
 
 /// Evaluations a plateau spans, and the share the error must fall by within them.
 pub const PLATEAU_EVALUATIONS: usize = 10;

@@ -3,8 +3,8 @@
 use std::time::Instant;
 
 use super::config::Config;
+use super::curve::{CurvePoint, TrialResult};
 use super::learning;
-use super::trial::{CurvePoint, TrialResult};
 use crate::engine::learn::online::online_learner::{OnlineLearner, OnlineParams};
 
 impl Config {

@@ -2,49 +2,12 @@
 
 use std::time::Instant;
 
-use crate::engine::{LearnedModel, Learner, PerformanceError, StepOutcome};
+pub use super::curve::{CurvePoint, TrialResult};
+use crate::engine::{LearnedModel, Learner, StepOutcome};
 
 use super::config::Config;
 use super::learning::Learning;
 use super::online_trial::run_online_trial;
-
-/// The performance error at one epoch (online: at one sample, `epoch` counting samples too).
-#[derive(Clone, Copy, Debug)]
-pub struct CurvePoint {
-    pub epoch: u64,
-    /// The samples learned from by then: epochs × an epoch's samples in batch learning.
-    pub samples: u64,
-    pub error: PerformanceError,
-    /// The trial's own time from its start to this evaluation (evaluations included).
-    pub elapsed_secs: f64,
-}
-
-/// Equal results are equal whatever the time they took: the time is a measurement of the
-/// machine, the rest is determined by the config and seed.
-impl PartialEq for CurvePoint {
-    fn eq(&self, other: &Self) -> bool {
-        self.epoch == other.epoch && self.samples == other.samples && self.error == other.error
-    }
-}
-
-#[derive(Clone, Debug, PartialEq)]
-pub struct TrialResult {
-    pub trial: usize,
-    /// Errors at epoch 0, every `eval_every` epochs and the last epoch.
-    pub curve: Vec<CurvePoint>,
-    /// The epoch at which the model became non-finite; the curve ends before it.
-    pub diverged_at: Option<u64>,
-}
-
-impl TrialResult {
-    /// The error after the last epoch, unless the trial diverged.
-    pub fn final_error(&self) -> Option<PerformanceError> {
-        match self.diverged_at {
-            Some(_) => None,
-            None => self.curve.last().map(|p| p.error),
-        }
-    }
-}
 
 /// Runs trial `trial` of `config`; `progress` is told how many epochs have passed since it was
 /// last called.
