@@ -8,13 +8,27 @@
 //! r the radius. A sample farther than r from every prototype adds one there, its offset g(x)
 //! and its matrix copied from the nearest prototype; every sample then moves each prototype
 //! with a noticeable responsibility by a gradient step on ½·w·‖q − g(x)‖².
+//!
+//! The kernel is truncated at three radii: a_k is 0 where ‖x − c_k‖² > ‖x − c_near‖² + 9r²,
+//! that is where its share is below e^−4.5 ≈ 1.1% of the nearest prototype's. The blend and
+//! the update then run over the dozen or two prototypes around x, whatever the size of the
+//! map, and g stays a blend of local models (the shares of those left sum to 1).
+//!
+//! The exponentials are `wide`'s four-lane ones (within a unit or two in the last place of
+//! the C library's), four prototypes at a time.
+//!
+//! W_k is stored column by column (the m values of column j together), so that the blend
+//! and the update run over the m outputs in SIMD lanes.
 
 /// Responsibilities below this share of the largest are left out of an update: they would
 /// change nothing measurable, and skipping them keeps a step local.
 const NOTICEABLE: f64 = 1e-3;
 
-/// Responsibilities whose exponent relative to the nearest prototype's is below this are 0.
-const FAR_EXPONENT: f64 = -40.0;
+/// Responsibilities whose exponent relative to the nearest prototype's is below this are 0:
+/// the truncation of the kernel at three radii (module doc).
+const FAR_EXPONENT: f64 = -4.5;
+
+use wide::f64x4;
 
 /// A local linear map from n inputs to m outputs.
 #[derive(Clone, Debug, PartialEq)]
@@ -26,14 +40,23 @@ pub struct LocalLinearMap {
     centres: Vec<f64>,
     /// o_k, m per prototype.
     offsets: Vec<f64>,
-    /// W_k, m × n row-major per prototype.
+    /// W_k, m × n per prototype, column-major: entry (i, j) at j·m + i.
     matrices: Vec<f64>,
+}
+
+/// The prototypes within the kernel's reach of a point and their normalised
+/// responsibilities b_k, in the prototypes' order.
+#[derive(Clone, Debug, Default)]
+struct Kernel {
+    prototypes: Vec<usize>,
+    shares: Vec<f64>,
 }
 
 /// Working memory for evaluating and updating a map, reused from sample to sample.
 #[derive(Clone, Debug, Default)]
 pub struct MapScratch {
-    responsibilities: Vec<f64>,
+    distances: Vec<f64>,
+    kernel: Kernel,
     estimate: Vec<f64>,
 }
 
@@ -76,102 +99,228 @@ impl LocalLinearMap {
         &self.centres
     }
 
-    /// Every learned parameter: the centres, then the offsets, then the matrices.
+    /// Every learned parameter: the centres, then the offsets, then the matrices (each
+    /// row-major).
     pub fn parameters(&self) -> Vec<f64> {
+        let (n, m) = (self.inputs, self.outputs);
         let mut all = self.centres.clone();
         all.extend_from_slice(&self.offsets);
-        all.extend_from_slice(&self.matrices);
+        for w in self.matrices.chunks_exact(m * n) {
+            all.extend((0..m * n).map(|e| w[(e % n) * m + e / n]));
+        }
         all
     }
 
-    /// Squared distance from x to prototype k.
-    fn distance_sq(&self, k: usize, x: &[f64]) -> f64 {
-        let c = &self.centres[k * self.inputs..(k + 1) * self.inputs];
-        c.iter().zip(x).map(|(c, x)| (x - c) * (x - c)).sum()
+    /// ‖x − c_k‖² for every prototype into `out`.
+    fn distances_sq(&self, x: &[f64], out: &mut Vec<f64>) {
+        out.clear();
+        out.extend(
+            self.centres
+                .chunks_exact(self.inputs)
+                .map(|c| c.iter().zip(x).map(|(c, x)| (x - c) * (x - c)).sum::<f64>()),
+        );
     }
 
-    /// The normalised responsibilities b_k(x) into `out` (one per prototype). Computed
-    /// relative to the nearest prototype, so that a point far from all of them still has
-    /// responsibilities that sum to 1; one below e^−40 of the nearest's (a share under 1e-17)
-    /// is 0, which spares the exponentials of the far prototypes.
-    fn responsibilities(&self, x: &[f64], out: &mut Vec<f64>) {
-        let count = self.prototypes();
-        out.clear();
-        out.extend((0..count).map(|k| self.distance_sq(k, x)));
-        let nearest = out.iter().copied().fold(f64::INFINITY, f64::min);
+    /// The prototypes within reach and their normalised responsibilities b_k, from the
+    /// squared distances, into `kernel`. Computed relative to the nearest prototype, so that a
+    /// point far from all of them still has responsibilities that sum to 1.
+    fn weigh(&self, distances_sq: &[f64], kernel: &mut Kernel) {
+        let nearest = distances_sq.iter().copied().fold(f64::INFINITY, f64::min);
         let scale = -0.5 / (self.radius_m * self.radius_m);
-        let mut sum = 0.0;
-        for d in out.iter_mut() {
-            let exponent = (*d - nearest) * scale;
-            *d = if exponent > FAR_EXPONENT {
-                exponent.exp()
-            } else {
-                0.0
-            };
-            sum += *d;
+        kernel.prototypes.clear();
+        kernel.shares.clear();
+        for (k, &d) in distances_sq.iter().enumerate() {
+            let exponent = (d - nearest) * scale;
+            if exponent > FAR_EXPONENT {
+                kernel.prototypes.push(k);
+                kernel.shares.push(exponent);
+            }
         }
-        for b in out.iter_mut() {
+        let mut sum = 0.0;
+        for lanes in kernel.shares.chunks_mut(4) {
+            let mut exponents = [0.0; 4];
+            exponents[..lanes.len()].copy_from_slice(lanes);
+            let a = f64x4::new(exponents).exp().to_array();
+            lanes.copy_from_slice(&a[..lanes.len()]);
+            sum += lanes.iter().sum::<f64>();
+        }
+        for b in kernel.shares.iter_mut() {
             *b /= sum;
         }
     }
 
-    /// q = g(x); `responsibilities` is working memory.
-    pub fn eval(&self, x: &[f64], q: &mut [f64], responsibilities: &mut Vec<f64>) {
-        self.responsibilities(x, responsibilities);
-        self.blend(x, responsibilities, q);
+    /// q = g(x).
+    pub fn eval(&self, x: &[f64], q: &mut [f64], scratch: &mut MapScratch) {
+        self.distances_sq(x, &mut scratch.distances);
+        self.weigh(&scratch.distances, &mut scratch.kernel);
+        self.blend(x, &scratch.kernel, q);
     }
 
-    fn blend(&self, x: &[f64], responsibilities: &[f64], q: &mut [f64]) {
-        let (n, m) = (self.inputs, self.outputs);
+    fn blend(&self, x: &[f64], kernel: &Kernel, q: &mut [f64]) {
+        match self.inputs {
+            1 => self.blend_n::<1>(x, kernel, q),
+            2 => self.blend_n::<2>(x, kernel, q),
+            3 => self.blend_n::<3>(x, kernel, q),
+            _ => self.blend_any(x, kernel, q),
+        }
+    }
+
+    /// The blend for N inputs known at compile time, over the m outputs in SIMD lanes: each
+    /// output's terms in the order of `blend_any`, so the two agree to the bit.
+    fn blend_n<const N: usize>(&self, x: &[f64], kernel: &Kernel, q: &mut [f64]) {
+        let m = self.outputs;
+        let q = &mut q[..m];
         q.fill(0.0);
-        for (k, &b) in responsibilities.iter().enumerate() {
-            if b == 0.0 {
-                continue;
-            }
-            let c = &self.centres[k * n..(k + 1) * n];
+        let lanes = m - m % 4;
+        for (&k, &b) in kernel.prototypes.iter().zip(&kernel.shares) {
+            let dx = offset_from::<N>(x, &self.centres[k * N..(k + 1) * N]);
             let o = &self.offsets[k * m..(k + 1) * m];
-            let w = &self.matrices[k * m * n..(k + 1) * m * n];
-            for i in 0..m {
+            let w = &self.matrices[k * m * N..(k + 1) * m * N];
+            let columns: [&[f64]; N] = std::array::from_fn(|j| &w[j * m..(j + 1) * m]);
+            let bv = f64x4::splat(b);
+            let dxv = dx.map(f64x4::splat);
+            for i in (0..lanes).step_by(4) {
+                let mut local = load(&o[i..]);
+                for (column, dxj) in columns.iter().zip(dxv) {
+                    local += load(&column[i..]) * dxj;
+                }
+                add_into(&mut q[i..], bv * local);
+            }
+            for i in lanes..m {
                 let mut local = o[i];
-                for j in 0..n {
-                    local += w[i * n + j] * (x[j] - c[j]);
+                for (column, dxj) in columns.iter().zip(dx) {
+                    local += column[i] * dxj;
                 }
                 q[i] += b * local;
             }
         }
     }
 
+    fn blend_any(&self, x: &[f64], kernel: &Kernel, q: &mut [f64]) {
+        let (n, m) = (self.inputs, self.outputs);
+        q.fill(0.0);
+        for (&k, &b) in kernel.prototypes.iter().zip(&kernel.shares) {
+            let c = &self.centres[k * n..(k + 1) * n];
+            let o = &self.offsets[k * m..(k + 1) * m];
+            let w = &self.matrices[k * m * n..(k + 1) * m * n];
+            for i in 0..m {
+                let mut local = o[i];
+                for j in 0..n {
+                    local += w[j * m + i] * (x[j] - c[j]);
+                }
+                q[i] += b * local;
+            }
+        }
+    }
+
+    /// The nearest prototype to the point of `distances_sq` and its squared distance.
+    fn nearest(distances_sq: &[f64]) -> (usize, f64) {
+        distances_sq
+            .iter()
+            .copied()
+            .enumerate()
+            .fold((0, f64::INFINITY), |best, this| {
+                if this.1 < best.1 { this } else { best }
+            })
+    }
+
     /// Adds a prototype at `x` if `x` is farther than the radius from every one: its offset
     /// g(x), its matrix the nearest prototype's. Whether one was added.
     pub fn grow(&mut self, x: &[f64], scratch: &mut MapScratch) -> bool {
+        self.distances_sq(x, &mut scratch.distances);
+        self.grow_from_distances(x, scratch)
+    }
+
+    /// `grow` with `scratch.distances` already x's; keeps them x's, the new prototype's too.
+    fn grow_from_distances(&mut self, x: &[f64], scratch: &mut MapScratch) -> bool {
         let (n, m) = (self.inputs, self.outputs);
-        let (nearest, d2) = (0..self.prototypes())
-            .map(|k| (k, self.distance_sq(k, x)))
-            .fold((0, f64::INFINITY), |best, this| {
-                if this.1 < best.1 { this } else { best }
-            });
+        let (nearest, d2) = Self::nearest(&scratch.distances);
         if d2 <= self.radius_m * self.radius_m {
             return false;
         }
+        self.weigh(&scratch.distances, &mut scratch.kernel);
         let mut offset = vec![0.0; m];
-        self.eval(x, &mut offset, &mut scratch.responsibilities);
-        let matrix = self.matrices[nearest * m * n..(nearest + 1) * m * n].to_vec();
+        self.blend(x, &scratch.kernel, &mut offset);
         self.centres.extend_from_slice(x);
         self.offsets.extend_from_slice(&offset);
-        self.matrices.extend_from_slice(&matrix);
+        self.matrices
+            .extend_from_within(nearest * m * n..(nearest + 1) * m * n);
+        scratch.distances.push(0.0);
         true
+    }
+
+    /// `grow`, then `learn`, sharing the distances to x. Whether a prototype was added.
+    pub fn grow_and_learn(
+        &mut self,
+        x: &[f64],
+        q: &[f64],
+        rate: f64,
+        scratch: &mut MapScratch,
+    ) -> bool {
+        self.distances_sq(x, &mut scratch.distances);
+        let grown = self.grow_from_distances(x, scratch);
+        self.learn_from_distances(x, q, rate, scratch);
+        grown
     }
 
     /// One gradient step of rate `rate` (η·w) on ½‖q − g(x)‖² for every prototype with a
     /// noticeable responsibility: o_k += rate·b_k·e, W_k += rate·b_k·e·(x − c_k)ᵀ.
     pub fn learn(&mut self, x: &[f64], q: &[f64], rate: f64, scratch: &mut MapScratch) {
+        self.distances_sq(x, &mut scratch.distances);
+        self.learn_from_distances(x, q, rate, scratch);
+    }
+
+    fn learn_from_distances(&mut self, x: &[f64], q: &[f64], rate: f64, scratch: &mut MapScratch) {
+        self.weigh(&scratch.distances, &mut scratch.kernel);
+        scratch.estimate.resize(self.outputs, 0.0);
+        self.blend(x, &scratch.kernel, &mut scratch.estimate);
+        match self.inputs {
+            1 => self.update_n::<1>(x, q, rate, scratch),
+            2 => self.update_n::<2>(x, q, rate, scratch),
+            3 => self.update_n::<3>(x, q, rate, scratch),
+            _ => self.update_any(x, q, rate, scratch),
+        }
+    }
+
+    /// The update for N inputs known at compile time, over the m outputs in SIMD lanes, to
+    /// the bit `update_any`.
+    fn update_n<const N: usize>(&mut self, x: &[f64], q: &[f64], rate: f64, scratch: &MapScratch) {
+        let m = self.outputs;
+        let (kernel, estimate) = (&scratch.kernel, &scratch.estimate);
+        let largest = kernel.shares.iter().copied().fold(0.0, f64::max);
+        let lanes = m - m % 4;
+        for (&k, &b) in kernel.prototypes.iter().zip(&kernel.shares) {
+            if b < NOTICEABLE * largest {
+                continue;
+            }
+            let step = rate * b;
+            let dx = offset_from::<N>(x, &self.centres[k * N..(k + 1) * N]);
+            let o = &mut self.offsets[k * m..(k + 1) * m];
+            let w = &mut self.matrices[k * m * N..(k + 1) * m * N];
+            let stepv = f64x4::splat(step);
+            let dxv = dx.map(f64x4::splat);
+            for i in (0..lanes).step_by(4) {
+                let e = stepv * (load(&q[i..]) - load(&estimate[i..]));
+                add_into(&mut o[i..], e);
+                for (j, dxj) in dxv.iter().enumerate() {
+                    add_into(&mut w[j * m + i..], e * *dxj);
+                }
+            }
+            for i in lanes..m {
+                let e = step * (q[i] - estimate[i]);
+                o[i] += e;
+                for (j, dxj) in dx.iter().enumerate() {
+                    w[j * m + i] += e * dxj;
+                }
+            }
+        }
+    }
+
+    fn update_any(&mut self, x: &[f64], q: &[f64], rate: f64, scratch: &MapScratch) {
         let (n, m) = (self.inputs, self.outputs);
-        self.responsibilities(x, &mut scratch.responsibilities);
-        scratch.estimate.resize(m, 0.0);
-        let mut estimate = std::mem::take(&mut scratch.estimate);
-        self.blend(x, &scratch.responsibilities, &mut estimate);
-        let largest = scratch.responsibilities.iter().copied().fold(0.0, f64::max);
-        for (k, &b) in scratch.responsibilities.iter().enumerate() {
+        let (kernel, estimate) = (&scratch.kernel, &scratch.estimate);
+        let largest = kernel.shares.iter().copied().fold(0.0, f64::max);
+        for (&k, &b) in kernel.prototypes.iter().zip(&kernel.shares) {
             if b < NOTICEABLE * largest {
                 continue;
             }
@@ -183,12 +332,29 @@ impl LocalLinearMap {
                 let e = step * (q[i] - estimate[i]);
                 o[i] += e;
                 for j in 0..n {
-                    w[i * n + j] += e * (x[j] - c[j]);
+                    w[j * m + i] += e * (x[j] - c[j]);
                 }
             }
         }
-        scratch.estimate = estimate;
     }
+}
+
+/// Four values from the start of `v`.
+#[inline(always)]
+fn load(v: &[f64]) -> f64x4 {
+    f64x4::new([v[0], v[1], v[2], v[3]])
+}
+
+/// Adds four values to the start of `v`.
+#[inline(always)]
+fn add_into(v: &mut [f64], lanes: f64x4) {
+    let sum = load(v) + lanes;
+    v[..4].copy_from_slice(&sum.to_array());
+}
+
+/// x − c for N coordinates.
+fn offset_from<const N: usize>(x: &[f64], c: &[f64]) -> [f64; N] {
+    std::array::from_fn(|j| x[j] - c[j])
 }
 
 #[cfg(test)]
@@ -200,14 +366,14 @@ mod tests {
         let mut map = LocalLinearMap::new(&[0.5], &[0.2, -0.1], 0.1);
         let mut scratch = MapScratch::default();
         let mut q = [0.0; 2];
-        map.eval(&[0.9], &mut q, &mut scratch.responsibilities);
+        map.eval(&[0.9], &mut q, &mut scratch);
         assert_eq!(q, [0.2, -0.1], "W = 0: the offset everywhere");
         // q = (x, −x) near the centre: the offset and the matrix learn it.
         for t in 0..2000 {
             let x = 0.45 + 0.1 * ((t % 11) as f64 / 10.0);
             map.learn(&[x], &[x, -x], 0.5, &mut scratch);
         }
-        map.eval(&[0.52], &mut q, &mut scratch.responsibilities);
+        map.eval(&[0.52], &mut q, &mut scratch);
         assert!(
             (q[0] - 0.52).abs() < 1e-3 && (q[1] + 0.52).abs() < 1e-3,
             "{q:?}"
@@ -223,11 +389,46 @@ mod tests {
         assert_eq!(map.prototypes(), 2);
         // The new prototype's offset is g there, so the map is unchanged at first.
         let mut q = [0.0];
-        map.eval(&[0.3, 0.0], &mut q, &mut scratch.responsibilities);
+        map.eval(&[0.3, 0.0], &mut q, &mut scratch);
         assert!((q[0] - 1.0).abs() < 1e-12, "{q:?}");
-        map.responsibilities(&[5.0, 5.0], &mut scratch.responsibilities);
-        let sum: f64 = scratch.responsibilities.iter().sum();
+        map.distances_sq(&[5.0, 5.0], &mut scratch.distances);
+        map.weigh(&scratch.distances, &mut scratch.kernel);
+        let sum: f64 = scratch.kernel.shares.iter().sum();
         assert!((sum - 1.0).abs() < 1e-12, "far from both, still a blend");
+    }
+
+    #[test]
+    fn the_lane_blend_and_update_equal_the_plain_ones_to_the_bit() {
+        let mut map = LocalLinearMap::new(&[0.0, 0.0], &[0.1, 0.2, 0.3, 0.4, 0.5], 0.1);
+        let mut scratch = MapScratch::default();
+        for t in 0..400 {
+            let a = t as f64 * 0.37;
+            let x = [0.3 * a.cos(), 0.3 * a.sin()];
+            let q = [x[0], x[1], x[0] * x[1], -x[0], 0.5];
+            map.grow_and_learn(&x, &q, 0.5, &mut scratch);
+        }
+        assert!(map.prototypes() > 5, "{}", map.prototypes());
+        let x = [0.11, -0.07];
+        map.distances_sq(&x, &mut scratch.distances);
+        map.weigh(&scratch.distances, &mut scratch.kernel);
+        assert!(scratch.kernel.prototypes.len() > 1);
+        let (mut lanes, mut plain) = ([0.0; 5], [0.0; 5]);
+        map.blend_n::<2>(&x, &scratch.kernel, &mut lanes);
+        map.blend_any(&x, &scratch.kernel, &mut plain);
+        assert_eq!(lanes, plain);
+        let mut other = map.clone();
+        scratch.estimate = lanes.to_vec();
+        let q = [0.3, 0.1, 0.0, -0.2, 0.4];
+        map.update_n::<2>(&x, &q, 0.5, &scratch);
+        other.update_any(&x, &q, 0.5, &scratch);
+        assert_eq!(map, other);
+    }
+
+    #[test]
+    fn parameters_list_each_matrix_row_by_row() {
+        let mut map = LocalLinearMap::new(&[0.0, 0.0], &[0.0, 0.0, 0.0], 0.1);
+        map.matrices = vec![1.0, 2.0, 3.0, 4.0, 5.0, 6.0];
+        assert_eq!(&map.parameters()[5..], &[1.0, 4.0, 2.0, 5.0, 3.0, 6.0]);
     }
 }
 
@@ -240,8 +441,8 @@ impl crate::engine::InverseEstimate for LocalLinearMap {
         self.outputs
     }
 
-    fn estimate(&self, target: &[f64], scratch: &mut Vec<f64>, q: &mut [f64]) {
-        self.eval(target, q, scratch);
+    fn estimate(&self, target: &[f64], _scratch: &mut Vec<f64>, q: &mut [f64]) {
+        self.eval(target, q, &mut MapScratch::default());
     }
 
     fn is_finite(&self) -> bool {

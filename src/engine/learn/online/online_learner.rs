@@ -69,7 +69,8 @@ pub struct OnlineLearner {
     last_q: Vec<f64>,
     samples: u64,
     scratch: MapScratch,
-    responsibilities: Vec<f64>,
+    /// Working memory of the map's evaluation at the targets.
+    eval_scratch: MapScratch,
     /// This sample's command, target and observed point.
     q: Vec<f64>,
     target: Vec<f64>,
@@ -107,7 +108,7 @@ impl OnlineLearner {
             walk,
             samples: 0,
             scratch: MapScratch::default(),
-            responsibilities: Vec::new(),
+            eval_scratch: MapScratch::default(),
             q: vec![0.0; m],
             target: vec![0.0; n],
             x: vec![0.0; n],
@@ -179,7 +180,7 @@ impl OnlineLearner {
                 for ((t, a), b) in target.iter_mut().zip(from.iter()).zip(to.iter()) {
                     *t = a + share * (b - a);
                 }
-                self.map.eval(&target, &mut q, &mut self.responsibilities);
+                self.map.eval(&target, &mut q, &mut self.eval_scratch);
                 self.walk.disturb(&target, &mut q);
                 *done == steps
             }
@@ -193,12 +194,9 @@ impl OnlineLearner {
             }
         };
         self.params.robot.clamp(&mut q);
-        self.params
-            .robot
-            .observe(self.params.observation, &q, &mut x);
+        observe(&self.params.robot, self.params.observation, &q, &mut x);
         let weight = self.weight(&x, &q, &target, going_home);
-        self.map.grow(&x, &mut self.scratch);
-        self.map.learn(
+        self.map.grow_and_learn(
             &x,
             &q,
             self.params.learning_rate * weight,
@@ -248,6 +246,18 @@ impl OnlineLearner {
             0.0
         };
         direction * efficiency
+    }
+}
+
+/// x = f(q); a planar arm's position through its joints in SIMD lanes (within rounding of
+/// `Robot::observe`), which a single posture's many sines make worth it.
+fn observe(robot: &Robot, observation: Observation, q: &[f64], x: &mut [f64]) {
+    match robot {
+        Robot::Planar(arm) if observation != Observation::PLANAR_HEIGHT => {
+            let [ex, ey] = arm.effector_joint_lanes(q);
+            observation.pick([ex, ey, 0.0], x);
+        }
+        _ => robot.observe(observation, q, x),
     }
 }
 
