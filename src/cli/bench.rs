@@ -34,6 +34,14 @@ pub struct BenchArgs {
     /// together, and (with the `ik-baseline` feature) the `k` crate's Jacobian solver.
     #[arg(long, conflicts_with_all = ["render", "epochs", "case", "seconds"])]
     pub ik: bool,
+    /// Instead, time online goal babbling with the local linear map on planar m = 20 and
+    /// m = 5 (three runs of 50 000 samples from scratch each), and beside it, if `python3`
+    /// with numpy is found, the same loop in plain numpy.
+    #[arg(long, conflicts_with_all = ["render", "epochs", "case", "seconds", "ik"])]
+    pub online: bool,
+    /// With `--online`: the samples the numpy peer learns from per setup.
+    #[arg(long, value_name = "N", requires = "online", default_value_t = 50_000, value_parser = clap::value_parser!(u64).range(100..=10_000_000))]
+    pub peer_samples: u64,
     /// With `--ik`: learn every setup for N epochs instead of its own (20 000 or 50 000).
     #[arg(long, value_name = "N", requires = "ik", value_parser = clap::value_parser!(u64).range(1..=10_000_000))]
     pub ik_epochs: Option<u64>,
@@ -51,6 +59,9 @@ fn parse_seconds(s: &str) -> Result<f64, String> {
 pub fn main(args: BenchArgs) -> anyhow::Result<()> {
     if args.ik {
         return super::bench_ik::main(args.ik_epochs, args.json);
+    }
+    if args.online {
+        return super::bench_online::main(args.peer_samples, args.json);
     }
     let cases = cases_matching(args.case.as_deref());
     if cases.is_empty() {

@@ -82,7 +82,7 @@ fn baseline(
 }
 
 /// The CPU's model name as Linux reports it.
-fn cpu_model() -> Option<String> {
+pub(super) fn cpu_model() -> Option<String> {
     let info = std::fs::read_to_string("/proc/cpuinfo").ok()?;
     info.lines()
         .find(|l| l.starts_with("model name"))

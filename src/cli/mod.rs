@@ -3,6 +3,7 @@
 pub mod args;
 pub mod bench;
 pub mod bench_ik;
+pub mod bench_online;
 pub mod figure;
 pub mod gui;
 pub mod ik;

@@ -20,6 +20,7 @@ pub mod key_spec;
 #[cfg(test)]
 mod key_spec_tests;
 pub mod keys;
+pub mod online_bench;
 pub mod output;
 pub mod output_dir;
 pub mod output_files;
