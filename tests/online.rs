@@ -25,7 +25,7 @@ fn params(joints: usize, sigma: f64) -> OnlineParams {
 
 #[test]
 fn five_joints_bootstrap_within_fifty_thousand_samples() {
-    for seed in 1..=3 {
+    for seed in 1..=5 {
         let mut learner = OnlineLearner::new(params(5, 0.1), seed, 0);
         let start = learner.error().mean_m;
         learner.run(50_000);
@@ -43,7 +43,7 @@ fn five_joints_bootstrap_within_fifty_thousand_samples() {
 
 #[test]
 fn twenty_joints_bootstrap_too() {
-    for seed in 1..=3 {
+    for seed in 1..=5 {
         let mut learner = OnlineLearner::new(params(20, 0.05), seed, 0);
         let start = learner.error().mean_m;
         let clock = std::time::Instant::now();

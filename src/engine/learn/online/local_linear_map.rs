@@ -127,15 +127,20 @@ impl LocalLinearMap {
     fn weigh(&self, distances_sq: &[f64], kernel: &mut Kernel) {
         let nearest = distances_sq.iter().copied().fold(f64::INFINITY, f64::min);
         let scale = -0.5 / (self.radius_m * self.radius_m);
-        kernel.prototypes.clear();
-        kernel.shares.clear();
+        let count = distances_sq.len();
+        kernel.prototypes.resize(count, 0);
+        kernel.shares.resize(count, 0.0);
+        // Every prototype is written at the next place, which only those within reach keep:
+        // no branch to mispredict at the edge of the kernel.
+        let mut kept = 0;
         for (k, &d) in distances_sq.iter().enumerate() {
             let exponent = (d - nearest) * scale;
-            if exponent > FAR_EXPONENT {
-                kernel.prototypes.push(k);
-                kernel.shares.push(exponent);
-            }
+            kernel.prototypes[kept] = k;
+            kernel.shares[kept] = exponent;
+            kept += usize::from(exponent > FAR_EXPONENT);
         }
+        kernel.prototypes.truncate(kept);
+        kernel.shares.truncate(kept);
         let mut sum = 0.0;
         for lanes in kernel.shares.chunks_mut(4) {
             let mut exponents = [0.0; 4];
@@ -342,7 +347,8 @@ impl LocalLinearMap {
 /// Four values from the start of `v`.
 #[inline(always)]
 fn load(v: &[f64]) -> f64x4 {
-    f64x4::new([v[0], v[1], v[2], v[3]])
+    let four: [f64; 4] = v[..4].try_into().unwrap_or_default();
+    f64x4::new(four)
 }
 
 /// Adds four values to the start of `v`.
