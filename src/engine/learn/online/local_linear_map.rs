@@ -279,51 +279,55 @@ impl LocalLinearMap {
         self.weigh(&scratch.distances, &mut scratch.kernel);
         scratch.estimate.resize(self.outputs, 0.0);
         self.blend(x, &scratch.kernel, &mut scratch.estimate);
+        for (g, q) in scratch.estimate.iter_mut().zip(q) {
+            *g = q - *g;
+        }
+        let errors = &scratch.estimate;
         match self.inputs {
-            1 => self.update_n::<1>(x, q, rate, scratch),
-            2 => self.update_n::<2>(x, q, rate, scratch),
-            3 => self.update_n::<3>(x, q, rate, scratch),
-            _ => self.update_any(x, q, rate, scratch),
+            1 => self.update_n::<1>(x, rate, &scratch.kernel, errors),
+            2 => self.update_n::<2>(x, rate, &scratch.kernel, errors),
+            3 => self.update_n::<3>(x, rate, &scratch.kernel, errors),
+            _ => self.update_any(x, rate, &scratch.kernel, errors),
         }
     }
 
     /// The update for N inputs known at compile time, over the m outputs in SIMD lanes, to
-    /// the bit `update_any`.
-    fn update_n<const N: usize>(&mut self, x: &[f64], q: &[f64], rate: f64, scratch: &MapScratch) {
+    /// the bit `update_any`; `errors` is q − g(x).
+    fn update_n<const N: usize>(&mut self, x: &[f64], rate: f64, kernel: &Kernel, errors: &[f64]) {
         let m = self.outputs;
-        let (kernel, estimate) = (&scratch.kernel, &scratch.estimate);
         let largest = kernel.shares.iter().copied().fold(0.0, f64::max);
-        let lanes = m - m % 4;
+        let (error_lanes, error_tail) = errors.split_at(m - m % 4);
         for (&k, &b) in kernel.prototypes.iter().zip(&kernel.shares) {
             if b < NOTICEABLE * largest {
                 continue;
             }
             let step = rate * b;
+            let stepv = f64x4::splat(step);
             let dx = offset_from::<N>(x, &self.centres[k * N..(k + 1) * N]);
             let o = &mut self.offsets[k * m..(k + 1) * m];
-            let w = &mut self.matrices[k * m * N..(k + 1) * m * N];
-            let stepv = f64x4::splat(step);
-            let dxv = dx.map(f64x4::splat);
-            for i in (0..lanes).step_by(4) {
-                let e = stepv * (load(&q[i..]) - load(&estimate[i..]));
-                add_into(&mut o[i..], e);
-                for (j, dxj) in dxv.iter().enumerate() {
-                    add_into(&mut w[j * m + i..], e * *dxj);
-                }
+            let (o_lanes, o_tail) = o.split_at_mut(error_lanes.len());
+            for (o, e) in o_lanes.chunks_exact_mut(4).zip(error_lanes.chunks_exact(4)) {
+                add_into(o, stepv * load(e));
             }
-            for i in lanes..m {
-                let e = step * (q[i] - estimate[i]);
-                o[i] += e;
-                for (j, dxj) in dx.iter().enumerate() {
-                    w[j * m + i] += e * dxj;
+            for (o, e) in o_tail.iter_mut().zip(error_tail) {
+                *o += step * e;
+            }
+            let w = &mut self.matrices[k * m * N..(k + 1) * m * N];
+            for (column, dxj) in w.chunks_exact_mut(m).zip(dx) {
+                let (w_lanes, w_tail) = column.split_at_mut(error_lanes.len());
+                let dxv = f64x4::splat(dxj);
+                for (w, e) in w_lanes.chunks_exact_mut(4).zip(error_lanes.chunks_exact(4)) {
+                    add_into(w, stepv * load(e) * dxv);
+                }
+                for (w, e) in w_tail.iter_mut().zip(error_tail) {
+                    *w += step * e * dxj;
                 }
             }
         }
     }
 
-    fn update_any(&mut self, x: &[f64], q: &[f64], rate: f64, scratch: &MapScratch) {
+    fn update_any(&mut self, x: &[f64], rate: f64, kernel: &Kernel, errors: &[f64]) {
         let (n, m) = (self.inputs, self.outputs);
-        let (kernel, estimate) = (&scratch.kernel, &scratch.estimate);
         let largest = kernel.shares.iter().copied().fold(0.0, f64::max);
         for (&k, &b) in kernel.prototypes.iter().zip(&kernel.shares) {
             if b < NOTICEABLE * largest {
@@ -334,7 +338,7 @@ impl LocalLinearMap {
             let o = &mut self.offsets[k * m..(k + 1) * m];
             let w = &mut self.matrices[k * m * n..(k + 1) * m * n];
             for i in 0..m {
-                let e = step * (q[i] - estimate[i]);
+                let e = step * errors[i];
                 o[i] += e;
                 for j in 0..n {
                     w[j * m + i] += e * (x[j] - c[j]);
@@ -423,10 +427,9 @@ mod tests {
         map.blend_any(&x, &scratch.kernel, &mut plain);
         assert_eq!(lanes, plain);
         let mut other = map.clone();
-        scratch.estimate = lanes.to_vec();
-        let q = [0.3, 0.1, 0.0, -0.2, 0.4];
-        map.update_n::<2>(&x, &q, 0.5, &scratch);
-        other.update_any(&x, &q, 0.5, &scratch);
+        let errors = [0.3, 0.1, 0.0, -0.2, 0.4];
+        map.update_n::<2>(&x, 0.5, &scratch.kernel, &errors);
+        other.update_any(&x, 0.5, &scratch.kernel, &errors);
         assert_eq!(map, other);
     }
 
