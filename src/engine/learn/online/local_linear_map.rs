@@ -367,6 +367,27 @@ fn offset_from<const N: usize>(x: &[f64], c: &[f64]) -> [f64; N] {
     std::array::from_fn(|j| x[j] - c[j])
 }
 
+impl crate::engine::InverseEstimate for LocalLinearMap {
+    fn inputs(&self) -> usize {
+        self.inputs
+    }
+
+    fn joints(&self) -> usize {
+        self.outputs
+    }
+
+    fn estimate(&self, target: &[f64], _scratch: &mut Vec<f64>, q: &mut [f64]) {
+        self.eval(target, q, &mut MapScratch::default());
+    }
+
+    fn is_finite(&self) -> bool {
+        self.offsets
+            .iter()
+            .chain(&self.matrices)
+            .all(|v| v.is_finite())
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -438,26 +459,5 @@ mod tests {
         let mut map = LocalLinearMap::new(&[0.0, 0.0], &[0.0, 0.0, 0.0], 0.1);
         map.matrices = vec![1.0, 2.0, 3.0, 4.0, 5.0, 6.0];
         assert_eq!(&map.parameters()[5..], &[1.0, 4.0, 2.0, 5.0, 3.0, 6.0]);
-    }
-}
-
-impl crate::engine::InverseEstimate for LocalLinearMap {
-    fn inputs(&self) -> usize {
-        self.inputs
-    }
-
-    fn joints(&self) -> usize {
-        self.outputs
-    }
-
-    fn estimate(&self, target: &[f64], _scratch: &mut Vec<f64>, q: &mut [f64]) {
-        self.eval(target, q, &mut MapScratch::default());
-    }
-
-    fn is_finite(&self) -> bool {
-        self.offsets
-            .iter()
-            .chain(&self.matrices)
-            .all(|v| v.is_finite())
     }
 }
