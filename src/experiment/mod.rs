@@ -22,6 +22,7 @@ pub mod key_spec;
 mod key_spec_tests;
 pub mod keys;
 pub mod learning;
+pub mod online_bench;
 mod online_keys;
 pub mod online_stop;
 pub mod online_trial;
