@@ -9,6 +9,7 @@ mod config_load;
 pub mod config_source;
 mod config_toml;
 pub mod csv_text;
+pub mod curve;
 pub mod error;
 pub mod figure_catalog;
 #[cfg(feature = "ik-baseline")]
@@ -20,6 +21,11 @@ pub mod key_spec;
 #[cfg(test)]
 mod key_spec_tests;
 pub mod keys;
+pub mod learning;
+pub mod online_bench;
+mod online_keys;
+pub mod online_stop;
+pub mod online_trial;
 pub mod output;
 pub mod output_dir;
 pub mod output_files;

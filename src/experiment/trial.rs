@@ -2,45 +2,12 @@
 
 use std::time::Instant;
 
-use crate::engine::{LearnedModel, Learner, PerformanceError, StepOutcome};
+pub use super::curve::{CurvePoint, TrialResult};
+use crate::engine::{LearnedModel, Learner, StepOutcome};
 
 use super::config::Config;
-
-/// The performance error at one epoch.
-#[derive(Clone, Copy, Debug)]
-pub struct CurvePoint {
-    pub epoch: u64,
-    pub error: PerformanceError,
-    /// The trial's own time from its start to this evaluation (evaluations included).
-    pub elapsed_secs: f64,
-}
-
-/// Equal results are equal whatever the time they took: the time is a measurement of the
-/// machine, the rest is determined by the config and seed.
-impl PartialEq for CurvePoint {
-    fn eq(&self, other: &Self) -> bool {
-        self.epoch == other.epoch && self.error == other.error
-    }
-}
-
-#[derive(Clone, Debug, PartialEq)]
-pub struct TrialResult {
-    pub trial: usize,
-    /// Errors at epoch 0, every `eval_every` epochs and the last epoch.
-    pub curve: Vec<CurvePoint>,
-    /// The epoch at which the model became non-finite; the curve ends before it.
-    pub diverged_at: Option<u64>,
-}
-
-impl TrialResult {
-    /// The error after the last epoch, unless the trial diverged.
-    pub fn final_error(&self) -> Option<PerformanceError> {
-        match self.diverged_at {
-            Some(_) => None,
-            None => self.curve.last().map(|p| p.error),
-        }
-    }
-}
+use super::learning::Learning;
+use super::online_trial::run_online_trial;
 
 /// Runs trial `trial` of `config`; `progress` is told how many epochs have passed since it was
 /// last called.
@@ -48,17 +15,23 @@ pub fn run_trial(config: &Config, trial: usize, progress: &(dyn Fn(u64) + Sync))
     run_trial_keeping_model(config, trial, progress).0
 }
 
-/// [`run_trial`], and the model the trial learned by its end.
+/// [`run_trial`], and the model the trial learned by its end (none online: the model format
+/// has no local linear map yet). `progress` counts epochs, or samples online.
 pub fn run_trial_keeping_model(
     config: &Config,
     trial: usize,
     progress: &(dyn Fn(u64) + Sync),
-) -> (TrialResult, LearnedModel) {
+) -> (TrialResult, Option<LearnedModel>) {
+    if config.learning == Learning::Online {
+        return (run_online_trial(config, trial, progress), None);
+    }
     let start = Instant::now();
     let mut learner =
         Learner::new(config.learner_params(), config.seed, trial as u64).without_samples();
+    let epoch_samples = config.epoch_samples();
     let mut curve = vec![CurvePoint {
         epoch: 0,
+        samples: 0,
         error: learner.error(),
         elapsed_secs: start.elapsed().as_secs_f64(),
     }];
@@ -75,6 +48,7 @@ pub fn run_trial_keeping_model(
         }
         curve.push(CurvePoint {
             epoch: learner.epoch(),
+            samples: learner.epoch() * epoch_samples,
             error,
             elapsed_secs: start.elapsed().as_secs_f64(),
         });
@@ -84,5 +58,5 @@ pub fn run_trial_keeping_model(
         curve,
         diverged_at,
     };
-    (result, learner.model().clone())
+    (result, Some(learner.model().clone()))
 }
