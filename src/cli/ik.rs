@@ -6,6 +6,7 @@ use std::path::PathBuf;
 use clap::Args;
 use serde::Serialize;
 
+use babble::engine::distance;
 use babble::experiment::csv_text::CsvText;
 use babble::experiment::output::write_atomic;
 use babble::ik::{IkModel, RefineOptions};
@@ -129,14 +130,7 @@ fn answer(model: &IkModel, target: &[f64], refine: Option<&RefineOptions>) -> An
     model.solve(target, &mut q);
     let mut reached = vec![0.0; model.inputs()];
     model.reached(&q, &mut reached);
-    let distance = |x: &[f64]| -> f64 {
-        x.iter()
-            .zip(target)
-            .map(|(a, b)| (a - b) * (a - b))
-            .sum::<f64>()
-            .sqrt()
-    };
-    let learned_error_m = distance(&reached);
+    let learned_error_m = distance(&reached, target);
     let refine = refine.map(|options| {
         let refined = model.refine(target, &mut q, options);
         model.reached(&q, &mut reached);
@@ -149,7 +143,7 @@ fn answer(model: &IkModel, target: &[f64], refine: Option<&RefineOptions>) -> An
     Answer {
         target: target.to_vec(),
         in_region: model.in_region(target),
-        error_m: distance(&reached),
+        error_m: distance(&reached, target),
         q,
         reached,
         refine,

@@ -48,13 +48,15 @@ pub enum Command {
     Keys(keys::KeysArgs),
     /// List the limits inputs and outputs are held to (file sizes, nesting, budgets, shards).
     Limits,
-    /// Run trials of a config in parallel and write config.toml, curves.csv, summary.json.
+    /// Run trials of a config in parallel and write config.toml, curves.csv, each trial's model,
+    /// summary.json.
     Run(run::RunArgs),
     /// Measure single-threaded epochs/s and samples/s on standard setups.
     Bench(bench::BenchArgs),
     /// Run one trial and write its frames as PNG, with no display (software rendering if need be).
     Render(render::RenderArgs),
-    /// Run one value of a config key after another and write sweep.csv and summary.json.
+    /// Run one value of a config key after another and write sweep.csv, config.toml and
+    /// summary.json (and, with --models, each trial's model).
     Sweep(sweep::SweepArgs),
     /// Reproduce the paper's figures (some, or `all`) as PNG, SVG, CSV and TOML.
     Figure(figure::FigureArgs),

@@ -16,7 +16,7 @@ pub use learn::epoch_setup::EpochSetup;
 pub use learn::exploration_range::{RangeUnit, joint_ranges};
 pub use learn::joint_use::{JointUse, irrelevant_range, joint_uses, relevant_used};
 pub use learn::learner::{Learner, LearnerParams, LearnerState, StepOutcome};
-pub use learn::metrics::{PerformanceError, commanded, reached};
+pub use learn::metrics::{PerformanceError, commanded, distance, reached};
 pub use learn::model::conditioning::InputConditioning;
 pub use learn::model::features::PolynomialFeatures;
 pub use learn::model::inverse::InverseModel;

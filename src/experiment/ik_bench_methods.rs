@@ -57,22 +57,6 @@ pub fn errors_m(model: &IkModel, targets: &[f64], postures: &[f64]) -> Vec<f64> 
         .collect()
 }
 
-/// The learner's units of a physical posture.
-pub fn to_learner(robot: &Robot, q: &[f64]) -> Vec<f64> {
-    match robot {
-        Robot::Planar(_) => q.to_vec(),
-        Robot::Tree(t) => t.space.to_learner(q),
-    }
-}
-
-/// The physical units of a posture in the learner's.
-pub fn to_physical(robot: &Robot, q: &[f64]) -> Vec<f64> {
-    match robot {
-        Robot::Planar(_) => q.to_vec(),
-        Robot::Tree(t) => t.space.to_physical(q),
-    }
-}
-
 fn run(
     model: &IkModel,
     targets: &[f64],
@@ -112,7 +96,8 @@ pub fn dls_from_home(
     let (n, m) = (model.inputs(), model.joints());
     let robot = model.robot();
     let observation = model.observation();
-    let home = to_learner(robot, &model.home());
+    let mut home = vec![0.0; m];
+    model.to_learner(&model.home(), &mut home);
     let count = targets.len() / n;
     let mut learner_postures = vec![0.0; count * m];
     let mut steps = vec![0; count];
@@ -126,10 +111,13 @@ pub fn dls_from_home(
             *s = refine(robot, observation, target, q, options).steps;
         }
     });
-    let postures = learner_postures
-        .chunks_exact(m)
-        .flat_map(|q| to_physical(robot, q))
-        .collect();
+    let mut postures = vec![0.0; count * m];
+    for (q, v) in postures
+        .chunks_exact_mut(m)
+        .zip(learner_postures.chunks_exact(m))
+    {
+        model.to_physical(v, q);
+    }
     run(model, targets, postures, Some(steps), seconds)
 }
 

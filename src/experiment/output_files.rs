@@ -1,5 +1,5 @@
-//! The files each command writes into its `--out` directory, by name, so that the directory
-//! rule (`output_dir`) can tell whose a file is.
+//! The files each command writes into its `--out` directory, by name: which names a command
+//! may write (the directory's manifest, `output_manifest`, says which files it did write).
 
 use super::figure_catalog;
 

@@ -16,7 +16,7 @@ use super::config::{Config, PLANAR};
 use super::error::ConfigError;
 use super::toml_values::Axis;
 use crate::engine::urdf::{self, RobotSpec};
-use crate::engine::{JointSpace, LATTICE_POINTS, Robot, Task, TreeRobot, suggest};
+use crate::engine::{LATTICE_POINTS, Robot, Task, TreeRobot, suggest};
 
 /// Keys read before the robot is loaded, because loading it needs them.
 pub const KEYS: &[&str] = &[
@@ -193,18 +193,10 @@ pub fn load_text(
     let tree = parsed
         .into_tree(&spec)
         .map_err(|e| robot_error(config, e))?;
-    let space = if config.normalise_joints {
+    if config.normalise_joints {
         urdf::check_limits_for_normalising(&tree).map_err(|e| robot_error(config, e))?;
-        let limits: Vec<(f64, f64)> = tree
-            .active()
-            .iter()
-            .map(|j| urdf::normalising_limits(j).unwrap_or((-1.0, 1.0)))
-            .collect();
-        JointSpace::normalised(&limits)
-    } else {
-        let limits: Vec<Option<(f64, f64)>> = tree.active().iter().map(|j| j.limits).collect();
-        JointSpace::physical(&limits)
-    };
+    }
+    let space = urdf::joint_space(&tree, config.normalise_joints);
     Ok(TreeRobot {
         name: name.to_string(),
         tree,

@@ -4,7 +4,7 @@
 
 use nalgebra::{DMatrix, DVector};
 
-use crate::engine::{Observation, Robot};
+use crate::engine::{Observation, Robot, distance};
 
 /// How far refinement goes.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -55,15 +55,8 @@ pub fn refine(
 ) -> Refined {
     let (n, m) = (observation.dims(), q.len());
     let mut x = [0.0; 3];
-    let distance = |x: &[f64]| -> f64 {
-        x.iter()
-            .zip(target)
-            .map(|(a, b)| (a - b) * (a - b))
-            .sum::<f64>()
-            .sqrt()
-    };
     robot.observe(observation, q, &mut x[..n]);
-    let mut error_m = distance(&x[..n]);
+    let mut error_m = distance(&x[..n], target);
     let mut steps = 0;
     let mut free = vec![true; m];
     let mut moved = q.to_vec();
@@ -105,7 +98,7 @@ pub fn refine(
         q.copy_from_slice(&moved);
         steps += 1;
         robot.observe(observation, q, &mut x[..n]);
-        error_m = distance(&x[..n]);
+        error_m = distance(&x[..n], target);
     }
     Refined {
         steps,

@@ -25,11 +25,7 @@ pub(super) fn rebuild(
     model_path: &Path,
     robot_file: Option<&Path>,
 ) -> Result<RebuiltRobot, ModelError> {
-    let origin = model_path.display().to_string();
-    let refuse = |reason: String| ModelError::Robot {
-        path: origin.clone(),
-        reason,
-    };
+    let refuse = |reason: String| refusal(model_path, reason);
     match entry.kind.as_str() {
         "planar" => planar(entry)
             .map_err(refuse)
@@ -84,11 +80,7 @@ fn tree(
     model_path: &Path,
     robot_file: Option<&Path>,
 ) -> Result<RebuiltRobot, ModelError> {
-    let origin = model_path.display().to_string();
-    let refuse = |reason: String| ModelError::Robot {
-        path: origin.clone(),
-        reason,
-    };
+    let refuse = |reason: String| refusal(model_path, reason);
     let expected = entry
         .sha256
         .as_deref()
@@ -144,7 +136,7 @@ fn tree(
             .collect(),
     };
     let tree = urdf::load_tree(&text, &spec).map_err(|source| ModelError::Urdf {
-        path: origin.clone(),
+        path: model_path.display().to_string(),
         source,
     })?;
     let space = joint_space(entry, &tree).map_err(refuse)?;
@@ -173,17 +165,7 @@ fn joint_space(
             ));
         }
     }
-    let space = if normalised {
-        let limits: Vec<(f64, f64)> = tree
-            .active()
-            .iter()
-            .map(|j| urdf::normalising_limits(j).unwrap_or((-1.0, 1.0)))
-            .collect();
-        JointSpace::normalised(&limits)
-    } else {
-        let limits: Vec<Option<(f64, f64)>> = tree.active().iter().map(|j| j.limits).collect();
-        JointSpace::physical(&limits)
-    };
+    let space = urdf::joint_space(tree, normalised);
     for (joint, &(mid, half)) in entry.joints.iter().zip(space.scale()) {
         if (joint.mid, joint.half) != (mid, half) {
             return Err(format!(
@@ -207,4 +189,12 @@ fn find_file(entry: &RobotEntry, model_path: &Path, given: Option<&Path>) -> Opt
         .map(|dir| dir.join(&entry.name))
         .filter(|_| Path::new(&entry.name).file_name() == Some(entry.name.as_ref()));
     recorded.into_iter().chain(beside).find(|p| p.is_file())
+}
+
+/// The model at `model_path` does not fit the robot it names, for `reason`.
+fn refusal(model_path: &Path, reason: String) -> ModelError {
+    ModelError::Robot {
+        path: model_path.display().to_string(),
+        reason,
+    }
 }

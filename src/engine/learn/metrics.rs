@@ -20,6 +20,15 @@ impl PerformanceError {
     }
 }
 
+/// ‖a − b‖, the Euclidean distance of two points, in their unit.
+pub fn distance(a: &[f64], b: &[f64]) -> f64 {
+    a.iter()
+        .zip(b)
+        .map(|(a, b)| (a - b) * (a - b))
+        .sum::<f64>()
+        .sqrt()
+}
+
 /// The posture the estimate commands for `target`, as the robot executes it (joint limits
 /// applied); `scratch` is the estimate's working memory, `q` receives m joint values.
 pub fn commanded(

@@ -1,6 +1,7 @@
 //! How online goal babbling chooses its next goal among X*'s points: uniformly, or by
 //! competence, preferring the goals it reached worst when it last went there.
 
+use crate::engine::learn::metrics::distance;
 use rand::{Rng, RngExt};
 use serde::Serialize;
 
@@ -76,12 +77,4 @@ impl GoalChooser {
             *error = distance(x, goal);
         }
     }
-}
-
-fn distance(a: &[f64], b: &[f64]) -> f64 {
-    a.iter()
-        .zip(b)
-        .map(|(a, b)| (a - b) * (a - b))
-        .sum::<f64>()
-        .sqrt()
 }

@@ -16,7 +16,7 @@ use rand_chacha::ChaCha8Rng;
 use super::exploration_walk::ExplorationWalk;
 use super::goal_selection::{GoalChooser, GoalSelection};
 use super::local_linear_map::{LocalLinearMap, MapScratch};
-use crate::engine::learn::metrics::{PerformanceError, performance_error};
+use crate::engine::learn::metrics::{PerformanceError, distance, performance_error};
 use crate::engine::{Observation, Robot};
 
 /// What defines an online learner.
@@ -281,12 +281,4 @@ fn observe(robot: &Robot, observation: Observation, q: &[f64], x: &mut [f64]) {
         }
         _ => robot.observe(observation, q, x),
     }
-}
-
-fn distance(a: &[f64], b: &[f64]) -> f64 {
-    a.iter()
-        .zip(b)
-        .map(|(a, b)| (a - b) * (a - b))
-        .sum::<f64>()
-        .sqrt()
 }

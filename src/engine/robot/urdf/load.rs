@@ -7,6 +7,7 @@ use std::path::Path;
 use super::error::UrdfError;
 use super::mimic::{mimic_joints, resolve};
 use super::parse::{ParsedUrdf, Structure, finite, kind_name, list, movable};
+use crate::engine::robot::joint_space::JointSpace;
 use crate::engine::robot::tree::affine::Affine;
 use crate::engine::robot::tree::joints::{ActiveJoint, Follow, JointKind, TreeJoint};
 use crate::engine::robot::tree::kinematic_tree::KinematicTree;
@@ -283,6 +284,23 @@ fn tree_of(
     );
     tree.mimics = mimics.into_iter().map(|(_, _, mimic)| mimic).collect();
     Ok(tree)
+}
+
+/// The units the learner commands `tree`'s active joints in: normalised over each joint's
+/// [`normalising_limits`] (those must have been checked, see [`check_limits_for_normalising`]),
+/// or physical, clamped to the joints' limits.
+pub fn joint_space(tree: &KinematicTree, normalised: bool) -> JointSpace {
+    if normalised {
+        let limits: Vec<(f64, f64)> = tree
+            .active()
+            .iter()
+            .map(|j| normalising_limits(j).unwrap_or((-1.0, 1.0)))
+            .collect();
+        JointSpace::normalised(&limits)
+    } else {
+        let limits: Vec<Option<(f64, f64)>> = tree.active().iter().map(|j| j.limits).collect();
+        JointSpace::physical(&limits)
+    }
 }
 
 /// Errors naming the first active joint without finite limits lower < upper, which babble

@@ -32,8 +32,8 @@ mod unused_elements_tests;
 pub use built_in::{BUILT_IN_ROBOTS, built_in_spec, built_in_tree, built_in_urdf};
 pub use error::UrdfError;
 pub use load::{
-    RobotSpec, URDF_FILE_LIMIT_BYTES, check_limits_for_normalising, load_tree, load_tree_file,
-    normalising_limits, normalising_scales, read_urdf_file,
+    RobotSpec, URDF_FILE_LIMIT_BYTES, check_limits_for_normalising, joint_space, load_tree,
+    load_tree_file, normalising_limits, normalising_scales, read_urdf_file,
 };
 pub use parse::{ParsedUrdf, leaf_links, sole_leaf_link};
 pub use scan::{URDF_DEPTH_LIMIT, URDF_ELEMENT_LIMIT};
