@@ -111,7 +111,8 @@ fn learned(sets: &[&str], epochs: u64, keeps_samples: bool) -> u64 {
     }
     learner.run(epochs);
     let error = learner.error();
-    let weights = learner.model().parameters().iter().copied();
+    let parameters = learner.model().parameters();
+    let weights = parameters.iter().copied();
     fingerprint(weights.chain([error.mean_m, error.rms_m]))
 }
 
@@ -257,7 +258,7 @@ fn preset_digest(preset: &str, sets: &[&str]) -> u64 {
         }
         let mut learner = Learner::new(config.learner_params(), config.seed, trial as u64);
         learner.run(config.epochs);
-        values.extend(learner.model().parameters());
+        values.extend(learner.model().parameters().iter());
     }
     fingerprint(values)
 }

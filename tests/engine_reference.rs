@@ -226,7 +226,7 @@ fn samples_disagree(lanes: &EpochSamples, reference: &EpochSamples) -> Option<St
 /// The models' largest difference relative to the reference's largest coefficient.
 fn model_difference(lanes: &Learner, reference: &Learner) -> f64 {
     let (a, b) = (lanes.model().parameters(), reference.model().parameters());
-    largest_difference(a, b) / largest_magnitude(b).max(f64::MIN_POSITIVE)
+    largest_difference(&a, &b) / largest_magnitude(&b).max(f64::MIN_POSITIVE)
 }
 
 /// Each epoch from the same model and stream position: the same stream read, the samples and

@@ -233,15 +233,7 @@ fn bad_online_values_are_refused_with_one_line() {
         (&["learning=online", "sigma_delta=-0.1"], "sigma_delta"),
         (&["learning=online", "llm_radius_m=nan"], "llm_radius_m"),
         (&["learning=online", "inverse_model=cubic"], "inverse_model"),
-        (
-            &["learning=online", "inverse_model=polynomial"],
-            "inverse_model",
-        ),
         (&["learning=online", "strategy=motor"], "strategy"),
-        (
-            &["learning=online", "noise_effector_m=0.01"],
-            "noise_effector_m",
-        ),
         (
             &["learning=online", "goal_selection=worst"],
             "goal_selection",

@@ -3,7 +3,9 @@
 
 use super::config::{Config, KEYS, PLANAR};
 use super::error::ConfigError;
-use super::learning::{InverseModel, Learning, ONLINE_LEARNING_RATE};
+use super::learning::{
+    InverseModel, Learning, ONLINE_LEARNING_RATE, ONLINE_POLYNOMIAL_LEARNING_RATE,
+};
 use super::online_stop::StopRule;
 use super::robot_cache::RobotCache;
 use super::robot_keys;
@@ -98,7 +100,10 @@ impl Config {
             }
         }
         if config.learning == Learning::Online && !table.contains_key("learning_rate") {
-            config.learning_rate = ONLINE_LEARNING_RATE;
+            config.learning_rate = match config.inverse_model {
+                Some(InverseModel::Polynomial) => ONLINE_POLYNOMIAL_LEARNING_RATE,
+                _ => ONLINE_LEARNING_RATE,
+            };
         }
         config.validate()?;
         config.resolve();
@@ -289,9 +294,10 @@ impl Config {
             self.observe = Some(observation.names().iter().map(|n| n.to_string()).collect());
         }
         if self.input_conditioning.is_none() {
-            self.input_conditioning = Some(match self.loaded_robot {
-                Some(_) => InputConditioning::Targets,
-                None => InputConditioning::Raw,
+            // The online step weighs every feature alike, so it needs them on one scale.
+            self.input_conditioning = Some(match (&self.loaded_robot, self.learning) {
+                (None, Learning::Batch) => InputConditioning::Raw,
+                _ => InputConditioning::Targets,
             });
         }
         if self.home_rad.is_none() {

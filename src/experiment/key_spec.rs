@@ -83,6 +83,11 @@ pub enum KeyDefault {
         batch: &'static KeyDefault,
         online: &'static KeyDefault,
     },
+    /// One default for the local linear map, another for the polynomial (online learning).
+    PerModel {
+        llm: &'static KeyDefault,
+        polynomial: &'static KeyDefault,
+    },
     /// Worked out from other keys or the robot, as the text says; unset until then.
     Derived(&'static str),
 }
@@ -185,6 +190,11 @@ impl KeyDefault {
                 "batch: {}; online: {}",
                 batch.describe(value),
                 online.describe(value)
+            ),
+            KeyDefault::PerModel { llm, polynomial } => format!(
+                "{} (llm), {} (polynomial)",
+                llm.describe(value),
+                polynomial.describe(value)
             ),
             KeyDefault::Derived(text) => text.to_string(),
         }

@@ -24,20 +24,33 @@ fn serialized(config: &Config) -> toml::Table {
     toml::Table::try_from(config).expect("a config serializes")
 }
 
+/// How a case learns: batch, or online with the local linear map or the polynomial.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Learns {
+    Batch,
+    OnlineLlm,
+    OnlinePolynomial,
+}
+
 /// The default a spec states for a robot kind, task and learning, if it states a value.
-fn stated(default: &KeyDefault, tree: bool, task: Task, online: bool) -> Option<&'static str> {
+fn stated(default: &KeyDefault, tree: bool, task: Task, learns: Learns) -> Option<&'static str> {
     match *default {
         KeyDefault::Value(v) => Some(v),
         KeyDefault::PerTask { height, position } => match task {
-            Task::Height => stated(height, tree, task, online),
-            Task::Position => stated(position, tree, task, online),
+            Task::Height => stated(height, tree, task, learns),
+            Task::Position => stated(position, tree, task, learns),
         },
         KeyDefault::PerRobot { planar, tree: t } => {
-            stated(if tree { t } else { planar }, tree, task, online)
+            stated(if tree { t } else { planar }, tree, task, learns)
         }
-        KeyDefault::PerLearning { batch, online: o } => {
-            stated(if online { o } else { batch }, tree, task, online)
-        }
+        KeyDefault::PerLearning { batch, online } => match learns {
+            Learns::Batch => stated(batch, tree, task, learns),
+            _ => stated(online, tree, task, learns),
+        },
+        KeyDefault::PerModel { llm, polynomial } => match learns {
+            Learns::OnlinePolynomial => stated(polynomial, tree, task, learns),
+            _ => stated(llm, tree, task, learns),
+        },
         KeyDefault::Derived(_) => None,
     }
 }
@@ -57,36 +70,44 @@ fn companions(key: &str, choice: &str) -> Vec<(&'static str, &'static str)> {
 #[test]
 fn stated_defaults_are_the_resolved_ones() {
     let online = ("learning", "\"online\"");
+    let polynomial = ("inverse_model", "\"polynomial\"");
+    let (batch, llm) = (Learns::Batch, Learns::OnlineLlm);
     let cases = [
-        (false, Task::Height, false, vec![]),
-        (false, Task::Position, false, vec![("task", "\"position\"")]),
+        (false, Task::Height, batch, vec![]),
+        (false, Task::Position, batch, vec![("task", "\"position\"")]),
         (
             true,
             Task::Position,
-            false,
+            batch,
             vec![("robot", "\"humanoid15\"")],
         ),
         (
             true,
             Task::Height,
-            false,
+            batch,
             vec![("robot", "\"humanoid15\""), ("task", "\"height\"")],
         ),
         (
             false,
             Task::Position,
-            true,
+            llm,
             vec![("task", "\"position\""), online],
+        ),
+        (
+            false,
+            Task::Position,
+            Learns::OnlinePolynomial,
+            vec![("task", "\"position\""), online, polynomial],
         ),
         (
             true,
             Task::Position,
-            true,
+            llm,
             vec![("robot", "\"humanoid15\""), online],
         ),
     ];
     let mut compared = 0;
-    for (tree, task, learns_online, keys) in cases {
+    for (tree, task, learns, keys) in cases {
         let config = load(&keys).expect("defaults load");
         assert_eq!(config.task, task);
         let table = serialized(&config);
@@ -94,11 +115,11 @@ fn stated_defaults_are_the_resolved_ones() {
             .iter()
             .filter(|s| !keys.iter().any(|(k, _)| *k == s.name))
         {
-            if let Some(value) = stated(&spec.default, tree, task, learns_online) {
+            if let Some(value) = stated(&spec.default, tree, task, learns) {
                 assert_eq!(
                     table.get(spec.name),
                     Some(&toml_value(value)),
-                    "default of `{}` (tree robot: {tree}, {task:?}, online: {learns_online})",
+                    "default of `{}` (tree robot: {tree}, {task:?}, {learns:?})",
                     spec.name
                 );
                 compared += 1;
@@ -110,7 +131,7 @@ fn stated_defaults_are_the_resolved_ones() {
     for task in [Task::Height, Task::Position] {
         let table = serialized(&Config::defaults(task));
         for spec in SPECS {
-            if stated(&spec.default, false, task, false).is_none() {
+            if stated(&spec.default, false, task, Learns::Batch).is_none() {
                 assert!(
                     !table.contains_key(spec.name),
                     "`{}` is documented as derived but defaults to {:?}",
@@ -244,7 +265,8 @@ fn the_specs_are_the_loader_s_keys() {
 fn online_keys_are_refused_in_batch_learning() {
     for key in ONLINE_KEYS {
         let spec = find(key).expect("a spec");
-        let value = stated(&spec.default, false, Task::Position, true).expect("a value");
+        let value =
+            stated(&spec.default, false, Task::Position, Learns::OnlineLlm).expect("a value");
         assert!(load(&[("learning", "\"online\""), (key, value)]).is_ok());
         let e = load(&[(key, value)]).expect_err("batch");
         assert!(

@@ -174,7 +174,10 @@ pub const SPECS: &[KeySpec] = &[
         kind: Kind::Choice(&["raw", "targets"]),
         unit: None,
         default: KeyDefault::PerRobot {
-            planar: &same("\"raw\""),
+            planar: &KeyDefault::PerLearning {
+                batch: &same("\"raw\""),
+                online: &same("\"targets\""),
+            },
             tree: &same("\"targets\""),
         },
         meaning: "what the features are computed on: `raw` (x) or `targets` (x centred on X* and \
@@ -238,10 +241,13 @@ pub const SPECS: &[KeySpec] = &[
         unit: None,
         default: KeyDefault::PerLearning {
             batch: &same("0.2"),
-            online: &same("0.5"),
+            online: &KeyDefault::PerModel {
+                llm: &same("0.5"),
+                polynomial: &same("0.01"),
+            },
         },
         meaning: "η of the gradient solver: its step on the weighted error (eq. 14); online, \
-                  of every sample's step on the local linear map",
+                  of every sample's step on the inverse model",
     },
     KeySpec {
         name: "gradient_scale",
@@ -385,8 +391,8 @@ pub const SPECS: &[KeySpec] = &[
         default: same("\"batch\""),
         meaning: "`batch` (epochs of V paths, the 2010 algorithm) or `online` (online goal \
                   babbling: learning from every sample along continuous movements); online \
-                  ignores the batch keys (strategy, solver, degree, variations, epochs, \
-                  eval_every, range, paths) and refuses sensory noise",
+                  ignores the batch keys (solver, variations, epochs, eval_every, range, \
+                  paths; degree too with the local linear map)",
     },
     KeySpec {
         name: "inverse_model",
@@ -396,7 +402,8 @@ pub const SPECS: &[KeySpec] = &[
             batch: &KeyDefault::Derived("polynomial, its only model"),
             online: &same("\"llm\""),
         },
-        meaning: "g(x*): `polynomial` (M·Φ^P, batch) or `llm` (a local linear map, online)",
+        meaning: "g(x*): `polynomial` (M·Φ^P; online, a normalised gradient step on M per \
+                  sample) or `llm` (a local linear map, online only)",
     },
     KeySpec {
         name: "exploration_sigma",

@@ -26,6 +26,8 @@ pub enum InverseModel {
 
 /// The online keys' defaults, filled in by `resolve` when learning is online.
 pub const ONLINE_LEARNING_RATE: f64 = 0.5;
+/// η of the polynomial online: a global model's step moves g everywhere, so it is smaller.
+pub const ONLINE_POLYNOMIAL_LEARNING_RATE: f64 = 0.01;
 pub const EXPLORATION_SIGMA: f64 = 0.1;
 pub const SIGMA_DELTA: f64 = 0.1;
 pub const MOVEMENT_STEPS: usize = 25;

@@ -9,7 +9,9 @@ use serde::Serialize;
 use super::config_source::ConfigSource;
 use super::error::ConfigError;
 use crate::engine::Robot;
+use crate::engine::learn::noise::SensoryNoise;
 use crate::engine::learn::online::online_learner::{OnlineLearner, OnlineParams};
+use crate::engine::learn::online::online_model::OnlineModel;
 
 /// A planar position setup learned online: m joints, exploration σ in radians.
 pub struct OnlineBenchCase {
@@ -64,8 +66,9 @@ pub fn online_params(case: &OnlineBenchCase) -> Result<OnlineParams, ConfigError
         sigma_delta: 0.1,
         movement_steps: 25,
         home_probability: 0.1,
-        radius_m: 0.1,
+        model: OnlineModel::Llm { radius_m: 0.1 },
         learning_rate: 0.5,
+        noise: SensoryNoise::default(),
     })
 }
 
@@ -81,7 +84,8 @@ pub fn measure_online(case: &OnlineBenchCase, runs: u64) -> Result<OnlineBenchRe
         learner.run(SAMPLES_PER_RUN);
         wall_secs += clock.elapsed().as_secs_f64();
         final_error_m += learner.error().mean_m / runs as f64;
-        prototypes = prototypes.max(learner.map().prototypes());
+        let grown = learner.model().llm().map_or(0, |map| map.prototypes());
+        prototypes = prototypes.max(grown);
     }
     let samples = runs * SAMPLES_PER_RUN;
     Ok(OnlineBenchResult {
@@ -102,6 +106,9 @@ pub fn peer_setup(params: &OnlineParams) -> Option<serde_json::Value> {
     let Robot::Planar(arm) = &params.robot else {
         return None;
     };
+    let OnlineModel::Llm { radius_m } = params.model else {
+        return None;
+    };
     let n = params.observation.dims();
     let goals: Vec<&[f64]> = params.goals.chunks_exact(n).collect();
     Some(serde_json::json!({
@@ -113,7 +120,7 @@ pub fn peer_setup(params: &OnlineParams) -> Option<serde_json::Value> {
         "sigma_delta": params.sigma_delta,
         "movement_steps": params.movement_steps,
         "home_probability": params.home_probability,
-        "radius_m": params.radius_m,
+        "radius_m": radius_m,
         "learning_rate": params.learning_rate,
     }))
 }

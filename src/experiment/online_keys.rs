@@ -56,29 +56,11 @@ impl Config {
     }
 
     fn check_online(&self) -> Result<(), ConfigError> {
-        if self.inverse_model == Some(InverseModel::Polynomial) {
-            return Err(ConfigError::range(
-                "inverse_model",
-                "online learning supports the local linear map (llm) only, so far; the \
-                 polynomial learns with learning = \"batch\"",
-            ));
-        }
         if self.strategy != Strategy::Goal {
             return Err(ConfigError::range(
                 "strategy",
                 "online learning is goal babbling (strategy = \"goal\"); motor and direct \
                  exploration learn with learning = \"batch\"",
-            ));
-        }
-        if self.noise_effector_m != 0.0 || self.noise_joint_rad != 0.0 {
-            let key = match self.noise_effector_m != 0.0 {
-                true => "noise_effector_m",
-                false => "noise_joint_rad",
-            };
-            return Err(ConfigError::range(
-                key,
-                "online learning has no sensory noise yet; it is 0 there, or learn with \
-                 learning = \"batch\"",
             ));
         }
         for (key, x) in [

@@ -4,8 +4,10 @@ use std::time::Instant;
 
 use super::config::Config;
 use super::curve::{CurvePoint, TrialResult};
-use super::learning;
+use super::learning::{self, InverseModel};
+use crate::engine::learn::model::conditioning::{InputConditioning, InputScaling};
 use crate::engine::learn::online::online_learner::{OnlineLearner, OnlineParams};
+use crate::engine::learn::online::online_model::OnlineModel;
 
 impl Config {
     /// The online learner's view of this config.
@@ -22,8 +24,22 @@ impl Config {
             sigma_delta: self.sigma_delta.unwrap_or(learning::SIGMA_DELTA),
             movement_steps: self.movement_steps.unwrap_or(learning::MOVEMENT_STEPS),
             home_probability: self.home_probability.unwrap_or(learning::HOME_PROBABILITY),
-            radius_m: self.llm_radius_m.unwrap_or(learning::LLM_RADIUS_M),
+            model: match self.inverse_model.unwrap_or(InverseModel::Llm) {
+                InverseModel::Llm => OnlineModel::Llm {
+                    radius_m: self.llm_radius_m.unwrap_or(learning::LLM_RADIUS_M),
+                },
+                InverseModel::Polynomial => OnlineModel::Polynomial {
+                    degree: params.degree,
+                    scaling: match params.conditioning {
+                        InputConditioning::Raw => None,
+                        InputConditioning::Targets => {
+                            Some(InputScaling::from_bounds(&params.targets.bounds()))
+                        }
+                    },
+                },
+            },
             learning_rate: self.learning_rate,
+            noise: params.noise,
         }
     }
 }

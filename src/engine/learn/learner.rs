@@ -506,7 +506,11 @@ mod tests {
                     "V={variations}: {a} vs {b}"
                 );
             }
-            assert_ne!(model.weights(), resumed.model().parameters(), "it learned");
+            assert_ne!(
+                model.weights(),
+                &*resumed.model().parameters(),
+                "it learned"
+            );
         }
     }
 

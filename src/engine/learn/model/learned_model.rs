@@ -1,9 +1,10 @@
 //! The inverse model a learner learns, of whichever kind: the one value a learner, its
 //! snapshots and its saved state hold.
 //!
-//! The paper's model is a polynomial, g(x) = M·Φ(x) (eq. 15, [`InverseModel`]), the first
-//! kind. Another kind is one more file with its own type, implementing [`InverseEstimate`],
-//! and one more variant here with its arm in each method. Everything that only asks for
+//! The paper's model is a polynomial, g(x) = M·Φ(x) (eq. 15, [`InverseModel`]); online goal
+//! babbling's is a local linear map ([`LocalLinearMap`]). Another kind is one more file with
+//! its own type, implementing [`InverseEstimate`], and one more variant here with its arm in
+//! each method. Everything that only asks for
 //! g(x*) (the performance error, the reached grid, postures) goes through
 //! [`InverseEstimate`]; what learns the model asks for the kind it learns: the batch epoch of
 //! Algorithm 1 fits M by the statistics of eq. (14), so it asks for
@@ -11,6 +12,8 @@
 
 use crate::engine::learn::model::inverse::InverseModel;
 use crate::engine::learn::model::inverse_estimate::InverseEstimate;
+use crate::engine::learn::online::local_linear_map::LocalLinearMap;
+use std::borrow::Cow;
 
 /// The inverse estimate g: X → Q a learner has learned so far.
 #[derive(Clone, Debug, PartialEq)]
@@ -18,6 +21,8 @@ use crate::engine::learn::model::inverse_estimate::InverseEstimate;
 pub enum LearnedModel {
     /// g(x) = M·Φ(x), polynomial features of the (conditioned) inputs (eq. 15).
     Polynomial(InverseModel),
+    /// Local linear models blended by Gaussian responsibilities (online goal babbling).
+    Llm(LocalLinearMap),
 }
 
 impl LearnedModel {
@@ -25,19 +30,23 @@ impl LearnedModel {
     pub fn kind(&self) -> &'static str {
         match self {
             LearnedModel::Polynomial(_) => "polynomial",
+            LearnedModel::Llm(_) => "llm",
         }
     }
 
-    /// Every learned parameter, in the kind's own order (M row by row for the polynomial):
-    /// what a saved state holds to restore the model bit for bit.
-    pub fn parameters(&self) -> &[f64] {
+    /// Every learned parameter, in the kind's own order (M row by row for the polynomial; the
+    /// centres, offsets and matrices for the local linear map): what a saved state holds to
+    /// restore the model bit for bit.
+    pub fn parameters(&self) -> Cow<'_, [f64]> {
         match self {
-            LearnedModel::Polynomial(model) => model.weights(),
+            LearnedModel::Polynomial(model) => Cow::Borrowed(model.weights()),
+            LearnedModel::Llm(map) => Cow::Owned(map.parameters()),
         }
     }
 
     /// Sets every learned parameter from `parameters` (as [`LearnedModel::parameters`] gives
-    /// them). False, changing nothing, when they are not this model's size.
+    /// them). False, changing nothing, when they are not this model's size (for the local
+    /// linear map, a whole number of its prototypes, however many).
     pub fn restore(&mut self, parameters: &[f64]) -> bool {
         match self {
             LearnedModel::Polynomial(model) => {
@@ -48,6 +57,24 @@ impl LearnedModel {
                 weights.copy_from_slice(parameters);
                 true
             }
+            LearnedModel::Llm(map) => {
+                let (n, m, r) = (map.inputs(), map.outputs(), map.radius_m());
+                match LocalLinearMap::from_parameters(n, m, r, parameters) {
+                    Some(restored) => {
+                        *map = restored;
+                        true
+                    }
+                    None => false,
+                }
+            }
+        }
+    }
+
+    /// The local linear map, if this model is one.
+    pub fn llm(&self) -> Option<&LocalLinearMap> {
+        match self {
+            LearnedModel::Llm(map) => Some(map),
+            LearnedModel::Polynomial(_) => None,
         }
     }
 
@@ -55,6 +82,7 @@ impl LearnedModel {
     pub fn polynomial(&self) -> Option<&InverseModel> {
         match self {
             LearnedModel::Polynomial(model) => Some(model),
+            LearnedModel::Llm(_) => None,
         }
     }
 
@@ -62,12 +90,14 @@ impl LearnedModel {
     pub fn polynomial_mut(&mut self) -> Option<&mut InverseModel> {
         match self {
             LearnedModel::Polynomial(model) => Some(model),
+            LearnedModel::Llm(_) => None,
         }
     }
 
     fn estimate_of(&self) -> &dyn InverseEstimate {
         match self {
             LearnedModel::Polynomial(model) => model,
+            LearnedModel::Llm(map) => map,
         }
     }
 }
@@ -106,12 +136,16 @@ mod tests {
         let polynomial = InverseModel::at_home(PolynomialFeatures::new(1, 2), &[0.1, -0.2]);
         let mut model = LearnedModel::from(polynomial.clone());
         assert_eq!(model.kind(), "polynomial");
-        assert_eq!(model.parameters(), polynomial.weights());
+        assert_eq!(&*model.parameters(), polynomial.weights());
         let changed: Vec<f64> = (0..polynomial.weights().len()).map(|k| k as f64).collect();
         assert!(!model.restore(&changed[1..]), "one parameter short");
-        assert_eq!(model.parameters(), polynomial.weights(), "nothing changed");
+        assert_eq!(
+            &*model.parameters(),
+            polynomial.weights(),
+            "nothing changed"
+        );
         assert!(model.restore(&changed));
-        assert_eq!(model.parameters(), &changed[..]);
+        assert_eq!(&*model.parameters(), &changed[..]);
         let (mut scratch, mut q) = (Vec::new(), [0.0; 2]);
         model.estimate(&[0.5], &mut scratch, &mut q);
         let mut expected = [0.0; 2];

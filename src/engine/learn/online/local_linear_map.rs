@@ -99,6 +99,57 @@ impl LocalLinearMap {
         &self.centres
     }
 
+    /// o_k, m values per prototype.
+    pub fn offsets(&self) -> &[f64] {
+        &self.offsets
+    }
+
+    /// W_k as rows: entry (i, j) of prototype k's matrix.
+    pub fn matrix_entry(&self, k: usize, i: usize, j: usize) -> f64 {
+        let (n, m) = (self.inputs, self.outputs);
+        self.matrices[k * m * n + j * m + i]
+    }
+
+    /// The values of one prototype among [`Self::parameters`]: n + m + m·n.
+    pub fn parameters_per_prototype(inputs: usize, outputs: usize) -> usize {
+        inputs + outputs + outputs * inputs
+    }
+
+    /// The map of `parameters` (as [`Self::parameters`] lists them): None unless they are a
+    /// whole number, at least one, of prototypes of n inputs and m outputs.
+    pub fn from_parameters(
+        inputs: usize,
+        outputs: usize,
+        radius_m: f64,
+        parameters: &[f64],
+    ) -> Option<Self> {
+        let (n, m) = (inputs, outputs);
+        let per = Self::parameters_per_prototype(n, m);
+        if n == 0 || m == 0 || parameters.is_empty() || !parameters.len().is_multiple_of(per) {
+            return None;
+        }
+        let count = parameters.len() / per;
+        let (centres, rest) = parameters.split_at(count * n);
+        let (offsets, rows) = rest.split_at(count * m);
+        let mut matrices = vec![0.0; count * m * n];
+        for (w, row_major) in matrices
+            .chunks_exact_mut(m * n)
+            .zip(rows.chunks_exact(m * n))
+        {
+            for (e, value) in row_major.iter().enumerate() {
+                w[(e % n) * m + e / n] = *value;
+            }
+        }
+        Some(Self {
+            inputs: n,
+            outputs: m,
+            radius_m,
+            centres: centres.to_vec(),
+            offsets: offsets.to_vec(),
+            matrices,
+        })
+    }
+
     /// Every learned parameter: the centres, then the offsets, then the matrices (each
     /// row-major).
     pub fn parameters(&self) -> Vec<f64> {
@@ -459,5 +510,22 @@ mod tests {
         let mut map = LocalLinearMap::new(&[0.0, 0.0], &[0.0, 0.0, 0.0], 0.1);
         map.matrices = vec![1.0, 2.0, 3.0, 4.0, 5.0, 6.0];
         assert_eq!(&map.parameters()[5..], &[1.0, 4.0, 2.0, 5.0, 3.0, 6.0]);
+        assert_eq!(map.matrix_entry(0, 0, 1), 4.0);
+    }
+
+    #[test]
+    fn a_map_rebuilt_from_its_parameters_is_the_same_map() {
+        let mut map = LocalLinearMap::new(&[0.0, 0.0], &[0.1, 0.2, 0.3], 0.1);
+        let mut scratch = MapScratch::default();
+        for t in 0..200 {
+            let a = t as f64 * 0.37;
+            let x = [0.3 * a.cos(), 0.3 * a.sin()];
+            map.grow_and_learn(&x, &[x[0], x[1], x[0] * x[1]], 0.5, &mut scratch);
+        }
+        let parameters = map.parameters();
+        let rebuilt = LocalLinearMap::from_parameters(2, 3, 0.1, &parameters);
+        assert_eq!(rebuilt.as_ref(), Some(&map));
+        assert!(LocalLinearMap::from_parameters(2, 3, 0.1, &parameters[1..]).is_none());
+        assert!(LocalLinearMap::from_parameters(2, 3, 0.1, &[]).is_none());
     }
 }

@@ -8,15 +8,18 @@
 //! w_eff = min(1, ‖x_t − x_{t−1}‖ / ‖q_t − q_{t−1}‖), and learned from at once. After a goal,
 //! with probability `home_probability` the robot returns home on a straight joint-space line
 //! in S steps, learning those samples with w_eff alone; never twice in a row, and the next
-//! movement starts from home.
+//! movement starts from home. With sensory noise, the weights and the learning see the noisy
+//! observations, as in batch learning; the arm moves as commanded.
 
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
 use super::exploration_walk::ExplorationWalk;
 use super::goal_selection::{GoalChooser, GoalSelection};
-use super::local_linear_map::{LocalLinearMap, MapScratch};
+use super::online_model::{self, OnlineModel, StepScratch};
 use crate::engine::learn::metrics::{PerformanceError, distance, performance_error};
+use crate::engine::learn::model::learned_model::LearnedModel;
+use crate::engine::learn::noise::SensoryNoise;
 use crate::engine::{Observation, Robot};
 
 /// What defines an online learner.
@@ -38,10 +41,12 @@ pub struct OnlineParams {
     pub movement_steps: usize,
     /// The chance of returning home after a goal.
     pub home_probability: f64,
-    /// The local linear map's radius, metres.
-    pub radius_m: f64,
+    /// What g is and how it starts.
+    pub model: OnlineModel,
     /// η.
     pub learning_rate: f64,
+    /// The sensory noise on what the learner observes.
+    pub noise: SensoryNoise,
 }
 
 /// Where the current movement is.
@@ -57,30 +62,31 @@ enum Movement {
     Home { from: Vec<f64>, done: usize },
 }
 
-/// An online goal-babbling learner with a local linear map.
+/// An online goal-babbling learner.
 pub struct OnlineLearner {
     params: OnlineParams,
-    map: LocalLinearMap,
+    model: LearnedModel,
     rng: ChaCha8Rng,
     walk: ExplorationWalk,
     movement: Movement,
-    /// The previous sample: target, observed point, posture.
+    /// The previous sample: target, observed point, observed posture.
     last_target: Vec<f64>,
     last_x: Vec<f64>,
     last_q: Vec<f64>,
+    /// The previous sample's commanded posture, where a way home starts.
+    last_command: Vec<f64>,
     samples: u64,
-    scratch: MapScratch,
-    /// Working memory of the map's evaluation at the targets.
-    eval_scratch: MapScratch,
-    /// This sample's command, target and observed point.
+    scratch: StepScratch,
+    /// This sample's command, target and observed point, and the posture observed.
     q: Vec<f64>,
     target: Vec<f64>,
     x: Vec<f64>,
+    q_seen: Vec<f64>,
     goal_chooser: GoalChooser,
 }
 
 impl OnlineLearner {
-    /// A learner at home, its map one prototype at the home effector with offset q_home.
+    /// A learner at home, its model g(x) = q_home (see [`OnlineModel::at_home`]).
     pub fn new(params: OnlineParams, seed: u64, trial: u64) -> Self {
         let mut rng = ChaCha8Rng::seed_from_u64(seed);
         rng.set_stream(trial);
@@ -90,7 +96,7 @@ impl OnlineLearner {
         params
             .robot
             .observe(params.observation, &params.home, &mut home_x);
-        let map = LocalLinearMap::new(&home_x, &params.home, params.radius_m);
+        let model = params.model.at_home(&home_x, &params.home);
         let walk = ExplorationWalk::new(
             (m, n),
             params.exploration_sigma,
@@ -105,13 +111,14 @@ impl OnlineLearner {
             last_target: home_x.clone(),
             last_x: home_x,
             last_q: params.home.clone(),
-            map,
+            last_command: params.home.clone(),
+            model,
             rng,
             walk,
             samples: 0,
-            scratch: MapScratch::default(),
-            eval_scratch: MapScratch::default(),
+            scratch: StepScratch::default(),
             q: vec![0.0; m],
+            q_seen: vec![0.0; m],
             target: vec![0.0; n],
             x: vec![0.0; n],
             goal_chooser: GoalChooser::new(GoalSelection::Random, &[], &[]),
@@ -142,9 +149,9 @@ impl OnlineLearner {
         self.samples
     }
 
-    /// The map learned so far.
-    pub fn map(&self) -> &LocalLinearMap {
-        &self.map
+    /// The model learned so far.
+    pub fn model(&self) -> &LearnedModel {
+        &self.model
     }
 
     /// The performance error on X*, as batch learning measures it.
@@ -152,7 +159,7 @@ impl OnlineLearner {
         performance_error(
             &self.params.robot,
             self.params.observation,
-            &self.map,
+            &self.model,
             &self.params.goals,
         )
     }
@@ -199,7 +206,7 @@ impl OnlineLearner {
                 for ((t, a), b) in target.iter_mut().zip(from.iter()).zip(to.iter()) {
                     *t = a + share * (b - a);
                 }
-                self.map.eval(&target, &mut q, &mut self.eval_scratch);
+                online_model::estimate(&self.model, &target, &mut q, &mut self.scratch);
                 self.walk.disturb(&target, &mut q);
                 *done == steps
             }
@@ -214,10 +221,16 @@ impl OnlineLearner {
         };
         self.params.robot.clamp(&mut q);
         observe(&self.params.robot, self.params.observation, &q, &mut x);
-        let weight = self.weight(&x, &q, &target, going_home);
-        self.map.grow_and_learn(
+        let mut q_seen = std::mem::take(&mut self.q_seen);
+        q_seen.copy_from_slice(&q);
+        self.params
+            .noise
+            .corrupt(&mut self.rng, &mut x, &mut q_seen);
+        let weight = self.weight(&x, &q_seen, &target, going_home);
+        online_model::learn(
+            &mut self.model,
             &x,
-            &q,
+            &q_seen,
             self.params.learning_rate * weight,
             &mut self.scratch,
         );
@@ -228,8 +241,9 @@ impl OnlineLearner {
             self.last_target.copy_from_slice(&target);
         }
         self.last_x.copy_from_slice(&x);
-        self.last_q.copy_from_slice(&q);
-        (self.q, self.target, self.x) = (q, target, x);
+        self.last_q.copy_from_slice(&q_seen);
+        self.last_command.copy_from_slice(&q);
+        (self.q, self.target, self.x, self.q_seen) = (q, target, x, q_seen);
         self.samples += 1;
         if finished {
             if let Movement::ToGoal { to, .. } = &self.movement {
@@ -238,7 +252,7 @@ impl OnlineLearner {
             let home = !going_home && self.rng.random::<f64>() < self.params.home_probability;
             self.movement = match home {
                 true => Movement::Home {
-                    from: self.last_q.clone(),
+                    from: self.last_command.clone(),
                     done: 0,
                 },
                 false => self.next_goal(),
