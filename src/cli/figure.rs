@@ -18,7 +18,8 @@ use super::stdout;
 
 #[derive(Args)]
 pub struct FigureArgs {
-    /// One or more figure IDs (see `--list`), or `all`.
+    /// One or more figure IDs (see `--list`), `all` (the 2010 paper's figures) or `online`
+    /// (online goal babbling's).
     #[arg(value_name = "ID", required_unless_present = "list")]
     pub ids: Vec<String>,
     /// List the figure IDs and what each shows.
@@ -58,27 +59,31 @@ pub struct FigureArgs {
 
 pub fn main(args: FigureArgs) -> anyhow::Result<()> {
     if args.list {
+        let width = FIGURES.iter().map(|f| f.id.len()).max().unwrap_or(0);
         for f in FIGURES {
-            stdout::line(format_args!("{:<8} {}", f.id, f.title))?;
+            stdout::line(format_args!("{:<width$}  {}", f.id, f.title))?;
         }
         return Ok(());
     }
     let (false, Some(out)) = (args.ids.is_empty(), args.out.as_ref()) else {
-        return Err(UsageError("give figure IDs (or `all`) and --out DIR".into()).into());
+        return Err(
+            UsageError("give figure IDs (or `all`, or `online`) and --out DIR".into()).into(),
+        );
     };
-    let chosen: Vec<&'static Figure> = if args.ids.iter().any(|id| id == "all") {
-        FIGURES.iter().collect()
-    } else {
-        let mut chosen = Vec::new();
-        for id in &args.ids {
-            let figure = figures::find(id)?;
-            // Each figure once, in the order given.
-            if !chosen.iter().any(|f: &&Figure| f.id == figure.id) {
+    let mut chosen: Vec<&'static Figure> = Vec::new();
+    for id in &args.ids {
+        let group: Vec<&'static Figure> = match id.as_str() {
+            "all" => FIGURES.iter().filter(|f| !f.is_online()).collect(),
+            "online" => FIGURES.iter().filter(|f| f.is_online()).collect(),
+            _ => vec![figures::find(id)?],
+        };
+        // Each figure once, in the order given.
+        for figure in group {
+            if !chosen.iter().any(|f| f.id == figure.id) {
                 chosen.push(figure);
             }
         }
-        chosen
-    };
+    }
     if args.trials == Some(0) {
         return Err(UsageError("--trials must be at least 1".into()).into());
     }
@@ -87,7 +92,7 @@ pub fn main(args: FigureArgs) -> anyhow::Result<()> {
             .map_err(|e| UsageError(e.to_string()))?;
         check_report_dir(report, out)?;
     }
-    refuse_online_sets(&args.sets)?;
+    refuse_learning_sets(&args.sets)?;
     let scale = Scale {
         quick: args.quick,
         trials: args.trials,
@@ -207,15 +212,16 @@ fn same_dir(parent: Option<&std::path::Path>, dir: &std::path::Path) -> bool {
     }
 }
 
-/// Figures are made by batch learning: `--set learning=online` is refused before anything runs.
-fn refuse_online_sets(sets: &[String]) -> anyhow::Result<()> {
+/// Each figure says how its learners learn: `--set learning=…` is refused before anything runs.
+fn refuse_learning_sets(sets: &[String]) -> anyhow::Result<()> {
     for set in sets {
-        let (key, value) = parse_override(set)?;
-        if key == "learning" && value.as_str() != Some("batch") {
+        let (key, _) = parse_override(set)?;
+        if key == "learning" {
             return Err(UsageError(
-                "`learning`: `babble figure` supports learning = \"batch\" only, so far; \
-                 online learning runs with `babble run` and `babble sweep`"
-                    .into(),
+                "`learning`: each figure sets how its learners learn; the 2010 paper's figures \
+                 learn in batch, and `babble figure online` draws online goal babbling against \
+                 it"
+                .into(),
             )
             .into());
         }

@@ -313,6 +313,10 @@ impl Config {
             return 0.0;
         };
         let s = self.sizes(observation);
+        if self.learning == super::learning::Learning::Online {
+            // A sample blends and updates the dozen or two prototypes around it.
+            return self.trial_length() as f64 * (s.joints as f64 * 40.0 + 100.0);
+        }
         let samples = (s.variations * (s.path_len + 1)) as f64 * s.epochs as f64;
         samples * (s.joints as f64 * (s.features as f64 + 10.0) + 20.0)
     }

@@ -63,6 +63,32 @@ pub enum SnapshotPlan {
     Redundant,
 }
 
+/// One learner of a figure drawn against samples: its name in the legend and its keys.
+#[derive(Clone, Copy, Debug)]
+pub struct Series {
+    pub label: &'static str,
+    /// Keys set for this learner after the panel's (as for `--set`), in groups.
+    pub sets: &'static [&'static [&'static str]],
+}
+
+/// One panel of a figure drawn against samples: a task and the learners compared on it.
+#[derive(Clone, Copy, Debug)]
+pub struct SamplesPanel {
+    /// The panel's short name, which also prefixes its runs' labels in `ID.csv`.
+    pub name: &'static str,
+    pub preset: &'static str,
+    /// Keys set for every learner of the panel, in groups.
+    pub fixed: &'static [&'static [&'static str]],
+    pub series: &'static [Series],
+}
+
+impl SamplesPanel {
+    /// The label of `series`'s runs in the figure's data: `m = 5: batch`.
+    pub fn run_label(&self, series: &Series) -> String {
+        format!("{}: {}", self.name, series.label)
+    }
+}
+
 #[derive(Clone, Copy, Debug)]
 pub enum Plan {
     Sweep(SweepPlan),
@@ -73,6 +99,9 @@ pub enum Plan {
     Conventions,
     /// One 3-D estimate reaching the corners of its target cube, and each joint's use.
     Reach,
+    /// Learners compared on one axis of samples, panel by panel (online goal babbling's
+    /// figures).
+    Samples(&'static [SamplesPanel]),
 }
 
 #[derive(Clone, Copy, Debug)]
@@ -322,7 +351,176 @@ pub const FIGURES: &[Figure] = &[
                 disturbances spread below R or how the gradient is scaled.",
         plan: Plan::Conventions,
     },
+    Figure {
+        id: "online-batch",
+        title: "Online against batch goal babbling: the error against the samples learned from",
+        paper: "Rolf, Steil, Gienger (ICDL 2011): learning from every movement, online goal \
+                babbling bootstraps the inverse kinematics of 20- to 50-DOF arms within a few \
+                hundred movements, far sooner than batch goal babbling.",
+        plan: Plan::Samples(&[
+            SamplesPanel {
+                name: "m = 5",
+                preset: "fig8-position",
+                fixed: &[&["joints=5"], POSITION_EVAL],
+                series: &[
+                    BATCH,
+                    Series {
+                        label: "online",
+                        sets: &[ONLINE, &["exploration_sigma=0.1"]],
+                    },
+                ],
+            },
+            SamplesPanel {
+                name: "m = 20",
+                preset: "fig8-position",
+                fixed: &[&["joints=20"], POSITION_EVAL],
+                series: &[
+                    BATCH,
+                    Series {
+                        label: "online",
+                        sets: &[ONLINE, &["exploration_sigma=0.05"]],
+                    },
+                ],
+            },
+            SamplesPanel {
+                name: "m = 50",
+                preset: "fig8-position",
+                fixed: &[&["joints=50"], POSITION_EVAL],
+                series: &[
+                    BATCH,
+                    Series {
+                        label: "online",
+                        sets: &[ONLINE, &["exploration_sigma=0.02"]],
+                    },
+                ],
+            },
+            SamplesPanel {
+                name: "humanoid",
+                preset: "fig10-humanoid",
+                fixed: &[HUMANOID_EVAL],
+                series: &[
+                    BATCH,
+                    Series {
+                        label: "online",
+                        sets: &[ONLINE, HUMANOID_ONLINE],
+                    },
+                ],
+            },
+        ]),
+    },
+    Figure {
+        id: "online-models",
+        title: "Online goal babbling: the local linear map against the polynomial",
+        paper: "Not in the papers: online goal babbling learns a local linear map (Rolf, Steil, \
+                Gienger 2011); here the 2010 paper's polynomial learns online from the same \
+                kind of movements, by a normalised gradient step per sample.",
+        plan: Plan::Samples(&[
+            SamplesPanel {
+                name: "m = 5",
+                preset: "fig8-position",
+                fixed: &[&["learning=online", "joints=5"], LONG_ONLINE],
+                series: &[
+                    Series {
+                        label: "local linear map",
+                        sets: &[&["inverse_model=llm", "learning_rate=0.5"]],
+                    },
+                    Series {
+                        label: "polynomial",
+                        sets: &[&["inverse_model=polynomial", "learning_rate=0.01"]],
+                    },
+                ],
+            },
+            SamplesPanel {
+                name: "m = 20",
+                preset: "fig8-position",
+                fixed: &[
+                    &["learning=online", "joints=20", "exploration_sigma=0.05"],
+                    LONG_ONLINE,
+                ],
+                series: &[
+                    Series {
+                        label: "local linear map",
+                        sets: &[&["inverse_model=llm", "learning_rate=0.5"]],
+                    },
+                    Series {
+                        label: "polynomial",
+                        sets: &[&["inverse_model=polynomial", "learning_rate=0.01"]],
+                    },
+                ],
+            },
+        ]),
+    },
+    Figure {
+        id: "online-goals",
+        title: "Online goal babbling: goals chosen at random against goals chosen by their error",
+        paper: "Not in the papers: competence-based goal selection (choosing goals where the \
+                error is high) is expected to spend the movements where learning is needed, \
+                and so to bootstrap at least as fast as uniformly random goals.",
+        plan: Plan::Samples(&[
+            SamplesPanel {
+                name: "m = 20",
+                preset: "fig8-position",
+                fixed: &[ONLINE, &["joints=20", "exploration_sigma=0.05"]],
+                series: &[
+                    Series {
+                        label: "random",
+                        sets: &[&["goal_selection=random"]],
+                    },
+                    Series {
+                        label: "error",
+                        sets: &[&["goal_selection=error"]],
+                    },
+                ],
+            },
+            SamplesPanel {
+                name: "humanoid",
+                preset: "fig10-humanoid",
+                fixed: &[ONLINE, HUMANOID_ONLINE],
+                series: &[
+                    Series {
+                        label: "random",
+                        sets: &[&["goal_selection=random"]],
+                    },
+                    Series {
+                        label: "error",
+                        sets: &[&["goal_selection=error"]],
+                    },
+                ],
+            },
+        ]),
+    },
 ];
+
+impl Figure {
+    /// Whether this is one of online goal babbling's figures (`babble figure online`) rather
+    /// than the 2010 paper's (`babble figure all`).
+    pub fn is_online(&self) -> bool {
+        matches!(self.plan, Plan::Samples(_))
+    }
+}
+
+/// The online learner of the figures against samples: the description's η, and evaluations
+/// often enough for a curve over its 50 000 samples.
+const ONLINE: &[&str] = &[
+    "learning=online",
+    "learning_rate=0.5",
+    "eval_every_samples=500",
+];
+
+/// The humanoid's online exploration and map: its 20 cm cube holds few prototypes of the
+/// planar arm's 10 cm radius, so they are half as wide. The planar arms' σ falls with their
+/// joints (0.1, 0.05, 0.02 rad for m = 5, 20, 50), each joint's perturbation adding up along
+/// the arm.
+const HUMANOID_ONLINE: &[&str] = &["exploration_sigma=0.05", "llm_radius_m=0.05"];
+
+/// Online runs long enough for the polynomial's slower learning to show its end.
+const LONG_ONLINE: &[&str] = &["samples=200000", "eval_every_samples=2000"];
+
+/// The batch learner of a panel: its preset's keys, the 2010 algorithm.
+const BATCH: Series = Series {
+    label: "batch",
+    sets: &[],
+};
 
 pub fn find(id: &str) -> Option<&'static Figure> {
     FIGURES.iter().find(|f| f.id == id)

@@ -244,6 +244,20 @@ impl SweepRun {
         self.mean_over_trials(|p| p.error.mean_m)
     }
 
+    /// (samples, mean over the trials that did not diverge of their mean error), at every
+    /// evaluation: the curve on the axis batch and online learning share.
+    pub fn mean_curve_by_samples_m(&self) -> Vec<(u64, f64)> {
+        self.mean_by(|p| p.samples, |p| p.error.mean_m)
+    }
+
+    /// The samples learned from when the mean curve is first at or below `threshold_m`.
+    pub fn samples_to(&self, threshold_m: f64) -> Option<u64> {
+        self.mean_curve_by_samples_m()
+            .into_iter()
+            .find(|(_, e)| *e <= threshold_m)
+            .map(|(s, _)| s)
+    }
+
     /// The first epoch at which the mean curve is at or below `threshold_m`.
     pub fn epochs_to(&self, threshold_m: f64) -> Option<u64> {
         self.mean_curve_m()
@@ -258,6 +272,16 @@ impl SweepRun {
     }
 
     fn mean_over_trials(&self, value: impl Fn(&CurvePoint) -> f64) -> Vec<(u64, f64)> {
+        self.mean_by(|p| p.epoch, value)
+    }
+
+    /// (`at` of each evaluation, the mean of `value` there over the trials that did not
+    /// diverge), as far as the shortest of their curves.
+    fn mean_by(
+        &self,
+        at: impl Fn(&CurvePoint) -> u64,
+        value: impl Fn(&CurvePoint) -> f64,
+    ) -> Vec<(u64, f64)> {
         let kept: Vec<&TrialResult> = self
             .trials
             .iter()
@@ -269,7 +293,7 @@ impl SweepRun {
         (0..shortest)
             .map(|k| {
                 let sum: f64 = kept.iter().map(|t| value(&t.curve[k])).sum();
-                (kept[0].curve[k].epoch, sum / kept.len() as f64)
+                (at(&kept[0].curve[k]), sum / kept.len() as f64)
             })
             .collect()
     }
@@ -439,7 +463,7 @@ pub fn parse_sweep_csv(text: &str, sweep: &Sweep) -> Option<Vec<SweepRun>> {
     for (run, point) in runs.iter_mut().zip(&sweep.points) {
         for t in &mut run.trials {
             let last = t.curve.last()?.epoch;
-            if last < point.config.epochs {
+            if last < point.config.trial_length() {
                 t.diverged_at = Some(last + 1);
             }
         }

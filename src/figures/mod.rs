@@ -19,6 +19,8 @@ pub mod reach_figure;
 pub mod report;
 mod report_checks;
 mod report_explanations;
+mod report_samples;
+pub mod samples_figure;
 pub mod scale;
 pub mod shard;
 pub mod snapshot_figure;
@@ -176,6 +178,7 @@ pub fn sweep_of_figure(figure: &Figure, scale: &Scale) -> Result<Option<Sweep>, 
     match figure.plan {
         Plan::Sweep(plan) | Plan::Solvers(plan) => sweep_of(&plan, scale).map(Some),
         Plan::Conventions => conventions::sweep(scale).map(Some),
+        Plan::Samples(panels) => samples_figure::sweep(panels, scale).map(Some),
         Plan::Snapshots(_) | Plan::Reach => Ok(None),
     }
 }
@@ -208,6 +211,11 @@ pub fn sweep_made(
             runs: &runs,
             epochs: sweep.points.first().map_or(0, |p| p.config.epochs),
             against_time: matches!(figure.plan, Plan::Solvers(_)),
+        })?,
+        Plan::Samples(panels) => canvas::render(&samples_figure::SamplesFigure {
+            figure,
+            panels,
+            runs: &runs,
         })?,
         _ => canvas::render(&conventions::ConventionsFigure {
             figure,

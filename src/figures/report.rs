@@ -12,6 +12,7 @@ use super::report_checks::{
     sweep_checks,
 };
 use super::report_explanations::explanation;
+use super::report_samples::{samples_checks, samples_table};
 use super::{Content, Made, Scale};
 use crate::experiment::SweepRun;
 use crate::experiment::figure_catalog::{Plan, SweepPlan};
@@ -141,6 +142,9 @@ impl FigurePart {
         let mut sections = String::new();
         let checks = match (&m.content, m.figure.plan) {
             (Content::Sweep { runs, .. }, Plan::Conventions) => conventions_checks(runs),
+            (Content::Sweep { runs, .. }, Plan::Samples(panels)) => {
+                samples_checks(m.figure.id, panels, runs)
+            }
             (Content::Sweep { runs, .. }, _) => sweep_checks(m.figure.id, runs),
             (Content::Snapshots(shots), _) => {
                 let errors_m: Vec<f64> = shots
@@ -213,6 +217,18 @@ impl FigurePart {
                     held.join("; ")
                 ));
             }
+            (Content::Sweep { runs, sweep }, Plan::Samples(panels)) => {
+                if let Some(c) = sweep.points.first().map(|p| &p.config) {
+                    sections.push_str(&format!(
+                        "*babble:* {} trials per learner, seed {}; a batch learner's samples \
+                         are its epochs times an epoch's samples. Each learner's keys are in \
+                         `{}.toml`.\n\n",
+                        c.trials, c.seed, m.figure.id
+                    ));
+                }
+                sections.push_str(&samples_table(panels, runs));
+                sections.push('\n');
+            }
             (Content::Reach(reach), _) => {
                 let c = &reach.config;
                 sections.push_str(&format!(
@@ -271,10 +287,32 @@ pub fn assemble(parts: &[FigurePart], scale: &Scale, out_dir: &Path, report_path
     let slowest = parts
         .iter()
         .max_by(|a, b| a.wall_secs.total_cmp(&b.wall_secs));
-    let mut md = String::from("# Reproducing Rolf, Steil & Gienger (2010)\n\n");
-    // The figures as they were asked for: `all`, or their IDs.
-    let ids = if parts.len() == super::FIGURES.len() {
+    let is_online =
+        |part: &FigurePart| super::figure_catalog::find(&part.id).is_some_and(|f| f.is_online());
+    let online = parts.iter().filter(|p| is_online(p)).count();
+    let mut md = String::from(match (online, parts.len() - online) {
+        (0, _) => "# Reproducing Rolf, Steil & Gienger (2010)\n\n",
+        (_, 0) => "# Online goal babbling (Rolf, Steil & Gienger 2011) against batch\n\n",
+        _ => "# Reproducing Rolf, Steil & Gienger (2010), and online goal babbling (2011)\n\n",
+    });
+    // The figures as they were asked for: `all`, `online`, or their IDs.
+    let of_group = |online: bool| {
+        super::FIGURES
+            .iter()
+            .filter(move |f| f.is_online() == online)
+    };
+    let ids = if parts
+        .iter()
+        .map(|p| p.id.as_str())
+        .eq(of_group(false).map(|f| f.id))
+    {
         "all".to_string()
+    } else if parts
+        .iter()
+        .map(|p| p.id.as_str())
+        .eq(of_group(true).map(|f| f.id))
+    {
+        "online".to_string()
     } else {
         parts
             .iter()

@@ -461,7 +461,7 @@ mod tests {
             .filter(|f| {
                 !matches!(
                     f.plan,
-                    Plan::Sweep(_) | Plan::Solvers(_) | Plan::Conventions
+                    Plan::Sweep(_) | Plan::Solvers(_) | Plan::Conventions | Plan::Samples(_)
                 )
             })
             .count();
