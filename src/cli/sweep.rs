@@ -44,9 +44,6 @@ pub fn main(args: SweepArgs) -> anyhow::Result<()> {
     let values: Vec<String> = args.values.iter().flat_map(|v| split_values(v)).collect();
     let sweep = Sweep::new(&table, &args.param, &values)?;
     let shard: Option<ShardSpec> = args.shard.as_deref().map(str::parse).transpose()?;
-    if shard.is_some() {
-        sweep.refuse_online("`--shard`")?;
-    }
     if args.models {
         sweep.refuse_online("`--models` (the model format has no local linear map yet)")?;
     }

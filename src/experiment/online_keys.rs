@@ -128,6 +128,30 @@ impl Config {
         }
     }
 
+    /// A trial's steps between evaluations of its error: `eval_every` epochs, or
+    /// `eval_every_samples` samples online.
+    pub fn evaluation_interval(&self) -> u64 {
+        match self.learning {
+            Learning::Batch => self.eval_every,
+            Learning::Online => self.eval_every_samples.unwrap_or(EVAL_EVERY_SAMPLES).max(1),
+        }
+    }
+
+    /// The samples one step of a trial makes: an epoch's, or one online.
+    pub fn samples_per_step(&self) -> u64 {
+        match self.learning {
+            Learning::Batch => self.epoch_samples(),
+            Learning::Online => 1,
+        }
+    }
+
+    /// Whether a trial may end before its length without diverging: online, by its `stop`
+    /// rule.
+    pub fn may_stop_early(&self) -> bool {
+        self.learning == Learning::Online
+            && self.stop.unwrap_or_default() != super::online_stop::StopRule::Samples
+    }
+
     /// What [`trial_length`](Self::trial_length) counts: "epochs" or "samples".
     pub fn length_unit(&self) -> &'static str {
         match self.learning {

@@ -54,10 +54,7 @@ pub fn run_online_trial(
 ) -> TrialResult {
     let start = Instant::now();
     let total = config.trial_length();
-    let every = config
-        .eval_every_samples
-        .unwrap_or(learning::EVAL_EVERY_SAMPLES)
-        .max(1);
+    let every = config.evaluation_interval();
     let stop = config.stop.unwrap_or_default();
     let mut learner = OnlineLearner::new(config.online_params(), config.seed, trial as u64)
         .with_goal_selection(config.goal_selection.unwrap_or_default());

@@ -25,8 +25,11 @@ pub struct PlannedTrial {
     /// The index of its value in its sweep.
     pub point: usize,
     pub trial: usize,
+    /// Its length and the steps between its evaluations (epochs, or samples online).
     pub epochs: u64,
     pub eval_every: u64,
+    /// Whether it may end before its length without diverging (an online stop rule).
+    pub may_stop_early: bool,
 }
 
 /// A trial's place in a plan: (run, value index, trial).
@@ -157,7 +160,7 @@ fn curve_fits(record: &TrialRecord, planned: &PlannedTrial) -> Result<(), String
         return Err("has no evaluation, where every trial is evaluated at epoch 0".into());
     };
     match record.diverged_at {
-        None if record.curve.len() < evaluations => Err(format!(
+        None if record.curve.len() < evaluations && !planned.may_stop_early => Err(format!(
             "stops at epoch {last} without having diverged ({})",
             schedule()
         )),
@@ -208,6 +211,7 @@ mod tests {
         trial: 0,
         epochs: 120,
         eval_every: 50,
+        may_stop_early: false,
     };
 
     #[test]
@@ -236,5 +240,16 @@ mod tests {
         let mut negative = record(&[0, 50, 100, 120], None);
         negative.curve[2].1 = -1.0;
         assert!(curve_fits(&negative, &PLANNED).is_err());
+    }
+
+    #[test]
+    fn a_trial_with_a_stop_rule_may_end_early_on_its_schedule() {
+        let stopping = PlannedTrial {
+            may_stop_early: true,
+            ..PLANNED
+        };
+        assert!(curve_fits(&record(&[0, 50], None), &stopping).is_ok());
+        assert!(curve_fits(&record(&[0, 50], None), &PLANNED).is_err());
+        assert!(curve_fits(&record(&[0, 60], None), &stopping).is_err());
     }
 }

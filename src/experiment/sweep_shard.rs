@@ -63,8 +63,9 @@ fn planned_units(sweep: &Sweep) -> Vec<PlannedUnit> {
                     run: RUN,
                     point,
                     trial,
-                    epochs: config.epochs,
-                    eval_every: config.eval_every,
+                    epochs: config.trial_length(),
+                    eval_every: config.evaluation_interval(),
+                    may_stop_early: config.may_stop_early(),
                 }),
             }
         })
@@ -136,7 +137,7 @@ pub fn merge_sweep(parts: &[Part]) -> Result<(Sweep, Vec<SweepRun>, f64), MergeE
             let epoch_samples = sweep
                 .points
                 .get(t.point)
-                .map_or(0, |p| p.config.epoch_samples());
+                .map_or(0, |p| p.config.samples_per_step());
             (t.point, t.result(epoch_samples))
         }));
     }

@@ -96,8 +96,9 @@ impl FigurePlan {
                         run: figure.id,
                         point,
                         trial,
-                        epochs: config.epochs,
-                        eval_every: config.eval_every,
+                        epochs: config.trial_length(),
+                        eval_every: config.evaluation_interval(),
+                        may_stop_early: config.may_stop_early(),
                     }
                 });
                 PlannedUnit {
@@ -321,7 +322,7 @@ pub fn merge(parts: &[Part], checked: CheckedPlan, out: &OutputDir) -> Result<Me
                     let epoch_samples = sweep
                         .points
                         .get(t.point)
-                        .map_or(0, |p| p.config.epoch_samples());
+                        .map_or(0, |p| p.config.samples_per_step());
                     (t.point, t.result(epoch_samples))
                 })
             })
