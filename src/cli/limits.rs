@@ -14,7 +14,7 @@ use babble::experiment::shard_trials::MAX_MERGED_CURVE_POINTS;
 use babble::figures::FIGURE_CACHE_LIMIT_BYTES;
 use babble::figures::shard::FIGURE_FILE_LIMIT_BYTES;
 
-use babble::ik::MODEL_FILE_LIMIT_BYTES;
+use babble::ik::{MODEL_FILE_LIMIT_BYTES, MODEL_PROTOTYPES_LIMIT};
 
 use super::ik_targets::TARGETS_FILE_LIMIT_BYTES;
 use super::render::{MAX_FPS, MAX_FRAMES, MAX_SIDE_PX, MIN_FPS, MIN_SIDE_PX};
@@ -93,8 +93,13 @@ fn rows() -> Vec<(&'static str, String, &'static str)> {
         ),
         ("points of X*", count(MAX_TARGET_POINTS), refused),
         (
-            "model weights, features × joints",
+            "model weights, features × joints (a local linear map's: prototypes × (n + m + m·n))",
             count(MAX_MODEL_WEIGHTS),
+            refused,
+        ),
+        (
+            "prototypes of a model file's local linear map",
+            count(MODEL_PROTOTYPES_LIMIT as u128),
             refused,
         ),
         (

@@ -7,6 +7,7 @@ use clap::{Args, Subcommand};
 use babble::engine::text_file::read_text_file;
 use babble::experiment::session::{FILE_LIMIT_BYTES, Session};
 use babble::ik::IkModel;
+use babble::ik::model_file::ModelEntry;
 
 use super::args::UsageError;
 use super::stdout;
@@ -83,16 +84,32 @@ fn describe(model: &IkModel) -> String {
             p[0], p[1], p[2]
         ));
     }
+    let provenance = &file.provenance;
+    let learned = match provenance.is_online() {
+        true => format!(
+            "learned online from {} samples",
+            provenance.samples.unwrap_or(0)
+        ),
+        false => format!("learned in {} epochs", provenance.epochs),
+    };
+    let shape = match &file.model {
+        ModelEntry::Polynomial(polynomial) => format!(
+            "polynomial of degree {}, {} features × {} joints",
+            polynomial.degree,
+            polynomial.exponents.len(),
+            model.joints()
+        ),
+        ModelEntry::Llm(llm) => format!(
+            "local linear map (llm) of {} prototypes, radius {} m, {} axes → {} joints",
+            llm.prototypes,
+            llm.radius_m,
+            model.inputs(),
+            model.joints()
+        ),
+    };
     out.push_str(&format!(
-        "model    {} of degree {}, {} features × {} joints, learned in {} epochs (seed {}, trial {}, babble {})\n",
-        file.model.kind,
-        file.model.degree,
-        file.model.exponents.len(),
-        model.joints(),
-        file.provenance.epochs,
-        file.provenance.seed,
-        file.provenance.trial,
-        file.provenance.babble_version
+        "model    {shape}, {learned} (seed {}, trial {}, babble {})\n",
+        provenance.seed, provenance.trial, provenance.babble_version
     ));
     let region: Vec<String> = model
         .axis_names()

@@ -1,25 +1,31 @@
-//! A model file for the model a learner holds: its robot, what it observes, its coefficients,
-//! the region it was trained on with its error there, and what learned it.
+//! A model file for the model a learner holds, batch or online: its robot, what it observes,
+//! its polynomial or local linear map, the region it was trained on with its error there, and
+//! what learned it.
 
 use crate::engine::learn::metrics::commanded;
+use crate::engine::learn::online::local_linear_map::LocalLinearMap;
 use crate::engine::{
-    InverseEstimate, JointKind, LearnedModel, LearnerParams, Robot, TreeRobot, urdf,
+    InverseEstimate, InverseModel, JointKind, LearnedModel, LearnerParams, Robot, TreeRobot, urdf,
 };
+use crate::experiment::learning::Learning;
 use crate::experiment::{Config, robot_keys};
 
 use super::digest::sha256_hex;
 use super::error::ModelError;
 use super::model_file::{
-    ConditioningEntry, JointEntry, MODEL_FORMAT, ModelFile, ObservedEntry, PolynomialEntry,
-    Provenance, RegionEntry, RegionError, RobotEntry,
+    ConditioningEntry, JointEntry, LlmEntry, MODEL_FORMAT, ModelEntry, ModelFile, ObservedEntry,
+    PolynomialEntry, Provenance, RegionEntry, RegionError, RobotEntry,
 };
+use super::read_model::check_fields;
 
-/// The file of `model`, learned with `config` (as loaded) in trial `trial` for `epochs`.
+/// The file of `model`, learned with `config` (as loaded) in trial `trial` for `learned_for`
+/// epochs, or samples if `config` learns online. A model this babble would not read back (too
+/// many prototypes, say) is refused.
 pub fn model_file_of(
     config: &Config,
     model: &LearnedModel,
     trial: usize,
-    epochs: u64,
+    learned_for: u64,
 ) -> Result<ModelFile, ModelError> {
     let params = config.learner_params();
     if !model.is_finite() {
@@ -27,28 +33,22 @@ pub fn model_file_of(
             "the model has diverged: some coefficients are not finite".into(),
         ));
     }
-    let Some(polynomial) = model.polynomial() else {
-        return Err(ModelError::NotSavable(format!(
-            "a {} model has no model file format yet",
-            model.kind()
-        )));
-    };
-    if polynomial.joints() != params.robot.joints()
-        || polynomial.features().inputs() != params.observation.dims()
-    {
+    if model.joints() != params.robot.joints() || model.inputs() != params.observation.dims() {
         return Err(ModelError::NotSavable(
             "the model was learned for another robot or task than this config's".into(),
         ));
     }
-    let features = polynomial.features();
-    let (n, p) = (features.inputs(), features.len());
-    let (centre, scale, kind) = match polynomial.scaling() {
-        Some(s) => (
-            s.centre().to_vec(),
-            s.inverse_half_widths().to_vec(),
-            "targets",
+    let n = model.inputs();
+    let (entry, conditioning) = match model {
+        LearnedModel::Polynomial(polynomial) => polynomial_entry(polynomial),
+        LearnedModel::Llm(map) => (
+            ModelEntry::Llm(llm_entry(map)),
+            ConditioningEntry {
+                kind: "raw".into(),
+                centre: vec![0.0; n],
+                scale: vec![1.0; n],
+            },
         ),
-        None => (vec![0.0; n], vec![1.0; n], "raw"),
     };
     let region = region_entry(&params, model);
     let error = &region.error;
@@ -57,7 +57,8 @@ pub fn model_file_of(
             "the robot does not reach a finite point with it on X*".into(),
         ));
     }
-    Ok(ModelFile {
+    let online = config.learning == Learning::Online;
+    let file = ModelFile {
         format: MODEL_FORMAT.to_string(),
         robot: robot_entry(config, &params.robot)?,
         observed: ObservedEntry {
@@ -69,30 +70,70 @@ pub fn model_file_of(
                 .collect(),
             unit: "m".into(),
         },
-        input_conditioning: ConditioningEntry {
-            kind: kind.into(),
-            centre,
-            scale,
-        },
-        model: PolynomialEntry {
-            kind: model.kind().into(),
-            degree: features.degree(),
-            exponents: (0..p).map(|k| features.exponents(k).to_vec()).collect(),
-            coefficients: polynomial
-                .weights()
-                .chunks_exact(p)
-                .map(<[f64]>::to_vec)
-                .collect(),
-        },
+        input_conditioning: conditioning,
+        model: entry,
         region,
         provenance: Provenance {
             babble_version: env!("CARGO_PKG_VERSION").into(),
             config: config.to_toml(),
             seed: config.seed,
             trial,
-            epochs,
+            epochs: if online { 0 } else { learned_for },
+            learning: online.then(|| "online".into()),
+            samples: online.then_some(learned_for),
         },
-    })
+    };
+    check_fields(&file).map_err(|(field, reason)| {
+        ModelError::NotSavable(format!("its {field} would be refused: {reason}"))
+    })?;
+    Ok(file)
+}
+
+/// The polynomial's entry and its input conditioning.
+fn polynomial_entry(polynomial: &InverseModel) -> (ModelEntry, ConditioningEntry) {
+    let features = polynomial.features();
+    let (n, p) = (features.inputs(), features.len());
+    let (centre, scale, kind) = match polynomial.scaling() {
+        Some(s) => (
+            s.centre().to_vec(),
+            s.inverse_half_widths().to_vec(),
+            "targets",
+        ),
+        None => (vec![0.0; n], vec![1.0; n], "raw"),
+    };
+    let entry = PolynomialEntry {
+        degree: features.degree(),
+        exponents: (0..p).map(|k| features.exponents(k).to_vec()).collect(),
+        coefficients: polynomial
+            .weights()
+            .chunks_exact(p)
+            .map(<[f64]>::to_vec)
+            .collect(),
+    };
+    let conditioning = ConditioningEntry {
+        kind: kind.into(),
+        centre,
+        scale,
+    };
+    (ModelEntry::Polynomial(entry), conditioning)
+}
+
+/// The map's prototypes as rows: centres, offsets, and each matrix row by row (joint i's row).
+fn llm_entry(map: &LocalLinearMap) -> LlmEntry {
+    let (n, m, k) = (map.inputs(), map.outputs(), map.prototypes());
+    LlmEntry {
+        radius_m: map.radius_m(),
+        prototypes: k,
+        centres: map.centres().chunks_exact(n).map(<[f64]>::to_vec).collect(),
+        offsets: map.offsets().chunks_exact(m).map(<[f64]>::to_vec).collect(),
+        matrices: (0..k)
+            .map(|p| {
+                (0..m)
+                    .map(|i| (0..n).map(|j| map.matrix_entry(p, i, j)).collect())
+                    .collect()
+            })
+            .collect(),
+    }
 }
 
 fn robot_entry(config: &Config, robot: &Robot) -> Result<RobotEntry, ModelError> {

@@ -6,13 +6,14 @@ use std::path::{Path, PathBuf};
 use crate::engine::learn::model::conditioning::InputScaling;
 use crate::engine::learn::model::features::PolynomialFeatures;
 use crate::engine::learn::model::inverse::{InverseModel, RowScratch};
+use crate::engine::learn::online::local_linear_map::{LocalLinearMap, MapScratch};
 use crate::engine::{LearnedModel, Observation, Robot};
 use crate::experiment::Config;
 use crate::experiment::toml_values::parse_toml;
 
 use super::error::ModelError;
 use super::from_learned::model_file_of;
-use super::model_file::ModelFile;
+use super::model_file::{LlmEntry, MODEL_FILE_LIMIT_BYTES, ModelEntry, ModelFile, PolynomialEntry};
 use super::read_model::{observation_of, parse_model_file, read_model_file};
 use super::refine::{RefineOptions, Refined, refine};
 use super::robot_of_file::rebuild;
@@ -25,7 +26,7 @@ pub struct IkModel {
     robot: Robot,
     robot_file: Option<PathBuf>,
     observation: Observation,
-    polynomial: InverseModel,
+    /// g, in the learner's units.
     learned: LearnedModel,
     joint_names: Vec<String>,
     limits: Vec<Option<(f64, f64)>>,
@@ -37,6 +38,7 @@ pub struct IkModel {
 #[derive(Clone, Debug, Default)]
 pub struct SolveScratch {
     rows: RowScratch,
+    map: MapScratch,
 }
 
 impl IkModel {
@@ -63,14 +65,14 @@ impl IkModel {
     }
 
     /// The model `model` a learner learned with `config` (as loaded), in trial `trial`, after
-    /// `epochs` epochs.
+    /// `learned_for` epochs, or samples if `config` learns online (its `length_unit`).
     pub fn from_learned(
         config: &Config,
         model: &LearnedModel,
         trial: usize,
-        epochs: u64,
+        learned_for: u64,
     ) -> Result<Self, ModelError> {
-        let file = model_file_of(config, model, trial, epochs)?;
+        let file = model_file_of(config, model, trial, learned_for)?;
         let robot_file = config.loaded_robot.as_ref().and_then(|_| {
             (crate::engine::urdf::built_in_urdf(&config.robot).is_none())
                 .then(|| PathBuf::from(&config.robot))
@@ -91,22 +93,21 @@ impl IkModel {
             field: "observed.axes".into(),
             reason: "not an observation".into(),
         })?;
-        let n = observation.dims();
-        let features = PolynomialFeatures::new(n, file.model.degree);
-        let conditioning = &file.input_conditioning;
-        let scaling = (conditioning.kind == "targets")
-            .then(|| InputScaling::from_parts(&conditioning.centre, &conditioning.scale));
-        let home: Vec<f64> = vec![0.0; file.robot.joints.len()];
-        let mut polynomial = InverseModel::at_home(features, &home).with_scaling(scaling);
-        let coefficients: Vec<f64> = file.model.coefficients.iter().flatten().copied().collect();
-        polynomial.weights_mut().copy_from_slice(&coefficients);
+        let learned = match &file.model {
+            ModelEntry::Polynomial(polynomial) => polynomial_of(&file, polynomial, observation),
+            ModelEntry::Llm(llm) => llm_of(llm, observation, file.robot.joints.len()),
+        }
+        .ok_or_else(|| ModelError::Field {
+            path: path.display().to_string(),
+            field: "model".into(),
+            reason: "its sizes do not make a model".into(),
+        })?;
         let joints = &file.robot.joints;
         Ok(Self {
             robot: rebuilt.robot,
             robot_file: rebuilt.file,
             observation,
-            learned: LearnedModel::from(polynomial.clone()),
-            polynomial,
+            learned,
             joint_names: joints.iter().map(|j| j.name.clone()).collect(),
             limits: joints
                 .iter()
@@ -128,6 +129,13 @@ impl IkModel {
         let mut text = serde_json::to_string_pretty(&self.file)
             .map_err(|e| ModelError::NotSavable(e.to_string()))?;
         text.push('\n');
+        if text.len() as u64 > MODEL_FILE_LIMIT_BYTES {
+            return Err(ModelError::NotSavable(format!(
+                "its file would be {} bytes, more than the {MODEL_FILE_LIMIT_BYTES} a model file \
+                 may have",
+                text.len()
+            )));
+        }
         Ok(text)
     }
 
@@ -244,9 +252,14 @@ impl IkModel {
     /// q = g(x*) for one target (n values) into `q` (m values, radians or metres), clamped to
     /// the joint limits as the robot executes it.
     pub fn solve(&self, target: &[f64], q: &mut [f64]) {
-        let mut phi = vec![0.0; self.polynomial.features().len()];
         let mut v = vec![0.0; self.joints()];
-        self.polynomial.eval(target, &mut phi, &mut v);
+        match &self.learned {
+            LearnedModel::Polynomial(polynomial) => {
+                let mut phi = vec![0.0; polynomial.features().len()];
+                polynomial.eval(target, &mut phi, &mut v);
+            }
+            LearnedModel::Llm(map) => map.eval(target, &mut v, &mut MapScratch::default()),
+        }
         self.robot.clamp(&mut v);
         self.to_physical(&v, q);
     }
@@ -255,7 +268,19 @@ impl IkModel {
     /// [`IkModel::solve`] gives them, bit for bit.
     pub fn solve_batch(&self, targets: &[f64], q: &mut [f64], scratch: &mut SolveScratch) {
         let m = self.joints();
-        self.polynomial.eval_rows(targets, q, &mut scratch.rows);
+        match &self.learned {
+            LearnedModel::Polynomial(polynomial) => {
+                polynomial.eval_rows(targets, q, &mut scratch.rows);
+            }
+            LearnedModel::Llm(map) => {
+                for (target, row) in targets
+                    .chunks_exact(self.inputs())
+                    .zip(q.chunks_exact_mut(m))
+                {
+                    map.eval(target, row, &mut scratch.map);
+                }
+            }
+        }
         for row in q.chunks_exact_mut(m) {
             self.robot.clamp(row);
             for (qi, (mid, half)) in row.iter_mut().zip(&self.scale) {
@@ -298,4 +323,41 @@ impl IkModel {
             .filter(|home| home.len() == self.joints());
         written.unwrap_or_else(|| vec![0.0; self.joints()])
     }
+}
+
+/// The polynomial of a checked file's `model`.
+fn polynomial_of(
+    file: &ModelFile,
+    polynomial: &PolynomialEntry,
+    observation: Observation,
+) -> Option<LearnedModel> {
+    let features = PolynomialFeatures::new(observation.dims(), polynomial.degree);
+    let conditioning = &file.input_conditioning;
+    let scaling = (conditioning.kind == "targets")
+        .then(|| InputScaling::from_parts(&conditioning.centre, &conditioning.scale));
+    let home: Vec<f64> = vec![0.0; file.robot.joints.len()];
+    let mut model = InverseModel::at_home(features, &home).with_scaling(scaling);
+    let coefficients: Vec<f64> = polynomial.coefficients.iter().flatten().copied().collect();
+    let weights = model.weights_mut();
+    if weights.len() != coefficients.len() {
+        return None;
+    }
+    weights.copy_from_slice(&coefficients);
+    Some(LearnedModel::from(model))
+}
+
+/// The local linear map of a checked file's `model`, for `joints` outputs.
+fn llm_of(llm: &LlmEntry, observation: Observation, joints: usize) -> Option<LearnedModel> {
+    // The map's parameters: the centres, then the offsets, then each matrix row by row.
+    let parameters: Vec<f64> = llm
+        .centres
+        .iter()
+        .chain(&llm.offsets)
+        .chain(llm.matrices.iter().flatten())
+        .flatten()
+        .copied()
+        .collect();
+    let map =
+        LocalLinearMap::from_parameters(observation.dims(), joints, llm.radius_m, &parameters)?;
+    Some(LearnedModel::Llm(map))
 }

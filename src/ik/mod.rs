@@ -48,5 +48,5 @@ mod robot_of_file;
 pub use digest::sha256_hex;
 pub use error::ModelError;
 pub use ik_model::{IkModel, SolveScratch};
-pub use model_file::{MODEL_FILE_LIMIT_BYTES, MODEL_FORMAT, ModelFile};
+pub use model_file::{MODEL_FILE_LIMIT_BYTES, MODEL_FORMAT, MODEL_PROTOTYPES_LIMIT, ModelFile};
 pub use refine::{RefineOptions, Refined, refine};

@@ -1,6 +1,7 @@
 //! The model file, `babble-ik/1`: everything needed to evaluate g(x*) and to know what it is
-//! for, as JSON (specified in docs/model-format.md). These types are the file as written; a
-//! loaded, checked model is an [`IkModel`](super::IkModel).
+//! for, as JSON (specified in docs/model-format.md). g is a polynomial or a local linear map
+//! (`model.kind`). These types are the file as written; a loaded, checked model is an
+//! [`IkModel`](super::IkModel).
 
 use std::collections::BTreeMap;
 
@@ -13,6 +14,11 @@ pub const MODEL_FORMAT: &str = "babble-ik/1";
 /// 100 joints is 22 000 coefficients, about 600 kB of JSON.
 pub const MODEL_FILE_LIMIT_BYTES: u64 = 16 << 20;
 
+/// The most prototypes a model file's local linear map may have. Online learning on X*'s box
+/// with the default radius grows tens to hundreds; this bounds what a hand-made file asks a
+/// reader to build and every query to visit.
+pub const MODEL_PROTOTYPES_LIMIT: usize = 100_000;
+
 /// A model file.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct ModelFile {
@@ -21,7 +27,7 @@ pub struct ModelFile {
     pub robot: RobotEntry,
     pub observed: ObservedEntry,
     pub input_conditioning: ConditioningEntry,
-    pub model: PolynomialEntry,
+    pub model: ModelEntry,
     pub region: RegionEntry,
     pub provenance: Provenance,
 }
@@ -91,17 +97,52 @@ pub struct ConditioningEntry {
     pub scale: Vec<f64>,
 }
 
+/// g, of the kind `model.kind` names.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "lowercase")]
+pub enum ModelEntry {
+    /// `"polynomial"`.
+    Polynomial(PolynomialEntry),
+    /// `"llm"`.
+    Llm(LlmEntry),
+}
+
+impl ModelEntry {
+    /// The kind's name, as `model.kind` writes it.
+    pub fn kind(&self) -> &'static str {
+        match self {
+            ModelEntry::Polynomial(_) => "polynomial",
+            ModelEntry::Llm(_) => "llm",
+        }
+    }
+}
+
 /// g as a polynomial: v_i = Σ_k coefficients\[i\]\[k\] · Π_j u_j^exponents\[k\]\[j\].
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct PolynomialEntry {
-    /// "polynomial".
-    pub kind: String,
     /// P.
     pub degree: usize,
     /// Each feature's exponent of each coordinate, in the features' order.
     pub exponents: Vec<Vec<u32>>,
     /// One row per joint, one coefficient per feature.
     pub coefficients: Vec<Vec<f64>>,
+}
+
+/// g as a local linear map of K prototypes: v = Σ_k b_k(x)·(o_k + W_k·(x − c_k)), b_k the
+/// normalised Gaussian responsibilities of radius r, truncated at three radii
+/// (docs/model-format.md).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct LlmEntry {
+    /// r, metres.
+    pub radius_m: f64,
+    /// K, stated before the arrays so that a reader can check it before allocating them.
+    pub prototypes: usize,
+    /// c_k: K rows of n coordinates, metres.
+    pub centres: Vec<Vec<f64>>,
+    /// o_k: K rows of m values, the learner's units.
+    pub offsets: Vec<Vec<f64>>,
+    /// W_k: K matrices of m rows (one per joint) of n values, the learner's units per metre.
+    pub matrices: Vec<Vec<Vec<f64>>>,
 }
 
 /// Where the model was trained, and how well it did there.
@@ -133,5 +174,19 @@ pub struct Provenance {
     pub config: String,
     pub seed: u64,
     pub trial: usize,
+    /// The epochs learned; 0 for a model learned online, which has none.
     pub epochs: u64,
+    /// `"online"` for a model learned online; absent (or `"batch"`) for one learned in epochs.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub learning: Option<String>,
+    /// The samples a model learned online was learned from.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub samples: Option<u64>,
+}
+
+impl Provenance {
+    /// Whether the model was learned online.
+    pub fn is_online(&self) -> bool {
+        self.learning.as_deref() == Some("online")
+    }
 }
