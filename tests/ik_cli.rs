@@ -338,3 +338,123 @@ fn a_sweep_asked_for_models_writes_one_per_value_and_trial() {
     ]);
     assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
 }
+
+#[test]
+fn an_online_run_writes_local_linear_maps_that_ik_answers_and_refuses_when_broken() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let out = dir.path().join("online");
+    let o = babble(&[
+        "run",
+        "--preset",
+        "fig8-position",
+        "--set",
+        "learning=online",
+        "--set",
+        "samples=10000",
+        "--set",
+        "eval_every_samples=5000",
+        "--trials",
+        "2",
+        "--out",
+        &out.display().to_string(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(!stderr(&o).contains("model-trial"), "{}", stderr(&o));
+    let model = out.join("model-trial-1.json");
+    let model_arg = model.display().to_string();
+    let text = std::fs::read_to_string(&model).expect("trial 1's model");
+    let json: serde_json::Value = serde_json::from_str(&text).expect("json");
+    assert_eq!(json["model"]["kind"], "llm");
+    assert_eq!(json["provenance"]["learning"], "online");
+    assert_eq!(json["provenance"]["samples"], 10_000);
+    assert_eq!(json["provenance"]["trial"], 1);
+
+    let o = babble(&["model", "show", &model_arg]);
+    let shown = stdout(&o);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let prototypes = json["model"]["prototypes"].as_u64().expect("a count");
+    assert!(
+        shown.contains(&format!(
+            "local linear map (llm) of {prototypes} prototypes, radius 0.1 m"
+        )) && shown.contains("learned online from 10000 samples"),
+        "{shown}"
+    );
+
+    let o = babble(&["ik", &model_arg, "--target", "0.1,0.5", "--refine", "20"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let answer = stdout(&o);
+    assert!(answer.contains("inside the region"), "{answer}");
+    assert!(
+        answer.contains("refinement step(s); g(x*) alone"),
+        "{answer}"
+    );
+    let targets = dir.path().join("targets.csv");
+    std::fs::write(&targets, "x,y\n0.1,0.5\n-0.2,0.4\n2.0,2.0\n").expect("write");
+    let o = babble(&[
+        "ik",
+        &model_arg,
+        "--targets",
+        &targets.display().to_string(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let csv = stdout(&o);
+    assert_eq!(csv.lines().count(), 4, "{csv}");
+    assert!(
+        csv.lines().last().is_some_and(|l| l.ends_with(",false")),
+        "{csv}"
+    );
+
+    // Broken maps: one line naming the field, status 2.
+    let bad = dir.path().join("bad.json");
+    let bad_arg = bad.display().to_string();
+    let write = |edit: &dyn Fn(&mut serde_json::Value)| {
+        let mut v = json.clone();
+        edit(&mut v);
+        std::fs::write(&bad, v.to_string()).expect("write");
+    };
+    write(&|v| v["model"]["kind"] = "spline".into());
+    refused(
+        &["ik", &bad_arg, "--target", "0.1,0.5"],
+        "model.kind: \"spline\" is not a kind this babble reads",
+    );
+    write(&|v| v["model"]["radius_m"] = 0.0.into());
+    refused(&["model", "show", &bad_arg], "model.radius_m");
+    write(&|v| v["model"]["prototypes"] = 1_000_000.into());
+    refused(&["ik", &bad_arg, "--target", "0.1,0.5"], "model.prototypes");
+    write(&|v| {
+        v["model"]["matrices"][0]
+            .as_array_mut()
+            .expect("rows")
+            .pop();
+    });
+    refused(&["ik", &bad_arg, "--target", "0.1,0.5"], "model.matrices");
+
+    // A sweep of online values writes its models too.
+    let sweep = dir.path().join("sweep");
+    let o = babble(&[
+        "sweep",
+        "--preset",
+        "fig8-position",
+        "--set",
+        "learning=online",
+        "--set",
+        "samples=2000",
+        "--set",
+        "trials=1",
+        "--param",
+        "llm_radius_m",
+        "--values",
+        "0.1,0.2",
+        "--models",
+        "--out",
+        &sweep.display().to_string(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    for (value, radius) in [(0, 0.1), (1, 0.2)] {
+        let path = sweep.join(format!("model-value-{value}-trial-0.json"));
+        let json: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(&path).expect("model")).expect("json");
+        assert_eq!(json["model"]["radius_m"], radius, "{}", path.display());
+        assert_eq!(json["provenance"]["samples"], 2000);
+    }
+}

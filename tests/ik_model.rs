@@ -3,8 +3,8 @@
 
 use std::path::Path;
 
-use babble::engine::{InverseEstimate, Learner, commanded};
-use babble::experiment::{Config, ConfigSource};
+use babble::engine::{InverseEstimate, LearnedModel, Learner, commanded};
+use babble::experiment::{Config, ConfigSource, run_trials};
 use babble::ik::{IkModel, MODEL_FORMAT, ModelError, RefineOptions, SolveScratch};
 
 fn learned(preset: &str, sets: &[&str], epochs: u64) -> (Config, Learner) {
@@ -223,4 +223,187 @@ fn the_home_posture_is_the_config_s() {
     let (config, learner) = learned("ur5", &[], 1);
     let model = IkModel::from_learned(&config, learner.model(), 0, 1).expect("model");
     assert_eq!(Some(model.home()), config.home_rad);
+}
+
+/// An online run of `sets` (one trial) and its config, its curve's last point and its model.
+fn learned_online(sets: &[&str]) -> (Config, babble::experiment::TrialResult, LearnedModel) {
+    let mut all = vec!["learning=online", "trials=1"];
+    all.extend(sets);
+    let config = ConfigSource::preset("fig8-position", &all)
+        .load()
+        .expect("config");
+    let mut result = run_trials(&config, &|_| {});
+    let model = result.models.remove(0);
+    (config, result.trials.remove(0), model)
+}
+
+/// The mean of ‖f(g(x*)) − x*‖ over X*'s evaluation points, as the loaded model answers.
+fn mean_error_m(config: &Config, model: &IkModel) -> f64 {
+    let points = config.learner_params().targets.evaluation_points();
+    let n = model.inputs();
+    let (mut q, mut x) = (vec![0.0; model.joints()], vec![0.0; n]);
+    let total: f64 = points
+        .chunks_exact(n)
+        .map(|target| {
+            model.solve(target, &mut q);
+            model.reached(&q, &mut x);
+            x.iter()
+                .zip(target)
+                .map(|(a, b)| (a - b).powi(2))
+                .sum::<f64>()
+                .sqrt()
+        })
+        .sum();
+    total / (points.len() / n) as f64
+}
+
+#[test]
+fn an_online_local_linear_map_reads_back_bit_for_bit_and_reaches_as_the_run_said() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let (config, trial, learned) =
+        learned_online(&["joints=5", "samples=20000", "eval_every_samples=5000"]);
+    let map = learned.llm().expect("a local linear map");
+    assert!(map.prototypes() > 5, "{} prototypes", map.prototypes());
+    let samples = trial.curve.last().expect("a curve").samples;
+    let path = dir.path().join("online.json");
+    IkModel::from_learned(&config, &learned, 0, samples)
+        .expect("savable")
+        .save(&path)
+        .expect("saved");
+    let model = IkModel::load(&path).expect("loads");
+    assert_eq!(model.learned(), &learned, "every prototype bit for bit");
+    let file = model.file();
+    assert_eq!(file.model.kind(), "llm");
+    assert_eq!(file.input_conditioning.kind, "raw");
+    assert!(file.provenance.is_online());
+    assert_eq!(
+        (file.provenance.samples, file.provenance.epochs),
+        (Some(samples), 0)
+    );
+    let again = dir.path().join("again.json");
+    model.save(&again).expect("saved");
+    assert_eq!(std::fs::read(&path).ok(), std::fs::read(&again).ok());
+
+    // One target and many give the learner's own g(x*), clamped, bit for bit.
+    let params = config.learner_params();
+    let points = params.targets.evaluation_points();
+    let (n, m) = (model.inputs(), model.joints());
+    let mut batch = vec![0.0; points.len() / n * m];
+    model.solve_batch(&points, &mut batch, &mut SolveScratch::default());
+    let (mut scratch, mut v, mut q) = (Vec::new(), vec![0.0; m], vec![0.0; m]);
+    for (target, from_batch) in points.chunks_exact(n).zip(batch.chunks_exact(m)) {
+        commanded(&params.robot, &learned, target, &mut scratch, &mut v);
+        model.solve(target, &mut q);
+        assert_eq!(q, v, "at {target:?}");
+        assert_eq!(from_batch, &q[..], "the batch at {target:?}");
+    }
+
+    // The error on X* is the one the run reported at its last evaluation.
+    let reported = trial.curve.last().expect("a curve").error.mean_m;
+    let reached = mean_error_m(&config, &model);
+    assert!(
+        (reached - reported).abs() <= 1e-9 * reported,
+        "the model reaches X* with {reached} m, the run reported {reported} m"
+    );
+    assert_eq!(file.region.error.mean_m, reported);
+    assert!(reported < 0.1, "{reported}");
+
+    // Refinement works from the map's answer as from a polynomial's.
+    let target = &points[..n];
+    model.solve(target, &mut q);
+    let refined = model.refine(target, &mut q, &RefineOptions::default());
+    assert!(refined.error_m <= 1e-4, "{refined:?}");
+}
+
+#[test]
+fn an_online_polynomial_is_saved_as_a_polynomial_learned_online() {
+    let (config, trial, learned) = learned_online(&[
+        "inverse_model=polynomial",
+        "samples=5000",
+        "eval_every_samples=5000",
+    ]);
+    assert!(learned.polynomial().is_some());
+    let model = IkModel::from_learned(&config, &learned, 0, 5000).expect("savable");
+    let text = model.to_json().expect("json");
+    let dir = tempfile::tempdir().expect("tempdir");
+    let back = IkModel::from_json(&text, &dir.path().join("p.json")).expect("reads back");
+    assert_eq!(back.learned(), &learned);
+    assert_eq!(back.file().model.kind(), "polynomial");
+    assert_eq!(back.file().provenance.samples, Some(5000));
+    let reported = trial.curve.last().expect("a curve").error.mean_m;
+    let reached = mean_error_m(&config, &back);
+    assert!(
+        (reached - reported).abs() <= 1e-9 * reported,
+        "{reached} {reported}"
+    );
+}
+
+#[test]
+fn broken_local_linear_maps_are_refused_in_one_line_naming_what_is_wrong() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let (config, _, learned) = learned_online(&["samples=3000", "eval_every_samples=3000"]);
+    let model = IkModel::from_learned(&config, &learned, 0, 3000).expect("savable");
+    let json: serde_json::Value =
+        serde_json::from_str(&model.to_json().expect("json")).expect("json");
+    assert!(json["model"]["prototypes"].as_u64() > Some(1));
+    let refused = |edit: &dyn Fn(&mut serde_json::Value), expect: &str| {
+        let mut v = json.clone();
+        edit(&mut v);
+        let line = refusal(&v.to_string(), dir.path());
+        assert!(line.contains(expect), "expected {expect:?} in {line}");
+    };
+    refused(&|v| v["model"]["kind"] = "spline".into(), "model.kind");
+    refused(&|v| v["model"]["radius_m"] = 0.0.into(), "model.radius_m");
+    refused(
+        &|v| v["model"]["radius_m"] = (-0.1).into(),
+        "model.radius_m",
+    );
+    refused(&|v| v["model"]["prototypes"] = 0.into(), "model.prototypes");
+    refused(
+        &|v| v["model"]["prototypes"] = 100_001.into(),
+        "model.prototypes",
+    );
+    refused(&|v| v["model"]["prototypes"] = 1.into(), "model.centres");
+    refused(
+        &|v| {
+            v["model"]["centres"][1].as_array_mut().expect("row").pop();
+        },
+        "model.centres",
+    );
+    refused(
+        &|v| {
+            v["model"]["offsets"].as_array_mut().expect("rows").pop();
+        },
+        "model.offsets",
+    );
+    refused(
+        &|v| {
+            v["model"]["matrices"][0][2]
+                .as_array_mut()
+                .expect("row")
+                .push(0.0.into());
+        },
+        "model.matrices",
+    );
+    refused(
+        &|v| {
+            v["model"]
+                .as_object_mut()
+                .expect("model")
+                .remove("matrices");
+        },
+        "matrices",
+    );
+    refused(
+        &|v| v["model"]["offsets"][0][0] = serde_json::json!("1e999"),
+        "not a model file",
+    );
+    refused(
+        &|v| v["input_conditioning"]["kind"] = "targets".into(),
+        "input_conditioning.kind",
+    );
+    refused(
+        &|v| v["provenance"]["learning"] = "sometimes".into(),
+        "provenance.learning",
+    );
 }

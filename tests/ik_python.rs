@@ -1,8 +1,8 @@
 //! docs/model-format.md's Python g(x*) gives babble's answers: the page's one ```python block,
 //! run with python3 and numpy on the model files `babble run` writes, gives the joint values of
 //! `babble ik --targets FILE.csv --json` to 1e-12, for a planar arm, the humanoid and a URDF arm
-//! (normalised and in physical units), on targets inside the trained region and far outside it
-//! where the joint limits clamp.
+//! (normalised and in physical units), polynomials and online learning's local linear maps, on
+//! targets inside the trained region and far outside it where the joint limits clamp.
 
 mod common;
 mod drivers;
@@ -45,7 +45,7 @@ fn documented_python() -> String {
     );
     let block = blocks.remove(0);
     assert!(block.contains("def g(model: dict, x: np.ndarray) -> np.ndarray:"));
-    assert!(block.lines().count() <= 30, "the page's Python is short");
+    assert!(block.lines().count() <= 50, "the page's Python is short");
     block
 }
 
@@ -266,4 +266,38 @@ fn the_page_gives_babbles_answers_for_a_urdf_arm_in_radians() {
     let args = arm4_args("false");
     let args: Vec<&str> = args.iter().map(String::as_str).collect();
     assert_python_answers_as_babble(&args, 200);
+}
+
+/// Online learning's local linear map, whose `--epochs` online ignores.
+fn online(args: &[&str]) -> Vec<String> {
+    let mut all: Vec<String> = args.iter().map(|a| a.to_string()).collect();
+    for set in [
+        "learning=online",
+        "samples=20000",
+        "eval_every_samples=20000",
+    ] {
+        all.extend(["--set".to_string(), set.to_string()]);
+    }
+    all
+}
+
+#[test]
+fn the_page_gives_babbles_answers_for_a_local_linear_map_of_a_planar_arm() {
+    let args = online(&[
+        "--preset",
+        "fig8-position",
+        "--set",
+        "joint_limits_rad=[-0.5, 1.5]",
+    ]);
+    let args: Vec<&str> = args.iter().map(String::as_str).collect();
+    assert_python_answers_as_babble(&args, 1);
+}
+
+#[test]
+fn the_page_gives_babbles_answers_for_a_local_linear_map_of_a_urdf_arm() {
+    let urdf = arm4_args("true");
+    let urdf: Vec<&str> = urdf.iter().map(String::as_str).collect();
+    let args = online(&urdf);
+    let args: Vec<&str> = args.iter().map(String::as_str).collect();
+    assert_python_answers_as_babble(&args, 1);
 }

@@ -51,15 +51,16 @@ fn five_joints_learn_online_from_27_cm_to_under_3_cm() {
         out.to_str().expect("utf-8"),
     ]);
     assert!(o.status.success(), "{}", stderr(&o));
-    assert!(
-        stderr(&o).contains("no model-trial-K.json"),
-        "{}",
-        stderr(&o)
-    );
     assert_eq!(
         file_names(&out),
-        ["config.toml", "curves.csv", "summary.json"],
-        "no model file online"
+        [
+            "config.toml",
+            "curves.csv",
+            "model-trial-0.json",
+            "model-trial-1.json",
+            "summary.json"
+        ],
+        "a model file per trial online too"
     );
     let rows = curve_rows(&read(&out, "curves.csv"));
     assert_eq!(rows.len(), 2 * 6, "samples 0, 10 000, … 50 000 per trial");
@@ -286,23 +287,6 @@ fn what_does_not_learn_online_yet_refuses_it() {
         ]
         .concat(),
         "--shard",
-    );
-    refused(
-        &[
-            &[
-                "sweep",
-                "--preset",
-                "fig8-position",
-                "--param",
-                "seed",
-                "--values",
-                "1,2",
-                "--models",
-            ][..],
-            &online,
-        ]
-        .concat(),
-        "--models",
     );
     refused(
         &[&["figure", "fig7a"][..], &online].concat(),

@@ -7,9 +7,7 @@ use indicatif::{ProgressBar, ProgressStyle};
 use babble::experiment::output_files::OutputKind;
 use babble::experiment::{run_trials_with, write_run};
 
-use babble::experiment::learning::Learning;
-
-use super::args::{OutArgs, SourceArgs, print_note};
+use super::args::{OutArgs, SourceArgs};
 use super::stdout;
 
 #[derive(Args)]
@@ -54,13 +52,6 @@ pub fn main(args: RunArgs) -> anyhow::Result<()> {
     );
     let (config, reachable_share) = args.source.load(&overrides)?;
     let out = args.output.claim(OutputKind::Run)?;
-    if config.learning == Learning::Online {
-        print_note(Some(
-            "online trials write no model-trial-K.json: the model format has no local \
-             linear map yet"
-                .to_string(),
-        ));
-    }
     let total = config.trials as u64 * config.trial_length();
     let bar = ProgressBar::new(total).with_style(
         ProgressStyle::with_template(&format!(

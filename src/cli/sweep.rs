@@ -47,9 +47,6 @@ pub fn main(args: SweepArgs) -> anyhow::Result<()> {
     if shard.is_some() {
         sweep.refuse_online("`--shard`")?;
     }
-    if args.models {
-        sweep.refuse_online("`--models` (the model format has no local linear map yet)")?;
-    }
     if let Some(spec) = shard {
         let out = args.output.claim(OutputKind::Shard)?;
         let request = SweepRequest::new(&table, &args.param, &values);

@@ -5,6 +5,7 @@ use std::time::Instant;
 use super::config::Config;
 use super::curve::{CurvePoint, TrialResult};
 use super::learning::{self, InverseModel};
+use crate::engine::LearnedModel;
 use crate::engine::learn::model::conditioning::{InputConditioning, InputScaling};
 use crate::engine::learn::online::online_learner::{OnlineLearner, OnlineParams};
 use crate::engine::learn::online::online_model::OnlineModel;
@@ -46,12 +47,13 @@ impl Config {
 
 /// Runs online trial `trial` of `config`: errors at sample 0, every `eval_every_samples` and
 /// the last, or up to where its `stop` rule ends it; `progress` is told the samples since it was last called. Each curve point's
-/// epoch is its sample count, online learning having no epochs.
+/// epoch is its sample count, online learning having no epochs. With the result, the model
+/// learned by the end.
 pub fn run_online_trial(
     config: &Config,
     trial: usize,
     progress: &(dyn Fn(u64) + Sync),
-) -> TrialResult {
+) -> (TrialResult, LearnedModel) {
     let start = Instant::now();
     let total = config.trial_length();
     let every = config
@@ -85,9 +87,10 @@ pub fn run_online_trial(
             break;
         }
     }
-    TrialResult {
+    let result = TrialResult {
         trial,
         curve,
         diverged_at,
-    }
+    };
+    (result, learner.model().clone())
 }

@@ -17,9 +17,8 @@ use crate::ik::IkModel;
 pub struct RunResult {
     pub trials: Vec<TrialResult>,
     pub summary: Summary,
-    /// The model each trial learned by its end, in trial order; none online (the model
-    /// format has no local linear map yet).
-    pub models: Vec<Option<LearnedModel>>,
+    /// The model each trial learned by its end (batch or online), in trial order.
+    pub models: Vec<LearnedModel>,
 }
 
 /// Every trial of `config`, in trial order whatever the thread count (each trial has its own
@@ -38,7 +37,7 @@ pub fn run_trials_with(
     let start = Instant::now();
     let trials: Vec<usize> = (0..config.trials).collect();
     let at_once = trials_at_once(config.epoch_values());
-    let (trials, models): (Vec<TrialResult>, Vec<Option<LearnedModel>>) =
+    let (trials, models): (Vec<TrialResult>, Vec<LearnedModel>) =
         map_in_waves(&trials, at_once, |&trial| {
             run_trial_keeping_model(config, trial, progress)
         })
@@ -75,10 +74,10 @@ pub fn write_run(out: &OutputDir, config: &Config, result: &RunResult) -> std::i
         .iter()
         .zip(&result.models)
         .filter(|(trial, _)| trial.diverged_at.is_none())
-        .filter_map(|(trial, model)| Some((trial, model.as_ref()?)))
         .map(|(trial, model)| {
-            let epochs = trial.curve.last().map_or(0, |p| p.epoch);
-            let file = IkModel::from_learned(config, model, trial.trial, epochs)
+            // Epochs, or samples online: what the curve counts.
+            let learned_for = trial.curve.last().map_or(0, |p| p.epoch);
+            let file = IkModel::from_learned(config, model, trial.trial, learned_for)
                 .map_err(std::io::Error::other)?;
             Ok((
                 trial_model_file(trial.trial),

@@ -179,9 +179,9 @@ impl Sweep {
     pub fn run_keeping_models(
         &self,
         progress: &(dyn Fn(u64) + Sync),
-    ) -> (Vec<SweepRun>, Vec<Vec<Option<LearnedModel>>>) {
+    ) -> (Vec<SweepRun>, Vec<Vec<LearnedModel>>) {
         let units = self.units();
-        let (results, models): (Vec<(usize, TrialResult)>, Vec<Option<LearnedModel>>) =
+        let (results, models): (Vec<(usize, TrialResult)>, Vec<LearnedModel>) =
             map_in_waves(&units, self.trials_at_once(), |&(i, t)| {
                 let (result, model) = run_trial_keeping_model(&self.points[i].config, t, progress);
                 ((i, result), model)
@@ -189,7 +189,7 @@ impl Sweep {
             .into_iter()
             .unzip();
         let runs = self.assemble(results).expect("every unit was run");
-        let mut by_value: Vec<Vec<Option<LearnedModel>>> = vec![Vec::new(); self.points.len()];
+        let mut by_value: Vec<Vec<LearnedModel>> = vec![Vec::new(); self.points.len()];
         for ((i, _), model) in units.into_iter().zip(models) {
             by_value[i].push(model);
         }
@@ -317,7 +317,7 @@ pub fn write_sweep(
     out: &super::output_dir::OutputDir,
     sweep: &Sweep,
     runs: &[SweepRun],
-    models: Option<&[Vec<Option<LearnedModel>>]>,
+    models: Option<&[Vec<LearnedModel>]>,
     wall_secs: f64,
 ) -> std::io::Result<SweepSummary> {
     let summary = SweepSummary::new(&sweep.key, runs, wall_secs);
@@ -325,11 +325,12 @@ pub fn write_sweep(
     for (value, (run, models)) in runs.iter().zip(models.unwrap_or_default()).enumerate() {
         let config = &sweep.points[value].config;
         for (trial, model) in run.trials.iter().zip(models) {
-            let (None, Some(model)) = (trial.diverged_at, model) else {
+            if trial.diverged_at.is_some() {
                 continue;
-            };
-            let epochs = trial.curve.last().map_or(0, |p| p.epoch);
-            let file = IkModel::from_learned(config, model, trial.trial, epochs)
+            }
+            // Epochs, or samples online: what the curve counts.
+            let learned_for = trial.curve.last().map_or(0, |p| p.epoch);
+            let file = IkModel::from_learned(config, model, trial.trial, learned_for)
                 .map_err(std::io::Error::other)?;
             model_files.push((
                 sweep_model_file(value, trial.trial),

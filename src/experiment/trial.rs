@@ -15,15 +15,15 @@ pub fn run_trial(config: &Config, trial: usize, progress: &(dyn Fn(u64) + Sync))
     run_trial_keeping_model(config, trial, progress).0
 }
 
-/// [`run_trial`], and the model the trial learned by its end (none online: the model format
-/// has no local linear map yet). `progress` counts epochs, or samples online.
+/// [`run_trial`], and the model the trial learned by its end, batch or online. `progress`
+/// counts epochs, or samples online.
 pub fn run_trial_keeping_model(
     config: &Config,
     trial: usize,
     progress: &(dyn Fn(u64) + Sync),
-) -> (TrialResult, Option<LearnedModel>) {
+) -> (TrialResult, LearnedModel) {
     if config.learning == Learning::Online {
-        return (run_online_trial(config, trial, progress), None);
+        return run_online_trial(config, trial, progress);
     }
     let start = Instant::now();
     let mut learner =
@@ -58,5 +58,5 @@ pub fn run_trial_keeping_model(
         curve,
         diverged_at,
     };
-    (result, Some(learner.model().clone()))
+    (result, learner.model().clone())
 }
