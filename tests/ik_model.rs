@@ -407,3 +407,20 @@ fn broken_local_linear_maps_are_refused_in_one_line_naming_what_is_wrong() {
         "provenance.learning",
     );
 }
+
+#[test]
+fn a_map_of_more_prototypes_than_a_model_file_holds_is_not_saved() {
+    use babble::engine::learn::online::local_linear_map::LocalLinearMap;
+    use babble::ik::MODEL_PROTOTYPES_LIMIT;
+    let config = ConfigSource::preset("fig7-height", &["learning=online"])
+        .load()
+        .expect("config");
+    let (n, m) = (1, 2);
+    let per = LocalLinearMap::parameters_per_prototype(n, m);
+    let parameters = vec![0.25; (MODEL_PROTOTYPES_LIMIT + 1) * per];
+    let map = LocalLinearMap::from_parameters(n, m, 0.1, &parameters).expect("a map");
+    let e = IkModel::from_learned(&config, &LearnedModel::Llm(map), 0, 10)
+        .expect_err("too many prototypes");
+    assert!(matches!(e, ModelError::TooLarge(_)), "{e}");
+    assert!(e.to_string().contains("100001 prototypes"), "{e}");
+}

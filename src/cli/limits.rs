@@ -100,7 +100,7 @@ fn rows() -> Vec<(&'static str, String, &'static str)> {
         (
             "prototypes of a model file's local linear map",
             count(MODEL_PROTOTYPES_LIMIT as u128),
-            refused,
+            "refused in one line, status 2; `babble run` notes the trial's model it does not write",
         ),
         (
             "curve points, (epochs / eval_every + 2) × trials",

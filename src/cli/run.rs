@@ -7,7 +7,7 @@ use indicatif::{ProgressBar, ProgressStyle};
 use babble::experiment::output_files::OutputKind;
 use babble::experiment::{run_trials_with, write_run};
 
-use super::args::{OutArgs, SourceArgs};
+use super::args::{OutArgs, SourceArgs, print_note};
 use super::stdout;
 
 #[derive(Args)]
@@ -62,7 +62,10 @@ pub fn main(args: RunArgs) -> anyhow::Result<()> {
     );
     let result = run_trials_with(&config, reachable_share, &|epochs| bar.inc(epochs));
     bar.finish_and_clear();
-    write_run(&out, &config, &result)
+    let left_out = write_run(&out, &config, &result)
         .with_context(|| format!("writing results to {}", out.path().display()))?;
+    for note in left_out {
+        print_note(Some(note));
+    }
     stdout::line(format_args!("{}", result.summary.line()))
 }

@@ -12,7 +12,7 @@ use super::output_files::{RUN_FILES, trial_model_file};
 use super::trial::{TrialResult, run_trial_keeping_model};
 use super::waves::map_in_waves;
 use crate::engine::LearnedModel;
-use crate::ik::IkModel;
+use crate::ik::{IkModel, ModelError};
 
 pub struct RunResult {
     pub trials: Vec<TrialResult>,
@@ -67,24 +67,31 @@ pub fn run_trials_with(
 /// Writes the run's files (`RUN_FILES`, and `model-trial-K.json` for each trial that did not
 /// diverge) into `out`, each atomically, as one group: if one cannot be written, those already
 /// written are removed again. An earlier run's model files go, so none of a trial this run
-/// does not have survives.
-pub fn write_run(out: &OutputDir, config: &Config, result: &RunResult) -> std::io::Result<()> {
-    let models: Vec<(String, String)> = result
-        .trials
-        .iter()
-        .zip(&result.models)
-        .filter(|(trial, _)| trial.diverged_at.is_none())
-        .map(|(trial, model)| {
-            // Epochs, or samples online: what the curve counts.
-            let learned_for = trial.curve.last().map_or(0, |p| p.epoch);
-            let file = IkModel::from_learned(config, model, trial.trial, learned_for)
-                .map_err(std::io::Error::other)?;
-            Ok((
-                trial_model_file(trial.trial),
-                file.to_json().map_err(std::io::Error::other)?,
-            ))
-        })
-        .collect::<std::io::Result<_>>()?;
+/// does not have survives. A model larger than a model file may be (a local linear map of
+/// too many prototypes) is left out rather than the run lost: what is returned says which.
+pub fn write_run(
+    out: &OutputDir,
+    config: &Config,
+    result: &RunResult,
+) -> std::io::Result<Vec<String>> {
+    let (mut models, mut left_out) = (Vec::new(), Vec::new());
+    for (trial, model) in result.trials.iter().zip(&result.models) {
+        if trial.diverged_at.is_some() {
+            continue;
+        }
+        // Epochs, or samples online: what the curve counts.
+        let learned_for = trial.curve.last().map_or(0, |p| p.epoch);
+        let json = IkModel::from_learned(config, model, trial.trial, learned_for)
+            .and_then(|file| file.to_json());
+        match json {
+            Ok(json) => models.push((trial_model_file(trial.trial), json)),
+            Err(ModelError::TooLarge(reason)) => left_out.push(format!(
+                "{} is not written: {reason}",
+                trial_model_file(trial.trial)
+            )),
+            Err(e) => return Err(std::io::Error::other(e)),
+        }
+    }
     let mut replaced = out.earlier_output()?;
     replaced.extend(RUN_FILES.iter().map(|name| name.to_string()));
     replaced.extend(models.iter().map(|(name, _)| name.clone()));
@@ -98,5 +105,5 @@ pub fn write_run(out: &OutputDir, config: &Config, result: &RunResult) -> std::i
     let json = serde_json::to_string_pretty(&result.summary).map_err(std::io::Error::other)?;
     group.write(summary_file, json.as_bytes())?;
     group.finish();
-    Ok(())
+    Ok(left_out)
 }

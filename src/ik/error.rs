@@ -41,6 +41,9 @@ pub enum ModelError {
     /// The learner's model can't be saved.
     #[error("cannot save the model: {0}")]
     NotSavable(String),
+    /// The learner's model is larger than a model file may be.
+    #[error("cannot save the model: {0}")]
+    TooLarge(String),
     /// Writing the file failed.
     #[error("{0}")]
     Write(#[from] std::io::Error),

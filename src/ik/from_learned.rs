@@ -7,14 +7,15 @@ use crate::engine::learn::online::local_linear_map::LocalLinearMap;
 use crate::engine::{
     InverseEstimate, InverseModel, JointKind, LearnedModel, LearnerParams, Robot, TreeRobot, urdf,
 };
+use crate::experiment::budget::MAX_MODEL_WEIGHTS;
 use crate::experiment::learning::Learning;
 use crate::experiment::{Config, robot_keys};
 
 use super::digest::sha256_hex;
 use super::error::ModelError;
 use super::model_file::{
-    ConditioningEntry, JointEntry, LlmEntry, MODEL_FORMAT, ModelEntry, ModelFile, ObservedEntry,
-    PolynomialEntry, Provenance, RegionEntry, RegionError, RobotEntry,
+    ConditioningEntry, JointEntry, LlmEntry, MODEL_FORMAT, MODEL_PROTOTYPES_LIMIT, ModelEntry,
+    ModelFile, ObservedEntry, PolynomialEntry, Provenance, RegionEntry, RegionError, RobotEntry,
 };
 use super::read_model::check_fields;
 
@@ -39,6 +40,9 @@ pub fn model_file_of(
         ));
     }
     let n = model.inputs();
+    if let LearnedModel::Llm(map) = model {
+        check_llm_size(map)?;
+    }
     let (entry, conditioning) = match model {
         LearnedModel::Polynomial(polynomial) => polynomial_entry(polynomial),
         LearnedModel::Llm(map) => (
@@ -116,6 +120,20 @@ fn polynomial_entry(polynomial: &InverseModel) -> (ModelEntry, ConditioningEntry
         scale,
     };
     (ModelEntry::Polynomial(entry), conditioning)
+}
+
+/// A map a model file may hold: at most [`MODEL_PROTOTYPES_LIMIT`] prototypes and
+/// [`MAX_MODEL_WEIGHTS`] values.
+fn check_llm_size(map: &LocalLinearMap) -> Result<(), ModelError> {
+    let (n, m, k) = (map.inputs(), map.outputs(), map.prototypes());
+    let values = k as u128 * (n + m + m * n) as u128;
+    if k > MODEL_PROTOTYPES_LIMIT || values > MAX_MODEL_WEIGHTS {
+        return Err(ModelError::TooLarge(format!(
+            "its local linear map has {k} prototypes ({values} values), more than a model file \
+             holds ({MODEL_PROTOTYPES_LIMIT} prototypes, {MAX_MODEL_WEIGHTS} values)"
+        )));
+    }
+    Ok(())
 }
 
 /// The map's prototypes as rows: centres, offsets, and each matrix row by row (joint i's row).

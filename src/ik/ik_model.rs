@@ -130,7 +130,7 @@ impl IkModel {
             .map_err(|e| ModelError::NotSavable(e.to_string()))?;
         text.push('\n');
         if text.len() as u64 > MODEL_FILE_LIMIT_BYTES {
-            return Err(ModelError::NotSavable(format!(
+            return Err(ModelError::TooLarge(format!(
                 "its file would be {} bytes, more than the {MODEL_FILE_LIMIT_BYTES} a model file \
                  may have",
                 text.len()
