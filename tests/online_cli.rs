@@ -51,15 +51,16 @@ fn five_joints_learn_online_from_27_cm_to_under_3_cm() {
         out.to_str().expect("utf-8"),
     ]);
     assert!(o.status.success(), "{}", stderr(&o));
-    assert!(
-        stderr(&o).contains("no model-trial-K.json"),
-        "{}",
-        stderr(&o)
-    );
     assert_eq!(
         file_names(&out),
-        ["config.toml", "curves.csv", "summary.json"],
-        "no model file online"
+        [
+            "config.toml",
+            "curves.csv",
+            "model-trial-0.json",
+            "model-trial-1.json",
+            "summary.json"
+        ],
+        "a model file per trial online too"
     );
     let rows = curve_rows(&read(&out, "curves.csv"));
     assert_eq!(rows.len(), 2 * 6, "samples 0, 10 000, … 50 000 per trial");
@@ -270,41 +271,6 @@ fn what_does_not_learn_online_yet_refuses_it() {
         "babble render",
     );
     refused(
-        &[
-            &[
-                "sweep",
-                "--preset",
-                "fig8-position",
-                "--param",
-                "seed",
-                "--values",
-                "1,2",
-                "--shard",
-                "1/2",
-            ][..],
-            &online,
-        ]
-        .concat(),
-        "--shard",
-    );
-    refused(
-        &[
-            &[
-                "sweep",
-                "--preset",
-                "fig8-position",
-                "--param",
-                "seed",
-                "--values",
-                "1,2",
-                "--models",
-            ][..],
-            &online,
-        ]
-        .concat(),
-        "--models",
-    );
-    refused(
         &[&["figure", "fig7a"][..], &online].concat(),
         "babble figure",
     );
@@ -314,4 +280,52 @@ fn what_does_not_learn_online_yet_refuses_it() {
     assert_eq!(o.status.code(), Some(2), "{err}");
     assert_eq!(err.trim_end().lines().count(), 1, "{err}");
     assert!(err.contains("babble gui"), "{err}");
+}
+
+/// An online sweep run as two shards and merged writes the curves of the sweep run whole, bit
+/// for bit (up to the times), also when a stop rule ends trials early.
+#[test]
+fn an_online_sweep_in_shards_merges_to_the_whole_sweep() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let path = |name: &str| dir.path().join(name).to_str().expect("utf-8").to_string();
+    let sweep = [
+        "sweep",
+        "--preset",
+        "fig8-position",
+        "--set",
+        "learning=online",
+        "--set",
+        "samples=6000",
+        "--set",
+        "trials=3",
+        "--set",
+        "stop=error=0.05",
+        "--param",
+        "joints",
+        "--values",
+        "3,5",
+    ];
+    let curves = |dir: &str| -> Vec<String> {
+        let text = std::fs::read_to_string(Path::new(dir).join("sweep.csv")).expect("sweep.csv");
+        // The columns before elapsed_secs.
+        text.lines()
+            .map(|l| l.rsplit_once(',').expect("a row").0.to_string())
+            .collect()
+    };
+    let whole = path("whole");
+    let o = babble(&[&sweep[..], &["--out", &whole]].concat());
+    assert!(o.status.success(), "{}", stderr(&o));
+    let (one, two, merged) = (path("one"), path("two"), path("merged"));
+    for (spec, out) in [("1/2", &one), ("2/2", &two)] {
+        let o = babble(&[&sweep[..], &["--shard", spec, "--out", out]].concat());
+        assert!(o.status.success(), "{}", stderr(&o));
+    }
+    let o = babble(&["merge", &one, &two, "--out", &merged]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let expected = curves(&whole);
+    assert!(expected.len() > 3, "{expected:?}");
+    // The stop rule ended the three-joint trials before 6000 samples.
+    let at_the_end = |l: &&String| l.starts_with("3,") && l.contains(",6000,6000,");
+    assert!(!expected.iter().any(|l| at_the_end(&l)), "{expected:?}");
+    assert_eq!(curves(&merged), expected);
 }

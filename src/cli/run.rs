@@ -7,8 +7,6 @@ use indicatif::{ProgressBar, ProgressStyle};
 use babble::experiment::output_files::OutputKind;
 use babble::experiment::{run_trials_with, write_run};
 
-use babble::experiment::learning::Learning;
-
 use super::args::{OutArgs, SourceArgs, print_note};
 use super::stdout;
 
@@ -54,13 +52,6 @@ pub fn main(args: RunArgs) -> anyhow::Result<()> {
     );
     let (config, reachable_share) = args.source.load(&overrides)?;
     let out = args.output.claim(OutputKind::Run)?;
-    if config.learning == Learning::Online {
-        print_note(Some(
-            "online trials write no model-trial-K.json: the model format has no local \
-             linear map yet"
-                .to_string(),
-        ));
-    }
     let total = config.trials as u64 * config.trial_length();
     let bar = ProgressBar::new(total).with_style(
         ProgressStyle::with_template(&format!(
@@ -71,7 +62,10 @@ pub fn main(args: RunArgs) -> anyhow::Result<()> {
     );
     let result = run_trials_with(&config, reachable_share, &|epochs| bar.inc(epochs));
     bar.finish_and_clear();
-    write_run(&out, &config, &result)
+    let left_out = write_run(&out, &config, &result)
         .with_context(|| format!("writing results to {}", out.path().display()))?;
+    for note in left_out {
+        print_note(Some(note));
+    }
     stdout::line(format_args!("{}", result.summary.line()))
 }
