@@ -278,3 +278,67 @@ fn every_preset_learns_the_recorded_bits() {
     }
     assert!(wrong.is_empty(), "{}", wrong.join("\n"));
 }
+
+/// Online learning's recorded bits: (preset, keys, digest of each trial's curve and model).
+/// The local linear map and the polynomial, with and without sensory noise, planar and tree.
+const ONLINE: &[(&str, &[&str], u64)] = &[
+    (
+        "fig8-position",
+        &["learning=online", "joints=5", "samples=8000", "trials=2"],
+        0x1979_637d_1808_7c25,
+    ),
+    (
+        "fig8-position",
+        &[
+            "learning=online",
+            "inverse_model=polynomial",
+            "samples=8000",
+            "trials=2",
+        ],
+        0x63a6_cd86_2450_2f1b,
+    ),
+    (
+        "fig8-position",
+        &[
+            "learning=online",
+            "noise_effector_m=0.01",
+            "noise_joint_rad=0.01",
+            "samples=8000",
+            "trials=2",
+        ],
+        0x307b_3a6a_998e_6eff,
+    ),
+    (
+        "fig10-humanoid",
+        &["learning=online", "samples=4000", "trials=2"],
+        0xbc86_c9ff_b1f8_60ef,
+    ),
+];
+
+#[test]
+fn online_learning_learns_the_recorded_bits() {
+    let mut wrong = Vec::new();
+    for (preset, sets, expected) in ONLINE {
+        let config = ConfigSource::preset(preset, sets)
+            .load()
+            .unwrap_or_else(|e| panic!("{preset}: {e}"));
+        let mut values = Vec::new();
+        for trial in 0..config.trials {
+            let (result, model) =
+                babble::experiment::run_trial_keeping_model(&config, trial, &|_| {});
+            for point in &result.curve {
+                values.extend([point.samples as f64, point.error.mean_m, point.error.rms_m]);
+            }
+            values.extend(model.parameters().iter());
+        }
+        let got = fingerprint(values);
+        if got != *expected {
+            wrong.push(format!("{preset} {sets:?}: {got:#x}"));
+        }
+    }
+    assert!(
+        wrong.is_empty(),
+        "online digests changed:\n{}",
+        wrong.join("\n")
+    );
+}
