@@ -695,3 +695,33 @@ fn a_report_into_a_missing_directory_is_refused_before_any_figure_runs() {
     assert!(o.status.success(), "{}", stderr(&o));
     assert!(beside.is_file());
 }
+
+/// The snapshot figures' key sits in a strip below the panels: fig5's names its marks and shows
+/// the height colour scale, from the darkest to the brightest end, where no panel draws.
+#[test]
+fn snapshot_figures_carry_their_key_below_the_panels() {
+    let out = all_quick().join("figures");
+    let png = image::open(out.join("fig5.png"))
+        .expect("fig5.png")
+        .to_rgb8();
+    let (w, h) = png.dimensions();
+    let strip = |pixel: &dyn Fn(&image::Rgb<u8>) -> bool| {
+        (h - 40..h)
+            .flat_map(|y| (0..w).map(move |x| (x, y)))
+            .filter(|&(x, y)| pixel(png.get_pixel(x, y)))
+            .count()
+    };
+    let dark = strip(&|p| p[0] < 90 && p[1] < 30 && p[2] > 60);
+    let bright = strip(&|p| p[0] > 220 && p[1] > 200 && p[2] < 90);
+    let samples = strip(&|p| p.0 == [0, 158, 115]);
+    assert!(
+        dark > 20 && bright > 20,
+        "colour bar: {dark} dark, {bright} bright pixels"
+    );
+    assert!(samples > 0, "the samples' glyph");
+    let svg = read(&out.join("fig5.svg"));
+    for name in ["samples", "home posture", "effector height (m)"] {
+        assert!(svg.contains(name), "{name} in the key");
+    }
+    assert!(!svg.contains("src/"), "no source path in the figure");
+}

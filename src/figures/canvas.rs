@@ -80,6 +80,16 @@ where
         .map_err(draw_error)
 }
 
+/// A tick value with `decimals` places, never "-0.0": a value that rounds to zero is
+/// written without a sign.
+pub fn tick(v: f64, decimals: usize) -> String {
+    let text = format!("{v:.decimals$}");
+    match text.strip_prefix('-') {
+        Some(rest) if rest.chars().all(|c| c == '0' || c == '.') => rest.to_string(),
+        _ => text,
+    }
+}
+
 /// Text in the embedded font.
 pub fn font(size_px: f64) -> FontDesc<'static> {
     FontDesc::new(FontFamily::Name(FONT), size_px, FontStyle::Normal)
@@ -99,4 +109,18 @@ pub const SERIES: [RGBColor; 7] = [
 
 pub fn series_colour(k: usize) -> RGBColor {
     SERIES[k % SERIES.len()]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ticks_near_zero_carry_no_sign() {
+        assert_eq!(tick(-0.0001, 1), "0.0");
+        assert_eq!(tick(-0.04, 2), "-0.04");
+        assert_eq!(tick(-0.004, 2), "0.00");
+        assert_eq!(tick(0.25, 1), "0.2");
+        assert_eq!(tick(-1.5, 1), "-1.5");
+    }
 }

@@ -7,7 +7,7 @@
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use super::canvas::{Drawing, draw_error, font, series_colour, titled};
+use super::canvas::{Drawing, draw_error, font, series_colour, tick, titled};
 use super::error::FigureError;
 use super::scale::Scale;
 use super::sweep_figure::{LOG_TICKS, tick_label};
@@ -206,7 +206,7 @@ impl ConventionsFigure<'_> {
                     .map_or(String::new(), |(_, (name, _))| name.to_string())
             })
             .y_desc("performance error (cm)")
-            .y_label_formatter(&|v| format!("{v:.1}"))
+            .y_label_formatter(&|v| tick(*v, 1))
             .label_style(font(14.0))
             .axis_desc_style(font(16.0))
             .bold_line_style(RGBColor(228, 228, 228))

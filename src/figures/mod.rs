@@ -24,6 +24,7 @@ pub mod samples_figure;
 pub mod scale;
 pub mod shard;
 pub mod snapshot_figure;
+mod snapshot_legend;
 pub mod sweep_figure;
 
 use std::path::Path;

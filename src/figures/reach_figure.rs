@@ -5,7 +5,7 @@
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use super::canvas::{Drawing, draw_error, font, titled};
+use super::canvas::{Drawing, draw_error, font, tick, titled};
 use super::{Figure, FigureError, Scale};
 use crate::engine::learn::targets::lattice_edges;
 use crate::engine::robot::task::AXIS_NAMES;
@@ -183,8 +183,8 @@ impl ReachFigure {
             .axis_desc_style(font(13.0))
             .x_labels(6)
             .y_labels(6)
-            .x_label_formatter(&|v| format!("{v:.1}"))
-            .y_label_formatter(&|v| format!("{v:.1}"))
+            .x_label_formatter(&|v| tick(*v, 1))
+            .y_label_formatter(&|v| tick(*v, 1))
             .draw()
             .map_err(draw_error)?;
         let to = |q: [f64; 3]| (q[ha], q[va]);
@@ -256,7 +256,7 @@ impl ReachFigure {
             .axis_desc_style(font(13.0))
             .x_labels(9)
             .y_labels(count)
-            .x_label_formatter(&|v| format!("{v:.2}"))
+            .x_label_formatter(&|v| tick(*v, 2))
             .y_label_formatter(&|v| {
                 let k = v.round();
                 if (v - k).abs() < 1e-6 && k >= 0.0 {

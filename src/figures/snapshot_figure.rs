@@ -8,8 +8,10 @@ use std::f64::consts::{FRAC_PI_2, PI};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use super::canvas::{Drawing, draw_error, font, titled};
-use super::contours::contour_segments;
+use super::canvas::{Drawing, draw_error, font, tick, titled};
+use super::contours::contour_lines;
+pub use super::snapshot_legend::Mark;
+use super::snapshot_legend::{LEGEND_STRIP_PX, draw_legend};
 use super::{Figure, FigureError, Scale, SnapshotPlan};
 use crate::engine::learn::stages::StageBounds;
 use crate::engine::{SampleKind, Snapshot, TargetSet, Task};
@@ -19,19 +21,6 @@ use crate::experiment::record::RecordedTrial;
 use crate::render::colormap::viridis;
 use crate::render::views::joint_space::wrap;
 use crate::render::views::marker_targets;
-
-/// How a series is drawn.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum Mark {
-    /// A polyline (broken where the points are `NaN`).
-    Line(RGBColor, u32),
-    /// Small crosses: the training samples.
-    Crosses(RGBColor),
-    /// Filled discs with a black rim: the estimate at a few targets.
-    Discs(RGBColor),
-    /// An open circle: the home posture.
-    Ring(RGBColor),
-}
 
 #[derive(Clone, Debug)]
 pub struct Series {
@@ -227,7 +216,7 @@ impl SnapshotFigure {
                     ));
                 }
                 note = format!(
-                    "Trial 0. Stages read off its error curve (src/engine/learn/stages.rs): expansion \
+                    "Trial 0. Stages read off its error curve by babble's stage rule: expansion \
                      from epoch {expansion}, tuning from epoch {}.",
                     bounds
                         .tuning_from
@@ -531,8 +520,8 @@ impl Panel {
             .axis_desc_style(font(14.0))
             .x_labels(7)
             .y_labels(7)
-            .x_label_formatter(&|v| format!("{v:.1}"))
-            .y_label_formatter(&|v| format!("{v:.1}"))
+            .x_label_formatter(&|v| tick(*v, 1))
+            .y_label_formatter(&|v| tick(*v, 1))
             .draw()
             .map_err(draw_error)?;
         if self.view == View::JointSpace
@@ -544,12 +533,12 @@ impl Panel {
             for level in -levels..=levels {
                 let h = level as f64 * CONTOUR_STEP_M;
                 let colour = viridis_rgb(0.5 + 0.5 * h / reach);
-                let segments = contour_segments(&f, (-PI, PI), (-PI, PI), 91, h);
+                let lines = contour_lines(&f, (-PI, PI), (-PI, PI), 91, h);
                 chart
                     .draw_series(
-                        segments
+                        lines
                             .into_iter()
-                            .map(|s| PathElement::new(s.to_vec(), colour.stroke_width(1))),
+                            .map(|line| PathElement::new(line, colour.stroke_width(1))),
                     )
                     .map_err(draw_error)?;
             }
@@ -611,7 +600,10 @@ impl Drawing for SnapshotFigure {
             Some(View::Workspace) => 560,
             _ => 440,
         };
-        (per_panel * self.panels.len().max(1) as u32, 560)
+        (
+            per_panel * self.panels.len().max(1) as u32,
+            560 + LEGEND_STRIP_PX,
+        )
     }
 
     fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<(), FigureError>
@@ -626,10 +618,27 @@ impl Drawing for SnapshotFigure {
             (12, 4),
         )
         .map_err(draw_error)?;
+        let (body, strip) = body.split_vertically(body.dim_in_pixel().1 - LEGEND_STRIP_PX);
         let panels = body.split_evenly((1, self.panels.len().max(1)));
         for (panel, area) in self.panels.iter().zip(&panels) {
             panel.draw(area)?;
         }
-        Ok(())
+        let reach_m = self
+            .panels
+            .iter()
+            .find_map(|p| p.snapshot.params.robot.as_planar())
+            .map(|arm| arm.length_m());
+        let colour = |h: f64| viridis_rgb(0.5 + 0.5 * h / reach_m.unwrap_or(1.0));
+        let marks: Vec<(&str, Mark)> = self
+            .panels
+            .iter()
+            .flat_map(|p| &p.series)
+            .map(|s| (s.name.as_str(), s.mark))
+            .collect();
+        let joint_space = self.panels.iter().any(|p| p.view == View::JointSpace);
+        let scale = reach_m
+            .filter(|_| joint_space)
+            .map(|r| (&colour as &dyn Fn(f64) -> RGBColor, r));
+        draw_legend(&strip, &marks, scale)
     }
 }
