@@ -334,10 +334,15 @@ pub fn assemble(parts: &[FigurePart], scale: &Scale, out_dir: &Path, report_path
             .collect::<String>(),
         out_dir.display(),
         report_path.display(),
-        if scale.quick {
-            "`--quick` (few trials and epochs: NOT the paper's scale, numbers are not comparable)"
-        } else {
-            "the paper's trial counts and epochs"
+        match (scale.quick, scale.trials) {
+            (true, _) => "`--quick` (few trials and epochs: NOT the paper's scale, numbers are \
+                          not comparable)"
+                .to_string(),
+            (false, Some(t)) => format!(
+                "full length (each run's own epochs or samples), {t} trials per run instead of \
+                 the paper's counts"
+            ),
+            (false, None) => "the paper's trial counts and epochs".to_string(),
         },
         machine(),
     ));

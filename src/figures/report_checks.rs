@@ -24,6 +24,9 @@ pub enum Explain {
     Bound(Vec<String>),
     /// An ordering of speeds over these values: which ones never reach the threshold.
     Speed(Vec<String>, f64),
+    /// A missed order of speeds against samples: how each (faster, slower) pair of runs, by
+    /// label, compares at this later threshold and at the end.
+    LaterOrder(Vec<(String, String)>, f64),
     /// Fig. 12a's speed-up under effector noise: the gradient scale decides it.
     NoiseSpeedup,
     /// Fig. 12a's final error under effector noise: regression dilution on this grid.

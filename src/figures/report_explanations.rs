@@ -23,6 +23,9 @@ pub(super) fn explanation(
         Explain::Speed(labels, threshold_m) => speed_explanation(runs, labels, *threshold_m, sweep),
         Explain::NoiseSpeedup => Some(speedup_explanation(sweep, conventions)),
         Explain::NoiseAttenuation => attenuation_explanation(sweep),
+        Explain::LaterOrder(pairs, threshold_m) => Some(
+            super::report_samples::later_order_explanation(runs, pairs, *threshold_m),
+        ),
     }
 }
 

@@ -9,6 +9,9 @@ use crate::experiment::figure_catalog::SamplesPanel;
 /// "A few hundred movements": the samples of 500 movements of 25 steps.
 const FEW_HUNDRED_MOVEMENTS_SAMPLES: u64 = 500 * 25;
 
+/// The error at which a missed order of speeds is looked at again, later in the runs.
+const LATER_THRESHOLD_M: f64 = 0.02;
+
 fn samples_text(s: Option<u64>) -> String {
     s.map_or("never".to_string(), |s| s.to_string())
 }
@@ -87,6 +90,33 @@ fn every_panel_below(
     }
 }
 
+/// How each (fast, slow) pair of runs compares later on: the samples each takes to
+/// `threshold_m` and its mean error at the end.
+pub(super) fn later_order_explanation(
+    runs: &[SweepRun],
+    pairs: &[(String, String)],
+    threshold_m: f64,
+) -> String {
+    let find = |label: &str| runs.iter().find(|r| r.label == label);
+    let described: Vec<String> = pairs
+        .iter()
+        .map(|(fast, slow)| {
+            let about = |label: &str| {
+                let run = find(label);
+                let to = run.and_then(|r| r.samples_to(threshold_m));
+                let end = run.and_then(finals).map_or(f64::INFINITY, |s| s.mean);
+                format!("{label} {} (ending at {})", samples_text(to), cm(end))
+            };
+            format!("{}, {}", about(fast), about(slow))
+        })
+        .collect();
+    format!(
+        "Later the order is this, in samples to {}: {}.",
+        cm(threshold_m),
+        described.join("; ")
+    )
+}
+
 /// In every panel, `fast` reaches `threshold_m` in fewer samples than `slow` (or `slow` never
 /// does); with `or_same`, in no more.
 fn sooner_in_every_panel(
@@ -114,8 +144,21 @@ fn sooner_in_every_panel(
             samples_text(s)
         ));
     }
+    let pairs = panels
+        .iter()
+        .filter_map(|panel| {
+            let label = |name| {
+                panel
+                    .series
+                    .iter()
+                    .find(|s| s.label == name)
+                    .map(|s| panel.run_label(s))
+            };
+            Some((label(fast)?, label(slow)?))
+        })
+        .collect();
     Check {
-        explain: Explain::Nothing,
+        explain: Explain::LaterOrder(pairs, LATER_THRESHOLD_M),
         claim: claim.to_string(),
         measured: format!("samples to {}: {}", cm(threshold_m), measured.join("; ")),
         holds,
