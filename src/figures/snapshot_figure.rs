@@ -11,7 +11,7 @@ use plotters::prelude::*;
 use super::canvas::{Drawing, draw_error, font, tick, titled};
 use super::contours::contour_lines;
 pub use super::snapshot_legend::Mark;
-use super::snapshot_legend::{LEGEND_STRIP_PX, draw_legend};
+use super::snapshot_legend::{draw_legend, legend_strip_px};
 use super::{Figure, FigureError, Scale, SnapshotPlan};
 use crate::engine::learn::stages::StageBounds;
 use crate::engine::{SampleKind, Snapshot, TargetSet, Task};
@@ -600,10 +600,8 @@ impl Drawing for SnapshotFigure {
             Some(View::Workspace) => 560,
             _ => 440,
         };
-        (
-            per_panel * self.panels.len().max(1) as u32,
-            560 + LEGEND_STRIP_PX,
-        )
+        let width = per_panel * self.panels.len().max(1) as u32;
+        (width, 560 + legend_strip_px(width))
     }
 
     fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<(), FigureError>
@@ -618,7 +616,8 @@ impl Drawing for SnapshotFigure {
             (12, 4),
         )
         .map_err(draw_error)?;
-        let (body, strip) = body.split_vertically(body.dim_in_pixel().1 - LEGEND_STRIP_PX);
+        let strip_px = legend_strip_px(root.dim_in_pixel().0);
+        let (body, strip) = body.split_vertically(body.dim_in_pixel().1 - strip_px);
         let panels = body.split_evenly((1, self.panels.len().max(1)));
         for (panel, area) in self.panels.iter().zip(&panels) {
             panel.draw(area)?;

@@ -21,8 +21,17 @@ pub enum Mark {
     Ring(RGBColor),
 }
 
-/// The strip's height in pixels.
-pub const LEGEND_STRIP_PX: u32 = 40;
+/// The height of one row of the key, in pixels.
+const ROW_PX: i32 = 34;
+
+/// The strip's height for a figure `width_px` wide: a second row where one would not hold the
+/// key of a joint-space figure with its colour scale.
+pub fn legend_strip_px(width_px: u32) -> u32 {
+    match width_px < 1400 {
+        true => 2 * ROW_PX as u32 + 6,
+        false => ROW_PX as u32 + 6,
+    }
+}
 
 const TEXT: RGBColor = RGBColor(60, 60, 60);
 
@@ -93,30 +102,40 @@ where
     DB::ErrorType: 'static,
 {
     let style = font(14.0).color(&TEXT);
-    let y = (LEGEND_STRIP_PX / 2) as i32;
-    let mut x = 24;
+    let strip_width = strip.dim_in_pixel().0 as i32;
+    let (mut x, mut y) = (24, ROW_PX / 2);
+    // The next item, `width` wide, on this row or the next.
+    let mut place = |width: i32| {
+        if x > 24 && x + width > strip_width - 12 {
+            (x, y) = (24, y + ROW_PX);
+        }
+        let at = (x, y);
+        x += width + 40;
+        at
+    };
     for (name, mark) in entries(series) {
-        glyph(strip, mark, (x, y))?;
         let width = strip
             .estimate_text_size(&name, &style)
             .map_err(draw_error)?
             .0 as i32;
+        let (x, y) = place(width + 18);
+        glyph(strip, mark, (x, y))?;
         strip
             .draw_text(&name, &style, (x + 18, y - 8))
             .map_err(draw_error)?;
-        x += width + 52;
     }
     if let Some((colour, reach_m)) = height_scale {
+        const BAR_PX: i32 = 200;
         let label = "contours and discs: effector height (m)";
+        let label_px = strip
+            .estimate_text_size(label, &style)
+            .map_err(draw_error)?
+            .0 as i32;
+        let (x, y) = place(label_px + 12 + BAR_PX);
         strip
             .draw_text(label, &style, (x, y - 8))
             .map_err(draw_error)?;
-        x += strip
-            .estimate_text_size(label, &style)
-            .map_err(draw_error)?
-            .0 as i32
-            + 12;
-        const BAR_PX: i32 = 200;
+        let x = x + label_px + 12;
         for k in 0..BAR_PX {
             let h = -reach_m + 2.0 * reach_m * k as f64 / (BAR_PX - 1) as f64;
             strip
