@@ -7,12 +7,12 @@ use std::time::Duration;
 use crate::engine::Snapshot;
 use crate::engine::learn::stages::StageBounds;
 use crate::experiment::Config;
-use crate::experiment::record::RecordedTrial;
 use crate::experiment::session::Session;
+use crate::experiment::stepped_trial::SteppedTrial;
 use crate::render::frame_layout::{FrameLayout, WorkspaceLayout};
 use crate::render::plot::Plot;
 use crate::render::scene3d::{Camera, CameraChoice};
-use crate::render::views::curve_overlays::ComparedCurve;
+use crate::render::views::curve_overlays::{ComparedCurve, CurveSteps};
 use crate::render::views::workspace3d;
 use crate::render::{FrameOptions, View, frame};
 
@@ -106,10 +106,10 @@ impl BabbleApp {
         let (trial, saved) = session
             .and_then(|s| {
                 let trial = s.trial("the session").ok()?;
-                let saved = s.moment_snapshots(trial.epoch(), history::SESSION_MOMENTS);
+                let saved = s.moment_snapshots(trial.steps(), history::SESSION_MOMENTS);
                 Some((trial, saved))
             })
-            .unwrap_or_else(|| (RecordedTrial::new(&config, 0), Vec::new()));
+            .unwrap_or_else(|| (SteppedTrial::new(&config, 0), Vec::new()));
         let learner =
             LearnerThread::spawn_from(config.clone(), trial, saved, start, pacing.at_next_tick());
         Self {
@@ -311,7 +311,8 @@ impl BabbleApp {
             .unwrap_or_else(|| Arc::clone(&published.snapshot));
         // Slow motion shows its epoch; otherwise nothing of it stays in the frame.
         let shown = self.slow_motion.shown(shown, &mut self.options);
-        // The compared learner at the moment shown: the same epoch, from its own history.
+        // The compared learner at the moment shown: the same epoch (or as many samples, when
+        // the two learn differently), from its own history.
         let compared = published.compared.as_ref().map(|c| {
             let at = match self.timeline.shown_epoch() {
                 Some(epoch) => self
@@ -320,7 +321,13 @@ impl BabbleApp {
                     .kept()
                     .iter()
                     .rev()
-                    .find(|s| s.epoch <= epoch)
+                    .find(|s| match s.is_online() == shown.is_online() {
+                        true => s.epoch <= epoch,
+                        false => {
+                            s.epoch.saturating_mul(s.samples_per_step)
+                                <= epoch.saturating_mul(shown.samples_per_step)
+                        }
+                    })
                     .cloned(),
                 None => None,
             };
@@ -480,6 +487,7 @@ impl BabbleApp {
                     this: theirs.clone(),
                     other: this.clone(),
                     history: Arc::from(snap.history.as_slice()),
+                    steps: CurveSteps::of(snap),
                     this_is_compared: true,
                 });
                 frame::paint_arranged(ui.ctx(), bottom, other, &below, maximised, number);
@@ -487,6 +495,7 @@ impl BabbleApp {
                     this,
                     other: theirs,
                     history: Arc::from(other.history.as_slice()),
+                    steps: CurveSteps::of(other),
                     this_is_compared: false,
                 });
                 top

@@ -1,8 +1,11 @@
 //! Compare mode: a second learner with the same seed and one setting changed, drawn beside the
-//! first so two runs can be watched side by side (for example goal against motor babbling).
+//! first so two runs can be watched side by side (for example goal against motor babbling, or
+//! batch against online learning on one axis of samples).
 
+use super::draft::with_learning;
 use crate::engine::{SolverKind, Strategy};
 use crate::experiment::Config;
+use crate::experiment::learning::Learning;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Variant {
@@ -11,16 +14,28 @@ pub enum Variant {
     HalfRange,
     DoubleRange,
     LeastSquares,
+    /// Batch learning beside online learning, or online beside batch.
+    OtherLearning,
 }
 
 impl Variant {
-    pub const ALL: [Variant; 5] = [
+    pub const ALL: [Variant; 6] = [
         Variant::Motor,
         Variant::Direct,
         Variant::HalfRange,
         Variant::DoubleRange,
         Variant::LeastSquares,
+        Variant::OtherLearning,
     ];
+
+    /// The variants that change something a learner of `learning` reads: online learning
+    /// reads none of batch learning's exploration keys.
+    pub fn offered(learning: Learning) -> &'static [Variant] {
+        match learning {
+            Learning::Batch => &Self::ALL,
+            Learning::Online => &[Variant::OtherLearning],
+        }
+    }
 
     pub fn label(self) -> &'static str {
         match self {
@@ -29,6 +44,7 @@ impl Variant {
             Variant::HalfRange => "R ÷ 2",
             Variant::DoubleRange => "R × 2",
             Variant::LeastSquares => "least-squares solver",
+            Variant::OtherLearning => "the other learning (batch ↔ online)",
         }
     }
 
@@ -41,6 +57,15 @@ impl Variant {
             Variant::HalfRange => *c.range_mut() = base.range().0 / 2.0,
             Variant::DoubleRange => *c.range_mut() = base.range().0 * 2.0,
             Variant::LeastSquares => c.solver = SolverKind::LeastSquares,
+            Variant::OtherLearning => {
+                let other = match base.learning {
+                    Learning::Batch => Learning::Online,
+                    Learning::Online => Learning::Batch,
+                };
+                // Every valid config has both forms; were one refused, the two learners
+                // would be alike, which the compared curve shows.
+                c = with_learning(base, other).unwrap_or(c);
+            }
         }
         c
     }
@@ -66,5 +91,8 @@ mod tests {
             assert!(c.validate().is_ok());
         }
         assert_eq!(Variant::HalfRange.apply(&base).range().0, 0.1);
+        let online = Variant::OtherLearning.apply(&base);
+        assert_eq!(online.learning, Learning::Online);
+        assert_eq!(Variant::OtherLearning.apply(&online), base);
     }
 }

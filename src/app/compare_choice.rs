@@ -35,6 +35,10 @@ impl CompareChoice {
         notes: &mut CurveNotes,
     ) {
         let comparing = published.compared.as_ref().map(|c| c.variant);
+        let offered = Variant::offered(published.config.learning);
+        if !offered.contains(&self.variant) {
+            self.variant = offered[0];
+        }
         let was_on = comparing.is_some() || self.prompt.is_some();
         let mut on = was_on;
         ui.checkbox(
@@ -44,7 +48,7 @@ impl CompareChoice {
         egui::ComboBox::from_label("differs in")
             .selected_text(self.variant.label())
             .show_ui(ui, |ui| {
-                for v in Variant::ALL {
+                for &v in offered {
                     ui.selectable_value(&mut self.variant, v, v.label());
                 }
             });
@@ -62,8 +66,8 @@ impl CompareChoice {
         };
         let asked_now = !was_on;
         let question = ui.label(format!(
-            "Both learners start again at epoch 0, side by side and in step: this one and one \
-             with {}. The run so far stays as the curve's ghost.",
+            "Both learners start again from the start, side by side and in step: this one and \
+             one with {}. The run so far stays as the curve's ghost.",
             variant.label()
         ));
         let answers = ui.horizontal(|ui| {

@@ -8,12 +8,14 @@ use egui::Ui;
 
 use super::draft::{DraftError, reshaped};
 use super::key_help::{self, Effect};
+use super::online_controls;
 use super::seed_field;
 use super::span_slider::SpanSlider;
 use crate::engine::{
     GradientScale, RangeUnit, SolverKind, Strategy, Task, VariationAmplitude, WeightFactor,
 };
 use crate::experiment::Config;
+use crate::experiment::learning::Learning;
 
 /// A tooltip for a key that applies at the next epoch.
 fn live(key: &str) -> String {
@@ -37,6 +39,18 @@ pub fn show(ui: &mut Ui, draft: &mut Config) -> Result<(), DraftError> {
         Some(_) => "normalised",
         None => "rad",
     };
+    online_controls::learning(ui, draft)?;
+    if draft.learning == Learning::Online {
+        online_controls::show(ui, draft);
+    } else {
+        batch_exploration(ui, draft, unit);
+    }
+    home_and_model(ui, draft)
+}
+
+/// Batch learning's exploration: R, V, η, the strategy, the weights, the solver, the paper's
+/// conventions, the paths and the noise.
+fn batch_exploration(ui: &mut Ui, draft: &mut Config, unit: &str) {
     ui.heading("Exploration");
     let range_unit = draft.range().1;
     let range_label = match range_unit {
@@ -116,7 +130,10 @@ pub fn show(ui: &mut Ui, draft: &mut Config) -> Result<(), DraftError> {
         format!("joint noise ({unit})"),
     ))
     .on_hover_text(live("noise_joint_rad"));
+}
 
+/// The home posture's sliders and the keys that shape the model.
+fn home_and_model(ui: &mut Ui, draft: &mut Config) -> Result<(), DraftError> {
     ui.separator();
     ui.heading("Home posture");
     if draft.loaded_robot.is_none() {

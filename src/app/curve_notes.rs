@@ -6,7 +6,7 @@ use std::sync::Arc;
 use crate::engine::Snapshot;
 use crate::experiment::Config;
 use crate::render::FrameOptions;
-use crate::render::views::curve_overlays::{CurveMark, GhostCurve};
+use crate::render::views::curve_overlays::{CurveMark, CurveSteps, GhostCurve};
 
 /// Changes remembered in one run at most (the oldest go first).
 pub const MAX_MARKS: usize = 50;
@@ -27,6 +27,7 @@ impl CurveNotes {
             self.ghost = Some(GhostCurve {
                 label: why,
                 history: Arc::from(previous.history.as_slice()),
+                steps: CurveSteps::of(previous),
             });
         }
         self.marks.clear();

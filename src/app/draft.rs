@@ -3,6 +3,7 @@
 //! from them.
 
 use crate::engine::Task;
+use crate::experiment::learning::Learning;
 use crate::experiment::{Config, ConfigError};
 
 #[derive(Debug, thiserror::Error)]
@@ -62,6 +63,46 @@ pub fn reshaped(draft: &Config, task: Task, joints: usize) -> Result<Config, Dra
         kept.insert("segments_m".into(), toml::Value::Array(vec![equal; joints]));
     }
     Ok(Config::from_table(&kept)?)
+}
+
+/// The keys only online learning reads, which a batch config refuses.
+const ONLINE_KEYS: [&str; 10] = [
+    "exploration_sigma",
+    "sigma_delta",
+    "movement_steps",
+    "home_probability",
+    "llm_radius_m",
+    "samples",
+    "eval_every_samples",
+    "goal_selection",
+    "stop",
+    "inverse_model",
+];
+
+/// `draft` learning by `learning`: going online, the exploration is goal babbling and the
+/// online keys take their defaults; going to batch, the online keys go. Either way the
+/// learning rate takes the new learning's default, the two rates meaning different steps.
+pub fn with_learning(draft: &Config, learning: Learning) -> Result<Config, DraftError> {
+    if draft.learning == learning {
+        return Ok(draft.clone());
+    }
+    let mut table = keys_of(draft)?;
+    table.remove("learning_rate");
+    match learning {
+        Learning::Online => {
+            table.insert("strategy".into(), toml::Value::String("goal".into()));
+        }
+        Learning::Batch => {
+            for key in ONLINE_KEYS {
+                table.remove(key);
+            }
+        }
+    }
+    table.insert(
+        "learning".into(),
+        toml::Value::try_from(learning).map_err(|e| DraftError::Unwritable(e.to_string()))?,
+    );
+    Ok(Config::from_table(&table)?)
 }
 
 #[cfg(test)]
@@ -164,5 +205,21 @@ mod tests {
             check(&humanoid).is_ok(),
             "a tree robot's joints are its own"
         );
+    }
+
+    #[test]
+    fn switching_learning_there_and_back_gives_the_config_again() {
+        for preset in ["fig7-height", "fig8-position"] {
+            let batch = load(preset, &[]);
+            let online = with_learning(&batch, Learning::Online).expect("online");
+            assert_eq!(online, load(preset, &["learning=online"]), "{preset}");
+            assert_eq!(
+                with_learning(&online, Learning::Batch).expect("batch"),
+                batch
+            );
+        }
+        let motor = load("fig7-height", &["strategy=motor"]);
+        let online = with_learning(&motor, Learning::Online).expect("goal babbling");
+        assert_eq!(online.strategy, crate::engine::Strategy::Goal);
     }
 }

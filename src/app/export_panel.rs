@@ -103,12 +103,11 @@ impl ExportPanel {
             }
             if session {
                 let live = &published.snapshot;
-                let session = Session {
-                    config: published.config.clone(),
-                    state: (*published.state).clone(),
-                    curve: live.history.clone(),
-                    moments: Vec::new(),
-                }
+                let session = Session::new(
+                    &published.config,
+                    (*published.state).clone(),
+                    live.history.clone(),
+                )
                 .with_moments(learner.history().kept());
                 let path = exports::free_path(&dir, "session", live.epoch, "toml");
                 *message = Some(saved(&path, session.to_toml().as_bytes()));

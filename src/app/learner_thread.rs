@@ -12,11 +12,10 @@ use std::thread::JoinHandle;
 use std::time::{Duration, Instant};
 
 use crate::engine::Snapshot;
-use crate::engine::learn::learner::LearnerState;
 use crate::experiment::Config;
-use crate::experiment::record::RecordedTrial;
 use crate::experiment::restart::needs_new_learner;
 use crate::experiment::session::Session;
+use crate::experiment::stepped_trial::{SteppedTrial, TrialState};
 
 use super::compare::Variant;
 use super::compared_learner::ComparedLearner;
@@ -66,7 +65,7 @@ pub struct Published {
     /// In compare mode, the compared learner at the same epoch.
     pub compared: Option<ComparedPublished>,
     /// The learner's state at `snapshot`, for saving the session.
-    pub state: Arc<LearnerState>,
+    pub state: Arc<TrialState>,
 }
 
 /// What the compared learner last published, with the main learner's publication.
@@ -88,7 +87,7 @@ pub struct LearnerThread {
 impl LearnerThread {
     /// Starts a learner for `config`; `repaint` is called after each publish.
     pub fn spawn(config: Config, start: Start, repaint: impl Fn() + Send + 'static) -> Self {
-        let trial = RecordedTrial::new(&config, 0);
+        let trial = SteppedTrial::new(&config, 0);
         Self::spawn_from(config, trial, Vec::new(), start, repaint)
     }
 
@@ -96,13 +95,13 @@ impl LearnerThread {
     /// loaded session's saved moments) in its history before the trial's own.
     pub fn spawn_from(
         config: Config,
-        trial: RecordedTrial,
+        trial: SteppedTrial,
         earlier: Vec<Snapshot>,
         start: Start,
         repaint: impl Fn() + Send + 'static,
     ) -> Self {
         // Already at the epoch to pause at (a session saved there): not one epoch past it.
-        let running = start.running && start.pause_at != Some(trial.epoch());
+        let running = start.running && start.pause_at != Some(trial.steps());
         let shared = Arc::new(Mutex::new(Published {
             snapshot: Arc::new(trial.snapshot()),
             config: config.clone(),
@@ -111,7 +110,7 @@ impl LearnerThread {
             epochs_per_sec: 0.0,
             panic: None,
             compared: None,
-            state: Arc::new(trial.learner().state()),
+            state: Arc::new(trial.state()),
         }));
         let (commands, receiver) = channel();
         let now = Instant::now();
@@ -193,7 +192,7 @@ impl Drop for LearnerThread {
 
 struct State {
     config: Config,
-    trial: RecordedTrial,
+    trial: SteppedTrial,
     /// Shared with the window's timeline.
     history: Arc<Mutex<History>>,
     /// Compare mode's learner, stepped epoch for epoch with this one.
@@ -218,7 +217,7 @@ struct State {
 impl State {
     /// A new learner: its history starts again.
     fn restart(&mut self) {
-        self.trial = RecordedTrial::new(&self.config, 0);
+        self.trial = SteppedTrial::new(&self.config, 0);
         if let Ok(mut h) = self.history.lock() {
             h.clear();
             h.offer(|| self.trial.snapshot(), 0);
@@ -229,19 +228,20 @@ impl State {
         self.rebase_schedule();
     }
 
-    /// One epoch of this learner and of the compared one.
+    /// One step of this learner (an epoch, or a sample online) and the compared one's
+    /// steps up to it.
     fn step(&mut self) {
-        let next = self.trial.epoch() + 1;
+        let next = self.trial.steps() + 1;
         self.trial.advance_to(next);
         self.remember();
         if let Some(c) = &mut self.compared {
-            c.advance_to(next);
+            c.keep_up_with(&self.trial);
         }
     }
 
     /// Keeps the current epoch in the history if it is one it keeps.
     fn remember(&mut self) {
-        let epoch = self.trial.epoch();
+        let epoch = self.trial.steps();
         if History::keeps(epoch)
             && let Ok(mut h) = self.history.lock()
         {
@@ -251,7 +251,7 @@ impl State {
 
     /// Puts the schedule where it is due at the current epoch, from now.
     fn rebase_schedule(&mut self) {
-        let ahead = self.speed.seconds_to(self.trial.epoch() as f64);
+        let ahead = self.speed.seconds_to(self.trial.steps() as f64);
         let now = Instant::now();
         self.schedule_from = now
             .checked_sub(Duration::from_secs_f64(ahead))
@@ -271,7 +271,7 @@ impl State {
         let due = self
             .speed
             .epochs_after((now - self.schedule_from).as_secs_f64());
-        (self.trial.epoch() as f64) < due.floor()
+        (self.trial.steps() as f64) < due.floor()
     }
 }
 
@@ -385,7 +385,7 @@ fn finish(
         epochs_per_sec: state.epochs_per_sec,
         panic: panic.clone(),
         compared,
-        state: Arc::new(state.trial.learner().state()),
+        state: Arc::new(state.trial.state()),
     };
     // Held only for the swap.
     if let Ok(mut p) = shared.lock() {
@@ -436,7 +436,7 @@ fn apply(state: &mut State, command: Command) {
                     h.clear();
                 }
                 let moments = history_from(
-                    session.moment_snapshots(state.trial.epoch(), SESSION_MOMENTS),
+                    session.moment_snapshots(state.trial.steps(), SESSION_MOMENTS),
                     &state.trial,
                 );
                 if let Ok(mut h) = state.history.lock() {
@@ -455,8 +455,8 @@ fn apply(state: &mut State, command: Command) {
 }
 
 /// A history going on from `trial`: the moments saved before its epoch, then its own.
-fn history_from(mut saved: Vec<Snapshot>, trial: &RecordedTrial) -> Vec<Snapshot> {
-    saved.retain(|m| m.epoch < trial.epoch());
+fn history_from(mut saved: Vec<Snapshot>, trial: &SteppedTrial) -> Vec<Snapshot> {
+    saved.retain(|m| m.epoch < trial.steps());
     saved.push(trial.snapshot());
     saved
 }
@@ -475,7 +475,7 @@ fn learn_a_while(state: &mut State) -> Next {
             return Next::Publish;
         }
         if !state.behind(now) {
-            let due = state.due_time(state.trial.epoch() + 1);
+            let due = state.due_time(state.trial.steps() + 1);
             let wake = if state.unpublished {
                 due.min(state.next_publish)
             } else {
@@ -486,9 +486,7 @@ fn learn_a_while(state: &mut State) -> Next {
         state.step();
         state.unpublished = true;
         measure_rate(state);
-        if state.trial.learner().diverged_at().is_some()
-            || state.pause_at == Some(state.trial.epoch())
-        {
+        if state.trial.diverged_at().is_some() || state.pause_at == Some(state.trial.steps()) {
             state.running = false;
             return Next::Publish;
         }
@@ -500,8 +498,8 @@ fn measure_rate(state: &mut State) {
     let (since, epochs) = state.rate_window;
     let elapsed = since.elapsed().as_secs_f64();
     if elapsed >= 0.5 {
-        state.epochs_per_sec = (state.trial.epoch().saturating_sub(epochs)) as f64 / elapsed;
-        state.rate_window = (Instant::now(), state.trial.epoch());
+        state.epochs_per_sec = (state.trial.steps().saturating_sub(epochs)) as f64 / elapsed;
+        state.rate_window = (Instant::now(), state.trial.steps());
     }
 }
 

@@ -4,6 +4,7 @@
 use crate::engine::Learner;
 use crate::engine::learn::learner::LearnerState;
 use crate::experiment::session::Session;
+use crate::experiment::stepped_trial::TrialState;
 use crate::ik::IkModel;
 
 /// The session that starts the window on `model`; why not, naming `origin`, if its model does
@@ -26,10 +27,5 @@ pub fn session_of_model(model: &IkModel, origin: &str) -> Result<Session, String
             )
         })?;
     let curve = vec![(state.epoch, learner.error())];
-    Ok(Session {
-        config,
-        state,
-        curve,
-        moments: Vec::new(),
-    })
+    Ok(Session::new(&config, TrialState::Batch(state), curve))
 }

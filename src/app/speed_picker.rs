@@ -5,8 +5,9 @@ use super::pace::{MAX_STEADY_PER_SEC, Speed, paces_in_words};
 
 const STEADY: &str = "steady";
 
-/// Shows the picker; true if the user chose another speed.
-pub fn show(ui: &mut egui::Ui, speed: &mut Speed) -> bool {
+/// Shows the picker for a learner whose steps are `steps` ("epochs", or "samples" online);
+/// true if the user chose another speed.
+pub fn show(ui: &mut egui::Ui, speed: &mut Speed, steps: &str) -> bool {
     let before = *speed;
     let current = Speed::NAMED
         .iter()
@@ -27,7 +28,8 @@ pub fn show(ui: &mut egui::Ui, speed: &mut Speed) -> bool {
         .response
         .on_hover_text(format!(
             "How fast the learner goes. {}, so each stage of learning takes visible time; \
-             steady keeps one rate.",
+             steady keeps one rate. Online, each step is a sample: a steady 25 samples/s \
+             is one movement a second at the default 25 samples a movement.",
             capitalised(&paces_in_words())
         ));
     if let Speed::EpochsPerSec(rate) = speed {
@@ -35,7 +37,7 @@ pub fn show(ui: &mut egui::Ui, speed: &mut Speed) -> bool {
             egui::Slider::new(rate, 1.0..=MAX_STEADY_PER_SEC)
                 .logarithmic(true)
                 .max_decimals(0)
-                .text("epochs/s"),
+                .text(format!("{steps}/s")),
         );
     }
     *speed != before

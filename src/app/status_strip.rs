@@ -2,6 +2,7 @@
 //! learner's epoch, error and stage, what went wrong if anything did, and its speed.
 
 use crate::engine::{STAGE_RULE, StageBounds};
+use crate::render::views::online_marks;
 
 use super::learner_thread::{Command, LearnerThread, Published, Speed};
 use super::slow_motion_control::SlowMotionControl;
@@ -30,7 +31,7 @@ pub fn show(
         }
         if ui
             .button("Step")
-            .on_hover_text("Right arrow: one epoch, then pause")
+            .on_hover_text("Right arrow: one epoch (online: one sample), then pause")
             .clicked()
         {
             learner.send(Command::Step);
@@ -45,25 +46,43 @@ pub fn show(
     });
     slow_motion.controls(ui, learner, timeline);
     let snap = &published.snapshot;
+    let (step, steps) = match snap.is_online() {
+        true => ("sample", "samples"),
+        false => ("epoch", "epochs"),
+    };
     ui.label(if published.running {
         format!(
-            "epoch {} · {:.0} epochs/s",
+            "{step} {} · {:.0} {steps}/s",
             snap.epoch, published.epochs_per_sec
         )
     } else {
-        format!("epoch {} · paused", snap.epoch)
+        format!("{step} {} · paused", snap.epoch)
     });
-    let stage = stages.stage_at(snap.epoch);
-    ui.label(format!(
-        "error {:.2} cm · stage: {}",
-        100.0 * snap.error.mean_m,
-        stage.name()
-    ))
-    .on_hover_text(STAGE_RULE.replace("**", ""));
+    match &snap.online {
+        Some(marks) => {
+            let prototypes = snap.model.llm().map_or(String::new(), |map| {
+                format!(" · {} prototypes", map.prototypes())
+            });
+            ui.label(format!(
+                "error {:.2} cm{prototypes} · {}",
+                100.0 * snap.error.mean_m,
+                online_marks::status(marks)
+            ));
+        }
+        None => {
+            let stage = stages.stage_at(snap.epoch);
+            ui.label(format!(
+                "error {:.2} cm · stage: {}",
+                100.0 * snap.error.mean_m,
+                stage.name()
+            ))
+            .on_hover_text(STAGE_RULE.replace("**", ""));
+        }
+    }
     if let Some(epoch) = snap.diverged_at {
         ui.colored_label(
             egui::Color32::RED,
-            format!("Diverged at epoch {epoch}: the model is no longer finite."),
+            format!("Diverged at {step} {epoch}: the model is no longer finite."),
         );
         reset |= ui.button("Reset the learner").clicked();
     }
@@ -71,7 +90,7 @@ pub fn show(
         ui.colored_label(egui::Color32::RED, format!("The learner stopped: {panic}"));
         reset |= ui.button("Reset the learner").clicked();
     }
-    if speed_picker::show(ui, speed) {
+    if speed_picker::show(ui, speed, steps) {
         learner.send(Command::Speed(*speed));
     }
     reset

@@ -114,7 +114,6 @@ pub fn main(args: GuiArgs) -> anyhow::Result<()> {
             }
             .load_with_note()?;
             print_note(note);
-            config.refuse_online("the window (`babble gui`)")?;
             print_note(unreachable_note(&config, config.reachable_share()));
             config
         }

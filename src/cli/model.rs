@@ -51,13 +51,14 @@ pub fn main(args: ModelArgs) -> anyhow::Result<()> {
             let usage = |e: &dyn std::fmt::Display| UsageError(e.to_string());
             let saved = Session::from_toml(&text, &origin).map_err(|e| usage(&e))?;
             let trial = saved.trial(&origin).map_err(|e| usage(&e))?;
-            let learner = trial.learner();
-            let model = IkModel::from_learned(&saved.config, learner.model(), 0, learner.epoch())?;
+            let learned = trial.snapshot();
+            let model = IkModel::from_learned(&saved.config, &learned.model, 0, learned.epoch)?;
             model.save(&out)?;
             stdout::line(format_args!(
-                "{}: the model after {} epochs, mean error {:.2} mm on X*",
+                "{}: the model after {} {}, mean error {:.2} mm on X*",
                 out.display(),
-                learner.epoch(),
+                learned.epoch,
+                saved.config.length_unit(),
                 model.file().region.error.mean_m * 1e3
             ))
         }

@@ -7,10 +7,11 @@ use image::codecs::gif::{GifEncoder, Repeat};
 use image::{Delay, Frame};
 
 use babble::app::history::History;
+use babble::experiment::learning::Learning;
 use babble::experiment::output::{PendingFile, check_writable_target, write_atomic};
 use babble::experiment::output_dir::OutputDir;
 use babble::experiment::output_files::OutputKind;
-use babble::experiment::record::RecordedTrial;
+use babble::experiment::stepped_trial::SteppedTrial;
 use babble::render::encoder::{PngWriter, encode_png};
 use babble::render::scene3d::camera::CAMERA_HELP;
 use babble::render::scene3d::{CameraAngle, CameraChoice};
@@ -30,10 +31,12 @@ pub struct RenderArgs {
     /// Override a config key (repeatable), as for `babble run`.
     #[arg(long = "set", value_name = "KEY=VALUE")]
     pub set: Vec<String>,
-    /// Epochs to run.
+    /// Epochs to run (with `learning = "online"`: samples).
     #[arg(long)]
     pub epochs: String,
-    /// Write a frame every K epochs (default: only epoch 0 and the last).
+    /// Write a frame every K epochs, or K samples online (default: only epoch 0 and the
+    /// last; online, the samples the window's history keeps: each up to 10, then 20 a
+    /// decade, so the first movement is seen sample by sample and the map as it grows).
     #[arg(long, value_name = "K")]
     pub every: Option<u64>,
     #[arg(long, default_value = "1280x720", value_name = "WxH", help = size_help())]
@@ -144,8 +147,20 @@ pub fn main(args: RenderArgs) -> anyhow::Result<()> {
         &args.set,
         &[("epochs", &Some(args.epochs.clone())), ("seed", &args.seed)],
     );
-    let (config, _) = args.source.load(&overrides)?;
-    config.refuse_online("`babble render`")?;
+    let (mut config, _) = args.source.load(&overrides)?;
+    if config.learning == Learning::Online {
+        // --epochs is the trial's length in its own steps: samples.
+        let overrides = super::run::overrides(
+            &args.set,
+            &[
+                ("samples", &Some(args.epochs.clone())),
+                ("seed", &args.seed),
+            ],
+        );
+        config = args.source.load(&overrides)?.0;
+    }
+    let length = config.trial_length();
+    let online = config.learning == Learning::Online;
     let (width, height) = parse_size(&args.size)?;
     let every = match args.every {
         Some(0) => return Err(UsageError("--every must be at least 1".into()).into()),
@@ -166,17 +181,18 @@ pub fn main(args: RenderArgs) -> anyhow::Result<()> {
         .adapter
         .parse()
         .map_err(|e| UsageError(format!("--adapter: {e}")))?;
-    let gif_frames = args.gif.is_some() && every.is_none();
-    // Without --every: epoch 0 and the last, or for a GIF the history's log-spaced epochs.
+    let log_spaced = (args.gif.is_some() || online) && every.is_none();
+    // Without --every: epoch 0 and the last, or for a GIF or online learning the history's
+    // log-spaced steps.
     let next_after = |epoch: u64| -> u64 {
         match every {
             Some(k) => epoch + k,
-            None if gif_frames => (epoch + 1..config.epochs)
+            None if log_spaced => (epoch + 1..length)
                 .find(|e| History::keeps(*e))
-                .unwrap_or(config.epochs),
-            None => config.epochs,
+                .unwrap_or(length),
+            None => length,
         }
-        .min(config.epochs)
+        .min(length)
     };
     let mut options = FrameOptions {
         show_legend: args.legend,
@@ -208,12 +224,12 @@ pub fn main(args: RenderArgs) -> anyhow::Result<()> {
         .gif
         .as_deref()
         .and_then(|gif| gif_in(gif, &args.output.out));
-    let frames = frame_epochs(config.epochs, &next_after).count();
+    let frames = frame_epochs(length, &next_after).count();
     if frames > MAX_FRAMES {
         return Err(UsageError(format!(
-            "--every: {} epochs make more than {MAX_FRAMES} frames, the most a render writes; \
-             raise --every or lower --epochs",
-            config.epochs
+            "--every: {length} {} make more than {MAX_FRAMES} frames, the most a render \
+             writes; raise --every or lower --epochs",
+            config.length_unit()
         ))
         .into());
     }
@@ -247,7 +263,7 @@ pub fn main(args: RenderArgs) -> anyhow::Result<()> {
     out.remove_earlier_output()?;
     let mut planned = vec!["final.png".to_string()];
     planned.extend(gif_here.iter().cloned());
-    planned.extend(frame_epochs(config.epochs, &next_after).map(frame_name));
+    planned.extend(frame_epochs(length, &next_after).map(frame_name));
     out.expect(&planned)?;
     let mut renderer = FrameRenderer::new(gpu, width, height);
     let writer = PngWriter::new(2, 4);
@@ -262,22 +278,22 @@ pub fn main(args: RenderArgs) -> anyhow::Result<()> {
     }
     let delay = Delay::from_numer_denom_ms(1000, args.fps);
     let maximised = args.view.maximised();
-    let mut trial = RecordedTrial::new(&config, 0);
+    let mut trial = SteppedTrial::new(&config, 0);
     let mut frames = 0;
     let mut next = 0;
     let last_image = loop {
         trial.advance_to(next);
         trial.record_now();
-        // A diverged learner stops early: its last frame is named by the epoch it reached.
-        let diverged = trial.learner().diverged_at().is_some();
-        let epoch = trial.epoch();
+        // A diverged learner stops early: its last frame is named by the step it reached.
+        let diverged = trial.diverged_at().is_some();
+        let epoch = trial.steps();
         let image = renderer.render_arranged(&trial.snapshot(), &options, maximised)?;
         if let Some(Ok(encoder)) = gif.as_mut() {
             encoder
                 .encode_frame(Frame::from_parts(image.clone(), 0, 0, delay))
                 .map_err(|e| anyhow::anyhow!("cannot write the GIF: {e}"))?;
         }
-        let last = epoch >= config.epochs || diverged;
+        let last = epoch >= length || diverged;
         let kept = last.then(|| image.clone());
         writer
             .write(out.path().join(frame_name(epoch)), image)
@@ -298,17 +314,20 @@ pub fn main(args: RenderArgs) -> anyhow::Result<()> {
     write_atomic(&out.path().join("final.png"), &final_png)?;
     out.settle()?;
     let snap = trial.snapshot();
-    if let Some(at) = trial.learner().diverged_at() {
+    let step = match online {
+        true => "sample",
+        false => "epoch",
+    };
+    if let Some(at) = trial.diverged_at() {
         anyhow::bail!(
-            "the learner diverged at epoch {at} (its model became non-finite), before epoch {}; \
-             {frames} frames up to epoch {} are in {}",
-            config.epochs,
+            "the learner diverged at {step} {at} (its model became non-finite), before {step} \
+             {length}; {frames} frames up to {step} {} are in {}",
             snap.epoch,
             out.path().display()
         );
     }
     stdout::line(format_args!(
-        "{frames} frames of {width}x{height} on {} in {}; epoch {}, error {:.2} cm",
+        "{frames} frames of {width}x{height} on {} in {}; {step} {}, error {:.2} cm",
         renderer.gpu().describe(),
         out.path().display(),
         snap.epoch,

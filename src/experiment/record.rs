@@ -80,7 +80,7 @@ fn spacing_after(now: u64) -> u64 {
 }
 
 /// The first epoch after `now` at which the history records the error.
-fn next_on_schedule(now: u64) -> u64 {
+pub(super) fn next_on_schedule(now: u64) -> u64 {
     let spacing = spacing_after(now);
     (now / spacing + 1).saturating_mul(spacing)
 }

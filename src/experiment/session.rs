@@ -1,15 +1,22 @@
 //! A saved session: one TOML file holding the config (every key, as `babble run --config`
 //! takes it) and, in its `[session]` table, the learner's state (epoch, model, random stream
-//! position), its learning curve and the models of the moments its history kept. Loaded, the
-//! learner goes on exactly as it would have.
+//! position), its learning curve and the models of the moments its history kept; an online
+//! learner's, in `[session.online]`, also its movement, exploration walk, previous sample and
+//! goal chooser (its epoch counting samples). Loaded, the learner goes on exactly as it would
+//! have.
 
 use thiserror::Error;
 
 use super::config::Config;
 use super::config_source::SESSION_TABLE;
 use super::error::ConfigError;
+use super::learning::Learning;
+use super::online_record::OnlineRecord;
 use super::record::RecordedTrial;
+use super::stepped_trial::{SteppedTrial, TrialState};
 use crate::engine::learn::learner::LearnerState;
+use crate::engine::learn::online::online_learner::OnlineLearner;
+use crate::engine::learn::online::online_state::{OnlineMotion, OnlineState};
 use crate::engine::{Learner, PerformanceError, Snapshot};
 
 /// The largest session file read.
@@ -40,25 +47,82 @@ pub enum SessionError {
 #[derive(Clone, Debug, PartialEq)]
 pub struct Session {
     pub config: Config,
+    /// The learner's steps (epochs, or samples online), model and random stream.
     pub state: LearnerState,
+    /// An online learner's movement, walk, previous sample and goal chooser.
+    pub online: Option<OnlineMotion>,
     pub curve: Vec<(u64, PerformanceError)>,
     /// Earlier moments to scrub back to: each epoch and its model's parameters.
     pub moments: Vec<(u64, Vec<f64>)>,
 }
 
+/// A trial a session can be made of.
+pub trait SavedTrial {
+    fn trial_state(&self) -> TrialState;
+    fn curve(&self) -> &[(u64, PerformanceError)];
+}
+
+impl SavedTrial for RecordedTrial {
+    fn trial_state(&self) -> TrialState {
+        TrialState::Batch(self.learner().state())
+    }
+
+    fn curve(&self) -> &[(u64, PerformanceError)] {
+        self.history()
+    }
+}
+
+impl SavedTrial for SteppedTrial {
+    fn trial_state(&self) -> TrialState {
+        self.state()
+    }
+
+    fn curve(&self) -> &[(u64, PerformanceError)] {
+        self.history()
+    }
+}
+
 impl Session {
     /// The session of a window's learner: `config` and `trial` as they are now.
-    pub fn of(config: &Config, trial: &RecordedTrial) -> Self {
+    pub fn of(config: &Config, trial: &impl SavedTrial) -> Self {
+        Self::new(config, trial.trial_state(), trial.curve().to_vec())
+    }
+
+    /// The session of a learner of `config` at `state` with its `curve`.
+    pub fn new(config: &Config, state: TrialState, curve: Vec<(u64, PerformanceError)>) -> Self {
+        let (state, online) = match state {
+            TrialState::Batch(state) => (state, None),
+            TrialState::Online(state) => {
+                let OnlineState {
+                    samples,
+                    stream_position,
+                    model,
+                    motion,
+                } = *state;
+                let state = LearnerState {
+                    epoch: samples,
+                    parameters: model,
+                    stream_position,
+                    diverged_at: None,
+                };
+                (state, Some(motion))
+            }
+        };
         Self {
             config: config.clone(),
-            state: trial.learner().state(),
-            curve: trial.history().to_vec(),
+            state,
+            online,
+            curve,
             moments: Vec::new(),
         }
     }
 
-    /// With the moments of `kept` (a window's history, oldest first) to scrub back to.
+    /// With the moments of `kept` (a window's history, oldest first) to scrub back to; an
+    /// online learner's session keeps none (a moment would need its movement too).
     pub fn with_moments(mut self, kept: &[impl AsRef<Snapshot>]) -> Self {
+        if self.config.learning == Learning::Online {
+            return self;
+        }
         self.moments = kept
             .iter()
             .map(|s| (s.as_ref().epoch, s.as_ref().model.parameters().to_vec()))
@@ -72,6 +136,9 @@ impl Session {
     /// copy of the curve up to its epoch. A moment whose model does not fit is left out.
     pub fn moment_snapshots(&self, before_epoch: u64, bound: MomentBound) -> Vec<Snapshot> {
         let mut built = Vec::new();
+        if self.config.learning == Learning::Online {
+            return built;
+        }
         let mut bytes = 0usize;
         for (epoch, weights) in self.moments.iter().rev() {
             if built.len() >= bound.count {
@@ -146,6 +213,11 @@ impl Session {
             })
             .collect();
         table.insert("moments".into(), toml::Value::Array(moments));
+        if let Some(motion) = &self.online
+            && let Ok(value) = toml::Value::try_from(motion)
+        {
+            table.insert("online".into(), value);
+        }
         let mut outer = toml::Table::new();
         outer.insert(SESSION_TABLE.into(), toml::Value::Table(table));
         let state = toml::to_string(&outer).unwrap_or_default();
@@ -241,8 +313,31 @@ impl Session {
             Some(_) => None,
         }
         .ok_or_else(|| malformed("session.moments must be a list of { epoch, weights }"))?;
+        let online = match state.get("online") {
+            None => None,
+            Some(value) => Some(
+                value
+                    .clone()
+                    .try_into::<OnlineMotion>()
+                    .map_err(|e| malformed(&format!("session.online: {}", e.message())))?,
+            ),
+        };
+        match (config.learning, &online) {
+            (Learning::Online, None) => {
+                return Err(malformed(
+                    "its config learns online but it has no [session.online] table",
+                ));
+            }
+            (Learning::Batch, Some(_)) => {
+                return Err(malformed(
+                    "it has a [session.online] table but its config learns batch",
+                ));
+            }
+            _ => {}
+        }
         Ok(Self {
             config,
+            online,
             state: LearnerState {
                 epoch,
                 parameters: weights,
@@ -255,7 +350,10 @@ impl Session {
     }
 
     /// The learner as it was saved, with its curve. `origin` names the session in errors.
-    pub fn trial(&self, origin: &str) -> Result<RecordedTrial, SessionError> {
+    pub fn trial(&self, origin: &str) -> Result<SteppedTrial, SessionError> {
+        if let Some(motion) = &self.online {
+            return self.online_trial(motion, origin);
+        }
         let learner = Learner::resume(
             self.config.learner_params(),
             self.config.seed,
@@ -269,7 +367,39 @@ impl Session {
                 self.state.parameters.len()
             ),
         })?;
-        Ok(RecordedTrial::resume(learner, self.curve.clone()))
+        Ok(SteppedTrial::batch(
+            &self.config,
+            RecordedTrial::resume(learner, self.curve.clone()),
+        ))
+    }
+
+    fn online_trial(
+        &self,
+        motion: &OnlineMotion,
+        origin: &str,
+    ) -> Result<SteppedTrial, SessionError> {
+        let state = OnlineState {
+            samples: self.state.epoch,
+            stream_position: self.state.stream_position,
+            model: self.state.parameters.clone(),
+            motion: motion.clone(),
+        };
+        let learner = OnlineLearner::resume(
+            self.config.online_params(),
+            self.config.seed,
+            TRIAL,
+            self.config.goal_selection.unwrap_or_default(),
+            &state,
+        )
+        .map_err(|e| SessionError::Malformed {
+            origin: origin.to_string(),
+            why: e.to_string(),
+        })?;
+        Ok(SteppedTrial::Online(OnlineRecord::resume(
+            &self.config,
+            learner,
+            self.curve.clone(),
+        )))
     }
 }
 
@@ -380,10 +510,10 @@ mod tests {
                 assert!(moment.samples.is_empty(), "a session holds no samples");
             }
             let mut loaded = session.trial("test").expect("resumes");
-            assert_eq!(loaded.epoch(), 40);
+            assert_eq!(loaded.steps(), 40);
             loaded.advance_to(90);
             assert_eq!(
-                loaded.learner().model().parameters(),
+                loaded.snapshot().model.parameters(),
                 through.learner().model().parameters(),
                 "{preset}"
             );

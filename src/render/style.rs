@@ -61,6 +61,15 @@ pub const LEAVES_EFFECTOR: Rgba = rgb(213, 94, 0);
 /// A joint's limits behind its usage bar.
 pub const LIMITS_TRACK: Rgba = rgb(215, 215, 215);
 
+/// Online learning: the map's prototypes (Okabe–Ito sky blue, deepened), the arm at g(x*_t)
+/// without the walk's push (the arm's blue, pale), the push itself (reddish purple), the
+/// reached point and its trail (bluish green, as samples), the postures of the way home.
+pub const PROTOTYPE: Rgba = rgb(40, 140, 200);
+pub const UNPERTURBED: Rgba = with_alpha(ARM, 0.3);
+pub const PUSH: Rgba = rgb(204, 121, 167);
+pub const REACHED_POINT: Rgba = SAMPLE;
+pub const HOME_LINE: Rgba = rgb(90, 90, 90);
+
 /// `c` at opacity `alpha` over the background, as one opaque colour: background boxes are
 /// drawn without blending.
 pub const fn over_background(c: Rgba, alpha: f32) -> Rgba {

@@ -6,6 +6,8 @@ use crate::engine::learn::learner::{Learner, LearnerParams};
 use crate::engine::learn::metrics::{PerformanceError, commanded};
 use crate::engine::learn::model::inverse_estimate::InverseEstimate;
 use crate::engine::learn::model::learned_model::LearnedModel;
+use crate::engine::learn::online::online_learner::OnlineLearner;
+use crate::engine::learn::online::online_marks::OnlineMarks;
 use crate::engine::learn::samples::EpochSamples;
 
 /// What a learner shows at one epoch, copied out of it so another thread can draw it.
@@ -25,6 +27,11 @@ pub struct Snapshot {
     pub error: PerformanceError,
     /// (epoch, error) at every evaluation so far, oldest first.
     pub history: Vec<(u64, PerformanceError)>,
+    /// The samples one step learns from: an epoch's, or 1 online, where `epoch` counts
+    /// samples.
+    pub samples_per_step: u64,
+    /// Online learning's marks at the latest sample; None in batch learning.
+    pub online: Option<OnlineMarks>,
 }
 
 impl Snapshot {
@@ -38,7 +45,36 @@ impl Snapshot {
             samples: learner.samples().clone(),
             error: learner.error(),
             history: history.to_vec(),
+            samples_per_step: learner.samples_per_epoch() as u64,
+            online: None,
         }
+    }
+
+    /// What an online learner shows now, drawn with `params` (the same robot, targets and
+    /// home in batch terms); its epoch counts samples and it holds no epoch samples.
+    pub fn of_online(
+        params: LearnerParams,
+        learner: &OnlineLearner,
+        marks: OnlineMarks,
+        history: &[(u64, PerformanceError)],
+        diverged_at: Option<u64>,
+    ) -> Self {
+        Self {
+            params,
+            model: learner.model().clone(),
+            epoch: learner.samples(),
+            diverged_at,
+            samples: EpochSamples::default(),
+            error: learner.error(),
+            history: history.to_vec(),
+            samples_per_step: 1,
+            online: Some(marks),
+        }
+    }
+
+    /// Whether this is an online learner's, counting samples rather than epochs.
+    pub fn is_online(&self) -> bool {
+        self.online.is_some()
     }
 
     /// g(x*) for one target: the posture the estimate commands, joint limits applied.

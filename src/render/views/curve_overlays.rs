@@ -12,6 +12,8 @@ pub struct GhostCurve {
     /// What it was, for the legend ("before the reset").
     pub label: String,
     pub history: Arc<[(u64, PerformanceError)]>,
+    /// How its steps count: see [`CurveSteps`].
+    pub steps: CurveSteps,
 }
 
 /// Compare mode: the other learner's curve on the same axes, and what each run is.
@@ -22,6 +24,8 @@ pub struct ComparedCurve {
     /// The other run ("compared: motor babbling").
     pub other: String,
     pub history: Arc<[(u64, PerformanceError)]>,
+    /// How its steps count: see [`CurveSteps`].
+    pub steps: CurveSteps,
     /// This frame's run is the compared learner: the main learner's curve keeps its colour
     /// in both frames, and so does the compared one's.
     pub this_is_compared: bool,
@@ -34,6 +38,34 @@ impl ComparedCurve {
             (style::COMPARED_CURVE, style::CURVE, "orange")
         } else {
             (style::CURVE, style::COMPARED_CURVE, "purple")
+        }
+    }
+}
+
+/// What a curve's steps are: epochs of `samples_per_step` samples each, or samples
+/// (online learning, `samples_per_step` 1).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct CurveSteps {
+    pub online: bool,
+    pub samples_per_step: u64,
+}
+
+impl CurveSteps {
+    /// The steps of `snap`'s curve.
+    pub fn of(snap: &crate::engine::Snapshot) -> Self {
+        Self {
+            online: snap.is_online(),
+            samples_per_step: snap.samples_per_step,
+        }
+    }
+
+    /// Where step `t` lies on an axis of samples (`on_samples`) or of epochs; None for an
+    /// online curve on an axis of epochs.
+    pub fn x(self, t: u64, on_samples: bool) -> Option<f64> {
+        match (on_samples, self.online) {
+            (true, true) | (false, false) => Some(t as f64),
+            (true, false) => Some(t as f64 * self.samples_per_step as f64),
+            (false, true) => None,
         }
     }
 }

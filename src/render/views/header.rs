@@ -29,6 +29,23 @@ pub fn text(snap: &Snapshot) -> String {
         crate::engine::Robot::Planar(_) => String::new(),
         other => format!("{} · ", robot_label(&other.name())),
     };
+    if let Some(marks) = &snap.online {
+        let status = match snap.diverged_at {
+            Some(sample) => format!("diverged at sample {sample}"),
+            None => format!("error {:.2} cm", 100.0 * snap.error.mean_m),
+        };
+        let model = match snap.model.llm() {
+            Some(map) => format!("local linear map of {} prototypes", map.prototypes()),
+            None => format!("polynomial, P = {}", p.degree),
+        };
+        return format!(
+            "{robot}{} · online · {model} · m = {} · S = {} · sample {} · {status}",
+            p.task.name(),
+            p.robot.joints(),
+            marks.movement_steps,
+            snap.epoch,
+        );
+    }
     format!(
         "{}{} · {} · {} · m = {} · P = {} · R = {:.2} {} · V = {}{conventions} · epoch {} · {status}",
         robot,

@@ -12,6 +12,7 @@ use super::drawn::{self, DrawnLattice};
 use super::legend::{self, Corner, Entry, Swatch};
 use super::view_context::ViewContext;
 use super::{height_colour, left_out, marker_targets, weight_shades};
+use crate::engine::learn::online::online_marks::MovementMarks;
 use crate::engine::{Snapshot, TargetSet, Task};
 use crate::render::field::{FieldCallback, FieldView};
 use crate::render::frame_options::{FrameOptions, JointPlot};
@@ -179,6 +180,7 @@ pub fn paint(cx: ViewContext<'_>) {
             .chain(postures.iter().map(|q| pick(q)))
             .chain(markers.iter().map(|(q, _)| pick(q)))
             .chain(std::iter::once(pick(&snap.params.home)))
+            .chain(online_postures(snap).iter().map(|q| pick(q)))
             .collect();
         let axes = fit_box(&points, planar);
         let plot = Plot {
@@ -266,6 +268,22 @@ pub fn paint(cx: ViewContext<'_>) {
     let home = to(&snap.params.home);
     prims.ring(home, 8.0, 4.0, style::WHITE_HALO);
     prims.ring(home, 8.0, 2.2, style::SAMPLE);
+    if let Some(marks) = &snap.online {
+        if let MovementMarks::Home { from, .. } = &marks.movement {
+            let line = [from.clone(), snap.params.home.clone()];
+            wrapped_path(prims, &line, &to, pair, wrapped, 2.0, style::HOME_LINE);
+        } else {
+            prims.line(
+                to(&marks.unperturbed),
+                to(&marks.commanded),
+                2.0,
+                style::PUSH,
+            );
+            prims.disc(to(&marks.unperturbed), 4.0, style::UNPERTURBED);
+        }
+        prims.disc(to(&marks.commanded), 6.0, style::ESTIMATE);
+        prims.disc(to(&marks.commanded), 4.5, style::ARM);
+    }
     if opts.show_legend {
         legend::paint(
             fg,
@@ -285,6 +303,19 @@ pub fn paint(cx: ViewContext<'_>) {
         let reach = snap.params.robot.reach_m(&snap.params.home);
         legend::colour_bar(fg, room, -reach, reach);
     }
+}
+
+/// The postures the online marks draw in joint space: q_t, g(x*_t) and where the way home
+/// started.
+fn online_postures(snap: &Snapshot) -> Vec<Vec<f64>> {
+    let Some(marks) = &snap.online else {
+        return Vec::new();
+    };
+    let mut postures = vec![marks.commanded.clone(), marks.unperturbed.clone()];
+    if let MovementMarks::Home { from, .. } = &marks.movement {
+        postures.push(from.clone());
+    }
+    postures
 }
 
 /// What the marks of the joint-space view mean, as drawn for `snap`.
@@ -326,6 +357,23 @@ fn legend_entries(snap: &Snapshot, opts: &FrameOptions, field: bool) -> Vec<Entr
     };
     entries.push(marker);
     entries.push(Entry::new(Swatch::Ring(style::SAMPLE), "home posture"));
+    if let Some(marks) = &snap.online {
+        entries.push(Entry::new(
+            Swatch::Marker(style::ARM),
+            "q_t: this sample's command",
+        ));
+        entries.push(match marks.homing() {
+            true => Entry::new(
+                Swatch::Line(style::HOME_LINE, 2.0),
+                "returning home on a straight line",
+            ),
+            false => Entry::new(
+                Swatch::Line(style::PUSH, 2.0),
+                "from g(x*_t) to q_t: the walk's push",
+            ),
+        });
+        return entries;
+    }
     let samples = if opts.shade_weights {
         "commands, faded by weight"
     } else {

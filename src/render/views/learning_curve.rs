@@ -5,7 +5,7 @@
 
 use egui::Rect;
 
-use super::curve_overlays::ComparedCurve;
+use super::curve_overlays::{ComparedCurve, CurveSteps};
 use super::legend::{self, Corner, Entry, Swatch};
 use super::view_context::ViewContext;
 use crate::engine::PerformanceError;
@@ -31,21 +31,28 @@ pub fn paint(cx: ViewContext<'_>) {
     let ghost_points = ghost.map_or(&[][..], |g| &g.history[..]);
     let compared = opts.compared_curve.as_ref();
     let compared_points = compared.map_or(&[][..], |c| &c.history[..]);
+    let own = CurveSteps::of(snap);
+    // Online curves count samples; beside one, a batch curve counts them too.
+    let on_samples = own.online || compared.is_some_and(|c| c.steps.online);
+    let own_x = |t: u64| own.x(t, on_samples).unwrap_or(t as f64);
     let stages = StageBounds::detect(&snap.history);
     let stage = stages.stage_at(snap.epoch);
-    super::panel_title(
-        fg,
-        rect,
-        format!("Learning curve · stage: {}", stage.name()),
-    );
-    let last_epoch = snap
-        .history
-        .last()
-        .map_or(snap.epoch, |(t, _)| *t)
-        .max(snap.epoch)
-        .max(ghost_points.last().map_or(0, |(t, _)| *t))
-        .max(compared_points.last().map_or(0, |(t, _)| *t));
-    let x_max = (last_epoch as f64 * 1.2).max(10.0);
+    let title = match on_samples {
+        true => "Learning curve · online, sample by sample".to_string(),
+        false => format!("Learning curve · stage: {}", stage.name()),
+    };
+    super::panel_title(fg, rect, title);
+    let last_x = |steps: CurveSteps, points: &[(u64, PerformanceError)]| {
+        points
+            .last()
+            .and_then(|(t, _)| steps.x(*t, on_samples))
+            .unwrap_or(0.0)
+    };
+    let last_epoch = last_x(own, &snap.history)
+        .max(own_x(snap.epoch))
+        .max(ghost.map_or(0.0, |g| last_x(g.steps, ghost_points)))
+        .max(compared.map_or(0.0, |c| last_x(c.steps, compared_points)));
+    let x_max = (last_epoch * 1.2).max(10.0);
     let top_cm = snap
         .history
         .iter()
@@ -66,12 +73,13 @@ pub fn paint(cx: ViewContext<'_>) {
     };
     back.rect_around(rect, plot.rect, style::PANEL);
 
-    // Stage shading.
+    // Stage shading (the stages are batch learning's, by epoch).
     let bounds = [Some(1), stages.expansion_from, stages.tuning_from, None];
-    for (k, stage) in [Stage::Orientation, Stage::Expansion, Stage::Tuning]
-        .iter()
-        .enumerate()
-    {
+    let shaded = match on_samples {
+        true => &[][..],
+        false => &[Stage::Orientation, Stage::Expansion, Stage::Tuning][..],
+    };
+    for (k, stage) in shaded.iter().enumerate() {
         let Some(from) = bounds[k] else { continue };
         let until = bounds[k + 1..]
             .iter()
@@ -100,19 +108,19 @@ pub fn paint(cx: ViewContext<'_>) {
     }
 
     // Epoch 0 has no place on a log axis; a curve starts at epoch 1.
-    let curve = |history: &[(u64, PerformanceError)]| -> Vec<egui::Pos2> {
+    let curve = |steps: CurveSteps, history: &[(u64, PerformanceError)]| -> Vec<egui::Pos2> {
         history
             .iter()
             .filter(|(t, e)| *t >= 1 && e.mean_m.is_finite())
-            .map(|(t, e)| plot.to_screen(*t as f64, 100.0 * e.mean_m))
+            .filter_map(|(t, e)| Some(plot.to_screen(steps.x(*t, on_samples)?, 100.0 * e.mean_m)))
             .collect()
     };
     if let Some(g) = ghost {
-        prims.path(&curve(&g.history), 2.0, style::GHOST_CURVE);
+        prims.path(&curve(g.steps, &g.history), 2.0, style::GHOST_CURVE);
     }
     let marks = &opts.curve_marks;
     for (k, mark) in marks.iter().enumerate() {
-        let x = epoch_line(prims, &plot, mark.epoch, 1.0, style::SETTING_CHANGE);
+        let x = epoch_line(prims, &plot, own_x(mark.epoch), 1.0, style::SETTING_CHANGE);
         if k + MARKS_WRITTEN >= marks.len() {
             // Newest lowest, so the latest change reads next to the curve's end.
             let row = (k + MARKS_WRITTEN - marks.len()) as f32;
@@ -130,11 +138,15 @@ pub fn paint(cx: ViewContext<'_>) {
         ComparedCurve::colours,
     );
     if let Some(c) = compared {
-        prims.path(&curve(&c.history), 2.0, other_colour);
+        prims.path(&curve(c.steps, &c.history), 2.0, other_colour);
     }
-    prims.path(&curve(&snap.history), 2.0, own_colour);
-    epoch_line(prims, &plot, snap.epoch, 1.5, style::CURRENT_EPOCH);
-    plot.axes(fg, "epoch", "error (cm)");
+    prims.path(&curve(own, &snap.history), 2.0, own_colour);
+    epoch_line(prims, &plot, own_x(snap.epoch), 1.5, style::CURRENT_EPOCH);
+    let x_title = match on_samples {
+        true => "samples",
+        false => "epoch",
+    };
+    plot.axes(fg, x_title, "error (cm)");
     let legend_drawn = opts.show_legend && {
         let error = "error: mean |f(g(x*)) − x*| on X* (cf. eq. 3)";
         let mut entries = match compared {
@@ -147,10 +159,19 @@ pub fn paint(cx: ViewContext<'_>) {
             ],
             None => vec![Entry::new(Swatch::Line(own_colour, 2.0), error)],
         };
-        entries.extend([
-            Entry::new(Swatch::Upright(style::CURRENT_EPOCH, 1.5), "epoch shown"),
-            Entry::new(Swatch::Stages, "stages: orientation · expansion · tuning"),
-        ]);
+        match on_samples {
+            true => entries.push(Entry::new(
+                Swatch::Upright(style::CURRENT_EPOCH, 1.5),
+                match own.online && compared.is_none_or(|c| c.steps.online) {
+                    true => "sample shown",
+                    false => "sample shown (batch: epochs × an epoch's samples)",
+                },
+            )),
+            false => entries.extend([
+                Entry::new(Swatch::Upright(style::CURRENT_EPOCH, 1.5), "epoch shown"),
+                Entry::new(Swatch::Stages, "stages: orientation · expansion · tuning"),
+            ]),
+        }
         if let Some(g) = ghost {
             entries.push(Entry::new(
                 Swatch::Line(style::GHOST_CURVE, 2.0),
@@ -200,16 +221,10 @@ fn band_label(name: &str, width_pt: f32) -> Option<String> {
         .find(|t| !t.is_empty() && fits(t))
 }
 
-/// A vertical line across the plot at `epoch` (epoch 0 at 1, the log axis's start); returns
-/// its x.
-fn epoch_line(
-    prims: &mut Primitives,
-    plot: &Plot,
-    epoch: u64,
-    width: f32,
-    colour: style::Rgba,
-) -> f32 {
-    let at = plot.to_screen((epoch as f64).max(1.0), 0.0);
+/// A vertical line across the plot at step `x` (0 at 1, the log axis's start); returns its
+/// x on screen.
+fn epoch_line(prims: &mut Primitives, plot: &Plot, x: f64, width: f32, colour: style::Rgba) -> f32 {
+    let at = plot.to_screen(x.max(1.0), 0.0);
     prims.line(
         egui::pos2(at.x, plot.rect.top()),
         egui::pos2(at.x, plot.rect.bottom()),

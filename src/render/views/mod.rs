@@ -8,6 +8,7 @@ pub mod joint_space;
 pub mod joint_usage;
 pub mod learning_curve;
 pub mod legend;
+pub mod online_marks;
 pub mod reach_marks;
 pub mod reach_refine;
 pub mod view_box_2d;

@@ -5,6 +5,7 @@ use egui::{Pos2, Rect};
 
 use super::drawn::{self, DrawnLattice};
 use super::legend::{self, Entry, Swatch};
+use super::online_marks::{self, Canvas};
 use super::reach_marks::{self, Reach};
 use super::view_context::ViewContext;
 use super::{default_target, height_colour, left_out, marker_targets, weight_shades};
@@ -148,8 +149,15 @@ pub fn paint(cx: ViewContext<'_>) -> WorkspaceLayout {
         }
     }
 
-    // Several postures g(x*) overlaid (Fig. 9b), coloured like their joint-space markers.
-    for target in marker_targets(&snap.params.targets) {
+    let reach = opts.reach.as_ref().map(|r| Reach::of(snap, r));
+    let online = snap.online.as_ref().filter(|_| reach.is_none());
+    // Several postures g(x*) overlaid (Fig. 9b), coloured like their joint-space markers;
+    // online, the movement's own marks take their place.
+    let overlaid = match online {
+        Some(_) => Vec::new(),
+        None => marker_targets(&snap.params.targets),
+    };
+    for target in overlaid {
         let colour = if is_height {
             height_colour(snap, target[0])
         } else {
@@ -166,8 +174,30 @@ pub fn paint(cx: ViewContext<'_>) -> WorkspaceLayout {
     }
     robot_links(prims, robot, &snap.params.home, &to, 5.0, style::HOME);
 
-    let reach = opts.reach.as_ref().map(|r| Reach::of(snap, r));
-    if opts.show_arm || reach.is_some() {
+    if let Some(marks) = online {
+        let beside = match is_height {
+            true => {
+                let mut p = [0.0; 3];
+                p[ha] = bar_x - reached_dx;
+                p
+            }
+            false => robot.effector(&snap.params.home),
+        };
+        let mut canvas = PlaneCanvas {
+            prims: &mut *prims,
+            to: &to,
+            robot,
+            px_per_m: (plot.to_screen(1.0, 0.0).x - plot.to_screen(0.0, 0.0).x).abs(),
+        };
+        online_marks::paint(&mut canvas, snap, marks, beside);
+        fg.text(
+            plot.rect.center_bottom() - egui::vec2(0.0, 6.0),
+            egui::Align2::CENTER_BOTTOM,
+            online_marks::status(marks),
+            style::font(13.0),
+            style::TEXT,
+        );
+    } else if opts.show_arm || reach.is_some() {
         let target = match &reach {
             Some(r) => r.target.clone(),
             None => opts
@@ -241,6 +271,17 @@ pub fn paint(cx: ViewContext<'_>) -> WorkspaceLayout {
 /// What the marks of the 2-D workspace mean, as drawn for `snap`.
 fn legend_entries(snap: &Snapshot, opts: &FrameOptions, reach: Option<&Reach>) -> Vec<Entry> {
     let is_height = matches!(snap.params.targets, TargetSet::Height { .. });
+    if let (Some(marks), None) = (&snap.online, reach) {
+        let mut entries = online_marks::legend_entries(snap, marks, "arm");
+        entries.extend(match is_height {
+            true => vec![Entry::new(
+                Swatch::Line(style::TARGET_GRID, 6.0),
+                "X*: target heights",
+            )],
+            false => grid_entries(opts, "grid"),
+        });
+        return entries;
+    }
     let mut entries = Vec::new();
     if let Some(reach) = reach {
         entries.extend(reach_marks::legend_entries(reach, "arm"));
@@ -407,5 +448,46 @@ pub fn lattice(
 ) {
     for &(a, b) in edges {
         prims.line(to(points[a]), to(points[b]), width, colour);
+    }
+}
+
+/// The plane view as the online marks' canvas: circles to scale.
+struct PlaneCanvas<'a, F> {
+    prims: &'a mut Primitives,
+    to: &'a F,
+    robot: &'a Robot,
+    px_per_m: f32,
+}
+
+impl<F: Fn([f64; 3]) -> Pos2> Canvas for PlaneCanvas<'_, F> {
+    fn line(&mut self, a: [f64; 3], b: [f64; 3], width_pt: f32, colour: style::Rgba) {
+        self.prims
+            .line((self.to)(a), (self.to)(b), width_pt, colour);
+    }
+
+    fn disc(&mut self, at: [f64; 3], radius_pt: f32, colour: style::Rgba) {
+        self.prims.disc((self.to)(at), radius_pt, colour);
+    }
+
+    fn ring(&mut self, at: [f64; 3], radius_pt: f32, width_pt: f32, colour: style::Rgba) {
+        self.prims.ring((self.to)(at), radius_pt, width_pt, colour);
+    }
+
+    fn circle(&mut self, at: [f64; 3], radius_m: f64, width_pt: f32, colour: style::Rgba) {
+        let radius_pt = (radius_m as f32 * self.px_per_m).max(1.0);
+        self.prims.ring((self.to)(at), radius_pt, width_pt, colour);
+    }
+
+    fn robot(&mut self, q: &[f64], width_pt: f32, colour: style::Rgba) {
+        robot_links(self.prims, self.robot, q, self.to, width_pt, colour);
+    }
+
+    fn arm(&mut self, q: &[f64]) {
+        robot_links(self.prims, self.robot, q, self.to, 6.0, style::ARM);
+        for (from, _) in self.robot.skeleton(q).iter().skip(1) {
+            self.prims.disc((self.to)(*from), 3.0, style::JOINT);
+        }
+        let base = (self.to)([0.0; 3]);
+        self.prims.disc(base, 8.0, style::JOINT);
     }
 }

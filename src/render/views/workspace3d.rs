@@ -8,6 +8,7 @@ use egui::{Pos2, Rect};
 
 use super::drawn::{self, DrawnLattice};
 use super::legend::{self, Entry, Swatch};
+use super::online_marks::{self, Canvas};
 use super::reach_marks::{self, Reach};
 use super::view_context::ViewContext;
 use super::workspace::{lift, samples_entry};
@@ -156,6 +157,15 @@ pub fn paint(cx: ViewContext<'_>) -> WorkspaceLayout {
         DrawnLattice::of(&snap.params.targets).as_ref(),
     ));
     left_out(fg, scene_area, &notes);
+    if let Some(marks) = snap.online.as_ref().filter(|_| reach.is_none()) {
+        fg.text(
+            scene_area.center_bottom() - egui::vec2(0.0, 6.0),
+            egui::Align2::CENTER_BOTTOM,
+            online_marks::status(marks),
+            style::font(13.0),
+            style::TEXT,
+        );
+    }
     let legend_box = if opts.show_legend {
         let entries = legend_entries(snap, opts, reach.as_ref());
         let goal = reach
@@ -184,6 +194,11 @@ pub fn paint(cx: ViewContext<'_>) -> WorkspaceLayout {
 
 /// What the marks of the 3-D workspace mean.
 fn legend_entries(snap: &Snapshot, opts: &FrameOptions, reach: Option<&Reach>) -> Vec<Entry> {
+    if let (Some(marks), None) = (&snap.online, reach) {
+        let mut entries = online_marks::legend_entries(snap, marks, "robot");
+        entries.extend(super::workspace::grid_entries(opts, "lattice"));
+        return entries;
+    }
     let mut entries = Vec::new();
     if let Some(reach) = reach {
         entries.extend(reach_marks::legend_entries(reach, "robot"));
@@ -367,7 +382,12 @@ fn robots(
 ) {
     let robot = &snap.params.robot;
     let link_m = 0.03 * bounds.radius().max(0.1);
-    for target in marker_targets(&snap.params.targets) {
+    let online = snap.online.as_ref().filter(|_| reach.is_none());
+    let overlaid = match online {
+        Some(_) => Vec::new(),
+        None => marker_targets(&snap.params.targets),
+    };
+    for target in overlaid {
         for (a, b) in robot.skeleton(&snap.posture(&target)) {
             scene.line(a, b, 2.0, with_alpha(style::ARM, 0.45));
         }
@@ -377,6 +397,16 @@ fn robots(
         scene.line(a, b, 7.0, style::HOME);
     }
     scene.sphere([0.0; 3], 2.2 * link_m, style::JOINT);
+    if let Some(marks) = online {
+        let beside = robot.effector(&snap.params.home);
+        let mut canvas = SceneCanvas {
+            scene: &mut *scene,
+            robot,
+            link_m,
+        };
+        online_marks::paint(&mut canvas, snap, marks, beside);
+        return;
+    }
     if !opts.show_arm && reach.is_none() {
         return;
     }
@@ -406,6 +436,51 @@ fn robots(
     match reach {
         Some(reach) => reach_marks::paint_3d(scene, reach, robot),
         None => scene.ring(lift(snap, &target), 7.0, 2.0, style::CURVE),
+    }
+}
+
+/// The 3-D scene as the online marks' canvas: prototypes as small rings at their centres,
+/// the commanded robot as tubes, the other postures as outlines.
+struct SceneCanvas<'a> {
+    scene: &'a mut Scene3d,
+    robot: &'a Robot,
+    link_m: f64,
+}
+
+impl Canvas for SceneCanvas<'_> {
+    fn line(&mut self, a: [f64; 3], b: [f64; 3], width_pt: f32, colour: style::Rgba) {
+        self.scene.line(a, b, width_pt, colour);
+    }
+
+    fn disc(&mut self, at: [f64; 3], radius_pt: f32, colour: style::Rgba) {
+        self.scene.disc(at, radius_pt, colour);
+    }
+
+    fn ring(&mut self, at: [f64; 3], radius_pt: f32, width_pt: f32, colour: style::Rgba) {
+        self.scene.ring(at, radius_pt, width_pt, colour);
+    }
+
+    fn circle(&mut self, at: [f64; 3], _radius_m: f64, width_pt: f32, colour: style::Rgba) {
+        self.scene.ring(at, 4.0, width_pt, colour);
+    }
+
+    fn robot(&mut self, q: &[f64], width_pt: f32, colour: style::Rgba) {
+        for (a, b) in self.robot.skeleton(q) {
+            self.scene.line(a, b, width_pt, colour);
+        }
+    }
+
+    fn arm(&mut self, q: &[f64]) {
+        for (a, b) in self.robot.skeleton(q) {
+            self.scene.tube(a, b, self.link_m, style::ARM);
+        }
+        for (at, moves) in joints(self.robot, q) {
+            let colour = match moves {
+                true => style::JOINT,
+                false => style::LEAVES_EFFECTOR,
+            };
+            self.scene.sphere(at, 1.7 * self.link_m, colour);
+        }
     }
 }
 

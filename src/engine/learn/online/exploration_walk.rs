@@ -64,6 +64,21 @@ impl ExplorationWalk {
         }
     }
 
+    /// A (m × n, row by row) and b (m), where the walk is.
+    pub fn perturbation(&self) -> (&[f64], &[f64]) {
+        (&self.a, &self.b)
+    }
+
+    /// Puts the walk at A = `a`, b = `b`; false, changing nothing, if they are not its sizes.
+    pub fn set_perturbation(&mut self, a: &[f64], b: &[f64]) -> bool {
+        if a.len() != self.a.len() || b.len() != self.b.len() {
+            return false;
+        }
+        self.a.copy_from_slice(a);
+        self.b.copy_from_slice(b);
+        true
+    }
+
     /// σ, the spread the walk keeps.
     pub fn sigma(&self) -> f64 {
         self.sigma

@@ -71,6 +71,23 @@ impl GoalChooser {
         self.current = k;
     }
 
+    /// What it remembers: the error last seen at each goal (empty for `Random`) and the
+    /// current movement's goal.
+    pub fn memory(&self) -> (&[f64], usize) {
+        (&self.errors_m, self.current)
+    }
+
+    /// Remembers `errors_m` and goal `current` instead; false, changing nothing, if the errors
+    /// are not one per goal it keeps.
+    pub fn restore(&mut self, errors_m: &[f64], current: usize) -> bool {
+        if errors_m.len() != self.errors_m.len() {
+            return false;
+        }
+        self.errors_m.copy_from_slice(errors_m);
+        self.current = current;
+        true
+    }
+
     /// Notes where a goal movement ended: `x` for the goal `goal`.
     pub fn arrived(&mut self, x: &[f64], goal: &[f64]) {
         if let Some(error) = self.errors_m.get_mut(self.current) {

@@ -5,4 +5,6 @@ pub mod exploration_walk;
 pub mod goal_selection;
 pub mod local_linear_map;
 pub mod online_learner;
+pub mod online_marks;
 pub mod online_model;
+pub mod online_state;

@@ -13,9 +13,11 @@
 
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
+use serde::{Deserialize, Serialize};
 
 use super::exploration_walk::ExplorationWalk;
 use super::goal_selection::{GoalChooser, GoalSelection};
+use super::online_marks::{MovementMarks, OnlineMarks};
 use super::online_model::{self, OnlineModel, StepScratch};
 use crate::engine::learn::metrics::{PerformanceError, distance, performance_error};
 use crate::engine::learn::model::learned_model::LearnedModel;
@@ -50,39 +52,51 @@ pub struct OnlineParams {
 }
 
 /// Where the current movement is.
-#[derive(Clone, Debug, PartialEq)]
-enum Movement {
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "kebab-case")]
+pub enum Movement {
     /// From target `from` to goal `to`, `done` of S steps made.
     ToGoal {
+        /// Where the targets start, n values.
         from: Vec<f64>,
+        /// The goal, n values.
         to: Vec<f64>,
+        /// Steps made.
         done: usize,
     },
     /// From posture `from` to home, `done` of S steps made.
-    Home { from: Vec<f64>, done: usize },
+    Home {
+        /// Where the postures start, m values.
+        from: Vec<f64>,
+        /// Steps made.
+        done: usize,
+    },
 }
 
-/// An online goal-babbling learner.
+/// An online goal-babbling learner. Its fields are its module's and `online_state`'s, which
+/// saves and restores them.
 pub struct OnlineLearner {
-    params: OnlineParams,
-    model: LearnedModel,
-    rng: ChaCha8Rng,
-    walk: ExplorationWalk,
-    movement: Movement,
+    pub(super) params: OnlineParams,
+    pub(super) model: LearnedModel,
+    pub(super) rng: ChaCha8Rng,
+    pub(super) walk: ExplorationWalk,
+    pub(super) movement: Movement,
     /// The previous sample: target, observed point, observed posture.
-    last_target: Vec<f64>,
-    last_x: Vec<f64>,
-    last_q: Vec<f64>,
+    pub(super) last_target: Vec<f64>,
+    pub(super) last_x: Vec<f64>,
+    pub(super) last_q: Vec<f64>,
     /// The previous sample's commanded posture, where a way home starts.
-    last_command: Vec<f64>,
-    samples: u64,
-    scratch: StepScratch,
+    pub(super) last_command: Vec<f64>,
+    /// Whether the previous sample was one of a movement home.
+    pub(super) went_home: bool,
+    pub(super) samples: u64,
+    pub(super) scratch: StepScratch,
     /// This sample's command, target and observed point, and the posture observed.
-    q: Vec<f64>,
-    target: Vec<f64>,
-    x: Vec<f64>,
-    q_seen: Vec<f64>,
-    goal_chooser: GoalChooser,
+    pub(super) q: Vec<f64>,
+    pub(super) target: Vec<f64>,
+    pub(super) x: Vec<f64>,
+    pub(super) q_seen: Vec<f64>,
+    pub(super) goal_chooser: GoalChooser,
 }
 
 impl OnlineLearner {
@@ -112,6 +126,7 @@ impl OnlineLearner {
             last_x: home_x,
             last_q: params.home.clone(),
             last_command: params.home.clone(),
+            went_home: false,
             model,
             rng,
             walk,
@@ -152,6 +167,45 @@ impl OnlineLearner {
     /// The model learned so far.
     pub fn model(&self) -> &LearnedModel {
         &self.model
+    }
+
+    /// The latest sample's commanded posture (home before the first).
+    pub fn last_command(&self) -> &[f64] {
+        &self.last_command
+    }
+
+    /// What the learner shows now, with `trail`, where the effector went in the latest
+    /// samples, kept by the caller.
+    pub fn marks(&self, trail: Vec<[f64; 3]>) -> OnlineMarks {
+        let target = match self.samples {
+            0 => self.last_target.clone(),
+            _ => self.target.clone(),
+        };
+        let mut unperturbed = vec![0.0; self.params.robot.joints()];
+        let mut scratch = StepScratch::default();
+        online_model::estimate(&self.model, &target, &mut unperturbed, &mut scratch);
+        self.params.robot.clamp(&mut unperturbed);
+        let movement = match &self.movement {
+            Movement::ToGoal { from, to, done } => MovementMarks::ToGoal {
+                from: from.clone(),
+                goal: to.clone(),
+                done: *done,
+            },
+            Movement::Home { from, done } => MovementMarks::Home {
+                from: from.clone(),
+                done: *done,
+            },
+        };
+        OnlineMarks {
+            movement,
+            movement_steps: self.params.movement_steps,
+            target,
+            reached: self.last_x.clone(),
+            commanded: self.last_command.clone(),
+            unperturbed,
+            trail,
+            went_home: self.went_home,
+        }
     }
 
     /// The performance error on X*, as batch learning measures it.
@@ -243,6 +297,7 @@ impl OnlineLearner {
         self.last_x.copy_from_slice(&x);
         self.last_q.copy_from_slice(&q_seen);
         self.last_command.copy_from_slice(&q);
+        self.went_home = going_home;
         (self.q, self.target, self.x, self.q_seen) = (q, target, x, q_seen);
         self.samples += 1;
         if finished {
