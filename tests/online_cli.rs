@@ -263,14 +263,6 @@ fn what_does_not_learn_online_yet_refuses_it() {
     let online = ["--set", "learning=online"];
     refused(
         &[
-            &["render", "--preset", "fig8-position", "--epochs", "1"][..],
-            &online,
-        ]
-        .concat(),
-        "babble render",
-    );
-    refused(
-        &[
             &[
                 "sweep",
                 "--preset",
@@ -308,10 +300,4 @@ fn what_does_not_learn_online_yet_refuses_it() {
         &[&["figure", "fig7a"][..], &online].concat(),
         "babble figure",
     );
-    // The window refuses before it opens.
-    let o = babble(&[&["gui", "--preset", "fig8-position"][..], &online].concat());
-    let err = stderr(&o);
-    assert_eq!(o.status.code(), Some(2), "{err}");
-    assert_eq!(err.trim_end().lines().count(), 1, "{err}");
-    assert!(err.contains("babble gui"), "{err}");
 }

@@ -32,12 +32,8 @@ pub fn check(draft: &Config) -> Result<(), DraftError> {
     Ok(())
 }
 
-/// `draft` with task `task` and `joints` joints (a planar arm). A key at the default the old
-/// task and joint count gave it takes the new default (the home posture, the target grid, the
-/// observed coordinates, ...); a key that was changed is kept, except that a home posture of
-/// another length is re-derived and a segment list becomes `joints` equal segments of the same
-/// total length.
-pub fn reshaped(draft: &Config, task: Task, joints: usize) -> Result<Config, DraftError> {
+/// The draft's keys that differ from the defaults the others give them.
+fn changed_keys(draft: &Config) -> Result<toml::Table, DraftError> {
     let table = keys_of(draft)?;
     let current = Config::from_table(&table)?;
     let mut kept = toml::Table::new();
@@ -49,6 +45,16 @@ pub fn reshaped(draft: &Config, task: Task, joints: usize) -> Result<Config, Dra
             kept.insert(key.clone(), value.clone());
         }
     }
+    Ok(kept)
+}
+
+/// `draft` with task `task` and `joints` joints (a planar arm). A key at the default the old
+/// task and joint count gave it takes the new default (the home posture, the target grid, the
+/// observed coordinates, ...); a key that was changed is kept, except that a home posture of
+/// another length is re-derived and a segment list becomes `joints` equal segments of the same
+/// total length.
+pub fn reshaped(draft: &Config, task: Task, joints: usize) -> Result<Config, DraftError> {
+    let mut kept = changed_keys(draft)?;
     kept.insert(
         "task".into(),
         toml::Value::try_from(task).map_err(|e| DraftError::Unwritable(e.to_string()))?,
@@ -79,15 +85,14 @@ const ONLINE_KEYS: [&str; 10] = [
     "inverse_model",
 ];
 
-/// `draft` learning by `learning`: going online, the exploration is goal babbling and the
-/// online keys take their defaults; going to batch, the online keys go. Either way the
-/// learning rate takes the new learning's default, the two rates meaning different steps.
+/// `draft` learning by `learning`: a key at the default the old learning gave it takes the
+/// new learning's (the learning rate, the input conditioning, ...); going online, the
+/// exploration is goal babbling; going to batch, the online keys go.
 pub fn with_learning(draft: &Config, learning: Learning) -> Result<Config, DraftError> {
     if draft.learning == learning {
         return Ok(draft.clone());
     }
-    let mut table = keys_of(draft)?;
-    table.remove("learning_rate");
+    let mut table = changed_keys(draft)?;
     match learning {
         Learning::Online => {
             table.insert("strategy".into(), toml::Value::String("goal".into()));
@@ -110,6 +115,7 @@ mod tests {
     use super::*;
     use crate::experiment::ConfigSource;
     use crate::experiment::config::Axis;
+    use crate::experiment::learning::ONLINE_LEARNING_RATE;
 
     fn load(preset: &str, sets: &[&str]) -> Config {
         ConfigSource::preset(preset, sets).load().expect("valid")
@@ -212,7 +218,12 @@ mod tests {
         for preset in ["fig7-height", "fig8-position"] {
             let batch = load(preset, &[]);
             let online = with_learning(&batch, Learning::Online).expect("online");
-            assert_eq!(online, load(preset, &["learning=online"]), "{preset}");
+            let rate = format!("learning_rate={ONLINE_LEARNING_RATE}");
+            assert_eq!(
+                online,
+                load(preset, &["learning=online", &rate]),
+                "{preset}"
+            );
             assert_eq!(
                 with_learning(&online, Learning::Batch).expect("batch"),
                 batch

@@ -553,4 +553,76 @@ mod tests {
         let e = session.trial("short.toml").err().expect("wrong size");
         assert!(e.to_string().contains("short.toml"), "{e}");
     }
+
+    /// An online learner saved mid-movement and loaded goes on with the very numbers of the
+    /// one that never stopped: its map, walk, movement, previous sample, goal memory and
+    /// random stream all come back.
+    #[test]
+    fn a_loaded_online_session_goes_on_bit_for_bit() {
+        for sets in [
+            &["learning=online"][..],
+            &[
+                "learning=online",
+                "goal_selection=error",
+                "noise_effector_m=0.005",
+            ][..],
+            &["learning=online", "inverse_model=polynomial"][..],
+        ] {
+            let config = ConfigSource::preset("fig8-position", sets)
+                .load()
+                .expect("preset");
+            let mut through = SteppedTrial::new(&config, TRIAL);
+            through.advance_to(1700);
+            let mut saved = SteppedTrial::new(&config, TRIAL);
+            saved.advance_to(1013);
+            let text = Session::of(&config, &saved).to_toml();
+            let session = Session::from_toml(&text, "online.toml").expect("a session");
+            assert_eq!(session.config, config);
+            assert_eq!(session.state.epoch, 1013);
+            let mut loaded = session.trial("online.toml").expect("resumes");
+            assert_eq!(loaded.state(), saved.state(), "{sets:?}");
+            loaded.advance_to(1700);
+            assert_eq!(loaded.state(), through.state(), "{sets:?}");
+            assert_eq!(loaded.history(), through.history(), "{sets:?}");
+        }
+    }
+
+    #[test]
+    fn a_corrupt_online_session_is_refused_by_name() {
+        let config = ConfigSource::preset("fig8-position", &["learning=online"])
+            .load()
+            .expect("preset");
+        let mut trial = SteppedTrial::new(&config, TRIAL);
+        trial.advance_to(300);
+        let text = Session::of(&config, &trial).to_toml();
+        assert!(text.contains("[session.online]"), "{text}");
+        let refused = |text: &str| -> String {
+            match Session::from_toml(text, "bad.toml") {
+                Err(e) => e.to_string(),
+                Ok(session) => match session.trial("bad.toml") {
+                    Err(e) => e.to_string(),
+                    Ok(_) => String::new(),
+                },
+            }
+        };
+        let mut without = Session::of(&config, &trial);
+        without.online = None;
+        let table_gone = without.to_toml();
+        let walk_short = text.replacen("walk_b = [", "walk_b = [0.5, ", 1);
+        let movement_odd = text.replacen("kind = \"", "kind = \"sideways-", 1);
+        for (bad, says) in [
+            (table_gone, "no [session.online]"),
+            (walk_short, "walk_b"),
+            (movement_odd, "session.online"),
+        ] {
+            let e = refused(&bad);
+            assert!(e.contains("bad.toml") && e.contains(says), "{says}: {e}");
+            assert_eq!(e.lines().count(), 1, "{e}");
+        }
+        let batch = ConfigSource::preset("fig8-position", &[])
+            .load()
+            .expect("preset");
+        let with_batch_config = text.replace(&config.to_toml(), &batch.to_toml());
+        assert!(refused(&with_batch_config).contains("learns batch"));
+    }
 }
