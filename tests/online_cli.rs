@@ -301,3 +301,50 @@ fn what_does_not_learn_online_yet_refuses_it() {
         "babble figure",
     );
 }
+
+/// A corrupt session of an online learner is refused before the window opens, and by
+/// `babble model export`, in one line naming the file, with status 2.
+#[test]
+fn a_corrupt_online_session_is_refused_in_one_line() {
+    use babble::experiment::ConfigSource;
+    use babble::experiment::session::Session;
+    use babble::experiment::stepped_trial::SteppedTrial;
+
+    let config = ConfigSource::preset("fig8-position", &["learning=online"])
+        .load()
+        .expect("preset");
+    let mut trial = SteppedTrial::new(&config, 0);
+    trial.advance_to(200);
+    let good = Session::of(&config, &trial).to_toml();
+    let dir = tempfile::tempdir().expect("tempdir");
+    for (name, bad) in [
+        (
+            "short.toml",
+            good.replacen("last_x = [", "last_x = [0.25, ", 1),
+        ),
+        ("kind.toml", good.replacen("kind = \"", "kind = \"back-", 1)),
+        ("cut.toml", good[..good.len() * 2 / 3].to_string()),
+    ] {
+        let path = dir.path().join(name);
+        std::fs::write(&path, &bad).expect("write");
+        let session = path.to_str().expect("utf-8");
+        let out = dir.path().join("model.json");
+        for args in [
+            vec!["gui", "--session", session],
+            vec![
+                "model",
+                "export",
+                session,
+                "--out",
+                out.to_str().expect("utf-8"),
+            ],
+        ] {
+            let o = babble(&args);
+            let err = stderr(&o);
+            assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
+            assert_eq!(err.trim_end().lines().count(), 1, "{err}");
+            assert!(err.contains(name), "{err}");
+            assert!(!out.exists(), "no model written");
+        }
+    }
+}

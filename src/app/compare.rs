@@ -44,7 +44,7 @@ impl Variant {
             Variant::HalfRange => "R ÷ 2",
             Variant::DoubleRange => "R × 2",
             Variant::LeastSquares => "least-squares solver",
-            Variant::OtherLearning => "the other learning (batch ↔ online)",
+            Variant::OtherLearning => "the other learning (batch or online)",
         }
     }
 

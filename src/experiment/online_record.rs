@@ -68,8 +68,9 @@ impl OnlineRecord {
             let until = scheduled.min(samples);
             let trailing = samples.saturating_sub(TRAIL_SAMPLES as u64).max(now);
             if trailing < until {
+                // Skipped samples are followed by a whole trail of remembered ones, so the
+                // trail is always of consecutive samples.
                 self.learner.run(trailing - now);
-                self.trail.clear();
                 while self.learner.samples() < until {
                     self.learner.run(1);
                     self.remember_effector();
