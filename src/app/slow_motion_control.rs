@@ -84,9 +84,14 @@ impl SlowMotionControl {
             SlowPending::Stepping(before) => {
                 self.shown = SlowMotion::new(before, Arc::clone(snap));
                 if self.shown.is_none() {
-                    refused = Some(
-                        "slow motion shows an epoch's paths; motor babbling draws none".into(),
-                    );
+                    refused = Some(match snap.is_online() {
+                        true => "slow motion shows a batch epoch's paths; online, Step already \
+                                 learns one sample at a time"
+                            .into(),
+                        false => {
+                            "slow motion shows an epoch's paths; motor babbling draws none".into()
+                        }
+                    });
                 }
             }
         }

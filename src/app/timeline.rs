@@ -85,10 +85,14 @@ impl Timeline {
             {
                 self.go_live();
             }
+            let step = match latest.is_online() {
+                true => "sample",
+                false => "epoch",
+            };
             let label = if live {
-                format!("epoch {} (live)", latest.epoch)
+                format!("{step} {} (live)", latest.epoch)
             } else {
-                format!("epoch {} (kept)", kept[index].epoch)
+                format!("{step} {} (kept)", kept[index].epoch)
             };
             // Room for the label, the jumps and the memory note after it.
             ui.spacing_mut().slider_width = (ui.available_width() - 560.0).max(120.0);

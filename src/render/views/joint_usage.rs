@@ -4,6 +4,7 @@
 //! the others in another, so the task-irrelevant ones are seen to stay put while the relevant
 //! ones are used. When rows get too thin for a label each, every k-th is labelled.
 
+use crate::engine::learn::online::online_marks::MovementMarks;
 use egui::{Align2, Painter, Pos2, Rect, pos2, vec2};
 
 use super::drawn::{self, DrawnLattice};
@@ -40,7 +41,20 @@ pub fn paint(cx: ViewContext<'_>) {
         &drawn::targets(&snap.params.targets, lattice.as_ref()),
     );
     let (stride, drawn_samples) = drawn::explored_samples(&snap.samples);
-    let spread = sample_spread(&snap.samples, &drawn_samples, m);
+    // Online, the whisker spans this sample's push, from g(x*_t) to q_t, or the way home.
+    let online_span = |a: &[f64], b: &[f64]| -> Vec<Option<(f64, f64)>> {
+        a.iter()
+            .zip(b)
+            .map(|(a, b)| Some((a.min(*b), a.max(*b))))
+            .collect()
+    };
+    let spread = match &snap.online {
+        Some(marks) => match &marks.movement {
+            MovementMarks::Home { from, .. } => online_span(from, &snap.params.home),
+            MovementMarks::ToGoal { .. } => online_span(&marks.unperturbed, &marks.commanded),
+        },
+        None => sample_spread(&snap.samples, &drawn_samples, m),
+    };
     // The limits commands are clamped to; [−π, π] for a planar arm without limits.
     let limits: Vec<(f64, f64)> = (0..m).map(|i| robot.motor_range(i)).collect();
 
@@ -50,6 +64,11 @@ pub fn paint(cx: ViewContext<'_>) {
         prims,
         pos2(rect.left() + 12.0, rect.top() + 28.0),
         irrelevant,
+        match &snap.online {
+            Some(marks) if marks.homing() => "the way home",
+            Some(_) => "from g(x*_t) to q_t",
+            None => "this epoch's samples",
+        },
     );
 
     let font = style::font(11.0);
@@ -233,9 +252,9 @@ fn short_name(name: &str) -> String {
 }
 
 /// The legend under the title, from `at` (its left, top): what the bar, the tick and the
-/// whisker are, and (`irrelevant`: some joint does not move the effector) the colours. Returns
+/// whisker (`whisker`) are, and (`irrelevant`: some joint does not move the effector) the colours. Returns
 /// its height.
-fn legend(fg: &Painter, prims: &mut Primitives, at: Pos2, irrelevant: bool) -> f32 {
+fn legend(fg: &Painter, prims: &mut Primitives, at: Pos2, irrelevant: bool, whisker: &str) -> f32 {
     let line = 14.0;
     let font = style::font(11.0);
     let bar_colours: &[Rgba] = if irrelevant {
@@ -285,7 +304,7 @@ fn legend(fg: &Painter, prims: &mut Primitives, at: Pos2, irrelevant: bool) -> f
         );
     }
     x += 22.0;
-    text(&mut x, y, "this epoch's samples");
+    text(&mut x, y, whisker);
     if !irrelevant {
         return line;
     }

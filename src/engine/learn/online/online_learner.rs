@@ -177,14 +177,16 @@ impl OnlineLearner {
     /// What the learner shows now, with `trail`, where the effector went in the latest
     /// samples, kept by the caller.
     pub fn marks(&self, trail: Vec<[f64; 3]>) -> OnlineMarks {
-        let target = match self.samples {
-            0 => self.last_target.clone(),
-            _ => self.target.clone(),
+        // A sample on the way home has no target and no push: it is where it went.
+        let (target, unperturbed) = if self.samples == 0 || self.went_home {
+            (self.last_target.clone(), self.last_command.clone())
+        } else {
+            let mut g = vec![0.0; self.params.robot.joints()];
+            let mut scratch = StepScratch::default();
+            online_model::estimate(&self.model, &self.target, &mut g, &mut scratch);
+            self.params.robot.clamp(&mut g);
+            (self.target.clone(), g)
         };
-        let mut unperturbed = vec![0.0; self.params.robot.joints()];
-        let mut scratch = StepScratch::default();
-        online_model::estimate(&self.model, &target, &mut unperturbed, &mut scratch);
-        self.params.robot.clamp(&mut unperturbed);
         let movement = match &self.movement {
             Movement::ToGoal { from, to, done } => MovementMarks::ToGoal {
                 from: from.clone(),

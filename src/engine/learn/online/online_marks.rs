@@ -36,13 +36,15 @@ pub struct OnlineMarks {
     pub movement: MovementMarks,
     /// S, the samples of one movement.
     pub movement_steps: usize,
-    /// x*_t, n values (the home effector before the first sample).
+    /// x*_t, n values (the home effector before the first sample, and the reached point
+    /// on the way home, which has no targets).
     pub target: Vec<f64>,
     /// x_t as observed, n values.
     pub reached: Vec<f64>,
     /// q_t as commanded: g(x*_t) pushed by the walk, limits applied (m values).
     pub commanded: Vec<f64>,
-    /// g(x*_t), limits applied: the command without the walk's push (m values).
+    /// g(x*_t), limits applied: the command without the walk's push (m values); q_t on the
+    /// way home.
     pub unperturbed: Vec<f64>,
     /// Where the effector went in the latest samples (all three coordinates, observed or
     /// not), oldest first, at most [`TRAIL_SAMPLES`].
