@@ -395,11 +395,11 @@ impl Session {
             origin: origin.to_string(),
             why: e.to_string(),
         })?;
-        Ok(SteppedTrial::Online(OnlineRecord::resume(
+        Ok(SteppedTrial::Online(Box::new(OnlineRecord::resume(
             &self.config,
             learner,
             self.curve.clone(),
-        )))
+        ))))
     }
 }
 

@@ -12,11 +12,11 @@ use crate::engine::{PerformanceError, Snapshot};
 
 pub enum SteppedTrial {
     Batch {
-        trial: RecordedTrial,
+        trial: Box<RecordedTrial>,
         /// The samples one epoch makes.
         epoch_samples: u64,
     },
-    Online(OnlineRecord),
+    Online(Box<OnlineRecord>),
 }
 
 /// Where a trial's learner is, to save and resume it.
@@ -41,14 +41,14 @@ impl SteppedTrial {
     pub fn new(config: &Config, trial: u64) -> Self {
         match config.learning {
             Learning::Batch => Self::batch(config, RecordedTrial::new(config, trial)),
-            Learning::Online => Self::Online(OnlineRecord::new(config, trial)),
+            Learning::Online => Self::Online(Box::new(OnlineRecord::new(config, trial))),
         }
     }
 
     /// `trial`, a batch trial of `config`.
     pub fn batch(config: &Config, trial: RecordedTrial) -> Self {
         Self::Batch {
-            trial,
+            trial: Box::new(trial),
             epoch_samples: config.epoch_samples(),
         }
     }
@@ -149,14 +149,6 @@ impl SteppedTrial {
         match self {
             Self::Batch { trial, .. } => TrialState::Batch(trial.learner().state()),
             Self::Online(record) => TrialState::Online(Box::new(record.learner().state())),
-        }
-    }
-
-    /// The batch trial, if this is one.
-    pub fn as_batch(&self) -> Option<&RecordedTrial> {
-        match self {
-            Self::Batch { trial, .. } => Some(trial),
-            Self::Online(_) => None,
         }
     }
 }

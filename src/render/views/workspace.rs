@@ -191,8 +191,8 @@ pub fn paint(cx: ViewContext<'_>) -> WorkspaceLayout {
         };
         online_marks::paint(&mut canvas, snap, marks, beside);
         fg.text(
-            plot.rect.center_bottom() - egui::vec2(0.0, 6.0),
-            egui::Align2::CENTER_BOTTOM,
+            plot.rect.right_top() + egui::vec2(-6.0, 6.0),
+            egui::Align2::RIGHT_TOP,
             online_marks::status(marks),
             style::font(13.0),
             style::TEXT,
@@ -255,7 +255,13 @@ pub fn paint(cx: ViewContext<'_>) -> WorkspaceLayout {
     }
     let legend_box = if opts.show_legend {
         let entries = legend_entries(snap, opts, reach.as_ref());
-        let corner = reach_marks::legend_corner(reach.as_ref().map(|r| to(r.goal_m)), plot.rect);
+        // Online, away from X*, where the movements go.
+        let busy = match (&reach, online) {
+            (Some(r), _) => Some(to(r.goal_m)),
+            (None, Some(_)) => Some(to(lift(snap, &x_star_centre(snap)))),
+            (None, None) => None,
+        };
+        let corner = reach_marks::legend_corner(busy, plot.rect);
         legend::paint(fg, plot.rect, corner, &entries)
     } else {
         None
@@ -266,6 +272,12 @@ pub fn paint(cx: ViewContext<'_>) -> WorkspaceLayout {
     }
     super::note(fg, plot.rect, opts);
     WorkspaceLayout::Plane { rect, fitted, plot }
+}
+
+/// The middle of X*'s box.
+fn x_star_centre(snap: &Snapshot) -> Vec<f64> {
+    let bounds = snap.params.targets.bounds();
+    bounds.iter().map(|(lo, hi)| 0.5 * (lo + hi)).collect()
 }
 
 /// What the marks of the 2-D workspace mean, as drawn for `snap`.

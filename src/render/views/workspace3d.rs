@@ -159,8 +159,8 @@ pub fn paint(cx: ViewContext<'_>) -> WorkspaceLayout {
     left_out(fg, scene_area, &notes);
     if let Some(marks) = snap.online.as_ref().filter(|_| reach.is_none()) {
         fg.text(
-            scene_area.center_bottom() - egui::vec2(0.0, 6.0),
-            egui::Align2::CENTER_BOTTOM,
+            scene_area.right_top() + egui::vec2(-6.0, 6.0),
+            egui::Align2::RIGHT_TOP,
             online_marks::status(marks),
             style::font(13.0),
             style::TEXT,
