@@ -69,7 +69,7 @@ fn a_step_learns_one_sample_and_the_frame_gets_its_movement() {
     assert_eq!(marks.trail.len(), 3, "the trail of the samples so far");
     assert!(matches!(&*p.state, TrialState::Online(s) if s.samples == 3));
     // The status strip says where the movement is, in samples.
-    assert!(harness.query_by_label_contains("sample 3").is_some());
+    assert!(harness.query_by_label("sample 3 · paused").is_some());
     assert!(
         harness
             .query_by_label_contains("to a goal · step 3 of 25")

@@ -1,5 +1,6 @@
-//! The learner thread: steps epochs on its speed's schedule (`pace`) and publishes snapshots for
-//! the UI, keeping log-spaced ones in its history (`history`).
+//! The learner thread: steps its trial (epochs, or samples online) on its speed's schedule
+//! (`pace`) and publishes snapshots for the UI, keeping log-spaced ones in its history
+//! (`history`).
 //!
 //! UI → learner: commands on a channel, applied at the next epoch boundary.
 //! Learner → UI: the newest snapshot behind a mutex that is held only to swap an `Arc`, never
@@ -29,7 +30,7 @@ pub enum Command {
     Apply(Box<Config>),
     Run,
     Pause,
-    /// Exactly one epoch, then paused.
+    /// Exactly one step (an epoch, or a sample online), then paused.
     Step,
     /// A fresh learner with the current settings.
     Reset,
@@ -574,6 +575,7 @@ mod tests {
     #[test]
     fn the_panels_restart_warning_is_what_the_learner_thread_does() {
         const CONDITIONED: &[&str] = &["input_conditioning=targets"];
+        const ONLINE: &[&str] = &["learning=online"];
         // (preset, its base keys, the keys changed, whether a new learner is needed)
         let cases: &[(&str, &[&str], &[&str], bool)] = &[
             ("fig7-height", &[], &["task=position"], true),
@@ -616,6 +618,13 @@ mod tests {
                 false,
             ),
             ("fig8-position", &[], &["waypoints=9", "steps=3"], false),
+            ("fig7-height", &[], &["learning=online"], true),
+            ("fig7-height", ONLINE, &["movement_steps=10"], true),
+            ("fig7-height", ONLINE, &["exploration_sigma=0.2"], true),
+            ("fig7-height", ONLINE, &["goal_selection=error"], true),
+            ("fig7-height", ONLINE, &["learning_rate=0.3"], true),
+            ("fig7-height", ONLINE, &["samples=2000"], false),
+            ("fig7-height", ONLINE, &["variations=7"], false),
         ];
         for (preset, base_sets, changes, expected) in cases {
             let base = load(preset, base_sets);

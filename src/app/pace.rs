@@ -5,6 +5,10 @@
 //! are evenly spaced on a log axis at a steady frame rate, so orientation takes a few seconds
 //! whatever the machine's speed, and late tuning does not take hours. A learner slower than
 //! its schedule simply runs flat out until it catches up.
+//!
+//! An online learner's step is one sample, so the same schedules count samples: slow starts
+//! at 2 samples/s, a movement of 25 samples takes seconds, and a steady 25 samples/s is one
+//! movement a second.
 
 use std::fmt;
 use std::str::FromStr;

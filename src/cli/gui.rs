@@ -42,7 +42,8 @@ pub struct GuiArgs {
     /// `--exit-after-seconds` is reached; then exit with status 0.
     #[arg(long, value_name = "PATH", requires = "exit_after")]
     pub screenshot: Option<PathBuf>,
-    /// Pause the learner at exactly epoch N, then save the screenshot and exit.
+    /// Pause the learner at exactly epoch N (sample N with `learning = "online"`), then save
+    /// the screenshot and exit.
     #[arg(long, value_name = "N", requires = "screenshot", group = "exit_after")]
     pub exit_after_epochs: Option<u64>,
     /// Save the screenshot after S seconds of wall time from the window's start, whatever the
