@@ -107,11 +107,15 @@ impl Timeline {
                 self.shown_epoch = Some(kept[index].epoch);
                 self.replay_since = None;
             }
-            let jumps = [
-                ("orientation", Some(0)),
-                ("expansion", stages.expansion_from),
-                ("tuning", stages.tuning_from),
-            ];
+            // The stages are batch learning's, by epoch.
+            let jumps = match latest.is_online() {
+                true => Vec::new(),
+                false => vec![
+                    ("orientation", Some(0)),
+                    ("expansion", stages.expansion_from),
+                    ("tuning", stages.tuning_from),
+                ],
+            };
             for (name, from) in jumps {
                 let target = from.and_then(|e| kept.iter().position(|s| s.epoch >= e));
                 let button = ui.add_enabled(target.is_some(), egui::Button::new(name));

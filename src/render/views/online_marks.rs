@@ -113,8 +113,14 @@ fn trail(canvas: &mut dyn Canvas, points: &[[f64; 3]]) {
     }
 }
 
-/// What the online marks mean, for a view that calls its robot `robot`.
-pub fn legend_entries(snap: &Snapshot, marks: &OnlineMarks, robot: &str) -> Vec<Entry> {
+/// What the online marks mean, for a view that calls its robot `robot` and draws the
+/// prototypes' circles `to_scale` (or as rings at their centres).
+pub fn legend_entries(
+    snap: &Snapshot,
+    marks: &OnlineMarks,
+    robot: &str,
+    to_scale: bool,
+) -> Vec<Entry> {
     let mut entries = vec![Entry::new(
         Swatch::Line(style::ARM, 5.0),
         format!("{robot} at q_t, the command this sample"),
@@ -148,9 +154,14 @@ pub fn legend_entries(snap: &Snapshot, marks: &OnlineMarks, robot: &str) -> Vec<
         entries.push(Entry::new(
             Swatch::Ring(style::PROTOTYPE),
             format!(
-                "{} prototypes, radius {} cm",
+                "{} prototypes, radius {} cm{}",
                 map.prototypes(),
-                (map.radius_m() * 1000.0).round() / 10.0
+                (map.radius_m() * 1000.0).round() / 10.0,
+                if to_scale {
+                    ""
+                } else {
+                    " (rings at their centres)"
+                }
             ),
         ));
     }

@@ -284,7 +284,7 @@ fn x_star_centre(snap: &Snapshot) -> Vec<f64> {
 fn legend_entries(snap: &Snapshot, opts: &FrameOptions, reach: Option<&Reach>) -> Vec<Entry> {
     let is_height = matches!(snap.params.targets, TargetSet::Height { .. });
     if let (Some(marks), None) = (&snap.online, reach) {
-        let mut entries = online_marks::legend_entries(snap, marks, "arm");
+        let mut entries = online_marks::legend_entries(snap, marks, "arm", true);
         entries.extend(match is_height {
             true => vec![Entry::new(
                 Swatch::Line(style::TARGET_GRID, 6.0),

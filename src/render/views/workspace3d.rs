@@ -195,7 +195,7 @@ pub fn paint(cx: ViewContext<'_>) -> WorkspaceLayout {
 /// What the marks of the 3-D workspace mean.
 fn legend_entries(snap: &Snapshot, opts: &FrameOptions, reach: Option<&Reach>) -> Vec<Entry> {
     if let (Some(marks), None) = (&snap.online, reach) {
-        let mut entries = online_marks::legend_entries(snap, marks, "robot");
+        let mut entries = online_marks::legend_entries(snap, marks, "robot", false);
         entries.extend(super::workspace::grid_entries(opts, "lattice"));
         return entries;
     }
