@@ -37,17 +37,28 @@ pub fn check_folder(dir: &Path) -> Result<(), String> {
 }
 
 /// The learning curves shown, one row per evaluation: `learner,epoch,error_mean_m,error_rms_m`,
-/// `learner` naming the run ("this", or what the compared learner differs in).
+/// `learner` naming the run ("this", or what the compared learner differs in). With an online
+/// run among them, whose `epoch` counts samples as `babble run`'s curves do, a last column
+/// `samples` puts every run on that axis (a batch epoch counting its samples).
 pub fn curves_csv(runs: &[(&str, &Snapshot)]) -> String {
-    let mut csv = CsvText::new(&["learner", "epoch", "error_mean_m", "error_rms_m"]);
+    let online = runs.iter().any(|(_, snap)| snap.is_online());
+    let mut columns = vec!["learner", "epoch", "error_mean_m", "error_rms_m"];
+    if online {
+        columns.push("samples");
+    }
+    let mut csv = CsvText::new(&columns);
     for (name, snap) in runs {
         for (epoch, e) in &snap.history {
-            csv.row([
+            let mut row = vec![
                 name.to_string(),
                 epoch.to_string(),
                 e.mean_m.to_string(),
                 e.rms_m.to_string(),
-            ]);
+            ];
+            if online {
+                row.push(epoch.saturating_mul(snap.samples_per_step).to_string());
+            }
+            csv.row(row);
         }
     }
     csv.finish()
@@ -102,5 +113,22 @@ mod tests {
         assert_eq!(rows.len(), 1 + 2 * n);
         assert!(rows[1].starts_with("this,0,"));
         assert!(rows[1 + n].starts_with("\"R × 2, compared\",0,"));
+        let online_config =
+            crate::experiment::ConfigSource::preset("fig7-height", &["learning=online"])
+                .load()
+                .expect("preset");
+        let mut online = crate::experiment::stepped_trial::SteppedTrial::new(&online_config, 0);
+        online.advance_to(1200);
+        let online = online.snapshot();
+        let csv = curves_csv(&[("this", &online), ("batch", &snap)]);
+        let rows: Vec<&str> = csv.lines().collect();
+        assert_eq!(rows[0], "learner,epoch,error_mean_m,error_rms_m,samples");
+        let last = rows.last().expect("rows");
+        let epochs = snap.history.last().expect("points").0;
+        let samples = epochs * config.epoch_samples();
+        assert!(
+            last.starts_with(&format!("batch,{epochs},")) && last.ends_with(&format!(",{samples}")),
+            "{last}"
+        );
     }
 }
