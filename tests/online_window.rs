@@ -68,7 +68,8 @@ fn a_step_learns_one_sample_and_the_frame_gets_its_movement() {
     );
     assert_eq!(marks.trail.len(), 3, "the trail of the samples so far");
     assert!(matches!(&*p.state, TrialState::Online(s) if s.samples == 3));
-    // The status strip says where the movement is, in samples.
+    // The status strip says where the movement is, in samples (drawn from that publication).
+    harness.step();
     assert!(harness.query_by_label("sample 3 · paused").is_some());
     assert!(
         harness
@@ -208,4 +209,21 @@ fn an_online_session_opens_where_it_was_and_goes_on_as_it_would_have() {
         through.state(),
         "the very learner that never stopped"
     );
+}
+
+/// Opened from a session at sample 700 at a steady 10 samples/s, the learner goes on from
+/// there at once rather than waiting for its schedule to count up to 700 (70 s).
+#[test]
+fn a_session_goes_on_at_its_speed_from_where_it_was() {
+    let config = load("fig8-position", &["learning=online"]);
+    let mut saved = SteppedTrial::new(&config, 0);
+    saved.advance_to(700);
+    let options = WindowOptions {
+        session: Some(Session::of(&config, &saved)),
+        speed: Speed::EpochsPerSec(10.0),
+        ..WindowOptions::default()
+    };
+    let mut harness = window(config, options);
+    let p = wait_for(&mut harness, |p| p.snapshot.epoch >= 703);
+    assert!(p.snapshot.epoch >= 703, "at sample {}", p.snapshot.epoch);
 }

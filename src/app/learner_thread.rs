@@ -120,7 +120,8 @@ impl LearnerThread {
             h.restore(history_from(earlier, &trial));
         }
         let compared_history = Arc::new(Mutex::new(History::default()));
-        let state = State {
+        let steps = trial.steps();
+        let mut state = State {
             history: Arc::clone(&history),
             compared_history: Arc::clone(&compared_history),
             compared: None,
@@ -130,12 +131,15 @@ impl LearnerThread {
             speed: start.speed,
             schedule_from: now,
             epochs_per_sec: 0.0,
-            rate_window: (now, 0),
+            rate_window: (now, steps),
             next_publish: now,
             publish_period: Duration::from_secs_f64(1.0 / start.publish_hz.max(1.0)),
             unpublished: false,
             pause_at: start.pause_at,
         };
+        // A session's learner goes on from its step at the speed's pace there, rather than
+        // waiting for the schedule to reach it.
+        state.rebase_schedule();
         let thread_shared = Arc::clone(&shared);
         let handle = std::thread::Builder::new()
             .name("babble-learner".into())
