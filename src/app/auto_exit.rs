@@ -110,11 +110,17 @@ impl AutoScreenshot {
 struct ShotFacts {
     robot: String,
     task: &'static str,
+    /// Online: samples.
     epoch: u64,
-    stage: &'static str,
+    /// The stage of batch learning, whose stages are defined by epoch.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    stage: Option<&'static str>,
     speed: String,
     error_m: f64,
     paused: bool,
+    /// "online" for an online learner.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    learning: Option<&'static str>,
 }
 
 impl ShotFacts {
@@ -125,10 +131,11 @@ impl ShotFacts {
             robot: snap.params.robot.name(),
             task: snap.params.task.name(),
             epoch: snap.epoch,
-            stage: stage.name(),
+            stage: (!snap.is_online()).then(|| stage.name()),
             speed: published.speed.to_string(),
             error_m: snap.error.mean_m,
             paused: !published.running,
+            learning: snap.is_online().then_some("online"),
         }
     }
 }
