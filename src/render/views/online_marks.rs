@@ -78,6 +78,9 @@ pub fn paint(canvas: &mut dyn Canvas, snap: &Snapshot, marks: &OnlineMarks, besi
         canvas.disc(at(&marks.target), 4.5, style::CURVE);
     }
     canvas.disc(tip, 5.0, style::REACHED_POINT);
+    // x_t as the learner observed it, beside x*_t where the view places targets (on the
+    // height task's bar; on the effector itself when every coordinate is observed).
+    canvas.ring(at(&marks.reached), 4.0, 1.5, style::REACHED_POINT);
 }
 
 /// The map's prototypes: each centre with a circle of the map's radius around it.
@@ -148,7 +151,7 @@ pub fn legend_entries(
     }
     entries.push(Entry::new(
         Swatch::Fan(style::REACHED_POINT),
-        "x_t reached, and its recent trail",
+        "x_t reached (the ring: as observed), and its recent trail",
     ));
     if let Some(map) = snap.model.llm() {
         entries.push(Entry::new(
