@@ -260,26 +260,59 @@ fn bad_online_values_are_refused_with_one_line() {
 }
 
 #[test]
-fn what_does_not_learn_online_yet_refuses_it() {
+fn a_figure_sets_its_own_learning() {
     let online = ["--set", "learning=online"];
-    refused(
-        &[
-            &["render", "--preset", "fig8-position", "--epochs", "1"][..],
-            &online,
-        ]
-        .concat(),
-        "babble render",
-    );
     refused(
         &[&["figure", "fig7a"][..], &online].concat(),
         "babble figure",
     );
-    // The window refuses before it opens.
-    let o = babble(&[&["gui", "--preset", "fig8-position"][..], &online].concat());
-    let err = stderr(&o);
-    assert_eq!(o.status.code(), Some(2), "{err}");
-    assert_eq!(err.trim_end().lines().count(), 1, "{err}");
-    assert!(err.contains("babble gui"), "{err}");
+}
+
+/// A corrupt session of an online learner is refused before the window opens, and by
+/// `babble model export`, in one line naming the file, with status 2.
+#[test]
+fn a_corrupt_online_session_is_refused_in_one_line() {
+    use babble::experiment::ConfigSource;
+    use babble::experiment::session::Session;
+    use babble::experiment::stepped_trial::SteppedTrial;
+
+    let config = ConfigSource::preset("fig8-position", &["learning=online"])
+        .load()
+        .expect("preset");
+    let mut trial = SteppedTrial::new(&config, 0);
+    trial.advance_to(200);
+    let good = Session::of(&config, &trial).to_toml();
+    let dir = tempfile::tempdir().expect("tempdir");
+    for (name, bad) in [
+        (
+            "short.toml",
+            good.replacen("last_x = [", "last_x = [0.25, ", 1),
+        ),
+        ("kind.toml", good.replacen("kind = \"", "kind = \"back-", 1)),
+        ("cut.toml", good[..good.len() * 2 / 3].to_string()),
+    ] {
+        let path = dir.path().join(name);
+        std::fs::write(&path, &bad).expect("write");
+        let session = path.to_str().expect("utf-8");
+        let out = dir.path().join("model.json");
+        for args in [
+            vec!["gui", "--session", session],
+            vec![
+                "model",
+                "export",
+                session,
+                "--out",
+                out.to_str().expect("utf-8"),
+            ],
+        ] {
+            let o = babble(&args);
+            let err = stderr(&o);
+            assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
+            assert_eq!(err.trim_end().lines().count(), 1, "{err}");
+            assert!(err.contains(name), "{err}");
+            assert!(!out.exists(), "no model written");
+        }
+    }
 }
 
 /// An online sweep run as two shards and merged writes the curves of the sweep run whole, bit
@@ -328,4 +361,37 @@ fn an_online_sweep_in_shards_merges_to_the_whole_sweep() {
     let at_the_end = |l: &&String| l.starts_with("3,") && l.contains(",6000,6000,");
     assert!(!expected.iter().any(|l| at_the_end(&l)), "{expected:?}");
     assert_eq!(curves(&merged), expected);
+}
+
+/// A saved online session exports its local linear map as a model file that `babble ik`
+/// answers.
+#[test]
+fn an_online_session_exports_its_map() {
+    use babble::experiment::ConfigSource;
+    use babble::experiment::session::Session;
+    use babble::experiment::stepped_trial::SteppedTrial;
+
+    let config = ConfigSource::preset("fig8-position", &["learning=online"])
+        .load()
+        .expect("preset");
+    let mut trial = SteppedTrial::new(&config, 0);
+    trial.advance_to(2000);
+    let dir = tempfile::tempdir().expect("tempdir");
+    let session = dir.path().join("online.toml");
+    std::fs::write(&session, Session::of(&config, &trial).to_toml()).expect("written");
+    let out = dir.path().join("model.json");
+    let o = babble(&[
+        "model",
+        "export",
+        session.to_str().expect("utf-8"),
+        "--out",
+        out.to_str().expect("utf-8"),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let o = babble(&["model", "show", out.to_str().expect("utf-8")]);
+    let shown = String::from_utf8_lossy(&o.stdout);
+    assert!(shown.contains("local linear map"), "{shown}");
+    assert!(shown.contains("2000 samples"), "{shown}");
+    let o = babble(&["ik", out.to_str().expect("utf-8"), "--target", "0.1,0.5"]);
+    assert!(o.status.success(), "{}", stderr(&o));
 }

@@ -3,6 +3,7 @@
 //! from them.
 
 use crate::engine::Task;
+use crate::experiment::learning::Learning;
 use crate::experiment::{Config, ConfigError};
 
 #[derive(Debug, thiserror::Error)]
@@ -31,12 +32,8 @@ pub fn check(draft: &Config) -> Result<(), DraftError> {
     Ok(())
 }
 
-/// `draft` with task `task` and `joints` joints (a planar arm). A key at the default the old
-/// task and joint count gave it takes the new default (the home posture, the target grid, the
-/// observed coordinates, ...); a key that was changed is kept, except that a home posture of
-/// another length is re-derived and a segment list becomes `joints` equal segments of the same
-/// total length.
-pub fn reshaped(draft: &Config, task: Task, joints: usize) -> Result<Config, DraftError> {
+/// The draft's keys that differ from the defaults the others give them.
+fn changed_keys(draft: &Config) -> Result<toml::Table, DraftError> {
     let table = keys_of(draft)?;
     let current = Config::from_table(&table)?;
     let mut kept = toml::Table::new();
@@ -48,6 +45,16 @@ pub fn reshaped(draft: &Config, task: Task, joints: usize) -> Result<Config, Dra
             kept.insert(key.clone(), value.clone());
         }
     }
+    Ok(kept)
+}
+
+/// `draft` with task `task` and `joints` joints (a planar arm). A key at the default the old
+/// task and joint count gave it takes the new default (the home posture, the target grid, the
+/// observed coordinates, ...); a key that was changed is kept, except that a home posture of
+/// another length is re-derived and a segment list becomes `joints` equal segments of the same
+/// total length.
+pub fn reshaped(draft: &Config, task: Task, joints: usize) -> Result<Config, DraftError> {
+    let mut kept = changed_keys(draft)?;
     kept.insert(
         "task".into(),
         toml::Value::try_from(task).map_err(|e| DraftError::Unwritable(e.to_string()))?,
@@ -64,11 +71,51 @@ pub fn reshaped(draft: &Config, task: Task, joints: usize) -> Result<Config, Dra
     Ok(Config::from_table(&kept)?)
 }
 
+/// The keys only online learning reads, which a batch config refuses.
+const ONLINE_KEYS: [&str; 10] = [
+    "exploration_sigma",
+    "sigma_delta",
+    "movement_steps",
+    "home_probability",
+    "llm_radius_m",
+    "samples",
+    "eval_every_samples",
+    "goal_selection",
+    "stop",
+    "inverse_model",
+];
+
+/// `draft` learning by `learning`: a key at the default the old learning gave it takes the
+/// new learning's (the learning rate, the input conditioning, ...); going online, the
+/// exploration is goal babbling; going to batch, the online keys go.
+pub fn with_learning(draft: &Config, learning: Learning) -> Result<Config, DraftError> {
+    if draft.learning == learning {
+        return Ok(draft.clone());
+    }
+    let mut table = changed_keys(draft)?;
+    match learning {
+        Learning::Online => {
+            table.insert("strategy".into(), toml::Value::String("goal".into()));
+        }
+        Learning::Batch => {
+            for key in ONLINE_KEYS {
+                table.remove(key);
+            }
+        }
+    }
+    table.insert(
+        "learning".into(),
+        toml::Value::try_from(learning).map_err(|e| DraftError::Unwritable(e.to_string()))?,
+    );
+    Ok(Config::from_table(&table)?)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::experiment::ConfigSource;
     use crate::experiment::config::Axis;
+    use crate::experiment::learning::ONLINE_LEARNING_RATE;
 
     fn load(preset: &str, sets: &[&str]) -> Config {
         ConfigSource::preset(preset, sets).load().expect("valid")
@@ -164,5 +211,26 @@ mod tests {
             check(&humanoid).is_ok(),
             "a tree robot's joints are its own"
         );
+    }
+
+    #[test]
+    fn switching_learning_there_and_back_gives_the_config_again() {
+        for preset in ["fig7-height", "fig8-position"] {
+            let batch = load(preset, &[]);
+            let online = with_learning(&batch, Learning::Online).expect("online");
+            let rate = format!("learning_rate={ONLINE_LEARNING_RATE}");
+            assert_eq!(
+                online,
+                load(preset, &["learning=online", &rate]),
+                "{preset}"
+            );
+            assert_eq!(
+                with_learning(&online, Learning::Batch).expect("batch"),
+                batch
+            );
+        }
+        let motor = load("fig7-height", &["strategy=motor"]);
+        let online = with_learning(&motor, Learning::Online).expect("goal babbling");
+        assert_eq!(online.strategy, crate::engine::Strategy::Goal);
     }
 }

@@ -1,5 +1,6 @@
-//! The learner thread: steps epochs on its speed's schedule (`pace`) and publishes snapshots for
-//! the UI, keeping log-spaced ones in its history (`history`).
+//! The learner thread: steps its trial (epochs, or samples online) on its speed's schedule
+//! (`pace`) and publishes snapshots for the UI, keeping log-spaced ones in its history
+//! (`history`).
 //!
 //! UI → learner: commands on a channel, applied at the next epoch boundary.
 //! Learner → UI: the newest snapshot behind a mutex that is held only to swap an `Arc`, never
@@ -12,11 +13,10 @@ use std::thread::JoinHandle;
 use std::time::{Duration, Instant};
 
 use crate::engine::Snapshot;
-use crate::engine::learn::learner::LearnerState;
 use crate::experiment::Config;
-use crate::experiment::record::RecordedTrial;
 use crate::experiment::restart::needs_new_learner;
 use crate::experiment::session::Session;
+use crate::experiment::stepped_trial::{SteppedTrial, TrialState};
 
 use super::compare::Variant;
 use super::compared_learner::ComparedLearner;
@@ -30,7 +30,7 @@ pub enum Command {
     Apply(Box<Config>),
     Run,
     Pause,
-    /// Exactly one epoch, then paused.
+    /// Exactly one step (an epoch, or a sample online), then paused.
     Step,
     /// A fresh learner with the current settings.
     Reset,
@@ -66,7 +66,7 @@ pub struct Published {
     /// In compare mode, the compared learner at the same epoch.
     pub compared: Option<ComparedPublished>,
     /// The learner's state at `snapshot`, for saving the session.
-    pub state: Arc<LearnerState>,
+    pub state: Arc<TrialState>,
 }
 
 /// What the compared learner last published, with the main learner's publication.
@@ -88,7 +88,7 @@ pub struct LearnerThread {
 impl LearnerThread {
     /// Starts a learner for `config`; `repaint` is called after each publish.
     pub fn spawn(config: Config, start: Start, repaint: impl Fn() + Send + 'static) -> Self {
-        let trial = RecordedTrial::new(&config, 0);
+        let trial = SteppedTrial::new(&config, 0);
         Self::spawn_from(config, trial, Vec::new(), start, repaint)
     }
 
@@ -96,13 +96,13 @@ impl LearnerThread {
     /// loaded session's saved moments) in its history before the trial's own.
     pub fn spawn_from(
         config: Config,
-        trial: RecordedTrial,
+        trial: SteppedTrial,
         earlier: Vec<Snapshot>,
         start: Start,
         repaint: impl Fn() + Send + 'static,
     ) -> Self {
         // Already at the epoch to pause at (a session saved there): not one epoch past it.
-        let running = start.running && start.pause_at != Some(trial.epoch());
+        let running = start.running && start.pause_at != Some(trial.steps());
         let shared = Arc::new(Mutex::new(Published {
             snapshot: Arc::new(trial.snapshot()),
             config: config.clone(),
@@ -111,7 +111,7 @@ impl LearnerThread {
             epochs_per_sec: 0.0,
             panic: None,
             compared: None,
-            state: Arc::new(trial.learner().state()),
+            state: Arc::new(trial.state()),
         }));
         let (commands, receiver) = channel();
         let now = Instant::now();
@@ -120,7 +120,8 @@ impl LearnerThread {
             h.restore(history_from(earlier, &trial));
         }
         let compared_history = Arc::new(Mutex::new(History::default()));
-        let state = State {
+        let steps = trial.steps();
+        let mut state = State {
             history: Arc::clone(&history),
             compared_history: Arc::clone(&compared_history),
             compared: None,
@@ -130,12 +131,15 @@ impl LearnerThread {
             speed: start.speed,
             schedule_from: now,
             epochs_per_sec: 0.0,
-            rate_window: (now, 0),
+            rate_window: (now, steps),
             next_publish: now,
             publish_period: Duration::from_secs_f64(1.0 / start.publish_hz.max(1.0)),
             unpublished: false,
             pause_at: start.pause_at,
         };
+        // A session's learner goes on from its step at the speed's pace there, rather than
+        // waiting for the schedule to reach it.
+        state.rebase_schedule();
         let thread_shared = Arc::clone(&shared);
         let handle = std::thread::Builder::new()
             .name("babble-learner".into())
@@ -193,7 +197,7 @@ impl Drop for LearnerThread {
 
 struct State {
     config: Config,
-    trial: RecordedTrial,
+    trial: SteppedTrial,
     /// Shared with the window's timeline.
     history: Arc<Mutex<History>>,
     /// Compare mode's learner, stepped epoch for epoch with this one.
@@ -218,7 +222,7 @@ struct State {
 impl State {
     /// A new learner: its history starts again.
     fn restart(&mut self) {
-        self.trial = RecordedTrial::new(&self.config, 0);
+        self.trial = SteppedTrial::new(&self.config, 0);
         if let Ok(mut h) = self.history.lock() {
             h.clear();
             h.offer(|| self.trial.snapshot(), 0);
@@ -229,19 +233,20 @@ impl State {
         self.rebase_schedule();
     }
 
-    /// One epoch of this learner and of the compared one.
+    /// One step of this learner (an epoch, or a sample online) and the compared one's
+    /// steps up to it.
     fn step(&mut self) {
-        let next = self.trial.epoch() + 1;
+        let next = self.trial.steps() + 1;
         self.trial.advance_to(next);
         self.remember();
         if let Some(c) = &mut self.compared {
-            c.advance_to(next);
+            c.keep_up_with(&self.trial);
         }
     }
 
     /// Keeps the current epoch in the history if it is one it keeps.
     fn remember(&mut self) {
-        let epoch = self.trial.epoch();
+        let epoch = self.trial.steps();
         if History::keeps(epoch)
             && let Ok(mut h) = self.history.lock()
         {
@@ -251,7 +256,7 @@ impl State {
 
     /// Puts the schedule where it is due at the current epoch, from now.
     fn rebase_schedule(&mut self) {
-        let ahead = self.speed.seconds_to(self.trial.epoch() as f64);
+        let ahead = self.speed.seconds_to(self.trial.steps() as f64);
         let now = Instant::now();
         self.schedule_from = now
             .checked_sub(Duration::from_secs_f64(ahead))
@@ -271,7 +276,7 @@ impl State {
         let due = self
             .speed
             .epochs_after((now - self.schedule_from).as_secs_f64());
-        (self.trial.epoch() as f64) < due.floor()
+        (self.trial.steps() as f64) < due.floor()
     }
 }
 
@@ -385,7 +390,7 @@ fn finish(
         epochs_per_sec: state.epochs_per_sec,
         panic: panic.clone(),
         compared,
-        state: Arc::new(state.trial.learner().state()),
+        state: Arc::new(state.trial.state()),
     };
     // Held only for the swap.
     if let Ok(mut p) = shared.lock() {
@@ -436,7 +441,7 @@ fn apply(state: &mut State, command: Command) {
                     h.clear();
                 }
                 let moments = history_from(
-                    session.moment_snapshots(state.trial.epoch(), SESSION_MOMENTS),
+                    session.moment_snapshots(state.trial.steps(), SESSION_MOMENTS),
                     &state.trial,
                 );
                 if let Ok(mut h) = state.history.lock() {
@@ -455,8 +460,8 @@ fn apply(state: &mut State, command: Command) {
 }
 
 /// A history going on from `trial`: the moments saved before its epoch, then its own.
-fn history_from(mut saved: Vec<Snapshot>, trial: &RecordedTrial) -> Vec<Snapshot> {
-    saved.retain(|m| m.epoch < trial.epoch());
+fn history_from(mut saved: Vec<Snapshot>, trial: &SteppedTrial) -> Vec<Snapshot> {
+    saved.retain(|m| m.epoch < trial.steps());
     saved.push(trial.snapshot());
     saved
 }
@@ -475,7 +480,7 @@ fn learn_a_while(state: &mut State) -> Next {
             return Next::Publish;
         }
         if !state.behind(now) {
-            let due = state.due_time(state.trial.epoch() + 1);
+            let due = state.due_time(state.trial.steps() + 1);
             let wake = if state.unpublished {
                 due.min(state.next_publish)
             } else {
@@ -486,9 +491,7 @@ fn learn_a_while(state: &mut State) -> Next {
         state.step();
         state.unpublished = true;
         measure_rate(state);
-        if state.trial.learner().diverged_at().is_some()
-            || state.pause_at == Some(state.trial.epoch())
-        {
+        if state.trial.diverged_at().is_some() || state.pause_at == Some(state.trial.steps()) {
             state.running = false;
             return Next::Publish;
         }
@@ -500,8 +503,8 @@ fn measure_rate(state: &mut State) {
     let (since, epochs) = state.rate_window;
     let elapsed = since.elapsed().as_secs_f64();
     if elapsed >= 0.5 {
-        state.epochs_per_sec = (state.trial.epoch().saturating_sub(epochs)) as f64 / elapsed;
-        state.rate_window = (Instant::now(), state.trial.epoch());
+        state.epochs_per_sec = (state.trial.steps().saturating_sub(epochs)) as f64 / elapsed;
+        state.rate_window = (Instant::now(), state.trial.steps());
     }
 }
 
@@ -576,6 +579,7 @@ mod tests {
     #[test]
     fn the_panels_restart_warning_is_what_the_learner_thread_does() {
         const CONDITIONED: &[&str] = &["input_conditioning=targets"];
+        const ONLINE: &[&str] = &["learning=online"];
         // (preset, its base keys, the keys changed, whether a new learner is needed)
         let cases: &[(&str, &[&str], &[&str], bool)] = &[
             ("fig7-height", &[], &["task=position"], true),
@@ -618,6 +622,13 @@ mod tests {
                 false,
             ),
             ("fig8-position", &[], &["waypoints=9", "steps=3"], false),
+            ("fig7-height", &[], &["learning=online"], true),
+            ("fig7-height", ONLINE, &["movement_steps=10"], true),
+            ("fig7-height", ONLINE, &["exploration_sigma=0.2"], true),
+            ("fig7-height", ONLINE, &["goal_selection=error"], true),
+            ("fig7-height", ONLINE, &["learning_rate=0.3"], true),
+            ("fig7-height", ONLINE, &["samples=2000"], false),
+            ("fig7-height", ONLINE, &["variations=7"], false),
         ];
         for (preset, base_sets, changes, expected) in cases {
             let base = load(preset, base_sets);

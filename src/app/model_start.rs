@@ -3,7 +3,10 @@
 
 use crate::engine::Learner;
 use crate::engine::learn::learner::LearnerState;
+use crate::engine::learn::online::online_learner::OnlineLearner;
+use crate::experiment::learning::Learning;
 use crate::experiment::session::Session;
+use crate::experiment::stepped_trial::TrialState;
 use crate::ik::IkModel;
 
 /// The session that starts the window on `model`; why not, naming `origin`, if its model does
@@ -11,6 +14,9 @@ use crate::ik::IkModel;
 pub fn session_of_model(model: &IkModel, origin: &str) -> Result<Session, String> {
     let config = model.config().map_err(|e| e.to_string())?;
     let provenance = &model.file().provenance;
+    if config.learning == Learning::Online {
+        return online_session_of_model(model, origin);
+    }
     let state = LearnerState {
         epoch: provenance.epochs,
         parameters: model.learned().parameters().to_vec(),
@@ -26,10 +32,25 @@ pub fn session_of_model(model: &IkModel, origin: &str) -> Result<Session, String
             )
         })?;
     let curve = vec![(state.epoch, learner.error())];
-    Ok(Session {
-        config,
-        state,
+    Ok(Session::new(&config, TrialState::Batch(state), curve))
+}
+
+/// An online learner's session: a fresh learner of the model's config and seed, at home, with
+/// the file's model and sample count (where it was in its movements is not in a model file).
+fn online_session_of_model(model: &IkModel, origin: &str) -> Result<Session, String> {
+    let config = model.config().map_err(|e| e.to_string())?;
+    let rule = config.goal_selection.unwrap_or_default();
+    let fresh =
+        OnlineLearner::new(config.online_params(), config.seed, 0).with_goal_selection(rule);
+    let mut state = fresh.state();
+    state.model = model.learned().parameters().into_owned();
+    state.samples = model.file().provenance.samples.unwrap_or(0);
+    let learner = OnlineLearner::resume(config.online_params(), config.seed, 0, rule, &state)
+        .map_err(|e| format!("{origin}: its model does not fit its config's learner: {e}"))?;
+    let curve = vec![(state.samples, learner.error())];
+    Ok(Session::new(
+        &config,
+        TrialState::Online(Box::new(state)),
         curve,
-        moments: Vec::new(),
-    })
+    ))
 }

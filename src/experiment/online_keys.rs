@@ -159,18 +159,4 @@ impl Config {
             Learning::Online => "samples",
         }
     }
-
-    /// An error naming `what` if this config learns online, which it does not support yet.
-    pub fn refuse_online(&self, what: &str) -> Result<(), ConfigError> {
-        match self.learning {
-            Learning::Batch => Ok(()),
-            Learning::Online => Err(ConfigError::range(
-                "learning",
-                format!(
-                    "{what} supports learning = \"batch\" only, so far; online learning runs \
-                     with `babble run` and `babble sweep`"
-                ),
-            )),
-        }
-    }
 }
