@@ -34,6 +34,7 @@ pub use learn::weights::{WeightFactor, Weighting, sample_weight};
 
 // The robot models (`robot/`): what the learner drives and observes.
 pub use robot::arm::{Arm, JointLimits};
+pub use robot::command_space::CommandSpace;
 pub use robot::joint_space::JointSpace;
 pub use robot::kinematics::{Robot, TreeRobot};
 pub use robot::posing::pose_towards;

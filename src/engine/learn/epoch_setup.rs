@@ -1,5 +1,8 @@
 //! What an epoch needs to know about the learner's setup: the robot, the targets, the
-//! exploration's parameters and the noise, borrowed for the epoch.
+//! exploration's parameters and the noise, borrowed for the epoch. The robot is a [`Robot`]
+//! when the epoch computes what it observes, or only its joints
+//! ([`CommandSpace`](crate::engine::CommandSpace)) when the epoch's commands are planned and
+//! what they reached is told (`crate::ask_tell`).
 
 use crate::engine::learn::noise::SensoryNoise;
 use crate::engine::learn::strategy::Strategy;
@@ -11,13 +14,13 @@ use crate::engine::robot::kinematics::Robot;
 use crate::engine::robot::task::Observation;
 
 /// Everything an epoch needs to know about the setup, borrowed from the learner.
-pub struct EpochSetup<'a> {
+pub struct EpochSetup<'a, R: ?Sized = Robot> {
     /// Which effector coordinates x consists of.
     pub observation: Observation,
     /// How the epoch explores.
     pub strategy: Strategy,
-    /// The robot the epoch drives and observes.
-    pub robot: &'a Robot,
+    /// The robot the epoch drives (and observes, if it is a [`Robot`]).
+    pub robot: &'a R,
     /// What commands are clamped to: the robot's limits, if it has any.
     pub limits: Option<&'a ClampLimits>,
     /// X*, which the epoch's target path runs through.

@@ -118,17 +118,16 @@ impl Learner {
         rng.set_stream(trial);
         let n = params.observation.dims();
         let m = params.robot.joints();
-        let features = PolynomialFeatures::new(n, params.degree);
         let evaluation_points = params.targets.evaluation_points();
-        let scaling = match params.conditioning {
-            InputConditioning::Raw => None,
-            InputConditioning::Targets => Some(InputScaling::from_bounds(&params.targets.bounds())),
-        };
-        let model = LearnedModel::Polynomial(InverseModel::initialise(
-            features,
-            scaling,
-            &params.home,
-            &evaluation_points,
+        let model = LearnedModel::Polynomial(initial_model(
+            InitialModel {
+                inputs: n,
+                degree: params.degree,
+                conditioning: params.conditioning,
+                targets: &params.targets,
+                evaluation_points: &evaluation_points,
+                home: &params.home,
+            },
             &mut rng,
         ));
         debug_assert_eq!((model.inputs(), model.joints()), (n, m));
@@ -299,6 +298,37 @@ impl Learner {
         self.params = params;
         true
     }
+}
+
+/// What a learner's first model is made of.
+pub(crate) struct InitialModel<'a> {
+    /// n, the observed coordinates.
+    pub inputs: usize,
+    /// P, the polynomial degree.
+    pub degree: usize,
+    /// What the features are computed on.
+    pub conditioning: InputConditioning,
+    /// X*, whose box conditions the features.
+    pub targets: &'a TargetSet,
+    /// X*'s points, flattened, on which the first model stays near home.
+    pub evaluation_points: &'a [f64],
+    /// The home posture, in learner units.
+    pub home: &'a [f64],
+}
+
+/// The model a learner starts from (III-A), its random terms drawn from `rng`.
+pub(crate) fn initial_model(setup: InitialModel, rng: &mut ChaCha8Rng) -> InverseModel {
+    let scaling = match setup.conditioning {
+        InputConditioning::Raw => None,
+        InputConditioning::Targets => Some(InputScaling::from_bounds(&setup.targets.bounds())),
+    };
+    InverseModel::initialise(
+        PolynomialFeatures::new(setup.inputs, setup.degree),
+        scaling,
+        setup.home,
+        setup.evaluation_points,
+        rng,
+    )
 }
 
 impl LearnerParams {

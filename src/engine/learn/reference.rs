@@ -10,6 +10,11 @@
 //! Both read the trial's random stream in the same order, so they draw the same numbers:
 //! first the epoch's target path (eq. 17), then the V disturbances (eq. 16), then, row by row,
 //! the sensory noise (III-E). Motor babbling draws all its postures before their noise.
+//!
+//! The paths are open-loop, so an epoch plans every command before executing any
+//! ([`plan`]), executes them ([`observe`]), then adds the noise and weights the samples
+//! ([`perceive`]): a learner told what its commands reached (`crate::ask_tell`) runs the same
+//! three steps with the robot's answers in place of [`observe`].
 
 use nalgebra::{DMatrix, DVector};
 use rand::RngExt;
@@ -21,6 +26,7 @@ use super::model::inverse_estimate::InverseEstimate;
 use super::epoch_setup::EpochSetup;
 use super::samples::{EpochSamples, SampleKind};
 use crate::engine::learn::model::solver::{GradientScale, GradientStep, RIDGE_RELATIVE};
+use crate::engine::robot::command_space::CommandSpace;
 use crate::engine::{InverseModel, SolverKind, Strategy};
 
 /// The weighted sufficient statistics of eq. (14) over one epoch's samples D:
@@ -52,9 +58,24 @@ pub fn epoch(
     samples
 }
 
-/// The epoch's samples, for the chosen strategy.
+/// The epoch's samples, for the chosen strategy: its commands, executed and observed, the
+/// sensory noise added and the samples weighted.
 pub fn explore(
     setup: &EpochSetup,
+    model: &dyn InverseEstimate,
+    rng: &mut ChaCha8Rng,
+) -> EpochSamples {
+    let mut samples = plan(setup, model, rng);
+    observe(setup, &mut samples);
+    perceive(setup, rng, &mut samples);
+    samples
+}
+
+/// The epoch's commands, every one of them before any is executed (the paths are open-loop):
+/// rows of the executed postures (joint limits applied) in `commands`, their targets and
+/// kinds, `observed` and `weights` still zero.
+pub fn plan<R: CommandSpace + ?Sized>(
+    setup: &EpochSetup<R>,
     model: &dyn InverseEstimate,
     rng: &mut ChaCha8Rng,
 ) -> EpochSamples {
@@ -65,11 +86,50 @@ pub fn explore(
     }
 }
 
+/// Executes every planned command: x = f(q), row by row.
+pub fn observe(setup: &EpochSetup, samples: &mut EpochSamples) {
+    let (n, m) = (samples.inputs, samples.joints);
+    for (q, x) in samples
+        .commands
+        .chunks_exact(m)
+        .zip(samples.observed.chunks_exact_mut(n))
+    {
+        setup.robot.observe(setup.observation, q, x);
+    }
+}
+
+/// What the learner perceives of the executed commands: the sensory noise on x and on q
+/// (III-E), row by row, then each sample's weight for the chosen strategy.
+pub fn perceive<R: ?Sized>(
+    setup: &EpochSetup<R>,
+    rng: &mut ChaCha8Rng,
+    samples: &mut EpochSamples,
+) {
+    let (n, m) = (samples.inputs, samples.joints);
+    for (x, q) in samples
+        .observed
+        .chunks_exact_mut(n)
+        .zip(samples.commands.chunks_exact_mut(m))
+    {
+        setup.noise.corrupt(rng, x, q);
+    }
+    if setup.strategy != Strategy::Goal {
+        samples.weights.fill(1.0);
+        return;
+    }
+    let steps = setup.targets.path_len();
+    for path_start in (0..samples.len()).step_by(steps + 1) {
+        weigh_path(setup, samples, path_start, steps, (n, m));
+        // eq. (12): the home sample weighs 1.
+        samples.weights[path_start + steps] = 1.0;
+    }
+}
+
 /// Goal babbling (II-D, III-A): V variations g^v = g + E^v follow the epoch's target path,
-/// each path's samples weighted along it (eqs. 9–11), each path followed by the home posture
-/// (eq. 12). Variation v's step t is row v·(T + 1) + t, its home sample row v·(T + 1) + T.
-fn goal_babbling(
-    setup: &EpochSetup,
+/// each path followed by the home posture (eq. 12). Variation v's step t is row v·(T + 1) + t,
+/// its home sample row v·(T + 1) + T.
+fn goal_babbling<R: CommandSpace + ?Sized>(
+    setup: &EpochSetup<R>,
     model: &dyn InverseEstimate,
     rng: &mut ChaCha8Rng,
 ) -> EpochSamples {
@@ -78,24 +138,23 @@ fn goal_babbling(
     samples.targets.clone_from(&targets);
     let variations = draw_variations(setup, rng);
     let home = home_posture(setup);
-    let (n, m) = dims(setup);
+    let n = setup.observation.dims();
     for variation in &variations {
-        let path_start = samples.len();
         for target in targets.chunks_exact(n) {
             let q = perturbed_command(setup, model, variation.as_ref(), target);
-            push_observed(setup, rng, &mut samples, &q, SampleKind::Explored);
+            push_command(&mut samples, &q, SampleKind::Explored);
         }
-        weigh_path(setup, &mut samples, path_start, (n, m));
-        push_observed(setup, rng, &mut samples, &home, SampleKind::Home);
-        // eq. (12): the home sample weighs 1.
-        *samples.weights.last_mut().expect("just pushed") = 1.0;
+        push_command(&mut samples, &home, SampleKind::Home);
     }
     samples
 }
 
 /// Motor babbling, the baseline of III-C: as many postures as goal babbling's epoch has
 /// samples, V·(T + 1), each joint uniform in its range, every sample weighing 1.
-fn motor_babbling(setup: &EpochSetup, rng: &mut ChaCha8Rng) -> EpochSamples {
+fn motor_babbling<R: CommandSpace + ?Sized>(
+    setup: &EpochSetup<R>,
+    rng: &mut ChaCha8Rng,
+) -> EpochSamples {
     let mut samples = empty_samples(setup);
     let rows = setup.variations * (setup.targets.path_len() + 1);
     let m = setup.robot.joints();
@@ -106,56 +165,51 @@ fn motor_babbling(setup: &EpochSetup, rng: &mut ChaCha8Rng) -> EpochSamples {
         })
         .collect();
     for q in postures.chunks_exact(m) {
-        push_observed(setup, rng, &mut samples, q, SampleKind::Explored);
+        push_command(&mut samples, q, SampleKind::Explored);
     }
-    samples.weights.fill(1.0);
     samples
 }
 
 /// Plain goal-directed exploration, the baseline of III-C: the unperturbed estimate
 /// q_t = g(x*_t) along the path, no home sample, every sample weighing 1.
-fn goal_directed(
-    setup: &EpochSetup,
+fn goal_directed<R: CommandSpace + ?Sized>(
+    setup: &EpochSetup<R>,
     model: &dyn InverseEstimate,
     rng: &mut ChaCha8Rng,
 ) -> EpochSamples {
     let mut samples = empty_samples(setup);
     let targets = target_path(setup, rng);
     samples.targets.clone_from(&targets);
-    for target in targets.chunks_exact(dims(setup).0) {
+    for target in targets.chunks_exact(setup.observation.dims()) {
         let mut q = estimate(model, target);
         setup.robot.clamp(&mut q);
-        push_observed(setup, rng, &mut samples, &q, SampleKind::Explored);
+        push_command(&mut samples, &q, SampleKind::Explored);
     }
-    samples.weights.fill(1.0);
     samples
 }
 
-/// n, the observed coordinates, and m, the joints.
-fn dims(setup: &EpochSetup) -> (usize, usize) {
-    (setup.observation.dims(), setup.robot.joints())
-}
-
-fn empty_samples(setup: &EpochSetup) -> EpochSamples {
-    let (inputs, joints) = dims(setup);
+fn empty_samples<R: CommandSpace + ?Sized>(setup: &EpochSetup<R>) -> EpochSamples {
     EpochSamples {
-        inputs,
-        joints,
+        inputs: setup.observation.dims(),
+        joints: setup.robot.joints(),
         ..EpochSamples::default()
     }
 }
 
 /// The epoch's targets x*_1..x*_T (eq. 17: straight lines between random lattice points of
 /// X*; the height task's path is the same every epoch).
-fn target_path(setup: &EpochSetup, rng: &mut ChaCha8Rng) -> Vec<f64> {
+fn target_path<R: ?Sized>(setup: &EpochSetup<R>, rng: &mut ChaCha8Rng) -> Vec<f64> {
     let mut targets = Vec::new();
     setup.targets.fill_path(rng, &mut targets);
     targets
 }
 
 /// E^1..E^V, each E^v(x) = A^v·x + b^v bounded by R on X* (eq. 16).
-fn draw_variations(setup: &EpochSetup, rng: &mut ChaCha8Rng) -> Vec<Box<dyn Exploration>> {
-    let (n, m) = dims(setup);
+fn draw_variations<R: CommandSpace + ?Sized>(
+    setup: &EpochSetup<R>,
+    rng: &mut ChaCha8Rng,
+) -> Vec<Box<dyn Exploration>> {
+    let (n, m) = (setup.observation.dims(), setup.robot.joints());
     (0..setup.variations)
         .map(|_| {
             let mut e = new_exploration((m, n), setup.ranges, setup.bounds, setup.amplitude);
@@ -173,8 +227,8 @@ fn estimate(model: &dyn InverseEstimate, target: &[f64]) -> Vec<f64> {
 }
 
 /// q = g(x*) + E^v(x*) (eq. 7), clamped to the joint limits: the posture the robot executes.
-fn perturbed_command(
-    setup: &EpochSetup,
+fn perturbed_command<R: CommandSpace + ?Sized>(
+    setup: &EpochSetup<R>,
     model: &dyn InverseEstimate,
     variation: &dyn Exploration,
     target: &[f64],
@@ -186,41 +240,32 @@ fn perturbed_command(
 }
 
 /// q_home (II-F), clamped to the joint limits.
-fn home_posture(setup: &EpochSetup) -> Vec<f64> {
+fn home_posture<R: CommandSpace + ?Sized>(setup: &EpochSetup<R>) -> Vec<f64> {
     let mut home = setup.home.to_vec();
     setup.robot.clamp(&mut home);
     home
 }
 
-/// Executes `q` and adds the sample (x, q) as observed: x = f(q), then the sensory noise on
-/// x and on q (III-E). Its weight is set by the caller's strategy.
-fn push_observed(
-    setup: &EpochSetup,
-    rng: &mut ChaCha8Rng,
-    samples: &mut EpochSamples,
-    q: &[f64],
-    kind: SampleKind,
-) {
-    let mut x = vec![0.0; setup.observation.dims()];
-    setup.robot.observe(setup.observation, q, &mut x);
-    let mut observed_q = q.to_vec();
-    setup.noise.corrupt(rng, &mut x, &mut observed_q);
-    samples.observed.extend(&x);
-    samples.commands.extend(&observed_q);
+/// Adds the command `q` as a row still to be observed; its weight is set once it is.
+fn push_command(samples: &mut EpochSamples, q: &[f64], kind: SampleKind) {
+    samples
+        .observed
+        .extend(std::iter::repeat_n(0.0, samples.inputs));
+    samples.commands.extend(q);
     samples.weights.push(0.0);
     samples.kinds.push(kind);
 }
 
-/// The weights of one path's samples, rows `start..` (eqs. 9–11, with the factors of
+/// The weights of one path's `steps` samples, rows `start..` (eqs. 9–11, with the factors of
 /// `setup.weighting`), each against the sample before it on the path. The first sample has no
 /// predecessor: neither its direction nor its efficiency can be observed, so it weighs 0.
-fn weigh_path(
-    setup: &EpochSetup,
+fn weigh_path<R: ?Sized>(
+    setup: &EpochSetup<R>,
     samples: &mut EpochSamples,
     start: usize,
+    steps: usize,
     (n, m): (usize, usize),
 ) {
-    let steps = samples.len() - start;
     for t in 1..steps {
         let (row, before) = (start + t, start + t - 1);
         let difference = |values: &[f64], width: usize| -> Vec<f64> {

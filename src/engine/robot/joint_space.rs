@@ -56,6 +56,17 @@ impl JointSpace {
         &self.bounds
     }
 
+    /// The interval motor babbling draws joint `i` from, in learner units: its limits, and
+    /// −π or π on a side without one.
+    pub fn motor_range(&self, i: usize) -> (f64, f64) {
+        let (lo, hi) = self.bounds[i];
+        let finite = |v: f64, fallback: f64| if v.is_finite() { v } else { fallback };
+        (
+            finite(lo, -std::f64::consts::PI),
+            finite(hi, std::f64::consts::PI),
+        )
+    }
+
     /// The robot's joint values (radians, or metres for prismatic joints) for the learner's
     /// values `q`: mid + half·q per joint.
     pub fn to_physical(&self, q: &[f64]) -> Vec<f64> {

@@ -102,14 +102,7 @@ impl Robot {
     pub fn motor_range(&self, i: usize) -> (f64, f64) {
         match self {
             Robot::Planar(arm) => arm.joint_range_rad(),
-            Robot::Tree(t) => {
-                let (lo, hi) = t.space.bounds()[i];
-                let finite = |v: f64, fallback: f64| if v.is_finite() { v } else { fallback };
-                (
-                    finite(lo, -std::f64::consts::PI),
-                    finite(hi, std::f64::consts::PI),
-                )
-            }
+            Robot::Tree(t) => t.space.motor_range(i),
         }
     }
 

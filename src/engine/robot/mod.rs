@@ -6,6 +6,7 @@
 //! - `urdf`: kinematic trees loaded from URDF files;
 //! - `kinematics`: [`Robot`], either kind in the learner's joint units;
 //! - `joint_space`: those units ([`JointSpace`]); `clamp_limits`: the limits as vectors;
+//!   `command_space`: the joints without their kinematics, as commands need them;
 //! - `home`: default home postures; `posing`: posing a robot by hand; `suggested_task`: a home
 //!   posture and a reachable X* chosen from a robot's kinematics;
 //! - `lanes`: kernels, the forward kinematics of many samples at once on SIMD lanes.
@@ -19,6 +20,7 @@
 
 pub(crate) mod arm;
 pub(crate) mod clamp_limits;
+pub(crate) mod command_space;
 pub(crate) mod home;
 pub(crate) mod joint_space;
 pub(crate) mod kinematics;

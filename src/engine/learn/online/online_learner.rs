@@ -10,6 +10,11 @@
 //! in S steps, learning those samples with w_eff alone; never twice in a row, and the next
 //! movement starts from home. With sensory noise, the weights and the learning see the noisy
 //! observations, as in batch learning; the arm moves as commanded.
+//!
+//! A sample's command never depends on what the sample will observe, so a learner told what
+//! its commands reached (`crate::ask_tell`) runs the same learner: [`OnlineLearner::command`],
+//! then [`OnlineLearner::learn_observed`], on a robot known only by its joints
+//! ([`CommandSpace`]).
 
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -20,13 +25,15 @@ use super::online_model::{self, OnlineModel, StepScratch};
 use crate::engine::learn::metrics::{PerformanceError, distance, performance_error};
 use crate::engine::learn::model::learned_model::LearnedModel;
 use crate::engine::learn::noise::SensoryNoise;
+use crate::engine::robot::command_space::CommandSpace;
 use crate::engine::{Observation, Robot};
 
 /// What defines an online learner.
 #[derive(Clone, Debug, PartialEq)]
-pub struct OnlineParams {
-    /// The robot, in learner units.
-    pub robot: Robot,
+pub struct OnlineParams<R = Robot> {
+    /// The robot, in learner units: a [`Robot`], or only its joints when the learner is told
+    /// what its commands reach.
+    pub robot: R,
     /// Which effector coordinates x consists of.
     pub observation: Observation,
     /// The goals: X*'s points, n values each.
@@ -63,8 +70,8 @@ enum Movement {
 }
 
 /// An online goal-babbling learner.
-pub struct OnlineLearner {
-    params: OnlineParams,
+pub struct OnlineLearner<R = Robot> {
+    params: OnlineParams<R>,
     model: LearnedModel,
     rng: ChaCha8Rng,
     walk: ExplorationWalk,
@@ -88,14 +95,54 @@ pub struct OnlineLearner {
 impl OnlineLearner {
     /// A learner at home, its model g(x) = q_home (see [`OnlineModel::at_home`]).
     pub fn new(params: OnlineParams, seed: u64, trial: u64) -> Self {
+        let home_x = home_effector(&params);
+        Self::at_home(params, &home_x, seed, trial)
+    }
+
+    /// This learner choosing its goals by `rule` from the next goal on (the first movement,
+    /// drawn when it was made, is uniform).
+    pub fn with_goal_selection(self, rule: GoalSelection) -> Self {
+        let home_x = home_effector(&self.params);
+        self.with_goal_selection_at(rule, &home_x)
+    }
+
+    /// The performance error on X*, as batch learning measures it.
+    pub fn error(&self) -> PerformanceError {
+        performance_error(
+            &self.params.robot,
+            self.params.observation,
+            &self.model,
+            &self.params.goals,
+        )
+    }
+
+    /// Learns from `count` more samples.
+    pub fn run(&mut self, count: u64) {
+        for _ in 0..count {
+            self.sample();
+        }
+    }
+
+    /// One sample of the current movement, executed, observed and learned from.
+    fn sample(&mut self) {
+        // x has at most three coordinates.
+        let mut reached = [0.0; 3];
+        let x = &mut reached[..self.params.observation.dims()];
+        self.command();
+        observe(&self.params.robot, self.params.observation, &self.q, x);
+        self.learn_observed(x);
+    }
+}
+
+impl<R: CommandSpace> OnlineLearner<R> {
+    /// A learner at home, its model g(x) = q_home, where `home_x` is what the robot observes
+    /// at its home posture.
+    pub(crate) fn at_home(params: OnlineParams<R>, home_x: &[f64], seed: u64, trial: u64) -> Self {
         let mut rng = ChaCha8Rng::seed_from_u64(seed);
         rng.set_stream(trial);
         let n = params.observation.dims();
         let m = params.robot.joints();
-        let mut home_x = vec![0.0; n];
-        params
-            .robot
-            .observe(params.observation, &params.home, &mut home_x);
+        let home_x = home_x.to_vec();
         let model = params.model.at_home(&home_x, &params.home);
         let walk = ExplorationWalk::new(
             (m, n),
@@ -128,15 +175,10 @@ impl OnlineLearner {
         learner
     }
 
-    /// This learner choosing its goals by `rule` from the next goal on (the first movement,
-    /// drawn when it was made, is uniform).
-    pub fn with_goal_selection(mut self, rule: GoalSelection) -> Self {
-        let mut home_x = vec![0.0; self.params.observation.dims()];
+    /// [`OnlineLearner::with_goal_selection`], `home_x` observed at the home posture.
+    pub(crate) fn with_goal_selection_at(mut self, rule: GoalSelection, home_x: &[f64]) -> Self {
         let params = &self.params;
-        params
-            .robot
-            .observe(params.observation, &params.home, &mut home_x);
-        self.goal_chooser = GoalChooser::new(rule, &params.goals, &home_x);
+        self.goal_chooser = GoalChooser::new(rule, &params.goals, home_x);
         if let Movement::ToGoal { to, .. } = &self.movement {
             let k = params.goals.chunks(to.len().max(1)).position(|g| g == to);
             self.goal_chooser.going_to(k.unwrap_or(0));
@@ -152,23 +194,6 @@ impl OnlineLearner {
     /// The model learned so far.
     pub fn model(&self) -> &LearnedModel {
         &self.model
-    }
-
-    /// The performance error on X*, as batch learning measures it.
-    pub fn error(&self) -> PerformanceError {
-        performance_error(
-            &self.params.robot,
-            self.params.observation,
-            &self.model,
-            &self.params.goals,
-        )
-    }
-
-    /// Learns from `count` more samples.
-    pub fn run(&mut self, count: u64) {
-        for _ in 0..count {
-            self.sample();
-        }
     }
 
     /// A goal movement from the current target to a goal of X* other than it.
@@ -189,26 +214,19 @@ impl OnlineLearner {
         }
     }
 
-    /// One sample of the current movement, learned from; then the next movement if this one
-    /// is over.
-    fn sample(&mut self) {
+    /// The next sample's command, joint limits applied: the current movement's next step.
+    pub(crate) fn command(&mut self) -> &[f64] {
         let steps = self.params.movement_steps;
-        let (mut q, mut target, mut x) = (
-            std::mem::take(&mut self.q),
-            std::mem::take(&mut self.target),
-            std::mem::take(&mut self.x),
-        );
-        let going_home = matches!(self.movement, Movement::Home { .. });
-        let finished = match &mut self.movement {
+        let (q, target) = (&mut self.q, &mut self.target);
+        match &mut self.movement {
             Movement::ToGoal { from, to, done } => {
                 *done += 1;
                 let share = *done as f64 / steps as f64;
                 for ((t, a), b) in target.iter_mut().zip(from.iter()).zip(to.iter()) {
                     *t = a + share * (b - a);
                 }
-                online_model::estimate(&self.model, &target, &mut q, &mut self.scratch);
-                self.walk.disturb(&target, &mut q);
-                *done == steps
+                online_model::estimate(&self.model, target, q, &mut self.scratch);
+                self.walk.disturb(target, q);
             }
             Movement::Home { from, done } => {
                 *done += 1;
@@ -216,17 +234,30 @@ impl OnlineLearner {
                 for ((qi, a), b) in q.iter_mut().zip(from.iter()).zip(&self.params.home) {
                     *qi = a + share * (b - a);
                 }
-                *done == steps
             }
+        }
+        self.params.robot.clamp(q);
+        &self.q
+    }
+
+    /// Learns the sample of the latest [`OnlineLearner::command`], which reached `x` (n
+    /// observed coordinates); then the next movement if this one is over.
+    pub(crate) fn learn_observed(&mut self, x_reached: &[f64]) {
+        let steps = self.params.movement_steps;
+        let (going_home, finished) = match &self.movement {
+            Movement::ToGoal { done, .. } => (false, *done == steps),
+            Movement::Home { done, .. } => (true, *done == steps),
         };
-        self.params.robot.clamp(&mut q);
-        observe(&self.params.robot, self.params.observation, &q, &mut x);
-        let mut q_seen = std::mem::take(&mut self.q_seen);
-        q_seen.copy_from_slice(&q);
+        let (mut x, mut q_seen) = (
+            std::mem::take(&mut self.x),
+            std::mem::take(&mut self.q_seen),
+        );
+        x.copy_from_slice(x_reached);
+        q_seen.copy_from_slice(&self.q);
         self.params
             .noise
             .corrupt(&mut self.rng, &mut x, &mut q_seen);
-        let weight = self.weight(&x, &q_seen, &target, going_home);
+        let weight = self.weight(&x, &q_seen, &self.target, going_home);
         online_model::learn(
             &mut self.model,
             &x,
@@ -238,12 +269,12 @@ impl OnlineLearner {
             self.last_target.copy_from_slice(&x);
         } else {
             self.walk.step(&mut self.rng);
-            self.last_target.copy_from_slice(&target);
+            self.last_target.copy_from_slice(&self.target);
         }
         self.last_x.copy_from_slice(&x);
         self.last_q.copy_from_slice(&q_seen);
-        self.last_command.copy_from_slice(&q);
-        (self.q, self.target, self.x, self.q_seen) = (q, target, x, q_seen);
+        self.last_command.copy_from_slice(&self.q);
+        (self.x, self.q_seen) = (x, q_seen);
         self.samples += 1;
         if finished {
             if let Movement::ToGoal { to, .. } = &self.movement {
@@ -283,6 +314,15 @@ impl OnlineLearner {
         };
         direction * efficiency
     }
+}
+
+/// x = f(q_home), what the robot observes at home.
+fn home_effector(params: &OnlineParams) -> Vec<f64> {
+    let mut home_x = vec![0.0; params.observation.dims()];
+    params
+        .robot
+        .observe(params.observation, &params.home, &mut home_x);
+    home_x
 }
 
 /// x = f(q); a planar arm's position through its joints in SIMD lanes (within rounding of
