@@ -29,6 +29,8 @@
 //! - [`engine`]: Algorithm 1 and its baselines, pure Rust with no GPU or UI dependency;
 //! - [`experiment`]: configs, presets, parallel trials and sweeps, their CSV / JSON output;
 //! - [`ik`]: model files of what was learned, g(x*) queries and refinement;
+//! - [`ask_tell`]: learners driven by your own forward model, asking postures and told what
+//!   they reached;
 //! - `render`: the wgpu scene renderer, for the window and headless PNG frames;
 //! - `app`: the interactive visualizer;
 //! - `figures`: the paper's figures as PNG / SVG plots with their data, and the report.
@@ -38,6 +40,7 @@
 
 #[cfg(feature = "app")]
 pub mod app;
+pub mod ask_tell;
 pub mod engine;
 pub mod experiment;
 #[cfg(feature = "app")]

@@ -8,6 +8,7 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::engine::robot::joint_space::JointSpace;
 use crate::engine::robot::kinematics::Robot;
 
 /// What R is measured in.
@@ -46,8 +47,14 @@ pub fn joint_ranges(range: f64, unit: RangeUnit, robot: &Robot) -> Vec<f64> {
     let Some(tree) = robot.as_tree() else {
         return vec![range; m];
     };
-    let normalised = tree.space.is_normalised();
-    let halves = tree.space.scale().iter().zip(tree.space.bounds());
+    space_ranges(range, unit, &tree.space)
+}
+
+/// R_i for each joint of `space`, in its units, for R = `range` in `unit`: as for a tree
+/// robot's joints in that space.
+pub(crate) fn space_ranges(range: f64, unit: RangeUnit, space: &JointSpace) -> Vec<f64> {
+    let normalised = space.is_normalised();
+    let halves = space.scale().iter().zip(space.bounds());
     halves
         .map(|(&(_, scale_half), &(lo, hi))| match (unit, normalised) {
             (RangeUnit::Radians, true) => range / scale_half,

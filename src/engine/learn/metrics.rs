@@ -54,22 +54,43 @@ pub fn performance_error(
     let mut scratch = Vec::new();
     let mut q = vec![0.0; model.joints()];
     let mut x = [0.0; 3];
-    let (mut sum, mut sum_sq) = (0.0, 0.0);
-    let count = points.len() / n;
+    let mut distances = DistanceSums::default();
     for target in points.chunks_exact(n) {
         commanded(robot, model, target, &mut scratch, &mut q);
         robot.observe(observation, &q, &mut x[..n]);
-        let d2: f64 = x[..n]
+        distances.add(&x[..n], target);
+    }
+    distances.error()
+}
+
+/// The sums a [`PerformanceError`] is made of, one reached point and its target at a time.
+#[derive(Clone, Copy, Debug, Default)]
+pub(crate) struct DistanceSums {
+    sum: f64,
+    sum_sq: f64,
+    count: usize,
+}
+
+impl DistanceSums {
+    /// Adds ‖reached − target‖.
+    pub(crate) fn add(&mut self, reached: &[f64], target: &[f64]) {
+        let d2: f64 = reached
             .iter()
             .zip(target)
             .map(|(a, b)| (a - b) * (a - b))
             .sum();
-        sum += d2.sqrt();
-        sum_sq += d2;
+        self.sum += d2.sqrt();
+        self.sum_sq += d2;
+        self.count += 1;
     }
-    PerformanceError {
-        mean_m: sum / count as f64,
-        rms_m: (sum_sq / count as f64).sqrt(),
+
+    /// The mean and root mean square of the distances added.
+    pub(crate) fn error(&self) -> PerformanceError {
+        let count = self.count as f64;
+        PerformanceError {
+            mean_m: self.sum / count,
+            rms_m: (self.sum_sq / count).sqrt(),
+        }
     }
 }
 
