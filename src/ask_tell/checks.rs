@@ -2,18 +2,18 @@
 
 use super::error::AskTellError;
 
-/// `values` as rows of `width`: the number of rows, when `values` has exactly `rows` of them
-/// (or any whole number of rows when `rows` is None) and every value is finite.
+/// `values` as rows of `width` (at least 1): the number of rows, when `values` has exactly
+/// `rows` of them (or any whole number of rows when `rows` is None) and every value is finite.
 pub(crate) fn rows(
     what: &'static str,
     values: &[f64],
     width: usize,
     rows: Option<usize>,
 ) -> Result<usize, AskTellError> {
+    debug_assert!(width > 0, "rows have at least one value");
     let expected = match rows {
         Some(rows) => rows * width,
-        None if width > 0 && values.len() % width == 0 => values.len(),
-        None => values.len().div_ceil(width.max(1)) * width,
+        None => values.len().next_multiple_of(width),
     };
     if values.len() != expected {
         return Err(AskTellError::WrongLength {
@@ -23,7 +23,7 @@ pub(crate) fn rows(
         });
     }
     finite(what, values)?;
-    Ok(values.len() / width.max(1))
+    Ok(values.len() / width)
 }
 
 /// Every value finite.
