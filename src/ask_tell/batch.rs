@@ -169,16 +169,15 @@ impl BatchAskTell {
     /// What each of the asked postures reached, rows of n in the order asked: learns the
     /// epoch (weights eqs. 9–11, the update of eq. 14, sensory noise if configured).
     pub fn tell(&mut self, reached: &[f64]) -> Result<(), AskTellError> {
-        let Some(Asked::Epoch(samples, _)) = &self.asked else {
+        let Some(Asked::Epoch(samples, _)) = &mut self.asked else {
             return Err(AskTellError::NotAsked {
                 expected: "an epoch's postures",
             });
         };
         checks::rows("the reached points", reached, self.n, Some(samples.len()))?;
-        let Some(Asked::Epoch(mut samples, _)) = self.asked.take() else {
-            unreachable!("checked above");
-        };
         samples.observed.copy_from_slice(reached);
+        let mut samples = std::mem::take(samples);
+        self.asked = None;
         let keys = &self.keys;
         let setup = epoch_setup(keys, &self.units, &self.bounds, &self.ranges);
         reference::perceive(&setup, &mut self.rng, &mut samples);

@@ -12,8 +12,8 @@
 //! observations, as in batch learning; the arm moves as commanded.
 //!
 //! A sample's command never depends on what the sample will observe, so a learner told what
-//! its commands reached (`crate::ask_tell`) runs the same learner: [`OnlineLearner::command`],
-//! then [`OnlineLearner::learn_observed`], on a robot known only by its joints
+//! its commands reached (`crate::ask_tell`) runs the same learner: `OnlineLearner::command`,
+//! then `OnlineLearner::learn_observed`, on a robot known only by its joints
 //! ([`CommandSpace`]).
 
 use rand::{RngExt, SeedableRng};
