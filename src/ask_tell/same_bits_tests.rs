@@ -344,3 +344,11 @@ fn joints_described_wrongly_are_refused() {
         None
     );
 }
+
+/// A binding that hands a learner to another thread (Python's, with its lock released) can.
+#[test]
+fn learners_can_move_between_threads() {
+    fn movable<T: Send + Sync>() {}
+    movable::<BatchAskTell>();
+    movable::<OnlineAskTell>();
+}
