@@ -259,8 +259,8 @@ impl BatchAskTell {
     }
 
     fn check_can_ask(&self) -> Result<(), AskTellError> {
-        if let Some(epoch) = self.diverged_at {
-            return Err(AskTellError::Diverged { epoch });
+        if let Some(at) = self.diverged_at {
+            return Err(AskTellError::Diverged { at });
         }
         match self.asked {
             Some(Asked::Epoch(..)) => Err(AskTellError::StillAsked {

@@ -65,10 +65,11 @@ pub enum AskTellError {
     #[error("the learner has no model yet: ask for the home posture and tell what it reached")]
     NotStarted,
     /// The model became non-finite; the learner learns no more.
-    #[error("the model diverged (became non-finite) at epoch {epoch}")]
+    #[error("the model diverged (became non-finite) at {at}")]
     Diverged {
-        /// The epoch, counted from 1, whose update made the model non-finite.
-        epoch: u64,
+        /// The batch epoch, counted from 1, whose update made the model non-finite, or the
+        /// online samples learned when it asked for a posture that is not finite.
+        at: u64,
     },
     /// A saved state that does not fit this learner's setup.
     #[error("the state's model has {got} parameters, this setup's has {expected}")]

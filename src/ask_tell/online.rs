@@ -43,6 +43,8 @@ pub struct OnlineAskTell {
     n: usize,
     goals: Vec<f64>,
     asked: Option<Asked>,
+    /// The samples learned when the model asked for a posture that is not finite.
+    diverged_at: Option<u64>,
 }
 
 impl OnlineAskTell {
@@ -82,6 +84,7 @@ impl OnlineAskTell {
             n,
             goals,
             asked: None,
+            diverged_at: None,
         })
     }
 
@@ -103,6 +106,11 @@ impl OnlineAskTell {
             Stage::AtHome { params, .. } => self.units.to_robot(&params.home),
             Stage::Learning(learner) => self.units.to_robot(learner.command()),
         };
+        if !posture.iter().all(|q| q.is_finite()) {
+            let at = self.samples();
+            self.diverged_at = Some(at);
+            return Err(AskTellError::Diverged { at });
+        }
         self.asked = Some(Asked::Posture);
         Ok(posture)
     }
@@ -182,7 +190,15 @@ impl OnlineAskTell {
         }
     }
 
+    /// The samples learned when the model asked for a posture that is not finite, if it did.
+    pub fn diverged_at(&self) -> Option<u64> {
+        self.diverged_at
+    }
+
     fn check_can_ask(&self) -> Result<(), AskTellError> {
+        if let Some(at) = self.diverged_at {
+            return Err(AskTellError::Diverged { at });
+        }
         match self.asked {
             Some(Asked::Posture) => Err(AskTellError::StillAsked {
                 pending: "a posture",

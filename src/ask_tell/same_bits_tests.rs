@@ -352,3 +352,42 @@ fn learners_can_move_between_threads() {
     movable::<BatchAskTell>();
     movable::<OnlineAskTell>();
 }
+
+/// Points too far for the model's features make it non-finite: the learners say so rather
+/// than ask for postures that are not numbers.
+#[test]
+fn a_diverged_model_asks_for_nothing_more() {
+    let config = config(
+        Some("fig8-position"),
+        &["learning=online", "inverse_model=polynomial"],
+    );
+    let joints = joints_of(&config);
+    let mut batch = BatchAskTell::new(&config, &joints, 1, 0).expect("joints");
+    let postures = batch.ask().expect("ask");
+    let far = vec![1e150; postures.len() / batch.joints() * batch.dims()];
+    batch.tell(&far).expect("finite");
+    assert_eq!(batch.diverged_at(), Some(1));
+    assert_eq!(batch.ask(), Err(AskTellError::Diverged { at: 1 }));
+    assert_eq!(
+        batch.ask_evaluation(),
+        Err(AskTellError::Diverged { at: 1 })
+    );
+
+    let mut online = OnlineAskTell::new(&config, &joints, 1, 0).expect("joints");
+    online.ask().expect("home");
+    online.tell(&[1.0, 1.0]).expect("home");
+    let mut asked = Ok(Vec::new());
+    for _ in 0..3 {
+        asked = online.ask();
+        if asked.is_err() {
+            break;
+        }
+        online.tell(&[1e150, 1e150]).expect("finite");
+    }
+    assert!(
+        matches!(asked, Err(AskTellError::Diverged { .. })),
+        "{asked:?}"
+    );
+    assert!(online.diverged_at().is_some());
+    assert!(matches!(online.ask(), Err(AskTellError::Diverged { .. })));
+}
