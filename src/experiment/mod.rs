@@ -51,6 +51,8 @@ pub mod waves;
 pub use config::Config;
 pub use config_source::ConfigSource;
 pub use error::ConfigError;
-pub use runner::{RunResult, run_trials, run_trials_with, write_run};
+pub use runner::{RunResult, run_trials, run_trials_until_cancelled, run_trials_with, write_run};
 pub use sweep::{Sweep, SweepRun, SweepSummary};
-pub use trial::{CurvePoint, TrialResult, run_trial, run_trial_keeping_model};
+pub use trial::{
+    CurvePoint, TrialResult, run_trial, run_trial_keeping_model, run_trial_until_cancelled,
+};

@@ -1,5 +1,6 @@
 //! One online trial: an online learner run for the configured samples, evaluated along the way.
 
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Instant;
 
 use super::config::Config;
@@ -48,11 +49,12 @@ impl Config {
 /// Runs online trial `trial` of `config`: errors at sample 0, every `eval_every_samples` and
 /// the last, or up to where its `stop` rule ends it; `progress` is told the samples since it was last called. Each curve point's
 /// epoch is its sample count, online learning having no epochs. With the result, the model
-/// learned by the end.
+/// learned by the end. Once `cancel` is set it ends at the next evaluation.
 pub fn run_online_trial(
     config: &Config,
     trial: usize,
     progress: &(dyn Fn(u64) + Sync),
+    cancel: &AtomicBool,
 ) -> (TrialResult, LearnedModel) {
     let start = Instant::now();
     let total = config.trial_length();
@@ -68,7 +70,7 @@ pub fn run_online_trial(
     };
     let mut curve = vec![point(&learner, learner.error())];
     let mut diverged_at = None;
-    while learner.samples() < total {
+    while learner.samples() < total && !cancel.load(Ordering::Relaxed) {
         let chunk = every.min(total - learner.samples());
         learner.run(chunk);
         progress(chunk);

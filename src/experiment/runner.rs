@@ -1,6 +1,7 @@
 //! Runs a config's trials in parallel and writes `config.toml`, `curves.csv`, each trial's model
 //! file and `summary.json`.
 
+use std::sync::atomic::AtomicBool;
 use std::time::Instant;
 
 use super::budget::trials_at_once;
@@ -9,7 +10,7 @@ use super::learning::Learning;
 use super::output::{Summary, curves_csv};
 use super::output_dir::OutputDir;
 use super::output_files::{RUN_FILES, trial_model_file};
-use super::trial::{TrialResult, run_trial_keeping_model};
+use super::trial::{TrialResult, run_trial_until_cancelled};
 use super::waves::map_in_waves;
 use crate::engine::LearnedModel;
 use crate::ik::{IkModel, ModelError};
@@ -34,12 +35,25 @@ pub fn run_trials_with(
     reachable_share: Option<f64>,
     progress: &(dyn Fn(u64) + Sync),
 ) -> RunResult {
+    let never = AtomicBool::new(false);
+    run_trials_until_cancelled(config, reachable_share, progress, &never)
+}
+
+/// [`run_trials_with`] for a caller that may stop it: once `cancel` is set every trial ends at
+/// its next evaluation, and trials not yet begun end at epoch 0. The result is then the
+/// trials as far as they got; `cancel` says whether it was set.
+pub fn run_trials_until_cancelled(
+    config: &Config,
+    reachable_share: Option<f64>,
+    progress: &(dyn Fn(u64) + Sync),
+    cancel: &AtomicBool,
+) -> RunResult {
     let start = Instant::now();
     let trials: Vec<usize> = (0..config.trials).collect();
     let at_once = trials_at_once(config.epoch_values());
     let (trials, models): (Vec<TrialResult>, Vec<LearnedModel>) =
         map_in_waves(&trials, at_once, |&trial| {
-            run_trial_keeping_model(config, trial, progress)
+            run_trial_until_cancelled(config, trial, progress, cancel)
         })
         .into_iter()
         .unzip();

@@ -1,5 +1,6 @@
 //! One trial: a learner run for the configured epochs, evaluated along the way.
 
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Instant;
 
 pub use super::curve::{CurvePoint, TrialResult};
@@ -22,8 +23,22 @@ pub fn run_trial_keeping_model(
     trial: usize,
     progress: &(dyn Fn(u64) + Sync),
 ) -> (TrialResult, LearnedModel) {
+    run_trial_until_cancelled(config, trial, progress, &NEVER_CANCELLED)
+}
+
+/// Never set: a trial that runs to its end.
+static NEVER_CANCELLED: AtomicBool = AtomicBool::new(false);
+
+/// [`run_trial_keeping_model`] that ends at the first evaluation after `cancel` is set, its
+/// curve and model as they are by then.
+pub fn run_trial_until_cancelled(
+    config: &Config,
+    trial: usize,
+    progress: &(dyn Fn(u64) + Sync),
+    cancel: &AtomicBool,
+) -> (TrialResult, LearnedModel) {
     if config.learning == Learning::Online {
-        return run_online_trial(config, trial, progress);
+        return run_online_trial(config, trial, progress, cancel);
     }
     let start = Instant::now();
     let mut learner =
@@ -36,7 +51,7 @@ pub fn run_trial_keeping_model(
         elapsed_secs: start.elapsed().as_secs_f64(),
     }];
     let mut diverged_at = None;
-    while learner.epoch() < config.epochs {
+    while learner.epoch() < config.epochs && !cancel.load(Ordering::Relaxed) {
         let chunk = config.eval_every.min(config.epochs - learner.epoch());
         let outcome = learner.run(chunk);
         progress(chunk);
