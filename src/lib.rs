@@ -34,7 +34,8 @@
 //! - `figures`: the paper's figures as PNG / SVG plots with their data, and the report.
 //!
 //! The last three need the default feature `app`; without it the library is the engine and the
-//! experiments and the IK alone, with no GPU, window or plotting dependency.
+//! experiments and the IK alone, with no GPU, window or plotting dependency. The feature
+//! `render` alone brings `render` without the window, the command line or the figures.
 
 #[cfg(feature = "app")]
 pub mod app;
@@ -43,5 +44,5 @@ pub mod experiment;
 #[cfg(feature = "app")]
 pub mod figures;
 pub mod ik;
-#[cfg(feature = "app")]
+#[cfg(feature = "render")]
 pub mod render;
