@@ -4,6 +4,7 @@
 
 mod arrays;
 mod ask_tell;
+mod bench;
 mod config;
 mod errors;
 #[cfg(feature = "render")]
@@ -27,6 +28,7 @@ fn _babble(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(config::keys, m)?)?;
     m.add_function(wrap_pyfunction!(config::presets, m)?)?;
     m.add_function(wrap_pyfunction!(run::run, m)?)?;
+    m.add_function(wrap_pyfunction!(bench::rust_ik_seconds_per_target, m)?)?;
     m.add_class::<config::PyConfig>()?;
     m.add_class::<run::PyRunResult>()?;
     m.add_class::<model::PyModel>()?;
