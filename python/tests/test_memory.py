@@ -66,3 +66,17 @@ def test_ask_tell():
         learner.tell(robot.fk(learner.ask()))
 
     assert growth_bytes(call) < 4 << 20
+
+
+def test_frames():
+    pytest.importorskip("babble._babble").Frame  # built with frames
+    learner = babble.Learner(babble.Config("fig7-height"))
+    learner.run(5)
+    try:
+        learner.render(width=48, height=32)
+    except RuntimeError as e:
+        from conftest import required
+
+        required(f"an adapter to draw with ({e})")
+    # Each frame holds 48 × 32 × 4 bytes and its PNG; the renderer is kept between them.
+    assert growth_bytes(lambda: learner.render(width=48, height=32).to_png()) < 8 << 20
