@@ -5,8 +5,8 @@ use std::path::PathBuf;
 use std::sync::Arc;
 
 use babble::ik::{IkModel, RefineOptions, SolveScratch};
-use numpy::PyArray1;
 use numpy::ndarray::Array2;
+use numpy::{PyArray1, PyArray2, PyArrayDyn, PyArrayMethods};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
@@ -78,14 +78,22 @@ impl PyModel {
     fn ik<'py>(&self, py: Python<'py>, x: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
         let targets = self.targets(x, "x")?;
         let m = self.model.joints();
-        let model = Arc::clone(&self.model);
-        let values = targets.values;
-        let q = py.detach(move || {
-            let mut q = vec![0.0; values.len() / model.inputs().max(1) * m];
-            model.solve_batch(&values, &mut q, &mut SolveScratch::default());
-            q
-        });
-        matrix(py, q, targets.count, m, targets.single)
+        // Written in place into numpy's own allocation, which takes large arrays in huge
+        // pages: far fewer page faults than a fresh Vec of the same size.
+        let q = if targets.single {
+            PyArray1::<f64>::zeros(py, m, false).into_any()
+        } else {
+            PyArray2::<f64>::zeros(py, [targets.count, m], false).into_any()
+        };
+        {
+            let q = q.cast::<PyArrayDyn<f64>>()?;
+            let mut q = q.readwrite();
+            let out = q.as_slice_mut()?;
+            let model = Arc::clone(&self.model);
+            let values = targets.values;
+            py.detach(move || solve_rows(&model, &values, out));
+        }
+        Ok(q)
     }
 
     /// Where the effector arrives at joint values `q` (N, m): an (N, n) array of the observed
@@ -156,7 +164,7 @@ impl PyModel {
                 Some(q) => q,
                 None => {
                     let mut q = vec![0.0; count * m];
-                    model.solve_batch(&values, &mut q, &mut SolveScratch::default());
+                    solve_rows(&model, &values, &mut q);
                     q
                 }
             };
@@ -275,6 +283,23 @@ impl PyModel {
             self.learned_for(),
             100.0 * self.error_m()
         )
+    }
+}
+
+/// Targets solved a block at a time: the solver's working memory (the conditioned targets, the
+/// features) then stays the size of a block, in cache, however many targets there are. Each
+/// row's answer is the same bits in any block.
+const SOLVE_BLOCK_ROWS: usize = 4096;
+
+/// g(x*) for every target of `targets` into `q`, as `IkModel::solve_batch` gives them.
+pub fn solve_rows(model: &IkModel, targets: &[f64], q: &mut [f64]) {
+    let (n, m) = (model.inputs(), model.joints());
+    let mut scratch = SolveScratch::default();
+    for (x, q) in targets
+        .chunks(SOLVE_BLOCK_ROWS * n)
+        .zip(q.chunks_mut(SOLVE_BLOCK_ROWS * m))
+    {
+        model.solve_batch(x, q, &mut scratch);
     }
 }
 
