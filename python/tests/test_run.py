@@ -56,7 +56,7 @@ def test_bad_run_keys_are_config_errors(position_config):
 
 
 def test_the_gil_is_released_while_trials_run():
-    config = babble.Config("ur5", epochs=4000)
+    config = babble.Config("ur5", epochs=10_000)
     count = 0
     stop = threading.Event()
 
