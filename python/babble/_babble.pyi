@@ -185,11 +185,11 @@ class Frame:
     def save(self, path: Path) -> None: ...
 
 class Learner:
-    """One batch trial stepped from Python."""
+    """One trial stepped from Python: a step is an epoch, or one sample of online learning."""
 
     def __init__(self, config: Config, *, trial: int = 0) -> None: ...
     def run(self, epochs: int) -> None:
-        """Runs more epochs with the GIL released; Ctrl-C stops it."""
+        """Runs more epochs (samples, online) with the GIL released; Ctrl-C stops it."""
     @property
     def epoch(self) -> int: ...
     @property

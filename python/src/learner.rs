@@ -1,11 +1,11 @@
-//! `babble.Learner`: one batch trial stepped from Python, its model and its frames, for
-//! notebooks. The learner lives on a thread of its own (it is not `Send`) and each method
+//! `babble.Learner`: one trial stepped from Python, its model and its frames, for notebooks.
+//! A step is an epoch, or one sample of online learning. The learner lives on a thread of its own (it is not `Send`) and each method
 //! hands it a job, waiting with the GIL released.
 
 use std::sync::mpsc;
 
 use babble::experiment::Config;
-use babble::experiment::record::RecordedTrial;
+use babble::experiment::stepped_trial::SteppedTrial;
 use babble::ik::IkModel;
 use pyo3::exceptions::PyRuntimeError;
 use pyo3::prelude::*;
@@ -14,9 +14,9 @@ use crate::config::PyConfig;
 use crate::errors::{config_error, model_error};
 use crate::model::PyModel;
 
-type Job = Box<dyn FnOnce(&mut RecordedTrial) + Send>;
+type Job = Box<dyn FnOnce(&mut SteppedTrial) + Send>;
 
-/// Trial `trial` of a batch config, stepped by `run`.
+/// Trial `trial` of a config, stepped by `run`.
 #[pyclass(name = "Learner", module = "babble", frozen)]
 pub struct PyLearner {
     config: Config,
@@ -24,15 +24,15 @@ pub struct PyLearner {
     jobs: mpsc::Sender<Job>,
 }
 
-/// Epochs run between checks for Ctrl-C.
-const EPOCHS_BETWEEN_SIGNAL_CHECKS: u64 = 10;
+/// Steps (epochs, or samples online) run between checks for Ctrl-C.
+const STEPS_BETWEEN_SIGNAL_CHECKS: u64 = 10;
 
 impl PyLearner {
     /// `job` run on the learner's thread, waited for with the GIL released.
     fn call<R: Send + 'static>(
         &self,
         py: Python<'_>,
-        job: impl FnOnce(&mut RecordedTrial) -> R + Send + 'static,
+        job: impl FnOnce(&mut SteppedTrial) -> R + Send + 'static,
     ) -> PyResult<R> {
         let (answer_tx, answer_rx) = mpsc::channel();
         self.jobs
@@ -50,17 +50,14 @@ impl PyLearner {
 impl PyLearner {
     #[new]
     #[pyo3(signature = (config, *, trial = 0))]
-    fn new(py: Python<'_>, config: &PyConfig, trial: usize) -> PyResult<Self> {
+    fn new(config: &PyConfig, trial: usize) -> PyResult<Self> {
         let config = config.config.clone();
-        config
-            .refuse_online("babble.Learner")
-            .map_err(|e| config_error(py, e))?;
         let (jobs, queue) = mpsc::channel::<Job>();
         let own = config.clone();
         std::thread::Builder::new()
             .name("babble learner".into())
             .spawn(move || {
-                let mut recorded = RecordedTrial::new(&own, trial as u64);
+                let mut recorded = SteppedTrial::new(&own, trial as u64);
                 // Ends when the Python object, and with it the sender, goes.
                 for job in queue {
                     job(&mut recorded);
@@ -74,15 +71,15 @@ impl PyLearner {
         })
     }
 
-    /// Runs `epochs` more epochs (fewer if the model diverges) with the GIL released; Ctrl-C
-    /// stops it within a few epochs, the learner as far as it got.
+    /// Runs `epochs` more epochs (samples, online; fewer if the model diverges) with the GIL
+    /// released; Ctrl-C stops it within a few steps, the learner as far as it got.
     fn run(&self, py: Python<'_>, epochs: u64) -> PyResult<()> {
-        let end = self.call(py, move |t| t.epoch().saturating_add(epochs))?;
+        let end = self.call(py, move |t| t.steps().saturating_add(epochs))?;
         loop {
             let more = self.call(py, move |t| {
-                let next = (t.epoch() + EPOCHS_BETWEEN_SIGNAL_CHECKS).min(end);
+                let next = (t.steps() + STEPS_BETWEEN_SIGNAL_CHECKS).min(end);
                 t.advance_to(next);
-                t.epoch() < end && t.learner().diverged_at().is_none()
+                t.steps() < end && t.diverged_at().is_none()
             })?;
             if !more {
                 break;
@@ -92,22 +89,22 @@ impl PyLearner {
         self.call(py, |t| t.record_now())
     }
 
-    /// Epochs run so far.
+    /// Epochs run so far (samples, online).
     #[getter]
     fn epoch(&self, py: Python<'_>) -> PyResult<u64> {
-        self.call(py, |t| t.epoch())
+        self.call(py, |t| t.steps())
     }
 
     /// The mean error over X*'s lattice now, metres.
     #[getter]
     fn error_m(&self, py: Python<'_>) -> PyResult<f64> {
-        self.call(py, |t| t.learner().error().mean_m)
+        self.call(py, |t| t.snapshot().error.mean_m)
     }
 
-    /// The epoch at which the model became non-finite, or None.
+    /// The epoch (sample, online) at which the model became non-finite, or None.
     #[getter]
     fn diverged_at(&self, py: Python<'_>) -> PyResult<Option<u64>> {
-        self.call(py, |t| t.learner().diverged_at())
+        self.call(py, |t| t.diverged_at())
     }
 
     /// The model as it is now, as a model file holds it.
@@ -117,8 +114,7 @@ impl PyLearner {
         let trial = self.trial;
         let model = self
             .call(py, move |t| {
-                let learner = t.learner();
-                IkModel::from_learned(&config, learner.model(), trial, learner.epoch())
+                IkModel::from_learned(&config, &t.snapshot().model, trial, t.steps())
             })?
             .map_err(model_error)?;
         Ok(PyModel::new(model))
@@ -167,7 +163,7 @@ impl PyLearner {
     }
 
     fn __repr__(&self, py: Python<'_>) -> PyResult<String> {
-        let (epoch, error_m) = self.call(py, |t| (t.epoch(), t.learner().error().mean_m))?;
+        let (epoch, error_m) = self.call(py, |t| (t.steps(), t.snapshot().error.mean_m))?;
         Ok(format!(
             "<babble.Learner trial {} at epoch {epoch}, error {:.2} cm>",
             self.trial,

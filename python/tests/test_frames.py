@@ -57,6 +57,12 @@ def test_bad_frame_options(learner):
         learner.render(reach=[0.1, 0.2])
 
 
-def test_online_configs_are_refused():
-    with pytest.raises(babble.ConfigError, match="batch"):
-        babble.Learner(babble.Config("fig8-position", learning="online"))
+def test_an_online_learner_steps_samples_and_draws_its_map():
+    learner = babble.Learner(babble.Config("fig8-position", learning="online", learning_rate=0.5))
+    start = learner.error_m
+    learner.run(3000)
+    assert learner.epoch == 3000
+    assert learner.error_m < start
+    assert learner.model.kind == "llm"
+    frame = learner.render(width=320, height=200)
+    assert frame.array.shape == (200, 320, 4)
