@@ -3,6 +3,7 @@
 
 use crate::engine::Snapshot;
 use crate::render::FrameOptions;
+use crate::render::views::error_axis::ErrorScale;
 
 use super::joint_view_picker;
 
@@ -22,6 +23,17 @@ pub fn show(ui: &mut egui::Ui, options: &mut FrameOptions, snap: &Snapshot) {
         &mut options.show_legend,
         "legends (L): what each mark means",
     );
+    let mut log_error = options.error_scale == ErrorScale::Log;
+    if ui
+        .checkbox(&mut log_error, "log error axis (off: linear)")
+        .on_hover_text("A log axis shows the tuning stage's slow decrease; linear, the drop")
+        .changed()
+    {
+        options.error_scale = match log_error {
+            true => ErrorScale::Log,
+            false => ErrorScale::Linear,
+        };
+    }
     ui.label("keys: H lists them; P presents; 1 2 3 one view");
     joint_view_picker::show(
         ui,

@@ -6,6 +6,7 @@ use std::sync::Arc;
 use super::scene3d::CameraChoice;
 use super::style::Rgba;
 use super::views::curve_overlays::{ComparedCurve, CurveMark, GhostCurve};
+use super::views::error_axis::ErrorScale;
 use super::views::reach_marks::ReachRequest;
 use super::views::view_box_2d::ViewBox2d;
 use crate::engine::Snapshot;
@@ -43,6 +44,8 @@ pub struct FrameOptions {
     pub note: Option<String>,
     /// The estimate before the epoch's update, drawn in grey beside the one after it.
     pub estimate_before: Option<Arc<Snapshot>>,
+    /// How the learning curve's error axis is scaled.
+    pub error_scale: ErrorScale,
 }
 
 impl FrameOptions {
@@ -71,6 +74,7 @@ impl Default for FrameOptions {
             sample_colour: None,
             note: None,
             estimate_before: None,
+            error_scale: ErrorScale::default(),
         }
     }
 }
@@ -113,6 +117,11 @@ impl JointView {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_error_axis_is_logarithmic_unless_asked_otherwise() {
+        assert_eq!(FrameOptions::default().error_scale, ErrorScale::Log);
+    }
 
     #[test]
     fn auto_is_the_pair_for_two_joints_and_the_usage_otherwise() {

@@ -12,6 +12,8 @@ pub struct Plot {
     pub y: (f64, f64),
     /// x is drawn on a log10 scale (x must then be > 0).
     pub log_x: bool,
+    /// y is drawn on a log10 scale (y must then be > 0).
+    pub log_y: bool,
 }
 
 impl Plot {
@@ -25,6 +27,7 @@ impl Plot {
             x,
             y,
             log_x: false,
+            log_y: false,
         }
     }
 
@@ -37,9 +40,18 @@ impl Plot {
         }
     }
 
+    fn fy(&self, y: f64) -> f64 {
+        if self.log_y {
+            let (a, b) = (self.y.0.log10(), self.y.1.log10());
+            (y.max(self.y.0).log10() - a) / (b - a)
+        } else {
+            (y - self.y.0) / (self.y.1 - self.y.0)
+        }
+    }
+
     pub fn to_screen(&self, x: f64, y: f64) -> Pos2 {
         let fx = self.fx(x);
-        let fy = (y - self.y.0) / (self.y.1 - self.y.0);
+        let fy = self.fy(y);
         pos2(
             self.rect.left() + (fx as f32) * self.rect.width(),
             self.rect.bottom() - (fy as f32) * self.rect.height(),
@@ -73,6 +85,15 @@ impl Plot {
         self.x_title(painter, x_title);
     }
 
+    /// Ticks at the given y values with their labels, and the y title: for axes that choose
+    /// their own ticks.
+    pub fn y_axis_labelled(&self, painter: &Painter, ticks: &[(f64, String)], y_title: &str) {
+        for (t, label) in ticks {
+            self.y_tick(painter, *t, label);
+        }
+        self.y_title(painter, y_title);
+    }
+
     fn frame(&self, painter: &Painter) {
         painter.rect_stroke(self.rect, 0.0, axis_stroke(), egui::StrokeKind::Outside);
     }
@@ -98,16 +119,20 @@ impl Plot {
 
     fn y_ticks(&self, painter: &Painter) {
         for t in nice_ticks(self.y, 6) {
-            let p = self.to_screen(self.x.0, t);
-            painter.line_segment([p, p - egui::vec2(4.0, 0.0)], axis_stroke());
-            painter.text(
-                p - egui::vec2(6.0, 0.0),
-                Align2::RIGHT_CENTER,
-                format_tick(t, false),
-                style::font(11.0),
-                style::TEXT,
-            );
+            self.y_tick(painter, t, &format_tick(t, false));
         }
+    }
+
+    fn y_tick(&self, painter: &Painter, t: f64, label: &str) {
+        let p = self.to_screen(self.x.0, t);
+        painter.line_segment([p, p - egui::vec2(4.0, 0.0)], axis_stroke());
+        painter.text(
+            p - egui::vec2(6.0, 0.0),
+            Align2::RIGHT_CENTER,
+            label,
+            style::font(11.0),
+            style::TEXT,
+        );
     }
 
     fn x_title(&self, painter: &Painter, title: &str) {

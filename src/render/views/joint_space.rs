@@ -188,6 +188,7 @@ pub fn paint(cx: ViewContext<'_>) {
             x: axes[0].range,
             y: axes[1].range,
             log_x: false,
+            log_y: false,
         };
         (plot, axes)
     };

@@ -100,6 +100,7 @@ pub fn paint(cx: ViewContext<'_>) {
         x: value_range(&limits, &uses, &spread),
         y: (0.0, 1.0),
         log_x: false,
+        log_y: false,
     };
     back.rect_around(rect, plot.rect, style::PANEL);
     // A tick about every 60 points: −3 … 3 rad or halves of the normalised range on a frame.

@@ -1,11 +1,13 @@
-//! Learning curve: performance error (cm) against epochs on a log axis, the current epoch
-//! marked, and the stages of II-E shaded (rule in `engine::stages`); in the window, also the
+//! Learning curve: performance error against epochs, both on log axes by default (the error
+//! linear on request), the current epoch marked, and the stages of II-E shaded (rule in
+//! `engine::stages`) where the error falls; in the window, also the
 //! run before the last restart as a grey ghost, where a setting changed, and in compare mode
 //! the other learner's curve on the same axes.
 
 use egui::Rect;
 
 use super::curve_overlays::{ComparedCurve, CurveSteps};
+use super::error_axis::{self, ErrorScale};
 use super::legend::{self, Corner, Entry, Swatch};
 use super::view_context::ViewContext;
 use crate::engine::PerformanceError;
@@ -37,9 +39,11 @@ pub fn paint(cx: ViewContext<'_>) {
     let own_x = |t: u64| own.x(t, on_samples).unwrap_or(t as f64);
     let stages = StageBounds::detect(&snap.history);
     let stage = stages.stage_at(snap.epoch);
-    let title = match on_samples {
-        true => "Learning curve · online, sample by sample".to_string(),
-        false => format!("Learning curve · stage: {}", stage.name()),
+    let staged = !on_samples && !error_rises(&snap.history);
+    let title = match (on_samples, staged) {
+        (true, _) => "Learning curve · online, sample by sample".to_string(),
+        (false, true) => format!("Learning curve · stage: {}", stage.name()),
+        (false, false) => "Learning curve · the error rises: no stages".to_string(),
     };
     super::panel_title(fg, rect, title);
     let last_x = |steps: CurveSteps, points: &[(u64, PerformanceError)]| {
@@ -53,31 +57,47 @@ pub fn paint(cx: ViewContext<'_>) {
         .max(ghost.map_or(0.0, |g| last_x(g.steps, ghost_points)))
         .max(compared.map_or(0.0, |c| last_x(c.steps, compared_points)));
     let x_max = (last_epoch * 1.2).max(10.0);
-    let top_cm = snap
-        .history
-        .iter()
-        .chain(ghost_points)
-        .chain(compared_points)
-        .map(|(_, e)| 100.0 * e.mean_m)
-        .filter(|e| e.is_finite())
-        .fold(1.0, f64::max);
+    let errors_cm = || {
+        snap.history
+            .iter()
+            .chain(ghost_points)
+            .chain(compared_points)
+            .filter(|(t, _)| *t >= 1)
+            .map(|(_, e)| 100.0 * e.mean_m)
+            .filter(|e| e.is_finite())
+    };
+    let top_cm = errors_cm().fold(1.0, f64::max);
     let area = Rect::from_min_max(
         rect.min + egui::vec2(58.0, 50.0),
         rect.max - egui::vec2(16.0, 40.0),
     );
+    let log_error = opts.error_scale == ErrorScale::Log;
+    let y = match log_error {
+        true => {
+            let positive = || errors_cm().filter(|e| *e > 0.0);
+            let low = positive().fold(f64::INFINITY, f64::min);
+            let high = positive().fold(0.0, f64::max);
+            match low.is_finite() {
+                true => error_axis::log_range_cm(low, high),
+                false => error_axis::log_range_cm(0.1, 1.0),
+            }
+        }
+        false => (0.0, 1.08 * top_cm),
+    };
     let plot = Plot {
         rect: area,
         x: (1.0, x_max),
-        y: (0.0, 1.08 * top_cm),
+        y,
         log_x: true,
+        log_y: log_error,
     };
     back.rect_around(rect, plot.rect, style::PANEL);
 
     // Stage shading (the stages are batch learning's, by epoch).
     let bounds = [Some(1), stages.expansion_from, stages.tuning_from, None];
-    let shaded = match on_samples {
-        true => &[][..],
-        false => &[Stage::Orientation, Stage::Expansion, Stage::Tuning][..],
+    let shaded = match staged {
+        false => &[][..],
+        true => &[Stage::Orientation, Stage::Expansion, Stage::Tuning][..],
     };
     for (k, stage) in shaded.iter().enumerate() {
         let Some(from) = bounds[k] else { continue };
@@ -146,7 +166,14 @@ pub fn paint(cx: ViewContext<'_>) {
         true => "samples",
         false => "epoch",
     };
-    plot.axes(fg, x_title, "error (cm)");
+    match log_error {
+        true => {
+            let decade_pt = plot.rect.height() / (plot.y.1 / plot.y.0).log10() as f32;
+            plot.x_axis(fg, x_title, 6);
+            plot.y_axis_labelled(fg, &error_axis::log_ticks_cm(plot.y, decade_pt), "error");
+        }
+        false => plot.axes(fg, x_title, "error (cm)"),
+    }
     let legend_drawn = opts.show_legend && {
         let error = "error: mean |f(g(x*)) − x*| on X* (cf. eq. 3)";
         let mut entries = match compared {
@@ -167,10 +194,18 @@ pub fn paint(cx: ViewContext<'_>) {
                     false => "sample shown (batch: epochs × an epoch's samples)",
                 },
             )),
-            false => entries.extend([
-                Entry::new(Swatch::Upright(style::CURRENT_EPOCH, 1.5), "epoch shown"),
-                Entry::new(Swatch::Stages, "stages: orientation · expansion · tuning"),
-            ]),
+            false => {
+                entries.push(Entry::new(
+                    Swatch::Upright(style::CURRENT_EPOCH, 1.5),
+                    "epoch shown",
+                ));
+                if staged {
+                    entries.push(Entry::new(
+                        Swatch::Stages,
+                        "stages: orientation · expansion · tuning",
+                    ));
+                }
+            }
         }
         if let Some(g) = ghost {
             entries.push(Entry::new(
@@ -203,6 +238,24 @@ pub fn paint(cx: ViewContext<'_>) {
         }
     }
 }
+
+/// Whether the error has risen over the run (as it does under motor babbling): the
+/// stages of II-E describe a falling error, and shading them on a rising one misleads.
+pub fn error_rises(history: &[(u64, PerformanceError)]) -> bool {
+    let mut finite = history
+        .iter()
+        .map(|(_, e)| e.mean_m)
+        .filter(|e| e.is_finite());
+    let first = finite.next();
+    match (first, finite.last()) {
+        (Some(first), Some(last)) => last > RISEN_ABOVE_START * first,
+        _ => false,
+    }
+}
+
+/// The latest error above this many times the first counts as risen: orientation's small
+/// wobbles do not.
+const RISEN_ABOVE_START: f64 = 1.1;
 
 /// Room a band's label leaves at its left edge.
 const BAND_LABEL_INSET_PT: f32 = 4.0;

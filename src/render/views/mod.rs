@@ -3,6 +3,7 @@
 
 pub mod curve_overlays;
 pub mod drawn;
+pub mod error_axis;
 pub mod header;
 pub mod joint_space;
 pub mod joint_usage;

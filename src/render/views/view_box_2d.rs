@@ -38,6 +38,7 @@ impl ViewBox2d {
             x: (cx - half(fitted.x), cx + half(fitted.x)),
             y: (cy - half(fitted.y), cy + half(fitted.y)),
             log_x: false,
+            log_y: false,
         }
     }
 
@@ -80,6 +81,7 @@ mod tests {
             x: (-1.0, 1.0),
             y: (-1.0, 1.0),
             log_x: false,
+            log_y: false,
         }
     }
 
