@@ -12,6 +12,11 @@ use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
 
 fn window(preset: &str, sets: &[&str]) -> Harness<'static, BabbleApp> {
+    window_sized(preset, sets, [1280.0, 800.0])
+}
+
+/// A window `size` points large (tall enough, the whole panel is on screen for the pointer).
+fn window_sized(preset: &str, sets: &[&str], size: [f32; 2]) -> Harness<'static, BabbleApp> {
     let config = ConfigSource::preset(preset, sets).load().expect("preset");
     let options = WindowOptions {
         speed: Speed::Max,
@@ -19,7 +24,7 @@ fn window(preset: &str, sets: &[&str]) -> Harness<'static, BabbleApp> {
     };
     let app = BabbleApp::new(config, options, |_| {});
     Harness::builder()
-        .with_size([1280.0, 800.0])
+        .with_size(size)
         .build_ui_state(|ui, app: &mut BabbleApp| app.ui(ui), app)
 }
 
@@ -54,4 +59,30 @@ fn the_error_axis_is_logarithmic_at_first_and_the_panel_makes_it_linear() {
     harness.get_by_label("log error axis (off: linear)").click();
     harness.step();
     assert_eq!(scale(&harness), ErrorScale::Linear);
+}
+
+#[test]
+fn after_a_new_task_the_old_runs_curve_is_not_drawn_on_the_new_axes() {
+    let mut harness = window_sized("fig7-height", &[], [1280.0, 1600.0]);
+    wait_for(&mut harness, |p| p.snapshot.epoch > 20);
+    harness
+        .get_by_role_and_label(egui::accesskit::Role::ComboBox, "task")
+        .click();
+    harness.step();
+    harness.step();
+    harness.get_by_label("position").click();
+    // The popup closes over the next frames; until then it takes the next click.
+    for _ in 0..3 {
+        harness.step();
+    }
+    harness.get_by_label("Restart with them").click();
+    wait_for(&mut harness, |p| {
+        p.config.task == babble::engine::Task::Position && p.snapshot.epoch > 2
+    });
+    a_few_frames(&mut harness);
+    let options = harness.state().frame_options();
+    assert!(
+        options.ghost_curve.is_none(),
+        "the height run's curve is drawn under the position task's"
+    );
 }

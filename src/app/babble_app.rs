@@ -468,7 +468,7 @@ impl BabbleApp {
         }
         self.last_frame.number += 1;
         self.last_frame.epoch = snap.epoch;
-        self.curve_notes.apply_to(&mut self.options);
+        self.curve_notes.apply_to(&mut self.options, snap);
         self.options.compared_curve = None;
         let maximised = self.presentation.maximised;
         let number = self.last_frame.number;

@@ -1,9 +1,10 @@
 //! What the window's learning curve remembers across changes: the run before the last restart
-//! as a grey ghost, and the epochs at which a setting changed in this run, with what changed.
+//! as a grey ghost (while the run shown is comparable with it), and the epochs at which a
+//! setting changed in this run, with what changed.
 
 use std::sync::Arc;
 
-use crate::engine::Snapshot;
+use crate::engine::{Observation, Snapshot, Task};
 use crate::experiment::Config;
 use crate::render::FrameOptions;
 use crate::render::views::curve_overlays::{CurveMark, CurveSteps, GhostCurve};
@@ -15,8 +16,28 @@ const KEYS_WRITTEN: usize = 2;
 
 #[derive(Clone, Debug, Default)]
 pub struct CurveNotes {
-    ghost: Option<GhostCurve>,
+    ghost: Option<(GhostCurve, Problem)>,
     marks: Vec<CurveMark>,
+}
+
+/// What a run's errors measure: runs of the same task on the same robot, observing the same
+/// coordinates, share an error axis; others do not, and one's curve would only squash the
+/// other's.
+#[derive(Clone, Debug, PartialEq)]
+struct Problem {
+    task: Task,
+    observation: Observation,
+    robot: String,
+}
+
+impl Problem {
+    fn of(snap: &Snapshot) -> Self {
+        Self {
+            task: snap.params.task,
+            observation: snap.params.observation,
+            robot: snap.params.robot.name(),
+        }
+    }
 }
 
 impl CurveNotes {
@@ -24,11 +45,12 @@ impl CurveNotes {
     /// becomes the ghost, and this run has no changes yet.
     pub fn restarted(&mut self, previous: &Snapshot, why: String) {
         if previous.history.len() > 1 {
-            self.ghost = Some(GhostCurve {
+            let ghost = GhostCurve {
                 label: why,
                 history: Arc::from(previous.history.as_slice()),
                 steps: CurveSteps::of(previous),
-            });
+            };
+            self.ghost = Some((ghost, Problem::of(previous)));
         }
         self.marks.clear();
     }
@@ -48,9 +70,17 @@ impl CurveNotes {
         });
     }
 
-    /// Puts the ghost and the marks into the frame's options.
-    pub fn apply_to(&self, opts: &mut FrameOptions) {
-        opts.ghost_curve.clone_from(&self.ghost);
+    /// Puts the ghost and the marks into the frame's options for `shown`; a ghost of another
+    /// task, robot or observation is dropped.
+    pub fn apply_to(&mut self, opts: &mut FrameOptions, shown: &Snapshot) {
+        if self
+            .ghost
+            .as_ref()
+            .is_some_and(|(_, problem)| *problem != Problem::of(shown))
+        {
+            self.ghost = None;
+        }
+        opts.ghost_curve = self.ghost.as_ref().map(|(ghost, _)| ghost.clone());
         opts.curve_marks.clone_from(&self.marks);
     }
 }
@@ -117,17 +147,43 @@ mod tests {
         let mut notes = CurveNotes::default();
         notes.changed(12, &config, &load(&["variations=7"]));
         let mut opts = FrameOptions::default();
-        notes.apply_to(&mut opts);
+        notes.apply_to(&mut opts, &trial.snapshot());
         assert_eq!(opts.curve_marks.len(), 1);
         assert_eq!(opts.curve_marks[0].epoch, 12);
         assert_eq!(opts.curve_marks[0].text, "variations = 7");
         assert!(opts.ghost_curve.is_none());
 
         notes.restarted(&trial.snapshot(), "before the reset".into());
-        notes.apply_to(&mut opts);
+        notes.apply_to(&mut opts, &trial.snapshot());
         assert!(opts.curve_marks.is_empty());
         let ghost = opts.ghost_curve.expect("a ghost");
         assert_eq!(ghost.label, "before the reset");
         assert_eq!(&ghost.history[..], &trial.snapshot().history[..]);
+    }
+
+    #[test]
+    fn the_ghost_of_another_task_robot_or_observation_is_dropped() {
+        let config = load(&[]);
+        let mut trial = crate::experiment::record::RecordedTrial::new(&config, 0);
+        trial.advance_to(10);
+        for other in [
+            ConfigSource::preset("fig8-position", &[])
+                .load()
+                .expect("valid"),
+            ConfigSource::preset("fig10-humanoid", &[])
+                .load()
+                .expect("valid"),
+            load(&["observe=[\"x\"]"]),
+        ] {
+            let shown = crate::experiment::record::RecordedTrial::new(&other, 0).snapshot();
+            let mut notes = CurveNotes::default();
+            notes.restarted(&trial.snapshot(), "before the new task".into());
+            let mut opts = FrameOptions::default();
+            notes.apply_to(&mut opts, &shown);
+            assert!(opts.ghost_curve.is_none(), "{:?}", other.task);
+            // Nor does it come back once a comparable run is shown again.
+            notes.apply_to(&mut opts, &trial.snapshot());
+            assert!(opts.ghost_curve.is_none());
+        }
     }
 }
