@@ -86,3 +86,35 @@ fn after_a_new_task_the_old_runs_curve_is_not_drawn_on_the_new_axes() {
         "the height run's curve is drawn under the position task's"
     );
 }
+
+/// The size on screen, pixels, of the views' tick labels.
+fn tick_px(harness: &Harness<'_, BabbleApp>) -> f32 {
+    babble::render::plot::TICK_PT * harness.ctx.pixels_per_point()
+}
+
+#[test]
+fn ticks_are_readable_at_first_and_b_scales_text_for_a_room() {
+    let mut harness = window("fig7-height", &[]);
+    a_few_frames(&mut harness);
+    assert!(tick_px(&harness) >= 12.0, "{} px", tick_px(&harness));
+    let before = tick_px(&harness);
+    harness.key_press(egui::Key::B);
+    a_few_frames(&mut harness);
+    assert!(
+        tick_px(&harness) >= 1.2 * before,
+        "B took the ticks from {before} to {} px",
+        tick_px(&harness)
+    );
+    // The panel keeps its share of the window.
+    let panel = harness
+        .get_by_role_and_label(egui::accesskit::Role::Slider, "text and line scale (B)")
+        .rect();
+    assert!(panel.right() <= 0.35 * harness.ctx.content_rect().width() + 1.0);
+    // The last step goes back to where it started.
+    for _ in 0..3 {
+        harness.key_press(egui::Key::B);
+        harness.step();
+    }
+    a_few_frames(&mut harness);
+    assert_eq!(tick_px(&harness), before);
+}

@@ -30,6 +30,7 @@ use super::presentation::Presentation;
 use super::probe::Probe;
 use super::rate_report::RateReport;
 use super::reach::ReachMode;
+use super::room_scale;
 use super::screenshots::Screenshots;
 use super::settings::Settings;
 use super::slow_motion_control::SlowMotionControl;
@@ -273,6 +274,7 @@ impl BabbleApp {
                 .frame(egui::Frame::NONE.inner_margin(8))
                 .resizable(true)
                 .default_size(300.0)
+                .max_size(room_scale::PANEL_SHARE_MAX * ui.ctx().content_rect().width())
                 .show(ui, |ui| {
                     let reset = status_strip::show(
                         ui,
@@ -364,6 +366,10 @@ impl BabbleApp {
                 KeyAction::SlowNext => self.slow_motion.next(),
                 KeyAction::SlowPrevious => self.slow_motion.previous(),
                 KeyAction::Help => self.presentation.help_open = !self.presentation.help_open,
+                KeyAction::RoomScale => {
+                    let zoom = room_scale::next(ctx.zoom_factor());
+                    ctx.set_zoom_factor(zoom);
+                }
                 KeyAction::Reach => {
                     self.reach.toggle(self.options.target.as_deref());
                     self.probe.clear(&mut self.options);

@@ -31,10 +31,12 @@ pub enum KeyAction {
     Reach,
     /// Reach mode in 3-D: the target one step away from the camera (-1: towards it).
     ReachDepth(i8),
+    /// Text and lines one step larger for a room (after the largest, back to 100%).
+    RoomScale,
 }
 
 /// Every key, its action and what the help says of it.
-pub const KEYS: [(Key, KeyAction, &str); 17] = [
+pub const KEYS: [(Key, KeyAction, &str); 18] = [
     (Key::Space, KeyAction::RunOrPause, "run / pause"),
     (Key::ArrowRight, KeyAction::Step, "one epoch, then pause"),
     (Key::R, KeyAction::Reset, "reset the learner"),
@@ -93,6 +95,11 @@ pub const KEYS: [(Key, KeyAction, &str); 17] = [
         Key::PageDown,
         KeyAction::ReachDepth(-1),
         "reach mode, 3-D: the target towards the camera",
+    ),
+    (
+        Key::B,
+        KeyAction::RoomScale,
+        "text and lines for a room: 100 → 125 → 150 → 175%",
     ),
     (Key::H, KeyAction::Help, "this list of keys"),
     (

@@ -12,10 +12,13 @@ pub fn show(ui: &mut egui::Ui, options: &mut FrameOptions, snap: &Snapshot) {
     let scaled = ui
         .add(
             egui::Slider::new(&mut scale, 0.5..=3.0)
-                .text("text and line scale")
+                .text("text and line scale (B)")
                 .custom_formatter(|v, _| format!("{:.0}%", 100.0 * v)),
         )
-        .on_hover_text("Ctrl + and Ctrl − do the same; Ctrl 0 goes back to 100%");
+        .on_hover_text(
+            "For a room: B steps through 100, 125, 150 and 175%; Ctrl + and Ctrl − \
+             step too; Ctrl 0 goes back to 100%",
+        );
     if scaled.changed() {
         ui.ctx().set_zoom_factor(scale);
     }

@@ -4,6 +4,9 @@ use egui::{Align2, Painter, Pos2, Rect, Stroke, pos2};
 
 use super::style;
 
+/// Tick labels' size, points: 12 px at 100%, readable at 1280×800.
+pub const TICK_PT: f32 = 12.0;
+
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Plot {
     /// The data area on screen, in points.
@@ -111,7 +114,7 @@ impl Plot {
                 p + egui::vec2(0.0, 5.0),
                 Align2::CENTER_TOP,
                 format_tick(t, self.log_x),
-                style::font(11.0),
+                style::font(TICK_PT),
                 style::TEXT,
             );
         }
@@ -130,7 +133,7 @@ impl Plot {
             p - egui::vec2(6.0, 0.0),
             Align2::RIGHT_CENTER,
             label,
-            style::font(11.0),
+            style::font(TICK_PT),
             style::TEXT,
         );
     }

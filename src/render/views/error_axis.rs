@@ -15,12 +15,17 @@ pub enum ErrorScale {
 const DECADE_PT_FOR_2_AND_5: f32 = 56.0;
 
 /// The log axis's range (cm) for errors between `low_cm` and `high_cm` (both > 0): a little
-/// room above, and down to the nearest 1, 2 or 5 × 10^k below, so some tick is always labelled.
+/// room around them, and further down to a 1, 2 or 5 × 10^k where none lies within, so some
+/// tick is always labelled.
 pub fn log_range_cm(low_cm: f64, high_cm: f64) -> (f64, f64) {
     let low = low_cm.min(high_cm);
-    let below = nice_at_or_below(low).min(low / 1.25);
+    let below = low / 1.25;
     let top = (high_cm * 1.25).max(below * 10f64.powf(0.5));
-    (below, top)
+    let nice = nice_at_or_below(top);
+    match nice >= below {
+        true => (below, top),
+        false => (nice_at_or_below(below), top),
+    }
 }
 
 /// The largest 1, 2 or 5 × 10^k at most `x` (> 0).

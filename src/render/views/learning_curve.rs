@@ -121,7 +121,7 @@ pub fn paint(cx: ViewContext<'_>) {
                 band.left_top() + egui::vec2(BAND_LABEL_INSET_PT, 3.0),
                 egui::Align2::LEFT_TOP,
                 label,
-                style::font(10.0),
+                style::font(BAND_LABEL_PT),
                 style::AXIS,
             );
         }
@@ -259,8 +259,10 @@ const RISEN_ABOVE_START: f64 = 1.1;
 
 /// Room a band's label leaves at its left edge.
 const BAND_LABEL_INSET_PT: f32 = 4.0;
-/// Width of one character of the band's 10-point labels, generously.
-const BAND_CHAR_PT: f32 = 6.0;
+/// The stage bands' names' size, points.
+const BAND_LABEL_PT: f32 = 12.0;
+/// Width of one character of the band's labels, generously.
+const BAND_CHAR_PT: f32 = 0.6 * BAND_LABEL_PT;
 
 /// A stage band's label for its width: the name where it fits, else its first letter (the
 /// legend and the panel name the stage in full), else nothing.
