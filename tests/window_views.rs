@@ -107,7 +107,7 @@ fn ticks_are_readable_at_first_and_b_scales_text_for_a_room() {
     );
     // The panel keeps its share of the window.
     let panel = harness
-        .get_by_role_and_label(egui::accesskit::Role::Slider, "text and line scale (B)")
+        .get_by_role_and_label(egui::accesskit::Role::Slider, "text and line scale")
         .rect();
     assert!(panel.right() <= 0.35 * harness.ctx.content_rect().width() + 1.0);
     // The last step goes back to where it started.
@@ -117,4 +117,41 @@ fn ticks_are_readable_at_first_and_b_scales_text_for_a_room() {
     }
     a_few_frames(&mut harness);
     assert_eq!(tick_px(&harness), before);
+}
+
+#[test]
+fn an_exports_confirmation_shows_next_to_its_button() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let mut harness = window_sized("fig7-height", &[], [1280.0, 1600.0]);
+    a_few_frames(&mut harness);
+    harness
+        .get_by_label("export folder")
+        .set_text_value_accesskit(dir.path().to_str().expect("utf-8"));
+    harness.step();
+    harness.get_by_label("Curves (CSV)").click_accesskit();
+    harness.step();
+    harness.step();
+    let button = harness.get_by_label("Curves (CSV)").rect();
+    let said = harness.get_by_label_contains("saved").rect();
+    assert!(
+        said.top() >= button.bottom() && said.top() - button.bottom() < 40.0,
+        "the confirmation at {said:?}, the button at {button:?}"
+    );
+}
+
+#[test]
+fn the_key_help_lists_the_mouse_gestures_and_the_room_scale() {
+    let mut harness = window("fig7-height", &[]);
+    a_few_frames(&mut harness);
+    harness.key_press(egui::Key::H);
+    a_few_frames(&mut harness);
+    for (gesture, what) in babble::app::mouse_help::GESTURES {
+        assert!(harness.query_by_label(gesture).is_some(), "{gesture}");
+        assert!(harness.query_by_label(what).is_some(), "{what}");
+    }
+    assert!(
+        harness
+            .query_by_label_contains("text and lines for a room")
+            .is_some()
+    );
 }

@@ -474,6 +474,9 @@ impl BabbleApp {
         }
         self.last_frame.number += 1;
         self.last_frame.epoch = snap.epoch;
+        if !ui.input(|i| i.pointer.any_down()) {
+            self.curve_notes.released();
+        }
         self.curve_notes.apply_to(&mut self.options, snap);
         self.options.compared_curve = None;
         let maximised = self.presentation.maximised;

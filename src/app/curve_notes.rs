@@ -18,6 +18,9 @@ const KEYS_WRITTEN: usize = 2;
 pub struct CurveNotes {
     ghost: Option<(GhostCurve, Problem)>,
     marks: Vec<CurveMark>,
+    /// While a slider is dragged: the settings before the drag began, so that the whole drag
+    /// is one mark (its last value), not one per value passed.
+    drag_from: Option<Config>,
 }
 
 /// What a run's errors measure: runs of the same task on the same robot, observing the same
@@ -53,21 +56,35 @@ impl CurveNotes {
             self.ghost = Some((ghost, Problem::of(previous)));
         }
         self.marks.clear();
+        self.drag_from = None;
     }
 
-    /// Settings went from `before` to `after` at `epoch`, keeping the model.
-    pub fn changed(&mut self, epoch: u64, before: &Config, after: &Config) {
-        let keys = changed_keys(before, after);
-        if keys.is_empty() {
-            return;
+    /// Settings went from `before` to `after` at `epoch`, keeping the model; `held`: the
+    /// pointer is still down (a drag goes on, and its next values join this mark).
+    pub fn changed(&mut self, epoch: u64, before: &Config, after: &Config, held: bool) {
+        let (from, epoch) = match (self.drag_from.take(), self.marks.pop()) {
+            (Some(from), Some(mark)) => (from, mark.epoch),
+            (_, mark) => {
+                self.marks.extend(mark);
+                (before.clone(), epoch)
+            }
+        };
+        let keys = changed_keys(&from, after);
+        if !keys.is_empty() {
+            if self.marks.len() == MAX_MARKS {
+                self.marks.remove(0);
+            }
+            self.marks.push(CurveMark {
+                epoch,
+                text: describe(&keys),
+            });
         }
-        if self.marks.len() == MAX_MARKS {
-            self.marks.remove(0);
-        }
-        self.marks.push(CurveMark {
-            epoch,
-            text: describe(&keys),
-        });
+        self.drag_from = (held && !keys.is_empty()).then_some(from);
+    }
+
+    /// The pointer was let go: the next change is a mark of its own.
+    pub fn released(&mut self) {
+        self.drag_from = None;
     }
 
     /// Puts the ghost and the marks into the frame's options for `shown`; a ghost of another
@@ -145,7 +162,7 @@ mod tests {
         let mut trial = crate::experiment::record::RecordedTrial::new(&config, 0);
         trial.advance_to(30);
         let mut notes = CurveNotes::default();
-        notes.changed(12, &config, &load(&["variations=7"]));
+        notes.changed(12, &config, &load(&["variations=7"]), false);
         let mut opts = FrameOptions::default();
         notes.apply_to(&mut opts, &trial.snapshot());
         assert_eq!(opts.curve_marks.len(), 1);
@@ -185,5 +202,35 @@ mod tests {
             notes.apply_to(&mut opts, &trial.snapshot());
             assert!(opts.ghost_curve.is_none());
         }
+    }
+
+    #[test]
+    fn a_drag_is_one_mark_of_its_last_value() {
+        let base = load(&[]);
+        let mut notes = CurveNotes::default();
+        let mut before = base.clone();
+        for (epoch, r) in [(10, "0.3"), (11, "0.4"), (12, "0.5")] {
+            let after = load(&[&format!("range_rad={r}")]);
+            notes.changed(epoch, &before, &after, true);
+            before = after;
+        }
+        let mut opts = FrameOptions::default();
+        let shown = crate::experiment::record::RecordedTrial::new(&base, 0).snapshot();
+        notes.apply_to(&mut opts, &shown);
+        assert_eq!(opts.curve_marks.len(), 1, "{:?}", opts.curve_marks);
+        assert_eq!(opts.curve_marks[0].epoch, 10);
+        assert_eq!(opts.curve_marks[0].text, "range_rad = 0.5");
+        // Let go, the next change is a mark of its own.
+        notes.released();
+        notes.changed(20, &before, &load(&["range_rad=0.6"]), true);
+        notes.apply_to(&mut opts, &shown);
+        assert_eq!(opts.curve_marks.len(), 2);
+        // A drag back to where it began leaves no mark.
+        notes.released();
+        let start = load(&["range_rad=0.6"]);
+        notes.changed(30, &start, &load(&["range_rad=0.7"]), true);
+        notes.changed(31, &load(&["range_rad=0.7"]), &start, true);
+        notes.apply_to(&mut opts, &shown);
+        assert_eq!(opts.curve_marks.len(), 2, "{:?}", opts.curve_marks);
     }
 }

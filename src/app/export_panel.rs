@@ -125,6 +125,10 @@ impl ExportPanel {
                 );
             }
         });
+        // Right under the buttons, where the eye is after a click.
+        if let Some(m) = message {
+            ui.label(m.as_str());
+        }
         let loaded = ui
             .horizontal(|ui| {
                 let label = ui.label("session file");
@@ -152,9 +156,6 @@ impl ExportPanel {
         {
             ui.ctx().copy_text(published.config.to_toml());
             *message = Some("copied the config (TOML) to the clipboard".into());
-        }
-        if let Some(m) = message {
-            ui.label(m.as_str());
         }
         loaded
     }

@@ -99,7 +99,7 @@ pub const KEYS: [(Key, KeyAction, &str); 18] = [
     (
         Key::B,
         KeyAction::RoomScale,
-        "text and lines for a room: 100 → 125 → 150 → 175%",
+        "text and lines for a room: 100, 125, 150, 175%, then back",
     ),
     (Key::H, KeyAction::Help, "this list of keys"),
     (

@@ -20,6 +20,7 @@ pub mod key_help;
 pub mod keys;
 pub mod learner_thread;
 pub mod model_start;
+pub mod mouse_help;
 pub mod online_controls;
 pub mod pace;
 pub mod presentation;

@@ -1,10 +1,11 @@
 //! How the window is arranged: presentation mode (no panel, no timeline), one view filling the
-//! frame (keys 1, 2, 3), and the list of keys (H) over it.
+//! frame (keys 1, 2, 3), and the list of keys and mouse gestures (H) over it.
 
 use crate::render::View;
 
 use super::camera_control;
 use super::keys;
+use super::mouse_help;
 
 #[derive(Default)]
 pub struct Presentation {
@@ -32,20 +33,33 @@ impl Presentation {
             .resizable(false)
             .anchor(egui::Align2::CENTER_CENTER, [0.0, 0.0])
             .show(ctx, |ui| {
-                egui::Grid::new("keys").striped(true).show(ui, |ui| {
-                    for (key, _, what) in keys::KEYS {
-                        ui.label(egui::RichText::new(keys::label(key)).strong());
-                        ui.label(what);
+                // Keys and gestures side by side, so the list fits a 1280×800 screen.
+                ui.horizontal_top(|ui| {
+                    egui::Grid::new("keys").striped(true).show(ui, |ui| {
+                        for (key, _, what) in keys::KEYS {
+                            ui.label(egui::RichText::new(keys::label(key)).strong());
+                            ui.label(what);
+                            ui.end_row();
+                        }
+                        for (key, angle) in camera_control::VIEW_KEYS {
+                            ui.label(egui::RichText::new(key.name()).strong());
+                            ui.label(format!("3-D camera: {}", angle.name()));
+                            ui.end_row();
+                        }
+                        ui.label(egui::RichText::new("Ctrl + / Ctrl −").strong());
+                        ui.label("larger / smaller text and lines (Ctrl 0: as it was)");
                         ui.end_row();
-                    }
-                    for (key, angle) in camera_control::VIEW_KEYS {
-                        ui.label(egui::RichText::new(key.name()).strong());
-                        ui.label(format!("3-D camera: {}", angle.name()));
+                    });
+                    ui.separator();
+                    egui::Grid::new("mouse").striped(true).show(ui, |ui| {
+                        ui.label(egui::RichText::new("Mouse").strong());
                         ui.end_row();
-                    }
-                    ui.label(egui::RichText::new("Ctrl + / Ctrl −").strong());
-                    ui.label("larger / smaller text and lines (Ctrl 0: as it was)");
-                    ui.end_row();
+                        for (gesture, what) in mouse_help::GESTURES {
+                            ui.label(egui::RichText::new(gesture).strong());
+                            ui.label(what);
+                            ui.end_row();
+                        }
+                    });
                 });
             });
     }

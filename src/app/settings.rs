@@ -50,7 +50,7 @@ impl Settings {
                             Ok(c) => {
                                 self.refused = None;
                                 self.draft = c.clone();
-                                self.note_change(&learner.latest().snapshot, &c, notes);
+                                self.note_change(&learner.latest().snapshot, &c, notes, false);
                                 self.applied = c.clone();
                                 learner.send(Command::Apply(Box::new(c)));
                             }
@@ -94,7 +94,8 @@ impl Settings {
             return None;
         }
         if !needs_new_learner(&self.applied, &self.draft) {
-            return self.apply_draft(learner, notes).err();
+            let held = ui.input(|i| i.pointer.any_down());
+            return self.apply_draft(learner, notes, held).err();
         }
         ui.colored_label(
             egui::Color32::from_rgb(180, 90, 0),
@@ -103,7 +104,7 @@ impl Settings {
         ui.horizontal(|ui| {
             let mut failed = None;
             if ui.button("Restart with them").clicked() {
-                failed = self.apply_draft(learner, notes).err();
+                failed = self.apply_draft(learner, notes, false).err();
             }
             if ui.button("Discard").clicked() {
                 self.draft = self.applied.clone();
@@ -121,14 +122,14 @@ impl Settings {
     }
 
     /// Notes on the curve what applying `next` does: a restart (the run so far, up to `latest`,
-    /// becomes the ghost) or a change at this epoch.
-    fn note_change(&self, latest: &Snapshot, next: &Config, notes: &mut CurveNotes) {
+    /// becomes the ghost) or a change at this epoch (`held`: as part of a drag).
+    fn note_change(&self, latest: &Snapshot, next: &Config, notes: &mut CurveNotes, held: bool) {
         if needs_new_learner(&self.applied, next) {
             let keys = curve_notes::changed_keys(&self.applied, next);
             let why = format!("before {}", curve_notes::describe(&keys));
             notes.restarted(latest, why);
         } else {
-            notes.changed(latest.epoch, &self.applied, next);
+            notes.changed(latest.epoch, &self.applied, next, held);
         }
     }
 
@@ -136,10 +137,11 @@ impl Settings {
         &mut self,
         learner: &LearnerThread,
         notes: &mut CurveNotes,
+        held: bool,
     ) -> Result<(), String> {
         self.draft.validate().map_err(|e| e.to_string())?;
         let next = self.draft.clone();
-        self.note_change(&learner.latest().snapshot, &next, notes);
+        self.note_change(&learner.latest().snapshot, &next, notes, held);
         self.applied = next.clone();
         learner.send(Command::Apply(Box::new(next)));
         Ok(())

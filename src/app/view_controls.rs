@@ -12,7 +12,7 @@ pub fn show(ui: &mut egui::Ui, options: &mut FrameOptions, snap: &Snapshot) {
     let scaled = ui
         .add(
             egui::Slider::new(&mut scale, 0.5..=3.0)
-                .text("text and line scale (B)")
+                .text("text and line scale")
                 .custom_formatter(|v, _| format!("{:.0}%", 100.0 * v)),
         )
         .on_hover_text(

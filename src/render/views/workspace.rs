@@ -361,9 +361,10 @@ pub fn samples_entry(swatch: fn(style::Rgba) -> Swatch, opts: &FrameOptions) -> 
 }
 
 /// The workspace's data area inside `rect`, one metre as long across as up, fitting the arm
-/// and X*. A planar arm gets its reach around the base; a 3-D robot the box around its home
-/// posture and X*. The height task keeps a strip on the right for the target range and
-/// reached heights.
+/// and X*. The height task's planar arm gets its reach around the base (its samples sweep
+/// it), with a strip on the right for the target range and reached heights; another planar
+/// arm the box around its base, home posture and X* with room for the samples around it,
+/// within its reach; a 3-D robot the box around its home posture and X*.
 pub fn fitted_plot(rect: Rect, snap: &Snapshot) -> Plot {
     let inner = rect
         .shrink2(egui::vec2(34.0, 40.0))
@@ -373,48 +374,19 @@ pub fn fitted_plot(rect: Rect, snap: &Snapshot) -> Plot {
     if let Some(arm) = robot.as_planar() {
         let length = arm.length_m();
         let reach = 1.1 * length;
-        let x_max = if is_height {
-            reach + 0.35 * length
-        } else {
-            reach
-        };
-        return Plot::equal_aspect(inner, (-reach, x_max), (-reach, reach));
-    }
-    let [ha, va] = view_axes(snap);
-    let (mut lo, mut hi) = ([0.0f64; 2], [0.0f64; 2]);
-    let mut include = |p: [f64; 3]| {
-        for (k, a) in [ha, va].into_iter().enumerate() {
-            lo[k] = lo[k].min(p[a]);
-            hi[k] = hi[k].max(p[a]);
+        if is_height {
+            return Plot::equal_aspect(inner, (-reach, reach + 0.35 * length), (-reach, reach));
         }
-    };
-    for (a, b) in robot.skeleton(&snap.params.home) {
-        include(a);
-        include(b);
+        let (lo, hi) = home_and_targets_box(snap, [0, 1]);
+        let margin = PLANAR_MARGIN_OF_LENGTH * length;
+        let within = |v: f64| v.clamp(-reach, reach);
+        return Plot::equal_aspect(
+            inner,
+            (within(lo[0] - margin), within(hi[0] + margin)),
+            (within(lo[1] - margin), within(hi[1] + margin)),
+        );
     }
-    let n = snap.params.observation.dims();
-    for t in snap
-        .params
-        .targets
-        .bounds()
-        .iter()
-        .map(|b| b.0)
-        .collect::<Vec<_>>()
-        .chunks(n)
-    {
-        include(lift(snap, t));
-    }
-    for t in snap
-        .params
-        .targets
-        .bounds()
-        .iter()
-        .map(|b| b.1)
-        .collect::<Vec<_>>()
-        .chunks(n)
-    {
-        include(lift(snap, t));
-    }
+    let (lo, hi) = home_and_targets_box(snap, view_axes(snap));
     let margin = 0.15 * (hi[0] - lo[0]).max(hi[1] - lo[1]).max(0.1);
     let strip = if is_height { 2.0 * margin } else { 0.0 };
     Plot::equal_aspect(
@@ -422,6 +394,36 @@ pub fn fitted_plot(rect: Rect, snap: &Snapshot) -> Plot {
         (lo[0] - margin, hi[0] + margin + strip),
         (lo[1] - margin, hi[1] + margin),
     )
+}
+
+/// Room around a planar arm's home posture and X*, in arm lengths: where its samples and
+/// estimate spread while it learns.
+const PLANAR_MARGIN_OF_LENGTH: f64 = 0.25;
+
+/// The box, on the view's axes, around the base, the home posture and X*.
+fn home_and_targets_box(snap: &Snapshot, [ha, va]: [usize; 2]) -> ([f64; 2], [f64; 2]) {
+    let (mut lo, mut hi) = ([0.0f64; 2], [0.0f64; 2]);
+    let mut include = |p: [f64; 3]| {
+        for (k, a) in [ha, va].into_iter().enumerate() {
+            lo[k] = lo[k].min(p[a]);
+            hi[k] = hi[k].max(p[a]);
+        }
+    };
+    for (a, b) in snap.params.robot.skeleton(&snap.params.home) {
+        include(a);
+        include(b);
+    }
+    let n = snap.params.observation.dims();
+    let bounds = snap.params.targets.bounds();
+    for corner in [
+        bounds.iter().map(|b| b.0).collect::<Vec<_>>(),
+        bounds.iter().map(|b| b.1).collect::<Vec<_>>(),
+    ] {
+        for t in corner.chunks(n) {
+            include(lift(snap, t));
+        }
+    }
+    (lo, hi)
 }
 
 fn robot_links(
@@ -501,5 +503,32 @@ impl<F: Fn([f64; 3]) -> Pos2> Canvas for PlaneCanvas<'_, F> {
         }
         let base = (self.to)([0.0; 3]);
         self.prims.disc(base, 8.0, style::JOINT);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::experiment::ConfigSource;
+    use crate::experiment::record::RecordedTrial;
+
+    /// The position task's X* and home posture lie above the base: the view fits them rather
+    /// than the arm's whole reach, half of which would stay empty.
+    #[test]
+    fn the_position_tasks_workspace_fills_its_view() {
+        let config = ConfigSource::preset("fig8-position", &[])
+            .load()
+            .expect("preset");
+        let snap = RecordedTrial::new(&config, 0).snapshot();
+        let rect = Rect::from_min_size(egui::pos2(0.0, 0.0), egui::vec2(640.0, 680.0));
+        let plot = fitted_plot(rect, &snap);
+        let (lo, hi) = home_and_targets_box(&snap, [0, 1]);
+        let data = Rect::from_two_pos(plot.to_screen(lo[0], lo[1]), plot.to_screen(hi[0], hi[1]));
+        assert!(plot.rect.contains_rect(data), "{data:?} in {:?}", plot.rect);
+        let share = data.area() / plot.rect.area();
+        assert!(
+            share > 0.3,
+            "X* and the home posture fill {share:.2} of the view"
+        );
     }
 }
