@@ -75,7 +75,7 @@ fn after_a_new_task_the_old_runs_curve_is_not_drawn_on_the_new_axes() {
     for _ in 0..3 {
         harness.step();
     }
-    harness.get_by_label("Restart with them").click();
+    harness.get_by_label("Restart with them").click_accesskit();
     wait_for(&mut harness, |p| {
         p.config.task == babble::engine::Task::Position && p.snapshot.epoch > 2
     });
@@ -154,4 +154,76 @@ fn the_key_help_lists_the_mouse_gestures_and_the_room_scale() {
             .query_by_label_contains("text and lines for a room")
             .is_some()
     );
+}
+
+/// Clicks "Restart with them" once the prompt is up, and waits for the learner to take the
+/// new config.
+fn restart_with_it(harness: &mut Harness<'_, BabbleApp>, done: impl Fn(&Published) -> bool) {
+    for _ in 0..3 {
+        harness.step();
+    }
+    harness.get_by_label("Restart with them").click_accesskit();
+    wait_for(harness, |p| done(p) && p.snapshot.epoch > 2);
+    a_few_frames(harness);
+}
+
+#[test]
+fn the_panel_opens_a_robot_file_and_chooses_a_built_in_robot() {
+    let mut harness = window_sized("fig7-height", &[], [1280.0, 1600.0]);
+    wait_for(&mut harness, |p| p.snapshot.epoch > 5);
+    harness
+        .get_by_label("robot file")
+        .set_text_value_accesskit("tests/robots/arm4.urdf");
+    harness.step();
+    harness.get_by_label("Open").click_accesskit();
+    restart_with_it(&mut harness, |p| p.config.loaded_robot.is_some());
+    let latest = harness.state().latest();
+    assert!(
+        latest.config.robot.ends_with("arm4.urdf"),
+        "{}",
+        latest.config.robot
+    );
+    // The robot's own task, as `babble gui --set robot=...` gives it.
+    assert_eq!(latest.config.task, babble::engine::Task::Position);
+    assert!(
+        harness.state().frame_options().ghost_curve.is_none(),
+        "another robot's run is no ghost"
+    );
+
+    harness
+        .get_by_role_and_label(egui::accesskit::Role::ComboBox, "robot")
+        .click();
+    harness.step();
+    harness.step();
+    harness.get_by_label("humanoid15").click();
+    restart_with_it(&mut harness, |p| p.config.robot == "humanoid15");
+    let latest = harness.state().latest();
+    assert_eq!(latest.snapshot.params.robot.joints(), 15);
+
+    harness
+        .get_by_role_and_label(egui::accesskit::Role::ComboBox, "robot")
+        .click();
+    harness.step();
+    harness.step();
+    harness.get_by_label("planar").click();
+    restart_with_it(&mut harness, |p| p.config.loaded_robot.is_none());
+    assert_eq!(
+        harness.state().latest().config.task,
+        babble::engine::Task::Height
+    );
+}
+
+#[test]
+fn a_robot_file_that_does_not_load_is_said_why_and_changes_nothing() {
+    let mut harness = window_sized("fig7-height", &[], [1280.0, 1600.0]);
+    a_few_frames(&mut harness);
+    harness
+        .get_by_label("robot file")
+        .set_text_value_accesskit("tests/robots/no-such.urdf");
+    harness.step();
+    harness.get_by_label("Open").click_accesskit();
+    a_few_frames(&mut harness);
+    assert!(harness.query_by_label_contains("Not applied").is_some());
+    assert!(harness.query_by_label("Restart with them").is_none());
+    assert_eq!(harness.state().latest().config.robot, "planar");
 }

@@ -9,6 +9,7 @@ use egui::Ui;
 use super::draft::{DraftError, reshaped};
 use super::key_help::{self, Effect};
 use super::online_controls;
+use super::robot_picker;
 use super::seed_field;
 use super::span_slider::SpanSlider;
 use crate::engine::{
@@ -178,6 +179,10 @@ fn home_and_model(ui: &mut Ui, draft: &mut Config) -> Result<(), DraftError> {
 
     ui.separator();
     ui.heading("Model (restarts the learner)");
+    if let Some(picked) = robot_picker::show(ui, draft) {
+        *draft = picked?;
+        return Ok(());
+    }
     if let Some(tree) = &tree {
         // Task, joints and targets come from the robot and its preset.
         ui.label(format!(

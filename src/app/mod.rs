@@ -28,6 +28,7 @@ pub mod probe;
 pub mod raster_threads;
 pub mod rate_report;
 pub mod reach;
+pub mod robot_picker;
 pub mod room_scale;
 pub mod screenshots;
 pub mod seed_field;

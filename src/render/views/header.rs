@@ -62,7 +62,7 @@ pub fn text(snap: &Snapshot) -> String {
 }
 
 /// A robot as the header names it: a built-in by its name, a robot file by its file name.
-fn robot_label(name: &str) -> String {
+pub fn robot_label(name: &str) -> String {
     std::path::Path::new(name)
         .file_name()
         .map_or(name.to_string(), |file| file.to_string_lossy().into_owned())
