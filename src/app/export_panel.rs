@@ -46,6 +46,27 @@ impl ExportPanel {
         shots: &mut Screenshots,
         message: &mut Option<String>,
     ) -> Option<Session> {
+        // Loading first: the exports' buttons and what they said stay together below.
+        let loaded = ui
+            .horizontal(|ui| {
+                let label = ui.label("session file");
+                ui.text_edit_singleline(&mut self.session_file)
+                    .labelled_by(label.id);
+                if !ui.button("Load").clicked() {
+                    return None;
+                }
+                match self.load_session() {
+                    Ok((session, origin)) => {
+                        *message = Some(format!("loaded {origin}"));
+                        Some(session)
+                    }
+                    Err(e) => {
+                        *message = Some(e);
+                        None
+                    }
+                }
+            })
+            .inner;
         ui.horizontal(|ui| {
             let label = ui.label("export folder");
             ui.text_edit_singleline(&mut self.folder)
@@ -78,6 +99,14 @@ impl ExportPanel {
                      model file (JSON) that `babble gui --model` and `babble ik` read",
                 )
                 .clicked();
+            if ui
+                .button("Copy config")
+                .on_hover_text("The config as TOML, as `babble run --config` takes it")
+                .clicked()
+            {
+                ui.ctx().copy_text(published.config.to_toml());
+                *message = Some("copied the config (TOML) to the clipboard".into());
+            }
             if (screenshot || curves || config || session || model)
                 && let Err(e) = exports::check_folder(&dir)
             {
@@ -128,34 +157,6 @@ impl ExportPanel {
         // Right under the buttons, where the eye is after a click.
         if let Some(m) = message {
             ui.label(m.as_str());
-        }
-        let loaded = ui
-            .horizontal(|ui| {
-                let label = ui.label("session file");
-                ui.text_edit_singleline(&mut self.session_file)
-                    .labelled_by(label.id);
-                if !ui.button("Load").clicked() {
-                    return None;
-                }
-                match self.load_session() {
-                    Ok((session, origin)) => {
-                        *message = Some(format!("loaded {origin}"));
-                        Some(session)
-                    }
-                    Err(e) => {
-                        *message = Some(e);
-                        None
-                    }
-                }
-            })
-            .inner;
-        if ui
-            .button("Copy config")
-            .on_hover_text("The config as TOML, as `babble run --config` takes it")
-            .clicked()
-        {
-            ui.ctx().copy_text(published.config.to_toml());
-            *message = Some("copied the config (TOML) to the clipboard".into());
         }
         loaded
     }
