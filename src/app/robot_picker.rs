@@ -25,7 +25,7 @@ pub fn show(ui: &mut egui::Ui, draft: &Config) -> Option<Result<Config, ConfigEr
         })
         .response
         .on_hover_text("A built-in robot, with its own task, targets and home posture");
-    let id = ui.id().with("robot file");
+    let id = ui.make_persistent_id("robot file");
     let mut path: String = ui.data_mut(|d| d.get_temp(id)).unwrap_or_default();
     ui.horizontal(|ui| {
         let label = ui.label("robot file");

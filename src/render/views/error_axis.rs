@@ -15,14 +15,17 @@ pub enum ErrorScale {
 const DECADE_PT_FOR_2_AND_5: f32 = 56.0;
 
 /// The log axis's range (cm) for errors between `low_cm` and `high_cm` (both > 0): a little
-/// room around them, and further down to a 1, 2 or 5 × 10^k where none lies within, so some
-/// tick is always labelled.
+/// room around them, at least half a decade centred on them (a flat curve stays mid-plot),
+/// and further down to a 1, 2 or 5 × 10^k where none lies within, so some tick is always
+/// labelled.
 pub fn log_range_cm(low_cm: f64, high_cm: f64) -> (f64, f64) {
-    let low = low_cm.min(high_cm);
-    let below = low / 1.25;
-    let top = (high_cm * 1.25).max(below * 10f64.powf(0.5));
-    let nice = nice_at_or_below(top);
-    match nice >= below {
+    let (mut below, mut top) = (low_cm.min(high_cm) / 1.25, high_cm.max(low_cm) * 1.25);
+    let least_ratio = 10f64.powf(0.5);
+    if top / below < least_ratio {
+        let centre = (below * top).sqrt();
+        (below, top) = (centre / least_ratio.sqrt(), centre * least_ratio.sqrt());
+    }
+    match nice_at_or_below(top) >= below {
         true => (below, top),
         false => (nice_at_or_below(below), top),
     }

@@ -247,7 +247,7 @@ pub fn error_rises(history: &[(u64, PerformanceError)]) -> bool {
         .map(|(_, e)| e.mean_m)
         .filter(|e| e.is_finite());
     let first = finite.next();
-    match (first, finite.last()) {
+    match (first, finite.next_back()) {
         (Some(first), Some(last)) => last > RISEN_ABOVE_START * first,
         _ => false,
     }
