@@ -145,10 +145,19 @@ fn the_key_help_lists_the_mouse_gestures_and_the_room_scale() {
     a_few_frames(&mut harness);
     harness.key_press(egui::Key::H);
     a_few_frames(&mut harness);
+    // All of it on a 1280×800 screen.
+    let screen = egui::Rect::from_min_size(egui::Pos2::ZERO, egui::vec2(1280.0, 800.0));
     for (gesture, what) in babble::app::mouse_help::GESTURES {
         assert!(harness.query_by_label(gesture).is_some(), "{gesture}");
-        assert!(harness.query_by_label(what).is_some(), "{what}");
+        let row = harness.get_by_label(what).rect();
+        assert!(screen.contains_rect(row), "{what} at {row:?}");
     }
+    let last_key = harness.get_by_label("close this list; clear a probed target");
+    assert!(
+        screen.contains_rect(last_key.rect()),
+        "{:?}",
+        last_key.rect()
+    );
     assert!(
         harness
             .query_by_label_contains("text and lines for a room")
