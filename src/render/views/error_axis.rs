@@ -58,11 +58,20 @@ pub fn log_ticks_cm(range_cm: (f64, f64), decade_pt: f32) -> Vec<(f64, String)> 
     };
     let decades = at(&[1.0]);
     // An axis inside one decade is labelled at its 2 and 5 whatever the room.
-    match decade_pt >= DECADE_PT_FOR_2_AND_5 || decades.is_empty() {
+    let ticks = match decade_pt >= DECADE_PT_FOR_2_AND_5 || decades.is_empty() {
         true => at(&[1.0, 2.0, 5.0]),
         false => decades,
+    };
+    // Two labels at least, so that the scale reads, where the decades leave room.
+    match ticks.len() < 2 && decade_pt >= DECADE_PT_FOR_FINER {
+        true => at(&[1.0, 1.5, 2.0, 3.0, 5.0, 7.0]),
+        false => ticks,
     }
 }
+
+/// Height of a decade from which 1.5, 3 and 7 may be labelled too: 1.5 lies 0.12 decade
+/// below 2 (the closest pair), and a label needs about 14 points.
+const DECADE_PT_FOR_FINER: f32 = 120.0;
 
 /// A length given in cm, in the unit that reads best: "5 mm", "1 cm", "20 cm", "1 m".
 pub fn length_label(cm: f64) -> String {
@@ -119,6 +128,12 @@ mod tests {
             labels(range, 80.0),
             ["1 mm", "2 mm", "5 mm", "1 cm", "2 cm", "5 cm", "10 cm"]
         );
+    }
+
+    #[test]
+    fn a_tall_half_decade_gets_two_labels_at_least() {
+        assert_eq!(labels((3.0, 9.4), 380.0), ["3 cm", "5 cm", "7 cm"]);
+        assert_eq!(labels((3.0, 9.4), 60.0), ["5 cm"]);
     }
 
     #[test]
