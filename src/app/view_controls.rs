@@ -3,6 +3,7 @@
 
 use crate::engine::Snapshot;
 use crate::render::FrameOptions;
+use crate::render::views::error_axis::ErrorScale;
 
 use super::joint_view_picker;
 
@@ -14,7 +15,10 @@ pub fn show(ui: &mut egui::Ui, options: &mut FrameOptions, snap: &Snapshot) {
                 .text("text and line scale")
                 .custom_formatter(|v, _| format!("{:.0}%", 100.0 * v)),
         )
-        .on_hover_text("Ctrl + and Ctrl − do the same; Ctrl 0 goes back to 100%");
+        .on_hover_text(
+            "For a room: B steps through 100, 125, 150 and 175%; Ctrl + and Ctrl − \
+             step too; Ctrl 0 goes back to 100%",
+        );
     if scaled.changed() {
         ui.ctx().set_zoom_factor(scale);
     }
@@ -22,6 +26,17 @@ pub fn show(ui: &mut egui::Ui, options: &mut FrameOptions, snap: &Snapshot) {
         &mut options.show_legend,
         "legends (L): what each mark means",
     );
+    let mut log_error = options.error_scale == ErrorScale::Log;
+    if ui
+        .checkbox(&mut log_error, "log error axis (off: linear)")
+        .on_hover_text("A log axis shows the tuning stage's slow decrease; linear, the drop")
+        .changed()
+    {
+        options.error_scale = match log_error {
+            true => ErrorScale::Log,
+            false => ErrorScale::Linear,
+        };
+    }
     ui.label("keys: H lists them; P presents; 1 2 3 one view");
     joint_view_picker::show(
         ui,
