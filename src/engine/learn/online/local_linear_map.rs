@@ -164,6 +164,28 @@ impl LocalLinearMap {
 
     /// ‖x − c_k‖² for every prototype into `out`.
     fn distances_sq(&self, x: &[f64], out: &mut Vec<f64>) {
+        match self.inputs {
+            1 => self.distances_sq_n::<1>(x, out),
+            2 => self.distances_sq_n::<2>(x, out),
+            3 => self.distances_sq_n::<3>(x, out),
+            _ => self.distances_sq_any(x, out),
+        }
+    }
+
+    /// `distances_sq` for N inputs known at compile time, the terms summed in the same order.
+    fn distances_sq_n<const N: usize>(&self, x: &[f64], out: &mut Vec<f64>) {
+        let x: [f64; N] = std::array::from_fn(|j| x[j]);
+        out.clear();
+        out.extend(self.centres.chunks_exact(N).map(|c| {
+            let mut sum = 0.0;
+            for (c, x) in c.iter().zip(x) {
+                sum += (x - c) * (x - c);
+            }
+            sum
+        }));
+    }
+
+    fn distances_sq_any(&self, x: &[f64], out: &mut Vec<f64>) {
         out.clear();
         out.extend(
             self.centres
@@ -491,7 +513,10 @@ mod tests {
         }
         assert!(map.prototypes() > 5, "{}", map.prototypes());
         let x = [0.11, -0.07];
+        let mut plain_distances = Vec::new();
+        map.distances_sq_any(&x, &mut plain_distances);
         map.distances_sq(&x, &mut scratch.distances);
+        assert_eq!(scratch.distances, plain_distances);
         map.weigh(&scratch.distances, &mut scratch.kernel);
         assert!(scratch.kernel.prototypes.len() > 1);
         let (mut lanes, mut plain) = ([0.0; 5], [0.0; 5]);
