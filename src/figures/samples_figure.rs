@@ -10,7 +10,7 @@ use plotters::prelude::*;
 use super::canvas::{Drawing, draw_error, font, series_colour, titled};
 use super::error::FigureError;
 use super::scale::Scale;
-use super::sweep_figure::{LOG_TICKS, tick_label};
+use super::sweep_figure::{LOG_TICKS, log_range, tick_label};
 use crate::experiment::figure_catalog::{Figure, SamplesPanel};
 use crate::experiment::{Sweep, SweepRun};
 
@@ -58,22 +58,6 @@ fn curve_cm(run: &SweepRun) -> Vec<(f64, f64)> {
         .filter(|(s, e)| *s > 0 && e.is_finite() && *e > 0.0)
         .map(|(s, e)| (s as f64, CM_PER_M * e))
         .collect()
-}
-
-/// A log range covering `values` with a margin; a fallback when there are none.
-fn log_range(
-    values: impl Iterator<Item = f64>,
-    fallback: std::ops::Range<f64>,
-) -> std::ops::Range<f64> {
-    let (lo, hi) = values
-        .filter(|v| v.is_finite() && *v > 0.0)
-        .fold((f64::INFINITY, 0.0f64), |(lo, hi), v| {
-            (lo.min(v), hi.max(v))
-        });
-    if hi == 0.0 {
-        return fallback;
-    }
-    lo / 1.3..hi * 1.3
 }
 
 impl SamplesFigure<'_> {

@@ -25,13 +25,22 @@ const CM_PER_M: f64 = 100.0;
 
 /// A log axis range (cm) covering every value, with a margin; positive by construction.
 fn log_range_cm(values: impl Iterator<Item = f64>) -> std::ops::Range<f64> {
+    log_range(values, 0.1..100.0)
+}
+
+/// A log axis range covering every positive finite value, with a margin; `fallback` when
+/// there is none.
+pub(super) fn log_range(
+    values: impl Iterator<Item = f64>,
+    fallback: std::ops::Range<f64>,
+) -> std::ops::Range<f64> {
     let (lo, hi) = values
         .filter(|v| v.is_finite() && *v > 0.0)
         .fold((f64::INFINITY, 0.0f64), |(lo, hi), v| {
             (lo.min(v), hi.max(v))
         });
     if hi == 0.0 {
-        return 0.1..100.0;
+        return fallback;
     }
     (lo / 1.3).max(1e-4)..hi * 1.3
 }
