@@ -8,9 +8,10 @@ use babble::engine::Snapshot;
 use babble::engine::learn::online::online_marks::MovementMarks;
 use babble::experiment::ConfigSource;
 use babble::experiment::stepped_trial::SteppedTrial;
+use babble::render::FrameOptions;
 use babble::render::frame;
+use babble::render::frame_layout::{FrameLayout, WorkspaceLayout};
 use babble::render::style;
-use babble::render::views::workspace;
 use common::{babble, stderr};
 use image::RgbaImage;
 
@@ -111,7 +112,12 @@ fn an_online_frame_shows_the_maps_prototypes_the_target_line_and_the_reached_poi
 
     let screen =
         egui::Rect::from_min_size(egui::Pos2::ZERO, egui::vec2(SIZE.0 as f32, SIZE.1 as f32));
-    let plot = workspace::fitted_plot(frame::layout(screen).workspace, &snap);
+    let plot = workspace_plot(&frame::laid_out(
+        screen,
+        &snap,
+        &FrameOptions::default(),
+        None,
+    ));
     let to = |x: &[f64]| plot.to_screen(x[0], x[1]);
     let marks = snap.online.as_ref().expect("marks");
     let map = snap.model.llm().expect("a local linear map");
@@ -199,4 +205,12 @@ fn an_online_render_by_default_writes_log_spaced_samples() {
     }
     assert!(frames.contains(&"frame_000200.png".to_string()));
     assert!(frames.len() < 40, "{} frames", frames.len());
+}
+
+/// The 2-D workspace's plot as the frame drew it.
+fn workspace_plot(layout: &FrameLayout) -> babble::render::plot::Plot {
+    match layout.workspace {
+        Some(WorkspaceLayout::Plane { plot, .. }) => plot,
+        other => panic!("a planar arm's workspace is a plane: {other:?}"),
+    }
 }

@@ -6,9 +6,10 @@ mod common;
 
 use babble::experiment::ConfigSource;
 use babble::experiment::record::RecordedTrial;
+use babble::render::FrameOptions;
 use babble::render::frame;
+use babble::render::frame_layout::{FrameLayout, WorkspaceLayout};
 use babble::render::views::reach_marks::{self, Reach, ReachRequest};
-use babble::render::views::workspace;
 use common::{babble, stderr};
 use image::RgbaImage;
 
@@ -82,7 +83,12 @@ fn render_reach_marks_the_target_and_the_arrived_point() {
     );
     let screen =
         egui::Rect::from_min_size(egui::Pos2::ZERO, egui::vec2(SIZE.0 as f32, SIZE.1 as f32));
-    let plot = workspace::fitted_plot(frame::layout(screen).workspace, &snap);
+    let plot = workspace_plot(&frame::laid_out(
+        screen,
+        &snap,
+        &FrameOptions::default(),
+        None,
+    ));
     let goal = plot.to_screen(reach.goal_m[0], reach.goal_m[1]);
     let arrived = plot.to_screen(reach.commanded.arrived_m[0], reach.commanded.arrived_m[1]);
     assert!(
@@ -192,4 +198,12 @@ fn render_reach_refine_draws_the_refined_posture() {
         with > 100 && without < 10,
         "the refined posture's pixels: {with} with --refine, {without} without"
     );
+}
+
+/// The 2-D workspace's plot as the frame drew it.
+fn workspace_plot(layout: &FrameLayout) -> babble::render::plot::Plot {
+    match layout.workspace {
+        Some(WorkspaceLayout::Plane { plot, .. }) => plot,
+        other => panic!("a planar arm's workspace is a plane: {other:?}"),
+    }
 }

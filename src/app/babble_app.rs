@@ -158,7 +158,7 @@ impl BabbleApp {
     /// Where the 2-D workspace's data is, as the last frame drew it and its input zoomed and
     /// panned it, for tests that point into it.
     pub fn workspace_plot_2d(&self) -> Option<Plot> {
-        match self.last_frame.layout?.workspace? {
+        match self.last_frame.layout.as_ref()?.workspace? {
             WorkspaceLayout::Plane { fitted, .. } => {
                 Some(self.options.workspace_view.apply(&fitted))
             }
@@ -169,7 +169,7 @@ impl BabbleApp {
     /// Where the 3-D workspace's scene is and the camera it was seen through, as the last
     /// frame drew it, for tests that point into it.
     pub fn workspace_scene_3d(&self) -> Option<(egui::Rect, Camera)> {
-        match self.last_frame.layout?.workspace? {
+        match self.last_frame.layout.as_ref()?.workspace? {
             WorkspaceLayout::Scene { scene, camera, .. } => Some((scene, camera)),
             WorkspaceLayout::Plane { .. } => None,
         }
@@ -377,7 +377,7 @@ impl BabbleApp {
                 KeyAction::ReachDepth(steps) => {
                     if let (true, Some(WorkspaceLayout::Scene { camera, .. })) = (
                         self.reach.on,
-                        self.last_frame.layout.and_then(|l| l.workspace),
+                        self.last_frame.layout.as_ref().and_then(|l| l.workspace),
                     ) {
                         self.reach
                             .step_depth(&published.snapshot, &camera, f64::from(steps));
@@ -512,7 +512,7 @@ impl BabbleApp {
             None => rect,
         };
         let response = ui.allocate_rect(rect, egui::Sense::click_and_drag());
-        let last_workspace = self.last_frame.layout.and_then(|l| l.workspace);
+        let last_workspace = self.last_frame.layout.as_ref().and_then(|l| l.workspace);
         if workspace3d::is_3d(snap)
             && let Some(WorkspaceLayout::Scene { scene, camera, .. }) = last_workspace
         {
@@ -534,8 +534,9 @@ impl BabbleApp {
         }
         self.reach.apply(snap, &mut self.options);
         let layout = frame::paint_arranged(ui.ctx(), rect, snap, &self.options, maximised, number);
+        let workspace = layout.workspace;
         self.last_frame.layout = Some(layout);
-        match layout.workspace {
+        match workspace {
             Some(WorkspaceLayout::Scene { scene, camera, .. }) => {
                 self.probe.show_3d(ui, scene, &camera, snap);
             }

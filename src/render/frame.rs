@@ -59,6 +59,7 @@ pub fn paint(
             rect,
             snap,
             opts,
+            keys: &mut laid_out.keys,
             frame,
         };
         let mut marks_clip = rect;
@@ -75,6 +76,9 @@ pub fn paint(
                 {
                     marks_clip = plot.rect;
                 }
+                if let WorkspaceLayout::Scene { scene, .. } = workspace {
+                    laid_out.data.push(scene);
+                }
                 laid_out.workspace = Some(workspace);
             }
             View::JointSpace => {
@@ -90,6 +94,9 @@ pub fn paint(
             }
             View::Frame => {}
         }
+        laid_out
+            .data
+            .extend(prims.bounds().map(|b| b.intersect(marks_clip)));
         bg.add(egui_wgpu::Callback::new_paint_callback(
             rect,
             PrimitivesCallback::fills(back, frame),
@@ -150,6 +157,24 @@ pub fn paint_arranged(
     }
 }
 
+/// Where `paint_arranged` puts each view and key for `snap` in `screen`, painted on a context of
+/// its own and not shown: what a test or tool needs to map data onto a rendered frame.
+pub fn laid_out(
+    screen: Rect,
+    snap: &Snapshot,
+    opts: &FrameOptions,
+    maximised: Option<View>,
+) -> FrameLayout {
+    let ctx = egui::Context::default();
+    let mut laid_out = FrameLayout::default();
+    let mut output = ctx.run_ui(egui::RawInput::default(), |ui| {
+        laid_out = paint_arranged(ui.ctx(), screen, snap, opts, maximised, 1);
+    });
+    // No renderer takes the font atlas here.
+    output.textures_delta.clear();
+    laid_out
+}
+
 /// Where each view of a full frame goes.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Layout {
@@ -186,31 +211,13 @@ mod tests {
         RecordedTrial::new(&config, 0).snapshot()
     }
 
-    /// Paints on an egui context (no GPU: the callbacks are only recorded) and returns what
-    /// the painting laid out.
-    fn painted(
-        screen: Rect,
-        snap: &Snapshot,
-        opts: &FrameOptions,
-        maximised: Option<View>,
-    ) -> FrameLayout {
-        let ctx = egui::Context::default();
-        let mut laid_out = None;
-        let mut output = ctx.run_ui(egui::RawInput::default(), |ui| {
-            laid_out = Some(paint_arranged(ui.ctx(), screen, snap, opts, maximised, 1));
-        });
-        // No renderer takes the font atlas here.
-        output.textures_delta.clear();
-        laid_out.expect("painted")
-    }
-
     #[test]
     fn paint_returns_where_it_put_each_view_and_how_it_drew_the_workspace() {
         let screen = Rect::from_min_size(egui::Pos2::ZERO, egui::vec2(1200.0, 800.0));
         let l = layout(screen);
         let snap = snapshot("fig7-height");
         let opts = FrameOptions::default();
-        let all = painted(screen, &snap, &opts, None);
+        let all = laid_out(screen, &snap, &opts, None);
         assert_eq!(all.header, Some(l.header));
         assert_eq!(all.joint_space, Some(l.joint_space));
         assert_eq!(all.learning_curve, Some(l.learning_curve));
@@ -218,11 +225,20 @@ mod tests {
             panic!("a planar arm's workspace is a plane: {:?}", all.workspace);
         };
         assert_eq!(rect, l.workspace);
-        assert_eq!(fitted, workspace::fitted_plot(l.workspace, &snap));
+        // The plot is fitted to the room the view's key leaves.
+        let key_bottom = |view: Rect| {
+            all.keys
+                .iter()
+                .filter(|k| view.contains_rect(**k))
+                .map(|k| k.bottom())
+                .fold(view.top(), f32::max)
+        };
+        let room = Rect::from_min_max(egui::pos2(rect.left(), key_bottom(rect)), rect.max);
+        assert!(room.contains_rect(fitted.rect), "{fitted:?} in {room:?}");
         assert_eq!(plot, opts.workspace_view.apply(&fitted));
 
         let humanoid = snapshot("fig10-humanoid");
-        let alone = painted(screen, &humanoid, &opts, Some(View::Workspace));
+        let alone = laid_out(screen, &humanoid, &opts, Some(View::Workspace));
         assert!(alone.joint_space.is_none() && alone.learning_curve.is_none());
         let Some(WorkspaceLayout::Scene {
             rect,
@@ -233,7 +249,13 @@ mod tests {
             panic!("a humanoid's workspace is a scene: {:?}", alone.workspace);
         };
         assert_eq!(rect.top(), screen.top() + HEADER_HEIGHT);
-        assert_eq!(scene, workspace3d::scene_rect(rect));
-        assert_eq!(camera, workspace3d::camera_for(&humanoid, &opts, rect));
+        let under_keys = alone.keys.iter().all(|k| k.bottom() <= scene.top());
+        assert!(
+            under_keys,
+            "the scene {scene:?} under its key {:?}",
+            alone.keys
+        );
+        assert_eq!(scene.max, workspace3d::scene_rect(rect).max);
+        assert_eq!(camera, workspace3d::camera_for(&humanoid, &opts, scene));
     }
 }

@@ -7,12 +7,16 @@ use super::plot::Plot;
 use super::scene3d::Camera;
 
 /// The views a frame drew, each where it went.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct FrameLayout {
     pub header: Option<Rect>,
     pub workspace: Option<WorkspaceLayout>,
     pub joint_space: Option<Rect>,
     pub learning_curve: Option<Rect>,
+    /// Where the views put their keys (legends, captions, colour bars).
+    pub keys: Vec<Rect>,
+    /// Each view's data as drawn: the bounding box of its marks (of its scene, in 3-D).
+    pub data: Vec<Rect>,
 }
 
 /// How the workspace view was drawn into its rectangle.

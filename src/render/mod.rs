@@ -13,6 +13,8 @@ pub mod frame_layout;
 pub mod frame_options;
 pub mod gpu;
 pub mod headless;
+#[cfg(test)]
+mod keys_clear_tests;
 pub mod pipeline;
 pub mod plot;
 pub mod primitives;

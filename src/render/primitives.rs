@@ -56,6 +56,23 @@ pub struct Primitives {
 }
 
 impl Primitives {
+    /// The box around every primitive, its width included; None when there are none.
+    pub fn bounds(&self) -> Option<egui::Rect> {
+        self.items
+            .iter()
+            .map(|p| {
+                let (a, b): (egui::Pos2, egui::Pos2) = (p.a.into(), p.b.into());
+                let reach = p.size[0] + p.size[1];
+                match p.shape == Shape::Cross as u32 {
+                    // A cross's b is its corner: it spans its centre ± (b − a).
+                    true => egui::Rect::from_two_pos(a - (b - a), b),
+                    false => egui::Rect::from_two_pos(a, b),
+                }
+                .expand(reach)
+            })
+            .reduce(|a, b| a.union(b))
+    }
+
     pub fn line(&mut self, a: egui::Pos2, b: egui::Pos2, width: f32, colour: [f32; 4]) {
         self.items.push(Primitive {
             a: [a.x, a.y],

@@ -9,9 +9,10 @@ use std::f64::consts::PI;
 use egui::{Pos2, Rect};
 
 use super::drawn::{self, DrawnLattice};
-use super::legend::{self, Corner, Entry, Swatch};
+use super::key_strip::Key;
+use super::legend::{self, Entry, Swatch};
 use super::view_context::ViewContext;
-use super::{height_colour, left_out, marker_targets, weight_shades};
+use super::{height_colour, marker_targets, weight_shades};
 use crate::engine::learn::online::online_marks::MovementMarks;
 use crate::engine::{Snapshot, TargetSet, Task};
 use crate::render::field::{FieldCallback, FieldView};
@@ -117,6 +118,7 @@ pub fn paint(cx: ViewContext<'_>) {
         rect,
         snap,
         opts,
+        keys,
         ..
     } = cx;
     let m = snap.params.robot.joints();
@@ -133,6 +135,7 @@ pub fn paint(cx: ViewContext<'_>) {
         (_, false) => format!("Joint space ({} × {} of {m})", names[i], names[j]),
     };
     super::panel_title(fg, rect, title);
+    let whole_rect = rect;
 
     // What is drawn, in joint values, so that the box can fit it.
     let s = &snap.samples;
@@ -156,6 +159,14 @@ pub fn paint(cx: ViewContext<'_>) {
 
     // The 2-DOF height task keeps the field's fixed, periodic box; everything else is fitted.
     let field = has_field(snap) && [i, j] == [0, 1];
+    let key = Key {
+        entries: match opts.show_legend {
+            true => legend_entries(snap, opts, field),
+            false => Vec::new(),
+        },
+        captions: drawn::note(stride, drawn_lattice.as_ref()),
+    };
+    let rect = super::key(fg, rect, &key, keys);
     // The field's colour bar goes beside it, with the legend.
     let colour_bar = field && opts.show_field && opts.show_legend;
     let (plot, axes) = if field {
@@ -192,7 +203,7 @@ pub fn paint(cx: ViewContext<'_>) {
         };
         (plot, axes)
     };
-    back.rect_around(rect, plot.rect, style::PANEL);
+    back.rect_around(whole_rect, plot.rect, style::PANEL);
     if let Some(arm) = snap.params.robot.as_planar().filter(|_| field)
         && opts.show_field
     {
@@ -260,7 +271,6 @@ pub fn paint(cx: ViewContext<'_>) {
     } else {
         draw(prims, &postures, 1.4, style::ESTIMATE);
     }
-    left_out(fg, plot.rect, &drawn::note(stride, drawn_lattice.as_ref()));
     for (q, colour) in &markers {
         let centre = to(q);
         prims.disc(centre, 6.5, style::ESTIMATE);
@@ -285,14 +295,6 @@ pub fn paint(cx: ViewContext<'_>) {
         prims.disc(to(&marks.commanded), 6.0, style::ESTIMATE);
         prims.disc(to(&marks.commanded), 4.5, style::ARM);
     }
-    if opts.show_legend {
-        legend::paint(
-            fg,
-            plot.rect,
-            Corner::TopLeft,
-            &legend_entries(snap, opts, field),
-        );
-    }
     if colour_bar {
         let room = Rect::from_min_max(
             egui::pos2(plot.rect.right(), plot.rect.top()),
@@ -303,6 +305,7 @@ pub fn paint(cx: ViewContext<'_>) {
         );
         let reach = snap.params.robot.reach_m(&snap.params.home);
         legend::colour_bar(fg, room, -reach, reach);
+        keys.push(room);
     }
 }
 

@@ -5,16 +5,17 @@
 //! ones are used. When rows get too thin for a label each, every k-th is labelled.
 
 use crate::engine::learn::online::online_marks::MovementMarks;
-use egui::{Align2, Painter, Pos2, Rect, pos2, vec2};
+use egui::{Align2, Rect, pos2, vec2};
 
 use super::drawn::{self, DrawnLattice};
+use super::key_strip::Key;
+use super::legend::{Entry, Swatch};
+use super::panel_title;
 use super::view_context::ViewContext;
-use super::{left_out, panel_title};
 use crate::engine::learn::joint_use::{JointUse, joint_uses};
 use crate::engine::{EpochSamples, Robot};
 use crate::render::plot::{Plot, axis_stroke};
-use crate::render::primitives::Primitives;
-use crate::render::style::{self, Rgba};
+use crate::render::style;
 
 /// Names longer than this are shortened, so that the label column leaves room for the rows.
 const MAX_LABEL_CHARS: usize = 24;
@@ -28,6 +29,8 @@ pub fn paint(cx: ViewContext<'_>) {
         fg,
         rect,
         snap,
+        opts,
+        keys,
         ..
     } = cx;
     let robot = &snap.params.robot;
@@ -59,24 +62,26 @@ pub fn paint(cx: ViewContext<'_>) {
     let limits: Vec<(f64, f64)> = (0..m).map(|i| robot.motor_range(i)).collect();
 
     let irrelevant = uses.iter().any(|u| !u.moves_effector);
-    let legend_height = legend(
-        fg,
-        prims,
-        pos2(rect.left() + 12.0, rect.top() + 28.0),
-        irrelevant,
-        match &snap.online {
-            Some(marks) if marks.homing() => "the way home",
-            Some(_) => "from g(x*_t) to q_t",
-            None => "this epoch's samples",
+    let whisker = match &snap.online {
+        Some(marks) if marks.homing() => "the way home",
+        Some(_) => "from g(x*_t) to q_t",
+        None => "this epoch's samples",
+    };
+    let key = Key {
+        entries: match opts.show_legend {
+            true => legend_entries(irrelevant, whisker),
+            false => Vec::new(),
         },
-    );
+        captions: drawn::note(stride, lattice.as_ref()),
+    };
+    let body = super::key(fg, rect, &key, keys);
 
     let font = style::font(11.0);
     let label_height = fg
         .layout_no_wrap("Ag".into(), font.clone(), style::TEXT)
         .size()
         .y;
-    let (top, bottom) = (rect.top() + 36.0 + legend_height, rect.bottom() - 40.0);
+    let (top, bottom) = (body.top() + 36.0, rect.bottom() - 40.0);
     let row_height = (bottom - top) / m as f32;
     let labelled = labelled_rows(m, row_height, label_height);
     let names: Vec<String> = uses.iter().map(|u| short_name(&u.name)).collect();
@@ -106,7 +111,6 @@ pub fn paint(cx: ViewContext<'_>) {
     // A tick about every 60 points: −3 … 3 rad or halves of the normalised range on a frame.
     let ticks = ((plot.rect.width() / 60.0) as usize).clamp(3, 12);
     plot.x_axis(fg, &format!("joint value ({})", unit(robot)), ticks);
-    left_out(fg, plot.rect, &drawn::note(stride, lattice.as_ref()));
 
     let x = |v: f64| plot.to_screen(v.clamp(plot.x.0, plot.x.1), 0.0).x;
     let h = row_height;
@@ -255,73 +259,24 @@ fn short_name(name: &str) -> String {
 /// The legend under the title, from `at` (its left, top): what the bar, the tick and the
 /// whisker (`whisker`) are, and (`irrelevant`: some joint does not move the effector) the colours. Returns
 /// its height.
-fn legend(fg: &Painter, prims: &mut Primitives, at: Pos2, irrelevant: bool, whisker: &str) -> f32 {
-    let line = 14.0;
-    let font = style::font(11.0);
-    let bar_colours: &[Rgba] = if irrelevant {
-        &[style::MOVES_EFFECTOR, style::LEAVES_EFFECTOR]
-    } else {
-        &[style::MOVES_EFFECTOR]
-    };
-    let mut x = at.x;
-    let y = at.y + 0.5 * line;
-    let text = |x: &mut f32, y: f32, words: &str| {
-        let r = fg.text(
-            pos2(*x, y),
-            Align2::LEFT_CENTER,
-            words,
-            font.clone(),
-            style::TEXT,
-        );
-        *x = r.right() + 14.0;
-    };
-    for (k, colour) in bar_colours.iter().enumerate() {
-        let left = x + 8.0 * k as f32;
-        let width = 16.0 / bar_colours.len() as f32;
-        prims.rect(
-            Rect::from_min_size(pos2(left, y - 4.0), vec2(width, 8.0)),
-            *colour,
-        );
+/// What the rows' marks mean; `whisker` says what the whisker spans.
+fn legend_entries(irrelevant: bool, whisker: &str) -> Vec<Entry> {
+    let mut entries = vec![Entry::new(
+        Swatch::Bar(style::MOVES_EFFECTOR),
+        match irrelevant {
+            true => "range of g(x*) over X*, a joint that moves the effector",
+            false => "range of g(x*) over X*",
+        },
+    )];
+    if irrelevant {
+        entries.push(Entry::new(
+            Swatch::Bar(style::LEAVES_EFFECTOR),
+            "a joint that does not",
+        ));
     }
-    x += 20.0;
-    text(&mut x, y, "range of g(x*) over X*");
-    let tick = pos2(x + 4.0, y);
-    prims.line(
-        tick - vec2(0.0, 6.0),
-        tick + vec2(0.0, 6.0),
-        2.0,
-        style::JOINT,
-    );
-    x += 10.0;
-    text(&mut x, y, "home");
-    let (a, b) = (pos2(x, y), pos2(x + 16.0, y));
-    prims.line(a, b, 1.5, style::SAMPLE);
-    for end in [a, b] {
-        prims.line(
-            end - vec2(0.0, 4.0),
-            end + vec2(0.0, 4.0),
-            1.5,
-            style::SAMPLE,
-        );
-    }
-    x += 22.0;
-    text(&mut x, y, whisker);
-    if !irrelevant {
-        return line;
-    }
-    let (mut x, y) = (at.x, y + line);
-    for (colour, words) in [
-        (style::MOVES_EFFECTOR, "moves the effector"),
-        (style::LEAVES_EFFECTOR, "does not"),
-    ] {
-        prims.rect(
-            Rect::from_min_size(pos2(x, y - 4.0), vec2(16.0, 8.0)),
-            colour,
-        );
-        x += 20.0;
-        text(&mut x, y, words);
-    }
-    2.0 * line
+    entries.push(Entry::new(Swatch::Upright(style::JOINT, 2.0), "home"));
+    entries.push(Entry::new(Swatch::Whisker(style::SAMPLE), whisker));
+    entries
 }
 
 #[cfg(test)]

@@ -6,9 +6,10 @@
 
 use egui::Rect;
 
-use super::curve_overlays::{ComparedCurve, CurveSteps};
+use super::curve_overlays::{ComparedCurve, CurveMark, CurveSteps, GhostCurve};
 use super::error_axis::{self, ErrorScale};
-use super::legend::{self, Corner, Entry, Swatch};
+use super::key_strip::Key;
+use super::legend::{Entry, Swatch};
 use super::view_context::ViewContext;
 use crate::engine::PerformanceError;
 use crate::engine::learn::stages::{Stage, StageBounds};
@@ -27,6 +28,7 @@ pub fn paint(cx: ViewContext<'_>) {
         rect,
         snap,
         opts,
+        keys,
         ..
     } = cx;
     let ghost = opts.ghost_curve.as_ref();
@@ -67,8 +69,30 @@ pub fn paint(cx: ViewContext<'_>) {
             .filter(|e| e.is_finite())
     };
     let top_cm = errors_cm().fold(1.0, f64::max);
+    let marks = &opts.curve_marks;
+    let (own_colour, other_colour) = compared.map_or((style::CURVE, style::COMPARED_CURVE), |c| {
+        let (own, other, _) = c.colours();
+        (own, other)
+    });
+    let key = Key {
+        entries: match opts.show_legend {
+            true => legend_entries(LegendFacts {
+                own_colour,
+                other_colour,
+                compared,
+                ghost,
+                on_samples,
+                own_online: own.online,
+                staged,
+                marked: !marks.is_empty(),
+            }),
+            false => Vec::new(),
+        },
+        captions: super::captions(opts, Vec::new()),
+    };
+    let body = super::key(fg, rect, &key, keys);
     let area = Rect::from_min_max(
-        rect.min + egui::vec2(58.0, 50.0),
+        body.min + egui::vec2(58.0, 50.0),
         rect.max - egui::vec2(16.0, 40.0),
     );
     let log_error = opts.error_scale == ErrorScale::Log;
@@ -138,25 +162,11 @@ pub fn paint(cx: ViewContext<'_>) {
     if let Some(g) = ghost {
         prims.path(&curve(g.steps, &g.history), 2.0, style::GHOST_CURVE);
     }
-    let marks = &opts.curve_marks;
-    for (k, mark) in marks.iter().enumerate() {
-        let x = epoch_line(prims, &plot, own_x(mark.epoch), 1.0, style::SETTING_CHANGE);
-        if k + MARKS_WRITTEN >= marks.len() {
-            // Newest lowest, so the latest change reads next to the curve's end.
-            let row = (k + MARKS_WRITTEN - marks.len()) as f32;
-            fg.text(
-                egui::pos2(x + 3.0, plot.rect.top() + 18.0 + 13.0 * row),
-                egui::Align2::LEFT_TOP,
-                &mark.text,
-                style::font(10.0),
-                style::AXIS,
-            );
-        }
-    }
-    let (own_colour, other_colour, other_name) = compared.map_or(
-        (style::CURVE, style::COMPARED_CURVE, ""),
-        ComparedCurve::colours,
-    );
+    let xs: Vec<f32> = marks
+        .iter()
+        .map(|mark| epoch_line(prims, &plot, own_x(mark.epoch), 1.0, style::SETTING_CHANGE))
+        .collect();
+    mark_labels(fg, &plot, marks, &xs);
     if let Some(c) = compared {
         prims.path(&curve(c.steps, &c.history), 2.0, other_colour);
     }
@@ -174,70 +184,90 @@ pub fn paint(cx: ViewContext<'_>) {
         }
         false => plot.axes(fg, x_title, "error (cm)"),
     }
-    let legend_drawn = opts.show_legend && {
-        let error = "error: mean |f(g(x*)) − x*| on X* (cf. eq. 3)";
-        let mut entries = match compared {
-            Some(c) => vec![
-                Entry::new(
-                    Swatch::Line(own_colour, 2.0),
-                    format!("{}'s {error}", c.this),
-                ),
-                Entry::new(Swatch::Line(other_colour, 2.0), c.other.clone()),
-            ],
-            None => vec![Entry::new(Swatch::Line(own_colour, 2.0), error)],
-        };
-        match on_samples {
-            true => entries.push(Entry::new(
+}
+
+/// What the legend needs to know of the curves drawn.
+struct LegendFacts<'a> {
+    own_colour: style::Rgba,
+    other_colour: style::Rgba,
+    compared: Option<&'a ComparedCurve>,
+    ghost: Option<&'a GhostCurve>,
+    /// The x axis counts samples.
+    on_samples: bool,
+    own_online: bool,
+    staged: bool,
+    /// A setting-change line is drawn.
+    marked: bool,
+}
+
+/// The learning curve's legend, the curves first.
+fn legend_entries(f: LegendFacts<'_>) -> Vec<Entry> {
+    let error = "error: mean |f(g(x*)) − x*| on X* (cf. eq. 3)";
+    let mut entries = match f.compared {
+        Some(c) => vec![
+            Entry::new(
+                Swatch::Line(f.own_colour, 2.0),
+                format!("{}'s {error}", c.this),
+            ),
+            Entry::new(Swatch::Line(f.other_colour, 2.0), c.other.clone()),
+        ],
+        None => vec![Entry::new(Swatch::Line(f.own_colour, 2.0), error)],
+    };
+    if let Some(g) = f.ghost {
+        entries.push(Entry::new(
+            Swatch::Line(style::GHOST_CURVE, 2.0),
+            format!("the run {}", g.label),
+        ));
+    }
+    match f.on_samples {
+        true => entries.push(Entry::new(
+            Swatch::Upright(style::CURRENT_EPOCH, 1.5),
+            match f.own_online && f.compared.is_none_or(|c| c.steps.online) {
+                true => "sample shown",
+                false => "sample shown (batch: epochs × an epoch's samples)",
+            },
+        )),
+        false => {
+            entries.push(Entry::new(
                 Swatch::Upright(style::CURRENT_EPOCH, 1.5),
-                match own.online && compared.is_none_or(|c| c.steps.online) {
-                    true => "sample shown",
-                    false => "sample shown (batch: epochs × an epoch's samples)",
-                },
-            )),
-            false => {
+                "epoch shown",
+            ));
+            if f.staged {
                 entries.push(Entry::new(
-                    Swatch::Upright(style::CURRENT_EPOCH, 1.5),
-                    "epoch shown",
+                    Swatch::Stages,
+                    "stages: orientation · expansion · tuning",
                 ));
-                if staged {
-                    entries.push(Entry::new(
-                        Swatch::Stages,
-                        "stages: orientation · expansion · tuning",
-                    ));
-                }
             }
         }
-        if let Some(g) = ghost {
-            entries.push(Entry::new(
-                Swatch::Line(style::GHOST_CURVE, 2.0),
-                format!("the run {}", g.label),
-            ));
+    }
+    if f.marked {
+        entries.push(Entry::new(
+            Swatch::Upright(style::SETTING_CHANGE, 1.0),
+            "a setting changed",
+        ));
+    }
+    entries
+}
+
+/// The setting changes' notes in a row just above the plot, each at its line; the newest are
+/// written first and an older one that would overlap them is left to its line alone.
+fn mark_labels(fg: &egui::Painter, plot: &Plot, marks: &[CurveMark], xs: &[f32]) {
+    let mut taken: Vec<Rect> = Vec::new();
+    for (mark, &x) in marks.iter().zip(xs).rev().take(MARKS_WRITTEN) {
+        let galley = fg.layout_no_wrap(mark.text.clone(), style::font(MARK_PT), style::AXIS);
+        let size = galley.size();
+        let left = x.min(plot.rect.right() - size.x).max(plot.rect.left());
+        let at = Rect::from_min_size(egui::pos2(left, plot.rect.top() - 2.0 - size.y), size);
+        if taken.iter().any(|t| t.expand(3.0).intersects(at)) {
+            continue;
         }
-        if !marks.is_empty() {
-            entries.push(Entry::new(
-                Swatch::Upright(style::SETTING_CHANGE, 1.0),
-                "a setting changed",
-            ));
-        }
-        legend::paint(fg, plot.rect, Corner::BottomLeft, &entries).is_some()
-    };
-    // Without a legend, the other curves are still named.
-    if !legend_drawn {
-        let names = [
-            ghost.map(|g| format!("grey: {}", g.label)),
-            compared.map(|c| format!("{other_name}: {}", c.other)),
-        ];
-        for (k, name) in names.into_iter().flatten().enumerate() {
-            fg.text(
-                plot.rect.right_top() + egui::vec2(-6.0, 4.0 + 14.0 * k as f32),
-                egui::Align2::RIGHT_TOP,
-                name,
-                style::font(11.0),
-                style::AXIS,
-            );
-        }
+        fg.galley(at.min, galley, style::AXIS);
+        taken.push(at);
     }
 }
+
+/// The setting changes' notes, points.
+const MARK_PT: f32 = 12.0;
 
 /// Whether the error has risen over the run (as it does under motor babbling): the
 /// stages of II-E describe a falling error, and shading them on a rising one misleads.

@@ -1,6 +1,5 @@
-//! What each mark of a view means: a boxed list of swatches and words in a corner of its plot,
-//! and the field's colour bar. Drawn with egui's own shapes on the text layer, so a legend
-//! covers the data under it and is read in full.
+//! What each mark of a view means: its swatch and words (laid out by `key_strip`), and the
+//! field's colour bar. Drawn with egui's own shapes on the text layer.
 
 use egui::{Align2, Color32, Painter, Pos2, Rect, Shape, Stroke, pos2, vec2};
 
@@ -25,6 +24,10 @@ pub enum Swatch {
     Marker(Rgba),
     /// The height task's fan: a line ending in a dot.
     Fan(Rgba),
+    /// A short filled bar (a joint's range in the joint-usage view).
+    Bar(Rgba),
+    /// A horizontal stroke with end caps (the joint-usage whisker).
+    Whisker(Rgba),
     /// The three stages' shading side by side.
     Stages,
     /// The field's colours with a white contour line across.
@@ -47,77 +50,13 @@ impl Entry {
     }
 }
 
-/// Which corner of the plot the legend sits in.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Corner {
-    TopLeft,
-    BottomLeft,
-}
-
-const ROW_PT: f32 = 15.0;
-const SWATCH_PT: f32 = 22.0;
-const PAD_PT: f32 = 6.0;
-const FONT_PT: f32 = 11.0;
-/// Text is wrapped no narrower than this, however small the view.
-const MIN_WRAP_PT: f32 = 90.0;
-/// The box lets a hint of the data through, so nothing seems to vanish under it.
-const BOX_FILL: Color32 = Color32::from_rgba_premultiplied(243, 243, 243, 243);
-
 pub fn colour(c: Rgba) -> Color32 {
     let byte = |v: f32| (v.clamp(0.0, 1.0) * 255.0).round() as u8;
     Color32::from_rgba_unmultiplied(byte(c[0]), byte(c[1]), byte(c[2]), byte(c[3]))
 }
 
-/// Paints `entries` in a box in `corner` of `plot`; returns the box, or None when the plot is
-/// too small to hold it.
-pub fn paint(fg: &Painter, plot: Rect, corner: Corner, entries: &[Entry]) -> Option<Rect> {
-    // Lines wrap rather than run past the plot in a small view.
-    let wrap_pt = (plot.width() - 12.0 - 2.0 * PAD_PT - SWATCH_PT - 6.0).max(MIN_WRAP_PT);
-    let galleys: Vec<_> = entries
-        .iter()
-        .map(|e| fg.layout(e.text.clone(), style::font(FONT_PT), style::TEXT, wrap_pt))
-        .collect();
-    let rows: Vec<f32> = galleys
-        .iter()
-        .map(|g| g.size().y.max(ROW_PT - 3.0) + 3.0)
-        .collect();
-    let text_width = galleys.iter().map(|g| g.size().x).fold(0.0, f32::max);
-    let size = vec2(
-        2.0 * PAD_PT + SWATCH_PT + 6.0 + text_width,
-        2.0 * PAD_PT + rows.iter().sum::<f32>(),
-    );
-    // A view too small for its legend shows none (a view alone, keys 1 2 3, has room).
-    if size.x > plot.width() - 12.0 || size.y > plot.height() - 12.0 {
-        return None;
-    }
-    let min = match corner {
-        Corner::TopLeft => plot.left_top() + vec2(6.0, 6.0),
-        Corner::BottomLeft => plot.left_bottom() + vec2(6.0, -6.0 - size.y),
-    };
-    let frame = Rect::from_min_size(min, size);
-    fg.rect(
-        frame,
-        3.0,
-        BOX_FILL,
-        Stroke::new(1.0, style::AXIS),
-        egui::StrokeKind::Inside,
-    );
-    let mut top = frame.top() + PAD_PT;
-    for ((entry, galley), row) in entries.iter().zip(galleys).zip(rows) {
-        // The swatch beside the first line of its text.
-        let y = top + 0.5 * ROW_PT;
-        let swatch = Rect::from_center_size(
-            pos2(frame.left() + PAD_PT + 0.5 * SWATCH_PT, y),
-            vec2(SWATCH_PT, ROW_PT - 3.0),
-        );
-        paint_swatch(fg, swatch, entry.swatch);
-        fg.galley(pos2(swatch.right() + 6.0, top + 1.5), galley, style::TEXT);
-        top += row;
-    }
-    Some(frame)
-}
-
-fn paint_swatch(fg: &Painter, r: Rect, swatch: Swatch) {
+/// Paints `swatch` into the cell `r` (about 22 × 12 points).
+pub fn paint_swatch(fg: &Painter, r: Rect, swatch: Swatch) {
     let (left, right, c) = (r.left_center(), r.right_center(), r.center());
     match swatch {
         Swatch::Line(rgba, width) => {
@@ -162,6 +101,21 @@ fn paint_swatch(fg: &Painter, r: Rect, swatch: Swatch) {
             fg.line_segment([left + vec2(0.0, 4.0), end], (1.0, colour(rgba)));
             fg.circle_filled(end, 2.5, colour(rgba));
         }
+        Swatch::Bar(rgba) => {
+            fg.rect_filled(
+                Rect::from_center_size(c, vec2(16.0, 8.0)),
+                0.0,
+                colour(rgba),
+            );
+        }
+        Swatch::Whisker(rgba) => {
+            let (a, b) = (c - vec2(8.0, 0.0), c + vec2(8.0, 0.0));
+            let stroke = Stroke::new(1.5, colour(rgba));
+            fg.line_segment([a, b], stroke);
+            for end in [a, b] {
+                fg.line_segment([end - vec2(0.0, 4.0), end + vec2(0.0, 4.0)], stroke);
+            }
+        }
         Swatch::Stages => {
             let r = r.shrink2(vec2(0.0, 1.0));
             let third = r.width() / 3.0;
@@ -193,6 +147,8 @@ fn cross(fg: &Painter, at: Pos2, c: Color32) {
 
 /// Width the field's colour bar takes beside its plot, labels included.
 pub const COLOUR_BAR_WIDTH_PT: f32 = 64.0;
+/// The colour bar's labels, points.
+const FONT_PT: f32 = 12.0;
 
 /// A vertical colour bar for the field at the right of `room` (as wide as
 /// [`COLOUR_BAR_WIDTH_PT`]): viridis from `low` to `high` metres of height, a tick at each end

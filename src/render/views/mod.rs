@@ -7,6 +7,7 @@ pub mod error_axis;
 pub mod header;
 pub mod joint_space;
 pub mod joint_usage;
+pub mod key_strip;
 pub mod learning_curve;
 pub mod legend;
 pub mod online_marks;
@@ -90,37 +91,21 @@ pub fn panel_title(fg: &egui::Painter, rect: egui::Rect, title: impl ToString) {
     );
 }
 
-/// `opts.note` at the bottom right of a view's plot (clear of the legend and of what the view
-/// leaves out), on a pale box so it reads over the data.
-pub fn note(fg: &egui::Painter, plot: egui::Rect, opts: &FrameOptions) {
-    use crate::render::style;
-    let Some(text) = &opts.note else { return };
-    let galley = fg.layout(
-        text.clone(),
-        style::font(12.0),
-        style::TEXT,
-        (0.6 * plot.width()).max(120.0),
-    );
-    let at = plot.right_bottom() - egui::vec2(8.0, 8.0) - galley.size();
-    let frame = egui::Rect::from_min_size(at, galley.size()).expand(4.0);
-    fg.rect_filled(
-        frame,
-        3.0,
-        egui::Color32::from_rgba_unmultiplied(255, 255, 255, 235),
-    );
-    fg.galley(at, galley, style::TEXT);
+/// What a view says about the moment under its key: `opts.note` (slow motion's step), then the
+/// view's own lines (what it did not draw, see `drawn`).
+pub fn captions(opts: &FrameOptions, own: Vec<String>) -> Vec<String> {
+    opts.note.iter().cloned().chain(own).collect()
 }
 
-/// Lines at a view's bottom left saying what it did not draw (see `drawn`), the first on top.
-pub fn left_out(fg: &egui::Painter, plot: egui::Rect, lines: &[String]) {
-    use crate::render::style;
-    for (k, line) in lines.iter().rev().enumerate() {
-        fg.text(
-            plot.left_bottom() + egui::vec2(6.0, -4.0 - 14.0 * k as f32),
-            egui::Align2::LEFT_BOTTOM,
-            line,
-            style::font(11.0),
-            style::TEXT,
-        );
-    }
+/// Paints `key` under the title of the view in `rect`, records where it went in `keys`, and
+/// returns the room left for the view's plot.
+pub fn key(
+    fg: &egui::Painter,
+    rect: egui::Rect,
+    key: &key_strip::Key,
+    keys: &mut Vec<egui::Rect>,
+) -> egui::Rect {
+    let placed = key_strip::paint(fg, rect, key);
+    keys.extend(placed.strip);
+    placed.body
 }

@@ -5,7 +5,7 @@
 
 use egui::{Painter, Pos2};
 
-use super::legend::{Corner, Entry, Swatch};
+use super::legend::{Entry, Swatch};
 use super::reach_refine::refine_posture;
 use crate::engine::Snapshot;
 use crate::render::primitives::Primitives;
@@ -193,9 +193,9 @@ pub fn paint_over_3d(fg: &Painter, reach: &Reach, project: &impl Fn([f64; 3]) ->
     }
 }
 
-/// The label at x*, drawn near `at` on `fg` on a pale box: beside it where it stays inside the
-/// clip rectangle and clear of `avoid` (the legend), if any such place is.
-pub fn paint_label(fg: &Painter, at: Pos2, reach: &Reach, avoid: Option<egui::Rect>) {
+/// The label at x*, drawn near `at` on `fg` on a pale box: above right of it, moved in to stay
+/// inside the clip rectangle.
+pub fn paint_label(fg: &Painter, at: Pos2, reach: &Reach) {
     let colour = if reach.in_targets {
         style::TEXT
     } else {
@@ -205,39 +205,16 @@ pub fn paint_label(fg: &Painter, at: Pos2, reach: &Reach, avoid: Option<egui::Re
     let size = galley.size();
     let clip = fg.clip_rect();
     let (gap, w, h) = (12.0, size.x, size.y);
-    let places = [
-        egui::vec2(gap, -gap - h),
-        egui::vec2(gap, gap),
-        egui::vec2(-gap - w, -gap - h),
-        egui::vec2(-gap - w, gap),
-    ]
-    .map(|offset| {
-        let mut min = at + offset;
-        min.x = min.x.min(clip.right() - w - 4.0).max(clip.left() + 4.0);
-        min.y = min.y.min(clip.bottom() - h - 4.0).max(clip.top() + 4.0);
-        egui::Rect::from_min_size(min, size)
-    });
-    let clear = |r: &egui::Rect| avoid.is_none_or(|a| !a.intersects(r.expand(3.0)));
-    let place = places
-        .iter()
-        .find(|r| clear(r))
-        .copied()
-        .unwrap_or(places[0]);
+    let mut min = at + egui::vec2(gap, -gap - h);
+    min.x = min.x.min(clip.right() - w - 4.0).max(clip.left() + 4.0);
+    min.y = min.y.min(clip.bottom() - h - 4.0).max(clip.top() + 4.0);
+    let place = egui::Rect::from_min_size(min, size);
     fg.rect_filled(
         place.expand(3.0),
         3.0,
         egui::Color32::from_rgba_unmultiplied(255, 255, 255, 230),
     );
     fg.galley(place.min, galley, colour);
-}
-
-/// Where a view's legend goes so that it does not cover x* (at `goal` on the screen, if
-/// reaching): the bottom left when x* is in the upper half of `plot`.
-pub fn legend_corner(goal: Option<Pos2>, plot: egui::Rect) -> Corner {
-    match goal {
-        Some(at) if at.y < plot.center().y => Corner::BottomLeft,
-        _ => Corner::TopLeft,
-    }
 }
 
 /// What the reach marks mean, for either workspace's legend; `robot` names the arm or robot.

@@ -21,6 +21,9 @@ pub struct ViewContext<'a> {
     pub rect: Rect,
     pub snap: &'a Snapshot,
     pub opts: &'a FrameOptions,
+    /// Where the view put its key and anything else that explains the data (a colour bar),
+    /// all outside the data's area.
+    pub keys: &'a mut Vec<Rect>,
     /// Differs between frames: the 3-D scene gives back the targets of views no longer drawn.
     pub frame: u64,
 }

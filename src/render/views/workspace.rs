@@ -4,11 +4,12 @@
 use egui::{Pos2, Rect};
 
 use super::drawn::{self, DrawnLattice};
-use super::legend::{self, Entry, Swatch};
+use super::key_strip::Key;
+use super::legend::{Entry, Swatch};
 use super::online_marks::{self, Canvas};
 use super::reach_marks::{self, Reach};
 use super::view_context::ViewContext;
-use super::{default_target, height_colour, left_out, marker_targets, weight_shades};
+use super::{default_target, height_colour, marker_targets, weight_shades};
 use crate::engine::learn::metrics::reached;
 use crate::engine::robot::task::AXIS_NAMES;
 use crate::engine::{Robot, Snapshot, TargetSet};
@@ -52,13 +53,29 @@ pub fn paint(cx: ViewContext<'_>) -> WorkspaceLayout {
         rect,
         snap,
         opts,
+        keys,
         ..
     } = cx;
     super::panel_title(fg, rect, "Workspace");
     let robot = &snap.params.robot;
     let is_height = matches!(snap.params.targets, TargetSet::Height { .. });
     let [ha, va] = view_axes(snap);
-    let fitted = fitted_plot(rect, snap);
+    let reach = opts.reach.as_ref().map(|r| Reach::of(snap, r));
+    let online = snap.online.as_ref().filter(|_| reach.is_none());
+    let s = &snap.samples;
+    let (stride, drawn_samples) = drawn::explored_samples(s);
+    let drawn_lattice = DrawnLattice::of(&snap.params.targets);
+    let mut captions: Vec<String> = online.map(online_marks::status).into_iter().collect();
+    captions.extend(drawn::note(stride, drawn_lattice.as_ref()));
+    let key = Key {
+        entries: match opts.show_legend {
+            true => legend_entries(snap, opts, reach.as_ref()),
+            false => Vec::new(),
+        },
+        captions: super::captions(opts, captions),
+    };
+    let body = super::key(fg, rect, &key, keys);
+    let fitted = fitted_plot(body, snap);
     let plot = opts.workspace_view.apply(&fitted);
     back.rect_around(rect, plot.rect, style::PANEL);
     plot.axes(fg, &axis_label(ha), &axis_label(va));
@@ -70,8 +87,6 @@ pub fn paint(cx: ViewContext<'_>) -> WorkspaceLayout {
     // Samples of the latest epoch, where the effector went (as observed, when the view's
     // coordinates are observed).
     let shades = weight_shades(snap);
-    let s = &snap.samples;
-    let (stride, drawn_samples) = drawn::explored_samples(s);
     for k in drawn_samples {
         let p = match seen {
             [Some(i), Some(j)] => {
@@ -90,9 +105,6 @@ pub fn paint(cx: ViewContext<'_>) -> WorkspaceLayout {
         };
         prims.cross(to(p), 2.5, 1.2, with_alpha(opts.samples_colour(), alpha));
     }
-
-    let drawn_lattice = DrawnLattice::of(&snap.params.targets);
-    left_out(fg, plot.rect, &drawn::note(stride, drawn_lattice.as_ref()));
 
     // The height task's target bar in the strip on the right, and how far right of it the
     // reached heights are marked.
@@ -149,8 +161,6 @@ pub fn paint(cx: ViewContext<'_>) -> WorkspaceLayout {
         }
     }
 
-    let reach = opts.reach.as_ref().map(|r| Reach::of(snap, r));
-    let online = snap.online.as_ref().filter(|_| reach.is_none());
     // Several postures g(x*) overlaid (Fig. 9b), coloured like their joint-space markers;
     // online, the movement's own marks take their place.
     let overlaid = match online {
@@ -190,13 +200,6 @@ pub fn paint(cx: ViewContext<'_>) -> WorkspaceLayout {
             px_per_m: (plot.to_screen(1.0, 0.0).x - plot.to_screen(0.0, 0.0).x).abs(),
         };
         online_marks::paint(&mut canvas, snap, marks, beside);
-        fg.text(
-            plot.rect.right_top() + egui::vec2(-6.0, 6.0),
-            egui::Align2::RIGHT_TOP,
-            online_marks::status(marks),
-            style::font(13.0),
-            style::TEXT,
-        );
     } else if opts.show_arm || reach.is_some() {
         let target = match &reach {
             Some(r) => r.target.clone(),
@@ -253,31 +256,11 @@ pub fn paint(cx: ViewContext<'_>) -> WorkspaceLayout {
             None => prims.ring(to(goal), 7.0, 2.0, style::CURVE),
         }
     }
-    let legend_box = if opts.show_legend {
-        let entries = legend_entries(snap, opts, reach.as_ref());
-        // Online, away from X*, where the movements go.
-        let busy = match (&reach, online) {
-            (Some(r), _) => Some(to(r.goal_m)),
-            (None, Some(_)) => Some(to(lift(snap, &x_star_centre(snap)))),
-            (None, None) => None,
-        };
-        let corner = reach_marks::legend_corner(busy, plot.rect);
-        legend::paint(fg, plot.rect, corner, &entries)
-    } else {
-        None
-    };
     if let Some(reach) = &reach {
         let over = fg.with_clip_rect(plot.rect);
-        reach_marks::paint_label(&over, to(reach.goal_m), reach, legend_box);
+        reach_marks::paint_label(&over, to(reach.goal_m), reach);
     }
-    super::note(fg, plot.rect, opts);
     WorkspaceLayout::Plane { rect, fitted, plot }
-}
-
-/// The middle of X*'s box.
-fn x_star_centre(snap: &Snapshot) -> Vec<f64> {
-    let bounds = snap.params.targets.bounds();
-    bounds.iter().map(|(lo, hi)| 0.5 * (lo + hi)).collect()
 }
 
 /// What the marks of the 2-D workspace mean, as drawn for `snap`.

@@ -7,12 +7,13 @@
 use egui::{Pos2, Rect};
 
 use super::drawn::{self, DrawnLattice};
-use super::legend::{self, Entry, Swatch};
+use super::key_strip::Key;
+use super::legend::{Entry, Swatch};
 use super::online_marks::{self, Canvas};
 use super::reach_marks::{self, Reach};
 use super::view_context::ViewContext;
 use super::workspace::{lift, samples_entry};
-use super::{default_target, left_out, marker_targets, weight_shades};
+use super::{default_target, marker_targets, weight_shades};
 use crate::engine::robot::task::AXIS_NAMES;
 use crate::engine::{Robot, Snapshot, TargetSet};
 use crate::render::frame_layout::WorkspaceLayout;
@@ -58,12 +59,11 @@ pub fn scene_bounds(snap: &Snapshot) -> Bounds3 {
 }
 
 /// The camera `opts` asks for, for this snapshot in a view filling `rect`.
-pub fn camera_for(snap: &Snapshot, opts: &FrameOptions, rect: Rect) -> Camera {
-    camera_framing(&scene_bounds(snap), opts, rect)
+pub fn camera_for(snap: &Snapshot, opts: &FrameOptions, scene: Rect) -> Camera {
+    camera_framing(&scene_bounds(snap), opts, scene)
 }
 
-fn camera_framing(bounds: &Bounds3, opts: &FrameOptions, rect: Rect) -> Camera {
-    let scene = scene_rect(rect);
+fn camera_framing(bounds: &Bounds3, opts: &FrameOptions, scene: Rect) -> Camera {
     let aspect = f64::from(scene.width() / scene.height().max(1.0));
     opts.camera.camera(bounds, aspect)
 }
@@ -109,19 +109,42 @@ pub fn paint(cx: ViewContext<'_>) -> WorkspaceLayout {
         snap,
         opts,
         frame,
+        keys,
         ..
     } = cx;
     super::panel_title(fg, rect, "Workspace (3-D)");
-    let scene_area = scene_rect(rect);
-    back.rect_around(rect, scene_area, style::PANEL);
+    let reach = opts.reach.as_ref().map(|r| Reach::of(snap, r));
     let bounds = scene_bounds(snap);
-    let camera = camera_framing(&bounds, opts, rect);
+    let floor_step_m = floor_step_m(&bounds);
+    let stride = drawn::explored_samples_at_most(&snap.samples, drawn::MAX_DRAWN_SAMPLES_3D).0;
+    let mut captions: Vec<String> = snap
+        .online
+        .as_ref()
+        .filter(|_| reach.is_none())
+        .map(online_marks::status)
+        .into_iter()
+        .collect();
+    captions.push(format!("floor grid {}", length_text(floor_step_m)));
+    captions.extend(drawn::note(
+        stride,
+        DrawnLattice::of(&snap.params.targets).as_ref(),
+    ));
+    let key = Key {
+        entries: match opts.show_legend {
+            true => legend_entries(snap, opts, reach.as_ref()),
+            false => Vec::new(),
+        },
+        captions: super::captions(opts, captions),
+    };
+    let body = super::key(fg, rect, &key, keys);
+    let scene_area = scene_rect(body);
+    back.rect_around(rect, scene_area, style::PANEL);
+    let camera = camera_framing(&bounds, opts, scene_area);
     let mut scene = Scene3d::default();
     // Marks blend in this order: the samples' cloud under the lattices it would hide.
     let floor = floor_and_axes(&mut scene, &bounds);
-    let stride = samples(&mut scene, snap, opts);
+    samples(&mut scene, snap, opts);
     targets_and_reached(&mut scene, snap, opts);
-    let reach = opts.reach.as_ref().map(|r| Reach::of(snap, r));
     robots(&mut scene, snap, opts, &bounds, reach.as_ref());
 
     mid.add(egui_wgpu::Callback::new_paint_callback(
@@ -151,40 +174,14 @@ pub fn paint(cx: ViewContext<'_>) -> WorkspaceLayout {
             );
         }
     }
-    let mut notes = vec![format!("floor grid {}", length_text(floor.step_m))];
-    notes.extend(drawn::note(
-        stride,
-        DrawnLattice::of(&snap.params.targets).as_ref(),
-    ));
-    left_out(fg, scene_area, &notes);
-    if let Some(marks) = snap.online.as_ref().filter(|_| reach.is_none()) {
-        fg.text(
-            scene_area.right_top() + egui::vec2(-6.0, 6.0),
-            egui::Align2::RIGHT_TOP,
-            online_marks::status(marks),
-            style::font(13.0),
-            style::TEXT,
-        );
-    }
-    let legend_box = if opts.show_legend {
-        let entries = legend_entries(snap, opts, reach.as_ref());
-        let goal = reach
-            .as_ref()
-            .and_then(|r| camera.project(r.goal_m, scene_area));
-        let corner = reach_marks::legend_corner(goal, scene_area);
-        legend::paint(fg, scene_area, corner, &entries)
-    } else {
-        None
-    };
     if let Some(reach) = &reach {
         let over = fg.with_clip_rect(scene_area);
         let project = |p: [f64; 3]| camera.project(p, scene_area);
         reach_marks::paint_over_3d(&over, reach, &project);
         if let Some(at) = project(reach.goal_m) {
-            reach_marks::paint_label(&over, at, reach, legend_box);
+            reach_marks::paint_label(&over, at, reach);
         }
     }
-    super::note(fg, scene_area, opts);
     WorkspaceLayout::Scene {
         rect,
         scene: scene_area,
@@ -234,20 +231,29 @@ fn legend_entries(snap: &Snapshot, opts: &FrameOptions, reach: Option<&Reach>) -
     entries
 }
 
-/// The floor's grid spacing and the axes' length, for the labels.
+/// The axes' length, for their labels.
 struct Floor {
-    step_m: f64,
     axis_m: f64,
 }
 
 /// A grid on the floor under the scene (the lowest point drawn) and the x / y / z axes at the
 /// root.
-fn floor_and_axes(scene: &mut Scene3d, bounds: &Bounds3) -> Floor {
-    let extent = (bounds.max[0] - bounds.min[0])
+/// The floor's extent: a little more than the bounds' larger side.
+fn floor_extent_m(bounds: &Bounds3) -> f64 {
+    (bounds.max[0] - bounds.min[0])
         .max(bounds.max[1] - bounds.min[1])
         .max(0.1)
-        * 1.3;
-    let step_m = nice_step(extent / 8.0);
+        * 1.3
+}
+
+/// The floor grid's spacing: about eight lines across the floor.
+fn floor_step_m(bounds: &Bounds3) -> f64 {
+    nice_step(floor_extent_m(bounds) / 8.0)
+}
+
+fn floor_and_axes(scene: &mut Scene3d, bounds: &Bounds3) -> Floor {
+    let extent = floor_extent_m(bounds);
+    let step_m = floor_step_m(bounds);
     let centre = bounds.centre();
     let z = bounds.min[2];
     let lines = (extent / step_m / 2.0).ceil() as i64;
@@ -266,7 +272,7 @@ fn floor_and_axes(scene: &mut Scene3d, bounds: &Bounds3) -> Floor {
         end[k] = axis_m;
         scene.line([0.0; 3], end, 2.5, *colour);
     }
-    Floor { step_m, axis_m }
+    Floor { axis_m }
 }
 
 /// 1, 2 or 5 times a power of ten, the nearest above `raw`.
