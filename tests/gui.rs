@@ -821,7 +821,7 @@ fn presentation_keys_hide_the_panel_maximise_a_view_and_list_the_keys() {
 
     // The panel's scale control sets egui's zoom, as Ctrl + / − do.
     harness
-        .get_by_role_and_label(Role::Slider, "text and line scale")
+        .get_by_role_and_label(Role::Slider, "scale (B)")
         .set_value_accesskit(1.5);
     harness.step();
     harness.step();

@@ -107,7 +107,7 @@ fn ticks_are_readable_at_first_and_b_scales_text_for_a_room() {
     );
     // The panel keeps its share of the window.
     let panel = harness
-        .get_by_role_and_label(egui::accesskit::Role::Slider, "text and line scale")
+        .get_by_role_and_label(egui::accesskit::Role::Slider, "scale (B)")
         .rect();
     assert!(panel.right() <= 0.35 * harness.ctx.content_rect().width() + 1.0);
     // The last step goes back to where it started.

@@ -76,7 +76,8 @@ impl Timeline {
             .shown_epoch
             .and_then(|e| at_or_before(kept, e))
             .unwrap_or(last);
-        ui.horizontal(|ui| {
+        // Wrapped: at a large text scale the jumps go on a second row rather than off screen.
+        ui.horizontal_wrapped(|ui| {
             let live = self.shown_epoch.is_none();
             if ui
                 .selectable_label(live, "live")

@@ -12,7 +12,7 @@ pub fn show(ui: &mut egui::Ui, options: &mut FrameOptions, snap: &Snapshot) {
     let scaled = ui
         .add(
             egui::Slider::new(&mut scale, 0.5..=3.0)
-                .text("text and line scale")
+                .text("scale (B)")
                 .custom_formatter(|v, _| format!("{:.0}%", 100.0 * v)),
         )
         .on_hover_text(
@@ -37,7 +37,7 @@ pub fn show(ui: &mut egui::Ui, options: &mut FrameOptions, snap: &Snapshot) {
             false => ErrorScale::Linear,
         };
     }
-    ui.label("keys: H lists them; P presents; 1 2 3 one view");
+    ui.label("H lists the keys");
     joint_view_picker::show(
         ui,
         &mut options.joint_view,

@@ -20,7 +20,7 @@ const ENTRY_GAP_PT: f32 = 16.0;
 const ROW_GAP_PT: f32 = 3.0;
 /// The key takes at most this share of its view's height; entries past it are left out, last
 /// first (views list their entries most important first), then captions.
-const MAX_SHARE: f32 = 0.4;
+const MAX_SHARE: f32 = 0.3;
 
 /// What a view's key strip holds.
 #[derive(Clone, Debug, Default, PartialEq)]

@@ -202,7 +202,7 @@ struct LegendFacts<'a> {
 
 /// The learning curve's legend, the curves first.
 fn legend_entries(f: LegendFacts<'_>) -> Vec<Entry> {
-    let error = "error: mean |f(g(x*)) − x*| on X* (cf. eq. 3)";
+    let error = "error: mean |f(g(x*)) − x*| on X* (eq. 3)";
     let mut entries = match f.compared {
         Some(c) => vec![
             Entry::new(
