@@ -960,11 +960,12 @@ fn keys_lists_every_key_with_its_type_range_and_default() {
     assert!(o.status.success(), "{}", stderr(&o));
     let table = String::from_utf8_lossy(&o.stdout);
     assert!(table.lines().count() > 30 && table.lines().all(|l| l.starts_with('|')));
-    let readme = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("README.md"))
-        .expect("README");
+    let page =
+        std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/config.md"))
+            .expect("docs/config.md");
     assert!(
-        readme.contains(table.as_ref()),
-        "README's table is not `babble keys --markdown`"
+        page.contains(table.as_ref()),
+        "docs/config.md's table is not `babble keys --markdown`"
     );
 }
 

@@ -1,7 +1,7 @@
 //! The Slurm scripts in docs/cluster, run against a stand-in `sbatch` that runs each job at
 //! once, as Slurm would: every task of an array with its `SLURM_ARRAY_*` variables, a job
 //! that depends on another only if all of that one's tasks succeeded. (A real single-node
-//! Slurm runs them the same way; the README says how it was checked.)
+//! Slurm runs them the same way; docs/cluster/README.md says how it was checked.)
 
 #![cfg(unix)]
 

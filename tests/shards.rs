@@ -152,7 +152,7 @@ fn csv_rows(text: &str) -> Vec<Vec<String>> {
         .collect()
 }
 
-/// Sweeps over list values (the README's `--values '[0, 0],[0.5, 0.5]'`), whole and merged from
+/// Sweeps over list values (docs/run.md's `--values '[0, 0],[0.5, 0.5]'`), whole and merged from
 /// two processes: `sweep.csv` reads back with one field per column, each value whole in its
 /// field, quoted as CSV quotes it.
 #[test]

@@ -118,14 +118,17 @@ mod tests {
     use crate::experiment::record::RecordedTrial;
 
     #[test]
-    fn the_readme_states_the_historys_bounds() {
-        let readme = include_str!("../../README.md").replace('\n', " ");
-        // The bounds themselves are README's Limits table (`babble limits`).
+    fn the_window_page_states_the_historys_bounds() {
+        let page = include_str!("../../docs/window.md").replace('\n', " ");
+        // The bounds themselves are docs/limits.md's table (`babble limits`).
         let stated = format!(
             "then {KEPT_PER_DECADE} a decade (about {} by epoch 1 000 000)",
             (0..=1_000_000).filter(|&e| History::keeps(e)).count() / 10 * 10,
         );
-        assert!(readme.contains(&stated), "README should say `{stated}`");
+        assert!(
+            page.contains(&stated),
+            "docs/window.md should say `{stated}`"
+        );
     }
 
     #[test]

@@ -212,8 +212,8 @@ mod tests {
     }
 
     #[test]
-    fn the_readme_states_the_paces_and_what_normal_shows() {
-        let readme = include_str!("../../README.md").replace('\n', " ");
+    fn the_window_page_states_the_paces_and_what_normal_shows() {
+        let page = include_str!("../../docs/window.md").replace('\n', " ");
         let list = |f: fn(&Pace) -> f64| {
             let v: Vec<String> = [SLOW, NORMAL, FAST]
                 .iter()
@@ -226,7 +226,10 @@ mod tests {
             list(|p| p.start_per_sec),
             list(|p| p.tenfold_every_s)
         );
-        assert!(readme.contains(&stated), "README should say `{stated}`");
+        assert!(
+            page.contains(&stated),
+            "docs/window.md should say `{stated}`"
+        );
         // The height task's stage epochs (a run of fig7-height, seed 1): orientation ends at
         // 42, tuning starts at 293 and is seen from 586.
         let at = |e: f64| NORMAL.seconds_to(e).round();
@@ -237,7 +240,10 @@ mod tests {
             at(293.0),
             at(586.0)
         );
-        assert!(readme.contains(&stated), "README should say `{stated}`");
+        assert!(
+            page.contains(&stated),
+            "docs/window.md should say `{stated}`"
+        );
     }
 
     #[test]

@@ -11,7 +11,7 @@ use super::stdout;
 
 #[derive(Args)]
 pub struct KeysArgs {
-    /// Print the keys as a Markdown table (the README's).
+    /// Print the keys as a Markdown table (docs/config.md's).
     #[arg(long)]
     pub markdown: bool,
 }
@@ -49,7 +49,7 @@ pub fn listing() -> String {
     text
 }
 
-/// The README's table: one row per key.
+/// docs/config.md's table: one row per key.
 pub fn markdown() -> String {
     let robots = built_in_names();
     let mut text =
@@ -95,14 +95,15 @@ fn wrap(text: &str) -> Vec<String> {
 mod tests {
     use super::*;
 
-    /// The README's "Config keys" table is this command's Markdown, so it cannot drift from
-    /// the keys the loader enforces. After changing a key, paste `babble keys --markdown` there.
+    /// docs/config.md's "Config keys" table is this command's Markdown, so it cannot drift
+    /// from the keys the loader enforces. After changing a key, paste `babble keys --markdown`
+    /// there.
     #[test]
-    fn the_readme_table_is_the_generated_one() {
+    fn the_docs_table_is_the_generated_one() {
         assert_eq!(
-            crate::cli::readme_table::readme_table("Config keys"),
+            crate::cli::doc_table::doc_table(include_str!("../../docs/config.md"), "Config keys"),
             markdown(),
-            "README.md's config-keys table differs from `babble keys --markdown`"
+            "docs/config.md's config-keys table differs from `babble keys --markdown`"
         );
     }
 

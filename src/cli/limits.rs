@@ -1,4 +1,4 @@
-//! The limits babble holds every input and output to, as README's "Limits" table states them:
+//! The limits babble holds every input and output to, as docs/limits.md's table states them:
 //! one table, computed from the constants the loaders and writers enforce.
 
 use babble::app::history;
@@ -28,7 +28,7 @@ fn bytes(n: u64) -> String {
     }
 }
 
-/// "1 000 000": thousands apart, as README writes numbers.
+/// "1 000 000": thousands apart, as the docs write numbers.
 fn count(n: u128) -> String {
     let digits = n.to_string();
     let mut out = String::new();
@@ -165,7 +165,7 @@ pub fn main() -> anyhow::Result<()> {
     super::stdout::print(&markdown())
 }
 
-/// README's "Limits" table.
+/// docs/limits.md's table.
 pub fn markdown() -> String {
     let mut table = String::from("| what | limit | past it |\n|---|---|---|\n");
     for (what, limit, past) in rows() {
@@ -178,20 +178,20 @@ pub fn markdown() -> String {
 mod tests {
     use super::*;
 
-    /// README's "Limits" table is this one, so a changed limit cannot leave an old number there.
+    /// docs/limits.md's table is this one, so a changed limit cannot leave an old number there.
     /// After changing a limit, paste the table the failure prints.
     #[test]
-    fn the_readme_states_the_limits_the_code_enforces() {
+    fn the_docs_state_the_limits_the_code_enforces() {
         assert_eq!(
-            crate::cli::readme_table::readme_table("Limits"),
+            crate::cli::doc_table::doc_table(include_str!("../../docs/limits.md"), "Limits"),
             markdown(),
-            "README.md's limits table is not this:\n{}",
+            "docs/limits.md's table is not this:\n{}",
             markdown()
         );
     }
 
     #[test]
-    fn sizes_and_counts_read_as_readme_writes_them() {
+    fn sizes_and_counts_read_as_the_docs_write_them() {
         assert_eq!(bytes(16 << 20), "16 MiB");
         assert_eq!(bytes(1 << 30), "1 GiB");
         assert_eq!(bytes(1000), "1000 bytes");

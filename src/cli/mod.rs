@@ -4,6 +4,8 @@ pub mod args;
 pub mod bench;
 pub mod bench_ik;
 pub mod bench_online;
+#[cfg(test)]
+mod doc_table;
 pub mod figure;
 pub mod gui;
 pub mod ik;
@@ -15,8 +17,6 @@ pub mod model;
 pub mod presets;
 pub mod progress;
 mod reach_arg;
-#[cfg(test)]
-mod readme_table;
 pub mod render;
 pub mod robot;
 pub mod robot_task;

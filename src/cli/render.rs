@@ -427,8 +427,11 @@ mod tests {
             assert!(e.contains(&format!("from {min} to {max}")), "{e}");
         }
         assert!(size_help().contains(&format!("from {min} to {max}")));
-        let readme = include_str!("../../README.md").replace('\n', " ");
+        let page = include_str!("../../docs/render.md").replace('\n', " ");
         let stated = format!("each side from {min} to {max} pixels");
-        assert!(readme.contains(&stated), "README should say `{stated}`");
+        assert!(
+            page.contains(&stated),
+            "docs/render.md should say `{stated}`"
+        );
     }
 }

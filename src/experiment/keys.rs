@@ -1,6 +1,6 @@
 //! Every config key: its type, the values it allows, its default and what it means. This table
 //! is the one statement of them: `Config::apply` and `Config::validate` read their ranges and
-//! choices from it, `babble keys` prints it, and the README's table is generated from it.
+//! choices from it, `babble keys` prints it, and docs/config.md's table is generated from it.
 //!
 //! A new key gets its spec here, then a field and default in [`Config`](super::config::Config)
 //! and its parsing in `Config::apply` (config_load.rs).

@@ -122,7 +122,7 @@ mod tests {
     }
 
     #[test]
-    fn quick_runs_fewer_epochs_on_a_3d_robot_and_the_readme_says_how_many() {
+    fn quick_runs_fewer_epochs_on_a_3d_robot_and_the_docs_say_how_many() {
         assert_eq!(quick_epochs_of("task = \"height\""), 1000);
         assert_eq!(quick_epochs_of("task = \"position\""), 3000);
         assert_eq!(
@@ -131,14 +131,14 @@ mod tests {
         );
         let humanoid = "task = \"position\"\nrobot = \"humanoid15\"";
         assert_eq!(quick_epochs_of(humanoid) as u64, Scale::QUICK_EPOCHS_3D);
-        let readme = include_str!("../../README.md").replace('\n', " ");
+        let page = include_str!("../../docs/figures.md").replace('\n', " ");
         let stated = format!(
             "`--quick` runs 2 trials of {} (height) or {} (position) epochs, and {} on a 3-D robot",
             Scale::quick_epochs(Task::Height),
             Scale::quick_epochs(Task::Position),
             Scale::QUICK_EPOCHS_3D
         );
-        assert!(readme.contains(&stated), "README: {stated}");
+        assert!(page.contains(&stated), "docs/figures.md: {stated}");
         assert_eq!(QUICK_TRIALS, 2);
     }
 }

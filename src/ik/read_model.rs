@@ -278,7 +278,7 @@ fn check_llm(llm: &LlmEntry, n: usize, m: usize) -> Result<(), FieldError> {
     if k == 0 || k > MODEL_PROTOTYPES_LIMIT {
         return Err((
             "model.prototypes",
-            format!("must be 1 to {MODEL_PROTOTYPES_LIMIT} (README's Limits)"),
+            format!("must be 1 to {MODEL_PROTOTYPES_LIMIT} (docs/limits.md)"),
         ));
     }
     let per_prototype = (n + m + m * n) as u128;
