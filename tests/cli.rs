@@ -969,6 +969,31 @@ fn keys_lists_every_key_with_its_type_range_and_default() {
     );
 }
 
+/// README's table of the window's keys is the list the window shows under H: its keys, the 3-D
+/// camera's and egui's zoom, so a changed key cannot leave the table stale.
+#[test]
+fn the_readme_lists_the_windows_keys_as_the_window_does() {
+    use babble::app::{camera_control, keys};
+    let mut table = String::from("| key | what it does (as H lists it) |\n|---|---|\n");
+    for (key, _, what) in keys::KEYS {
+        table.push_str(&format!("| {} | {what} |\n", keys::label(key)));
+    }
+    for (key, angle) in camera_control::VIEW_KEYS {
+        table.push_str(&format!(
+            "| {} | 3-D camera: {} |\n",
+            key.name(),
+            angle.name()
+        ));
+    }
+    table.push_str("| Ctrl + / Ctrl − | larger / smaller text and lines (Ctrl 0: as it was) |\n");
+    let readme = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("README.md"))
+        .expect("README.md");
+    assert!(
+        readme.contains(&table),
+        "README.md's keys table is not the window's list; it should be:\n{table}"
+    );
+}
+
 #[test]
 fn render_help_states_the_size_limits() {
     let o = babble(&["render", "--help"]);
