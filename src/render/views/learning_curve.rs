@@ -108,6 +108,11 @@ pub fn paint(cx: ViewContext<'_>) {
         }
         false => (0.0, 1.08 * top_cm),
     };
+    // The stage bands' names sit in a row of their own at the plot's top, over no curve.
+    let y = match staged {
+        true => with_headroom(y, log_error, BAND_LABEL_ROW_PT / area.height().max(1.0)),
+        false => y,
+    };
     let plot = Plot {
         rect: area,
         x: (1.0, x_max),
@@ -287,6 +292,22 @@ pub fn error_rises(history: &[(u64, PerformanceError)]) -> bool {
 /// wobbles do not.
 const RISEN_ABOVE_START: f64 = 1.1;
 
+/// `range` raised so that its old top lies `share` of the axis's length below the new one.
+fn with_headroom(range: (f64, f64), log: bool, share: f32) -> (f64, f64) {
+    let share = f64::from(share.clamp(0.0, 0.5));
+    let grow = share / (1.0 - share);
+    match log {
+        true => {
+            let (a, b) = (range.0.log10(), range.1.log10());
+            (range.0, 10f64.powf(b + grow * (b - a)))
+        }
+        false => (range.0, range.1 + grow * (range.1 - range.0)),
+    }
+}
+
+/// The row the bands' names take at the plot's top, points.
+const BAND_LABEL_ROW_PT: f32 = BAND_LABEL_PT + 8.0;
+
 /// Room a band's label leaves at its left edge.
 const BAND_LABEL_INSET_PT: f32 = 4.0;
 /// The stage bands' names' size, points.
@@ -322,6 +343,22 @@ fn epoch_line(prims: &mut Primitives, plot: &Plot, x: f64, width: f32, colour: s
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn headroom_puts_the_old_top_its_share_below_the_new() {
+        let plot = |y: (f64, f64), log_y: bool| Plot {
+            rect: Rect::from_min_size(egui::Pos2::ZERO, egui::vec2(100.0, 200.0)),
+            x: (1.0, 10.0),
+            y,
+            log_x: true,
+            log_y,
+        };
+        for log in [true, false] {
+            let y = with_headroom((0.5, 60.0), log, 0.1);
+            let top = plot(y, log).to_screen(1.0, 60.0).y;
+            assert!((top - 20.0).abs() < 1e-3, "log {log}: {top}");
+        }
+    }
 
     #[test]
     fn a_band_too_narrow_for_its_name_shows_its_initial_then_nothing() {
