@@ -2,12 +2,14 @@
 //! `KEPT_PER_DECADE` a decade), so the timeline can show any of those moments again. It is
 //! bounded: at most `MAX_KEPT` snapshots and `MAX_BYTES` of them; past either, the kept moment
 //! whose neighbours lie closest on a log-epoch axis gives way, so the history thins evenly
-//! rather than losing its start or its end.
+//! rather than losing its start or its end. With each moment of a batch learner it keeps its
+//! random stream's position, so the epoch after the moment can be learned again exactly.
 
 use std::sync::Arc;
 
 use crate::engine::{PerformanceError, SampleKind, Snapshot};
 use crate::experiment::session::MomentBound;
+use crate::experiment::stepped_trial::{SteppedTrial, TrialState};
 
 /// Snapshots kept per tenfold of epochs, once past epoch 10.
 pub const KEPT_PER_DECADE: f64 = 20.0;
@@ -26,6 +28,9 @@ pub const SESSION_MOMENTS: MomentBound = MomentBound {
 #[derive(Clone, Debug, Default)]
 pub struct History {
     kept: Vec<Arc<Snapshot>>,
+    /// For each kept moment, the position of its learner's random stream, where known (not for
+    /// a loaded session's earlier moments, nor online).
+    stream_positions: Vec<Option<u128>>,
     bytes: usize,
 }
 
@@ -45,26 +50,41 @@ impl History {
         bucket(epoch) > bucket(epoch - 1)
     }
 
-    /// Keeps `snapshot` if its epoch is one `keeps` names and comes after the last kept.
     /// A history of `moments` (oldest first), whatever their epochs, within the bounds.
     pub fn restore(&mut self, moments: Vec<Snapshot>) {
         self.clear();
         for snapshot in moments {
-            self.bytes += bytes_of(&snapshot);
-            self.kept.push(Arc::new(snapshot));
-            while self.kept.len() > MAX_KEPT || (self.bytes > MAX_BYTES && self.kept.len() > 2) {
-                self.thin();
-            }
+            self.push(snapshot, None);
         }
     }
 
+    /// Keeps `snapshot` if its epoch is one `keeps` names and comes after the last kept.
     pub fn offer(&mut self, snapshot: impl FnOnce() -> Snapshot, epoch: u64) {
-        if !Self::keeps(epoch) || self.kept.last().is_some_and(|s| s.epoch >= epoch) {
+        if self.takes(epoch) {
+            self.push(snapshot(), None);
+        }
+    }
+
+    /// Keeps `trial`'s moment as `offer` does, with its random stream's position.
+    pub fn offer_trial(&mut self, trial: &SteppedTrial) {
+        if !self.takes(trial.steps()) {
             return;
         }
-        let snapshot = Arc::new(snapshot());
+        let stream_position = match trial.state() {
+            TrialState::Batch(state) => Some(state.stream_position),
+            TrialState::Online(_) => None,
+        };
+        self.push(trial.snapshot(), stream_position);
+    }
+
+    fn takes(&self, epoch: u64) -> bool {
+        Self::keeps(epoch) && self.kept.last().is_none_or(|s| s.epoch < epoch)
+    }
+
+    fn push(&mut self, snapshot: Snapshot, stream_position: Option<u128>) {
         self.bytes += bytes_of(&snapshot);
-        self.kept.push(snapshot);
+        self.kept.push(Arc::new(snapshot));
+        self.stream_positions.push(stream_position);
         while self.kept.len() > MAX_KEPT || (self.bytes > MAX_BYTES && self.kept.len() > 2) {
             self.thin();
         }
@@ -79,16 +99,23 @@ impl History {
             return;
         };
         let gone = self.kept.remove(i);
+        self.stream_positions.remove(i);
         self.bytes = self.bytes.saturating_sub(bytes_of(&gone));
     }
 
     pub fn clear(&mut self) {
         self.kept.clear();
+        self.stream_positions.clear();
         self.bytes = 0;
     }
 
     pub fn kept(&self) -> &[Arc<Snapshot>] {
         &self.kept
+    }
+
+    /// The random stream's position at the kept moment `index`, if known.
+    pub fn stream_position(&self, index: usize) -> Option<u128> {
+        self.stream_positions.get(index).copied().flatten()
     }
 
     /// About how much memory the kept snapshots take.
@@ -163,6 +190,30 @@ mod tests {
         let n = history.kept().len();
         history.offer(|| trial.snapshot(), 2000);
         assert_eq!(history.kept().len(), n);
+    }
+
+    #[test]
+    fn each_moment_keeps_its_learners_stream_position() {
+        let config = ConfigSource::preset("fig7-height", &[])
+            .load()
+            .expect("preset");
+        let mut trial = SteppedTrial::new(&config, 0);
+        let mut history = History::default();
+        let mut positions = Vec::new();
+        for epoch in 0..=200 {
+            trial.advance_to(epoch);
+            if let TrialState::Batch(state) = trial.state() {
+                positions.push(state.stream_position);
+            }
+            history.offer_trial(&trial);
+        }
+        for (i, moment) in history.kept().iter().enumerate() {
+            let at = usize::try_from(moment.epoch).expect("small");
+            assert_eq!(history.stream_position(i), Some(positions[at]));
+        }
+        // A moment offered without its learner has none.
+        history.restore(vec![trial.snapshot()]);
+        assert_eq!(history.stream_position(0), None);
     }
 
     #[test]

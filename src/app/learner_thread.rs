@@ -225,7 +225,7 @@ impl State {
         self.trial = SteppedTrial::new(&self.config, 0);
         if let Ok(mut h) = self.history.lock() {
             h.clear();
-            h.offer(|| self.trial.snapshot(), 0);
+            h.offer_trial(&self.trial);
         }
         if let Some(c) = &mut self.compared {
             c.restart();
@@ -250,7 +250,7 @@ impl State {
         if History::keeps(epoch)
             && let Ok(mut h) = self.history.lock()
         {
-            h.offer(|| self.trial.snapshot(), epoch);
+            h.offer_trial(&self.trial);
         }
     }
 
