@@ -35,6 +35,7 @@ pub mod seed_field;
 pub mod settings;
 pub mod slow_motion;
 pub mod slow_motion_control;
+pub mod slow_motion_epoch;
 pub mod span_slider;
 pub mod speed_picker;
 pub mod status_strip;
