@@ -1114,6 +1114,75 @@ fn slow_motion_shows_one_epoch_path_by_path_then_the_update() {
     );
 }
 
+/// On a moment the timeline went back to, S shows the epoch after that moment, exactly as the
+/// learner learned it, while the learner goes on; leaving returns to that moment.
+#[test]
+fn slow_motion_on_a_kept_moment_shows_the_epoch_after_it_as_it_was_learned() {
+    use babble::experiment::stepped_trial::SteppedTrial;
+    let (app, _) = app_at(Speed::Max);
+    let mut harness = Harness::builder()
+        .with_size([1280.0, 800.0])
+        .build_ui_state(|ui, app: &mut BabbleApp| app.ui(ui), app);
+    wait_for(&mut harness, |p| p.snapshot.epoch > 2000);
+    let kept: Vec<u64> = harness
+        .state()
+        .history()
+        .kept()
+        .iter()
+        .map(|s| s.epoch)
+        .collect();
+    // A moment past the first ten whose next epoch the history did not keep.
+    let index = (0..kept.len() - 1)
+        .find(|&i| kept[i] > 100 && kept[i + 1] != kept[i] + 1)
+        .expect("such a moment");
+    let epoch = kept[index];
+    harness
+        .get_by_label_contains("(live)")
+        .set_value_accesskit(index as f64);
+    harness.step();
+    harness.step();
+    assert_eq!(harness.state().shown_epoch(), Some(epoch));
+
+    harness.key_press(egui::Key::S);
+    let start = Instant::now();
+    while harness.state().slow_motion_step().is_none() {
+        assert!(
+            start.elapsed() < Duration::from_secs(20),
+            "slow motion never began"
+        );
+        harness.step();
+        std::thread::sleep(Duration::from_millis(5));
+    }
+    let (before, after) = harness.state().slow_motion_moments().expect("shown");
+    assert_eq!((before.epoch, after.epoch), (epoch, epoch + 1));
+    let config = harness.state().latest().config;
+    let mut learner = SteppedTrial::new(&config, 0);
+    learner.advance_to(epoch + 1);
+    assert_eq!(
+        *after,
+        learner.snapshot(),
+        "epoch {} as it was learned",
+        epoch + 1
+    );
+    harness.step();
+    harness.step();
+    assert_eq!(harness.state().drawn_epoch(), epoch + 1);
+    assert_eq!(
+        harness.state().shown_epoch(),
+        Some(epoch),
+        "the moment stays"
+    );
+    harness.get_by_label_contains("in slow motion");
+    assert!(harness.state().latest().running, "the learner goes on");
+
+    harness.key_press(egui::Key::Escape);
+    harness.step();
+    harness.step();
+    assert_eq!(harness.state().slow_motion_step(), None);
+    assert_eq!(harness.state().shown_epoch(), Some(epoch));
+    assert_eq!(harness.state().drawn_epoch(), epoch, "back at the moment");
+}
+
 /// Export: Session writes the learner as it is; Load goes on from it, at its epoch, with its
 /// config, and the run before stays as the ghost.
 #[test]

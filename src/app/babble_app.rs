@@ -155,6 +155,12 @@ impl BabbleApp {
         self.slow_motion.step()
     }
 
+    /// The epoch in slow motion, the moments before and after it, if shown, for tests.
+    pub fn slow_motion_moments(&self) -> Option<(Arc<Snapshot>, Arc<Snapshot>)> {
+        let (before, after) = self.slow_motion.moments()?;
+        Some((Arc::clone(before), Arc::clone(after)))
+    }
+
     /// Where the 2-D workspace's data is, as the last frame drew it and its input zoomed and
     /// panned it, for tests that point into it.
     pub fn workspace_plot_2d(&self) -> Option<Plot> {
@@ -304,7 +310,10 @@ impl BabbleApp {
                 });
         }
         self.presentation.help(ui.ctx());
-        if let Some(why) = self.slow_motion.follow(&published, &self.learner) {
+        if let Some(why) = self
+            .slow_motion
+            .follow(&published, &self.learner, &mut self.timeline)
+        {
             self.message = Some(why);
         }
         let shown = self
@@ -335,7 +344,7 @@ impl BabbleApp {
             };
             (c.variant, at.unwrap_or_else(|| Arc::clone(&c.snapshot)))
         });
-        if self.timeline.replaying() {
+        if self.timeline.replaying() || self.slow_motion.computing() {
             self.pacing.after(REPLAY_STEP);
         }
         egui::CentralPanel::default()

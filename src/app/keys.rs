@@ -20,7 +20,8 @@ pub enum KeyAction {
     Maximise(View),
     /// Each view's legend, and the field's colour bar, on or off.
     Legend,
-    /// Pause, learn one epoch, and show it path by path.
+    /// One epoch path by path: live, pause and learn the next; on a moment the timeline went
+    /// back to, the epoch after it.
     SlowMotion,
     SlowNext,
     SlowPrevious,
@@ -69,7 +70,8 @@ pub const KEYS: [(Key, KeyAction, &str); 18] = [
     (
         Key::S,
         KeyAction::SlowMotion,
-        "one epoch in slow motion: its paths one by one, then the update",
+        "one epoch in slow motion, path by path, then the update: live, the next \
+         one; on a kept moment, the one after it",
     ),
     (
         Key::Period,

@@ -46,6 +46,11 @@ impl SlowMotion {
         self.after.epoch
     }
 
+    /// The moment before the epoch, and the one after it.
+    pub fn moments(&self) -> (&Arc<Snapshot>, &Arc<Snapshot>) {
+        (&self.before, &self.after)
+    }
+
     /// Steps: the V paths, then the update.
     pub fn steps(&self) -> usize {
         self.variations + 1

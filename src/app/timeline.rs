@@ -18,6 +18,8 @@ pub struct Timeline {
     shown_epoch: Option<u64>,
     /// Replaying: when the moment shown was first shown.
     replay_since: Option<Instant>,
+    /// The epoch slow motion shows from the moment shown, if it does.
+    slow_motion_epoch: Option<u64>,
 }
 
 impl Timeline {
@@ -30,6 +32,21 @@ impl Timeline {
     pub fn go_live(&mut self) {
         self.shown_epoch = None;
         self.replay_since = None;
+    }
+
+    /// Stops a replay at the moment it shows.
+    pub fn hold(&mut self) {
+        self.replay_since = None;
+    }
+
+    /// Where in `history` the moment shown is kept, unless the views are live.
+    pub fn moment(&self, history: &History) -> Option<usize> {
+        at_or_before(history.kept(), self.shown_epoch?)
+    }
+
+    /// Says on the strip which epoch slow motion shows from the moment shown (None: none).
+    pub fn mark_slow_motion(&mut self, epoch: Option<u64>) {
+        self.slow_motion_epoch = epoch;
     }
 
     /// The kept snapshot to draw instead of the newest, if any, after advancing a replay.
@@ -89,10 +106,13 @@ impl Timeline {
                 true => "sample",
                 false => "epoch",
             };
-            let label = if live {
-                format!("{step} {} (live)", latest.epoch)
-            } else {
-                format!("{step} {} (kept)", kept[index].epoch)
+            let label = match (live, self.slow_motion_epoch) {
+                (true, _) => format!("{step} {} (live)", latest.epoch),
+                (false, None) => format!("{step} {} (kept)", kept[index].epoch),
+                (false, Some(slow)) => format!(
+                    "{step} {} (kept) · epoch {slow} in slow motion",
+                    kept[index].epoch
+                ),
             };
             // Room for the label, the jumps and the memory note after it.
             ui.spacing_mut().slider_width = (ui.available_width() - 560.0).max(120.0);
