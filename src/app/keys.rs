@@ -70,8 +70,7 @@ pub const KEYS: [(Key, KeyAction, &str); 18] = [
     (
         Key::S,
         KeyAction::SlowMotion,
-        "one epoch in slow motion, path by path, then the update: live, the next \
-         one; on a kept moment, the one after it",
+        "slow motion of one epoch; on a kept moment, the epoch after it",
     ),
     (
         Key::Period,
