@@ -1183,6 +1183,35 @@ fn slow_motion_on_a_kept_moment_shows_the_epoch_after_it_as_it_was_learned() {
     assert_eq!(harness.state().drawn_epoch(), epoch, "back at the moment");
 }
 
+/// On a kept moment of motor babbling, or of online learning, S says why there is nothing to
+/// show, as it does live.
+#[test]
+fn slow_motion_on_a_kept_moment_without_paths_says_why() {
+    for (sets, why) in [
+        ("strategy=motor", "motor babbling draws none"),
+        ("learning=online", "online, Step already learns one sample"),
+    ] {
+        let config = ConfigSource::preset("fig7-height", &[sets])
+            .load()
+            .expect("preset");
+        let app = BabbleApp::new(config, WindowOptions::default(), |_| {});
+        let mut harness = Harness::builder()
+            .with_size([1280.0, 800.0])
+            .build_ui_state(|ui, app: &mut BabbleApp| app.ui(ui), app);
+        wait_for(&mut harness, |p| p.snapshot.epoch > 20);
+        harness
+            .get_by_label_contains("(live)")
+            .set_value_accesskit(5.0);
+        harness.step();
+        harness.key_press(egui::Key::S);
+        harness.step();
+        harness.step();
+        assert_eq!(harness.state().slow_motion_step(), None, "{sets}");
+        assert!(harness.query_by_label_contains(why).is_some(), "{sets}");
+        assert!(harness.state().shown_epoch().is_some(), "the moment stays");
+    }
+}
+
 /// Export: Session writes the learner as it is; Load goes on from it, at its epoch, with its
 /// config, and the run before stays as the ghost.
 #[test]

@@ -255,6 +255,14 @@ mod tests {
             std::thread::sleep(Duration::from_millis(5));
         };
         assert_same(&next, &reference);
+        // Without the stream's position it learns again from epoch 0, and says how far it got.
+        let work = NextEpochWork::start(before, config.seed, None);
+        assert!(
+            work.progress()
+                .starts_with(&format!("computing epoch {}… learning again", epoch + 1)),
+            "{}",
+            work.progress()
+        );
     }
 
     #[test]
