@@ -1183,6 +1183,85 @@ fn slow_motion_on_a_kept_moment_shows_the_epoch_after_it_as_it_was_learned() {
     assert_eq!(harness.state().drawn_epoch(), epoch, "back at the moment");
 }
 
+/// A loaded session's moments keep no random stream: S on one learns the run again from
+/// epoch 0 on a thread of its own, saying how far it got, and shows the epoch after the moment
+/// exactly as the learner learned it.
+#[test]
+fn slow_motion_on_a_loaded_sessions_moment_learns_the_run_again() {
+    use babble::app::history::History;
+    use babble::experiment::session::Session;
+    use babble::experiment::stepped_trial::SteppedTrial;
+    let config = ConfigSource::preset("fig7-height", &[])
+        .load()
+        .expect("preset");
+    let mut trial = SteppedTrial::new(&config, 0);
+    let mut kept = vec![std::sync::Arc::new(trial.snapshot())];
+    for epoch in 1..=3000 {
+        trial.advance_to(epoch);
+        if History::keeps(epoch) {
+            kept.push(std::sync::Arc::new(trial.snapshot()));
+        }
+    }
+    let session = Session::of(&config, &trial).with_moments(&kept);
+    let options = WindowOptions {
+        session: Some(session),
+        paused: true,
+        ..Default::default()
+    };
+    let app = BabbleApp::new(config.clone(), options, |_| {});
+    let mut harness = Harness::builder()
+        .with_size([1280.0, 800.0])
+        .build_ui_state(|ui, app: &mut BabbleApp| app.ui(ui), app);
+    harness.step();
+    let epochs: Vec<u64> = harness
+        .state()
+        .history()
+        .kept()
+        .iter()
+        .map(|s| s.epoch)
+        .collect();
+    let index = epochs
+        .iter()
+        .position(|&e| e > 2000)
+        .expect("a moment past epoch 2000");
+    let epoch = epochs[index];
+    harness
+        .get_by_label_contains("(live)")
+        .set_value_accesskit(index as f64);
+    harness.step();
+    assert_eq!(harness.state().shown_epoch(), Some(epoch));
+    harness.key_press(egui::Key::S);
+    harness.step();
+    let start = Instant::now();
+    let mut said = false;
+    while harness.state().slow_motion_step().is_none() {
+        said |= harness
+            .query_by_label_contains(&format!("computing epoch {}", epoch + 1))
+            .is_some();
+        assert!(
+            start.elapsed() < Duration::from_secs(60),
+            "slow motion never began"
+        );
+        harness.step();
+        std::thread::sleep(Duration::from_millis(5));
+    }
+    assert!(said, "the strip said what it was computing");
+    let (_, after) = harness.state().slow_motion_moments().expect("shown");
+    let mut learner = SteppedTrial::new(&config, 0);
+    learner.advance_to(epoch + 1);
+    assert_eq!(
+        *after,
+        learner.snapshot(),
+        "epoch {} as it was learned",
+        epoch + 1
+    );
+    assert_eq!(
+        harness.state().latest().snapshot.epoch,
+        3000,
+        "the learner stays"
+    );
+}
+
 /// On a kept moment of motor babbling, or of online learning, S says why there is nothing to
 /// show, as it does live.
 #[test]

@@ -79,9 +79,7 @@ pub fn next_epoch(
         }
     };
     trial.advance_to(before.epoch + 1);
-    let mut after = trial.snapshot();
-    after.samples_per_step = before.samples_per_step;
-    Ok(after)
+    Ok(trial.snapshot())
 }
 
 fn same_bits(a: &[f64], b: &[f64]) -> bool {
