@@ -1173,6 +1173,9 @@ fn slow_motion_on_a_kept_moment_shows_the_epoch_after_it_as_it_was_learned() {
         "the moment stays"
     );
     harness.get_by_label_contains("in slow motion");
+    // The timeline's longer label leaves its buttons and memory note on the screen.
+    let memory = harness.get_by_label_contains("MiB").rect();
+    assert!(memory.right() <= 1280.0, "{memory:?}");
     assert!(harness.state().latest().running, "the learner goes on");
 
     harness.key_press(egui::Key::Escape);

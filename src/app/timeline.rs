@@ -115,7 +115,11 @@ impl Timeline {
                 ),
             };
             // Room for the label, the jumps and the memory note after it.
-            ui.spacing_mut().slider_width = (ui.available_width() - 560.0).max(120.0);
+            let room = match self.slow_motion_epoch {
+                Some(_) => 720.0,
+                None => 560.0,
+            };
+            ui.spacing_mut().slider_width = (ui.available_width() - room).max(120.0);
             let slider = ui
                 .add(
                     egui::Slider::new(&mut index, 0..=last)
