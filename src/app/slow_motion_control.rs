@@ -214,10 +214,11 @@ impl SlowMotionControl {
     ) {
         ui.horizontal(|ui| {
             if let SlowPending::Computing(work) = &self.pending {
-                ui.label(work.progress());
+                let progress = work.progress();
                 if ui.button("stop").on_hover_text("Esc").clicked() {
                     self.leave();
                 }
+                ui.add(egui::Label::new(progress).wrap());
                 return;
             }
             let Some(slow) = &mut self.shown else {

@@ -138,7 +138,7 @@ impl NextEpochWork {
         let epoch = self.epoch();
         match self.from_start {
             true => format!(
-                "computing epoch {epoch}… learning again from epoch 0: {} of {}",
+                "computing epoch {epoch}… from epoch 0: {} of {}",
                 self.learned.load(Ordering::Relaxed),
                 self.before.epoch
             ),
@@ -257,7 +257,7 @@ mod tests {
         let work = NextEpochWork::start(before, config.seed, None);
         assert!(
             work.progress()
-                .starts_with(&format!("computing epoch {}… learning again", epoch + 1)),
+                .starts_with(&format!("computing epoch {}… from epoch 0", epoch + 1)),
             "{}",
             work.progress()
         );
