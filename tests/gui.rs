@@ -1114,6 +1114,186 @@ fn slow_motion_shows_one_epoch_path_by_path_then_the_update() {
     );
 }
 
+/// On a moment the timeline went back to, S shows the epoch after that moment, exactly as the
+/// learner learned it, while the learner goes on; leaving returns to that moment.
+#[test]
+fn slow_motion_on_a_kept_moment_shows_the_epoch_after_it_as_it_was_learned() {
+    use babble::experiment::stepped_trial::SteppedTrial;
+    let (app, _) = app_at(Speed::Max);
+    let mut harness = Harness::builder()
+        .with_size([1280.0, 800.0])
+        .build_ui_state(|ui, app: &mut BabbleApp| app.ui(ui), app);
+    wait_for(&mut harness, |p| p.snapshot.epoch > 2000);
+    let kept: Vec<u64> = harness
+        .state()
+        .history()
+        .kept()
+        .iter()
+        .map(|s| s.epoch)
+        .collect();
+    // A moment past the first ten whose next epoch the history did not keep.
+    let index = (0..kept.len() - 1)
+        .find(|&i| kept[i] > 100 && kept[i + 1] != kept[i] + 1)
+        .expect("such a moment");
+    let epoch = kept[index];
+    harness
+        .get_by_label_contains("(live)")
+        .set_value_accesskit(index as f64);
+    harness.step();
+    harness.step();
+    assert_eq!(harness.state().shown_epoch(), Some(epoch));
+
+    harness.key_press(egui::Key::S);
+    let start = Instant::now();
+    while harness.state().slow_motion_step().is_none() {
+        assert!(
+            start.elapsed() < Duration::from_secs(20),
+            "slow motion never began"
+        );
+        harness.step();
+        std::thread::sleep(Duration::from_millis(5));
+    }
+    let (before, after) = harness.state().slow_motion_moments().expect("shown");
+    assert_eq!((before.epoch, after.epoch), (epoch, epoch + 1));
+    let config = harness.state().latest().config;
+    let mut learner = SteppedTrial::new(&config, 0);
+    learner.advance_to(epoch + 1);
+    assert_eq!(
+        *after,
+        learner.snapshot(),
+        "epoch {} as it was learned",
+        epoch + 1
+    );
+    harness.step();
+    harness.step();
+    assert_eq!(harness.state().drawn_epoch(), epoch + 1);
+    assert_eq!(
+        harness.state().shown_epoch(),
+        Some(epoch),
+        "the moment stays"
+    );
+    harness.get_by_label_contains("in slow motion");
+    // The timeline's longer label leaves its buttons and memory note on the screen.
+    let memory = harness.get_by_label_contains("MiB").rect();
+    assert!(memory.right() <= 1280.0, "{memory:?}");
+    assert!(harness.state().latest().running, "the learner goes on");
+
+    harness.key_press(egui::Key::Escape);
+    harness.step();
+    harness.step();
+    assert_eq!(harness.state().slow_motion_step(), None);
+    assert_eq!(harness.state().shown_epoch(), Some(epoch));
+    assert_eq!(harness.state().drawn_epoch(), epoch, "back at the moment");
+}
+
+/// A loaded session's moments keep no random stream: S on one learns the run again from
+/// epoch 0 on a thread of its own, saying how far it got, and shows the epoch after the moment
+/// exactly as the learner learned it.
+#[test]
+fn slow_motion_on_a_loaded_sessions_moment_learns_the_run_again() {
+    use babble::app::history::History;
+    use babble::experiment::session::Session;
+    use babble::experiment::stepped_trial::SteppedTrial;
+    let config = ConfigSource::preset("fig7-height", &[])
+        .load()
+        .expect("preset");
+    let mut trial = SteppedTrial::new(&config, 0);
+    let mut kept = vec![std::sync::Arc::new(trial.snapshot())];
+    for epoch in 1..=3000 {
+        trial.advance_to(epoch);
+        if History::keeps(epoch) {
+            kept.push(std::sync::Arc::new(trial.snapshot()));
+        }
+    }
+    let session = Session::of(&config, &trial).with_moments(&kept);
+    let options = WindowOptions {
+        session: Some(session),
+        paused: true,
+        ..Default::default()
+    };
+    let app = BabbleApp::new(config.clone(), options, |_| {});
+    let mut harness = Harness::builder()
+        .with_size([1280.0, 800.0])
+        .build_ui_state(|ui, app: &mut BabbleApp| app.ui(ui), app);
+    harness.step();
+    let epochs: Vec<u64> = harness
+        .state()
+        .history()
+        .kept()
+        .iter()
+        .map(|s| s.epoch)
+        .collect();
+    let index = epochs
+        .iter()
+        .position(|&e| e > 2000)
+        .expect("a moment past epoch 2000");
+    let epoch = epochs[index];
+    harness
+        .get_by_label_contains("(live)")
+        .set_value_accesskit(index as f64);
+    harness.step();
+    assert_eq!(harness.state().shown_epoch(), Some(epoch));
+    harness.key_press(egui::Key::S);
+    harness.step();
+    let start = Instant::now();
+    let mut said = false;
+    while harness.state().slow_motion_step().is_none() {
+        said |= harness
+            .query_by_label_contains(&format!("computing epoch {}", epoch + 1))
+            .is_some();
+        assert!(
+            start.elapsed() < Duration::from_secs(60),
+            "slow motion never began"
+        );
+        harness.step();
+        std::thread::sleep(Duration::from_millis(5));
+    }
+    assert!(said, "the strip said what it was computing");
+    let (_, after) = harness.state().slow_motion_moments().expect("shown");
+    let mut learner = SteppedTrial::new(&config, 0);
+    learner.advance_to(epoch + 1);
+    assert_eq!(
+        *after,
+        learner.snapshot(),
+        "epoch {} as it was learned",
+        epoch + 1
+    );
+    assert_eq!(
+        harness.state().latest().snapshot.epoch,
+        3000,
+        "the learner stays"
+    );
+}
+
+/// On a kept moment of motor babbling, or of online learning, S says why there is nothing to
+/// show, as it does live.
+#[test]
+fn slow_motion_on_a_kept_moment_without_paths_says_why() {
+    for (sets, why) in [
+        ("strategy=motor", "motor babbling draws none"),
+        ("learning=online", "online, Step already learns one sample"),
+    ] {
+        let config = ConfigSource::preset("fig7-height", &[sets])
+            .load()
+            .expect("preset");
+        let app = BabbleApp::new(config, WindowOptions::default(), |_| {});
+        let mut harness = Harness::builder()
+            .with_size([1280.0, 800.0])
+            .build_ui_state(|ui, app: &mut BabbleApp| app.ui(ui), app);
+        wait_for(&mut harness, |p| p.snapshot.epoch > 20);
+        harness
+            .get_by_label_contains("(live)")
+            .set_value_accesskit(5.0);
+        harness.step();
+        harness.key_press(egui::Key::S);
+        harness.step();
+        harness.step();
+        assert_eq!(harness.state().slow_motion_step(), None, "{sets}");
+        assert!(harness.query_by_label_contains(why).is_some(), "{sets}");
+        assert!(harness.state().shown_epoch().is_some(), "the moment stays");
+    }
+}
+
 /// Export: Session writes the learner as it is; Load goes on from it, at its epoch, with its
 /// config, and the run before stays as the ghost.
 #[test]

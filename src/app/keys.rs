@@ -20,7 +20,8 @@ pub enum KeyAction {
     Maximise(View),
     /// Each view's legend, and the field's colour bar, on or off.
     Legend,
-    /// Pause, learn one epoch, and show it path by path.
+    /// One epoch path by path: live, pause and learn the next; on a moment the timeline went
+    /// back to, the epoch after it.
     SlowMotion,
     SlowNext,
     SlowPrevious,
@@ -69,7 +70,7 @@ pub const KEYS: [(Key, KeyAction, &str); 18] = [
     (
         Key::S,
         KeyAction::SlowMotion,
-        "one epoch in slow motion: its paths one by one, then the update",
+        "slow motion of one epoch; on a kept moment, the epoch after it",
     ),
     (
         Key::Period,
