@@ -88,7 +88,7 @@ pub fn paint(cx: ViewContext<'_>) {
             }),
             false => Vec::new(),
         },
-        captions: super::captions(opts, Vec::new()),
+        captions: Vec::new(),
     };
     let body = super::key(fg, rect, &key, keys);
     let area = Rect::from_min_max(

@@ -91,8 +91,9 @@ pub fn panel_title(fg: &egui::Painter, rect: egui::Rect, title: impl ToString) {
     );
 }
 
-/// What a view says about the moment under its key: `opts.note` (slow motion's step), then the
-/// view's own lines (what it did not draw, see `drawn`).
+/// What a workspace view says about the moment under its key: `opts.note` (slow motion's step,
+/// shown once, beside the paths it explains), then the view's own lines (what it did not draw,
+/// see `drawn`).
 pub fn captions(opts: &FrameOptions, own: Vec<String>) -> Vec<String> {
     opts.note.iter().cloned().chain(own).collect()
 }
