@@ -7,6 +7,7 @@
 use egui::Rect;
 
 use super::curve_overlays::{ComparedCurve, CurveSteps};
+use super::curve_range::CurveAxes;
 use super::error_axis::{self, ErrorScale};
 use super::legend::{self, Corner, Entry, Swatch};
 use super::view_context::ViewContext;
@@ -30,9 +31,7 @@ pub fn paint(cx: ViewContext<'_>) {
         ..
     } = cx;
     let ghost = opts.ghost_curve.as_ref();
-    let ghost_points = ghost.map_or(&[][..], |g| &g.history[..]);
     let compared = opts.compared_curve.as_ref();
-    let compared_points = compared.map_or(&[][..], |c| &c.history[..]);
     let own = CurveSteps::of(snap);
     // Online curves count samples; beside one, a batch curve counts them too.
     let on_samples = own.online || compared.is_some_and(|c| c.steps.online);
@@ -46,48 +45,17 @@ pub fn paint(cx: ViewContext<'_>) {
         (false, false) => "Learning curve · the error rises: no stages".to_string(),
     };
     super::panel_title(fg, rect, title);
-    let last_x = |steps: CurveSteps, points: &[(u64, PerformanceError)]| {
-        points
-            .last()
-            .and_then(|(t, _)| steps.x(*t, on_samples))
-            .unwrap_or(0.0)
-    };
-    let last_epoch = last_x(own, &snap.history)
-        .max(own_x(snap.epoch))
-        .max(ghost.map_or(0.0, |g| last_x(g.steps, ghost_points)))
-        .max(compared.map_or(0.0, |c| last_x(c.steps, compared_points)));
-    let x_max = (last_epoch * 1.2).max(10.0);
-    let errors_cm = || {
-        snap.history
-            .iter()
-            .chain(ghost_points)
-            .chain(compared_points)
-            .filter(|(t, _)| *t >= 1)
-            .map(|(_, e)| 100.0 * e.mean_m)
-            .filter(|e| e.is_finite())
-    };
-    let top_cm = errors_cm().fold(1.0, f64::max);
+    let axes = CurveAxes::of(snap, ghost, compared, on_samples, opts.error_scale);
+    let x_max = axes.x_max;
     let area = Rect::from_min_max(
         rect.min + egui::vec2(58.0, 50.0),
         rect.max - egui::vec2(16.0, 40.0),
     );
     let log_error = opts.error_scale == ErrorScale::Log;
-    let y = match log_error {
-        true => {
-            let positive = || errors_cm().filter(|e| *e > 0.0);
-            let low = positive().fold(f64::INFINITY, f64::min);
-            let high = positive().fold(0.0, f64::max);
-            match low.is_finite() {
-                true => error_axis::log_range_cm(low, high),
-                false => error_axis::log_range_cm(0.1, 1.0),
-            }
-        }
-        false => (0.0, 1.08 * top_cm),
-    };
     let plot = Plot {
         rect: area,
         x: (1.0, x_max),
-        y,
+        y: axes.error_cm,
         log_x: true,
         log_y: log_error,
     };

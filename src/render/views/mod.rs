@@ -2,6 +2,7 @@
 //! lines and markers into `prims` (drawn over the field), and text and axes on `fg` (on top).
 
 pub mod curve_overlays;
+pub mod curve_range;
 pub mod drawn;
 pub mod error_axis;
 pub mod header;
