@@ -6,7 +6,7 @@ use std::f64::consts::PI;
 
 use egui::Ui;
 
-use super::draft::{DraftError, reshaped};
+use super::draft::{DraftError, check, reshaped};
 use super::key_help::{self, Effect};
 use super::online_controls;
 use super::robot_picker;
@@ -47,6 +47,27 @@ pub fn show(ui: &mut Ui, draft: &mut Config) -> Result<(), DraftError> {
         batch_exploration(ui, draft, unit);
     }
     home_and_model(ui, draft)
+}
+
+/// [`show`], then the config's rules (`draft::check`): an edit they refuse is undone, and
+/// `refused` says why (shown under the controls until the next edit that passes).
+pub fn show_checked(ui: &mut Ui, draft: &mut Config, refused: &mut Option<String>) {
+    let before = draft.clone();
+    let edited = show(ui, draft).and_then(|()| match *draft == before {
+        true => Ok(()),
+        false => check(draft),
+    });
+    match edited {
+        Ok(()) if *draft != before => *refused = None,
+        Ok(()) => {}
+        Err(why) => {
+            *draft = before;
+            *refused = Some(why.to_string());
+        }
+    }
+    if let Some(why) = refused {
+        ui.colored_label(egui::Color32::RED, format!("Not applied: {why}"));
+    }
 }
 
 /// Batch learning's exploration: R, V, η, the strategy, the weights, the solver, the paper's

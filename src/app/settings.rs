@@ -8,7 +8,6 @@ use crate::experiment::{Config, preset};
 
 use super::controls;
 use super::curve_notes::{self, CurveNotes};
-use super::draft;
 use super::learner_thread::{Command, LearnerThread};
 
 pub struct Settings {
@@ -71,25 +70,7 @@ impl Settings {
         learner: &LearnerThread,
         notes: &mut CurveNotes,
     ) -> Option<String> {
-        let before = self.draft.clone();
-        let edited = controls::show(ui, &mut self.draft).and_then(|()| {
-            if self.draft == before {
-                Ok(())
-            } else {
-                draft::check(&self.draft)
-            }
-        });
-        match edited {
-            Ok(()) if self.draft != before => self.refused = None,
-            Ok(()) => {}
-            Err(why) => {
-                self.draft = before;
-                self.refused = Some(why.to_string());
-            }
-        }
-        if let Some(why) = &self.refused {
-            ui.colored_label(egui::Color32::RED, format!("Not applied: {why}"));
-        }
+        controls::show_checked(ui, &mut self.draft, &mut self.refused);
         if self.draft == self.applied {
             return None;
         }
