@@ -6,6 +6,7 @@
 
 pub mod colormap;
 pub mod compare;
+pub mod compare_frame;
 pub mod encoder;
 pub mod field;
 pub mod frame;
