@@ -858,6 +858,12 @@ fn gui_refuses_a_bad_speed_or_exit_with_one_line_and_status_2() {
             &["--session", "s.toml", "--preset", "fig7-height"][..],
             "cannot be used with",
         ),
+        // The second learner's keys meet the config's rules; a session runs alone.
+        (&["--compare", "variations=0"][..], "--compare"),
+        (
+            &["--session", "s.toml", "--compare", "strategy=motor"][..],
+            "cannot be used with",
+        ),
     ] {
         let o = Command::new(env!("CARGO_BIN_EXE_babble"))
             .arg("gui")

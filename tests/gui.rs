@@ -3,7 +3,6 @@
 
 use std::time::{Duration, Instant};
 
-use babble::app::compare::Variant;
 use babble::app::learner_thread::{Command, Published};
 use babble::app::pace::{self, Speed};
 use babble::app::{BabbleApp, WindowOptions};
@@ -14,6 +13,8 @@ use babble::render::{JointPlot, JointView, View};
 use egui::accesskit::Role;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
+
+const COMPARE_CHECKBOX: &str = babble::app::compare_choice::TURN_ON;
 
 fn app() -> BabbleApp {
     let config = ConfigSource {
@@ -106,7 +107,7 @@ fn pause_then_step_advances_exactly_one_epoch() {
 fn compare_asks_before_restarting_keeps_both_learners_in_step_and_off_keeps_this_one() {
     let (app, _) = app_at(Speed::EpochsPerSec(400.0));
     let mut harness = Harness::new_ui_state(|ui, app: &mut BabbleApp| app.ui(ui), app);
-    let checkbox = "run a second learner beside this one (same seed, in step)";
+    let checkbox = COMPARE_CHECKBOX;
     harness.step();
     assert!(harness.state().compared().is_none());
     let before = wait_for(&mut harness, |p| p.snapshot.epoch > 100)
@@ -116,10 +117,14 @@ fn compare_asks_before_restarting_keeps_both_learners_in_step_and_off_keeps_this
     // Asked, not done: this learner goes on until the user agrees.
     harness.get_by_label(checkbox).click_accesskit();
     harness.step();
-    assert_eq!(harness.state().compare_prompt(), Some(Variant::Motor));
+    assert_eq!(
+        harness.state().compare_prompt().map(|c| c.strategy),
+        Some(babble::engine::Strategy::Motor),
+        "the first quick choice: motor babbling"
+    );
     harness.get_by_label("Cancel").click_accesskit();
     harness.step();
-    assert_eq!(harness.state().compare_prompt(), None);
+    assert!(harness.state().compare_prompt().is_none());
     let after_cancel = harness.state().latest();
     assert!(after_cancel.compared.is_none());
     assert!(
@@ -159,6 +164,11 @@ fn compare_asks_before_restarting_keeps_both_learners_in_step_and_off_keeps_this
     let c = retuned.compared.as_ref().expect("comparing");
     assert!((c.config.range().0 - 0.3).abs() < 1e-12);
     assert_eq!(c.config.strategy, babble::engine::Strategy::Motor);
+    harness.step();
+    assert!(
+        harness.state().compare_prompt().is_none(),
+        "the panel's second settings follow the change too: nothing to start again"
+    );
 
     // Off: the compared learner goes, this one carries on from where it was.
     let at = harness.state().latest().snapshot.epoch;
@@ -168,6 +178,89 @@ fn compare_asks_before_restarting_keeps_both_learners_in_step_and_off_keeps_this
     assert!(
         alone.snapshot.epoch >= at,
         "turning compare off resets nothing"
+    );
+}
+
+/// The panel's settings edit the second learner once asked ("set: second"), with the same
+/// controls; Start both restarts both learners with them, and the panel says what differs.
+#[test]
+fn the_second_learner_is_set_with_the_same_controls_and_both_start_again_with_it() {
+    let (app, _) = app_at(Speed::EpochsPerSec(400.0));
+    let mut harness = Harness::builder()
+        .with_size([1280.0, 1600.0])
+        .build_ui_state(|ui, app: &mut BabbleApp| app.ui(ui), app);
+    harness.step();
+    harness.get_by_label(COMPARE_CHECKBOX).click_accesskit();
+    harness.step();
+    harness.get_by_label("Start both").click_accesskit();
+    wait_for(&mut harness, |p| p.compared.is_some());
+    harness.get_by_label("first").click();
+    harness.step();
+    harness.get_by_label("second").click();
+    harness.step();
+    harness
+        .get_by_role_and_label(Role::Slider, "V")
+        .set_value_accesskit(40.0);
+    for _ in 0..3 {
+        harness.step();
+    }
+    assert!(
+        harness
+            .query_by_label_contains("strategy: goal vs motor, variations: 20 vs 40")
+            .is_some(),
+        "the panel names what differs"
+    );
+    assert_eq!(
+        harness.state().draft().variations,
+        20,
+        "the first is as it was"
+    );
+    harness.get_by_label("Start both").click_accesskit();
+    let p = wait_for(&mut harness, |p| {
+        p.compared
+            .as_ref()
+            .is_some_and(|c| c.config.variations == 40 && c.snapshot.epoch > 5)
+    });
+    let c = p.compared.as_ref().expect("comparing");
+    assert_eq!(
+        (c.config.variations, c.config.strategy),
+        (40, babble::engine::Strategy::Motor)
+    );
+    assert_eq!((p.config.variations, p.config.seed), (20, c.config.seed));
+    assert_eq!(
+        c.snapshot.epoch, p.snapshot.epoch,
+        "both started again, in step"
+    );
+}
+
+/// At 1280×800, compare mode draws the two workspaces side by side over one learning curve
+/// tall enough to read.
+#[test]
+fn compare_mode_gives_the_shared_curve_a_readable_height_at_1280_by_800() {
+    let options = WindowOptions {
+        compare: Some(load(&["strategy=motor"])),
+        ..WindowOptions::default()
+    };
+    let app = BabbleApp::new(load(&[]), options, |_| {});
+    let mut harness = Harness::builder()
+        .with_size([1280.0, 800.0])
+        .build_ui_state(|ui, app: &mut BabbleApp| app.ui(ui), app);
+    wait_for(&mut harness, |p| p.compared.is_some());
+    a_few_frames(&mut harness);
+    let layout = harness.state().frame_layout().expect("a frame");
+    let curve = layout.learning_curve.expect("one learning curve");
+    assert!(curve.height() >= 180.0, "{} px tall", curve.height());
+    let workspace = match layout.workspace.expect("the first's workspace") {
+        babble::render::frame_layout::WorkspaceLayout::Plane { rect, .. } => rect,
+        other => panic!("a planar arm: {other:?}"),
+    };
+    assert!(
+        workspace.bottom() <= curve.top(),
+        "the workspaces over the curve"
+    );
+    assert!(
+        workspace.width() < 0.55 * curve.width(),
+        "two workspaces side by side, the curve across both"
     );
 }
 

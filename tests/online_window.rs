@@ -160,11 +160,12 @@ fn compare_keeps_online_and_batch_learning_on_one_axis_of_samples() {
         speed: Speed::Max,
         ..WindowOptions::default()
     };
+    let second = Variant::OtherLearning.apply(&config);
     let mut harness = window(config, options);
     harness.step();
     harness
         .state()
-        .send(Command::Compare(Some(Variant::OtherLearning)));
+        .send(Command::Compare(Some(Box::new(second))));
     let p = wait_for(&mut harness, |p| {
         p.compared.as_ref().is_some_and(|c| c.snapshot.epoch >= 3)
     });

@@ -12,14 +12,14 @@ use crate::experiment::stepped_trial::SteppedTrial;
 use crate::render::frame_layout::{FrameLayout, WorkspaceLayout};
 use crate::render::plot::Plot;
 use crate::render::scene3d::{Camera, CameraChoice};
-use crate::render::views::curve_overlays::{ComparedCurve, CurveSteps};
 use crate::render::views::workspace3d;
-use crate::render::{FrameOptions, View, frame};
+use crate::render::{FrameOptions, View, compare_frame, frame};
 
 use super::auto_exit::AutoScreenshot;
 use super::camera_control;
-use super::compare::Variant;
 use super::compare_choice::CompareChoice;
+use super::compared_view::ComparedView;
+use super::config_difference::Naming;
 use super::curve_notes::CurveNotes;
 use super::export_panel::{ExportPanel, OnScreen};
 use super::frame_pacing::FramePacing;
@@ -65,6 +65,8 @@ pub struct BabbleApp {
     /// Which kept moment the views show (or live).
     timeline: Timeline,
     compare: CompareChoice,
+    /// The two learners' names in compare mode, by what differs.
+    compared_names: Naming,
     slow_motion: SlowMotionControl,
     presentation: Presentation,
     options: FrameOptions,
@@ -95,6 +97,7 @@ impl BabbleApp {
             session,
             paused,
             reach,
+            compare,
         } = options;
         let pacing = FramePacing::new(frames_per_sec, repaint);
         let start = Start {
@@ -113,6 +116,10 @@ impl BabbleApp {
             .unwrap_or_else(|| (SteppedTrial::new(&config, 0), Vec::new()));
         let learner =
             LearnerThread::spawn_from(config.clone(), trial, saved, start, pacing.at_next_tick());
+        let compare = match compare {
+            Some(second) => CompareChoice::starting_with(second, &learner),
+            None => CompareChoice::default(),
+        };
         Self {
             learner,
             pacing,
@@ -120,7 +127,8 @@ impl BabbleApp {
             settings: Settings::new(config),
             curve_notes: CurveNotes::default(),
             timeline: Timeline::default(),
-            compare: CompareChoice::default(),
+            compare,
+            compared_names: Naming::default(),
             slow_motion: SlowMotionControl::default(),
             presentation: Presentation::default(),
             // The window teaches: it says what its marks mean until asked not to.
@@ -166,6 +174,11 @@ impl BabbleApp {
         }
     }
 
+    /// Where the last frame put each view, for tests.
+    pub fn frame_layout(&self) -> Option<FrameLayout> {
+        self.last_frame.layout
+    }
+
     /// Where the 3-D workspace's scene is and the camera it was seen through, as the last
     /// frame drew it, for tests that point into it.
     pub fn workspace_scene_3d(&self) -> Option<(egui::Rect, Camera)> {
@@ -187,7 +200,7 @@ impl BabbleApp {
     }
 
     /// Whether compare mode waits for the user to agree to restart both learners.
-    pub fn compare_prompt(&self) -> Option<Variant> {
+    pub fn compare_prompt(&self) -> Option<&Config> {
         self.compare.prompt()
     }
 
@@ -313,34 +326,20 @@ impl BabbleApp {
             .unwrap_or_else(|| Arc::clone(&published.snapshot));
         // Slow motion shows its epoch; otherwise nothing of it stays in the frame.
         let shown = self.slow_motion.shown(shown, &mut self.options);
-        // The compared learner at the moment shown: the same epoch (or as many samples, when
-        // the two learn differently), from its own history.
-        let compared = published.compared.as_ref().map(|c| {
-            let at = match self.timeline.shown_epoch() {
-                Some(epoch) => self
-                    .learner
-                    .compared_history()
-                    .kept()
-                    .iter()
-                    .rev()
-                    .find(|s| match s.is_online() == shown.is_online() {
-                        true => s.epoch <= epoch,
-                        false => {
-                            s.epoch.saturating_mul(s.samples_per_step)
-                                <= epoch.saturating_mul(shown.samples_per_step)
-                        }
-                    })
-                    .cloned(),
-                None => None,
-            };
-            (c.variant, at.unwrap_or_else(|| Arc::clone(&c.snapshot)))
-        });
+        let compared = ComparedView::of(
+            &published,
+            &shown,
+            self.timeline.shown_epoch(),
+            || self.learner.compared_history(),
+            &mut self.compared_names,
+        );
         if self.timeline.replaying() {
             self.pacing.after(REPLAY_STEP);
         }
         egui::CentralPanel::default()
             .frame(egui::Frame::NONE)
             .show(ui, |ui| self.frame_view(ui, &shown, compared.as_ref()));
+        let compared = compared.map(|c| (c.second_name, c.snapshot));
         self.last_frame.on_screen = Some((shown, compared));
         self.auto_screenshot
             .check(ui.ctx(), &published, &mut self.screenshots);
@@ -419,14 +418,16 @@ impl BabbleApp {
         }
 
         ui.separator();
-        if let Some(why) = self.settings.edit(ui, &self.learner, &mut self.curve_notes) {
-            self.message = Some(why);
-        }
-
-        ui.separator();
         ui.heading("Compare");
         self.compare
             .show(ui, published, &self.learner, &mut self.curve_notes);
+
+        ui.separator();
+        if self.compare.editing_second() {
+            self.compare.edit_second(ui);
+        } else if let Some(why) = self.settings.edit(ui, &self.learner, &mut self.curve_notes) {
+            self.message = Some(why);
+        }
 
         ui.separator();
         ui.heading("Export");
@@ -466,7 +467,7 @@ impl BabbleApp {
         &mut self,
         ui: &mut egui::Ui,
         snap: &Arc<Snapshot>,
-        compared: Option<&(Variant, Arc<Snapshot>)>,
+        compared: Option<&ComparedView>,
     ) {
         let rect = ui.max_rect();
         if rect.width() < 64.0 || rect.height() < 64.0 {
@@ -481,36 +482,6 @@ impl BabbleApp {
         self.options.compared_curve = None;
         let maximised = self.presentation.maximised;
         let number = self.last_frame.number;
-        let rect = match compared {
-            Some((variant, other)) => {
-                // Two frames stacked: this learner on top, the compared one below, each
-                // learning curve with the other's on the same axes.
-                let (top, bottom) = rect.split_top_bottom_at_fraction(0.5);
-                let (this, theirs) = (
-                    "this learner".to_string(),
-                    format!("compared: {}", variant.label()),
-                );
-                let mut below = self.options.clone();
-                below.ghost_curve = None;
-                below.compared_curve = Some(ComparedCurve {
-                    this: theirs.clone(),
-                    other: this.clone(),
-                    history: Arc::from(snap.history.as_slice()),
-                    steps: CurveSteps::of(snap),
-                    this_is_compared: true,
-                });
-                frame::paint_arranged(ui.ctx(), bottom, other, &below, maximised, number);
-                self.options.compared_curve = Some(ComparedCurve {
-                    this,
-                    other: theirs,
-                    history: Arc::from(other.history.as_slice()),
-                    steps: CurveSteps::of(other),
-                    this_is_compared: false,
-                });
-                top
-            }
-            None => rect,
-        };
         let response = ui.allocate_rect(rect, egui::Sense::click_and_drag());
         let last_workspace = self.last_frame.layout.and_then(|l| l.workspace);
         if workspace3d::is_3d(snap)
@@ -533,7 +504,21 @@ impl BabbleApp {
             }
         }
         self.reach.apply(snap, &mut self.options);
-        let layout = frame::paint_arranged(ui.ctx(), rect, snap, &self.options, maximised, number);
+        let layout = match compared {
+            Some(c) => {
+                let pair = c.frame();
+                compare_frame::paint(
+                    ui.ctx(),
+                    rect,
+                    snap,
+                    &self.options,
+                    &pair,
+                    maximised,
+                    number,
+                )
+            }
+            None => frame::paint_arranged(ui.ctx(), rect, snap, &self.options, maximised, number),
+        };
         self.last_frame.layout = Some(layout);
         match layout.workspace {
             Some(WorkspaceLayout::Scene { scene, camera, .. }) => {

@@ -10,11 +10,10 @@ use crate::experiment::Config;
 use crate::experiment::restart::needs_new_learner;
 use crate::experiment::stepped_trial::SteppedTrial;
 
-use super::compare::Variant;
+use super::config_difference::carried_over;
 use super::history::History;
 
 pub struct ComparedLearner {
-    pub variant: Variant,
     pub config: Config,
     pub trial: SteppedTrial,
     /// Shared with the window's timeline, kept at the same epochs as the main history.
@@ -22,12 +21,10 @@ pub struct ComparedLearner {
 }
 
 impl ComparedLearner {
-    /// A learner for the main learner's `base` config with `variant`'s change, at epoch 0.
-    pub fn new(variant: Variant, base: &Config, history: Arc<Mutex<History>>) -> Self {
-        let config = variant.apply(base);
+    /// A learner of `config`, at epoch 0.
+    pub fn new(config: Config, history: Arc<Mutex<History>>) -> Self {
         let trial = SteppedTrial::new(&config, 0);
         let mut compared = Self {
-            variant,
             config,
             trial,
             history,
@@ -45,10 +42,11 @@ impl ComparedLearner {
         }
     }
 
-    /// Takes the main learner's new `base` config with its change. Returns whether the model
-    /// carried over (else the caller restarts both, to keep them in step).
-    pub fn retune(&mut self, base: &Config) -> bool {
-        let next = self.variant.apply(base);
+    /// Takes the main learner's change from `before` to `after`, except in the keys the two
+    /// differ in (`carried_over`). Returns whether the model carried over (else the caller
+    /// restarts both, to keep them in step).
+    pub fn retune(&mut self, before: &Config, after: &Config) -> bool {
+        let next = carried_over(before, after, &self.config).unwrap_or_else(|| self.config.clone());
         let kept = !needs_new_learner(&self.config, &next) && self.trial.retune(&next);
         self.config = next;
         kept
@@ -73,5 +71,64 @@ impl ComparedLearner {
 
     pub fn snapshot(&self) -> Snapshot {
         self.trial.snapshot()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::app::config_difference::differing_keys;
+    use crate::experiment::ConfigSource;
+    use crate::experiment::learning::Learning;
+
+    fn load(preset: &str, sets: &[&str]) -> Config {
+        ConfigSource::preset(preset, sets).load().expect("valid")
+    }
+
+    #[test]
+    fn a_second_learner_of_any_keys_keeps_up_with_the_first() {
+        let first = load("fig7-height", &[]);
+        let mut main = SteppedTrial::new(&first, 0);
+        main.advance_to(3);
+        let seconds = [
+            load("fig7-height", &["strategy=motor"]),
+            load("fig7-height", &["variations=40", "range_rad=0.4"]),
+            load("fig7-height", &["joints=3", "degree=5", "seed=9"]),
+            load(
+                "fig7-height",
+                &["solver=least-squares", "noise_joint_rad=0.01"],
+            ),
+            load("fig7-height", &["learning=online"]),
+            load("fig8-position", &[]),
+            load("fig10-humanoid", &[]),
+        ];
+        for second in seconds {
+            assert!(!differing_keys(&first, &second).is_empty());
+            let history = Arc::new(Mutex::new(History::default()));
+            let mut compared = ComparedLearner::new(second.clone(), history);
+            compared.keep_up_with(&main);
+            assert_eq!(compared.config, second);
+            match second.learning {
+                Learning::Batch => assert_eq!(compared.trial.steps(), 3, "epoch for epoch"),
+                Learning::Online => assert_eq!(compared.trial.samples(), main.samples()),
+            }
+        }
+    }
+
+    #[test]
+    fn a_change_to_the_first_learner_keeps_the_seconds_difference() {
+        let first = load("fig7-height", &[]);
+        let second = load("fig7-height", &["strategy=motor"]);
+        let history = Arc::new(Mutex::new(History::default()));
+        let mut compared = ComparedLearner::new(second, history);
+        let after = load("fig7-height", &["variations=7"]);
+        assert!(
+            compared.retune(&first, &after),
+            "a live key keeps the model"
+        );
+        assert_eq!(
+            compared.config,
+            load("fig7-height", &["strategy=motor", "variations=7"])
+        );
     }
 }

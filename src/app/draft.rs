@@ -15,7 +15,7 @@ pub enum DraftError {
 }
 
 /// The draft's keys as `Config::from_table` reads them.
-fn keys_of(config: &Config) -> Result<toml::Table, DraftError> {
+pub fn keys_of(config: &Config) -> Result<toml::Table, DraftError> {
     let mut table =
         toml::Table::try_from(config).map_err(|e| DraftError::Unwritable(e.to_string()))?;
     if config.loaded_robot.is_some() {

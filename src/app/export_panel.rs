@@ -10,13 +10,12 @@ use crate::experiment::output::write_atomic;
 use crate::experiment::session::{self, Session};
 use crate::ik::IkModel;
 
-use super::compare::Variant;
 use super::exports;
 use super::learner_thread::{LearnerThread, Published};
 use super::screenshots::Screenshots;
 
-/// The moment a frame shows, and the compared learner's at the same epoch.
-pub type OnScreen = (Arc<Snapshot>, Option<(Variant, Arc<Snapshot>)>);
+/// The moment a frame shows, and the compared learner's at the same epoch with its name.
+pub type OnScreen = (Arc<Snapshot>, Option<(String, Arc<Snapshot>)>);
 
 pub struct ExportPanel {
     /// Where exports go, as typed.
@@ -119,7 +118,7 @@ impl ExportPanel {
             }
             if curves {
                 let mut runs = vec![("this", &*shown)];
-                let label = compared.as_ref().map(|(v, _)| v.label());
+                let label = compared.as_ref().map(|(name, _)| name.as_str());
                 if let (Some((_, other)), Some(label)) = (&compared, label) {
                     runs.push((label, &**other));
                 }

@@ -18,7 +18,6 @@ use crate::experiment::restart::needs_new_learner;
 use crate::experiment::session::Session;
 use crate::experiment::stepped_trial::{SteppedTrial, TrialState};
 
-use super::compare::Variant;
 use super::compared_learner::ComparedLearner;
 use super::history::{History, SESSION_MOMENTS};
 
@@ -35,9 +34,9 @@ pub enum Command {
     /// A fresh learner with the current settings.
     Reset,
     Speed(Speed),
-    /// Compare mode on (a learner with this change, and this one, both from epoch 0) or off
-    /// (the compared learner goes; this one carries on).
-    Compare(Option<Variant>),
+    /// Compare mode on (a second learner of this config, and this one, both from epoch 0) or
+    /// off (the compared learner goes; this one carries on).
+    Compare(Option<Box<Config>>),
     /// Go on from a saved session (its config and learner), alone: compare mode ends.
     Resume(Box<Session>),
 }
@@ -72,7 +71,6 @@ pub struct Published {
 /// What the compared learner last published, with the main learner's publication.
 #[derive(Clone, Debug)]
 pub struct ComparedPublished {
-    pub variant: Variant,
     pub snapshot: Arc<Snapshot>,
     pub config: Config,
 }
@@ -378,7 +376,6 @@ fn finish(
     }
     let snapshot = Arc::new(state.trial.snapshot());
     let compared = state.compared.as_ref().map(|c| ComparedPublished {
-        variant: c.variant,
         snapshot: Arc::new(c.snapshot()),
         config: c.config.clone(),
     });
@@ -408,7 +405,8 @@ fn apply(state: &mut State, command: Command) {
             // `retune` follows the same rule, so it refuses nothing the rule lets through.
             let kept = !needs_new_learner(&state.config, &config) && state.trial.retune(&config);
             // Both learners restart if either must, so they stay in step.
-            let compared_kept = state.compared.as_mut().is_none_or(|c| c.retune(&config));
+            let compared_kept =
+                (state.compared.as_mut()).is_none_or(|c| c.retune(&state.config, &config));
             state.config = config;
             if !(kept && compared_kept) {
                 state.restart();
@@ -425,9 +423,9 @@ fn apply(state: &mut State, command: Command) {
             state.speed = speed;
             state.rebase_schedule();
         }
-        Command::Compare(Some(variant)) => {
+        Command::Compare(Some(config)) => {
             let history = Arc::clone(&state.compared_history);
-            state.compared = Some(ComparedLearner::new(variant, &state.config, history));
+            state.compared = Some(ComparedLearner::new(*config, history));
             state.restart();
         }
         Command::Resume(session) => {

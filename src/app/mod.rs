@@ -7,6 +7,8 @@ pub mod camera_control;
 pub mod compare;
 pub mod compare_choice;
 pub mod compared_learner;
+pub mod compared_view;
+pub mod config_difference;
 pub mod controls;
 pub mod curve_notes;
 pub mod draft;

@@ -1,8 +1,9 @@
-//! How the window runs: its automatic screenshot and exit, its frame rate, the learner's speed
-//! and a saved session to go on from.
+//! How the window runs: its automatic screenshot and exit, its frame rate, the learner's speed,
+//! a saved session to go on from and a second learner to compare with.
 
 use std::path::PathBuf;
 
+use crate::experiment::Config;
 use crate::experiment::session::Session;
 
 use super::frame_clock::DEFAULT_FRAMES_PER_SEC;
@@ -22,6 +23,8 @@ pub struct WindowOptions {
     pub paused: bool,
     /// The window opens in reach mode.
     pub reach: bool,
+    /// The window opens in compare mode, the second learner with this config.
+    pub compare: Option<Config>,
 }
 
 impl Default for WindowOptions {
@@ -33,6 +36,7 @@ impl Default for WindowOptions {
             session: None,
             paused: false,
             reach: false,
+            compare: None,
         }
     }
 }

@@ -37,6 +37,11 @@ pub struct GuiArgs {
     /// Override a config key (repeatable).
     #[arg(long = "set", value_name = "KEY=VALUE")]
     pub set: Vec<String>,
+    /// Open in compare mode: a second learner, same seed and in step, whose config is the
+    /// first's with this key set too (repeatable: `--compare strategy=motor --compare
+    /// variations=40`).
+    #[arg(long = "compare", value_name = "KEY=VALUE", conflicts_with_all = ["session", "model"])]
+    pub compare: Vec<String>,
     /// Save a screenshot of the window here (PNG), and beside it PATH.json saying what it
     /// shows (epoch, stage, speed, error_m, paused), once `--exit-after-epochs` or
     /// `--exit-after-seconds` is reached; then exit with status 0.
@@ -69,6 +74,7 @@ impl Default for GuiArgs {
             session: None,
             model: None,
             set: Vec::new(),
+            compare: Vec::new(),
             screenshot: None,
             exit_after_epochs: None,
             exit_after_seconds: None,
@@ -95,6 +101,7 @@ pub fn main(args: GuiArgs) -> anyhow::Result<()> {
             .into());
         }
     }
+    let mut compared = None;
     let config = match &session {
         Some(s) => s.config.clone(),
         None => {
@@ -108,14 +115,15 @@ pub fn main(args: GuiArgs) -> anyhow::Result<()> {
                 (None, None) if !sets_robot => Some("fig7-height".to_string()),
                 (p, _) => p.clone(),
             };
-            let (config, note) = ConfigSource {
+            let source = ConfigSource {
                 preset,
                 file: args.config.clone(),
                 overrides: args.set.clone(),
-            }
-            .load_with_note()?;
+            };
+            let (config, note) = source.load_with_note()?;
             print_note(note);
             print_note(unreachable_note(&config, config.reachable_share()));
+            compared = compared_config(source, &args.compare)?;
             config
         }
     };
@@ -152,9 +160,26 @@ pub fn main(args: GuiArgs) -> anyhow::Result<()> {
         // A model opens to be looked at, unless asked to run to an epoch.
         paused: from_model && args.exit_after_epochs.is_none(),
         reach: from_model,
+        compare: compared,
     };
     app::run(config, options)?;
     Ok(())
+}
+
+/// The second learner's config for `--compare`: the first's keys with `compare`'s set after
+/// them; None without `--compare`.
+fn compared_config(
+    mut first: ConfigSource,
+    compare: &[String],
+) -> anyhow::Result<Option<babble::experiment::Config>> {
+    if compare.is_empty() {
+        return Ok(None);
+    }
+    first.overrides.extend(compare.iter().cloned());
+    let config = first
+        .load()
+        .map_err(|e| UsageError(format!("--compare: {e}")))?;
+    Ok(Some(config))
 }
 
 /// A session file, checked through to the learner it restores; a bad one is a usage error.
