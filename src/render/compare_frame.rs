@@ -219,6 +219,44 @@ mod tests {
     }
 
     #[test]
+    fn the_window_gets_the_first_learners_workspace_and_the_shared_curve() {
+        use crate::experiment::ConfigSource;
+        use crate::experiment::record::RecordedTrial;
+        use crate::render::frame_layout::WorkspaceLayout;
+        let snap = |sets: &[&str]| {
+            let config = ConfigSource::preset("fig7-height", sets).load();
+            RecordedTrial::new(&config.expect("preset"), 0).snapshot()
+        };
+        let (first, second) = (snap(&[]), snap(&["strategy=motor"]));
+        let pair = ComparedFrame {
+            second: &second,
+            first_name: "first (strategy goal)",
+            second_name: "second (strategy motor)",
+            differs: "strategy: goal vs motor",
+        };
+        let screen = frame_area_1280x800();
+        let ctx = egui::Context::default();
+        let mut drawn = None;
+        let mut output = ctx.run_ui(egui::RawInput::default(), |ui| {
+            let opts = FrameOptions::default();
+            drawn = Some(paint(ui.ctx(), screen, &first, &opts, &pair, None, 1));
+        });
+        // No renderer takes the font atlas here.
+        output.textures_delta.clear();
+        let drawn = drawn.expect("painted");
+        let l = layout(screen, None);
+        assert_eq!(drawn.learning_curve, l.learning_curve);
+        let Some(WorkspaceLayout::Plane { rect, .. }) = drawn.workspace else {
+            panic!("a planar arm's workspace: {:?}", drawn.workspace);
+        };
+        assert_eq!(
+            Some(rect),
+            l.learners.map(|[a, _]| a.view),
+            "the first's, on the left"
+        );
+    }
+
+    #[test]
     fn a_maximised_view_shows_both_learners_or_the_shared_curve() {
         let screen = frame_area_1280x800();
         let curve = layout(screen, Some(View::LearningCurve));
