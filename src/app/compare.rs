@@ -1,6 +1,6 @@
-//! Compare mode: a second learner with the same seed and one setting changed, drawn beside the
-//! first so two runs can be watched side by side (for example goal against motor babbling, or
-//! batch against online learning on one axis of samples).
+//! Compare mode's quick choices: the second learner's config as the first's with one setting
+//! changed, same seed (for example goal against motor babbling, or batch against online
+//! learning on one axis of samples). The panel's controls change any other key.
 
 use super::draft::with_learning;
 use crate::engine::{SolverKind, Strategy};

@@ -19,9 +19,9 @@ pub struct GhostCurve {
 /// Compare mode: the other learner's curve on the same axes, and what each run is.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ComparedCurve {
-    /// This frame's run ("this learner").
+    /// This frame's run ("first (strategy goal)").
     pub this: String,
-    /// The other run ("compared: motor babbling").
+    /// The other run ("second (strategy motor)").
     pub other: String,
     pub history: Arc<[(u64, PerformanceError)]>,
     /// How its steps count: see [`CurveSteps`].
