@@ -1,13 +1,14 @@
 //! No key covers the data: in every layout the window and `babble render` draw (the frame, each
-//! view alone, slow motion's captions, a reach, the curve's ghost, compared curve and setting
-//! changes, online learning, the 3-D robot), at a laptop's and a projector's size and at the
-//! room scale's zoom, every legend, caption and colour bar lies clear of every view's drawn
-//! marks.
+//! view alone, compare mode's frame, slow motion's captions, a reach, the curve's ghost,
+//! compared curve and setting changes, online learning, the 3-D robot), at a laptop's and a
+//! projector's size and at the room scale's zoom, every legend, caption and colour bar lies
+//! clear of every view's drawn marks.
 
 use std::sync::Arc;
 
 use egui::{Pos2, Rect, vec2};
 
+use super::compare_frame::{self, ComparedFrame};
 use super::frame::{View, paint_arranged};
 use super::frame_layout::FrameLayout;
 use super::frame_options::FrameOptions;
@@ -22,6 +23,36 @@ fn snapshot(preset: &str, sets: &[&str], epochs: u64) -> Snapshot {
     let mut trial = RecordedTrial::new(&config, 0);
     trial.advance_to(epochs);
     trial.snapshot()
+}
+
+/// Paints on an egui context (no GPU: the callbacks are only recorded): the frame, or compare
+/// mode's frame when `second` is given.
+fn painted_pair(
+    size: (f32, f32),
+    snap: &Snapshot,
+    opts: &FrameOptions,
+    view: Option<View>,
+    second: Option<&Snapshot>,
+) -> FrameLayout {
+    let screen = Rect::from_min_size(Pos2::ZERO, vec2(size.0, size.1));
+    let ctx = egui::Context::default();
+    let mut laid_out = None;
+    let mut output = ctx.run_ui(egui::RawInput::default(), |ui| {
+        laid_out = Some(match second {
+            Some(second) => {
+                let pair = ComparedFrame {
+                    second,
+                    first_name: "first (strategy goal)",
+                    second_name: "second (strategy motor)",
+                    differs: "strategy: goal vs motor",
+                };
+                compare_frame::paint(ui.ctx(), screen, snap, opts, &pair, view, 1)
+            }
+            None => paint_arranged(ui.ctx(), screen, snap, opts, view, 1),
+        });
+    });
+    output.textures_delta.clear();
+    laid_out.expect("painted")
 }
 
 /// Paints on an egui context (no GPU: the callbacks are only recorded).
@@ -177,4 +208,28 @@ fn the_check_sees_a_key_drawn_over_the_data() {
         ..FrameLayout::default()
     };
     assert!(overlaps(&beside).is_empty(), "touching is not covering");
+}
+
+#[test]
+fn no_key_covers_the_data_in_compare_mode() {
+    for preset in ["fig7-height", "fig10-humanoid"] {
+        let first = snapshot(preset, &[], 30);
+        let second = snapshot(preset, &["strategy=motor"], 30);
+        for size in SIZES {
+            for view in VIEWS {
+                let layout = painted_pair(size, &first, &with_legend(), view, Some(&second));
+                assert!(
+                    !layout.keys.is_empty() && !layout.data.is_empty(),
+                    "{preset} compared at {size:?}, {view:?}: {} keys, {} data boxes",
+                    layout.keys.len(),
+                    layout.data.len()
+                );
+                let covered = overlaps(&layout);
+                assert!(
+                    covered.is_empty(),
+                    "{preset} compared at {size:?}, {view:?}: keys over data {covered:?}"
+                );
+            }
+        }
+    }
 }

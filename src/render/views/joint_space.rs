@@ -304,8 +304,7 @@ pub fn paint(cx: ViewContext<'_>) {
             ),
         );
         let reach = snap.params.robot.reach_m(&snap.params.home);
-        legend::colour_bar(fg, room, -reach, reach);
-        keys.push(room);
+        keys.push(legend::colour_bar(fg, room, -reach, reach));
     }
 }
 

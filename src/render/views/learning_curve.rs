@@ -7,6 +7,7 @@
 use egui::Rect;
 
 use super::curve_overlays::{ComparedCurve, CurveMark, CurveSteps, GhostCurve};
+use super::curve_range::CurveAxes;
 use super::error_axis::{self, ErrorScale};
 use super::key_strip::Key;
 use super::legend::{Entry, Swatch};
@@ -32,9 +33,7 @@ pub fn paint(cx: ViewContext<'_>) {
         ..
     } = cx;
     let ghost = opts.ghost_curve.as_ref();
-    let ghost_points = ghost.map_or(&[][..], |g| &g.history[..]);
     let compared = opts.compared_curve.as_ref();
-    let compared_points = compared.map_or(&[][..], |c| &c.history[..]);
     let own = CurveSteps::of(snap);
     // Online curves count samples; beside one, a batch curve counts them too.
     let on_samples = own.online || compared.is_some_and(|c| c.steps.online);
@@ -48,27 +47,8 @@ pub fn paint(cx: ViewContext<'_>) {
         (false, false) => "Learning curve · the error rises: no stages".to_string(),
     };
     super::panel_title(fg, rect, title);
-    let last_x = |steps: CurveSteps, points: &[(u64, PerformanceError)]| {
-        points
-            .last()
-            .and_then(|(t, _)| steps.x(*t, on_samples))
-            .unwrap_or(0.0)
-    };
-    let last_epoch = last_x(own, &snap.history)
-        .max(own_x(snap.epoch))
-        .max(ghost.map_or(0.0, |g| last_x(g.steps, ghost_points)))
-        .max(compared.map_or(0.0, |c| last_x(c.steps, compared_points)));
-    let x_max = (last_epoch * 1.2).max(10.0);
-    let errors_cm = || {
-        snap.history
-            .iter()
-            .chain(ghost_points)
-            .chain(compared_points)
-            .filter(|(t, _)| *t >= 1)
-            .map(|(_, e)| 100.0 * e.mean_m)
-            .filter(|e| e.is_finite())
-    };
-    let top_cm = errors_cm().fold(1.0, f64::max);
+    let axes = CurveAxes::of(snap, ghost, compared, on_samples, opts.error_scale);
+    let x_max = axes.x_max;
     let marks = &opts.curve_marks;
     let (own_colour, other_colour) = compared.map_or((style::CURVE, style::COMPARED_CURVE), |c| {
         let (own, other, _) = c.colours();
@@ -96,22 +76,14 @@ pub fn paint(cx: ViewContext<'_>) {
         rect.max - egui::vec2(16.0, 40.0),
     );
     let log_error = opts.error_scale == ErrorScale::Log;
-    let y = match log_error {
-        true => {
-            let positive = || errors_cm().filter(|e| *e > 0.0);
-            let low = positive().fold(f64::INFINITY, f64::min);
-            let high = positive().fold(0.0, f64::max);
-            match low.is_finite() {
-                true => error_axis::log_range_cm(low, high),
-                false => error_axis::log_range_cm(0.1, 1.0),
-            }
-        }
-        false => (0.0, 1.08 * top_cm),
-    };
     // The stage bands' names sit in a row of their own at the plot's top, over no curve.
     let y = match staged {
-        true => with_headroom(y, log_error, BAND_LABEL_ROW_PT / area.height().max(1.0)),
-        false => y,
+        true => with_headroom(
+            axes.error_cm,
+            log_error,
+            BAND_LABEL_ROW_PT / area.height().max(1.0),
+        ),
+        false => axes.error_cm,
     };
     let plot = Plot {
         rect: area,

@@ -153,7 +153,8 @@ const FONT_PT: f32 = 12.0;
 /// A vertical colour bar for the field at the right of `room` (as wide as
 /// [`COLOUR_BAR_WIDTH_PT`]): viridis from `low` to `high` metres of height, a tick at each end
 /// and at zero, and its title and unit.
-pub fn colour_bar(fg: &Painter, room: Rect, low_m: f64, high_m: f64) {
+/// Returns the box it drew in.
+pub fn colour_bar(fg: &Painter, room: Rect, low_m: f64, high_m: f64) -> Rect {
     let bar = Rect::from_min_max(
         pos2(room.right() - COLOUR_BAR_WIDTH_PT + 8.0, room.top() + 18.0),
         pos2(
@@ -207,4 +208,5 @@ pub fn colour_bar(fg: &Painter, room: Rect, low_m: f64, high_m: f64) {
         font,
         style::TEXT,
     );
+    Rect::from_min_max(pos2(bar.left() - 4.0, room.top()), room.max)
 }
