@@ -23,8 +23,12 @@
 # it under Xvfb), by xdotool if installed, else python3 with libX11.
 #
 # Prints, per size, the empty window's rate and one line per preset and mode: the medians of
-# babble's rate and of the ratio, and the ratio's range over the rounds. Every run's figures
-# are kept in OUT (default: a new directory under /tmp), one line per run in runs.tsv.
+# the empty window's and babble's frames/s, of their ratio and the ratio's range over the rounds;
+# then the CPU each frame took over the same 10 s (ms per frame: the window's threads, the
+# learner's left out, for the empty window and babble), their ratio ("cpu": what the frame rate
+# ratio would be if each window had a core to itself, and much steadier under load than frames/s)
+# and the X server's CPU per babble frame. Every run's figures are kept in OUT (default: a new
+# directory under /tmp), one line per run in runs.tsv.
 set -euo pipefail
 
 sizes=1280x800,1920x1080
@@ -64,7 +68,7 @@ export LP_NUM_THREADS=${LP_NUM_THREADS:-$((cores > 2 ? cores - 2 : 0))}
 out=${out:-$(mktemp -d /tmp/frame-rate-ratio.XXXXXX)}
 mkdir -p "$out"
 runs=$out/runs.tsv
-printf 'size\tround\twindow\tpreset\tmode\tframes_per_s\tepochs_per_s\tdriver\tload_1min\n' >"$runs"
+printf 'size\tround\twindow\tpreset\tmode\tframes_per_s\tepochs_per_s\twindow_ms_per_frame\tlearner_ms_per_frame\txvfb_ms_per_frame\tdriver\tload_1min\n' >"$runs"
 
 echo "# $(lscpu | sed -n 's/^Model name: *//p'), $cores cores; WGPU_BACKEND=$WGPU_BACKEND" \
     "LP_NUM_THREADS=$LP_NUM_THREADS; babble --fps $fps; ${seconds} s runs, $rounds rounds;" \
@@ -138,9 +142,40 @@ last_rates() { # LOG: "frames/s epochs/s" of its last stats line
     sed -n 's/^stats: \([0-9.]*\) frames\/s, \([0-9]*\) epochs\/s.*/\1 \2/p' "$1" | tail -n 1
 }
 
+cpu_ticks() { # PID: "window learner" CPU ticks, the learner's threads apart from the rest
+    local task comm stat
+    local -a f
+    local window=0 learner=0
+    for task in /proc/"$1"/task/*; do
+        comm=$(cat "$task/comm" 2>/dev/null) || continue
+        stat=$(cat "$task/stat" 2>/dev/null) || continue
+        read -r -a f <<<"${stat##*) }"
+        case $comm in
+            babble-learner*) learner=$((learner + f[11] + f[12])) ;;
+            *) window=$((window + f[11] + f[12])) ;;
+        esac
+    done
+    echo "$window $learner"
+}
+
+process_ticks() { # PID: its CPU ticks, all threads
+    local stat
+    local -a f
+    stat=$(cat /proc/"$1"/stat)
+    read -r -a f <<<"${stat##*) }"
+    echo $((f[11] + f[12]))
+}
+
+sleep_until() { # START S: sleeps until S seconds after START (date +%s.%N)
+    sleep "$(awk -v start="$1" -v s="$2" -v now="$(date +%s.%N)" \
+        'BEGIN { d = start + s - now; print (d > 0 ? d : 0) }')"
+}
+
 run_window() { # size round window preset mode: one run, appended to runs.tsv
     local size=$1 round=$2 window=$3 preset=$4 mode=$5 log pid driver=unknown rates speed
+    local started last a b xa xb per_frame
     log=$out/$size-$round-$window-$preset-$mode.log
+    started=$(date +%s.%N)
     if [ "$window" = empty ]; then
         "$empty" "$seconds" 2>"$log" &
     else
@@ -154,11 +189,23 @@ run_window() { # size round window preset mode: one run, appended to runs.tsv
     sleep 2
     resize_windows "${size%x*}" "${size#*x}"
     driver=$(driver_of "$pid")
+    # CPU over the last 10 s report window, the one whose rate is kept.
+    last=$(awk -v s="$seconds" 'BEGIN { n = int((s - 0.5) / 10); print (n - 1) * 10 }')
+    sleep_until "$started" "$last.4"
+    a=$(cpu_ticks "$pid") xa=$(process_ticks "$xvfb_pid")
+    sleep_until "$started" "$((last + 9)).9"
+    b=$(cpu_ticks "$pid") xb=$(process_ticks "$xvfb_pid")
     wait "$pid" || { echo "$window $preset $mode failed (see $log)" >&2; exit 1; }
     rates=$(last_rates "$log")
     [ -n "$rates" ] || { echo "$window $preset $mode printed no stats (see $log)" >&2; exit 1; }
-    printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$size" "$round" "$window" "$preset" "$mode" \
-        ${rates} "$driver" "$(cut -d' ' -f1 /proc/loadavg)" >>"$runs"
+    # CPU ms per frame over those 9.5 s: the window's threads, the learner's, the X server's.
+    per_frame=$(awk -v a="$a" -v b="$b" -v xa="$xa" -v xb="$xb" -v hz="$(getconf CLK_TCK)" \
+        -v fps="${rates%% *}" 'BEGIN {
+            split(a, p, " "); split(b, q, " "); frames = fps * 9.5
+            ms = 1000 / hz / frames
+            printf "%.2f\t%.2f\t%.2f", (q[1] - p[1]) * ms, (q[2] - p[2]) * ms, (xb - xa) * ms }')
+    printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$size" "$round" "$window" "$preset" \
+        "$mode" ${rates} "$per_frame" "$driver" "$(cut -d' ' -f1 /proc/loadavg)" >>"$runs"
 }
 
 IFS=, read -r -a size_list <<<"$sizes"
@@ -184,22 +231,25 @@ for size in "${size_list[@]}"; do
             return n % 2 ? a[(n + 1) / 2] : (a[n / 2] + a[n / 2 + 1]) / 2
         }
         $1 != size { next }
-        $3 == "empty" { empty[$2] = $6; empties = empties " " $6; drivers["empty " $8] = 1; next }
+        $3 == "empty" { empty[$2] = $6; empty_ms[$2] = $8; empties = empties " " $6; drivers["empty " $11] = 1; next }
         { key = $4 " " $5; if (!(key in seen)) { seen[key] = 1; order[++keys] = key }
-          fps[key, $2] = $6; rounds_of[key] = rounds_of[key] " " $2; drivers["babble " $8] = 1 }
+          fps[key, $2] = $6; ms[key, $2] = $8; xvfb[key, $2] = $10
+          rounds_of[key] = rounds_of[key] " " $2; drivers["babble " $11] = 1 }
         END {
             used = ""; for (d in drivers) used = used ", " d
             printf "%s: empty window %.1f frames/s (median of%s); drivers: %s\n", size, median(empties), empties, substr(used, 3)
-            printf "%-16s %-5s %10s %10s %7s %15s\n", "preset", "mode", "empty fps", "babble fps", "ratio", "ratio range"
+            printf "%-15s %-4s %7s %7s %6s %11s %9s %9s %6s %8s\n", "preset", "mode", "empty", "babble", "ratio", "range", "empty ms", "babble ms", "cpu", "Xvfb ms"
             for (k = 1; k <= keys; k++) {
-                key = order[k]; n = split(rounds_of[key], r, " "); f = ""; q = ""; lo = 1e9; hi = 0; e = ""
+                key = order[k]; n = split(rounds_of[key], r, " "); f = ""; q = ""; lo = 1e9; hi = 0; e = ""; em = ""; bm = ""; c = ""; x = ""
                 for (i = 1; i <= n; i++) {
                     base = (empty[r[i] - 1] + empty[r[i]]) / 2; ratio = fps[key, r[i]] / base
+                    base_ms = (empty_ms[r[i] - 1] + empty_ms[r[i]]) / 2
                     f = f " " fps[key, r[i]]; q = q " " ratio; e = e " " base
+                    em = em " " base_ms; bm = bm " " ms[key, r[i]]; c = c " " base_ms / ms[key, r[i]]; x = x " " xvfb[key, r[i]]
                     if (ratio < lo) lo = ratio; if (ratio > hi) hi = ratio
                 }
                 split(key, pm, " ")
-                printf "%-16s %-5s %10.1f %10.1f %7.2f %7.2f–%.2f\n", pm[1], pm[2], median(e), median(f), median(q), lo, hi
+                printf "%-15s %-4s %7.1f %7.1f %6.2f %5.2f–%.2f %9.2f %9.2f %6.2f %8.2f\n", pm[1], pm[2], median(e), median(f), median(q), lo, hi, median(em), median(bm), median(c), median(x)
             }
         }' "$runs"
     echo "# load after $size: $(cut -d' ' -f1-3 /proc/loadavg)"
