@@ -10,9 +10,10 @@
 //! size, light visuals) and the same clear colour. It repaints continuously and lays out what
 //! babble lays out around its frame, empty: the control panel on the left (unfilled, 300 wide,
 //! resizable) and the timeline's panel at the bottom (unfilled), over an unfilled central panel;
-//! so it draws the clear colour and the panel's separator line only. Every 10 s it prints the
-//! line `BABBLE_STATS=1` makes babble print (`stats: F frames/s, 0 epochs/s, ...`) to stderr,
-//! and it closes after SECONDS (or `EMPTY_WINDOW_SECONDS`; default 21, two reports).
+//! so it draws the clear colour and the panel's separator line only. It prints the adapter it
+//! drew with, then every 10 s the line `BABBLE_STATS=1` makes babble print (`stats: F frames/s,
+//! 0 epochs/s, ...`) to stderr, and closes after SECONDS (or `EMPTY_WINDOW_SECONDS`; default
+//! 21, two reports).
 
 use std::time::Instant;
 
