@@ -13,9 +13,10 @@
 //! so it draws the clear colour and the panel's separator line only. It prints the adapter it
 //! drew with, then every 10 s the line `BABBLE_STATS=1` makes babble print (`stats: F frames/s,
 //! 0 epochs/s, ...`) to stderr, and closes after SECONDS (or `EMPTY_WINDOW_SECONDS`; default
-//! 21, two reports).
+//! 21, two reports). With `EMPTY_WINDOW_FPS=N` it paces itself at N frames/s, as `babble gui
+//! --fps N` paces babble.
 
-use std::time::Instant;
+use std::time::{Duration, Instant};
 
 use babble::app::rate_report::RateReport;
 
@@ -26,6 +27,9 @@ struct EmptyWindow {
     seconds: f64,
     frames: u64,
     rates: RateReport,
+    /// The frame clock `EMPTY_WINDOW_FPS` sets, as `babble gui --fps` sets babble's; none:
+    /// as fast as it can.
+    frame_interval: Option<Duration>,
 }
 
 impl eframe::App for EmptyWindow {
@@ -46,7 +50,10 @@ impl eframe::App for EmptyWindow {
             .frame(egui::Frame::NONE)
             .show(ui, |_| {});
         self.frames += 1;
-        ui.ctx().request_repaint();
+        match self.frame_interval {
+            Some(interval) => ui.ctx().request_repaint_after(interval),
+            None => ui.ctx().request_repaint(),
+        }
     }
 
     fn clear_color(&self, _visuals: &egui::Visuals) -> [f32; 4] {
@@ -70,8 +77,24 @@ fn seconds() -> Result<f64, String> {
     }
 }
 
+/// `EMPTY_WINDOW_FPS`: frames per second to pace at, if given.
+fn frame_interval() -> Result<Option<Duration>, String> {
+    let Ok(s) = std::env::var("EMPTY_WINDOW_FPS") else {
+        return Ok(None);
+    };
+    match s.trim().parse::<f64>() {
+        Ok(fps) if fps.is_finite() && (1.0..=10_000.0).contains(&fps) => {
+            Ok(Some(Duration::from_secs_f64(1.0 / fps)))
+        }
+        _ => Err(format!(
+            "EMPTY_WINDOW_FPS {s:?}: give frames per second from 1 to 10000"
+        )),
+    }
+}
+
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let seconds = seconds()?;
+    let frame_interval = frame_interval()?;
     let options = eframe::NativeOptions {
         viewport: egui::ViewportBuilder::default()
             .with_inner_size([1280.0, 800.0])
@@ -96,6 +119,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 seconds,
                 frames: 0,
                 rates: RateReport::starting_at(0, 0),
+                frame_interval,
             }))
         }),
     )?;

@@ -14,7 +14,9 @@
 # Learner modes: `max` learns flat out (`--speed max`, the learner keeps a core busy); `idle`
 # learns one epoch a second (`--speed 1`), so the window draws as while learning but the learner
 # hardly uses the CPU. (A paused window draws only on input, so paused has no frame rate.)
-# `--fps` is babble's frame clock (`babble gui --fps`); at 1000 it does not limit the rate.
+# `--fps` is babble's frame clock (`babble gui --fps`) and the empty window's (EMPTY_WINDOW_FPS);
+# at 1000 it does not limit the rate; at 60 (the window's default) it asks whether babble keeps
+# the pace an empty window keeps.
 #
 # Both windows get the same Mesa settings: WGPU_BACKEND (default vulkan: lavapipe without a GPU)
 # and LP_NUM_THREADS (default what `babble gui` picks itself: the cores less two, at least 0).
@@ -177,7 +179,7 @@ run_window() { # size round window preset mode: one run, appended to runs.tsv
     log=$out/$size-$round-$window-$preset-$mode.log
     started=$(date +%s.%N)
     if [ "$window" = empty ]; then
-        "$empty" "$seconds" 2>"$log" &
+        EMPTY_WINDOW_FPS=$fps "$empty" "$seconds" 2>"$log" &
     else
         speed=max
         [ "$mode" = idle ] && speed=1
