@@ -295,8 +295,6 @@ impl BabbleApp {
                 .default_size(300.0)
                 .max_size(room_scale::PANEL_SHARE_MAX * ui.ctx().content_rect().width())
                 .show(ui, |ui| {
-                    // A label longer than the panel is wide wraps, however large the text.
-                    ui.style_mut().wrap_mode = Some(egui::TextWrapMode::Wrap);
                     let reset = status_strip::show(
                         ui,
                         &published,

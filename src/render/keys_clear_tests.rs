@@ -109,9 +109,12 @@ fn assert_clear(name: &str, snap: &Snapshot, opts: &FrameOptions, keys_at_least:
     for size in SIZES {
         for view in VIEWS {
             let layout = painted(size, snap, opts, view);
-            let wanted = match view {
-                None => keys_at_least,
-                Some(_) => 1,
+            // At the room scale's zoom the learning curve's key gives way to its plot.
+            let wanted = match (view, size == SIZES[2]) {
+                (None, false) => keys_at_least,
+                (None, true) => keys_at_least - 1,
+                (Some(View::LearningCurve), true) => 0,
+                (Some(_), _) => 1,
             };
             assert!(
                 layout.keys.len() >= wanted && !layout.data.is_empty(),

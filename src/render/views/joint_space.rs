@@ -165,6 +165,7 @@ pub fn paint(cx: ViewContext<'_>) {
             false => Vec::new(),
         },
         captions: drawn::note(stride, drawn_lattice.as_ref()),
+        room_below_pt: 0.0,
     };
     let rect = super::key(fg, rect, &key, keys);
     // The field's colour bar goes beside it, with the legend.

@@ -73,6 +73,7 @@ pub fn paint(cx: ViewContext<'_>) {
             false => Vec::new(),
         },
         captions: drawn::note(stride, lattice.as_ref()),
+        room_below_pt: 0.0,
     };
     let body = super::key(fg, rect, &key, keys);
 

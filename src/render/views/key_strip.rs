@@ -29,6 +29,9 @@ pub struct Key {
     pub entries: Vec<Entry>,
     /// Lines about the moment shown, under the entries.
     pub captions: Vec<String>,
+    /// Height the view needs under the strip (its axes and a readable plot): the strip gives
+    /// way to it, leaving out entries and then captions.
+    pub room_below_pt: f32,
 }
 
 /// Where a key went.
@@ -51,7 +54,8 @@ struct Item {
 /// left for the plot.
 pub fn paint(fg: &Painter, rect: Rect, key: &Key) -> Placed {
     let width = (rect.width() - 2.0 * SIDE_PT).max(40.0);
-    let budget = MAX_SHARE * rect.height();
+    let budget = (MAX_SHARE * rect.height())
+        .min(rect.height() - TITLE_ROOM_PT - GAP_BELOW_PT - key.room_below_pt);
     let (mut entries, mut captions) = (key.entries.len(), key.captions.len());
     let (items, height) = loop {
         let (items, height) = lay_out(fg, key, entries, captions, width);
@@ -158,6 +162,7 @@ mod tests {
                 .map(|k| Entry::new(Swatch::Line(style::CURVE, 2.0), format!("entry {k}")))
                 .collect(),
             captions: (0..captions).map(|k| format!("caption {k}")).collect(),
+            room_below_pt: 0.0,
         }
     }
 
@@ -186,6 +191,19 @@ mod tests {
         let (wide, narrow) = (wide.strip.expect("wide"), narrow.strip.expect("narrow"));
         assert!(wide.height() < 1.5 * FONT_PT + 4.0, "one row: {wide:?}");
         assert!(narrow.height() > 2.5 * FONT_PT, "rows: {narrow:?}");
+    }
+
+    #[test]
+    fn the_key_gives_way_to_the_room_its_view_needs_below_it() {
+        let rect = Rect::from_min_size(Pos2::ZERO, vec2(600.0, 200.0));
+        let roomy = painted(rect, &key(3, 1));
+        assert!(roomy.strip.is_some());
+        let needy = Key {
+            room_below_pt: 160.0,
+            ..key(3, 1)
+        };
+        let placed = painted(rect, &needy);
+        assert_eq!((placed.body, placed.strip), (rect, None), "no room: no key");
     }
 
     #[test]

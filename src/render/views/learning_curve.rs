@@ -18,6 +18,10 @@ use crate::render::plot::Plot;
 use crate::render::primitives::Primitives;
 use crate::render::style;
 
+/// What the curve needs under its key: the room above the plot (its axis title and the
+/// setting changes' row), a plot tall enough to read and the x axis under it.
+const CURVE_ROOM_BELOW_PT: f32 = 50.0 + 60.0 + 40.0;
+
 /// Marks written out at most; older ones keep only their line.
 const MARKS_WRITTEN: usize = 4;
 
@@ -69,6 +73,7 @@ pub fn paint(cx: ViewContext<'_>) {
             false => Vec::new(),
         },
         captions: Vec::new(),
+        room_below_pt: CURVE_ROOM_BELOW_PT,
     };
     let body = super::key(fg, rect, &key, keys);
     let area = Rect::from_min_max(
@@ -266,7 +271,7 @@ const RISEN_ABOVE_START: f64 = 1.1;
 
 /// `range` raised so that its old top lies `share` of the axis's length below the new one.
 fn with_headroom(range: (f64, f64), log: bool, share: f32) -> (f64, f64) {
-    let share = f64::from(share.clamp(0.0, 0.5));
+    let share = f64::from(share.clamp(0.0, 0.25));
     let grow = share / (1.0 - share);
     match log {
         true => {

@@ -73,6 +73,7 @@ pub fn paint(cx: ViewContext<'_>) -> WorkspaceLayout {
             false => Vec::new(),
         },
         captions: super::captions(opts, captions),
+        room_below_pt: 0.0,
     };
     let body = super::key(fg, rect, &key, keys);
     let fitted = fitted_plot(body, snap);
