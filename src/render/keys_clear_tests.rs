@@ -55,23 +55,6 @@ fn painted_pair(
     laid_out.expect("painted")
 }
 
-/// Paints on an egui context (no GPU: the callbacks are only recorded).
-fn painted(
-    size: (f32, f32),
-    snap: &Snapshot,
-    opts: &FrameOptions,
-    view: Option<View>,
-) -> FrameLayout {
-    let screen = Rect::from_min_size(Pos2::ZERO, vec2(size.0, size.1));
-    let ctx = egui::Context::default();
-    let mut laid_out = None;
-    let mut output = ctx.run_ui(egui::RawInput::default(), |ui| {
-        laid_out = Some(paint_arranged(ui.ctx(), screen, snap, opts, view, 1));
-    });
-    output.textures_delta.clear();
-    laid_out.expect("painted")
-}
-
 /// Each key that overlaps drawn data, with the data's box.
 fn overlaps(layout: &FrameLayout) -> Vec<(Rect, Rect)> {
     layout
@@ -108,7 +91,7 @@ fn with_legend() -> FrameOptions {
 fn assert_clear(name: &str, snap: &Snapshot, opts: &FrameOptions, keys_at_least: usize) {
     for size in SIZES {
         for view in VIEWS {
-            let layout = painted(size, snap, opts, view);
+            let layout = painted_pair(size, snap, opts, view, None);
             // At the room scale's zoom the learning curve's key gives way to its plot.
             let wanted = match (view, size == SIZES[2]) {
                 (None, false) => keys_at_least,

@@ -32,12 +32,12 @@ pub struct ComparedCurve {
 }
 
 impl ComparedCurve {
-    /// The colours of this frame's curve and of the other one, with their names.
-    pub fn colours(&self) -> (style::Rgba, style::Rgba, &'static str) {
+    /// The colours of this frame's curve and of the other one.
+    pub fn colours(&self) -> (style::Rgba, style::Rgba) {
         if self.this_is_compared {
-            (style::COMPARED_CURVE, style::CURVE, "orange")
+            (style::COMPARED_CURVE, style::CURVE)
         } else {
-            (style::CURVE, style::COMPARED_CURVE, "purple")
+            (style::CURVE, style::COMPARED_CURVE)
         }
     }
 }

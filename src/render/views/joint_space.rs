@@ -160,14 +160,11 @@ pub fn paint(cx: ViewContext<'_>) {
     // The 2-DOF height task keeps the field's fixed, periodic box; everything else is fitted.
     let field = has_field(snap) && [i, j] == [0, 1];
     let key = Key {
-        entries: match opts.show_legend {
-            true => legend_entries(snap, opts, field),
-            false => Vec::new(),
-        },
+        entries: legend_entries(snap, opts, field),
         captions: drawn::note(stride, drawn_lattice.as_ref()),
-        room_below_pt: 0.0,
+        ..Key::default()
     };
-    let rect = super::key(fg, rect, &key, keys);
+    let rect = super::key(fg, rect, key, opts, keys);
     // The field's colour bar goes beside it, with the legend.
     let colour_bar = field && opts.show_field && opts.show_legend;
     let (plot, axes) = if field {

@@ -68,14 +68,11 @@ pub fn paint(cx: ViewContext<'_>) {
         None => "this epoch's samples",
     };
     let key = Key {
-        entries: match opts.show_legend {
-            true => legend_entries(irrelevant, whisker),
-            false => Vec::new(),
-        },
+        entries: legend_entries(irrelevant, whisker),
         captions: drawn::note(stride, lattice.as_ref()),
-        room_below_pt: 0.0,
+        ..Key::default()
     };
-    let body = super::key(fg, rect, &key, keys);
+    let body = super::key(fg, rect, key, opts, keys);
 
     let font = style::font(11.0);
     let label_height = fg

@@ -54,28 +54,25 @@ pub fn paint(cx: ViewContext<'_>) {
     let axes = CurveAxes::of(snap, ghost, compared, on_samples, opts.error_scale);
     let x_max = axes.x_max;
     let marks = &opts.curve_marks;
-    let (own_colour, other_colour) = compared.map_or((style::CURVE, style::COMPARED_CURVE), |c| {
-        let (own, other, _) = c.colours();
-        (own, other)
-    });
+    let (own_colour, other_colour) = compared.map_or(
+        (style::CURVE, style::COMPARED_CURVE),
+        ComparedCurve::colours,
+    );
     let key = Key {
-        entries: match opts.show_legend {
-            true => legend_entries(LegendFacts {
-                own_colour,
-                other_colour,
-                compared,
-                ghost,
-                on_samples,
-                own_online: own.online,
-                staged,
-                marked: !marks.is_empty(),
-            }),
-            false => Vec::new(),
-        },
+        entries: legend_entries(LegendFacts {
+            own_colour,
+            other_colour,
+            compared,
+            ghost,
+            on_samples,
+            own_online: own.online,
+            staged,
+            marked: !marks.is_empty(),
+        }),
         captions: Vec::new(),
         room_below_pt: CURVE_ROOM_BELOW_PT,
     };
-    let body = super::key(fg, rect, &key, keys);
+    let body = super::key(fg, rect, key, opts, keys);
     let area = Rect::from_min_max(
         body.min + egui::vec2(58.0, 50.0),
         rect.max - egui::vec2(16.0, 40.0),

@@ -99,15 +99,19 @@ pub fn captions(opts: &FrameOptions, own: Vec<String>) -> Vec<String> {
     opts.note.iter().cloned().chain(own).collect()
 }
 
-/// Paints `key` under the title of the view in `rect`, records where it went in `keys`, and
-/// returns the room left for the view's plot.
+/// Paints `key` under the title of the view in `rect` (its entries only while legends are
+/// shown), records where it went in `keys`, and returns the room left for the view's plot.
 pub fn key(
     fg: &egui::Painter,
     rect: egui::Rect,
-    key: &key_strip::Key,
+    mut key: key_strip::Key,
+    opts: &FrameOptions,
     keys: &mut Vec<egui::Rect>,
 ) -> egui::Rect {
-    let placed = key_strip::paint(fg, rect, key);
+    if !opts.show_legend {
+        key.entries.clear();
+    }
+    let placed = key_strip::paint(fg, rect, &key);
     keys.extend(placed.strip);
     placed.body
 }

@@ -68,14 +68,11 @@ pub fn paint(cx: ViewContext<'_>) -> WorkspaceLayout {
     let mut captions: Vec<String> = online.map(online_marks::status).into_iter().collect();
     captions.extend(drawn::note(stride, drawn_lattice.as_ref()));
     let key = Key {
-        entries: match opts.show_legend {
-            true => legend_entries(snap, opts, reach.as_ref()),
-            false => Vec::new(),
-        },
+        entries: legend_entries(snap, opts, reach.as_ref()),
         captions: super::captions(opts, captions),
-        room_below_pt: 0.0,
+        ..Key::default()
     };
-    let body = super::key(fg, rect, &key, keys);
+    let body = super::key(fg, rect, key, opts, keys);
     let fitted = fitted_plot(body, snap);
     let plot = opts.workspace_view.apply(&fitted);
     back.rect_around(rect, plot.rect, style::PANEL);

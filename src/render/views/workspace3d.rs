@@ -130,14 +130,11 @@ pub fn paint(cx: ViewContext<'_>) -> WorkspaceLayout {
         DrawnLattice::of(&snap.params.targets).as_ref(),
     ));
     let key = Key {
-        entries: match opts.show_legend {
-            true => legend_entries(snap, opts, reach.as_ref()),
-            false => Vec::new(),
-        },
+        entries: legend_entries(snap, opts, reach.as_ref()),
         captions: super::captions(opts, captions),
-        room_below_pt: 0.0,
+        ..Key::default()
     };
-    let body = super::key(fg, rect, &key, keys);
+    let body = super::key(fg, rect, key, opts, keys);
     let scene_area = scene_rect(body);
     back.rect_around(rect, scene_area, style::PANEL);
     let camera = camera_framing(&bounds, opts, scene_area);
