@@ -319,3 +319,59 @@ fn gui_exit_at_the_sessions_own_epoch_saves_it_at_once() {
     assert_eq!(facts["epoch"], 40, "{facts}");
     assert_eq!(facts["paused"], true, "{facts}");
 }
+
+/// Waiting to exit, a timed window draws at its own clock's pace, not as fast as it can: with
+/// `--fps 10` its `BABBLE_STATS` line (frames over its first 10 s) says at most 10 frames/s, a
+/// little over for the frame the exit asks for.
+#[test]
+fn gui_waiting_to_exit_keeps_its_frame_clock() {
+    let _server = ONE_SERVER.lock().unwrap_or_else(|e| e.into_inner());
+    let dir = tempfile::tempdir().expect("tempdir");
+    let shot = dir.path().join("clocked.png");
+    let Some((mut command, _)) = drivers::windowed(env!("CARGO_BIN_EXE_babble")) else {
+        return;
+    };
+    let mut child = command
+        .env("BABBLE_STATS", "1")
+        .args([
+            "gui",
+            "--fps",
+            "10",
+            "--speed",
+            "1",
+            "--exit-after-seconds",
+            "11",
+        ])
+        .arg("--screenshot")
+        .arg(&shot)
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("the window starts");
+    let status = wait_at_most(
+        &mut child,
+        Duration::from_secs(120),
+        "the window did not exit",
+    );
+    let mut stderr = String::new();
+    std::io::Read::read_to_string(&mut child.stderr.take().expect("stderr"), &mut stderr)
+        .expect("read stderr");
+    assert!(
+        status.success(),
+        "babble gui exited with {status}: {stderr}"
+    );
+    let frames_per_s: f64 = stderr
+        .lines()
+        .find_map(|l| {
+            l.strip_prefix("stats: ")?
+                .split(" frames/s")
+                .next()?
+                .parse()
+                .ok()
+        })
+        .unwrap_or_else(|| panic!("a stats line: {stderr}"));
+    assert!(
+        frames_per_s > 0.0 && frames_per_s <= 11.0,
+        "{frames_per_s} frames/s at --fps 10: {stderr}"
+    );
+}

@@ -4,7 +4,7 @@
 //! failed) ends the window with status 1 and a line saying why, rather than waiting forever.
 
 use std::path::{Path, PathBuf};
-use std::time::Instant;
+use std::time::{Duration, Instant};
 
 use crate::engine::learn::stages::StageBounds;
 use crate::experiment::output::write_atomic;
@@ -12,6 +12,9 @@ use crate::experiment::output::write_atomic;
 use super::learner_thread::Published;
 use super::screenshots::{SavedShot, Screenshots};
 use super::window_options::{AutoExit, ExitAfter};
+
+/// How often a window waiting to exit looks again when nothing else asks for a frame.
+const WAITING_POLL: Duration = Duration::from_millis(100);
 
 pub struct AutoScreenshot {
     asked: AutoExit,
@@ -85,8 +88,19 @@ impl AutoScreenshot {
             self.held = Some(published.clone());
             self.facts = Some(ShotFacts::of(published));
             shots.request(ctx, path, true);
+            ctx.request_repaint();
+            return;
         }
-        ctx.request_repaint();
+        // Until then the window draws at its own pace (a timed run is how its frame rate is
+        // measured), with a frame when the time is up and one every `WAITING_POLL` in case
+        // the learner, paused, publishes nothing more.
+        let wait = match after {
+            ExitAfter::Seconds(s) => {
+                Duration::from_secs_f64((s - self.started.elapsed().as_secs_f64()).max(0.0))
+            }
+            ExitAfter::Epochs(_) => WAITING_POLL,
+        };
+        ctx.request_repaint_after(wait.min(WAITING_POLL));
     }
 
     /// The screenshot is saved: writes its facts beside it and closes the window, or ends the
