@@ -97,3 +97,34 @@ fn urdf_rs_carries_its_recorded_change() {
     // And the build has one quick-xml.
     lock_entry("quick-xml");
 }
+
+/// Every line egui-wgpu's PATCHED.diff adds is in the file it adds it to, and the files it
+/// creates exist: the copy still carries the recorded change.
+#[test]
+fn egui_wgpu_carries_its_recorded_change() {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("vendor/egui-wgpu");
+    let diff = std::fs::read_to_string(dir.join("PATCHED.diff")).expect("PATCHED.diff");
+    let mut file: Option<(String, Vec<String>)> = None;
+    let mut checked = 0;
+    for line in diff.lines() {
+        if let Some(path) = line.strip_prefix("+++ b/") {
+            let text = std::fs::read_to_string(dir.join(path))
+                .unwrap_or_else(|e| panic!("vendor/egui-wgpu/{path}: {e}"));
+            file = Some((path.to_string(), text.lines().map(str::to_string).collect()));
+        } else if let Some(added) = line.strip_prefix('+') {
+            let (path, lines) = file.as_ref().expect("a file header before its lines");
+            assert!(
+                lines.iter().any(|l| l == added),
+                "vendor/egui-wgpu/{path} lacks the patched line {added:?}"
+            );
+            checked += 1;
+        }
+    }
+    assert!(checked > 100, "the diff adds lines: {checked}");
+    for new_file in ["src/retained.rs", "src/retained_copy.wgsl"] {
+        assert!(
+            diff.contains(&format!("+++ b/{new_file}")),
+            "{new_file} is in the diff"
+        );
+    }
+}

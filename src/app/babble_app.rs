@@ -41,6 +41,10 @@ use super::window_options::WindowOptions;
 use super::workspace_2d_input::Workspace2dInput;
 use super::workspace_3d_input;
 
+/// Set (to anything) to draw the controls every frame instead of keeping their pixels between
+/// frames: what the kept region is compared with, in tests and in `docs/frame-rate.md`.
+pub const REDRAW_CONTROLS_ENV: &str = "BABBLE_REDRAW_CONTROLS";
+
 /// What the last frame drew.
 #[derive(Default)]
 struct LastFrame {
@@ -81,6 +85,8 @@ pub struct BabbleApp {
     message: Option<String>,
     /// What the current `BABBLE_STATS` window has counted.
     rates: RateReport,
+    /// The painter keeps the controls' pixels between frames (see `REDRAW_CONTROLS_ENV`).
+    keep_controls: bool,
 }
 
 impl BabbleApp {
@@ -145,6 +151,7 @@ impl BabbleApp {
             exports: ExportPanel::default(),
             message: None,
             rates: RateReport::starting_at(0, 0),
+            keep_controls: std::env::var_os(REDRAW_CONTROLS_ENV).is_none(),
         }
     }
 
@@ -308,7 +315,14 @@ impl BabbleApp {
                         self.reset();
                     }
                     ui.separator();
-                    egui::ScrollArea::vertical().show(ui, |ui| self.controls(ui, &published));
+                    egui::ScrollArea::vertical().show(ui, |ui| {
+                        // The controls change on input, not as the learner runs: the painter
+                        // keeps their pixels between frames instead of rasterizing them again.
+                        if self.keep_controls {
+                            egui_wgpu::retained::retain_region(ui.ctx(), ui.clip_rect());
+                        }
+                        self.controls(ui, &published);
+                    });
                 });
         }
         // No panel fills: large areas drawn by egui's textured shader are what software

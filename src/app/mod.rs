@@ -50,7 +50,7 @@ pub mod workspace_3d_input;
 use crate::experiment::Config;
 use crate::render::headless::install_resources;
 
-pub use babble_app::BabbleApp;
+pub use babble_app::{BabbleApp, REDRAW_CONTROLS_ENV};
 pub use window_options::{AutoExit, ExitAfter, WindowOptions};
 
 #[derive(Debug, thiserror::Error)]
