@@ -1,5 +1,5 @@
 //! The frame rate of a window that draws nothing: what `babble gui`'s frame rate is measured
-//! against (`scripts/frame-rate-ratio.sh`, docs/speed.md, Window frame rate).
+//! against (`scripts/frame-rate-ratio.sh`, docs/frame-rate.md).
 //!
 //! ```sh
 //! cargo run --release --example empty_window [-- SECONDS]

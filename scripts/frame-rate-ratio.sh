@@ -9,14 +9,18 @@
 #
 #   cargo build --release --bin babble --example empty_window
 #   scripts/frame-rate-ratio.sh [--sizes 1280x800,1920x1080] [--presets P,Q] [--modes max,idle]
-#                               [--rounds 3] [--seconds 21] [--fps 1000]
+#                               [--rounds 3] [--seconds 21] [--fps 60]
+#
+# BABBLE names the babble binary (default target/release/babble); several, separated by commas,
+# compares builds side by side in one run: each round runs every one of them in turn, and each
+# line's preset is labelled with its binary's name (PRESET@NAME).
 #
 # Learner modes: `max` learns flat out (`--speed max`, the learner keeps a core busy); `idle`
 # learns one epoch a second (`--speed 1`), so the window draws as while learning but the learner
 # hardly uses the CPU. (A paused window draws only on input, so paused has no frame rate.)
-# `--fps` is babble's frame clock (`babble gui --fps`) and the empty window's (EMPTY_WINDOW_FPS);
-# at 1000 it does not limit the rate; at 60 (the window's default) it asks whether babble keeps
-# the pace an empty window keeps.
+# `--fps` is babble's frame clock (`babble gui --fps`) and the empty window's (EMPTY_WINDOW_FPS):
+# at 60, the window's default and this script's, it asks whether babble keeps the pace an empty
+# window keeps; at 1000 it does not limit either window, which measures what a frame costs.
 #
 # Both windows get the same Mesa settings: WGPU_BACKEND (default vulkan: lavapipe without a GPU)
 # and LP_NUM_THREADS (default what `babble gui` picks itself: the cores less two, at least 0).
@@ -38,7 +42,7 @@ presets=fig7-height,fig8-position,fig10-humanoid
 modes=max,idle
 rounds=3
 seconds=21
-fps=1000
+fps=60
 out=
 while [ $# -gt 0 ]; do
     case $1 in
@@ -54,9 +58,9 @@ while [ $# -gt 0 ]; do
     esac
 done
 
-babble=${BABBLE:-target/release/babble}
+IFS=, read -r -a babbles <<<"${BABBLE:-target/release/babble}"
 empty=${EMPTY_WINDOW:-target/release/examples/empty_window}
-for program in "$babble" "$empty"; do
+for program in "${babbles[@]}" "$empty"; do
     if [ ! -x "$program" ]; then
         echo "$program is missing: cargo build --release --bin babble --example empty_window" >&2
         exit 2
@@ -173,10 +177,14 @@ sleep_until() { # START S: sleeps until S seconds after START (date +%s.%N)
         'BEGIN { d = start + s - now; print (d > 0 ? d : 0) }')"
 }
 
-run_window() { # size round window preset mode: one run, appended to runs.tsv
-    local size=$1 round=$2 window=$3 preset=$4 mode=$5 log pid driver=unknown rates speed
+run_window() { # size round window preset mode [babble]: one run, appended to runs.tsv
+    local size=$1 round=$2 window=$3 preset=$4 mode=$5 babble=${6:-} log pid driver=unknown
+    local rates speed label=$4
     local started last a b xa xb per_frame
-    log=$out/$size-$round-$window-$preset-$mode.log
+    if [ "${#babbles[@]}" -gt 1 ] && [ -n "$babble" ]; then
+        label=$preset@$(basename "$babble")
+    fi
+    log=$out/$size-$round-$window-$label-$mode.log
     started=$(date +%s.%N)
     if [ "$window" = empty ]; then
         EMPTY_WINDOW_FPS=$fps "$empty" "$seconds" 2>"$log" &
@@ -184,7 +192,7 @@ run_window() { # size round window preset mode: one run, appended to runs.tsv
         speed=max
         [ "$mode" = idle ] && speed=1
         BABBLE_STATS=1 "$babble" gui --preset "$preset" --speed "$speed" --fps "$fps" \
-            --screenshot "$out/$size-$round-$preset-$mode.png" --exit-after-seconds "$seconds" \
+            --screenshot "$out/$size-$round-$label-$mode.png" --exit-after-seconds "$seconds" \
             2>"$log" &
     fi
     pid=$!
@@ -206,7 +214,7 @@ run_window() { # size round window preset mode: one run, appended to runs.tsv
             split(a, p, " "); split(b, q, " "); frames = fps * 9.5
             ms = 1000 / hz / frames
             printf "%.2f\t%.2f\t%.2f", (q[1] - p[1]) * ms, (q[2] - p[2]) * ms, (xb - xa) * ms }')
-    printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$size" "$round" "$window" "$preset" \
+    printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$size" "$round" "$window" "$label" \
         "$mode" ${rates} "$per_frame" "$driver" "$(cut -d' ' -f1 /proc/loadavg)" >>"$runs"
 }
 
@@ -219,7 +227,9 @@ for size in "${size_list[@]}"; do
     for round in $(seq "$rounds"); do
         for preset in "${preset_list[@]}"; do
             for mode in "${mode_list[@]}"; do
-                run_window "$size" "$round" babble "$preset" "$mode"
+                for babble in "${babbles[@]}"; do
+                    run_window "$size" "$round" babble "$preset" "$mode" "$babble"
+                done
             done
         done
         run_window "$size" "$round" empty - -
@@ -240,7 +250,7 @@ for size in "${size_list[@]}"; do
         END {
             used = ""; for (d in drivers) used = used ", " d
             printf "%s: empty window %.1f frames/s (median of%s); drivers: %s\n", size, median(empties), empties, substr(used, 3)
-            printf "%-15s %-4s %7s %7s %6s %11s %9s %9s %6s %8s\n", "preset", "mode", "empty", "babble", "ratio", "range", "empty ms", "babble ms", "cpu", "Xvfb ms"
+            printf "%-26s %-4s %7s %7s %6s %11s %9s %9s %6s %8s\n", "preset", "mode", "empty", "babble", "ratio", "range", "empty ms", "babble ms", "cpu", "Xvfb ms"
             for (k = 1; k <= keys; k++) {
                 key = order[k]; n = split(rounds_of[key], r, " "); f = ""; q = ""; lo = 1e9; hi = 0; e = ""; em = ""; bm = ""; c = ""; x = ""
                 for (i = 1; i <= n; i++) {
@@ -251,7 +261,7 @@ for size in "${size_list[@]}"; do
                     if (ratio < lo) lo = ratio; if (ratio > hi) hi = ratio
                 }
                 split(key, pm, " ")
-                printf "%-15s %-4s %7.1f %7.1f %6.2f %5.2f–%.2f %9.2f %9.2f %6.2f %8.2f\n", pm[1], pm[2], median(e), median(f), median(q), lo, hi, median(em), median(bm), median(c), median(x)
+                printf "%-26s %-4s %7.1f %7.1f %6.2f %5.2f–%.2f %9.2f %9.2f %6.2f %8.2f\n", pm[1], pm[2], median(e), median(f), median(q), lo, hi, median(em), median(bm), median(c), median(x)
             }
         }' "$runs"
     echo "# load after $size: $(cut -d' ' -f1-3 /proc/loadavg)"
