@@ -93,25 +93,21 @@ fn gui_exits_with_a_reason_when_the_learner_cannot_reach_the_epoch() {
     let _server = ONE_SERVER.lock().unwrap_or_else(|e| e.into_inner());
     let dir = tempfile::tempdir().expect("tempdir");
     let shot = dir.path().join("never.png");
-    let Some((mut command, _)) = drivers::windowed(env!("CARGO_BIN_EXE_babble")) else {
+    let Some((command, _)) = drivers::windowed(env!("CARGO_BIN_EXE_babble")) else {
         return;
     };
-    let mut child = command
-        .args(["gui", "--set", "noise_effector_m=1e300"])
-        .args(["--exit-after-epochs", "100", "--screenshot"])
-        .arg(&shot)
-        .stdout(Stdio::null())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("the window starts");
-    let status = wait_at_most(
-        &mut child,
-        Duration::from_secs(120),
+    let args = [
+        "--set",
+        "noise_effector_m=1e300",
+        "--exit-after-epochs",
+        "100",
+    ];
+    let (status, stderr) = run_gui_reading_stderr(
+        command,
+        &args,
+        &shot,
         "the window did not exit although its learner diverged",
     );
-    let mut stderr = String::new();
-    std::io::Read::read_to_string(&mut child.stderr.take().expect("stderr"), &mut stderr)
-        .expect("read stderr");
     assert_eq!(status.code(), Some(1), "{stderr}");
     assert!(stderr.contains("diverged at epoch 1"), "{stderr}");
     assert!(!shot.exists());
@@ -120,10 +116,20 @@ fn gui_exits_with_a_reason_when_the_learner_cannot_reach_the_epoch() {
 /// Runs `babble gui ARGS --screenshot SHOT` through `command` (a window of its own) and waits
 /// for it to exit.
 fn run_gui(
-    mut command: std::process::Command,
+    command: std::process::Command,
     args: &[&str],
     shot: &std::path::Path,
 ) -> std::process::ExitStatus {
+    run_gui_reading_stderr(command, args, shot, "the window did not exit").0
+}
+
+/// `run_gui`, and what the window wrote to stderr; fails with `hang` if it never exits.
+fn run_gui_reading_stderr(
+    mut command: std::process::Command,
+    args: &[&str],
+    shot: &std::path::Path,
+    hang: &str,
+) -> (std::process::ExitStatus, String) {
     let mut child = command
         .arg("gui")
         .args(args)
@@ -133,11 +139,11 @@ fn run_gui(
         .stderr(Stdio::piped())
         .spawn()
         .expect("the window starts");
-    wait_at_most(
-        &mut child,
-        Duration::from_secs(120),
-        "the window did not exit",
-    )
+    let status = wait_at_most(&mut child, Duration::from_secs(120), hang);
+    let mut stderr = String::new();
+    std::io::Read::read_to_string(&mut child.stderr.take().expect("stderr"), &mut stderr)
+        .expect("read stderr");
+    (status, stderr)
 }
 
 /// The `PATH.json` written beside an automatic screenshot.
@@ -331,31 +337,9 @@ fn gui_waiting_to_exit_keeps_its_frame_clock() {
     let Some((mut command, _)) = drivers::windowed(env!("CARGO_BIN_EXE_babble")) else {
         return;
     };
-    let mut child = command
-        .env("BABBLE_STATS", "1")
-        .args([
-            "gui",
-            "--fps",
-            "10",
-            "--speed",
-            "1",
-            "--exit-after-seconds",
-            "11",
-        ])
-        .arg("--screenshot")
-        .arg(&shot)
-        .stdout(Stdio::null())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("the window starts");
-    let status = wait_at_most(
-        &mut child,
-        Duration::from_secs(120),
-        "the window did not exit",
-    );
-    let mut stderr = String::new();
-    std::io::Read::read_to_string(&mut child.stderr.take().expect("stderr"), &mut stderr)
-        .expect("read stderr");
+    command.env("BABBLE_STATS", "1");
+    let args = ["--fps", "10", "--speed", "1", "--exit-after-seconds", "11"];
+    let (status, stderr) = run_gui_reading_stderr(command, &args, &shot, "the window did not exit");
     assert!(
         status.success(),
         "babble gui exited with {status}: {stderr}"
