@@ -327,8 +327,8 @@ fn gui_exit_at_the_sessions_own_epoch_saves_it_at_once() {
 }
 
 /// Waiting to exit, a timed window draws at its own clock's pace, not as fast as it can: with
-/// `--fps 10` its `BABBLE_STATS` line (frames over its first 10 s) says at most 10 frames/s, a
-/// little over for the frame the exit asks for.
+/// `--fps 10` its second `BABBLE_STATS` line (frames from 10 s to 20 s, past the start-up's
+/// extra frames) says at most 10 frames/s, and a margin.
 #[test]
 fn gui_waiting_to_exit_keeps_its_frame_clock() {
     let _server = ONE_SERVER.lock().unwrap_or_else(|e| e.into_inner());
@@ -338,7 +338,7 @@ fn gui_waiting_to_exit_keeps_its_frame_clock() {
         return;
     };
     command.env("BABBLE_STATS", "1");
-    let args = ["--fps", "10", "--speed", "1", "--exit-after-seconds", "11"];
+    let args = ["--fps", "10", "--speed", "1", "--exit-after-seconds", "21"];
     let (status, stderr) = run_gui_reading_stderr(command, &args, &shot, "the window did not exit");
     assert!(
         status.success(),
@@ -346,14 +346,15 @@ fn gui_waiting_to_exit_keeps_its_frame_clock() {
     );
     let frames_per_s: f64 = stderr
         .lines()
-        .find_map(|l| {
+        .filter_map(|l| {
             l.strip_prefix("stats: ")?
                 .split(" frames/s")
                 .next()?
                 .parse()
                 .ok()
         })
-        .unwrap_or_else(|| panic!("a stats line: {stderr}"));
+        .nth(1)
+        .unwrap_or_else(|| panic!("two stats lines: {stderr}"));
     assert!(
         frames_per_s > 0.0 && frames_per_s <= 11.0,
         "{frames_per_s} frames/s at --fps 10: {stderr}"
