@@ -44,7 +44,8 @@ impl AutoScreenshot {
         self.held.take()
     }
 
-    /// Asks for the screenshot once it is due, and for frames until it is taken.
+    /// Asks for the screenshot once it is due, and for frames until it is taken; until it is
+    /// due, the window's clock keeps the pace.
     pub fn check(&mut self, ctx: &egui::Context, published: &Published, shots: &mut Screenshots) {
         let snap = &published.snapshot;
         let (Some(path), Some(after)) = (self.asked.screenshot.clone(), self.asked.after) else {
