@@ -1,5 +1,6 @@
-// The view's finished picture into egui's pass: one triangle over the viewport.
-// The picture is as large as the viewport, so each pixel loads its own texel: no sampling.
+// The view's finished picture into egui's pass, where the painter cannot copy it: one triangle
+// over the viewport. The picture is as large as the viewport and in the target's format, so
+// each pixel loads its own texel, unconverted: no sampling.
 @group(0) @binding(0) var picture: texture_2d<f32>;
 
 struct BlitOut {
@@ -20,6 +21,5 @@ fn vs_blit(@builtin(vertex_index) i: u32) -> BlitOut {
 fn fs_blit(in: BlitOut) -> @location(0) vec4<f32> {
     let size = vec2<f32>(textureDimensions(picture));
     let texel = min(vec2<i32>(in.uv * size), vec2<i32>(size) - 1);
-    let c = textureLoad(picture, texel, 0);
-    return vec4<f32>(to_target(c.rgb), 1.0);
+    return vec4<f32>(textureLoad(picture, texel, 0).rgb, 1.0);
 }

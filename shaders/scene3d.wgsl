@@ -1,6 +1,6 @@
 // The 3-D workspace: shaded solids (tubes, spheres) and depth-tested lines and markers whose
-// widths are in screen points, drawn into the view's own colour and depth targets (`blit.wgsl`
-// then copies the picture into egui's pass).
+// widths are in screen points, drawn into the view's own colour and depth targets in the
+// frame's format (the painter copies the picture into the frame, or `blit.wgsl` draws it).
 
 const MARK_LINE: u32 = 0u;
 const MARK_RING: u32 = 1u;
@@ -59,7 +59,7 @@ fn fs_solid(in: SolidOut) -> @location(0) vec4<f32> {
     // Two-sided: a tube seen from inside is lit like its outside.
     let lambert = abs(dot(n, view.light.xyz));
     let shade = 0.38 + 0.62 * lambert;
-    return vec4<f32>(to_srgb(in.colour.rgb * shade), in.colour.a);
+    return vec4<f32>(to_target(to_srgb(in.colour.rgb * shade)), in.colour.a);
 }
 
 // A sphere: a square facing the camera through its centre, shaded and given depth per pixel as
@@ -106,7 +106,7 @@ fn fs_ball(in: BallOut) -> BallFragment {
     let clip = view.view_projection * vec4<f32>(in.centre + in.radius * n, 1.0);
     let shade = 0.38 + 0.62 * max(dot(n, view.light.xyz), 0.0);
     var out: BallFragment;
-    out.colour = vec4<f32>(to_srgb(in.colour.rgb * shade), 1.0);
+    out.colour = vec4<f32>(to_target(to_srgb(in.colour.rgb * shade)), 1.0);
     out.depth = clip.z / clip.w;
     return out;
 }
@@ -168,7 +168,8 @@ fn vs_mark(m: MarkIn) -> MarkOut {
     out.a = a;
     out.b = select(b, a + vec2<f32>(m.size.x, m.size.x), m.shape == MARK_CROSS);
     out.size = select(m.size, vec2<f32>(0.5 * m.size.y, 0.0), m.shape == MARK_CROSS);
-    out.colour = m.colour;
+    // Converted once per vertex for the target, as the 2-D primitives are.
+    out.colour = vec4<f32>(to_target(m.colour.rgb), m.colour.a);
     out.shape = m.shape;
     return out;
 }

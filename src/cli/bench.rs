@@ -15,10 +15,24 @@ pub struct BenchArgs {
     /// Print the results as JSON instead of a table.
     #[arg(long)]
     pub json: bool,
-    /// Also time drawing and reading back full frames (1280x720) on the GPU or software
-    /// adapter: the 2-D height task and the humanoid in 3-D.
+    /// Also time drawing and reading back full frames on the GPU or software adapter: the 2-D
+    /// height task and the humanoid in 3-D.
     #[arg(long)]
     pub render: bool,
+    /// With `--render`: the frames' size in pixels.
+    #[arg(
+        long,
+        value_name = "WxH",
+        default_value = "1280x720",
+        requires = "render"
+    )]
+    pub size: String,
+    /// With `--render`: instead of timing, draw exactly N frames of each render case (after
+    /// the same warm-up) and skip the learner's cases, so that `valgrind --tool=callgrind`
+    /// counts the same work every time. Consecutive frames show different epochs, as while
+    /// learning.
+    #[arg(long, value_name = "N", requires = "render", value_parser = clap::value_parser!(u64).range(1..=100_000))]
+    pub frames: Option<u64>,
     /// Seconds to measure each case for.
     #[arg(long, default_value_t = 2.0, value_parser = parse_seconds)]
     pub seconds: f64,
@@ -63,6 +77,13 @@ pub fn main(args: BenchArgs) -> anyhow::Result<()> {
     if args.online {
         return super::bench_online::main(args.peer_samples, args.json);
     }
+    let (width, height) = super::render::parse_size(&args.size)?;
+    if let Some(frames) = args.frames {
+        let counted = draw_frames(frames, (width, height), args.case.as_deref())?;
+        return stdout::line(format_args!(
+            "drew {frames} frames of {counted} case(s) at {width}x{height}"
+        ));
+    }
     let cases = cases_matching(args.case.as_deref());
     if cases.is_empty() {
         let names: Vec<&str> = CASES.iter().map(|c| c.name).collect();
@@ -103,7 +124,10 @@ pub fn main(args: BenchArgs) -> anyhow::Result<()> {
         results.push(r);
     }
     let frames = if args.render {
-        Some(measure_frames(Duration::from_secs_f64(args.seconds))?)
+        Some(measure_frames(
+            Duration::from_secs_f64(args.seconds),
+            (width, height),
+        )?)
     } else {
         None
     };
@@ -136,34 +160,81 @@ pub struct FrameBench {
 
 /// The frames timed: the 2-DOF height task after 150 epochs (all views, 500+ samples drawn),
 /// and the humanoid in 3-D after 300 epochs (12 300 samples, X* and f(g(X*)), the robot and
-/// its ghosts, multisampled).
+/// its ghosts). Each is drawn from two snapshots an epoch apart in turn, so that no frame
+/// repeats the one before.
 const FRAME_CASES: [(&str, &str, u64); 2] = [
     ("height m=2, 2-D", "fig7-height", 150),
     ("humanoid15, 3-D", "fig10-humanoid", 300),
 ];
 
-fn measure_frames(budget: Duration) -> anyhow::Result<Vec<FrameBench>> {
+/// Two snapshots of a frame case, an epoch apart, so that frames drawn from them in turn
+/// differ as while learning.
+fn frame_case_snapshots(
+    preset: &str,
+    epochs: u64,
+) -> anyhow::Result<[babble::engine::Snapshot; 2]> {
     use babble::experiment::ConfigSource;
     use babble::experiment::record::RecordedTrial;
+    let config = ConfigSource::preset(preset, &[]).load()?;
+    let mut trial = RecordedTrial::new(&config, 0);
+    trial.advance_to(epochs);
+    trial.record_now();
+    let first = trial.snapshot();
+    trial.advance_to(epochs + 1);
+    trial.record_now();
+    Ok([first, trial.snapshot()])
+}
+
+/// Draws `frames` frames of each frame case whose name contains `case` (all without), after a
+/// warm-up; the number of cases drawn.
+fn draw_frames(
+    frames: u64,
+    (width, height): (u32, u32),
+    case: Option<&str>,
+) -> anyhow::Result<usize> {
     use babble::render::{AdapterChoice, FrameOptions, FrameRenderer, Gpu, View};
-    let (width, height) = (1280, 720);
+    let chosen: Vec<_> = FRAME_CASES
+        .iter()
+        .filter(|(name, ..)| case.is_none_or(|c| name.contains(c)))
+        .collect();
+    if chosen.is_empty() {
+        let names: Vec<&str> = FRAME_CASES.iter().map(|c| c.0).collect();
+        return Err(UsageError(format!(
+            "--case `{}` names no render case; they are: {}",
+            case.unwrap_or(""),
+            names.join(", ")
+        ))
+        .into());
+    }
+    let mut renderer = FrameRenderer::new(Gpu::headless(AdapterChoice::Auto)?, width, height);
+    let options = FrameOptions::default();
+    for (_, preset, epochs) in &chosen {
+        let snaps = frame_case_snapshots(preset, *epochs)?;
+        for k in 0..3 + frames {
+            renderer.render(&snaps[(k % 2) as usize], &options, View::Frame)?;
+        }
+    }
+    Ok(chosen.len())
+}
+
+fn measure_frames(
+    budget: Duration,
+    (width, height): (u32, u32),
+) -> anyhow::Result<Vec<FrameBench>> {
+    use babble::render::{AdapterChoice, FrameOptions, FrameRenderer, Gpu, View};
     let mut renderer = FrameRenderer::new(Gpu::headless(AdapterChoice::Auto)?, width, height);
     let options = FrameOptions::default();
     let mut results = Vec::new();
     for (case, preset, epochs) in FRAME_CASES {
-        let config = ConfigSource::preset(preset, &[]).load()?;
-        let mut trial = RecordedTrial::new(&config, 0);
-        trial.advance_to(epochs);
-        trial.record_now();
-        let snap = trial.snapshot();
-        for _ in 0..3 {
-            renderer.render(&snap, &options, View::Frame)?;
+        let snaps = frame_case_snapshots(preset, epochs)?;
+        for snap in snaps.iter().cycle().take(3) {
+            renderer.render(snap, &options, View::Frame)?;
         }
         let mut times_ms = Vec::new();
         let start = std::time::Instant::now();
         while start.elapsed() < budget || times_ms.len() < 10 {
             let t = std::time::Instant::now();
-            renderer.render(&snap, &options, View::Frame)?;
+            renderer.render(&snaps[times_ms.len() % 2], &options, View::Frame)?;
             times_ms.push(t.elapsed().as_secs_f64() * 1e3);
         }
         let mean_ms = times_ms.iter().sum::<f64>() / times_ms.len() as f64;

@@ -45,6 +45,14 @@ impl FrameRenderer {
         self.target.size()
     }
 
+    /// How many times a 3-D view's picture has been drawn, not kept from the frame before.
+    pub fn scene_pictures_drawn(&self) -> u64 {
+        self.renderer
+            .callback_resources
+            .get::<Scene3dResources>()
+            .map_or(0, Scene3dResources::pictures_drawn)
+    }
+
     /// Draws `view` of `snap` and reads it back.
     pub fn render(
         &mut self,

@@ -14,8 +14,10 @@ use crate::render::pipeline::{PipelineSpec, create_pipeline};
 use crate::render::style;
 use crate::render::uniform::{UniformBinding, shader_source};
 
-/// The views' own colour format: sRGB values stored as they are, as headless targets do.
-const PICTURE_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
+/// Set, the 3-D views offer the painter no picture to copy, so their `paint` draws it into the
+/// frame with a shader: to compare the two.
+pub const DRAW_PICTURES_ENV: &str = "BABBLE_DRAW_PICTURES";
+
 const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
 
 /// 4 where the adapter can multisample and resolve our formats, else 1; and 1 on a software
@@ -26,7 +28,9 @@ pub fn msaa_samples(adapter: &wgpu::Adapter) -> u32 {
     if adapter.get_info().device_type == wgpu::DeviceType::Cpu {
         return 1;
     }
-    let colour = adapter.get_texture_format_features(PICTURE_FORMAT).flags;
+    let colour = adapter
+        .get_texture_format_features(wgpu::TextureFormat::Rgba8Unorm)
+        .flags;
     let depth = adapter.get_texture_format_features(DEPTH_FORMAT).flags;
     let can = colour.sample_count_supported(4)
         && colour.contains(wgpu::TextureFormatFeatureFlags::MULTISAMPLE_RESOLVE)
@@ -35,7 +39,7 @@ pub fn msaa_samples(adapter: &wgpu::Adapter) -> u32 {
 }
 
 #[repr(C)]
-#[derive(Clone, Copy, Pod, Zeroable)]
+#[derive(Clone, Copy, PartialEq, Pod, Zeroable)]
 struct ViewUniform {
     view_projection: [[f32; 4]; 4],
     light: [f32; 4],
@@ -75,9 +79,15 @@ pub struct Scene3dResources {
     blit: wgpu::RenderPipeline,
     view_layout: wgpu::BindGroupLayout,
     blit_layout: wgpu::BindGroupLayout,
+    /// The frame's format, which the pictures share so that they can be copied into it.
+    format: wgpu::TextureFormat,
+    /// Whether views offer their pictures for copying (see [`DRAW_PICTURES_ENV`]).
+    offer_pictures: bool,
     samples: u32,
     views: HashMap<u64, ViewTargets>,
     frame: u64,
+    /// How many times a view's picture was drawn (not kept): for tests and the window's stats.
+    pictures_drawn: u64,
 }
 
 /// What one view draws into, and its buffers; kept while the view is drawn every frame.
@@ -95,6 +105,9 @@ struct ViewTargets {
     /// Vertices of solids and ghosts, indices of balls and marks.
     counts: [u32; 4],
     picture: wgpu::TextureView,
+    picture_texture: wgpu::Texture,
+    /// What `picture` shows, so an unchanged view is copied again rather than redrawn.
+    shown: Option<(ViewUniform, Scene3d)>,
     last_frame: u64,
 }
 
@@ -202,7 +215,7 @@ impl Scene3dResources {
                     label,
                     layout: &layout,
                     module: &module,
-                    format: PICTURE_FORMAT,
+                    format,
                     vertex_buffers: buffers,
                     vertex_entry,
                     fragment_entry,
@@ -288,10 +301,18 @@ impl Scene3dResources {
             blit,
             view_layout,
             blit_layout,
+            format,
+            offer_pictures: std::env::var_os(DRAW_PICTURES_ENV).is_none(),
             samples,
             views: HashMap::new(),
             frame: u64::MAX,
+            pictures_drawn: 0,
         }
+    }
+
+    /// How many times a 3-D view's picture has been drawn rather than kept.
+    pub fn pictures_drawn(&self) -> u64 {
+        self.pictures_drawn
     }
 
     fn targets(
@@ -301,33 +322,45 @@ impl Scene3dResources {
         reuse: Option<ViewTargets>,
     ) -> ViewTargets {
         let texture = |label, format, samples, usage| {
-            device
-                .create_texture(&wgpu::TextureDescriptor {
-                    label: Some(label),
-                    size: wgpu::Extent3d {
-                        width: size_px[0],
-                        height: size_px[1],
-                        depth_or_array_layers: 1,
-                    },
-                    mip_level_count: 1,
-                    sample_count: samples,
-                    dimension: wgpu::TextureDimension::D2,
-                    format,
-                    usage,
-                    view_formats: &[],
-                })
-                .create_view(&wgpu::TextureViewDescriptor::default())
+            device.create_texture(&wgpu::TextureDescriptor {
+                label: Some(label),
+                size: wgpu::Extent3d {
+                    width: size_px[0],
+                    height: size_px[1],
+                    depth_or_array_layers: 1,
+                },
+                mip_level_count: 1,
+                sample_count: samples,
+                dimension: wgpu::TextureDimension::D2,
+                format,
+                usage,
+                view_formats: &[],
+            })
         };
+        let view = |texture: &wgpu::Texture| texture.create_view(&Default::default());
         let attachment = wgpu::TextureUsages::RENDER_ATTACHMENT;
-        let picture = texture(
+        // Drawn into the frame by `paint`, or copied into it where the painter can.
+        let picture_texture = texture(
             "scene3d picture",
-            PICTURE_FORMAT,
+            self.format,
             1,
-            attachment | wgpu::TextureUsages::TEXTURE_BINDING,
+            attachment | wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_SRC,
         );
-        let multisampled = (self.samples > 1)
-            .then(|| texture("scene3d msaa", PICTURE_FORMAT, self.samples, attachment));
-        let depth = texture("scene3d depth", DEPTH_FORMAT, self.samples, attachment);
+        let picture = view(&picture_texture);
+        let multisampled = (self.samples > 1).then(|| {
+            view(&texture(
+                "scene3d msaa",
+                self.format,
+                self.samples,
+                attachment,
+            ))
+        });
+        let depth = view(&texture(
+            "scene3d depth",
+            DEPTH_FORMAT,
+            self.samples,
+            attachment,
+        ));
         let blit_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("scene3d blit"),
             layout: &self.blit_layout,
@@ -374,6 +407,8 @@ impl Scene3dResources {
             quad_indices,
             counts: [0; 4],
             picture,
+            picture_texture,
+            shown: None,
             last_frame: 0,
         }
     }
@@ -449,6 +484,16 @@ impl egui_wgpu::CallbackTrait for Scene3dCallback {
             pixels_per_point: ppp,
             _pad: 0.0,
         };
+        // A view whose scene, camera and size are as last drawn keeps its picture: a paused or
+        // slow learner's 3-D view then costs only its copy into the frame.
+        if view
+            .shown
+            .as_ref()
+            .is_some_and(|(u, scene)| *u == uniform && *scene == self.scene)
+        {
+            res.views.insert(self.view_id, view);
+            return Vec::new();
+        }
         queue.write_buffer(&view.uniform.buffer, 0, bytemuck::bytes_of(&uniform));
 
         let solids: Vec<SolidVertex> = self
@@ -499,7 +544,18 @@ impl egui_wgpu::CallbackTrait for Scene3dCallback {
             [0; 4]
         };
 
+        // The clear colour is what the target stores; an sRGB target stores linear values.
+        let decode = |c: f64| {
+            if !res.format.is_srgb() {
+                c
+            } else if c <= 0.04045 {
+                c / 12.92
+            } else {
+                ((c + 0.055) / 1.055).powf(2.4)
+            }
+        };
         let [r, g, b, a] = style::BACKGROUND.map(f64::from);
+        let [r, g, b] = [r, g, b].map(decode);
         // A multisampled target is only needed until it is resolved into the picture.
         let (attachment, resolve, store) = match &view.multisampled {
             Some(ms) => (ms, Some(&view.picture), wgpu::StoreOp::Discard),
@@ -555,6 +611,8 @@ impl egui_wgpu::CallbackTrait for Scene3dCallback {
                 pass.draw_indexed(0..mark, 0, 0..1);
             }
         }
+        view.shown = Some((uniform, self.scene.clone()));
+        res.pictures_drawn += 1;
         res.views.insert(self.view_id, view);
         Vec::new()
     }
@@ -575,5 +633,17 @@ impl egui_wgpu::CallbackTrait for Scene3dCallback {
         pass.set_pipeline(&res.blit);
         pass.set_bind_group(0, &view.blit_group, &[]);
         pass.draw(0..3, 0..1);
+    }
+
+    fn picture<'a>(
+        &self,
+        resources: &'a egui_wgpu::CallbackResources,
+    ) -> Option<&'a wgpu::Texture> {
+        let res = resources.get::<Scene3dResources>()?;
+        let view = res
+            .views
+            .get(&self.view_id)
+            .filter(|_| res.offer_pictures)?;
+        Some(&view.picture_texture)
     }
 }

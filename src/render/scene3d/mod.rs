@@ -7,5 +7,5 @@ pub mod draw;
 pub mod scene;
 
 pub use camera::{Bounds3, Camera, CameraAngle, CameraChoice};
-pub use draw::{Scene3dCallback, Scene3dResources, msaa_samples};
+pub use draw::{DRAW_PICTURES_ENV, Scene3dCallback, Scene3dResources, msaa_samples};
 pub use scene::Scene3d;
