@@ -5,25 +5,25 @@
 
 mod drivers;
 mod waiting;
+mod window_shots;
 
 use std::path::Path;
-use std::process::{Command, Stdio};
-use std::time::Duration;
+use std::process::Command;
 
 use babble::render::scene3d::DRAW_PICTURES_ENV;
-use image::RgbaImage;
-use waiting::wait_at_most;
+use window_shots::{SCREEN, pixels, run_and_read};
 
 /// Inside the 3-D workspace of a 1280×800 window: right of the panel, under its legend, left
 /// of the joint-usage view, above the timeline.
 const SCENE: (u32, u32, u32, u32) = (395, 190, 820, 760);
 
-/// The humanoid's window paused at epoch 3, saved; `draw`: its picture drawn by the shader.
-fn screenshot(dir: &Path, name: &str, draw: bool) -> RgbaImage {
+/// The 3-D workspace of the humanoid's window paused at epoch 3; `draw`: its picture drawn
+/// by the shader.
+fn scene(dir: &Path, name: &str, draw: bool) -> Vec<[u8; 4]> {
     let shot = dir.join(format!("{name}.png"));
     let mut command = Command::new("xvfb-run");
     command
-        .args(["-a", "-s", "-screen 0 1280x800x24"])
+        .args(["-a", "-s", SCREEN])
         .arg(env!("CARGO_BIN_EXE_babble"))
         .args([
             "gui",
@@ -33,31 +33,11 @@ fn screenshot(dir: &Path, name: &str, draw: bool) -> RgbaImage {
             "3",
         ])
         .arg("--screenshot")
-        .arg(&shot)
-        .stdout(Stdio::null())
-        .stderr(Stdio::null());
-    if draw {
-        command.env(DRAW_PICTURES_ENV, "1");
-    } else {
-        command.env_remove(DRAW_PICTURES_ENV);
-    }
-    let mut child = command.spawn().expect("xvfb-run starts");
-    let status = wait_at_most(
-        &mut child,
-        Duration::from_secs(120),
-        "the window did not exit",
-    );
-    assert!(status.success(), "{name}: babble gui exited with {status}");
-    let image = image::open(&shot).expect("screenshot").to_rgba8();
-    assert_eq!(image.dimensions(), (1280, 800), "{name}");
-    image
-}
-
-fn scene(image: &RgbaImage) -> Vec<[u8; 4]> {
-    let (x0, y0, x1, y1) = SCENE;
-    (y0..y1)
-        .flat_map(|y| (x0..x1).map(move |x| image.get_pixel(x, y).0))
-        .collect()
+        .arg(&shot);
+    pixels(
+        &run_and_read(command, &shot, DRAW_PICTURES_ENV, draw),
+        SCENE,
+    )
 }
 
 #[test]
@@ -71,8 +51,8 @@ fn copied_pictures_show_what_the_shader_draws() {
         None => return,
     }
     let dir = tempfile::tempdir().expect("tempdir");
-    let copied = scene(&screenshot(dir.path(), "copied", false));
-    let drawn = scene(&screenshot(dir.path(), "drawn", true));
+    let copied = scene(dir.path(), "copied", false);
+    let drawn = scene(dir.path(), "drawn", true);
     // The robot's blue tubes and joints, which only the picture holds.
     let robot = copied
         .iter()

@@ -5,14 +5,14 @@
 
 mod drivers;
 mod waiting;
+mod window_shots;
 
 use std::path::Path;
-use std::process::{Command, Stdio};
-use std::time::Duration;
+use std::process::Command;
 
 use babble::app::REDRAW_CONTROLS_ENV;
 use image::RgbaImage;
-use waiting::wait_at_most;
+use window_shots::{SCREEN, pixels, run_and_read};
 
 /// The controls' scroll area on a 1280×800 window: below the status strip, left of the
 /// panel's edge, above the timeline.
@@ -33,33 +33,14 @@ fn screenshot(dir: &Path, name: &str, key: Option<&str>, redraw: bool) -> RgbaIm
     );
     let mut command = Command::new("xvfb-run");
     command
-        .args(["-a", "-s", "-screen 0 1280x800x24", "sh", "-c", &script])
+        .args(["-a", "-s", SCREEN, "sh", "-c", &script])
         .arg(env!("CARGO_BIN_EXE_babble"))
-        .arg(&shot)
-        .stdout(Stdio::null())
-        .stderr(Stdio::null());
-    if redraw {
-        command.env(REDRAW_CONTROLS_ENV, "1");
-    } else {
-        command.env_remove(REDRAW_CONTROLS_ENV);
-    }
-    let mut child = command.spawn().expect("xvfb-run starts");
-    let status = wait_at_most(
-        &mut child,
-        Duration::from_secs(120),
-        "the window did not exit",
-    );
-    assert!(status.success(), "{name}: babble gui exited with {status}");
-    let image = image::open(&shot).expect("screenshot").to_rgba8();
-    assert_eq!(image.dimensions(), (1280, 800), "{name}");
-    image
+        .arg(&shot);
+    run_and_read(command, &shot, REDRAW_CONTROLS_ENV, redraw)
 }
 
 fn controls(image: &RgbaImage) -> Vec<[u8; 4]> {
-    let (x0, y0, x1, y1) = CONTROLS;
-    (y0..y1)
-        .flat_map(|y| (x0..x1).map(move |x| image.get_pixel(x, y).0))
-        .collect()
+    pixels(image, CONTROLS)
 }
 
 #[test]
