@@ -1,6 +1,7 @@
 //! The 3-D scene on the GPU, as an egui paint callback. As in rerun's view builder, each view
 //! renders into its own colour and depth targets, here during `prepare`, where egui-wgpu hands
-//! over a command encoder; `paint` then copies the finished picture into egui's pass. So the
+//! over a command encoder; the painter then copies the finished picture into the frame, or
+//! `paint` draws it into egui's pass where the painter cannot copy (headless frames). So the
 //! window and headless frames share the code, and every view has its own camera uniform: two
 //! views on one screen (compare mode) never overwrite each other's.
 
