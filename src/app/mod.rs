@@ -94,7 +94,10 @@ pub fn run(config: Config, window: WindowOptions) -> Result<(), AppError> {
                 &mut render_state.renderer.write(),
                 &render_state.device,
                 render_state.target_format,
-                crate::render::scene3d::msaa_samples(&render_state.adapter),
+                crate::render::scene3d::msaa_samples(
+                    &render_state.adapter,
+                    render_state.target_format,
+                ),
             );
             cc.egui_ctx.set_visuals(egui::Visuals::light());
             let ctx = cc.egui_ctx.clone();

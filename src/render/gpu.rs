@@ -107,7 +107,10 @@ impl Gpu {
         Ok(Self {
             device,
             queue,
-            msaa_samples: crate::render::scene3d::msaa_samples(&adapter),
+            msaa_samples: crate::render::scene3d::msaa_samples(
+                &adapter,
+                crate::render::target::TARGET_FORMAT,
+            ),
             info,
         })
     }

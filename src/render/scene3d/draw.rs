@@ -21,17 +21,16 @@ pub const DRAW_PICTURES_ENV: &str = "BABBLE_DRAW_PICTURES";
 
 const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
 
-/// 4 where the adapter can multisample and resolve our formats, else 1; and 1 on a software
+/// 4 where the adapter can multisample and resolve the pictures' `format` (the frame's) and our
+/// depth format, else 1; and 1 on a software
 /// rasterizer (lavapipe, llvmpipe), where clearing and resolving four samples a pixel costs
 /// more than the whole rest of a frame. Lines and markers are anti-aliased by their shader
 /// either way.
-pub fn msaa_samples(adapter: &wgpu::Adapter) -> u32 {
+pub fn msaa_samples(adapter: &wgpu::Adapter, format: wgpu::TextureFormat) -> u32 {
     if adapter.get_info().device_type == wgpu::DeviceType::Cpu {
         return 1;
     }
-    let colour = adapter
-        .get_texture_format_features(wgpu::TextureFormat::Rgba8Unorm)
-        .flags;
+    let colour = adapter.get_texture_format_features(format).flags;
     let depth = adapter.get_texture_format_features(DEPTH_FORMAT).flags;
     let can = colour.sample_count_supported(4)
         && colour.contains(wgpu::TextureFormatFeatureFlags::MULTISAMPLE_RESOLVE)
@@ -87,7 +86,7 @@ pub struct Scene3dResources {
     samples: u32,
     views: HashMap<u64, ViewTargets>,
     frame: u64,
-    /// How many times a view's picture was drawn (not kept): for tests and the window's stats.
+    /// How many times a view's picture was drawn (not kept), for tests.
     pictures_drawn: u64,
 }
 
@@ -546,17 +545,15 @@ impl egui_wgpu::CallbackTrait for Scene3dCallback {
         };
 
         // The clear colour is what the target stores; an sRGB target stores linear values.
-        let decode = |c: f64| {
-            if !res.format.is_srgb() {
-                c
-            } else if c <= 0.04045 {
-                c / 12.92
+        let [r, g, b, a] = style::BACKGROUND;
+        let [r, g, b] = [r, g, b].map(|c| {
+            f64::from(if res.format.is_srgb() {
+                egui::ecolor::linear_from_gamma(c)
             } else {
-                ((c + 0.055) / 1.055).powf(2.4)
-            }
-        };
-        let [r, g, b, a] = style::BACKGROUND.map(f64::from);
-        let [r, g, b] = [r, g, b].map(decode);
+                c
+            })
+        });
+        let a = f64::from(a);
         // A multisampled target is only needed until it is resolved into the picture.
         let (attachment, resolve, store) = match &view.multisampled {
             Some(ms) => (ms, Some(&view.picture), wgpu::StoreOp::Discard),
